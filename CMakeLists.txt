@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.18)
+project(hydrolink LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Python module when built by scikit-build-core (pip install .); C++ tests otherwise.
+if(SKBUILD)
+  set(_hl_default_python ON)
+  set(_hl_default_tests OFF)
+else()
+  set(_hl_default_python OFF)
+  set(_hl_default_tests ON)
+endif()
+option(HYDROLINK_PYTHON "Build the pybind11 module hydrolink._core" ${_hl_default_python})
+option(HYDROLINK_TESTS "Build the C++ tests (ctest)" ${_hl_default_tests})
+option(HYDROLINK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.0 REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
+
+if(HYDROLINK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_library(hydrolink_core STATIC
+  cpp/src/params.cpp
+  cpp/src/circuit.cpp
+  cpp/src/hydraulic_network.cpp
+  cpp/src/excitation.cpp
+  cpp/src/half_sine.cpp
+  cpp/src/sampled.cpp
+  cpp/src/vehicle.cpp
+  cpp/src/integrator.cpp
+  cpp/src/simulate.cpp
+  cpp/src/presets.cpp)
+target_include_directories(hydrolink_core PUBLIC cpp/include)
+target_compile_options(hydrolink_core PRIVATE -Wall -Wextra)
+target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen
+  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
+  SUNDIALS::sunnonlinsolfixedpoint)
+
+if(HYDROLINK_PYTHON)
+  find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+  find_package(pybind11 CONFIG QUIET)
+  if(NOT pybind11_FOUND)
+    execute_process(COMMAND "${Python_EXECUTABLE}" -m pybind11 --cmakedir
+                    OUTPUT_VARIABLE pybind11_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+    find_package(pybind11 CONFIG REQUIRED)
+  endif()
+  pybind11_add_module(_core MODULE
+    cpp/bindings/module.cpp
+    cpp/bindings/register_model.cpp
+    cpp/bindings/register_excitation.cpp
+    cpp/bindings/register_simulate.cpp)
+  target_link_libraries(_core PRIVATE hydrolink_core)
+  install(TARGETS _core DESTINATION hydrolink)
+endif()
+
+if(HYDROLINK_TESTS)
+  enable_testing()
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors)
+    add_executable(${t} tests/cpp/${t}.cpp)
+    target_link_libraries(${t} PRIVATE hydrolink_core)
+    add_test(NAME ${t} COMMAND ${t})
+  endforeach()
+endif()

@@ -1,0 +1,58 @@
+// A suspension's hydraulics as data: a netlist of circuits. Each circuit is one gas
+// accumulator and a tree of strut chambers hanging from it, every chamber joined to its
+// parent (another chamber, or the accumulator) by a link: an orifice (a Damper) or a
+// laminar pipe. Chambers in no circuit are vented to atmosphere. The thesis' unconnected
+// (Fig 2.2) and roll-plane interconnected (Fig 2.6) suspensions are two such netlists.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hydrolink/damper.hpp"
+#include "hydrolink/params.hpp"
+
+namespace hydrolink {
+
+enum class ChamberKind : int { kHead = 0, kRod = 1 };  // chamber II (A_2), chamber I (A_1)
+
+struct ChamberRef {
+  int strut{0};
+  ChamberKind kind{ChamberKind::kHead};
+};
+
+enum class LinkKind : int { kOrifice = 0, kPipe = 1 };
+
+struct Link {
+  LinkKind kind{LinkKind::kOrifice};
+  int damper{-1};        // index into Netlist::dampers, for an orifice
+  PipeParams pipe{};     // for a pipe
+};
+
+struct CircuitNode {
+  ChamberRef chamber{};
+  int parent{-1};        // index of the parent node in the same circuit; -1 = the accumulator
+  Link link{};           // the link from this chamber to its parent
+};
+
+struct Circuit {
+  double gas_volume{0.0};     // m^3, accumulator gas volume at design height (v_0)
+  double gas_pressure{0.0};   // Pa abs, its pressure at design height (p_0)
+  std::vector<CircuitNode> nodes;  // parents before children
+};
+
+struct Netlist {
+  std::string name;
+  std::vector<Circuit> circuits;
+  std::vector<std::shared_ptr<const Damper>> dampers;
+};
+
+// Fig 2.2: chamber II of each strut -> its orifice -> its own accumulator; chamber I vented.
+Netlist unconnected_netlist(const std::array<StrutParams, 2>& struts);
+
+// Fig 2.6: II_l -> orifice_l -> accumulator III_l, with I_r piped to II_l; and the mirror
+// circuit II_r -> orifice_r -> III_r with I_l piped to II_r (eqs 2.37-2.50).
+Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, const PipeParams& pipe);
+
+}  // namespace hydrolink

@@ -1,0 +1,36 @@
+// One run: model + excitation + solver -> result arrays on the caller's time grid.
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "hydrolink/excitation.hpp"
+#include "hydrolink/integrator.hpp"
+#include "hydrolink/vehicle.hpp"
+
+namespace hydrolink {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMatrixI = Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct Result {
+  Eigen::VectorXd t;            // (n) s
+  RowMatrix q, qd, qdd;         // (n x 4) x_s [m], theta_s [rad], x_u, theta_u and rates
+  RowMatrix z, zd;              // (n x 2) strut deflection [m] / velocity [m/s] about equilibrium, left, right
+  RowMatrix p1, p2, p3;         // (n x 2) Pa abs: chamber I, chamber II, the strut's accumulator
+  RowMatrix gas_volume;         // (n x 2) m^3, the strut's accumulator
+  RowMatrix orifice_flow;       // (n x 2) m^3/s, Q_23 through the strut's damper
+  RowMatrix strut_force;        // (n x 2) N, generalised (N_u struts) increment over static
+  RowMatrix tyre_force;         // (n x 2) N, increment over static, positive pushing the axle up
+  RowMatrix road;               // (n x 2) m, x_tl, x_tr
+  Eigen::VectorXd lateral;      // (n) m/s^2, a_y
+  RowMatrixI damper_stage;      // (n x 2) 1, 2, 3
+  SolverStats stats;
+};
+
+// times: strictly increasing, finite, at least 2; y0: initial state (8) about equilibrium.
+// Throws std::invalid_argument for bad arguments and SimulationError if the run fails.
+Result simulate(const RollPlaneModel& model, const Excitation& excitation, const std::vector<double>& times,
+                const SolverOptions& options, const std::vector<double>& y0 = {});
+
+}  // namespace hydrolink

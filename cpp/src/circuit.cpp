@@ -1,0 +1,48 @@
+#include "hydrolink/circuit.hpp"
+
+#include "hydrolink/fixed_orifice.hpp"
+
+namespace hydrolink {
+
+namespace {
+// One accumulator per strut, charged as that strut's gas (Table 3.2), with the strut's
+// fixed orifice between chamber II and it.
+Circuit accumulator_circuit(const StrutParams& s, int strut, Netlist& net) {
+  net.dampers.push_back(std::make_shared<FixedOrifice>(s.orifice_area));
+  Circuit c;
+  c.gas_volume = s.gas_volume;
+  c.gas_pressure = s.static_pressure;
+  CircuitNode head;
+  head.chamber = {strut, ChamberKind::kHead};
+  head.parent = -1;
+  head.link.kind = LinkKind::kOrifice;
+  head.link.damper = static_cast<int>(net.dampers.size()) - 1;
+  c.nodes.push_back(head);
+  return c;
+}
+}  // namespace
+
+Netlist unconnected_netlist(const std::array<StrutParams, 2>& struts) {
+  Netlist net;
+  net.name = "unconnected";
+  for (int s = 0; s < 2; ++s) net.circuits.push_back(accumulator_circuit(struts[s], s, net));
+  return net;
+}
+
+Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, const PipeParams& pipe) {
+  Netlist net;
+  net.name = "roll-interconnected";
+  for (int s = 0; s < 2; ++s) {
+    Circuit c = accumulator_circuit(struts[s], s, net);
+    CircuitNode rod;  // chamber I of the opposite strut, piped to this chamber II (eq 2.38)
+    rod.chamber = {1 - s, ChamberKind::kRod};
+    rod.parent = 0;
+    rod.link.kind = LinkKind::kPipe;
+    rod.link.pipe = pipe;
+    c.nodes.push_back(rod);
+    net.circuits.push_back(c);
+  }
+  return net;
+}
+
+}  // namespace hydrolink

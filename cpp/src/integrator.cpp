@@ -1,0 +1,241 @@
+#include "hydrolink/integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_version.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <vector>
+
+#include "hydrolink/errors.hpp"
+#include "hydrolink/params.hpp"
+
+namespace hydrolink {
+
+void SolverOptions::validate() const {
+  detail::require_positive("rtol", rtol);
+  if (rtol < 1e-14 || rtol > 0.1) detail::throw_invalid("rtol", rtol, "in [1e-14, 0.1]");
+  detail::require_positive("atol", atol);
+  if (atol > 1.0) detail::throw_invalid("atol", atol, "in (0, 1]");
+  if (max_steps < 1) detail::throw_invalid("max_steps", static_cast<double>(max_steps), ">= 1");
+  detail::require_nonnegative("max_step", max_step);
+}
+
+namespace {
+std::string flag_name(int flag) {
+  char* s = CVodeGetReturnFlagName(flag);  // malloc'd (BUILD.md)
+  std::string out = s ? s : "CV_UNKNOWN";
+  std::free(s);
+  return out;
+}
+}  // namespace
+
+struct Integrator::Impl {
+  OdeSystem& sys;
+  SolverOptions opt;
+  SUNContext ctx{nullptr};
+  N_Vector y{nullptr};
+  SUNMatrix a{nullptr};
+  SUNLinearSolver ls{nullptr};
+  SUNNonlinearSolver nls{nullptr};
+  void* mem{nullptr};
+  std::exception_ptr pending;  // exception thrown inside a callback
+  std::string message;         // CVODE's last error message
+  long restarts{0};
+  double wall{0.0};
+  SolverStats before_reinit;  // CVodeReInit zeroes CVODE's counters: keep the sum here
+  explicit Impl(OdeSystem& s, const SolverOptions& o) : sys(s), opt(o) {}
+  ~Impl() {
+    if (mem) CVodeFree(&mem);
+    if (nls) SUNNonlinSolFree(nls);
+    if (ls) SUNLinSolFree(ls);
+    if (a) SUNMatDestroy(a);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+namespace {
+int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* impl = static_cast<Integrator::Impl*>(user);
+  try {
+    return impl->sys.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  } catch (...) {
+    impl->pending = std::current_exception();
+    return -1;
+  }
+}
+
+int jac_cb(sunrealtype t, N_Vector y, N_Vector, SUNMatrix j, void* user, N_Vector, N_Vector, N_Vector) {
+  auto* impl = static_cast<Integrator::Impl*>(user);
+  try {
+    return impl->sys.jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(j));
+  } catch (...) {
+    impl->pending = std::current_exception();
+    return -1;
+  }
+}
+
+void err_cb(int, const char*, const char*, char* msg, void* user) {
+  static_cast<Integrator::Impl*>(user)->message = msg ? msg : "";
+}
+}  // namespace
+
+#define HL_CHECK(call)                                                          \
+  do {                                                                          \
+    const int flag_ = (call);                                                   \
+    if (flag_ < 0) fail(flag_, t0, y0);                                         \
+  } while (0)
+
+Integrator::Integrator(OdeSystem& system, const SolverOptions& options, double t0, const double* y0)
+    : impl_(new Impl(system, options)) {
+  try {
+    options.validate();
+    const int n = system.size();
+#if SUNDIALS_VERSION_MAJOR >= 7
+    if (SUNContext_Create(SUN_COMM_NULL, &impl_->ctx) != 0) fail(-1, t0, y0);
+#else
+    if (SUNContext_Create(nullptr, &impl_->ctx) != 0) fail(-1, t0, y0);
+#endif
+    impl_->y = N_VNew_Serial(n, impl_->ctx);
+    if (!impl_->y) fail(CV_MEM_FAIL, t0, y0);
+    std::copy(y0, y0 + n, N_VGetArrayPointer(impl_->y));
+    impl_->mem = CVodeCreate(options.method == Method::kBdf ? CV_BDF : CV_ADAMS, impl_->ctx);
+    if (!impl_->mem) fail(CV_MEM_FAIL, t0, y0);
+    HL_CHECK(CVodeSetErrHandlerFn(impl_->mem, err_cb, impl_));
+    HL_CHECK(CVodeInit(impl_->mem, rhs_cb, t0, impl_->y));
+    HL_CHECK(CVodeSetUserData(impl_->mem, impl_));
+    HL_CHECK(CVodeSStolerances(impl_->mem, options.rtol, options.atol));
+    HL_CHECK(CVodeSetMaxNumSteps(impl_->mem, options.max_steps));
+    if (options.max_step > 0.0) HL_CHECK(CVodeSetMaxStep(impl_->mem, options.max_step));
+    if (options.method == Method::kBdf) {
+      impl_->a = SUNDenseMatrix(n, n, impl_->ctx);
+      impl_->ls = SUNLinSol_Dense(impl_->y, impl_->a, impl_->ctx);
+      if (!impl_->a || !impl_->ls) fail(CV_MEM_FAIL, t0, y0);
+      HL_CHECK(CVodeSetLinearSolver(impl_->mem, impl_->ls, impl_->a));
+      if (options.jacobian == JacobianKind::kAnalytic && system.has_jacobian())
+        HL_CHECK(CVodeSetJacFn(impl_->mem, jac_cb));
+    } else {
+      // Adams for a non-stiff problem: fixed-point iteration needs no Jacobian.
+      impl_->nls = SUNNonlinSol_FixedPoint(impl_->y, 0, impl_->ctx);
+      if (!impl_->nls) fail(CV_MEM_FAIL, t0, y0);
+      HL_CHECK(CVodeSetNonlinearSolver(impl_->mem, impl_->nls));
+    }
+  } catch (...) {
+    delete impl_;
+    throw;
+  }
+}
+
+#undef HL_CHECK
+
+Integrator::~Integrator() { delete impl_; }
+
+void Integrator::fail(int flag, double t, const double* y) {
+  if (impl_->pending) {
+    std::exception_ptr p = impl_->pending;
+    impl_->pending = nullptr;
+    std::rethrow_exception(p);
+  }
+  const std::string name = flag_name(flag);
+  std::ostringstream os;
+  os.precision(10);
+  os << "simulation failed at t = " << t << " s (" << name << ")";
+  const std::string cause = impl_->sys.failure_cause();
+  if (!cause.empty()) os << ": " << cause;
+  else if (!impl_->message.empty()) os << ": " << impl_->message;
+  std::vector<double> state;
+  if (y) state.assign(y, y + impl_->sys.size());
+  throw SimulationError(os.str(), t, name, state);
+}
+
+bool Integrator::advance(double tout, double tstop, double* y, double& t_reached) {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = impl_->sys.size();
+  double tn = 0.0;
+  CVodeGetCurrentTime(impl_->mem, &tn);
+  const bool has_stop = std::isfinite(tstop);
+  const double target = has_stop ? std::min(tout, tstop) : tout;
+  if (has_stop && tstop <= tn) {
+    // An earlier step landed exactly on the stop while returning an interpolated output:
+    // the solution up to it is known, so read it off without stepping.
+    const int f = CVodeGetDky(impl_->mem, target, 0, impl_->y);
+    if (f < 0) fail(f, tn, N_VGetArrayPointer(impl_->y));
+    t_reached = target;
+  } else {
+    // SUNDIALS 6.4 cannot clear a stop time (nor does CVodeReInit): always set one, far
+    // away when there is no kink ahead, so a stale stop never sits on the current time.
+    const int f = CVodeSetStopTime(impl_->mem, has_stop ? tstop : 1e300);
+    if (f < 0) fail(f, tn, N_VGetArrayPointer(impl_->y));
+    const int flag = CVode(impl_->mem, target, impl_->y, &t_reached, CV_NORMAL);
+    if (flag < 0) {
+      double tcur = t_reached;
+      CVodeGetCurrentTime(impl_->mem, &tcur);
+      fail(flag, tcur, N_VGetArrayPointer(impl_->y));
+    }
+  }
+  impl_->wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double* yp = N_VGetArrayPointer(impl_->y);
+  std::copy(yp, yp + n, y);
+  return has_stop && t_reached >= tstop;
+}
+
+void Integrator::reinit(double t, const double* y) {
+  std::copy(y, y + impl_->sys.size(), N_VGetArrayPointer(impl_->y));
+  const SolverStats c = counters();
+  SolverStats& b = impl_->before_reinit;
+  b.steps += c.steps;
+  b.rhs_evals += c.rhs_evals;
+  b.jac_evals += c.jac_evals;
+  b.linear_setups += c.linear_setups;
+  b.nonlinear_iterations += c.nonlinear_iterations;
+  b.nonlinear_failures += c.nonlinear_failures;
+  b.error_test_failures += c.error_test_failures;
+  const int f = CVodeReInit(impl_->mem, t, impl_->y);
+  if (f < 0) fail(f, t, y);
+  ++impl_->restarts;
+}
+
+SolverStats Integrator::stats() const {
+  SolverStats s = counters();
+  const SolverStats& b = impl_->before_reinit;
+  s.steps += b.steps;
+  s.rhs_evals += b.rhs_evals;
+  s.jac_evals += b.jac_evals;
+  s.linear_setups += b.linear_setups;
+  s.nonlinear_iterations += b.nonlinear_iterations;
+  s.nonlinear_failures += b.nonlinear_failures;
+  s.error_test_failures += b.error_test_failures;
+  s.restarts = impl_->restarts;
+  s.wall_time = impl_->wall;
+  return s;
+}
+
+SolverStats Integrator::counters() const {
+  SolverStats s;
+  void* m = impl_->mem;
+  CVodeGetNumSteps(m, &s.steps);
+  CVodeGetNumRhsEvals(m, &s.rhs_evals);
+  CVodeGetNumErrTestFails(m, &s.error_test_failures);
+  CVodeGetNumNonlinSolvIters(m, &s.nonlinear_iterations);
+  CVodeGetNumNonlinSolvConvFails(m, &s.nonlinear_failures);
+  CVodeGetNumLinSolvSetups(m, &s.linear_setups);
+  if (impl_->opt.method == Method::kBdf) {
+    long nje = 0, nfels = 0;
+    CVodeGetNumJacEvals(m, &nje);
+    CVodeGetNumLinRhsEvals(m, &nfels);  // difference-quotient Jacobian rhs calls
+    s.jac_evals = nje;
+    s.rhs_evals += nfels;
+  }
+  return s;
+}
+
+}  // namespace hydrolink

@@ -1,0 +1,84 @@
+// A minimal test harness: each test binary runs its checks, prints a line per failure and
+// a "N passed, N failed" summary, and exits non-zero on any failure (ctest reads the code).
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hydrolink/presets.hpp"
+#include "hydrolink/simulate.hpp"
+
+namespace check {
+
+inline int& failures() { static int f = 0; return f; }
+inline int& passes() { static int p = 0; return p; }
+
+inline void expect(bool ok, const std::string& what, const char* file, int line) {
+  if (ok) { ++passes(); return; }
+  ++failures();
+  std::printf("FAIL %s:%d: %s\n", file, line, what.c_str());
+}
+
+inline std::string near_msg(double a, double b, double tol, const char* ea, const char* eb) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s = %.15g vs %s = %.15g (|diff| = %.3g > %.3g)", ea, a, eb, b, std::fabs(a - b), tol);
+  return buf;
+}
+
+struct Registry {
+  std::vector<std::pair<std::string, std::function<void()>>> tests;
+  static Registry& get() { static Registry r; return r; }
+};
+struct Register {
+  Register(const char* name, std::function<void()> f) { Registry::get().tests.emplace_back(name, std::move(f)); }
+};
+
+inline int run_all() {
+  for (auto& [name, f] : Registry::get().tests) {
+    const int before = failures();
+    try {
+      f();
+    } catch (const std::exception& e) {
+      ++failures();
+      std::printf("FAIL %s: unexpected exception: %s\n", name.c_str(), e.what());
+    }
+    std::printf("%s %s\n", failures() == before ? "ok  " : "FAIL", name.c_str());
+  }
+  std::printf("%d passed, %d failed\n", passes(), failures());
+  return failures() ? 1 : 0;
+}
+
+}  // namespace check
+
+#define CHECK(cond) ::check::expect((cond), #cond, __FILE__, __LINE__)
+#define CHECK_NEAR(a, b, tol) \
+  ::check::expect(std::fabs((a) - (b)) <= (tol), ::check::near_msg((a), (b), (tol), #a, #b), __FILE__, __LINE__)
+#define CHECK_THROWS_WITH(stmt, Exc, fragment)                                                     \
+  do {                                                                                             \
+    bool thrown_ = false;                                                                          \
+    try { stmt; } catch (const Exc& e_) {                                                          \
+      thrown_ = std::string(e_.what()).find(fragment) != std::string::npos;                        \
+      if (!thrown_) std::printf("  message was: %s\n", e_.what());                                 \
+    }                                                                                              \
+    ::check::expect(thrown_, #stmt " throws " #Exc " containing '" fragment "'", __FILE__, __LINE__); \
+  } while (0)
+#define TEST(name) \
+  static void name(); \
+  static ::check::Register reg_##name(#name, name); \
+  static void name()
+#define TEST_MAIN() int main() { return ::check::run_all(); }
+
+namespace check {
+inline hydrolink::RollPlaneModel model(const std::string& preset) {
+  return hydrolink::RollPlaneModel(hydrolink::build_params(hydrolink::preset(preset)));
+}
+inline std::vector<double> grid(double t_end, double dt) {
+  std::vector<double> t;
+  const long n = std::lround(t_end / dt);
+  for (long i = 0; i <= n; ++i) t.push_back(i * dt);
+  return t;
+}
+}  // namespace check

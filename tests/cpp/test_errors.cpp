@@ -1,0 +1,102 @@
+// Bad input gives std::invalid_argument naming the field; failed runs a SimulationError
+// with the time reached and the cause.
+#include <cmath>
+#include <stdexcept>
+
+#include "check.hpp"
+#include "hydrolink/errors.hpp"
+#include "hydrolink/half_sine.hpp"
+
+using namespace hydrolink;
+
+TEST(invalid_parameters_name_the_field) {
+  Design d = preset("IC-3");
+  d.vehicle.sprung_mass = -1.0;
+  CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "sprung_mass: expected > 0, got -1");
+  d = preset("IC-3");
+  d.struts[1].rod_side_area = 0.03;
+  CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "rod_side_area[right]");
+  d = preset("IC-3");
+  d.struts[0].gas_volume = NAN;
+  CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "gas_volume[left]: expected a finite number");
+  d = preset("IC-3");
+  d.struts[0].rod_side_area = 0.0;
+  CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "roll-interconnected");
+  d = preset("IC-1");
+  d.pipe.diameter = 0.0;
+  CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "pipe_diameter");
+  CHECK_THROWS_WITH(preset("IC-9"), std::invalid_argument, "IC-9");
+}
+
+TEST(static_pressure_at_or_below_atmospheric_is_rejected) {
+  Design d = preset("unconnected");
+  d.struts[0].static_pressure = 101300.0;
+  CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "static_pressure[left]: expected > atmospheric_pressure");
+}
+
+TEST(netlist_errors_are_clear) {
+  Design d = preset("IC-3");
+  RollPlaneParams p = build_params(d);
+  p.netlist.circuits[1].nodes[1].chamber = {1, ChamberKind::kRod};  // I_r twice, I_l nowhere
+  CHECK_THROWS_WITH(RollPlaneModel(std::move(p)), std::invalid_argument, "in two places");
+  RollPlaneParams q = build_params(d);
+  q.netlist.circuits.pop_back();
+  CHECK_THROWS_WITH(RollPlaneModel(std::move(q)), std::invalid_argument, "in no circuit");
+}
+
+TEST(state_with_no_gas_volume_is_a_simulation_error) {
+  // x_s - x_u = -0.3 m compresses the unconnected struts past their 0.232 m of gas.
+  const RollPlaneModel m = check::model("unconnected");
+  auto ws = m.make_workspace();
+  const double y[kNy] = {-0.3, 0, 0, 0, 0, 0, 0, 0};
+  double yd[kNy];
+  CHECK(m.derivatives(Excitation{}, ws, 0.0, y, yd) == 1);
+  CHECK(ws.hyd.collapsed_circuit == 0);
+  bool caught = false;
+  try {
+    simulate(m, Excitation{}, {0.0, 1.0}, SolverOptions{}, std::vector<double>(y, y + kNy));
+  } catch (const SimulationError& e) {
+    caught = true;
+    std::printf("  %s\n", e.what());
+    CHECK(e.t() == 0.0);
+    CHECK(std::string(e.what()).find("gas volume of the left strut") != std::string::npos);
+    CHECK(e.state().size() == 8);
+  }
+  CHECK(caught);
+}
+
+TEST(a_one_metre_bump_ends_in_a_result_or_a_clear_error) {
+  // The gas law stiffens without bound, so the struts survive; the run must then be finite.
+  for (const auto& name : preset_names()) {
+    const RollPlaneModel m = check::model(name);
+    Excitation ex;
+    ex.road = std::make_shared<HalfSineRoad>(1.0, 0.1, 0.1, PerSide{1.0, -1.0});
+    try {
+      const Result r = simulate(m, ex, check::grid(1.0, 0.01), SolverOptions{});
+      CHECK(r.q.allFinite() && r.p2.allFinite() && r.qdd.allFinite());
+      CHECK((r.gas_volume.array() > 0.0).all());
+    } catch (const SimulationError& e) {
+      CHECK(e.t() > 0.0 && !e.flag().empty());
+    }
+  }
+}
+
+TEST(too_much_work_names_the_flag) {
+  const RollPlaneModel m = check::model("IC-3");
+  Excitation ex;
+  ex.road = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.0, PerSide{1.0, -1.0});
+  SolverOptions o;
+  o.max_steps = 5;
+  CHECK_THROWS_WITH(simulate(m, ex, {0.0, 0.15}, o), SimulationError, "CV_TOO_MUCH_WORK");
+}
+
+TEST(bad_solver_options_and_grids) {
+  const RollPlaneModel m = check::model("IC-3");
+  SolverOptions o;
+  o.rtol = -1;
+  CHECK_THROWS_WITH(simulate(m, Excitation{}, {0.0, 1.0}, o), std::invalid_argument, "rtol");
+  CHECK_THROWS_WITH(simulate(m, Excitation{}, {0.0, 1.0, 0.5}, SolverOptions{}), std::invalid_argument, "t[2]");
+  CHECK_THROWS_WITH(simulate(m, Excitation{}, {0.0, NAN}, SolverOptions{}), std::invalid_argument, "t[1]");
+}
+
+TEST_MAIN()
