@@ -1,0 +1,37 @@
+#include <pybind11/stl.h>
+
+#include "hydrolink/half_sine.hpp"
+#include "hydrolink/sampled.hpp"
+#include "registrars.hpp"
+
+namespace py = pybind11;
+using namespace hydrolink;
+
+void register_excitation(py::module_& m) {
+  py::class_<RoadInput, std::shared_ptr<RoadInput>>(m, "RoadInput")
+      .def("__call__", [](const RoadInput& r, double t) {
+        PerSide x, xd;
+        r.evaluate(t, x, xd);
+        return py::make_tuple(x, xd);
+      }, py::arg("t"), "(x, xd) per tyre at time t")
+      .def("kinks", [](const RoadInput& r) { std::vector<double> k; r.kinks(k); return k; });
+  py::class_<LateralInput, std::shared_ptr<LateralInput>>(m, "LateralInput")
+      .def("__call__", &LateralInput::evaluate, py::arg("t"))
+      .def("kinks", [](const LateralInput& r) { std::vector<double> k; r.kinks(k); return k; });
+  py::class_<HalfSineRoad, RoadInput, std::shared_ptr<HalfSineRoad>>(m, "HalfSineRoad")
+      .def(py::init<double, double, double, PerSide>(), py::arg("height"), py::arg("duration"), py::arg("start"),
+           py::arg("gain"));
+  py::class_<SampledRoad, RoadInput, std::shared_ptr<SampledRoad>>(m, "SampledRoad")
+      .def(py::init<const std::vector<double>&, const std::vector<double>&, const std::vector<double>&>(),
+           py::arg("t"), py::arg("left"), py::arg("right"));
+  py::class_<SampledLateral, LateralInput, std::shared_ptr<SampledLateral>>(m, "SampledLateral")
+      .def(py::init<const std::vector<double>&, const std::vector<double>&>(), py::arg("t"), py::arg("ay"));
+  py::class_<RoadSum, RoadInput, std::shared_ptr<RoadSum>>(m, "RoadSum")
+      .def(py::init([](const std::vector<std::shared_ptr<RoadInput>>& parts) {
+        return std::make_shared<RoadSum>(std::vector<std::shared_ptr<const RoadInput>>(parts.begin(), parts.end()));
+      }), py::arg("parts"));
+  py::class_<LateralSum, LateralInput, std::shared_ptr<LateralSum>>(m, "LateralSum")
+      .def(py::init([](const std::vector<std::shared_ptr<LateralInput>>& parts) {
+        return std::make_shared<LateralSum>(std::vector<std::shared_ptr<const LateralInput>>(parts.begin(), parts.end()));
+      }), py::arg("parts"));
+}

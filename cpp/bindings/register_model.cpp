@@ -1,0 +1,91 @@
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "hydrolink/presets.hpp"
+#include "registrars.hpp"
+
+namespace py = pybind11;
+using namespace hydrolink;
+
+void register_model(py::module_& m) {
+  py::class_<VehicleParams>(m, "VehicleParams")
+      .def(py::init<>())
+      .def_readwrite("sprung_mass", &VehicleParams::sprung_mass)
+      .def_readwrite("unsprung_mass", &VehicleParams::unsprung_mass)
+      .def_readwrite("sprung_inertia", &VehicleParams::sprung_inertia)
+      .def_readwrite("unsprung_inertia", &VehicleParams::unsprung_inertia)
+      .def_readwrite("tyre_stiffness", &VehicleParams::tyre_stiffness)
+      .def_readwrite("tyre_damping", &VehicleParams::tyre_damping)
+      .def_readwrite("strut_half_track", &VehicleParams::strut_half_track)
+      .def_readwrite("tyre_half_track", &VehicleParams::tyre_half_track)
+      .def_readwrite("roll_centre_height", &VehicleParams::roll_centre_height)
+      .def_readwrite("struts_per_side", &VehicleParams::struts_per_side)
+      .def_readwrite("gravity", &VehicleParams::gravity)
+      .def_readwrite("anti_roll_stiffness", &VehicleParams::anti_roll_stiffness)
+      .def_readwrite("gravity_roll_moment", &VehicleParams::gravity_roll_moment);
+  py::class_<FluidParams>(m, "FluidParams")
+      .def(py::init<>())
+      .def_readwrite("density", &FluidParams::density)
+      .def_readwrite("viscosity", &FluidParams::viscosity)
+      .def_readwrite("discharge_coefficient", &FluidParams::discharge_coefficient)
+      .def_readwrite("polytropic_index", &FluidParams::polytropic_index)
+      .def_readwrite("atmospheric_pressure", &FluidParams::atmospheric_pressure);
+  py::class_<StrutParams>(m, "StrutParams")
+      .def(py::init<>())
+      .def_readwrite("head_area", &StrutParams::head_area)
+      .def_readwrite("rod_side_area", &StrutParams::rod_side_area)
+      .def_readwrite("gas_volume", &StrutParams::gas_volume)
+      .def_readwrite("static_pressure", &StrutParams::static_pressure)
+      .def_readwrite("orifice_area", &StrutParams::orifice_area);
+  py::class_<PipeParams>(m, "PipeParams")
+      .def(py::init<>())
+      .def_readwrite("length", &PipeParams::length)
+      .def_readwrite("diameter", &PipeParams::diameter);
+  py::class_<Design>(m, "Design")
+      .def(py::init<>())
+      .def_readwrite("name", &Design::name)
+      .def_readwrite("vehicle", &Design::vehicle)
+      .def_readwrite("fluid", &Design::fluid)
+      .def_readwrite("struts", &Design::struts)
+      .def_readwrite("pipe", &Design::pipe)
+      .def_readwrite("layout", &Design::layout);
+  m.def("preset", &preset, py::arg("name"));
+  m.def("preset_names", &preset_names);
+  m.def("layout_names", &layout_names);
+
+  py::class_<StaticEquilibrium>(m, "StaticEquilibrium")
+      .def_readonly("load", &StaticEquilibrium::load)
+      .def_readonly("deflection", &StaticEquilibrium::deflection)
+      .def_readonly("p1", &StaticEquilibrium::p1)
+      .def_readonly("p2", &StaticEquilibrium::p2)
+      .def_readonly("p3", &StaticEquilibrium::p3)
+      .def_readonly("gas_volume", &StaticEquilibrium::gas_volume)
+      .def_readonly("gas_pressure", &StaticEquilibrium::gas_pressure)
+      .def_readonly("iterations", &StaticEquilibrium::iterations);
+  py::class_<StrutState>(m, "StrutState")
+      .def_readonly("force", &StrutState::force)
+      .def_readonly("dforce_dz", &StrutState::dforce_dz)
+      .def_readonly("dforce_dzd", &StrutState::dforce_dzd)
+      .def_readonly("p1", &StrutState::p1)
+      .def_readonly("p2", &StrutState::p2)
+      .def_readonly("p3", &StrutState::p3)
+      .def_readonly("gas_volume", &StrutState::gas_volume)
+      .def_readonly("orifice_flow", &StrutState::orifice_flow);
+  py::class_<Linearization>(m, "Linearization")
+      .def_readonly("mass", &Linearization::mass)
+      .def_readonly("damping", &Linearization::damping)
+      .def_readonly("stiffness", &Linearization::stiffness)
+      .def_readonly("road_displacement", &Linearization::road_displacement)
+      .def_readonly("road_rate", &Linearization::road_rate)
+      .def_readonly("lateral", &Linearization::lateral);
+  py::class_<RollPlaneModel>(m, "RollPlaneModel")
+      .def(py::init([](const Design& d) { return RollPlaneModel(build_params(d)); }), py::arg("design"))
+      .def_property_readonly("equilibrium", &RollPlaneModel::equilibrium)
+      .def_property_readonly("static_force", &RollPlaneModel::static_force)
+      .def_property_readonly("netlist_name", [](const RollPlaneModel& r) { return r.params().netlist.name; })
+      .def_property_readonly("strut_kinematics", &RollPlaneModel::strut_kinematics)
+      .def_property_readonly("tyre_kinematics", &RollPlaneModel::tyre_kinematics)
+      .def("strut_state", &RollPlaneModel::strut_state, py::arg("z"), py::arg("zd"),
+           "Strut state at deflection z from design height and velocity zd (one strut unit).")
+      .def("linearize", &RollPlaneModel::linearize, py::arg("gravity_roll_moment"));
+}

@@ -1,0 +1,77 @@
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "hydrolink/errors.hpp"
+#include "hydrolink/simulate.hpp"
+#include "registrars.hpp"
+
+namespace py = pybind11;
+using namespace hydrolink;
+
+void register_simulate(py::module_& m) {
+  py::enum_<Method>(m, "Method").value("bdf", Method::kBdf).value("adams", Method::kAdams);
+  py::enum_<JacobianKind>(m, "JacobianKind")
+      .value("analytic", JacobianKind::kAnalytic)
+      .value("finite_difference", JacobianKind::kFiniteDifference);
+  py::class_<SolverOptions>(m, "SolverOptions")
+      .def(py::init<>())
+      .def_readwrite("rtol", &SolverOptions::rtol)
+      .def_readwrite("atol", &SolverOptions::atol)
+      .def_readwrite("method", &SolverOptions::method)
+      .def_readwrite("jacobian", &SolverOptions::jacobian)
+      .def_readwrite("max_steps", &SolverOptions::max_steps)
+      .def_readwrite("max_step", &SolverOptions::max_step);
+  py::class_<SolverStats>(m, "SolverStats")
+      .def_readonly("steps", &SolverStats::steps)
+      .def_readonly("rhs_evals", &SolverStats::rhs_evals)
+      .def_readonly("jac_evals", &SolverStats::jac_evals)
+      .def_readonly("linear_setups", &SolverStats::linear_setups)
+      .def_readonly("nonlinear_iterations", &SolverStats::nonlinear_iterations)
+      .def_readonly("nonlinear_failures", &SolverStats::nonlinear_failures)
+      .def_readonly("error_test_failures", &SolverStats::error_test_failures)
+      .def_readonly("restarts", &SolverStats::restarts)
+      .def_readonly("wall_time", &SolverStats::wall_time);
+  py::class_<Result>(m, "Result")
+      .def_readonly("t", &Result::t)
+      .def_readonly("q", &Result::q)
+      .def_readonly("qd", &Result::qd)
+      .def_readonly("qdd", &Result::qdd)
+      .def_readonly("z", &Result::z)
+      .def_readonly("zd", &Result::zd)
+      .def_readonly("p1", &Result::p1)
+      .def_readonly("p2", &Result::p2)
+      .def_readonly("p3", &Result::p3)
+      .def_readonly("gas_volume", &Result::gas_volume)
+      .def_readonly("orifice_flow", &Result::orifice_flow)
+      .def_readonly("strut_force", &Result::strut_force)
+      .def_readonly("tyre_force", &Result::tyre_force)
+      .def_readonly("road", &Result::road)
+      .def_readonly("lateral", &Result::lateral)
+      .def_readonly("damper_stage", &Result::damper_stage)
+      .def_readonly("stats", &Result::stats);
+
+  // SimulationError carries t, flag and state as attributes (a RuntimeError subclass).
+  // Leaked on purpose: a static py::object would be released after the interpreter is gone.
+  static py::handle exc = py::exception<SimulationError>(m, "SimulationError", PyExc_RuntimeError).release();
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const SimulationError& e) {
+      py::object inst = py::reinterpret_borrow<py::object>(exc)(e.what());
+      inst.attr("t") = e.t();
+      inst.attr("flag") = e.flag();
+      inst.attr("state") = e.state();
+      PyErr_SetObject(exc.ptr(), inst.ptr());
+    }
+  });
+
+  m.def("simulate",
+        [](const RollPlaneModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<LateralInput> lateral,
+           const std::vector<double>& times, const SolverOptions& options, const std::vector<double>& y0) {
+          Excitation ex{road, lateral};
+          py::gil_scoped_release release;  // the whole run in C++, other Python threads go on
+          return simulate(model, ex, times, options, y0);
+        },
+        py::arg("model"), py::arg("road"), py::arg("lateral"), py::arg("times"), py::arg("options"),
+        py::arg("y0") = std::vector<double>{});
+}

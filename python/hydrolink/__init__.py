@@ -1,0 +1,26 @@
+"""hydrolink: interconnected hydro-pneumatic vehicle suspensions (Liu 1994), simulated by a
+C++/CVODE core.
+
+    import hydrolink as hl
+    cfg = hl.preset("IC-3")
+    road = hl.excitation.half_sine(height=0.05, duration=0.2, start=0.1, wheels="out-of-phase")
+    res = hl.simulate(cfg, road=road, t_end=3.0)
+    res.theta_s.max()
+"""
+
+from . import _core, excitation
+from .analysis import (NaturalFrequencies, StaticEquilibrium, StaticProperties, damping_force_curve, modes,
+                       natural_frequencies, roll_stiffness_curve, static_equilibrium, static_properties,
+                       suspension_rate_curve)
+from .config import DISPLAY_NAMES, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
+from .simulation import Result, SimulationError, simulate
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Config", "preset", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "anti_roll_bar_stiffness",
+    "simulate", "Result", "SimulationError", "excitation",
+    "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
+    "natural_frequencies", "NaturalFrequencies", "modes",
+    "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve",
+]

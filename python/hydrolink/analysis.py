@@ -1,0 +1,152 @@
+"""Static and linear analysis (thesis Ch. 3; Tables 3.3, 4.1-4.3). Not a hot loop: Python
+on top of the C++ strut model, which supplies forces and their exact derivatives."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Tuple
+
+import numpy as np
+
+from .config import Config
+
+
+def _relative_kinematics(cfg: Config) -> np.ndarray:
+    """z = R [x, phi]: strut deflections from relative heave x and roll phi (eq 3.24)."""
+    ll, lr = cfg.side("strut_half_track")
+    return np.array([[1.0, -ll], [1.0, lr]])
+
+
+def _relative_stiffness(cfg: Config, z) -> Tuple[np.ndarray, np.ndarray]:
+    """Generalised suspension forces (N_u struts) and stiffness in (x, phi) at deflection z
+    from design height: the gas springs only (no bar)."""
+    st = cfg.model.strut_state(list(z), [0.0, 0.0])
+    r = _relative_kinematics(cfg)
+    kz = -cfg.struts_per_side * np.asarray(st.dforce_dz)  # eqs (3.13)-(3.15), all struts
+    return cfg.struts_per_side * np.asarray(st.force), r.T @ kz @ r
+
+
+@dataclass(frozen=True)
+class StaticProperties:
+    """Table 3.3, at design ride height."""
+
+    load_capacity: float  #: N, load carried at design height (eqs 3.1, 3.2)
+    load_capacity_mass: float  #: kg, the same over g
+    suspension_rate: float  #: N/m, pure bounce z_l = z_r (eqs 3.21, 3.22)
+    static_deflection: float  #: m, effective: load / rate (eqs 3.8, 3.18)
+    roll_stiffness: float  #: N m/rad, heave free, bar included (eqs 3.30, 3.32, 3.40)
+    roll_stiffness_amplification: float  #: -, roll stiffness / (rate l_l l_r) (eqs 3.32, 3.42)
+
+
+def static_properties(cfg: Config) -> StaticProperties:
+    force, k = _relative_stiffness(cfg, (0.0, 0.0))
+    load = float(force.sum())
+    rate = float(k[0, 0])
+    roll = float(k[1, 1] - k[0, 1] ** 2 / k[0, 0]) + cfg.anti_roll_stiffness
+    ll, lr = cfg.side("strut_half_track")
+    return StaticProperties(load_capacity=load, load_capacity_mass=load / cfg.gravity, suspension_rate=rate,
+                            static_deflection=load / rate, roll_stiffness=roll,
+                            roll_stiffness_amplification=roll / (rate * ll * lr))
+
+
+@dataclass(frozen=True)
+class StaticEquilibrium:
+    """The vehicle at rest under its own weight (eqs 2.5-2.8, 2.34-2.36), per strut unit."""
+
+    load: Tuple[float, float]  #: N per strut, w_l, w_r (eq 2.6)
+    deflection: Tuple[float, float]  #: m from design height, extension > 0
+    p1: Tuple[float, float]  #: Pa abs, chamber I (atmospheric when vented)
+    p2: Tuple[float, float]  #: Pa abs, chamber II
+    p3: Tuple[float, float]  #: Pa abs, the strut's accumulator
+    gas_volume: Tuple[float, ...]  #: m^3 per circuit
+
+
+def static_equilibrium(cfg: Config) -> StaticEquilibrium:
+    e = cfg.model.equilibrium
+    return StaticEquilibrium(tuple(e.load), tuple(e.deflection), tuple(e.p1), tuple(e.p2), tuple(e.p3),
+                             tuple(e.gas_volume))
+
+
+@dataclass(frozen=True)
+class NaturalFrequencies:
+    """Undamped natural frequencies [Hz] of the linearised model (NOTES.md item 6)."""
+
+    bounce_sprung: float
+    bounce_unsprung: float
+    roll_sprung: float
+    roll_unsprung: float
+
+    def damped(self, zeta: float = 0.2) -> "NaturalFrequencies":
+        """f sqrt(1 - zeta^2): Table 4.3's "computed" row uses zeta = 0.2."""
+        if not 0.0 <= zeta < 1.0:
+            raise ValueError(f"zeta: expected in [0, 1), got {zeta!r}")
+        s = np.sqrt(1.0 - zeta**2)
+        return NaturalFrequencies(*(s * f for f in (self.bounce_sprung, self.bounce_unsprung,
+                                                    self.roll_sprung, self.roll_unsprung)))
+
+
+def modes(cfg: Config, gravity_roll_moment: bool = False):
+    """Undamped modes of M qdd + K q = 0 at static equilibrium: (frequencies [Hz] ascending,
+    mode shapes as columns, mass-normalised)."""
+    lin = cfg.model.linearize(gravity_roll_moment)
+    m, k = np.asarray(lin.mass), np.asarray(lin.stiffness)
+    mi = np.diag(1.0 / np.sqrt(np.diag(m)))
+    w2, v = np.linalg.eigh(mi @ k @ mi)  # symmetric: M is diagonal, K symmetric
+    if np.any(w2 <= 0.0):
+        raise ValueError(f"{cfg.name}: the linearised model is not stable (eigenvalues {w2})")
+    return np.sqrt(w2) / (2 * np.pi), mi @ v
+
+
+def natural_frequencies(cfg: Config, gravity_roll_moment: bool = False) -> NaturalFrequencies:
+    """The four undamped frequencies, each mode classed as bounce or roll by where its
+    kinetic energy lies (translation vs rotation) and as sprung or unsprung by order.
+    Without the gravity roll term by default, as the thesis' bracketed values."""
+    f, v = modes(cfg, gravity_roll_moment)
+    m = np.diag(np.asarray(cfg.model.linearize(gravity_roll_moment).mass))
+    e = m[:, None] * v**2
+    bounce = [fi for fi, col in zip(f, e.T) if col[0] + col[2] >= col[1] + col[3]]
+    roll = [fi for fi, col in zip(f, e.T) if col[0] + col[2] < col[1] + col[3]]
+    if len(bounce) != 2 or len(roll) != 2:
+        raise ValueError(f"{cfg.name}: modes do not separate into bounce and roll pairs")
+    return NaturalFrequencies(bounce[0], bounce[1], roll[0], roll[1])
+
+
+# -- characteristic curves (Figs 3.5-3.8) ---------------------------------------------------
+
+def suspension_rate_curve(cfg: Config, deflection) -> np.ndarray:
+    """Bounce suspension rate [N/m] vs strut deflection z_l = z_r from design height (Fig 3.5)."""
+    return np.array([_relative_stiffness(cfg, (z, z))[1][0, 0] for z in np.asarray(deflection, float)])
+
+
+def roll_stiffness_curve(cfg: Config, roll_angle, tol: float = 1e-12):
+    """Roll stiffness [N m/rad] vs relative roll angle phi [rad], the heave x solved from
+    vertical equilibrium at each angle (eqs 3.26-3.29, 3.36-3.39; Fig 3.6).
+    Returns (stiffness, heave)."""
+    r = _relative_kinematics(cfg)
+    load = _relative_stiffness(cfg, (0.0, 0.0))[0].sum()
+    out_k, out_x = [], []
+    x = 0.0
+    for phi in np.asarray(roll_angle, float):
+        for _ in range(50):  # Newton on total force = design load (eqs 3.27, 3.37)
+            force, k = _relative_stiffness(cfg, r @ (x, phi))
+            res = force.sum() - load
+            if abs(res) <= tol * load:
+                break
+            x += res / k[0, 0]
+        else:
+            raise ValueError(f"roll_stiffness_curve: no heave balances the load at phi = {phi!r} rad")
+        out_k.append(k[1, 1] - k[0, 1] ** 2 / k[0, 0] + cfg.anti_roll_stiffness)
+        out_x.append(x)
+    return np.array(out_k), np.array(out_x)
+
+
+def damping_force_curve(cfg: Config, velocity, mode: str = "bounce") -> np.ndarray:
+    """Damping force [N] of one left strut vs its velocity ż_l at design height (Figs 3.7,
+    3.8): "bounce" moves both struts alike, "roll" the right one opposite. Positive when it
+    resists (eqs 3.44, 3.47, 3.48)."""
+    if mode not in ("bounce", "roll"):
+        raise ValueError(f"mode: expected 'bounce' or 'roll', got {mode!r}")
+    sign = 1.0 if mode == "bounce" else -1.0
+    f0 = cfg.model.strut_state([0.0, 0.0], [0.0, 0.0]).force[0]
+    return np.array([-(cfg.model.strut_state([0.0, 0.0], [v, sign * v]).force[0] - f0)
+                     for v in np.asarray(velocity, float)])

@@ -1,0 +1,219 @@
+"""Suspension configurations: validated, immutable, flat SI fields (Tables 3.1, 3.2).
+
+A field the thesis gives per side (areas, orifices, gas charges, tyres, half-tracks)
+accepts one number (both sides) or a ``(left, right)`` pair. ``gas_volume`` and
+``static_pressure`` are the gas state at design ride height; they fix the charge
+``p_c v_c^n`` (eqs 2.8, 2.35) and the static equilibrium under the actual loads is solved
+from them (``hl.static_equilibrium``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from numbers import Real
+from typing import Tuple, Union
+
+from . import _core
+
+PerSide = Union[float, Tuple[float, float]]
+
+#: Fields that may differ between the left and right side.
+PER_SIDE_FIELDS = (
+    "tyre_stiffness",
+    "tyre_damping",
+    "strut_half_track",
+    "tyre_half_track",
+    "gas_volume",
+    "static_pressure",
+    "head_area",
+    "rod_side_area",
+    "orifice_area",
+)
+
+#: Hydraulic layouts (netlists) the roll-plane vehicle can be built with.
+LAYOUTS = ("auto", "unconnected", "roll-interconnected")
+
+
+@dataclass(frozen=True)
+class Config:
+    """One roll-plane vehicle with its suspension. Build with :func:`preset`, change with
+    :meth:`replace`; every construction is validated (``ValueError`` naming the field)."""
+
+    name: str = "custom"
+    #: "auto": roll-interconnected if ``rod_side_area > 0`` on both sides, else unconnected.
+    layout: str = "auto"
+    # vehicle (Table 3.1)
+    sprung_mass: float = 14110.0  #: kg, m_s
+    unsprung_mass: float = 3616.0  #: kg, m_u
+    sprung_inertia: float = 19300.0  #: kg m^2, I_s
+    unsprung_inertia: float = 3819.9  #: kg m^2, I_u
+    tyre_stiffness: PerSide = 3574.8e3  #: N/m per side, k_t
+    tyre_damping: PerSide = 9500.0  #: N s/m per side, c_t
+    strut_half_track: PerSide = 0.7  #: m, l_l, l_r (strut to sprung c.g.)
+    tyre_half_track: PerSide = 1.03  #: m, l_wl, l_wr
+    roll_centre_height: float = 0.62  #: m, h_2
+    struts_per_side: int = 4  #: N_u
+    gravity: float = 9.81  #: m/s^2
+    gravity_roll_moment: bool = True  #: include m_s g h_2 theta_s in the roll moment (eq 4.3)
+    # fluid and gas
+    density: float = 797.0  #: kg/m^3
+    viscosity: float = 0.6  #: Pa s
+    discharge_coefficient: float = 0.7  #: -, C_d
+    polytropic_index: float = 1.38  #: -, n
+    atmospheric_pressure: float = 101300.0  #: Pa
+    # strut (Table 3.2)
+    gas_volume: PerSide = 0.00672  #: m^3, v_0 at design height
+    static_pressure: PerSide = 7.0e5  #: Pa abs, p_0 at design height
+    head_area: PerSide = 0.0289  #: m^2, A_2
+    rod_side_area: PerSide = 0.0  #: m^2, A_1 (0 = unconnected, single-acting)
+    orifice_area: PerSide = 3.0e-4  #: m^2, a
+    # pipes (interconnected layouts)
+    pipe_length: float = 1.5  #: m, L
+    pipe_diameter: float = 0.03  #: m, D
+    # anti-roll bar
+    anti_roll_stiffness: float = 0.0  #: N m/rad, k_g (see anti_roll_bar_stiffness)
+
+    _model: object = field(default=None, init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        for f in dataclasses.fields(self):
+            if f.name.startswith("_") or f.name in ("name", "layout"):
+                continue
+            value = getattr(self, f.name)
+            if f.name in PER_SIDE_FIELDS:
+                object.__setattr__(self, f.name, _per_side(f.name, value))
+            elif f.name == "struts_per_side":
+                if isinstance(value, bool) or not isinstance(value, Real) or value != int(value) or value < 1:
+                    raise ValueError(f"struts_per_side: expected an integer >= 1, got {value!r}")
+                object.__setattr__(self, f.name, int(value))
+            elif f.name == "gravity_roll_moment":
+                if not isinstance(value, bool):
+                    raise ValueError(f"gravity_roll_moment: expected True or False, got {value!r}")
+            else:
+                object.__setattr__(self, f.name, _number(f.name, value))
+        if not isinstance(self.name, str):
+            raise ValueError(f"name: expected a string, got {self.name!r}")
+        if self.layout not in LAYOUTS:
+            raise ValueError(f"layout: expected one of {', '.join(map(repr, LAYOUTS))}, got {self.layout!r}")
+        # Builds the C++ model: every range check and the static equilibrium happen there.
+        object.__setattr__(self, "_model", _core.RollPlaneModel(self.to_design()))
+
+    # -- views -------------------------------------------------------------------------
+    def side(self, name: str) -> Tuple[float, float]:
+        """``(left, right)`` value of a per-side field."""
+        v = getattr(self, name)
+        return (v, v) if not isinstance(v, tuple) else v
+
+    @property
+    def hydraulic_layout(self) -> str:
+        """The netlist this configuration builds: "unconnected" or "roll-interconnected"."""
+        if self.layout != "auto":
+            return self.layout
+        return "roll-interconnected" if min(self.side("rod_side_area")) > 0.0 else "unconnected"
+
+    @property
+    def model(self) -> "_core.RollPlaneModel":
+        """The compiled model (validated, static equilibrium solved)."""
+        return self._model
+
+    def replace(self, **changes) -> "Config":
+        """A validated copy with some fields changed: ``cfg.replace(orifice_area=2e-4)``."""
+        names = {f.name for f in dataclasses.fields(self) if not f.name.startswith("_")}
+        unknown = sorted(set(changes) - names)
+        if unknown:
+            raise ValueError(f"unknown config field(s): {', '.join(unknown)}; known fields: {', '.join(sorted(names))}")
+        return dataclasses.replace(self, **changes)
+
+    def to_design(self) -> "_core.Design":
+        d = _core.Design()
+        d.name = self.name
+        d.layout = self.hydraulic_layout
+        v = _core.VehicleParams()
+        for k in ("sprung_mass", "unsprung_mass", "sprung_inertia", "unsprung_inertia", "roll_centre_height",
+                  "struts_per_side", "gravity", "anti_roll_stiffness", "gravity_roll_moment"):
+            setattr(v, k, getattr(self, k))
+        for k in ("tyre_stiffness", "tyre_damping", "strut_half_track", "tyre_half_track"):
+            setattr(v, k, list(self.side(k)))
+        d.vehicle = v
+        fl = _core.FluidParams()
+        for k in ("density", "viscosity", "discharge_coefficient", "polytropic_index", "atmospheric_pressure"):
+            setattr(fl, k, getattr(self, k))
+        d.fluid = fl
+        struts = []
+        for s in (0, 1):
+            sp = _core.StrutParams()
+            for k in ("head_area", "rod_side_area", "gas_volume", "static_pressure", "orifice_area"):
+                setattr(sp, k, self.side(k)[s])
+            struts.append(sp)
+        d.struts = struts
+        pipe = _core.PipeParams()
+        pipe.length = self.pipe_length
+        pipe.diameter = self.pipe_diameter
+        d.pipe = pipe
+        return d
+
+    def as_dict(self) -> dict:
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")}
+
+
+def _number(name: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, Real):
+        raise ValueError(f"{name}: expected a number, got {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name}: expected a finite number, got {value!r}")
+    return value
+
+
+def _per_side(name: str, value):
+    if isinstance(value, (tuple, list)):
+        if len(value) != 2:
+            raise ValueError(f"{name}: expected a number or a (left, right) pair, got {value!r}")
+        left, right = (_number(f"{name}[left]", value[0]), _number(f"{name}[right]", value[1]))
+        return left if left == right else (left, right)
+    return _number(name, value)
+
+
+#: The thesis' names of the five suspensions (Table 3.2), for plots and tables.
+DISPLAY_NAMES = {
+    "unconnected": "Unconnected",
+    "anti-roll-bar": "Unconnected with anti-roll bar",
+    "IC-1": "Interconnected IC-1",
+    "IC-2": "Interconnected IC-2",
+    "IC-3": "Interconnected IC-3",
+}
+
+PRESETS = tuple(_core.preset_names())
+
+
+def preset(name: str) -> Config:
+    """One of the five configurations of Table 3.2 on the bus of Table 3.1:
+    "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3"."""
+    d = _core.preset(name)  # ValueError for an unknown name, listing the known ones
+    v, f, s, p = d.vehicle, d.fluid, d.struts, d.pipe
+    fields = dict(
+        name=d.name,
+        sprung_mass=v.sprung_mass, unsprung_mass=v.unsprung_mass, sprung_inertia=v.sprung_inertia,
+        unsprung_inertia=v.unsprung_inertia, tyre_stiffness=tuple(v.tyre_stiffness),
+        tyre_damping=tuple(v.tyre_damping), strut_half_track=tuple(v.strut_half_track),
+        tyre_half_track=tuple(v.tyre_half_track), roll_centre_height=v.roll_centre_height,
+        struts_per_side=v.struts_per_side, gravity=v.gravity, gravity_roll_moment=v.gravity_roll_moment,
+        anti_roll_stiffness=v.anti_roll_stiffness,
+        density=f.density, viscosity=f.viscosity, discharge_coefficient=f.discharge_coefficient,
+        polytropic_index=f.polytropic_index, atmospheric_pressure=f.atmospheric_pressure,
+        pipe_length=p.length, pipe_diameter=p.diameter,
+    )
+    for k in ("gas_volume", "static_pressure", "head_area", "rod_side_area", "orifice_area"):
+        fields[k] = (getattr(s[0], k), getattr(s[1], k))
+    return Config(**fields)
+
+
+def anti_roll_bar_stiffness(shear_modulus: float, diameter: float, length: float, lever: float) -> float:
+    """Roll stiffness k_g [N m/rad] of an anti-roll bar from its geometry, eq (2.24):
+    k_g = pi G d^4 l_b / (32 r^2), with G [Pa], d [m], bar length l_b [m], lever r [m]."""
+    for n, v in (("shear_modulus", shear_modulus), ("diameter", diameter), ("length", length), ("lever", lever)):
+        if _number(n, v) <= 0.0:
+            raise ValueError(f"{n}: expected > 0, got {v!r}")
+    return math.pi * shear_modulus * diameter**4 * length / (32.0 * lever**2)

@@ -1,0 +1,76 @@
+"""Road and manoeuvre inputs: thin builders of C++ objects evaluated inside the
+right-hand side (no Python callbacks during a run).
+
+Road inputs are vertical displacements at the two tyre-terrain contacts (positive up),
+lateral inputs the lateral acceleration a_y [m/s^2] that makes the roll moment
+T = m_s h_2 (a_y + g theta_s) (eqs 4.1-4.3); a_y > 0 rolls the body right side up.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _core
+
+#: Per-tyre gains of a road input: "both" in phase, one wheel, or left +h / right -h.
+WHEELS = {"both": (1.0, 1.0), "left": (1.0, 0.0), "right": (0.0, 1.0), "out-of-phase": (1.0, -1.0)}
+
+RoadInput = _core.RoadInput
+LateralInput = _core.LateralInput
+
+
+def _wheels(wheels: str):
+    try:
+        return WHEELS[wheels]
+    except (KeyError, TypeError):
+        raise ValueError(f"wheels: expected one of {', '.join(map(repr, WHEELS))}, got {wheels!r}") from None
+
+
+def _real(name, value):
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: expected a number, got {value!r}") from None
+
+
+def half_sine(height: float = 0.05, duration: float = 0.2, start: float = 0.1, wheels: str = "both") -> RoadInput:
+    """Half-sine bump (Fig 4.4): x = height sin(pi (t - start)/duration) for
+    start <= t <= start + duration. height [m] (may be negative: a pothole), duration [s],
+    start [s]; wheels: "both", "left", "right" or "out-of-phase" (left +h, right -h)."""
+    return _core.HalfSineRoad(_real("height", height), _real("duration", duration), _real("start", start),
+                              list(_wheels(wheels)))
+
+
+def _array(name, values):
+    a = np.asarray(values, dtype=float)
+    if a.ndim != 1:
+        raise ValueError(f"{name}: expected a 1-D array, got shape {a.shape}")
+    return a
+
+
+def sampled_road(t, left, right) -> RoadInput:
+    """A measured road profile under each tyre: displacement samples [m] at times t [s]
+    (strictly increasing). Interpolated by monotone cubic (PCHIP); the end values are held
+    outside the record."""
+    return _core.SampledRoad(_array("t", t), _array("left", left), _array("right", right))
+
+
+def sampled_lateral(t, ay) -> LateralInput:
+    """A recorded lateral acceleration a_y [m/s^2] at times t [s] (strictly increasing)."""
+    return _core.SampledLateral(_array("t", t), _array("ay", ay))
+
+
+def road_sum(*parts: RoadInput) -> RoadInput:
+    """Several road inputs at once: their displacements add."""
+    for i, p in enumerate(parts):
+        if not isinstance(p, RoadInput):
+            raise ValueError(f"parts[{i}]: expected a road input, got {type(p).__name__}")
+    return _core.RoadSum(list(parts))
+
+
+def lateral_sum(*parts: LateralInput) -> LateralInput:
+    """Several lateral inputs at once: their accelerations add."""
+    for i, p in enumerate(parts):
+        if not isinstance(p, LateralInput):
+            raise ValueError(f"parts[{i}]: expected a lateral input, got {type(p).__name__}")
+    return _core.LateralSum(list(parts))

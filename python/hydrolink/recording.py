@@ -1,0 +1,164 @@
+"""Rerun recordings of runs: one place for entity paths, colours and the blueprint.
+
+Entity tree (per run label, e.g. the preset name):
+  world/<label>/body, world/<label>/axle   boxes whose transforms follow bounce and roll,
+                                           seen from behind (x right, y forward, z up)
+  world/<label>/struts                     the two struts as line strips
+  signals/<label>/body/{roll_angle, vertical_acceleration, roll_acceleration}
+  signals/<label>/strut_{left,right}/{p1, p2, p3, damper_stage, deflection}
+on the timeline "time" (seconds). Real scale: millimetres of motion look small.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Dict, Iterable
+
+import numpy as np
+
+from ._atomic import atomic_path
+from .simulation import Result
+
+#: One colour per preset (RGB), used by the recording and by plots.
+COLOURS = {
+    "unconnected": (31, 119, 180),
+    "anti-roll-bar": (255, 127, 14),
+    "IC-1": (44, 160, 44),
+    "IC-2": (214, 39, 40),
+    "IC-3": (148, 103, 189),
+}
+_FALLBACK = [(140, 86, 75), (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207)]
+
+BODY_HEIGHT = 1.4    # m, drawn height of the body centre above the axle centre
+BODY_HALF = (1.25, 1.0, 0.35)   # m, half sizes of the drawn body box (x lateral, y, z)
+AXLE_HALF = (1.1, 0.12, 0.12)
+SPACING = 3.2        # m between vehicles placed side by side
+
+SIGNALS_BODY = ("roll_angle", "vertical_acceleration", "roll_acceleration")
+SIGNALS_STRUT = ("p1", "p2", "p3", "damper_stage", "deflection")
+
+
+def colour(label: str, index: int = 0):
+    return COLOURS.get(label, _FALLBACK[index % len(_FALLBACK)])
+
+
+def _rot(theta):
+    # Positive roll lifts the right side (+x): a rotation about -y (the view from behind).
+    import rerun as rr
+    return [rr.RotationAxisAngle(axis=[0.0, -1.0, 0.0], angle=float(a)) for a in theta]
+
+
+def _log_run(rec, label: str, res: Result, index: int) -> None:
+    import rerun as rr
+
+    t = rr.TimeColumn("time", duration=res.t)
+    col = colour(label, index)
+    base = f"world/{label}"
+    ll, lr = res.config.side("strut_half_track")
+    rec.log(base, rr.Transform3D(translation=[index * SPACING, 0.0, 0.0]), static=True)
+    rec.log(f"{base}/body", rr.Boxes3D(half_sizes=[BODY_HALF], colors=[col], labels=[label], fill_mode="solid"),
+            static=True)
+    rec.log(f"{base}/axle", rr.Boxes3D(half_sizes=[AXLE_HALF], colors=[(90, 90, 90)]), static=True)
+    n = len(res.t)
+    zero = np.zeros(n)
+    rec.send_columns(f"{base}/body", indexes=[t], columns=rr.Transform3D.columns(
+        translation=np.c_[zero, zero, BODY_HEIGHT + res.x_s], rotation_axis_angle=_rot(res.theta_s)))
+    rec.send_columns(f"{base}/axle", indexes=[t], columns=rr.Transform3D.columns(
+        translation=np.c_[zero, zero, res.x_u], rotation_axis_angle=_rot(res.theta_u)))
+    # Strut end points in the vehicle frame: axle mount and body mount at -l_l and +l_r.
+    strips = []
+    for s, y in ((0, -ll), (1, lr)):
+        bottom = np.c_[np.full(n, y), zero, res.x_u + y * res.theta_u]
+        top = np.c_[np.full(n, y), zero, BODY_HEIGHT - BODY_HALF[2] + res.x_s + y * res.theta_s]
+        strips.append(np.stack([bottom, top], axis=1))
+    strips = np.stack(strips, axis=1)  # (n, 2 struts, 2 points, 3)
+    rec.send_columns(f"{base}/struts", indexes=[t],
+                     columns=rr.LineStrips3D.columns(strips=strips.reshape(-1, 2, 3)).partition([2] * n))
+    rec.log(f"{base}/struts", rr.LineStrips3D.from_fields(colors=[(60, 60, 60)], radii=[0.03]), static=True)
+
+    sig = f"signals/{label}"
+    body = {"roll_angle": res.theta_s, "vertical_acceleration": res.qdd[:, 0], "roll_acceleration": res.qdd[:, 1]}
+    for name, y in body.items():
+        rec.send_columns(f"{sig}/body/{name}", indexes=[t], columns=rr.Scalars.columns(scalars=y))
+        rec.log(f"{sig}/body/{name}", rr.SeriesLines(colors=[col], names=[f"{label} {name}"]), static=True)
+    for s, side in enumerate(("left", "right")):
+        strut = {"p1": res.p1[:, s], "p2": res.p2[:, s], "p3": res.p3[:, s],
+                 "damper_stage": res.damper_stage[:, s].astype(float), "deflection": res.z[:, s]}
+        for name, y in strut.items():
+            path = f"{sig}/strut_{side}/{name}"
+            rec.send_columns(path, indexes=[t], columns=rr.Scalars.columns(scalars=y))
+            rec.log(path, rr.SeriesLines(colors=[col], names=[f"{label} {side} {name}"]), static=True)
+
+
+def blueprint(labels: Iterable[str]):
+    import rerun.blueprint as rrb
+
+    labels = list(labels)
+
+    def series(title, suffix):
+        return rrb.TimeSeriesView(name=title, origin="/signals",
+                                  contents=[f"/signals/{lab}/{suffix}" for lab in labels])
+
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(name="Vehicles, seen from behind", origin="/world"),
+            rrb.Vertical(
+                series("Sprung roll angle [rad]", "body/roll_angle"),
+                series("Sprung roll acceleration [rad/s²]", "body/roll_acceleration"),
+                series("Sprung vertical acceleration [m/s²]", "body/vertical_acceleration"),
+            ),
+            rrb.Vertical(
+                series("Left strut p1, p2, p3 [Pa]", "strut_left/p*"),
+                series("Right strut p1, p2, p3 [Pa]", "strut_right/p*"),
+                series("Damper stage", "strut_*/damper_stage"),
+            ),
+            column_shares=[2, 2, 2],
+        ),
+        collapse_panels=True,
+    )
+
+
+def record_runs(path, runs: Dict[str, Result], application: str) -> Path:
+    """Write one .rrd with every run of ``runs`` (label -> Result), atomically."""
+    import rerun as rr
+
+    path = Path(path)
+    with atomic_path(path) as tmp:
+        rec = rr.RecordingStream(application)
+        rec.save(str(tmp), default_blueprint=blueprint(runs))
+        rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        for i, (label, res) in enumerate(runs.items()):
+            _log_run(rec, label, res, i)
+        rec.flush()
+        rec.disconnect()
+    return path
+
+
+def read_scalars(path) -> Dict[str, tuple]:
+    """Read a recording back: entity path -> (time [s], values) of every scalar series,
+    gathering all chunks of an entity (the SDK may split one over several)."""
+    import rerun as rr
+
+    parts: Dict[str, list] = {}
+    for chunk in rr.chunk.RrdReader(str(path)).stream().to_chunks():
+        batch = chunk.to_record_batch()
+        names = batch.schema.names
+        if "Scalars:scalars" not in names or "time" not in names:
+            continue
+        t = batch.column("time").cast("int64").to_numpy() * 1e-9
+        v = np.array([row[0] for row in batch.column("Scalars:scalars").to_pylist()], dtype=float)
+        parts.setdefault(chunk.entity_path, []).append((t, v))
+    out = {}
+    for entity, chunks in parts.items():
+        t = np.concatenate([c[0] for c in chunks])
+        v = np.concatenate([c[1] for c in chunks])
+        order = np.argsort(t, kind="stable")
+        out[entity] = (t[order], v[order])
+    return out
+
+
+def entity_paths(path) -> set:
+    """Every entity path in a recording."""
+    import rerun as rr
+
+    return {chunk.entity_path for chunk in rr.chunk.RrdReader(str(path)).stream().to_chunks()}

@@ -1,0 +1,119 @@
+"""One run of the roll-plane model: the whole time loop in C++ (CVODE), the GIL released."""
+
+from __future__ import annotations
+
+import math
+from typing import Optional
+
+import numpy as np
+
+from . import _core
+from .config import Config
+
+SimulationError = _core.SimulationError
+
+#: CVODE methods: "adams" (non-stiff, fixed-point iteration) and "bdf" (Newton, dense).
+#: Adams is the default: it was faster on the thesis model (benchmarks/solver_methods.py).
+METHODS = {"bdf": _core.Method.bdf, "adams": _core.Method.adams}
+JACOBIANS = {"analytic": _core.JacobianKind.analytic, "finite-difference": _core.JacobianKind.finite_difference}
+DEFAULT_METHOD = "adams"
+
+
+class Result:
+    """Time histories of one run, as numpy arrays; [:, 0] is left, [:, 1] right.
+
+    t (n,) s; q, qd, qdd (n, 4): x_s [m], theta_s [rad], x_u [m], theta_u [rad] about static
+    equilibrium and their rates; z, zd (n, 2): strut deflection [m] (extension > 0) and
+    velocity about equilibrium; p1, p2, p3 (n, 2): chamber I, chamber II and accumulator
+    pressure [Pa abs]; gas_volume (n, 2) [m^3]; orifice_flow (n, 2): Q_23 [m^3/s];
+    strut_force, tyre_force (n, 2): generalised increments over static [N]; road (n, 2) [m];
+    lateral (n,) [m/s^2]; damper_stage (n, 2) int; stats: solver counters and wall time.
+    """
+
+    _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow",
+               "strut_force", "tyre_force", "road", "lateral", "damper_stage")
+
+    def __init__(self, raw: "_core.Result", config: Config, method: str):
+        for name in self._ARRAYS:
+            a = np.array(getattr(raw, name))  # own the memory; the C++ result can go
+            a.flags.writeable = False
+            setattr(self, name, a)
+        s = raw.stats
+        self.stats = {k: getattr(s, k) for k in ("steps", "rhs_evals", "jac_evals", "linear_setups",
+                                                  "nonlinear_iterations", "nonlinear_failures",
+                                                  "error_test_failures", "restarts", "wall_time")}
+        self.stats["method"] = method
+        self.config = config
+
+    x_s = property(lambda self: self.q[:, 0], doc="sprung bounce [m]")
+    theta_s = property(lambda self: self.q[:, 1], doc="sprung roll [rad]")
+    x_u = property(lambda self: self.q[:, 2], doc="unsprung bounce [m]")
+    theta_u = property(lambda self: self.q[:, 3], doc="unsprung roll [rad]")
+
+    def __repr__(self) -> str:
+        return (f"<hydrolink.Result {self.config.name}: {len(self.t)} samples, t = {self.t[0]:g}..{self.t[-1]:g} s, "
+                f"{self.stats['steps']} steps>")
+
+
+def _time_grid(t_end, dt, t):
+    if t is not None:
+        grid = np.asarray(t, dtype=float)
+        if grid.ndim != 1:
+            raise ValueError(f"t: expected a 1-D array of output times, got shape {grid.shape}")
+        return grid  # C++ checks finite, sorted, at least 2
+    for name, v in (("t_end", t_end), ("dt", dt)):
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)) or not math.isfinite(v) or v <= 0:
+            raise ValueError(f"{name}: expected a finite number > 0, got {v!r}")
+    n = int(round(t_end / dt))
+    if n < 1:
+        raise ValueError(f"dt: expected <= t_end = {t_end!r}, got {dt!r}")
+    if n > 50_000_000:
+        raise ValueError(f"dt: {t_end / dt:.3g} output samples requested (t_end/dt); expected at most 5e7")
+    return np.linspace(0.0, n * dt, n + 1)
+
+
+def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: float = 1e-3,
+             rtol: float = 1e-8, atol: float = 1e-10, *, t=None, method: str = DEFAULT_METHOD,
+             jacobian: str = "analytic", max_steps: int = 200_000, max_step: float = 0.0,
+             q0=None, qd0=None) -> Result:
+    """Integrate the roll-plane model from static equilibrium (or q0, qd0).
+
+    road: a road input (hl.excitation.half_sine, sampled_road, ...) or None;
+    lateral: a lateral-acceleration input or None; output on t = 0, dt, ..., t_end or on the
+    given array t; rtol, atol: CVODE tolerances (atol in state units, m and rad);
+    method: "adams" or "bdf"; jacobian: "analytic" or "finite-difference" (BDF).
+    Raises ValueError for bad arguments, hl.SimulationError (with .t, .flag, .state) if
+    the run fails.
+    """
+    if not isinstance(config, Config):
+        raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(config).__name__}")
+    if road is not None and not isinstance(road, _core.RoadInput):
+        raise ValueError(f"road: expected a road input from hl.excitation, got {type(road).__name__}")
+    if lateral is not None and not isinstance(lateral, _core.LateralInput):
+        raise ValueError(f"lateral: expected a lateral input from hl.excitation, got {type(lateral).__name__}")
+    if method not in METHODS:
+        raise ValueError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
+    if jacobian not in JACOBIANS:
+        raise ValueError(f"jacobian: expected one of {', '.join(map(repr, JACOBIANS))}, got {jacobian!r}")
+    opts = _core.SolverOptions()
+    for name, v in (("rtol", rtol), ("atol", atol), ("max_step", max_step)):
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
+            raise ValueError(f"{name}: expected a number, got {v!r}")
+    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)):
+        raise ValueError(f"max_steps: expected an integer >= 1, got {max_steps!r}")
+    opts.rtol, opts.atol, opts.max_step, opts.max_steps = float(rtol), float(atol), float(max_step), int(max_steps)
+    opts.method, opts.jacobian = METHODS[method], JACOBIANS[jacobian]
+    y0 = []
+    if q0 is not None or qd0 is not None:
+        y0 = np.concatenate([_state4("q0", q0), _state4("qd0", qd0)]).tolist()
+    raw = _core.simulate(config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0)
+    return Result(raw, config, method)
+
+
+def _state4(name, v):
+    if v is None:
+        return np.zeros(4)
+    a = np.asarray(v, dtype=float)
+    if a.shape != (4,):
+        raise ValueError(f"{name}: expected 4 values (x_s, theta_s, x_u, theta_u), got shape {a.shape}")
+    return a

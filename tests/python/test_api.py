@@ -1,0 +1,189 @@
+"""The Python API surface: names, shapes, immutability, errors."""
+
+import threading
+
+import numpy as np
+import pytest
+
+import hydrolink as hl
+
+
+def test_presets_and_replace():
+    assert hl.PRESETS == ("unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3")
+    cfg = hl.preset("IC-3")
+    assert cfg.hydraulic_layout == "roll-interconnected"
+    assert hl.preset("anti-roll-bar").anti_roll_stiffness == pytest.approx(264.6e3)
+    cfg2 = cfg.replace(orifice_area=2e-4)
+    assert cfg2.orifice_area == 2e-4 and cfg.orifice_area == 3e-4
+    with pytest.raises(Exception):
+        cfg.orifice_area = 1.0  # frozen
+    with pytest.raises(ValueError, match="unknown config field"):
+        cfg.replace(orifice=1.0)
+    with pytest.raises(ValueError, match="expected one of"):
+        hl.preset("IC-9")
+
+
+def test_per_side_fields_and_asymmetric_equilibrium():
+    cfg = hl.preset("IC-3").replace(strut_half_track=(0.6, 0.8), head_area=(0.0250, 0.0245))
+    assert cfg.side("strut_half_track") == (0.6, 0.8)
+    eq = hl.static_equilibrium(cfg)
+    assert eq.load[0] > eq.load[1]  # the c.g. is nearer the left strut
+    # At rest each circuit has one pressure: chamber I_l sits in the right circuit.
+    assert eq.p1[0] == pytest.approx(eq.p3[1], rel=1e-12)
+    assert eq.p2[0] == pytest.approx(eq.p3[0], rel=1e-12)
+    assert eq.deflection[0] != pytest.approx(eq.deflection[1])
+    res = hl.simulate(cfg, t_end=1.0, dt=0.01)
+    assert np.abs(res.q).max() < 1e-12  # the asymmetric vehicle also rests at its equilibrium
+
+
+@pytest.mark.parametrize("field,value,fragment", [
+    ("sprung_mass", -1.0, "sprung_mass: expected > 0, got -1"),
+    ("unsprung_inertia", 0.0, "unsprung_inertia: expected > 0"),
+    ("head_area", float("nan"), "head_area: expected a finite number"),
+    ("gas_volume", float("inf"), "gas_volume: expected a finite number"),
+    ("rod_side_area", 0.03, "rod_side_area[left]: expected < head_area[left]"),
+    ("static_pressure", 101300.0, "static_pressure[left]: expected > atmospheric_pressure"),
+    ("static_pressure", 5e4, "static_pressure[left]: expected > atmospheric_pressure"),
+    ("orifice_area", (3e-4, -1e-4), "orifice_area[right]: expected > 0"),
+    ("pipe_diameter", 0.0, "pipe_diameter: expected > 0"),
+    ("struts_per_side", 0, "struts_per_side"),
+    ("polytropic_index", 3.0, "polytropic_index"),
+    ("density", "oil", "density: expected a number"),
+    ("layout", "diagonal", "layout: expected one of"),
+])
+def test_bad_parameters_raise_value_error_naming_the_field(field, value, fragment):
+    with pytest.raises(ValueError) as e:
+        hl.preset("IC-3").replace(**{field: value})
+    assert fragment in str(e.value)
+
+
+def test_interconnected_layout_needs_a_rod_side_area():
+    with pytest.raises(ValueError, match="roll-interconnected"):
+        hl.preset("unconnected").replace(layout="roll-interconnected")
+
+
+def test_simulate_outputs():
+    cfg = hl.preset("IC-3")
+    road = hl.excitation.half_sine(height=0.05, duration=0.2, start=0.1, wheels="out-of-phase")
+    t = np.linspace(0, 2, 501)
+    lat = hl.excitation.sampled_lateral(t, 0.5 * np.sin(2 * np.pi * 0.3 * t))
+    res = hl.simulate(cfg, road=road, lateral=lat, t_end=2.0, dt=4e-3, rtol=1e-8, atol=1e-10)
+    n = 501
+    assert res.t.shape == (n,)
+    for name in ("q", "qd", "qdd"):
+        assert getattr(res, name).shape == (n, 4)
+    for name in ("z", "zd", "p1", "p2", "p3", "strut_force", "tyre_force", "damper_stage", "road"):
+        assert getattr(res, name).shape == (n, 2)
+    assert res.damper_stage.dtype.kind == "i" and set(np.unique(res.damper_stage)) == {1}
+    np.testing.assert_array_equal(res.theta_s, res.q[:, 1])
+    np.testing.assert_array_equal(res.x_u, res.q[:, 2])
+    assert res.road[:, 0].max() == pytest.approx(0.05, rel=1e-3) and res.road[:, 1].min() == pytest.approx(-0.05, rel=1e-3)
+    # qd is the derivative of q: compare with a central difference of the output
+    dq = np.gradient(res.q[:, 1], res.t)
+    assert np.abs(dq[5:-5] - res.qd[5:-5, 1]).max() < 2e-3 * np.abs(res.qd[:, 1]).max()
+    for k in ("steps", "rhs_evals", "jac_evals", "wall_time"):
+        assert k in res.stats
+    assert res.stats["steps"] > 0 and res.stats["restarts"] >= 2  # stopped and restarted at the bump's kinks
+    assert not res.q.flags.writeable
+
+
+def test_sampled_road_reproduces_the_half_sine():
+    cfg = hl.preset("IC-1")
+    bump = hl.excitation.half_sine(0.03, 0.25, 0.2, "right")
+    ts = np.linspace(0, 1.0, 2001)
+    right = np.array([bump(t)[0][1] for t in ts])
+    sampled = hl.excitation.sampled_road(ts, np.zeros_like(ts), right)
+    a = hl.simulate(cfg, road=bump, t_end=2.0, dt=0.01)
+    b = hl.simulate(cfg, road=sampled, t_end=2.0, dt=0.01)
+    assert np.abs(a.q - b.q).max() < 2e-3 * np.abs(a.q).max()
+
+
+def test_steady_lateral_acceleration_matches_the_linear_static_roll():
+    # A small constant a_y: at rest again, K q = B a (the gravity term included in K).
+    # A slow cosine ramp excites almost no oscillation (the lightly damped roll mode would
+    # otherwise ring for a long time at this amplitude).
+    cfg = hl.preset("IC-2")
+    t = np.linspace(0.0, 20.0, 401)
+    ay = 0.05 * np.where(t < 10.0, 0.5 * (1 - np.cos(np.pi * t / 10.0)), 1.0)
+    res = hl.simulate(cfg, lateral=hl.excitation.sampled_lateral(t, ay), t_end=20.0, dt=0.5)
+    lin = cfg.model.linearize(True)
+    q = np.linalg.solve(np.asarray(lin.stiffness), np.asarray(lin.lateral) * 0.05)
+    assert res.theta_s[-1] == pytest.approx(q[1], rel=5e-3)
+    assert res.theta_u[-1] == pytest.approx(q[3], rel=5e-3)
+    assert abs(res.x_s[-1]) < 0.01 * 0.7 * abs(q[1])  # heave is second order in roll
+
+
+def test_adams_bdf_and_jacobians_agree():
+    cfg = hl.preset("IC-3")
+    road = hl.excitation.half_sine(0.05, 0.2, 0.1, "left")
+    runs = [hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-9, atol=1e-12, method=m, jacobian=j)
+            for m, j in (("adams", "analytic"), ("bdf", "analytic"), ("bdf", "finite-difference"))]
+    scale = np.abs(runs[0].q).max()
+    for r in runs[1:]:
+        assert np.abs(r.q - runs[0].q).max() < 1e-6 * scale
+
+
+@pytest.mark.parametrize("kwargs,fragment", [
+    (dict(t_end=-1.0), "t_end"),
+    (dict(dt=0.0), "dt"),
+    (dict(t=[0.0, 0.2, 0.1]), "t[2]"),
+    (dict(t=[0.0, float("nan")]), "t[1]"),
+    (dict(rtol=-1e-6), "rtol"),
+    (dict(atol=float("nan")), "atol"),
+    (dict(method="rk4"), "method"),
+    (dict(jacobian="magic"), "jacobian"),
+    (dict(q0=[0.0, 0.0]), "q0"),
+])
+def test_bad_run_arguments(kwargs, fragment):
+    with pytest.raises(ValueError) as e:
+        hl.simulate(hl.preset("IC-3"), **kwargs)
+    assert fragment in str(e.value)
+
+
+def test_bad_excitations():
+    with pytest.raises(ValueError, match="wheels"):
+        hl.excitation.half_sine(wheels="front")
+    with pytest.raises(ValueError, match="duration"):
+        hl.excitation.half_sine(duration=0.0)
+    with pytest.raises(ValueError, match=r"t\[2\]"):
+        hl.excitation.sampled_road([0, 1, 1], [0, 0, 0], [0, 0, 0])
+    with pytest.raises(ValueError, match=r"ay\[1\]"):
+        hl.excitation.sampled_lateral([0, 1, 2], [0, np.nan, 0])
+    with pytest.raises(ValueError, match="road"):
+        hl.simulate(hl.preset("IC-3"), road=np.zeros(3))
+
+
+def test_simulation_error_carries_time_flag_and_state():
+    with pytest.raises(hl.SimulationError) as e:
+        hl.simulate(hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.0, "both"), t_end=1.0, max_steps=3)
+    err = e.value
+    assert isinstance(err, RuntimeError)
+    assert err.flag == "CV_TOO_MUCH_WORK"
+    assert 0.0 <= err.t < 1.0 and f"{err.t:.3g}"[:3] in str(err)
+    assert len(err.state) == 8 and np.all(np.isfinite(err.state))
+    with pytest.raises(hl.SimulationError, match="gas volume of the left strut"):
+        hl.simulate(hl.preset("unconnected"), q0=[-0.3, 0, 0, 0])
+
+
+def test_runs_release_the_gil():
+    # Two runs in two threads while this thread keeps counting: with the GIL held by a run,
+    # the counter would stall for the whole run.
+    cfg = hl.preset("IC-3")
+    road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+    out = {}
+    ticks = [0]
+    done = threading.Event()
+
+    def run(k):
+        out[k] = hl.simulate(cfg, road=road, t_end=60.0, dt=0.01, rtol=1e-10, atol=1e-12)
+
+    threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]
+    for th in threads:
+        th.start()
+    while any(th.is_alive() for th in threads):
+        ticks[0] += 1
+    done.set()
+    for th in threads:
+        th.join()
+    np.testing.assert_array_equal(out[0].q, out[1].q)
+    assert ticks[0] > 1000

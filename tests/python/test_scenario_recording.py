@@ -1,0 +1,65 @@
+"""The first scenario end to end, its recording read back, and atomic outputs."""
+
+import importlib.util
+import os
+
+import numpy as np
+import pytest
+
+import hydrolink as hl
+from hydrolink import recording
+
+from conftest import ROOT
+
+
+def _scenario():
+    spec = importlib.util.spec_from_file_location("out_of_phase_bump", ROOT / "scenarios" / "out_of_phase_bump.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_scenario_writes_a_recording_that_reads_back(tmp_path, capsys):
+    rrd = tmp_path / "bump.rrd"
+    assert _scenario().main(["--save", str(rrd), "--preset", "IC-3", "--preset", "unconnected", "--t-end", "1.5"]) == 0
+    text = capsys.readouterr().out
+    assert "Interconnected IC-3" in text and "Unconnected" in text and "peak roll" in text
+    assert rrd.exists() and rrd.with_suffix(".png").stat().st_size > 10_000
+    assert not [p for p in os.listdir(tmp_path) if p.endswith(".part")]
+
+    entities = recording.entity_paths(rrd)
+    for label in ("IC-3", "unconnected"):
+        for e in ("body", "axle", "struts"):
+            assert f"/world/{label}/{e}" in entities
+        for s in ("roll_angle", "vertical_acceleration", "roll_acceleration"):
+            assert f"/signals/{label}/body/{s}" in entities
+        for side in ("left", "right"):
+            for s in ("p1", "p2", "p3", "damper_stage"):
+                assert f"/signals/{label}/strut_{side}/{s}" in entities
+
+    # The values are the run's: repeat the run and compare the logged roll angle and p2.
+    scalars = recording.read_scalars(rrd)
+    res = hl.simulate(hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"),
+                      t_end=1.5, dt=2e-3)
+    t, roll = scalars["/signals/IC-3/body/roll_angle"]
+    np.testing.assert_allclose(t, res.t, atol=1e-9)
+    np.testing.assert_allclose(roll, res.theta_s, rtol=1e-9, atol=1e-15)
+    _, p2 = scalars["/signals/IC-3/strut_right/p2"]
+    np.testing.assert_allclose(p2, res.p2[:, 1], rtol=1e-9)
+    _, stage = scalars["/signals/IC-3/strut_left/damper_stage"]
+    assert set(stage) == {1.0}
+
+
+def test_a_failed_recording_leaves_no_file_and_keeps_the_old_one(tmp_path, monkeypatch):
+    rrd = tmp_path / "keep.rrd"
+    rrd.write_bytes(b"old")
+    res = hl.simulate(hl.preset("IC-1"), t_end=0.1, dt=0.01)
+
+    def boom(*a, **k):
+        raise RuntimeError("interrupted")
+
+    monkeypatch.setattr(recording, "_log_run", boom)
+    with pytest.raises(RuntimeError, match="interrupted"):
+        recording.record_runs(rrd, {"IC-1": res}, "hydrolink_test")
+    assert rrd.read_bytes() == b"old"
+    assert os.listdir(tmp_path) == ["keep.rrd"]
