@@ -30,6 +30,16 @@ void SolverOptions::validate() const {
 }
 
 namespace {
+void add_counters(SolverStats& to, const SolverStats& c) {
+  to.steps += c.steps;
+  to.rhs_evals += c.rhs_evals;
+  to.jac_evals += c.jac_evals;
+  to.linear_setups += c.linear_setups;
+  to.nonlinear_iterations += c.nonlinear_iterations;
+  to.nonlinear_failures += c.nonlinear_failures;
+  to.error_test_failures += c.error_test_failures;
+}
+
 std::string flag_name(int flag) {
   char* s = CVodeGetReturnFlagName(flag);  // malloc'd (BUILD.md)
   std::string out = s ? s : "CV_UNKNOWN";
@@ -190,15 +200,7 @@ bool Integrator::advance(double tout, double tstop, double* y, double& t_reached
 
 void Integrator::reinit(double t, const double* y) {
   std::copy(y, y + impl_->sys.size(), N_VGetArrayPointer(impl_->y));
-  const SolverStats c = counters();
-  SolverStats& b = impl_->before_reinit;
-  b.steps += c.steps;
-  b.rhs_evals += c.rhs_evals;
-  b.jac_evals += c.jac_evals;
-  b.linear_setups += c.linear_setups;
-  b.nonlinear_iterations += c.nonlinear_iterations;
-  b.nonlinear_failures += c.nonlinear_failures;
-  b.error_test_failures += c.error_test_failures;
+  add_counters(impl_->before_reinit, counters());
   const int f = CVodeReInit(impl_->mem, t, impl_->y);
   if (f < 0) fail(f, t, y);
   ++impl_->restarts;
@@ -206,14 +208,7 @@ void Integrator::reinit(double t, const double* y) {
 
 SolverStats Integrator::stats() const {
   SolverStats s = counters();
-  const SolverStats& b = impl_->before_reinit;
-  s.steps += b.steps;
-  s.rhs_evals += b.rhs_evals;
-  s.jac_evals += b.jac_evals;
-  s.linear_setups += b.linear_setups;
-  s.nonlinear_iterations += b.nonlinear_iterations;
-  s.nonlinear_failures += b.nonlinear_failures;
-  s.error_test_failures += b.error_test_failures;
+  add_counters(s, impl_->before_reinit);
   s.restarts = impl_->restarts;
   s.wall_time = impl_->wall;
   return s;
