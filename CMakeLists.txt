@@ -21,6 +21,7 @@ option(HYDROLINK_TESTS "Build the C++ tests (ctest)" ${_hl_default_tests})
 option(HYDROLINK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 find_package(SUNDIALS 6.0 REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
 
 if(HYDROLINK_SANITIZE)
@@ -38,10 +39,14 @@ add_library(hydrolink_core STATIC
   cpp/src/vehicle.cpp
   cpp/src/integrator.cpp
   cpp/src/simulate.cpp
-  cpp/src/presets.cpp)
+  cpp/src/presets.cpp
+  cpp/src/rounded_step.cpp
+  cpp/src/harmonic.cpp
+  cpp/src/lane_change.cpp
+  cpp/src/frequency_response.cpp)
 target_include_directories(hydrolink_core PUBLIC cpp/include)
 target_compile_options(hydrolink_core PRIVATE -Wall -Wextra)
-target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen
+target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen Threads::Threads
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
   SUNDIALS::sunnonlinsolfixedpoint)
 
@@ -64,7 +69,7 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_frequency_response)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})

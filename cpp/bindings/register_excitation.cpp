@@ -1,6 +1,9 @@
 #include <pybind11/stl.h>
 
 #include "hydrolink/half_sine.hpp"
+#include "hydrolink/harmonic.hpp"
+#include "hydrolink/lane_change.hpp"
+#include "hydrolink/rounded_step.hpp"
 #include "hydrolink/sampled.hpp"
 #include "registrars.hpp"
 
@@ -14,13 +17,30 @@ void register_excitation(py::module_& m) {
         r.evaluate(t, x, xd);
         return py::make_tuple(x, xd);
       }, py::arg("t"), "(x, xd) per tyre at time t")
-      .def("kinks", [](const RoadInput& r) { std::vector<double> k; r.kinks(k); return k; });
+      .def("kinks", [](const RoadInput& r) { std::vector<double> k; r.kinks(k); return k; })
+      .def("__add__", [](std::shared_ptr<RoadInput> a, std::shared_ptr<RoadInput> b) {
+        return std::make_shared<RoadSum>(std::vector<std::shared_ptr<const RoadInput>>{a, b});
+      }, py::is_operator());
   py::class_<LateralInput, std::shared_ptr<LateralInput>>(m, "LateralInput")
       .def("__call__", &LateralInput::evaluate, py::arg("t"))
-      .def("kinks", [](const LateralInput& r) { std::vector<double> k; r.kinks(k); return k; });
+      .def("kinks", [](const LateralInput& r) { std::vector<double> k; r.kinks(k); return k; })
+      .def("__add__", [](std::shared_ptr<LateralInput> a, std::shared_ptr<LateralInput> b) {
+        return std::make_shared<LateralSum>(std::vector<std::shared_ptr<const LateralInput>>{a, b});
+      }, py::is_operator());
   py::class_<HalfSineRoad, RoadInput, std::shared_ptr<HalfSineRoad>>(m, "HalfSineRoad")
       .def(py::init<double, double, double, PerSide>(), py::arg("height"), py::arg("duration"), py::arg("start"),
            py::arg("gain"));
+  py::class_<RoundedStepRoad, RoadInput, std::shared_ptr<RoundedStepRoad>>(m, "RoundedStepRoad")
+      .def(py::init<double, double, double, PerSide>(), py::arg("height"), py::arg("rate"), py::arg("start"),
+           py::arg("gain"));
+  py::class_<HarmonicRoad, RoadInput, std::shared_ptr<HarmonicRoad>>(m, "HarmonicRoad")
+      .def(py::init<double, double, double, PerSide>(), py::arg("amplitude"), py::arg("frequency"), py::arg("start"),
+           py::arg("gain"));
+  py::class_<RoundedStepLateral, LateralInput, std::shared_ptr<RoundedStepLateral>>(m, "RoundedStepLateral")
+      .def(py::init<double, double, double>(), py::arg("amplitude"), py::arg("rate"), py::arg("start"));
+  py::class_<LaneChangeLateral, LateralInput, std::shared_ptr<LaneChangeLateral>>(m, "LaneChangeLateral")
+      .def(py::init<double, double, double, double>(), py::arg("amplitude"), py::arg("frequency"), py::arg("cycles"),
+           py::arg("start"));
   py::class_<SampledRoad, RoadInput, std::shared_ptr<SampledRoad>>(m, "SampledRoad")
       .def(py::init<const std::vector<double>&, const std::vector<double>&, const std::vector<double>&>(),
            py::arg("t"), py::arg("left"), py::arg("right"));

@@ -2,7 +2,10 @@
 #include <pybind11/stl.h>
 
 #include "hydrolink/errors.hpp"
+#include "hydrolink/frequency_response.hpp"
 #include "hydrolink/simulate.hpp"
+#include <atomic>
+
 #include "registrars.hpp"
 
 namespace py = pybind11;
@@ -64,6 +67,43 @@ void register_simulate(py::module_& m) {
       PyErr_SetObject(exc.ptr(), inst.ptr());
     }
   });
+
+  py::enum_<ResponseMode>(m, "ResponseMode").value("bounce", ResponseMode::kBounce).value("roll", ResponseMode::kRoll);
+  py::class_<SteadyStateSettings>(m, "SteadyStateSettings")
+      .def(py::init<>())
+      .def_readwrite("mode", &SteadyStateSettings::mode)
+      .def_readwrite("amplitude", &SteadyStateSettings::amplitude)
+      .def_readwrite("tolerance", &SteadyStateSettings::tolerance)
+      .def_readwrite("window", &SteadyStateSettings::window)
+      .def_readwrite("min_cycles", &SteadyStateSettings::min_cycles)
+      .def_readwrite("max_cycles", &SteadyStateSettings::max_cycles)
+      .def_readwrite("max_time", &SteadyStateSettings::max_time)
+      .def_readwrite("samples_per_cycle", &SteadyStateSettings::samples_per_cycle)
+      .def_readwrite("solver", &SteadyStateSettings::solver);
+  py::class_<SteadyStateResponse>(m, "SteadyStateResponse")
+      .def_readonly("frequency", &SteadyStateResponse::frequency)
+      .def_readonly("amplitude", &SteadyStateResponse::amplitude)
+      .def_readonly("cycles", &SteadyStateResponse::cycles)
+      .def_readonly("converged", &SteadyStateResponse::converged)
+      .def_readonly("error", &SteadyStateResponse::error);
+  // Progress and cancellation shared between a running sweep and the Python thread watching it.
+  struct SweepControl {
+    std::atomic<long> done{0};
+    std::atomic<bool> cancel{false};
+  };
+  py::class_<SweepControl>(m, "SweepControl")
+      .def(py::init<>())
+      .def_property_readonly("done", [](const SweepControl& c) { return c.done.load(); })
+      .def("cancel", [](SweepControl& c) { c.cancel = true; });
+  m.def("frequency_sweep",
+        [](const RollPlaneModel& model, const std::vector<double>& freqs, const SteadyStateSettings& settings,
+           int threads, SweepControl* control) {
+          py::gil_scoped_release release;
+          return frequency_sweep(model, freqs, settings, threads, control ? &control->done : nullptr,
+                                 control ? &control->cancel : nullptr);
+        },
+        py::arg("model"), py::arg("freqs"), py::arg("settings"), py::arg("threads") = 0,
+        py::arg("control") = nullptr);
 
   m.def("simulate",
         [](const RollPlaneModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<LateralInput> lateral,

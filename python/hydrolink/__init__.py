@@ -12,6 +12,8 @@ from . import _core, excitation
 from .analysis import (NaturalFrequencies, StaticEquilibrium, StaticProperties, damping_force_curve, modes,
                        natural_frequencies, roll_stiffness_curve, static_equilibrium, static_properties,
                        suspension_rate_curve)
+from .frequency_response import (Peak, Resonances, Transmissibility, linear_transmissibility, resonances,
+                                 transmissibility)
 from .config import DISPLAY_NAMES, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
 from .simulation import Result, SimulationError, simulate
 
@@ -23,4 +25,5 @@ __all__ = [
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
     "natural_frequencies", "NaturalFrequencies", "modes",
     "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve",
+    "transmissibility", "linear_transmissibility", "resonances", "Transmissibility", "Resonances", "Peak",
 ]

@@ -74,3 +74,42 @@ def lateral_sum(*parts: LateralInput) -> LateralInput:
         if not isinstance(p, LateralInput):
             raise ValueError(f"parts[{i}]: expected a lateral input, got {type(p).__name__}")
     return _core.LateralSum(list(parts))
+
+
+# -- Chapter 4 inputs -------------------------------------------------------------------------
+# Figs 4.1, 4.2 and 4.5 are lost with the OCR; the shapes below are documented choices,
+# each of their numbers a parameter (docs/model.md, "Excitations").
+
+G = 9.81  #: m/s^2, for inputs stated in g
+
+
+def rounded_step_lateral(amplitude: float = 2.5, rate: float = 4.0, start: float = 0.0) -> LateralInput:
+    """Steady-turn lateral acceleration (Fig 4.1): a_y = amplitude [1 - (1 + rate tau)
+    e^(-rate tau)], tau = t - start. amplitude [m/s^2] is the final a_y (2.5 in the thesis);
+    rate [1/s]: 4 reaches 90 % after 0.97 s (our choice)."""
+    return _core.RoundedStepLateral(_real("amplitude", amplitude), _real("rate", rate), _real("start", start))
+
+
+def lane_change(amplitude: float = 0.3 * G, frequency: float = 0.3, cycles: float = 1.0,
+                start: float = 0.0) -> LateralInput:
+    """Lane-change lateral acceleration (Fig 4.2, a measured record now lost), modelled as
+    ``cycles`` sine cycles a_y = amplitude sin(2 pi frequency (t - start)): the thesis states
+    a peak of about 0.3 g at about 0.3 Hz, at 110 km/h. Give a measured record instead with
+    :func:`sampled_lateral`."""
+    return _core.LaneChangeLateral(_real("amplitude", amplitude), _real("frequency", frequency),
+                                   _real("cycles", cycles), _real("start", start))
+
+
+def rounded_step(height: float = 0.05, rate: float = 30.0, start: float = 0.1, wheels: str = "right") -> RoadInput:
+    """Rounded step displacement at the tyre-terrain interface (Fig 4.5): x = height [1 -
+    (1 + rate tau) e^(-rate tau)]; height [m], rate [1/s] (30: 90 % after 0.13 s, our
+    choice), start [s]; wheels as for :func:`half_sine` (the thesis: "right")."""
+    return _core.RoundedStepRoad(_real("height", height), _real("rate", rate), _real("start", start),
+                                 list(_wheels(wheels)))
+
+
+def harmonic(amplitude: float = 0.01, frequency: float = 1.0, wheels: str = "both", start: float = 0.0) -> RoadInput:
+    """Harmonic road input x = amplitude sin(2 pi frequency (t - start)) from ``start``;
+    "both" in phase (bounce), "out-of-phase" (roll), Sec. 4.2.2 (0.01 m in the thesis)."""
+    return _core.HarmonicRoad(_real("amplitude", amplitude), _real("frequency", frequency), _real("start", start),
+                              list(_wheels(wheels)))

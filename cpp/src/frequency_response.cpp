@@ -1,0 +1,136 @@
+#include "hydrolink/frequency_response.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <memory>
+#include <thread>
+
+#include "hydrolink/harmonic.hpp"
+#include "hydrolink/simulate.hpp"
+
+namespace hydrolink {
+
+void SteadyStateSettings::validate() const {
+  detail::require_finite("amplitude", amplitude);
+  if (amplitude == 0.0) detail::throw_invalid("amplitude", amplitude, "!= 0");
+  detail::require_positive("tolerance", tolerance);
+  if (window < 2) detail::throw_invalid("window", window, ">= 2");
+  if (min_cycles < window) detail::throw_invalid("min_cycles", min_cycles, ">= window = " + std::to_string(window));
+  if (max_cycles < min_cycles) detail::throw_invalid("max_cycles", max_cycles, ">= min_cycles = " + std::to_string(min_cycles));
+  detail::require_positive("max_time", max_time);
+  if (samples_per_cycle < 8) detail::throw_invalid("samples_per_cycle", samples_per_cycle, ">= 8");
+  solver.validate();
+}
+
+namespace {
+
+class HarmonicSystem final : public OdeSystem {
+ public:
+  HarmonicSystem(const RollPlaneModel& m, Excitation ex) : model_(m), ex_(std::move(ex)), ws_(m.make_workspace()) {}
+  int size() const override { return kNy; }
+  int rhs(double t, const double* y, double* ydot) override { return model_.derivatives(ex_, ws_, t, y, ydot); }
+  int jacobian(double t, const double* y, double* jac) override { return model_.jacobian(ex_, ws_, t, y, jac); }
+  bool has_jacobian() const override { return true; }
+
+ private:
+  const RollPlaneModel& model_;
+  Excitation ex_;
+  RollPlaneModel::Workspace ws_;
+};
+
+}  // namespace
+
+SteadyStateResponse steady_state_response(const RollPlaneModel& model, double frequency,
+                                          const SteadyStateSettings& s, const std::atomic<bool>* cancel) {
+  SteadyStateResponse out;
+  out.frequency = frequency;
+  out.amplitude.fill(std::numeric_limits<double>::quiet_NaN());
+  try {
+    detail::require_positive("frequency", frequency);
+    const PerSide gain = s.mode == ResponseMode::kBounce ? PerSide{1.0, 1.0} : PerSide{1.0, -1.0};
+    Excitation ex;
+    ex.road = std::make_shared<HarmonicRoad>(s.amplitude, frequency, 0.0, gain);
+    HarmonicSystem sys(model, ex);
+    SolverOptions opt = s.solver;
+    const double h = ex.max_step();
+    if (opt.max_step == 0.0 || h < opt.max_step) opt.max_step = h;
+    double y[kNy] = {0.0};
+    Integrator integ(sys, opt, 0.0, y);
+    const double period = 1.0 / frequency;
+    const int watched[2] = {s.mode == ResponseMode::kBounce ? kXs : kThetaS, s.mode == ResponseMode::kBounce ? kXu : kThetaU};
+    std::deque<std::array<double, 2>> history;
+    const int max_cycles = std::min<long>(s.max_cycles, std::max<long>(s.min_cycles, std::lround(s.max_time * frequency)));
+    for (int c = 0; c < max_cycles; ++c) {
+      if (cancel && cancel->load()) {
+        out.error = "cancelled";
+        return out;
+      }
+      std::array<double, 4> lo, hi;
+      lo.fill(INFINITY);
+      hi.fill(-INFINITY);
+      for (int k = 1; k <= s.samples_per_cycle; ++k) {
+        const double tout = (c + static_cast<double>(k) / s.samples_per_cycle) * period;
+        double reached;
+        integ.advance(tout, std::numeric_limits<double>::infinity(), y, reached);
+        for (int i = 0; i < 4; ++i) {
+          lo[i] = std::min(lo[i], y[i]);
+          hi[i] = std::max(hi[i], y[i]);
+        }
+      }
+      for (int i = 0; i < 4; ++i) out.amplitude[i] = 0.5 * (hi[i] - lo[i]);
+      out.cycles = c + 1;
+      history.push_back({out.amplitude[watched[0]], out.amplitude[watched[1]]});
+      if (static_cast<int>(history.size()) > s.window) history.pop_front();
+      if (out.cycles >= s.min_cycles && static_cast<int>(history.size()) == s.window) {
+        bool steady = true;
+        for (int j = 0; j < 2 && steady; ++j) {
+          double mn = INFINITY, mx = -INFINITY;
+          for (const auto& a : history) {
+            mn = std::min(mn, a[j]);
+            mx = std::max(mx, a[j]);
+          }
+          steady = (mx - mn) <= s.tolerance * mx;
+        }
+        if (steady) {
+          out.converged = true;
+          return out;
+        }
+      }
+    }
+    out.error = "not steady after " + std::to_string(out.cycles) + " cycles";
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
+std::vector<SteadyStateResponse> frequency_sweep(const RollPlaneModel& model, const std::vector<double>& freqs,
+                                                 const SteadyStateSettings& settings, int threads,
+                                                 std::atomic<long>* done, const std::atomic<bool>* cancel) {
+  settings.validate();
+  for (size_t i = 0; i < freqs.size(); ++i) detail::require_positive("freqs[" + std::to_string(i) + "]", freqs[i]);
+  std::vector<SteadyStateResponse> out(freqs.size());
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(freqs.size())));
+  // Highest frequencies first: they take the most cycles, so the pool ends evenly.
+  std::vector<size_t> order(freqs.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return freqs[a] > freqs[b]; });
+  std::atomic<size_t> next{0};
+  auto worker = [&]() {
+    for (size_t k; (k = next.fetch_add(1)) < order.size();) {
+      const size_t i = order[k];
+      out[i] = steady_state_response(model, freqs[i], settings, cancel);
+      if (done) done->fetch_add(1);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  return out;
+}
+
+}  // namespace hydrolink

@@ -1,0 +1,188 @@
+"""Transmissibility (Sec. 4.5, Figs 4.18-4.21, Tables 4.1-4.2): by time integration to
+steady state in parallel C++ threads, and analytically for the linearised model."""
+
+from __future__ import annotations
+
+import threading
+import time
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from . import _core
+from .config import Config
+from .simulation import SimulationError
+
+MODES = {"bounce": _core.ResponseMode.bounce, "roll": _core.ResponseMode.roll}
+
+
+@dataclass(frozen=True)
+class Transmissibility:
+    """freq [Hz]; sprung, unsprung: T_xs, T_xu (bounce) = X / X_e, or T_theta_s, T_theta_u
+    (roll) = Theta / Theta_e with Theta_e = amplitude / l_w (NOTES.md item 5); cycles: cycles
+    to steady state; amplitude: the four raw amplitudes (x_s, theta_s, x_u, theta_u)."""
+
+    freq: np.ndarray
+    sprung: np.ndarray
+    unsprung: np.ndarray
+    cycles: np.ndarray
+    converged: np.ndarray
+    amplitude: np.ndarray
+    mode: str
+    input_amplitude: float
+    label: str = ""
+    wall_time: float = 0.0
+
+
+def _reference(cfg: Config, mode: str, amplitude: float) -> float:
+    if mode == "bounce":
+        return abs(amplitude)
+    lw, rw = cfg.side("tyre_half_track")
+    return 2.0 * abs(amplitude) / (lw + rw)  # Theta_e: the static roll angle of the input
+
+
+def _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle):
+    if mode not in MODES:
+        raise ValueError(f"mode: expected 'bounce' or 'roll', got {mode!r}")
+    s = _core.SteadyStateSettings()
+    s.mode = MODES[mode]
+    s.amplitude = float(amplitude)
+    s.tolerance = float(tolerance)
+    s.max_cycles = int(max_cycles)
+    s.max_time = float(max_time)
+    s.samples_per_cycle = int(samples_per_cycle)
+    opts = _core.SolverOptions()
+    opts.rtol, opts.atol = float(rtol), float(atol)
+    opts.method = _core.Method.adams
+    s.solver = opts
+    return s
+
+
+def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float = 0.01, *,
+                     threads: Optional[int] = None, progress: bool = True, tolerance: float = 1e-3,
+                     rtol: float = 1e-8, atol: float = 1e-10, max_cycles: int = 4000, max_time: float = 400.0,
+                     samples_per_cycle: int = 128, label: str = "") -> Transmissibility:
+    """Steady-state transmissibility of ``cfg`` at each frequency [Hz] under a harmonic road
+    input of ``amplitude`` [m] at both tyres, in phase ("bounce") or out of phase ("roll").
+    Each frequency runs from rest until the response amplitude over ``5`` consecutive
+    cycles agrees within ``tolerance``; frequencies run in parallel C++ threads (all cores
+    by default) with the GIL released. Raises SimulationError naming any frequency that
+    failed or did not settle; Ctrl-C cancels the sweep promptly."""
+    if not isinstance(cfg, Config):
+        raise ValueError(f"cfg: expected a hydrolink Config, got {type(cfg).__name__}")
+    f = np.atleast_1d(np.asarray(freqs, dtype=float))
+    if f.ndim != 1 or f.size == 0:
+        raise ValueError(f"freqs: expected a non-empty 1-D array of frequencies [Hz], got shape {f.shape}")
+    bad = np.flatnonzero(~(np.isfinite(f) & (f > 0)))
+    if bad.size:
+        raise ValueError(f"freqs[{bad[0]}]: expected a finite frequency > 0 Hz, got {f[bad[0]]!r}")
+    settings = _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle)
+    control = _core.SweepControl()
+    out, err = [], []
+
+    def run():
+        try:
+            out.append(_core.frequency_sweep(cfg.model, f.tolist(), settings, int(threads or 0), control))
+        except BaseException as e:  # re-raised in the caller's thread
+            err.append(e)
+
+    t0 = time.perf_counter()
+    worker = threading.Thread(target=run, name="hydrolink-sweep", daemon=True)
+    worker.start()
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=f.size, desc=f"{label or cfg.name} {mode}", unit="freq", leave=False)
+    try:
+        while worker.is_alive():
+            worker.join(0.05)
+            if bar is not None:
+                bar.n = control.done
+                bar.refresh()
+    except KeyboardInterrupt:
+        control.cancel()
+        worker.join()
+        raise
+    finally:
+        if bar is not None:
+            bar.n = control.done
+            bar.close()
+    if err:
+        raise err[0]
+    results = out[0]
+    failed = [(r.frequency, r.error) for r in results if not r.converged]
+    if failed:
+        listed = "; ".join(f"{fr:g} Hz: {e}" for fr, e in failed[:5])
+        raise SimulationError(f"transmissibility of {cfg.name} ({mode}) failed at {len(failed)} frequencies: {listed}")
+    amp = np.array([r.amplitude for r in results])
+    ref = _reference(cfg, mode, amplitude)
+    cols = (0, 2) if mode == "bounce" else (1, 3)
+    return Transmissibility(freq=f, sprung=amp[:, cols[0]] / ref, unsprung=amp[:, cols[1]] / ref,
+                            cycles=np.array([r.cycles for r in results]),
+                            converged=np.array([r.converged for r in results]), amplitude=amp, mode=mode,
+                            input_amplitude=float(amplitude), label=label or cfg.name,
+                            wall_time=time.perf_counter() - t0)
+
+
+def linear_transmissibility(cfg: Config, freqs, mode: str = "bounce") -> Transmissibility:
+    """Analytic frequency response of the model linearised at static equilibrium:
+    (K - w^2 M + i w C) Q = (B_x + i w B_xd) g (orifices add no linear damping)."""
+    if mode not in MODES:
+        raise ValueError(f"mode: expected 'bounce' or 'roll', got {mode!r}")
+    lin = cfg.model.linearize(cfg.gravity_roll_moment)
+    m, c, k = (np.asarray(x) for x in (lin.mass, lin.damping, lin.stiffness))
+    bx, bxd = np.asarray(lin.road_displacement), np.asarray(lin.road_rate)
+    g = np.array([1.0, 1.0]) if mode == "bounce" else np.array([1.0, -1.0])
+    f = np.atleast_1d(np.asarray(freqs, dtype=float))
+    amp = np.empty((f.size, 4))
+    for i, fi in enumerate(f):
+        w = 2 * np.pi * fi
+        amp[i] = np.abs(np.linalg.solve(k - w * w * m + 1j * w * c, (bx + 1j * w * bxd) @ g))
+    ref = _reference(cfg, mode, 1.0)
+    cols = (0, 2) if mode == "bounce" else (1, 3)
+    return Transmissibility(freq=f, sprung=amp[:, cols[0]] / ref, unsprung=amp[:, cols[1]] / ref,
+                            cycles=np.zeros(f.size, int), converged=np.ones(f.size, bool), amplitude=amp,
+                            mode=mode, input_amplitude=1.0, label=f"{cfg.name} (linear)")
+
+
+@dataclass(frozen=True)
+class Peak:
+    frequency: float  #: Hz
+    value: float  #: transmissibility at the peak
+
+
+@dataclass(frozen=True)
+class Resonances:
+    sprung: Peak  #: peak of tr.sprung below `split` Hz
+    unsprung: Peak  #: peak of tr.unsprung above `split` Hz
+
+
+def _peak(f, y, mask, what):
+    idx = np.flatnonzero(mask)
+    if idx.size == 0:
+        raise ValueError(f"resonances: no frequencies {what}")
+    i = idx[np.argmax(y[idx])]
+    if i == idx[0] or i == idx[-1] or i == 0 or i == len(f) - 1:
+        return Peak(float(f[i]), float(y[i]))  # on the edge of the band: no bracket to refine
+    # The parabola through the maximum and its neighbours (uneven grids allowed).
+    x0, x1, x2 = f[i - 1], f[i], f[i + 1]
+    y0, y1, y2 = y[i - 1], y[i], y[i + 1]
+    d = (x0 - x1) * (x0 - x2) * (x1 - x2)
+    a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d
+    b = (x2**2 * (y0 - y1) + x1**2 * (y2 - y0) + x0**2 * (y1 - y2)) / d
+    if a >= 0:
+        return Peak(float(x1), float(y1))
+    xv = -b / (2 * a)
+    c = y1 - a * x1**2 - b * x1
+    return Peak(float(xv), float(a * xv**2 + b * xv + c))
+
+
+def resonances(tr: Transmissibility, split: float = 2.0) -> Resonances:
+    """Sprung-mass peak (below ``split`` Hz) and wheel-hop peak of the unsprung curve
+    (above it), each refined between grid points by the parabola through the largest
+    sample and its neighbours."""
+    f = np.asarray(tr.freq)
+    return Resonances(sprung=_peak(f, np.asarray(tr.sprung), f < split, f"below {split} Hz"),
+                      unsprung=_peak(f, np.asarray(tr.unsprung), f > split, f"above {split} Hz"))

@@ -1,0 +1,131 @@
+"""The thesis' Chapter 4 studies as functions: each runs the chosen suspensions through one
+input and returns their results, so the scenario scripts and the reproduction report run
+exactly the same thing. Inputs whose shapes were lost with the figures use the documented
+defaults of hydrolink.excitation."""
+
+from __future__ import annotations
+
+from typing import Dict, Iterable, Optional
+
+import numpy as np
+
+from . import excitation
+from .config import DISPLAY_NAMES, PRESETS, preset
+from .simulation import Result, simulate
+
+#: Default inputs of the studies (the thesis' where it says, ours where the figure is lost).
+INPUTS = {
+    "steady_turn": dict(amplitude=2.5, rate=4.0, start=0.5),      # Fig 4.1: 2.5 m/s^2 stated
+    "lane_change": dict(amplitude=0.3 * excitation.G, frequency=0.3, cycles=1.0, start=0.5),  # Fig 4.2: 0.3 g, 0.3 Hz
+    "in_phase_bump": dict(height=0.05, duration=0.2, start=0.1),   # Fig 4.4: shape only
+    "out_of_phase_bump": dict(height=0.05, duration=0.2, start=0.1),
+    "right_wheel_step": dict(height=0.05, rate=30.0, start=0.1),   # Fig 4.5: shape only
+}
+DURATION = {"steady_turn": 8.0, "lane_change": 10.0, "in_phase_bump": 4.0, "out_of_phase_bump": 4.0,
+            "right_wheel_step": 4.0}
+
+
+def inputs(study: str, **overrides):
+    """(road, lateral) of a study, defaults overridden by keyword."""
+    p = {**INPUTS[study], **overrides}
+    if study == "steady_turn":
+        return None, excitation.rounded_step_lateral(**p)
+    if study == "lane_change":
+        return None, excitation.lane_change(**p)
+    if study == "in_phase_bump":
+        return excitation.half_sine(wheels="both", **p), None
+    if study == "out_of_phase_bump":
+        return excitation.half_sine(wheels="out-of-phase", **p), None
+    if study == "right_wheel_step":
+        return excitation.rounded_step(wheels="right", **p), None
+    raise ValueError(f"study: expected one of {', '.join(INPUTS)}, got {study!r}")
+
+
+def run(study: str, presets: Optional[Iterable[str]] = None, t_end: Optional[float] = None, dt: float = 2e-3,
+        configs: Optional[Dict[str, object]] = None, **overrides) -> Dict[str, Result]:
+    """Run a study on the named presets (default: all five) or on given configs."""
+    road, lateral = inputs(study, **overrides)
+    cfgs = configs or {name: preset(name) for name in (presets or PRESETS)}
+    return {name: simulate(cfg, road=road, lateral=lateral, t_end=t_end or DURATION[study], dt=dt)
+            for name, cfg in cfgs.items()}
+
+
+# -- metrics -----------------------------------------------------------------------------------
+
+def peak(y) -> float:
+    return float(np.max(np.abs(y)))
+
+
+def oscillation_frequency(t, rate, half_periods: int = 4) -> float:
+    """Frequency [Hz] of an oscillation from the zero crossings of its rate (the extrema of
+    the signal, whatever it settles to): 1 / (2 x the mean of the first ``half_periods``
+    half periods). Crossings of a rate below 2 % of its peak are ripple and ignored. NaN
+    with fewer than two crossings (an overdamped response)."""
+    t, v = np.asarray(t, float), np.asarray(rate, float)
+    big = np.abs(v) >= 0.02 * np.abs(v).max()
+    sign = np.sign(v[big])
+    tb = t[big]
+    flips = np.flatnonzero(sign[1:] != sign[:-1])
+    if flips.size < 2:
+        return float("nan")
+    crossings = 0.5 * (tb[flips] + tb[flips + 1])
+    return float(1.0 / (2.0 * np.diff(crossings[: half_periods + 1]).mean()))
+
+
+def summary(results: Dict[str, Result]) -> Dict[str, Dict[str, float]]:
+    """Key numbers of each run: peaks of roll angle, roll rate, roll and vertical
+    acceleration, axle roll, the final roll angle and the roll oscillation frequency."""
+    out = {}
+    for name, r in results.items():
+        out[name] = {
+            "peak_roll": peak(r.theta_s),
+            "peak_roll_rate": peak(r.qd[:, 1]),
+            "peak_roll_acceleration": peak(r.qdd[:, 1]),
+            "peak_bounce": peak(r.x_s),
+            "peak_vertical_acceleration": peak(r.qdd[:, 0]),
+            "peak_axle_roll": peak(r.theta_u),
+            "final_roll": float(r.theta_s[-1]),
+            "final_axle_roll": float(r.theta_u[-1]),
+            "roll_frequency": oscillation_frequency(r.t, r.qd[:, 1]),
+            "peak_pressure": float(max(r.p1.max(), r.p2.max(), r.p3.max())),
+            "min_pressure": float(min(r.p1.min(), r.p2.min())),
+        }
+    return out
+
+
+def print_table(title: str, rows: Dict[str, Dict[str, float]], columns) -> None:
+    """columns: (key, header, unit, format)."""
+    print(title)
+    print(f"{'suspension':<32}" + "".join(f" {h:>14}" for _, h, _, _ in columns))
+    print(f"{'':<32}" + "".join(f" {'[' + u + ']':>14}" for _, _, u, _ in columns))
+    for name, row in rows.items():
+        print(f"{DISPLAY_NAMES.get(name, name):<32}" + "".join(f" {format(row[k], fmt):>14}" for k, _, _, fmt in columns))
+
+
+# -- the scenario scripts' common body -------------------------------------------------------------
+
+def scenario_main(study: str, argv, *, description: str, panels, columns, title: str, out_dir) -> Dict[str, Result]:
+    """Parse --preset/--save/--png/--t-end/--dt, run the study, print the table, write the
+    Rerun recording and the figure (atomically), and return the results."""
+    import argparse
+    from pathlib import Path
+
+    from . import plotting, recording
+
+    ap = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--preset", action="append", choices=PRESETS, help="suspension to run (repeatable; default: all five)")
+    ap.add_argument("--save", type=Path, default=Path(out_dir) / f"{study}.rrd", help="Rerun recording to write")
+    ap.add_argument("--png", type=Path, default=None, help="figure to write (default: beside the recording)")
+    ap.add_argument("--t-end", type=float, default=DURATION[study], help=f"simulated time [s] (default {DURATION[study]:g})")
+    ap.add_argument("--dt", type=float, default=2e-3, help="output step [s] (default 0.002)")
+    args = ap.parse_args(argv)
+    results = run(study, args.preset, t_end=args.t_end, dt=args.dt)
+    print_table(title, summary(results), columns)
+    cavitating = [DISPLAY_NAMES.get(n, n) for n, r in results.items() if min(r.p1.min(), r.p2.min()) < 0.0]
+    if cavitating:
+        print("note: the thesis' incompressible model gives negative absolute pressure during fast strut motion in "
+              f"{', '.join(cavitating)}; real oil would cavitate there (a compressible model comes later)")
+    rrd = recording.record_runs(args.save, results, f"hydrolink_{study}")
+    png = plotting.save(plotting.time_histories(results, panels, title), args.png or args.save.with_suffix(".png"))
+    print(f"wrote {rrd} and {png}")
+    return results
