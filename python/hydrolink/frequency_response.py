@@ -166,23 +166,24 @@ def _peak(f, y, mask, what):
     i = idx[np.argmax(y[idx])]
     if i == idx[0] or i == idx[-1] or i == 0 or i == len(f) - 1:
         return Peak(float(f[i]), float(y[i]))  # on the edge of the band: no bracket to refine
-    # The parabola through the maximum and its neighbours (uneven grids allowed).
-    x0, x1, x2 = f[i - 1], f[i], f[i + 1]
-    y0, y1, y2 = y[i - 1], y[i], y[i + 1]
-    d = (x0 - x1) * (x0 - x2) * (x1 - x2)
-    a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d
-    b = (x2**2 * (y0 - y1) + x1**2 * (y2 - y0) + x0**2 * (y1 - y2)) / d
-    if a >= 0:
-        return Peak(float(x1), float(y1))
-    xv = -b / (2 * a)
-    c = y1 - a * x1**2 - b * x1
-    return Peak(float(xv), float(a * xv**2 + b * xv + c))
+    # Near a resonance 1/|T|^2 is close to a parabola in f^2 (exact for one degree of
+    # freedom): fit it through the largest sample and its neighbours (uneven grids allowed).
+    x = f[i - 1:i + 2] ** 2
+    u = 1.0 / np.asarray(y[i - 1:i + 2], float) ** 2
+    a, b, c = np.polyfit(x, u, 2)
+    if a <= 0:
+        return Peak(float(f[i]), float(y[i]))
+    xv = float(np.clip(-b / (2 * a), x[0], x[2]))
+    uv = a * xv**2 + b * xv + c
+    if uv <= 0:
+        return Peak(float(f[i]), float(y[i]))
+    return Peak(float(np.sqrt(xv)), float(1.0 / np.sqrt(uv)))
 
 
 def resonances(tr: Transmissibility, split: float = 2.0) -> Resonances:
     """Sprung-mass peak (below ``split`` Hz) and wheel-hop peak of the unsprung curve
-    (above it), each refined between grid points by the parabola through the largest
-    sample and its neighbours."""
+    (above it), each refined between grid points: 1/T^2 against f^2 through the largest
+    sample and its neighbours is a parabola whose vertex is the peak."""
     f = np.asarray(tr.freq)
     return Resonances(sprung=_peak(f, np.asarray(tr.sprung), f < split, f"below {split} Hz"),
                       unsprung=_peak(f, np.asarray(tr.unsprung), f > split, f"above {split} Hz"))

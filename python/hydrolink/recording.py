@@ -162,3 +162,26 @@ def entity_paths(path) -> set:
     import rerun as rr
 
     return {chunk.entity_path for chunk in rr.chunk.RrdReader(str(path)).stream().to_chunks()}
+
+
+def record_curves(path, curves: Dict[str, tuple], application: str, axis: str, scale: float) -> Path:
+    """Characteristics (y against x, not against time) as scalar series on a sequence
+    timeline ``axis`` holding round(x * scale): e.g. axis "frequency_mHz", scale 1000.
+    curves: entity path -> (x, y, label, colour)."""
+    import rerun as rr
+    import rerun.blueprint as rrb
+
+    path = Path(path)
+    roots = sorted({e.split("/")[1] for e in curves if "/" in e})
+    views = [rrb.TimeSeriesView(name=root.replace("_", " "), origin=f"/curves/{root}") for root in roots]
+    with atomic_path(path) as tmp:
+        rec = rr.RecordingStream(application)
+        rec.save(str(tmp), default_blueprint=rrb.Blueprint(rrb.Grid(*views), collapse_panels=True))
+        for entity, (x, y, label, col) in curves.items():
+            seq = np.round(np.asarray(x, float) * scale).astype(np.int64)
+            rec.send_columns(f"curves/{entity}", indexes=[rr.TimeColumn(axis, sequence=seq)],
+                             columns=rr.Scalars.columns(scalars=np.asarray(y, float)))
+            rec.log(f"curves/{entity}", rr.SeriesLines(colors=[col], names=[label]), static=True)
+        rec.flush()
+        rec.disconnect()
+    return path

@@ -25,6 +25,57 @@ DURATION = {"steady_turn": 8.0, "lane_change": 10.0, "in_phase_bump": 4.0, "out_
             "right_wheel_step": 4.0}
 
 
+#: Figure panels (y label, title, getter), table columns (key, header, unit, format) and
+#: titles of each study, shared by the scenario scripts and the reproduction report.
+PANELS = {
+    "steady_turn": [
+        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.6)", lambda r: r.theta_s),
+        (r"$\dot{\theta}_s$ [rad/s]", "Roll velocity of the sprung mass (Fig 4.7)", lambda r: r.qd[:, 1]),
+        (r"$\theta_u$ [rad]", "Roll angle of the unsprung mass (Fig 4.8)", lambda r: r.theta_u),
+        (r"$a_y$ [m/s$^2$]", "Lateral acceleration (Fig 4.1)", lambda r: r.lateral)],
+    "lane_change": [
+        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.9)", lambda r: r.theta_s),
+        (r"$\dot{\theta}_s$ [rad/s]", "Roll velocity of the sprung mass (Fig 4.10)", lambda r: r.qd[:, 1]),
+        (r"$\theta_u$ [rad]", "Roll angle of the unsprung mass (Fig 4.11)", lambda r: r.theta_u),
+        (r"$a_y$ [m/s$^2$]", "Lateral acceleration (model of Fig 4.2)", lambda r: r.lateral)],
+    "in_phase_bump": [
+        (r"$x_s$ [m]", "Displacement of the sprung mass (Fig 4.12)", lambda r: r.x_s),
+        (r"$\ddot{x}_s$ [m/s$^2$]", "Vertical acceleration of the sprung mass (Fig 4.13)", lambda r: r.qdd[:, 0])],
+    "out_of_phase_bump": [
+        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.14)", lambda r: r.theta_s),
+        (r"$\ddot{\theta}_s$ [rad/s$^2$]", "Roll acceleration of the sprung mass (Fig 4.15)", lambda r: r.qdd[:, 1]),
+        (r"$p_2$ left [kPa abs]", "Chamber II pressure, left strut", lambda r: r.p2[:, 0] / 1e3)],
+    "right_wheel_step": [
+        (r"$\ddot{x}_s$ [m/s$^2$]", "Vertical acceleration of the sprung mass (Fig 4.16)", lambda r: r.qdd[:, 0]),
+        (r"$\ddot{\theta}_s$ [rad/s$^2$]", "Roll acceleration of the sprung mass (Fig 4.17)", lambda r: r.qdd[:, 1])],
+}
+COLUMNS = {
+    "steady_turn": [("final_roll", "steady roll", "rad", ".4f"), ("peak_roll", "peak roll", "rad", ".4f"),
+                    ("roll_frequency", "roll osc.", "Hz", ".3f"), ("peak_roll_rate", "peak roll rate", "rad/s", ".4f"),
+                    ("peak_axle_roll", "peak axle roll", "rad", ".5f")],
+    "lane_change": [("peak_roll", "peak roll", "rad", ".4f"), ("peak_roll_rate", "peak roll rate", "rad/s", ".4f"),
+                    ("peak_axle_roll", "peak axle roll", "rad", ".5f")],
+    "in_phase_bump": [("peak_bounce", "peak bounce", "m", ".4f"),
+                      ("peak_vertical_acceleration", "peak vert acc", "m/s^2", ".3f"),
+                      ("peak_pressure", "peak strut p", "Pa abs", ".4g")],
+    "out_of_phase_bump": [("peak_roll", "peak roll", "rad", ".4f"),
+                          ("peak_roll_acceleration", "peak roll acc", "rad/s^2", ".3f"),
+                          ("peak_vertical_acceleration", "peak vert acc", "m/s^2", ".3f"),
+                          ("peak_pressure", "peak strut p", "Pa abs", ".4g"),
+                          ("min_pressure", "min strut p", "Pa abs", ".4g")],
+    "right_wheel_step": [("peak_vertical_acceleration", "peak vert acc", "m/s^2", ".3f"),
+                         ("peak_roll_acceleration", "peak roll acc", "rad/s^2", ".3f"),
+                         ("peak_roll", "peak roll", "rad", ".4f")],
+}
+TITLES = {
+    "steady_turn": "Steady turn, rounded step to 2.5 m/s² (Figs 4.6-4.8)",
+    "lane_change": "Lane change, 0.3 g at 0.3 Hz (Figs 4.9-4.11)",
+    "in_phase_bump": "In-phase half-sine bump, 0.05 m over 0.2 s (Figs 4.12, 4.13)",
+    "out_of_phase_bump": "Out-of-phase half-sine bump, ±0.05 m over 0.2 s (Figs 4.14, 4.15)",
+    "right_wheel_step": "Rounded step of 0.05 m under the right tyre (Figs 4.16, 4.17)",
+}
+
+
 def inputs(study: str, **overrides):
     """(road, lateral) of a study, defaults overridden by keyword."""
     p = {**INPUTS[study], **overrides}
@@ -56,12 +107,14 @@ def peak(y) -> float:
     return float(np.max(np.abs(y)))
 
 
-def oscillation_frequency(t, rate, half_periods: int = 4) -> float:
+def oscillation_frequency(t, rate, half_periods: int = 4, after: float = 0.0) -> float:
     """Frequency [Hz] of an oscillation from the zero crossings of its rate (the extrema of
     the signal, whatever it settles to): 1 / (2 x the mean of the first ``half_periods``
     half periods). Crossings of a rate below 2 % of its peak are ripple and ignored. NaN
-    with fewer than two crossings (an overdamped response)."""
+    with fewer than two crossings (an overdamped response). ``after``: ignore earlier times
+    (e.g. while an input still acts)."""
     t, v = np.asarray(t, float), np.asarray(rate, float)
+    t, v = t[t >= after], v[t >= after]
     big = np.abs(v) >= 0.02 * np.abs(v).max()
     sign = np.sign(v[big])
     tb = t[big]
@@ -70,6 +123,16 @@ def oscillation_frequency(t, rate, half_periods: int = 4) -> float:
         return float("nan")
     crossings = 0.5 * (tb[flips] + tb[flips + 1])
     return float(1.0 / (2.0 * np.diff(crossings[: half_periods + 1]).mean()))
+
+
+def free_oscillation_frequency(t, y, rate, fraction: float = 0.2) -> float:
+    """Frequency [Hz] of the free oscillation once it has decayed: from the time after which
+    |y| stays below ``fraction`` of its peak (quadratic orifice damping stiffens a strut at
+    high velocity, so the first swings after a shock are faster than the free oscillation)."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    above = np.flatnonzero(np.abs(y) > fraction * np.abs(y).max())
+    start = t[above[-1]] if above.size else t[0]
+    return oscillation_frequency(t, rate, after=start)
 
 
 def summary(results: Dict[str, Result]) -> Dict[str, Dict[str, float]]:
@@ -104,7 +167,7 @@ def print_table(title: str, rows: Dict[str, Dict[str, float]], columns) -> None:
 
 # -- the scenario scripts' common body -------------------------------------------------------------
 
-def scenario_main(study: str, argv, *, description: str, panels, columns, title: str, out_dir) -> Dict[str, Result]:
+def scenario_main(study: str, argv, *, description: str, out_dir) -> Dict[str, Result]:
     """Parse --preset/--save/--png/--t-end/--dt, run the study, print the table, write the
     Rerun recording and the figure (atomically), and return the results."""
     import argparse
@@ -120,12 +183,56 @@ def scenario_main(study: str, argv, *, description: str, panels, columns, title:
     ap.add_argument("--dt", type=float, default=2e-3, help="output step [s] (default 0.002)")
     args = ap.parse_args(argv)
     results = run(study, args.preset, t_end=args.t_end, dt=args.dt)
-    print_table(title, summary(results), columns)
+    title = TITLES[study]
+    print_table(title, summary(results), COLUMNS[study])
     cavitating = [DISPLAY_NAMES.get(n, n) for n, r in results.items() if min(r.p1.min(), r.p2.min()) < 0.0]
     if cavitating:
         print("note: the thesis' incompressible model gives negative absolute pressure during fast strut motion in "
               f"{', '.join(cavitating)}; real oil would cavitate there (a compressible model comes later)")
     rrd = recording.record_runs(args.save, results, f"hydrolink_{study}")
-    png = plotting.save(plotting.time_histories(results, panels, title), args.png or args.save.with_suffix(".png"))
+    png = plotting.save(plotting.time_histories(results, PANELS[study], title), args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return results
+
+
+# -- frequency response (Sec. 4.5) -----------------------------------------------------------------
+
+#: The sweep grid of Figs 4.18-4.21: 0.2-12 Hz, denser around the body modes.
+SWEEP_FREQUENCIES = np.unique(np.concatenate([np.linspace(0.2, 2.0, 37), np.linspace(2.0, 12.0, 41)]))
+
+
+def transmissibility_sweeps(presets: Optional[Iterable[str]] = None, freqs=None, modes=("bounce", "roll"),
+                            gravity_roll_moment: bool = True, amplitude: float = 0.01, progress: bool = True):
+    """(preset, mode) -> Transmissibility for the 0.01 m harmonic inputs of Sec. 4.5."""
+    from .frequency_response import transmissibility
+
+    freqs = SWEEP_FREQUENCIES if freqs is None else freqs
+    out = {}
+    for name in presets or PRESETS:
+        cfg = preset(name).replace(gravity_roll_moment=gravity_roll_moment)
+        for mode in modes:
+            out[(name, mode)] = transmissibility(cfg, freqs, mode, amplitude, progress=progress, label=name)
+    return out
+
+
+# -- static characteristics (Sec. 3.7) -----------------------------------------------------------
+
+DEFLECTION = np.linspace(-0.03, 0.03, 61)  #: m, Fig 3.5's +-0.03 m
+ROLL = np.linspace(0.0, 0.1, 51)  #: rad, Fig 3.6
+VELOCITY = np.linspace(0.0, 0.5, 51)  #: m/s, Figs 3.7, 3.8
+
+
+def static_curves(names=None):
+    """Figs 3.5-3.8: rate vs deflection, roll stiffness vs roll, damping vs velocity."""
+    from .analysis import damping_force_curve, roll_stiffness_curve, suspension_rate_curve
+
+    out = {}
+    for name in names or PRESETS:
+        cfg = preset(name)
+        out[name] = {
+            "rate": suspension_rate_curve(cfg, DEFLECTION),
+            "roll": roll_stiffness_curve(cfg, ROLL)[0],
+            "bounce_damping": damping_force_curve(cfg, VELOCITY, "bounce"),
+            "roll_damping": damping_force_curve(cfg, VELOCITY, "roll"),
+        }
+    return out

@@ -1,0 +1,422 @@
+"""The reproduction of the thesis' Chapters 3 and 4: every number it states, and every
+ranking its text draws, computed with hydrolink and set beside it. Used by
+scenarios/reproduce_thesis.py (the report) and by the tests (the rankings)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable, Dict, List, Optional
+
+import numpy as np
+
+from . import studies
+from .analysis import natural_frequencies, static_properties
+from .config import DISPLAY_NAMES, PRESETS, preset
+from .frequency_response import resonances
+
+IC = ("IC-1", "IC-2", "IC-3")
+AGREE = 0.02  # |relative difference| we call agreement
+#: Sec 4.5 (Figs 4.18-4.21) is read without the gravity roll moment: that reading
+#: reproduces Table 4.2 (gravity_verdict); Table 4.2 rows show both.
+FRF_GRAVITY = False
+
+
+@dataclass
+class Row:
+    section: str
+    quantity: str
+    thesis: object  # number, or the thesis' words for a ranking
+    ours: object  # number, or what we find
+    unit: str = ""
+    cause: str = ""  # why they differ (empty: they agree)
+    holds: Optional[bool] = None  # rankings: does the thesis' statement hold here?
+    key: str = ""  # stable id of a ranking, for the tests
+
+    @property
+    def relative(self) -> Optional[float]:
+        if isinstance(self.thesis, (int, float)) and isinstance(self.ours, (int, float)) and self.thesis != 0:
+            return (self.ours - self.thesis) / abs(self.thesis)
+        return None
+
+
+# -- the data ------------------------------------------------------------------------------------
+
+def compute(progress: bool = False) -> dict:
+    """Everything the report needs: static properties, modes, the five time studies, and
+    the transmissibility sweeps with and without the gravity roll moment."""
+    d = {"static": {n: static_properties(preset(n)) for n in PRESETS},
+         "modes": {n: natural_frequencies(preset(n)) for n in PRESETS},
+         "curves": studies.static_curves(PRESETS),
+         "runs": {s: studies.run(s) for s in studies.INPUTS}}
+    d["summary"] = {s: studies.summary(r) for s, r in d["runs"].items()}
+    d["sweeps"] = {g: studies.transmissibility_sweeps(PRESETS, gravity_roll_moment=g, progress=progress)
+                   for g in (True, False)}
+    d["peaks"] = {g: {k: resonances(tr) for k, tr in sw.items()} for g, sw in d["sweeps"].items()}
+    return d
+
+
+def _rms_after(t, y, t0):
+    sel = np.asarray(t) >= t0
+    return float(np.sqrt(np.mean(np.asarray(y)[sel] ** 2)))
+
+
+def _attenuation_from(tr) -> float:
+    """Frequency [Hz] above which T_xs stays below 1 (interpolated crossing)."""
+    f, y = np.asarray(tr.freq), np.asarray(tr.sprung)
+    above = np.flatnonzero(y >= 1.0)
+    if above.size == 0:
+        return float(f[0])
+    i = above[-1]
+    if i + 1 >= f.size:
+        return float("nan")
+    return float(f[i] + (1.0 - y[i]) * (f[i + 1] - f[i]) / (y[i + 1] - y[i]))
+
+
+def _max_pipe_reynolds(d) -> float:
+    """Largest pipe Reynolds number 4 rho |Q| / (pi mu D) over the time studies (Sec. 3.7)."""
+    worst = 0.0
+    for runs in d["runs"].values():
+        for name in IC:
+            r, cfg = runs[name], preset(name)
+            a1 = max(cfg.side("rod_side_area"))
+            q = a1 * np.abs(r.zd).max()  # the pipe into chamber I carries A_1 z'
+            worst = max(worst, 4 * cfg.density * q / (math.pi * cfg.viscosity * cfg.pipe_diameter))
+    return worst
+
+
+# -- numbers -----------------------------------------------------------------------------------
+
+TABLE_3_3 = {"unconnected": (14110, 960, 0.144, 470.4, 1.0), "anti-roll-bar": (14110, 960, 0.144, 735, 1.56),
+             "IC-1": (14110, 960, 0.144, 735, 1.56), "IC-2": (14110, 960, 0.144, 735, 1.56),
+             "IC-3": (14110, 610, 0.227, 735, 2.46)}
+TABLE_4_1 = {  # damped [undamped] sprung, unsprung
+    "unconnected": ((0.95, 1.23), (3.34, 7.55)), "anti-roll-bar": ((0.95, 1.23), (3.34, 7.55)),
+    "IC-1": ((0.95, 1.23), (3.34, 7.55)), "IC-2": ((1.1, 1.23), (4.5, 7.55)), "IC-3": ((0.86, 1.0), (4.3, 7.38))}
+TABLE_4_2 = {
+    "unconnected": ((0.67, 0.76), (4.2, 7.31)), "anti-roll-bar": ((0.86, 0.97), (4.3, 7.43)),
+    "IC-1": ((0.81, 0.97), (3.34, 7.43)), "IC-2": ((0.88, 0.97), (5.1, 7.43)), "IC-3": ((0.84, 0.97), (4.1, 7.43))}
+TABLE_4_3 = {"computed": (1.21, 7.4, 0.74, 7.16), "measured": (1.49, 7.99, None, 9.99)}
+
+LOST_4_1 = "input shape: the rise of Fig 4.1 is lost (ours: rate 4 1/s)"
+LOST_4_1_AXLE = ("input shape: the rise of Fig 4.1 is lost; with ours (rate 4 1/s) the unconnected's larger steady axle "
+                 "roll dominates; with a faster rise (rate 15 1/s or more) the overshoots of the anti-roll bar and IC-2 "
+                 "exceed it and the statement holds")
+LOST_4_2 = "input shape: the measured lane change of Fig 4.2 is lost (ours: one sine cycle, 0.3 g, 0.3 Hz)"
+LOST_4_4 = "input shape: the bump size of Fig 4.4 is lost (ours: 0.05 m over 0.2 s); quadratic damping makes peaks depend on it"
+LOST_4_5 = "input shape: the step of Fig 4.5 is lost (ours: 0.05 m, rate 30 1/s)"
+
+
+def numbers(d) -> List[Row]:
+    rows: List[Row] = []
+    names = {"load": ("load-carrying capacity", "kg"), "rate": ("suspension rate", "kN/m"),
+             "defl": ("effective static deflection", "m"), "roll": ("roll stiffness", "kN m/rad"),
+             "amp": ("roll stiffness amplification factor", "-")}
+    for n in PRESETS:
+        sp = d["static"][n]
+        ours = (sp.load_capacity_mass, sp.suspension_rate / 1e3, sp.static_deflection, sp.roll_stiffness / 1e3,
+                sp.roll_stiffness_amplification)
+        for (k, (q, u)), th, o in zip(names.items(), TABLE_3_3[n], ours):
+            cause = ""
+            if abs(o - th) / th > AGREE:
+                cause = "unexplained"
+            elif n in ("IC-2", "IC-3") and k in ("load", "rate", "defl", "roll") and abs(o - th) / th > 1e-3:
+                cause = "rounding: Table 3.2's IC-2/IC-3 struts carry 14115 kg, not 14110 (NOTES.md item 8)"
+            rows.append(Row("Table 3.3", f"{q}, {DISPLAY_NAMES[n]}", th, o, u, cause))
+    un, ic = d["static"]["unconnected"].roll_stiffness, d["static"]["IC-1"].roll_stiffness
+    rows.append(Row("Sec 3.7", "roll stiffness of the unconnected suspension below the others", 0.36, 1 - un / ic, "-"))
+    v = np.array([0.3])
+    from .analysis import damping_force_curve
+    for n, th in (("IC-1", 2.0), ("IC-2", 2.0)):
+        cfg = preset(n)
+        ratio = damping_force_curve(cfg, v, "roll")[0] / damping_force_curve(cfg, v, "bounce")[0]
+        rows.append(Row("Sec 3.7", f"roll / bounce damping force of one strut, {n} (\"nearly twice\")", th, float(ratio),
+                        "-", "the thesis rounds: (beta+1)^3/(beta-1)^3 = 1.95 for beta = 9, eqs 3.47, 3.48"
+                        if abs(ratio - th) / th > AGREE else ""))
+    re = _max_pipe_reynolds(d)
+    rows.append(Row("Sec 3.7", "largest pipe Reynolds number in the studies (\"much smaller than\" 2200)", 2200, re,
+                    "-", "a bound, not a value: laminar pipe flow holds" if re < 2200 else "turbulent pipe flow: the laminar pipe model does not hold"))
+
+    s = d["summary"]
+    st = s["steady_turn"]
+    rows.append(Row("Sec 4.3.1", "steady sprung roll, unconnected", 0.065, st["unconnected"]["final_roll"], "rad"))
+    for n in IC + ("anti-roll-bar",):
+        rows.append(Row("Sec 4.3.1", f"steady sprung roll, {DISPLAY_NAMES[n]}", 0.038, st[n]["final_roll"], "rad",
+                        "" if n != "anti-roll-bar" else "the text says only \"similar\"; the bar's roll stiffness "
+                        "falls least with roll (Fig 3.6), so it rolls least"))
+    rows.append(Row("Sec 4.3.1", "roll oscillation frequency, unconnected", 0.63, st["unconnected"]["roll_frequency"], "Hz",
+                    LOST_4_1 + "; read off the figure by the thesis"))
+    for n in IC + ("anti-roll-bar",):
+        rows.append(Row("Sec 4.3.1", f"roll oscillation frequency, {DISPLAY_NAMES[n]} (\"near 0.8 Hz\")", 0.8,
+                        st[n]["roll_frequency"], "Hz", "an approximate value in the text"))
+    lc = s["lane_change"]
+    rows.append(Row("Sec 4.3.2", "peak sprung roll in the lane change, unconnected", 0.09, lc["unconnected"]["peak_roll"],
+                    "rad", LOST_4_2))
+    for n in IC:
+        rows.append(Row("Sec 4.3.2", f"peak sprung roll in the lane change, {DISPLAY_NAMES[n]} (\"approximately\")", 0.062,
+                        lc[n]["peak_roll"], "rad", LOST_4_2))
+    ib = d["runs"]["in_phase_bump"]
+    for n in ("unconnected", "anti-roll-bar", "IC-1", "IC-2"):
+        f = studies.free_oscillation_frequency(ib[n].t, ib[n].x_s, ib[n].qd[:, 0])
+        rows.append(Row("Sec 4.4", f"free bounce oscillation after the in-phase bump (below 20 % of its peak), "
+                        f"{DISPLAY_NAMES[n]} (\"near 1.2 Hz\")", 1.2, f, "Hz", "an approximate value in the text"))
+    f = studies.free_oscillation_frequency(ib["IC-3"].t, ib["IC-3"].x_s, ib["IC-3"].qd[:, 0])
+    rows.append(Row("Sec 4.4", "free bounce oscillation after the in-phase bump (below 20 % of its peak), IC-3 "
+                    "(\"near 1 Hz\")", 1.0, f, "Hz", "an approximate value in the text"))
+    acc = s["in_phase_bump"]
+    for n in ("IC-2", "IC-3"):
+        ratio = acc[n]["peak_vertical_acceleration"] / acc["unconnected"]["peak_vertical_acceleration"]
+        rows.append(Row("Sec 4.4", f"peak vertical acceleration, in-phase bump, {n} / unconnected (\"nearly 50 %\")", 0.5,
+                        ratio, "-", LOST_4_4))
+
+    for n in PRESETS:
+        pk = d["peaks"][True][(n, "bounce")]
+        nf = d["modes"][n]
+        (ds, us), (du, uu) = TABLE_4_1[n]
+        rows += [
+            Row("Table 4.1", f"damped bounce resonance, sprung, {DISPLAY_NAMES[n]}", ds, pk.sprung.frequency, "Hz",
+                "peak of the 0.01 m transmissibility; quadratic damping makes it amplitude dependent"),
+            Row("Table 4.1", f"undamped bounce frequency, sprung, {DISPLAY_NAMES[n]}", us, nf.bounce_sprung, "Hz"),
+            Row("Table 4.1", f"damped bounce resonance, unsprung, {DISPLAY_NAMES[n]}", du, pk.unsprung.frequency, "Hz",
+                "peak of the 0.01 m transmissibility; quadratic damping makes it amplitude dependent"),
+            Row("Table 4.1", f"undamped bounce frequency, unsprung, {DISPLAY_NAMES[n]}", uu, nf.bounce_unsprung, "Hz")]
+    for n in PRESETS:
+        nf = d["modes"][n]
+        (ds, us), (du, uu) = TABLE_4_2[n]
+        for g, tag in ((False, "gravity roll moment off"), (True, "gravity roll moment on")):
+            pk = d["peaks"][g][(n, "roll")]
+            rows.append(Row("Table 4.2", f"damped roll resonance, sprung, {DISPLAY_NAMES[n]}, {tag}", ds,
+                            pk.sprung.frequency, "Hz", "quadratic damping makes it amplitude dependent" if not g
+                            else "the thesis' sweep left the gravity term out (see the summary)"))
+            rows.append(Row("Table 4.2", f"damped roll resonance, unsprung, {DISPLAY_NAMES[n]}, {tag}", du,
+                            pk.unsprung.frequency, "Hz", "quadratic damping makes it amplitude dependent"))
+        cause = "" if n == "unconnected" else ("NOTES.md item 6: the 2-DOF roll problem with 735 kN m/rad gives 0.94 Hz; "
+                                               "0.97 is unexplained")
+        rows.append(Row("Table 4.2", f"undamped roll frequency, sprung, {DISPLAY_NAMES[n]}", us, nf.roll_sprung, "Hz", cause))
+        rows.append(Row("Table 4.2", f"undamped roll frequency, unsprung, {DISPLAY_NAMES[n]}", uu, nf.roll_unsprung, "Hz"))
+    damped = d["modes"]["unconnected"].damped(0.2)
+    for q, th, o in zip(("bounce, sprung", "bounce, unsprung", "roll, sprung", "roll, unsprung"), TABLE_4_3["computed"],
+                        (damped.bounce_sprung, damped.bounce_unsprung, damped.roll_sprung, damped.roll_unsprung)):
+        rows.append(Row("Table 4.3", f"computed (zeta = 0.2) natural frequency, unconnected, {q}", th, o, "Hz"))
+    for q, th, o in zip(("bounce, sprung", "bounce, unsprung", "roll, unsprung"), (1.49, 7.99, 9.99),
+                        (damped.bounce_sprung, damped.bounce_unsprung, damped.roll_unsprung)):
+        rows.append(Row("Table 4.3", f"measured natural frequency, {q} (the bus, not the model)", th, o, "Hz",
+                        "measurement: the thesis blames torque-rod bushings (bounce) and anti-roll stiffeners and "
+                        "Panhard rods (axle roll)"))
+    sw = d["sweeps"][FRF_GRAVITY]
+    for n, th in (("IC-3", 1.5), ("IC-2", 2.0), ("unconnected", 4.0), ("IC-1", 4.0)):
+        rows.append(Row("Sec 4.5", f"bounce vibration attenuation (T_xs < 1) from, {DISPLAY_NAMES[n]}", th,
+                        _attenuation_from(sw[(n, "bounce")]), "Hz", "read off Fig 4.18 by the thesis"))
+    for row in rows:
+        if not row.cause and row.relative is not None and abs(row.relative) > AGREE:
+            row.cause = "unexplained"
+    return rows
+
+
+# -- rankings ------------------------------------------------------------------------------------
+
+@dataclass
+class Ranking:
+    key: str
+    section: str
+    statement: str
+    test: Callable[[dict], bool]
+    finding: Callable[[dict], str]
+    cause: str = ""
+
+
+def _s(d, study, metric):
+    return {n: v[metric] for n, v in d["summary"][study].items()}
+
+
+def _lowest(values, among=None):
+    among = among or list(values)
+    return min(among, key=lambda n: values[n])
+
+
+def _highest(values, among=None):
+    among = among or list(values)
+    return max(among, key=lambda n: values[n])
+
+
+def _fmt(values, unit):
+    return ", ".join(f"{n} {v:.4g}" for n, v in sorted(values.items(), key=lambda kv: kv[1])) + f" {unit}"
+
+
+def _sw(d, n, mode):
+    return d["sweeps"][FRF_GRAVITY][(n, mode)]
+
+
+def _band(tr, lo, hi, which="sprung"):
+    f = np.asarray(tr.freq)
+    sel = (f >= lo) & (f <= hi)
+    return np.asarray(getattr(tr, which))[sel]
+
+
+RANKINGS: List[Ranking] = [
+    Ranking("steady_turn_ic1_lowest_peak_roll", "Sec 4.3.1", "IC-1 gives the lowest peak sprung roll under the steady turn",
+            lambda d: _lowest(_s(d, "steady_turn", "peak_roll")) == "IC-1",
+            lambda d: _fmt(_s(d, "steady_turn", "peak_roll"), "rad")),
+    Ranking("steady_turn_ic3_second", "Sec 4.3.1", "IC-3 gives the second lowest peak sprung roll",
+            lambda d: sorted(_s(d, "steady_turn", "peak_roll"), key=_s(d, "steady_turn", "peak_roll").get)[1] == "IC-3",
+            lambda d: _fmt(_s(d, "steady_turn", "peak_roll"), "rad")),
+    Ranking("steady_turn_arb_third", "Sec 4.3.1", "the anti-roll bar gives the third lowest peak sprung roll",
+            lambda d: sorted(_s(d, "steady_turn", "peak_roll"), key=_s(d, "steady_turn", "peak_roll").get)[2] == "anti-roll-bar",
+            lambda d: _fmt(_s(d, "steady_turn", "peak_roll"), "rad")),
+    Ranking("steady_turn_ic2_largest_of_ic", "Sec 4.3.1", "IC-2 gives the largest peak sprung roll of the interconnected",
+            lambda d: _highest(_s(d, "steady_turn", "peak_roll"), IC) == "IC-2",
+            lambda d: _fmt({n: _s(d, "steady_turn", "peak_roll")[n] for n in IC}, "rad")),
+    Ranking("steady_turn_unconnected_largest_roll_rate", "Sec 4.3.1", "the unconnected suspension gives the largest peak roll velocity",
+            lambda d: _highest(_s(d, "steady_turn", "peak_roll_rate")) == "unconnected",
+            lambda d: _fmt(_s(d, "steady_turn", "peak_roll_rate"), "rad/s")),
+    Ranking("steady_turn_ic1_smallest_roll_rate", "Sec 4.3.1", "IC-1 gives the smallest peak roll velocity",
+            lambda d: _lowest(_s(d, "steady_turn", "peak_roll_rate")) == "IC-1",
+            lambda d: _fmt(_s(d, "steady_turn", "peak_roll_rate"), "rad/s")),
+    Ranking("steady_turn_unconnected_largest_steady_axle_roll", "Sec 4.3.1", "the unconnected suspension gives the largest steady axle roll",
+            lambda d: _highest(_s(d, "steady_turn", "final_axle_roll")) == "unconnected",
+            lambda d: _fmt(_s(d, "steady_turn", "final_axle_roll"), "rad")),
+    Ranking("steady_turn_axle_peak_ic2_largest", "Sec 4.3.1", "IC-2 gives the largest peak axle roll",
+            lambda d: _highest(_s(d, "steady_turn", "peak_axle_roll")) == "IC-2",
+            lambda d: _fmt(_s(d, "steady_turn", "peak_axle_roll"), "rad"), LOST_4_1_AXLE),
+    Ranking("steady_turn_axle_peak_ic1_lowest", "Sec 4.3.1", "IC-1 gives the lowest peak axle roll",
+            lambda d: _lowest(_s(d, "steady_turn", "peak_axle_roll")) == "IC-1",
+            lambda d: _fmt(_s(d, "steady_turn", "peak_axle_roll"), "rad")),
+    Ranking("steady_turn_axle_peak_unconnected_below_arb_ic2", "Sec 4.3.1",
+            "the unconnected suspension's peak axle roll is below the anti-roll bar's and IC-2's",
+            lambda d: (lambda v: v["unconnected"] < min(v["anti-roll-bar"], v["IC-2"]))(_s(d, "steady_turn", "peak_axle_roll")),
+            lambda d: _fmt(_s(d, "steady_turn", "peak_axle_roll"), "rad"), LOST_4_1_AXLE),
+    Ranking("lane_change_interconnected_limit_roll", "Sec 4.3.2", "every interconnected suspension rolls less than the unconnected in the lane change",
+            lambda d: all(_s(d, "lane_change", "peak_roll")[n] < _s(d, "lane_change", "peak_roll")["unconnected"] for n in IC),
+            lambda d: _fmt(_s(d, "lane_change", "peak_roll"), "rad")),
+    Ranking("lane_change_unconnected_largest_axle_roll", "Sec 4.3.2", "the unconnected suspension's axle rolls slightly more than the others'",
+            lambda d: _highest(_s(d, "lane_change", "peak_axle_roll")) == "unconnected",
+            lambda d: _fmt(_s(d, "lane_change", "peak_axle_roll"), "rad")),
+    Ranking("lane_change_unconnected_lags", "Sec 4.3.2", "the unconnected suspension's roll lags the excitation most",
+            lambda d: (lambda lag: lag["unconnected"] > max(lag[n] for n in IC))(_lags(d)),
+            lambda d: _fmt(_lags(d), "s (peak roll after peak a_y)")),
+    Ranking("in_phase_ic1_like_unconnected", "Sec 4.4", "IC-1's peak bounce is like the unconnected's and larger than IC-2's and IC-3's",
+            lambda d: (lambda v: abs(v["IC-1"] / v["unconnected"] - 1) < 0.05 and v["IC-1"] > max(v["IC-2"], v["IC-3"]))(
+                _s(d, "in_phase_bump", "peak_bounce")),
+            lambda d: _fmt(_s(d, "in_phase_bump", "peak_bounce"), "m")),
+    Ranking("in_phase_ic3_decays_faster_than_ic2", "Sec 4.4", "IC-3's bounce decays faster than IC-2's",
+            lambda d: _decay(d, "in_phase_bump", "IC-3", 0) < _decay(d, "in_phase_bump", "IC-2", 0),
+            lambda d: f"RMS x_s after 1.5 s: IC-3 {_decay(d, 'in_phase_bump', 'IC-3', 0):.3g} m, IC-2 {_decay(d, 'in_phase_bump', 'IC-2', 0):.3g} m"),
+    Ranking("out_of_phase_ic2_lowest_roll", "Sec 4.4", "IC-2 gives the lowest peak roll under the out-of-phase bump",
+            lambda d: _lowest(_s(d, "out_of_phase_bump", "peak_roll")) == "IC-2",
+            lambda d: _fmt(_s(d, "out_of_phase_bump", "peak_roll"), "rad")),
+    Ranking("out_of_phase_ic2_lowest_roll_acc", "Sec 4.4", "IC-2 gives the lowest peak roll acceleration under the out-of-phase bump",
+            lambda d: _lowest(_s(d, "out_of_phase_bump", "peak_roll_acceleration")) == "IC-2",
+            lambda d: _fmt(_s(d, "out_of_phase_bump", "peak_roll_acceleration"), "rad/s^2")),
+    Ranking("out_of_phase_ic1_largest_roll_acc", "Sec 4.4", "IC-1 gives a considerably larger peak roll acceleration",
+            lambda d: _highest(_s(d, "out_of_phase_bump", "peak_roll_acceleration")) == "IC-1",
+            lambda d: _fmt(_s(d, "out_of_phase_bump", "peak_roll_acceleration"), "rad/s^2")),
+    Ranking("out_of_phase_arb_no_influence", "Sec 4.4", "the anti-roll bar has no significant influence (within 10 %) on the peak roll",
+            lambda d: (lambda v: abs(v["anti-roll-bar"] / v["unconnected"] - 1) < 0.1)(_s(d, "out_of_phase_bump", "peak_roll")),
+            lambda d: _fmt({n: _s(d, "out_of_phase_bump", "peak_roll")[n] for n in ("unconnected", "anti-roll-bar")}, "rad")),
+    Ranking("out_of_phase_ic3_slightly_above_arb", "Sec 4.4", "IC-3's peak roll is slightly larger than the anti-roll bar's",
+            lambda d: (lambda v: 1.0 < v["IC-3"] / v["anti-roll-bar"] < 1.15)(_s(d, "out_of_phase_bump", "peak_roll")),
+            lambda d: _fmt({n: _s(d, "out_of_phase_bump", "peak_roll")[n] for n in ("IC-3", "anti-roll-bar")}, "rad")),
+    Ranking("step_unconnected_ic1_larger_vertical_acc", "Sec 4.4", "unconnected and IC-1 peak vertical accelerations exceed IC-2's and IC-3's under the right-wheel step",
+            lambda d: (lambda v: min(v["unconnected"], v["IC-1"]) > max(v["IC-2"], v["IC-3"]))(_s(d, "right_wheel_step", "peak_vertical_acceleration")),
+            lambda d: _fmt(_s(d, "right_wheel_step", "peak_vertical_acceleration"), "m/s^2")),
+    Ranking("step_ic2_decays_slowest", "Sec 4.4", "IC-2's vertical acceleration decays slower than the unconnected's, IC-1's and IC-3's",
+            lambda d: all(_decay(d, "right_wheel_step", "IC-2", 1) > _decay(d, "right_wheel_step", n, 1) for n in ("unconnected", "IC-1", "IC-3")),
+            lambda d: "RMS vertical acceleration after 1.5 s: " + ", ".join(
+                f"{n} {_decay(d, 'right_wheel_step', n, 1):.3g}" for n in ("unconnected", "IC-1", "IC-2", "IC-3")) + " m/s^2"),
+    Ranking("step_arb_raises_roll_acc", "Sec 4.4", "the anti-roll bar raises the roll response to a one-wheel input",
+            lambda d: (lambda v: v["anti-roll-bar"] > v["unconnected"])(_s(d, "right_wheel_step", "peak_roll_acceleration")),
+            lambda d: _fmt({n: _s(d, "right_wheel_step", "peak_roll_acceleration")[n] for n in ("unconnected", "anti-roll-bar")}, "rad/s^2")),
+    Ranking("tr_unconnected_ic1_lowest_bounce_peak", "Sec 4.5", "unconnected and IC-1 give the lowest sprung bounce transmissibility at resonance",
+            lambda d: (lambda v: max(v["unconnected"], v["IC-1"]) < min(v["IC-2"], v["IC-3"]))(_peaks(d, "bounce", "sprung")),
+            lambda d: _fmt(_peaks(d, "bounce", "sprung"), "")),
+    Ranking("tr_ic3_between_ic1_ic2", "Sec 4.5", "IC-3's sprung bounce peak lies between IC-1's and IC-2's",
+            lambda d: (lambda v: v["IC-1"] < v["IC-3"] < v["IC-2"])(_peaks(d, "bounce", "sprung")),
+            lambda d: _fmt({n: _peaks(d, "bounce", "sprung")[n] for n in IC}, "")),
+    Ranking("tr_unconnected_ic1_excessive_wheel_hop", "Sec 4.5", "unconnected and IC-1 give the largest unsprung transmissibility at wheel hop",
+            lambda d: (lambda v: min(v["unconnected"], v["IC-1"]) > max(v["IC-2"], v["IC-3"]))(_peaks(d, "bounce", "unsprung")),
+            lambda d: _fmt(_peaks(d, "bounce", "unsprung"), "")),
+    Ranking("tr_ic1_smallest_roll_peak", "Sec 4.5", "IC-1 gives the smallest sprung roll transmissibility at resonance",
+            lambda d: _lowest(_peaks(d, "roll", "sprung")) == "IC-1",
+            lambda d: _fmt(_peaks(d, "roll", "sprung"), "")),
+    Ranking("tr_ic2_largest_roll_peak", "Sec 4.5", "IC-2 gives the largest sprung roll transmissibility at resonance",
+            lambda d: _highest(_peaks(d, "roll", "sprung")) == "IC-2",
+            lambda d: _fmt(_peaks(d, "roll", "sprung"), "")),
+    Ranking("tr_arb_worse_than_unconnected_0_8_4", "Sec 4.5", "the anti-roll bar's roll response exceeds the unconnected's over 0.8-4 Hz",
+            lambda d: bool(np.all(_band(_sw(d, "anti-roll-bar", "roll"), 0.8, 4.0) > _band(_sw(d, "unconnected", "roll"), 0.8, 4.0))),
+            lambda d: _arb_ratio_finding(d),
+            "the band's upper edge is the thesis' reading of Fig 4.20: see where the ratio falls below 1"),
+    Ranking("tr_ic3_below_arb_at_resonance", "Sec 4.5", "IC-3's sprung roll response is smaller than the anti-roll bar's around the resonance",
+            lambda d: _peaks(d, "roll", "sprung")["IC-3"] < _peaks(d, "roll", "sprung")["anti-roll-bar"],
+            lambda d: _fmt({n: _peaks(d, "roll", "sprung")[n] for n in ("IC-3", "anti-roll-bar")}, "")),
+    Ranking("tr_ic3_above_arb_beyond_1_3", "Sec 4.5", "IC-3's sprung roll response is slightly larger than the anti-roll bar's beyond 1.3 Hz",
+            lambda d: float(np.median(_band(_sw(d, "IC-3", "roll"), 1.3, 12.0) / _band(_sw(d, "anti-roll-bar", "roll"), 1.3, 12.0))) > 1.0,
+            lambda d: f"median T_theta_s ratio IC-3 / anti-roll bar above 1.3 Hz: "
+                      f"{np.median(_band(_sw(d, 'IC-3', 'roll'), 1.3, 12.0) / _band(_sw(d, 'anti-roll-bar', 'roll'), 1.3, 12.0)):.3g}"),
+    Ranking("static_arb_largest_roll_stiffness", "Sec 3.7", "the anti-roll bar gives the largest roll stiffness over the whole roll range",
+            lambda d: all(np.all(d["curves"]["anti-roll-bar"]["roll"][1:] >= d["curves"][n]["roll"][1:]) for n in PRESETS),
+            lambda d: "roll stiffness at 0.1 rad: " + _fmt({n: c["roll"][-1] / 1e3 for n, c in d["curves"].items()}, "kN m/rad")),
+    Ranking("static_ic3_stiffer_in_roll_than_ic1_ic2", "Sec 3.7", "IC-3 is stiffer in roll than IC-1 and IC-2 when rolled (from 0.02 rad)",
+            lambda d: bool(np.all((d["curves"]["IC-3"]["roll"] > np.maximum(d["curves"]["IC-1"]["roll"],
+                                                                            d["curves"]["IC-2"]["roll"]))[studies.ROLL >= 0.02])),
+            lambda d: "roll stiffness at 0.1 rad: " + _fmt({n: d["curves"][n]["roll"][-1] / 1e3 for n in IC}, "kN m/rad")),
+    Ranking("static_rates_alike", "Sec 3.7", "unconnected, IC-1 and IC-2 have almost identical rates over +-0.03 m (within 3 %)",
+            lambda d: max(np.abs(d["curves"][n]["rate"] / d["curves"]["unconnected"]["rate"] - 1).max() for n in ("IC-1", "IC-2")) < 0.03,
+            lambda d: "largest difference from the unconnected rate: " + ", ".join(
+                f"{n} {100 * np.abs(d['curves'][n]['rate'] / d['curves']['unconnected']['rate'] - 1).max():.2g} %" for n in ("IC-1", "IC-2"))),
+    Ranking("static_roll_stiffness_falls", "Sec 3.7", "every suspension's roll stiffness falls as it rolls; the interconnected ones fastest",
+            lambda d: all(np.all(np.diff(c["roll"]) < 0) for c in d["curves"].values()) and
+            min(1 - d["curves"][n]["roll"][-1] / d["curves"][n]["roll"][0] for n in IC) >
+            max(1 - d["curves"][n]["roll"][-1] / d["curves"][n]["roll"][0] for n in ("unconnected", "anti-roll-bar")),
+            lambda d: "drop from 0 to 0.1 rad: " + _fmt({n: 100 * (1 - c["roll"][-1] / c["roll"][0]) for n, c in d["curves"].items()}, "%")),
+    Ranking("damping_ic3_roll_over_three_times", "Sec 3.7", "IC-3's roll-mode damping force is more than three times its bounce-mode force",
+            lambda d: d["curves"]["IC-3"]["roll_damping"][-1] > 3 * d["curves"]["IC-3"]["bounce_damping"][-1],
+            lambda d: f"ratio at 0.5 m/s: {d['curves']['IC-3']['roll_damping'][-1] / d['curves']['IC-3']['bounce_damping'][-1]:.3g}"),
+]
+
+
+def _arb_ratio_finding(d):
+    tr_b, tr_u = _sw(d, "anti-roll-bar", "roll"), _sw(d, "unconnected", "roll")
+    f = np.asarray(tr_b.freq)
+    sel = (f >= 0.8) & (f <= 4.0)
+    ratio = _band(tr_b, 0.8, 4.0) / _band(tr_u, 0.8, 4.0)
+    below = f[sel][ratio < 1.0]
+    text = f"T_theta_s ratio anti-roll bar / unconnected over 0.8-4 Hz: {ratio.min():.3g} to {ratio.max():.3g}"
+    if below.size:
+        text += f"; below 1 at {below.min():.3g}-{below.max():.3g} Hz"
+    return text
+
+
+def _lags(d):
+    out = {}
+    for n, r in d["runs"]["lane_change"].items():
+        out[n] = float(r.t[np.argmax(r.theta_s)] - r.t[np.argmax(r.lateral)])
+    return out
+
+
+def _decay(d, study, name, col):
+    r = d["runs"][study][name]
+    y = r.x_s if col == 0 else r.qdd[:, 0]
+    return _rms_after(r.t, y, 1.5)
+
+
+def _peaks(d, mode, which):
+    return {n: getattr(d["peaks"][FRF_GRAVITY][(n, mode)], which).value for n in PRESETS}
+
+
+def rankings(d) -> List[Row]:
+    rows = []
+    for rk in RANKINGS:
+        ok = bool(rk.test(d))
+        rows.append(Row(rk.section, rk.statement, "stated", rk.finding(d), holds=ok, key=rk.key,
+                        cause="" if ok else (rk.cause or "unexplained")))
+    return rows
+
+
+def gravity_verdict(d) -> Dict[bool, float]:
+    """Mean |relative difference| of the damped sprung roll resonances from Table 4.2, with
+    (True) and without (False) the gravity roll moment."""
+    out = {}
+    for g in (True, False):
+        errs = [abs(d["peaks"][g][(n, "roll")].sprung.frequency / TABLE_4_2[n][0][0] - 1) for n in PRESETS]
+        out[g] = float(np.mean(errs))
+    return out

@@ -1,0 +1,54 @@
+#!/usr/bin/env python3
+"""Static properties of the five suspensions (thesis Table 3.3, Figs 3.5-3.8): load
+capacity, suspension rate, effective static deflection, roll stiffness and its
+amplification at design height; rate vs deflection, roll stiffness vs roll angle (heave
+from static equilibrium), single-strut damping force vs velocity in bounce and roll.
+Writes out/static_properties.rrd and .png."""
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import hydrolink as hl
+from hydrolink import plotting, recording, studies
+
+OUT = Path(__file__).resolve().parent.parent / "out"
+TABLE_3_3 = {  # load [kg], rate [kN/m], deflection [m], roll stiffness [kN m/rad], amplification
+    "unconnected": (14110, 960, 0.144, 470.4, 1.0), "anti-roll-bar": (14110, 960, 0.144, 735, 1.56),
+    "IC-1": (14110, 960, 0.144, 735, 1.56), "IC-2": (14110, 960, 0.144, 735, 1.56),
+    "IC-3": (14110, 610, 0.227, 735, 2.46)}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--preset", action="append", choices=hl.PRESETS)
+    ap.add_argument("--save", type=Path, default=OUT / "static_properties.rrd")
+    ap.add_argument("--png", type=Path, default=None)
+    args = ap.parse_args(argv)
+    names = args.preset or list(hl.PRESETS)
+    print("Static properties at design height (Table 3.3), thesis in brackets")
+    print(f"{'suspension':<32} {'load [kg]':>17} {'rate [kN/m]':>15} {'x0* [m]':>15} {'roll [kNm/rad]':>17} {'A_m':>12}")
+    for name in names:
+        sp = hl.static_properties(hl.preset(name))
+        t = TABLE_3_3[name]
+        print(f"{hl.DISPLAY_NAMES[name]:<32} {sp.load_capacity_mass:>9.0f} [{t[0]:5}] {sp.suspension_rate / 1e3:>8.1f} [{t[1]:4}]"
+              f" {sp.static_deflection:>7.4f} [{t[2]:5}] {sp.roll_stiffness / 1e3:>8.1f} [{t[3]:5}]"
+              f" {sp.roll_stiffness_amplification:>5.3f} [{t[4]:4}]")
+    data = studies.static_curves(names)
+    ent = {}
+    for name, d in data.items():
+        col = recording.colour(name)
+        ent[f"rate_vs_deflection_um/{name}"] = (studies.DEFLECTION, d["rate"], f"{name} rate [N/m]", col)
+        ent[f"roll_stiffness_vs_roll_urad/{name}"] = (studies.ROLL, d["roll"], f"{name} roll stiffness [N m/rad]", col)
+        ent[f"bounce_damping_vs_velocity_um_s/{name}"] = (studies.VELOCITY, d["bounce_damping"], f"{name} bounce [N]", col)
+        ent[f"roll_damping_vs_velocity_um_s/{name}"] = (studies.VELOCITY, d["roll_damping"], f"{name} roll [N]", col)
+    rrd = recording.record_curves(args.save, ent, "hydrolink_static_properties", "x_micro", 1e6)
+    png = plotting.save(plotting.static_properties_figure(data), args.png or args.save.with_suffix(".png"))
+    print(f"wrote {rrd} and {png}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,94 @@
+"""Transmissibility by time integration: the linear limit, resonance extraction, threads,
+errors."""
+
+import numpy as np
+import pytest
+
+import hydrolink as hl
+from hydrolink import studies
+from hydrolink.frequency_response import Transmissibility
+
+
+def _linear_ic3():
+    # Small pipes, wide orifices: laminar pipe damping dominates, linear and well damped.
+    return hl.preset("IC-3").replace(pipe_diameter=0.018, orifice_area=3e-3)
+
+
+@pytest.mark.parametrize("mode", ["bounce", "roll"])
+def test_linear_limit_equals_the_analytic_response(mode):
+    cfg = _linear_ic3()
+    f = np.array([0.4, 0.9, 1.2, 2.0, 4.0, 7.0, 10.0])
+    tr = hl.transmissibility(cfg, f, mode, amplitude=1e-6, tolerance=1e-5, rtol=1e-10, atol=1e-18, progress=False)
+    lin = hl.linear_transmissibility(cfg, f, mode)
+    np.testing.assert_allclose(tr.sprung, lin.sprung, rtol=0.01)
+    np.testing.assert_allclose(tr.unsprung, lin.unsprung, rtol=0.01)
+    assert tr.converged.all() and (tr.cycles >= 8).all()
+    assert tr.freq.tolist() == f.tolist()
+
+
+def test_roll_transmissibility_is_normalised_by_the_static_roll_angle():
+    # Quasi-static without the gravity moment, the whole vehicle follows the road's roll
+    # 0.01 / 1.03 rad (NOTES.md item 5): T = 1.
+    cfg = _linear_ic3().replace(gravity_roll_moment=False)
+    tr = hl.transmissibility(cfg, [0.02], "roll", amplitude=0.01, progress=False)
+    assert tr.sprung[0] == pytest.approx(1.0, rel=0.01)
+    assert tr.unsprung[0] == pytest.approx(1.0, rel=0.01)
+    assert tr.amplitude[0, 3] == pytest.approx(0.01 / 1.03, rel=0.01)
+    # With it, the body leans further, by the static solution K q = B_x x of the linear model.
+    cfg = _linear_ic3()
+    tr = hl.transmissibility(cfg, [0.02], "roll", amplitude=0.01, progress=False)
+    lin = cfg.model.linearize(True)
+    q = np.linalg.solve(np.asarray(lin.stiffness), np.asarray(lin.road_displacement) @ [0.01, -0.01])
+    assert tr.amplitude[0, 1] == pytest.approx(abs(q[1]), rel=0.01)
+    assert tr.sprung[0] > 1.05
+
+
+def test_resonances_on_a_known_two_dof_system():
+    # Base-excited 2-DOF (body on spring and damper, axle on tyre): peaks known by a dense grid.
+    m1, m2, k1, k2, c1 = 14110.0, 3616.0, 960e3, 7.15e6, 30e3
+
+    def frf(f):
+        w = 2 * np.pi * np.asarray(f)
+        out = []
+        for wi in w:
+            a = np.array([[k1 - wi**2 * m1 + 1j * wi * c1, -k1 - 1j * wi * c1],
+                          [-k1 - 1j * wi * c1, k1 + k2 - wi**2 * m2 + 1j * wi * c1]])
+            out.append(np.abs(np.linalg.solve(a, [0.0, k2])))
+        return np.array(out)
+
+    coarse = studies.SWEEP_FREQUENCIES  # the grid the scenarios sweep: 0.05 Hz below 2 Hz, 0.25 Hz above
+    dense = np.linspace(0.3, 12.0, 200001)
+    yc, yd = frf(coarse), frf(dense)
+    n = coarse.size
+    tr = Transmissibility(freq=coarse, sprung=yc[:, 0], unsprung=yc[:, 1], cycles=np.zeros(n, int),
+                          converged=np.ones(n, bool), amplitude=np.zeros((n, 4)), mode="bounce", input_amplitude=1.0)
+    pk = hl.resonances(tr)
+    low, high = dense < 2.0, dense > 2.0
+    true_s = dense[low][np.argmax(yd[low, 0])]
+    true_u = dense[high][np.argmax(yd[high, 1])]
+    assert abs(pk.sprung.frequency - true_s) < 0.1 * 0.05  # refined well inside the grid
+    assert abs(pk.unsprung.frequency - true_u) < 0.1 * 0.25
+    assert pk.sprung.value == pytest.approx(yd[low, 0].max(), rel=0.002)
+    assert pk.unsprung.value == pytest.approx(yd[high, 1].max(), rel=0.002)
+    # ... and much better than the best grid sample
+    grid_s = coarse[coarse < 2.0][np.argmax(yc[coarse < 2.0, 0])]
+    assert abs(pk.sprung.frequency - true_s) < 0.2 * abs(grid_s - true_s)
+
+
+def test_threads_do_not_change_the_numbers():
+    cfg = hl.preset("IC-1")
+    f = [0.5, 1.0, 3.0, 6.0]
+    a = hl.transmissibility(cfg, f, "roll", threads=1, progress=False)
+    b = hl.transmissibility(cfg, f, "roll", threads=2, progress=False)
+    np.testing.assert_array_equal(a.sprung, b.sprung)
+    np.testing.assert_array_equal(a.cycles, b.cycles)
+
+
+def test_sweep_errors():
+    cfg = hl.preset("IC-3")
+    with pytest.raises(ValueError, match=r"freqs\[1\]"):
+        hl.transmissibility(cfg, [1.0, -1.0], progress=False)
+    with pytest.raises(ValueError, match="mode"):
+        hl.transmissibility(cfg, [1.0], mode="pitch", progress=False)
+    with pytest.raises(hl.SimulationError, match="2 Hz: not steady after 10 cycles"):
+        hl.transmissibility(cfg, [2.0], tolerance=1e-12, max_cycles=10, progress=False)

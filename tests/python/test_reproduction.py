@@ -1,0 +1,51 @@
+"""The thesis' Chapter 3-4 statements that hydrolink reproduces stay reproduced."""
+
+import pytest
+
+from hydrolink import reproduction
+
+# The rankings that hold today (docs/reproduction.md); the first three are the issue's examples.
+HOLDING = [
+    "steady_turn_ic1_lowest_peak_roll", "out_of_phase_ic2_lowest_roll", "step_arb_raises_roll_acc",
+    "steady_turn_ic3_second", "steady_turn_arb_third", "steady_turn_ic2_largest_of_ic",
+    "steady_turn_unconnected_largest_roll_rate", "steady_turn_ic1_smallest_roll_rate",
+    "steady_turn_unconnected_largest_steady_axle_roll", "steady_turn_axle_peak_ic1_lowest",
+    "lane_change_interconnected_limit_roll", "lane_change_unconnected_largest_axle_roll", "lane_change_unconnected_lags",
+    "in_phase_ic1_like_unconnected", "in_phase_ic3_decays_faster_than_ic2", "out_of_phase_ic2_lowest_roll_acc",
+    "out_of_phase_ic1_largest_roll_acc", "out_of_phase_arb_no_influence", "out_of_phase_ic3_slightly_above_arb",
+    "step_unconnected_ic1_larger_vertical_acc", "step_ic2_decays_slowest", "tr_unconnected_ic1_lowest_bounce_peak",
+    "tr_ic3_between_ic1_ic2", "tr_unconnected_ic1_excessive_wheel_hop", "tr_ic1_smallest_roll_peak",
+    "tr_ic2_largest_roll_peak", "tr_ic3_below_arb_at_resonance", "tr_ic3_above_arb_beyond_1_3",
+    "static_arb_largest_roll_stiffness", "static_ic3_stiffer_in_roll_than_ic1_ic2", "static_rates_alike",
+    "static_roll_stiffness_falls", "damping_ic3_roll_over_three_times",
+]
+
+
+@pytest.fixture(scope="module")
+def data():
+    return reproduction.compute(progress=False)
+
+
+def test_rankings_hold(data):
+    rows = {r.key: r for r in reproduction.rankings(data)}
+    assert set(HOLDING) <= set(rows)
+    failing = [f"{k}: {rows[k].ours}" for k in HOLDING if not rows[k].holds]
+    assert not failing, failing
+
+
+def test_steady_turn_rolls_of_sec_4_3_1(data):
+    st = data["summary"]["steady_turn"]
+    assert st["unconnected"]["final_roll"] == pytest.approx(0.065, rel=0.03)
+    for n in ("IC-1", "IC-2", "IC-3"):
+        assert st[n]["final_roll"] == pytest.approx(0.038, rel=0.03)
+
+
+def test_table_4_2_is_reproduced_without_the_gravity_roll_moment(data):
+    verdict = reproduction.gravity_verdict(data)
+    assert verdict[False] < 0.03 < verdict[True]
+
+
+def test_every_gap_names_a_cause(data):
+    for row in reproduction.numbers(data):
+        if row.relative is not None and abs(row.relative) > reproduction.AGREE:
+            assert row.cause, row.quantity

@@ -1,0 +1,43 @@
+"""Every scenario script runs and writes its recording and figure; the report writes its
+table with every row."""
+
+import importlib.util
+
+import pytest
+
+from conftest import ROOT
+
+
+def _load(name):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scenarios" / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.parametrize("name,extra", [
+    ("steady_turn", ["--t-end", "2"]),
+    ("lane_change", ["--t-end", "2"]),
+    ("in_phase_bump", ["--t-end", "1"]),
+    ("right_wheel_step", ["--t-end", "1"]),
+    ("transmissibility", ["--points", "5"]),
+    ("static_properties", []),
+])
+def test_scenario_writes_rrd_and_png(name, extra, tmp_path, capsys):
+    rrd = tmp_path / f"{name}.rrd"
+    assert _load(name).main(["--save", str(rrd), "--preset", "IC-3", "--preset", "unconnected", *extra]) == 0
+    out = capsys.readouterr().out
+    assert "Interconnected IC-3" in out and "Unconnected" in out
+    assert rrd.stat().st_size > 1000
+    assert rrd.with_suffix(".png").stat().st_size > 10_000
+
+
+def test_reproduction_report(tmp_path):
+    assert _load("reproduce_thesis").main(["--out", str(tmp_path), "--no-progress"]) == 0
+    text = (tmp_path / "reproduction.md").read_text()
+    for needle in ("Table 3.3", "Table 4.1", "Table 4.2", "Table 4.3", "Sec 4.3.1", "Sec 4.3.2", "Sec 4.4", "Sec 4.5",
+                   "0.065", "0.038", "0.63", "0.09", "0.062", "gravity roll moment", "## Rankings the text states"):
+        assert needle in text, needle
+    pngs = list((tmp_path / "reproduction").glob("*.png"))
+    assert len(pngs) == 8
+    assert "s (" in text.splitlines()[5] and "cores" in text  # how long it took and on what
