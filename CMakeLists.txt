@@ -43,7 +43,8 @@ add_library(hydrolink_core STATIC
   cpp/src/rounded_step.cpp
   cpp/src/harmonic.cpp
   cpp/src/lane_change.cpp
-  cpp/src/frequency_response.cpp)
+  cpp/src/frequency_response.cpp
+  cpp/src/multistage_damper.cpp)
 target_include_directories(hydrolink_core PUBLIC cpp/include)
 target_compile_options(hydrolink_core PRIVATE -Wall -Wextra)
 target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen Threads::Threads
@@ -69,7 +70,7 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_frequency_response)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_frequency_response test_damper)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})

@@ -41,6 +41,20 @@ void register_model(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("length", &PipeParams::length)
       .def_readwrite("diameter", &PipeParams::diameter);
+  py::class_<MultiStageParams>(m, "MultiStageParams")
+      .def(py::init<>())
+      .def_readwrite("stage1_area", &MultiStageParams::stage1_area)
+      .def_readwrite("open_area", &MultiStageParams::open_area)
+      .def_readwrite("crack_pressure", &MultiStageParams::crack_pressure)
+      .def_readwrite("open_pressure", &MultiStageParams::open_pressure)
+      .def_readwrite("rebound_crack_pressure", &MultiStageParams::rebound_crack_pressure)
+      .def_readwrite("rebound_open_pressure", &MultiStageParams::rebound_open_pressure)
+      .def_readwrite("tuning", &MultiStageParams::tuning)
+      .def_readwrite("smoothing", &MultiStageParams::smoothing);
+  py::class_<DamperSpec>(m, "DamperSpec")
+      .def(py::init<>())
+      .def_readwrite("kind", &DamperSpec::kind)
+      .def_readwrite("multistage", &DamperSpec::multistage);
   py::class_<Design>(m, "Design")
       .def(py::init<>())
       .def_readwrite("name", &Design::name)
@@ -48,7 +62,8 @@ void register_model(py::module_& m) {
       .def_readwrite("fluid", &Design::fluid)
       .def_readwrite("struts", &Design::struts)
       .def_readwrite("pipe", &Design::pipe)
-      .def_readwrite("layout", &Design::layout);
+      .def_readwrite("layout", &Design::layout)
+      .def_readwrite("dampers", &Design::dampers);
   m.def("preset", &preset, py::arg("name"));
   m.def("preset_names", &preset_names);
   m.def("layout_names", &layout_names);
@@ -70,7 +85,10 @@ void register_model(py::module_& m) {
       .def_readonly("p2", &StrutState::p2)
       .def_readonly("p3", &StrutState::p3)
       .def_readonly("gas_volume", &StrutState::gas_volume)
-      .def_readonly("orifice_flow", &StrutState::orifice_flow);
+      .def_readonly("orifice_flow", &StrutState::orifice_flow)
+      .def_readonly("damper_pressure", &StrutState::damper_pressure)
+      .def_readonly("damper_area", &StrutState::damper_area)
+      .def_readonly("damper_stage", &StrutState::damper_stage);
   py::class_<Linearization>(m, "Linearization")
       .def_readonly("mass", &Linearization::mass)
       .def_readonly("damping", &Linearization::damping)

@@ -83,6 +83,8 @@ void register_simulate(py::module_& m) {
   py::class_<SteadyStateResponse>(m, "SteadyStateResponse")
       .def_readonly("frequency", &SteadyStateResponse::frequency)
       .def_readonly("amplitude", &SteadyStateResponse::amplitude)
+      .def_readonly("rate_amplitude", &SteadyStateResponse::rate_amplitude)
+      .def_readonly("strut_velocity_amplitude", &SteadyStateResponse::strut_velocity_amplitude)
       .def_readonly("cycles", &SteadyStateResponse::cycles)
       .def_readonly("converged", &SteadyStateResponse::converged)
       .def_readonly("error", &SteadyStateResponse::error);

@@ -6,9 +6,10 @@ namespace hydrolink {
 
 namespace {
 // One accumulator per strut, charged as that strut's gas (Table 3.2), with the strut's
-// fixed orifice between chamber II and it.
-Circuit accumulator_circuit(const StrutParams& s, int strut, Netlist& net) {
-  net.dampers.push_back(std::make_shared<FixedOrifice>(s.orifice_area));
+// damper between chamber II and it.
+Circuit accumulator_circuit(const StrutParams& s, int strut, const std::shared_ptr<const Damper>& damper,
+                            Netlist& net) {
+  net.dampers.push_back(damper);
   Circuit c;
   c.gas_volume = s.gas_volume;
   c.gas_pressure = s.static_pressure;
@@ -22,18 +23,31 @@ Circuit accumulator_circuit(const StrutParams& s, int strut, Netlist& net) {
 }
 }  // namespace
 
+StrutDampers fixed_orifices(const std::array<StrutParams, 2>& struts) {
+  return {std::make_shared<FixedOrifice>(struts[0].orifice_area), std::make_shared<FixedOrifice>(struts[1].orifice_area)};
+}
+
 Netlist unconnected_netlist(const std::array<StrutParams, 2>& struts) {
+  return unconnected_netlist(struts, fixed_orifices(struts));
+}
+
+Netlist unconnected_netlist(const std::array<StrutParams, 2>& struts, const StrutDampers& dampers) {
   Netlist net;
   net.name = "unconnected";
-  for (int s = 0; s < 2; ++s) net.circuits.push_back(accumulator_circuit(struts[s], s, net));
+  for (int s = 0; s < 2; ++s) net.circuits.push_back(accumulator_circuit(struts[s], s, dampers[s], net));
   return net;
 }
 
 Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, const PipeParams& pipe) {
+  return roll_interconnected_netlist(struts, pipe, fixed_orifices(struts));
+}
+
+Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, const PipeParams& pipe,
+                                    const StrutDampers& dampers) {
   Netlist net;
   net.name = "roll-interconnected";
   for (int s = 0; s < 2; ++s) {
-    Circuit c = accumulator_circuit(struts[s], s, net);
+    Circuit c = accumulator_circuit(struts[s], s, dampers[s], net);
     CircuitNode rod;  // chamber I of the opposite strut, piped to this chamber II (eq 2.38)
     rod.chamber = {1 - s, ChamberKind::kRod};
     rod.parent = 0;

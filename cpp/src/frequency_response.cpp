@@ -47,6 +47,8 @@ SteadyStateResponse steady_state_response(const RollPlaneModel& model, double fr
   SteadyStateResponse out;
   out.frequency = frequency;
   out.amplitude.fill(std::numeric_limits<double>::quiet_NaN());
+  out.rate_amplitude.fill(std::numeric_limits<double>::quiet_NaN());
+  out.strut_velocity_amplitude.fill(std::numeric_limits<double>::quiet_NaN());
   try {
     detail::require_positive("frequency", frequency);
     const PerSide gain = s.mode == ResponseMode::kBounce ? PerSide{1.0, 1.0} : PerSide{1.0, -1.0};
@@ -67,19 +69,26 @@ SteadyStateResponse steady_state_response(const RollPlaneModel& model, double fr
         out.error = "cancelled";
         return out;
       }
-      std::array<double, 4> lo, hi;
+      std::array<double, 10> lo, hi;  // q, qd, z'
       lo.fill(INFINITY);
       hi.fill(-INFINITY);
       for (int k = 1; k <= s.samples_per_cycle; ++k) {
         const double tout = (c + static_cast<double>(k) / s.samples_per_cycle) * period;
         double reached;
         integ.advance(tout, std::numeric_limits<double>::infinity(), y, reached);
-        for (int i = 0; i < 4; ++i) {
-          lo[i] = std::min(lo[i], y[i]);
-          hi[i] = std::max(hi[i], y[i]);
+        double v[10];
+        std::copy(y, y + kNy, v);
+        for (int k2 = 0; k2 < 2; ++k2) v[8 + k2] = model.strut_kinematics().row(k2).dot(Eigen::Map<const Eigen::Vector4d>(y + kNq));
+        for (int i = 0; i < 10; ++i) {
+          lo[i] = std::min(lo[i], v[i]);
+          hi[i] = std::max(hi[i], v[i]);
         }
       }
-      for (int i = 0; i < 4; ++i) out.amplitude[i] = 0.5 * (hi[i] - lo[i]);
+      for (int i = 0; i < 4; ++i) {
+        out.amplitude[i] = 0.5 * (hi[i] - lo[i]);
+        out.rate_amplitude[i] = 0.5 * (hi[4 + i] - lo[4 + i]);
+      }
+      for (int i = 0; i < 2; ++i) out.strut_velocity_amplitude[i] = 0.5 * (hi[8 + i] - lo[8 + i]);
       out.cycles = c + 1;
       history.push_back({out.amplitude[watched[0]], out.amplitude[watched[1]]});
       if (static_cast<int>(history.size()) > s.window) history.pop_front();

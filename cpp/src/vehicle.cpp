@@ -124,6 +124,12 @@ StrutState RollPlaneModel::strut_state(const PerSide& z, const PerSide& zd) cons
     st.gas_volume[s] = ws.gas_volume[c];
     const int d = network_.strut_damper_node(s);
     st.orifice_flow[s] = d >= 0 ? ws.node_flow[d] : 0.0;
+    if (d >= 0) {
+      const DamperState ds = network_.damper_state(ws, d);
+      st.damper_pressure[s] = ds.pressure_drop;
+      st.damper_area[s] = ds.area;
+      st.damper_stage[s] = ds.stage;
+    }
   }
   return st;
 }

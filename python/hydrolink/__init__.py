@@ -9,21 +9,22 @@ C++/CVODE core.
 """
 
 from . import _core, excitation
-from .analysis import (NaturalFrequencies, StaticEquilibrium, StaticProperties, damping_force_curve, modes,
+from .analysis import (DamperCharacteristic, NaturalFrequencies, damper_characteristic, StaticEquilibrium, StaticProperties, damping_force_curve, modes,
                        natural_frequencies, roll_stiffness_curve, static_equilibrium, static_properties,
                        suspension_rate_curve)
 from .frequency_response import (Peak, Resonances, Transmissibility, linear_transmissibility, resonances,
                                  transmissibility)
+from .dampers import MultiStageDamper
 from .config import DISPLAY_NAMES, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
 from .simulation import Result, SimulationError, simulate
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "Config", "preset", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "anti_roll_bar_stiffness",
+    "Config", "preset", "MultiStageDamper", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "anti_roll_bar_stiffness",
     "simulate", "Result", "SimulationError", "excitation",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
     "natural_frequencies", "NaturalFrequencies", "modes",
-    "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve",
+    "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve", "damper_characteristic",
     "transmissibility", "linear_transmissibility", "resonances", "Transmissibility", "Resonances", "Peak",
 ]

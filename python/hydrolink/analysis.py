@@ -150,3 +150,43 @@ def damping_force_curve(cfg: Config, velocity, mode: str = "bounce") -> np.ndarr
     f0 = cfg.model.strut_state([0.0, 0.0], [0.0, 0.0]).force[0]
     return np.array([-(cfg.model.strut_state([0.0, 0.0], [v, sign * v]).force[0] - f0)
                      for v in np.asarray(velocity, float)])
+
+
+@dataclass(frozen=True)
+class DamperCharacteristic:
+    """One (left) strut's damper against its velocity at design height (Figs 5.1, 5.2,
+    5.5, 5.6): force [N] (positive resisting), pressure drop |p_23| [Pa], open area [m^2],
+    stage, and the damping parameter alpha = f / (c_c z') of eq (5.4)."""
+
+    velocity: np.ndarray
+    force: np.ndarray
+    pressure: np.ndarray
+    area: np.ndarray
+    stage: np.ndarray
+    alpha: np.ndarray
+    critical_damping: float  #: N s/m, c_c = 2 sqrt(k m) of one strut and its share of the body
+
+
+def damper_characteristic(cfg: Config, velocity, mode: str = "roll") -> DamperCharacteristic:
+    """``mode``: "roll" moves the right strut opposite to the left (the thesis' reference
+    for the multi-stage presets), "bounce" alike. c_c uses one strut's bounce rate at design
+    height and its share m_s / (2 N_u) of the sprung mass (our reading of eq 5.4)."""
+    if mode not in ("bounce", "roll"):
+        raise ValueError(f"mode: expected 'bounce' or 'roll', got {mode!r}")
+    v = np.asarray(velocity, float)
+    sign = 1.0 if mode == "bounce" else -1.0
+    f0 = cfg.model.strut_state([0.0, 0.0], [0.0, 0.0]).force[0]
+    n = 2 * cfg.struts_per_side
+    cc = 2.0 * np.sqrt(static_properties(cfg).suspension_rate / n * cfg.sprung_mass / n)
+    out = {k: [] for k in ("force", "pressure", "area", "stage")}
+    for vi in v:
+        st = cfg.model.strut_state([0.0, 0.0], [vi, sign * vi])
+        out["force"].append(-(st.force[0] - f0))
+        out["pressure"].append(abs(st.damper_pressure[0]))
+        out["area"].append(st.damper_area[0])
+        out["stage"].append(st.damper_stage[0])
+    force = np.array(out["force"])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        alpha = np.where(v != 0.0, force / (cc * v), 0.0)
+    return DamperCharacteristic(v, force, np.array(out["pressure"]), np.array(out["area"]),
+                                np.array(out["stage"], int), alpha, float(cc))

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from numbers import Real
 from typing import Tuple, Union
 
-from . import _core
+from . import _core, dampers
 
 PerSide = Union[float, Tuple[float, float]]
 
@@ -74,12 +74,24 @@ class Config:
     pipe_diameter: float = 0.03  #: m, D
     # anti-roll bar
     anti_roll_stiffness: float = 0.0  #: N m/rad, k_g (see anti_roll_bar_stiffness)
+    # damper: "fixed" (orifice_area), "multistage" or hl.MultiStageDamper(...); or a (left, right) pair
+    damper: object = "fixed"
 
     _model: object = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
             if f.name.startswith("_") or f.name in ("name", "layout"):
+                continue
+            if f.name == "damper":
+                v = self.damper
+                if isinstance(v, (tuple, list)):
+                    if len(v) != 2:
+                        raise ValueError(f"damper: expected one damper or a (left, right) pair, got {v!r}")
+                    left, right = dampers.normalise(v[0]), dampers.normalise(v[1])
+                    object.__setattr__(self, "damper", left if left == right else (left, right))
+                else:
+                    object.__setattr__(self, "damper", dampers.normalise(v))
                 continue
             value = getattr(self, f.name)
             if f.name in PER_SIDE_FIELDS:
@@ -148,6 +160,7 @@ class Config:
                 setattr(sp, k, self.side(k)[s])
             struts.append(sp)
         d.struts = struts
+        d.dampers = [dampers.to_core(x) for x in self.side("damper")]
         pipe = _core.PipeParams()
         pipe.length = self.pipe_length
         pipe.diameter = self.pipe_diameter

@@ -33,6 +33,8 @@ class Transmissibility:
     input_amplitude: float
     label: str = ""
     wall_time: float = 0.0
+    rate_amplitude: Optional[np.ndarray] = None  #: (n, 4) amplitudes of the rates
+    strut_velocity: Optional[np.ndarray] = None  #: (n, 2) m/s, strut velocity amplitude (Fig 5.7)
 
 
 def _reference(cfg: Config, mode: str, amplitude: float) -> float:
@@ -123,7 +125,9 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
                             cycles=np.array([r.cycles for r in results]),
                             converged=np.array([r.converged for r in results]), amplitude=amp, mode=mode,
                             input_amplitude=float(amplitude), label=label or cfg.name,
-                            wall_time=time.perf_counter() - t0)
+                            wall_time=time.perf_counter() - t0,
+                            rate_amplitude=np.array([r.rate_amplitude for r in results]),
+                            strut_velocity=np.array([r.strut_velocity_amplitude for r in results]))
 
 
 def linear_transmissibility(cfg: Config, freqs, mode: str = "bounce") -> Transmissibility:

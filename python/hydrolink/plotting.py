@@ -94,3 +94,102 @@ def static_properties_figure(data):
     fig.suptitle("Static properties of the hydro-pneumatic suspensions (Table 3.2 designs)")
     fig.tight_layout()
     return fig
+
+
+# -- Chapter 5 ---------------------------------------------------------------------------------
+
+_KIND_COLOUR = {"fixed": (31 / 255, 119 / 255, 180 / 255), "multistage": (214 / 255, 39 / 255, 40 / 255)}
+
+
+def damper_characteristics_figure(chars, strut_velocity=None, lateral=None):
+    """Figs 5.1-5.3, 5.5-5.8 from hydrolink.chapter5: characteristics {delta or "fixed": ...},
+    strut_velocity (freqs, amplitude) and lateral (a_y, peak strut velocity)."""
+    plt = _mpl()
+    fig, axes = plt.subplots(2, 3, figsize=(14, 7.5))
+    for key, c in chars.items():
+        label = "fixed orifice $a_1$" if key == "fixed" else rf"multi-stage, $\delta$ = {key:g}"
+        style = dict(ls="--", color="k") if key == "fixed" else {}
+        axes[0, 0].plot(c.velocity, c.force / 1e3, label=label, **style)
+        axes[0, 1].plot(c.velocity, c.alpha, label=label, **style)
+        axes[0, 2].plot(c.velocity, c.area * 1e4, label=label, **style)
+        axes[1, 0].plot(c.velocity, c.pressure / 1e3, label=label, **style)
+    titles = [("Figs 5.1, 5.3: damping force (one strut, roll mode)", "Damping force [kN]"),
+              (r"Fig 5.2: damping parameter $\alpha = f/(c_c \dot z)$", r"$\alpha$ [-]"),
+              ("Fig 5.5: orifice area", r"Orifice area [10$^{-4}$ m$^2$]"),
+              ("Fig 5.6: pressure differential", r"$|p_{23}|$ [kPa]")]
+    for ax, (title, ylabel) in zip([axes[0, 0], axes[0, 1], axes[0, 2], axes[1, 0]], titles):
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("Strut velocity [m/s]")
+        ax.set_ylabel(ylabel)
+        ax.grid(True, alpha=0.3)
+    axes[0, 0].legend(fontsize=8)
+    if strut_velocity is not None:
+        f, a = strut_velocity
+        axes[1, 1].plot(f, a, "o-", ms=3)
+        for level in (0.09, 0.28):
+            axes[1, 1].axhline(level, color="grey", lw=0.8, ls=":")
+        axes[1, 1].set_title("Fig 5.7: strut velocity, 0.01 m out-of-phase input", fontsize=10)
+        axes[1, 1].set_xlabel("Frequency [Hz]")
+        axes[1, 1].set_ylabel("Strut velocity amplitude [m/s]")
+        axes[1, 1].grid(True, alpha=0.3)
+    if lateral is not None:
+        a, v = lateral
+        axes[1, 2].plot(a, v, "o-", ms=3)
+        axes[1, 2].axhline(0.09, color="grey", lw=0.8, ls=":")
+        axes[1, 2].set_title("Fig 5.8: peak strut velocity, rounded-step lateral", fontsize=10)
+        axes[1, 2].set_xlabel(r"Final lateral acceleration [m/s$^2$]")
+        axes[1, 2].set_ylabel("Peak strut velocity [m/s]")
+        axes[1, 2].grid(True, alpha=0.3)
+    fig.suptitle("The multi-stage damper of Sec. 5.2 on IC-3")
+    fig.tight_layout()
+    return fig
+
+
+def damper_sweeps_figure(sweeps, title: str):
+    """Figs 5.16-5.19 from {(kind, mode): Transmissibility}."""
+    plt = _mpl()
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
+    panels = [("bounce", "sprung", r"$T_{xs}$", "Fig 5.16: sprung mass, in-phase"),
+              ("bounce", "unsprung", r"$T_{xu}$", "Fig 5.17: unsprung mass, in-phase"),
+              ("roll", "sprung", r"$T_{\theta s}$", "Fig 5.18: sprung mass, out-of-phase"),
+              ("roll", "unsprung", r"$T_{\theta u}$", "Fig 5.19: unsprung mass, out-of-phase")]
+    for ax, (mode, which, ylabel, panel) in zip(axes.flat, panels):
+        for (kind, m), tr in sweeps.items():
+            if m == mode:
+                ax.plot(tr.freq, getattr(tr, which), color=_KIND_COLOUR.get(kind), label=kind, lw=1.4)
+        ax.set_xlabel("Frequency [Hz]")
+        ax.set_ylabel(ylabel)
+        ax.set_title(panel, fontsize=10)
+        ax.grid(True, alpha=0.3)
+    axes[0, 0].legend(fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def random_road_figure(road_curves, psds, title: str):
+    """Figs 5.20, 5.24-5.26: road PSD (eq 5.7 vs the generated profile's Welch estimate)
+    and sprung acceleration PSDs. road_curves: (f, target G, welch f, welch G);
+    psds: {label: (f, G)}."""
+    plt = _mpl()
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    f, target, fw, gw = road_curves
+    axes[0].loglog(fw, gw, lw=0.8, label="generated profile (Welch)")
+    axes[0].loglog(f, target, "k--", lw=1.4, label="eq (5.7)")
+    axes[0].set_xlim(0.1, 30)
+    axes[0].set_xlabel("Frequency [Hz]")
+    axes[0].set_ylabel(r"Road PSD [m$^2$/Hz], one-sided")
+    axes[0].set_title("Fig 5.24: road PSD at the vehicle's speed", fontsize=10)
+    axes[0].legend(fontsize=8)
+    axes[0].grid(True, which="both", alpha=0.3)
+    for label, (fq, g) in psds.items():
+        axes[1].plot(fq, g, lw=1.2, label=label)
+    axes[1].set_xlim(0, 20)
+    axes[1].set_xlabel("Frequency [Hz]")
+    axes[1].set_ylabel(r"Vertical acceleration PSD [(m/s$^2$)$^2$/Hz]")
+    axes[1].set_title("Figs 5.25, 5.26: sprung-mass vertical acceleration", fontsize=10)
+    axes[1].legend(fontsize=8)
+    axes[1].grid(True, alpha=0.3)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig

@@ -6,6 +6,7 @@ Entity tree (per run label, e.g. the preset name):
   world/<label>/struts                     the two struts as line strips
   signals/<label>/body/{roll_angle, vertical_acceleration, roll_acceleration}
   signals/<label>/strut_{left,right}/{p1, p2, p3, damper_stage, deflection}
+  signals/<label>/road/{left, right}         the road under each tyre
 on the timeline "time" (seconds). Real scale: millimetres of motion look small.
 """
 
@@ -82,6 +83,8 @@ def _log_run(rec, label: str, res: Result, index: int) -> None:
         rec.send_columns(f"{sig}/body/{name}", indexes=[t], columns=rr.Scalars.columns(scalars=y))
         rec.log(f"{sig}/body/{name}", rr.SeriesLines(colors=[col], names=[f"{label} {name}"]), static=True)
     for s, side in enumerate(("left", "right")):
+        rec.send_columns(f"{sig}/road/{side}", indexes=[t], columns=rr.Scalars.columns(scalars=res.road[:, s]))
+        rec.log(f"{sig}/road/{side}", rr.SeriesLines(colors=[col], names=[f"{label} road {side}"]), static=True)
         strut = {"p1": res.p1[:, s], "p2": res.p2[:, s], "p3": res.p3[:, s],
                  "damper_stage": res.damper_stage[:, s].astype(float), "deflection": res.z[:, s]}
         for name, y in strut.items():

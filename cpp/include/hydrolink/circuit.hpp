@@ -48,11 +48,19 @@ struct Netlist {
   std::vector<std::shared_ptr<const Damper>> dampers;
 };
 
-// Fig 2.2: chamber II of each strut -> its orifice -> its own accumulator; chamber I vented.
-Netlist unconnected_netlist(const std::array<StrutParams, 2>& struts);
+using StrutDampers = std::array<std::shared_ptr<const Damper>, 2>;
 
-// Fig 2.6: II_l -> orifice_l -> accumulator III_l, with I_r piped to II_l; and the mirror
-// circuit II_r -> orifice_r -> III_r with I_l piped to II_r (eqs 2.37-2.50).
+// Each strut's damper: the given ones, or fixed orifices of the struts' orifice_area.
+StrutDampers fixed_orifices(const std::array<StrutParams, 2>& struts);
+
+// Fig 2.2: chamber II of each strut -> its damper -> its own accumulator; chamber I vented.
+Netlist unconnected_netlist(const std::array<StrutParams, 2>& struts);
+Netlist unconnected_netlist(const std::array<StrutParams, 2>& struts, const StrutDampers& dampers);
+
+// Fig 2.6: II_l -> damper_l -> accumulator III_l, with I_r piped to II_l; and the mirror
+// circuit II_r -> damper_r -> III_r with I_l piped to II_r (eqs 2.37-2.50).
 Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, const PipeParams& pipe);
+Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, const PipeParams& pipe,
+                                    const StrutDampers& dampers);
 
 }  // namespace hydrolink

@@ -12,6 +12,7 @@ struct DamperState {
   double pressure_drop{0.0};   // Pa, p_23 = p_2 - p_3, same sign as the flow
   double slope{0.0};           // Pa s/m^3, d p_23 / d Q_23
   int stage{1};                // 1, 2, 3 (a fixed orifice is always stage 1)
+  double area{0.0};            // m^2, the open orifice area at this flow
 };
 
 class Damper {

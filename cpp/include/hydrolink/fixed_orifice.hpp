@@ -16,7 +16,7 @@ class FixedOrifice final : public Damper {
   DamperState evaluate(double flow, const FluidParams& fluid) const override {
     const double g = fluid.density / (2.0 * fluid.discharge_coefficient *
                                       fluid.discharge_coefficient * area_ * area_);
-    return DamperState{g * flow * std::fabs(flow), 2.0 * g * std::fabs(flow), 1};
+    return DamperState{g * flow * std::fabs(flow), 2.0 * g * std::fabs(flow), 1, area_};
   }
 
  private:

@@ -31,6 +31,8 @@ struct SteadyStateSettings {
 struct SteadyStateResponse {
   double frequency{0.0};                // Hz
   std::array<double, 4> amplitude{};    // half peak-to-peak of x_s, theta_s, x_u, theta_u, last cycle
+  std::array<double, 4> rate_amplitude{};   // the same of their rates
+  std::array<double, 2> strut_velocity_amplitude{};  // m/s, half peak-to-peak of z'_l, z'_r (Fig 5.7)
   int cycles{0};                        // cycles run
   bool converged{false};
   std::string error;                    // non-empty if the run failed or was cancelled

@@ -55,6 +55,10 @@ class HydraulicNetwork {
   int strut_circuit(int strut) const { return node_circuit_[chamber_node(strut, ChamberKind::kHead)]; }
   // Node whose link is the strut's own damper (the orifice on the path from chamber II), or -1.
   int strut_damper_node(int strut) const { return strut_damper_node_[strut]; }
+  // The damper of an orifice node re-evaluated at the node's flow (for analysis, not the RHS).
+  DamperState damper_state(const Workspace& ws, int node) const {
+    return netlist_.dampers[node_link_[node].damper]->evaluate(ws.node_flow[node], fluid_);
+  }
   // d(gas volume)/dz for a circuit (volume bookkeeping; used by conservation tests).
   const Eigen::MatrixXd& gas_volume_gradient() const { return gas_dz_; }
   const FluidParams& fluid() const { return fluid_; }

@@ -6,9 +6,17 @@
 #include <string>
 #include <vector>
 
+#include "hydrolink/multistage_damper.hpp"
 #include "hydrolink/vehicle.hpp"
 
 namespace hydrolink {
+
+// Which damper a strut has: "fixed" (the orifice of StrutParams::orifice_area) or
+// "multistage" (Sec. 5.2, with its settings).
+struct DamperSpec {
+  std::string kind{"fixed"};
+  MultiStageParams multistage{};
+};
 
 struct Design {
   std::string name;
@@ -17,6 +25,7 @@ struct Design {
   std::array<StrutParams, 2> struts;
   PipeParams pipe;
   std::string layout{"unconnected"};  // "unconnected" | "roll-interconnected"
+  std::array<DamperSpec, 2> dampers;
 };
 
 // "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3" (Table 3.2, NOTES.md item 2).

@@ -49,6 +49,9 @@ struct StrutState {
   PerSide p1{}, p2{}, p3{};        // Pa abs
   PerSide gas_volume{};            // m^3, the strut's accumulator
   PerSide orifice_flow{};          // m^3/s, Q_23 through the strut's damper
+  PerSide damper_pressure{};       // Pa, p_23 across it (same sign as the flow)
+  PerSide damper_area{};           // m^2, its open area
+  std::array<int, 2> damper_stage{{1, 1}};
 };
 
 class RollPlaneModel {

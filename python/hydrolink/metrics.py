@@ -1,0 +1,127 @@
+"""Ride metrics: RMS, ISO 2631-1 frequency-weighted RMS, vibration dose value, crest
+factor, acceleration PSDs, RMS dynamic tyre load (road holding) and strut working space
+(rattle space), so designs are compared on comfort, holding and space together."""
+
+from __future__ import annotations
+
+import math
+from typing import Dict, Optional
+
+import numpy as np
+
+#: ISO 2631-1 weightings (parameters of ISO 8041, Table 3.1 of most meter manuals):
+#: band limits f1, f2; a-v transition f3, f4, Q4; upward step f5, Q5, f6, Q6; gain K.
+WEIGHTINGS = {
+    "Wk": dict(f1=0.4, f2=100.0, f3=12.5, f4=12.5, q4=0.63, f5=2.37, q5=0.91, f6=3.35, q6=0.91, k=1.0),
+    "Wd": dict(f1=0.4, f2=100.0, f3=2.0, f4=2.0, q4=0.63, f5=None, q5=1.0, f6=None, q6=1.0, k=1.0),
+    "We": dict(f1=0.4, f2=100.0, f3=1.0, f4=1.0, q4=0.63, f5=None, q5=1.0, f6=None, q6=1.0, k=1.0),
+}
+
+
+def _weighting_ba(name: str):
+    """Analogue transfer function (b, a) of a weighting, the product of band limiting,
+    a-v transition and upward step (ISO 2631-1 Annex A)."""
+    if name not in WEIGHTINGS:
+        raise ValueError(f"weighting: expected one of {', '.join(map(repr, WEIGHTINGS))}, got {name!r}")
+    p = WEIGHTINGS[name]
+    w1, w2, w3, w4 = (2 * math.pi * p[k] for k in ("f1", "f2", "f3", "f4"))
+    q1 = 1 / math.sqrt(2)
+    b = np.polymul([1.0, 0.0, 0.0], [w2**2])  # high-pass s^2 times low-pass w2^2
+    a = np.polymul([1.0, w1 / q1, w1**2], [1.0, w2 / q1, w2**2])
+    b = np.polymul(b, [1.0 / w3, 1.0])  # a-v transition (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2)
+    a = np.polymul(a, [1.0 / w4**2, 1.0 / (p["q4"] * w4), 1.0])
+    if p["f5"] is not None:  # upward step
+        w5, w6 = 2 * math.pi * p["f5"], 2 * math.pi * p["f6"]
+        # (s^2/w5^2 + s/(Q5 w5) + 1) (w5/w6)^2 / (s^2/w6^2 + s/(Q6 w6) + 1)
+        b = np.polymul(b, np.array([1.0, w5 / p["q5"], w5**2]) / w6**2)
+        a = np.polymul(a, np.array([1.0, w6 / p["q6"], w6**2]) / w6**2)
+    return np.asarray(b) * p["k"], np.asarray(a)
+
+
+def weighting_response(frequency, weighting: str = "Wk") -> np.ndarray:
+    """|W(f)| of an ISO 2631-1 weighting at frequencies [Hz]."""
+    b, a = _weighting_ba(weighting)
+    s = 2j * np.pi * np.asarray(frequency, float)
+    return np.abs(np.polyval(b, s) / np.polyval(a, s))
+
+
+def _signal(x, fs):
+    x = np.asarray(x, float)
+    if x.ndim != 1 or x.size < 2:
+        raise ValueError(f"signal: expected a 1-D array of at least 2 samples, got shape {x.shape}")
+    if not np.all(np.isfinite(x)):
+        raise ValueError("signal: expected finite values, got NaN or inf")
+    if isinstance(fs, bool) or not isinstance(fs, (int, float, np.floating)) or not (fs > 0 and math.isfinite(fs)):
+        raise ValueError(f"fs: expected a sampling rate > 0 Hz, got {fs!r}")
+    return x
+
+
+def weighted(signal, fs: float, weighting: str = "Wk") -> np.ndarray:
+    """The signal filtered by an ISO 2631-1 weighting: the analogue filter discretised by the
+    bilinear transform (as ISO 8041's reference code). Accurate where f << fs / 2; with a
+    1 kHz signal the warping is under 1 % up to 80 Hz."""
+    from scipy import signal as sig
+
+    x = _signal(signal, fs)
+    b, a = _weighting_ba(weighting)
+    bz, az = sig.bilinear(b, a, fs)
+    return sig.lfilter(bz, az, x)
+
+
+def rms(x) -> float:
+    x = np.asarray(x, float)
+    return float(np.sqrt(np.mean(x * x)))
+
+
+def weighted_rms(signal, fs: float, weighting: str = "Wk") -> float:
+    """ISO 2631-1 frequency-weighted RMS: "Wk" vertical, "Wd" horizontal (m/s^2), "We"
+    rotational (rad/s^2)."""
+    return rms(weighted(signal, fs, weighting))
+
+
+def vdv(signal, fs: float, weighting: Optional[str] = "Wk") -> float:
+    """Vibration dose value (int a_w^4 dt)^(1/4) [m/s^1.75] (ISO 2631-1 6.3.2)."""
+    x = weighted(signal, fs, weighting) if weighting else _signal(signal, fs)
+    return float((np.sum(x**4) / fs) ** 0.25)
+
+
+def crest_factor(signal, fs: float, weighting: Optional[str] = "Wk") -> float:
+    """Peak / RMS of the weighted signal (ISO 2631-1: the basic method is fine below 9)."""
+    x = weighted(signal, fs, weighting) if weighting else _signal(signal, fs)
+    return float(np.max(np.abs(x)) / rms(x))
+
+
+def psd(signal, fs: float, resolution: float = 0.1):
+    """One-sided Welch PSD (f [Hz], G [unit^2/Hz]) with about ``resolution`` Hz bins."""
+    from scipy import signal as sig
+
+    x = _signal(signal, fs)
+    nper = int(min(x.size, 2 ** math.ceil(math.log2(fs / resolution))))
+    return sig.welch(x, fs=fs, nperseg=nper)
+
+
+def ride_metrics(res, skip: float = 0.0) -> Dict[str, float]:
+    """Comfort, holding and space of one run (hydrolink Result) after ``skip`` seconds:
+    weighted RMS vertical (Wk) and roll (We) acceleration, VDV, crest factor, RMS dynamic
+    tyre load relative to the static load, RMS and peak strut working space."""
+    sel = res.t >= skip
+    t = res.t[sel]
+    if t.size < 16:
+        raise ValueError(f"skip: leaves {t.size} samples; expected at least 16")
+    dt = np.diff(t)
+    if not np.allclose(dt, dt[0], rtol=1e-6):
+        raise ValueError("ride_metrics: expected a uniform time grid")
+    fs = 1.0 / dt[0]
+    az, aroll = res.qdd[sel, 0], res.qdd[sel, 1]
+    cfg = res.config
+    static_tyre = (cfg.sprung_mass + cfg.unsprung_mass) * cfg.gravity / 2.0  # per side (roll-plane bus)
+    return {
+        "rms_vertical_acceleration": rms(az),
+        "weighted_rms_vertical": weighted_rms(az, fs, "Wk"),
+        "weighted_rms_roll": weighted_rms(aroll, fs, "We"),
+        "vdv_vertical": vdv(az, fs, "Wk"),
+        "crest_factor_vertical": crest_factor(az, fs, "Wk"),
+        "rms_dynamic_tyre_load": float(max(rms(res.tyre_force[sel, 0]), rms(res.tyre_force[sel, 1])) / static_tyre),
+        "rms_working_space": float(max(rms(res.z[sel, 0]), rms(res.z[sel, 1]))),
+        "peak_working_space": float(np.abs(res.z[sel]).max()),
+    }

@@ -1,0 +1,53 @@
+#!/usr/bin/env python3
+"""The multi-stage damper of Sec. 5.2 (thesis Figs 5.1-5.8): force, damping parameter,
+orifice area and pressure differential against strut velocity for several tuning factors,
+the strut-velocity amplitude under 0.01 m out-of-phase input (where the valve cracks and
+opens), and the peak strut velocity under rounded-step lateral accelerations. Prints the
+transition velocities and frequencies beside the thesis' and writes
+out/multistage_damper.rrd and .png."""
+
+import argparse
+import sys
+from pathlib import Path
+
+from hydrolink import chapter5, plotting, recording
+
+OUT = Path(__file__).resolve().parent.parent / "out"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--save", type=Path, default=OUT / "multistage_damper.rrd")
+    ap.add_argument("--png", type=Path, default=None)
+    args = ap.parse_args(argv)
+    chars = chapter5.characteristics()
+    f, amp = chapter5.strut_velocity_vs_frequency()
+    lat = chapter5.peak_strut_velocity_vs_lateral()
+    ms = chars[1.0]
+    v1 = chapter5.crossing(ms.velocity, ms.stage.astype(float), 1.5)
+    v2 = chapter5.crossing(ms.velocity, ms.stage.astype(float), 2.5)
+    print("Multi-stage damper on IC-3 (Sec. 5.2, defaults of NOTES.md), thesis in brackets")
+    print(f"  stage II from {v1:.3f} m/s [0.09], stage III from {v2:.3f} m/s [0.28] (roll mode)")
+    print(f"  0.09 m/s reached at {chapter5.crossing(f, amp, 0.09):.2f} Hz [1.9], "
+          f"0.28 m/s at {chapter5.crossing(f, amp, 0.28):.2f} Hz [4.7] (0.01 m out-of-phase)")
+    print(f"  peak strut velocity under a 0.3 g rounded step: {lat[1][-1]:.3f} m/s [below 0.09]")
+    print(f"  critical damping of one strut c_c = {ms.critical_damping:.0f} N s/m")
+    curves = {}
+    for key, c in chars.items():
+        name = "fixed" if key == "fixed" else f"delta_{key:g}".replace(".", "_")
+        col = (0, 0, 0) if key == "fixed" else recording.colour("", int(10 * key))
+        curves[f"force_vs_velocity_um_s/{name}"] = (c.velocity, c.force, f"{name} force [N]", col)
+        curves[f"alpha_vs_velocity_um_s/{name}"] = (c.velocity, c.alpha, f"{name} alpha", col)
+        curves[f"area_vs_velocity_um_s/{name}"] = (c.velocity, c.area, f"{name} area [m^2]", col)
+        curves[f"pressure_vs_velocity_um_s/{name}"] = (c.velocity, c.pressure, f"{name} |p23| [Pa]", col)
+        curves[f"stage_vs_velocity_um_s/{name}"] = (c.velocity, c.stage, f"{name} stage", col)
+    curves["strut_velocity_vs_frequency_uHz/multistage"] = (f, amp, "strut velocity [m/s]", (214, 39, 40))
+    curves["peak_strut_velocity_vs_lateral_um_s2/fixed"] = (lat[0], lat[1], "peak strut velocity [m/s]", (31, 119, 180))
+    rrd = recording.record_curves(args.save, curves, "hydrolink_multistage_damper", "x_micro", 1e6)
+    png = plotting.save(plotting.damper_characteristics_figure(chars, (f, amp), lat), args.png or args.save.with_suffix(".png"))
+    print(f"wrote {rrd} and {png}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""Ride on a random road (thesis Sec. 5.5, Figs 5.23-5.26): a seeded profile from the
+shaping filter of eqs (5.10)-(5.13) (default: asphalt at 20 m/s, 60 s), the unconnected
+and IC-3 suspensions each with the fixed orifice a_1 and the multi-stage damper. Prints
+comfort (ISO 2631-1 weighted RMS, VDV), road holding (RMS dynamic tyre load) and working
+space; writes out/random_road.rrd (road, body, pressures, damper stages) and the PSD plot
+out/random_road.png.
+
+  --road asphalt|paved|dirt|A..H   --speed 20   --duration 60   --seed 1
+  --tracks identical|correlated    (correlated: isotropic two-track coherence; excites roll)
+"""
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from hydrolink import chapter5, plotting, recording, roads
+
+OUT = Path(__file__).resolve().parent.parent / "out"
+COLUMNS = [("weighted_rms_vertical", "a_wz Wk", "m/s^2", ".4f"), ("weighted_rms_roll", "a_wroll We", "rad/s^2", ".4f"),
+           ("vdv_vertical", "VDV", "m/s^1.75", ".4f"), ("crest_factor_vertical", "crest", "-", ".2f"),
+           ("rms_dynamic_tyre_load", "tyre load", "RMS/static", ".4f"), ("rms_working_space", "working sp.", "m RMS", ".5f"),
+           ("peak_working_space", "peak space", "m", ".4f")]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--road", default="asphalt", choices=list(roads.TABLE_5_1) + list(roads.ISO_8608))
+    ap.add_argument("--speed", type=float, default=20.0)
+    ap.add_argument("--duration", type=float, default=60.0)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--tracks", default="identical", choices=("identical", "correlated"))
+    ap.add_argument("--save", type=Path, default=OUT / "random_road.rrd")
+    ap.add_argument("--png", type=Path, default=None)
+    args = ap.parse_args(argv)
+    (t, left, right), runs = chapter5.random_road(args.road, args.speed, args.duration, args.seed, tracks=args.tracks)
+    table = chapter5.ride_table(runs)
+    print(f"Random road: {args.road} at {args.speed:g} m/s, {args.duration:g} s, seed {args.seed}, {args.tracks} tracks "
+          f"(road RMS {left.std() * 1e3:.2f} mm); first 5 s skipped")
+    print(f"{'run':<26}" + "".join(f" {h:>12}" for _, h, _, _ in COLUMNS))
+    print(f"{'':<26}" + "".join(f" {'[' + u + ']':>12}" for _, _, u, _ in COLUMNS))
+    for label, row in table.items():
+        print(f"{label:<26}" + "".join(f" {format(row[k], fmt):>12}" for k, _, _, fmt in COLUMNS))
+    from scipy import signal
+    fs = 1.0 / (t[1] - t[0])
+    fw, gw = signal.welch(left, fs=fs, nperseg=int(2 ** np.ceil(np.log2(fs / 0.05))))
+    f = np.logspace(-1, np.log10(30), 200)
+    road_curves = (f, 4 * np.pi * roads.psd(args.road, args.speed, 2 * np.pi * f), fw, gw)
+    psds = {label: chapter5.acceleration_psd(r) for label, r in runs.items()}
+    rrd = recording.record_runs(args.save, {k.replace(" ", "_"): r for k, r in runs.items()}, "hydrolink_random_road")
+    png = plotting.save(plotting.random_road_figure(road_curves, psds, f"{args.road} road at {args.speed:g} m/s"),
+                        args.png or args.save.with_suffix(".png"))
+    print(f"wrote {rrd} and {png}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
