@@ -24,32 +24,6 @@ def step_peaks(runs):
                 "peak roll acceleration [rad/s^2]": float(np.abs(r.qdd[:, 1]).max())} for k, r in runs.items()}
 
 
-def figure(step, harmonic, lane):
-    plt = plotting._mpl()
-    fig, axes = plt.subplots(3, 2, figsize=(12, 10))
-    panels = [(step, lambda r: r.qd[:, 0], r"$\dot x_s$ [m/s]", "Fig 5.9: vertical velocity, right-wheel step"),
-              (step, lambda r: r.qd[:, 1], r"$\dot\theta_s$ [rad/s]", "Fig 5.10: roll velocity, right-wheel step"),
-              (step, lambda r: r.qdd[:, 0], r"$\ddot x_s$ [m/s$^2$]", "Fig 5.11: vertical acceleration, right-wheel step"),
-              (step, lambda r: r.qdd[:, 1], r"$\ddot\theta_s$ [rad/s$^2$]", "Fig 5.12: roll acceleration, right-wheel step"),
-              (lane, lambda r: r.theta_s, r"$\theta_s$ [rad]", "Fig 5.14: sprung roll, lane change"),
-              (harmonic, lambda r: r.qdd[:, 1], r"$\ddot\theta_s$ [rad/s$^2$]", "Fig 5.13: steady roll acceleration, 6 Hz")]
-    for ax, (runs, get, ylabel, title) in zip(axes.flat, panels):
-        for kind, r in runs.items():
-            t, y = r.t, get(r)
-            if runs is harmonic:  # the last three cycles
-                sel = t >= t[-1] - 0.5
-                t, y = t[sel] - t[sel][0], y[sel]
-            ax.plot(t, y, color=plotting._KIND_COLOUR[kind], label=chapter5.LABELS[kind], lw=1.2)
-        ax.set_title(title, fontsize=10)
-        ax.set_xlabel("Time [s]")
-        ax.set_ylabel(ylabel)
-        ax.grid(True, alpha=0.3)
-    axes[0, 0].legend(fontsize=8)
-    fig.suptitle("IC-3: fixed orifice (a = 2e-4 m²) vs multi-stage damper")
-    fig.tight_layout()
-    return fig
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--save", type=Path, default=OUT / "damper_comparison.rrd")
@@ -71,7 +45,7 @@ def main(argv=None):
           f"{steady['multistage']:.3f} rad/s^2")
     rrd = recording.record_runs(args.save, {f"step_{k}": r for k, r in step.items()} |
                                 {f"lane_change_{k}": r for k, r in lane.items()}, "hydrolink_damper_comparison")
-    png = plotting.save(figure(step, harmonic, lane), args.png or args.save.with_suffix(".png"))
+    png = plotting.save(plotting.damper_comparison_figure(step, harmonic, lane), args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0
 

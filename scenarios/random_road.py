@@ -14,8 +14,6 @@ import argparse
 import sys
 from pathlib import Path
 
-import numpy as np
-
 from hydrolink import chapter5, plotting, recording, roads
 
 OUT = Path(__file__).resolve().parent.parent / "out"
@@ -43,11 +41,7 @@ def main(argv=None):
     print(f"{'':<26}" + "".join(f" {'[' + u + ']':>12}" for _, _, u, _ in COLUMNS))
     for label, row in table.items():
         print(f"{label:<26}" + "".join(f" {format(row[k], fmt):>12}" for k, _, _, fmt in COLUMNS))
-    from scipy import signal
-    fs = 1.0 / (t[1] - t[0])
-    fw, gw = signal.welch(left, fs=fs, nperseg=int(2 ** np.ceil(np.log2(fs / 0.05))))
-    f = np.logspace(-1, np.log10(30), 200)
-    road_curves = (f, 4 * np.pi * roads.psd(args.road, args.speed, 2 * np.pi * f), fw, gw)
+    road_curves = chapter5.road_psd_curves(args.road, args.speed, t, left)
     psds = {label: chapter5.acceleration_psd(r) for label, r in runs.items()}
     rrd = recording.record_runs(args.save, {k.replace(" ", "_"): r for k, r in runs.items()}, "hydrolink_random_road")
     png = plotting.save(plotting.random_road_figure(road_curves, psds, f"{args.road} road at {args.speed:g} m/s"),

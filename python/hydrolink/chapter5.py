@@ -113,3 +113,13 @@ def acceleration_psd(r: Result, skip: float = 5.0, resolution: float = 0.1, whic
     """Welch PSD of the sprung vertical (which=0) or roll (1) acceleration (Figs 5.25, 5.26)."""
     sel = r.t >= skip
     return psd(r.qdd[sel, which], 1.0 / (r.t[1] - r.t[0]), resolution)
+
+
+def road_psd_curves(road: str, speed: float, t, x, resolution: float = 0.05):
+    """(f, eq 5.7 one-sided per Hz, Welch f, Welch G) of a generated profile (Fig 5.24)."""
+    from scipy import signal
+
+    fs = 1.0 / (t[1] - t[0])
+    fw, gw = signal.welch(x, fs=fs, nperseg=int(min(len(x), 2 ** np.ceil(np.log2(fs / resolution)))))
+    f = np.logspace(-1, np.log10(30), 200)
+    return f, 4 * np.pi * roads.psd(road, speed, 2 * np.pi * f), fw, gw

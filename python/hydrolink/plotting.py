@@ -193,3 +193,32 @@ def random_road_figure(road_curves, psds, title: str):
     fig.suptitle(title)
     fig.tight_layout()
     return fig
+
+
+def damper_comparison_figure(step, harmonic, lane):
+    """Figs 5.9-5.14 from hydrolink.chapter5 runs {kind: Result}."""
+    from .chapter5 import LABELS
+
+    plt = _mpl()
+    fig, axes = plt.subplots(3, 2, figsize=(12, 10))
+    panels = [(step, lambda r: r.qd[:, 0], r"$\dot x_s$ [m/s]", "Fig 5.9: vertical velocity, right-wheel step"),
+              (step, lambda r: r.qd[:, 1], r"$\dot\theta_s$ [rad/s]", "Fig 5.10: roll velocity, right-wheel step"),
+              (step, lambda r: r.qdd[:, 0], r"$\ddot x_s$ [m/s$^2$]", "Fig 5.11: vertical acceleration, right-wheel step"),
+              (step, lambda r: r.qdd[:, 1], r"$\ddot\theta_s$ [rad/s$^2$]", "Fig 5.12: roll acceleration, right-wheel step"),
+              (lane, lambda r: r.theta_s, r"$\theta_s$ [rad]", "Fig 5.14: sprung roll, lane change"),
+              (harmonic, lambda r: r.qdd[:, 1], r"$\ddot\theta_s$ [rad/s$^2$]", "Fig 5.13: steady roll acceleration, 6 Hz")]
+    for ax, (runs, get, ylabel, title) in zip(axes.flat, panels):
+        for kind, r in runs.items():
+            t, y = r.t, get(r)
+            if runs is harmonic:  # the last three cycles
+                sel = t >= t[-1] - 0.5
+                t, y = t[sel] - t[sel][0], y[sel]
+            ax.plot(t, y, color=_KIND_COLOUR[kind], label=LABELS[kind], lw=1.2)
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("Time [s]")
+        ax.set_ylabel(ylabel)
+        ax.grid(True, alpha=0.3)
+    axes[0, 0].legend(fontsize=8)
+    fig.suptitle("IC-3: fixed orifice (a = 2e-4 m²) vs multi-stage damper")
+    fig.tight_layout()
+    return fig

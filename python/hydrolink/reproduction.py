@@ -420,3 +420,138 @@ def gravity_verdict(d) -> Dict[bool, float]:
         errs = [abs(d["peaks"][g][(n, "roll")].sprung.frequency / TABLE_4_2[n][0][0] - 1) for n in PRESETS]
         out[g] = float(np.mean(errs))
     return out
+
+
+# -- Chapter 5 -----------------------------------------------------------------------------------
+
+LOST_4_5_C5 = "input shape: the rounded step of Fig 4.5 is lost (ours 0.05 m, rate 30 1/s); our step is harsher"
+
+
+def compute5(progress: bool = False) -> dict:
+    """Chapter 5's studies: characteristics, the right-wheel step and lane change with both
+    dampers, the 6 Hz steady state, the damper sweeps and the random roads."""
+    from . import chapter5
+
+    d = {"chars": chapter5.characteristics(), "strut_velocity": chapter5.strut_velocity_vs_frequency(),
+         "lateral": chapter5.peak_strut_velocity_vs_lateral(), "step": chapter5.compare("right_wheel_step"),
+         "lane": chapter5.compare("lane_change"), "harmonic": chapter5.steady_harmonic(),
+         "sweeps": chapter5.damper_sweeps(progress=progress)}
+    d["asphalt"] = chapter5.random_road("asphalt", 20.0, 60.0, seed=1, presets=("unconnected", "IC-3"))
+    d["dirt"] = chapter5.random_road("dirt", 20.0, 60.0, seed=1, presets=("IC-3",))
+    d["psd"] = {road: {k: chapter5.acceleration_psd(r) for k, r in d[road][1].items()} for road in ("asphalt", "dirt")}
+    return d
+
+
+def _band_mean(fg, lo, hi):
+    f, g = fg
+    sel = (f >= lo) & (f <= hi)
+    return float(np.mean(g[sel]))
+
+
+def _diverge(a, b, rel=0.02):
+    dif = np.abs(a.sprung / b.sprung - 1) > rel
+    return float(a.freq[np.argmax(dif)]) if dif.any() else float("nan")
+
+
+def numbers5(d) -> List[Row]:
+    from . import chapter5, roads
+
+    rows: List[Row] = []
+    ms = d["chars"][1.0]
+    rows.append(Row("Sec 5.2.2", "strut velocity at the crack pressure p_01 (roll mode)", 0.09,
+                    chapter5.crossing(ms.velocity, ms.stage.astype(float), 1.5), "m/s"))
+    rows.append(Row("Sec 5.2.2", "strut velocity at the open pressure p_02 (roll mode)", 0.28,
+                    chapter5.crossing(ms.velocity, ms.stage.astype(float), 2.5), "m/s"))
+    f, a = d["strut_velocity"]
+    rows.append(Row("Sec 5.2.2", "frequency where the strut velocity reaches 0.09 m/s (0.01 m out of phase)", 1.9,
+                    chapter5.crossing(f, a, 0.09), "Hz", "read off Fig 5.7 by the thesis"))
+    rows.append(Row("Sec 5.2.2", "frequency where the strut velocity reaches 0.28 m/s", 4.7,
+                    chapter5.crossing(f, a, 0.28), "Hz", "read off Fig 5.7 by the thesis"))
+    rows.append(Row("Sec 5.2.2", "peak strut velocity under a 0.3 g rounded-step turn (\"below\" 0.09)", 0.09,
+                    float(d["lateral"][1][-1]), "m/s", "a bound, not a value: it holds" if d["lateral"][1][-1] < 0.09
+                    else "the bound does not hold"))
+    fx_b = d["sweeps"][("fixed", "bounce")]
+    from .frequency_response import resonances
+    rows.append(Row("Sec 5.2.2", "sprung bounce resonant transmissibility of IC-3 with a_1 = 2e-4 m^2", 1.8,
+                    resonances(fx_b).sprung.value, "-", "quadratic damping: the peak depends on the 0.01 m amplitude"))
+    peaks = {k: (np.abs(r.qd[:, 0]).max(), np.abs(r.qd[:, 1]).max(), np.abs(r.qdd[:, 0]).max(), np.abs(r.qdd[:, 1]).max())
+             for k, r in d["step"].items()}
+    for i, (q, unit, th) in enumerate((("peak vertical velocity", "m/s", (0.14, 0.12)),
+                                       ("peak roll velocity", "rad/s", (0.12, 0.1)),
+                                       ("peak vertical acceleration", "m/s^2", (1.5, 1.25)),
+                                       ("peak roll acceleration", "rad/s^2", (1.24, 1.0)))):
+        for kind, t in zip(("fixed", "multistage"), th):
+            rows.append(Row("Sec 5.3", f"{q}, right-wheel step, {chapter5.LABELS[kind]}", t, float(peaks[kind][i]), unit,
+                            LOST_4_5_C5))
+        rows.append(Row("Sec 5.3", f"{q}: multi-stage / fixed", th[1] / th[0],
+                        float(peaks["multistage"][i] / peaks["fixed"][i]), "-", LOST_4_5_C5 + "; the harsher step opens "
+                        "the valve further, so the reduction is larger"))
+    sw = d["sweeps"]
+    fb, mb = sw[("fixed", "bounce")], sw[("multistage", "bounce")]
+    fr, mr = sw[("fixed", "roll")], sw[("multistage", "roll")]
+    cause_grid = "read off Figs 5.16/5.18 by the thesis; ours: first frequency with a 2 % gap"
+    rows.append(Row("Sec 5.4", "sprung bounce response identical with both dampers below", 2.2, _diverge(mb, fb), "Hz", cause_grid))
+    rows.append(Row("Sec 5.4", "sprung roll response identical with both dampers below", 1.9, _diverge(mr, fr), "Hz", cause_grid))
+    sweep_cause = "read off Figs 5.16-5.19 by the thesis; quadratic damping makes the 0.01 m peaks amplitude dependent"
+    hop_f, hop_m = resonances(fb).unsprung.frequency, resonances(mb).unsprung.frequency
+    rows.append(Row("Sec 5.4", "sprung bounce transmissibility near wheel hop, fixed", 1.05,
+                    float(np.interp(hop_f, fb.freq, fb.sprung)), "-", sweep_cause))
+    rows.append(Row("Sec 5.4", "sprung bounce transmissibility near wheel hop, multi-stage", 0.27,
+                    float(np.interp(hop_m, mb.freq, mb.sprung)), "-", sweep_cause))
+    rows.append(Row("Sec 5.4", "unsprung bounce resonance, fixed", 3.5, hop_f, "Hz", sweep_cause))
+    rows.append(Row("Sec 5.4", "unsprung bounce resonance, multi-stage", 6.3, hop_m, "Hz", sweep_cause))
+    rows.append(Row("Sec 5.4", "unsprung roll resonance, fixed", 3.2, resonances(fr).unsprung.frequency, "Hz", sweep_cause))
+    rows.append(Row("Sec 5.4", "unsprung roll resonance, multi-stage", 6.1, resonances(mr).unsprung.frequency, "Hz", sweep_cause))
+    fq = np.linspace(0.5, 5.0, 4501)
+    s = roads.psd("asphalt", 20.0, 2 * np.pi * fq)
+    i = np.flatnonzero((s[1:-1] > s[:-2]) & (s[1:-1] > s[2:]))
+    rows.append(Row("Sec 5.5.2", "local peak of the asphalt road PSD at 20 m/s", 1.8,
+                    float(fq[i[0] + 1]) if i.size else float("nan"), "Hz",
+                    "eq (5.7): the second term peaks at v sqrt(tau^2 - lambda_2^2) / (2 pi) = 1.90 Hz; read off Fig 5.24"))
+    for row in rows:
+        if not row.cause and row.relative is not None and abs(row.relative) > AGREE:
+            row.cause = "unexplained"
+    return rows
+
+
+def rankings5(d) -> List[Row]:
+    from . import chapter5
+
+    psd = d["psd"]
+    fr, mr = d["sweeps"][("fixed", "roll")], d["sweeps"][("multistage", "roll")]
+    fb, mb = d["sweeps"][("fixed", "bounce")], d["sweeps"][("multistage", "bounce")]
+    lane = {k: float(np.abs(r.theta_s).max()) for k, r in d["lane"].items()}
+    lane_u = {k: float(np.abs(r.theta_u).max()) for k, r in d["lane"].items()}
+    stage_lane = max(int(r.damper_stage.max()) for r in d["lane"].values())
+    steady = {k: float(np.abs(r.qdd[r.t >= r.t[-1] - 1.0, 1]).max()) for k, r in d["harmonic"].items()}
+    items = [
+        ("c5_lane_change_identical", "Sec 5.3", "the multi-stage damper does not change the lane-change roll (within 1 %)",
+         abs(lane["multistage"] / lane["fixed"] - 1) < 0.01 and abs(lane_u["multistage"] / lane_u["fixed"] - 1) < 0.01,
+         f"peak roll fixed {lane['fixed']:.4f}, multi-stage {lane['multistage']:.4f} rad; highest stage {stage_lane}"),
+        ("c5_step_reduces_all_peaks", "Sec 5.3", "the multi-stage damper lowers all four peaks of the right-wheel step",
+         all(np.abs(getattr(d["step"]["multistage"], a)[:, i]).max() < np.abs(getattr(d["step"]["fixed"], a)[:, i]).max()
+             for a in ("qd", "qdd") for i in (0, 1)), "see the Sec 5.3 rows"),
+        ("c5_6hz_lower_with_multistage", "Sec 5.3", "the steady 6 Hz roll acceleration is lower with the multi-stage damper (Fig 5.13)",
+         steady["multistage"] < steady["fixed"], f"amplitude fixed {steady['fixed']:.3g}, multi-stage {steady['multistage']:.3g} rad/s^2"),
+        ("c5_unsprung_bounce_peak_rises", "Sec 5.4", "the unsprung bounce peak rises slightly with the multi-stage damper",
+         fb.unsprung.max() < mb.unsprung.max(), f"peak T_xu fixed {fb.unsprung.max():.3g}, multi-stage {mb.unsprung.max():.3g}"),
+        ("c5_unsprung_roll_larger", "Sec 5.4", "the unsprung roll response is considerably larger with the multi-stage damper",
+         mr.unsprung.max() > 1.1 * fr.unsprung.max(), f"peak T_theta_u fixed {fr.unsprung.max():.3g}, multi-stage {mr.unsprung.max():.3g}"),
+        ("c5_sprung_lower_above", "Sec 5.4", "the sprung response is lower with the multi-stage damper above 3 Hz, bounce and roll",
+         bool(np.all(mb.sprung[mb.freq > 3] < fb.sprung[fb.freq > 3]) and np.all(mr.sprung[mr.freq > 3] < fr.sprung[fr.freq > 3])),
+         "compare Figs 5.16, 5.18"),
+        ("c5_ic3_below_unconnected_1_5", "Sec 5.5.2", "IC-3's vertical acceleration PSD is below the unconnected's over 1-5 Hz (asphalt, fixed)",
+         _band_mean(psd["asphalt"]["IC-3 fixed"], 1, 5) < _band_mean(psd["asphalt"]["unconnected fixed"], 1, 5),
+         f"mean PSD 1-5 Hz: IC-3 {_band_mean(psd['asphalt']['IC-3 fixed'], 1, 5):.3g}, unconnected "
+         f"{_band_mean(psd['asphalt']['unconnected fixed'], 1, 5):.3g} (m/s^2)^2/Hz"),
+        ("c5_multistage_lower_1_5_6_5", "Sec 5.5.2", "the multi-stage damper lowers IC-3's acceleration PSD over 1.5-6.5 Hz (dirt)",
+         _band_mean(psd["dirt"]["IC-3 multistage"], 1.5, 6.5) < _band_mean(psd["dirt"]["IC-3 fixed"], 1.5, 6.5),
+         f"mean PSD 1.5-6.5 Hz: multi-stage {_band_mean(psd['dirt']['IC-3 multistage'], 1.5, 6.5):.3g}, fixed "
+         f"{_band_mean(psd['dirt']['IC-3 fixed'], 1.5, 6.5):.3g}"),
+        ("c5_multistage_lower_beyond_hop", "Sec 5.5.2", "the multi-stage damper lowers IC-3's acceleration PSD beyond wheel hop (8-20 Hz, dirt)",
+         _band_mean(psd["dirt"]["IC-3 multistage"], 8, 20) < _band_mean(psd["dirt"]["IC-3 fixed"], 8, 20),
+         f"mean PSD 8-20 Hz: multi-stage {_band_mean(psd['dirt']['IC-3 multistage'], 8, 20):.3g}, fixed "
+         f"{_band_mean(psd['dirt']['IC-3 fixed'], 8, 20):.3g}"),
+    ]
+    return [Row(sec, text, "stated", finding, holds=bool(ok), key=key, cause="" if ok else "unexplained")
+            for key, sec, text, ok, finding in items]

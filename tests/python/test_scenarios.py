@@ -39,5 +39,20 @@ def test_reproduction_report(tmp_path):
                    "0.065", "0.038", "0.63", "0.09", "0.062", "gravity roll moment", "## Rankings the text states"):
         assert needle in text, needle
     pngs = list((tmp_path / "reproduction").glob("*.png"))
-    assert len(pngs) == 8
+    assert len(pngs) == 13
+    for needle in ("## Chapter 5", "Sec 5.2.2", "Sec 5.3", "Sec 5.4", "Sec 5.5.2", "0.27", "6.3", "1.05"):
+        assert needle in text, needle
     assert "s (" in text.splitlines()[5] and "cores" in text  # how long it took and on what
+
+
+@pytest.mark.parametrize("name,extra", [
+    ("multistage_damper", []),
+    ("damper_comparison", []),
+    ("damper_transmissibility", ["--points", "6"]),
+    ("random_road", ["--duration", "8", "--tracks", "correlated"]),
+])
+def test_chapter5_scenarios(name, extra, tmp_path, capsys):
+    rrd = tmp_path / f"{name}.rrd"
+    assert _load(name).main(["--save", str(rrd), *extra]) == 0
+    assert "wrote" in capsys.readouterr().out
+    assert rrd.stat().st_size > 1000 and rrd.with_suffix(".png").stat().st_size > 10_000
