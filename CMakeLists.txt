@@ -44,7 +44,8 @@ add_library(hydrolink_core STATIC
   cpp/src/harmonic.cpp
   cpp/src/lane_change.cpp
   cpp/src/frequency_response.cpp
-  cpp/src/multistage_damper.cpp)
+  cpp/src/multistage_damper.cpp
+  cpp/src/batch.cpp)
 target_include_directories(hydrolink_core PUBLIC cpp/include)
 target_compile_options(hydrolink_core PRIVATE -Wall -Wextra)
 target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen Threads::Threads

@@ -1,6 +1,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "hydrolink/batch.hpp"
 #include "hydrolink/errors.hpp"
 #include "hydrolink/frequency_response.hpp"
 #include "hydrolink/simulate.hpp"
@@ -106,6 +107,36 @@ void register_simulate(py::module_& m) {
         },
         py::arg("model"), py::arg("freqs"), py::arg("settings"), py::arg("threads") = 0,
         py::arg("control") = nullptr);
+
+  py::class_<BatchOutcome>(m, "BatchOutcome")
+      .def_readonly("ok", &BatchOutcome::ok)
+      .def_readonly("result", &BatchOutcome::result)
+      .def_readonly("error", &BatchOutcome::error)
+      .def_readonly("kind", &BatchOutcome::kind)
+      .def_readonly("t", &BatchOutcome::t)
+      .def_readonly("flag", &BatchOutcome::flag)
+      .def_readonly("state", &BatchOutcome::state);
+  // jobs: (model, road, lateral, times, options, y0) tuples; the models stay referenced
+  // by the list for the whole call.
+  m.def("simulate_batch",
+        [](const std::vector<py::tuple>& jobs, int threads, SweepControl* control) {
+          std::vector<BatchJob> cjobs;
+          cjobs.reserve(jobs.size());
+          for (const auto& j : jobs) {
+            BatchJob b;
+            b.model = j[0].cast<const RollPlaneModel*>();
+            b.excitation.road = j[1].is_none() ? nullptr : j[1].cast<std::shared_ptr<RoadInput>>();
+            b.excitation.lateral = j[2].is_none() ? nullptr : j[2].cast<std::shared_ptr<LateralInput>>();
+            b.times = j[3].cast<std::vector<double>>();
+            b.options = j[4].cast<SolverOptions>();
+            b.y0 = j[5].cast<std::vector<double>>();
+            cjobs.push_back(std::move(b));
+          }
+          py::gil_scoped_release release;
+          return simulate_batch(cjobs, threads, control ? &control->done : nullptr,
+                                control ? &control->cancel : nullptr);
+        },
+        py::arg("jobs"), py::arg("threads") = 0, py::arg("control") = nullptr);
 
   m.def("simulate",
         [](const RollPlaneModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<LateralInput> lateral,

@@ -200,13 +200,15 @@ def damper_comparison_figure(step, harmonic, lane):
     from .chapter5 import LABELS
 
     plt = _mpl()
-    fig, axes = plt.subplots(3, 2, figsize=(12, 10))
+    fig, axes = plt.subplots(4, 2, figsize=(12, 13))
     panels = [(step, lambda r: r.qd[:, 0], r"$\dot x_s$ [m/s]", "Fig 5.9: vertical velocity, right-wheel step"),
               (step, lambda r: r.qd[:, 1], r"$\dot\theta_s$ [rad/s]", "Fig 5.10: roll velocity, right-wheel step"),
               (step, lambda r: r.qdd[:, 0], r"$\ddot x_s$ [m/s$^2$]", "Fig 5.11: vertical acceleration, right-wheel step"),
               (step, lambda r: r.qdd[:, 1], r"$\ddot\theta_s$ [rad/s$^2$]", "Fig 5.12: roll acceleration, right-wheel step"),
               (lane, lambda r: r.theta_s, r"$\theta_s$ [rad]", "Fig 5.14: sprung roll, lane change"),
-              (harmonic, lambda r: r.qdd[:, 1], r"$\ddot\theta_s$ [rad/s$^2$]", "Fig 5.13: steady roll acceleration, 6 Hz")]
+              (lane, lambda r: r.theta_u, r"$\theta_u$ [rad]", "Fig 5.15: unsprung roll, lane change"),
+              (harmonic, lambda r: r.qdd[:, 1], r"$\ddot\theta_s$ [rad/s$^2$]", "Fig 5.13: steady roll acceleration, 6 Hz"),
+              (harmonic, lambda r: r.damper_stage[:, 0].astype(float), "stage", "Damper stage, left strut, 6 Hz")]
     for ax, (runs, get, ylabel, title) in zip(axes.flat, panels):
         for kind, r in runs.items():
             t, y = r.t, get(r)
