@@ -6,6 +6,7 @@
 #include "hydrolink/frequency_response.hpp"
 #include "hydrolink/simulate.hpp"
 #include <atomic>
+#include <chrono>
 
 #include "registrars.hpp"
 
@@ -137,6 +138,28 @@ void register_simulate(py::module_& m) {
                                 control ? &control->cancel : nullptr);
         },
         py::arg("jobs"), py::arg("threads") = 0, py::arg("control") = nullptr);
+
+  // Benchmark support: seconds per right-hand-side evaluation (the floor a run cannot beat).
+  m.def("rhs_cost",
+        [](const RollPlaneModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<LateralInput> lateral,
+           long n) {
+          Excitation ex{road, lateral};
+          double sink = 0.0, dt = 0.0;
+          {
+            py::gil_scoped_release release;  // released only while C++ runs: Python objects need it back
+            auto ws = model.make_workspace();
+            double y[kNy] = {0.01, 0.005, 0.002, 0.001, 0.05, 0.02, 0.1, 0.05}, yd[kNy];
+            const auto t0 = std::chrono::steady_clock::now();
+            for (long i = 0; i < n; ++i) {
+              y[0] = 0.01 + 1e-9 * static_cast<double>(i % 7);  // defeat hoisting
+              model.derivatives(ex, ws, 0.15 + 1e-7 * static_cast<double>(i % 13), y, yd);
+              sink += yd[5];
+            }
+            dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          }
+          return py::make_tuple(dt / static_cast<double>(std::max(1L, n)), sink);
+        },
+        py::arg("model"), py::arg("road"), py::arg("lateral"), py::arg("n") = 1000000);
 
   m.def("simulate",
         [](const RollPlaneModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<LateralInput> lateral,

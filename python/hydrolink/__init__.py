@@ -8,7 +8,7 @@ C++/CVODE core.
     res.theta_s.max()
 """
 
-from . import _core, excitation
+from . import _core, batch, distributed, excitation
 from .analysis import (DamperCharacteristic, NaturalFrequencies, damper_characteristic, StaticEquilibrium, StaticProperties, damping_force_curve, modes,
                        natural_frequencies, roll_stiffness_curve, static_equilibrium, static_properties,
                        suspension_rate_curve)
@@ -17,12 +17,13 @@ from .frequency_response import (Peak, Resonances, Transmissibility, linear_tran
 from .dampers import MultiStageDamper
 from .config import DISPLAY_NAMES, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
 from .simulation import Result, SimulationError, simulate
+from .batch import JobError, run_batch
 
 __version__ = "0.1.0"
 
 __all__ = [
     "Config", "preset", "MultiStageDamper", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "anti_roll_bar_stiffness",
-    "simulate", "Result", "SimulationError", "excitation",
+    "simulate", "Result", "SimulationError", "excitation", "run_batch", "JobError",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
     "natural_frequencies", "NaturalFrequencies", "modes",
     "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve", "damper_characteristic",

@@ -167,8 +167,16 @@ class Config:
         d.pipe = pipe
         return d
 
+    def __reduce__(self):
+        # The compiled model does not pickle; rebuild it from the fields (Dask workers).
+        return (_rebuild_config, (self.as_dict(),))
+
     def as_dict(self) -> dict:
         return {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")}
+
+
+def _rebuild_config(fields: dict) -> "Config":
+    return Config(**fields)
 
 
 def _number(name: str, value) -> float:

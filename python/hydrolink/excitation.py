@@ -19,6 +19,29 @@ RoadInput = _core.RoadInput
 LateralInput = _core.LateralInput
 
 
+def _spec(obj, builder: str, *args, **kwargs):
+    """Remember how an input was built, so it pickles (for Dask workers) by rebuilding."""
+    obj._spec = (builder, args, kwargs)
+    return obj
+
+
+def _rebuild(builder, args, kwargs):
+    return globals()[builder](*args, **kwargs)
+
+
+def _reduce(self):
+    spec = getattr(self, "_spec", None)
+    if spec is None:
+        raise TypeError(f"{type(self).__name__} built outside hydrolink.excitation cannot be pickled")
+    return (_rebuild, spec)
+
+
+for _cls in (RoadInput, LateralInput):
+    _cls.__reduce__ = _reduce
+RoadInput.__add__ = lambda a, b: road_sum(a, b)
+LateralInput.__add__ = lambda a, b: lateral_sum(a, b)
+
+
 def _wheels(wheels: str):
     try:
         return WHEELS[wheels]
@@ -37,8 +60,8 @@ def half_sine(height: float = 0.05, duration: float = 0.2, start: float = 0.1, w
     """Half-sine bump (Fig 4.4): x = height sin(pi (t - start)/duration) for
     start <= t <= start + duration. height [m] (may be negative: a pothole), duration [s],
     start [s]; wheels: "both", "left", "right" or "out-of-phase" (left +h, right -h)."""
-    return _core.HalfSineRoad(_real("height", height), _real("duration", duration), _real("start", start),
-                              list(_wheels(wheels)))
+    return _spec(_core.HalfSineRoad(_real("height", height), _real("duration", duration), _real("start", start),
+                                    list(_wheels(wheels))), "half_sine", height, duration, start, wheels)
 
 
 def _array(name, values):
@@ -52,12 +75,14 @@ def sampled_road(t, left, right) -> RoadInput:
     """A measured road profile under each tyre: displacement samples [m] at times t [s]
     (strictly increasing). Interpolated by monotone cubic (PCHIP); the end values are held
     outside the record."""
-    return _core.SampledRoad(_array("t", t), _array("left", left), _array("right", right))
+    t, left, right = _array("t", t), _array("left", left), _array("right", right)
+    return _spec(_core.SampledRoad(t, left, right), "sampled_road", t, left, right)
 
 
 def sampled_lateral(t, ay) -> LateralInput:
     """A recorded lateral acceleration a_y [m/s^2] at times t [s] (strictly increasing)."""
-    return _core.SampledLateral(_array("t", t), _array("ay", ay))
+    t, ay = _array("t", t), _array("ay", ay)
+    return _spec(_core.SampledLateral(t, ay), "sampled_lateral", t, ay)
 
 
 def road_sum(*parts: RoadInput) -> RoadInput:
@@ -65,7 +90,7 @@ def road_sum(*parts: RoadInput) -> RoadInput:
     for i, p in enumerate(parts):
         if not isinstance(p, RoadInput):
             raise ValueError(f"parts[{i}]: expected a road input, got {type(p).__name__}")
-    return _core.RoadSum(list(parts))
+    return _spec(_core.RoadSum(list(parts)), "road_sum", *parts)
 
 
 def lateral_sum(*parts: LateralInput) -> LateralInput:
@@ -73,7 +98,7 @@ def lateral_sum(*parts: LateralInput) -> LateralInput:
     for i, p in enumerate(parts):
         if not isinstance(p, LateralInput):
             raise ValueError(f"parts[{i}]: expected a lateral input, got {type(p).__name__}")
-    return _core.LateralSum(list(parts))
+    return _spec(_core.LateralSum(list(parts)), "lateral_sum", *parts)
 
 
 # -- Chapter 4 inputs -------------------------------------------------------------------------
@@ -87,7 +112,8 @@ def rounded_step_lateral(amplitude: float = 2.5, rate: float = 4.0, start: float
     """Steady-turn lateral acceleration (Fig 4.1): a_y = amplitude [1 - (1 + rate tau)
     e^(-rate tau)], tau = t - start. amplitude [m/s^2] is the final a_y (2.5 in the thesis);
     rate [1/s]: 4 reaches 90 % after 0.97 s (our choice)."""
-    return _core.RoundedStepLateral(_real("amplitude", amplitude), _real("rate", rate), _real("start", start))
+    return _spec(_core.RoundedStepLateral(_real("amplitude", amplitude), _real("rate", rate), _real("start", start)),
+                 "rounded_step_lateral", amplitude, rate, start)
 
 
 def lane_change(amplitude: float = 0.3 * G, frequency: float = 0.3, cycles: float = 1.0,
@@ -96,20 +122,21 @@ def lane_change(amplitude: float = 0.3 * G, frequency: float = 0.3, cycles: floa
     ``cycles`` sine cycles a_y = amplitude sin(2 pi frequency (t - start)): the thesis states
     a peak of about 0.3 g at about 0.3 Hz, at 110 km/h. Give a measured record instead with
     :func:`sampled_lateral`."""
-    return _core.LaneChangeLateral(_real("amplitude", amplitude), _real("frequency", frequency),
-                                   _real("cycles", cycles), _real("start", start))
+    return _spec(_core.LaneChangeLateral(_real("amplitude", amplitude), _real("frequency", frequency),
+                                         _real("cycles", cycles), _real("start", start)),
+                 "lane_change", amplitude, frequency, cycles, start)
 
 
 def rounded_step(height: float = 0.05, rate: float = 30.0, start: float = 0.1, wheels: str = "right") -> RoadInput:
     """Rounded step displacement at the tyre-terrain interface (Fig 4.5): x = height [1 -
     (1 + rate tau) e^(-rate tau)]; height [m], rate [1/s] (30: 90 % after 0.13 s, our
     choice), start [s]; wheels as for :func:`half_sine` (the thesis: "right")."""
-    return _core.RoundedStepRoad(_real("height", height), _real("rate", rate), _real("start", start),
-                                 list(_wheels(wheels)))
+    return _spec(_core.RoundedStepRoad(_real("height", height), _real("rate", rate), _real("start", start),
+                                       list(_wheels(wheels))), "rounded_step", height, rate, start, wheels)
 
 
 def harmonic(amplitude: float = 0.01, frequency: float = 1.0, wheels: str = "both", start: float = 0.0) -> RoadInput:
     """Harmonic road input x = amplitude sin(2 pi frequency (t - start)) from ``start``;
     "both" in phase (bounce), "out-of-phase" (roll), Sec. 4.2.2 (0.01 m in the thesis)."""
-    return _core.HarmonicRoad(_real("amplitude", amplitude), _real("frequency", frequency), _real("start", start),
-                              list(_wheels(wheels)))
+    return _spec(_core.HarmonicRoad(_real("amplitude", amplitude), _real("frequency", frequency), _real("start", start),
+                                    list(_wheels(wheels))), "harmonic", amplitude, frequency, wheels, start)

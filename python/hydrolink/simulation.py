@@ -72,19 +72,10 @@ def _time_grid(t_end, dt, t):
     return np.linspace(0.0, n * dt, n + 1)
 
 
-def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: float = 1e-3,
-             rtol: float = 1e-8, atol: float = 1e-10, *, t=None, method: str = DEFAULT_METHOD,
-             jacobian: str = "analytic", max_steps: int = 200_000, max_step: float = 0.0,
-             q0=None, qd0=None) -> Result:
-    """Integrate the roll-plane model from static equilibrium (or q0, qd0).
-
-    road: a road input (hl.excitation.half_sine, sampled_road, ...) or None;
-    lateral: a lateral-acceleration input or None; output on t = 0, dt, ..., t_end or on the
-    given array t; rtol, atol: CVODE tolerances (atol in state units, m and rad);
-    method: "adams" or "bdf"; jacobian: "analytic" or "finite-difference" (BDF).
-    Raises ValueError for bad arguments, hl.SimulationError (with .t, .flag, .state) if
-    the run fails.
-    """
+def _prepare(config, road=None, lateral=None, t_end=5.0, dt=1e-3, rtol=1e-8, atol=1e-10, *, t=None,
+             method=DEFAULT_METHOD, jacobian="analytic", max_steps=200_000, max_step=0.0, q0=None, qd0=None):
+    """Check simulate()'s arguments (ValueError naming the bad one) and build the C++ inputs:
+    (model, road, lateral, times, options, y0)."""
     if not isinstance(config, Config):
         raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(config).__name__}")
     if road is not None and not isinstance(road, _core.RoadInput):
@@ -106,8 +97,25 @@ def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: fl
     y0 = []
     if q0 is not None or qd0 is not None:
         y0 = np.concatenate([_state4("q0", q0), _state4("qd0", qd0)]).tolist()
-    raw = _core.simulate(config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0)
-    return Result(raw, config, method)
+    return config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0
+
+
+def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: float = 1e-3,
+             rtol: float = 1e-8, atol: float = 1e-10, *, t=None, method: str = DEFAULT_METHOD,
+             jacobian: str = "analytic", max_steps: int = 200_000, max_step: float = 0.0,
+             q0=None, qd0=None) -> Result:
+    """Integrate the roll-plane model from static equilibrium (or q0, qd0).
+
+    road: a road input (hl.excitation.half_sine, sampled_road, ...) or None;
+    lateral: a lateral-acceleration input or None; output on t = 0, dt, ..., t_end or on the
+    given array t; rtol, atol: CVODE tolerances (atol in state units, m and rad);
+    method: "adams" or "bdf"; jacobian: "analytic" or "finite-difference" (BDF).
+    Raises ValueError for bad arguments, hl.SimulationError (with .t, .flag, .state) if
+    the run fails.
+    """
+    args = _prepare(config, road, lateral, t_end, dt, rtol, atol, t=t, method=method, jacobian=jacobian,
+                    max_steps=max_steps, max_step=max_step, q0=q0, qd0=qd0)
+    return Result(_core.simulate(*args), config, method)
 
 
 def _state4(name, v):
