@@ -64,3 +64,26 @@ def test_dask_local_cluster_equals_the_local_batch():
             Client(cluster) as client:
         dist = hl.distributed.run_batch(jobs, metrics=peak_roll, client=client, chunk_size=2, progress=False)
     assert dist.equals(local)
+
+
+def test_design_carries_the_load_and_pareto_front(tmp_path, monkeypatch):
+    from hydrolink import optimization as opt
+
+    designs = opt.sample(5, seed=3)
+    for x in designs:
+        cfg = opt.design_config(x)
+        assert hl.static_properties(cfg).load_capacity == pytest.approx(cfg.sprung_mass * cfg.gravity, rel=1e-9)
+        assert max(abs(d) for d in hl.static_equilibrium(cfg).deflection) < 1e-9
+    rows = [{"feasible": True, "a": 1, "b": 3}, {"feasible": True, "a": 2, "b": 2}, {"feasible": True, "a": 2, "b": 3},
+            {"feasible": False, "a": 0, "b": 0}]
+    assert opt.pareto(rows, ("a", "b")) == rows[:2]
+    cache = tmp_path / "cache.jsonl"
+    first = opt.evaluate(designs[:3], cache=cache, duration=4.0, progress=False)
+    assert all("weighted_rms_vertical" in r for r in first)
+
+    def no_runs(*a, **k):
+        raise AssertionError("a cached design was run again")
+
+    monkeypatch.setattr(opt, "run_batch", no_runs)
+    again = opt.evaluate(designs[:3], cache=cache, duration=4.0, progress=False)
+    assert [r["weighted_rms_vertical"] for r in again] == [r["weighted_rms_vertical"] for r in first]
