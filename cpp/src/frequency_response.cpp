@@ -63,26 +63,40 @@ SteadyStateResponse steady_state_response(const RollPlaneModel& model, double fr
     const double period = 1.0 / frequency;
     const int watched[2] = {s.mode == ResponseMode::kBounce ? kXs : kThetaS, s.mode == ResponseMode::kBounce ? kXu : kThetaU};
     std::deque<std::array<double, 2>> history;
+    const int N = s.samples_per_cycle;
+    std::vector<std::array<double, 10>> buf(N + 1);
+    for (auto& b : buf) b.fill(0.0);
     const int max_cycles = std::min<long>(s.max_cycles, std::max<long>(s.min_cycles, std::lround(s.max_time * frequency)));
     for (int c = 0; c < max_cycles; ++c) {
       if (cancel && cancel->load()) {
         out.error = "cancelled";
         return out;
       }
-      std::array<double, 10> lo, hi;  // q, qd, z'
-      lo.fill(INFINITY);
-      hi.fill(-INFINITY);
-      for (int k = 1; k <= s.samples_per_cycle; ++k) {
-        const double tout = (c + static_cast<double>(k) / s.samples_per_cycle) * period;
+      // buf[0] is the previous cycle's last sample; buf[1..N] this cycle's.
+      buf[0] = buf[N];
+      for (int k = 1; k <= N; ++k) {
+        const double tout = (c + static_cast<double>(k) / N) * period;
         double reached;
         integ.advance(tout, std::numeric_limits<double>::infinity(), y, reached);
-        double v[10];
-        std::copy(y, y + kNy, v);
-        for (int k2 = 0; k2 < 2; ++k2) v[8 + k2] = model.strut_kinematics().row(k2).dot(Eigen::Map<const Eigen::Vector4d>(y + kNq));
-        for (int i = 0; i < 10; ++i) {
-          lo[i] = std::min(lo[i], v[i]);
-          hi[i] = std::max(hi[i], v[i]);
+        std::copy(y, y + kNy, buf[k].begin());
+        for (int k2 = 0; k2 < 2; ++k2) buf[k][8 + k2] = model.strut_kinematics().row(k2).dot(Eigen::Map<const Eigen::Vector4d>(y + kNq));
+      }
+      std::array<double, 10> lo, hi;  // q, qd, z'
+      for (int i = 0; i < 10; ++i) {
+        int imax = 1, imin = 1;
+        for (int k = 2; k <= N; ++k) {
+          if (buf[k][i] > buf[imax][i]) imax = k;
+          if (buf[k][i] < buf[imin][i]) imin = k;
         }
+        // The extremum between samples: the parabola through the extreme sample and its
+        // neighbours (the next cycle's first sample is this one's, by periodicity).
+        auto vertex = [&](int k) {
+          const double y0 = buf[k - 1][i], y1 = buf[k][i], y2 = buf[k < N ? k + 1 : 1][i];
+          const double curv = y2 - 2.0 * y1 + y0;
+          return curv != 0.0 ? y1 - (y2 - y0) * (y2 - y0) / (8.0 * curv) : y1;
+        };
+        hi[i] = c > 0 ? std::max(buf[imax][i], vertex(imax)) : buf[imax][i];
+        lo[i] = c > 0 ? std::min(buf[imin][i], vertex(imin)) : buf[imin][i];
       }
       for (int i = 0; i < 4; ++i) {
         out.amplitude[i] = 0.5 * (hi[i] - lo[i]);

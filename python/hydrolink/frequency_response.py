@@ -64,7 +64,7 @@ def _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samp
 def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float = 0.01, *,
                      threads: Optional[int] = None, progress: bool = True, tolerance: float = 1e-3,
                      rtol: float = 1e-8, atol: float = 1e-10, max_cycles: int = 4000, max_time: float = 400.0,
-                     samples_per_cycle: int = 128, label: str = "") -> Transmissibility:
+                     samples_per_cycle: int = 32, label: str = "") -> Transmissibility:
     """Steady-state transmissibility of ``cfg`` at each frequency [Hz] under a harmonic road
     input of ``amplitude`` [m] at both tyres, in phase ("bounce") or out of phase ("roll").
     Each frequency runs from rest until the response amplitude over ``5`` consecutive

@@ -23,7 +23,7 @@ struct SteadyStateSettings {
   int min_cycles{8};
   int max_cycles{4000};
   double max_time{400.0};      // s of simulated time per frequency
-  int samples_per_cycle{128};  // peak detection resolution (amplitude error ~ (pi/N)^2 / 2)
+  int samples_per_cycle{32};   // samples a cycle; extrema refined by a parabola through the largest and its neighbours
   SolverOptions solver{};
   void validate() const;       // std::invalid_argument naming the field
 };
