@@ -69,7 +69,7 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_frequency_response)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})

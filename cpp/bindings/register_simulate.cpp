@@ -51,7 +51,13 @@ void register_simulate(py::module_& m) {
       .def_readonly("road", &Result::road)
       .def_readonly("lateral", &Result::lateral)
       .def_readonly("damper_stage", &Result::damper_stage)
-      .def_readonly("stats", &Result::stats);
+      .def_readonly("stats", &Result::stats)
+      .def_readonly("complete", &Result::complete)
+      .def_property_readonly("failure_message", [](const Result& r) { return r.failure.message; })
+      .def_property_readonly("failure_t", [](const Result& r) { return r.failure.t; })
+      .def_property_readonly("failure_flag", [](const Result& r) { return r.failure.flag; })
+      .def_property_readonly("failure_state", [](const Result& r) { return r.failure.state; });
+  py::enum_<OnError>(m, "OnError").value("raise_", OnError::kRaise).value("partial", OnError::kPartial);
 
   // SimulationError carries t, flag and state as attributes (a RuntimeError subclass).
   // Leaked on purpose: a static py::object would be released after the interpreter is gone.
@@ -107,11 +113,12 @@ void register_simulate(py::module_& m) {
 
   m.def("simulate",
         [](const RollPlaneModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<LateralInput> lateral,
-           const std::vector<double>& times, const SolverOptions& options, const std::vector<double>& y0) {
+           const std::vector<double>& times, const SolverOptions& options, const std::vector<double>& y0,
+           OnError on_error) {
           Excitation ex{road, lateral};
           py::gil_scoped_release release;  // the whole run in C++, other Python threads go on
-          return simulate(model, ex, times, options, y0);
+          return simulate(model, ex, times, options, y0, on_error);
         },
         py::arg("model"), py::arg("road"), py::arg("lateral"), py::arg("times"), py::arg("options"),
-        py::arg("y0") = std::vector<double>{});
+        py::arg("y0") = std::vector<double>{}, py::arg("on_error") = OnError::kRaise);
 }

@@ -74,8 +74,12 @@ struct Integrator::Impl {
 };
 
 namespace {
+// Once a callback has thrown, every later call fails too: CVODE treats some failures as
+// recoverable and would otherwise retry with smaller steps and maybe carry on, and an
+// exception must end the run, never vanish.
 int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* impl = static_cast<Integrator::Impl*>(user);
+  if (impl->pending) return -1;
   try {
     return impl->sys.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
   } catch (...) {
@@ -86,6 +90,7 @@ int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
 
 int jac_cb(sunrealtype t, N_Vector y, N_Vector, SUNMatrix j, void* user, N_Vector, N_Vector, N_Vector) {
   auto* impl = static_cast<Integrator::Impl*>(user);
+  if (impl->pending) return -1;
   try {
     return impl->sys.jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(j));
   } catch (...) {
@@ -150,20 +155,32 @@ Integrator::Integrator(OdeSystem& system, const SolverOptions& options, double t
 Integrator::~Integrator() { delete impl_; }
 
 void Integrator::fail(int flag, double t, const double* y) {
-  if (impl_->pending) {
-    std::exception_ptr p = impl_->pending;
-    impl_->pending = nullptr;
-    std::rethrow_exception(p);
-  }
+  std::vector<double> state;
+  if (y) state.assign(y, y + impl_->sys.size());
   const std::string name = flag_name(flag);
   std::ostringstream os;
   os.precision(10);
   os << "simulation failed at t = " << t << " s (" << name << ")";
+  if (impl_->pending) {
+    // A callback threw. A SimulationError already says what happened; anything else (a
+    // bug, bad_alloc, a model that throws) still ends the run, so it becomes a
+    // SimulationError too, with CVODE's flag, the time reached and the last good state.
+    std::exception_ptr p = impl_->pending;
+    impl_->pending = nullptr;
+    try {
+      std::rethrow_exception(p);
+    } catch (const SimulationError&) {
+      throw;
+    } catch (const std::exception& e) {
+      os << ": the right-hand side or Jacobian threw: " << e.what();
+    } catch (...) {
+      os << ": the right-hand side or Jacobian threw an unknown exception";
+    }
+    throw SimulationError(os.str(), t, name, state);
+  }
   const std::string cause = impl_->sys.failure_cause();
   if (!cause.empty()) os << ": " << cause;
   else if (!impl_->message.empty()) os << ": " << impl_->message;
-  std::vector<double> state;
-  if (y) state.assign(y, y + impl_->sys.size());
   throw SimulationError(os.str(), t, name, state);
 }
 
@@ -186,10 +203,10 @@ bool Integrator::advance(double tout, double tstop, double* y, double& t_reached
     const int f = CVodeSetStopTime(impl_->mem, has_stop ? tstop : 1e300);
     if (f < 0) fail(f, tn, N_VGetArrayPointer(impl_->y));
     const int flag = CVode(impl_->mem, target, impl_->y, &t_reached, CV_NORMAL);
-    if (flag < 0) {
+    if (flag < 0 || impl_->pending) {  // a callback that threw fails the run even if CVODE coped
       double tcur = t_reached;
       CVodeGetCurrentTime(impl_->mem, &tcur);
-      fail(flag, tcur, N_VGetArrayPointer(impl_->y));
+      fail(flag < 0 ? flag : CV_RHSFUNC_FAIL, tcur, N_VGetArrayPointer(impl_->y));
     }
   }
   impl_->wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,8 +21,20 @@ class RollPlaneSystem final : public OdeSystem {
   int size() const override { return kNy; }
   int rhs(double t, const double* y, double* ydot) override {
     const int r = model_.derivatives(ex_, ws_, t, y, ydot);
-    if (r) note_collapse();
-    return r;
+    if (r) {
+      note_collapse();
+      return r;
+    }
+    // A finite state whose derivative overflows (huge inputs or parameters) is outside the
+    // model's range: say so and let CVODE retry with a smaller step (recoverable), rather
+    // than hand it inf/NaN that it would only report as an error-test failure.
+    for (int i = 0; i < kNy; ++i)
+      if (!std::isfinite(ydot[i])) {
+        note_non_finite(t, i, ydot[i]);
+        return 1;
+      }
+    cause_.clear();  // the cause describes the last call only: no stale blame later
+    return 0;
   }
   int jacobian(double t, const double* y, double* jac) override {
     const int r = model_.jacobian(ex_, ws_, t, y, jac);
@@ -41,6 +55,14 @@ class RollPlaneSystem final : public OdeSystem {
        << ") was driven to " << ws_.hyd.gas_volume[c] << " m^3 (it must stay > 0)";
     cause_ = os.str();
   }
+  void note_non_finite(double t, int i, double v) {
+    static const char* names[kNy] = {"x_s", "theta_s", "x_u", "theta_u", "xd_s", "thetad_s", "xd_u", "thetad_u"};
+    std::ostringstream os;
+    os.precision(10);
+    os << "the right-hand side is not finite at t = " << t << " s (d" << names[i] << "/dt = " << v
+       << "): the inputs or parameters drive the model beyond floating-point range";
+    cause_ = os.str();
+  }
   const RollPlaneModel& model_;
   const Excitation& ex_;
   RollPlaneModel::Workspace ws_;
@@ -56,6 +78,19 @@ void check_times(const std::vector<double>& times) {
       r.precision(12);
       r << "> t[" << i - 1 << "] = " << times[i - 1] << " (strictly increasing)";
       detail::throw_invalid("t[" + std::to_string(i) + "]", times[i], r.str());
+    }
+    // CVODE cannot return at an output closer to the last than round-off ("tout too close
+    // to t0", "tout too far back", both CV_ILL_INPUT): require a resolvable spacing, the
+    // same 1e-13 max(1, |t|) s as for sampled inputs.
+    if (i > 0) {
+      const double resolvable = 1e-13 * std::max({1.0, std::fabs(times[i]), std::fabs(times[i - 1])});
+      if (!(times[i] - times[i - 1] >= resolvable)) {
+        std::ostringstream r;
+        r.precision(17);
+        r << ">= t[" << i - 1 << "] + " << resolvable << " (t[" << i - 1 << "] = " << times[i - 1]
+          << "; output times closer than 1e-13 max(1, |t|) s cannot be resolved)";
+        detail::throw_invalid("t[" + std::to_string(i) + "]", times[i], r.str());
+      }
     }
   }
 }
@@ -76,8 +111,10 @@ void record(const RollPlaneModel& model, const Excitation& ex, RollPlaneSystem& 
             Result& r, Eigen::Index row) {
   double ydot[kNy];
   if (sys.rhs(t, y, ydot) != 0) {
-    throw SimulationError("simulation failed at t = " + std::to_string(t) + " s: " + sys.failure_cause(), t,
-                          "RHS_DOMAIN", std::vector<double>(y, y + kNy));
+    std::ostringstream os;
+    os.precision(10);
+    os << "simulation failed at t = " << t << " s: " << sys.failure_cause();
+    throw SimulationError(os.str(), t, "RHS_DOMAIN", std::vector<double>(y, y + kNy));
   }
   const RollPlaneModel::Workspace& ws = sys.workspace();
   const HydraulicNetwork& net = model.hydraulics();
@@ -109,12 +146,39 @@ void record(const RollPlaneModel& model, const Excitation& ex, RollPlaneSystem& 
     r.road(row, s) = xt[s];
   }
   r.lateral[row] = ex.lateral ? ex.lateral->evaluate(t) : 0.0;
+  // Never a silent NaN: every output of the row is finite, or the run fails here.
+  const std::pair<const char*, const RowMatrix*> outputs[] = {
+      {"q", &r.q}, {"qd", &r.qd}, {"qdd", &r.qdd}, {"z", &r.z}, {"zd", &r.zd}, {"p1", &r.p1}, {"p2", &r.p2},
+      {"p3", &r.p3}, {"gas_volume", &r.gas_volume}, {"orifice_flow", &r.orifice_flow},
+      {"strut_force", &r.strut_force}, {"tyre_force", &r.tyre_force}, {"road", &r.road}};
+  for (const auto& [name, m] : outputs)
+    for (Eigen::Index c = 0; c < m->cols(); ++c)
+      if (!std::isfinite((*m)(row, c))) {
+        std::ostringstream os;
+        os.precision(10);
+        os << "simulation failed at t = " << t << " s: output " << name << "[" << c << "] = " << (*m)(row, c)
+           << " is not finite (the inputs or parameters drive the model beyond floating-point range)";
+        throw SimulationError(os.str(), t, "NON_FINITE_OUTPUT", std::vector<double>(y, y + kNy));
+      }
+  if (!std::isfinite(r.lateral[row]))
+    throw SimulationError("simulation failed: the lateral input is not finite", t, "NON_FINITE_OUTPUT",
+                          std::vector<double>(y, y + kNy));
+}
+
+// Keeps the first n rows of every array (a failed run's prefix).
+void truncate(Result& r, Eigen::Index n) {
+  r.t.conservativeResize(n);
+  for (RowMatrix* m : {&r.q, &r.qd, &r.qdd, &r.z, &r.zd, &r.p1, &r.p2, &r.p3, &r.gas_volume, &r.orifice_flow,
+                       &r.strut_force, &r.tyre_force, &r.road})
+    m->conservativeResize(n, Eigen::NoChange);
+  r.lateral.conservativeResize(n);
+  r.damper_stage.conservativeResize(n, Eigen::NoChange);
 }
 
 }  // namespace
 
 Result simulate(const RollPlaneModel& model, const Excitation& excitation, const std::vector<double>& times,
-                const SolverOptions& options, const std::vector<double>& y0_in) {
+                const SolverOptions& options, const std::vector<double>& y0_in, OnError on_error) {
   const auto start = std::chrono::steady_clock::now();
   check_times(times);
   options.validate();
@@ -127,39 +191,53 @@ Result simulate(const RollPlaneModel& model, const Excitation& excitation, const
   }
   SolverOptions opt = options;
   const double hx = excitation.max_step();
-  if (hx > 0.0 && (opt.max_step == 0.0 || hx < opt.max_step)) opt.max_step = hx;
+  // Only a finite limit: a record spanning more than the double range has infinite spacing.
+  if (hx > 0.0 && std::isfinite(hx) && (opt.max_step == 0.0 || hx < opt.max_step)) opt.max_step = hx;
 
   RollPlaneSystem sys(model, excitation);
   const double t0 = times.front();
   Result res = allocate(times.size());
-  record(model, excitation, sys, t0, y.data(), res, 0);
-
-  std::vector<double> kinks;
-  for (double k : excitation.kinks())
-    if (k > t0 && k <= times.back()) kinks.push_back(k);
-  size_t ki = 0;
-  Integrator integ(sys, opt, t0, y.data());
-  double t = t0;
-  for (size_t k = 1; k < times.size(); ++k) {
-    const double tout = times[k];
-    while (t < tout) {
-      double tstop = ki < kinks.size() ? kinks[ki] : std::numeric_limits<double>::infinity();
-      // A kink within round-off of an output time is that output time: CVODE then returns
-      // at it as a stop (and disarms the stop) instead of stepping onto it unnoticed.
-      if (std::fabs(tstop - tout) <= 1e-12 * std::max(1.0, std::fabs(tout))) tstop = tout;
-      double reached = t;
-      const bool at_kink = integ.advance(tout, tstop, y.data(), reached);
-      t = reached;
-      if (at_kink) {
-        integ.reinit(t, y.data());  // the input's slope jumps here: restart the history
-        ++ki;
-      } else {
-        t = tout;
+  Eigen::Index recorded = 0;            // rows filled so far: the prefix a failed run keeps
+  std::unique_ptr<Integrator> integ;    // freed on every path, also when the run throws
+  try {
+    record(model, excitation, sys, t0, y.data(), res, 0);
+    recorded = 1;
+    std::vector<double> kinks;
+    for (double k : excitation.kinks())
+      if (k > t0 && k <= times.back()) kinks.push_back(k);
+    size_t ki = 0;
+    integ = std::make_unique<Integrator>(sys, opt, t0, y.data());
+    double t = t0;
+    for (size_t k = 1; k < times.size(); ++k) {
+      const double tout = times[k];
+      while (t < tout) {
+        // A kink within round-off of the current time is already reached: CVODE cannot stop
+        // there (a stop 5e-324 s ahead is "behind" it, CV_ILL_INPUT), nor need it.
+        while (ki < kinks.size() && kinks[ki] - t <= 1e-12 * std::max(1.0, std::fabs(t))) ++ki;
+        double tstop = ki < kinks.size() ? kinks[ki] : std::numeric_limits<double>::infinity();
+        // A kink within round-off of an output time is that output time: CVODE then returns
+        // at it as a stop (and disarms the stop) instead of stepping onto it unnoticed.
+        if (std::fabs(tstop - tout) <= 1e-12 * std::max(1.0, std::fabs(tout))) tstop = tout;
+        double reached = t;
+        const bool at_kink = integ->advance(tout, tstop, y.data(), reached);
+        t = reached;
+        if (at_kink) {
+          integ->reinit(t, y.data());  // the input's slope jumps here: restart the history
+          ++ki;
+        } else {
+          t = tout;
+        }
       }
+      record(model, excitation, sys, tout, y.data(), res, static_cast<Eigen::Index>(k));
+      recorded = static_cast<Eigen::Index>(k) + 1;
     }
-    record(model, excitation, sys, tout, y.data(), res, static_cast<Eigen::Index>(k));
+  } catch (const SimulationError& e) {
+    if (on_error == OnError::kRaise) throw;
+    res.complete = false;
+    res.failure = Result::Failure{e.what(), e.t(), e.flag(), e.state()};
+    truncate(res, recorded);
   }
-  res.stats = integ.stats();
+  if (integ) res.stats = integ->stats();
   res.stats.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }

@@ -17,6 +17,21 @@ SimulationError = _core.SimulationError
 METHODS = {"bdf": _core.Method.bdf, "adams": _core.Method.adams}
 JACOBIANS = {"analytic": _core.JacobianKind.analytic, "finite-difference": _core.JacobianKind.finite_difference}
 DEFAULT_METHOD = "adams"
+#: What a failed run does: "raise" hl.SimulationError, or return the "partial" result.
+ON_ERROR = {"raise": _core.OnError.raise_, "partial": _core.OnError.partial}
+#: Output samples one run may return. Each costs about 280 B in the C++ result and as much
+#: again in the numpy copies, so 1e7 is about 5.6 GB: far more and the machine would run out
+#: of memory (the kernel kills the process: a crash, not an error) instead of answering.
+MAX_SAMPLES = 10_000_000
+#: CVodeSetMaxNumSteps takes a C long.
+_MAX_STEPS_LIMIT = 2**63 - 1
+
+
+def _simulation_error(message: str, t: float, flag: str, state) -> "SimulationError":
+    """A SimulationError instance like the one the C++ core raises (with .t, .flag, .state)."""
+    err = SimulationError(message)
+    err.t, err.flag, err.state = float(t), str(flag), list(state)
+    return err
 
 
 class Result:
@@ -28,6 +43,11 @@ class Result:
     pressure [Pa abs]; gas_volume (n, 2) [m^3]; orifice_flow (n, 2): Q_23 [m^3/s];
     strut_force, tyre_force (n, 2): generalised increments over static [N]; road (n, 2) [m];
     lateral (n,) [m/s^2]; damper_stage (n, 2) int; stats: solver counters and wall time.
+
+    complete: True for a run that reached the end of its grid. A run made with
+    ``on_error="partial"`` that failed has complete False, only the samples computed before
+    the failure (a prefix of the grid, possibly empty), and error: the hl.SimulationError it
+    would have raised (with .t, .flag, .state); error is None for a complete run.
     """
 
     _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow",
@@ -44,6 +64,9 @@ class Result:
                                                   "error_test_failures", "restarts", "wall_time")}
         self.stats["method"] = method
         self.config = config
+        self.complete = bool(raw.complete)
+        self.error = None if self.complete else _simulation_error(raw.failure_message, raw.failure_t,
+                                                                   raw.failure_flag, raw.failure_state)
 
     x_s = property(lambda self: self.q[:, 0], doc="sprung bounce [m]")
     theta_s = property(lambda self: self.q[:, 1], doc="sprung roll [rad]")
@@ -51,8 +74,9 @@ class Result:
     theta_u = property(lambda self: self.q[:, 3], doc="unsprung roll [rad]")
 
     def __repr__(self) -> str:
-        return (f"<hydrolink.Result {self.config.name}: {len(self.t)} samples, t = {self.t[0]:g}..{self.t[-1]:g} s, "
-                f"{self.stats['steps']} steps>")
+        span = f"t = {self.t[0]:g}..{self.t[-1]:g} s" if len(self.t) else "no samples"
+        tail = "" if self.complete else f", PARTIAL: {self.error.flag} at t = {self.error.t:g} s"
+        return f"<hydrolink.Result {self.config.name}: {len(self.t)} samples, {span}, {self.stats['steps']} steps{tail}>"
 
 
 def _time_grid(t_end, dt, t):
@@ -60,22 +84,26 @@ def _time_grid(t_end, dt, t):
         grid = np.asarray(t, dtype=float)
         if grid.ndim != 1:
             raise ValueError(f"t: expected a 1-D array of output times, got shape {grid.shape}")
+        if grid.size > MAX_SAMPLES:
+            raise ValueError(f"t: expected at most {MAX_SAMPLES:.0e} output times, got {grid.size}")
         return grid  # C++ checks finite, sorted, at least 2
     for name, v in (("t_end", t_end), ("dt", dt)):
         if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)) or not math.isfinite(v) or v <= 0:
             raise ValueError(f"{name}: expected a finite number > 0, got {v!r}")
-    n = int(round(t_end / dt))
+    ratio = t_end / dt  # may overflow to inf (t_end = 1e308, dt = 1e-3): checked before int()
+    if not ratio <= MAX_SAMPLES:
+        raise ValueError(f"dt: t_end/dt = {ratio:.3g} output samples requested (t_end = {t_end!r}); "
+                         f"expected at most {MAX_SAMPLES:.0e}")
+    n = int(round(ratio))
     if n < 1:
         raise ValueError(f"dt: expected <= t_end = {t_end!r}, got {dt!r}")
-    if n > 50_000_000:
-        raise ValueError(f"dt: {t_end / dt:.3g} output samples requested (t_end/dt); expected at most 5e7")
     return np.linspace(0.0, n * dt, n + 1)
 
 
 def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: float = 1e-3,
              rtol: float = 1e-8, atol: float = 1e-10, *, t=None, method: str = DEFAULT_METHOD,
              jacobian: str = "analytic", max_steps: int = 200_000, max_step: float = 0.0,
-             q0=None, qd0=None) -> Result:
+             q0=None, qd0=None, on_error: str = "raise") -> Result:
     """Integrate the roll-plane model from static equilibrium (or q0, qd0).
 
     road: a road input (hl.excitation.half_sine, sampled_road, ...) or None;
@@ -83,7 +111,8 @@ def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: fl
     given array t; rtol, atol: CVODE tolerances (atol in state units, m and rad);
     method: "adams" or "bdf"; jacobian: "analytic" or "finite-difference" (BDF).
     Raises ValueError for bad arguments, hl.SimulationError (with .t, .flag, .state) if
-    the run fails.
+    the run fails; with on_error="partial" a failed run instead returns the samples computed
+    before the failure, with ``res.complete`` False and ``res.error`` the SimulationError.
     """
     if not isinstance(config, Config):
         raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(config).__name__}")
@@ -95,25 +124,36 @@ def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: fl
         raise ValueError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
     if jacobian not in JACOBIANS:
         raise ValueError(f"jacobian: expected one of {', '.join(map(repr, JACOBIANS))}, got {jacobian!r}")
+    if not isinstance(on_error, str) or on_error not in ON_ERROR:
+        raise ValueError(f"on_error: expected one of {', '.join(map(repr, ON_ERROR))}, got {on_error!r}")
     opts = _core.SolverOptions()
     for name, v in (("rtol", rtol), ("atol", atol), ("max_step", max_step)):
         if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
             raise ValueError(f"{name}: expected a number, got {v!r}")
-    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)):
-        raise ValueError(f"max_steps: expected an integer >= 1, got {max_steps!r}")
+    if (isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer))
+            or not 1 <= max_steps <= _MAX_STEPS_LIMIT):
+        # Range-checked here: a Python int beyond a C long would otherwise fail in the
+        # binding with a TypeError that does not name the argument.
+        raise ValueError(f"max_steps: expected an integer in [1, 2**63 - 1], got {max_steps!r}")
     opts.rtol, opts.atol, opts.max_step, opts.max_steps = float(rtol), float(atol), float(max_step), int(max_steps)
     opts.method, opts.jacobian = METHODS[method], JACOBIANS[jacobian]
     y0 = []
     if q0 is not None or qd0 is not None:
         y0 = np.concatenate([_state4("q0", q0), _state4("qd0", qd0)]).tolist()
-    raw = _core.simulate(config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0)
+    raw = _core.simulate(config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0, ON_ERROR[on_error])
     return Result(raw, config, method)
 
 
 def _state4(name, v):
     if v is None:
         return np.zeros(4)
-    a = np.asarray(v, dtype=float)
+    try:
+        a = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: expected 4 numbers (x_s, theta_s, x_u, theta_u), got {v!r}") from None
     if a.shape != (4,):
         raise ValueError(f"{name}: expected 4 values (x_s, theta_s, x_u, theta_u), got shape {a.shape}")
+    bad = np.flatnonzero(~np.isfinite(a))
+    if bad.size:  # named here: the core only knows "initial state[i]"
+        raise ValueError(f"{name}[{bad[0]}]: expected a finite number, got {a[bad[0]]!r}")
     return a

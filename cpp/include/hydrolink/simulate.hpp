@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <string>
 #include <vector>
 
 #include "hydrolink/excitation.hpp"
@@ -26,11 +27,27 @@ struct Result {
   Eigen::VectorXd lateral;      // (n) m/s^2, a_y
   RowMatrixI damper_stage;      // (n x 2) 1, 2, 3
   SolverStats stats;
+  // A run with OnError::kPartial that failed keeps the samples before the failure (n is
+  // then smaller than the grid), complete = false, and what SimulationError would have said.
+  bool complete{true};
+  struct Failure {
+    std::string message;
+    double t{0.0};
+    std::string flag;
+    std::vector<double> state;
+  } failure;
 };
 
+// What simulate() does when the run fails: throw SimulationError (default), or return the
+// samples computed before the failure with Result::complete = false (never silently: the
+// caller asked for it and the result says so).
+enum class OnError : int { kRaise = 0, kPartial = 1 };
+
 // times: strictly increasing, finite, at least 2; y0: initial state (8) about equilibrium.
-// Throws std::invalid_argument for bad arguments and SimulationError if the run fails.
+// Throws std::invalid_argument for bad arguments (always) and SimulationError if the run
+// fails (with OnError::kRaise).
 Result simulate(const RollPlaneModel& model, const Excitation& excitation, const std::vector<double>& times,
-                const SolverOptions& options, const std::vector<double>& y0 = {});
+                const SolverOptions& options, const std::vector<double>& y0 = {},
+                OnError on_error = OnError::kRaise);
 
 }  // namespace hydrolink

@@ -1,0 +1,188 @@
+// Failure paths of a run: every way CVODE or the model can stop a run comes back as a
+// SimulationError with the time reached, CVODE's flag and the last good state, and with
+// OnError::kPartial as the prefix of the samples computed before it. `make valgrind` runs
+// this binary under valgrind: SUNDIALS objects are freed on every one of these paths.
+#include <cmath>
+#include <stdexcept>
+
+#include "check.hpp"
+#include "hydrolink/errors.hpp"
+#include "hydrolink/half_sine.hpp"
+
+using namespace hydrolink;
+
+namespace {
+Excitation bump(double h, PerSide gain, double start = 0.0, double duration = 0.2) {
+  Excitation ex;
+  ex.road = std::make_shared<HalfSineRoad>(h, duration, start, gain);
+  return ex;
+}
+
+// A scalar decay y' = -y whose right-hand side (or Jacobian) throws once t passes `at`.
+class Throwing final : public OdeSystem {
+ public:
+  Throwing(double at, bool in_jacobian) : at_(at), in_jacobian_(in_jacobian) {}
+  int size() const override { return 1; }
+  int rhs(double t, const double* y, double* ydot) override {
+    if (!in_jacobian_ && t > at_) throw std::runtime_error("model blew up");
+    ydot[0] = -y[0];
+    return 0;
+  }
+  int jacobian(double t, const double*, double* jac) override {
+    if (in_jacobian_ && t > at_) throw std::logic_error("jacobian blew up");
+    jac[0] = -1.0;
+    return 0;
+  }
+  bool has_jacobian() const override { return true; }
+
+ private:
+  double at_;
+  bool in_jacobian_;
+};
+
+// y' = NaN from t = at on: CVODE's error test can never pass.
+class NotANumber final : public OdeSystem {
+ public:
+  explicit NotANumber(double at) : at_(at) {}
+  int size() const override { return 1; }
+  int rhs(double t, const double* y, double* ydot) override {
+    ydot[0] = t < at_ ? -y[0] : NAN;
+    return 0;
+  }
+  int jacobian(double, const double*, double*) override { return 0; }
+  bool has_jacobian() const override { return false; }
+
+ private:
+  double at_;
+};
+
+// Runs a system to t = 1 and returns the error it ended with (flag "" if none).
+SimulationError integrate(OdeSystem& sys, Method method) {
+  SolverOptions o;
+  o.method = method;
+  double y[1] = {1.0}, t = 0.0;
+  try {
+    Integrator integ(sys, o, 0.0, y);
+    integ.advance(1.0, INFINITY, y, t);
+  } catch (const SimulationError& e) {
+    return e;
+  }
+  return SimulationError("", t, "", {});
+}
+
+void check_partial_is_the_prefix(const RollPlaneModel& m, const Excitation& ex, const SolverOptions& failing,
+                                 const char* flag) {
+  const auto t = check::grid(0.5, 0.01);
+  const Result part = simulate(m, ex, t, failing, {}, OnError::kPartial);
+  SolverOptions ok = failing;
+  ok.max_steps = SolverOptions{}.max_steps;
+  CHECK(!part.complete);
+  CHECK(part.failure.flag == flag);
+  if (part.failure.flag != flag) std::printf("  flag was %s: %s\n", part.failure.flag.c_str(), part.failure.message.c_str());
+  CHECK(part.failure.state.size() == 8 && std::isfinite(part.failure.t));
+  CHECK(part.t.size() < static_cast<Eigen::Index>(t.size()));
+  CHECK(part.q.rows() == part.t.size() && part.p2.rows() == part.t.size() && part.damper_stage.rows() == part.t.size());
+  if (std::string(flag) == "CV_TOO_MUCH_WORK") {
+    // Up to the failure the same steps were taken: the prefix of the full run, bit for bit.
+    const Result full = simulate(m, ex, t, ok);
+    CHECK(full.complete);
+    const Eigen::Index n = part.t.size();
+    CHECK(n >= 2);
+    CHECK((full.q.topRows(n).array() == part.q.array()).all());
+    CHECK((full.p2.topRows(n).array() == part.p2.array()).all());
+    CHECK(part.failure.t >= part.t[n - 1]);
+  }
+  bool raised = false;  // and OnError::kRaise, the default, raises the same error
+  try {
+    simulate(m, ex, t, failing);
+  } catch (const SimulationError& e) {
+    raised = e.flag() == flag && e.t() == part.failure.t;
+  }
+  CHECK(raised);
+}
+}  // namespace
+
+TEST(a_normal_run_is_complete) {
+  const Result r = simulate(check::model("IC-3"), bump(0.05, {1.0, -1.0}, 0.1), check::grid(0.5, 0.01), SolverOptions{});
+  CHECK(r.complete && r.failure.flag.empty());
+  CHECK(r.t.size() == 51 && r.q.allFinite());
+}
+
+TEST(too_much_work_partial_is_the_prefix_of_the_full_run) {
+  SolverOptions o;
+  o.max_steps = 40;  // enough before the bump, too few across it
+  check_partial_is_the_prefix(check::model("IC-3"), bump(0.05, {1.0, -1.0}, 0.2, 0.02), o, "CV_TOO_MUCH_WORK");
+}
+
+TEST(error_test_failures_end_the_run) {
+  // A 1e100 m bump: no step is small enough for the error test.
+  check_partial_is_the_prefix(check::model("IC-1"), bump(1e100, {1.0, 1.0}, 0.05, 0.1), SolverOptions{}, "CV_ERR_FAILURE");
+}
+
+TEST(a_collapsed_gas_volume_at_the_start) {
+  const RollPlaneModel m = check::model("unconnected");
+  const std::vector<double> y0 = {-0.3, 0, 0, 0, 0, 0, 0, 0};
+  const Result r = simulate(m, Excitation{}, {0.0, 1.0}, SolverOptions{}, y0, OnError::kPartial);
+  CHECK(!r.complete && r.t.size() == 0 && r.failure.flag == "RHS_DOMAIN");
+  CHECK(r.failure.message.find("gas volume of the left strut") != std::string::npos);
+}
+
+TEST(a_state_next_to_collapse_fails_in_the_solver) {
+  // 1 mm of gas left and closing at 1 m/s: every step CVODE tries collapses it.
+  const RollPlaneModel m = check::model("unconnected");
+  const double room = m.equilibrium().gas_volume[0] / m.params().struts[0].head_area;
+  const std::vector<double> y0 = {-(room - 1e-3), 0, 0, 0, -1.0, 0, 0, 0};
+  for (Method method : {Method::kAdams, Method::kBdf}) {
+    SolverOptions o;
+    o.method = method;
+    try {
+      const Result r = simulate(m, Excitation{}, check::grid(0.1, 0.01), o, y0);
+      CHECK(r.q.allFinite());  // or it survived: then finite
+    } catch (const SimulationError& e) {
+      std::printf("  %s: %s\n", method == Method::kBdf ? "BDF" : "Adams", e.what());
+      CHECK(e.state().size() == 8 && !e.flag().empty());
+      CHECK(std::string(e.what()).find("gas volume") != std::string::npos);
+    }
+  }
+}
+
+TEST(a_throwing_right_hand_side_becomes_a_simulation_error) {
+  for (Method method : {Method::kAdams, Method::kBdf}) {
+    Throwing sys(0.25, false);
+    const SimulationError e = integrate(sys, method);
+    std::printf("  %s\n", e.what());
+    // Adams' fixed-point iteration and BDF's Newton report it differently; the cause is the same.
+    CHECK(!e.flag().empty());
+    CHECK(std::string(e.what()).find("model blew up") != std::string::npos);
+    CHECK(e.t() > 0.0 && e.t() <= 0.25);  // the last good step, before the throw
+    CHECK(e.state().size() == 1 && std::fabs(e.state()[0] - std::exp(-e.t())) < 1e-6);
+  }
+}
+
+TEST(a_throwing_jacobian_becomes_a_simulation_error) {
+  Throwing sys(0.0, true);  // the first Jacobian is evaluated after t = 0
+  const SimulationError e = integrate(sys, Method::kBdf);
+  std::printf("  %s\n", e.what());
+  CHECK(e.flag() == "CV_LSETUP_FAIL");
+  CHECK(std::string(e.what()).find("jacobian blew up") != std::string::npos);
+}
+
+TEST(a_nan_right_hand_side_is_an_error_not_a_result) {
+  for (Method method : {Method::kAdams, Method::kBdf}) {
+    NotANumber sys(0.5);
+    const SimulationError e = integrate(sys, method);
+    std::printf("  %s\n", e.what());
+    CHECK(!e.flag().empty());
+    CHECK(e.t() <= 0.5 && e.state().size() == 1 && std::isfinite(e.state()[0]));
+  }
+}
+
+TEST(bad_options_throw_before_any_sundials_object_exists) {
+  Throwing sys(1.0, false);
+  SolverOptions o;
+  o.rtol = 0.5;
+  double y[1] = {1.0};
+  CHECK_THROWS_WITH(Integrator(sys, o, 0.0, y), std::invalid_argument, "rtol");
+}
+
+TEST_MAIN()
