@@ -36,6 +36,15 @@ HydraulicNetwork::HydraulicNetwork(Netlist netlist, std::vector<StrutGeometry> s
     if (circ.nodes.empty()) bad_netlist(where.str() + " has no chamber");
     gas_v0_[c] = circ.gas_volume;
     gas_charge_[c] = circ.gas_pressure * std::pow(circ.gas_volume, n);  // eq (2.35)
+    // Each input may be in range and the charge still overflow or underflow (v_0 = 1e-300
+    // with n = 1.7): the gas law would then give 0, inf or NaN pressures at rest.
+    if (!(gas_charge_[c] > 0.0) || !std::isfinite(gas_charge_[c]) ||
+        !std::isfinite(gas_charge_[c] * std::pow(circ.gas_volume, -n))) {
+      std::ostringstream os;
+      os << where.str() << ": the gas charge p_0 v_0^n = " << gas_charge_[c]
+         << " is out of floating-point range (static_pressure, gas_volume, polytropic_index)";
+      bad_netlist(os.str());
+    }
     const int first = num_nodes();
     for (int k = 0; k < static_cast<int>(circ.nodes.size()); ++k) {
       const CircuitNode& node = circ.nodes[k];
@@ -65,6 +74,14 @@ HydraulicNetwork::HydraulicNetwork(Netlist netlist, std::vector<StrutGeometry> s
           node.link.kind == LinkKind::kPipe
               ? 128.0 * fluid_.viscosity * node.link.pipe.length / (M_PI * std::pow(node.link.pipe.diameter, 4))
               : 0.0);
+      // D = 1e-100 gives D^4 = 0: an infinite resistance, and inf * 0 = NaN at rest.
+      if (node.link.kind == LinkKind::kPipe &&
+          (!std::isfinite(node_pipe_resistance_.back()) || !(node_pipe_resistance_.back() > 0.0))) {
+        std::ostringstream os;
+        os << where.str() << ": the pipe's laminar resistance 128 mu L / (pi D^4) = " << node_pipe_resistance_.back()
+           << " Pa s/m^3 is out of floating-point range (viscosity, pipe_length, pipe_diameter)";
+        bad_netlist(os.str());
+      }
       // Chamber II grows by A_2 dz, chamber I shrinks by A_1 dz (eqs 2.39, 2.47); the
       // fluid comes from (goes to) the accumulator, whose gas volume follows.
       gas_dz_(c, s) += node.chamber.kind == ChamberKind::kHead ? area : -area;
@@ -89,6 +106,21 @@ HydraulicNetwork::HydraulicNetwork(Netlist netlist, std::vector<StrutGeometry> s
   for (int s = 0; s < ns; ++s)
     for (int i = chamber_node_[2 * s]; i >= 0; i = node_parent_[i])
       if (node_link_[i].kind == LinkKind::kOrifice) { strut_damper_node_[s] = i; break; }
+  // Every damper must give a finite drop and slope at rest: a discharge coefficient of
+  // 5e-324 passes "> 0" but makes rho / (2 C_d^2 a^2) infinite, and the drop at zero flow
+  // NaN (inf * 0), a silent NaN in every output. (Overflow at large flows is a run's
+  // failure, reported as a SimulationError when it happens.)
+  for (int i = 0; i < nn; ++i) {
+    if (node_link_[i].kind != LinkKind::kOrifice) continue;
+    const DamperState d = netlist_.dampers[node_link_[i].damper]->evaluate(0.0, fluid_);
+    if (!std::isfinite(d.pressure_drop) || !std::isfinite(d.slope)) {
+      std::ostringstream os;
+      os << "circuit " << node_circuit_[i] << ": the orifice of strut " << node_strut_[i]
+         << " gives a non-finite pressure drop at rest (orifice_area, discharge_coefficient and density are "
+            "out of floating-point range together)";
+      bad_netlist(os.str());
+    }
+  }
 }
 
 HydraulicNetwork::Workspace HydraulicNetwork::make_workspace() const {

@@ -28,7 +28,19 @@ Pchip::Pchip(std::vector<double> t, std::vector<double> y, const std::string& t_
         range << "> " << t_name << "[" << i - 1 << "] = " << t_[i - 1] << " (strictly increasing)";
         detail::throw_invalid(t_name + "[" + std::to_string(i) + "]", t_[i], range.str());
       }
-      min_dt_ = std::min(min_dt_, t_[i] - t_[i - 1]);
+      // The integrator's step is limited to the sample spacing: a spacing below what a
+      // double resolves at that time (t = [0, 5e-324]) would stall CVODE (t + h == t), and
+      // a record spanning beyond the double range has an infinite one.
+      const double dt = t_[i] - t_[i - 1];
+      const double resolvable = 1e-13 * std::max({1.0, std::fabs(t_[i]), std::fabs(t_[i - 1])});
+      if (!(dt >= resolvable) || !std::isfinite(dt)) {
+        std::ostringstream range;
+        range.precision(17);
+        range << ">= " << t_name << "[" << i - 1 << "] + " << resolvable << " and finitely far from it (t["
+              << i - 1 << "] = " << t_[i - 1] << ": samples closer than 1e-13 max(1, |t|) s cannot be resolved)";
+        detail::throw_invalid(t_name + "[" + std::to_string(i) + "]", t_[i], range.str());
+      }
+      min_dt_ = std::min(min_dt_, dt);
     }
   }
   // Fritsch-Carlson slopes: harmonic mean of the secant slopes, 0 at an extremum.

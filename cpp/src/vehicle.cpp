@@ -39,6 +39,18 @@ RollPlaneModel::Workspace RollPlaneModel::make_workspace() const {
   return ws;
 }
 
+namespace {
+// Every static-equilibrium failure is a mismatch between the load and the gas springs:
+// name all the fields that set them, so the message points at whichever was changed.
+const char* const kEquilibriumFields =
+    " (the static load comes from sprung_mass, gravity, strut_half_track and struts_per_side; the gas springs "
+    "that carry it from static_pressure, gas_volume, head_area, rod_side_area, polytropic_index and "
+    "atmospheric_pressure)";
+[[noreturn]] void equilibrium_error(const std::string& what) {
+  throw std::invalid_argument("static equilibrium: " + what + kEquilibriumFields);
+}
+}  // namespace
+
 void RollPlaneModel::solve_equilibrium() {
   const VehicleParams& v = params_.vehicle;
   const double ll = v.strut_half_track[kLeft], lr = v.strut_half_track[kRight];
@@ -51,14 +63,21 @@ void RollPlaneModel::solve_equilibrium() {
   auto ws = network_.make_workspace();
   Eigen::Vector2d z = Eigen::Vector2d::Zero(), zd = Eigen::Vector2d::Zero();
   const Eigen::Vector2d w(eq.load[kLeft], eq.load[kRight]);
+  if (!w.allFinite() || !(w.minCoeff() > 0.0)) {
+    std::ostringstream os;
+    os << "the load per strut (" << w[0] << ", " << w[1] << ") N is out of floating-point range";
+    equilibrium_error(os.str());
+  }
   const double tol = 1e-12 * w.cwiseAbs().maxCoeff();
   network_.evaluate(z.data(), zd.data(), ws, true);
+  if (!ws.force.allFinite() || !ws.dforce_dz.allFinite())
+    equilibrium_error("the strut forces at design height are not finite");
   Eigen::Vector2d r = ws.force - w;
   int it = 0;
   for (; it < 100 && r.cwiseAbs().maxCoeff() > tol; ++it) {
     const Eigen::Matrix2d k = ws.dforce_dz;
     if (!(std::fabs(k.determinant()) > 0.0) || !std::isfinite(k.determinant()))
-      throw std::invalid_argument("static equilibrium: the suspension has no stiffness at the design point");
+      equilibrium_error("the suspension has no stiffness at the design point");
     Eigen::Vector2d step = -k.fullPivLu().solve(r);
     double lambda = 1.0;
     for (int h = 0; h < 60; ++h, lambda *= 0.5) {
@@ -73,23 +92,22 @@ void RollPlaneModel::solve_equilibrium() {
     if (!(r_new.cwiseAbs().maxCoeff() < r.cwiseAbs().maxCoeff()) && r_new.cwiseAbs().maxCoeff() > tol) {
       network_.evaluate(z.data(), zd.data(), ws, true);
       std::ostringstream os;
-      os << "static equilibrium: no deflection carries the loads (" << w[0] << ", " << w[1]
-         << ") N per strut; residual " << r.cwiseAbs().maxCoeff() << " N";
-      throw std::invalid_argument(os.str());
+      os << "no deflection carries the loads (" << w[0] << ", " << w[1] << ") N per strut; residual "
+         << r.cwiseAbs().maxCoeff() << " N";
+      equilibrium_error(os.str());
     }
     r = r_new;
   }
   network_.evaluate(z.data(), zd.data(), ws, true);
   if (r.cwiseAbs().maxCoeff() > tol * 1e3 || !z.allFinite())
-    throw std::invalid_argument("static equilibrium: Newton did not converge");
+    equilibrium_error("Newton did not converge");
   const double max_def = 0.5;  // m; beyond this the "design" no longer describes the vehicle
   for (int s = 0; s < 2; ++s) {
     if (std::fabs(z[s]) > max_def) {
       std::ostringstream os;
-      os << "static equilibrium: strut " << side_name(s) << " sits " << z[s]
-         << " m from design height (expected within +-" << max_def
-         << " m): static_pressure, head_area or rod_side_area do not match the load of " << w[s] << " N";
-      throw std::invalid_argument(os.str());
+      os << "strut " << side_name(s) << " sits " << z[s] << " m from design height (expected within +-" << max_def
+         << " m): the gas springs do not match the load of " << w[s] << " N";
+      equilibrium_error(os.str());
     }
   }
   eq.iterations = it;

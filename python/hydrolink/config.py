@@ -85,8 +85,11 @@ class Config:
             if f.name in PER_SIDE_FIELDS:
                 object.__setattr__(self, f.name, _per_side(f.name, value))
             elif f.name == "struts_per_side":
-                if isinstance(value, bool) or not isinstance(value, Real) or value != int(value) or value < 1:
-                    raise ValueError(f"struts_per_side: expected an integer >= 1, got {value!r}")
+                # Finite first (int(nan) and int(inf) raise their own, unnamed errors) and
+                # bounded as in C++ (a C int: 10**30 would fail in the binding as a TypeError).
+                if (isinstance(value, bool) or not isinstance(value, Real) or not math.isfinite(value)
+                        or value != int(value) or not 1 <= value <= 1000):
+                    raise ValueError(f"struts_per_side: expected an integer in [1, 1000], got {value!r}")
                 object.__setattr__(self, f.name, int(value))
             elif f.name == "gravity_roll_moment":
                 if not isinstance(value, bool):
