@@ -80,12 +80,20 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
     settings = _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle)
     control = _core.SweepControl()
     out, err = [], []
+    # Set by the worker when the C++ sweep has returned. Not Thread.join/is_alive: a
+    # KeyboardInterrupt landing inside Thread.join() makes CPython (3.11) mark a running
+    # thread as stopped (the bpo-45274 handling releases the thread's own lock), so the
+    # sweep went on after Ctrl-C and the interpreter aborted at exit ("terminate called
+    # without an active exception") when that daemon thread tried to retake the GIL.
+    finished = threading.Event()
 
     def run():
         try:
             out.append(_core.frequency_sweep(cfg.model, f.tolist(), settings, int(threads or 0), control))
         except BaseException as e:  # re-raised in the caller's thread
             err.append(e)
+        finally:
+            finished.set()
 
     t0 = time.perf_counter()
     worker = threading.Thread(target=run, name="hydrolink-sweep", daemon=True)
@@ -96,19 +104,19 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
 
         bar = tqdm(total=f.size, desc=f"{label or cfg.name} {mode}", unit="freq", leave=False)
     try:
-        while worker.is_alive():
-            worker.join(0.05)
+        while not finished.wait(0.05):
             if bar is not None:
                 bar.n = control.done
                 bar.refresh()
     except KeyboardInterrupt:
-        control.cancel()
-        worker.join()
+        control.cancel()  # each C++ worker stops at its next cycle
+        _wait_uninterrupted(finished)
         raise
     finally:
         if bar is not None:
             bar.n = control.done
             bar.close()
+    worker.join()  # the C++ call has returned: only the thread's Python epilogue is left
     if err:
         raise err[0]
     results = out[0]
@@ -124,6 +132,17 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
                             converged=np.array([r.converged for r in results]), amplitude=amp, mode=mode,
                             input_amplitude=float(amplitude), label=label or cfg.name,
                             wall_time=time.perf_counter() - t0)
+
+
+def _wait_uninterrupted(event: threading.Event) -> None:
+    """Wait for a cancelled sweep to return, however often Ctrl-C is pressed meanwhile: a
+    sweep left running in C++ would crash the interpreter at exit."""
+    while True:
+        try:
+            if event.wait(0.05):
+                return
+        except KeyboardInterrupt:
+            continue
 
 
 def linear_transmissibility(cfg: Config, freqs, mode: str = "bounce") -> Transmissibility:

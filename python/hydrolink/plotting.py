@@ -41,10 +41,14 @@ def time_histories(runs: Dict[str, Result], panels: Sequence[Tuple[str, str, cal
 
 
 def save(fig, path) -> Path:
+    """Write the figure atomically (a failed or interrupted write leaves no file and keeps
+    an existing one) and close it, also when the write fails (open figures pile up)."""
     path = Path(path)
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=120, format=path.suffix.lstrip(".") or "png")
-    _mpl().close(fig)
+    try:
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=120, format=path.suffix.lstrip(".") or "png")
+    finally:
+        _mpl().close(fig)
     return path
 
 

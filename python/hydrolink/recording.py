@@ -125,12 +125,16 @@ def record_runs(path, runs: Dict[str, Result], application: str) -> Path:
     path = Path(path)
     with atomic_path(path) as tmp:
         rec = rr.RecordingStream(application)
-        rec.save(str(tmp), default_blueprint=blueprint(runs))
-        rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-        for i, (label, res) in enumerate(runs.items()):
-            _log_run(rec, label, res, i)
-        rec.flush()
-        rec.disconnect()
+        try:
+            rec.save(str(tmp), default_blueprint=blueprint(runs))
+            rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+            for i, (label, res) in enumerate(runs.items()):
+                _log_run(rec, label, res, i)
+            rec.flush()
+        finally:
+            # Close the file sink before atomic_path renames or deletes the file: a sink
+            # left open by a failed run would write on into it from the SDK's thread.
+            rec.disconnect()
     return path
 
 
@@ -176,12 +180,14 @@ def record_curves(path, curves: Dict[str, tuple], application: str, axis: str, s
     views = [rrb.TimeSeriesView(name=root.replace("_", " "), origin=f"/curves/{root}") for root in roots]
     with atomic_path(path) as tmp:
         rec = rr.RecordingStream(application)
-        rec.save(str(tmp), default_blueprint=rrb.Blueprint(rrb.Grid(*views), collapse_panels=True))
-        for entity, (x, y, label, col) in curves.items():
-            seq = np.round(np.asarray(x, float) * scale).astype(np.int64)
-            rec.send_columns(f"curves/{entity}", indexes=[rr.TimeColumn(axis, sequence=seq)],
-                             columns=rr.Scalars.columns(scalars=np.asarray(y, float)))
-            rec.log(f"curves/{entity}", rr.SeriesLines(colors=[col], names=[label]), static=True)
-        rec.flush()
-        rec.disconnect()
+        try:
+            rec.save(str(tmp), default_blueprint=rrb.Blueprint(rrb.Grid(*views), collapse_panels=True))
+            for entity, (x, y, label, col) in curves.items():
+                seq = np.round(np.asarray(x, float) * scale).astype(np.int64)
+                rec.send_columns(f"curves/{entity}", indexes=[rr.TimeColumn(axis, sequence=seq)],
+                                 columns=rr.Scalars.columns(scalars=np.asarray(y, float)))
+                rec.log(f"curves/{entity}", rr.SeriesLines(colors=[col], names=[label]), static=True)
+            rec.flush()
+        finally:
+            rec.disconnect()  # as in record_runs
     return path
