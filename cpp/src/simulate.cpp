@@ -51,8 +51,13 @@ class RollPlaneSystem final : public OdeSystem {
     if (c < 0) return;
     std::ostringstream os;
     const int strut = model_.params().netlist.circuits[c].nodes.front().chamber.strut;
-    os << "the gas volume of the " << side_name(strut) << " strut's accumulator (circuit " << c
-       << ") was driven to " << ws_.hyd.gas_volume[c] << " m^3 (it must stay > 0)";
+    if (std::isnan(ws_.hyd.gas_volume[c])) {  // not a collapse: the solver tried a NaN state
+      os << "the solver tried a non-finite state (the inputs or parameters drive the model beyond "
+            "floating-point range)";
+    } else {
+      os << "the gas volume of the " << side_name(strut) << " strut's accumulator (circuit " << c
+         << ") was driven to " << ws_.hyd.gas_volume[c] << " m^3 (it must stay > 0)";
+    }
     cause_ = os.str();
   }
   void note_non_finite(double t, int i, double v) {
