@@ -123,7 +123,10 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
     failed = [(r.frequency, r.error) for r in results if not r.converged]
     if failed:
         listed = "; ".join(f"{fr:g} Hz: {e}" for fr, e in failed[:5])
-        raise SimulationError(f"transmissibility of {cfg.name} ({mode}) failed at {len(failed)} frequencies: {listed}")
+        err = SimulationError(f"transmissibility of {cfg.name} ({mode}) failed at {len(failed)} frequencies: {listed}")
+        # The attributes every SimulationError has; a sweep has no single time or state.
+        err.t, err.flag, err.state = float("nan"), "SWEEP_FAILED", []
+        raise err
     amp = np.array([r.amplitude for r in results])
     ref = _reference(cfg, mode, amplitude)
     cols = (0, 2) if mode == "bounce" else (1, 3)

@@ -90,5 +90,6 @@ def test_sweep_errors():
         hl.transmissibility(cfg, [1.0, -1.0], progress=False)
     with pytest.raises(ValueError, match="mode"):
         hl.transmissibility(cfg, [1.0], mode="pitch", progress=False)
-    with pytest.raises(hl.SimulationError, match="2 Hz: not steady after 10 cycles"):
+    with pytest.raises(hl.SimulationError, match="2 Hz: not steady after 10 cycles") as e:
         hl.transmissibility(cfg, [2.0], tolerance=1e-12, max_cycles=10, progress=False)
+    assert e.value.flag == "SWEEP_FAILED" and e.value.state == []  # was: no such attributes
