@@ -42,7 +42,9 @@ def run_batch(jobs: Sequence[Dict], threads: Optional[int] = None, progress: boo
         kw = dict(job)
         cfg = kw.pop("config")
         try:
-            prepared.append((i, cfg, _prepare(cfg, **kw)))
+            if "on_error" in kw:
+                raise ValueError("on_error: a batch reports failed jobs as hl.JobError; drop the argument")
+            prepared.append((i, cfg, _prepare(cfg, **kw)[0]))
             methods.append(kw.get("method", DEFAULT_METHOD))
         except (ValueError, TypeError) as e:
             errors[i] = JobError(i, "ValueError", f"jobs[{i}]: {e}")

@@ -82,12 +82,20 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
     settings = _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle)
     control = _core.SweepControl()
     out, err = [], []
+    # Set by the worker when the C++ sweep has returned. Not Thread.join/is_alive: a
+    # KeyboardInterrupt landing inside Thread.join() makes CPython (3.11) mark a running
+    # thread as stopped (the bpo-45274 handling releases the thread's own lock), so the
+    # sweep went on after Ctrl-C and the interpreter aborted at exit ("terminate called
+    # without an active exception") when that daemon thread tried to retake the GIL.
+    finished = threading.Event()
 
     def run():
         try:
             out.append(_core.frequency_sweep(cfg.model, f.tolist(), settings, int(threads or 0), control))
         except BaseException as e:  # re-raised in the caller's thread
             err.append(e)
+        finally:
+            finished.set()
 
     t0 = time.perf_counter()
     worker = threading.Thread(target=run, name="hydrolink-sweep", daemon=True)
@@ -98,26 +106,29 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
 
         bar = tqdm(total=f.size, desc=f"{label or cfg.name} {mode}", unit="freq", leave=False)
     try:
-        while worker.is_alive():
-            worker.join(0.05)
+        while not finished.wait(0.05):
             if bar is not None:
                 bar.n = control.done
                 bar.refresh()
     except KeyboardInterrupt:
-        control.cancel()
-        worker.join()
+        control.cancel()  # each C++ worker stops at its next cycle
+        _wait_uninterrupted(finished)
         raise
     finally:
         if bar is not None:
             bar.n = control.done
             bar.close()
+    worker.join()  # the C++ call has returned: only the thread's Python epilogue is left
     if err:
         raise err[0]
     results = out[0]
     failed = [(r.frequency, r.error) for r in results if not r.converged]
     if failed:
         listed = "; ".join(f"{fr:g} Hz: {e}" for fr, e in failed[:5])
-        raise SimulationError(f"transmissibility of {cfg.name} ({mode}) failed at {len(failed)} frequencies: {listed}")
+        err = SimulationError(f"transmissibility of {cfg.name} ({mode}) failed at {len(failed)} frequencies: {listed}")
+        # The attributes every SimulationError has; a sweep has no single time or state.
+        err.t, err.flag, err.state = float("nan"), "SWEEP_FAILED", []
+        raise err
     amp = np.array([r.amplitude for r in results])
     ref = _reference(cfg, mode, amplitude)
     cols = (0, 2) if mode == "bounce" else (1, 3)
@@ -128,6 +139,17 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
                             wall_time=time.perf_counter() - t0,
                             rate_amplitude=np.array([r.rate_amplitude for r in results]),
                             strut_velocity=np.array([r.strut_velocity_amplitude for r in results]))
+
+
+def _wait_uninterrupted(event: threading.Event) -> None:
+    """Wait for a cancelled sweep to return, however often Ctrl-C is pressed meanwhile: a
+    sweep left running in C++ would crash the interpreter at exit."""
+    while True:
+        try:
+            if event.wait(0.05):
+                return
+        except KeyboardInterrupt:
+            continue
 
 
 def linear_transmissibility(cfg: Config, freqs, mode: str = "bounce") -> Transmissibility:
