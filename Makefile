@@ -12,7 +12,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 export XDG_CONFIG_HOME := $(CURDIR)/build/xdg/config
 export XDG_DATA_HOME   := $(CURDIR)/build/xdg/data
 
-.PHONY: all setup system-deps install demo test ctest pytest bench sanitize clean
+.PHONY: all setup system-deps install demo test ctest pytest bench fuzz sanitize valgrind clean
 
 all: test
 
@@ -40,8 +40,10 @@ setup: install
 demo: setup
 	$(VPY) scenarios/out_of_phase_bump.py
 
+NINJA := -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja
+
 ctest: system-deps $(DEPS)
-	$(CMAKE) -S . -B build/cpp -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja -DCMAKE_BUILD_TYPE=Release
+	$(CMAKE) -S . -B build/cpp $(NINJA) -DCMAKE_BUILD_TYPE=Release
 	$(CMAKE) --build build/cpp
 	$(CTEST) --test-dir build/cpp --output-on-failure
 
@@ -52,6 +54,50 @@ test: ctest pytest
 
 bench: setup
 	$(VPY) benchmarks/solver_methods.py
+
+# The nightly fuzz: the slow-marked hypothesis tests, 10 000 examples (HYDROLINK_FUZZ_EXAMPLES
+# to change), randomly seeded; a failure prints the minimal example and its reproduction.
+HYDROLINK_FUZZ_EXAMPLES ?= 10000
+fuzz: install
+	HYDROLINK_FUZZ_EXAMPLES=$(HYDROLINK_FUZZ_EXAMPLES) $(VPY) -m pytest -m slow tests/python/test_fuzz.py \
+	  --hypothesis-show-statistics -p no:cacheprovider
+
+# AddressSanitizer + UndefinedBehaviorSanitizer: the core and its C++ tests (ctest), then
+# the module built the same way running the fuzz smoke tests. Any report fails the run
+# (UBSan: -fno-sanitize-recover=all; ASan: halt_on_error, leaks checked in the C++ tests;
+# Python itself never frees some memory at exit, so leak checking is off under Python).
+SAN_ENV := ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+           UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+SAN_PRELOAD = $(shell g++ -print-file-name=libasan.so) $(shell g++ -print-file-name=libubsan.so)
+sanitize: install
+	$(CMAKE) -S . -B build/sanitize $(NINJA) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYDROLINK_SANITIZE=ON
+	$(CMAKE) --build build/sanitize
+	$(SAN_ENV) $(CTEST) --test-dir build/sanitize --output-on-failure
+	$(CMAKE) -S . -B build/sanitize-py $(NINJA) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYDROLINK_SANITIZE=ON \
+	  -DHYDROLINK_PYTHON=ON -DHYDROLINK_TESTS=OFF -DPython_EXECUTABLE=$(abspath $(VPY)) \
+	  -Dpybind11_DIR=$$($(VPY) -m pybind11 --cmakedir)
+	$(CMAKE) --build build/sanitize-py
+	rm -rf build/sanitize-py/stage && mkdir -p build/sanitize-py/stage
+	cp -r python/hydrolink build/sanitize-py/stage/ && rm -f build/sanitize-py/stage/hydrolink/_core*.so
+	cp build/sanitize-py/_core*.so build/sanitize-py/stage/hydrolink/
+	PYTHONPATH=$(CURDIR)/build/sanitize-py/stage LD_PRELOAD="$(SAN_PRELOAD)" \
+	  $(subst detect_leaks=1,detect_leaks=0,$(SAN_ENV)) \
+	  $(VPY) -c "import hydrolink, sys; sys.exit(0 if 'sanitize-py' in hydrolink._core.__file__ else 'not the sanitized module')"
+	PYTHONPATH=$(CURDIR)/build/sanitize-py/stage LD_PRELOAD="$(SAN_PRELOAD)" \
+	  $(subst detect_leaks=1,detect_leaks=0,$(SAN_ENV)) \
+	  $(VPY) -m pytest -q -p no:cacheprovider tests/python/test_fuzz.py tests/python/test_api.py \
+	  tests/python/test_failure_paths.py tests/python/test_frequency_response.py
+
+# valgrind on the failure paths (tests/cpp/test_failures.cpp: a normal run, too much work,
+# an error-test failure, collapsed gas volumes, a throwing RHS and Jacobian): no leak, no
+# invalid access. Installs valgrind from Debian when missing.
+valgrind: system-deps $(DEPS)
+	@command -v valgrind >/dev/null 2>&1 || { echo "installing valgrind (Debian)"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq valgrind; }
+	$(CMAKE) -S . -B build/cpp $(NINJA) -DCMAKE_BUILD_TYPE=Release
+	$(CMAKE) --build build/cpp --target test_failures
+	valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 \
+	  build/cpp/test_failures
 
 clean:
 	rm -rf build out
