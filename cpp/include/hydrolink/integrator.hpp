@@ -30,7 +30,8 @@ struct SolverStats {
 };
 
 // What CVODE integrates: dy/dt = f(t, y). Return 0 on success, > 0 for a recoverable
-// failure (CVODE retries with a smaller step), < 0 to stop. May throw.
+// failure (CVODE retries with a smaller step), < 0 to stop. May throw: the run then ends
+// with a SimulationError carrying CVODE's flag and the exception's message.
 class OdeSystem {
  public:
   virtual ~OdeSystem() = default;
@@ -51,7 +52,8 @@ class Integrator {
   Integrator& operator=(const Integrator&) = delete;
 
   // Integrates to tout, never stepping past tstop (pass +inf for none); y at the returned
-  // time. Returns true if it returned at tstop (<= tout). Throws SimulationError.
+  // time. Returns true if it returned at tstop (<= tout). Throws SimulationError, also for
+  // an exception thrown by a callback (even one CVODE recovered from).
   bool advance(double tout, double tstop, double* y, double& t_reached);
   // Restart at (t, y) with order 1: after a kink the old history is invalid.
   void reinit(double t, const double* y);
