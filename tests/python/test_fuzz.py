@@ -9,7 +9,10 @@ never a crash, a hang, another exception type or a silent NaN.
 Profiles: ``make test`` runs the smoke tests (a few hundred examples, derandomised so CI
 is repeatable); ``make fuzz`` runs the ``slow`` test with HYDROLINK_FUZZ_EXAMPLES examples
 (10 000 by default), randomly seeded. Each example is kept cheap (t_end <= 0.5 s, coarse
-grids) so the rate is what it is because of the engine, not the test.
+grids) so the rate is what it is because of the engine, not the test. For hunting:
+HYDROLINK_FUZZ_DEADLINE_MS sets a per-example deadline (a slow run fails and shrinks), and
+HYDROLINK_FUZZ_LOG=file appends each example before it runs (a run that never returns is
+the file's last line).
 """
 
 from __future__ import annotations
