@@ -14,8 +14,6 @@ right-hand-side floor, sweep throughput, batch scaling and memory per run.
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import sys
 import time
 from pathlib import Path
@@ -25,6 +23,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import hydrolink as hl  # noqa: E402
 from model_numpy import make_numba, parameters, rhs  # noqa: E402
+from hydrolink._machine import describe  # noqa: E402
 
 T_END, DT, RTOL, ATOL = 10.0, 1e-3, 1e-8, 1e-10
 
@@ -36,17 +35,6 @@ def best(fn, repeat):
         out = fn()
         times.append(time.perf_counter() - t0)
     return min(times), out
-
-
-def cpu():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.machine()
 
 
 def main():
@@ -63,7 +51,7 @@ def main():
     def err(q):
         return float((np.abs(np.asarray(q) - ref).max(axis=0) / scale).max())
 
-    print(f"# hydrolink benchmarks — {cpu()}, {os.cpu_count()} cores, Python {platform.python_version()}")
+    print(f"# hydrolink benchmarks — {describe()}")
     print(f"# command: python benchmarks/run.py{' --quick' if args.quick else ''}; best of {rep}")
     print("\n## One run: IC-3, 10 s out-of-phase bump, rtol 1e-8, output every 1 ms\n")
     rows = []
