@@ -5,17 +5,14 @@
 #include <thread>
 
 #include "hydrolink/errors.hpp"
+#include "hydrolink/thread_pool.hpp"
 
 namespace hydrolink {
 
 std::vector<BatchOutcome> simulate_batch(const std::vector<BatchJob>& jobs, int threads, std::atomic<long>* done,
                                          const std::atomic<bool>* cancel) {
   std::vector<BatchOutcome> out(jobs.size());
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(std::max<size_t>(1, jobs.size()))));
-  std::atomic<size_t> next{0};
-  auto worker = [&]() {
-    for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
+  parallel_for(jobs.size(), threads, [&](size_t i) {
       BatchOutcome& o = out[i];
       if (cancel && cancel->load()) {
         o.kind = "cancelled";
@@ -42,12 +39,7 @@ std::vector<BatchOutcome> simulate_batch(const std::vector<BatchJob>& jobs, int 
         }
       }
       if (done) done->fetch_add(1);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
+  });
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include "hydrolink/harmonic.hpp"
 #include "hydrolink/simulate.hpp"
+#include "hydrolink/thread_pool.hpp"
 
 namespace hydrolink {
 
@@ -135,24 +136,15 @@ std::vector<SteadyStateResponse> frequency_sweep(const RollPlaneModel& model, co
   settings.validate();
   for (size_t i = 0; i < freqs.size(); ++i) detail::require_positive("freqs[" + std::to_string(i) + "]", freqs[i]);
   std::vector<SteadyStateResponse> out(freqs.size());
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(freqs.size())));
   // Highest frequencies first: they take the most cycles, so the pool ends evenly.
   std::vector<size_t> order(freqs.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return freqs[a] > freqs[b]; });
-  std::atomic<size_t> next{0};
-  auto worker = [&]() {
-    for (size_t k; (k = next.fetch_add(1)) < order.size();) {
-      const size_t i = order[k];
-      out[i] = steady_state_response(model, freqs[i], settings, cancel);
-      if (done) done->fetch_add(1);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
+  parallel_for(order.size(), threads, [&](size_t k) {
+    const size_t i = order[k];
+    out[i] = steady_state_response(model, freqs[i], settings, cancel);  // never throws
+    if (done) done->fetch_add(1);
+  });
   return out;
 }
 
