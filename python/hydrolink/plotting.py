@@ -52,18 +52,15 @@ def save(fig, path) -> Path:
     return path
 
 
-def transmissibility_figure(sweeps, title: str):
-    """Figs 4.18-4.21 from {(preset, mode): Transmissibility}."""
+def _sweep_panels(sweeps, title: str, panels, style):
+    """2 x 2 transmissibility panels (mode, curve, y label, title); style(key, i) gives the
+    line's (label, colour) for a sweep key (name, mode)."""
     plt = _mpl()
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
-    panels = [("bounce", "sprung", r"$T_{xs} = X_s/X_e$", "Fig 4.18: sprung mass, in-phase input"),
-              ("bounce", "unsprung", r"$T_{xu} = X_u/X_e$", "Fig 4.19: unsprung mass, in-phase input"),
-              ("roll", "sprung", r"$T_{\theta s} = \Theta_s/\Theta_e$", "Fig 4.20: sprung mass, out-of-phase input"),
-              ("roll", "unsprung", r"$T_{\theta u} = \Theta_u/\Theta_e$", "Fig 4.21: unsprung mass, out-of-phase input")]
     for ax, (mode, which, ylabel, panel) in zip(axes.flat, panels):
         for i, ((name, m), tr) in enumerate((k, v) for k, v in sweeps.items() if k[1] == mode):
-            ax.plot(tr.freq, getattr(tr, which), color=np.array(colour(name, i)) / 255,
-                    label=DISPLAY_NAMES.get(name, name), lw=1.4)
+            label, col = style(name, i)
+            ax.plot(tr.freq, getattr(tr, which), color=col, label=label, lw=1.4)
         ax.set_xlabel("Frequency [Hz]")
         ax.set_ylabel(ylabel)
         ax.set_title(panel, fontsize=10)
@@ -72,6 +69,16 @@ def transmissibility_figure(sweeps, title: str):
     fig.suptitle(title)
     fig.tight_layout()
     return fig
+
+
+def transmissibility_figure(sweeps, title: str):
+    """Figs 4.18-4.21 from {(preset, mode): Transmissibility}."""
+    panels = [("bounce", "sprung", r"$T_{xs} = X_s/X_e$", "Fig 4.18: sprung mass, in-phase input"),
+              ("bounce", "unsprung", r"$T_{xu} = X_u/X_e$", "Fig 4.19: unsprung mass, in-phase input"),
+              ("roll", "sprung", r"$T_{\theta s} = \Theta_s/\Theta_e$", "Fig 4.20: sprung mass, out-of-phase input"),
+              ("roll", "unsprung", r"$T_{\theta u} = \Theta_u/\Theta_e$", "Fig 4.21: unsprung mass, out-of-phase input")]
+    return _sweep_panels(sweeps, title, panels,
+                         lambda name, i: (DISPLAY_NAMES.get(name, name), np.array(colour(name, i)) / 255))
 
 
 def static_properties_figure(data):
@@ -151,24 +158,11 @@ def damper_characteristics_figure(chars, strut_velocity=None, lateral=None):
 
 def damper_sweeps_figure(sweeps, title: str):
     """Figs 5.16-5.19 from {(kind, mode): Transmissibility}."""
-    plt = _mpl()
-    fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
     panels = [("bounce", "sprung", r"$T_{xs}$", "Fig 5.16: sprung mass, in-phase"),
               ("bounce", "unsprung", r"$T_{xu}$", "Fig 5.17: unsprung mass, in-phase"),
               ("roll", "sprung", r"$T_{\theta s}$", "Fig 5.18: sprung mass, out-of-phase"),
               ("roll", "unsprung", r"$T_{\theta u}$", "Fig 5.19: unsprung mass, out-of-phase")]
-    for ax, (mode, which, ylabel, panel) in zip(axes.flat, panels):
-        for (kind, m), tr in sweeps.items():
-            if m == mode:
-                ax.plot(tr.freq, getattr(tr, which), color=_KIND_COLOUR.get(kind), label=kind, lw=1.4)
-        ax.set_xlabel("Frequency [Hz]")
-        ax.set_ylabel(ylabel)
-        ax.set_title(panel, fontsize=10)
-        ax.grid(True, alpha=0.3)
-    axes[0, 0].legend(fontsize=8)
-    fig.suptitle(title)
-    fig.tight_layout()
-    return fig
+    return _sweep_panels(sweeps, title, panels, lambda kind, i: (kind, _KIND_COLOUR.get(kind)))
 
 
 def random_road_figure(road_curves, psds, title: str):
