@@ -37,6 +37,9 @@ add_library(hydrolink_core STATIC
   cpp/src/half_sine.cpp
   cpp/src/sampled.cpp
   cpp/src/vehicle.cpp
+  cpp/src/vehicle_compressible.cpp
+  cpp/src/vehicle_system.cpp
+  cpp/src/compressible_network.cpp
   cpp/src/integrator.cpp
   cpp/src/simulate.cpp
   cpp/src/presets.cpp
@@ -71,7 +74,7 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})

@@ -22,7 +22,8 @@ std::vector<BatchOutcome> simulate_batch(const std::vector<BatchJob>& jobs, int 
         o.error = "job " + std::to_string(i) + ": no model";
       } else {
         try {
-          o.result = simulate(*jobs[i].model, jobs[i].excitation, jobs[i].times, jobs[i].options, jobs[i].y0);
+          o.result = simulate(*jobs[i].model, jobs[i].excitation, jobs[i].times, jobs[i].options, jobs[i].y0, OnError::kRaise,
+                            jobs[i].fidelity);
           o.ok = true;
         } catch (const SimulationError& e) {
           o.kind = "SimulationError";

@@ -10,6 +10,7 @@
 #include "hydrolink/harmonic.hpp"
 #include "hydrolink/simulate.hpp"
 #include "hydrolink/thread_pool.hpp"
+#include "hydrolink/vehicle_system.hpp"
 
 namespace hydrolink {
 
@@ -25,24 +26,6 @@ void SteadyStateSettings::validate() const {
   solver.validate();
 }
 
-namespace {
-
-class HarmonicSystem final : public OdeSystem {
- public:
-  HarmonicSystem(const RollPlaneModel& m, Excitation ex) : model_(m), ex_(std::move(ex)), ws_(m.make_workspace()) {}
-  int size() const override { return kNy; }
-  int rhs(double t, const double* y, double* ydot) override { return model_.derivatives(ex_, ws_, t, y, ydot); }
-  int jacobian(double t, const double* y, double* jac) override { return model_.jacobian(ex_, ws_, t, y, jac); }
-  bool has_jacobian() const override { return true; }
-
- private:
-  const RollPlaneModel& model_;
-  Excitation ex_;
-  RollPlaneModel::Workspace ws_;
-};
-
-}  // namespace
-
 SteadyStateResponse steady_state_response(const RollPlaneModel& model, double frequency,
                                           const SteadyStateSettings& s, const std::atomic<bool>* cancel) {
   SteadyStateResponse out;
@@ -55,11 +38,12 @@ SteadyStateResponse steady_state_response(const RollPlaneModel& model, double fr
     const PerSide gain = s.mode == ResponseMode::kBounce ? PerSide{1.0, 1.0} : PerSide{1.0, -1.0};
     Excitation ex;
     ex.road = std::make_shared<HarmonicRoad>(s.amplitude, frequency, 0.0, gain);
-    HarmonicSystem sys(model, ex);
+    VehicleSystem sys(model, ex, s.fidelity);
     SolverOptions opt = s.solver;
     const double h = ex.max_step();
     if (opt.max_step == 0.0 || h < opt.max_step) opt.max_step = h;
-    double y[kNy] = {0.0};
+    std::vector<double> state = model.rest_state(s.fidelity);
+    double* y = state.data();
     Integrator integ(sys, opt, 0.0, y);
     const double period = 1.0 / frequency;
     const int watched[2] = {s.mode == ResponseMode::kBounce ? kXs : kThetaS, s.mode == ResponseMode::kBounce ? kXu : kThetaU};

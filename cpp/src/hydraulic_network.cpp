@@ -101,6 +101,8 @@ HydraulicNetwork::HydraulicNetwork(Netlist netlist, std::vector<StrutGeometry> s
     flow_dzd_(i, s) -= head ? struts_[s].head_area : -struts_[s].rod_side_area;
     if (node_parent_[i] >= 0) flow_dzd_.row(node_parent_[i]) += flow_dzd_.row(i);
   }
+  for (int i = 0; i < nn; ++i)
+    if (node_link_[i].kind == LinkKind::kPipe) pipe_nodes_.push_back(i);
   // A strut's damper: the first orifice on the path from its chamber II to the accumulator.
   strut_damper_node_.assign(ns, -1);
   for (int s = 0; s < ns; ++s)

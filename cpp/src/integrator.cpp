@@ -128,7 +128,20 @@ Integrator::Integrator(OdeSystem& system, const SolverOptions& options, double t
     HL_CHECK(CVodeSetErrHandlerFn(impl_->mem, err_cb, impl_));
     HL_CHECK(CVodeInit(impl_->mem, rhs_cb, t0, impl_->y));
     HL_CHECK(CVodeSetUserData(impl_->mem, impl_));
-    HL_CHECK(CVodeSStolerances(impl_->mem, options.rtol, options.atol));
+    {
+      std::vector<double> scale(n, 1.0);
+      system.tolerance_scales(scale.data());
+      if (std::all_of(scale.begin(), scale.end(), [](double x) { return x == 1.0; })) {
+        HL_CHECK(CVodeSStolerances(impl_->mem, options.rtol, options.atol));
+      } else {
+        N_Vector atol = N_VNew_Serial(n, impl_->ctx);  // CVODE keeps its own copy
+        if (!atol) fail(CV_MEM_FAIL, t0, y0);
+        for (int i = 0; i < n; ++i) N_VGetArrayPointer(atol)[i] = options.atol * scale[i];
+        const int flag = CVodeSVtolerances(impl_->mem, options.rtol, atol);
+        N_VDestroy(atol);
+        if (flag < 0) fail(flag, t0, y0);
+      }
+    }
     HL_CHECK(CVodeSetMaxNumSteps(impl_->mem, options.max_steps));
     if (options.max_step > 0.0) HL_CHECK(CVodeSetMaxStep(impl_->mem, options.max_step));
     if (options.method == Method::kBdf) {

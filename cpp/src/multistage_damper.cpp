@@ -62,6 +62,20 @@ double MultiStageDamper::area(double p, bool compression, double* slope) const {
   return a1 + k * (p - lo);
 }
 
+double MultiStageDamper::area_at(double pressure_drop, double* slope) const {
+  const bool compression = pressure_drop >= 0.0;
+  double s = 0.0;
+  const double a = area(std::fabs(pressure_drop), compression, &s);
+  if (slope) *slope = compression ? s : -s;  // d a / d drop = a'(|drop|) sgn(drop)
+  return a;
+}
+
+int MultiStageDamper::stage_at(double pressure_drop) const {
+  const bool compression = pressure_drop >= 0.0;
+  const double p = std::fabs(pressure_drop);
+  return p <= p01(compression) ? 1 : (p < p02(compression) ? 2 : 3);
+}
+
 DamperState MultiStageDamper::evaluate(double flow, const FluidParams& fluid) const {
   const bool compression = flow >= 0.0;
   const double cd = fluid.discharge_coefficient;

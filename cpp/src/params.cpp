@@ -1,4 +1,5 @@
 #include "hydrolink/params.hpp"
+#include "hydrolink/compressible_params.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -83,6 +84,39 @@ void validate(const StrutParams& s, int side) {
 void validate(const PipeParams& p) {
   require_positive("pipe_length", p.length);
   require_positive("pipe_diameter", p.diameter);
+}
+
+}  // namespace hydrolink
+
+namespace hydrolink {
+
+void validate(const CompressibleParams& c) {
+  require_positive("bulk_modulus", c.bulk_modulus);
+  require_nonnegative("wall_bulk_modulus", c.wall_bulk_modulus);
+  require_nonnegative("air_fraction", c.air_fraction);
+  if (!(c.air_fraction < 1.0)) throw_invalid("air_fraction", c.air_fraction, "in [0, 1)");
+  if (!(c.air_polytropic_index >= 1.0 && c.air_polytropic_index <= 1.7))
+    throw_invalid("air_polytropic_index", c.air_polytropic_index, "in [1, 1.7]");
+  require_positive("vapour_pressure", c.vapour_pressure);
+  require_nonnegative("head_column", c.head_column);
+  require_nonnegative("rod_column", c.rod_column);
+  require_nonnegative("head_dead_volume", c.head_dead_volume);
+  require_nonnegative("rod_dead_volume", c.rod_dead_volume);
+  require_positive("orifice_transition_pressure", c.orifice_transition_pressure);
+  require_nonnegative("valve_time_constant", c.valve_time_constant);
+  if (c.pipe_segments < 1 || c.pipe_segments > 100)
+    throw_invalid("pipe_segments", c.pipe_segments, "an integer in [1, 100]");
+  require_positive("inertance_factor", c.inertance_factor);
+  require_positive("laminar_reynolds", c.laminar_reynolds);
+  require_finite("turbulent_reynolds", c.turbulent_reynolds);
+  if (!(c.turbulent_reynolds > c.laminar_reynolds))
+    throw_invalid("turbulent_reynolds", c.turbulent_reynolds, "> laminar_reynolds = " + std::to_string(c.laminar_reynolds));
+  require_nonnegative("entry_loss", c.entry_loss);
+  require_nonnegative("exit_loss", c.exit_loss);
+  if (!(c.heat_capacity_ratio > 1.0 && c.heat_capacity_ratio <= 1.7))
+    throw_invalid("heat_capacity_ratio", c.heat_capacity_ratio, "in (1, 1.7]");
+  require_positive("thermal_time_constant", c.thermal_time_constant);
+  require_positive("gas_temperature", c.gas_temperature);
 }
 
 }  // namespace hydrolink

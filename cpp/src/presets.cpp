@@ -46,6 +46,7 @@ RollPlaneParams build_params(const Design& d) {
   p.vehicle = d.vehicle;
   p.fluid = d.fluid;
   p.struts = d.struts;
+  p.compressible = d.compressible;
   validate(p.vehicle);
   validate(p.fluid);
   for (int s = 0; s < 2; ++s) {

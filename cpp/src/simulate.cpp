@@ -10,69 +10,11 @@
 #include <stdexcept>
 
 #include "hydrolink/errors.hpp"
+#include "hydrolink/vehicle_system.hpp"
 
 namespace hydrolink {
 
 namespace {
-
-class RollPlaneSystem final : public OdeSystem {
- public:
-  RollPlaneSystem(const RollPlaneModel& m, const Excitation& ex) : model_(m), ex_(ex), ws_(m.make_workspace()) {}
-  int size() const override { return kNy; }
-  int rhs(double t, const double* y, double* ydot) override {
-    const int r = model_.derivatives(ex_, ws_, t, y, ydot);
-    if (r) {
-      note_collapse();
-      return r;
-    }
-    // A finite state whose derivative overflows (huge inputs or parameters) is outside the
-    // model's range: say so and let CVODE retry with a smaller step (recoverable), rather
-    // than hand it inf/NaN that it would only report as an error-test failure.
-    for (int i = 0; i < kNy; ++i)
-      if (!std::isfinite(ydot[i])) {
-        note_non_finite(t, i, ydot[i]);
-        return 1;
-      }
-    cause_.clear();  // the cause describes the last call only: no stale blame later
-    return 0;
-  }
-  int jacobian(double t, const double* y, double* jac) override {
-    const int r = model_.jacobian(ex_, ws_, t, y, jac);
-    if (r) note_collapse();
-    return r;
-  }
-  bool has_jacobian() const override { return true; }
-  std::string failure_cause() const override { return cause_; }
-  RollPlaneModel::Workspace& workspace() { return ws_; }
-
- private:
-  void note_collapse() {
-    const int c = ws_.hyd.collapsed_circuit;
-    if (c < 0) return;
-    std::ostringstream os;
-    const int strut = model_.params().netlist.circuits[c].nodes.front().chamber.strut;
-    if (std::isnan(ws_.hyd.gas_volume[c])) {  // not a collapse: the solver tried a NaN state
-      os << "the solver tried a non-finite state (the inputs or parameters drive the model beyond "
-            "floating-point range)";
-    } else {
-      os << "the gas volume of the " << side_name(strut) << " strut's accumulator (circuit " << c
-         << ") was driven to " << ws_.hyd.gas_volume[c] << " m^3 (it must stay > 0)";
-    }
-    cause_ = os.str();
-  }
-  void note_non_finite(double t, int i, double v) {
-    static const char* names[kNy] = {"x_s", "theta_s", "x_u", "theta_u", "xd_s", "thetad_s", "xd_u", "thetad_u"};
-    std::ostringstream os;
-    os.precision(10);
-    os << "the right-hand side is not finite at t = " << t << " s (d" << names[i] << "/dt = " << v
-       << "): the inputs or parameters drive the model beyond floating-point range";
-    cause_ = os.str();
-  }
-  const RollPlaneModel& model_;
-  const Excitation& ex_;
-  RollPlaneModel::Workspace ws_;
-  std::string cause_;
-};
 
 void check_times(const std::vector<double>& times) {
   if (times.size() < 2) throw std::invalid_argument("t: expected at least 2 output times, got " + std::to_string(times.size()));
@@ -100,9 +42,18 @@ void check_times(const std::vector<double>& times) {
   }
 }
 
-Result allocate(size_t n) {
+Result allocate(const RollPlaneModel& model, Fidelity fidelity, size_t n) {
   Result r;
+  r.fidelity = fidelity;
   r.t.resize(n);
+  const int npipe = fidelity == Fidelity::kCompressible ? static_cast<int>(model.compressible().pipe_branches().size())
+                                                        : static_cast<int>(model.hydraulics().pipe_nodes().size());
+  r.hydraulic_state.resize(n, model.state_size(fidelity) - kNy);
+  r.pipe_flow.resize(n, npipe);
+  r.pipe_reynolds.resize(n, npipe);
+  r.gas_temperature.resize(n, 2);
+  r.fluid_mass.resize(n, fidelity == Fidelity::kCompressible ? model.compressible().num_circuits() : 0);
+  r.cavitating.resize(n, 2);
   for (RowMatrix* m : {&r.q, &r.qd, &r.qdd}) m->resize(n, kNq);
   for (RowMatrix* m : {&r.z, &r.zd, &r.p1, &r.p2, &r.p3, &r.gas_volume, &r.orifice_flow, &r.strut_force,
                        &r.tyre_force, &r.road})
@@ -112,17 +63,70 @@ Result allocate(size_t n) {
   return r;
 }
 
-void record(const RollPlaneModel& model, const Excitation& ex, RollPlaneSystem& sys, double t, const double* y,
-            Result& r, Eigen::Index row) {
-  double ydot[kNy];
+// Pressures, gas, damper and pipe outputs of one row from the incompressible network.
+void record_incompressible(const RollPlaneModel& model, const RollPlaneModel::Workspace& ws, Result& r, Eigen::Index row) {
+  const HydraulicNetwork& net = model.hydraulics();
+  const StaticEquilibrium& eq = model.equilibrium();
+  const CompressibleParams& cp = model.params().compressible;
+  const FluidParams& fl = model.params().fluid;
+  for (int s = 0; s < 2; ++s) {
+    r.p1(row, s) = net.chamber_pressure(ws.hyd, s, ChamberKind::kRod);
+    r.p2(row, s) = net.chamber_pressure(ws.hyd, s, ChamberKind::kHead);
+    const int c = net.strut_circuit(s);
+    r.p3(row, s) = ws.hyd.gas_pressure[c];
+    r.gas_volume(row, s) = ws.hyd.gas_volume[c];
+    // Polytropic gas: T / T_rest = p V / (p V)_rest.
+    r.gas_temperature(row, s) = cp.gas_temperature * ws.hyd.gas_pressure[c] * ws.hyd.gas_volume[c] /
+                                (eq.gas_pressure[c] * eq.gas_volume[c]);
+    const int d = net.strut_damper_node(s);
+    r.orifice_flow(row, s) = d >= 0 ? ws.hyd.node_flow[d] : 0.0;
+    r.damper_stage(row, s) = d >= 0 ? ws.hyd.node_stage[d] : 1;
+    r.cavitating(row, s) = std::min(r.p1(row, s), r.p2(row, s)) < cp.vapour_pressure;
+  }
+  const std::vector<int>& pipes = net.pipe_nodes();
+  for (size_t k = 0; k < pipes.size(); ++k) {
+    const double q = ws.hyd.node_flow[pipes[k]], d = net.netlist_link(pipes[k]).pipe.diameter;
+    r.pipe_flow(row, k) = q;
+    r.pipe_reynolds(row, k) = fl.density * std::fabs(q) / (0.25 * M_PI * d * d) * d / fl.viscosity;
+  }
+}
+
+void record_compressible(const RollPlaneModel& model, const RollPlaneModel::Workspace& ws, const double* h, Result& r,
+                         Eigen::Index row) {
+  const CompressibleNetwork& net = model.compressible();
+  const CompressibleNetwork::Workspace& w = ws.comp;
+  const double pa = model.params().fluid.atmospheric_pressure, pv = net.params().vapour_pressure;
+  for (int s = 0; s < 2; ++s) {
+    const int hn = net.chamber_node(s, ChamberKind::kHead), rn = net.chamber_node(s, ChamberKind::kRod);
+    r.p2(row, s) = hn >= 0 ? w.node_pressure[hn] : pa;
+    r.p1(row, s) = rn >= 0 ? w.node_pressure[rn] : pa;
+    const int c = net.strut_circuit(s);
+    r.p3(row, s) = w.gas_pressure[c];
+    r.gas_volume(row, s) = w.gas_volume[c];
+    r.gas_temperature(row, s) = w.gas_temperature[c];
+    const int b = net.strut_damper_branch(s);
+    r.orifice_flow(row, s) = b >= 0 ? w.branch_flow[b] : 0.0;
+    r.damper_stage(row, s) = b >= 0 ? net.damper_stage(w, b) : 1;
+    r.cavitating(row, s) = std::min(r.p1(row, s), r.p2(row, s)) < pv;
+  }
+  const std::vector<int>& pipes = net.pipe_branches();
+  for (size_t k = 0; k < pipes.size(); ++k) {
+    r.pipe_flow(row, k) = w.branch_flow[pipes[k]];
+    r.pipe_reynolds(row, k) = w.branch_reynolds[pipes[k]];
+  }
+  net.circuit_mass(w, r.fluid_mass.row(row).data());
+  for (int i = 0; i < net.num_states(); ++i) r.hydraulic_state(row, i) = h[i];
+}
+
+void record(const RollPlaneModel& model, const Excitation& ex, VehicleSystem& sys, double t, const double* y,
+            Result& r, Eigen::Index row, double* ydot) {
   if (sys.rhs(t, y, ydot) != 0) {
     std::ostringstream os;
     os.precision(10);
     os << "simulation failed at t = " << t << " s: " << sys.failure_cause();
-    throw SimulationError(os.str(), t, "RHS_DOMAIN", std::vector<double>(y, y + kNy));
+    throw SimulationError(os.str(), t, "RHS_DOMAIN", std::vector<double>(y, y + sys.size()));
   }
   const RollPlaneModel::Workspace& ws = sys.workspace();
-  const HydraulicNetwork& net = model.hydraulics();
   const VehicleParams& v = model.params().vehicle;
   const StaticEquilibrium& eq = model.equilibrium();
   r.t[row] = t;
@@ -134,18 +138,13 @@ void record(const RollPlaneModel& model, const Excitation& ex, RollPlaneSystem& 
   PerSide xt{0.0, 0.0}, xtd{0.0, 0.0};
   if (ex.road) ex.road->evaluate(t, xt, xtd);
   const Eigen::Map<const Eigen::Vector4d> q(y), qd(y + kNq);
+  if (sys.fidelity() == Fidelity::kCompressible) record_compressible(model, ws, y + kNy, r, row);
+  else record_incompressible(model, ws, r, row);
+  const Eigen::VectorXd& force = sys.fidelity() == Fidelity::kCompressible ? ws.comp.force : ws.hyd.force;
   for (int s = 0; s < 2; ++s) {
     r.z(row, s) = ws.z[s] - eq.deflection[s];
     r.zd(row, s) = ws.zd[s];
-    r.p1(row, s) = net.chamber_pressure(ws.hyd, s, ChamberKind::kRod);
-    r.p2(row, s) = net.chamber_pressure(ws.hyd, s, ChamberKind::kHead);
-    const int c = net.strut_circuit(s);
-    r.p3(row, s) = ws.hyd.gas_pressure[c];
-    r.gas_volume(row, s) = ws.hyd.gas_volume[c];
-    const int d = net.strut_damper_node(s);
-    r.orifice_flow(row, s) = d >= 0 ? ws.hyd.node_flow[d] : 0.0;
-    r.damper_stage(row, s) = d >= 0 ? ws.hyd.node_stage[d] : 1;
-    r.strut_force(row, s) = v.struts_per_side * (ws.hyd.force[s] - model.static_force()[s]);
+    r.strut_force(row, s) = v.struts_per_side * (force[s] - model.static_force()[s]);
     const Eigen::Matrix<double, 2, 4>& g = model.tyre_kinematics();
     r.tyre_force(row, s) = v.tyre_stiffness[s] * (xt[s] - g.row(s).dot(q)) + v.tyre_damping[s] * (xtd[s] - g.row(s).dot(qd));
     r.road(row, s) = xt[s];
@@ -155,7 +154,9 @@ void record(const RollPlaneModel& model, const Excitation& ex, RollPlaneSystem& 
   const std::pair<const char*, const RowMatrix*> outputs[] = {
       {"q", &r.q}, {"qd", &r.qd}, {"qdd", &r.qdd}, {"z", &r.z}, {"zd", &r.zd}, {"p1", &r.p1}, {"p2", &r.p2},
       {"p3", &r.p3}, {"gas_volume", &r.gas_volume}, {"orifice_flow", &r.orifice_flow},
-      {"strut_force", &r.strut_force}, {"tyre_force", &r.tyre_force}, {"road", &r.road}};
+      {"strut_force", &r.strut_force}, {"tyre_force", &r.tyre_force}, {"road", &r.road},
+      {"hydraulic_state", &r.hydraulic_state}, {"pipe_flow", &r.pipe_flow}, {"pipe_reynolds", &r.pipe_reynolds},
+      {"gas_temperature", &r.gas_temperature}, {"fluid_mass", &r.fluid_mass}};
   for (const auto& [name, m] : outputs)
     for (Eigen::Index c = 0; c < m->cols(); ++c)
       if (!std::isfinite((*m)(row, c))) {
@@ -163,49 +164,57 @@ void record(const RollPlaneModel& model, const Excitation& ex, RollPlaneSystem& 
         os.precision(10);
         os << "simulation failed at t = " << t << " s: output " << name << "[" << c << "] = " << (*m)(row, c)
            << " is not finite (the inputs or parameters drive the model beyond floating-point range)";
-        throw SimulationError(os.str(), t, "NON_FINITE_OUTPUT", std::vector<double>(y, y + kNy));
+        throw SimulationError(os.str(), t, "NON_FINITE_OUTPUT", std::vector<double>(y, y + sys.size()));
       }
   if (!std::isfinite(r.lateral[row]))
     throw SimulationError("simulation failed: the lateral input is not finite", t, "NON_FINITE_OUTPUT",
-                          std::vector<double>(y, y + kNy));
+                          std::vector<double>(y, y + sys.size()));
 }
 
 // Keeps the first n rows of every array (a failed run's prefix).
 void truncate(Result& r, Eigen::Index n) {
   r.t.conservativeResize(n);
   for (RowMatrix* m : {&r.q, &r.qd, &r.qdd, &r.z, &r.zd, &r.p1, &r.p2, &r.p3, &r.gas_volume, &r.orifice_flow,
-                       &r.strut_force, &r.tyre_force, &r.road})
+                       &r.strut_force, &r.tyre_force, &r.road, &r.hydraulic_state, &r.pipe_flow, &r.pipe_reynolds,
+                       &r.gas_temperature, &r.fluid_mass})
     m->conservativeResize(n, Eigen::NoChange);
   r.lateral.conservativeResize(n);
   r.damper_stage.conservativeResize(n, Eigen::NoChange);
+  r.cavitating.conservativeResize(n, Eigen::NoChange);
 }
 
 }  // namespace
 
 Result simulate(const RollPlaneModel& model, const Excitation& excitation, const std::vector<double>& times,
-                const SolverOptions& options, const std::vector<double>& y0_in, OnError on_error) {
+                const SolverOptions& options, const std::vector<double>& y0_in, OnError on_error, Fidelity fidelity) {
   const auto start = std::chrono::steady_clock::now();
   check_times(times);
   options.validate();
-  std::vector<double> y(kNy, 0.0);
+  const int n = model.state_size(fidelity);
+  std::vector<double> y = model.rest_state(fidelity);
   if (!y0_in.empty()) {
-    if (y0_in.size() != static_cast<size_t>(kNy))
-      throw std::invalid_argument("initial state: expected 8 values (q, qd), got " + std::to_string(y0_in.size()));
-    for (int i = 0; i < kNy; ++i) detail::require_finite("initial state[" + std::to_string(i) + "]", y0_in[i]);
-    y = y0_in;
+    // 8 values set the mechanics (the hydraulics start at rest); n values the whole state.
+    if (y0_in.size() != static_cast<size_t>(kNy) && y0_in.size() != static_cast<size_t>(n))
+      throw std::invalid_argument("initial state: expected 8 values (q, qd) or " + std::to_string(n) +
+                                  " (q, qd and the hydraulic states), got " + std::to_string(y0_in.size()));
+    for (size_t i = 0; i < y0_in.size(); ++i) {
+      detail::require_finite("initial state[" + std::to_string(i) + "]", y0_in[i]);
+      y[i] = y0_in[i];
+    }
   }
   SolverOptions opt = options;
   const double hx = excitation.max_step();
   // Only a finite limit: a record spanning more than the double range has infinite spacing.
   if (hx > 0.0 && std::isfinite(hx) && (opt.max_step == 0.0 || hx < opt.max_step)) opt.max_step = hx;
 
-  RollPlaneSystem sys(model, excitation);
+  VehicleSystem sys(model, excitation, fidelity);
   const double t0 = times.front();
-  Result res = allocate(times.size());
+  Result res = allocate(model, fidelity, times.size());
+  std::vector<double> ydot(n, 0.0);  // scratch for record()
   Eigen::Index recorded = 0;            // rows filled so far: the prefix a failed run keeps
   std::unique_ptr<Integrator> integ;    // freed on every path, also when the run throws
   try {
-    record(model, excitation, sys, t0, y.data(), res, 0);
+    record(model, excitation, sys, t0, y.data(), res, 0, ydot.data());
     recorded = 1;
     std::vector<double> kinks;
     for (double k : excitation.kinks())
@@ -233,7 +242,7 @@ Result simulate(const RollPlaneModel& model, const Excitation& excitation, const
           t = tout;
         }
       }
-      record(model, excitation, sys, tout, y.data(), res, static_cast<Eigen::Index>(k));
+      record(model, excitation, sys, tout, y.data(), res, static_cast<Eigen::Index>(k), ydot.data());
       recorded = static_cast<Eigen::Index>(k) + 1;
     }
   } catch (const SimulationError& e) {

@@ -31,12 +31,37 @@ RollPlaneModel::RollPlaneModel(RollPlaneParams params)
              0.0, 0.0, 1.0, wr;
   mass_ << v.sprung_mass, v.sprung_inertia, v.unsprung_mass, v.unsprung_inertia;
   solve_equilibrium();
+  HydraulicRest rest;
+  rest.strut_deflection.assign(equilibrium_.deflection.begin(), equilibrium_.deflection.end());
+  rest.gas_volume = equilibrium_.gas_volume;
+  rest.gas_pressure = equilibrium_.gas_pressure;
+  compressible_.emplace(network_, geometry(params_), params_.fluid, params_.compressible, rest);
 }
 
-RollPlaneModel::Workspace RollPlaneModel::make_workspace() const {
+RollPlaneModel::Workspace RollPlaneModel::make_workspace(Fidelity fidelity) const {
   Workspace ws;
+  ws.fidelity = fidelity;
   ws.hyd = network_.make_workspace();
+  if (fidelity == Fidelity::kCompressible) ws.comp = compressible_->make_workspace();
   return ws;
+}
+
+int RollPlaneModel::state_size(Fidelity fidelity) const {
+  return kNy + (fidelity == Fidelity::kCompressible ? compressible_->num_states() : 0);
+}
+
+std::vector<double> RollPlaneModel::rest_state(Fidelity fidelity) const {
+  std::vector<double> y(state_size(fidelity), 0.0);
+  if (fidelity == Fidelity::kCompressible)
+    for (int i = 0; i < compressible_->num_states(); ++i) y[kNy + i] = compressible_->rest_state()[i];
+  return y;
+}
+
+std::vector<double> RollPlaneModel::state_scale(Fidelity fidelity) const {
+  std::vector<double> s(state_size(fidelity), 1.0);
+  if (fidelity == Fidelity::kCompressible)
+    for (int i = 0; i < compressible_->num_states(); ++i) s[kNy + i] = compressible_->state_scale()[i];
+  return s;
 }
 
 namespace {
@@ -152,18 +177,13 @@ StrutState RollPlaneModel::strut_state(const PerSide& z, const PerSide& zd) cons
   return st;
 }
 
-int RollPlaneModel::derivatives(const Excitation& ex, Workspace& ws, double t, const double* y,
-                                double* ydot) const {
+void RollPlaneModel::accelerations(const Excitation& ex, double t, const double* y, const double* strut_force,
+                                   double* qdd) const {
   const VehicleParams& v = params_.vehicle;
   const Eigen::Map<const Eigen::Vector4d> q(y), qd(y + kNq);
-  for (int s = 0; s < 2; ++s) {
-    ws.z[s] = equilibrium_.deflection[s] + strut_j_.row(s).dot(q);  // eq (2.16)
-    ws.zd[s] = strut_j_.row(s).dot(qd);                              // eq (2.10)
-  }
-  if (!network_.evaluate(ws.z, ws.zd, ws.hyd, false)) return 1;
   // Generalised strut forces, increments over the static force (eqs 2.19, 2.53).
   const double nu = v.struts_per_side;
-  const Eigen::Vector2d f(nu * (ws.hyd.force[0] - static_force_[0]), nu * (ws.hyd.force[1] - static_force_[1]));
+  const Eigen::Vector2d f(nu * (strut_force[0] - static_force_[0]), nu * (strut_force[1] - static_force_[1]));
   PerSide xt{0.0, 0.0}, xtd{0.0, 0.0};
   if (ex.road) ex.road->evaluate(t, xt, xtd);
   Eigen::Vector2d ft;
@@ -176,16 +196,25 @@ int RollPlaneModel::derivatives(const Excitation& ex, Workspace& ws, double t, c
   Eigen::Vector4d gen = strut_j_.transpose() * f + tyre_g_.transpose() * ft;
   gen[kThetaS] += roll_moment - bar;
   gen[kThetaU] += bar;
-  for (int i = 0; i < kNq; ++i) {
-    ydot[i] = qd[i];
-    ydot[kNq + i] = gen[i] / mass_[i];
+  for (int i = 0; i < kNq; ++i) qdd[i] = gen[i] / mass_[i];
+}
+
+int RollPlaneModel::derivatives(const Excitation& ex, Workspace& ws, double t, const double* y,
+                                double* ydot) const {
+  if (ws.fidelity == Fidelity::kCompressible) return compressible_derivatives(ex, ws, t, y, ydot);
+  const Eigen::Map<const Eigen::Vector4d> q(y), qd(y + kNq);
+  for (int s = 0; s < 2; ++s) {
+    ws.z[s] = equilibrium_.deflection[s] + strut_j_.row(s).dot(q);  // eq (2.16)
+    ws.zd[s] = strut_j_.row(s).dot(qd);                              // eq (2.10)
   }
+  if (!network_.evaluate(ws.z, ws.zd, ws.hyd, false)) return 1;
+  for (int i = 0; i < kNq; ++i) ydot[i] = qd[i];
+  accelerations(ex, t, y, ws.hyd.force.data(), ydot + kNq);
   return 0;
 }
 
 int RollPlaneModel::jacobian(const Excitation& ex, Workspace& ws, double t, const double* y, double* jac) const {
-  (void)ex;
-  (void)t;
+  if (ws.fidelity == Fidelity::kCompressible) return compressible_jacobian(ex, ws, t, y, jac);
   const VehicleParams& v = params_.vehicle;
   const Eigen::Map<const Eigen::Vector4d> q(y), qd(y + kNq);
   for (int s = 0; s < 2; ++s) {

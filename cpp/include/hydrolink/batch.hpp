@@ -17,6 +17,7 @@ struct BatchJob {
   std::vector<double> times;
   SolverOptions options;
   std::vector<double> y0;
+  Fidelity fidelity{Fidelity::kIncompressible};
 };
 
 struct BatchOutcome {

@@ -20,6 +20,13 @@ class Damper {
   virtual ~Damper() = default;
   // flow: Q_23 [m^3/s], positive from chamber II to the accumulator. Allocation-free.
   virtual DamperState evaluate(double flow, const FluidParams& fluid) const = 0;
+  // The compressible model works the other way round, flow from pressure drop, and needs the
+  // open area at a drop (signed, > 0 in compression) and d area / d drop. Allocation-free.
+  virtual double area_at(double pressure_drop, double* slope) const = 0;
+  // The stage at a drop (1 for a fixed orifice).
+  virtual int stage_at(double pressure_drop) const { (void)pressure_drop; return 1; }
+  // Whether the area moves with the drop (a valve that may get opening dynamics).
+  virtual bool variable_area() const { return false; }
 };
 
 }  // namespace hydrolink

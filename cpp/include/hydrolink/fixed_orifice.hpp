@@ -18,6 +18,10 @@ class FixedOrifice final : public Damper {
                                       fluid.discharge_coefficient * area_ * area_);
     return DamperState{g * flow * std::fabs(flow), 2.0 * g * std::fabs(flow), 1, area_};
   }
+  double area_at(double, double* slope) const override {
+    if (slope) *slope = 0.0;
+    return area_;
+  }
 
  private:
   double area_;  // m^2

@@ -25,6 +25,7 @@ struct SteadyStateSettings {
   double max_time{400.0};      // s of simulated time per frequency
   int samples_per_cycle{32};   // samples a cycle; extrema refined by a parabola through the largest and its neighbours
   SolverOptions solver{};
+  Fidelity fidelity{Fidelity::kIncompressible};
   void validate() const;       // std::invalid_argument naming the field
 };
 

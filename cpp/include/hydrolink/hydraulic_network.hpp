@@ -62,6 +62,9 @@ class HydraulicNetwork {
   // d(gas volume)/dz for a circuit (volume bookkeeping; used by conservation tests).
   const Eigen::MatrixXd& gas_volume_gradient() const { return gas_dz_; }
   const FluidParams& fluid() const { return fluid_; }
+  // Nodes whose link is a pipe, in netlist order; the link of a node.
+  const std::vector<int>& pipe_nodes() const { return pipe_nodes_; }
+  const Link& netlist_link(int node) const { return node_link_[node]; }
 
  private:
   Netlist netlist_;
@@ -75,6 +78,7 @@ class HydraulicNetwork {
   std::vector<double> node_pipe_resistance_;  // Pa s/m^3, 128 mu L / (pi D^4) (eq 2.38)
   std::vector<int> chamber_node_;      // (2 nstrut) node of each chamber or -1
   std::vector<int> strut_damper_node_;
+  std::vector<int> pipe_nodes_;
   Eigen::VectorXd gas_v0_;             // (ncircuit)
   Eigen::VectorXd gas_charge_;         // (ncircuit) p_0 v_0^n
   Eigen::MatrixXd gas_dz_;             // (ncircuit x nstrut) dV_gas/dz

@@ -40,6 +40,11 @@ class OdeSystem {
   // Column-major size x size; only called when has_jacobian().
   virtual int jacobian(double t, const double* y, double* jac) = 0;
   virtual bool has_jacobian() const = 0;
+  // Typical magnitude of each state: the absolute tolerance is atol times it (pressures in
+  // Pa and volumes in m^3 beside metres). Default: 1 for every state.
+  virtual void tolerance_scales(double* scale) const {
+    for (int i = 0; i < size(); ++i) scale[i] = 1.0;
+  }
   // Why the last rejected rhs() call failed, for the error message ("" = no model cause).
   virtual std::string failure_cause() const { return ""; }
 };

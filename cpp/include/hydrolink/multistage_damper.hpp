@@ -32,6 +32,9 @@ class MultiStageDamper final : public Damper {
  public:
   explicit MultiStageDamper(const MultiStageParams& p);
   DamperState evaluate(double flow, const FluidParams& fluid) const override;
+  double area_at(double pressure_drop, double* slope) const override;
+  int stage_at(double pressure_drop) const override;
+  bool variable_area() const override { return true; }
   // Total open area [m^2] and its slope at a drop |p| [Pa], for one flow direction.
   double area(double p, bool compression, double* slope = nullptr) const;
   const MultiStageParams& params() const { return p_; }

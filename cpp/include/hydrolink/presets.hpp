@@ -26,6 +26,7 @@ struct Design {
   PipeParams pipe;
   std::string layout{"unconnected"};  // "unconnected" | "roll-interconnected"
   std::array<DamperSpec, 2> dampers;
+  CompressibleParams compressible;  // the compressible fidelity's parameters
 };
 
 // "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3" (Table 3.2, NOTES.md item 2).

@@ -5,9 +5,11 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "hydrolink/circuit.hpp"
+#include "hydrolink/compressible_network.hpp"
 #include "hydrolink/excitation.hpp"
 #include "hydrolink/hydraulic_network.hpp"
 #include "hydrolink/params.hpp"
@@ -16,13 +18,18 @@ namespace hydrolink {
 
 enum State : int { kXs = 0, kThetaS, kXu, kThetaU, kXsDot, kThetaSDot, kXuDot, kThetaUDot };
 constexpr int kNq = 4;   // generalised coordinates
-constexpr int kNy = 8;   // first-order state
+constexpr int kNy = 8;   // first-order state of the mechanics; the compressible model appends its hydraulic states
+
+// The hydraulic model of a run: the thesis' incompressible one (pressures algebraic in the
+// strut motion) or the compressible one (pressures, gas, pipe flows as states).
+enum class Fidelity : int { kIncompressible = 0, kCompressible = 1 };
 
 struct RollPlaneParams {
   VehicleParams vehicle;
   FluidParams fluid;
   std::array<StrutParams, 2> struts;
   Netlist netlist;  // e.g. unconnected_netlist(struts) or roll_interconnected_netlist(...)
+  CompressibleParams compressible;  // used by Fidelity::kCompressible only
 };
 
 // Static equilibrium under the vehicle's own weight (eqs 2.5-2.8, 2.34-2.36), per strut unit.
@@ -57,7 +64,9 @@ struct StrutState {
 class RollPlaneModel {
  public:
   struct Workspace {
+    Fidelity fidelity{Fidelity::kIncompressible};
     HydraulicNetwork::Workspace hyd;
+    CompressibleNetwork::Workspace comp;  // sized for the compressible fidelity only
     double z[2], zd[2];
   };
 
@@ -68,7 +77,15 @@ class RollPlaneModel {
   const RollPlaneParams& params() const { return params_; }
   const HydraulicNetwork& hydraulics() const { return network_; }
   const StaticEquilibrium& equilibrium() const { return equilibrium_; }
-  Workspace make_workspace() const;
+  // The compressible hydraulics, at rest at the same static equilibrium.
+  const CompressibleNetwork& compressible() const { return *compressible_; }
+  Workspace make_workspace(Fidelity fidelity = Fidelity::kIncompressible) const;
+  // Size of the first-order state: 8, plus the hydraulic states when compressible.
+  int state_size(Fidelity fidelity) const;
+  // The state at static equilibrium: zeros, then the compressible hydraulics' rest state.
+  std::vector<double> rest_state(Fidelity fidelity) const;
+  // Typical magnitude of each state (1 for the mechanics), for absolute tolerances.
+  std::vector<double> state_scale(Fidelity fidelity) const;
 
   // z = z_eq + J q (eq 2.16); generalised strut forces act through J^T.
   const Eigen::Matrix<double, 2, 4>& strut_kinematics() const { return strut_j_; }
@@ -82,16 +99,21 @@ class RollPlaneModel {
   // Static single-unit strut forces at equilibrium (what the RHS subtracts).
   const PerSide& static_force() const { return static_force_; }
 
-  // Right-hand side dy/dt = f(t, y), allocation-free. Returns 0, or 1 (recoverable) if a
-  // gas volume is not positive at y: ws.hyd.collapsed_circuit says which.
+  // Right-hand side dy/dt = f(t, y) of the workspace's fidelity, allocation-free. Returns 0,
+  // or 1 (recoverable) at a state outside the model (a gas volume not positive:
+  // ws.hyd.collapsed_circuit; compressible: ws.comp.failed_node / failed_circuit).
   int derivatives(const Excitation& ex, Workspace& ws, double t, const double* y, double* ydot) const;
-  // Analytic Jacobian df/dy (column-major 8 x 8). Same return codes.
+  // Analytic Jacobian df/dy (column-major, state_size square). Same return codes.
   int jacobian(const Excitation& ex, Workspace& ws, double t, const double* y, double* jac) const;
 
   Linearization linearize(bool gravity_roll_moment) const;
 
  private:
   void solve_equilibrium();
+  // Generalised accelerations from the strut forces (one unit each, absolute) and the inputs.
+  void accelerations(const Excitation& ex, double t, const double* y, const double* strut_force, double* qdd) const;
+  int compressible_derivatives(const Excitation& ex, Workspace& ws, double t, const double* y, double* ydot) const;
+  int compressible_jacobian(const Excitation& ex, Workspace& ws, double t, const double* y, double* jac) const;
 
   RollPlaneParams params_;
   HydraulicNetwork network_;
@@ -99,6 +121,7 @@ class RollPlaneModel {
   PerSide static_force_{};
   Eigen::Matrix<double, 2, 4> strut_j_, tyre_g_;
   Eigen::Vector4d mass_;
+  std::optional<CompressibleNetwork> compressible_;
 };
 
 }  // namespace hydrolink
