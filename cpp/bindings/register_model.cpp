@@ -55,6 +55,34 @@ void register_model(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("kind", &DamperSpec::kind)
       .def_readwrite("multistage", &DamperSpec::multistage);
+  py::enum_<Fidelity>(m, "Fidelity")
+      .value("incompressible", Fidelity::kIncompressible)
+      .value("compressible", Fidelity::kCompressible);
+  py::enum_<GasModel>(m, "GasModel").value("polytropic", GasModel::kPolytropic).value("thermal", GasModel::kThermal);
+  py::class_<CompressibleParams>(m, "CompressibleParams")
+      .def(py::init<>())
+      .def_readwrite("bulk_modulus", &CompressibleParams::bulk_modulus)
+      .def_readwrite("wall_bulk_modulus", &CompressibleParams::wall_bulk_modulus)
+      .def_readwrite("air_fraction", &CompressibleParams::air_fraction)
+      .def_readwrite("air_polytropic_index", &CompressibleParams::air_polytropic_index)
+      .def_readwrite("vapour_pressure", &CompressibleParams::vapour_pressure)
+      .def_readwrite("head_column", &CompressibleParams::head_column)
+      .def_readwrite("rod_column", &CompressibleParams::rod_column)
+      .def_readwrite("head_dead_volume", &CompressibleParams::head_dead_volume)
+      .def_readwrite("rod_dead_volume", &CompressibleParams::rod_dead_volume)
+      .def_readwrite("orifice_transition_pressure", &CompressibleParams::orifice_transition_pressure)
+      .def_readwrite("valve_time_constant", &CompressibleParams::valve_time_constant)
+      .def_readwrite("pipe_segments", &CompressibleParams::pipe_segments)
+      .def_readwrite("inertance_factor", &CompressibleParams::inertance_factor)
+      .def_readwrite("turbulent_friction", &CompressibleParams::turbulent_friction)
+      .def_readwrite("laminar_reynolds", &CompressibleParams::laminar_reynolds)
+      .def_readwrite("turbulent_reynolds", &CompressibleParams::turbulent_reynolds)
+      .def_readwrite("entry_loss", &CompressibleParams::entry_loss)
+      .def_readwrite("exit_loss", &CompressibleParams::exit_loss)
+      .def_readwrite("gas_model", &CompressibleParams::gas_model)
+      .def_readwrite("heat_capacity_ratio", &CompressibleParams::heat_capacity_ratio)
+      .def_readwrite("thermal_time_constant", &CompressibleParams::thermal_time_constant)
+      .def_readwrite("gas_temperature", &CompressibleParams::gas_temperature);
   py::class_<Design>(m, "Design")
       .def(py::init<>())
       .def_readwrite("name", &Design::name)
@@ -63,7 +91,8 @@ void register_model(py::module_& m) {
       .def_readwrite("struts", &Design::struts)
       .def_readwrite("pipe", &Design::pipe)
       .def_readwrite("layout", &Design::layout)
-      .def_readwrite("dampers", &Design::dampers);
+      .def_readwrite("dampers", &Design::dampers)
+      .def_readwrite("compressible", &Design::compressible);
   m.def("preset", &preset, py::arg("name"));
   m.def("preset_names", &preset_names);
   m.def("layout_names", &layout_names);
@@ -105,5 +134,21 @@ void register_model(py::module_& m) {
       .def_property_readonly("tyre_kinematics", &RollPlaneModel::tyre_kinematics)
       .def("strut_state", &RollPlaneModel::strut_state, py::arg("z"), py::arg("zd"),
            "Strut state at deflection z from design height and velocity zd (one strut unit).")
-      .def("linearize", &RollPlaneModel::linearize, py::arg("gravity_roll_moment"));
+      .def("linearize", &RollPlaneModel::linearize, py::arg("gravity_roll_moment"))
+      .def("state_size", &RollPlaneModel::state_size, py::arg("fidelity"))
+      .def("rest_state", &RollPlaneModel::rest_state, py::arg("fidelity"))
+      .def_property_readonly("hydraulic_state_names",
+                             [](const RollPlaneModel& r) { return r.compressible().state_names(); })
+      .def("jacobian",
+           [](const RollPlaneModel& r, Fidelity fidelity, const std::vector<double>& y) {
+             const int n = r.state_size(fidelity);
+             if (static_cast<int>(y.size()) != n)
+               throw std::invalid_argument("y: expected " + std::to_string(n) + " values, got " + std::to_string(y.size()));
+             auto ws = r.make_workspace(fidelity);
+             Eigen::MatrixXd j(n, n);
+             if (r.jacobian(Excitation{}, ws, 0.0, y.data(), j.data()) != 0)
+               throw std::domain_error("jacobian: the state is outside the model (a gas volume, chamber volume or pressure is not positive)");
+             return j;
+           },
+           py::arg("fidelity"), py::arg("y"), "Jacobian df/dy of the state derivative (no inputs), e.g. at rest_state().");
 }

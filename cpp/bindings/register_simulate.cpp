@@ -53,6 +53,12 @@ void register_simulate(py::module_& m) {
       .def_readonly("road", &Result::road)
       .def_readonly("lateral", &Result::lateral)
       .def_readonly("damper_stage", &Result::damper_stage)
+      .def_readonly("gas_temperature", &Result::gas_temperature)
+      .def_readonly("pipe_flow", &Result::pipe_flow)
+      .def_readonly("pipe_reynolds", &Result::pipe_reynolds)
+      .def_readonly("cavitating", &Result::cavitating)
+      .def_readonly("fluid_mass", &Result::fluid_mass)
+      .def_readonly("hydraulic_state", &Result::hydraulic_state)
       .def_readonly("stats", &Result::stats)
       .def_readonly("complete", &Result::complete)
       .def_property_readonly("failure_message", [](const Result& r) { return r.failure.message; })
@@ -87,7 +93,8 @@ void register_simulate(py::module_& m) {
       .def_readwrite("max_cycles", &SteadyStateSettings::max_cycles)
       .def_readwrite("max_time", &SteadyStateSettings::max_time)
       .def_readwrite("samples_per_cycle", &SteadyStateSettings::samples_per_cycle)
-      .def_readwrite("solver", &SteadyStateSettings::solver);
+      .def_readwrite("solver", &SteadyStateSettings::solver)
+      .def_readwrite("fidelity", &SteadyStateSettings::fidelity);
   py::class_<SteadyStateResponse>(m, "SteadyStateResponse")
       .def_readonly("frequency", &SteadyStateResponse::frequency)
       .def_readonly("amplitude", &SteadyStateResponse::amplitude)
@@ -137,6 +144,7 @@ void register_simulate(py::module_& m) {
             b.times = j[3].cast<std::vector<double>>();
             b.options = j[4].cast<SolverOptions>();
             b.y0 = j[5].cast<std::vector<double>>();
+            if (j.size() > 6) b.fidelity = j[6].cast<Fidelity>();
             cjobs.push_back(std::move(b));
           }
           py::gil_scoped_release release;
@@ -170,11 +178,12 @@ void register_simulate(py::module_& m) {
   m.def("simulate",
         [](const RollPlaneModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<LateralInput> lateral,
            const std::vector<double>& times, const SolverOptions& options, const std::vector<double>& y0,
-           OnError on_error) {
+           OnError on_error, Fidelity fidelity) {
           Excitation ex{road, lateral};
           py::gil_scoped_release release;  // the whole run in C++, other Python threads go on
-          return simulate(model, ex, times, options, y0, on_error);
+          return simulate(model, ex, times, options, y0, on_error, fidelity);
         },
         py::arg("model"), py::arg("road"), py::arg("lateral"), py::arg("times"), py::arg("options"),
-        py::arg("y0") = std::vector<double>{}, py::arg("on_error") = OnError::kRaise);
+        py::arg("y0") = std::vector<double>{}, py::arg("on_error") = OnError::kRaise,
+        py::arg("fidelity") = Fidelity::kIncompressible);
 }

@@ -15,17 +15,19 @@ from .analysis import (DamperCharacteristic, NaturalFrequencies, damper_characte
 from .frequency_response import (Peak, Resonances, Transmissibility, linear_transmissibility, resonances,
                                  transmissibility)
 from .dampers import MultiStageDamper
+from .compressible import FIDELITIES, CompressibleHydraulics
 from .config import DISPLAY_NAMES, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
 from .simulation import Result, SimulationError, simulate
 from .batch import JobError, run_batch
+from .linear_modes import LinearMode, linear_modes
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "Config", "preset", "MultiStageDamper", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "anti_roll_bar_stiffness",
+    "Config", "preset", "MultiStageDamper", "CompressibleHydraulics", "FIDELITIES", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "anti_roll_bar_stiffness",
     "simulate", "Result", "SimulationError", "excitation", "run_batch", "JobError",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
-    "natural_frequencies", "NaturalFrequencies", "modes",
+    "natural_frequencies", "NaturalFrequencies", "modes", "linear_modes", "LinearMode",
     "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve", "damper_characteristic",
     "transmissibility", "linear_transmissibility", "resonances", "Transmissibility", "Resonances", "Peak",
 ]

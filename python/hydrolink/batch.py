@@ -11,7 +11,7 @@ from typing import Callable, Dict, List, Optional, Sequence, Union
 import numpy as np
 
 from . import _core
-from .simulation import DEFAULT_METHOD, Result, _prepare
+from .simulation import Result, _prepare, default_method
 
 
 @dataclass(frozen=True)
@@ -45,7 +45,8 @@ def run_batch(jobs: Sequence[Dict], threads: Optional[int] = None, progress: boo
             if "on_error" in kw:
                 raise ValueError("on_error: a batch reports failed jobs as hl.JobError; drop the argument")
             prepared.append((i, cfg, _prepare(cfg, **kw)[0]))
-            methods.append(kw.get("method", DEFAULT_METHOD))
+            methods.append((kw.get("method") or default_method(kw.get("fidelity", "incompressible")),
+                            kw.get("fidelity", "incompressible")))
         except (ValueError, TypeError) as e:
             errors[i] = JobError(i, "ValueError", f"jobs[{i}]: {e}")
     control = _core.SweepControl()
@@ -83,9 +84,9 @@ def run_batch(jobs: Sequence[Dict], threads: Optional[int] = None, progress: boo
     results: List = [None] * len(jobs)
     for i, e in errors.items():
         results[i] = e
-    for (i, cfg, _), method, outcome in zip(prepared, methods, out[0]):
+    for (i, cfg, _), (method, fidelity), outcome in zip(prepared, methods, out[0]):
         if outcome.ok:
-            r = Result(outcome.result, cfg, method)
+            r = Result(outcome.result, cfg, method, fidelity)
             results[i] = metrics(r) if metrics else r
         else:
             results[i] = JobError(i, outcome.kind, outcome.error, outcome.t, outcome.flag)

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from numbers import Real
 from typing import Tuple, Union
 
-from . import _core, dampers
+from . import _core, compressible as _compressible, dampers
 
 PerSide = Union[float, Tuple[float, float]]
 
@@ -76,12 +76,17 @@ class Config:
     anti_roll_stiffness: float = 0.0  #: N m/rad, k_g (see anti_roll_bar_stiffness)
     # damper: "fixed" (orifice_area), "multistage" or hl.MultiStageDamper(...); or a (left, right) pair
     damper: object = "fixed"
+    # the compressible fidelity's parameters (hl.simulate(..., fidelity="compressible"))
+    compressible: object = None
 
     _model: object = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
             if f.name.startswith("_") or f.name in ("name", "layout"):
+                continue
+            if f.name == "compressible":
+                object.__setattr__(self, "compressible", _compressible.normalise(self.compressible))
                 continue
             if f.name == "damper":
                 v = self.damper
@@ -168,6 +173,7 @@ class Config:
         pipe.length = self.pipe_length
         pipe.diameter = self.pipe_diameter
         d.pipe = pipe
+        d.compressible = self.compressible.to_core()
         return d
 
     def __reduce__(self):

@@ -11,6 +11,7 @@ from typing import Optional
 import numpy as np
 
 from . import _core
+from .compressible import fidelity_code
 from .config import Config
 from .simulation import SimulationError
 
@@ -44,7 +45,8 @@ def _reference(cfg: Config, mode: str, amplitude: float) -> float:
     return 2.0 * abs(amplitude) / (lw + rw)  # Theta_e: the static roll angle of the input
 
 
-def _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle):
+def _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle,
+              fidelity="incompressible"):
     if mode not in MODES:
         raise ValueError(f"mode: expected 'bounce' or 'roll', got {mode!r}")
     s = _core.SteadyStateSettings()
@@ -56,21 +58,25 @@ def _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samp
     s.samples_per_cycle = int(samples_per_cycle)
     opts = _core.SolverOptions()
     opts.rtol, opts.atol = float(rtol), float(atol)
-    opts.method = _core.Method.adams
+    # Adams for the thesis model; the compressible one is stiff: BDF with the analytic Jacobian.
+    opts.method = _core.Method.bdf if fidelity == "compressible" else _core.Method.adams
     s.solver = opts
+    s.fidelity = fidelity_code(fidelity)
     return s
 
 
 def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float = 0.01, *,
                      threads: Optional[int] = None, progress: bool = True, tolerance: float = 1e-3,
                      rtol: float = 1e-8, atol: float = 1e-10, max_cycles: int = 4000, max_time: float = 400.0,
-                     samples_per_cycle: int = 32, label: str = "") -> Transmissibility:
+                     samples_per_cycle: int = 32, label: str = "",
+                     fidelity: str = "incompressible") -> Transmissibility:
     """Steady-state transmissibility of ``cfg`` at each frequency [Hz] under a harmonic road
     input of ``amplitude`` [m] at both tyres, in phase ("bounce") or out of phase ("roll").
     Each frequency runs from rest until the response amplitude over ``5`` consecutive
     cycles agrees within ``tolerance``; frequencies run in parallel C++ threads (all cores
     by default) with the GIL released. Raises SimulationError naming any frequency that
-    failed or did not settle; Ctrl-C cancels the sweep promptly."""
+    failed or did not settle; Ctrl-C cancels the sweep promptly. ``fidelity``: the thesis'
+    "incompressible" model or the "compressible" one."""
     if not isinstance(cfg, Config):
         raise ValueError(f"cfg: expected a hydrolink Config, got {type(cfg).__name__}")
     f = np.atleast_1d(np.asarray(freqs, dtype=float))
@@ -79,7 +85,7 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
     bad = np.flatnonzero(~(np.isfinite(f) & (f > 0)))
     if bad.size:
         raise ValueError(f"freqs[{bad[0]}]: expected a finite frequency > 0 Hz, got {f[bad[0]]!r}")
-    settings = _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle)
+    settings = _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle, fidelity)
     control = _core.SweepControl()
     out, err = [], []
     # Set by the worker when the C++ sweep has returned. Not Thread.join/is_alive: a

@@ -8,6 +8,7 @@ from typing import Optional
 import numpy as np
 
 from . import _core
+from .compressible import fidelity_code
 from .config import Config
 
 SimulationError = _core.SimulationError
@@ -43,6 +44,11 @@ class Result:
     pressure [Pa abs]; gas_volume (n, 2) [m^3]; orifice_flow (n, 2): Q_23 [m^3/s];
     strut_force, tyre_force (n, 2): generalised increments over static [N]; road (n, 2) [m];
     lateral (n,) [m/s^2]; damper_stage (n, 2) int; stats: solver counters and wall time.
+    gas_temperature (n, 2) [K]; pipe_flow, pipe_reynolds (n, npipe): each pipe's flow
+    [m^3/s] towards its accumulator and Reynolds number; cavitating (n, 2) bool: a chamber of
+    the strut below the vapour pressure (the incompressible model can even go below zero
+    absolute); fidelity: "incompressible" or "compressible"; compressible runs also have
+    fluid_mass (n, ncircuit) [kg] and hydraulic_state (n, nh) with hydraulic_state_names.
 
     complete: True for a run that reached the end of its grid. A run made with
     ``on_error="partial"`` that failed has complete False, only the samples computed before
@@ -51,18 +57,25 @@ class Result:
     """
 
     _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow",
-               "strut_force", "tyre_force", "road", "lateral", "damper_stage")
+               "strut_force", "tyre_force", "road", "lateral", "damper_stage", "gas_temperature", "pipe_flow",
+               "pipe_reynolds", "cavitating", "fluid_mass", "hydraulic_state")
 
-    def __init__(self, raw: "_core.Result", config: Config, method: str):
+    def __init__(self, raw: "_core.Result", config: Config, method: str, fidelity: str = "incompressible"):
         for name in self._ARRAYS:
             a = np.array(getattr(raw, name))  # own the memory; the C++ result can go
+            if name == "cavitating":
+                a = a.astype(bool)
             a.flags.writeable = False
             setattr(self, name, a)
+        self.fidelity = fidelity
+        self.hydraulic_state_names = (tuple(config.model.hydraulic_state_names) if fidelity == "compressible"
+                                      else ())
         s = raw.stats
         self.stats = {k: getattr(s, k) for k in ("steps", "rhs_evals", "jac_evals", "linear_setups",
                                                   "nonlinear_iterations", "nonlinear_failures",
                                                   "error_test_failures", "restarts", "wall_time")}
         self.stats["method"] = method
+        self.stats["fidelity"] = fidelity
         self.config = config
         self.complete = bool(raw.complete)
         self.error = None if self.complete else _simulation_error(raw.failure_message, raw.failure_t,
@@ -101,10 +114,13 @@ def _time_grid(t_end, dt, t):
 
 
 def _prepare(config, road=None, lateral=None, t_end=5.0, dt=1e-3, rtol=1e-8, atol=1e-10, *, t=None,
-             method=DEFAULT_METHOD, jacobian="analytic", max_steps=200_000, max_step=0.0, q0=None, qd0=None,
-             on_error="raise"):
+             method=None, jacobian="analytic", max_steps=200_000, max_step=0.0, q0=None, qd0=None,
+             on_error="raise", fidelity="incompressible"):
     """Check simulate()'s arguments (ValueError naming the bad one) and build the C++ inputs:
-    (model, road, lateral, times, options, y0) and the on_error code."""
+    (model, road, lateral, times, options, y0, fidelity) and the on_error code."""
+    fid = fidelity_code(fidelity)
+    if method is None:
+        method = default_method(fidelity)
     if not isinstance(config, Config):
         raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(config).__name__}")
     if road is not None and not isinstance(road, _core.RoadInput):
@@ -131,26 +147,35 @@ def _prepare(config, road=None, lateral=None, t_end=5.0, dt=1e-3, rtol=1e-8, ato
     y0 = []
     if q0 is not None or qd0 is not None:
         y0 = np.concatenate([_state4("q0", q0), _state4("qd0", qd0)]).tolist()
-    return (config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0), ON_ERROR[on_error]
+    return (config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0, fid), ON_ERROR[on_error]
+
+
+def default_method(fidelity: str) -> str:
+    """Adams for the thesis model (non-stiff), BDF for the stiff compressible one."""
+    return "bdf" if fidelity == "compressible" else DEFAULT_METHOD
 
 
 def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: float = 1e-3,
-             rtol: float = 1e-8, atol: float = 1e-10, *, t=None, method: str = DEFAULT_METHOD,
+             rtol: float = 1e-8, atol: float = 1e-10, *, t=None, method: Optional[str] = None,
              jacobian: str = "analytic", max_steps: int = 200_000, max_step: float = 0.0,
-             q0=None, qd0=None, on_error: str = "raise") -> Result:
+             q0=None, qd0=None, on_error: str = "raise", fidelity: str = "incompressible") -> Result:
     """Integrate the roll-plane model from static equilibrium (or q0, qd0).
 
     road: a road input (hl.excitation.half_sine, sampled_road, ...) or None;
     lateral: a lateral-acceleration input or None; output on t = 0, dt, ..., t_end or on the
     given array t; rtol, atol: CVODE tolerances (atol in state units, m and rad);
-    method: "adams" or "bdf"; jacobian: "analytic" or "finite-difference" (BDF).
+    method: "adams" or "bdf" (default: adams, bdf when compressible); jacobian: "analytic" or
+    "finite-difference" (BDF); fidelity: "incompressible" (the thesis' model) or
+    "compressible" (pressures, gas, pipe flows as states; parameters in cfg.compressible,
+    atol scaled per state: Pa, m^3, K, m^3/s).
     Raises ValueError for bad arguments, hl.SimulationError (with .t, .flag, .state) if
     the run fails; with on_error="partial" a failed run instead returns the samples computed
     before the failure, with ``res.complete`` False and ``res.error`` the SimulationError.
     """
     args, code = _prepare(config, road, lateral, t_end, dt, rtol, atol, t=t, method=method, jacobian=jacobian,
-                          max_steps=max_steps, max_step=max_step, q0=q0, qd0=qd0, on_error=on_error)
-    return Result(_core.simulate(*args, code), config, method)
+                          max_steps=max_steps, max_step=max_step, q0=q0, qd0=qd0, on_error=on_error,
+                          fidelity=fidelity)
+    return Result(_core.simulate(*args[:6], code, args[6]), config, method or default_method(fidelity), fidelity)
 
 
 def _state4(name, v):

@@ -1,0 +1,128 @@
+"""The compressible fidelity from Python: arguments, results, physics checks (mass,
+convergence to the thesis model, cavitation, modes) and the paths into batches and sweeps."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+import hydrolink as hl
+
+BUMP = hl.excitation.half_sine(height=0.02, duration=0.2, start=0.1, wheels="out-of-phase")
+
+
+def test_default_is_the_thesis_model_and_compressible_is_chosen_per_run():
+    cfg = hl.preset("IC-3")
+    ri = hl.simulate(cfg, road=BUMP, t_end=1.0)
+    rc = hl.simulate(cfg, road=BUMP, t_end=1.0, fidelity="compressible")
+    assert ri.fidelity == "incompressible" and rc.fidelity == "compressible"
+    assert rc.stats["method"] == "bdf" and ri.stats["method"] == "adams"
+    for k in ("steps", "rhs_evals", "jac_evals", "nonlinear_failures", "error_test_failures"):
+        assert rc.stats[k] >= 0
+    assert rc.stats["jac_evals"] > 0
+    assert ri.hydraulic_state.shape == (ri.t.size, 0) and ri.fluid_mass.shape == (ri.t.size, 0)
+    assert rc.hydraulic_state.shape[1] == len(rc.hydraulic_state_names) == 8  # 4 chambers, 2 gases, 2 pipes
+    assert rc.pipe_flow.shape == rc.pipe_reynolds.shape == (rc.t.size, 2)
+    # Same motion to a few per cent on the thesis' bus; the pressures start equal.
+    assert np.allclose(rc.p2[0], ri.p2[0], rtol=1e-12)
+    err = np.abs(rc.theta_s - ri.theta_s).max() / np.abs(ri.theta_s).max()
+    assert 1e-4 < err < 0.1
+
+
+def test_bad_fidelity_and_compressible_fields_are_named():
+    cfg = hl.preset("IC-3")
+    with pytest.raises(ValueError, match="fidelity"):
+        hl.simulate(cfg, fidelity="stiff")
+    with pytest.raises(ValueError, match="bulk_modulus"):
+        cfg.replace(compressible=hl.CompressibleHydraulics(bulk_modulus=-1.0))
+    with pytest.raises(ValueError, match="compressible.pipe_segments"):
+        hl.CompressibleHydraulics(pipe_segments=0)
+    with pytest.raises(ValueError, match="compressible.gas_model"):
+        hl.CompressibleHydraulics(gas_model="van der waals")
+    with pytest.raises(ValueError, match="turbulent_reynolds"):
+        cfg.replace(compressible=hl.CompressibleHydraulics(turbulent_reynolds=10.0))
+
+
+def test_fluid_mass_is_conserved_with_every_option_on():
+    comp = hl.CompressibleHydraulics(gas_model=("thermal", "polytropic"), pipe_segments=3, air_fraction=0.01,
+                                     wall_bulk_modulus=5e9, valve_time_constant=0.005)
+    cfg = hl.preset("IC-3").replace(damper="multistage", compressible=comp)
+    res = hl.simulate(cfg, road=BUMP, lateral=hl.excitation.lane_change(), t_end=3.0, rtol=1e-9,
+                      fidelity="compressible")
+    drift = np.abs(res.fluid_mass - res.fluid_mass[0]).max(axis=0) / res.fluid_mass[0]
+    assert np.all(drift < 1e-9), drift
+    # The thermal accumulator warms in compression and cools in expansion.
+    t = res.gas_temperature[:, 0]
+    assert t.max() > 293.15 + 0.1 and t.min() < 293.15 - 0.1
+    assert len(res.hydraulic_state_names) == 4 + 4 + 2 + 1 + 6 + 2  # nodes incl. 4 inner, gases, 1 T, 6 flows, 2 valves
+
+
+def test_thermal_gas_tends_to_the_adiabatic_and_isothermal_limits():
+    lat = hl.excitation.lane_change()
+    def run(gas_model, n=1.38, tau=2.0):
+        comp = hl.CompressibleHydraulics(gas_model=gas_model, thermal_time_constant=tau)
+        cfg = hl.preset("IC-3").replace(polytropic_index=n, compressible=comp)
+        return hl.simulate(cfg, road=BUMP, lateral=lat, t_end=2.0, rtol=1e-9, fidelity="compressible")
+    for n, tau in ((1.4, 1e7), (1.0, 1e-5)):  # no heat exchange: adiabatic; instant: isothermal
+        thermal, poly = run("thermal", tau=tau), run("polytropic", n=n)
+        rel = np.abs(thermal.theta_s - poly.theta_s).max() / np.abs(poly.theta_s).max()
+        assert rel < 1e-3, (n, tau, rel)
+    # In between, the roll response lies between the two limits at its peak.
+    mid = np.abs(run("thermal").theta_s).max()
+    lo, hi = sorted(np.abs(run("polytropic", n=n).theta_s).max() for n in (1.0, 1.4))
+    assert lo <= mid <= hi
+
+
+def test_difference_from_the_thesis_model_shrinks_with_stiffer_oil():
+    base = hl.preset("IC-3").replace(compressible=hl.CompressibleHydraulics(
+        turbulent_friction=False, entry_loss=0.0, exit_loss=0.0, orifice_transition_pressure=10.0))
+    ri = hl.simulate(base, road=BUMP, t_end=1.0, dt=2e-3, method="bdf", rtol=1e-9)
+    diffs = []
+    for factor in (10.0, 100.0, 1000.0):
+        comp = base.compressible
+        cfg = base.replace(compressible=hl.CompressibleHydraulics(
+            **{**comp.__dict__, "bulk_modulus": comp.bulk_modulus * factor, "inertance_factor": 1.0 / factor}))
+        rc = hl.simulate(cfg, road=BUMP, t_end=1.0, dt=2e-3, rtol=1e-9, fidelity="compressible")
+        diffs.append(np.abs(rc.theta_s - ri.theta_s).max() / np.abs(ri.theta_s).max())
+    assert diffs[1] < diffs[0] / 5 and diffs[2] < diffs[1] / 5, diffs
+
+
+def test_cavitation_is_flagged_where_the_thesis_model_goes_below_zero_absolute():
+    cfg = hl.preset("IC-3")
+    big = hl.excitation.half_sine(height=0.05, duration=0.2, start=0.1, wheels="out-of-phase")
+    lat = hl.excitation.lane_change(amplitude=3.0, frequency=0.5, start=0.0)
+    ri = hl.simulate(cfg, road=big, lateral=lat, t_end=2.0)
+    rc = hl.simulate(cfg, road=big, lateral=lat, t_end=2.0, fidelity="compressible")
+    assert min(ri.p1.min(), ri.p2.min()) < 0.0 and ri.cavitating.any()
+    assert min(rc.p1.min(), rc.p2.min()) > 0.0 and rc.cavitating.any() and not rc.cavitating.all()
+
+
+def test_linear_modes_add_hydraulic_modes_and_keep_the_mechanical_ones():
+    cfg = hl.preset("IC-3")
+    inc = [m for m in hl.linear_modes(cfg, "incompressible", gravity_roll_moment=False) if m.frequency > 0]
+    com = hl.linear_modes(cfg, "compressible", gravity_roll_moment=False)
+    mech = [m for m in com if m.kind == "mechanical" and m.frequency > 0]
+    hyd = [m for m in com if m.kind == "hydraulic" and m.frequency > 0]
+    assert len(inc) == len(mech) == 4 and len(hyd) >= 1
+    # Sprung modes within 2 %, and the undamped incompressible ones match natural_frequencies.
+    nf = hl.natural_frequencies(cfg)
+    assert abs(inc[0].frequency - nf.roll_sprung) / nf.roll_sprung < 0.01
+    for a, b in zip(inc[:2], mech[:2]):
+        assert abs(a.frequency - b.frequency) / a.frequency < 0.02
+    assert min(m.frequency for m in hyd) > 20.0  # the oil columns ring far above the body
+    # Much stiffer oil pushes the hydraulic modes up as sqrt(beta).
+    stiff = cfg.replace(compressible=hl.CompressibleHydraulics(bulk_modulus=1.5e11))
+    hyd100 = [m for m in hl.linear_modes(stiff, "compressible") if m.kind == "hydraulic" and m.frequency > 0]
+    assert 8.0 < min(m.frequency for m in hyd100) / min(m.frequency for m in hyd) < 12.0
+
+
+def test_compressible_runs_in_batches_sweeps_and_pickles():
+    cfg = hl.preset("IC-3").replace(compressible=hl.CompressibleHydraulics(pipe_segments=2))
+    assert pickle.loads(pickle.dumps(cfg)) == cfg
+    jobs = [dict(config=cfg, road=BUMP, t_end=1.0, fidelity=f) for f in ("incompressible", "compressible")]
+    out = hl.run_batch(jobs, threads=2, progress=False)
+    single = hl.simulate(cfg, road=BUMP, t_end=1.0, fidelity="compressible")
+    assert out[1].fidelity == "compressible" and np.array_equal(out[1].theta_s, single.theta_s)
+    tr = hl.transmissibility(cfg, [1.0, 8.0], mode="roll", progress=False, fidelity="compressible")
+    ti = hl.transmissibility(cfg, [1.0, 8.0], mode="roll", progress=False)
+    assert np.all(tr.converged) and np.allclose(tr.sprung, ti.sprung, rtol=0.2)
