@@ -50,6 +50,60 @@ def _ranking_table(rows):
     return out
 
 
+def _fidelity_section(fid):
+    """Beyond the thesis: what the compressible model changes (Sec. 6.4's future work)."""
+    out = ["## Two fidelity levels: the thesis' incompressible model and the compressible one", "",
+           "Not a thesis number: the thesis' Sec. 6.4 asks for fluid compressibility and unsteady pipe flow.",
+           "Every value below is from `fidelity=\"compressible\"` with the default `hl.CompressibleHydraulics()`",
+           "(oil 1.5 GPa, rigid walls, no air, 0.15 m fluid columns, 1 kPa orifice blend, laminar-turbulent pipes",
+           "with entry/exit losses, one pipe segment, polytropic gas) beside the thesis model; docs/model.md has the",
+           "equations.", "",
+           "### Modes linearised at static equilibrium (no gravity roll moment)", "",
+           "| suspension | fidelity | sprung roll [Hz] | ζ roll | sprung bounce [Hz] | ζ bounce | hydraulic modes [Hz] | fastest real mode |",
+           "|---|---|---:|---:|---:|---:|---|---:|"]
+    for r in fid["modes"]:
+        hyd = ", ".join(f"{f:.0f}" for f in r["hydraulic_hz"]) or "none"
+        fast = "none" if not np.isfinite(r["fastest_s"]) else f"{1e6 * r['fastest_s']:.1f} µs"
+        out.append(f"| {r['preset']} | {r['fidelity']} | {r['roll_hz']:.3f} | {r['roll_zeta']:.4f} | "
+                   f"{r['bounce_hz']:.3f} | {r['bounce_zeta']:.4f} | {hyd} | {fast} |")
+    out += ["", "The damping ratios differ because the two orifice laws differ at small flow: the thesis' turbulent",
+            "orifice has zero slope at zero flow (no linear damping: ζ comes from the tyres alone), the compressible",
+            "model's blend is laminar below 1 kPa, so the linearised model has orifice damping. Large motions see the",
+            "same √Δp law in both. The fastest real mode (orifice against chamber compliance) beside body periods of",
+            "about 1 s is what makes the compressible model stiff.", "",
+            "### Convergence to the thesis model", "",
+            "Bulk modulus × factor, pipe inertance / factor; laminar pipes, no minor losses, 10 Pa orifice blend;",
+            "max |Δθ_s| / max |θ_s| over the run, IC-3:", "",
+            "| input | " + " | ".join(f"× {f:g}" for f, _ in next(iter(fid["conv"].values()))) + " |",
+            "|---|" + "---:|" * len(next(iter(fid["conv"].values())))]
+    for name, pts in fid["conv"].items():
+        out.append(f"| {name} | " + " | ".join(f"{d:.2e}" for _, d in pts) + " |")
+    out += ["", "### Transmissibility, IC-3, 0.01 m harmonic input (no gravity roll moment)", "",
+            "| mode | frequency [Hz] | sprung, incompressible | sprung, compressible | difference |", "|---|---:|---:|---:|---:|"]
+    for mode in ("bounce", "roll"):
+        ti, tc = fid["sweeps"][("IC-3", mode, "incompressible")], fid["sweeps"][("IC-3", mode, "compressible")]
+        for f0 in (1.0, 5.0, 10.0, 20.0, 30.0):
+            k = int(np.argmin(np.abs(ti.freq - f0)))
+            out.append(f"| {mode} | {ti.freq[k]:.2f} | {ti.sprung[k]:.4g} | {tc.sprung[k]:.4g} | "
+                       f"{100 * (tc.sprung[k] / ti.sprung[k] - 1):+.1f} % |")
+        pi, pc = ti.freq[np.argmax(ti.sprung)], tc.freq[np.argmax(tc.sprung)]
+        out.append(f"| {mode} | peak at | {pi:.2f} Hz: {ti.sprung.max():.4g} | {pc:.2f} Hz: {tc.sprung.max():.4g} | "
+                   f"{100 * (tc.sprung.max() / ti.sprung.max() - 1):+.1f} % |")
+    ri, rc = fid["bump"].values()
+    out += ["", "### The 0.05 m out-of-phase bump (Figs 4.14-4.15), IC-3", "",
+            "| fidelity | peak roll [rad] | min chamber pressure [kPa abs] | time cavitating [s] | max pipe Re | steps | wall [ms] |",
+            "|---|---:|---:|---:|---:|---:|---:|"]
+    for r in (ri, rc):
+        out.append(f"| {r.fidelity} | {np.abs(r.theta_s).max():.5f} | {min(r.p1.min(), r.p2.min()) / 1e3:.1f} | "
+                   f"{r.cavitating.any(axis=1).sum() * (r.t[1] - r.t[0]):.3f} | {r.pipe_reynolds.max():.0f} | "
+                   f"{r.stats['steps']} | {1e3 * r.stats['wall_time']:.1f} |")
+    out += ["", "The thesis model drives the rebounding chambers far below zero absolute pressure; the compressible",
+            "oil cavitates instead (its pressure stays positive, `res.cavitating` says when), with almost the same",
+            "body roll: the body motion of the thesis' manoeuvres does not depend on the fluid's compressibility,",
+            "the chamber pressures during fast strut motion do."]
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=Path, default=ROOT / "docs", help="folder for reproduction.md and reproduction/")
@@ -92,6 +146,18 @@ def main(argv=None) -> int:
                                           f"{road} road at 20 m/s (seed 1, 60 s)")
         figures.append((plotting.save(fig, figdir / f"fig_5_24_to_5_26_random_road_{road}.png"),
                         f"Figs 5.24-5.26: {road} road at 20 m/s"))
+    # Beyond the thesis: the compressible fidelity beside the thesis' model.
+    from hydrolink import fidelity
+    tf = time.perf_counter()
+    fid = dict(modes=fidelity.mode_table(("unconnected", "IC-3")), conv=fidelity.convergence(),
+               sweeps=fidelity.sweeps(("IC-3",), progress=not args.no_progress),
+               bump=fidelity.both(hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"),
+                                  t_end=2.0, dt=1e-3))
+    t_compute += time.perf_counter() - tf
+    fig = plotting.fidelity_figure(fid["bump"], fid["conv"], fid["sweeps"],
+                                   "IC-3: the thesis' incompressible model vs the compressible one")
+    figures.append((plotting.save(fig, figdir / "fidelity_comparison.png"),
+                    "Beyond the thesis: incompressible vs compressible hydraulics, IC-3"))
     rows = reproduction.numbers(d)
     rows5 = reproduction.numbers5(d5)
     ranks5 = reproduction.rankings5(d5)
@@ -144,6 +210,7 @@ def main(argv=None) -> int:
         "", "## Rankings the text states", "", *_ranking_table(ranks),
         "", "## Chapter 5", "", "### Numbers", "", *_table(rows5),
         "", "### Rankings the text states", "", *_ranking_table(ranks5),
+        "", *_fidelity_section(fid),
         "", "## Figures", "",
     ]
     for path, caption in figures:

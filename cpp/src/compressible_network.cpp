@@ -161,8 +161,10 @@ CompressibleNetwork::CompressibleNetwork(const HydraulicNetwork& inc, std::vecto
       const double v = nodes_[j].volume0 + nodes_[j].sign * nodes_[j].area * rest.strut_deflection[nodes_[j].strut];
       if (!(v > 0.0)) {
         std::ostringstream os;
-        os << "head_column/rod_column: chamber " << names_[j] << " holds " << v
-           << " m^3 at static equilibrium (expected > 0: lengthen the fluid columns or the dead volumes)";
+        os << "head_column/rod_column: chamber " << names_[j] << " holds " << v << " m^3 at the static deflection of "
+           << rest.strut_deflection[nodes_[j].strut]
+           << " m (expected > 0: lengthen the fluid columns or the dead volumes, or change the load or gas "
+              "springs that set the deflection)";
         throw std::invalid_argument(os.str());
       }
     }

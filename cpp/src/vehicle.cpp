@@ -35,19 +35,33 @@ RollPlaneModel::RollPlaneModel(RollPlaneParams params)
   rest.strut_deflection.assign(equilibrium_.deflection.begin(), equilibrium_.deflection.end());
   rest.gas_volume = equilibrium_.gas_volume;
   rest.gas_pressure = equilibrium_.gas_pressure;
-  compressible_.emplace(network_, geometry(params_), params_.fluid, params_.compressible, rest);
+  // A design the thesis model can run may still be outside the compressible one (a static
+  // deflection that empties a chamber): that is an error of a compressible run, not of the
+  // design. Invalid compressible parameters are the design's error at once.
+  validate(params_.compressible);
+  try {
+    compressible_.emplace(network_, geometry(params_), params_.fluid, params_.compressible, rest);
+  } catch (const std::invalid_argument& e) {
+    compressible_error_ = e.what();
+  }
+}
+
+const CompressibleNetwork& RollPlaneModel::compressible() const {
+  if (!compressible_)
+    throw std::invalid_argument("fidelity 'compressible' is not available for this design: " + compressible_error_);
+  return *compressible_;
 }
 
 RollPlaneModel::Workspace RollPlaneModel::make_workspace(Fidelity fidelity) const {
   Workspace ws;
   ws.fidelity = fidelity;
   ws.hyd = network_.make_workspace();
-  if (fidelity == Fidelity::kCompressible) ws.comp = compressible_->make_workspace();
+  if (fidelity == Fidelity::kCompressible) ws.comp = compressible().make_workspace();
   return ws;
 }
 
 int RollPlaneModel::state_size(Fidelity fidelity) const {
-  return kNy + (fidelity == Fidelity::kCompressible ? compressible_->num_states() : 0);
+  return kNy + (fidelity == Fidelity::kCompressible ? compressible().num_states() : 0);
 }
 
 std::vector<double> RollPlaneModel::rest_state(Fidelity fidelity) const {
@@ -213,6 +227,20 @@ int RollPlaneModel::derivatives(const Excitation& ex, Workspace& ws, double t, c
   return 0;
 }
 
+void RollPlaneModel::body_jacobian(Eigen::Matrix4d& dq, Eigen::Matrix4d& dqd) const {
+  const VehicleParams& v = params_.vehicle;
+  const Eigen::Matrix2d kt = Eigen::Vector2d(v.tyre_stiffness[0], v.tyre_stiffness[1]).asDiagonal();
+  const Eigen::Matrix2d ct = Eigen::Vector2d(v.tyre_damping[0], v.tyre_damping[1]).asDiagonal();
+  dq = -tyre_g_.transpose() * kt * tyre_g_;
+  dqd = -tyre_g_.transpose() * ct * tyre_g_;
+  const double kg = v.anti_roll_stiffness;  // eqs (2.23), (2.27), (2.29)
+  dq(kThetaS, kThetaS) -= kg;
+  dq(kThetaS, kThetaU) += kg;
+  dq(kThetaU, kThetaS) += kg;
+  dq(kThetaU, kThetaU) -= kg;
+  if (v.gravity_roll_moment) dq(kThetaS, kThetaS) += v.sprung_mass * v.roll_centre_height * v.gravity;  // eq (4.3)
+}
+
 int RollPlaneModel::jacobian(const Excitation& ex, Workspace& ws, double t, const double* y, double* jac) const {
   if (ws.fidelity == Fidelity::kCompressible) return compressible_jacobian(ex, ws, t, y, jac);
   const VehicleParams& v = params_.vehicle;
@@ -223,18 +251,10 @@ int RollPlaneModel::jacobian(const Excitation& ex, Workspace& ws, double t, cons
   }
   if (!network_.evaluate(ws.z, ws.zd, ws.hyd, true)) return 1;
   const double nu = v.struts_per_side;
-  const Eigen::Matrix2d kt = Eigen::Vector2d(v.tyre_stiffness[0], v.tyre_stiffness[1]).asDiagonal();
-  const Eigen::Matrix2d ct = Eigen::Vector2d(v.tyre_damping[0], v.tyre_damping[1]).asDiagonal();
-  Eigen::Matrix4d dq = nu * strut_j_.transpose() * ws.hyd.dforce_dz.topLeftCorner<2, 2>() * strut_j_ -
-                       tyre_g_.transpose() * kt * tyre_g_;
-  const Eigen::Matrix4d dqd = nu * strut_j_.transpose() * ws.hyd.dforce_dzd.topLeftCorner<2, 2>() * strut_j_ -
-                              tyre_g_.transpose() * ct * tyre_g_;
-  const double kg = v.anti_roll_stiffness;
-  dq(kThetaS, kThetaS) -= kg;
-  dq(kThetaS, kThetaU) += kg;
-  dq(kThetaU, kThetaS) += kg;
-  dq(kThetaU, kThetaU) -= kg;
-  if (v.gravity_roll_moment) dq(kThetaS, kThetaS) += v.sprung_mass * v.roll_centre_height * v.gravity;
+  Eigen::Matrix4d dq, dqd;
+  body_jacobian(dq, dqd);
+  dq += nu * strut_j_.transpose() * ws.hyd.dforce_dz.topLeftCorner<2, 2>() * strut_j_;
+  dqd += nu * strut_j_.transpose() * ws.hyd.dforce_dzd.topLeftCorner<2, 2>() * strut_j_;
   Eigen::Map<Eigen::Matrix<double, kNy, kNy>> j(jac);
   j.setZero();
   j.topRightCorner<kNq, kNq>().setIdentity();

@@ -40,16 +40,8 @@ int RollPlaneModel::compressible_jacobian(const Excitation& ex, Workspace& ws, d
   j.block<kNq, kNq>(0, kNq).setIdentity();
   // Mechanics: the tyres, the bar and the gravity roll moment act on q directly; the struts
   // only through their chamber pressures (no stiffness of their own at fixed h).
-  const Eigen::Matrix2d kt = Eigen::Vector2d(v.tyre_stiffness[0], v.tyre_stiffness[1]).asDiagonal();
-  const Eigen::Matrix2d ct = Eigen::Vector2d(v.tyre_damping[0], v.tyre_damping[1]).asDiagonal();
-  Eigen::Matrix4d dq = -tyre_g_.transpose() * kt * tyre_g_;
-  const Eigen::Matrix4d dqd = -tyre_g_.transpose() * ct * tyre_g_;
-  const double kg = v.anti_roll_stiffness;
-  dq(kThetaS, kThetaS) -= kg;
-  dq(kThetaS, kThetaU) += kg;
-  dq(kThetaU, kThetaS) += kg;
-  dq(kThetaU, kThetaU) -= kg;
-  if (v.gravity_roll_moment) dq(kThetaS, kThetaS) += v.sprung_mass * v.roll_centre_height * v.gravity;
+  Eigen::Matrix4d dq, dqd;
+  body_jacobian(dq, dqd);
   j.block(kNq, kNy, kNq, nh).noalias() = strut_j_.transpose() * net.force_gradient();  // (4 x nh)
   for (int i = 0; i < kNq; ++i) {
     j.block<1, kNq>(kNq + i, 0) = dq.row(i) / mass_[i];

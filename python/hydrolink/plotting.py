@@ -222,3 +222,43 @@ def damper_comparison_figure(step, harmonic, lane):
     fig.suptitle("IC-3: fixed orifice (a = 2e-4 m²) vs multi-stage damper")
     fig.tight_layout()
     return fig
+
+
+def fidelity_figure(runs: Dict[str, Result], conv, sweeps=None, title: str = ""):
+    """The two fidelities: roll angle and chamber pressures of one manoeuvre, pipe Reynolds
+    number, the convergence of the compressible model to the incompressible one, and (if
+    given) their transmissibility."""
+    plt = _mpl()
+    rows = 3 if sweeps else 2
+    fig, ax = plt.subplots(rows, 2, figsize=(11, 3.4 * rows), squeeze=False)
+    for i, (label, res) in enumerate(runs.items()):
+        c = np.array(colour(label, i)) / 255.0
+        ax[0, 0].plot(res.t, res.theta_s, color=c, lw=1.3, label=label)
+        ax[0, 1].plot(res.t, res.p1[:, 0] / 1e3, color=c, lw=1.3, label=f"{label}: p1 left")
+        ax[0, 1].plot(res.t, res.p2[:, 0] / 1e3, color=c, lw=1.0, ls="--", label=f"{label}: p2 left")
+        if res.pipe_reynolds.shape[1]:
+            ax[1, 0].plot(res.t, res.pipe_reynolds[:, 0], color=c, lw=1.2, label=label)
+    ax[0, 0].set(title="Sprung roll", xlabel="Time [s]", ylabel="θ_s [rad]")
+    ax[0, 1].axhline(0.0, color="k", lw=0.8)
+    ax[0, 1].set(title="Left strut chambers (absolute)", xlabel="Time [s]", ylabel="pressure [kPa]")
+    ax[1, 0].set(title="Reynolds number, pipe of circuit 0", xlabel="Time [s]", ylabel="Re")
+    for name, pts in conv.items():
+        f, d = np.array(pts).T
+        ax[1, 1].loglog(f, d, "o-", label=name)
+    ax[1, 1].set(title="Compressible → incompressible", xlabel="bulk modulus / nominal (inertance × nominal / it)",
+                 ylabel="max |Δθ_s| / max |θ_s|")
+    if sweeps:
+        for col, mode in enumerate(("bounce", "roll")):
+            for (name, m, fid), tr in sweeps.items():
+                if m == mode:
+                    ax[2, col].loglog(tr.freq, tr.sprung, ls="-" if fid == "compressible" else "--",
+                                      label=f"{name} {fid}")
+            ax[2, col].set(title=f"Sprung {mode} transmissibility (no gravity roll moment)", xlabel="Frequency [Hz]",
+                           ylabel="T_xs" if mode == "bounce" else "T_θs")
+    for a in ax.flat:
+        a.grid(True, which="both", alpha=0.3)
+        a.legend(fontsize=7)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return fig

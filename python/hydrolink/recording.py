@@ -86,11 +86,17 @@ def _log_run(rec, label: str, res: Result, index: int) -> None:
         rec.send_columns(f"{sig}/road/{side}", indexes=[t], columns=rr.Scalars.columns(scalars=res.road[:, s]))
         rec.log(f"{sig}/road/{side}", rr.SeriesLines(colors=[col], names=[f"{label} road {side}"]), static=True)
         strut = {"p1": res.p1[:, s], "p2": res.p2[:, s], "p3": res.p3[:, s],
-                 "damper_stage": res.damper_stage[:, s].astype(float), "deflection": res.z[:, s]}
+                 "damper_stage": res.damper_stage[:, s].astype(float), "deflection": res.z[:, s],
+                 "cavitating": res.cavitating[:, s].astype(float), "gas_temperature": res.gas_temperature[:, s]}
         for name, y in strut.items():
             path = f"{sig}/strut_{side}/{name}"
             rec.send_columns(path, indexes=[t], columns=rr.Scalars.columns(scalars=y))
             rec.log(path, rr.SeriesLines(colors=[col], names=[f"{label} {side} {name}"]), static=True)
+    for k in range(res.pipe_reynolds.shape[1]):  # each pipe's flow and Reynolds number
+        for name, y in (("flow", res.pipe_flow[:, k]), ("reynolds", res.pipe_reynolds[:, k])):
+            path = f"{sig}/pipe_{k}/{name}"
+            rec.send_columns(path, indexes=[t], columns=rr.Scalars.columns(scalars=y))
+            rec.log(path, rr.SeriesLines(colors=[col], names=[f"{label} pipe {k} {name}"]), static=True)
 
 
 def blueprint(labels: Iterable[str]):

@@ -188,7 +188,8 @@ def scenario_main(study: str, argv, *, description: str, out_dir) -> Dict[str, R
     cavitating = [DISPLAY_NAMES.get(n, n) for n, r in results.items() if min(r.p1.min(), r.p2.min()) < 0.0]
     if cavitating:
         print("note: the thesis' incompressible model gives negative absolute pressure during fast strut motion in "
-              f"{', '.join(cavitating)}; real oil would cavitate there (a compressible model comes later)")
+              f"{', '.join(cavitating)}; real oil would cavitate there: fidelity='compressible' models it "
+              "(scenarios/compressible_hydraulics.py)")
     rrd = recording.record_runs(args.save, results, f"hydrolink_{study}")
     png = plotting.save(plotting.time_histories(results, PANELS[study], title), args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")

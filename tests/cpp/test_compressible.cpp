@@ -187,4 +187,14 @@ TEST(invalid_compressible_parameters_are_named) {
   CHECK_THROWS_WITH(RollPlaneModel(build_params(d)), std::invalid_argument, "turbulent_reynolds");
 }
 
+TEST(a_design_outside_the_compressible_model_still_runs_incompressible) {
+  Design d = preset("unconnected");
+  d.vehicle.sprung_mass = 104259.6;  // sits 0.16 m down: chamber II would hold negative volume
+  const RollPlaneModel m(build_params(d));
+  CHECK(m.state_size(Fidelity::kIncompressible) == kNy);
+  CHECK_THROWS_WITH(m.state_size(Fidelity::kCompressible), std::invalid_argument, "head_column");
+  CHECK_THROWS_WITH(simulate(m, Excitation{}, check::grid(0.1, 0.01), bdf(), {}, OnError::kRaise, Fidelity::kCompressible),
+                    std::invalid_argument, "fidelity 'compressible'");
+}
+
 TEST_MAIN()

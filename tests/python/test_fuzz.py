@@ -51,7 +51,8 @@ NOMINAL = {
 }
 # "damper" (added on main while this fuzzer was written) is not fuzzed yet: its settings are
 # range-checked by MultiStageParams::validate and tested in tests/cpp/test_damper.cpp.
-assert set(NOMINAL) | {"struts_per_side", "gravity_roll_moment", "name", "layout", "damper"} == set(
+# "compressible" (the compressible fidelity's parameters) is fuzzed by its own test below.
+assert set(NOMINAL) | {"struts_per_side", "gravity_roll_moment", "name", "layout", "damper", "compressible"} == set(
     f for f in hl.Config().as_dict()), "a Config field is missing from the fuzzer"
 
 SPECIAL = [0.0, -0.0, -1.0, 1.0, 5e-324, 1e-300, -1e-300, 1e300, -1e300, 1.7976931348623157e308, NAN, INF, -INF]
@@ -284,7 +285,7 @@ def check_simulation_error(e):
     assert isinstance(e, hl.SimulationError) and isinstance(e, RuntimeError)
     assert math.isfinite(e.t), e
     assert isinstance(e.flag, str) and e.flag, e
-    assert len(e.state) == 8, e
+    assert len(e.state) >= 8, e  # 8 mechanical states, then the compressible hydraulics'
     assert str(e), "empty message"
 
 
@@ -535,3 +536,40 @@ def test_fluid_volume_is_conserved(cfg, h):
     # swing over 45 random interconnected designs, the geometric identity to 2.4e-16 of v0
     # (python benchmarks/invariant_margins.py).
     assert np.abs(res.gas_volume - v0 + flowed).max() < 1e-4 * swing
+
+
+# -- the compressible fidelity's parameters -------------------------------------------------
+
+COMPRESSIBLE_NOMINAL = {f.name: f.default for f in __import__("dataclasses").fields(hl.CompressibleHydraulics)
+                        if isinstance(f.default, float)}
+
+
+@st.composite
+def compressible_changes(draw):
+    names = draw(st.lists(st.sampled_from(sorted(COMPRESSIBLE_NOMINAL) + ["pipe_segments", "gas_model"]),
+                          min_size=1, max_size=3, unique=True))
+    out = {}
+    for n in names:
+        if n == "pipe_segments":
+            out[n] = draw(st.one_of(st.integers(1, 6), st.sampled_from([0, -1, 101, 2.5, True, NAN])))
+        elif n == "gas_model":
+            out[n] = draw(st.sampled_from(["polytropic", "thermal", ("thermal", "polytropic"), "ideal", None]))
+        else:
+            nominal = COMPRESSIBLE_NOMINAL[n] or 1e9  # wall_bulk_modulus, air_fraction... are 0 by default
+            out[n] = draw(st.one_of(around(nominal, 0.3, 3.0), around(nominal), wild_float()))
+    return out
+
+
+@settings(max_examples=80, **SMOKE)
+@given(compressible_changes(), st.sampled_from(["IC-3", "unconnected"]))
+def test_fuzz_compressible_parameters(changes, base):
+    note(f"compressible: {changes} on {base}")
+    try:
+        cfg = hl.preset(base).replace(compressible=hl.CompressibleHydraulics(**changes))
+    except ValueError as e:
+        assert _names_field(str(e), changes) or _names_field(str(e), [f"compressible.{k}" for k in changes]), (
+            f"ValueError names none of {sorted(changes)}: {e}")
+        event("rejected")
+        return
+    road = hl.excitation.half_sine(0.03, 0.1, 0.05, "out-of-phase")
+    event(f"run: {check_run(cfg, road, None, dict(t_end=0.3, dt=0.01, fidelity='compressible', max_steps=20000))}")

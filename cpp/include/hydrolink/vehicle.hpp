@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "hydrolink/circuit.hpp"
@@ -77,8 +78,9 @@ class RollPlaneModel {
   const RollPlaneParams& params() const { return params_; }
   const HydraulicNetwork& hydraulics() const { return network_; }
   const StaticEquilibrium& equilibrium() const { return equilibrium_; }
-  // The compressible hydraulics, at rest at the same static equilibrium.
-  const CompressibleNetwork& compressible() const { return *compressible_; }
+  // The compressible hydraulics, at rest at the same static equilibrium. Throws
+  // std::invalid_argument (saying why) if the design is outside the compressible model.
+  const CompressibleNetwork& compressible() const;
   Workspace make_workspace(Fidelity fidelity = Fidelity::kIncompressible) const;
   // Size of the first-order state: 8, plus the hydraulic states when compressible.
   int state_size(Fidelity fidelity) const;
@@ -112,6 +114,9 @@ class RollPlaneModel {
   void solve_equilibrium();
   // Generalised accelerations from the strut forces (one unit each, absolute) and the inputs.
   void accelerations(const Excitation& ex, double t, const double* y, const double* strut_force, double* qdd) const;
+  // d qdd / d q and d qdd / d qd (times the masses) of the tyres, the bar and the gravity
+  // roll moment: everything but the struts.
+  void body_jacobian(Eigen::Matrix4d& dq, Eigen::Matrix4d& dqd) const;
   int compressible_derivatives(const Excitation& ex, Workspace& ws, double t, const double* y, double* ydot) const;
   int compressible_jacobian(const Excitation& ex, Workspace& ws, double t, const double* y, double* jac) const;
 
@@ -122,6 +127,7 @@ class RollPlaneModel {
   Eigen::Matrix<double, 2, 4> strut_j_, tyre_g_;
   Eigen::Vector4d mass_;
   std::optional<CompressibleNetwork> compressible_;
+  std::string compressible_error_;  // why compressible_ is empty
 };
 
 }  // namespace hydrolink

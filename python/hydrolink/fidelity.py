@@ -1,0 +1,103 @@
+"""The two fidelity levels side by side: the thesis' incompressible model and the
+compressible one (Sec. 6.4's future work). Convergence of one to the other, the modes of
+both linearised at rest, their transmissibility, and a manoeuvre run at both. Used by
+scenarios/compressible_hydraulics.py and the reproduction report."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Dict, Iterable, List, Sequence, Tuple
+
+import numpy as np
+
+from . import excitation
+from .compressible import CompressibleHydraulics
+from .config import Config, preset
+from .linear_modes import linear_modes
+from .simulation import Result, simulate
+
+#: Bulk-modulus multipliers of the convergence study; the pipe inertance is divided by them.
+FACTORS = (1.0, 10.0, 100.0, 1000.0)
+
+
+def verification_hydraulics(base: CompressibleHydraulics = None) -> CompressibleHydraulics:
+    """The compressible model with nothing the thesis model lacks but compressibility and
+    inertance: laminar pipes without entry/exit losses, a 10 Pa orifice blend."""
+    base = base or CompressibleHydraulics()
+    return dataclasses.replace(base, turbulent_friction=False, entry_loss=0.0, exit_loss=0.0,
+                               orifice_transition_pressure=10.0)
+
+
+def convergence_inputs():
+    """name -> (road, lateral, t_end) of the convergence study: a 0.02 m out-of-phase bump
+    (every pressure stays positive) and the 0.3 g lane change."""
+    return {"bump": (excitation.half_sine(0.02, 0.2, 0.1, "out-of-phase"), None, 1.0),
+            "lane change": (None, excitation.lane_change(start=0.2), 4.0)}
+
+
+def convergence(cfg: Config = None, factors: Sequence[float] = FACTORS, rtol: float = 1e-9) -> Dict[str, List[Tuple[float, float]]]:
+    """input -> [(factor, max |q_c - q_i| / max |q_i| of the input's main coordinate)] as the
+    bulk modulus grows by ``factor`` and the pipe inertance shrinks by it."""
+    cfg = (cfg or preset("IC-3"))
+    ver = verification_hydraulics(cfg.compressible)
+    out = {}
+    for name, (road, lateral, t_end) in convergence_inputs().items():
+        ref = simulate(cfg, road=road, lateral=lateral, t_end=t_end, dt=2e-3, method="bdf", rtol=rtol)
+        col = 1  # both inputs excite roll
+        scale = np.abs(ref.q[:, col]).max()
+        rows = []
+        for f in factors:
+            comp = dataclasses.replace(ver, bulk_modulus=ver.bulk_modulus * f, inertance_factor=1.0 / f)
+            res = simulate(cfg.replace(compressible=comp), road=road, lateral=lateral, t_end=t_end, dt=2e-3,
+                           rtol=rtol, fidelity="compressible")
+            rows.append((float(f), float(np.abs(res.q[:, col] - ref.q[:, col]).max() / scale)))
+        out[name] = rows
+    return out
+
+
+def both(cfg: Config, **kw) -> Dict[str, Result]:
+    """The same run at both fidelities: {"<name>-incompressible": ..., "<name>-compressible": ...}
+    (labels without spaces: they are Rerun entity paths)."""
+    return {f"{cfg.name}-{fid}": simulate(cfg, fidelity=fid, **kw) for fid in ("incompressible", "compressible")}
+
+
+def mode_table(presets: Iterable[str] = ("unconnected", "IC-3"), gravity_roll_moment: bool = False) -> List[dict]:
+    """Per preset and fidelity: the sprung roll and bounce modes (frequency, damping ratio),
+    the hydraulic modes, and the fastest real mode (what makes the model stiff)."""
+    rows = []
+    for name in presets:
+        cfg = preset(name)
+        for fid in ("incompressible", "compressible"):
+            ms = linear_modes(cfg, fid, gravity_roll_moment=gravity_roll_moment)
+            osc = [m for m in ms if m.frequency > 0]
+            mech = [m for m in osc if m.kind == "mechanical"]
+            roll = next(m for m in mech if m.dominant in ("theta_s", "thetad_s"))
+            bounce = next(m for m in mech if m.dominant in ("x_s", "xd_s"))
+            real = [m for m in ms if m.frequency == 0.0]
+            rows.append(dict(preset=name, fidelity=fid, roll_hz=roll.frequency, roll_zeta=roll.damping_ratio,
+                             bounce_hz=bounce.frequency, bounce_zeta=bounce.damping_ratio,
+                             hydraulic_hz=[m.frequency for m in osc if m.kind == "hydraulic"],
+                             fastest_s=min((m.time_constant for m in real), default=float("nan")),
+                             slowest_body_s=max(1.0 / (2 * np.pi * m.frequency) for m in mech)))
+    return rows
+
+
+#: Frequencies of the two-fidelity sweeps: the thesis' 0.2-12 Hz and on to 30 Hz, where the
+#: oil's compliance starts to show.
+SWEEP = np.unique(np.concatenate([np.linspace(0.3, 2.0, 18), np.linspace(2.5, 12.0, 20), np.linspace(14.0, 30.0, 9)]))
+
+
+def sweeps(presets: Iterable[str] = ("IC-3",), modes=("bounce", "roll"), freqs=None, progress: bool = False):
+    """(preset, mode, fidelity) -> Transmissibility, without the gravity roll moment (the
+    thesis' sweeps, see the reproduction report)."""
+    from .frequency_response import transmissibility
+
+    freqs = SWEEP if freqs is None else freqs
+    out = {}
+    for name in presets:
+        cfg = preset(name).replace(gravity_roll_moment=False)
+        for mode in modes:
+            for fid in ("incompressible", "compressible"):
+                out[(name, mode, fid)] = transmissibility(cfg, freqs, mode, progress=progress, fidelity=fid,
+                                                          label=f"{name} {fid}")
+    return out
