@@ -39,7 +39,9 @@ def test_reproduction_report(tmp_path):
                    "0.065", "0.038", "0.63", "0.09", "0.062", "gravity roll moment", "## Rankings the text states"):
         assert needle in text, needle
     pngs = list((tmp_path / "reproduction").glob("*.png"))
-    assert len(pngs) == 13
+    assert len(pngs) == 14
+    for needle in ("## Two fidelity levels", "Convergence to the thesis model", "hydraulic modes", "cavitating"):
+        assert needle in text, needle
     for needle in ("## Chapter 5", "Sec 5.2.2", "Sec 5.3", "Sec 5.4", "Sec 5.5.2", "0.27", "6.3", "1.05"):
         assert needle in text, needle
     assert "s (" in text.splitlines()[5] and "cores" in text  # how long it took and on what
@@ -50,6 +52,7 @@ def test_reproduction_report(tmp_path):
     ("damper_comparison", []),
     ("damper_transmissibility", ["--points", "6"]),
     ("random_road", ["--duration", "8", "--tracks", "correlated"]),
+    ("compressible_hydraulics", ["--pipe-segments", "2"]),
 ])
 def test_chapter5_scenarios(name, extra, tmp_path, capsys):
     rrd = tmp_path / f"{name}.rrd"
