@@ -40,6 +40,10 @@ add_library(hydrolink_core STATIC
   cpp/src/vehicle_compressible.cpp
   cpp/src/vehicle_system.cpp
   cpp/src/compressible_network.cpp
+  cpp/src/grid_run.cpp
+  cpp/src/full_vehicle.cpp
+  cpp/src/full_vehicle_simulate.cpp
+  cpp/src/full_vehicle_presets.cpp
   cpp/src/integrator.cpp
   cpp/src/simulate.cpp
   cpp/src/presets.cpp
@@ -74,7 +78,7 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})

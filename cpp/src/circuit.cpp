@@ -1,5 +1,7 @@
 #include "hydrolink/circuit.hpp"
 
+#include <stdexcept>
+
 #include "hydrolink/fixed_orifice.hpp"
 
 namespace hydrolink {
@@ -54,6 +56,31 @@ Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, co
     rod.link.kind = LinkKind::kPipe;
     rod.link.pipe = pipe;
     c.nodes.push_back(rod);
+    net.circuits.push_back(c);
+  }
+  return net;
+}
+
+Netlist paired_netlist(const std::string& name, const std::vector<StrutParams>& struts, const std::vector<int>& partner,
+                       const PipeParams& pipe, const std::vector<std::shared_ptr<const Damper>>& dampers) {
+  const int n = static_cast<int>(struts.size());
+  if (static_cast<int>(partner.size()) != n || static_cast<int>(dampers.size()) != n)
+    throw std::invalid_argument("netlist: one partner and one damper per strut expected");
+  Netlist net;
+  net.name = name;
+  for (int s = 0; s < n; ++s) {
+    Circuit c = accumulator_circuit(struts[s], s, dampers[s], net);
+    if (partner[s] >= 0) {
+      if (partner[s] >= n || partner[s] == s)
+        throw std::invalid_argument("netlist: strut " + std::to_string(s) + " is paired with strut " +
+                                    std::to_string(partner[s]) + ", which is not another strut");
+      CircuitNode rod;  // chamber I of the partner, piped to this chamber II (eq 2.38)
+      rod.chamber = {partner[s], ChamberKind::kRod};
+      rod.parent = 0;
+      rod.link.kind = LinkKind::kPipe;
+      rod.link.pipe = pipe;
+      c.nodes.push_back(rod);
+    }
     net.circuits.push_back(c);
   }
   return net;

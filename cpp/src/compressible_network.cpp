@@ -111,7 +111,7 @@ CompressibleNetwork::CompressibleNetwork(const HydraulicNetwork& inc, std::vecto
   }
   for (int c = 0; c < nc; ++c) {
     const int owner = net.circuits[c].nodes.front().chamber.strut;
-    if (owner < 2 && params_.gas_model[owner] == GasModel::kThermal) {
+    if (params_.gas_model[owner % 2] == GasModel::kThermal) {  // by side: even struts left, odd right
       accumulators_[c].temperature_state = nh_++;
       names_.push_back("T_gas[circuit " + std::to_string(c) + "]");
     }

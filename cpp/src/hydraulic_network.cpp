@@ -142,13 +142,14 @@ HydraulicNetwork::Workspace HydraulicNetwork::make_workspace() const {
   return ws;
 }
 
-bool HydraulicNetwork::evaluate(const double* z, const double* zd, Workspace& ws, bool derivatives) const {
+bool HydraulicNetwork::evaluate(const double* z, const double* zd, Workspace& ws, bool derivatives,
+                                const double* added_volume) const {
   const int ns = num_struts(), nc = num_circuits(), nn = num_nodes();
   const double n = fluid_.polytropic_index;
   const Eigen::Map<const Eigen::VectorXd> zv(z, ns), zdv(zd, ns);
   ws.collapsed_circuit = -1;
   for (int c = 0; c < nc; ++c) {
-    const double v = gas_v0_[c] + gas_dz_.row(c).dot(zv);  // eq (2.47)
+    const double v = gas_v0_[c] + gas_dz_.row(c).dot(zv) - (added_volume ? added_volume[c] : 0.0);  // eq (2.47)
     ws.gas_volume[c] = v;
     if (!(v > 0.0)) {
       ws.collapsed_circuit = c;

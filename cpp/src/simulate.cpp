@@ -10,37 +10,12 @@
 #include <stdexcept>
 
 #include "hydrolink/errors.hpp"
+#include "hydrolink/grid_run.hpp"
 #include "hydrolink/vehicle_system.hpp"
 
 namespace hydrolink {
 
 namespace {
-
-void check_times(const std::vector<double>& times) {
-  if (times.size() < 2) throw std::invalid_argument("t: expected at least 2 output times, got " + std::to_string(times.size()));
-  for (size_t i = 0; i < times.size(); ++i) {
-    detail::require_finite("t[" + std::to_string(i) + "]", times[i]);
-    if (i > 0 && !(times[i] > times[i - 1])) {
-      std::ostringstream r;
-      r.precision(12);
-      r << "> t[" << i - 1 << "] = " << times[i - 1] << " (strictly increasing)";
-      detail::throw_invalid("t[" + std::to_string(i) + "]", times[i], r.str());
-    }
-    // CVODE cannot return at an output closer to the last than round-off ("tout too close
-    // to t0", "tout too far back", both CV_ILL_INPUT): require a resolvable spacing, the
-    // same 1e-13 max(1, |t|) s as for sampled inputs.
-    if (i > 0) {
-      const double resolvable = 1e-13 * std::max({1.0, std::fabs(times[i]), std::fabs(times[i - 1])});
-      if (!(times[i] - times[i - 1] >= resolvable)) {
-        std::ostringstream r;
-        r.precision(17);
-        r << ">= t[" << i - 1 << "] + " << resolvable << " (t[" << i - 1 << "] = " << times[i - 1]
-          << "; output times closer than 1e-13 max(1, |t|) s cannot be resolved)";
-        detail::throw_invalid("t[" + std::to_string(i) + "]", times[i], r.str());
-      }
-    }
-  }
-}
 
 Result allocate(const RollPlaneModel& model, Fidelity fidelity, size_t n) {
   Result r;
@@ -188,7 +163,7 @@ void truncate(Result& r, Eigen::Index n) {
 Result simulate(const RollPlaneModel& model, const Excitation& excitation, const std::vector<double>& times,
                 const SolverOptions& options, const std::vector<double>& y0_in, OnError on_error, Fidelity fidelity) {
   const auto start = std::chrono::steady_clock::now();
-  check_times(times);
+  check_output_times(times);
   options.validate();
   const int n = model.state_size(fidelity);
   std::vector<double> y = model.rest_state(fidelity);

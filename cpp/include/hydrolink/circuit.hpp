@@ -63,4 +63,12 @@ Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, co
 Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, const PipeParams& pipe,
                                     const StrutDampers& dampers);
 
+// Any number of struts, each with its own accumulator circuit (chamber II -> its damper ->
+// its accumulator); partner[s] >= 0 pipes chamber I of strut partner[s] to chamber II of
+// strut s (the thesis' interconnection, eq 2.38), -1 leaves strut s's chamber I vented.
+// The full vehicle's layouts are such netlists: roll (FL-FR, RL-RR), pitch (FL-RL, FR-RR),
+// X (FL-RR, FR-RL). Throws std::invalid_argument for a partner that does not exist.
+Netlist paired_netlist(const std::string& name, const std::vector<StrutParams>& struts, const std::vector<int>& partner,
+                       const PipeParams& pipe, const std::vector<std::shared_ptr<const Damper>>& dampers);
+
 }  // namespace hydrolink

@@ -38,7 +38,7 @@ struct CompressibleParams {
   double turbulent_reynolds{4000.0};   // -, lower end of turbulent flow
   double entry_loss{0.5};              // -, K of the pipe's entry
   double exit_loss{1.0};               // -, K of the pipe's exit
-  // Accumulator gas, per strut's accumulator: [0] left, [1] right.
+  // Accumulator gas, per strut's accumulator: [0] left, [1] right (struts 0, 2, .. are left).
   std::array<GasModel, 2> gas_model{{GasModel::kPolytropic, GasModel::kPolytropic}};
   double heat_capacity_ratio{1.4};     // -, gamma of the gas (nitrogen)
   double thermal_time_constant{2.0};   // s, tau of the heat exchange with the wall (Pourmovahed & Otis 1990)

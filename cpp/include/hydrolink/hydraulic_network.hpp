@@ -44,7 +44,10 @@ class HydraulicNetwork {
 
   // z: deflection from design height, zd: velocity (nstrut each, positive = extension).
   // Returns false (and sets ws.collapsed_circuit) if a gas volume is not positive.
-  bool evaluate(const double* z, const double* zd, Workspace& ws, bool derivatives) const;
+  // added_volume (ncircuit, optional): fluid a levelling valve has pumped into each circuit
+  // [m^3]; it takes the place of gas in the accumulator.
+  bool evaluate(const double* z, const double* zd, Workspace& ws, bool derivatives,
+                const double* added_volume = nullptr) const;
 
   // Pressure of a strut's chamber after evaluate(); atmospheric if vented.
   double chamber_pressure(const Workspace& ws, int strut, ChamberKind kind) const;

@@ -1,0 +1,24 @@
+// Integrates an OdeSystem over a caller's output grid, stopping and restarting the solver
+// at the excitation's kinks (where an input's slope jumps the multistep history is
+// invalid), and hands each output row to a callback. Shared by the model runs.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "hydrolink/integrator.hpp"
+
+namespace hydrolink {
+
+// times: checked by the caller; y: the initial state, overwritten with the state at each
+// output; record(k, t, y) is called for k = 0 .. times.size() - 1. Returns the solver's
+// counters. Throws SimulationError from the solver or the callback.
+SolverStats run_on_grid(OdeSystem& system, const SolverOptions& options, const std::vector<double>& times,
+                        const std::vector<double>& kinks, std::vector<double>& y,
+                        const std::function<void(size_t, double, const double*)>& record);
+
+// Checks an output grid: at least 2 times, finite, strictly increasing, resolvable
+// spacing (std::invalid_argument naming t[i]).
+void check_output_times(const std::vector<double>& times);
+
+}  // namespace hydrolink

@@ -1,0 +1,74 @@
+#include "hydrolink/grid_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "hydrolink/params.hpp"
+
+namespace hydrolink {
+
+void check_output_times(const std::vector<double>& times) {
+  if (times.size() < 2) throw std::invalid_argument("t: expected at least 2 output times, got " + std::to_string(times.size()));
+  for (size_t i = 0; i < times.size(); ++i) {
+    detail::require_finite("t[" + std::to_string(i) + "]", times[i]);
+    if (i > 0 && !(times[i] > times[i - 1])) {
+      std::ostringstream r;
+      r.precision(12);
+      r << "> t[" << i - 1 << "] = " << times[i - 1] << " (strictly increasing)";
+      detail::throw_invalid("t[" + std::to_string(i) + "]", times[i], r.str());
+    }
+    // CVODE cannot return at an output closer to the last than round-off ("tout too close
+    // to t0", "tout too far back", both CV_ILL_INPUT): require a resolvable spacing, the
+    // same 1e-13 max(1, |t|) s as for sampled inputs.
+    if (i > 0) {
+      const double resolvable = 1e-13 * std::max({1.0, std::fabs(times[i]), std::fabs(times[i - 1])});
+      if (!(times[i] - times[i - 1] >= resolvable)) {
+        std::ostringstream r;
+        r.precision(17);
+        r << ">= t[" << i - 1 << "] + " << resolvable << " (t[" << i - 1 << "] = " << times[i - 1]
+          << "; output times closer than 1e-13 max(1, |t|) s cannot be resolved)";
+        detail::throw_invalid("t[" + std::to_string(i) + "]", times[i], r.str());
+      }
+    }
+  }
+}
+
+SolverStats run_on_grid(OdeSystem& system, const SolverOptions& opt, const std::vector<double>& times,
+                        const std::vector<double>& all_kinks, std::vector<double>& y,
+                        const std::function<void(size_t, double, const double*)>& record) {
+  const double t0 = times.front();
+  record(0, t0, y.data());
+  std::vector<double> kinks;
+  for (double k : all_kinks)
+    if (k > t0 && k <= times.back()) kinks.push_back(k);
+  size_t ki = 0;
+  Integrator integ(system, opt, t0, y.data());
+  double t = t0;
+  for (size_t k = 1; k < times.size(); ++k) {
+    const double tout = times[k];
+    while (t < tout) {
+      // A kink within round-off of the current time is already reached (CVODE cannot stop
+      // there); one within round-off of an output time is that output time.
+      while (ki < kinks.size() && kinks[ki] - t <= 1e-12 * std::max(1.0, std::fabs(t))) ++ki;
+      double tstop = ki < kinks.size() ? kinks[ki] : std::numeric_limits<double>::infinity();
+      if (std::fabs(tstop - tout) <= 1e-12 * std::max(1.0, std::fabs(tout))) tstop = tout;
+      double reached = t;
+      const bool at_kink = integ.advance(tout, tstop, y.data(), reached);
+      t = reached;
+      if (at_kink) {
+        integ.reinit(t, y.data());  // the input's slope jumps here: restart the history
+        ++ki;
+      } else {
+        t = tout;
+      }
+    }
+    record(k, tout, y.data());
+  }
+  return integ.stats();
+}
+
+}  // namespace hydrolink

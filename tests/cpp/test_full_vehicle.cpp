@@ -1,0 +1,194 @@
+// The full vehicle: rest stays rest, analytic Jacobian = central differences, the roll-plane
+// model as its special case, every layout at both fidelities, invalid netlists rejected,
+// self-levelling restores ride height.
+#include <algorithm>
+#include <cmath>
+
+#include "check.hpp"
+#include "hydrolink/full_vehicle_presets.hpp"
+#include "hydrolink/fixed_orifice.hpp"
+#include "hydrolink/half_sine.hpp"
+#include "hydrolink/lane_change.hpp"
+
+using namespace hydrolink;
+
+namespace {
+FullVehicleModel full(const std::string& preset_name, const std::string& layout) {
+  FullDesign d = full_preset(preset_name);
+  d.layout = layout;
+  return FullVehicleModel(build_full_params(d));
+}
+SolverOptions opts(Method m = Method::kAdams, double rtol = 1e-9) {
+  SolverOptions o;
+  o.rtol = rtol;
+  o.atol = 1e-11;
+  o.method = m;
+  return o;
+}
+}  // namespace
+
+TEST(every_layout_rests_at_static_equilibrium) {
+  for (const std::string& layout : full_layout_names()) {
+    const FullVehicleModel m = full(layout == "unconnected" ? "unconnected" : "IC-3", layout);
+    for (Fidelity f : {Fidelity::kIncompressible, Fidelity::kCompressible}) {
+      auto ws = m.make_workspace(f);
+      std::vector<double> y = m.rest_state(f), yd(y.size());
+      CHECK(m.derivatives(FullExcitation{}, ws, 0.0, y.data(), yd.data()) == 0);
+      double worst = 0.0;
+      for (size_t i = 0; i < y.size(); ++i) worst = std::max(worst, std::fabs(yd[i]) / std::max(1.0, std::fabs(y[i])));
+      if (worst > 1e-9) std::printf("  %s: largest rate at rest %.3g\n", layout.c_str(), worst);
+      CHECK(worst < 1e-9);
+    }
+    // The lever rule holds at equilibrium: the tyres carry the whole weight.
+    const auto& eq = m.equilibrium();
+    double total = 0.0;
+    for (double w : eq.tyre_load) total += w;
+    const FullVehicleParams& p = m.params();
+    CHECK_NEAR(total, (p.body_mass + p.axles[0].mass + p.axles[1].mass) * p.gravity, 1e-6 * total);
+  }
+}
+
+TEST(analytic_jacobian_matches_central_differences) {
+  for (const std::string& layout : {std::string("roll"), std::string("x")}) {
+    const FullVehicleModel m = full("IC-3", layout);
+    for (Fidelity f : {Fidelity::kIncompressible, Fidelity::kCompressible}) {
+      const int n = m.state_size(f);
+      auto ws = m.make_workspace(f);
+      std::vector<double> y = m.rest_state(f);
+      for (int i = 0; i < kFullNy; ++i) y[i] = 0.003 * std::sin(2.0 + i) * (i < kFullNq ? 1.0 : 30.0);
+      for (int i = kFullNy; i < n; ++i) y[i] *= 1.0 + 0.02 * std::sin(1.0 + i);
+      Eigen::MatrixXd ja(n, n), jn(n, n);
+      CHECK(m.jacobian(FullExcitation{}, ws, 0.0, y.data(), ja.data()) == 0);
+      std::vector<double> yp, ym, fp(n), fm(n);
+      for (int k = 0; k < n; ++k) {
+        // 1e-5 relative: smaller steps are dominated by round-off in the pressure columns.
+        const double h = 1e-5 * std::max(std::fabs(y[k]), k < kFullNy ? 1e-2 : 1e-6);
+        yp = y;
+        ym = y;
+        yp[k] += h;
+        ym[k] -= h;
+        m.derivatives(FullExcitation{}, ws, 0.0, yp.data(), fp.data());
+        m.derivatives(FullExcitation{}, ws, 0.0, ym.data(), fm.data());
+        for (int i = 0; i < n; ++i) jn(i, k) = (fp[i] - fm[i]) / (2 * h);
+      }
+      double worst = 0.0;
+      for (int k = 0; k < n; ++k) {
+        const double c = jn.col(k).cwiseAbs().maxCoeff();
+        if (c > 0) worst = std::max(worst, (ja.col(k) - jn.col(k)).cwiseAbs().maxCoeff() / c);
+      }
+      if (worst > 1e-5) std::printf("  %s: worst column error %.3g\n", layout.c_str(), worst);
+      CHECK(worst < 1e-5);
+    }
+  }
+}
+
+TEST(two_identical_axles_under_the_same_input_are_the_roll_plane_model) {
+  for (const std::string& name : {std::string("unconnected"), std::string("anti-roll-bar"), std::string("IC-3")}) {
+    const RollPlaneModel rp(build_params(preset(name)));
+    FullDesign d = full_preset(name);
+    const FullVehicleModel fv(build_full_params(d));
+    auto road = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.1, PerSide{1.0, -0.5});
+    auto lat = std::make_shared<LaneChangeLateral>(0.3 * 9.81, 0.3, 1.0, 0.0);
+    Excitation ex;
+    ex.road = road;
+    ex.lateral = lat;
+    FullExcitation fex;
+    fex.front = road;
+    fex.rear_delay = 0.0;  // both axles at once
+    fex.lateral = lat;
+    const std::vector<double> t = check::grid(4.0, 1e-2);
+    const Result a = simulate(rp, ex, t, opts());
+    const FullResult b = simulate_full(fv, fex, t, opts());
+    const double pairs[4][2] = {{0, kZb}, {1, kTheta}, {2, kZf}, {3, kThetaF}};
+    for (const auto& pr : pairs) {
+      const int i = static_cast<int>(pr[0]), j = static_cast<int>(pr[1]);
+      const double scale = a.q.col(i).cwiseAbs().maxCoeff();
+      const double diff = (a.q.col(i) - b.q.col(j)).cwiseAbs().maxCoeff() / scale;
+      if (diff > 1e-6) std::printf("  %s: coordinate %d differs by %.3g\n", name.c_str(), i, diff);
+      CHECK(diff < 1e-6);
+      CHECK((b.q.col(kZf) - b.q.col(kZr)).cwiseAbs().maxCoeff() < 1e-9 * std::max(1e-12, scale));
+    }
+    CHECK(b.q.col(kPhi).cwiseAbs().maxCoeff() < 1e-9);  // no pitch when front = rear
+  }
+}
+
+TEST(layouts_stiffen_the_modes_they_couple) {
+  // Static rates about equilibrium: pitch coupling stiffens pitch, roll coupling roll, and
+  // the X layout stiffens both while warp stays soft.
+  auto rates = [](const FullVehicleModel& m) {
+    Eigen::Vector4d f;
+    Eigen::Matrix4d k, c;
+    const std::vector<double> z = m.equilibrium().deflection;
+    const double zd[4] = {0, 0, 0, 0};
+    m.strut_forces(z.data(), zd, f, k, c);
+    const Eigen::Matrix<double, 4, kFullNq>& j = m.strut_kinematics();
+    Eigen::Vector4d out;
+    for (int mode = 0; mode < 3; ++mode) {  // bounce, pitch, roll: body columns with axles fixed
+      const Eigen::Vector4d v = j.col(mode);
+      out[mode] = -v.dot(k * v);  // k = dF/dz < 0: the force falls as the strut extends
+    }
+    const Eigen::Vector4d w(1.0, -1.0, -1.0, 1.0);
+    out[3] = -w.dot(k * w) / 4.0;
+    return out;
+  };
+  const Eigen::Vector4d un = rates(full("IC-3", "unconnected")), roll = rates(full("IC-3", "roll")),
+                        pitch = rates(full("IC-3", "pitch")), x = rates(full("IC-3", "x"));
+  std::printf("  k [bounce, pitch, roll, warp] unconnected-IC-3 %.3g %.3g %.3g %.3g\n", un[0], un[1], un[2], un[3]);
+  std::printf("  roll %.3g %.3g %.3g %.3g; pitch %.3g %.3g %.3g %.3g; x %.3g %.3g %.3g %.3g\n", roll[0], roll[1],
+              roll[2], roll[3], pitch[0], pitch[1], pitch[2], pitch[3], x[0], x[1], x[2], x[3]);
+  CHECK(roll[2] > 1.2 * pitch[2]);   // roll coupling: stiffer in roll than pitch coupling is
+  CHECK(pitch[1] > 1.2 * roll[1]);   // pitch coupling: stiffer in pitch
+  CHECK(x[1] > 1.2 * roll[1] && x[2] > 1.2 * pitch[2]);  // X: both
+  CHECK(x[3] < 0.9 * roll[3] && x[3] < 0.9 * pitch[3]);  // and soft in warp
+}
+
+TEST(invalid_netlists_and_parameters_are_named) {
+  FullDesign d = full_preset("IC-3");
+  d.layout = "diagonal";
+  CHECK_THROWS_WITH(build_full_params(d), std::invalid_argument, "layout");
+  d = full_preset("IC-3");
+  d.vehicle.cg_to_front = 7.0;
+  CHECK_THROWS_WITH(build_full_params(d), std::invalid_argument, "cg_to_front");
+  // A chamber in two circuits.
+  FullVehicleParams p = build_full_params(full_preset("IC-3"));
+  p.netlist.circuits[1].nodes.push_back(p.netlist.circuits[0].nodes[1]);
+  CHECK_THROWS_WITH(FullVehicleModel{p}, std::invalid_argument, "in two places");
+  std::vector<std::shared_ptr<const Damper>> dampers(4, std::make_shared<FixedOrifice>(3e-4));
+  CHECK_THROWS_WITH(paired_netlist("bad", p.struts, {0, -1, -1, -1}, PipeParams{}, dampers), std::invalid_argument,
+                    "not another strut");
+}
+
+TEST(self_levelling_restores_ride_height_after_a_rear_payload) {
+  // Start at the unloaded equilibrium, then carry 30 % more body mass 1.5 m behind the c.g.
+  FullDesign d = full_preset("IC-3");
+  d.layout = "roll";
+  const FullVehicleModel unloaded(build_full_params(d));
+  FullDesign dl = d;
+  const double m0 = dl.vehicle.body_mass, dm = 0.3 * m0, xp = -1.5;
+  dl.vehicle.body_mass = m0 + dm;
+  const double a = dl.vehicle.cg_to_front + (dm * xp) / (m0 + dm);  // c.g. moves back
+  dl.vehicle.pitch_inertia += m0 * std::pow(a - dl.vehicle.cg_to_front, 2) + dm * std::pow(xp - (a - d.vehicle.cg_to_front), 2);
+  dl.vehicle.cg_to_front = a;
+  dl.vehicle.levelling_time_constant = 2.0;
+  const FullVehicleModel loaded(build_full_params(dl));
+  // The unloaded design position in the loaded model's coordinates; stations measure from design height.
+  std::vector<double> y0(loaded.state_size(Fidelity::kIncompressible), 0.0);
+  for (int i = 0; i < kFullNq; ++i) y0[i] = unloaded.equilibrium().q[i] - loaded.equilibrium().q[i];
+  y0[kPhi] = 0.0;  // the same body, pitch about its new c.g. taken as the old attitude
+  const FullResult r = simulate_full(loaded, FullExcitation{}, check::grid(20.0, 0.05), opts(Method::kBdf, 1e-8), y0);
+  // The body still rings after the step (the turbulent orifices barely damp small motions:
+  // the amplitude falls as 1/t), so the levelled height is the mean over the last 5 s.
+  const Eigen::Index n5 = std::lround(5.0 / 0.05), last = r.t.size() - n5;
+  double sag = 0.0, end = 0.0;
+  for (int s = 0; s < 4; ++s) {
+    const double z_design = loaded.equilibrium().deflection[s];  // r.z is about the loaded equilibrium
+    sag = std::max(sag, std::fabs(r.z.col(s).minCoeff() + z_design));
+    end = std::max(end, std::fabs(r.z.col(s).tail(n5).mean() + z_design));
+  }
+  (void)last;
+  std::printf("  largest height error %.4f m; mean error over the last 5 s of 20 (tau 2 s) %.2e m\n", sag, end);
+  CHECK(sag > 0.01);
+  CHECK(end < 1e-3 * sag);
+}
+
+TEST_MAIN()
