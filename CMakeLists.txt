@@ -71,7 +71,8 @@ if(HYDROLINK_PYTHON)
     cpp/bindings/module.cpp
     cpp/bindings/register_model.cpp
     cpp/bindings/register_excitation.cpp
-    cpp/bindings/register_simulate.cpp)
+    cpp/bindings/register_simulate.cpp
+    cpp/bindings/register_full_vehicle.cpp)
   target_link_libraries(_core PRIVATE hydrolink_core)
   install(TARGETS _core DESTINATION hydrolink)
 endif()

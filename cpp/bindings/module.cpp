@@ -2,8 +2,9 @@
 #include "registrars.hpp"
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "hydrolink's C++ core: roll-plane hydro-pneumatic suspension model and CVODE integrator";
+  m.doc() = "hydrolink's C++ core: roll-plane and full-vehicle hydro-pneumatic suspension models and CVODE integrator";
   register_model(m);
   register_excitation(m);
   register_simulate(m);
+  register_full_vehicle(m);
 }

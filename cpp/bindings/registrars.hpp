@@ -6,3 +6,4 @@
 void register_model(pybind11::module_& m);
 void register_excitation(pybind11::module_& m);
 void register_simulate(pybind11::module_& m);
+void register_full_vehicle(pybind11::module_& m);

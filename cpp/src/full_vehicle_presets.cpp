@@ -6,8 +6,10 @@
 
 namespace hydrolink {
 
-FullDesign full_preset(const std::string& name, double wheelbase) {
-  const Design d = preset(name);  // throws for an unknown name
+FullDesign full_preset(const std::string& name, double wheelbase) { return full_design(preset(name), wheelbase); }
+
+FullDesign full_design(const Design& d, double wheelbase) {
+  detail::require_positive("wheelbase", wheelbase);
   FullDesign f;
   f.name = d.name;
   FullVehicleParams& v = f.vehicle;

@@ -20,12 +20,13 @@ from .config import DISPLAY_NAMES, LAYOUTS, PRESETS, Config, anti_roll_bar_stiff
 from .simulation import Result, SimulationError, simulate
 from .batch import JobError, run_batch
 from .linear_modes import LinearMode, linear_modes
+from .full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
 
 __version__ = "0.1.0"
 
 __all__ = [
     "Config", "preset", "MultiStageDamper", "CompressibleHydraulics", "FIDELITIES", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "anti_roll_bar_stiffness",
-    "simulate", "Result", "SimulationError", "excitation", "run_batch", "JobError",
+    "simulate", "Result", "SimulationError", "FullVehicle", "FullResult", "simulate_full", "mode_properties", "excitation", "run_batch", "JobError",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
     "natural_frequencies", "NaturalFrequencies", "modes", "linear_modes", "LinearMode",
     "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve", "damper_characteristic",

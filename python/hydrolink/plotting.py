@@ -262,3 +262,56 @@ def fidelity_figure(runs: Dict[str, Result], conv, sweeps=None, title: str = "")
         fig.suptitle(title)
     fig.tight_layout()
     return fig
+
+
+def full_vehicle_figure(runs, title: str):
+    """Body bounce, pitch, roll; chamber II pressures of the four stations; tyre forces."""
+    plt = _mpl()
+    fig, ax = plt.subplots(3, 2, figsize=(11, 9), sharex=True)
+    for i, (label, r) in enumerate(runs.items()):
+        c = np.array(colour(label, i)) / 255.0
+        ax[0, 0].plot(r.t, r.z_b, color=c, label=label)
+        ax[1, 0].plot(r.t, r.pitch, color=c, label=label)
+        ax[2, 0].plot(r.t, r.roll, color=c, label=label)
+        for s, ls in zip(range(4), ("-", "--", ":", "-.")):
+            ax[0, 1].plot(r.t, r.p2[:, s] / 1e3, color=c, ls=ls, lw=1.0, label=f"{label} {('FL', 'FR', 'RL', 'RR')[s]}")
+            ax[1, 1].plot(r.t, r.p1[:, s] / 1e3, color=c, ls=ls, lw=1.0)
+            ax[2, 1].plot(r.t, r.tyre_force[:, s] / 1e3, color=c, ls=ls, lw=1.0)
+    for a, (yl, tt) in zip(ax.flat, (("z_b [m]", "Body bounce"), ("p2 [kPa abs]", "Chamber II (FL -, FR --, RL :, RR -.)"),
+                                     ("φ [rad]", "Body pitch (+ lifts the front)"), ("p1 [kPa abs]", "Chamber I"),
+                                     ("θ [rad]", "Body roll (+ lifts the right)"), ("ΔF_t [kN]", "Tyre force increments"))):
+        a.set(ylabel=yl, title=tt)
+        a.grid(True, alpha=0.3)
+    for a in ax[2]:
+        a.set_xlabel("Time [s]")
+    ax[0, 0].legend(fontsize=7)
+    ax[0, 1].legend(fontsize=6, ncol=2)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def self_levelling_figure(runs, title: str):
+    """Ride height error per station, body pitch (absolute), chamber II pressures, pumped volume."""
+    plt = _mpl()
+    fig, ax = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
+    for i, (tag, r) in enumerate(runs.items()):
+        c = np.array(colour(tag, i)) / 255.0
+        err = r.z + np.asarray(r.vehicle.model.equilibrium.deflection)
+        for s, ls in zip(range(4), ("-", "--", ":", "-.")):
+            ax[0, 0].plot(r.t, err[:, s] * 1e3, color=c, ls=ls, label=f"{tag} {('FL', 'FR', 'RL', 'RR')[s]}")
+            ax[1, 0].plot(r.t, r.p2[:, s] / 1e3, color=c, ls=ls)
+        ax[0, 1].plot(r.t, r.pitch + r.vehicle.model.equilibrium.q[1], color=c, label=tag)
+        if r.levelled_volume.shape[1]:
+            ax[1, 1].plot(r.t, r.levelled_volume.sum(axis=1) * 1e3, color=c, label=tag)
+    for a, (yl, tt) in zip(ax.flat, (("[mm]", "Height from design, per station"), ("φ [rad]", "Body pitch from level"),
+                                     ("p2 [kPa abs]", "Chamber II pressures"), ("[L]", "Fluid pumped in, all circuits"))):
+        a.set(ylabel=yl, title=tt)
+        a.grid(True, alpha=0.3)
+        if a.get_legend_handles_labels()[0]:
+            a.legend(fontsize=6)
+    for a in ax[1]:
+        a.set_xlabel("Time [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig

@@ -200,3 +200,95 @@ def record_curves(path, curves: Dict[str, tuple], application: str, axis: str, s
         finally:
             rec.disconnect()  # as in record_runs
     return path
+
+
+# -- the full vehicle ---------------------------------------------------------------------------
+# world/<label>/{body, front_axle, rear_axle, struts}: x lateral (right), y forward, z up, as
+# the roll-plane vehicles; signals/<label>/body/{bounce, pitch, roll, ...} and
+# signals/<label>/<FL|FR|RL|RR>/{p1, p2, p3, deflection, tyre_force}.
+
+FULL_SPACING = 4.0  # m between full vehicles placed side by side
+
+
+def _quaternions(pitch, roll):
+    """xyzw quaternions of pitch (about +x: lifts the front, +y) then roll (about -y: lifts +x)."""
+    hp, hr = 0.5 * np.asarray(pitch), 0.5 * np.asarray(roll)
+    qp = np.c_[np.sin(hp), np.zeros_like(hp), np.zeros_like(hp), np.cos(hp)]
+    qr = np.c_[np.zeros_like(hr), -np.sin(hr), np.zeros_like(hr), np.cos(hr)]
+    x1, y1, z1, w1 = qp.T
+    x2, y2, z2, w2 = qr.T
+    return np.c_[w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2, w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+                 w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2, w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2]
+
+
+def record_full_runs(path, runs: Dict[str, "FullResult"], application: str) -> Path:
+    """One .rrd with every full-vehicle run (label -> FullResult), atomically."""
+    import rerun as rr
+    import rerun.blueprint as rrb
+
+    path = Path(path)
+    labels = list(runs)
+    bp = rrb.Blueprint(rrb.Horizontal(
+        rrb.Spatial3DView(name="Vehicles", origin="/world"),
+        rrb.Vertical(*[rrb.TimeSeriesView(name=n, origin="/signals", contents=[f"/signals/{lab}/body/{s}" for lab in labels])
+                       for n, s in (("Body bounce [m]", "bounce"), ("Body pitch [rad]", "pitch"), ("Body roll [rad]", "roll"))]),
+        rrb.Vertical(*[rrb.TimeSeriesView(name=f"{st} chambers I, II and gas [Pa]", origin="/signals",
+                                          contents=[f"/signals/{lab}/{st}/p*" for lab in labels]) for st in ("FL", "FR", "RL", "RR")]),
+    ))
+    with atomic_path(path) as tmp:
+        rec = rr.RecordingStream(application)
+        try:
+            rec.save(str(tmp), default_blueprint=bp)
+            rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+            for i, (label, res) in enumerate(runs.items()):
+                _log_full_run(rec, label, res, i)
+            rec.flush()
+        finally:
+            rec.disconnect()
+    return path
+
+
+def _log_full_run(rec, label, res, index):
+    import rerun as rr
+
+    t = rr.TimeColumn("time", duration=res.t)
+    col = colour(label, index)
+    base = f"world/{label}"
+    veh = res.vehicle
+    pos = veh.station_positions()  # (x forward, y right)
+    wb = veh.wheelbase
+    half = (float(np.abs(pos[:, 1]).max()) + 0.3, 0.5 * veh.body_length, 0.35)
+    rec.log(base, rr.Transform3D(translation=[index * FULL_SPACING, 0.0, 0.0]), static=True)
+    rec.log(f"{base}/body", rr.Boxes3D(half_sizes=[half], colors=[col], labels=[label], fill_mode="solid"), static=True)
+    n = len(res.t)
+    zero = np.zeros(n)
+    a = pos[0, 0]
+    cg_y = a - 0.5 * wb  # the c.g. forward of mid-wheelbase
+    rec.send_columns(f"{base}/body", indexes=[t], columns=rr.Transform3D.columns(
+        translation=np.c_[zero, zero + cg_y, BODY_HEIGHT + res.q[:, 0]], quaternion=_quaternions(res.q[:, 1], res.q[:, 2])))
+    for k, (name, x) in enumerate((("front_axle", a), ("rear_axle", pos[2, 0]))):
+        rec.log(f"{base}/{name}", rr.Boxes3D(half_sizes=[AXLE_HALF], colors=[(90, 90, 90)]), static=True)
+        rec.send_columns(f"{base}/{name}", indexes=[t], columns=rr.Transform3D.columns(
+            translation=np.c_[zero, zero + cg_y + x, res.q[:, 3 + 2 * k]], rotation_axis_angle=_rot(res.q[:, 4 + 2 * k])))
+    strips = []
+    for s in range(4):
+        x, y = pos[s]
+        k = s // 2
+        bottom = np.c_[np.full(n, y), np.full(n, cg_y + x), res.q[:, 3 + 2 * k] + y * res.q[:, 4 + 2 * k]]
+        top = np.c_[np.full(n, y), np.full(n, cg_y + x),
+                    BODY_HEIGHT - 0.35 + res.q[:, 0] + x * res.q[:, 1] + y * res.q[:, 2]]
+        strips.append(np.stack([bottom, top], axis=1))
+    strips = np.stack(strips, axis=1)
+    rec.send_columns(f"{base}/struts", indexes=[t],
+                     columns=rr.LineStrips3D.columns(strips=strips.reshape(-1, 2, 3)).partition([4] * n))
+    rec.log(f"{base}/struts", rr.LineStrips3D.from_fields(colors=[(60, 60, 60)], radii=[0.03]), static=True)
+    sig = f"signals/{label}"
+    body = {"bounce": res.q[:, 0], "pitch": res.q[:, 1], "roll": res.q[:, 2], "vertical_acceleration": res.qdd[:, 0]}
+    for name, y in body.items():
+        rec.send_columns(f"{sig}/body/{name}", indexes=[t], columns=rr.Scalars.columns(scalars=y))
+        rec.log(f"{sig}/body/{name}", rr.SeriesLines(colors=[col], names=[f"{label} {name}"]), static=True)
+    for s, st in enumerate(("FL", "FR", "RL", "RR")):
+        for name, y in (("p1", res.p1[:, s]), ("p2", res.p2[:, s]), ("p3", res.p3[:, s]), ("deflection", res.z[:, s]),
+                        ("tyre_force", res.tyre_force[:, s])):
+            rec.send_columns(f"{sig}/{st}/{name}", indexes=[t], columns=rr.Scalars.columns(scalars=y))
+            rec.log(f"{sig}/{st}/{name}", rr.SeriesLines(colors=[col], names=[f"{label} {st} {name}"]), static=True)

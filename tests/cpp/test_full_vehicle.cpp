@@ -166,15 +166,14 @@ TEST(self_levelling_restores_ride_height_after_a_rear_payload) {
   FullDesign dl = d;
   const double m0 = dl.vehicle.body_mass, dm = 0.3 * m0, xp = -1.5;
   dl.vehicle.body_mass = m0 + dm;
-  const double a = dl.vehicle.cg_to_front + (dm * xp) / (m0 + dm);  // c.g. moves back
-  dl.vehicle.pitch_inertia += m0 * std::pow(a - dl.vehicle.cg_to_front, 2) + dm * std::pow(xp - (a - d.vehicle.cg_to_front), 2);
-  dl.vehicle.cg_to_front = a;
+  const double xc = dm * xp / (m0 + dm);  // the new c.g., forward of the old (< 0: it moves back)
+  dl.vehicle.pitch_inertia += m0 * xc * xc + dm * (xp - xc) * (xp - xc);
+  dl.vehicle.cg_to_front -= xc;
   dl.vehicle.levelling_time_constant = 2.0;
   const FullVehicleModel loaded(build_full_params(dl));
   // The unloaded design position in the loaded model's coordinates; stations measure from design height.
   std::vector<double> y0(loaded.state_size(Fidelity::kIncompressible), 0.0);
   for (int i = 0; i < kFullNq; ++i) y0[i] = unloaded.equilibrium().q[i] - loaded.equilibrium().q[i];
-  y0[kPhi] = 0.0;  // the same body, pitch about its new c.g. taken as the old attitude
   const FullResult r = simulate_full(loaded, FullExcitation{}, check::grid(20.0, 0.05), opts(Method::kBdf, 1e-8), y0);
   // The body still rings after the step (the turbulent orifices barely damp small motions:
   // the amplitude falls as 1/t), so the levelled height is the mean over the last 5 s.
@@ -189,6 +188,9 @@ TEST(self_levelling_restores_ride_height_after_a_rear_payload) {
   std::printf("  largest height error %.4f m; mean error over the last 5 s of 20 (tau 2 s) %.2e m\n", sag, end);
   CHECK(sag > 0.01);
   CHECK(end < 1e-3 * sag);
+  // Without levelling the rear sags more than the front: the body pitches nose-up.
+  CHECK(loaded.equilibrium().q[kPhi] > 0.0);
+  CHECK(loaded.equilibrium().deflection[2] < loaded.equilibrium().deflection[0]);
 }
 
 TEST_MAIN()

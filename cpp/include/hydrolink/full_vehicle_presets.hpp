@@ -20,7 +20,8 @@ struct FullDesign {
   std::array<DamperSpec, 4> dampers;  // FL, FR, RL, RR
 };
 
-// The roll-plane preset `name` on two axles with the given wheelbase.
+// A roll-plane design on two axles with the given wheelbase, and a preset's.
+FullDesign full_design(const Design& roll_plane, double wheelbase = 6.0);
 FullDesign full_preset(const std::string& name, double wheelbase = 6.0);
 std::vector<std::string> full_layout_names();
 // Station partners of a layout: partner[s] >= 0 pipes chamber I of that station to chamber II of s.

@@ -1,0 +1,223 @@
+"""The full vehicle: a 7-DOF body (bounce, pitch, roll) on two beam axles (bounce, roll),
+four wheel stations and a hydraulic layout joining their struts (C++ ``FullVehicleModel``).
+
+    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")      # the thesis bus on two axles
+    res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1), speed=20.0)
+    hl.mode_properties(bus)                                    # bounce/pitch/roll/warp rates
+
+The roll-plane configuration gives the struts, fluid, tyres and masses; they are split
+evenly over a front and a rear axle (half the struts, unsprung mass, axle roll inertia and
+tyre rates each), so that with both axles under the same input the full vehicle is the
+roll-plane model twice (tested). Layouts: "unconnected" (each strut its own accumulator),
+"roll" (FL-FR, RL-RR: Fig 2.6 on each axle), "pitch" (front chamber II piped to the rear
+chamber I, per side), "x" (FL-RR, FR-RL).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Dict, Optional
+
+import numpy as np
+
+from . import _core
+from .compressible import fidelity_code
+from .config import Config
+from .simulation import JACOBIANS, METHODS, _time_grid, default_method
+
+LAYOUTS = tuple(_core.full_layout_names())
+STATIONS = ("FL", "FR", "RL", "RR")
+COORDINATES = ("z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r")
+
+
+@dataclass(frozen=True)
+class FullVehicle:
+    """A full vehicle built from a roll-plane ``Config`` (validated; ``ValueError`` naming
+    the field). ``cg_to_front`` None: the c.g. midway; ``pitch_inertia`` None: a uniform
+    body of ``body_length`` [m]; ``levelling_time_constant`` > 0 adds a levelling valve per
+    circuit (incompressible fidelity)."""
+
+    config: Config
+    layout: str = "auto"  #: "auto": "roll" for an interconnected config, else "unconnected"
+    wheelbase: float = 6.0  #: m
+    cg_to_front: Optional[float] = None  #: m, a
+    body_length: float = 11.0  #: m, for the default pitch inertia m L^2 / 12
+    pitch_inertia: Optional[float] = None  #: kg m^2
+    pitch_centre_height: Optional[float] = None  #: m, c.g. above the pitch axis (None: roll_centre_height)
+    body_mass: Optional[float] = None  #: kg (None: the config's sprung_mass)
+    levelling_time_constant: float = 0.0  #: s
+    name: str = ""
+
+    _model: object = field(default=None, init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        if not isinstance(self.config, Config):
+            raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(self.config).__name__}")
+        if self.layout != "auto" and self.layout not in LAYOUTS:
+            raise ValueError(f"layout: expected 'auto' or one of {', '.join(map(repr, LAYOUTS))}, got {self.layout!r}")
+        for name in ("wheelbase", "cg_to_front", "body_length", "pitch_inertia", "pitch_centre_height", "body_mass",
+                     "levelling_time_constant"):
+            v = getattr(self, name)
+            if v is None:
+                continue
+            if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)) or not math.isfinite(v):
+                raise ValueError(f"{name}: expected a finite number, got {v!r}")
+            object.__setattr__(self, name, float(v))
+        if not self.body_length > 0:
+            raise ValueError(f"body_length: expected > 0 m, got {self.body_length!r}")
+        if self.config.struts_per_side % 2:
+            raise ValueError(f"config.struts_per_side: expected an even number to split over two axles, "
+                             f"got {self.config.struts_per_side}")
+        object.__setattr__(self, "_model", _core.FullVehicleModel(self.to_design()))
+
+    @property
+    def hydraulic_layout(self) -> str:
+        if self.layout != "auto":
+            return self.layout
+        return "roll" if self.config.hydraulic_layout == "roll-interconnected" else "unconnected"
+
+    @property
+    def model(self) -> "_core.FullVehicleModel":
+        return self._model
+
+    @property
+    def label(self) -> str:
+        if self.name:
+            return self.name
+        return self.config.name if self.config.name == self.hydraulic_layout else f"{self.config.name}-{self.hydraulic_layout}"
+
+    def replace(self, **changes) -> "FullVehicle":
+        return dataclasses.replace(self, **changes)
+
+    def to_design(self) -> "_core.FullDesign":
+        if not self.wheelbase > 0:
+            raise ValueError(f"wheelbase: expected > 0 m, got {self.wheelbase!r}")
+        d = _core.full_design(self.config.to_design(), self.wheelbase)
+        v = d.vehicle
+        if self.body_mass is not None:
+            v.body_mass = self.body_mass
+        if self.cg_to_front is not None:
+            v.cg_to_front = self.cg_to_front
+        v.pitch_inertia = self.pitch_inertia if self.pitch_inertia is not None else v.body_mass * self.body_length**2 / 12
+        if self.pitch_centre_height is not None:
+            v.pitch_centre_height = self.pitch_centre_height
+        v.levelling_time_constant = self.levelling_time_constant
+        d.vehicle = v
+        d.layout = self.hydraulic_layout
+        d.name = self.label
+        return d
+
+    def station_positions(self):
+        """(x, y) [m] of each station's strut from the c.g.: x forward, y to the right."""
+        v = self.to_design().vehicle
+        a, b = v.cg_to_front, v.wheelbase - v.cg_to_front
+        ll, lr = self.config.side("strut_half_track")
+        return np.array([[a, -ll], [a, lr], [-b, -ll], [-b, lr]])
+
+    def __reduce__(self):
+        return (_rebuild, ({f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")},))
+
+
+def _rebuild(fields):
+    return FullVehicle(**fields)
+
+
+class FullResult:
+    """Time histories of a full-vehicle run. q, qd, qdd (n, 7): z_b [m], phi [rad, + lifts the
+    front], theta [rad, + lifts the right], z_f, theta_f, z_r, theta_r about static
+    equilibrium; per station (n, 4) in the order FL, FR, RL, RR: z, zd, p1, p2, p3,
+    gas_volume, strut_force, tyre_force, road, damper_stage, cavitating; levelled_volume
+    (n, ncircuit) [m^3]; lateral, longitudinal (n,) [m/s^2]; stats."""
+
+    _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "strut_force", "tyre_force", "road",
+               "damper_stage", "cavitating", "levelled_volume", "lateral", "longitudinal")
+
+    def __init__(self, raw, vehicle: FullVehicle, method: str, fidelity: str):
+        for name in self._ARRAYS:
+            a = np.array(getattr(raw, name))
+            if name == "cavitating":
+                a = a.astype(bool)
+            a.flags.writeable = False
+            setattr(self, name, a)
+        s = raw.stats
+        self.stats = {k: getattr(s, k) for k in ("steps", "rhs_evals", "jac_evals", "nonlinear_failures",
+                                                  "error_test_failures", "restarts", "wall_time")}
+        self.stats.update(method=method, fidelity=fidelity)
+        self.vehicle, self.fidelity = vehicle, fidelity
+
+    z_b = property(lambda self: self.q[:, 0], doc="body bounce [m]")
+    pitch = property(lambda self: self.q[:, 1], doc="body pitch [rad], positive lifts the front")
+    roll = property(lambda self: self.q[:, 2], doc="body roll [rad], positive lifts the right side")
+
+    def acceleration_at(self, x: float, y: float) -> np.ndarray:
+        """Vertical acceleration [m/s^2] of the body at (x forward, y right) from the c.g."""
+        return self.qdd[:, 0] + x * self.qdd[:, 1] + y * self.qdd[:, 2]
+
+    def __repr__(self):
+        return f"<hydrolink.FullResult {self.vehicle.label}: {len(self.t)} samples, {self.stats['steps']} steps>"
+
+
+def simulate_full(vehicle: FullVehicle, road=None, lateral=None, longitudinal=None, *, rear_road=None,
+                  speed: Optional[float] = None, t_end: float = 5.0, dt: float = 1e-3, t=None, rtol: float = 1e-8,
+                  atol: float = 1e-10, method: Optional[str] = None, jacobian: str = "analytic", max_steps: int = 200_000,
+                  max_step: float = 0.0, y0=None, fidelity: str = "incompressible") -> FullResult:
+    """Integrate the full vehicle from static equilibrium (or ``y0``). ``road``: the input
+    under the front wheels (left, right); the rear wheels get ``rear_road``, or the front road
+    delayed by wheelbase / ``speed`` [m/s] (None or 0 speed with no rear road: the rear
+    wheels see the front road at the same time). ``lateral``, ``longitudinal``: accelerations
+    (a_x < 0 brakes). Otherwise as hl.simulate."""
+    if not isinstance(vehicle, FullVehicle):
+        raise ValueError(f"vehicle: expected a hl.FullVehicle, got {type(vehicle).__name__}")
+    for name, v, kind in (("road", road, _core.RoadInput), ("rear_road", rear_road, _core.RoadInput),
+                          ("lateral", lateral, _core.LateralInput), ("longitudinal", longitudinal, _core.LateralInput)):
+        if v is not None and not isinstance(v, kind):
+            raise ValueError(f"{name}: expected an input from hl.excitation, got {type(v).__name__}")
+    delay = 0.0
+    if speed is not None:
+        if isinstance(speed, bool) or not isinstance(speed, (int, float)) or not math.isfinite(speed) or speed <= 0:
+            raise ValueError(f"speed: expected a finite speed > 0 m/s, got {speed!r}")
+        delay = vehicle.wheelbase / float(speed)
+    fid = fidelity_code(fidelity)
+    method = method or default_method(fidelity)
+    if method not in METHODS:
+        raise ValueError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
+    if jacobian not in JACOBIANS:
+        raise ValueError(f"jacobian: expected one of {', '.join(map(repr, JACOBIANS))}, got {jacobian!r}")
+    opts = _core.SolverOptions()
+    opts.rtol, opts.atol, opts.max_step, opts.max_steps = float(rtol), float(atol), float(max_step), int(max_steps)
+    opts.method, opts.jacobian = METHODS[method], JACOBIANS[jacobian]
+    y = [] if y0 is None else [float(v) for v in np.asarray(y0, dtype=float).ravel()]
+    raw = _core.simulate_full(vehicle.model, road, rear_road, delay, lateral, longitudinal,
+                              _time_grid(t_end, dt, t), opts, y, fid)
+    return FullResult(raw, vehicle, method, fidelity)
+
+
+#: Modal strut-deflection patterns (FL, FR, RL, RR) with the axles held: body bounce,
+#: pitch and roll are the columns of the strut kinematics; warp lifts FL and RR.
+def _patterns(vehicle: FullVehicle) -> Dict[str, np.ndarray]:
+    j = np.asarray(vehicle.model.strut_kinematics)
+    return {"bounce": j[:, 0], "pitch": j[:, 1], "roll": j[:, 2], "warp": np.array([1.0, -1.0, -1.0, 1.0]) / 2.0}
+
+
+UNITS = {"bounce": ("N/m", "N s/m"), "pitch": ("N m/rad", "N m s/rad"), "roll": ("N m/rad", "N m s/rad"),
+         "warp": ("N/m", "N s/m")}
+
+
+def mode_properties(vehicle: FullVehicle, velocity: float = 0.1) -> Dict[str, Dict[str, float]]:
+    """Per mode (bounce, pitch, roll, warp): the static rate of all struts about the static
+    equilibrium with the axles held (k = -v^T N_u dF/dz v for the mode's deflection pattern
+    v; warp: FL and RR extend by w/2, FR and RL compress by w/2), and the damping at a modal
+    rate ``velocity`` (m/s or rad/s): c = -v^T N_u F(zd = v rate) / rate, the orifices being
+    nonlinear. Rates of IC struts with a fixed orifice and the thesis bus: see docs/layouts.md."""
+    m = vehicle.model
+    z = list(m.equilibrium.deflection)
+    units = np.array([vehicle.config.struts_per_side // 2] * 4, dtype=float)
+    f0, k, _ = m.strut_forces(z, [0.0] * 4)
+    out = {}
+    for mode, v in _patterns(vehicle).items():
+        f, _, _ = m.strut_forces(z, list(v * velocity))
+        out[mode] = {"stiffness": float(-v @ (units * (np.asarray(k) @ v))),
+                     "damping": float(-v @ (units * (np.asarray(f) - np.asarray(f0))) / velocity)}
+    return out

@@ -1,0 +1,119 @@
+"""Studies of the full vehicle's hydraulic layouts (unconnected, roll-, pitch-, X-coupled):
+manoeuvres, the comparison table of docs/layouts.md, and the payload step with
+self-levelling. Used by scenarios/full_vehicle.py, full_vehicle_layouts.py and
+self_levelling.py."""
+
+from __future__ import annotations
+
+from typing import Dict, Optional
+
+import numpy as np
+
+from . import _core, excitation, roads
+from .config import preset
+from .full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
+from .metrics import weighted_rms
+
+G = 9.81
+#: The four layouts on the thesis bus: the thesis' unconnected struts, and IC-3's struts
+#: (A_1 > 0) in each interconnected layout.
+LAYOUT_VEHICLES = {"unconnected": ("unconnected", "unconnected"), "roll": ("IC-3", "roll"),
+                   "pitch": ("IC-3", "pitch"), "x": ("IC-3", "x")}
+#: Seats for the ride metrics, (x forward, y right) from the c.g. [m]: the driver ahead of
+#: the front axle, a passenger over the rear axle by the window.
+SEATS = {"driver": (4.0, -0.6), "passenger": (-3.0, 0.9)}
+
+
+def vehicle(layout: str, **changes) -> FullVehicle:
+    base, lay = LAYOUT_VEHICLES[layout]
+    return FullVehicle(preset(base), layout=lay, **changes)
+
+
+def manoeuvre(name: str, speed: float = 20.0, seed: int = 1, duration: Optional[float] = None):
+    """name -> (simulate_full keyword arguments, t_end): the manoeuvres of the issue."""
+    if name == "braking":  # 0.3 g, rounded step
+        return dict(longitudinal=excitation.rounded_step_lateral(-0.3 * G, 4.0, 0.5)), duration or 6.0
+    if name == "acceleration":
+        return dict(longitudinal=excitation.rounded_step_lateral(0.15 * G, 4.0, 0.5)), duration or 6.0
+    if name == "turn":  # steady turn at 2.5 m/s^2 (Fig 4.1's rounded step)
+        return dict(lateral=excitation.rounded_step_lateral(2.5, 4.0, 0.5)), duration or 8.0
+    if name == "lane-change":
+        return dict(lateral=excitation.lane_change(start=0.5)), duration or 8.0
+    if name == "combined":  # braking in a turn
+        return dict(lateral=excitation.rounded_step_lateral(2.5, 4.0, 0.5),
+                    longitudinal=excitation.rounded_step_lateral(-0.3 * G, 4.0, 2.0)), duration or 8.0
+    if name == "twist":  # warp: FL and RR up, FR and RL down, 0.05 m rounded steps
+        return dict(road=excitation.rounded_step(0.05, 30.0, 0.5, "left") + excitation.rounded_step(-0.05, 30.0, 0.5, "right"),
+                    rear_road=excitation.rounded_step(-0.05, 30.0, 0.5, "left") + excitation.rounded_step(0.05, 30.0, 0.5, "right")), \
+            duration or 4.0
+    if name == "bump":  # a 0.05 m half-sine under the left wheels, the rear after wheelbase / speed
+        return dict(road=excitation.half_sine(0.05, 0.2, 0.5, "left"), speed=speed), duration or 4.0
+    if name == "random":  # paved road, two correlated tracks, rear delayed
+        d = duration or 30.0
+        t, left, right = roads.two_track_profile("asphalt", speed, d + 1.0, 1e-3, seed=seed, tracks="correlated")
+        return dict(road=excitation.sampled_road(t, left, right), speed=speed), d
+    raise ValueError(f"manoeuvre: expected one of {', '.join(map(repr, MANOEUVRES))}, got {name!r}")
+
+
+MANOEUVRES = ("braking", "acceleration", "turn", "lane-change", "combined", "twist", "bump", "random")
+
+
+def run(layout: str, name: str, fidelity: str = "incompressible", dt: float = 2e-3, **kw) -> FullResult:
+    inputs, t_end = manoeuvre(name, **kw)
+    return simulate_full(vehicle(layout), t_end=t_end, dt=dt if name != "random" else 1e-3, fidelity=fidelity, **inputs)
+
+
+def seat_rms(res: FullResult, skip: float = 2.0) -> Dict[str, float]:
+    """ISO 2631 Wk-weighted RMS vertical acceleration [m/s^2] at each seat."""
+    fs = 1.0 / (res.t[1] - res.t[0])
+    sel = res.t >= skip
+    return {seat: weighted_rms(res.acceleration_at(x, y)[sel], fs, "Wk") for seat, (x, y) in SEATS.items()}
+
+
+def comparison(progress: bool = False) -> Dict[str, dict]:
+    """layout -> the numbers of docs/layouts.md's table."""
+    rows = {}
+    for layout in LAYOUT_VEHICLES:
+        v = vehicle(layout)
+        props = mode_properties(v)
+        turn = run(layout, "turn")
+        brake = run(layout, "braking")
+        road = run(layout, "random")
+        rms = seat_rms(road)
+        tyre = float(np.sqrt(np.mean(road.tyre_force[road.t >= 2.0] ** 2, axis=0)).max())
+        rows[layout] = dict(props=props, roll=float(turn.roll[-1]), pitch=float(brake.pitch[-1]),
+                            rms_driver=rms["driver"], rms_passenger=rms["passenger"], tyre_rms=tyre,
+                            steps=road.stats["steps"], wall=road.stats["wall_time"])
+        if progress:
+            print(f"  {layout}: done")
+    return rows
+
+
+def payload_step(layout: str = "roll", payload: float = 0.3, x: float = -1.5, levelling: float = 2.0,
+                 t_end: float = 20.0, dt: float = 0.01) -> Dict[str, FullResult]:
+    """Add ``payload`` (a fraction of the body mass) ``x`` [m] from the c.g. at t = 0 to a
+    vehicle at rest, without and with self-levelling (time constant ``levelling`` [s]). The
+    loaded vehicle's c.g. moves; the run starts from the unloaded equilibrium position."""
+    base = vehicle(layout)
+    v0 = base.to_design().vehicle
+    m0, a0 = v0.body_mass, v0.cg_to_front
+    dm = payload * m0
+    xc = dm * x / (m0 + dm)  # the new c.g., forward of the old one (x < 0: it moves back)
+    a = a0 - xc              # so the front axle is further ahead of it
+    inertia = v0.pitch_inertia + m0 * xc**2 + dm * (x - xc) ** 2
+    out = {}
+    for tag, tau in (("no levelling", 0.0), (f"levelling tau {levelling:g} s", levelling)):
+        loaded = base.replace(body_mass=m0 + dm, cg_to_front=a, pitch_inertia=inertia, levelling_time_constant=tau,
+                              name=f"{base.label}-{'levelled' if tau else 'passive'}")
+        q0 = np.asarray(base.model.equilibrium.q) - np.asarray(loaded.model.equilibrium.q)
+        # q is measured from the design position (every strut at design height, body level),
+        # the same for both models; only z_b moves with the c.g., by (a - a0) phi ~ 1e-6 m here.
+        y0 = np.zeros(loaded.model.state_size(_core.Fidelity.incompressible))
+        y0[:7] = q0
+        out[tag] = simulate_full(loaded, t_end=t_end, dt=dt, y0=y0, method="bdf")
+    return out
+
+
+def height_error(res: FullResult) -> np.ndarray:
+    """(n, 4) each station's deflection from design height [m] (positive = above)."""
+    return res.z + np.asarray(res.vehicle.model.equilibrium.deflection)
