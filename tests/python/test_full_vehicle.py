@@ -1,0 +1,119 @@
+"""The full vehicle from Python: construction and errors, the roll-plane special case, the
+rear wheels' delay, manoeuvre signs, layouts' mode rates, self-levelling, both fidelities,
+and the scenarios."""
+
+import importlib.util
+import pickle
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import hydrolink as hl
+from hydrolink import layouts
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _load(name):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scenarios" / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_construction_errors_name_the_field():
+    with pytest.raises(ValueError, match="layout"):
+        hl.FullVehicle(hl.preset("IC-3"), layout="diagonal")
+    with pytest.raises(ValueError, match="cg_to_front"):
+        hl.FullVehicle(hl.preset("IC-3"), cg_to_front=9.0)
+    with pytest.raises(ValueError, match="rod_side_area"):
+        hl.FullVehicle(hl.preset("unconnected"), layout="x")
+    with pytest.raises(ValueError, match="config"):
+        hl.FullVehicle("IC-3")
+    with pytest.raises(ValueError, match="speed"):
+        hl.simulate_full(hl.FullVehicle(hl.preset("IC-3")), road=hl.excitation.half_sine(0.05, 0.2, 0.1), speed=-1.0)
+    bus = hl.FullVehicle(hl.preset("IC-3"), layout="pitch", wheelbase=5.5)
+    assert pickle.loads(pickle.dumps(bus)) == bus
+    assert bus.label == "IC-3-pitch" and bus.model.netlist_name == "pitch"
+
+
+def test_two_identical_axles_under_one_input_are_the_roll_plane_model():
+    cfg = hl.preset("IC-3")
+    road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+    lat = hl.excitation.lane_change()
+    rp = hl.simulate(cfg, road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
+    fv = hl.simulate_full(hl.FullVehicle(cfg), road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
+    for a, b in ((rp.x_s, fv.z_b), (rp.theta_s, fv.roll), (rp.x_u, fv.q[:, 3]), (rp.theta_u, fv.q[:, 4])):
+        assert np.abs(a - b).max() <= 1e-6 * np.abs(a).max()
+    assert np.abs(fv.pitch).max() < 1e-9
+
+
+def test_rear_wheels_follow_the_front_after_wheelbase_over_speed():
+    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
+    res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1, "left"), speed=20.0, t_end=1.0, dt=1e-3)
+    k = int(round(bus.wheelbase / 20.0 / 1e-3))
+    assert np.allclose(res.road[k:, 2], res.road[:-k, 0]) and res.road[:, 1].max() == 0.0
+    # The front bump pitches the nose up first, then the rear one pitches it down.
+    i_front, i_rear = np.argmax(res.pitch), np.argmin(res.pitch)
+    assert res.pitch[i_front] > 0 and res.pitch[i_rear] < 0 and res.t[i_front] < res.t[i_rear]
+
+
+def test_manoeuvres_pitch_and_roll_the_body_the_right_way():
+    brake = layouts.run("roll", "braking")
+    accel = layouts.run("roll", "acceleration")
+    turn = layouts.run("x", "turn")
+    assert brake.pitch[-1] < 0 < accel.pitch[-1]  # nose down braking, up accelerating
+    rp = hl.simulate(hl.preset("IC-3"), lateral=hl.excitation.rounded_step_lateral(2.5, 4.0, 0.5), t_end=8.0, dt=2e-3)
+    assert abs(turn.roll[-1] - rp.theta_s[-1]) < 1e-6  # X: the roll-coupled pair on each diagonal
+
+
+def test_layouts_stiffen_the_modes_they_couple():
+    p = {lay: hl.mode_properties(layouts.vehicle(lay)) for lay in layouts.LAYOUT_VEHICLES}
+    k = {lay: {m: v["stiffness"] for m, v in props.items()} for lay, props in p.items()}
+    assert k["roll"]["roll"] > 2 * k["pitch"]["roll"] and k["pitch"]["pitch"] > 2 * k["roll"]["pitch"]
+    assert k["x"]["roll"] == pytest.approx(k["roll"]["roll"]) and k["x"]["pitch"] == pytest.approx(k["pitch"]["pitch"])
+    assert k["x"]["warp"] < 0.5 * k["roll"]["warp"]
+    for lay in p:
+        for m in ("bounce", "pitch", "roll", "warp"):
+            assert k[lay][m] > 0 and p[lay][m]["damping"] > 0
+
+
+def test_self_levelling_restores_height_pitch_and_pressures():
+    runs = layouts.payload_step("roll", t_end=20.0)
+    passive, levelled = runs.values()
+    tail = passive.t >= 15.0
+    err_p, err_l = layouts.height_error(passive)[tail].mean(axis=0), layouts.height_error(levelled)[tail].mean(axis=0)
+    assert err_p[2] < -0.05 and np.abs(err_l).max() < 1e-3 * abs(err_p[2])
+    assert levelled.levelled_volume[-1].sum() > 0  # fluid was pumped in
+    assert levelled.pitch[tail].mean() + levelled.vehicle.model.equilibrium.q[1] == pytest.approx(0.0, abs=1e-5)
+
+
+def test_compressible_full_vehicle_agrees_with_the_thesis_fidelity():
+    bus = hl.FullVehicle(hl.preset("IC-3"), layout="pitch")
+    lat = hl.excitation.rounded_step_lateral(2.5, 4.0, 0.5)
+    ri = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2)
+    rc = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2, fidelity="compressible")
+    assert rc.stats["fidelity"] == "compressible" and rc.stats["method"] == "bdf"
+    assert abs(rc.roll[-1] - ri.roll[-1]) < 0.02 * abs(ri.roll[-1])
+
+
+@pytest.mark.parametrize("name,args", [
+    ("full_vehicle", ["--manoeuvre", "twist", "--layout", "x", "--layout", "roll"]),
+    ("self_levelling", ["--t-end", "6"]),
+])
+def test_full_vehicle_scenarios(name, args, tmp_path, capsys):
+    rrd = tmp_path / f"{name}.rrd"
+    assert _load(name).main(["--save", str(rrd), *args]) == 0
+    assert "wrote" in capsys.readouterr().out
+    assert rrd.stat().st_size > 1000 and rrd.with_suffix(".png").stat().st_size > 10_000
+    paths = hl.recording.entity_paths(rrd)
+    assert any(p.endswith("/struts") for p in paths) and any("/RL/p2" in p for p in paths)
+
+
+def test_layouts_report(tmp_path):
+    assert _load("full_vehicle_layouts").main(["--out", str(tmp_path)]) == 0
+    text = (tmp_path / "layouts.md").read_text()
+    for needle in ("| unconnected |", "| roll |", "| pitch |", "| x |", "warp", "Wk RMS driver", "python scenarios/full_vehicle_layouts.py"):
+        assert needle in text, needle
+    assert len(list((tmp_path / "layouts").glob("*.png"))) == 3
