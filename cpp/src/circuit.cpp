@@ -34,10 +34,7 @@ Netlist unconnected_netlist(const std::array<StrutParams, 2>& struts) {
 }
 
 Netlist unconnected_netlist(const std::array<StrutParams, 2>& struts, const StrutDampers& dampers) {
-  Netlist net;
-  net.name = "unconnected";
-  for (int s = 0; s < 2; ++s) net.circuits.push_back(accumulator_circuit(struts[s], s, dampers[s], net));
-  return net;
+  return paired_netlist("unconnected", {struts[0], struts[1]}, {-1, -1}, PipeParams{}, {dampers[0], dampers[1]});
 }
 
 Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, const PipeParams& pipe) {
@@ -46,19 +43,8 @@ Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, co
 
 Netlist roll_interconnected_netlist(const std::array<StrutParams, 2>& struts, const PipeParams& pipe,
                                     const StrutDampers& dampers) {
-  Netlist net;
-  net.name = "roll-interconnected";
-  for (int s = 0; s < 2; ++s) {
-    Circuit c = accumulator_circuit(struts[s], s, dampers[s], net);
-    CircuitNode rod;  // chamber I of the opposite strut, piped to this chamber II (eq 2.38)
-    rod.chamber = {1 - s, ChamberKind::kRod};
-    rod.parent = 0;
-    rod.link.kind = LinkKind::kPipe;
-    rod.link.pipe = pipe;
-    c.nodes.push_back(rod);
-    net.circuits.push_back(c);
-  }
-  return net;
+  // Chamber I of the opposite strut piped to each chamber II (eq 2.38).
+  return paired_netlist("roll-interconnected", {struts[0], struts[1]}, {1, 0}, pipe, {dampers[0], dampers[1]});
 }
 
 Netlist paired_netlist(const std::string& name, const std::vector<StrutParams>& struts, const std::vector<int>& partner,
