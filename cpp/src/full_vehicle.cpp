@@ -250,7 +250,8 @@ void FullVehicleModel::solve_equilibrium() {
     if (std::fabs(z[i]) > 0.5) {
       std::ostringstream os;
       os << "static equilibrium: station " << kStation[i] << " sits " << z[i]
-         << " m from design height (expected within +-0.5 m): the gas springs do not match the load";
+         << " m from design height (expected within +-0.5 m): the gas springs do not match the load (body_mass, "
+            "cg_to_front, wheelbase, gravity; static_pressure, gas_volume, head_area, rod_side_area)";
       throw std::invalid_argument(os.str());
     }
   network_.evaluate(z.data(), zd, ws, false);

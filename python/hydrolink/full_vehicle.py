@@ -65,8 +65,10 @@ class FullVehicle:
             if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)) or not math.isfinite(v):
                 raise ValueError(f"{name}: expected a finite number, got {v!r}")
             object.__setattr__(self, name, float(v))
-        if not self.body_length > 0:
-            raise ValueError(f"body_length: expected > 0 m, got {self.body_length!r}")
+        for name in ("wheelbase", "body_length", "body_mass", "pitch_inertia"):
+            v = getattr(self, name)
+            if v is not None and not v > 0:
+                raise ValueError(f"{name}: expected > 0, got {v!r}")
         if self.config.struts_per_side % 2:
             raise ValueError(f"config.struts_per_side: expected an even number to split over two axles, "
                              f"got {self.config.struts_per_side}")
@@ -100,7 +102,14 @@ class FullVehicle:
             v.body_mass = self.body_mass
         if self.cg_to_front is not None:
             v.cg_to_front = self.cg_to_front
-        v.pitch_inertia = self.pitch_inertia if self.pitch_inertia is not None else v.body_mass * self.body_length**2 / 12
+        if self.pitch_inertia is not None:
+            v.pitch_inertia = self.pitch_inertia
+        else:
+            inertia = v.body_mass * self.body_length**2 / 12
+            if not (math.isfinite(inertia) and inertia > 0):
+                raise ValueError(f"body_length: {self.body_length!r} m with body_mass {v.body_mass!r} kg gives the pitch "
+                                 f"inertia m L^2 / 12 = {inertia!r} kg m^2, expected a finite value > 0 (or give pitch_inertia)")
+            v.pitch_inertia = inertia
         if self.pitch_centre_height is not None:
             v.pitch_centre_height = self.pitch_centre_height
         v.levelling_time_constant = self.levelling_time_constant

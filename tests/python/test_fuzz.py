@@ -573,3 +573,43 @@ def test_fuzz_compressible_parameters(changes, base):
         return
     road = hl.excitation.half_sine(0.03, 0.1, 0.05, "out-of-phase")
     event(f"run: {check_run(cfg, road, None, dict(t_end=0.3, dt=0.01, fidelity='compressible', max_steps=20000))}")
+
+
+# -- the full vehicle -------------------------------------------------------------------------
+
+FULL_NOMINAL = {"wheelbase": 6.0, "cg_to_front": 3.0, "body_length": 11.0, "pitch_inertia": 1.42e5,
+                "pitch_centre_height": 0.62, "body_mass": 14110.0, "levelling_time_constant": 2.0}
+
+
+@st.composite
+def full_vehicle_changes(draw):
+    names = draw(st.lists(st.sampled_from(sorted(FULL_NOMINAL) + ["layout"]), min_size=1, max_size=3, unique=True))
+    out = {}
+    for n in names:
+        if n == "layout":
+            out[n] = draw(st.sampled_from(["auto", "unconnected", "roll", "pitch", "x", "diagonal", None]))
+        else:
+            out[n] = draw(st.one_of(around(FULL_NOMINAL[n], 0.3, 3.0), around(FULL_NOMINAL[n]), wild_float()))
+    return out
+
+
+@settings(max_examples=60, **SMOKE)
+@given(full_vehicle_changes(), st.sampled_from(["IC-3", "unconnected"]))
+def test_fuzz_full_vehicle(changes, base):
+    note(f"full vehicle: {changes} on {base}")
+    try:
+        bus = hl.FullVehicle(hl.preset(base), **changes)
+    except ValueError as e:
+        assert _names_field(str(e), changes), f"ValueError names none of {sorted(changes)}: {e}"
+        event("rejected")
+        return
+    road = hl.excitation.half_sine(0.03, 0.1, 0.05, "left")
+    try:
+        res = hl.simulate_full(bus, road=road, speed=20.0, t_end=0.3, dt=0.01, max_steps=20000)
+    except hl.SimulationError as e:
+        check_simulation_error(e)
+        event(f"SimulationError {e.flag}")
+        return
+    for name in ("q", "qd", "qdd", "p1", "p2", "p3", "strut_force", "tyre_force"):
+        assert np.all(np.isfinite(getattr(res, name))), name
+    event("finished")
