@@ -40,7 +40,9 @@ add_library(hydrolink_core STATIC
   cpp/src/vehicle_compressible.cpp
   cpp/src/vehicle_system.cpp
   cpp/src/compressible_network.cpp
+  cpp/src/stepper.cpp
   cpp/src/integrator.cpp
+  cpp/src/runge_kutta.cpp
   cpp/src/simulate.cpp
   cpp/src/presets.cpp
   cpp/src/rounded_step.cpp
@@ -74,7 +76,7 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_runge_kutta)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})

@@ -24,6 +24,7 @@ void SteadyStateSettings::validate() const {
   detail::require_positive("max_time", max_time);
   if (samples_per_cycle < 8) detail::throw_invalid("samples_per_cycle", samples_per_cycle, ">= 8");
   solver.validate();
+  check_method(solver.method, fidelity == Fidelity::kCompressible, "the compressible fidelity");
 }
 
 SteadyStateResponse steady_state_response(const RollPlaneModel& model, double frequency,
@@ -44,7 +45,7 @@ SteadyStateResponse steady_state_response(const RollPlaneModel& model, double fr
     if (opt.max_step == 0.0 || h < opt.max_step) opt.max_step = h;
     std::vector<double> state = model.rest_state(s.fidelity);
     double* y = state.data();
-    Integrator integ(sys, opt, 0.0, y);
+    const std::unique_ptr<Stepper> integ = make_stepper(sys, opt, 0.0, y);
     const double period = 1.0 / frequency;
     const int watched[2] = {s.mode == ResponseMode::kBounce ? kXs : kThetaS, s.mode == ResponseMode::kBounce ? kXu : kThetaU};
     std::deque<std::array<double, 2>> history;
@@ -62,7 +63,7 @@ SteadyStateResponse steady_state_response(const RollPlaneModel& model, double fr
       for (int k = 1; k <= N; ++k) {
         const double tout = (c + static_cast<double>(k) / N) * period;
         double reached;
-        integ.advance(tout, std::numeric_limits<double>::infinity(), y, reached);
+        integ->advance(tout, std::numeric_limits<double>::infinity(), y, reached);
         std::copy(y, y + kNy, buf[k].begin());
         for (int k2 = 0; k2 < 2; ++k2) buf[k][8 + k2] = model.strut_kinematics().row(k2).dot(Eigen::Map<const Eigen::Vector4d>(y + kNq));
       }

@@ -12,22 +12,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 #include <vector>
 
-#include "hydrolink/errors.hpp"
-#include "hydrolink/params.hpp"
 
 namespace hydrolink {
-
-void SolverOptions::validate() const {
-  detail::require_positive("rtol", rtol);
-  if (rtol < 1e-14 || rtol > 0.1) detail::throw_invalid("rtol", rtol, "in [1e-14, 0.1]");
-  detail::require_positive("atol", atol);
-  if (atol > 1.0) detail::throw_invalid("atol", atol, "in (0, 1]");
-  if (max_steps < 1) detail::throw_invalid("max_steps", static_cast<double>(max_steps), ">= 1");
-  detail::require_nonnegative("max_step", max_step);
-}
 
 namespace {
 void add_counters(SolverStats& to, const SolverStats& c) {
@@ -168,33 +156,9 @@ Integrator::Integrator(OdeSystem& system, const SolverOptions& options, double t
 Integrator::~Integrator() { delete impl_; }
 
 void Integrator::fail(int flag, double t, const double* y) {
-  std::vector<double> state;
-  if (y) state.assign(y, y + impl_->sys.size());
-  const std::string name = flag_name(flag);
-  std::ostringstream os;
-  os.precision(10);
-  os << "simulation failed at t = " << t << " s (" << name << ")";
-  if (impl_->pending) {
-    // A callback threw. A SimulationError already says what happened; anything else (a
-    // bug, bad_alloc, a model that throws) still ends the run, so it becomes a
-    // SimulationError too, with CVODE's flag, the time reached and the last good state.
-    std::exception_ptr p = impl_->pending;
-    impl_->pending = nullptr;
-    try {
-      std::rethrow_exception(p);
-    } catch (const SimulationError&) {
-      throw;
-    } catch (const std::exception& e) {
-      os << ": the right-hand side or Jacobian threw: " << e.what();
-    } catch (...) {
-      os << ": the right-hand side or Jacobian threw an unknown exception";
-    }
-    throw SimulationError(os.str(), t, name, state);
-  }
-  const std::string cause = impl_->sys.failure_cause();
-  if (!cause.empty()) os << ": " << cause;
-  else if (!impl_->message.empty()) os << ": " << impl_->message;
-  throw SimulationError(os.str(), t, name, state);
+  std::exception_ptr p = impl_->pending;
+  impl_->pending = nullptr;
+  detail::throw_run_failure(flag_name(flag), t, y, impl_->sys.size(), p, impl_->sys.failure_cause(), impl_->message);
 }
 
 bool Integrator::advance(double tout, double tstop, double* y, double& t_reached) {

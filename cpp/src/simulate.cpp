@@ -190,6 +190,7 @@ Result simulate(const RollPlaneModel& model, const Excitation& excitation, const
   const auto start = std::chrono::steady_clock::now();
   check_times(times);
   options.validate();
+  check_method(options.method, fidelity == Fidelity::kCompressible, "the compressible fidelity");
   const int n = model.state_size(fidelity);
   std::vector<double> y = model.rest_state(fidelity);
   if (!y0_in.empty()) {
@@ -212,7 +213,7 @@ Result simulate(const RollPlaneModel& model, const Excitation& excitation, const
   Result res = allocate(model, fidelity, times.size());
   std::vector<double> ydot(n, 0.0);  // scratch for record()
   Eigen::Index recorded = 0;            // rows filled so far: the prefix a failed run keeps
-  std::unique_ptr<Integrator> integ;    // freed on every path, also when the run throws
+  std::unique_ptr<Stepper> integ;       // freed on every path, also when the run throws
   try {
     record(model, excitation, sys, t0, y.data(), res, 0, ydot.data());
     recorded = 1;
@@ -220,13 +221,13 @@ Result simulate(const RollPlaneModel& model, const Excitation& excitation, const
     for (double k : excitation.kinks())
       if (k > t0 && k <= times.back()) kinks.push_back(k);
     size_t ki = 0;
-    integ = std::make_unique<Integrator>(sys, opt, t0, y.data());
+    integ = make_stepper(sys, opt, t0, y.data());
     double t = t0;
     for (size_t k = 1; k < times.size(); ++k) {
       const double tout = times[k];
       while (t < tout) {
         // A kink within round-off of the current time is already reached: CVODE cannot stop
-        // there (a stop 5e-324 s ahead is "behind" it, CV_ILL_INPUT), nor need it.
+        // there (a stop 5e-324 s ahead is "behind" it, CV_ILL_INPUT), nor need any stepper.
         while (ki < kinks.size() && kinks[ki] - t <= 1e-12 * std::max(1.0, std::fabs(t))) ++ki;
         double tstop = ki < kinks.size() ? kinks[ki] : std::numeric_limits<double>::infinity();
         // A kink within round-off of an output time is that output time: CVODE then returns

@@ -8,6 +8,7 @@
 #include "check.hpp"
 #include "hydrolink/errors.hpp"
 #include "hydrolink/half_sine.hpp"
+#include "hydrolink/integrator.hpp"
 
 using namespace hydrolink;
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "hydrolink/integrator.hpp"
+#include "hydrolink/stepper.hpp"
 #include "hydrolink/vehicle.hpp"
 
 namespace hydrolink {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "hydrolink/excitation.hpp"
-#include "hydrolink/integrator.hpp"
+#include "hydrolink/stepper.hpp"
 #include "hydrolink/vehicle.hpp"
 
 namespace hydrolink {

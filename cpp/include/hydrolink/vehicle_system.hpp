@@ -1,4 +1,4 @@
-// The roll-plane model as the OdeSystem CVODE integrates, at either fidelity: one adapter
+// The roll-plane model as the OdeSystem a Stepper integrates, at either fidelity: one adapter
 // for single runs, batches and steady-state sweeps. It turns states outside the model and
 // non-finite derivatives into recoverable failures with a cause for the error message.
 #pragma once
@@ -6,7 +6,7 @@
 #include <string>
 
 #include "hydrolink/excitation.hpp"
-#include "hydrolink/integrator.hpp"
+#include "hydrolink/stepper.hpp"
 #include "hydrolink/vehicle.hpp"
 
 namespace hydrolink {
@@ -22,6 +22,8 @@ class VehicleSystem final : public OdeSystem {
   std::string failure_cause() const override { return cause_; }
   RollPlaneModel::Workspace& workspace() { return ws_; }
   Fidelity fidelity() const { return ws_.fidelity; }
+  // The compressible fidelity is stiff (oil columns near 130 Hz, orifice eigenvalues near -1e5 1/s).
+  bool stiff() const override { return ws_.fidelity == Fidelity::kCompressible; }
 
  private:
   void note_failure();

@@ -1,0 +1,88 @@
+// What a run steps through, whichever integrator does it: the OdeSystem integrated, the
+// solver options and counters, and the Stepper interface that simulate() and the
+// steady-state sweeps drive (CVODE's Integrator, the Dormand-Prince Runge-Kutta).
+// make_stepper() picks one from SolverOptions::method.
+#pragma once
+
+#include <exception>
+#include <memory>
+#include <string>
+
+namespace hydrolink {
+
+// kBdf, kAdams: CVODE (integrator.hpp); kDopri5: explicit Dormand-Prince 5(4) with dense
+// output (runge_kutta.hpp), for non-stiff systems only.
+enum class Method : int { kBdf = 0, kAdams = 1, kDopri5 = 2 };
+enum class JacobianKind : int { kAnalytic = 0, kFiniteDifference = 1 };
+
+const char* method_name(Method m);  // "bdf", "adams", "dopri5"
+
+struct SolverOptions {
+  double rtol{1e-8};          // -, relative tolerance
+  double atol{1e-10};         // state units (m, rad, m/s, rad/s), absolute tolerance
+  Method method{Method::kBdf};
+  JacobianKind jacobian{JacobianKind::kAnalytic};  // BDF only
+  long max_steps{200000};     // per output interval (CVodeSetMaxNumSteps)
+  double max_step{0.0};       // s, 0 = no limit beyond the excitation's own
+  void validate() const;      // std::invalid_argument naming the field
+};
+
+struct SolverStats {
+  long steps{0}, rhs_evals{0}, jac_evals{0}, linear_setups{0};
+  long nonlinear_iterations{0}, nonlinear_failures{0};
+  long error_test_failures{0};  // rejected steps (Runge-Kutta: also those a recoverable RHS failure rejected)
+  long restarts{0};           // re-initialisations at excitation kinks
+  double wall_time{0.0};      // s
+};
+
+// What is integrated: dy/dt = f(t, y). Return 0 on success, > 0 for a recoverable
+// failure (the solver retries with a smaller step), < 0 to stop. May throw: the run then
+// ends with a SimulationError carrying the solver's flag and the exception's message.
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int size() const = 0;
+  virtual int rhs(double t, const double* y, double* ydot) = 0;
+  // Column-major size x size; only called when has_jacobian().
+  virtual int jacobian(double t, const double* y, double* jac) = 0;
+  virtual bool has_jacobian() const = 0;
+  // Typical magnitude of each state: the absolute tolerance is atol times it (pressures in
+  // Pa and volumes in m^3 beside metres). Default: 1 for every state.
+  virtual void tolerance_scales(double* scale) const {
+    for (int i = 0; i < size(); ++i) scale[i] = 1.0;
+  }
+  // Why the last rejected rhs() call failed, for the error message ("" = no model cause).
+  virtual std::string failure_cause() const { return ""; }
+  // True if the system is stiff: an explicit method is then refused (make_stepper).
+  virtual bool stiff() const { return false; }
+};
+
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  // Integrates to tout, never stepping past tstop (pass +inf for none); y at the returned
+  // time. Returns true if it returned at tstop (<= tout). Throws SimulationError, also for
+  // an exception thrown by a callback (even one the solver recovered from).
+  virtual bool advance(double tout, double tstop, double* y, double& t_reached) = 0;
+  // Restart at (t, y): after a kink the old history is invalid.
+  virtual void reinit(double t, const double* y) = 0;
+  virtual SolverStats stats() const = 0;
+};
+
+// Throws std::invalid_argument naming `method` if it cannot integrate a (stiff) system.
+void check_method(Method method, bool stiff, const std::string& what);
+
+// The stepper SolverOptions::method names, started at (t0, y0). Validates the options
+// (std::invalid_argument), refuses an explicit method for a stiff system.
+std::unique_ptr<Stepper> make_stepper(OdeSystem& system, const SolverOptions& options, double t0, const double* y0);
+
+namespace detail {
+// Ends a failed run: rethrows `pending` if it is a SimulationError, else throws one with
+// "simulation failed at t = .. s (flag)", then the exception's message, the model's
+// `cause` or the solver's `message` (first non-empty), the time reached and state y.
+[[noreturn]] void throw_run_failure(const std::string& flag, double t, const double* y, int n,
+                                    std::exception_ptr pending, const std::string& cause,
+                                    const std::string& message);
+}  // namespace detail
+
+}  // namespace hydrolink

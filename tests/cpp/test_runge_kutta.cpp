@@ -1,0 +1,292 @@
+// The Dormand-Prince 5(4) stepper (runge_kutta.hpp): its global error follows rtol on a
+// problem with a known solution (dense output included), it agrees with CVODE on the
+// thesis model, it stops exactly at kinks, allocates nothing while stepping, and ends every
+// failure with a SimulationError carrying an RK_* flag, the time reached and the state.
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <stdexcept>
+
+#include "check.hpp"
+#include "hydrolink/errors.hpp"
+#include "hydrolink/half_sine.hpp"
+#include "hydrolink/runge_kutta.hpp"
+#include "hydrolink/vehicle_system.hpp"
+
+// Every heap allocation of the binary is counted: the step loop must make none.
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace hydrolink;
+
+namespace {
+SolverOptions dopri(double rtol = 1e-8, double atol = 1e-10) {
+  SolverOptions o;
+  o.method = Method::kDopri5;
+  o.rtol = rtol;
+  o.atol = atol;
+  return o;
+}
+
+// A rotation at a varying rate with a known solution: y0' = -w y1, y1' = w y0 with
+// w = 1 + 0.5 cos t is solved by y = (cos phi, sin phi), phi = t + 0.5 sin t.
+class Rotation final : public OdeSystem {
+ public:
+  int size() const override { return 2; }
+  int rhs(double t, const double* y, double* ydot) override {
+    const double w = 1.0 + 0.5 * std::cos(t);
+    ydot[0] = -w * y[1];
+    ydot[1] = w * y[0];
+    return 0;
+  }
+  int jacobian(double, const double*, double*) override { return 0; }
+  bool has_jacobian() const override { return false; }
+  static double phase(double t) { return t + 0.5 * std::sin(t); }
+};
+
+// y' = 1 before `at`, 3 after (a jump in the slope of y); remembers the latest t evaluated.
+class SlopeJump final : public OdeSystem {
+ public:
+  explicit SlopeJump(double at) : at_(at) {}
+  int size() const override { return 1; }
+  int rhs(double t, const double*, double* ydot) override {
+    latest = std::max(latest, t);
+    ydot[0] = t < at_ ? 1.0 : 3.0;
+    return 0;
+  }
+  int jacobian(double, const double*, double*) override { return 0; }
+  bool has_jacobian() const override { return false; }
+  double latest{-INFINITY};
+
+ private:
+  double at_;
+};
+
+// y' = -y, failing in one of several ways for t > at.
+enum class Failure { kThrow, kNegative, kRecoverableForever, kRecoverableOnce, kNaN };
+class Failing final : public OdeSystem {
+ public:
+  Failing(double at, Failure how) : at_(at), how_(how) {}
+  int size() const override { return 1; }
+  int rhs(double t, const double* y, double* ydot) override {
+    ydot[0] = -y[0];
+    if (t <= at_) return 0;
+    switch (how_) {
+      case Failure::kThrow: throw std::runtime_error("model blew up");
+      case Failure::kNegative: return -1;
+      case Failure::kRecoverableForever: return 1;
+      case Failure::kRecoverableOnce: return failed_++ < 3 ? 1 : 0;
+      case Failure::kNaN: ydot[0] = NAN; return 0;
+    }
+    return 0;
+  }
+  int jacobian(double, const double*, double*) override { return 0; }
+  bool has_jacobian() const override { return false; }
+  std::string failure_cause() const override { return how_ == Failure::kRecoverableForever ? "the valve jammed" : ""; }
+
+ private:
+  double at_;
+  Failure how_;
+  int failed_{0};
+};
+
+SimulationError run_failing(Failure how, SolverOptions o = dopri()) {
+  Failing sys(0.25, how);
+  double y[1] = {1.0}, t = 0.0;
+  try {
+    DormandPrince rk(sys, o, 0.0, y);
+    for (int k = 1; k <= 100; ++k) rk.advance(0.01 * k, INFINITY, y, t);
+  } catch (const SimulationError& e) {
+    return e;
+  }
+  return SimulationError("", t, "", {y[0]});
+}
+
+Excitation bump(double h, PerSide gain, double start = 0.1, double duration = 0.2) {
+  Excitation ex;
+  ex.road = std::make_shared<HalfSineRoad>(h, duration, start, gain);
+  return ex;
+}
+}  // namespace
+
+TEST(global_error_follows_rtol_at_steps_and_between_them) {
+  // Outputs every 0.01 s over 20 s: nearly all of them from the dense output.
+  double prev = INFINITY;
+  for (double rtol : {1e-5, 1e-7, 1e-9, 1e-11}) {
+    Rotation sys;
+    double y[2] = {1.0, 0.0}, t = 0.0, worst = 0.0;
+    DormandPrince rk(sys, dopri(rtol, 1e-3 * rtol), 0.0, y);
+    for (int k = 1; k <= 2000; ++k) {
+      rk.advance(0.01 * k, INFINITY, y, t);
+      const double p = Rotation::phase(t);
+      worst = std::max({worst, std::fabs(y[0] - std::cos(p)), std::fabs(y[1] - std::sin(p))});
+    }
+    const SolverStats s = rk.stats();
+    std::printf("  rtol %.0e: max error %.3g, %ld steps, %ld rhs, %ld rejected\n", rtol, worst, s.steps, s.rhs_evals,
+                s.error_test_failures);
+    CHECK(worst < 200.0 * rtol);        // the global error is of the size of the tolerance
+    CHECK(worst < 0.1 * prev);          // and falls with it (100x tighter: >= 10x smaller)
+    // 6 RHS calls a step (first same as last), f0 and one for the starting step.
+    CHECK(s.rhs_evals == 2 + 6 * (s.steps + s.error_test_failures));
+    prev = worst;
+  }
+}
+
+TEST(agrees_with_cvode_on_the_thesis_model) {
+  const RollPlaneModel m = check::model("IC-3");
+  const Excitation ex = bump(0.05, {1.0, -1.0});
+  const auto t = check::grid(3.0, 1e-3);
+  SolverOptions ref;
+  ref.rtol = 1e-12;
+  ref.atol = 1e-14;
+  const Result r_ref = simulate(m, ex, t, ref);
+  const double scale = r_ref.q.cwiseAbs().maxCoeff();
+  for (double rtol : {1e-8, 1e-11}) {
+    const Result r = simulate(m, ex, t, dopri(rtol, rtol * 1e-2));
+    const double d = (r.q - r_ref.q).cwiseAbs().maxCoeff() / scale;
+    std::printf("  dopri5 rtol %.0e vs BDF rtol 1e-12: max |q diff| %.3g of max |q|; %ld steps, %ld restarts\n", rtol, d,
+                r.stats.steps, r.stats.restarts);
+    CHECK(d < 100.0 * rtol);
+    CHECK(r.stats.restarts == 2);  // the bump's start and end
+  }
+}
+
+TEST(stops_exactly_at_a_kink_and_restarts_there) {
+  SlopeJump sys(0.5);
+  double y[1] = {0.0}, t = 0.0;
+  DormandPrince rk(sys, dopri(), 0.0, y);
+  CHECK(rk.advance(1.0, 0.5, y, t));  // returned at the stop
+  CHECK(t == 0.5);
+  CHECK(sys.latest <= 0.5);           // never evaluated beyond it
+  CHECK_NEAR(y[0], 0.5, 1e-14);
+  rk.reinit(t, y);
+  CHECK(!rk.advance(1.0, INFINITY, y, t));
+  CHECK(t == 1.0);
+  // Piecewise linear: exact, because no step straddled the jump.
+  CHECK_NEAR(y[0], 0.5 + 3.0 * 0.5, 1e-13);
+  CHECK(rk.stats().restarts == 1);
+  // An output before the stop is interpolated without reaching the stop.
+  SlopeJump sys2(0.5);
+  double y2[1] = {0.0};
+  DormandPrince rk2(sys2, dopri(), 0.0, y2);
+  CHECK(!rk2.advance(0.3, 0.5, y2, t));
+  CHECK(t == 0.3);
+  CHECK_NEAR(y2[0], 0.3, 1e-14);
+  CHECK(sys2.latest <= 0.5);
+}
+
+TEST(the_step_loop_allocates_nothing) {
+  const RollPlaneModel m = check::model("IC-3");
+  const Excitation ex = bump(0.05, {1.0, -1.0});
+  VehicleSystem sys(m, ex, Fidelity::kIncompressible);
+  std::vector<double> y = m.rest_state(Fidelity::kIncompressible);
+  SolverOptions o = dopri();
+  o.max_step = ex.max_step();
+  DormandPrince rk(sys, o, 0.0, y.data());
+  double t = 0.0;
+  const long before = g_allocations.load();
+  for (int k = 1; k <= 2000; ++k) {
+    const double tout = 1e-3 * k;
+    const double stop = tout <= 0.1 ? 0.1 : tout <= 0.3 ? 0.3 : INFINITY;
+    if (rk.advance(tout, stop, y.data(), t)) {
+      rk.reinit(t, y.data());
+      if (t < tout) rk.advance(tout, INFINITY, y.data(), t);
+    }
+  }
+  const long allocations = g_allocations.load() - before;
+  std::printf("  %ld allocations in %ld steps\n", allocations, rk.stats().steps);
+  CHECK(allocations == 0);
+  CHECK(rk.stats().steps > 100);
+}
+
+TEST(too_much_work) {
+  SolverOptions o = dopri();
+  o.max_steps = 3;
+  Rotation sys;
+  double y[2] = {1.0, 0.0}, t = 0.0;
+  DormandPrince rk(sys, o, 0.0, y);
+  try {
+    rk.advance(10.0, INFINITY, y, t);
+    CHECK(false);
+  } catch (const SimulationError& e) {
+    std::printf("  %s\n", e.what());
+    CHECK(e.flag() == "RK_TOO_MUCH_WORK");
+    CHECK(e.t() > 0.0 && e.t() < 10.0 && e.state().size() == 2);
+    CHECK_NEAR(e.state()[0], std::cos(Rotation::phase(e.t())), 1e-7);  // the last good state
+  }
+}
+
+TEST(too_much_work_through_simulate_keeps_the_prefix) {
+  const RollPlaneModel m = check::model("IC-3");
+  const Excitation ex = bump(0.05, {1.0, -1.0}, 0.2, 0.02);
+  const auto t = check::grid(0.5, 0.01);
+  SolverOptions o = dopri();
+  o.max_steps = 10;  // enough before the bump, too few across it
+  const Result part = simulate(m, ex, t, o, {}, OnError::kPartial);
+  CHECK(!part.complete && part.failure.flag == "RK_TOO_MUCH_WORK");
+  const Result full = simulate(m, ex, t, dopri());
+  const Eigen::Index n = part.t.size();
+  CHECK(n >= 2 && n < static_cast<Eigen::Index>(t.size()));
+  CHECK((full.q.topRows(n).array() == part.q.array()).all());  // the same steps, bit for bit
+}
+
+TEST(failures_have_rk_flags_time_and_state) {
+  {
+    const SimulationError e = run_failing(Failure::kThrow);
+    std::printf("  %s\n", e.what());
+    CHECK(e.flag() == "RK_RHS_FAIL");
+    CHECK(std::string(e.what()).find("model blew up") != std::string::npos);
+    CHECK(e.t() > 0.0 && e.t() <= 0.25);
+    CHECK(e.state().size() == 1 && std::fabs(e.state()[0] - std::exp(-e.t())) < 1e-7);
+  }
+  {
+    const SimulationError e = run_failing(Failure::kNegative);
+    CHECK(e.flag() == "RK_RHS_FAIL" && e.t() <= 0.25);
+  }
+  {
+    const SimulationError e = run_failing(Failure::kRecoverableForever);
+    std::printf("  %s\n", e.what());
+    CHECK(e.flag() == "RK_RHS_FAIL");
+    CHECK(std::string(e.what()).find("the valve jammed") != std::string::npos);
+    CHECK(e.t() <= 0.25 && e.t() > 0.24);  // it crept up to the failure
+  }
+  {
+    const SimulationError e = run_failing(Failure::kNaN);
+    std::printf("  %s\n", e.what());
+    CHECK(e.flag() == "RK_STEP_TOO_SMALL");
+    CHECK(e.t() <= 0.25 && std::isfinite(e.state()[0]));
+  }
+  {
+    // A few recoverable failures only: rejected, retried shorter, and the run goes on.
+    const SimulationError e = run_failing(Failure::kRecoverableOnce);
+    CHECK(e.flag().empty());
+    CHECK_NEAR(e.state()[0], std::exp(-1.0), 1e-7);
+  }
+}
+
+TEST(an_output_behind_the_last_step_is_ill_input) {
+  Rotation sys;
+  double y[2] = {1.0, 0.0}, t = 0.0;
+  DormandPrince rk(sys, dopri(), 0.0, y);
+  rk.advance(1.0, INFINITY, y, t);
+  CHECK_THROWS_WITH(rk.advance(-1.0, INFINITY, y, t), SimulationError, "RK_ILL_INPUT");
+}
+
+TEST(an_explicit_method_is_refused_for_the_compressible_fidelity) {
+  const RollPlaneModel m = check::model("IC-3");
+  CHECK_THROWS_WITH(simulate(m, bump(0.05, {1.0, -1.0}), check::grid(0.1, 0.01), dopri(), {}, OnError::kRaise,
+                             Fidelity::kCompressible),
+                    std::invalid_argument, "method: expected 'bdf' or 'adams' for the compressible fidelity");
+  VehicleSystem sys(m, Excitation{}, Fidelity::kCompressible);
+  std::vector<double> y = m.rest_state(Fidelity::kCompressible);
+  CHECK_THROWS_WITH(make_stepper(sys, dopri(), 0.0, y.data()), std::invalid_argument, "method");
+}
+
+TEST_MAIN()
