@@ -14,7 +14,7 @@ namespace py = pybind11;
 using namespace hydrolink;
 
 void register_simulate(py::module_& m) {
-  py::enum_<Method>(m, "Method").value("bdf", Method::kBdf).value("adams", Method::kAdams);
+  py::enum_<Method>(m, "Method").value("bdf", Method::kBdf).value("adams", Method::kAdams).value("dopri5", Method::kDopri5);
   py::enum_<JacobianKind>(m, "JacobianKind")
       .value("analytic", JacobianKind::kAnalytic)
       .value("finite_difference", JacobianKind::kFiniteDifference);

@@ -13,7 +13,7 @@ import numpy as np
 from . import _core
 from .compressible import fidelity_code
 from .config import Config
-from .simulation import SimulationError
+from .simulation import METHODS, SimulationError, check_method, default_method
 
 MODES = {"bounce": _core.ResponseMode.bounce, "roll": _core.ResponseMode.roll}
 
@@ -46,7 +46,7 @@ def _reference(cfg: Config, mode: str, amplitude: float) -> float:
 
 
 def _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle,
-              fidelity="incompressible"):
+              fidelity="incompressible", method=None):
     if mode not in MODES:
         raise ValueError(f"mode: expected 'bounce' or 'roll', got {mode!r}")
     s = _core.SteadyStateSettings()
@@ -58,8 +58,11 @@ def _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samp
     s.samples_per_cycle = int(samples_per_cycle)
     opts = _core.SolverOptions()
     opts.rtol, opts.atol = float(rtol), float(atol)
-    # Adams for the thesis model; the compressible one is stiff: BDF with the analytic Jacobian.
-    opts.method = _core.Method.bdf if fidelity == "compressible" else _core.Method.adams
+    # By default Adams for the thesis model; the compressible one is stiff: BDF with the
+    # analytic Jacobian (the core refuses dopri5 for it, a ValueError).
+    method = default_method(fidelity) if method is None else method
+    check_method(method)
+    opts.method = METHODS[method]
     s.solver = opts
     s.fidelity = fidelity_code(fidelity)
     return s
@@ -69,14 +72,15 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
                      threads: Optional[int] = None, progress: bool = True, tolerance: float = 1e-3,
                      rtol: float = 1e-8, atol: float = 1e-10, max_cycles: int = 4000, max_time: float = 400.0,
                      samples_per_cycle: int = 32, label: str = "",
-                     fidelity: str = "incompressible") -> Transmissibility:
+                     fidelity: str = "incompressible", method: Optional[str] = None) -> Transmissibility:
     """Steady-state transmissibility of ``cfg`` at each frequency [Hz] under a harmonic road
     input of ``amplitude`` [m] at both tyres, in phase ("bounce") or out of phase ("roll").
     Each frequency runs from rest until the response amplitude over ``5`` consecutive
     cycles agrees within ``tolerance``; frequencies run in parallel C++ threads (all cores
     by default) with the GIL released. Raises SimulationError naming any frequency that
     failed or did not settle; Ctrl-C cancels the sweep promptly. ``fidelity``: the thesis'
-    "incompressible" model or the "compressible" one."""
+    "incompressible" model or the "compressible" one; ``method``: as for hl.simulate
+    ("adams", "bdf", "dopri5"; default adams, bdf when compressible)."""
     if not isinstance(cfg, Config):
         raise ValueError(f"cfg: expected a hydrolink Config, got {type(cfg).__name__}")
     f = np.atleast_1d(np.asarray(freqs, dtype=float))
@@ -85,7 +89,8 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
     bad = np.flatnonzero(~(np.isfinite(f) & (f > 0)))
     if bad.size:
         raise ValueError(f"freqs[{bad[0]}]: expected a finite frequency > 0 Hz, got {f[bad[0]]!r}")
-    settings = _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle, fidelity)
+    settings = _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle, fidelity,
+                         method)
     control = _core.SweepControl()
     out, err = [], []
     # Set by the worker when the C++ sweep has returned. Not Thread.join/is_alive: a

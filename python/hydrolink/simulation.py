@@ -13,9 +13,11 @@ from .config import Config
 
 SimulationError = _core.SimulationError
 
-#: CVODE methods: "adams" (non-stiff, fixed-point iteration) and "bdf" (Newton, dense).
-#: Adams is the default: it was faster on the thesis model (benchmarks/solver_methods.py).
-METHODS = {"bdf": _core.Method.bdf, "adams": _core.Method.adams}
+#: CVODE methods: "adams" (non-stiff, fixed-point iteration) and "bdf" (Newton, dense);
+#: "dopri5": explicit Dormand-Prince 5(4) with dense output (non-stiff only: refused for
+#: fidelity="compressible"). Adams is the default: it was faster than BDF on the thesis
+#: model (benchmarks/solver_methods.py).
+METHODS = {"bdf": _core.Method.bdf, "adams": _core.Method.adams, "dopri5": _core.Method.dopri5}
 JACOBIANS = {"analytic": _core.JacobianKind.analytic, "finite-difference": _core.JacobianKind.finite_difference}
 DEFAULT_METHOD = "adams"
 #: What a failed run does: "raise" hl.SimulationError, or return the "partial" result.
@@ -127,8 +129,7 @@ def _prepare(config, road=None, lateral=None, t_end=5.0, dt=1e-3, rtol=1e-8, ato
         raise ValueError(f"road: expected a road input from hl.excitation, got {type(road).__name__}")
     if lateral is not None and not isinstance(lateral, _core.LateralInput):
         raise ValueError(f"lateral: expected a lateral input from hl.excitation, got {type(lateral).__name__}")
-    if method not in METHODS:
-        raise ValueError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
+    check_method(method)
     if jacobian not in JACOBIANS:
         raise ValueError(f"jacobian: expected one of {', '.join(map(repr, JACOBIANS))}, got {jacobian!r}")
     if not isinstance(on_error, str) or on_error not in ON_ERROR:
@@ -150,6 +151,13 @@ def _prepare(config, road=None, lateral=None, t_end=5.0, dt=1e-3, rtol=1e-8, ato
     return (config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0, fid), ON_ERROR[on_error]
 
 
+def check_method(method) -> None:
+    """ValueError naming ``method`` unless it is one of METHODS (the C++ core refuses an
+    explicit method for the stiff compressible fidelity, also a ValueError)."""
+    if not isinstance(method, str) or method not in METHODS:
+        raise ValueError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
+
+
 def default_method(fidelity: str) -> str:
     """Adams for the thesis model (non-stiff), BDF for the stiff compressible one."""
     return "bdf" if fidelity == "compressible" else DEFAULT_METHOD
@@ -164,7 +172,8 @@ def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: fl
     road: a road input (hl.excitation.half_sine, sampled_road, ...) or None;
     lateral: a lateral-acceleration input or None; output on t = 0, dt, ..., t_end or on the
     given array t; rtol, atol: CVODE tolerances (atol in state units, m and rad);
-    method: "adams" or "bdf" (default: adams, bdf when compressible); jacobian: "analytic" or
+    method: "adams", "bdf" or "dopri5" (default: adams, bdf when compressible; dopri5, an
+    explicit Runge-Kutta, is for the incompressible model only); jacobian: "analytic" or
     "finite-difference" (BDF); fidelity: "incompressible" (the thesis' model) or
     "compressible" (pressures, gas, pipe flows as states; parameters in cfg.compressible,
     atol scaled per state: Pa, m^3, K, m^3/s).

@@ -123,6 +123,48 @@ def test_adams_bdf_and_jacobians_agree():
         assert np.abs(r.q - runs[0].q).max() < 1e-6 * scale
 
 
+def test_dopri5_agrees_with_cvode_and_says_so():
+    cfg = hl.preset("IC-3")
+    road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+    ref = hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-11, atol=1e-13, method="bdf")
+    rk = hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-9, atol=1e-12, method="dopri5")
+    assert np.abs(rk.q - ref.q).max() < 1e-6 * np.abs(ref.q).max()
+    assert rk.stats["method"] == "dopri5" and rk.stats["restarts"] == 2  # the bump's two kinks
+    assert rk.stats["steps"] > 0 and rk.stats["rhs_evals"] >= 6 * rk.stats["steps"]
+    assert rk.stats["jac_evals"] == 0 and rk.stats["linear_setups"] == 0
+
+
+@pytest.mark.parametrize("method", ["rk4", "DOPRI5", "", 5, ["dopri5"]])
+def test_bad_method_names_method(method):
+    with pytest.raises(ValueError, match="method: expected one of 'bdf', 'adams', 'dopri5'"):
+        hl.simulate(hl.preset("IC-3"), t_end=0.1, method=method)
+    with pytest.raises(ValueError, match="method: expected one of"):
+        hl.transmissibility(hl.preset("IC-3"), [1.0], method=method, progress=False)
+    (err,) = hl.run_batch([dict(config=hl.preset("IC-3"), t_end=0.1, method=method)], progress=False)
+    assert err.kind == "ValueError" and "method" in err.message
+
+
+def test_an_explicit_method_is_refused_for_the_stiff_compressible_fidelity():
+    with pytest.raises(ValueError, match="method: expected 'bdf' or 'adams' for the compressible fidelity"):
+        hl.simulate(hl.preset("IC-3"), t_end=0.1, method="dopri5", fidelity="compressible")
+    with pytest.raises(ValueError, match="method: expected 'bdf' or 'adams'"):
+        hl.transmissibility(hl.preset("IC-3"), [1.0], method="dopri5", fidelity="compressible", progress=False)
+
+
+def test_dopri5_runs_sweeps_and_batches():
+    cfg = hl.preset("IC-3")
+    f = [0.8, 5.0]
+    a = hl.transmissibility(cfg, f, "roll", progress=False)
+    b = hl.transmissibility(cfg, f, "roll", method="dopri5", progress=False)
+    assert np.allclose(a.sprung, b.sprung, rtol=2e-3) and np.allclose(a.unsprung, b.unsprung, rtol=2e-3)
+    road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+    (r,) = hl.run_batch([dict(config=cfg, road=road, t_end=1.0, method="dopri5")], progress=False)
+    assert r.stats["method"] == "dopri5" and r.complete
+    with pytest.raises(hl.SimulationError) as e:
+        hl.simulate(cfg, road=road, t_end=1.0, max_steps=3, method="dopri5")
+    assert e.value.flag == "RK_TOO_MUCH_WORK" and len(e.value.state) == 8 and 0 <= e.value.t < 1.0
+
+
 @pytest.mark.parametrize("kwargs,fragment", [
     (dict(t_end=-1.0), "t_end"),
     (dict(dt=0.0), "dt"),

@@ -219,7 +219,7 @@ def run_arguments(draw, wild: bool = True):
         kw["atol"] = draw(st.one_of(st.floats(1e-14, 1e-6), st.sampled_from([1.0]),
                                     *([st.sampled_from([2.0]), wild_float()] if wild else [])))
     if draw(st.booleans()):
-        kw["method"] = draw(st.sampled_from(["adams", "bdf"] + (["rk4", "", None] if wild else [])))
+        kw["method"] = draw(st.sampled_from(["adams", "bdf", "dopri5"] + (["rk4", "", None] if wild else [])))
     if draw(st.booleans()):
         kw["jacobian"] = draw(st.sampled_from(["analytic", "finite-difference"] + (["magic", None] if wild else [])))
     if draw(st.booleans()):
