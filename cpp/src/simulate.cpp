@@ -19,7 +19,8 @@ namespace {
 void check_times(const std::vector<double>& times) {
   if (times.size() < 2) throw std::invalid_argument("t: expected at least 2 output times, got " + std::to_string(times.size()));
   for (size_t i = 0; i < times.size(); ++i) {
-    detail::require_finite("t[" + std::to_string(i) + "]", times[i]);
+    // The name is built only for a bad value: 10^4 strings a run cost more than the check.
+    if (!std::isfinite(times[i])) detail::require_finite("t[" + std::to_string(i) + "]", times[i]);
     if (i > 0 && !(times[i] > times[i - 1])) {
       std::ostringstream r;
       r.precision(12);
