@@ -2,11 +2,15 @@
 """hydrolink against what a Python user could use instead, measured in one run.
 
 One 10 s out-of-phase-bump run of IC-3 (0.05 m over 0.2 s, rtol 1e-8, output every 1 ms):
-hydrolink (C++/CVODE, Adams and BDF) vs scipy.integrate.solve_ivp (LSODA, BDF, Radau) on the
-same equations in numpy, scikit-sundae (CVODE, Python right-hand side) and numbalsoda
-(LSODA with a numba-compiled right-hand side); each with its time, its ratio to hydrolink,
-and its largest difference from a reference (hydrolink at rtol 1e-12). Then the
-right-hand-side floor, sweep throughput, batch scaling and memory per run.
+hydrolink (C++: CVODE Adams and BDF, the Dormand-Prince 5(4) stepper "dopri5") vs
+scipy.integrate.solve_ivp (LSODA, BDF, Radau) on the same equations in numpy, scikit-sundae
+(CVODE, Python right-hand side) and numbalsoda (LSODA with a numba-compiled right-hand side);
+each with its time, its ratios to hydrolink, and its largest difference from a reference
+(hydrolink BDF at rtol 1e-12). dopri5 runs twice: at the same tolerances as everyone, and at
+the loosest atol of a ladder at which it is at least as accurate as hydrolink's Adams (equal
+accuracy; chosen in the run, not by hand). Then the right-hand-side floor, the explicit pair
+(RK45 vs DOP853, measured with scipy), sweep throughput, batch scaling, memory per run and
+the issue-6 targets against these numbers.
 
     python benchmarks/run.py [--quick]        # needs: pip install ".[bench]"
 """
@@ -55,10 +59,23 @@ def main():
     print(f"# command: python benchmarks/run.py{' --quick' if args.quick else ''}; best of {rep}")
     print("\n## One run: IC-3, 10 s out-of-phase bump, rtol 1e-8, output every 1 ms\n")
     rows = []
-    for method in ("adams", "bdf"):
-        wall, res = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=ATOL, method=method), rep)
-        rows.append((f"hydrolink ({method})", wall, err(res.q), res.stats["rhs_evals"]))
-    base = rows[0][1]
+
+    def hydrolink_row(label, method, atol=ATOL):
+        wall, res = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=atol, method=method),
+                         rep)
+        rows.append((label, wall, err(res.q), res.stats["rhs_evals"]))
+        return wall, res
+
+    runs = {m: hydrolink_row(f"hydrolink ({m})", m) for m in ("adams", "bdf", "dopri5")}
+    # Equal accuracy: the loosest atol (10^(-1/2) steps) at which dopri5 is as accurate as Adams.
+    adams_err = rows[0][2]
+    for eq_atol in (1e-10, 3e-11, 1e-11, 3e-12, 1e-12):
+        r = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=eq_atol, method="dopri5")
+        if err(r.q) <= adams_err:
+            break
+    eq_label = f"hydrolink (dopri5, atol {eq_atol:g}: equal accuracy)"
+    runs["dopri5-eq"] = hydrolink_row(eq_label, "dopri5", eq_atol)
+    base, base_rk = rows[0][1], rows[-1][1]
     p = parameters(cfg)
     y0 = np.zeros(8)
 
@@ -99,36 +116,76 @@ def main():
         rows.append(("numbalsoda LSODA (numba RHS)", wall, err(usol[:, :4]), 0))
     except ImportError:
         print("(numba/numbalsoda not installed: pip install '.[bench]')")
-    print(f"| solver | time [ms] | time / hydrolink (adams) | max rel. difference from reference |")
-    print("|---|---:|---:|---:|")
+    print("| solver | time [ms] | time / hydrolink (adams) | time / hydrolink (dopri5, equal accuracy) "
+          "| max rel. difference from reference |")
+    print("|---|---:|---:|---:|---:|")
     for name, wall, e, _ in rows:
-        print(f"| {name} | {1e3 * wall:.2f} | {wall / base:.1f}x | {e:.1e} |")
+        print(f"| {name} | {1e3 * wall:.2f} | {wall / base:.2f}x | {wall / base_rk:.1f}x | {e:.1e} |")
+    print(f"\nreference: hydrolink BDF at rtol 1e-12, atol 1e-14; difference = max over the four q of "
+          f"max |q - reference| / max |reference|. Every solver rtol {RTOL:g}, atol {ATOL:g} except the "
+          f"equal-accuracy dopri5 row (atol {eq_atol:g}).")
+    lsoda = next((w for n, w, _, _ in rows if n == "scipy solve_ivp LSODA"), None)
 
     print("\n## The right-hand-side floor\n")
     cost, _ = hl._core.rhs_cost(cfg.model, road, None, 2_000_000)
-    res = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=ATOL)
-    floor = res.stats["rhs_evals"] * cost
-    print(f"one RHS evaluation: {1e9 * cost:.0f} ns; the Adams run made {res.stats['rhs_evals']} "
-          f"(+ {len(res.t)} for the outputs): floor {1e3 * (res.stats['rhs_evals'] + len(res.t)) * cost:.2f} ms; "
-          f"run {1e3 * base:.2f} ms = {base / ((res.stats['rhs_evals'] + len(res.t)) * cost):.1f}x the floor")
-    wall_nogrid, res2 = best(lambda: hl.simulate(cfg, road=road, t=[0.0, T_END], rtol=RTOL, atol=ATOL), rep)
-    print(f"without the 10001-sample output: {1e3 * wall_nogrid:.2f} ms for {res2.stats['rhs_evals']} RHS = "
-          f"{wall_nogrid / (res2.stats['rhs_evals'] * cost):.1f}x the floor")
+    n_out = len(t_eval)
+    print(f"one RHS evaluation: {1e9 * cost:.0f} ns; the floor of a run = (its RHS evaluations + one per output "
+          f"for the recorded accelerations, {n_out}) x {1e9 * cost:.0f} ns\n")
+    print("| run | RHS evals | floor [ms] | run [ms] | run / floor | without the outputs [ms] | RHS | run / floor |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    floors = {}
+    for key, label, atol in (("adams", "adams", ATOL), ("dopri5", "dopri5", ATOL),
+                             ("dopri5-eq", f"dopri5, atol {eq_atol:g}", eq_atol)):
+        wall, res = runs[key]
+        floor = (res.stats["rhs_evals"] + n_out) * cost
+        method = "dopri5" if key.startswith("dopri5") else key
+        w0, r0 = best(lambda: hl.simulate(cfg, road=road, t=[0.0, T_END], rtol=RTOL, atol=atol, method=method), rep)
+        floors[key] = wall / floor
+        print(f"| {label} | {res.stats['rhs_evals']} | {1e3 * floor:.2f} | {1e3 * wall:.2f} | {wall / floor:.1f}x | "
+              f"{1e3 * w0:.2f} | {r0.stats['rhs_evals']} | {w0 / (r0.stats['rhs_evals'] * cost):.1f}x |")
+    adams_floor = (runs["adams"][1].stats["rhs_evals"] + n_out) * cost
+    print(f"\nagainst the Adams run's floor ({1e3 * adams_floor:.2f} ms, fewer RHS calls): dopri5 "
+          f"{runs['dopri5'][0] / adams_floor:.1f}x, dopri5 at equal accuracy {runs['dopri5-eq'][0] / adams_floor:.1f}x")
 
+    print("\n## The explicit pair: Dormand-Prince 5(4) (scipy RK45) vs DOP853, same numpy RHS and tolerances\n")
+    print("Integrated piecewise between the bump's kinks (as hydrolink stops there), max_step 0.025 s, "
+          "outputs every 1 ms by each method's dense output.\n")
+    print("| method | steps | RHS evals | max rel. difference from reference |")
+    print("|---|---:|---:|---:|")
+    pieces = [(0.0, 0.1), (0.1, 0.3), (0.3, T_END)]
+    for method in ("RK45", "DOP853"):
+        y, nfev, nstep, qs = y0, 0, 0, []
+        for a, b in pieces:
+            last = b == T_END
+            te = t_eval[(t_eval >= a) & ((t_eval <= b) if last else (t_eval < b))]
+            sol = solve_ivp(f_scipy, (a, b), y, method=method, rtol=RTOL, atol=ATOL, max_step=0.025, dense_output=True)
+            nfev, nstep = nfev + sol.nfev, nstep + sol.t.size - 1
+            qs.append(sol.sol(te)[:4].T)
+            y = sol.y[:, -1]
+        print(f"| {method} | {nstep} | {nfev} | {err(np.vstack(qs)):.1e} |")
     print("\n## Sweep throughput: 5 presets x 200 frequencies (0.2-12 Hz), bounce, all cores\n")
     freqs = np.linspace(0.2, 12.0, 200 if not args.quick else 60)
-    t0 = time.perf_counter()
-    for name in hl.PRESETS:
-        hl.transmissibility(hl.preset(name), freqs, "bounce", progress=False)
-    sweep = time.perf_counter() - t0
-    print(f"{5 * len(freqs)} frequencies in {sweep:.2f} s = {5 * len(freqs) / sweep:.0f} frequencies/s")
+    sweeps = {}
+    for method in ("adams", "dopri5"):
+        t0 = time.perf_counter()
+        sweeps[method] = [hl.transmissibility(hl.preset(name), freqs, "bounce", progress=False, method=method)
+                          for name in hl.PRESETS]
+        sweeps[method + " time"] = time.perf_counter() - t0
+    sweep_diff = max(float(np.max(np.abs(getattr(b, k) - getattr(a, k)) / np.abs(getattr(a, k))))
+                     for a, b in zip(sweeps["adams"], sweeps["dopri5"]) for k in ("sprung", "unsprung"))
+    for method in ("adams", "dopri5"):
+        w = sweeps[method + " time"]
+        print(f"{method}: {5 * len(freqs)} frequencies in {w:.2f} s = {5 * len(freqs) / w:.0f} frequencies/s")
+    print(f"largest relative difference of a transmissibility between the two: {sweep_diff:.1e} "
+          f"(each settles to its own 1e-3 steady-state tolerance)")
 
     print("\n## Batch scaling: 40 runs of the out-of-phase bump\n")
-    jobs = [dict(config=cfg.replace(orifice_area=a), road=road, t_end=T_END, dt=DT)
-            for a in np.linspace(2e-4, 5e-4, 40)]
-    w1, _ = best(lambda: hl.run_batch(jobs, threads=1, progress=False), 2)
-    w2, _ = best(lambda: hl.run_batch(jobs, threads=2, progress=False), 2)
-    print(f"1 thread {w1:.2f} s, 2 threads {w2:.2f} s: {w1 / w2:.2f}x")
+    for method in ("adams", "dopri5"):
+        jobs = [dict(config=cfg.replace(orifice_area=a), road=road, t_end=T_END, dt=DT, method=method)
+                for a in np.linspace(2e-4, 5e-4, 40)]
+        w1, _ = best(lambda: hl.run_batch(jobs, threads=1, progress=False), 2)
+        w2, _ = best(lambda: hl.run_batch(jobs, threads=2, progress=False), 2)
+        print(f"{method}: 1 thread {w1:.2f} s, 2 threads {w2:.2f} s: {w1 / w2:.2f}x")
 
     print("\n## Memory per run\n")
     import tracemalloc
@@ -140,6 +197,15 @@ def main():
     arrays = sum(getattr(res, n).nbytes for n in hl.Result._ARRAYS)
     print(f"one 10001-sample run: result arrays {arrays / 1e6:.2f} MB; peak Python-heap use during the call "
           f"{peak / 1e6:.2f} MB (the C++ result, converted once, then freed)")
+
+    print("\n## Issue 6 targets, from the numbers above\n")
+    if lsoda is not None:
+        print(f"- >= 200x faster than scipy LSODA: dopri5 {lsoda / runs['dopri5'][0]:.0f}x (same tolerances), "
+              f"{lsoda / runs['dopri5-eq'][0]:.0f}x (equal accuracy); adams {lsoda / runs['adams'][0]:.0f}x")
+    print(f"- within 3x of the RHS floor: dopri5 {floors['dopri5']:.1f}x (same tolerances), "
+          f"{floors['dopri5-eq']:.1f}x (equal accuracy); adams {floors['adams']:.1f}x")
+    print(f"- 5 presets x 200 frequencies under 2 s: dopri5 {sweeps['dopri5 time']:.2f} s, "
+          f"adams {sweeps['adams time']:.2f} s")
 
 
 if __name__ == "__main__":

@@ -158,15 +158,24 @@ void record(const RollPlaneModel& model, const Excitation& ex, VehicleSystem& sy
       {"strut_force", &r.strut_force}, {"tyre_force", &r.tyre_force}, {"road", &r.road},
       {"hydraulic_state", &r.hydraulic_state}, {"pipe_flow", &r.pipe_flow}, {"pipe_reynolds", &r.pipe_reynolds},
       {"gas_temperature", &r.gas_temperature}, {"fluid_mass", &r.fluid_mass}};
-  for (const auto& [name, m] : outputs)
-    for (Eigen::Index c = 0; c < m->cols(); ++c)
-      if (!std::isfinite((*m)(row, c))) {
-        std::ostringstream os;
-        os.precision(10);
-        os << "simulation failed at t = " << t << " s: output " << name << "[" << c << "] = " << (*m)(row, c)
-           << " is not finite (the inputs or parameters drive the model beyond floating-point range)";
-        throw SimulationError(os.str(), t, "NON_FINITE_OUTPUT", std::vector<double>(y, y + sys.size()));
-      }
+  // One product per value finds any inf or NaN (x * 0 is NaN for both) without a branch
+  // each; only then is the culprit looked for, to name it.
+  double probe = 0.0;
+  for (const auto& [name, m] : outputs) {
+    const double* v = m->data() + row * m->cols();
+    for (Eigen::Index c = 0; c < m->cols(); ++c) probe += v[c] * 0.0;
+  }
+  if (probe != 0.0) {  // NaN: name the first culprit
+    for (const auto& [name, m] : outputs)
+      for (Eigen::Index c = 0; c < m->cols(); ++c)
+        if (!std::isfinite((*m)(row, c))) {
+          std::ostringstream os;
+          os.precision(10);
+          os << "simulation failed at t = " << t << " s: output " << name << "[" << c << "] = " << (*m)(row, c)
+             << " is not finite (the inputs or parameters drive the model beyond floating-point range)";
+          throw SimulationError(os.str(), t, "NON_FINITE_OUTPUT", std::vector<double>(y, y + sys.size()));
+        }
+  }
   if (!std::isfinite(r.lateral[row]))
     throw SimulationError("simulation failed: the lateral input is not finite", t, "NON_FINITE_OUTPUT",
                           std::vector<double>(y, y + sys.size()));
