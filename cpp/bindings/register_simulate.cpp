@@ -37,28 +37,36 @@ void register_simulate(py::module_& m) {
       .def_readonly("restarts", &SolverStats::restarts)
       .def_readonly("wall_time", &SolverStats::wall_time);
   py::class_<Result>(m, "Result")
-      .def_readonly("t", &Result::t)
-      .def_readonly("q", &Result::q)
-      .def_readonly("qd", &Result::qd)
-      .def_readonly("qdd", &Result::qdd)
-      .def_readonly("z", &Result::z)
-      .def_readonly("zd", &Result::zd)
-      .def_readonly("p1", &Result::p1)
-      .def_readonly("p2", &Result::p2)
-      .def_readonly("p3", &Result::p3)
-      .def_readonly("gas_volume", &Result::gas_volume)
-      .def_readonly("orifice_flow", &Result::orifice_flow)
-      .def_readonly("strut_force", &Result::strut_force)
-      .def_readonly("tyre_force", &Result::tyre_force)
-      .def_readonly("road", &Result::road)
-      .def_readonly("lateral", &Result::lateral)
-      .def_readonly("damper_stage", &Result::damper_stage)
-      .def_readonly("gas_temperature", &Result::gas_temperature)
-      .def_readonly("pipe_flow", &Result::pipe_flow)
-      .def_readonly("pipe_reynolds", &Result::pipe_reynolds)
-      .def_readonly("cavitating", &Result::cavitating)
-      .def_readonly("fluid_mass", &Result::fluid_mass)
-      .def_readonly("hydraulic_state", &Result::hydraulic_state)
+      // Every array once, moved into numpy without a copy (the Result is left empty): a
+      // 10001-sample run's 2.8 MB are handed over instead of copied.
+      .def("take_arrays",
+           [](Result& r) {
+             py::dict d;
+             auto put = [&d](const char* name, auto& a) { d[name] = py::cast(std::move(a)); };
+             put("t", r.t);
+             put("q", r.q);
+             put("qd", r.qd);
+             put("qdd", r.qdd);
+             put("z", r.z);
+             put("zd", r.zd);
+             put("p1", r.p1);
+             put("p2", r.p2);
+             put("p3", r.p3);
+             put("gas_volume", r.gas_volume);
+             put("orifice_flow", r.orifice_flow);
+             put("strut_force", r.strut_force);
+             put("tyre_force", r.tyre_force);
+             put("road", r.road);
+             put("lateral", r.lateral);
+             put("damper_stage", r.damper_stage);
+             put("gas_temperature", r.gas_temperature);
+             put("pipe_flow", r.pipe_flow);
+             put("pipe_reynolds", r.pipe_reynolds);
+             put("cavitating", r.cavitating);
+             put("fluid_mass", r.fluid_mass);
+             put("hydraulic_state", r.hydraulic_state);
+             return d;
+           })
       .def_readonly("stats", &Result::stats)
       .def_readonly("complete", &Result::complete)
       .def_property_readonly("failure_message", [](const Result& r) { return r.failure.message; })
@@ -124,7 +132,8 @@ void register_simulate(py::module_& m) {
 
   py::class_<BatchOutcome>(m, "BatchOutcome")
       .def_readonly("ok", &BatchOutcome::ok)
-      .def_readonly("result", &BatchOutcome::result)
+      .def_property_readonly("result", [](BatchOutcome& o) -> Result& { return o.result; },
+                             py::return_value_policy::reference_internal)
       .def_readonly("error", &BatchOutcome::error)
       .def_readonly("kind", &BatchOutcome::kind)
       .def_readonly("t", &BatchOutcome::t)

@@ -63,8 +63,9 @@ class Result:
                "pipe_reynolds", "cavitating", "fluid_mass", "hydraulic_state")
 
     def __init__(self, raw: "_core.Result", config: Config, method: str, fidelity: str = "incompressible"):
+        arrays = raw.take_arrays()  # moved out of the C++ result, not copied
         for name in self._ARRAYS:
-            a = np.array(getattr(raw, name))  # own the memory; the C++ result can go
+            a = arrays[name]
             if name == "cavitating":
                 a = a.astype(bool)
             a.flags.writeable = False
