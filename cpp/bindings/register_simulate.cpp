@@ -1,4 +1,5 @@
 #include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "hydrolink/batch.hpp"
@@ -12,6 +13,17 @@
 
 namespace py = pybind11;
 using namespace hydrolink;
+
+namespace {
+// An output grid from numpy in one copy of its buffer: the list caster would make and read
+// a Python float per sample (about 0.3 ms for 10001 of them, a tenth of a dopri5 run).
+using Grid = py::array_t<double, py::array::c_style | py::array::forcecast>;
+std::vector<double> grid_values(const Grid& t) {
+  if (t.ndim() != 1) throw std::invalid_argument("t: expected a 1-D array of output times, got " +
+                                                 std::to_string(t.ndim()) + " dimensions");
+  return std::vector<double>(t.data(), t.data() + t.size());
+}
+}  // namespace
 
 void register_simulate(py::module_& m) {
   py::enum_<Method>(m, "Method").value("bdf", Method::kBdf).value("adams", Method::kAdams).value("dopri5", Method::kDopri5);
@@ -150,7 +162,7 @@ void register_simulate(py::module_& m) {
             b.model = j[0].cast<const RollPlaneModel*>();
             b.excitation.road = j[1].is_none() ? nullptr : j[1].cast<std::shared_ptr<RoadInput>>();
             b.excitation.lateral = j[2].is_none() ? nullptr : j[2].cast<std::shared_ptr<LateralInput>>();
-            b.times = j[3].cast<std::vector<double>>();
+            b.times = grid_values(j[3].cast<Grid>());
             b.options = j[4].cast<SolverOptions>();
             b.y0 = j[5].cast<std::vector<double>>();
             if (j.size() > 6) b.fidelity = j[6].cast<Fidelity>();
@@ -186,9 +198,10 @@ void register_simulate(py::module_& m) {
 
   m.def("simulate",
         [](const RollPlaneModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<LateralInput> lateral,
-           const std::vector<double>& times, const SolverOptions& options, const std::vector<double>& y0,
+           const Grid& t, const SolverOptions& options, const std::vector<double>& y0,
            OnError on_error, Fidelity fidelity) {
           Excitation ex{road, lateral};
+          const std::vector<double> times = grid_values(t);
           py::gil_scoped_release release;  // the whole run in C++, other Python threads go on
           return simulate(model, ex, times, options, y0, on_error, fidelity);
         },
