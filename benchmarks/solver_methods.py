@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""CVODE method choice on the thesis model: Adams (fixed-point) vs BDF (Newton, dense,
-analytic or difference-quotient Jacobian), timed in one run. The baseline is BDF with the
+"""Method choice on the thesis model: CVODE's Adams (fixed-point) and BDF (Newton, dense,
+analytic or difference-quotient Jacobian) and the explicit Dormand-Prince 5(4) stepper
+(dopri5), timed in one run. The baseline is BDF with the
 analytic Jacobian, measured here; each row prints its time ratio against it and its error
 against a reference at rtol 1e-12.
 
@@ -27,7 +28,8 @@ CASES = {
         "IC-1", dict(lateral=hl.excitation.sampled_lateral(
             np.linspace(0, 10, 1001), 2.94 * np.sin(2 * np.pi * 0.3 * np.linspace(0, 10, 1001))), t_end=10.0)),
 }
-VARIANTS = [("bdf", "analytic"), ("bdf", "finite-difference"), ("adams", "analytic")]  # Adams ignores the Jacobian
+# Adams and dopri5 ignore the Jacobian.
+VARIANTS = [("bdf", "analytic"), ("bdf", "finite-difference"), ("adams", "analytic"), ("dopri5", "analytic")]
 
 
 def best_time(fn, repeat):
@@ -56,8 +58,11 @@ def main():
                 wall, res = best_time(lambda: hl.simulate(cfg, dt=1e-3, rtol=rtol, atol=rtol * 1e-2, method=method,
                                                           jacobian=jac, **kw), args.repeat)
                 base = base or wall
-                err = (np.abs(res.q - ref.q).max(axis=0) / np.abs(ref.q).max(axis=0)).max()
-                label = "adams (fixed point)" if method == "adams" else f"bdf / {jac} Jacobian"
+                scale = np.abs(ref.q).max(axis=0)
+                moved = scale > 0  # an in-phase bump leaves the roll angles at zero: no scale
+                err = (np.abs(res.q - ref.q).max(axis=0)[moved] / scale[moved]).max()
+                label = {"adams": "adams (fixed point)", "dopri5": "dopri5 (explicit RK)"}.get(
+                    method, f"bdf / {jac} Jacobian")
                 print(f"{case:<38} {label:<26} {1e3 * wall:>10.2f} {wall / base:>7.2f} "
                       f"{res.stats['steps']:>7d} {res.stats['rhs_evals']:>7d} {err:>12.2e}")
 
