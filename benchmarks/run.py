@@ -107,6 +107,7 @@ def main():
             rows.append((f"scikit-sundae CVODE {method} (Python RHS)", wall, err(sol.y[:, :4]), 0))
     except ImportError:
         print("(scikit-sundae not installed: pip install '.[bench]')")
+    numba_bare = None
     try:
         from numbalsoda import lsoda
 
@@ -114,6 +115,7 @@ def main():
         lsoda(address, y0, t_eval[:10], data=p, rtol=RTOL, atol=ATOL)  # compile outside the timing
         wall, (usol, ok) = best(lambda: lsoda(address, y0, t_eval, data=p, rtol=RTOL, atol=ATOL), rep)
         rows.append(("numbalsoda LSODA (numba RHS)", wall, err(usol[:, :4]), 0))
+        numba_bare, _ = best(lambda: lsoda(address, y0, np.array([0.0, T_END]), data=p, rtol=RTOL, atol=ATOL), rep)
     except ImportError:
         print("(numba/numbalsoda not installed: pip install '.[bench]')")
     print("| solver | time [ms] | time / hydrolink (adams) | time / hydrolink (dopri5, equal accuracy) "
@@ -143,6 +145,10 @@ def main():
         floors[key] = wall / floor
         print(f"| {label} | {res.stats['rhs_evals']} | {1e3 * floor:.2f} | {1e3 * wall:.2f} | {wall / floor:.1f}x | "
               f"{1e3 * w0:.2f} | {r0.stats['rhs_evals']} | {w0 / (r0.stats['rhs_evals'] * cost):.1f}x |")
+    if numba_bare is not None:
+        print(f"\nnumbalsoda LSODA on the same run with outputs at 0 and {T_END:g} s only: {1e3 * numba_bare:.2f} ms "
+              f"(it returns the 8 states at each output; hydrolink records {len(hl.Result._ARRAYS)} arrays, "
+              f"with one RHS evaluation a sample)")
     adams_floor = (runs["adams"][1].stats["rhs_evals"] + n_out) * cost
     print(f"\nagainst the Adams run's floor ({1e3 * adams_floor:.2f} ms, fewer RHS calls): dopri5 "
           f"{runs['dopri5'][0] / adams_floor:.1f}x, dopri5 at equal accuracy {runs['dopri5-eq'][0] / adams_floor:.1f}x")
@@ -179,12 +185,12 @@ def main():
     print(f"largest relative difference of a transmissibility between the two: {sweep_diff:.1e} "
           f"(each settles to its own 1e-3 steady-state tolerance)")
 
-    print("\n## Batch scaling: 40 runs of the out-of-phase bump\n")
+    print("\n## Batch scaling: 40 runs of the out-of-phase bump, best of 5\n")
     for method in ("adams", "dopri5"):
         jobs = [dict(config=cfg.replace(orifice_area=a), road=road, t_end=T_END, dt=DT, method=method)
                 for a in np.linspace(2e-4, 5e-4, 40)]
-        w1, _ = best(lambda: hl.run_batch(jobs, threads=1, progress=False), 2)
-        w2, _ = best(lambda: hl.run_batch(jobs, threads=2, progress=False), 2)
+        w1, _ = best(lambda: hl.run_batch(jobs, threads=1, progress=False), 5)
+        w2, _ = best(lambda: hl.run_batch(jobs, threads=2, progress=False), 5)
         print(f"{method}: 1 thread {w1:.2f} s, 2 threads {w2:.2f} s: {w1 / w2:.2f}x")
 
     print("\n## Memory per run\n")
@@ -195,8 +201,9 @@ def main():
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     arrays = sum(getattr(res, n).nbytes for n in hl.Result._ARRAYS)
-    print(f"one 10001-sample run: result arrays {arrays / 1e6:.2f} MB; peak Python-heap use during the call "
-          f"{peak / 1e6:.2f} MB (the C++ result, converted once, then freed)")
+    print(f"one 10001-sample run: result arrays {arrays / 1e6:.2f} MB, moved from the C++ result into numpy "
+          f"without a copy; peak Python-heap use during the call {peak / 1e6:.2f} MB (tracemalloc sees numpy's "
+          f"own allocations, not the moved C++ buffers)")
 
     print("\n## Issue 6 targets, from the numbers above\n")
     if lsoda is not None:
