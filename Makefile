@@ -89,15 +89,17 @@ sanitize: install
 	  tests/python/test_failure_paths.py tests/python/test_frequency_response.py
 
 # valgrind on the failure paths (tests/cpp/test_failures.cpp: a normal run, too much work,
-# an error-test failure, collapsed gas volumes, a throwing RHS and Jacobian): no leak, no
+# an error-test failure, collapsed gas volumes, a throwing RHS and Jacobian; and
+# tests/cpp/test_runge_kutta.cpp: the dopri5 stepper's runs and RK_* failures): no leak, no
 # invalid access. Installs valgrind from Debian when missing.
 valgrind: system-deps $(DEPS)
 	@command -v valgrind >/dev/null 2>&1 || { echo "installing valgrind (Debian)"; \
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq valgrind; }
 	$(CMAKE) -S . -B build/cpp $(NINJA) -DCMAKE_BUILD_TYPE=Release
-	$(CMAKE) --build build/cpp --target test_failures
-	valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 \
-	  build/cpp/test_failures
+	$(CMAKE) --build build/cpp --target test_failures test_runge_kutta
+	for t in test_failures test_runge_kutta; do \
+	  valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 \
+	    build/cpp/$$t || exit 1; done
 
 clean:
 	rm -rf build out

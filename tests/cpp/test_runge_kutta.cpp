@@ -1,11 +1,9 @@
 // The Dormand-Prince 5(4) stepper (runge_kutta.hpp): its global error follows rtol on a
 // problem with a known solution (dense output included), it agrees with CVODE on the
-// thesis model, it stops exactly at kinks, allocates nothing while stepping, and ends every
-// failure with a SimulationError carrying an RK_* flag, the time reached and the state.
-#include <atomic>
+// thesis model, it stops exactly at kinks and ends every failure with a SimulationError
+// carrying an RK_* flag, the time reached and the state. (That it allocates nothing while
+// stepping: test_allocations.cpp, which replaces operator new and so is not run under valgrind.)
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <stdexcept>
 
 #include "check.hpp"
@@ -13,16 +11,6 @@
 #include "hydrolink/half_sine.hpp"
 #include "hydrolink/runge_kutta.hpp"
 #include "hydrolink/vehicle_system.hpp"
-
-// Every heap allocation of the binary is counted: the step loop must make none.
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace hydrolink;
 
@@ -180,30 +168,6 @@ TEST(stops_exactly_at_a_kink_and_restarts_there) {
   CHECK(t == 0.3);
   CHECK_NEAR(y2[0], 0.3, 1e-14);
   CHECK(sys2.latest <= 0.5);
-}
-
-TEST(the_step_loop_allocates_nothing) {
-  const RollPlaneModel m = check::model("IC-3");
-  const Excitation ex = bump(0.05, {1.0, -1.0});
-  VehicleSystem sys(m, ex, Fidelity::kIncompressible);
-  std::vector<double> y = m.rest_state(Fidelity::kIncompressible);
-  SolverOptions o = dopri();
-  o.max_step = ex.max_step();
-  DormandPrince rk(sys, o, 0.0, y.data());
-  double t = 0.0;
-  const long before = g_allocations.load();
-  for (int k = 1; k <= 2000; ++k) {
-    const double tout = 1e-3 * k;
-    const double stop = tout <= 0.1 ? 0.1 : tout <= 0.3 ? 0.3 : INFINITY;
-    if (rk.advance(tout, stop, y.data(), t)) {
-      rk.reinit(t, y.data());
-      if (t < tout) rk.advance(tout, INFINITY, y.data(), t);
-    }
-  }
-  const long allocations = g_allocations.load() - before;
-  std::printf("  %ld allocations in %ld steps\n", allocations, rk.stats().steps);
-  CHECK(allocations == 0);
-  CHECK(rk.stats().steps > 100);
 }
 
 TEST(too_much_work) {
