@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hydrolink/half_sine.hpp"
 #include "hydrolink/presets.hpp"
 #include "hydrolink/simulate.hpp"
 
@@ -74,6 +75,12 @@ inline int run_all() {
 namespace check {
 inline hydrolink::RollPlaneModel model(const std::string& preset) {
   return hydrolink::RollPlaneModel(hydrolink::build_params(hydrolink::preset(preset)));
+}
+// A half-sine bump of height h [m] under the tyres (gain per side) from `start` [s].
+inline hydrolink::Excitation bump(double h, hydrolink::PerSide gain, double start = 0.1, double duration = 0.2) {
+  hydrolink::Excitation ex;
+  ex.road = std::make_shared<hydrolink::HalfSineRoad>(h, duration, start, gain);
+  return ex;
 }
 inline std::vector<double> grid(double t_end, double dt) {
   std::vector<double> t;

@@ -7,7 +7,6 @@
 #include <new>
 
 #include "check.hpp"
-#include "hydrolink/half_sine.hpp"
 #include "hydrolink/runge_kutta.hpp"
 #include "hydrolink/vehicle_system.hpp"
 
@@ -26,8 +25,7 @@ TEST(the_dopri5_step_loop_allocates_nothing) {
   // 2 s of IC-3 over the out-of-phase bump, output every 1 ms, stopping and restarting at
   // the bump's kinks as simulate() does.
   const RollPlaneModel m = check::model("IC-3");
-  Excitation ex;
-  ex.road = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.1, PerSide{1.0, -1.0});
+  const Excitation ex = check::bump(0.05, {1.0, -1.0});
   VehicleSystem sys(m, ex, Fidelity::kIncompressible);
   std::vector<double> y = m.rest_state(Fidelity::kIncompressible);
   SolverOptions o;

@@ -9,11 +9,6 @@
 using namespace hydrolink;
 
 namespace {
-Excitation bump(double h, PerSide gain, double start = 0.1, double duration = 0.2) {
-  Excitation ex;
-  ex.road = std::make_shared<HalfSineRoad>(h, duration, start, gain);
-  return ex;
-}
 SolverOptions tight(double atol = 1e-12) {
   SolverOptions o;
   o.rtol = 1e-10;
@@ -70,7 +65,7 @@ TEST(small_inputs_match_the_linearised_model) {
     double err[2];
     int i = 0;
     for (double eps : {1e-4, 1e-6}) {
-      const Excitation ex = bump(eps, {1.0, -0.3});
+      const Excitation ex = check::bump(eps, {1.0, -0.3});
       const Result r = simulate(m, ex, t, tight(1e-6 * eps * 1e-6));
       const RowMatrix lin = linear_response(m, ex, t, 20);
       err[i++] = max_abs(r.q - lin) / max_abs(lin);
@@ -87,7 +82,7 @@ TEST(fluid_volume_is_conserved_in_interconnected_circuits) {
     const StrutParams& a = m.params().struts[0];
     const StrutParams& b = m.params().struts[1];
     const auto t = check::grid(1.5, 1e-4);
-    const Result r = simulate(m, bump(0.05, {1.0, -1.0}), t, tight());
+    const Result r = simulate(m, check::bump(0.05, {1.0, -1.0}), t, tight());
     const double v0l = m.equilibrium().gas_volume[0], v0r = m.equilibrium().gas_volume[1];
     double worst_geom = 0.0, worst_flow = 0.0, int_l = 0.0, int_r = 0.0;
     for (Eigen::Index k = 0; k < r.t.size(); ++k) {
@@ -155,8 +150,8 @@ TEST(left_and_right_inputs_give_mirror_responses) {
   const auto t = check::grid(2.0, 0.01);
   for (const auto& name : preset_names()) {
     const RollPlaneModel m = check::model(name);
-    const Result l = simulate(m, bump(0.05, {1.0, 0.0}), t, tight());
-    const Result r = simulate(m, bump(0.05, {0.0, 1.0}), t, tight());
+    const Result l = simulate(m, check::bump(0.05, {1.0, 0.0}), t, tight());
+    const Result r = simulate(m, check::bump(0.05, {0.0, 1.0}), t, tight());
     const double sx = max_abs(l.q.col(0)), sth = max_abs(l.q.col(1));
     CHECK(sth > 1e-4);
     CHECK(max_abs(l.q.col(0) - r.q.col(0)) < 1e-6 * sx);
@@ -170,7 +165,7 @@ TEST(left_and_right_inputs_give_mirror_responses) {
 TEST(solution_converges_as_tolerances_tighten) {
   const RollPlaneModel m = check::model("IC-3");
   const auto t = check::grid(2.0, 0.01);
-  const Excitation ex = bump(0.05, {1.0, -1.0});
+  const Excitation ex = check::bump(0.05, {1.0, -1.0});
   SolverOptions ref = tight(1e-14);
   ref.rtol = 1e-12;
   const Result r0 = simulate(m, ex, t, ref);
@@ -196,7 +191,7 @@ TEST(solution_converges_as_tolerances_tighten) {
 TEST(finite_difference_jacobian_gives_the_same_answer) {
   const RollPlaneModel m = check::model("IC-1");
   const auto t = check::grid(1.0, 0.01);
-  const Excitation ex = bump(0.05, {1.0, -1.0});
+  const Excitation ex = check::bump(0.05, {1.0, -1.0});
   SolverOptions a = tight(), b = tight();
   b.jacobian = JacobianKind::kFiniteDifference;
   const Result ra = simulate(m, ex, t, a), rb = simulate(m, ex, t, b);

@@ -13,11 +13,6 @@
 using namespace hydrolink;
 
 namespace {
-Excitation bump(double h, PerSide gain, double start = 0.0, double duration = 0.2) {
-  Excitation ex;
-  ex.road = std::make_shared<HalfSineRoad>(h, duration, start, gain);
-  return ex;
-}
 
 // A scalar decay y' = -y whose right-hand side (or Jacobian) throws once t passes `at`.
 class Throwing final : public OdeSystem {
@@ -104,7 +99,7 @@ void check_partial_is_the_prefix(const RollPlaneModel& m, const Excitation& ex, 
 }  // namespace
 
 TEST(a_normal_run_is_complete) {
-  const Result r = simulate(check::model("IC-3"), bump(0.05, {1.0, -1.0}, 0.1), check::grid(0.5, 0.01), SolverOptions{});
+  const Result r = simulate(check::model("IC-3"), check::bump(0.05, {1.0, -1.0}, 0.1), check::grid(0.5, 0.01), SolverOptions{});
   CHECK(r.complete && r.failure.flag.empty());
   CHECK(r.t.size() == 51 && r.q.allFinite());
 }
@@ -112,12 +107,12 @@ TEST(a_normal_run_is_complete) {
 TEST(too_much_work_partial_is_the_prefix_of_the_full_run) {
   SolverOptions o;
   o.max_steps = 40;  // enough before the bump, too few across it
-  check_partial_is_the_prefix(check::model("IC-3"), bump(0.05, {1.0, -1.0}, 0.2, 0.02), o, "CV_TOO_MUCH_WORK");
+  check_partial_is_the_prefix(check::model("IC-3"), check::bump(0.05, {1.0, -1.0}, 0.2, 0.02), o, "CV_TOO_MUCH_WORK");
 }
 
 TEST(error_test_failures_end_the_run) {
   // A 1e100 m bump: no step is small enough for the error test.
-  check_partial_is_the_prefix(check::model("IC-1"), bump(1e100, {1.0, 1.0}, 0.05, 0.1), SolverOptions{}, "CV_ERR_FAILURE");
+  check_partial_is_the_prefix(check::model("IC-1"), check::bump(1e100, {1.0, 1.0}, 0.05, 0.1), SolverOptions{}, "CV_ERR_FAILURE");
 }
 
 TEST(a_collapsed_gas_volume_at_the_start) {

@@ -96,12 +96,6 @@ SimulationError run_failing(Failure how, SolverOptions o = dopri()) {
   }
   return SimulationError("", t, "", {y[0]});
 }
-
-Excitation bump(double h, PerSide gain, double start = 0.1, double duration = 0.2) {
-  Excitation ex;
-  ex.road = std::make_shared<HalfSineRoad>(h, duration, start, gain);
-  return ex;
-}
 }  // namespace
 
 TEST(global_error_follows_rtol_at_steps_and_between_them) {
@@ -129,7 +123,7 @@ TEST(global_error_follows_rtol_at_steps_and_between_them) {
 
 TEST(agrees_with_cvode_on_the_thesis_model) {
   const RollPlaneModel m = check::model("IC-3");
-  const Excitation ex = bump(0.05, {1.0, -1.0});
+  const Excitation ex = check::bump(0.05, {1.0, -1.0});
   const auto t = check::grid(3.0, 1e-3);
   SolverOptions ref;
   ref.rtol = 1e-12;
@@ -189,7 +183,7 @@ TEST(too_much_work) {
 
 TEST(too_much_work_through_simulate_keeps_the_prefix) {
   const RollPlaneModel m = check::model("IC-3");
-  const Excitation ex = bump(0.05, {1.0, -1.0}, 0.2, 0.02);
+  const Excitation ex = check::bump(0.05, {1.0, -1.0}, 0.2, 0.02);
   const auto t = check::grid(0.5, 0.01);
   SolverOptions o = dopri();
   o.max_steps = 10;  // enough before the bump, too few across it
@@ -245,7 +239,7 @@ TEST(an_output_behind_the_last_step_is_ill_input) {
 
 TEST(an_explicit_method_is_refused_for_the_compressible_fidelity) {
   const RollPlaneModel m = check::model("IC-3");
-  CHECK_THROWS_WITH(simulate(m, bump(0.05, {1.0, -1.0}), check::grid(0.1, 0.01), dopri(), {}, OnError::kRaise,
+  CHECK_THROWS_WITH(simulate(m, check::bump(0.05, {1.0, -1.0}), check::grid(0.1, 0.01), dopri(), {}, OnError::kRaise,
                              Fidelity::kCompressible),
                     std::invalid_argument, "method: expected 'bdf' or 'adams' for the compressible fidelity");
   VehicleSystem sys(m, Excitation{}, Fidelity::kCompressible);
