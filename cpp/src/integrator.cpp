@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 
@@ -102,6 +104,10 @@ Integrator::Integrator(OdeSystem& system, const SolverOptions& options, double t
     : impl_(new Impl(system, options)) {
   try {
     options.validate();
+    // Never a silent Adams run for a method CVODE does not have: make_stepper() picks dopri5.
+    if (options.method != Method::kBdf && options.method != Method::kAdams)
+      throw std::invalid_argument(std::string("method: expected 'bdf' or 'adams' for CVODE, got '") +
+                                  method_name(options.method) + "' (make_stepper() chooses the stepper)");
     const int n = system.size();
 #if SUNDIALS_VERSION_MAJOR >= 7
     if (SUNContext_Create(SUN_COMM_NULL, &impl_->ctx) != 0) fail(-1, t0, y0);

@@ -179,6 +179,10 @@ TEST(bad_options_throw_before_any_sundials_object_exists) {
   o.rtol = 0.5;
   double y[1] = {1.0};
   CHECK_THROWS_WITH(Integrator(sys, o, 0.0, y), std::invalid_argument, "rtol");
+  // CVODE's wrapper refuses the Runge-Kutta method instead of quietly running Adams.
+  SolverOptions rk;
+  rk.method = Method::kDopri5;
+  CHECK_THROWS_WITH(Integrator(sys, rk, 0.0, y), std::invalid_argument, "method: expected 'bdf' or 'adams' for CVODE");
 }
 
 TEST_MAIN()
