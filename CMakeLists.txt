@@ -44,7 +44,9 @@ add_library(hydrolink_core STATIC
   cpp/src/full_vehicle.cpp
   cpp/src/full_vehicle_simulate.cpp
   cpp/src/full_vehicle_presets.cpp
+  cpp/src/stepper.cpp
   cpp/src/integrator.cpp
+  cpp/src/runge_kutta.cpp
   cpp/src/simulate.cpp
   cpp/src/presets.cpp
   cpp/src/rounded_step.cpp
@@ -79,7 +81,7 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle test_runge_kutta test_allocations)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})

@@ -36,6 +36,7 @@ class FullVehicleSystem final : public OdeSystem {
   }
   int jacobian(double t, const double* y, double* jac) override { return model_.jacobian(ex_, ws_, t, y, jac); }
   bool has_jacobian() const override { return model_.has_jacobian(); }
+  bool stiff() const override { return ws_.fidelity == Fidelity::kCompressible; }
   void tolerance_scales(double* s) const override {
     const std::vector<double> v = model_.state_scale(ws_.fidelity);
     std::copy(v.begin(), v.end(), s);
@@ -150,7 +151,7 @@ FullResult simulate_full(const FullVehicleModel& model, const FullExcitation& ex
         throw SimulationError("simulation failed: a non-finite output (the inputs or parameters drive the model "
                               "beyond floating-point range)", t, "NON_FINITE_OUTPUT", std::vector<double>(yy, yy + n));
   };
-  r.stats = run_on_grid(sys, opt, times, ex.kinks(), y, record);
+  run_on_grid(sys, opt, times, ex.kinks(), y, record, r.stats);
   r.stats.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -14,7 +14,8 @@ namespace hydrolink {
 void check_output_times(const std::vector<double>& times) {
   if (times.size() < 2) throw std::invalid_argument("t: expected at least 2 output times, got " + std::to_string(times.size()));
   for (size_t i = 0; i < times.size(); ++i) {
-    detail::require_finite("t[" + std::to_string(i) + "]", times[i]);
+    // The name is built only for a bad value: 10^4 strings a run cost more than the check.
+    if (!std::isfinite(times[i])) detail::require_finite("t[" + std::to_string(i) + "]", times[i]);
     if (i > 0 && !(times[i] > times[i - 1])) {
       std::ostringstream r;
       r.precision(12);
@@ -37,38 +38,45 @@ void check_output_times(const std::vector<double>& times) {
   }
 }
 
-SolverStats run_on_grid(OdeSystem& system, const SolverOptions& opt, const std::vector<double>& times,
-                        const std::vector<double>& all_kinks, std::vector<double>& y,
-                        const std::function<void(size_t, double, const double*)>& record) {
+void run_on_grid(OdeSystem& system, const SolverOptions& opt, const std::vector<double>& times,
+                 const std::vector<double>& all_kinks, std::vector<double>& y,
+                 const std::function<void(size_t, double, const double*)>& record, SolverStats& stats) {
   const double t0 = times.front();
   record(0, t0, y.data());
   std::vector<double> kinks;
   for (double k : all_kinks)
     if (k > t0 && k <= times.back()) kinks.push_back(k);
   size_t ki = 0;
-  Integrator integ(system, opt, t0, y.data());
-  double t = t0;
-  for (size_t k = 1; k < times.size(); ++k) {
-    const double tout = times[k];
-    while (t < tout) {
-      // A kink within round-off of the current time is already reached (CVODE cannot stop
-      // there); one within round-off of an output time is that output time.
-      while (ki < kinks.size() && kinks[ki] - t <= 1e-12 * std::max(1.0, std::fabs(t))) ++ki;
-      double tstop = ki < kinks.size() ? kinks[ki] : std::numeric_limits<double>::infinity();
-      if (std::fabs(tstop - tout) <= 1e-12 * std::max(1.0, std::fabs(tout))) tstop = tout;
-      double reached = t;
-      const bool at_kink = integ.advance(tout, tstop, y.data(), reached);
-      t = reached;
-      if (at_kink) {
-        integ.reinit(t, y.data());  // the input's slope jumps here: restart the history
-        ++ki;
-      } else {
-        t = tout;
+  std::unique_ptr<Stepper> step = make_stepper(system, opt, t0, y.data());
+  try {
+    double t = t0;
+    for (size_t k = 1; k < times.size(); ++k) {
+      const double tout = times[k];
+      while (t < tout) {
+        // A kink within round-off of the current time is already reached: CVODE cannot stop
+        // there (a stop 5e-324 s ahead is "behind" it, CV_ILL_INPUT), nor need any stepper.
+        while (ki < kinks.size() && kinks[ki] - t <= 1e-12 * std::max(1.0, std::fabs(t))) ++ki;
+        double tstop = ki < kinks.size() ? kinks[ki] : std::numeric_limits<double>::infinity();
+        // A kink within round-off of an output time is that output time: CVODE then returns
+        // at it as a stop (and disarms the stop) instead of stepping onto it unnoticed.
+        if (std::fabs(tstop - tout) <= 1e-12 * std::max(1.0, std::fabs(tout))) tstop = tout;
+        double reached = t;
+        const bool at_kink = step->advance(tout, tstop, y.data(), reached);
+        t = reached;
+        if (at_kink) {
+          step->reinit(t, y.data());  // the input's slope jumps here: restart the history
+          ++ki;
+        } else {
+          t = tout;
+        }
       }
+      record(k, tout, y.data());
     }
-    record(k, tout, y.data());
+  } catch (...) {
+    stats = step->stats();
+    throw;
   }
-  return integ.stats();
+  stats = step->stats();
 }
 
 }  // namespace hydrolink

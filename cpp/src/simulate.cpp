@@ -132,15 +132,24 @@ void record(const RollPlaneModel& model, const Excitation& ex, VehicleSystem& sy
       {"strut_force", &r.strut_force}, {"tyre_force", &r.tyre_force}, {"road", &r.road},
       {"hydraulic_state", &r.hydraulic_state}, {"pipe_flow", &r.pipe_flow}, {"pipe_reynolds", &r.pipe_reynolds},
       {"gas_temperature", &r.gas_temperature}, {"fluid_mass", &r.fluid_mass}};
-  for (const auto& [name, m] : outputs)
-    for (Eigen::Index c = 0; c < m->cols(); ++c)
-      if (!std::isfinite((*m)(row, c))) {
-        std::ostringstream os;
-        os.precision(10);
-        os << "simulation failed at t = " << t << " s: output " << name << "[" << c << "] = " << (*m)(row, c)
-           << " is not finite (the inputs or parameters drive the model beyond floating-point range)";
-        throw SimulationError(os.str(), t, "NON_FINITE_OUTPUT", std::vector<double>(y, y + sys.size()));
-      }
+  // One product per value finds any inf or NaN (x * 0 is NaN for both) without a branch
+  // each; only then is the culprit looked for, to name it.
+  double probe = 0.0;
+  for (const auto& [name, m] : outputs) {
+    const double* v = m->data() + row * m->cols();
+    for (Eigen::Index c = 0; c < m->cols(); ++c) probe += v[c] * 0.0;
+  }
+  if (probe != 0.0) {  // NaN: name the first culprit
+    for (const auto& [name, m] : outputs)
+      for (Eigen::Index c = 0; c < m->cols(); ++c)
+        if (!std::isfinite((*m)(row, c))) {
+          std::ostringstream os;
+          os.precision(10);
+          os << "simulation failed at t = " << t << " s: output " << name << "[" << c << "] = " << (*m)(row, c)
+             << " is not finite (the inputs or parameters drive the model beyond floating-point range)";
+          throw SimulationError(os.str(), t, "NON_FINITE_OUTPUT", std::vector<double>(y, y + sys.size()));
+        }
+  }
   if (!std::isfinite(r.lateral[row]))
     throw SimulationError("simulation failed: the lateral input is not finite", t, "NON_FINITE_OUTPUT",
                           std::vector<double>(y, y + sys.size()));
@@ -165,6 +174,7 @@ Result simulate(const RollPlaneModel& model, const Excitation& excitation, const
   const auto start = std::chrono::steady_clock::now();
   check_output_times(times);
   options.validate();
+  check_method(options.method, fidelity == Fidelity::kCompressible, "the compressible fidelity");
   const int n = model.state_size(fidelity);
   std::vector<double> y = model.rest_state(fidelity);
   if (!y0_in.empty()) {
@@ -183,50 +193,22 @@ Result simulate(const RollPlaneModel& model, const Excitation& excitation, const
   if (hx > 0.0 && std::isfinite(hx) && (opt.max_step == 0.0 || hx < opt.max_step)) opt.max_step = hx;
 
   VehicleSystem sys(model, excitation, fidelity);
-  const double t0 = times.front();
   Result res = allocate(model, fidelity, times.size());
   std::vector<double> ydot(n, 0.0);  // scratch for record()
-  Eigen::Index recorded = 0;            // rows filled so far: the prefix a failed run keeps
-  std::unique_ptr<Integrator> integ;    // freed on every path, also when the run throws
+  Eigen::Index recorded = 0;         // rows filled so far: the prefix a failed run keeps
   try {
-    record(model, excitation, sys, t0, y.data(), res, 0, ydot.data());
-    recorded = 1;
-    std::vector<double> kinks;
-    for (double k : excitation.kinks())
-      if (k > t0 && k <= times.back()) kinks.push_back(k);
-    size_t ki = 0;
-    integ = std::make_unique<Integrator>(sys, opt, t0, y.data());
-    double t = t0;
-    for (size_t k = 1; k < times.size(); ++k) {
-      const double tout = times[k];
-      while (t < tout) {
-        // A kink within round-off of the current time is already reached: CVODE cannot stop
-        // there (a stop 5e-324 s ahead is "behind" it, CV_ILL_INPUT), nor need it.
-        while (ki < kinks.size() && kinks[ki] - t <= 1e-12 * std::max(1.0, std::fabs(t))) ++ki;
-        double tstop = ki < kinks.size() ? kinks[ki] : std::numeric_limits<double>::infinity();
-        // A kink within round-off of an output time is that output time: CVODE then returns
-        // at it as a stop (and disarms the stop) instead of stepping onto it unnoticed.
-        if (std::fabs(tstop - tout) <= 1e-12 * std::max(1.0, std::fabs(tout))) tstop = tout;
-        double reached = t;
-        const bool at_kink = integ->advance(tout, tstop, y.data(), reached);
-        t = reached;
-        if (at_kink) {
-          integ->reinit(t, y.data());  // the input's slope jumps here: restart the history
-          ++ki;
-        } else {
-          t = tout;
-        }
-      }
-      record(model, excitation, sys, tout, y.data(), res, static_cast<Eigen::Index>(k), ydot.data());
-      recorded = static_cast<Eigen::Index>(k) + 1;
-    }
+    run_on_grid(sys, opt, times, excitation.kinks(), y,
+                [&](size_t k, double t, const double* yy) {
+                  record(model, excitation, sys, t, yy, res, static_cast<Eigen::Index>(k), ydot.data());
+                  recorded = static_cast<Eigen::Index>(k) + 1;
+                },
+                res.stats);
   } catch (const SimulationError& e) {
     if (on_error == OnError::kRaise) throw;
     res.complete = false;
     res.failure = Result::Failure{e.what(), e.t(), e.flag(), e.state()};
     truncate(res, recorded);
   }
-  if (integ) res.stats = integ->stats();
   res.stats.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }

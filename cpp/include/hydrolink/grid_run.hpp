@@ -6,16 +6,17 @@
 #include <functional>
 #include <vector>
 
-#include "hydrolink/integrator.hpp"
+#include "hydrolink/stepper.hpp"
 
 namespace hydrolink {
 
 // times: checked by the caller; y: the initial state, overwritten with the state at each
-// output; record(k, t, y) is called for k = 0 .. times.size() - 1. Returns the solver's
-// counters. Throws SimulationError from the solver or the callback.
-SolverStats run_on_grid(OdeSystem& system, const SolverOptions& options, const std::vector<double>& times,
-                        const std::vector<double>& kinks, std::vector<double>& y,
-                        const std::function<void(size_t, double, const double*)>& record);
+// output; record(k, t, y) is called for k = 0 .. times.size() - 1. The stepper is the one
+// options.method names (make_stepper). stats: the stepper's counters, also when the run
+// fails: SimulationError from the stepper or the callback is rethrown after they are set.
+void run_on_grid(OdeSystem& system, const SolverOptions& options, const std::vector<double>& times,
+                 const std::vector<double>& kinks, std::vector<double>& y,
+                 const std::function<void(size_t, double, const double*)>& record, SolverStats& stats);
 
 // Checks an output grid: at least 2 times, finite, strictly increasing, resolvable
 // spacing (std::invalid_argument naming t[i]).
