@@ -9,6 +9,11 @@ namespace hydrolink {
 
 namespace {
 const char* const kStation[4] = {"FL", "FR", "RL", "RR"};
+// Every equilibrium failure names all the fields that set the loads and the springs.
+const char* const kEquilibriumFields =
+    " (the load: body_mass, wheelbase, cg_to_front, gravity and the axles' masses; the gas springs that carry it: "
+    "static_pressure, gas_volume, head_area, rod_side_area; the gravity moments m g h that can overturn a body on "
+    "soft springs: roll_centre_height, pitch_centre_height; the pitch inertia: pitch_inertia, body_length)";
 std::string axle_field(int a, const char* f) { return std::string(a == 0 ? "front." : "rear.") + f; }
 
 std::vector<StrutGeometry> station_geometry(const FullVehicleParams& p) {
@@ -220,7 +225,9 @@ void FullVehicleModel::solve_equilibrium() {
   };
   Eigen::Matrix<double, kFullNq, 1> r, rt;
   Eigen::Matrix<double, kFullNq, kFullNq> jac;
-  if (!residual(q, r, &jac)) throw std::invalid_argument("static equilibrium: the strut forces at design height are not finite");
+  if (!residual(q, r, &jac))
+    throw std::invalid_argument(std::string("static equilibrium: the forces at the design position are not finite") +
+                                kEquilibriumFields);
   const double scale = params_.body_mass * params_.gravity;
   int it = 0;
   for (; it < 100 && r.cwiseAbs().maxCoeff() > 1e-11 * scale; ++it) {
@@ -241,8 +248,7 @@ void FullVehicleModel::solve_equilibrium() {
   if (!(r.cwiseAbs().maxCoeff() <= 1e-8 * scale) || !q.allFinite()) {
     std::ostringstream os;
     os << "static equilibrium: no position carries the vehicle (residual " << r.cwiseAbs().maxCoeff()
-       << " N after " << it << " Newton steps; the load comes from body_mass, cg_to_front, gravity and the axles, "
-          "the gas springs that carry it from static_pressure, gas_volume, head_area, rod_side_area)";
+       << " N after " << it << " Newton steps" << kEquilibriumFields;
     throw std::invalid_argument(os.str());
   }
   const Eigen::Vector4d z = strut_j_ * q;

@@ -105,7 +105,7 @@ class FullVehicle:
         if self.pitch_inertia is not None:
             v.pitch_inertia = self.pitch_inertia
         else:
-            inertia = v.body_mass * self.body_length**2 / 12
+            inertia = v.body_mass * self.body_length * self.body_length / 12  # inf, not OverflowError, when huge
             if not (math.isfinite(inertia) and inertia > 0):
                 raise ValueError(f"body_length: {self.body_length!r} m with body_mass {v.body_mass!r} kg gives the pitch "
                                  f"inertia m L^2 / 12 = {inertia!r} kg m^2, expected a finite value > 0 (or give pitch_inertia)")
