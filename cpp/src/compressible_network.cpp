@@ -173,6 +173,7 @@ CompressibleNetwork::CompressibleNetwork(const HydraulicNetwork& inc, std::vecto
   for (int c = 0; c < nc; ++c) {
     Accumulator& a = accumulators_[c];
     a.rest_volume = rest.gas_volume[c];
+    a.rest_pv = rest.gas_pressure[c] * rest.gas_volume[c];  // once, not a pow per RHS call
     rest_[a.volume_state] = a.rest_volume;
     scale_[a.volume_state] = 1e-2;  // m^3 per m of piston travel, about
     if (a.temperature_state >= 0) {
@@ -260,7 +261,7 @@ bool CompressibleNetwork::evaluate(const double* z, const double* zd, const doub
     } else {
       const double p = a.charge * std::pow(v, -n);
       ws.gas_pressure[c] = p;
-      ws.gas_temperature[c] = params_.gas_temperature * p * v / (accumulators_[c].charge * std::pow(a.rest_volume, 1.0 - n));
+      ws.gas_temperature[c] = params_.gas_temperature * p * v / a.rest_pv;
       ws.gas_dp_dv[c] = -n * p / v;
       ws.gas_dp_dt[c] = 0.0;
     }

@@ -64,18 +64,9 @@ FullResult simulate_full(const FullVehicleModel& model, const FullExcitation& ex
   FullVehicleSystem sys(model, ex, fidelity);
   const int n = sys.size();
   std::vector<double> y = model.rest_state(fidelity);
-  if (!y0_in.empty()) {
-    if (y0_in.size() != static_cast<size_t>(kFullNy) && y0_in.size() != static_cast<size_t>(n))
-      throw std::invalid_argument("initial state: expected 14 values (q, qd) or " + std::to_string(n) + ", got " +
-                                  std::to_string(y0_in.size()));
-    for (size_t i = 0; i < y0_in.size(); ++i) {
-      detail::require_finite("initial state[" + std::to_string(i) + "]", y0_in[i]);
-      y[i] = y0_in[i];
-    }
-  }
+  set_initial_state(y, y0_in, kFullNy);
   SolverOptions opt = options;
-  const double hx = ex.max_step();
-  if (hx > 0.0 && std::isfinite(hx) && (opt.max_step == 0.0 || hx < opt.max_step)) opt.max_step = hx;
+  limit_max_step(opt, ex.max_step());
   if (opt.method == Method::kBdf && !model.has_jacobian()) opt.jacobian = JacobianKind::kFiniteDifference;
 
   const size_t rows = times.size();

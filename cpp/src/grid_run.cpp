@@ -38,6 +38,23 @@ void check_output_times(const std::vector<double>& times) {
   }
 }
 
+void set_initial_state(std::vector<double>& y, const std::vector<double>& y0, int n_mechanical) {
+  if (y0.empty()) return;
+  const size_t n = y.size();
+  if (y0.size() != static_cast<size_t>(n_mechanical) && y0.size() != n)
+    throw std::invalid_argument("initial state: expected " + std::to_string(n_mechanical) + " values (q, qd) or " +
+                                std::to_string(n) + " (q, qd and the hydraulic states), got " + std::to_string(y0.size()));
+  for (size_t i = 0; i < y0.size(); ++i) {
+    detail::require_finite("initial state[" + std::to_string(i) + "]", y0[i]);
+    y[i] = y0[i];
+  }
+}
+
+void limit_max_step(SolverOptions& opt, double hx) {
+  // Only a finite limit: a record spanning more than the double range has infinite spacing.
+  if (hx > 0.0 && std::isfinite(hx) && (opt.max_step == 0.0 || hx < opt.max_step)) opt.max_step = hx;
+}
+
 void run_on_grid(OdeSystem& system, const SolverOptions& opt, const std::vector<double>& times,
                  const std::vector<double>& all_kinks, std::vector<double>& y,
                  const std::function<void(size_t, double, const double*)>& record, SolverStats& stats) {

@@ -177,20 +177,9 @@ Result simulate(const RollPlaneModel& model, const Excitation& excitation, const
   check_method(options.method, fidelity == Fidelity::kCompressible, "the compressible fidelity");
   const int n = model.state_size(fidelity);
   std::vector<double> y = model.rest_state(fidelity);
-  if (!y0_in.empty()) {
-    // 8 values set the mechanics (the hydraulics start at rest); n values the whole state.
-    if (y0_in.size() != static_cast<size_t>(kNy) && y0_in.size() != static_cast<size_t>(n))
-      throw std::invalid_argument("initial state: expected 8 values (q, qd) or " + std::to_string(n) +
-                                  " (q, qd and the hydraulic states), got " + std::to_string(y0_in.size()));
-    for (size_t i = 0; i < y0_in.size(); ++i) {
-      detail::require_finite("initial state[" + std::to_string(i) + "]", y0_in[i]);
-      y[i] = y0_in[i];
-    }
-  }
+  set_initial_state(y, y0_in, kNy);  // 8 values set the mechanics, the hydraulics start at rest
   SolverOptions opt = options;
-  const double hx = excitation.max_step();
-  // Only a finite limit: a record spanning more than the double range has infinite spacing.
-  if (hx > 0.0 && std::isfinite(hx) && (opt.max_step == 0.0 || hx < opt.max_step)) opt.max_step = hx;
+  limit_max_step(opt, excitation.max_step());
 
   VehicleSystem sys(model, excitation, fidelity);
   Result res = allocate(model, fidelity, times.size());

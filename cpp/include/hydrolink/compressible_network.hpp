@@ -115,6 +115,7 @@ class CompressibleNetwork {
     int temperature_state{-1};  // thermal model only
     double charge{0.0};         // polytropic: p V^n; thermal: p V / T
     double rest_volume{0.0};
+    double rest_pv{0.0};        // p V at rest: a polytropic gas's T = T_w p V / rest_pv
   };
   // Adds coef * dQ_b/dh to row `row` of dh_dh (Q_b's dependence on pressures, gas, valve).
   void add_flow_gradient(Workspace& ws, int row, int b, double coef) const;

@@ -22,4 +22,10 @@ void run_on_grid(OdeSystem& system, const SolverOptions& options, const std::vec
 // spacing (std::invalid_argument naming t[i]).
 void check_output_times(const std::vector<double>& times);
 
+// Overwrites the start of the rest state y with y0: n_mechanical values (q, qd; the rest at
+// rest) or all of y. std::invalid_argument naming "initial state[i]" otherwise.
+void set_initial_state(std::vector<double>& y, const std::vector<double>& y0, int n_mechanical);
+// The excitation's own step limit, if finite and tighter than the caller's.
+void limit_max_step(SolverOptions& options, double excitation_max_step);
+
 }  // namespace hydrolink
