@@ -28,7 +28,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import hydrolink as hl  # noqa: E402
-from hydrolink._machine import describe  # noqa: E402
+from hydrolink._machine import describe
 from model_compressible_numpy import NY, STATE_SCALE, make_numba, parameters, rest_state, rhs  # noqa: E402
 from run import best  # noqa: E402  (best-of-N timing, shared with the main benchmark)
 

@@ -27,7 +27,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import hydrolink as hl  # noqa: E402
 from model_numpy import make_numba, parameters, rhs  # noqa: E402
-from hydrolink._machine import describe  # noqa: E402
+from hydrolink._machine import describe
 
 T_END, DT, RTOL, ATOL = 10.0, 1e-3, 1e-8, 1e-10
 

@@ -17,7 +17,8 @@ from pathlib import Path
 import numpy as np
 
 import hydrolink as hl
-from hydrolink import fidelity, plotting, recording
+from hydrolink.thesis import fidelity, figures
+from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 
@@ -60,7 +61,7 @@ def main(argv=None):
         print(f"  {name:12s} " + "  ".join(f"x{f:g}: {d:.2e}" for f, d in pts))
 
     rrd = recording.record_runs(args.save, runs, "hydrolink_compressible_hydraulics")
-    png = plotting.save(plotting.fidelity_figure(runs, conv, title=f"{cfg.name}: incompressible vs compressible"),
+    png = plotting.save(figures.fidelity_figure(runs, conv, title=f"{cfg.name}: incompressible vs compressible"),
                         args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0

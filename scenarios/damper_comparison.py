@@ -10,7 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
-from hydrolink import chapter5, plotting, recording
+from hydrolink.thesis import chapter5, figures
+from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 THESIS = {"peak vertical velocity [m/s]": (0.14, 0.12), "peak roll velocity [rad/s]": (0.12, 0.1),
@@ -45,7 +46,7 @@ def main(argv=None):
           f"{steady['multistage']:.3f} rad/s^2")
     rrd = recording.record_runs(args.save, {f"step_{k}": r for k, r in step.items()} |
                                 {f"lane_change_{k}": r for k, r in lane.items()}, "hydrolink_damper_comparison")
-    png = plotting.save(plotting.damper_comparison_figure(step, harmonic, lane), args.png or args.save.with_suffix(".png"))
+    png = plotting.save(figures.damper_comparison_figure(step, harmonic, lane), args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0
 

@@ -11,7 +11,8 @@ from pathlib import Path
 import numpy as np
 
 import hydrolink as hl
-from hydrolink import chapter5, plotting, recording
+from hydrolink.thesis import chapter5, figures
+from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 
@@ -58,7 +59,7 @@ def main(argv=None):
             curves[f"{mode}_{which}/{kind}"] = (tr.freq, getattr(tr, which), f"{kind} {mode} {which}",
                                                 (31, 119, 180) if kind == "fixed" else (214, 39, 40))
     rrd = recording.record_curves(args.save, curves, "hydrolink_damper_transmissibility", "frequency_mHz", 1000.0)
-    png = plotting.save(plotting.damper_sweeps_figure(sweeps, "IC-3 transmissibility: fixed orifice vs multi-stage damper"),
+    png = plotting.save(figures.damper_sweeps_figure(sweeps, "IC-3 transmissibility: fixed orifice vs multi-stage damper"),
                         args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0

@@ -14,7 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from hydrolink import layouts, plotting, recording
+from hydrolink.thesis import layouts, figures
+from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 
@@ -42,7 +43,7 @@ def main(argv=None):
         print(f"{label:>20} {np.abs(r.pitch).max():19.5f} {np.abs(r.roll).max():18.5f} {np.abs(r.z_b).max():18.5f} "
               f"{rms['driver']:14.4f} {rms['passenger']:17.4f} {r.stats['steps']:7d}")
     rrd = recording.record_full_runs(save, runs, f"hydrolink_full_vehicle_{args.manoeuvre}")
-    png = plotting.save(plotting.full_vehicle_figure(runs, f"Full vehicle: {args.manoeuvre} ({args.fidelity})"),
+    png = plotting.save(figures.full_vehicle_figure(runs, f"Full vehicle: {args.manoeuvre} ({args.fidelity})"),
                         args.png or save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0

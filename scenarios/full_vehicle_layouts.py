@@ -14,8 +14,9 @@ import time
 from pathlib import Path
 
 import hydrolink as hl
-from hydrolink import layouts, plotting
-from hydrolink._atomic import atomic_path
+from hydrolink.thesis import layouts, figures
+from hydrolink.output import plotting
+from hydrolink.output.atomic import atomic_path
 from hydrolink._machine import describe
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -33,10 +34,10 @@ def main(argv=None):
         for lay in layouts.LAYOUT_VEHICLES:
             r = layouts.run(lay, man)
             runs[r.vehicle.label] = r
-        figs.append(plotting.save(plotting.full_vehicle_figure(runs, f"Full vehicle: {man}"),
+        figs.append(plotting.save(figures.full_vehicle_figure(runs, f"Full vehicle: {man}"),
                                   args.out / "layouts" / f"{man}.png"))
     lev = layouts.payload_step("roll")
-    figs.append(plotting.save(plotting.self_levelling_figure(lev, "30 % rear payload, roll layout"),
+    figs.append(plotting.save(figures.self_levelling_figure(lev, "30 % rear payload, roll layout"),
                               args.out / "layouts" / "self_levelling.png"))
     elapsed = time.perf_counter() - t0
     un = rows["unconnected"]["props"]

@@ -6,7 +6,7 @@ over 0.2 s is our choice."""
 import sys
 from pathlib import Path
 
-from hydrolink import studies
+from hydrolink.thesis import studies
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 

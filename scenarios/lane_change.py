@@ -6,7 +6,7 @@ frequency). Writes out/lane_change.rrd and .png."""
 import sys
 from pathlib import Path
 
-from hydrolink import studies
+from hydrolink.thesis import studies
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 

@@ -10,7 +10,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from hydrolink import chapter5, plotting, recording
+from hydrolink.thesis import chapter5, figures
+from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 
@@ -44,7 +45,7 @@ def main(argv=None):
     curves["strut_velocity_vs_frequency_uHz/multistage"] = (f, amp, "strut velocity [m/s]", (214, 39, 40))
     curves["peak_strut_velocity_vs_lateral_um_s2/fixed"] = (lat[0], lat[1], "peak strut velocity [m/s]", (31, 119, 180))
     rrd = recording.record_curves(args.save, curves, "hydrolink_multistage_damper", "x_micro", 1e6)
-    png = plotting.save(plotting.damper_characteristics_figure(chars, (f, amp), lat), args.png or args.save.with_suffix(".png"))
+    png = plotting.save(figures.damper_characteristics_figure(chars, (f, amp), lat), args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0
 

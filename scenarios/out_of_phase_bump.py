@@ -5,12 +5,12 @@ half-sine bump while the right one drops into a half-sine dip of the same size.
 Runs the five suspensions of Table 3.2, prints the peak responses, and writes
 out/out_of_phase_bump.rrd (open it with `rerun out/out_of_phase_bump.rrd`) and
 out/out_of_phase_bump.png. The bump's size is lost with Fig 4.4; 0.05 m over 0.2 s is
-our choice (hydrolink.studies.INPUTS)."""
+our choice (hydrolink.thesis.studies.INPUTS)."""
 
 import sys
 from pathlib import Path
 
-from hydrolink import studies
+from hydrolink.thesis import studies
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 

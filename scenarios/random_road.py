@@ -14,7 +14,9 @@ import argparse
 import sys
 from pathlib import Path
 
-from hydrolink import chapter5, plotting, recording, roads
+from hydrolink.thesis import chapter5, figures
+from hydrolink.output import plotting, recording
+from hydrolink.analysis import roads
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 COLUMNS = [("weighted_rms_vertical", "a_wz Wk", "m/s^2", ".4f"), ("weighted_rms_roll", "a_wroll We", "rad/s^2", ".4f"),
@@ -44,7 +46,7 @@ def main(argv=None):
     road_curves = chapter5.road_psd_curves(args.road, args.speed, t, left)
     psds = {label: chapter5.acceleration_psd(r) for label, r in runs.items()}
     rrd = recording.record_runs(args.save, {k.replace(" ", "_"): r for k, r in runs.items()}, "hydrolink_random_road")
-    png = plotting.save(plotting.random_road_figure(road_curves, psds, f"{args.road} road at {args.speed:g} m/s"),
+    png = plotting.save(figures.random_road_figure(road_curves, psds, f"{args.road} road at {args.speed:g} m/s"),
                         args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0

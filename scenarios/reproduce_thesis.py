@@ -18,8 +18,9 @@ from pathlib import Path
 import numpy as np
 
 import hydrolink as hl
-from hydrolink import plotting, reproduction, studies
-from hydrolink._atomic import atomic_path
+from hydrolink.thesis import figures, reproduction, studies
+from hydrolink.output import plotting
+from hydrolink.output.atomic import atomic_path
 from hydrolink._machine import describe
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -114,49 +115,49 @@ def main(argv=None) -> int:
     d = reproduction.compute(progress=not args.no_progress)
     t_compute = time.perf_counter() - t0
 
-    figures = []  # (file, caption)
-    fig = plotting.static_properties_figure(d["curves"])
-    figures.append((plotting.save(fig, figdir / "fig_3_5_to_3_8_static_properties.png"), "Figs 3.5-3.8: static properties"))
+    written = []  # (file, caption)
+    fig = figures.static_properties_figure(d["curves"])
+    written.append((plotting.save(fig, figdir / "fig_3_5_to_3_8_static_properties.png"), "Figs 3.5-3.8: static properties"))
     names = {"steady_turn": "fig_4_6_to_4_8_steady_turn", "lane_change": "fig_4_9_to_4_11_lane_change",
              "in_phase_bump": "fig_4_12_4_13_in_phase_bump", "out_of_phase_bump": "fig_4_14_4_15_out_of_phase_bump",
              "right_wheel_step": "fig_4_16_4_17_right_wheel_step"}
     for study, stem in names.items():
         fig = plotting.time_histories(d["runs"][study], studies.PANELS[study], studies.TITLES[study])
-        figures.append((plotting.save(fig, figdir / f"{stem}.png"), studies.TITLES[study]))
+        written.append((plotting.save(fig, figdir / f"{stem}.png"), studies.TITLES[study]))
     for g, tag in ((True, "with"), (False, "without")):
-        fig = plotting.transmissibility_figure(d["sweeps"][g], f"Transmissibility, 0.01 m harmonic inputs ({tag} gravity roll moment)")
-        figures.append((plotting.save(fig, figdir / f"fig_4_18_to_4_21_transmissibility_{tag}_gravity.png"),
+        fig = figures.transmissibility_figure(d["sweeps"][g], f"Transmissibility, 0.01 m harmonic inputs ({tag} gravity roll moment)")
+        written.append((plotting.save(fig, figdir / f"fig_4_18_to_4_21_transmissibility_{tag}_gravity.png"),
                         f"Figs 4.18-4.21: transmissibility, {tag} the gravity roll moment"))
 
     t5 = time.perf_counter()
     d5 = reproduction.compute5(progress=not args.no_progress)
     t_compute += time.perf_counter() - t5
-    from hydrolink import chapter5
-    fig = plotting.damper_characteristics_figure(d5["chars"], d5["strut_velocity"], d5["lateral"])
-    figures.append((plotting.save(fig, figdir / "fig_5_1_to_5_8_multistage_damper.png"), "Figs 5.1-5.8: the multi-stage damper"))
-    fig = plotting.damper_comparison_figure(d5["step"], d5["harmonic"], d5["lane"])
-    figures.append((plotting.save(fig, figdir / "fig_5_9_to_5_15_damper_comparison.png"),
+    from hydrolink.thesis import chapter5
+    fig = figures.damper_characteristics_figure(d5["chars"], d5["strut_velocity"], d5["lateral"])
+    written.append((plotting.save(fig, figdir / "fig_5_1_to_5_8_multistage_damper.png"), "Figs 5.1-5.8: the multi-stage damper"))
+    fig = figures.damper_comparison_figure(d5["step"], d5["harmonic"], d5["lane"])
+    written.append((plotting.save(fig, figdir / "fig_5_9_to_5_15_damper_comparison.png"),
                     "Figs 5.9-5.15: fixed orifice vs multi-stage damper, IC-3"))
-    fig = plotting.damper_sweeps_figure(d5["sweeps"], "IC-3 transmissibility: fixed orifice vs multi-stage damper")
-    figures.append((plotting.save(fig, figdir / "fig_5_16_to_5_19_damper_transmissibility.png"),
+    fig = figures.damper_sweeps_figure(d5["sweeps"], "IC-3 transmissibility: fixed orifice vs multi-stage damper")
+    written.append((plotting.save(fig, figdir / "fig_5_16_to_5_19_damper_transmissibility.png"),
                     "Figs 5.16-5.19: transmissibility, fixed orifice vs multi-stage damper"))
     for road in ("asphalt", "dirt"):
         (t, left, _), runs = d5[road]
-        fig = plotting.random_road_figure(chapter5.road_psd_curves(road, 20.0, t, left), d5["psd"][road],
+        fig = figures.random_road_figure(chapter5.road_psd_curves(road, 20.0, t, left), d5["psd"][road],
                                           f"{road} road at 20 m/s (seed 1, 60 s)")
-        figures.append((plotting.save(fig, figdir / f"fig_5_24_to_5_26_random_road_{road}.png"),
+        written.append((plotting.save(fig, figdir / f"fig_5_24_to_5_26_random_road_{road}.png"),
                         f"Figs 5.24-5.26: {road} road at 20 m/s"))
     # Beyond the thesis: the compressible fidelity beside the thesis' model.
-    from hydrolink import fidelity
+    from hydrolink.thesis import fidelity
     tf = time.perf_counter()
     fid = dict(modes=fidelity.mode_table(("unconnected", "IC-3")), conv=fidelity.convergence(),
                sweeps=fidelity.sweeps(("IC-3",), progress=not args.no_progress),
                bump=fidelity.both(hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"),
                                   t_end=2.0, dt=1e-3))
     t_compute += time.perf_counter() - tf
-    fig = plotting.fidelity_figure(fid["bump"], fid["conv"], fid["sweeps"],
+    fig = figures.fidelity_figure(fid["bump"], fid["conv"], fid["sweeps"],
                                    "IC-3: the thesis' incompressible model vs the compressible one")
-    figures.append((plotting.save(fig, figdir / "fidelity_comparison.png"),
+    written.append((plotting.save(fig, figdir / "fidelity_comparison.png"),
                     "Beyond the thesis: incompressible vs compressible hydraulics, IC-3"))
     rows = reproduction.numbers(d)
     rows5 = reproduction.numbers5(d5)
@@ -184,7 +185,7 @@ def main(argv=None) -> int:
         "Regenerate it with that command; every number below comes from that run.",
         "",
         "Inputs whose shapes were lost with the thesis' figures use documented choices",
-        "(`hydrolink.studies.INPUTS`): steady turn = rounded step to 2.5 m/s² with rate 4 1/s (Fig 4.1);",
+        "(`hydrolink.thesis.studies.INPUTS`): steady turn = rounded step to 2.5 m/s² with rate 4 1/s (Fig 4.1);",
         "lane change = one sine cycle of 0.3 g at 0.3 Hz (Fig 4.2); half-sine bumps 0.05 m over 0.2 s (Fig 4.4);",
         "rounded step 0.05 m with rate 30 1/s under the right tyre (Fig 4.5). Rows that depend on them say so.",
         "",
@@ -213,12 +214,12 @@ def main(argv=None) -> int:
         "", *_fidelity_section(fid),
         "", "## Figures", "",
     ]
-    for path, caption in figures:
+    for path, caption in written:
         rel = os.path.relpath(path, args.out)
         lines += [f"### {caption}", "", f"![{caption}]({rel})", ""]
     with atomic_path(args.out / "reproduction.md") as tmp:
         tmp.write_text("\n".join(lines) + "\n")
-    print(f"wrote {args.out / 'reproduction.md'} and {len(figures)} figures in {figdir} ({elapsed:.1f} s)")
+    print(f"wrote {args.out / 'reproduction.md'} and {len(written)} figures in {figdir} ({elapsed:.1f} s)")
     print(f"{agree}/{len(rows)} Chapter 3-4 numbers agree within {100 * reproduction.AGREE:.0f} %, "
           f"{sum(r.holds for r in ranks)}/{len(ranks)} rankings hold; Chapter 5: "
           f"{agreeing(rows5)}/{len(rows5)} numbers, {sum(r.holds for r in ranks5)}/{len(ranks5)} rankings")

@@ -6,7 +6,7 @@ and rise are lost with Fig 4.5: 0.05 m, rate 30 1/s (90 % in 0.13 s) are our cho
 import sys
 from pathlib import Path
 
-from hydrolink import studies
+from hydrolink.thesis import studies
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 

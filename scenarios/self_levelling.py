@@ -13,7 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from hydrolink import layouts, plotting, recording
+from hydrolink.thesis import layouts, figures
+from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 
@@ -41,7 +42,7 @@ def main(argv=None):
               f"{r.p2[tail, 2].mean() / 1e3:18.1f} {pumped:11.2f}")
         by_label[r.vehicle.label] = r
     rrd = recording.record_full_runs(args.save, by_label, "hydrolink_self_levelling")
-    png = plotting.save(plotting.self_levelling_figure(runs, f"{args.payload:.0%} rear payload, {args.layout} layout"),
+    png = plotting.save(figures.self_levelling_figure(runs, f"{args.payload:.0%} rear payload, {args.layout} layout"),
                         args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0

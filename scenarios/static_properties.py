@@ -12,7 +12,8 @@ from pathlib import Path
 import numpy as np
 
 import hydrolink as hl
-from hydrolink import plotting, recording, studies
+from hydrolink.thesis import figures, studies
+from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 TABLE_3_3 = {  # load [kg], rate [kN/m], deflection [m], roll stiffness [kN m/rad], amplification
@@ -45,7 +46,7 @@ def main(argv=None):
         ent[f"bounce_damping_vs_velocity_um_s/{name}"] = (studies.VELOCITY, d["bounce_damping"], f"{name} bounce [N]", col)
         ent[f"roll_damping_vs_velocity_um_s/{name}"] = (studies.VELOCITY, d["roll_damping"], f"{name} roll [N]", col)
     rrd = recording.record_curves(args.save, ent, "hydrolink_static_properties", "x_micro", 1e6)
-    png = plotting.save(plotting.static_properties_figure(data), args.png or args.save.with_suffix(".png"))
+    png = plotting.save(figures.static_properties_figure(data), args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0
 

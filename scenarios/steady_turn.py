@@ -6,7 +6,7 @@ The rise of Fig 4.1 is lost: rate 4 1/s (90 % in 0.97 s) is our choice."""
 import sys
 from pathlib import Path
 
-from hydrolink import studies
+from hydrolink.thesis import studies
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 

@@ -14,7 +14,8 @@ from pathlib import Path
 import numpy as np
 
 import hydrolink as hl
-from hydrolink import plotting, recording, studies
+from hydrolink.thesis import figures, studies
+from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
 
@@ -53,7 +54,7 @@ def main(argv=None):
         for which in ("sprung", "unsprung"):
             curves[f"{mode}_{which}/{name}"] = (tr.freq, getattr(tr, which), f"{name} {mode} {which}", col)
     rrd = recording.record_curves(args.save, curves, "hydrolink_transmissibility", "frequency_mHz", 1000.0)
-    png = plotting.save(plotting.transmissibility_figure(sweeps, f"Transmissibility, 0.01 m harmonic inputs ({grav} gravity roll moment)"),
+    png = plotting.save(figures.transmissibility_figure(sweeps, f"Transmissibility, 0.01 m harmonic inputs ({grav} gravity roll moment)"),
                         args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0

@@ -8,25 +8,27 @@ C++/CVODE core.
     res.theta_s.max()
 """
 
-from . import _core, batch, distributed, excitation
-from .analysis import (DamperCharacteristic, NaturalFrequencies, damper_characteristic, StaticEquilibrium, StaticProperties, damping_force_curve, modes,
-                       natural_frequencies, roll_stiffness_curve, static_equilibrium, static_properties,
-                       suspension_rate_curve)
-from .frequency_response import (Peak, Resonances, Transmissibility, linear_transmissibility, resonances,
-                                 transmissibility)
-from .dampers import MultiStageDamper
-from .compressible import FIDELITIES, CompressibleHydraulics
-from .config import DISPLAY_NAMES, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
-from .simulation import Result, SimulationError, simulate
+from . import _core, analysis, batch, distributed, excitation
+from .analysis import metrics, roads
+from .analysis.frequency_response import (Peak, Resonances, Transmissibility, linear_transmissibility, resonances,
+                                          transmissibility)
+from .analysis.linear_modes import LinearMode, linear_modes
+from .analysis.static import (DamperCharacteristic, NaturalFrequencies, StaticEquilibrium, StaticProperties,
+                              damper_characteristic, damping_force_curve, modes, natural_frequencies,
+                              roll_stiffness_curve, static_equilibrium, static_properties, suspension_rate_curve)
 from .batch import JobError, run_batch
-from .linear_modes import LinearMode, linear_modes
+from .compressible import FIDELITIES, CompressibleHydraulics
+from .config import DISPLAY_NAMES, G, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
+from .dampers import MultiStageDamper
 from .full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
+from .simulation import Result, SimulationError, simulate
 
 __version__ = "0.1.0"
 
 __all__ = [
     "Config", "preset", "MultiStageDamper", "CompressibleHydraulics", "FIDELITIES", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "anti_roll_bar_stiffness",
-    "simulate", "Result", "SimulationError", "FullVehicle", "FullResult", "simulate_full", "mode_properties", "excitation", "run_batch", "JobError",
+    "G", "simulate", "Result", "SimulationError", "FullVehicle", "FullResult", "simulate_full", "mode_properties",
+    "excitation", "analysis", "roads", "metrics", "batch", "distributed", "run_batch", "JobError",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
     "natural_frequencies", "NaturalFrequencies", "modes", "linear_modes", "LinearMode",
     "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve", "damper_characteristic",

@@ -17,6 +17,8 @@ from typing import Tuple, Union
 
 from . import _core, compressible as _compressible, dampers
 
+G = 9.81  #: m/s^2, standard gravity: the default of Config.gravity and the g of inputs stated in g
+
 PerSide = Union[float, Tuple[float, float]]
 
 #: Fields that may differ between the left and right side.
@@ -55,7 +57,7 @@ class Config:
     tyre_half_track: PerSide = 1.03  #: m, l_wl, l_wr
     roll_centre_height: float = 0.62  #: m, h_2
     struts_per_side: int = 4  #: N_u
-    gravity: float = 9.81  #: m/s^2
+    gravity: float = G  #: m/s^2
     gravity_roll_moment: bool = True  #: include m_s g h_2 theta_s in the roll moment (eq 4.3)
     # fluid and gas
     density: float = 797.0  #: kg/m^3

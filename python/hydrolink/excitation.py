@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
+from .config import G
 
 #: Per-tyre gains of a road input: "both" in phase, one wheel, or left +h / right -h.
 WHEELS = {"both": (1.0, 1.0), "left": (1.0, 0.0), "right": (0.0, 1.0), "out-of-phase": (1.0, -1.0)}
@@ -105,7 +106,6 @@ def lateral_sum(*parts: LateralInput) -> LateralInput:
 # Figs 4.1, 4.2 and 4.5 are lost with the OCR; the shapes below are documented choices,
 # each of their numbers a parameter (docs/model.md, "Excitations").
 
-G = 9.81  #: m/s^2, for inputs stated in g
 
 
 def rounded_step_lateral(amplitude: float = 2.5, rate: float = 4.0, start: float = 0.0) -> LateralInput:

@@ -67,7 +67,7 @@ def test_dask_local_cluster_equals_the_local_batch():
 
 
 def test_design_carries_the_load_and_pareto_front(tmp_path, monkeypatch):
-    from hydrolink import optimization as opt
+    from hydrolink.thesis import optimization as opt
 
     designs = opt.sample(5, seed=3)
     for x in designs:

@@ -6,7 +6,8 @@ from scipy import integrate, signal
 from scipy.special import k1
 
 import hydrolink as hl
-from hydrolink import chapter5, metrics, roads
+from hydrolink.thesis import chapter5
+from hydrolink.analysis import metrics, roads
 
 
 # -- dampers ------------------------------------------------------------------------------------

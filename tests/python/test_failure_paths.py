@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 import hydrolink as hl
-from hydrolink import plotting, recording, reproduction
+from hydrolink.thesis import figures, reproduction
+from hydrolink.output import plotting, recording
 
 from conftest import ROOT
 
@@ -181,9 +182,9 @@ def test_an_interrupted_report_write_leaves_the_old_one(tmp_path, monkeypatch):
     mod = _reproduce_thesis()
     monkeypatch.setattr(reproduction, "compute", lambda progress=False: {"runs": {s: {} for s in mod.studies.PANELS},
                                                                         "curves": {}, "sweeps": {True: {}, False: {}}})
-    monkeypatch.setattr(plotting, "static_properties_figure", lambda d: None)
+    monkeypatch.setattr(figures, "static_properties_figure", lambda d: None)
     monkeypatch.setattr(plotting, "time_histories", lambda *a: None)
-    monkeypatch.setattr(plotting, "transmissibility_figure", lambda *a: None)
+    monkeypatch.setattr(figures, "transmissibility_figure", lambda *a: None)
     monkeypatch.setattr(plotting, "save", lambda fig, path: path)
     monkeypatch.setattr(reproduction, "numbers", lambda d: [])
     monkeypatch.setattr(reproduction, "rankings", lambda d: [])

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 import hydrolink as hl
-from hydrolink import studies
-from hydrolink.frequency_response import Transmissibility
+from hydrolink.thesis import studies
+from hydrolink.analysis.frequency_response import Transmissibility
 
 
 def _linear_ic3():

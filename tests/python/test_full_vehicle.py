@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 import hydrolink as hl
-from hydrolink import layouts
+from hydrolink.output import recording
+from hydrolink.thesis import layouts
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -107,7 +108,7 @@ def test_full_vehicle_scenarios(name, args, tmp_path, capsys):
     assert _load(name).main(["--save", str(rrd), *args]) == 0
     assert "wrote" in capsys.readouterr().out
     assert rrd.stat().st_size > 1000 and rrd.with_suffix(".png").stat().st_size > 10_000
-    paths = hl.recording.entity_paths(rrd)
+    paths = recording.entity_paths(rrd)
     assert any(p.endswith("/struts") for p in paths) and any("/RL/p2" in p for p in paths)
 
 

@@ -2,7 +2,7 @@
 
 import pytest
 
-from hydrolink import reproduction
+from hydrolink.thesis import reproduction
 
 # The rankings that hold today (docs/reproduction.md); the first three are the examples.
 HOLDING = [

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import hydrolink as hl
-from hydrolink import recording
+from hydrolink.output import recording
 
 from conftest import ROOT
 

@@ -10,10 +10,10 @@ from typing import Optional
 
 import numpy as np
 
-from . import _core
-from .compressible import fidelity_code
-from .config import Config
-from .simulation import METHODS, SimulationError, check_method, default_method
+from .. import _core
+from ..compressible import fidelity_code
+from ..config import Config
+from ..simulation import METHODS, SimulationError, check_method, default_method
 
 MODES = {"bounce": _core.ResponseMode.bounce, "roll": _core.ResponseMode.roll}
 

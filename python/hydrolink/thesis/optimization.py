@@ -14,12 +14,13 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
-from . import excitation, roads
-from .analysis import static_properties
-from .batch import JobError, run_batch
-from .config import Config, preset
-from .dampers import MultiStageDamper
-from .metrics import ride_metrics
+from .. import excitation
+from ..analysis import roads
+from ..analysis.static import static_properties
+from ..batch import JobError, run_batch
+from ..config import Config, preset
+from ..dampers import MultiStageDamper
+from ..analysis.metrics import ride_metrics
 
 #: Search ranges: name -> (low, high). p_0 follows from the load (the design carries the body
 #: at design height), so it is not searched.
@@ -100,7 +101,7 @@ def evaluate(designs: Sequence[Dict[str, float]], cache: Optional[Path] = None, 
         rows.append(row)
     if todo:
         if client is not None:
-            from .distributed import run_batch as dask_batch
+            from ..distributed import run_batch as dask_batch
 
             df = dask_batch([j for _, j in todo], metrics=_ride, client=client, progress=progress)
             metrics = [None if r["error"] else {k: r[k] for k in df.columns if k != "error"} for _, r in df.iterrows()]

@@ -9,12 +9,12 @@ from typing import Dict, Optional
 
 import numpy as np
 
-from . import _core, excitation, roads
-from .config import preset
-from .full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
-from .metrics import weighted_rms
+from .. import _core, excitation
+from ..analysis import roads
+from ..config import G, preset
+from ..full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
+from ..analysis.metrics import weighted_rms
 
-G = 9.81
 #: The four layouts on the thesis bus: the thesis' unconnected struts, and IC-3's struts
 #: (A_1 > 0) in each interconnected layout.
 LAYOUT_VEHICLES = {"unconnected": ("unconnected", "unconnected"), "roll": ("IC-3", "roll"),

@@ -8,7 +8,7 @@ from typing import Tuple
 
 import numpy as np
 
-from .config import Config
+from ..config import Config
 
 
 def _relative_kinematics(cfg: Config) -> np.ndarray:

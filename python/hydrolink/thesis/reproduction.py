@@ -11,9 +11,9 @@ from typing import Callable, Dict, List, Optional
 import numpy as np
 
 from . import studies
-from .analysis import natural_frequencies, static_properties
-from .config import DISPLAY_NAMES, PRESETS, preset
-from .frequency_response import resonances
+from ..analysis.static import natural_frequencies, static_properties
+from ..config import DISPLAY_NAMES, PRESETS, preset
+from ..analysis.frequency_response import resonances
 
 IC = ("IC-1", "IC-2", "IC-3")
 AGREE = 0.02  # |relative difference| we call agreement
@@ -126,7 +126,7 @@ def numbers(d) -> List[Row]:
     un, ic = d["static"]["unconnected"].roll_stiffness, d["static"]["IC-1"].roll_stiffness
     rows.append(Row("Sec 3.7", "roll stiffness of the unconnected suspension below the others", 0.36, 1 - un / ic, "-"))
     v = np.array([0.3])
-    from .analysis import damping_force_curve
+    from ..analysis.static import damping_force_curve
     for n, th in (("IC-1", 2.0), ("IC-2", 2.0)):
         cfg = preset(n)
         ratio = damping_force_curve(cfg, v, "roll")[0] / damping_force_curve(cfg, v, "bounce")[0]
@@ -454,7 +454,8 @@ def _diverge(a, b, rel=0.02):
 
 
 def numbers5(d) -> List[Row]:
-    from . import chapter5, roads
+    from . import chapter5
+    from ..analysis import roads
 
     rows: List[Row] = []
     ms = d["chars"][1.0]
@@ -471,7 +472,7 @@ def numbers5(d) -> List[Row]:
                     float(d["lateral"][1][-1]), "m/s", "a bound, not a value: it holds" if d["lateral"][1][-1] < 0.09
                     else "the bound does not hold"))
     fx_b = d["sweeps"][("fixed", "bounce")]
-    from .frequency_response import resonances
+    from ..analysis.frequency_response import resonances
     rows.append(Row("Sec 5.2.2", "sprung bounce resonant transmissibility of IC-3 with a_1 = 2e-4 m^2", 1.8,
                     resonances(fx_b).sprung.value, "-", "quadratic damping: the peak depends on the 0.01 m amplitude"))
     peaks = {k: (np.abs(r.qd[:, 0]).max(), np.abs(r.qd[:, 1]).max(), np.abs(r.qdd[:, 0]).max(), np.abs(r.qdd[:, 1]).max())

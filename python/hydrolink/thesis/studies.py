@@ -9,9 +9,9 @@ from typing import Dict, Iterable, Optional
 
 import numpy as np
 
-from . import excitation
-from .config import DISPLAY_NAMES, PRESETS, preset
-from .simulation import Result, simulate
+from .. import excitation
+from ..config import DISPLAY_NAMES, PRESETS, preset
+from ..simulation import Result, simulate
 
 #: Default inputs of the studies (the thesis' where it says, ours where the figure is lost).
 INPUTS = {
@@ -173,7 +173,7 @@ def scenario_main(study: str, argv, *, description: str, out_dir) -> Dict[str, R
     import argparse
     from pathlib import Path
 
-    from . import plotting, recording
+    from ..output import plotting, recording
 
     ap = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--preset", action="append", choices=PRESETS, help="suspension to run (repeatable; default: all five)")
@@ -205,7 +205,7 @@ SWEEP_FREQUENCIES = np.unique(np.concatenate([np.linspace(0.2, 2.0, 37), np.lins
 def transmissibility_sweeps(presets: Optional[Iterable[str]] = None, freqs=None, modes=("bounce", "roll"),
                             gravity_roll_moment: bool = True, amplitude: float = 0.01, progress: bool = True):
     """(preset, mode) -> Transmissibility for the 0.01 m harmonic inputs of Sec. 4.5."""
-    from .frequency_response import transmissibility
+    from ..analysis.frequency_response import transmissibility
 
     freqs = SWEEP_FREQUENCIES if freqs is None else freqs
     out = {}
@@ -225,7 +225,7 @@ VELOCITY = np.linspace(0.0, 0.5, 51)  #: m/s, Figs 3.7, 3.8
 
 def static_curves(names=None):
     """Figs 3.5-3.8: rate vs deflection, roll stiffness vs roll, damping vs velocity."""
-    from .analysis import damping_force_curve, roll_stiffness_curve, suspension_rate_curve
+    from ..analysis.static import damping_force_curve, roll_stiffness_curve, suspension_rate_curve
 
     out = {}
     for name in names or PRESETS:

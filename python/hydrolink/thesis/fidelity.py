@@ -10,11 +10,11 @@ from typing import Dict, Iterable, List, Sequence, Tuple
 
 import numpy as np
 
-from . import excitation
-from .compressible import CompressibleHydraulics
-from .config import Config, preset
-from .linear_modes import linear_modes
-from .simulation import Result, simulate
+from .. import excitation
+from ..compressible import CompressibleHydraulics
+from ..config import Config, preset
+from ..analysis.linear_modes import linear_modes
+from ..simulation import Result, simulate
 
 #: Bulk-modulus multipliers of the convergence study; the pipe inertance is divided by them.
 FACTORS = (1.0, 10.0, 100.0, 1000.0)
@@ -90,7 +90,7 @@ SWEEP = np.unique(np.concatenate([np.linspace(0.3, 2.0, 18), np.linspace(2.5, 12
 def sweeps(presets: Iterable[str] = ("IC-3",), modes=("bounce", "roll"), freqs=None, progress: bool = False):
     """(preset, mode, fidelity) -> Transmissibility, without the gravity roll moment (the
     thesis' sweeps, see the reproduction report)."""
-    from .frequency_response import transmissibility
+    from ..analysis.frequency_response import transmissibility
 
     freqs = SWEEP if freqs is None else freqs
     out = {}

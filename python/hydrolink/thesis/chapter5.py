@@ -8,13 +8,15 @@ from typing import Dict, Optional
 
 import numpy as np
 
-from . import excitation, roads, studies
-from .analysis import damper_characteristic
-from .config import Config, preset
-from .dampers import MultiStageDamper
-from .frequency_response import transmissibility
-from .metrics import psd, ride_metrics
-from .simulation import Result, simulate
+from .. import excitation
+from ..analysis import roads
+from . import studies
+from ..analysis.static import damper_characteristic
+from ..config import Config, preset
+from ..dampers import MultiStageDamper
+from ..analysis.frequency_response import transmissibility
+from ..analysis.metrics import psd, ride_metrics
+from ..simulation import Result, simulate
 
 A1 = 2e-4  #: m^2, the fixed orifice of Chapter 5 (Sec. 5.2.2)
 LABELS = {"fixed": "IC-3, fixed orifice", "multistage": "IC-3, multi-stage damper"}

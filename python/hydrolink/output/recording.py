@@ -17,8 +17,8 @@ from typing import Dict, Iterable
 
 import numpy as np
 
-from ._atomic import atomic_path
-from .simulation import Result
+from .atomic import atomic_path
+from ..simulation import Result
 
 #: One colour per preset (RGB), used by the recording and by plots.
 COLOURS = {

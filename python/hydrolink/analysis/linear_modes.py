@@ -10,8 +10,8 @@ from typing import List
 
 import numpy as np
 
-from .compressible import fidelity_code
-from .config import Config
+from ..compressible import fidelity_code
+from ..config import Config
 
 _MECHANICAL = ("x_s", "theta_s", "x_u", "theta_u", "xd_s", "thetad_s", "xd_u", "thetad_u")
 

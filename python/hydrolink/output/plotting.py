@@ -1,0 +1,53 @@
+"""Matplotlib for any run: every run of a dict in one figure per panel, written atomically
+(a failed write leaves no file). The thesis' own figures are in hydrolink.thesis.figures."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Dict, Sequence, Tuple
+
+import numpy as np
+
+from ..config import DISPLAY_NAMES
+from ..simulation import Result
+from .atomic import atomic_path
+from .recording import colour
+
+
+def pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")  # no screen needed
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def time_histories(runs: Dict[str, Result], panels: Sequence[Tuple[str, str, callable]], title: str):
+    """One panel per (ylabel, panel title, getter(result) -> array) with every run in it."""
+    plt = pyplot()
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 2.6 * len(panels)), sharex=True, squeeze=False)
+    for ax, (ylabel, panel_title, get) in zip(axes[:, 0], panels):
+        for i, (label, res) in enumerate(runs.items()):
+            rgb = np.array(colour(label, i)) / 255.0
+            ax.plot(res.t, get(res), color=rgb, lw=1.4, label=DISPLAY_NAMES.get(label, label))
+        ax.set_ylabel(ylabel)
+        ax.set_title(panel_title, fontsize=10)
+        ax.grid(True, alpha=0.3)
+    axes[-1, 0].set_xlabel("Time [s]")
+    axes[0, 0].legend(fontsize=8, loc="best")
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def save(fig, path) -> Path:
+    """Write the figure atomically (a failed or interrupted write leaves no file and keeps
+    an existing one) and close it, also when the write fails (open figures pile up)."""
+    path = Path(path)
+    try:
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=120, format=path.suffix.lstrip(".") or "png")
+    finally:
+        pyplot().close(fig)
+    return path
