@@ -25,7 +25,7 @@ CASES = {
     "in-phase bump, unconnected, 10 s": (
         "unconnected", dict(road=hl.excitation.half_sine(0.05, 0.2, 0.1, "both"), t_end=10.0)),
     "lateral 0.3 g at 0.3 Hz, IC-1, 10 s": (
-        "IC-1", dict(lateral=hl.excitation.sampled_lateral(
+        "IC-1", dict(lateral=hl.excitation.sampled_acceleration(
             np.linspace(0, 10, 1001), 2.94 * np.sin(2 * np.pi * 0.3 * np.linspace(0, 10, 1001))), t_end=10.0)),
 }
 # Adams and dopri5 ignore the Jacobian.

@@ -1,23 +1,33 @@
 """Road and manoeuvre inputs: thin builders of C++ objects evaluated inside the
 right-hand side (no Python callbacks during a run).
 
-Road inputs are vertical displacements at the two tyre-terrain contacts (positive up),
-lateral inputs the lateral acceleration a_y [m/s^2] that makes the roll moment
-T = m_s h_2 (a_y + g theta_s) (eqs 4.1-4.3); a_y > 0 rolls the body right side up.
+Two kinds, each a C++ type:
+
+- road inputs (``RoadInput``): vertical displacements [m] at the two tyre-terrain contacts
+  (positive up): :func:`half_sine`, :func:`rounded_step`, :func:`harmonic`,
+  :func:`sampled_road`, :func:`road_sum`;
+- acceleration inputs (``AccelerationInput``): a body acceleration a(t) [m/s^2], used as
+  the lateral a_y (``lateral=``: the roll moment T = m_s h_2 (a_y + g theta_s), eqs
+  4.1-4.3; a_y > 0 rolls the body right side up) or, on the full vehicle, as the
+  longitudinal a_x (``longitudinal=``; a_x < 0 brakes): :func:`rounded_step_acceleration`,
+  :func:`lane_change`, :func:`sampled_acceleration`, :func:`acceleration_sum`.
+
+``+`` adds inputs of a kind.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from . import _core
+from . import _core, _deprecated
 from .config import G
 
 #: Per-tyre gains of a road input: "both" in phase, one wheel, or left +h / right -h.
 WHEELS = {"both": (1.0, 1.0), "left": (1.0, 0.0), "right": (0.0, 1.0), "out-of-phase": (1.0, -1.0)}
 
 RoadInput = _core.RoadInput
-LateralInput = _core.LateralInput
+#: An acceleration a(t) [m/s^2], lateral or longitudinal by where it is passed.
+AccelerationInput = _core.LateralInput
 
 
 def _spec(obj, builder: str, *args, **kwargs):
@@ -37,10 +47,10 @@ def _reduce(self):
     return (_rebuild, spec)
 
 
-for _cls in (RoadInput, LateralInput):
+for _cls in (RoadInput, AccelerationInput):
     _cls.__reduce__ = _reduce
 RoadInput.__add__ = lambda a, b: road_sum(a, b)
-LateralInput.__add__ = lambda a, b: lateral_sum(a, b)
+AccelerationInput.__add__ = lambda a, b: acceleration_sum(a, b)
 
 
 def _wheels(wheels: str):
@@ -80,10 +90,11 @@ def sampled_road(t, left, right) -> RoadInput:
     return _spec(_core.SampledRoad(t, left, right), "sampled_road", t, left, right)
 
 
-def sampled_lateral(t, ay) -> LateralInput:
-    """A recorded lateral acceleration a_y [m/s^2] at times t [s] (strictly increasing)."""
-    t, ay = _array("t", t), _array("ay", ay)
-    return _spec(_core.SampledLateral(t, ay), "sampled_lateral", t, ay)
+def sampled_acceleration(t, a) -> AccelerationInput:
+    """A recorded acceleration a [m/s^2] (lateral or longitudinal) at times t [s] (strictly
+    increasing), interpolated as :func:`sampled_road`."""
+    t, a = _array("t", t), _array("a", a)
+    return _spec(_core.SampledLateral(t, a), "sampled_acceleration", t, a)
 
 
 def road_sum(*parts: RoadInput) -> RoadInput:
@@ -94,12 +105,12 @@ def road_sum(*parts: RoadInput) -> RoadInput:
     return _spec(_core.RoadSum(list(parts)), "road_sum", *parts)
 
 
-def lateral_sum(*parts: LateralInput) -> LateralInput:
-    """Several lateral inputs at once: their accelerations add."""
+def acceleration_sum(*parts: AccelerationInput) -> AccelerationInput:
+    """Several acceleration inputs at once: their accelerations add."""
     for i, p in enumerate(parts):
-        if not isinstance(p, LateralInput):
-            raise ValueError(f"parts[{i}]: expected a lateral input, got {type(p).__name__}")
-    return _spec(_core.LateralSum(list(parts)), "lateral_sum", *parts)
+        if not isinstance(p, AccelerationInput):
+            raise ValueError(f"parts[{i}]: expected an acceleration input, got {type(p).__name__}")
+    return _spec(_core.LateralSum(list(parts)), "acceleration_sum", *parts)
 
 
 # -- Chapter 4 inputs -------------------------------------------------------------------------
@@ -108,20 +119,22 @@ def lateral_sum(*parts: LateralInput) -> LateralInput:
 
 
 
-def rounded_step_lateral(amplitude: float = 2.5, rate: float = 4.0, start: float = 0.0) -> LateralInput:
-    """Steady-turn lateral acceleration (Fig 4.1): a_y = amplitude [1 - (1 + rate tau)
-    e^(-rate tau)], tau = t - start. amplitude [m/s^2] is the final a_y (2.5 in the thesis);
-    rate [1/s]: 4 reaches 90 % after 0.97 s (our choice)."""
+def rounded_step_acceleration(amplitude: float = 2.5, rate: float = 4.0, start: float = 0.0) -> AccelerationInput:
+    """A rounded step of acceleration: a = amplitude [1 - (1 + rate tau) e^(-rate tau)],
+    tau = t - start >= 0. amplitude [m/s^2] is the final value: as ``lateral=`` the steady
+    turn of Fig 4.1 (2.5 m/s^2 in the thesis), as ``longitudinal=`` braking (< 0, e.g.
+    -0.3 * hl.G) or accelerating (> 0); rate [1/s]: 4 reaches 90 % after 0.97 s (our
+    choice); start [s]."""
     return _spec(_core.RoundedStepLateral(_real("amplitude", amplitude), _real("rate", rate), _real("start", start)),
-                 "rounded_step_lateral", amplitude, rate, start)
+                 "rounded_step_acceleration", amplitude, rate, start)
 
 
 def lane_change(amplitude: float = 0.3 * G, frequency: float = 0.3, cycles: float = 1.0,
-                start: float = 0.0) -> LateralInput:
+                start: float = 0.0) -> AccelerationInput:
     """Lane-change lateral acceleration (Fig 4.2, a measured record now lost), modelled as
     ``cycles`` sine cycles a_y = amplitude sin(2 pi frequency (t - start)): the thesis states
     a peak of about 0.3 g at about 0.3 Hz, at 110 km/h. Give a measured record instead with
-    :func:`sampled_lateral`."""
+    :func:`sampled_acceleration`."""
     return _spec(_core.LaneChangeLateral(_real("amplitude", amplitude), _real("frequency", frequency),
                                          _real("cycles", cycles), _real("start", start)),
                  "lane_change", amplitude, frequency, cycles, start)
@@ -140,3 +153,12 @@ def harmonic(amplitude: float = 0.01, frequency: float = 1.0, wheels: str = "bot
     "both" in phase (bounce), "out-of-phase" (roll), Sec. 4.2.2 (0.01 m in the thesis)."""
     return _spec(_core.HarmonicRoad(_real("amplitude", amplitude), _real("frequency", frequency), _real("start", start),
                                     list(_wheels(wheels))), "harmonic", amplitude, frequency, wheels, start)
+
+
+# -- names before hydrolink's one-name-for-one-thing pass, kept for one release ---------------
+__getattr__ = _deprecated.module_getattr("hydrolink.excitation", {
+    "rounded_step_lateral": ("rounded_step_acceleration", rounded_step_acceleration),
+    "sampled_lateral": ("sampled_acceleration", lambda t, ay: sampled_acceleration(t, ay)),
+    "lateral_sum": ("acceleration_sum", acceleration_sum),
+    "LateralInput": ("AccelerationInput", AccelerationInput),
+})

@@ -22,7 +22,7 @@ from typing import Dict, Optional
 
 import numpy as np
 
-from . import _core
+from . import _core, excitation
 from .compressible import fidelity_code
 from .config import Config
 from .simulation import JACOBIANS, METHODS, _time_grid, default_method
@@ -179,8 +179,8 @@ def simulate_full(vehicle: FullVehicle, road=None, lateral=None, longitudinal=No
     (a_x < 0 brakes). Otherwise as hl.simulate."""
     if not isinstance(vehicle, FullVehicle):
         raise ValueError(f"vehicle: expected a hl.FullVehicle, got {type(vehicle).__name__}")
-    for name, v, kind in (("road", road, _core.RoadInput), ("rear_road", rear_road, _core.RoadInput),
-                          ("lateral", lateral, _core.LateralInput), ("longitudinal", longitudinal, _core.LateralInput)):
+    for name, v, kind in (("road", road, excitation.RoadInput), ("rear_road", rear_road, excitation.RoadInput),
+                          ("lateral", lateral, excitation.AccelerationInput), ("longitudinal", longitudinal, excitation.AccelerationInput)):
         if v is not None and not isinstance(v, kind):
             raise ValueError(f"{name}: expected an input from hl.excitation, got {type(v).__name__}")
     delay = 0.0

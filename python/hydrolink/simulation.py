@@ -7,7 +7,7 @@ from typing import Optional
 
 import numpy as np
 
-from . import _core
+from . import _core, excitation
 from .compressible import fidelity_code
 from .config import Config
 
@@ -126,10 +126,11 @@ def _prepare(config, road=None, lateral=None, t_end=5.0, dt=1e-3, rtol=1e-8, ato
         method = default_method(fidelity)
     if not isinstance(config, Config):
         raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(config).__name__}")
-    if road is not None and not isinstance(road, _core.RoadInput):
+    if road is not None and not isinstance(road, excitation.RoadInput):
         raise ValueError(f"road: expected a road input from hl.excitation, got {type(road).__name__}")
-    if lateral is not None and not isinstance(lateral, _core.LateralInput):
-        raise ValueError(f"lateral: expected a lateral input from hl.excitation, got {type(lateral).__name__}")
+    if lateral is not None and not isinstance(lateral, excitation.AccelerationInput):
+        raise ValueError(f"lateral: expected an acceleration input from hl.excitation (rounded_step_acceleration, "
+                         f"lane_change, sampled_acceleration), got {type(lateral).__name__}")
     check_method(method)
     if jacobian not in JACOBIANS:
         raise ValueError(f"jacobian: expected one of {', '.join(map(repr, JACOBIANS))}, got {jacobian!r}")
@@ -171,7 +172,8 @@ def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: fl
     """Integrate the roll-plane model from static equilibrium (or q0, qd0).
 
     road: a road input (hl.excitation.half_sine, sampled_road, ...) or None;
-    lateral: a lateral-acceleration input or None; output on t = 0, dt, ..., t_end or on the
+    lateral: an acceleration input (hl.excitation.rounded_step_acceleration, lane_change,
+    sampled_acceleration) used as the lateral a_y, or None; output on t = 0, dt, ..., t_end or on the
     given array t; rtol, atol: CVODE tolerances (atol in state units, m and rad);
     method: "adams", "bdf" or "dopri5" (default: adams, bdf when compressible; dopri5, an
     explicit Runge-Kutta, is for the incompressible model only); jacobian: "analytic" or

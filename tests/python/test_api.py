@@ -66,7 +66,7 @@ def test_simulate_outputs():
     cfg = hl.preset("IC-3")
     road = hl.excitation.half_sine(height=0.05, duration=0.2, start=0.1, wheels="out-of-phase")
     t = np.linspace(0, 2, 501)
-    lat = hl.excitation.sampled_lateral(t, 0.5 * np.sin(2 * np.pi * 0.3 * t))
+    lat = hl.excitation.sampled_acceleration(t, 0.5 * np.sin(2 * np.pi * 0.3 * t))
     res = hl.simulate(cfg, road=road, lateral=lat, t_end=2.0, dt=4e-3, rtol=1e-8, atol=1e-10)
     n = 501
     assert res.t.shape == (n,)
@@ -105,7 +105,7 @@ def test_steady_lateral_acceleration_matches_the_linear_static_roll():
     cfg = hl.preset("IC-2")
     t = np.linspace(0.0, 20.0, 401)
     ay = 0.05 * np.where(t < 10.0, 0.5 * (1 - np.cos(np.pi * t / 10.0)), 1.0)
-    res = hl.simulate(cfg, lateral=hl.excitation.sampled_lateral(t, ay), t_end=20.0, dt=0.5)
+    res = hl.simulate(cfg, lateral=hl.excitation.sampled_acceleration(t, ay), t_end=20.0, dt=0.5)
     lin = cfg.model.linearize(True)
     q = np.linalg.solve(np.asarray(lin.stiffness), np.asarray(lin.lateral) * 0.05)
     assert res.theta_s[-1] == pytest.approx(q[1], rel=5e-3)
@@ -190,7 +190,7 @@ def test_bad_excitations():
     with pytest.raises(ValueError, match=r"t\[2\]"):
         hl.excitation.sampled_road([0, 1, 1], [0, 0, 0], [0, 0, 0])
     with pytest.raises(ValueError, match=r"ay\[1\]"):
-        hl.excitation.sampled_lateral([0, 1, 2], [0, np.nan, 0])
+        hl.excitation.sampled_acceleration([0, 1, 2], [0, np.nan, 0])
     with pytest.raises(ValueError, match="road"):
         hl.simulate(hl.preset("IC-3"), road=np.zeros(3))
 

@@ -38,7 +38,7 @@ def test_rounded_step_shape():
 
 
 def test_lateral_inputs():
-    turn = ex.rounded_step_lateral()  # thesis: 2.5 m/s^2
+    turn = ex.rounded_step_acceleration()  # thesis: 2.5 m/s^2
     assert turn(100.0) == pytest.approx(2.5)
     assert turn(0.0) == 0.0
     lane = ex.lane_change()  # 0.3 g at 0.3 Hz, one cycle
@@ -56,7 +56,7 @@ def test_sums_with_plus_and_functions():
     for t in (0.05, 0.2, 0.7):
         np.testing.assert_allclose(_road(s, t)[0], _road(a, t)[0] + _road(b, t)[0], atol=1e-15)
     assert sorted(ex.road_sum(a, b).kinks()) == sorted(a.kinks() + b.kinks())
-    lat = ex.lane_change() + ex.rounded_step_lateral(amplitude=1.0)
+    lat = ex.lane_change() + ex.rounded_step_acceleration(amplitude=1.0)
     assert lat(100.0) == pytest.approx(1.0)
     # road and manoeuvre at once
     res = hl.simulate(hl.preset("IC-3"), road=s, lateral=lat, t_end=1.0, dt=0.01)
@@ -67,10 +67,23 @@ def test_sums_with_plus_and_functions():
     (lambda: ex.rounded_step(rate=0.0), "rate"),
     (lambda: ex.harmonic(frequency=-1.0), "frequency"),
     (lambda: ex.lane_change(cycles=0.0), "cycles"),
-    (lambda: ex.rounded_step_lateral(amplitude=float("nan")), "amplitude"),
+    (lambda: ex.rounded_step_acceleration(amplitude=float("nan")), "amplitude"),
     (lambda: ex.harmonic(wheels="all"), "wheels"),
     (lambda: ex.road_sum(ex.half_sine(), 3.0), "parts[1]"),
 ])
 def test_bad_excitation_parameters(call, fragment):
     with pytest.raises(ValueError, match=fragment.replace("[", r"\[").replace("]", r"\]")):
         call()
+
+
+def test_one_acceleration_input_for_lateral_and_longitudinal():
+    # The same builder makes the steady turn (lateral) and the braking (longitudinal): braking
+    # pitches the nose down, turning rolls the body, and neither input does the other's work.
+    bus = hl.FullVehicle(hl.preset("IC-3"), layout="roll")
+    brake = ex.rounded_step_acceleration(-0.3 * hl.G, 4.0, 0.5)
+    assert isinstance(brake, ex.AccelerationInput)
+    braking = hl.simulate_full(bus, longitudinal=brake, t_end=4.0, dt=1e-2)
+    turning = hl.simulate_full(bus, lateral=ex.rounded_step_acceleration(2.5, 4.0, 0.5), t_end=4.0, dt=1e-2)
+    assert braking.pitch[-1] < -1e-3 and abs(braking.roll).max() < 1e-9
+    assert turning.roll[-1] > 1e-3 and abs(turning.pitch).max() < 1e-9
+    np.testing.assert_allclose(braking.longitudinal[-1], -0.3 * hl.G, rtol=1e-3)

@@ -65,7 +65,7 @@ def test_manoeuvres_pitch_and_roll_the_body_the_right_way():
     accel = layouts.run("roll", "acceleration")
     turn = layouts.run("x", "turn")
     assert brake.pitch[-1] < 0 < accel.pitch[-1]  # nose down braking, up accelerating
-    rp = hl.simulate(hl.preset("IC-3"), lateral=hl.excitation.rounded_step_lateral(2.5, 4.0, 0.5), t_end=8.0, dt=2e-3)
+    rp = hl.simulate(hl.preset("IC-3"), lateral=hl.excitation.rounded_step_acceleration(2.5, 4.0, 0.5), t_end=8.0, dt=2e-3)
     assert abs(turn.roll[-1] - rp.theta_s[-1]) < 1e-6  # X: the roll-coupled pair on each diagonal
 
 
@@ -92,7 +92,7 @@ def test_self_levelling_restores_height_pitch_and_pressures():
 
 def test_compressible_full_vehicle_agrees_with_the_thesis_fidelity():
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="pitch")
-    lat = hl.excitation.rounded_step_lateral(2.5, 4.0, 0.5)
+    lat = hl.excitation.rounded_step_acceleration(2.5, 4.0, 0.5)
     ri = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2)
     rc = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2, fidelity="compressible")
     assert rc.stats["fidelity"] == "compressible" and rc.stats["method"] == "bdf"

@@ -168,10 +168,10 @@ def road_input(draw, wild: bool = True):
 
 @st.composite
 def lateral_input(draw, wild: bool = True):
-    kind = draw(st.sampled_from(["none", "rounded_step_lateral", "lane_change", "sampled_lateral"]))
+    kind = draw(st.sampled_from(["none", "rounded_step_acceleration", "lane_change", "sampled_acceleration"]))
     if kind == "none":
         return None
-    if kind == "rounded_step_lateral":
+    if kind == "rounded_step_acceleration":
         kw = dict(amplitude=draw(_w(st.floats(-10.0, 10.0), wild)),
                   rate=draw(_w(st.floats(0.5, 50.0), wild)),
                   start=draw(_w(st.floats(0.0, 0.3), wild)))
@@ -183,7 +183,7 @@ def lateral_input(draw, wild: bool = True):
     else:
         t = draw(_times(wild=wild))
         n = len(t) if not wild or draw(st.booleans()) else draw(st.integers(0, 12))
-        kw = dict(t=t, ay=draw(st.lists(_w(st.floats(-10.0, 10.0), wild), min_size=n, max_size=n)))
+        kw = dict(t=t, a=draw(st.lists(_w(st.floats(-10.0, 10.0), wild), min_size=n, max_size=n)))
     return kind, kw
 
 
@@ -393,11 +393,11 @@ def test_grids_beyond_floating_point_or_memory_are_named():
 def test_inputs_and_grids_closer_than_round_off():
     cfg = hl.preset("IC-3")
     # A kink 5e-324 s after the start: was CV_ILL_INPUT "tstop ... is behind current t".
-    res = hl.simulate(cfg, lateral=hl.excitation.rounded_step_lateral(2.0, 10.0, start=5e-324), t_end=0.1, dt=0.01)
+    res = hl.simulate(cfg, lateral=hl.excitation.rounded_step_acceleration(2.0, 10.0, start=5e-324), t_end=0.1, dt=0.01)
     assert res.complete and abs(res.theta_s).max() > 0
     # Samples or outputs closer than a double resolves: was CV_ILL_INPUT "tout too far back".
     with pytest.raises(ValueError, match=r"t\[1\]: expected >= t\[0\] \+ 1e-13"):
-        hl.excitation.sampled_lateral([0.0, 5e-324, 0.1], [0.0, 1.0, 0.0])
+        hl.excitation.sampled_acceleration([0.0, 5e-324, 0.1], [0.0, 1.0, 0.0])
     with pytest.raises(ValueError, match=r"t\[1\]: expected >= t\[0\] \+ 1e-13"):
         hl.simulate(cfg, t=[0.0, 1e-300, 0.1])
     with pytest.raises(ValueError, match=r"t\[1\]"):  # a record wider than the double range

@@ -67,7 +67,7 @@ def peak_strut_velocity_vs_lateral(amplitudes=None, t_end: float = 8.0):
     cfg = configs()["fixed"]
     out = []
     for ai in a:
-        r = simulate(cfg, lateral=excitation.rounded_step_lateral(amplitude=float(ai), **{
+        r = simulate(cfg, lateral=excitation.rounded_step_acceleration(amplitude=float(ai), **{
             k: v for k, v in studies.INPUTS["steady_turn"].items() if k != "amplitude"}), t_end=t_end, dt=2e-3)
         out.append(float(np.abs(r.zd).max()))
     return a, np.array(out)

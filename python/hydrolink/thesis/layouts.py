@@ -32,16 +32,16 @@ def vehicle(layout: str, **changes) -> FullVehicle:
 def manoeuvre(name: str, speed: float = 20.0, seed: int = 1, duration: Optional[float] = None):
     """name -> (simulate_full keyword arguments, t_end): the manoeuvres of the issue."""
     if name == "braking":  # 0.3 g, rounded step
-        return dict(longitudinal=excitation.rounded_step_lateral(-0.3 * G, 4.0, 0.5)), duration or 6.0
+        return dict(longitudinal=excitation.rounded_step_acceleration(-0.3 * G, 4.0, 0.5)), duration or 6.0
     if name == "acceleration":
-        return dict(longitudinal=excitation.rounded_step_lateral(0.15 * G, 4.0, 0.5)), duration or 6.0
+        return dict(longitudinal=excitation.rounded_step_acceleration(0.15 * G, 4.0, 0.5)), duration or 6.0
     if name == "turn":  # steady turn at 2.5 m/s^2 (Fig 4.1's rounded step)
-        return dict(lateral=excitation.rounded_step_lateral(2.5, 4.0, 0.5)), duration or 8.0
+        return dict(lateral=excitation.rounded_step_acceleration(2.5, 4.0, 0.5)), duration or 8.0
     if name == "lane-change":
         return dict(lateral=excitation.lane_change(start=0.5)), duration or 8.0
     if name == "combined":  # braking in a turn
-        return dict(lateral=excitation.rounded_step_lateral(2.5, 4.0, 0.5),
-                    longitudinal=excitation.rounded_step_lateral(-0.3 * G, 4.0, 2.0)), duration or 8.0
+        return dict(lateral=excitation.rounded_step_acceleration(2.5, 4.0, 0.5),
+                    longitudinal=excitation.rounded_step_acceleration(-0.3 * G, 4.0, 2.0)), duration or 8.0
     if name == "twist":  # warp: FL and RR up, FR and RL down, 0.05 m rounded steps
         return dict(road=excitation.rounded_step(0.05, 30.0, 0.5, "left") + excitation.rounded_step(-0.05, 30.0, 0.5, "right"),
                     rear_road=excitation.rounded_step(-0.05, 30.0, 0.5, "left") + excitation.rounded_step(0.05, 30.0, 0.5, "right")), \

@@ -80,7 +80,7 @@ def inputs(study: str, **overrides):
     """(road, lateral) of a study, defaults overridden by keyword."""
     p = {**INPUTS[study], **overrides}
     if study == "steady_turn":
-        return None, excitation.rounded_step_lateral(**p)
+        return None, excitation.rounded_step_acceleration(**p)
     if study == "lane_change":
         return None, excitation.lane_change(**p)
     if study == "in_phase_bump":
