@@ -43,7 +43,7 @@ def main(argv=None):
           f"{'max pipe Re':>12} {'steps':>7} {'wall [ms]':>10}")
     for label, r in runs.items():
         cav = r.cavitating.any(axis=1).sum() * (r.t[1] - r.t[0])
-        print(f"{r.fidelity:>16} {np.abs(r.theta_s).max():16.5f} {min(r.p1.min(), r.p2.min()) / 1e3:16.1f} "
+        print(f"{r.fidelity:>16} {np.abs(r.roll).max():16.5f} {min(r.p1.min(), r.p2.min()) / 1e3:16.1f} "
               f"{cav:15.3f} {r.pipe_reynolds.max() if r.pipe_reynolds.size else 0:12.1f} {r.stats['steps']:7d} "
               f"{1e3 * r.stats['wall_time']:10.1f}")
 

@@ -38,7 +38,7 @@ def main(argv=None):
     print(f"{'':<36} {'fixed':>16} {'multi-stage':>16}")
     for q, (tf, tm) in THESIS.items():
         print(f"{q:<36} {peaks['fixed'][q]:>9.3f} [{tf:4}] {peaks['multistage'][q]:>9.3f} [{tm:4}]")
-    lane_peaks = {k: float(np.abs(r.theta_s).max()) for k, r in lane.items()}
+    lane_peaks = {k: float(np.abs(r.roll).max()) for k, r in lane.items()}
     print(f"lane change peak roll: fixed {lane_peaks['fixed']:.4f} rad, multi-stage {lane_peaks['multistage']:.4f} rad "
           "[identical: the struts stay in stage I]")
     steady = {k: float(np.abs(r.qdd[r.t >= r.t[-1] - 1.0, 1]).max()) for k, r in harmonic.items()}

@@ -95,7 +95,7 @@ def _fidelity_section(fid):
             "| fidelity | peak roll [rad] | min chamber pressure [kPa abs] | time cavitating [s] | max pipe Re | steps | wall [ms] |",
             "|---|---:|---:|---:|---:|---:|---:|"]
     for r in (ri, rc):
-        out.append(f"| {r.fidelity} | {np.abs(r.theta_s).max():.5f} | {min(r.p1.min(), r.p2.min()) / 1e3:.1f} | "
+        out.append(f"| {r.fidelity} | {np.abs(r.roll).max():.5f} | {min(r.p1.min(), r.p2.min()) / 1e3:.1f} | "
                    f"{r.cavitating.any(axis=1).sum() * (r.t[1] - r.t[0]):.3f} | {r.pipe_reynolds.max():.0f} | "
                    f"{r.stats['steps']} | {1e3 * r.stats['wall_time']:.1f} |")
     out += ["", "The thesis model drives the rebounding chambers far below zero absolute pressure; the compressible",

@@ -5,7 +5,7 @@ C++/CVODE core.
     cfg = hl.preset("IC-3")
     road = hl.excitation.half_sine(height=0.05, duration=0.2, start=0.1, wheels="out-of-phase")
     res = hl.simulate(cfg, road=road, t_end=3.0)
-    res.theta_s.max()
+    res.roll.max()
 """
 
 from . import _core, analysis, batch, distributed, excitation

@@ -82,11 +82,29 @@ def _array(name, values):
     return a
 
 
+def _finite_slopes(t, name, values) -> None:
+    """The interpolant's slopes must be finite: samples near the largest float (1e308 m over
+    0.2 s) would make the monotone cubic NaN inside the record, silently."""
+    if t.shape != values.shape or t.size < 2 or not (np.isfinite(t).all() and np.isfinite(values).all()):
+        return  # the core names these (lengths, finiteness)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        dt = np.diff(t)
+        slope = np.diff(values) / dt
+    resolved = dt >= 1e-13 * np.maximum(1.0, np.abs(t[1:]))  # closer samples: the core's ValueError
+    bad = np.flatnonzero(resolved & ~np.isfinite(slope))
+    if bad.size:
+        i = int(bad[0])
+        raise ValueError(f"{name}: samples {i} and {i + 1} ({values[i]!r}, {values[i + 1]!r}) differ by more than a "
+                         f"float can hold over {dt[i]!r} s; expected a finite slope")
+
+
 def sampled_road(t, left, right) -> RoadInput:
     """A measured road profile under each tyre: displacement samples [m] at times t [s]
     (strictly increasing). Interpolated by monotone cubic (PCHIP); the end values are held
     outside the record."""
     t, left, right = _array("t", t), _array("left", left), _array("right", right)
+    _finite_slopes(t, "left", left)
+    _finite_slopes(t, "right", right)
     return _spec(_core.SampledRoad(t, left, right), "sampled_road", t, left, right)
 
 
@@ -94,6 +112,7 @@ def sampled_acceleration(t, a) -> AccelerationInput:
     """A recorded acceleration a [m/s^2] (lateral or longitudinal) at times t [s] (strictly
     increasing), interpolated as :func:`sampled_road`."""
     t, a = _array("t", t), _array("a", a)
+    _finite_slopes(t, "a", a)
     return _spec(_core.SampledLateral(t, a), "sampled_acceleration", t, a)
 
 

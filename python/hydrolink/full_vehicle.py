@@ -22,7 +22,7 @@ from typing import Dict, Optional
 
 import numpy as np
 
-from . import _core, excitation
+from . import _core, _deprecated, excitation
 from .compressible import fidelity_code
 from .config import Config
 from .simulation import JACOBIANS, METHODS, _time_grid, default_method
@@ -136,7 +136,8 @@ def _rebuild(fields):
 class FullResult:
     """Time histories of a full-vehicle run. q, qd, qdd (n, 7): z_b [m], phi [rad, + lifts the
     front], theta [rad, + lifts the right], z_f, theta_f, z_r, theta_r about static
-    equilibrium; per station (n, 4) in the order FL, FR, RL, RR: z, zd, p1, p2, p3,
+    equilibrium (the body's also by name: bounce, pitch, roll, as on the roll-plane Result);
+    per station (n, 4) in the order FL, FR, RL, RR: z, zd, p1, p2, p3,
     gas_volume, strut_force, tyre_force, road, damper_stage, cavitating; levelled_volume
     (n, ncircuit) [m^3]; lateral, longitudinal (n,) [m/s^2]; stats."""
 
@@ -156,9 +157,11 @@ class FullResult:
         self.stats.update(method=method, fidelity=fidelity)
         self.vehicle, self.fidelity = vehicle, fidelity
 
-    z_b = property(lambda self: self.q[:, 0], doc="body bounce [m]")
-    pitch = property(lambda self: self.q[:, 1], doc="body pitch [rad], positive lifts the front")
-    roll = property(lambda self: self.q[:, 2], doc="body roll [rad], positive lifts the right side")
+    # The same names as the roll-plane Result's: bounce, roll.
+    bounce = property(lambda self: self.q[:, 0], doc="z_b: body bounce [m], positive up")
+    pitch = property(lambda self: self.q[:, 1], doc="phi: body pitch [rad], positive lifts the front")
+    roll = property(lambda self: self.q[:, 2], doc="theta: body roll [rad], positive lifts the right side")
+    z_b = _deprecated.attribute("bounce", "FullResult.z_b", "FullResult.bounce")
 
     def acceleration_at(self, x: float, y: float) -> np.ndarray:
         """Vertical acceleration [m/s^2] of the body at (x forward, y right) from the c.g."""

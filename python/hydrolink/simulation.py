@@ -7,7 +7,7 @@ from typing import Optional
 
 import numpy as np
 
-from . import _core, excitation
+from . import _core, _deprecated, excitation
 from .compressible import fidelity_code
 from .config import Config
 
@@ -41,7 +41,8 @@ class Result:
     """Time histories of one run, as numpy arrays; [:, 0] is left, [:, 1] right.
 
     t (n,) s; q, qd, qdd (n, 4): x_s [m], theta_s [rad], x_u [m], theta_u [rad] about static
-    equilibrium and their rates; z, zd (n, 2): strut deflection [m] (extension > 0) and
+    equilibrium and their rates, also by name: bounce, roll, axle_bounce, axle_roll (q's
+    columns; the names FullResult uses for its body too); z, zd (n, 2): strut deflection [m] (extension > 0) and
     velocity about equilibrium; p1, p2, p3 (n, 2): chamber I, chamber II and accumulator
     pressure [Pa abs]; gas_volume (n, 2) [m^3]; orifice_flow (n, 2): Q_23 [m^3/s];
     strut_force, tyre_force (n, 2): generalised increments over static [N]; road (n, 2) [m];
@@ -84,10 +85,15 @@ class Result:
         self.error = None if self.complete else _simulation_error(raw.failure_message, raw.failure_t,
                                                                    raw.failure_flag, raw.failure_state)
 
-    x_s = property(lambda self: self.q[:, 0], doc="sprung bounce [m]")
-    theta_s = property(lambda self: self.q[:, 1], doc="sprung roll [rad]")
-    x_u = property(lambda self: self.q[:, 2], doc="unsprung bounce [m]")
-    theta_u = property(lambda self: self.q[:, 3], doc="unsprung roll [rad]")
+    # The same quantity has the same name on FullResult: bounce, roll (and pitch there).
+    bounce = property(lambda self: self.q[:, 0], doc="x_s: body (sprung mass) bounce [m], positive up")
+    roll = property(lambda self: self.q[:, 1], doc="theta_s: body (sprung mass) roll [rad], positive lifts the right side")
+    axle_bounce = property(lambda self: self.q[:, 2], doc="x_u: axle (unsprung mass) bounce [m]")
+    axle_roll = property(lambda self: self.q[:, 3], doc="theta_u: axle (unsprung mass) roll [rad]")
+    x_s = _deprecated.attribute("bounce", "Result.x_s", "Result.bounce")
+    theta_s = _deprecated.attribute("roll", "Result.theta_s", "Result.roll")
+    x_u = _deprecated.attribute("axle_bounce", "Result.x_u", "Result.axle_bounce")
+    theta_u = _deprecated.attribute("axle_roll", "Result.theta_u", "Result.axle_roll")
 
     def __repr__(self) -> str:
         span = f"t = {self.t[0]:g}..{self.t[-1]:g} s" if len(self.t) else "no samples"

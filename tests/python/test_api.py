@@ -75,8 +75,8 @@ def test_simulate_outputs():
     for name in ("z", "zd", "p1", "p2", "p3", "strut_force", "tyre_force", "damper_stage", "road"):
         assert getattr(res, name).shape == (n, 2)
     assert res.damper_stage.dtype.kind == "i" and set(np.unique(res.damper_stage)) == {1}
-    np.testing.assert_array_equal(res.theta_s, res.q[:, 1])
-    np.testing.assert_array_equal(res.x_u, res.q[:, 2])
+    np.testing.assert_array_equal(res.roll, res.q[:, 1])
+    np.testing.assert_array_equal(res.axle_bounce, res.q[:, 2])
     assert res.road[:, 0].max() == pytest.approx(0.05, rel=1e-3) and res.road[:, 1].min() == pytest.approx(-0.05, rel=1e-3)
     # qd is the derivative of q: compare with a central difference of the output
     dq = np.gradient(res.q[:, 1], res.t)
@@ -108,9 +108,9 @@ def test_steady_lateral_acceleration_matches_the_linear_static_roll():
     res = hl.simulate(cfg, lateral=hl.excitation.sampled_acceleration(t, ay), t_end=20.0, dt=0.5)
     lin = cfg.model.linearize(True)
     q = np.linalg.solve(np.asarray(lin.stiffness), np.asarray(lin.lateral) * 0.05)
-    assert res.theta_s[-1] == pytest.approx(q[1], rel=5e-3)
-    assert res.theta_u[-1] == pytest.approx(q[3], rel=5e-3)
-    assert abs(res.x_s[-1]) < 0.01 * 0.7 * abs(q[1])  # heave is second order in roll
+    assert res.roll[-1] == pytest.approx(q[1], rel=5e-3)
+    assert res.axle_roll[-1] == pytest.approx(q[3], rel=5e-3)
+    assert abs(res.bounce[-1]) < 0.01 * 0.7 * abs(q[1])  # heave is second order in roll
 
 
 def test_adams_bdf_and_jacobians_agree():

@@ -16,7 +16,7 @@ def _jobs(n=6):
 
 
 def peak_roll(res):  # module level: picklable for Dask
-    return {"peak_roll": float(np.abs(res.theta_s).max()), "steps": res.stats["steps"]}
+    return {"peak_roll": float(np.abs(res.roll).max()), "steps": res.stats["steps"]}
 
 
 def test_batch_equals_single_runs_and_keeps_going_after_failures():

@@ -87,7 +87,7 @@ def test_profiles_are_seeded_and_usable_as_road_input():
     assert not np.array_equal(a, c)
     assert t.shape == (5001,) and t[-1] == pytest.approx(5.0)
     res = hl.simulate(hl.preset("IC-3"), road=hl.excitation.sampled_road(t, a, a), t_end=5.0, dt=1e-2)
-    assert np.isfinite(res.q).all() and np.abs(res.x_s).max() > 0
+    assert np.isfinite(res.q).all() and np.abs(res.bounce).max() > 0
 
 
 @pytest.mark.parametrize("cls", ["A", "C", "E"])

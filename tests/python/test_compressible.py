@@ -25,7 +25,7 @@ def test_default_is_the_thesis_model_and_compressible_is_chosen_per_run():
     assert rc.pipe_flow.shape == rc.pipe_reynolds.shape == (rc.t.size, 2)
     # Same motion to a few per cent on the thesis' bus; the pressures start equal.
     assert np.allclose(rc.p2[0], ri.p2[0], rtol=1e-12)
-    err = np.abs(rc.theta_s - ri.theta_s).max() / np.abs(ri.theta_s).max()
+    err = np.abs(rc.roll - ri.roll).max() / np.abs(ri.roll).max()
     assert 1e-4 < err < 0.1
 
 
@@ -65,11 +65,11 @@ def test_thermal_gas_tends_to_the_adiabatic_and_isothermal_limits():
         return hl.simulate(cfg, road=BUMP, lateral=lat, t_end=2.0, rtol=1e-9, fidelity="compressible")
     for n, tau in ((1.4, 1e7), (1.0, 1e-5)):  # no heat exchange: adiabatic; instant: isothermal
         thermal, poly = run("thermal", tau=tau), run("polytropic", n=n)
-        rel = np.abs(thermal.theta_s - poly.theta_s).max() / np.abs(poly.theta_s).max()
+        rel = np.abs(thermal.roll - poly.roll).max() / np.abs(poly.roll).max()
         assert rel < 1e-3, (n, tau, rel)
     # In between, the roll response lies between the two limits at its peak.
-    mid = np.abs(run("thermal").theta_s).max()
-    lo, hi = sorted(np.abs(run("polytropic", n=n).theta_s).max() for n in (1.0, 1.4))
+    mid = np.abs(run("thermal").roll).max()
+    lo, hi = sorted(np.abs(run("polytropic", n=n).roll).max() for n in (1.0, 1.4))
     assert lo <= mid <= hi
 
 
@@ -83,7 +83,7 @@ def test_difference_from_the_thesis_model_shrinks_with_stiffer_oil():
         cfg = base.replace(compressible=hl.CompressibleHydraulics(
             **{**comp.__dict__, "bulk_modulus": comp.bulk_modulus * factor, "inertance_factor": 1.0 / factor}))
         rc = hl.simulate(cfg, road=BUMP, t_end=1.0, dt=2e-3, rtol=1e-9, fidelity="compressible")
-        diffs.append(np.abs(rc.theta_s - ri.theta_s).max() / np.abs(ri.theta_s).max())
+        diffs.append(np.abs(rc.roll - ri.roll).max() / np.abs(ri.roll).max())
     assert diffs[1] < diffs[0] / 5 and diffs[2] < diffs[1] / 5, diffs
 
 
@@ -122,7 +122,7 @@ def test_compressible_runs_in_batches_sweeps_and_pickles():
     jobs = [dict(config=cfg, road=BUMP, t_end=1.0, fidelity=f) for f in ("incompressible", "compressible")]
     out = hl.run_batch(jobs, threads=2, progress=False)
     single = hl.simulate(cfg, road=BUMP, t_end=1.0, fidelity="compressible")
-    assert out[1].fidelity == "compressible" and np.array_equal(out[1].theta_s, single.theta_s)
+    assert out[1].fidelity == "compressible" and np.array_equal(out[1].roll, single.roll)
     tr = hl.transmissibility(cfg, [1.0, 8.0], mode="roll", progress=False, fidelity="compressible")
     ti = hl.transmissibility(cfg, [1.0, 8.0], mode="roll", progress=False)
     assert np.all(tr.converged) and np.allclose(tr.sprung, ti.sprung, rtol=0.2)

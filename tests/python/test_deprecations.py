@@ -40,3 +40,30 @@ def test_new_inputs_pickle_under_their_new_names():
     b = pickle.loads(pickle.dumps(a + ex.sampled_acceleration([0, 1], [0, 1])))
     assert b(2.0) == pytest.approx(a(2.0) + 1.0)
     assert np.isfinite(b(0.3))
+
+
+@pytest.fixture(scope="module")
+def runs():
+    road = ex.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+    return (hl.simulate(hl.preset("IC-3"), road=road, t_end=0.5, dt=1e-2),
+            hl.simulate_full(hl.FullVehicle(hl.preset("IC-3")), road=road, t_end=0.5, dt=1e-2))
+
+
+@pytest.mark.parametrize("old,new,column", [("x_s", "bounce", 0), ("theta_s", "roll", 1), ("x_u", "axle_bounce", 2),
+                                            ("theta_u", "axle_roll", 3)])
+def test_old_result_fields_warn(runs, old, new, column):
+    res, _ = runs
+    with pytest.warns(DeprecationWarning, match=f"Result.{old} is deprecated.*Result.{new}"):
+        value = getattr(res, old)
+    np.testing.assert_array_equal(value, getattr(res, new))
+    np.testing.assert_array_equal(value, res.q[:, column])
+
+
+def test_one_name_for_body_motion_on_both_results(runs):
+    res, full = runs
+    np.testing.assert_array_equal(full.bounce, full.q[:, 0])
+    np.testing.assert_array_equal(full.roll, full.q[:, 2])
+    assert np.abs(res.roll).max() > 1e-3 and np.abs(full.roll).max() > 1e-3
+    with pytest.warns(DeprecationWarning, match="FullResult.z_b is deprecated.*FullResult.bounce"):
+        np.testing.assert_array_equal(full.z_b, full.bounce)
+    assert {"bounce", "roll"} <= {n for n in dir(type(res))} & {n for n in dir(type(full))}

@@ -60,7 +60,7 @@ def test_sums_with_plus_and_functions():
     assert lat(100.0) == pytest.approx(1.0)
     # road and manoeuvre at once
     res = hl.simulate(hl.preset("IC-3"), road=s, lateral=lat, t_end=1.0, dt=0.01)
-    assert np.isfinite(res.q).all() and np.abs(res.theta_s).max() > 0
+    assert np.isfinite(res.q).all() and np.abs(res.roll).max() > 0
 
 
 @pytest.mark.parametrize("call,fragment", [
@@ -87,3 +87,15 @@ def test_one_acceleration_input_for_lateral_and_longitudinal():
     assert braking.pitch[-1] < -1e-3 and abs(braking.roll).max() < 1e-9
     assert turning.roll[-1] > 1e-3 and abs(turning.pitch).max() < 1e-9
     np.testing.assert_allclose(braking.longitudinal[-1], -0.3 * hl.G, rtol=1e-3)
+
+
+@pytest.mark.parametrize("build,name", [
+    (lambda v: ex.sampled_road([0.0, 0.201], [0.0, 0.0], [0.0, v]), "right"),
+    (lambda v: ex.sampled_road([0.0, 0.201], [v, -v], [0.0, 0.0]), "left"),
+    (lambda v: ex.sampled_acceleration([0.0, 0.201], [0.0, v]), "a"),
+])
+def test_samples_whose_slope_overflows_are_refused(build, name):
+    # found by the fuzz: 1.8e308 m over 0.2 s made the interpolant NaN inside the record
+    with pytest.raises(ValueError, match=f"^{name}: samples 0 and 1"):
+        build(1.7976931348623157e308)
+    assert np.isfinite(np.asarray(_road(build(1e300), 0.2) if name != "a" else build(1e300)(0.2))).all()

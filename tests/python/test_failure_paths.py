@@ -129,7 +129,7 @@ def test_a_failed_figure_leaves_no_file_and_keeps_the_old_one(tmp_path, exc):
     png = tmp_path / "fig.png"
     png.write_bytes(b"old")
     res = hl.simulate(hl.preset("IC-1"), t_end=0.1, dt=0.01)
-    fig = plotting.time_histories({"IC-1": res}, [("roll [rad]", "roll", lambda r: r.theta_s)], "test")
+    fig = plotting.time_histories({"IC-1": res}, [("roll [rad]", "roll", lambda r: r.roll)], "test")
     real = fig.savefig
 
     def half_written(path, **kw):
@@ -145,7 +145,7 @@ def test_a_failed_figure_leaves_no_file_and_keeps_the_old_one(tmp_path, exc):
     import matplotlib.pyplot as plt
     assert not plt.get_fignums()  # closed even though the write failed
     # a figure that saves replaces the old file whole
-    fig = plotting.time_histories({"IC-1": res}, [("roll [rad]", "roll", lambda r: r.theta_s)], "test")
+    fig = plotting.time_histories({"IC-1": res}, [("roll [rad]", "roll", lambda r: r.roll)], "test")
     plotting.save(fig, png)
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and _no_part_files(tmp_path)
 

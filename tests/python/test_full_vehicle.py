@@ -45,7 +45,7 @@ def test_two_identical_axles_under_one_input_are_the_roll_plane_model():
     lat = hl.excitation.lane_change()
     rp = hl.simulate(cfg, road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
     fv = hl.simulate_full(hl.FullVehicle(cfg), road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
-    for a, b in ((rp.x_s, fv.z_b), (rp.theta_s, fv.roll), (rp.x_u, fv.q[:, 3]), (rp.theta_u, fv.q[:, 4])):
+    for a, b in ((rp.bounce, fv.bounce), (rp.roll, fv.roll), (rp.axle_bounce, fv.q[:, 3]), (rp.axle_roll, fv.q[:, 4])):
         assert np.abs(a - b).max() <= 1e-6 * np.abs(a).max()
     assert np.abs(fv.pitch).max() < 1e-9
 
@@ -66,7 +66,7 @@ def test_manoeuvres_pitch_and_roll_the_body_the_right_way():
     turn = layouts.run("x", "turn")
     assert brake.pitch[-1] < 0 < accel.pitch[-1]  # nose down braking, up accelerating
     rp = hl.simulate(hl.preset("IC-3"), lateral=hl.excitation.rounded_step_acceleration(2.5, 4.0, 0.5), t_end=8.0, dt=2e-3)
-    assert abs(turn.roll[-1] - rp.theta_s[-1]) < 1e-6  # X: the roll-coupled pair on each diagonal
+    assert abs(turn.roll[-1] - rp.roll[-1]) < 1e-6  # X: the roll-coupled pair on each diagonal
 
 
 def test_layouts_stiffen_the_modes_they_couple():

@@ -394,7 +394,7 @@ def test_inputs_and_grids_closer_than_round_off():
     cfg = hl.preset("IC-3")
     # A kink 5e-324 s after the start: was CV_ILL_INPUT "tstop ... is behind current t".
     res = hl.simulate(cfg, lateral=hl.excitation.rounded_step_acceleration(2.0, 10.0, start=5e-324), t_end=0.1, dt=0.01)
-    assert res.complete and abs(res.theta_s).max() > 0
+    assert res.complete and abs(res.roll).max() > 0
     # Samples or outputs closer than a double resolves: was CV_ILL_INPUT "tout too far back".
     with pytest.raises(ValueError, match=r"t\[1\]: expected >= t\[0\] \+ 1e-13"):
         hl.excitation.sampled_acceleration([0.0, 5e-324, 0.1], [0.0, 1.0, 0.0])

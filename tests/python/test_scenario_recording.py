@@ -43,7 +43,7 @@ def test_scenario_writes_a_recording_that_reads_back(tmp_path, capsys):
                       t_end=1.5, dt=2e-3)
     t, roll = scalars["/signals/IC-3/body/roll_angle"]
     np.testing.assert_allclose(t, res.t, atol=1e-9)
-    np.testing.assert_allclose(roll, res.theta_s, rtol=1e-9, atol=1e-15)
+    np.testing.assert_allclose(roll, res.roll, rtol=1e-9, atol=1e-15)
     _, p2 = scalars["/signals/IC-3/strut_right/p2"]
     np.testing.assert_allclose(p2, res.p2[:, 1], rtol=1e-9)
     _, stage = scalars["/signals/IC-3/strut_left/damper_stage"]

@@ -63,14 +63,14 @@ def _log_run(rec, label: str, res: Result, index: int) -> None:
     n = len(res.t)
     zero = np.zeros(n)
     rec.send_columns(f"{base}/body", indexes=[t], columns=rr.Transform3D.columns(
-        translation=np.c_[zero, zero, BODY_HEIGHT + res.x_s], rotation_axis_angle=_rot(res.theta_s)))
+        translation=np.c_[zero, zero, BODY_HEIGHT + res.bounce], rotation_axis_angle=_rot(res.roll)))
     rec.send_columns(f"{base}/axle", indexes=[t], columns=rr.Transform3D.columns(
-        translation=np.c_[zero, zero, res.x_u], rotation_axis_angle=_rot(res.theta_u)))
+        translation=np.c_[zero, zero, res.axle_bounce], rotation_axis_angle=_rot(res.axle_roll)))
     # Strut end points in the vehicle frame: axle mount and body mount at -l_l and +l_r.
     strips = []
     for s, y in ((0, -ll), (1, lr)):
-        bottom = np.c_[np.full(n, y), zero, res.x_u + y * res.theta_u]
-        top = np.c_[np.full(n, y), zero, BODY_HEIGHT - BODY_HALF[2] + res.x_s + y * res.theta_s]
+        bottom = np.c_[np.full(n, y), zero, res.axle_bounce + y * res.axle_roll]
+        top = np.c_[np.full(n, y), zero, BODY_HEIGHT - BODY_HALF[2] + res.bounce + y * res.roll]
         strips.append(np.stack([bottom, top], axis=1))
     strips = np.stack(strips, axis=1)  # (n, 2 struts, 2 points, 3)
     rec.send_columns(f"{base}/struts", indexes=[t],
@@ -78,7 +78,7 @@ def _log_run(rec, label: str, res: Result, index: int) -> None:
     rec.log(f"{base}/struts", rr.LineStrips3D.from_fields(colors=[(60, 60, 60)], radii=[0.03]), static=True)
 
     sig = f"signals/{label}"
-    body = {"roll_angle": res.theta_s, "vertical_acceleration": res.qdd[:, 0], "roll_acceleration": res.qdd[:, 1]}
+    body = {"roll_angle": res.roll, "vertical_acceleration": res.qdd[:, 0], "roll_acceleration": res.qdd[:, 1]}
     for name, y in body.items():
         rec.send_columns(f"{sig}/body/{name}", indexes=[t], columns=rr.Scalars.columns(scalars=y))
         rec.log(f"{sig}/body/{name}", rr.SeriesLines(colors=[col], names=[f"{label} {name}"]), static=True)

@@ -164,8 +164,8 @@ def damper_comparison_figure(step, harmonic, lane):
               (step, lambda r: r.qd[:, 1], r"$\dot\theta_s$ [rad/s]", "Fig 5.10: roll velocity, right-wheel step"),
               (step, lambda r: r.qdd[:, 0], r"$\ddot x_s$ [m/s$^2$]", "Fig 5.11: vertical acceleration, right-wheel step"),
               (step, lambda r: r.qdd[:, 1], r"$\ddot\theta_s$ [rad/s$^2$]", "Fig 5.12: roll acceleration, right-wheel step"),
-              (lane, lambda r: r.theta_s, r"$\theta_s$ [rad]", "Fig 5.14: sprung roll, lane change"),
-              (lane, lambda r: r.theta_u, r"$\theta_u$ [rad]", "Fig 5.15: unsprung roll, lane change"),
+              (lane, lambda r: r.roll, r"$\theta_s$ [rad]", "Fig 5.14: sprung roll, lane change"),
+              (lane, lambda r: r.axle_roll, r"$\theta_u$ [rad]", "Fig 5.15: unsprung roll, lane change"),
               (harmonic, lambda r: r.qdd[:, 1], r"$\ddot\theta_s$ [rad/s$^2$]", "Fig 5.13: steady roll acceleration, 6 Hz"),
               (harmonic, lambda r: r.damper_stage[:, 0].astype(float), "stage", "Damper stage, left strut, 6 Hz")]
     for ax, (runs, get, ylabel, title) in zip(axes.flat, panels):
@@ -194,7 +194,7 @@ def fidelity_figure(runs: Dict[str, Result], conv, sweeps=None, title: str = "")
     fig, ax = plt.subplots(rows, 2, figsize=(11, 3.4 * rows), squeeze=False)
     for i, (label, res) in enumerate(runs.items()):
         c = np.array(colour(label, i)) / 255.0
-        ax[0, 0].plot(res.t, res.theta_s, color=c, lw=1.3, label=label)
+        ax[0, 0].plot(res.t, res.roll, color=c, lw=1.3, label=label)
         ax[0, 1].plot(res.t, res.p1[:, 0] / 1e3, color=c, lw=1.3, label=f"{label}: p1 left")
         ax[0, 1].plot(res.t, res.p2[:, 0] / 1e3, color=c, lw=1.0, ls="--", label=f"{label}: p2 left")
         if res.pipe_reynolds.shape[1]:
@@ -231,7 +231,7 @@ def full_vehicle_figure(runs, title: str):
     fig, ax = plt.subplots(3, 2, figsize=(11, 9), sharex=True)
     for i, (label, r) in enumerate(runs.items()):
         c = np.array(colour(label, i)) / 255.0
-        ax[0, 0].plot(r.t, r.z_b, color=c, label=label)
+        ax[0, 0].plot(r.t, r.bounce, color=c, label=label)
         ax[1, 0].plot(r.t, r.pitch, color=c, label=label)
         ax[2, 0].plot(r.t, r.roll, color=c, label=label)
         for s, ls in zip(range(4), ("-", "--", ":", "-.")):

@@ -157,10 +157,10 @@ def numbers(d) -> List[Row]:
                         lc[n]["peak_roll"], "rad", LOST_4_2))
     ib = d["runs"]["in_phase_bump"]
     for n in ("unconnected", "anti-roll-bar", "IC-1", "IC-2"):
-        f = studies.free_oscillation_frequency(ib[n].t, ib[n].x_s, ib[n].qd[:, 0])
+        f = studies.free_oscillation_frequency(ib[n].t, ib[n].bounce, ib[n].qd[:, 0])
         rows.append(Row("Sec 4.4", f"free bounce oscillation after the in-phase bump (below 20 % of its peak), "
                         f"{DISPLAY_NAMES[n]} (\"near 1.2 Hz\")", 1.2, f, "Hz", "an approximate value in the text"))
-    f = studies.free_oscillation_frequency(ib["IC-3"].t, ib["IC-3"].x_s, ib["IC-3"].qd[:, 0])
+    f = studies.free_oscillation_frequency(ib["IC-3"].t, ib["IC-3"].bounce, ib["IC-3"].qd[:, 0])
     rows.append(Row("Sec 4.4", "free bounce oscillation after the in-phase bump (below 20 % of its peak), IC-3 "
                     "(\"near 1 Hz\")", 1.0, f, "Hz", "an approximate value in the text"))
     acc = s["in_phase_bump"]
@@ -389,13 +389,13 @@ def _arb_ratio_finding(d):
 def _lags(d):
     out = {}
     for n, r in d["runs"]["lane_change"].items():
-        out[n] = float(r.t[np.argmax(r.theta_s)] - r.t[np.argmax(r.lateral)])
+        out[n] = float(r.t[np.argmax(r.roll)] - r.t[np.argmax(r.lateral)])
     return out
 
 
 def _decay(d, study, name, col):
     r = d["runs"][study][name]
-    y = r.x_s if col == 0 else r.qdd[:, 0]
+    y = r.bounce if col == 0 else r.qdd[:, 0]
     return _rms_after(r.t, y, 1.5)
 
 
@@ -521,8 +521,8 @@ def rankings5(d) -> List[Row]:
     psd = d["psd"]
     fr, mr = d["sweeps"][("fixed", "roll")], d["sweeps"][("multistage", "roll")]
     fb, mb = d["sweeps"][("fixed", "bounce")], d["sweeps"][("multistage", "bounce")]
-    lane = {k: float(np.abs(r.theta_s).max()) for k, r in d["lane"].items()}
-    lane_u = {k: float(np.abs(r.theta_u).max()) for k, r in d["lane"].items()}
+    lane = {k: float(np.abs(r.roll).max()) for k, r in d["lane"].items()}
+    lane_u = {k: float(np.abs(r.axle_roll).max()) for k, r in d["lane"].items()}
     stage_lane = max(int(r.damper_stage.max()) for r in d["lane"].values())
     steady = {k: float(np.abs(r.qdd[r.t >= r.t[-1] - 1.0, 1]).max()) for k, r in d["harmonic"].items()}
     items = [

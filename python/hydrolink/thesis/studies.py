@@ -29,20 +29,20 @@ DURATION = {"steady_turn": 8.0, "lane_change": 10.0, "in_phase_bump": 4.0, "out_
 #: titles of each study, shared by the scenario scripts and the reproduction report.
 PANELS = {
     "steady_turn": [
-        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.6)", lambda r: r.theta_s),
+        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.6)", lambda r: r.roll),
         (r"$\dot{\theta}_s$ [rad/s]", "Roll velocity of the sprung mass (Fig 4.7)", lambda r: r.qd[:, 1]),
-        (r"$\theta_u$ [rad]", "Roll angle of the unsprung mass (Fig 4.8)", lambda r: r.theta_u),
+        (r"$\theta_u$ [rad]", "Roll angle of the unsprung mass (Fig 4.8)", lambda r: r.axle_roll),
         (r"$a_y$ [m/s$^2$]", "Lateral acceleration (Fig 4.1)", lambda r: r.lateral)],
     "lane_change": [
-        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.9)", lambda r: r.theta_s),
+        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.9)", lambda r: r.roll),
         (r"$\dot{\theta}_s$ [rad/s]", "Roll velocity of the sprung mass (Fig 4.10)", lambda r: r.qd[:, 1]),
-        (r"$\theta_u$ [rad]", "Roll angle of the unsprung mass (Fig 4.11)", lambda r: r.theta_u),
+        (r"$\theta_u$ [rad]", "Roll angle of the unsprung mass (Fig 4.11)", lambda r: r.axle_roll),
         (r"$a_y$ [m/s$^2$]", "Lateral acceleration (model of Fig 4.2)", lambda r: r.lateral)],
     "in_phase_bump": [
-        (r"$x_s$ [m]", "Displacement of the sprung mass (Fig 4.12)", lambda r: r.x_s),
+        (r"$x_s$ [m]", "Displacement of the sprung mass (Fig 4.12)", lambda r: r.bounce),
         (r"$\ddot{x}_s$ [m/s$^2$]", "Vertical acceleration of the sprung mass (Fig 4.13)", lambda r: r.qdd[:, 0])],
     "out_of_phase_bump": [
-        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.14)", lambda r: r.theta_s),
+        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.14)", lambda r: r.roll),
         (r"$\ddot{\theta}_s$ [rad/s$^2$]", "Roll acceleration of the sprung mass (Fig 4.15)", lambda r: r.qdd[:, 1]),
         (r"$p_2$ left [kPa abs]", "Chamber II pressure, left strut", lambda r: r.p2[:, 0] / 1e3)],
     "right_wheel_step": [
@@ -141,14 +141,14 @@ def summary(results: Dict[str, Result]) -> Dict[str, Dict[str, float]]:
     out = {}
     for name, r in results.items():
         out[name] = {
-            "peak_roll": peak(r.theta_s),
+            "peak_roll": peak(r.roll),
             "peak_roll_rate": peak(r.qd[:, 1]),
             "peak_roll_acceleration": peak(r.qdd[:, 1]),
-            "peak_bounce": peak(r.x_s),
+            "peak_bounce": peak(r.bounce),
             "peak_vertical_acceleration": peak(r.qdd[:, 0]),
-            "peak_axle_roll": peak(r.theta_u),
-            "final_roll": float(r.theta_s[-1]),
-            "final_axle_roll": float(r.theta_u[-1]),
+            "peak_axle_roll": peak(r.axle_roll),
+            "final_roll": float(r.roll[-1]),
+            "final_axle_roll": float(r.axle_roll[-1]),
             "roll_frequency": oscillation_frequency(r.t, r.qd[:, 1]),
             "peak_pressure": float(max(r.p1.max(), r.p2.max(), r.p3.max())),
             "min_pressure": float(min(r.p1.min(), r.p2.min())),
