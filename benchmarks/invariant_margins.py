@@ -24,7 +24,7 @@ def m(cfg, h, d):
         mass = np.array([cfg.sprung_mass, cfg.sprung_inertia, cfg.unsprung_mass, cfg.unsprung_inertia])
         e = np.array([0.5 * mass @ qd**2 + tf._potential(cfg, q) for q, qd in zip(r.q, r.qd)])
         out["energy"].append(np.diff(e).max() / e[0])
-    if cfg.hydraulic_layout == "roll-interconnected":
+    if cfg.hydraulic_layout == "roll":
         res = hl.simulate(cfg, road=hl.excitation.half_sine(h, 0.2, 0.05, "out-of-phase"), t_end=0.6, dt=2e-4, **tf.TIGHT)
         v0 = np.array(hl.static_equilibrium(cfg).gas_volume)
         a2, a1 = np.array(cfg.side("head_area")), np.array(cfg.side("rod_side_area"))

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from numbers import Real
 from typing import Tuple, Union
 
-from . import _core, compressible as _compressible, dampers
+from . import _core, _deprecated, compressible as _compressible, dampers
 
 G = 9.81  #: m/s^2, standard gravity: the default of Config.gravity and the g of inputs stated in g
 
@@ -34,8 +34,13 @@ PER_SIDE_FIELDS = (
     "orifice_area",
 )
 
-#: Hydraulic layouts (netlists) the roll-plane vehicle can be built with.
-LAYOUTS = ("auto", "unconnected", "roll-interconnected")
+#: Hydraulic layouts (netlists) the roll-plane vehicle can be built with; "roll" joins the
+#: left and right struts (Fig 2.6), the name hl.FullVehicle gives the same netlist per axle.
+LAYOUTS = ("auto", "unconnected", "roll")
+#: The layout names of the C++ core (cpp/), where they differ; used at the binding only.
+_CORE_LAYOUT = {"roll": "roll-interconnected"}
+#: Old layout names, kept for one release (they warn).
+_OLD_LAYOUT = {"roll-interconnected": "roll"}
 
 
 @dataclass(frozen=True)
@@ -44,7 +49,7 @@ class Config:
     :meth:`replace`; every construction is validated (``ValueError`` naming the field)."""
 
     name: str = "custom"
-    #: "auto": roll-interconnected if ``rod_side_area > 0`` on both sides, else unconnected.
+    #: "auto": "roll" (interconnected) if ``rod_side_area > 0`` on both sides, else "unconnected".
     layout: str = "auto"
     # vehicle (Table 3.1)
     sprung_mass: float = 14110.0  #: kg, m_s
@@ -117,10 +122,20 @@ class Config:
                 object.__setattr__(self, f.name, _number(f.name, value))
         if not isinstance(self.name, str):
             raise ValueError(f"name: expected a string, got {self.name!r}")
+        if isinstance(self.layout, str) and self.layout in _OLD_LAYOUT:
+            _deprecated.warn(f"layout={self.layout!r}", f"layout={_OLD_LAYOUT[self.layout]!r}", stacklevel=4)
+            object.__setattr__(self, "layout", _OLD_LAYOUT[self.layout])
         if self.layout not in LAYOUTS:
             raise ValueError(f"layout: expected one of {', '.join(map(repr, LAYOUTS))}, got {self.layout!r}")
         # Builds the C++ model: every range check and the static equilibrium happen there.
-        object.__setattr__(self, "_model", _core.RollPlaneModel(self.to_design()))
+        try:
+            model = _core.RollPlaneModel(self.to_design())
+        except ValueError as e:  # the core's messages use its layout names: give ours
+            message = str(e)
+            for ours, core in _CORE_LAYOUT.items():
+                message = message.replace(f"'{core}'", f"'{ours}'")
+            raise ValueError(message) from None
+        object.__setattr__(self, "_model", model)
 
     # -- views -------------------------------------------------------------------------
     def side(self, name: str) -> Tuple[float, float]:
@@ -130,10 +145,10 @@ class Config:
 
     @property
     def hydraulic_layout(self) -> str:
-        """The netlist this configuration builds: "unconnected" or "roll-interconnected"."""
+        """The netlist this configuration builds: "unconnected" or "roll"."""
         if self.layout != "auto":
             return self.layout
-        return "roll-interconnected" if min(self.side("rod_side_area")) > 0.0 else "unconnected"
+        return "roll" if min(self.side("rod_side_area")) > 0.0 else "unconnected"
 
     @property
     def model(self) -> "_core.RollPlaneModel":
@@ -151,7 +166,7 @@ class Config:
     def to_design(self) -> "_core.Design":
         d = _core.Design()
         d.name = self.name
-        d.layout = self.hydraulic_layout
+        d.layout = _CORE_LAYOUT.get(self.hydraulic_layout, self.hydraulic_layout)
         v = _core.VehicleParams()
         for k in ("sprung_mass", "unsprung_mass", "sprung_inertia", "unsprung_inertia", "roll_centre_height",
                   "struts_per_side", "gravity", "anti_roll_stiffness", "gravity_roll_moment"):

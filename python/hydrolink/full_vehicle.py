@@ -27,6 +27,8 @@ from .compressible import fidelity_code
 from .config import Config
 from .simulation import JACOBIANS, METHODS, _time_grid, default_method
 
+#: Hydraulic layouts of the full vehicle (hl.FULL_LAYOUTS); "unconnected" and "roll" as for
+#: the roll-plane Config (hl.LAYOUTS).
 LAYOUTS = tuple(_core.full_layout_names())
 STATIONS = ("FL", "FR", "RL", "RR")
 COORDINATES = ("z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r")
@@ -40,7 +42,7 @@ class FullVehicle:
     circuit (incompressible fidelity)."""
 
     config: Config
-    layout: str = "auto"  #: "auto": "roll" for an interconnected config, else "unconnected"
+    layout: str = "auto"  #: "auto": the config's layout ("roll" or "unconnected"); or "pitch", "x"
     wheelbase: float = 6.0  #: m
     cg_to_front: Optional[float] = None  #: m, a
     body_length: float = 11.0  #: m, for the default pitch inertia m L^2 / 12
@@ -78,7 +80,7 @@ class FullVehicle:
     def hydraulic_layout(self) -> str:
         if self.layout != "auto":
             return self.layout
-        return "roll" if self.config.hydraulic_layout == "roll-interconnected" else "unconnected"
+        return self.config.hydraulic_layout  # the roll-plane layouts' names are the full vehicle's
 
     @property
     def model(self) -> "_core.FullVehicleModel":

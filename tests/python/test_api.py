@@ -11,7 +11,7 @@ import hydrolink as hl
 def test_presets_and_replace():
     assert hl.PRESETS == ("unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3")
     cfg = hl.preset("IC-3")
-    assert cfg.hydraulic_layout == "roll-interconnected"
+    assert cfg.hydraulic_layout == "roll"
     assert hl.preset("anti-roll-bar").anti_roll_stiffness == pytest.approx(264.6e3)
     cfg2 = cfg.replace(orifice_area=2e-4)
     assert cfg2.orifice_area == 2e-4 and cfg.orifice_area == 3e-4
@@ -58,8 +58,18 @@ def test_bad_parameters_raise_value_error_naming_the_field(field, value, fragmen
 
 
 def test_interconnected_layout_needs_a_rod_side_area():
-    with pytest.raises(ValueError, match="roll-interconnected"):
-        hl.preset("unconnected").replace(layout="roll-interconnected")
+    with pytest.raises(ValueError, match="rod_side_area.*layout 'roll'"):
+        hl.preset("unconnected").replace(layout="roll")
+
+
+def test_one_name_per_layout_on_both_vehicles():
+    assert hl.LAYOUTS == ("auto", "unconnected", "roll")
+    assert set(hl.LAYOUTS) - {"auto"} <= set(hl.FULL_LAYOUTS) == {"unconnected", "roll", "pitch", "x"}
+    ic = hl.preset("IC-3")
+    assert ic.hydraulic_layout == "roll" and hl.FullVehicle(ic).hydraulic_layout == "roll"
+    assert hl.FullVehicle(hl.preset("unconnected")).hydraulic_layout == "unconnected"
+    with pytest.raises(ValueError, match="layout: expected one of 'auto', 'unconnected', 'roll', got 'x'"):
+        ic.replace(layout="x")  # the full vehicle's layout, not a roll-plane one
 
 
 def test_simulate_outputs():

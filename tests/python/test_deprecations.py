@@ -67,3 +67,10 @@ def test_one_name_for_body_motion_on_both_results(runs):
     with pytest.warns(DeprecationWarning, match="FullResult.z_b is deprecated.*FullResult.bounce"):
         np.testing.assert_array_equal(full.z_b, full.bounce)
     assert {"bounce", "roll"} <= {n for n in dir(type(res))} & {n for n in dir(type(full))}
+
+
+def test_the_old_layout_name_warns_and_builds_the_same_model():
+    with pytest.warns(DeprecationWarning, match="layout='roll-interconnected' is deprecated.*layout='roll'"):
+        old = hl.preset("IC-3").replace(layout="roll-interconnected")
+    assert old.layout == "roll" and old == hl.preset("IC-3").replace(layout="roll")
+    assert hl.static_properties(old) == hl.static_properties(hl.preset("IC-3"))

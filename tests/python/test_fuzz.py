@@ -519,7 +519,7 @@ def test_free_decay_never_creates_energy(cfg, direction):
 
 
 @settings(**INVARIANT)
-@given(valid_design().filter(lambda c: c.hydraulic_layout == "roll-interconnected"), st.floats(0.01, 0.05))
+@given(valid_design().filter(lambda c: c.hydraulic_layout == "roll"), st.floats(0.01, 0.05))
 def test_fluid_volume_is_conserved(cfg, h):
     # Each accumulator's gas volume changes by exactly what its chambers gained (geometry),
     # and by minus what flowed through its orifice (the integral of the flow output).
