@@ -16,14 +16,22 @@ from dataclasses import dataclass, fields
 from typing import Tuple, Union
 
 from . import _core
+from ._field_docs import document_fields
 
 GAS_MODELS = {"polytropic": _core.GasModel.polytropic, "thermal": _core.GasModel.thermal}
 FIDELITIES = {"incompressible": _core.Fidelity.incompressible, "compressible": _core.Fidelity.compressible}
 
 
+@document_fields
 @dataclass(frozen=True)
 class CompressibleHydraulics:
-    """Every field mirrors ``CompressibleParams`` in cpp/include/hydrolink/compressible_params.hpp."""
+    """The compressible fidelity's parameters, one configuration's (``Config.compressible``):
+    the oil's effective bulk modulus (with air and wall compliance), the chambers' columns and
+    dead volumes, the orifice law's laminar blend, the valves' lag, the pipes' segments,
+    inertance and friction, and the gas model of the accumulators. Every number is validated
+    finite (``ValueError`` naming ``compressible.<field>``); the C++ core checks the ranges.
+    Equations: docs/model.md, "Compressible hydraulics". The fields mirror the C++
+    ``CompressibleParams`` one to one."""
 
     bulk_modulus: float = 1.5e9  #: Pa, of the oil
     wall_bulk_modulus: float = 0.0  #: Pa, hose/wall compliance in series; 0 = rigid
@@ -32,18 +40,18 @@ class CompressibleHydraulics:
     vapour_pressure: float = 2.0e3  #: Pa abs, cavitation threshold (flagged in res.cavitating)
     head_column: float = 0.15  #: m, fluid column in chamber II at design height
     rod_column: float = 0.15  #: m, in chamber I
-    head_dead_volume: float = 2.0e-4  #: m^3
-    rod_dead_volume: float = 1.0e-4  #: m^3
+    head_dead_volume: float = 2.0e-4  #: m^3, chamber II's volume beyond the column (ports, fittings)
+    rod_dead_volume: float = 1.0e-4  #: m^3, chamber I's
     orifice_transition_pressure: float = 1.0e3  #: Pa, laminar-turbulent blend of the orifice law
     valve_time_constant: float = 0.0  #: s, first-order lag of a multi-stage valve's area; 0 = none
-    pipe_segments: int = 1  #: -, lumped segments per pipe
+    pipe_segments: int = 1  #: -, lumped segments per pipe (1 to 100)
     inertance_factor: float = 1.0  #: -, scales the pipes' inertance rho L / A (1 = physical)
-    turbulent_friction: bool = True  #: False: laminar friction at every Reynolds number (eq 2.38)
+    turbulent_friction: bool = True  #: -, False: laminar friction at every Reynolds number (eq 2.38)
     laminar_reynolds: float = 2000.0  #: -, upper end of laminar pipe flow
     turbulent_reynolds: float = 4000.0  #: -, lower end of turbulent (Blasius) pipe flow
     entry_loss: float = 0.5  #: -, K of the pipe entry
     exit_loss: float = 1.0  #: -, K of the pipe exit
-    gas_model: Union[str, Tuple[str, str]] = "polytropic"  #: "polytropic" | "thermal", or (left, right)
+    gas_model: Union[str, Tuple[str, str]] = "polytropic"  #: -, "polytropic" or "thermal" (eqs in docs/model.md), or a (left, right) pair
     heat_capacity_ratio: float = 1.4  #: -, gamma of the gas
     thermal_time_constant: float = 2.0  #: s, heat exchange with the wall (Pourmovahed & Otis 1990)
     gas_temperature: float = 293.15  #: K, wall temperature = gas temperature at rest

@@ -16,6 +16,7 @@ from numbers import Real
 from typing import Tuple, Union
 
 from . import _core, _deprecated, compressible as _compressible, dampers
+from ._field_docs import document_fields
 
 G = 9.81  #: m/s^2, standard gravity: the default of Config.gravity and the g of inputs stated in g
 
@@ -43,13 +44,15 @@ _CORE_LAYOUT = {"roll": "roll-interconnected"}
 _OLD_LAYOUT = {"roll-interconnected": "roll"}
 
 
+@document_fields
 @dataclass(frozen=True)
 class Config:
     """One roll-plane vehicle with its suspension. Build with :func:`preset`, change with
     :meth:`replace`; every construction is validated (``ValueError`` naming the field)."""
 
-    name: str = "custom"
-    #: "auto": "roll" (interconnected) if ``rod_side_area > 0`` on both sides, else "unconnected".
+    name: str = "custom"  #: -, for tables, plots and recordings
+    #: -, "unconnected", "roll" (interconnected, Fig 2.6) or "auto": "roll" if
+    #: ``rod_side_area > 0`` on both sides, else "unconnected"
     layout: str = "auto"
     # vehicle (Table 3.1)
     sprung_mass: float = 14110.0  #: kg, m_s
@@ -61,9 +64,9 @@ class Config:
     strut_half_track: PerSide = 0.7  #: m, l_l, l_r (strut to sprung c.g.)
     tyre_half_track: PerSide = 1.03  #: m, l_wl, l_wr
     roll_centre_height: float = 0.62  #: m, h_2
-    struts_per_side: int = 4  #: N_u
+    struts_per_side: int = 4  #: -, N_u, struts per side (1 to 1000)
     gravity: float = G  #: m/s^2
-    gravity_roll_moment: bool = True  #: include m_s g h_2 theta_s in the roll moment (eq 4.3)
+    gravity_roll_moment: bool = True  #: -, include m_s g h_2 theta_s in the roll moment (eq 4.3)
     # fluid and gas
     density: float = 797.0  #: kg/m^3
     viscosity: float = 0.6  #: Pa s
@@ -81,9 +84,11 @@ class Config:
     pipe_diameter: float = 0.03  #: m, D
     # anti-roll bar
     anti_roll_stiffness: float = 0.0  #: N m/rad, k_g (see anti_roll_bar_stiffness)
-    # damper: "fixed" (orifice_area), "multistage" or hl.MultiStageDamper(...); or a (left, right) pair
+    #: -, "fixed" (the orifice of orifice_area), "multistage" or hl.MultiStageDamper(...); or a
+    #: (left, right) pair
     damper: object = "fixed"
-    # the compressible fidelity's parameters (hl.simulate(..., fidelity="compressible"))
+    #: -, the compressible fidelity's parameters, hl.CompressibleHydraulics (None: its defaults;
+    #: used by hl.simulate(..., fidelity="compressible"))
     compressible: object = None
 
     _model: object = field(default=None, init=False, repr=False, compare=False)

@@ -9,8 +9,10 @@ from dataclasses import dataclass, fields
 from typing import Optional
 
 from . import _core
+from ._field_docs import document_fields
 
 
+@document_fields
 @dataclass(frozen=True)
 class MultiStageDamper:
     """Pressure-control-valve damper (Sec. 5.2, Figs 5.1-5.6): the fixed orifice
@@ -24,10 +26,10 @@ class MultiStageDamper:
     open_area: float = 6.1e-4  #: m^2, a_2 (NOTES.md: 0.28 m/s at p_02 in IC-3's roll mode)
     crack_pressure: float = 150e3  #: Pa, p_01
     open_pressure: float = 156e3  #: Pa, p_02
-    rebound_crack_pressure: Optional[float] = None  #: Pa
-    rebound_open_pressure: Optional[float] = None  #: Pa
+    rebound_crack_pressure: Optional[float] = None  #: Pa, p_01 for flow out of the accumulator (None: crack_pressure)
+    rebound_open_pressure: Optional[float] = None  #: Pa, p_02 for flow out of the accumulator (None: open_pressure)
     tuning: float = 1.0  #: -, delta (eq 5.6)
-    smoothing: float = 0.0  #: Pa
+    smoothing: float = 0.0  #: Pa, width over which the valve's opening is rounded (0: sharp)
 
     def __post_init__(self):
         for f in fields(self):

@@ -23,6 +23,7 @@ from typing import Dict, Optional
 import numpy as np
 
 from . import _core, _deprecated, excitation
+from ._field_docs import document_fields
 from .compressible import fidelity_code
 from .config import Config
 from .simulation import JACOBIANS, METHODS, _time_grid, default_method
@@ -34,6 +35,7 @@ STATIONS = ("FL", "FR", "RL", "RR")
 COORDINATES = ("z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r")
 
 
+@document_fields
 @dataclass(frozen=True)
 class FullVehicle:
     """A full vehicle built from a roll-plane ``Config`` (validated; ``ValueError`` naming
@@ -41,16 +43,16 @@ class FullVehicle:
     body of ``body_length`` [m]; ``levelling_time_constant`` > 0 adds a levelling valve per
     circuit (incompressible fidelity)."""
 
-    config: Config
-    layout: str = "auto"  #: "auto": the config's layout ("roll" or "unconnected"); or "pitch", "x"
+    config: Config  #: -, the roll-plane configuration split over the two axles
+    layout: str = "auto"  #: -, one of hl.FULL_LAYOUTS or "auto": the config's ("roll" or "unconnected")
     wheelbase: float = 6.0  #: m
     cg_to_front: Optional[float] = None  #: m, a
     body_length: float = 11.0  #: m, for the default pitch inertia m L^2 / 12
     pitch_inertia: Optional[float] = None  #: kg m^2
     pitch_centre_height: Optional[float] = None  #: m, c.g. above the pitch axis (None: roll_centre_height)
     body_mass: Optional[float] = None  #: kg (None: the config's sprung_mass)
-    levelling_time_constant: float = 0.0  #: s
-    name: str = ""
+    levelling_time_constant: float = 0.0  #: s, of the levelling valves (0: none)
+    name: str = ""  #: -, label ("": config name and layout)
 
     _model: object = field(default=None, init=False, repr=False, compare=False)
 

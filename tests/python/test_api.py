@@ -239,3 +239,32 @@ def test_runs_release_the_gil():
         th.join()
     np.testing.assert_array_equal(out[0].q, out[1].q)
     assert ticks[0] > 1000
+
+
+UNIT = r"(-|Pa( abs)?|Pa s|m|m\^2|m\^3|m/s\^2|kg|kg m\^2|kg/m\^3|N/m per side|N s/m per side|N m/rad|s|K)"
+
+
+@pytest.mark.parametrize("cls", [hl.CompressibleHydraulics, hl.Config, hl.MultiStageDamper, hl.FullVehicle])
+def test_help_describes_every_field_with_its_unit(cls):
+    import dataclasses
+    import pydoc
+    import re
+
+    text = pydoc.render_doc(cls, renderer=pydoc.plaintext)
+    for f in dataclasses.fields(cls):
+        if f.name.startswith("_"):
+            continue
+        m = re.search(rf"^\s*\|?\s*{f.name} = .*\n\s*\|?\s*(.+)$", text, re.M)
+        assert m, f"{cls.__name__}.{f.name} is not in help()"
+        assert re.match(UNIT + r"(,| \(|$)", m.group(1)), f"{cls.__name__}.{f.name}: no unit in {m.group(1)!r}"
+    if cls is hl.CompressibleHydraulics:
+        assert "cpp/include" not in text and "bulk_modulus = 1500000000.0" in text
+
+
+def test_ride_metrics_keys_are_the_documented_ones():
+    res = hl.simulate(hl.preset("IC-3"), road=hl.excitation.harmonic(0.01, 2.0, "left"), t_end=2.0, dt=1e-2)
+    m = hl.metrics.ride_metrics(res, skip=0.5)
+    assert list(m) == list(hl.metrics.RIDE_METRICS)
+    for key, (unit, meaning) in hl.metrics.RIDE_METRICS.items():
+        assert f"{key} [{unit}]" in hl.metrics.ride_metrics.__doc__ and meaning in hl.metrics.ride_metrics.__doc__
+        assert np.isfinite(m[key]) and m[key] > 0

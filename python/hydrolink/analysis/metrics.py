@@ -100,10 +100,25 @@ def psd(signal, fs: float, resolution: float = 0.1):
     return sig.welch(x, fs=fs, nperseg=nper)
 
 
+#: The keys of :func:`ride_metrics`: (unit, meaning). Vertical is the body's bounce
+#: acceleration (qdd[:, 0]), roll its roll acceleration (qdd[:, 1]).
+RIDE_METRICS = {
+    "rms_vertical_acceleration": ("m/s^2", "RMS of the unweighted vertical acceleration (comfort)"),
+    "weighted_rms_vertical": ("m/s^2", "RMS of the Wk-weighted vertical acceleration, ISO 2631-1 (comfort)"),
+    "weighted_rms_roll": ("rad/s^2", "RMS of the We-weighted roll acceleration, ISO 2631-1 (comfort)"),
+    "vdv_vertical": ("m/s^1.75", "vibration dose value of the Wk-weighted vertical acceleration (shocks)"),
+    "crest_factor_vertical": ("-", "peak / RMS of the Wk-weighted vertical acceleration (> 9: use the VDV)"),
+    "rms_dynamic_tyre_load": ("-", "RMS dynamic tyre load over the static one, the larger side (road holding)"),
+    "rms_working_space": ("m", "RMS strut deflection about equilibrium, the larger side (suspension space)"),
+    "peak_working_space": ("m", "largest |strut deflection| about equilibrium, either side (suspension space)"),
+}
+
+
 def ride_metrics(res, skip: float = 0.0) -> Dict[str, float]:
-    """Comfort, holding and space of one run (hydrolink Result) after ``skip`` seconds:
-    weighted RMS vertical (Wk) and roll (We) acceleration, VDV, crest factor, RMS dynamic
-    tyre load relative to the static load, RMS and peak strut working space."""
+    """Comfort, road holding and working space of one roll-plane run (hl.Result) from
+    ``skip`` [s] on (the start's transient left out). Needs a uniform time grid of at least
+    16 samples after ``skip`` (ValueError otherwise). Returns {key: value} with the keys of
+    :data:`RIDE_METRICS` (listed below with their units)."""
     sel = res.t >= skip
     t = res.t[sel]
     if t.size < 16:
@@ -115,7 +130,7 @@ def ride_metrics(res, skip: float = 0.0) -> Dict[str, float]:
     az, aroll = res.qdd[sel, 0], res.qdd[sel, 1]
     cfg = res.config
     static_tyre = (cfg.sprung_mass + cfg.unsprung_mass) * cfg.gravity / 2.0  # per side (roll-plane bus)
-    return {
+    out = {
         "rms_vertical_acceleration": rms(az),
         "weighted_rms_vertical": weighted_rms(az, fs, "Wk"),
         "weighted_rms_roll": weighted_rms(aroll, fs, "We"),
@@ -125,3 +140,8 @@ def ride_metrics(res, skip: float = 0.0) -> Dict[str, float]:
         "rms_working_space": float(max(rms(res.z[sel, 0]), rms(res.z[sel, 1]))),
         "peak_working_space": float(np.abs(res.z[sel]).max()),
     }
+    return out
+
+
+if ride_metrics.__doc__:  # None under python -OO
+    ride_metrics.__doc__ += "\n\n" + "\n".join(f"    {k} [{u}]\n        {m}" for k, (u, m) in RIDE_METRICS.items()) + "\n"
