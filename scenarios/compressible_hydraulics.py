@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 import hydrolink as hl
-from hydrolink.thesis import fidelity, figures
+from hydrolink.thesis import fidelity, figures, studies
 from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
@@ -38,6 +38,7 @@ def main(argv=None):
     road = hl.excitation.half_sine(args.height, 0.2, 0.1, "out-of-phase")
     runs = fidelity.both(cfg, road=road, t_end=2.0, dt=1e-3)
 
+    studies.print_configs([cfg])
     print(f"{cfg.name}, out-of-phase bump {args.height} m over 0.2 s")
     print(f"{'fidelity':>16} {'peak roll [rad]':>16} {'min p [kPa abs]':>16} {'cavitating [s]':>15} "
           f"{'max pipe Re':>12} {'steps':>7} {'wall [ms]':>10}")

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hydrolink.thesis import chapter5, figures
+from hydrolink.thesis import chapter5, figures, studies
 from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
@@ -34,6 +34,7 @@ def main(argv=None):
     harmonic = chapter5.steady_harmonic()
     lane = chapter5.compare("lane_change")
     peaks = step_peaks(step)
+    studies.print_configs(step.values())
     print("Right-wheel rounded step (0.05 m, rate 30 1/s: Fig 4.5 is lost), thesis in brackets")
     print(f"{'':<36} {'fixed':>16} {'multi-stage':>16}")
     for q, (tf, tm) in THESIS.items():

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 import hydrolink as hl
-from hydrolink.thesis import chapter5, figures
+from hydrolink.thesis import chapter5, figures, studies
 from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
@@ -44,6 +44,7 @@ def main(argv=None):
     ap.add_argument("--points", type=int, default=None, help="frequencies on 0.2-12 Hz (default: the Chapter 4 grid)")
     args = ap.parse_args(argv)
     freqs = None if args.points is None else np.linspace(0.2, 12.0, args.points)
+    studies.print_configs(chapter5.configs(gravity_roll_moment=False).values())
     sweeps = chapter5.damper_sweeps(freqs, progress=True)
     s = summary(sweeps)
     b, r = s["bounce"], s["roll"]

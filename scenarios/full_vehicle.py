@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hydrolink.thesis import layouts, figures
+from hydrolink.thesis import figures, layouts, studies
 from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
@@ -35,6 +35,7 @@ def main(argv=None):
     for lay in args.layout or list(layouts.LAYOUT_VEHICLES):
         res = layouts.run(lay, args.manoeuvre, fidelity=args.fidelity, duration=args.duration)
         runs[res.vehicle.label] = res
+    studies.print_configs(runs.values())
     print(f"{args.manoeuvre}, {args.fidelity}")
     print(f"{'layout':>20} {'peak |pitch| [rad]':>19} {'peak |roll| [rad]':>18} {'peak |bounce| [m]':>18} "
           f"{'Wk rms driver':>14} {'Wk rms passenger':>17} {'steps':>7}")

@@ -14,7 +14,7 @@ import time
 from pathlib import Path
 
 import hydrolink as hl
-from hydrolink.thesis import layouts, figures
+from hydrolink.thesis import figures, layouts, studies
 from hydrolink.output import plotting
 from hydrolink.output.atomic import atomic_path
 from hydrolink._machine import describe
@@ -27,6 +27,7 @@ def main(argv=None):
     ap.add_argument("--out", type=Path, default=ROOT / "docs")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
+    studies.print_configs(layouts.vehicle(lay) for lay in layouts.LAYOUT_VEHICLES)
     rows = layouts.comparison()
     figs = []
     for man in ("combined", "twist"):
@@ -74,7 +75,7 @@ def main(argv=None):
         "## Manoeuvres and ride",
         "",
         "Steady roll: rounded step to 2.5 m/s² (rate 4 1/s), the roll at 8 s. Braking: rounded step to -0.3 g, the pitch",
-        "at 6 s (negative: nose down). Ride: 30 s (after 2 s) of the paved road (Table 5.1, seed 1) at 20 m/s, two tracks",
+        "at 6 s (negative: nose down). Ride: 30 s (after 2 s) of the asphalt road (Table 5.1, seed 1) at 20 m/s, two tracks",
         "correlated (Dodds & Robson), the rear wheels 0.3 s behind the front; Wk-weighted RMS vertical acceleration at",
         f"the driver ({layouts.SEATS['driver'][0]:+.1f} m, {layouts.SEATS['driver'][1]:+.1f} m from the c.g.) and a",
         f"passenger ({layouts.SEATS['passenger'][0]:+.1f} m, {layouts.SEATS['passenger'][1]:+.1f} m); the largest RMS",

@@ -10,7 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from hydrolink.thesis import chapter5, figures
+from hydrolink.thesis import chapter5, figures, studies
 from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
@@ -21,6 +21,7 @@ def main(argv=None):
     ap.add_argument("--save", type=Path, default=OUT / "multistage_damper.rrd")
     ap.add_argument("--png", type=Path, default=None)
     args = ap.parse_args(argv)
+    studies.print_configs(chapter5.configs().values())
     chars = chapter5.characteristics()
     f, amp = chapter5.strut_velocity_vs_frequency()
     lat = chapter5.peak_strut_velocity_vs_lateral()

@@ -14,18 +14,19 @@ import argparse
 import sys
 from pathlib import Path
 
-from hydrolink.thesis import chapter5, figures
+from hydrolink.thesis import chapter5, figures, studies
 from hydrolink.output import plotting, recording
-from hydrolink.analysis import roads
+from hydrolink.analysis import metrics, roads
 
 OUT = Path(__file__).resolve().parent.parent / "out"
-COLUMNS = [("weighted_rms_vertical", "a_wz Wk", "m/s^2", ".4f"), ("weighted_rms_roll", "a_wroll We", "rad/s^2", ".4f"),
-           ("vdv_vertical", "VDV", "m/s^1.75", ".4f"), ("crest_factor_vertical", "crest", "-", ".2f"),
-           ("rms_dynamic_tyre_load", "tyre load", "RMS/static", ".4f"), ("rms_working_space", "working sp.", "m RMS", ".5f"),
-           ("peak_working_space", "peak space", "m", ".4f")]
+#: (hl.metrics.ride_metrics key, header, format); the units are the documented ones.
+COLUMNS = [("weighted_rms_vertical", "a_wz Wk", ".4f"), ("weighted_rms_roll", "a_wroll We", ".4f"),
+           ("vdv_vertical", "VDV", ".4f"), ("crest_factor_vertical", "crest", ".2f"),
+           ("rms_dynamic_tyre_load", "tyre load", ".4f"), ("rms_working_space", "working sp.", ".5f"),
+           ("peak_working_space", "peak space", ".4f")]
 
 
-def main(argv=None):
+def parser():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--road", default="asphalt", choices=list(roads.TABLE_5_1) + list(roads.ISO_8608))
     ap.add_argument("--speed", type=float, default=20.0)
@@ -34,15 +35,20 @@ def main(argv=None):
     ap.add_argument("--tracks", default="identical", choices=("identical", "correlated"))
     ap.add_argument("--save", type=Path, default=OUT / "random_road.rrd")
     ap.add_argument("--png", type=Path, default=None)
-    args = ap.parse_args(argv)
+    return ap
+
+
+def main(argv=None):
+    args = parser().parse_args(argv)
     (t, left, right), runs = chapter5.random_road(args.road, args.speed, args.duration, args.seed, tracks=args.tracks)
     table = chapter5.ride_table(runs)
+    studies.print_configs(runs.values())
     print(f"Random road: {args.road} at {args.speed:g} m/s, {args.duration:g} s, seed {args.seed}, {args.tracks} tracks "
           f"(road RMS {left.std() * 1e3:.2f} mm); first 5 s skipped")
-    print(f"{'run':<26}" + "".join(f" {h:>12}" for _, h, _, _ in COLUMNS))
-    print(f"{'':<26}" + "".join(f" {'[' + u + ']':>12}" for _, _, u, _ in COLUMNS))
+    print(f"{'run':<26}" + "".join(f" {h:>12}" for _, h, _ in COLUMNS))
+    print(f"{'':<26}" + "".join(f" {'[' + metrics.RIDE_METRICS[k][0] + ']':>12}" for k, _, _ in COLUMNS))
     for label, row in table.items():
-        print(f"{label:<26}" + "".join(f" {format(row[k], fmt):>12}" for k, _, _, fmt in COLUMNS))
+        print(f"{label:<26}" + "".join(f" {format(row[k], fmt):>12}" for k, _, fmt in COLUMNS))
     road_curves = chapter5.road_psd_curves(args.road, args.speed, t, left)
     psds = {label: chapter5.acceleration_psd(r) for label, r in runs.items()}
     rrd = recording.record_runs(args.save, {k.replace(" ", "_"): r for k, r in runs.items()}, "hydrolink_random_road")

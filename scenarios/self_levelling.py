@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hydrolink.thesis import layouts, figures
+from hydrolink.thesis import figures, layouts, studies
 from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
@@ -29,6 +29,7 @@ def main(argv=None):
     ap.add_argument("--png", type=Path, default=None)
     args = ap.parse_args(argv)
     runs = layouts.payload_step(args.layout, args.payload, levelling=args.tau, t_end=args.t_end)
+    studies.print_configs(runs.values())
     print(f"{args.payload:.0%} payload 1.5 m behind the c.g., layout {args.layout}")
     print(f"{'run':>24} {'rear sag max [m]':>17} {'final pitch [rad]':>18} {'final height error RL [m]':>26} "
           f"{'final p2 RL [kPa]':>18} {'pumped [L]':>11}")

@@ -29,6 +29,7 @@ def main(argv=None):
     ap.add_argument("--png", type=Path, default=None)
     args = ap.parse_args(argv)
     names = args.preset or list(hl.PRESETS)
+    studies.print_configs(hl.preset(n) for n in names)
     print("Static properties at design height (Table 3.3), thesis in brackets")
     print(f"{'suspension':<32} {'load [kg]':>17} {'rate [kN/m]':>15} {'x0* [m]':>15} {'roll [kNm/rad]':>17} {'A_m':>12}")
     for name in names:

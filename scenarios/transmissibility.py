@@ -35,6 +35,7 @@ def main(argv=None):
     ap.add_argument("--points", type=int, default=None, help="frequencies on 0.2-12 Hz (default: 77, denser below 2 Hz)")
     args = ap.parse_args(argv)
     freqs = None if args.points is None else np.linspace(0.2, 12.0, args.points)
+    studies.print_configs(studies.sweep_configs(args.preset, gravity_roll_moment=not args.no_gravity).values())
     sweeps = studies.transmissibility_sweeps(args.preset, freqs, gravity_roll_moment=not args.no_gravity)
     grav = "without" if args.no_gravity else "with"
     print(f"Resonances under 0.01 m harmonic inputs ({grav} the gravity roll moment), thesis in brackets [Hz]")

@@ -16,7 +16,7 @@ from numbers import Real
 from typing import Tuple, Union
 
 from . import _core, _deprecated, compressible as _compressible, dampers
-from ._field_docs import document_fields
+from ._field_docs import document_fields, field_comments
 
 G = 9.81  #: m/s^2, standard gravity: the default of Config.gravity and the g of inputs stated in g
 
@@ -92,6 +92,8 @@ class Config:
     compressible: object = None
 
     _model: object = field(default=None, init=False, repr=False, compare=False)
+    #: the preset this configuration was made from (preset(), then replace()), or None
+    _preset: object = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
@@ -166,7 +168,43 @@ class Config:
         unknown = sorted(set(changes) - names)
         if unknown:
             raise ValueError(f"unknown config field(s): {', '.join(unknown)}; known fields: {', '.join(sorted(names))}")
-        return dataclasses.replace(self, **changes)
+        new = dataclasses.replace(self, **changes)
+        object.__setattr__(new, "_preset", self._preset)
+        return new
+
+    @property
+    def preset_name(self) -> "str | None":
+        """The preset this configuration was made from (by :func:`preset`, then
+        :meth:`replace`), or None."""
+        return self._preset
+
+    def changes(self, base: "Config | str | None" = None) -> dict:
+        """{field: (value here, value in ``base``)} for every field that differs (``name``
+        aside); ``base``: a Config or a preset name, default the preset this one came from."""
+        if base is None:
+            if self._preset is None:
+                raise ValueError("base: expected a Config or a preset name (this configuration was not made from a preset)")
+            base = self._preset
+        ref = preset(base) if isinstance(base, str) else base
+        if not isinstance(ref, Config):
+            raise ValueError(f"base: expected a Config or a preset name, got {base!r}")
+        return {k: (v, getattr(ref, k)) for k, v in self.as_dict().items() if k != "name" and v != getattr(ref, k)}
+
+    def describe_changes(self, base: "Config | str | None" = None) -> str:
+        """One line for a run's log: what this configuration changes in its preset (or in
+        ``base``), with units: "IC-3 fixed: preset IC-3 with orifice_area = 0.0002 m^2
+        (preset: 0.0003)"."""
+        name = base if isinstance(base, str) else (self._preset if base is None else (base.name or "base"))
+        diff = self.changes(base)
+        if not diff:
+            return f"{self.name}: preset {name} as it is"
+        units = field_comments(Config)
+        parts = []
+        for k, (v, ref) in diff.items():
+            unit = units.get(k, "").split(",")[0].strip()
+            unit = "" if unit in ("", "-") else f" {unit}"
+            parts.append(f"{k} = {_short(v)}{unit} (preset: {_short(ref)})")
+        return f"{self.name}: preset {name} with " + ", ".join(parts)
 
     def to_design(self) -> "_core.Design":
         d = _core.Design()
@@ -200,14 +238,31 @@ class Config:
 
     def __reduce__(self):
         # The compiled model does not pickle; rebuild it from the fields (Dask workers).
-        return (_rebuild_config, (self.as_dict(),))
+        return (_rebuild_config, (self.as_dict(), self._preset))
 
     def as_dict(self) -> dict:
         return {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")}
 
 
-def _rebuild_config(fields: dict) -> "Config":
-    return Config(**fields)
+def _rebuild_config(fields: dict, preset_name=None) -> "Config":
+    cfg = Config(**fields)
+    object.__setattr__(cfg, "_preset", preset_name)
+    return cfg
+
+
+def _short(value) -> str:
+    """A field's value for one log line: numbers in %g, a damper or compressible struct by
+    its class and the fields that differ from its defaults."""
+    if isinstance(value, float):
+        return f"{value:g}"
+    if isinstance(value, tuple):
+        return "(" + ", ".join(_short(v) for v in value) + ")"
+    if dataclasses.is_dataclass(value):
+        default = type(value)()
+        changed = [f"{f.name}={_short(getattr(value, f.name))}" for f in dataclasses.fields(value)
+                   if getattr(value, f.name) != getattr(default, f.name)]
+        return f"{type(value).__name__}({', '.join(changed)})"
+    return repr(value) if isinstance(value, str) else str(value)
 
 
 def _number(name: str, value) -> float:
@@ -259,7 +314,7 @@ def preset(name: str) -> Config:
     )
     for k in ("gas_volume", "static_pressure", "head_area", "rod_side_area", "orifice_area"):
         fields[k] = (getattr(s[0], k), getattr(s[1], k))
-    return Config(**fields)
+    return _rebuild_config(fields, d.name)
 
 
 def anti_roll_bar_stiffness(shear_modulus: float, diameter: float, length: float, lever: float) -> float:

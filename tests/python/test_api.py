@@ -268,3 +268,19 @@ def test_ride_metrics_keys_are_the_documented_ones():
     for key, (unit, meaning) in hl.metrics.RIDE_METRICS.items():
         assert f"{key} [{unit}]" in hl.metrics.ride_metrics.__doc__ and meaning in hl.metrics.ride_metrics.__doc__
         assert np.isfinite(m[key]) and m[key] > 0
+
+
+def test_a_config_says_what_it_changes_in_its_preset():
+    import pickle
+
+    cfg = hl.preset("IC-3").replace(orifice_area=2e-4, name="IC-3 fixed").replace(gravity_roll_moment=False)
+    assert cfg.preset_name == "IC-3" and pickle.loads(pickle.dumps(cfg)).preset_name == "IC-3"
+    assert cfg.changes() == {"gravity_roll_moment": (False, True), "orifice_area": (2e-4, 3e-4)}
+    assert cfg.describe_changes() == ("IC-3 fixed: preset IC-3 with gravity_roll_moment = False (preset: True), "
+                                      "orifice_area = 0.0002 m^2 (preset: 0.0003)")
+    assert hl.preset("IC-1").describe_changes() == "IC-1: preset IC-1 as it is"
+    assert "damper = MultiStageDamper(tuning=1.2) (preset: 'fixed')" in \
+        hl.preset("IC-2").replace(damper=hl.MultiStageDamper(tuning=1.2)).describe_changes()
+    assert hl.preset("IC-2").changes("IC-3")  # against another preset
+    with pytest.raises(ValueError, match="base"):
+        hl.Config().changes()  # not made from a preset, no base

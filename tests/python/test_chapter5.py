@@ -169,3 +169,33 @@ def test_ride_metrics_rank_the_multistage_damper_softer():
     assert ms["rms_working_space"] > fixed["rms_working_space"]  # ... and uses more working space
     for row in table.values():
         assert all(np.isfinite(v) for v in row.values())
+
+
+# -- one road generator --------------------------------------------------------------------------
+
+def test_one_road_for_one_seed_in_the_scenario_the_readme_and_both_generators():
+    import importlib.util
+    import re
+
+    from conftest import ROOT
+
+    # the README's recipe, as written there
+    readme = (ROOT / "README.md").read_text()
+    line = re.search(r"^t, x = (roads\.profile\(.*\))", readme, re.M).group(1)
+    t, x = eval(line, {"roads": roads})
+    # the scenario's road with its default arguments
+    spec = importlib.util.spec_from_file_location("random_road", ROOT / "scenarios" / "random_road.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    a = mod.parser().parse_args([])
+    (ts, left, right), runs = chapter5.random_road(a.road, a.speed, a.duration, a.seed, presets=(), tracks=a.tracks)
+    assert runs == {} and (a.road, a.speed, a.duration, a.seed) == ("asphalt", 20.0, 60.0, 1)
+    np.testing.assert_array_equal(ts, t)
+    np.testing.assert_array_equal(left, x)
+    np.testing.assert_array_equal(right, x)
+    # the correlated pair keeps the same left track; the right one differs but correlates
+    _, cl, cr = roads.two_track_profile("asphalt", 20.0, 60.0, 1e-3, seed=1, tracks="correlated")
+    np.testing.assert_array_equal(cl, x)
+    assert 0.1 < np.corrcoef(cl, cr)[0, 1] < 0.999
+    _, other = roads.profile("asphalt", 20.0, 60.0, 1e-3, seed=2)
+    assert not np.array_equal(other, x)

@@ -21,6 +21,7 @@ def _load(name):
     ("in_phase_bump", ["--t-end", "1"]),
     ("right_wheel_step", ["--t-end", "1"]),
     ("transmissibility", ["--points", "5"]),
+    ("transmissibility", ["--points", "4", "--no-gravity"]),
     ("static_properties", []),
 ])
 def test_scenario_writes_rrd_and_png(name, extra, tmp_path, capsys):
@@ -28,6 +29,8 @@ def test_scenario_writes_rrd_and_png(name, extra, tmp_path, capsys):
     assert _load(name).main(["--save", str(rrd), "--preset", "IC-3", "--preset", "unconnected", *extra]) == 0
     out = capsys.readouterr().out
     assert "Interconnected IC-3" in out and "Unconnected" in out
+    assert ("ran IC-3: preset IC-3 with gravity_roll_moment = False" if "--no-gravity" in extra
+            else "ran IC-3: preset IC-3 as it is") in out
     assert rrd.stat().st_size > 1000
     assert rrd.with_suffix(".png").stat().st_size > 10_000
 
@@ -57,5 +60,12 @@ def test_reproduction_report(tmp_path):
 def test_chapter5_scenarios(name, extra, tmp_path, capsys):
     rrd = tmp_path / f"{name}.rrd"
     assert _load(name).main(["--save", str(rrd), *extra]) == 0
-    assert "wrote" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "wrote" in out
     assert rrd.stat().st_size > 1000 and rrd.with_suffix(".png").stat().st_size > 10_000
+    # what differs from the preset is said: Chapter 5's orifice a_1, the compressible parameters
+    if name == "compressible_hydraulics":
+        assert "compressible = CompressibleHydraulics(pipe_segments=2)" in out
+    else:
+        line = next(ln for ln in out.splitlines() if ln.startswith("ran IC-3 fixed: preset IC-3 with"))
+        assert "orifice_area = 0.0002 m^2 (preset: 0.0003)" in line

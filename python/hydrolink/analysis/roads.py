@@ -180,16 +180,20 @@ def two_track_profile(road: str, speed: float = 20.0, duration: float = 60.0, dt
                       tracks: str = "correlated", track_width: float = 2.06):
     """Left and right profiles: "identical" (the thesis' single profile: bounce only) or
     "correlated" by :func:`track_coherence` at ``track_width`` [m] (default the bus's tyre
-    track 2 x 1.03 m), so roll is excited too. Returns (t, left, right)."""
+    track 2 x 1.03 m), so roll is excited too. Returns (t, left, right).
+
+    One generator: the left track is :func:`profile` with the same arguments and seed, so a
+    seed gives the same road here, in :func:`profile` and in every scenario; the right
+    track's independent part comes from a child of that seed."""
     if tracks not in ("identical", "correlated"):
         raise ValueError(f"tracks: expected 'identical' or 'correlated', got {tracks!r}")
     if not (isinstance(track_width, (int, float)) and math.isfinite(track_width) and track_width > 0):
         raise ValueError(f"track_width: expected a number > 0 m, got {track_width!r}")
-    seeds = np.random.SeedSequence(seed).spawn(2)
-    t, left = profile(road, speed, duration, dt, seed=seeds[0])
+    seq = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
+    t, left = profile(road, speed, duration, dt, seed=seq)
     if tracks == "identical":
         return t, left, left.copy()
-    _, other = profile(road, speed, duration, dt, seed=seeds[1])
+    _, other = profile(road, speed, duration, dt, seed=np.random.SeedSequence(seq.entropy, spawn_key=(*seq.spawn_key, 0)))
     # right = gamma * left + sqrt(1 - gamma^2) * other, zero phase, in the frequency domain.
     omega = 2 * np.pi * np.fft.rfftfreq(t.size, dt)
     g = track_coherence(road, speed, omega, track_width)

@@ -9,7 +9,8 @@ from typing import Dict, Optional
 
 import numpy as np
 
-from .. import _core, excitation
+from .. import excitation
+from ..compressible import fidelity_code
 from ..analysis import roads
 from ..config import G, preset
 from ..full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
@@ -48,7 +49,7 @@ def manoeuvre(name: str, speed: float = 20.0, seed: int = 1, duration: Optional[
             duration or 4.0
     if name == "bump":  # a 0.05 m half-sine under the left wheels, the rear after wheelbase / speed
         return dict(road=excitation.half_sine(0.05, 0.2, 0.5, "left"), speed=speed), duration or 4.0
-    if name == "random":  # paved road, two correlated tracks, rear delayed
+    if name == "random":  # asphalt road (Table 5.1), two correlated tracks, rear delayed
         d = duration or 30.0
         t, left, right = roads.two_track_profile("asphalt", speed, d + 1.0, 1e-3, seed=seed, tracks="correlated")
         return dict(road=excitation.sampled_road(t, left, right), speed=speed), d
@@ -108,7 +109,7 @@ def payload_step(layout: str = "roll", payload: float = 0.3, x: float = -1.5, le
         q0 = np.asarray(base.model.equilibrium.q) - np.asarray(loaded.model.equilibrium.q)
         # q is measured from the design position (every strut at design height, body level),
         # the same for both models; only z_b moves with the c.g., by (a - a0) phi ~ 1e-6 m here.
-        y0 = np.zeros(loaded.model.state_size(_core.Fidelity.incompressible))
+        y0 = np.zeros(loaded.model.state_size(fidelity_code("incompressible")))
         y0[:7] = q0
         out[tag] = simulate_full(loaded, t_end=t_end, dt=dt, y0=y0, method="bdf")
     return out

@@ -5,12 +5,14 @@ defaults of hydrolink.excitation."""
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Dict, Iterable, Optional
 
 import numpy as np
 
 from .. import excitation
-from ..config import DISPLAY_NAMES, PRESETS, preset
+from ..config import DISPLAY_NAMES, PRESETS, Config, preset
+from ..full_vehicle import FullVehicle
 from ..simulation import Result, simulate
 
 #: Default inputs of the studies (the thesis' where it says, ours where the figure is lost).
@@ -165,6 +167,26 @@ def print_table(title: str, rows: Dict[str, Dict[str, float]], columns) -> None:
         print(f"{DISPLAY_NAMES.get(name, name):<32}" + "".join(f" {format(row[k], fmt):>14}" for k, _, _, fmt in columns))
 
 
+def print_configs(runs) -> None:
+    """What was run, where it differs from its preset: one line per configuration (a Config,
+    a FullVehicle or the result of either), duplicates once. "ran IC-3 fixed: preset IC-3
+    with orifice_area = 0.0002 m^2 (preset: 0.0003)"."""
+    seen = set()
+    for item in runs:
+        if not isinstance(item, (Config, FullVehicle)):  # a result: what it ran
+            item = getattr(item, "vehicle", None) or item.config
+        if isinstance(item, FullVehicle):
+            extra = [f"{f.name} = {getattr(item, f.name)!r}" for f in dataclasses.fields(item)
+                     if f.name not in ("config", "name") and not f.name.startswith("_")
+                     and getattr(item, f.name) != f.default]
+            line = f"{item.label} ({', '.join(extra) or 'default full vehicle'}) on {item.config.describe_changes()}"
+        else:
+            line = item.describe_changes()
+        if line not in seen:
+            seen.add(line)
+            print(f"ran {line}")
+
+
 # -- the scenario scripts' common body -------------------------------------------------------------
 
 def scenario_main(study: str, argv, *, description: str, out_dir) -> Dict[str, Result]:
@@ -184,6 +206,7 @@ def scenario_main(study: str, argv, *, description: str, out_dir) -> Dict[str, R
     args = ap.parse_args(argv)
     results = run(study, args.preset, t_end=args.t_end, dt=args.dt)
     title = TITLES[study]
+    print_configs(results.values())
     print_table(title, summary(results), COLUMNS[study])
     cavitating = [DISPLAY_NAMES.get(n, n) for n, r in results.items() if min(r.p1.min(), r.p2.min()) < 0.0]
     if cavitating:
@@ -202,6 +225,12 @@ def scenario_main(study: str, argv, *, description: str, out_dir) -> Dict[str, R
 SWEEP_FREQUENCIES = np.unique(np.concatenate([np.linspace(0.2, 2.0, 37), np.linspace(2.0, 12.0, 41)]))
 
 
+def sweep_configs(presets: Optional[Iterable[str]] = None, gravity_roll_moment: bool = True) -> Dict[str, Config]:
+    """The configurations :func:`transmissibility_sweeps` runs: the presets, with or without
+    the gravity roll moment."""
+    return {name: preset(name).replace(gravity_roll_moment=gravity_roll_moment) for name in presets or PRESETS}
+
+
 def transmissibility_sweeps(presets: Optional[Iterable[str]] = None, freqs=None, modes=("bounce", "roll"),
                             gravity_roll_moment: bool = True, amplitude: float = 0.01, progress: bool = True):
     """(preset, mode) -> Transmissibility for the 0.01 m harmonic inputs of Sec. 4.5."""
@@ -209,8 +238,7 @@ def transmissibility_sweeps(presets: Optional[Iterable[str]] = None, freqs=None,
 
     freqs = SWEEP_FREQUENCIES if freqs is None else freqs
     out = {}
-    for name in presets or PRESETS:
-        cfg = preset(name).replace(gravity_roll_moment=gravity_roll_moment)
+    for name, cfg in sweep_configs(presets, gravity_roll_moment).items():
         for mode in modes:
             out[(name, mode)] = transmissibility(cfg, freqs, mode, amplitude, progress=progress, label=name)
     return out
