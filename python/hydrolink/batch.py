@@ -1,23 +1,26 @@
 """Batches of runs in C++ threads (GIL released), for design studies with thousands of
 simulations. A job is a dict of hl.simulate's keyword arguments with the configuration
-under "config"; a failed job reports its error in its place and the batch goes on."""
+under "config". Every job is checked before any runs (a ValueError naming the job and the
+key); a job that fails while running reports its error in its place and the batch goes on.
+
+Tables (:func:`table`) need pandas: ``pip install "hydrolink[dask]"``."""
 
 from __future__ import annotations
 
-import threading
+import difflib
+import inspect
 from dataclasses import dataclass
 from typing import Callable, Dict, List, Optional, Sequence, Union
 
-import numpy as np
-
 from . import _core
-from .simulation import Result, _prepare, default_method
+from ._worker import run_cancellable
+from .simulation import Result, _prepare, default_method, simulate
 
 
 @dataclass(frozen=True)
 class JobError:
-    """The failure of one job: kind "ValueError" (its arguments), "SimulationError" (the
-    run, with t, flag and the last good state) or "cancelled"."""
+    """The failure of one job while running: kind "SimulationError" (with t, flag and the
+    message) or "cancelled". (A job with bad arguments is refused before any job runs.)"""
 
     index: int
     kind: str
@@ -29,84 +32,111 @@ class JobError:
         return False
 
 
-def run_batch(jobs: Sequence[Dict], threads: Optional[int] = None, progress: bool = True,
-              metrics: Optional[Callable[[Result], Dict[str, float]]] = None) -> List[Union[Result, JobError, Dict]]:
-    """Run every job; returns, in order, a Result (or, with ``metrics``, the dict
-    metrics(result)) or a JobError for each. ``threads``: C++ threads (default all cores).
-    Ctrl-C cancels the jobs not yet started and raises KeyboardInterrupt."""
-    prepared, errors, methods = [], {}, []
+#: The keys a job may have: "config" and hl.simulate's keyword arguments.
+JOB_KEYS = ("config",) + tuple(p for p in inspect.signature(simulate).parameters if p != "config")
+
+
+def check_job(index: int, job) -> None:
+    """ValueError "jobs[i]: ..." unless ``job`` is a dict with "config" and known keys only
+    (an unknown key is named with the nearest known one)."""
+    if not isinstance(job, dict):
+        raise ValueError(f"jobs[{index}]: expected a dict of hl.simulate arguments with 'config', "
+                         f"got {type(job).__name__}")
+    for key in job:
+        if key not in JOB_KEYS:
+            near = difflib.get_close_matches(str(key), JOB_KEYS, n=1)
+            hint = f"; did you mean {near[0]!r}?" if near else ""
+            raise ValueError(f"jobs[{index}]: unknown key {key!r}{hint} (known keys: {', '.join(JOB_KEYS)})")
+    if "config" not in job:
+        raise ValueError(f"jobs[{index}]: expected the key 'config' (a hl.Config), got keys {sorted(map(str, job))}")
+    if "on_error" in job:
+        raise ValueError(f"jobs[{index}]: on_error: a batch reports failed jobs as hl.JobError; drop the key")
+
+
+def prepare_jobs(jobs: Sequence[Dict]):
+    """Check every job and build its C++ arguments: [(config, arguments, method, fidelity)];
+    the first bad job raises ValueError "jobs[i]: <key>: ..." before anything runs."""
+    if isinstance(jobs, (dict, str)) or not hasattr(jobs, "__len__"):
+        raise ValueError(f"jobs: expected a sequence of job dicts, got {type(jobs).__name__}")
+    prepared = []
     for i, job in enumerate(jobs):
-        if not isinstance(job, dict) or "config" not in job:
-            errors[i] = JobError(i, "ValueError", f"jobs[{i}]: expected a dict of hl.simulate arguments with 'config'")
-            continue
+        check_job(i, job)
         kw = dict(job)
         cfg = kw.pop("config")
+        fidelity = kw.get("fidelity", "incompressible")
         try:
-            if "on_error" in kw:
-                raise ValueError("on_error: a batch reports failed jobs as hl.JobError; drop the argument")
-            prepared.append((i, cfg, _prepare(cfg, **kw)[0]))
-            methods.append((kw.get("method") or default_method(kw.get("fidelity", "incompressible")),
-                            kw.get("fidelity", "incompressible")))
-        except (ValueError, TypeError) as e:
-            errors[i] = JobError(i, "ValueError", f"jobs[{i}]: {e}")
-    control = _core.SweepControl()
-    out, err = [], []
+            args = _prepare(cfg, **kw)[0]
+        except ValueError as e:
+            raise ValueError(f"jobs[{i}]: {e}") from None
+        prepared.append((cfg, args, kw.get("method") or default_method(fidelity), fidelity))
+    return prepared
 
-    def run():
-        try:
-            out.append(_core.simulate_batch([tuple(p[2]) for p in prepared], int(threads or 0), control))
-        except BaseException as e:
-            err.append(e)
 
-    worker = threading.Thread(target=run, name="hydrolink-batch", daemon=True)
-    worker.start()
-    bar = None
-    if progress:
-        from tqdm.auto import tqdm
-
-        bar = tqdm(total=len(prepared), desc="runs", unit="run", leave=False)
+def _metrics_caller(metrics: Optional[Callable]) -> Optional[Callable]:
+    """metrics(result) or metrics(result, job), by how many arguments it takes."""
+    if metrics is None:
+        return None
+    if not callable(metrics):
+        raise ValueError(f"metrics: expected a function of (result) or (result, job), got {metrics!r}")
     try:
-        while worker.is_alive():
-            worker.join(0.05)
-            if bar is not None:
-                bar.n = control.done
-                bar.refresh()
-    except KeyboardInterrupt:
-        control.cancel()
-        worker.join()
-        raise
-    finally:
-        if bar is not None:
-            bar.n = control.done
-            bar.close()
-    if err:
-        raise err[0]
-    results: List = [None] * len(jobs)
-    for i, e in errors.items():
-        results[i] = e
-    for (i, cfg, _), (method, fidelity), outcome in zip(prepared, methods, out[0]):
+        params = [p for p in inspect.signature(metrics).parameters.values()
+                  if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD) and p.default is p.empty]
+        varargs = any(p.kind == p.VAR_POSITIONAL for p in inspect.signature(metrics).parameters.values())
+    except (TypeError, ValueError):  # a builtin without a signature: one argument
+        params, varargs = [None], False
+    if len(params) >= 2 or varargs:
+        return metrics
+    return lambda result, job: metrics(result)
+
+
+def run_batch(jobs: Sequence[Dict], threads: Optional[int] = None, progress: Optional[bool] = None,
+              metrics: Optional[Callable] = None) -> List[Union[Result, JobError, Dict]]:
+    """Run every job; returns, in order, a Result (or, with ``metrics``, the dict
+    ``metrics(result)`` or ``metrics(result, job)``) or a JobError for each job that failed
+    while running. Every job is checked first: a bad one raises ValueError naming its index
+    and key before any job runs. ``threads``: C++ threads (default all cores);
+    ``progress``: a bar (True), none (False) or, by default, one only on a terminal.
+    Ctrl-C cancels the jobs not yet started and raises KeyboardInterrupt."""
+    prepared = prepare_jobs(jobs)
+    call_metrics = _metrics_caller(metrics)
+    control = _core.SweepControl()
+    outcomes = run_cancellable(lambda: _core.simulate_batch([tuple(p[1]) for p in prepared], int(threads or 0), control),
+                               control, total=len(prepared), desc="runs", unit="run", progress=progress,
+                               name="hydrolink-batch")
+    results: List = []
+    for i, ((cfg, _, method, fidelity), outcome) in enumerate(zip(prepared, outcomes)):
         if outcome.ok:
             r = Result(outcome.result, cfg, method, fidelity)
-            results[i] = metrics(r) if metrics else r
+            results.append(call_metrics(r, jobs[i]) if call_metrics else r)
         else:
-            results[i] = JobError(i, outcome.kind, outcome.error, outcome.t, outcome.flag)
+            results.append(JobError(i, outcome.kind, outcome.error, outcome.t, outcome.flag))
     return results
 
 
 def table(results, columns: Optional[Dict[str, Sequence]] = None):
-    """A pandas DataFrame of metric dicts (failed jobs as a row with their error), with
-    optional design-parameter columns (name -> one value per job) first."""
-    import pandas as pd
+    """A pandas DataFrame of metric dicts, one row per job, with optional design-parameter
+    columns (name -> one value per job) first. Only if a job failed is there an ``error``
+    column: "" for the jobs that ran, "<kind>: <message>" for those that failed (their
+    metric columns NaN). Needs pandas (``pip install "hydrolink[dask]"``)."""
+    try:
+        import pandas as pd
+    except ImportError as e:
+        raise ImportError('hl.batch.table needs pandas: pip install "hydrolink[dask]" (or pandas)') from e
 
-    rows = []
+    rows, failed = [], False
     for i, r in enumerate(results):
         row = {k: v[i] for k, v in (columns or {}).items()}
         if isinstance(r, JobError):
-            row.update(error=f"{r.kind}: {r.message}")
+            row["error"] = f"{r.kind}: {r.message}"
+            failed = True
         elif isinstance(r, dict):
             row.update(r)
-            row["error"] = ""
         else:
-            raise ValueError("table: expected run_batch(..., metrics=...) results (dicts) or JobErrors")
+            raise ValueError(f"results[{i}]: expected run_batch(..., metrics=...) results (dicts) or JobErrors, "
+                             f"got {type(r).__name__}")
         rows.append(row)
-    return pd.DataFrame(rows)
+    df = pd.DataFrame(rows)
+    if failed:
+        df["error"] = df["error"].fillna("")
+        df = df[[c for c in df.columns if c != "error"] + ["error"]]
+    return df

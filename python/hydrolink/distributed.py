@@ -14,7 +14,8 @@ from __future__ import annotations
 import math
 from typing import Callable, Dict, Optional, Sequence
 
-from .batch import JobError, run_batch as _local_batch, table
+from ._worker import show_progress
+from .batch import JobError, prepare_jobs, run_batch as _local_batch, table
 
 
 def _run_chunk(jobs, metrics, threads):
@@ -22,11 +23,18 @@ def _run_chunk(jobs, metrics, threads):
 
 
 def run_batch(jobs: Sequence[Dict], metrics: Callable, client=None, chunk_size: Optional[int] = None,
-              columns: Optional[Dict[str, Sequence]] = None, progress: bool = True, threads_per_task: int = 1):
+              columns: Optional[Dict[str, Sequence]] = None, progress: Optional[bool] = None,
+              threads_per_task: int = 1):
     """Run ``jobs`` (as hl.run_batch) on Dask and return hl.batch.table(...) of their
-    metrics. ``metrics`` must be picklable (a module-level function); chunk_size defaults to
-    about four chunks per worker."""
-    from dask.distributed import Client, LocalCluster, as_completed
+    metrics. Every job is checked here first (ValueError naming the job and key, before
+    anything is sent). ``metrics`` (of ``(result)`` or ``(result, job)``) must be picklable (a
+    module-level function); chunk_size defaults to about four chunks per worker;
+    ``progress``: as for hl.run_batch. Needs ``pip install "hydrolink[dask]"``."""
+    prepare_jobs(jobs)
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError as e:
+        raise ImportError('hl.distributed needs dask.distributed: pip install "hydrolink[dask]"') from e
 
     own = client is None
     cluster = None
@@ -44,7 +52,7 @@ def run_batch(jobs: Sequence[Dict], metrics: Callable, client=None, chunk_size: 
         index = {f.key: k for k, f in enumerate(futures)}
         done = [None] * len(chunks)
         bar = None
-        if progress:
+        if show_progress(progress):
             from tqdm.auto import tqdm
 
             bar = tqdm(total=len(jobs), desc="runs (dask)", unit="run", leave=False)

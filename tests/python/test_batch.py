@@ -21,18 +21,90 @@ def peak_roll(res):  # module level: picklable for Dask
 
 def test_batch_equals_single_runs_and_keeps_going_after_failures():
     jobs = _jobs(4)
-    jobs.insert(1, dict(config=hl.preset("IC-3"), dt=-1.0))  # bad argument
     jobs.insert(3, dict(config=hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.0), max_steps=3))
-    jobs.append("not a job")
     out = hl.run_batch(jobs, threads=2, progress=False)
-    assert isinstance(out[1], hl.JobError) and out[1].kind == "ValueError" and "dt" in out[1].message
     assert isinstance(out[3], hl.JobError) and out[3].kind == "SimulationError" and out[3].flag == "CV_TOO_MUCH_WORK"
-    assert isinstance(out[-1], hl.JobError) and not out[-1]
+    assert not out[3] and out[3].index == 3
     for i, job in enumerate(jobs):
         if isinstance(out[i], hl.Result):
             kw = dict(job)
             single = hl.simulate(kw.pop("config"), **kw)
             np.testing.assert_array_equal(out[i].q, single.q)
+    assert sum(isinstance(r, hl.Result) for r in out) == 4
+
+
+@pytest.mark.parametrize("bad,message", [
+    (dict(t_emd=2.0), r"^jobs\[2\]: unknown key 't_emd'; did you mean 't_end'\? \(known keys: config, road, "),
+    (dict(roads=None), r"^jobs\[2\]: unknown key 'roads'; did you mean 'road'\?"),
+    (dict(zzz=1), r"^jobs\[2\]: unknown key 'zzz' \(known keys"),
+    (dict(dt=-1.0), r"^jobs\[2\]: dt: expected a finite number > 0, got -1.0"),
+    (dict(on_error="partial"), r"^jobs\[2\]: on_error"),
+    (None, r"^jobs\[2\]: expected a dict"),
+    ("no config", r"^jobs\[2\]: expected the key 'config'"),
+])
+def test_a_bad_job_is_refused_before_any_job_runs(bad, message, monkeypatch):
+    from hydrolink import batch
+
+    def no_runs(*a, **k):
+        raise AssertionError("a job ran before the batch was checked")
+
+    monkeypatch.setattr(batch._core, "simulate_batch", no_runs)
+    jobs = _jobs(4)
+    if bad is None:
+        jobs[2] = "not a job"
+    elif bad == "no config":
+        jobs[2] = dict(t_end=1.0)
+    else:
+        jobs[2] = {**jobs[2], **bad}
+    with pytest.raises(ValueError, match=message):
+        hl.run_batch(jobs, progress=False)
+
+
+def test_metrics_may_take_the_job_too():
+    jobs = _jobs(3)
+    for i, j in enumerate(jobs):
+        j["t_end"] = 1.0 + i
+
+    rows = hl.run_batch(jobs, progress=False, metrics=lambda r, job: {"t_end": job["t_end"], "last": float(r.t[-1])})
+    assert [(r["t_end"], r["last"]) for r in rows] == [(1.0, 1.0), (2.0, 2.0), (3.0, 3.0)]
+    assert hl.run_batch(jobs[:1], progress=False, metrics=peak_roll)[0]["peak_roll"] > 0  # (result) alone
+    with pytest.raises(ValueError, match="metrics"):
+        hl.run_batch(jobs, progress=False, metrics="peak_roll")
+
+
+def test_the_progress_bar_only_on_a_terminal_or_when_asked(capsys, monkeypatch):
+    import io
+    import sys
+
+    jobs = _jobs(2)
+    hl.run_batch(jobs)  # stderr is captured here: not a terminal, so no bar
+    assert capsys.readouterr().err == ""
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    term = Terminal()
+    monkeypatch.setattr(sys, "stderr", term)
+    hl.run_batch(jobs)
+    assert "runs" in term.getvalue()
+    monkeypatch.undo()
+    hl.run_batch(jobs, progress=True)
+    assert "runs" in capsys.readouterr().err
+    with pytest.raises(ValueError, match="progress: expected True, False or None"):
+        hl.run_batch(jobs, progress="yes")
+
+
+def test_the_error_column_only_when_a_job_failed():
+    ok = hl.run_batch(_jobs(3), progress=False, metrics=peak_roll)
+    assert "error" not in hl.batch.table(ok).columns
+    jobs = _jobs(3)
+    jobs[1] = dict(jobs[1], max_steps=3)
+    rows = hl.run_batch(jobs, progress=False, metrics=peak_roll)
+    df = hl.batch.table(rows, columns={"job": [0, 1, 2]})
+    assert list(df.columns) == ["job", "peak_roll", "steps", "error"]
+    assert df["error"].tolist()[0] == "" and df["error"].tolist()[1].startswith("SimulationError: ")
+    assert np.isnan(df["peak_roll"][1]) and df["peak_roll"][0] > 0
 
 
 def test_threads_do_not_change_results_and_metrics_make_a_table():
@@ -40,8 +112,8 @@ def test_threads_do_not_change_results_and_metrics_make_a_table():
     b = hl.run_batch(_jobs(), threads=2, progress=False, metrics=peak_roll)
     assert a == b
     df = hl.batch.table(a, columns={"orifice_area": np.linspace(2e-4, 5e-4, 6)})
-    assert list(df.columns) == ["orifice_area", "peak_roll", "steps", "error"]
-    assert len(df) == 6 and df["error"].eq("").all() and (df["peak_roll"] > 0).all()
+    assert list(df.columns) == ["orifice_area", "peak_roll", "steps"]  # no failure: no error column
+    assert len(df) == 6 and (df["peak_roll"] > 0).all()
 
 
 def test_configs_inputs_and_results_pickle():

@@ -3,7 +3,6 @@ steady state in parallel C++ threads, and analytically for the linearised model.
 
 from __future__ import annotations
 
-import threading
 import time
 from dataclasses import dataclass
 from typing import Optional
@@ -11,6 +10,7 @@ from typing import Optional
 import numpy as np
 
 from .. import _core
+from .._worker import run_cancellable
 from ..compressible import fidelity_code
 from ..config import Config
 from ..simulation import METHODS, SimulationError, check_method, default_method
@@ -69,7 +69,7 @@ def _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samp
 
 
 def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float = 0.01, *,
-                     threads: Optional[int] = None, progress: bool = True, tolerance: float = 1e-3,
+                     threads: Optional[int] = None, progress: Optional[bool] = None, tolerance: float = 1e-3,
                      rtol: float = 1e-8, atol: float = 1e-10, max_cycles: int = 4000, max_time: float = 400.0,
                      samples_per_cycle: int = 32, label: str = "",
                      fidelity: str = "incompressible", method: Optional[str] = None) -> Transmissibility:
@@ -80,7 +80,8 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
     by default) with the GIL released. Raises SimulationError naming any frequency that
     failed or did not settle; Ctrl-C cancels the sweep promptly. ``fidelity``: the thesis'
     "incompressible" model or the "compressible" one; ``method``: as for hl.simulate
-    ("adams", "bdf", "dopri5"; default adams, bdf when compressible)."""
+    ("adams", "bdf", "dopri5"; default adams, bdf when compressible); ``progress``: a bar
+    (True), none (False) or, by default, one only when stderr is a terminal."""
     if not isinstance(cfg, Config):
         raise ValueError(f"cfg: expected a hydrolink Config, got {type(cfg).__name__}")
     f = np.atleast_1d(np.asarray(freqs, dtype=float))
@@ -92,47 +93,10 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
     settings = _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle, fidelity,
                          method)
     control = _core.SweepControl()
-    out, err = [], []
-    # Set by the worker when the C++ sweep has returned. Not Thread.join/is_alive: a
-    # KeyboardInterrupt landing inside Thread.join() makes CPython (3.11) mark a running
-    # thread as stopped (the bpo-45274 handling releases the thread's own lock), so the
-    # sweep went on after Ctrl-C and the interpreter aborted at exit ("terminate called
-    # without an active exception") when that daemon thread tried to retake the GIL.
-    finished = threading.Event()
-
-    def run():
-        try:
-            out.append(_core.frequency_sweep(cfg.model, f.tolist(), settings, int(threads or 0), control))
-        except BaseException as e:  # re-raised in the caller's thread
-            err.append(e)
-        finally:
-            finished.set()
-
     t0 = time.perf_counter()
-    worker = threading.Thread(target=run, name="hydrolink-sweep", daemon=True)
-    worker.start()
-    bar = None
-    if progress:
-        from tqdm.auto import tqdm
-
-        bar = tqdm(total=f.size, desc=f"{label or cfg.name} {mode}", unit="freq", leave=False)
-    try:
-        while not finished.wait(0.05):
-            if bar is not None:
-                bar.n = control.done
-                bar.refresh()
-    except KeyboardInterrupt:
-        control.cancel()  # each C++ worker stops at its next cycle
-        _wait_uninterrupted(finished)
-        raise
-    finally:
-        if bar is not None:
-            bar.n = control.done
-            bar.close()
-    worker.join()  # the C++ call has returned: only the thread's Python epilogue is left
-    if err:
-        raise err[0]
-    results = out[0]
+    results = run_cancellable(lambda: _core.frequency_sweep(cfg.model, f.tolist(), settings, int(threads or 0), control),
+                              control, total=f.size, desc=f"{label or cfg.name} {mode}", unit="freq",
+                              progress=progress, name="hydrolink-sweep")
     failed = [(r.frequency, r.error) for r in results if not r.converged]
     if failed:
         listed = "; ".join(f"{fr:g} Hz: {e}" for fr, e in failed[:5])
@@ -150,17 +114,6 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
                             wall_time=time.perf_counter() - t0,
                             rate_amplitude=np.array([r.rate_amplitude for r in results]),
                             strut_velocity=np.array([r.strut_velocity_amplitude for r in results]))
-
-
-def _wait_uninterrupted(event: threading.Event) -> None:
-    """Wait for a cancelled sweep to return, however often Ctrl-C is pressed meanwhile: a
-    sweep left running in C++ would crash the interpreter at exit."""
-    while True:
-        try:
-            if event.wait(0.05):
-                return
-        except KeyboardInterrupt:
-            continue
 
 
 def linear_transmissibility(cfg: Config, freqs, mode: str = "bounce") -> Transmissibility:

@@ -71,7 +71,7 @@ def _key(x: Dict[str, float], road: str, speed: float, duration: float, seed: in
 
 def evaluate(designs: Sequence[Dict[str, float]], cache: Optional[Path] = None, road: str = "asphalt",
              speed: float = 20.0, duration: float = 20.0, seed: int = 1, roll_limit: float = 0.045,
-             space_limit: float = 0.08, progress: bool = True, client=None) -> List[Dict]:
+             space_limit: float = 0.08, progress: Optional[bool] = None, client=None) -> List[Dict]:
     """Metrics of every design (cached by design and road in ``cache``, a JSON-lines file):
     weighted RMS vertical acceleration (comfort), RMS dynamic tyre load (holding), steady
     roll under 2.5 m/s^2, peak working space, and whether the constraints hold."""
@@ -104,7 +104,8 @@ def evaluate(designs: Sequence[Dict[str, float]], cache: Optional[Path] = None, 
             from ..distributed import run_batch as dask_batch
 
             df = dask_batch([j for _, j in todo], metrics=_ride, client=client, progress=progress)
-            metrics = [None if r["error"] else {k: r[k] for k in df.columns if k != "error"} for _, r in df.iterrows()]
+            metrics = [None if r.get("error") else {k: r[k] for k in df.columns if k != "error"}
+                       for _, r in df.iterrows()]  # an "error" column only if a job failed
         else:
             metrics = run_batch([j for _, j in todo], progress=progress, metrics=_ride)
         new = []

@@ -232,7 +232,7 @@ def sweep_configs(presets: Optional[Iterable[str]] = None, gravity_roll_moment: 
 
 
 def transmissibility_sweeps(presets: Optional[Iterable[str]] = None, freqs=None, modes=("bounce", "roll"),
-                            gravity_roll_moment: bool = True, amplitude: float = 0.01, progress: bool = True):
+                            gravity_roll_moment: bool = True, amplitude: float = 0.01, progress: Optional[bool] = None):
     """(preset, mode) -> Transmissibility for the 0.01 m harmonic inputs of Sec. 4.5."""
     from ..analysis.frequency_response import transmissibility
 

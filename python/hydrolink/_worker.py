@@ -1,0 +1,77 @@
+"""A long C++ call (a batch, a frequency sweep) in a worker thread, the GIL released: the
+caller's thread shows progress and turns Ctrl-C into a cancel. The one place for both."""
+
+from __future__ import annotations
+
+import sys
+import threading
+from typing import Any, Callable, Optional
+
+
+def show_progress(progress: Optional[bool]) -> bool:
+    """``progress``: True, False, or None (the default everywhere): a bar only when stderr
+    is a terminal, so a log file or CI output gets none of its redraws."""
+    if progress is None:
+        isatty = getattr(sys.stderr, "isatty", None)
+        return bool(isatty and isatty())
+    if not isinstance(progress, bool):
+        raise ValueError(f"progress: expected True, False or None (a bar on a terminal only), got {progress!r}")
+    return progress
+
+
+def run_cancellable(call: Callable[[], Any], control, *, total: int, desc: str, unit: str,
+                    progress: Optional[bool], name: str) -> Any:
+    """``call()`` in a daemon thread; ``control`` is the core's SweepControl (``done``,
+    ``cancel()``) the call reports to. Returns what the call returned, raises what it raised;
+    Ctrl-C cancels it, waits for it to return, and raises KeyboardInterrupt."""
+    out, err = [], []
+    # Set by the worker when the C++ call has returned. Not Thread.join/is_alive: a
+    # KeyboardInterrupt landing inside Thread.join() makes CPython (3.11) mark a running
+    # thread as stopped (the bpo-45274 handling releases the thread's own lock), so the
+    # call went on after Ctrl-C and the interpreter aborted at exit ("terminate called
+    # without an active exception") when that daemon thread tried to retake the GIL.
+    finished = threading.Event()
+
+    def run():
+        try:
+            out.append(call())
+        except BaseException as e:  # re-raised in the caller's thread
+            err.append(e)
+        finally:
+            finished.set()
+
+    worker = threading.Thread(target=run, name=name, daemon=True)
+    worker.start()
+    bar = None
+    if show_progress(progress):
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=total, desc=desc, unit=unit, leave=False)
+    try:
+        while not finished.wait(0.05):
+            if bar is not None:
+                bar.n = control.done
+                bar.refresh()
+    except KeyboardInterrupt:
+        control.cancel()  # each C++ worker stops at its next step boundary
+        _wait_uninterrupted(finished)
+        raise
+    finally:
+        if bar is not None:
+            bar.n = control.done
+            bar.close()
+    worker.join()  # the C++ call has returned: only the thread's Python epilogue is left
+    if err:
+        raise err[0]
+    return out[0]
+
+
+def _wait_uninterrupted(event: threading.Event) -> None:
+    """Wait for a cancelled call to return, however often Ctrl-C is pressed meanwhile: a
+    call left running in C++ would crash the interpreter at exit."""
+    while True:
+        try:
+            if event.wait(0.05):
+                return
+        except KeyboardInterrupt:
+            continue
