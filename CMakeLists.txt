@@ -29,32 +29,57 @@ if(HYDROLINK_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-add_library(hydrolink_core STATIC
-  cpp/src/params.cpp
-  cpp/src/circuit.cpp
-  cpp/src/hydraulic_network.cpp
-  cpp/src/excitation.cpp
-  cpp/src/half_sine.cpp
-  cpp/src/sampled.cpp
-  cpp/src/vehicle.cpp
-  cpp/src/vehicle_compressible.cpp
-  cpp/src/vehicle_system.cpp
-  cpp/src/compressible_network.cpp
-  cpp/src/grid_run.cpp
-  cpp/src/full_vehicle.cpp
-  cpp/src/full_vehicle_simulate.cpp
-  cpp/src/full_vehicle_presets.cpp
-  cpp/src/stepper.cpp
-  cpp/src/integrator.cpp
-  cpp/src/runge_kutta.cpp
-  cpp/src/simulate.cpp
-  cpp/src/presets.cpp
-  cpp/src/rounded_step.cpp
-  cpp/src/harmonic.cpp
-  cpp/src/lane_change.cpp
-  cpp/src/frequency_response.cpp
-  cpp/src/multistage_damper.cpp
-  cpp/src/batch.cpp)
+# The core, one folder per concept (headers mirrored under cpp/include/hydrolink/):
+# core/ parameters, errors, threads; hydraulics/ netlist, both networks, orifice, pipe, fluid;
+# dampers/; inputs/ road and acceleration inputs; vehicles/; solvers/ steppers; runs/ drivers.
+set(HYDROLINK_SOURCES)
+set(HYDROLINK_CORE_SOURCES
+  cpp/src/core/params.cpp
+)
+list(APPEND HYDROLINK_SOURCES ${HYDROLINK_CORE_SOURCES})
+set(HYDROLINK_HYDRAULICS_SOURCES
+  cpp/src/hydraulics/circuit.cpp
+  cpp/src/hydraulics/compressible_network.cpp
+  cpp/src/hydraulics/hydraulic_network.cpp
+)
+list(APPEND HYDROLINK_SOURCES ${HYDROLINK_HYDRAULICS_SOURCES})
+set(HYDROLINK_DAMPERS_SOURCES
+  cpp/src/dampers/multistage_damper.cpp
+)
+list(APPEND HYDROLINK_SOURCES ${HYDROLINK_DAMPERS_SOURCES})
+set(HYDROLINK_INPUTS_SOURCES
+  cpp/src/inputs/excitation.cpp
+  cpp/src/inputs/half_sine.cpp
+  cpp/src/inputs/harmonic.cpp
+  cpp/src/inputs/lane_change.cpp
+  cpp/src/inputs/rounded_step.cpp
+  cpp/src/inputs/sampled.cpp
+)
+list(APPEND HYDROLINK_SOURCES ${HYDROLINK_INPUTS_SOURCES})
+set(HYDROLINK_VEHICLES_SOURCES
+  cpp/src/vehicles/full_vehicle.cpp
+  cpp/src/vehicles/full_vehicle_presets.cpp
+  cpp/src/vehicles/presets.cpp
+  cpp/src/vehicles/vehicle.cpp
+  cpp/src/vehicles/vehicle_compressible.cpp
+)
+list(APPEND HYDROLINK_SOURCES ${HYDROLINK_VEHICLES_SOURCES})
+set(HYDROLINK_SOLVERS_SOURCES
+  cpp/src/solvers/integrator.cpp
+  cpp/src/solvers/runge_kutta.cpp
+  cpp/src/solvers/stepper.cpp
+)
+list(APPEND HYDROLINK_SOURCES ${HYDROLINK_SOLVERS_SOURCES})
+set(HYDROLINK_RUNS_SOURCES
+  cpp/src/runs/batch.cpp
+  cpp/src/runs/frequency_response.cpp
+  cpp/src/runs/full_vehicle_simulate.cpp
+  cpp/src/runs/grid_run.cpp
+  cpp/src/runs/simulate.cpp
+  cpp/src/runs/vehicle_system.cpp
+)
+list(APPEND HYDROLINK_SOURCES ${HYDROLINK_RUNS_SOURCES})
+add_library(hydrolink_core STATIC ${HYDROLINK_SOURCES})
 target_include_directories(hydrolink_core PUBLIC cpp/include)
 target_compile_options(hydrolink_core PRIVATE -Wall -Wextra)
 target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen Threads::Threads

@@ -1,9 +1,9 @@
 """hydrolink's compressible IC-3 roll-plane model (``fidelity="compressible"``, default
 ``hl.CompressibleHydraulics()``: fixed orifices, polytropic gas, one pipe segment, rigid
 walls, no air) written again in plain Python/numpy for the benchmark only (not part of the
-package): what a Python user would write. It mirrors cpp/src/compressible_network.cpp,
-cpp/include/hydrolink/{fluid_compressibility,orifice_flow,pipe_friction}.hpp,
-cpp/src/vehicle_compressible.cpp and RollPlaneModel::accelerations (cpp/src/vehicle.cpp).
+package): what a Python user would write. It mirrors cpp/src/hydraulics/compressible_network.cpp,
+cpp/include/hydrolink/hydraulics/{fluid_compressibility,orifice_flow,pipe_friction}.hpp,
+cpp/src/vehicles/vehicle_compressible.cpp and RollPlaneModel::accelerations (cpp/src/vehicles/vehicle.cpp).
 
 State y (16) = [q (4): x_s, theta_s, x_u, theta_u; qd (4); h (8)], h in the order of
 ``cfg.model.hydraulic_state_names``:

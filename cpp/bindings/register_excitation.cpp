@@ -1,10 +1,10 @@
 #include <pybind11/stl.h>
 
-#include "hydrolink/half_sine.hpp"
-#include "hydrolink/harmonic.hpp"
-#include "hydrolink/lane_change.hpp"
-#include "hydrolink/rounded_step.hpp"
-#include "hydrolink/sampled.hpp"
+#include "hydrolink/inputs/half_sine.hpp"
+#include "hydrolink/inputs/harmonic.hpp"
+#include "hydrolink/inputs/lane_change.hpp"
+#include "hydrolink/inputs/rounded_step.hpp"
+#include "hydrolink/inputs/sampled.hpp"
 #include "registrars.hpp"
 
 namespace py = pybind11;

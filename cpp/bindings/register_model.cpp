@@ -1,7 +1,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include "hydrolink/presets.hpp"
+#include "hydrolink/vehicles/presets.hpp"
 #include "registrars.hpp"
 
 namespace py = pybind11;

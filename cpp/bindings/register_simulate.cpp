@@ -2,10 +2,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include "hydrolink/batch.hpp"
-#include "hydrolink/errors.hpp"
-#include "hydrolink/frequency_response.hpp"
-#include "hydrolink/simulate.hpp"
+#include "hydrolink/runs/batch.hpp"
+#include "hydrolink/core/errors.hpp"
+#include "hydrolink/runs/frequency_response.hpp"
+#include "hydrolink/runs/simulate.hpp"
 #include <atomic>
 #include <chrono>
 

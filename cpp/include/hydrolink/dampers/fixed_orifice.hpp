@@ -1,0 +1,30 @@
+// Fixed-area turbulent orifice (eqs 2.11, 2.37, 2.44).
+#pragma once
+
+#include <cmath>
+
+#include "hydrolink/dampers/damper.hpp"
+
+namespace hydrolink {
+
+class FixedOrifice final : public Damper {
+ public:
+  explicit FixedOrifice(double area) : area_(area) {}
+  double area() const { return area_; }
+
+  // eq (2.44): p_23 = (rho/2) (Q_23 / (C_d a))^2 sgn(Q_23). C^1 in Q: slope 0 at Q = 0.
+  DamperState evaluate(double flow, const FluidParams& fluid) const override {
+    const double g = fluid.density / (2.0 * fluid.discharge_coefficient *
+                                      fluid.discharge_coefficient * area_ * area_);
+    return DamperState{g * flow * std::fabs(flow), 2.0 * g * std::fabs(flow), 1, area_};
+  }
+  double area_at(double, double* slope) const override {
+    if (slope) *slope = 0.0;
+    return area_;
+  }
+
+ private:
+  double area_;  // m^2
+};
+
+}  // namespace hydrolink

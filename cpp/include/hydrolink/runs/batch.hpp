@@ -1,0 +1,38 @@
+// Many runs over a pool of C++ threads: each job its own model, excitation, grid and
+// solver options (each run has its own CVODE context). A failed job reports its error and
+// the others go on.
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "hydrolink/runs/simulate.hpp"
+
+namespace hydrolink {
+
+struct BatchJob {
+  const RollPlaneModel* model{nullptr};  // not owned: the caller keeps it alive
+  Excitation excitation;
+  std::vector<double> times;
+  SolverOptions options;
+  std::vector<double> y0;
+  Fidelity fidelity{Fidelity::kIncompressible};
+};
+
+struct BatchOutcome {
+  bool ok{false};
+  Result result;
+  std::string error;      // message of the failure
+  std::string kind;       // "SimulationError", "ValueError", "cancelled" or "error"
+  double t{0.0};          // time reached (SimulationError)
+  std::string flag;
+  std::vector<double> state;
+};
+
+// threads <= 0: all cores. `done` counts finished jobs; `cancel` stops the batch promptly
+// (jobs not started are reported as "cancelled").
+std::vector<BatchOutcome> simulate_batch(const std::vector<BatchJob>& jobs, int threads,
+                                         std::atomic<long>* done = nullptr, const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace hydrolink

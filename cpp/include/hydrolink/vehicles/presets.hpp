@@ -1,0 +1,40 @@
+// A suspension design as plain data (what a user edits) and the five configurations of
+// Table 3.2 on the bus of Table 3.1. build_params() turns a design into model parameters,
+// its layout into a netlist.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hydrolink/dampers/multistage_damper.hpp"
+#include "hydrolink/vehicles/vehicle.hpp"
+
+namespace hydrolink {
+
+// Which damper a strut has: "fixed" (the orifice of StrutParams::orifice_area) or
+// "multistage" (Sec. 5.2, with its settings).
+struct DamperSpec {
+  std::string kind{"fixed"};
+  MultiStageParams multistage{};
+};
+
+struct Design {
+  std::string name;
+  VehicleParams vehicle;
+  FluidParams fluid;
+  std::array<StrutParams, 2> struts;
+  PipeParams pipe;
+  std::string layout{"unconnected"};  // "unconnected" | "roll-interconnected"
+  std::array<DamperSpec, 2> dampers;
+  CompressibleParams compressible;  // the compressible fidelity's parameters
+};
+
+// "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3" (Table 3.2, NOTES.md item 2).
+Design preset(const std::string& name);
+std::vector<std::string> preset_names();
+std::vector<std::string> layout_names();
+
+// Validates the design and builds its netlist. Throws std::invalid_argument.
+RollPlaneParams build_params(const Design& design);
+
+}  // namespace hydrolink

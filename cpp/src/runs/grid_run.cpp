@@ -1,0 +1,99 @@
+#include "hydrolink/runs/grid_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "hydrolink/core/params.hpp"
+
+namespace hydrolink {
+
+void check_output_times(const std::vector<double>& times) {
+  if (times.size() < 2) throw std::invalid_argument("t: expected at least 2 output times, got " + std::to_string(times.size()));
+  for (size_t i = 0; i < times.size(); ++i) {
+    // The name is built only for a bad value: 10^4 strings a run cost more than the check.
+    if (!std::isfinite(times[i])) detail::require_finite("t[" + std::to_string(i) + "]", times[i]);
+    if (i > 0 && !(times[i] > times[i - 1])) {
+      std::ostringstream r;
+      r.precision(12);
+      r << "> t[" << i - 1 << "] = " << times[i - 1] << " (strictly increasing)";
+      detail::throw_invalid("t[" + std::to_string(i) + "]", times[i], r.str());
+    }
+    // CVODE cannot return at an output closer to the last than round-off ("tout too close
+    // to t0", "tout too far back", both CV_ILL_INPUT): require a resolvable spacing, the
+    // same 1e-13 max(1, |t|) s as for sampled inputs.
+    if (i > 0) {
+      const double resolvable = 1e-13 * std::max({1.0, std::fabs(times[i]), std::fabs(times[i - 1])});
+      if (!(times[i] - times[i - 1] >= resolvable)) {
+        std::ostringstream r;
+        r.precision(17);
+        r << ">= t[" << i - 1 << "] + " << resolvable << " (t[" << i - 1 << "] = " << times[i - 1]
+          << "; output times closer than 1e-13 max(1, |t|) s cannot be resolved)";
+        detail::throw_invalid("t[" + std::to_string(i) + "]", times[i], r.str());
+      }
+    }
+  }
+}
+
+void set_initial_state(std::vector<double>& y, const std::vector<double>& y0, int n_mechanical) {
+  if (y0.empty()) return;
+  const size_t n = y.size();
+  if (y0.size() != static_cast<size_t>(n_mechanical) && y0.size() != n)
+    throw std::invalid_argument("initial state: expected " + std::to_string(n_mechanical) + " values (q, qd) or " +
+                                std::to_string(n) + " (q, qd and the hydraulic states), got " + std::to_string(y0.size()));
+  for (size_t i = 0; i < y0.size(); ++i) {
+    detail::require_finite("initial state[" + std::to_string(i) + "]", y0[i]);
+    y[i] = y0[i];
+  }
+}
+
+void limit_max_step(SolverOptions& opt, double hx) {
+  // Only a finite limit: a record spanning more than the double range has infinite spacing.
+  if (hx > 0.0 && std::isfinite(hx) && (opt.max_step == 0.0 || hx < opt.max_step)) opt.max_step = hx;
+}
+
+void run_on_grid(OdeSystem& system, const SolverOptions& opt, const std::vector<double>& times,
+                 const std::vector<double>& all_kinks, std::vector<double>& y,
+                 const std::function<void(size_t, double, const double*)>& record, SolverStats& stats) {
+  const double t0 = times.front();
+  record(0, t0, y.data());
+  std::vector<double> kinks;
+  for (double k : all_kinks)
+    if (k > t0 && k <= times.back()) kinks.push_back(k);
+  size_t ki = 0;
+  std::unique_ptr<Stepper> step = make_stepper(system, opt, t0, y.data());
+  try {
+    double t = t0;
+    for (size_t k = 1; k < times.size(); ++k) {
+      const double tout = times[k];
+      while (t < tout) {
+        // A kink within round-off of the current time is already reached: CVODE cannot stop
+        // there (a stop 5e-324 s ahead is "behind" it, CV_ILL_INPUT), nor need any stepper.
+        while (ki < kinks.size() && kinks[ki] - t <= 1e-12 * std::max(1.0, std::fabs(t))) ++ki;
+        double tstop = ki < kinks.size() ? kinks[ki] : std::numeric_limits<double>::infinity();
+        // A kink within round-off of an output time is that output time: CVODE then returns
+        // at it as a stop (and disarms the stop) instead of stepping onto it unnoticed.
+        if (std::fabs(tstop - tout) <= 1e-12 * std::max(1.0, std::fabs(tout))) tstop = tout;
+        double reached = t;
+        const bool at_kink = step->advance(tout, tstop, y.data(), reached);
+        t = reached;
+        if (at_kink) {
+          step->reinit(t, y.data());  // the input's slope jumps here: restart the history
+          ++ki;
+        } else {
+          t = tout;
+        }
+      }
+      record(k, tout, y.data());
+    }
+  } catch (...) {
+    stats = step->stats();
+    throw;
+  }
+  stats = step->stats();
+}
+
+}  // namespace hydrolink

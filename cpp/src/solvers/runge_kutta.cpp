@@ -1,0 +1,277 @@
+#include "hydrolink/solvers/runge_kutta.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <utility>
+
+namespace hydrolink {
+
+namespace {
+// Dormand-Prince 5(4), Hairer, Norsett & Wanner, Solving ODEs I, Table II.5.2 (as in DOPRI5).
+constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+constexpr double a21 = 1.0 / 5;
+constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                 a65 = -5103.0 / 18656;
+// The 5th-order solution (b_i = a7i: first same as last).
+constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784, a76 = 11.0 / 84;
+// Its difference from the embedded 4th-order one: the local error estimate.
+constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200, e6 = 22.0 / 525,
+                 e7 = -1.0 / 40;
+// The 4th-order continuous extension (Sec. II.6; DOPRI5's CONTD5).
+constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 32700410799,
+                 d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,
+                 d6 = -1453857185.0 / 822651844, d7 = 69997945.0 / 29380423;
+// Step size control as DOPRI5's defaults: safety factor, step ratio bounds 0.2..10, the
+// PI controller's beta and the error exponent 1/5 - 0.75 beta of the stabilised control.
+constexpr double kSafe = 0.9, kFacMin = 0.2, kFacMax = 10.0, kBeta = 0.04, kExpo = 0.2 - 0.75 * kBeta;
+constexpr double kShrinkOnRhsFailure = 0.25;  // as CVODE after a recoverable RHS failure
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+}  // namespace
+
+DormandPrince::DormandPrince(OdeSystem& system, const SolverOptions& options, double t0, const double* y0)
+    : sys_(system),
+      n_(system.size()),
+      rtol_(options.rtol),
+      max_step_(options.max_step),
+      max_steps_(options.max_steps),
+      atol_(n_, options.atol),
+      t_(t0),
+      y_(y0, y0 + n_),
+      f_(n_),
+      t_old_(t0),
+      k2_(n_), k3_(n_), k4_(n_), k5_(n_), k6_(n_), k7_(n_), ytmp_(n_), ewt_(n_),
+      dense_(5 * static_cast<size_t>(n_)) {
+  options.validate();
+  std::vector<double> scale(n_, 1.0);
+  system.tolerance_scales(scale.data());
+  for (int i = 0; i < n_; ++i) atol_[i] *= scale[i];
+}
+
+int DormandPrince::call_rhs(double t, const double* y, double* ydot) {
+  ++stats_.rhs_evals;
+  try {
+    return sys_.rhs(t, y, ydot);
+  } catch (...) {
+    pending_ = std::current_exception();
+    return -1;
+  }
+}
+
+void DormandPrince::fail(const char* flag, const std::string& message) {
+  std::exception_ptr p = pending_;
+  pending_ = nullptr;
+  detail::throw_run_failure(flag, t_, y_.data(), n_, p, "", message);
+}
+
+namespace {
+std::string with_cause(std::string what, const std::string& cause) {
+  return cause.empty() ? what : what + ": " + cause;
+}
+std::string seconds(const char* what, double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << what << v << " s";
+  return os.str();
+}
+}  // namespace
+
+double DormandPrince::initial_step(double tstop) {
+  // Sec. II.4, "starting step size": from the sizes of y0, f0 and an estimate of y''.
+  double d0 = 0.0, d1 = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    const double sk = atol_[i] + rtol_ * std::fabs(y_[i]);
+    d0 += (y_[i] / sk) * (y_[i] / sk);
+    d1 += (f_[i] / sk) * (f_[i] / sk);
+  }
+  d0 = std::sqrt(d0 / n_);
+  d1 = std::sqrt(d1 / n_);
+  double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+  if (max_step_ > 0.0) h0 = std::min(h0, max_step_);
+  h0 = std::min(h0, tstop - t_);  // never evaluate beyond a kink
+  for (int i = 0; i < n_; ++i) ytmp_[i] = y_[i] + h0 * f_[i];
+  const int r = call_rhs(t_ + h0, ytmp_.data(), k2_.data());
+  if (r < 0) fail("RK_RHS_FAIL", with_cause("the right-hand side failed choosing the first step", sys_.failure_cause()));
+  if (r > 0) return h0;  // a small first step; the step loop shrinks it further if it must
+  double d2 = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    const double sk = atol_[i] + rtol_ * std::fabs(y_[i]);
+    d2 += ((k2_[i] - f_[i]) / sk) * ((k2_[i] - f_[i]) / sk);
+  }
+  d2 = std::sqrt(d2 / n_) / h0;
+  const double dmax = std::max(d1, d2);
+  const double h1 = dmax <= 1e-15 ? std::max(1e-6, 1e-3 * h0) : std::pow(0.01 / dmax, 0.2);
+  double h = std::min(100.0 * h0, h1);
+  if (max_step_ > 0.0) h = std::min(h, max_step_);
+  return h;
+}
+
+void DormandPrince::step(double tstop) {
+  const int n = n_;
+  if (!have_f_) {
+    // After a restart at a kink, f from the side the steps go on: one ulp after it.
+    const double tf = from_right_ ? std::nextafter(t_, std::numeric_limits<double>::infinity()) : t_;
+    const int r = call_rhs(tf, y_.data(), f_.data());
+    // A failure at the current state cannot be cured by a smaller step.
+    if (r != 0) fail("RK_RHS_FAIL", with_cause("the right-hand side failed at the current state", sys_.failure_cause()));
+    have_f_ = true;
+    from_right_ = false;
+  }
+  if (h_ == 0.0) h_ = initial_step(tstop);
+  for (int i = 0; i < n; ++i) ewt_[i] = 1.0 / (rtol_ * std::fabs(y_[i]) + atol_[i]);
+  const double* y = y_.data();
+  const double* k1 = f_.data();
+  double *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data(), *k5 = k5_.data(), *k6 = k6_.data(),
+         *k7 = k7_.data(), *yt = ytmp_.data();
+  std::string rhs_cause;  // set when a recoverable RHS failure rejected a step of this one
+  for (;;) {
+    // Hairer's test: a step this small no longer changes t.
+    if (0.1 * h_ <= kEps * std::fabs(t_) || !(h_ > 0.0)) {
+      if (!rhs_cause.empty())
+        fail("RK_RHS_FAIL", with_cause(seconds("the right-hand side failed at every step tried down to h = ", h_),
+                                       rhs_cause));
+      fail("RK_STEP_TOO_SMALL", seconds("the error test failed at every step tried down to h = ", h_));
+    }
+    double h = h_;
+    if (max_step_ > 0.0) h = std::min(h, max_step_);
+    const bool clipped = t_ + h >= tstop;
+    if (clipped) h = tstop - t_;
+    const double t_new = clipped ? tstop : t_ + h;
+    // A step that ends on a stop (a kink of the inputs) sees them from its own side: its
+    // last stages are evaluated one ulp before the stop.
+    const double t_end = clipped ? std::nextafter(tstop, -std::numeric_limits<double>::infinity()) : t_new;
+    int r = 0;
+    for (int i = 0; i < n; ++i) yt[i] = y[i] + h * a21 * k1[i];
+    r = call_rhs(t_ + c2 * h, yt, k2);
+    if (r == 0) {
+      for (int i = 0; i < n; ++i) yt[i] = y[i] + h * (a31 * k1[i] + a32 * k2[i]);
+      r = call_rhs(t_ + c3 * h, yt, k3);
+    }
+    if (r == 0) {
+      for (int i = 0; i < n; ++i) yt[i] = y[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
+      r = call_rhs(t_ + c4 * h, yt, k4);
+    }
+    if (r == 0) {
+      for (int i = 0; i < n; ++i) yt[i] = y[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
+      r = call_rhs(t_ + c5 * h, yt, k5);
+    }
+    if (r == 0) {
+      for (int i = 0; i < n; ++i)
+        yt[i] = y[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
+      r = call_rhs(t_end, yt, k6);
+    }
+    if (r == 0) {
+      for (int i = 0; i < n; ++i)
+        yt[i] = y[i] + h * (a71 * k1[i] + a73 * k3[i] + a74 * k4[i] + a75 * k5[i] + a76 * k6[i]);
+      r = call_rhs(t_end, yt, k7);
+    }
+    if (r < 0) fail("RK_RHS_FAIL", with_cause("the right-hand side failed", sys_.failure_cause()));
+    if (r > 0) {  // recoverable: reject and retry a shorter step
+      rhs_cause = sys_.failure_cause();
+      if (rhs_cause.empty()) rhs_cause = "it returned a recoverable failure";
+      ++stats_.error_test_failures;
+      rejected_ = true;
+      h_ = kShrinkOnRhsFailure * h;
+      continue;
+    }
+    double err = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double e = h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]) * ewt_[i];
+      err += e * e;
+    }
+    err = std::sqrt(err / n);
+    if (!std::isfinite(err)) {  // an overflowing trial state: shrink as far as one rejection may
+      ++stats_.error_test_failures;
+      rejected_ = true;
+      h_ = kFacMin * h;
+      continue;
+    }
+    const double fac11 = std::pow(err, kExpo);
+    if (err > 1.0) {
+      ++stats_.error_test_failures;
+      rejected_ = true;
+      h_ = h / std::min(1.0 / kFacMin, fac11 / kSafe);
+      continue;
+    }
+    // Accepted. The PI controller (stabilised control): the previous error enters with beta.
+    double fac = fac11 / std::pow(facold_, kBeta);
+    fac = std::max(1.0 / kFacMax, std::min(1.0 / kFacMin, fac / kSafe));
+    double h_new = h / fac;
+    if (rejected_) h_new = std::min(h_new, h);  // no growth right after a rejection
+    facold_ = std::max(err, 1e-4);
+    rejected_ = false;
+    // Dense output on [t_, t_new] (DOPRI5's CONTD5 coefficients).
+    double* dc = dense_.data();
+    for (int i = 0; i < n; ++i) {
+      const double dy = yt[i] - y[i], bspl = h * k1[i] - dy;
+      dc[i] = y[i];
+      dc[n + i] = dy;
+      dc[2 * n + i] = bspl;
+      dc[3 * n + i] = dy - h * k7[i] - bspl;
+      dc[4 * n + i] = h * (d1 * k1[i] + d3 * k3[i] + d4 * k4[i] + d5 * k5[i] + d6 * k6[i] + d7 * k7[i]);
+    }
+    have_dense_ = true;
+    t_old_ = t_;
+    t_ = t_new;
+    std::swap(y_, ytmp_);
+    std::swap(f_, k7_);  // first same as last: f(t_new, y_new) starts the next step
+    h_ = max_step_ > 0.0 ? std::min(h_new, max_step_) : h_new;
+    ++stats_.steps;
+    return;
+  }
+}
+
+void DormandPrince::interpolate(double t, double* y) const {
+  const int n = n_;
+  const double theta = (t - t_old_) / (t_ - t_old_), theta1 = 1.0 - theta;
+  const double* dc = dense_.data();
+  for (int i = 0; i < n; ++i)
+    y[i] = dc[i] + theta * (dc[n + i] + theta1 * (dc[2 * n + i] + theta * (dc[3 * n + i] + theta1 * dc[4 * n + i])));
+}
+
+bool DormandPrince::advance(double tout, double tstop, double* y, double& t_reached) {
+  const bool has_stop = std::isfinite(tstop);
+  const double target = has_stop ? std::min(tout, tstop) : tout;
+  if (!(target >= t_) && !(have_dense_ && target >= t_old_)) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "output time " << target << " s is behind the last step (from " << t_old_ << " s)";
+    fail("RK_ILL_INPUT", os.str());
+  }
+  long taken = 0;
+  while (t_ < target) {
+    if (taken >= max_steps_) {
+      std::ostringstream os;
+      os.precision(10);
+      os << "max_steps = " << max_steps_ << " steps taken on the way to t = " << target << " s";
+      fail("RK_TOO_MUCH_WORK", os.str());
+    }
+    step(has_stop ? tstop : std::numeric_limits<double>::infinity());
+    ++taken;
+  }
+  if (target == t_) std::copy(y_.begin(), y_.end(), y);
+  else interpolate(target, y);
+  t_reached = target;
+  return has_stop && target >= tstop;
+}
+
+void DormandPrince::reinit(double t, const double* y) {
+  t_ = t;
+  std::copy(y, y + n_, y_.begin());
+  have_f_ = false;  // the last step's f was the left limit at the kink
+  from_right_ = true;
+  t_old_ = t_;
+  have_dense_ = false;
+  facold_ = 1e-4;
+  rejected_ = false;
+  ++stats_.restarts;
+}
+
+SolverStats DormandPrince::stats() const { return stats_; }
+
+}  // namespace hydrolink

@@ -1,0 +1,91 @@
+#include "hydrolink/vehicles/full_vehicle_presets.hpp"
+
+#include <stdexcept>
+
+#include "hydrolink/dampers/fixed_orifice.hpp"
+
+namespace hydrolink {
+
+FullDesign full_preset(const std::string& name, double wheelbase) { return full_design(preset(name), wheelbase); }
+
+FullDesign full_design(const Design& d, double wheelbase) {
+  detail::require_positive("wheelbase", wheelbase);
+  FullDesign f;
+  f.name = d.name;
+  FullVehicleParams& v = f.vehicle;
+  const VehicleParams& r = d.vehicle;
+  v.body_mass = r.sprung_mass;
+  v.roll_inertia = r.sprung_inertia;
+  v.wheelbase = wheelbase;
+  v.cg_to_front = 0.5 * wheelbase;
+  v.pitch_inertia = r.sprung_mass * (11.0 * 11.0) / 12.0;  // an 11 m body, uniform: our choice
+  v.roll_centre_height = r.roll_centre_height;
+  v.pitch_centre_height = r.roll_centre_height;
+  v.gravity = r.gravity;
+  v.gravity_moments = r.gravity_roll_moment;
+  for (AxleParams& a : v.axles) {
+    a.mass = 0.5 * r.unsprung_mass;
+    a.roll_inertia = 0.5 * r.unsprung_inertia;
+    for (int s = 0; s < 2; ++s) {
+      a.tyre_stiffness[s] = 0.5 * r.tyre_stiffness[s];
+      a.tyre_damping[s] = 0.5 * r.tyre_damping[s];
+      a.strut_half_track[s] = r.strut_half_track[s];
+      a.tyre_half_track[s] = r.tyre_half_track[s];
+    }
+    if (r.struts_per_side % 2 != 0)
+      throw std::invalid_argument("full_preset: struts_per_side must be even to split over two axles");
+    a.struts_per_station = r.struts_per_side / 2;
+    a.anti_roll_stiffness = 0.5 * r.anti_roll_stiffness;
+  }
+  v.fluid = d.fluid;
+  v.struts = {d.struts[0], d.struts[1], d.struts[0], d.struts[1]};
+  v.compressible = d.compressible;
+  f.pipe = d.pipe;
+  f.layout = d.layout == "roll-interconnected" ? "roll" : "unconnected";
+  f.dampers = {d.dampers[0], d.dampers[1], d.dampers[0], d.dampers[1]};
+  return f;
+}
+
+std::vector<std::string> full_layout_names() { return {"unconnected", "roll", "pitch", "x"}; }
+
+std::vector<int> layout_partners(const std::string& layout) {
+  if (layout == "unconnected") return {-1, -1, -1, -1};
+  if (layout == "roll") return {1, 0, 3, 2};   // FL-FR, RL-RR (Fig 2.6 on each axle)
+  if (layout == "pitch") return {2, 3, 0, 1};  // FL-RL, FR-RR: front upper to rear lower, per side
+  if (layout == "x") return {3, 2, 1, 0};      // FL-RR, FR-RL: diagonal
+  throw std::invalid_argument("layout: expected 'unconnected', 'roll', 'pitch' or 'x', got '" + layout + "'");
+}
+
+FullVehicleParams build_full_params(const FullDesign& d) {
+  FullVehicleParams p = d.vehicle;
+  validate(p);
+  static const char* station[4] = {"FL", "FR", "RL", "RR"};
+  std::vector<std::shared_ptr<const Damper>> dampers;
+  for (int s = 0; s < 4; ++s) {
+    if (!(p.struts[s].static_pressure > p.fluid.atmospheric_pressure))
+      detail::throw_invalid(std::string("static_pressure[") + station[s] + "]", p.struts[s].static_pressure,
+                            "> atmospheric_pressure = " + std::to_string(p.fluid.atmospheric_pressure) + " Pa");
+    const DamperSpec& spec = d.dampers[s];
+    if (spec.kind == "fixed") {
+      dampers.push_back(std::make_shared<FixedOrifice>(p.struts[s].orifice_area));
+    } else if (spec.kind == "multistage") {
+      spec.multistage.validate((std::string("damper[") + station[s] + "]").c_str());
+      dampers.push_back(std::make_shared<MultiStageDamper>(spec.multistage));
+    } else {
+      throw std::invalid_argument(std::string("damper[") + station[s] + "]: expected 'fixed' or 'multistage', got '" +
+                                  spec.kind + "'");
+    }
+  }
+  const std::vector<int> partner = layout_partners(d.layout);
+  if (d.layout != "unconnected") {
+    validate(d.pipe);
+    for (int s = 0; s < 4; ++s)
+      if (!(p.struts[s].rod_side_area > 0.0))
+        detail::throw_invalid(std::string("rod_side_area[") + station[s] + "]", p.struts[s].rod_side_area,
+                              "> 0 for layout '" + d.layout + "' (0 means a single-acting, unconnected strut)");
+  }
+  p.netlist = paired_netlist(d.layout, p.struts, partner, d.pipe, dampers);
+  return p;
+}
+
+}  // namespace hydrolink
