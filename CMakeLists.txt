@@ -40,7 +40,7 @@ list(APPEND HYDROLINK_SOURCES ${HYDROLINK_CORE_SOURCES})
 set(HYDROLINK_HYDRAULICS_SOURCES
   cpp/src/hydraulics/circuit.cpp
   cpp/src/hydraulics/compressible_network.cpp
-  cpp/src/hydraulics/hydraulic_network.cpp
+  cpp/src/hydraulics/incompressible_network.cpp
 )
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_HYDRAULICS_SOURCES})
 set(HYDROLINK_DAMPERS_SOURCES

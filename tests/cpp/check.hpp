@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "hydrolink/half_sine.hpp"
-#include "hydrolink/presets.hpp"
-#include "hydrolink/simulate.hpp"
+#include "hydrolink/inputs/half_sine.hpp"
+#include "hydrolink/vehicles/presets.hpp"
+#include "hydrolink/runs/simulate.hpp"
 
 namespace check {
 

@@ -7,8 +7,8 @@
 #include <new>
 
 #include "check.hpp"
-#include "hydrolink/runge_kutta.hpp"
-#include "hydrolink/vehicle_system.hpp"
+#include "hydrolink/solvers/runge_kutta.hpp"
+#include "hydrolink/runs/vehicle_system.hpp"
 
 static std::atomic<long> g_allocations{0};
 void* operator new(std::size_t n) {

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "check.hpp"
-#include "hydrolink/half_sine.hpp"
-#include "hydrolink/lane_change.hpp"
+#include "hydrolink/inputs/half_sine.hpp"
+#include "hydrolink/inputs/lane_change.hpp"
 
 using namespace hydrolink;
 

@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "check.hpp"
-#include "hydrolink/fixed_orifice.hpp"
-#include "hydrolink/half_sine.hpp"
-#include "hydrolink/multistage_damper.hpp"
+#include "hydrolink/dampers/fixed_orifice.hpp"
+#include "hydrolink/inputs/half_sine.hpp"
+#include "hydrolink/dampers/multistage_damper.hpp"
 
 using namespace hydrolink;
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "check.hpp"
-#include "hydrolink/half_sine.hpp"
+#include "hydrolink/inputs/half_sine.hpp"
 
 using namespace hydrolink;
 

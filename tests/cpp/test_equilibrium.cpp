@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "check.hpp"
-#include "hydrolink/half_sine.hpp"
+#include "hydrolink/inputs/half_sine.hpp"
 
 using namespace hydrolink;
 

@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "check.hpp"
-#include "hydrolink/errors.hpp"
-#include "hydrolink/half_sine.hpp"
+#include "hydrolink/core/errors.hpp"
+#include "hydrolink/inputs/half_sine.hpp"
 
 using namespace hydrolink;
 

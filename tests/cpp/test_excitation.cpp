@@ -3,8 +3,8 @@
 #include <stdexcept>
 
 #include "check.hpp"
-#include "hydrolink/half_sine.hpp"
-#include "hydrolink/sampled.hpp"
+#include "hydrolink/inputs/half_sine.hpp"
+#include "hydrolink/inputs/sampled.hpp"
 
 using namespace hydrolink;
 

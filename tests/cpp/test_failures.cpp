@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "check.hpp"
-#include "hydrolink/errors.hpp"
-#include "hydrolink/half_sine.hpp"
-#include "hydrolink/integrator.hpp"
+#include "hydrolink/core/errors.hpp"
+#include "hydrolink/inputs/half_sine.hpp"
+#include "hydrolink/solvers/integrator.hpp"
 
 using namespace hydrolink;
 

@@ -4,7 +4,7 @@
 #include <thread>
 
 #include "check.hpp"
-#include "hydrolink/frequency_response.hpp"
+#include "hydrolink/runs/frequency_response.hpp"
 
 using namespace hydrolink;
 

@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "check.hpp"
-#include "hydrolink/full_vehicle_presets.hpp"
-#include "hydrolink/fixed_orifice.hpp"
-#include "hydrolink/half_sine.hpp"
-#include "hydrolink/lane_change.hpp"
+#include "hydrolink/vehicles/full_vehicle_presets.hpp"
+#include "hydrolink/dampers/fixed_orifice.hpp"
+#include "hydrolink/inputs/half_sine.hpp"
+#include "hydrolink/inputs/lane_change.hpp"
 
 using namespace hydrolink;
 

@@ -7,10 +7,10 @@
 #include <stdexcept>
 
 #include "check.hpp"
-#include "hydrolink/errors.hpp"
-#include "hydrolink/half_sine.hpp"
-#include "hydrolink/runge_kutta.hpp"
-#include "hydrolink/vehicle_system.hpp"
+#include "hydrolink/core/errors.hpp"
+#include "hydrolink/inputs/half_sine.hpp"
+#include "hydrolink/solvers/runge_kutta.hpp"
+#include "hydrolink/runs/vehicle_system.hpp"
 
 using namespace hydrolink;
 

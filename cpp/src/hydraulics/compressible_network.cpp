@@ -14,7 +14,7 @@ namespace {
 const char* chamber_label(ChamberKind k) { return k == ChamberKind::kHead ? "II" : "I"; }
 }  // namespace
 
-CompressibleNetwork::CompressibleNetwork(const HydraulicNetwork& inc, std::vector<StrutGeometry> struts,
+CompressibleNetwork::CompressibleNetwork(const IncompressibleNetwork& inc, std::vector<StrutGeometry> struts,
                                          FluidParams fluid, CompressibleParams params, const HydraulicRest& rest)
     : struts_(std::move(struts)), fluid_(fluid), params_(params), dampers_(inc.netlist().dampers) {
   validate(params_);

@@ -122,7 +122,7 @@ FullResult simulate_full(const FullVehicleModel& model, const FullExcitation& ex
         r.damper_stage(k, s) = b >= 0 ? net.damper_stage(ws.comp, b) : 1;
         r.strut_force(k, s) = ax.struts_per_station * (ws.comp.force[s] - eq.load[s]);
       } else {
-        const HydraulicNetwork& net = model.hydraulics();
+        const IncompressibleNetwork& net = model.hydraulics();
         r.p1(k, s) = net.chamber_pressure(ws.hyd, s, ChamberKind::kRod);
         r.p2(k, s) = net.chamber_pressure(ws.hyd, s, ChamberKind::kHead);
         const int c = net.strut_circuit(s);

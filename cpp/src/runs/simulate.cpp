@@ -40,7 +40,7 @@ Result allocate(const RollPlaneModel& model, Fidelity fidelity, size_t n) {
 
 // Pressures, gas, damper and pipe outputs of one row from the incompressible network.
 void record_incompressible(const RollPlaneModel& model, const RollPlaneModel::Workspace& ws, Result& r, Eigen::Index row) {
-  const HydraulicNetwork& net = model.hydraulics();
+  const IncompressibleNetwork& net = model.hydraulics();
   const StaticEquilibrium& eq = model.equilibrium();
   const CompressibleParams& cp = model.params().compressible;
   const FluidParams& fl = model.params().fluid;

@@ -1,5 +1,5 @@
 // Evaluates a Netlist for compressible fluid: the second fidelity level. Where the
-// incompressible HydraulicNetwork derives every pressure from the strut motion, here the
+// incompressible IncompressibleNetwork derives every pressure from the strut motion, here the
 // hydraulics have states of their own:
 //   - the absolute pressure of every chamber and of every inner node of a segmented pipe,
 //     from mass conservation with an effective bulk modulus (fluid_compressibility.hpp):
@@ -23,7 +23,7 @@
 
 #include "hydrolink/hydraulics/circuit.hpp"
 #include "hydrolink/hydraulics/compressible_params.hpp"
-#include "hydrolink/hydraulics/hydraulic_network.hpp"
+#include "hydrolink/hydraulics/incompressible_network.hpp"
 
 namespace hydrolink {
 
@@ -56,7 +56,7 @@ class CompressibleNetwork {
     int failed_circuit{-1};            // accumulator with V_g <= 0 or T <= 0, or -1
   };
 
-  CompressibleNetwork(const HydraulicNetwork& incompressible, std::vector<StrutGeometry> struts, FluidParams fluid,
+  CompressibleNetwork(const IncompressibleNetwork& incompressible, std::vector<StrutGeometry> struts, FluidParams fluid,
                       CompressibleParams params, const HydraulicRest& rest);
 
   int num_states() const { return nh_; }

@@ -21,7 +21,7 @@
 #include "hydrolink/hydraulics/circuit.hpp"
 #include "hydrolink/hydraulics/compressible_network.hpp"
 #include "hydrolink/inputs/excitation.hpp"
-#include "hydrolink/hydraulics/hydraulic_network.hpp"
+#include "hydrolink/hydraulics/incompressible_network.hpp"
 #include "hydrolink/solvers/integrator.hpp"
 #include "hydrolink/core/params.hpp"
 #include "hydrolink/runs/simulate.hpp"
@@ -91,7 +91,7 @@ class FullVehicleModel {
  public:
   struct Workspace {
     Fidelity fidelity{Fidelity::kIncompressible};
-    HydraulicNetwork::Workspace hyd;
+    IncompressibleNetwork::Workspace hyd;
     CompressibleNetwork::Workspace comp;
     double z[4], zd[4];
     Eigen::VectorXd force;  // (4) one strut unit each, absolute
@@ -99,7 +99,7 @@ class FullVehicleModel {
   explicit FullVehicleModel(FullVehicleParams params);
 
   const FullVehicleParams& params() const { return params_; }
-  const HydraulicNetwork& hydraulics() const { return network_; }
+  const IncompressibleNetwork& hydraulics() const { return network_; }
   const CompressibleNetwork& compressible() const;
   const FullEquilibrium& equilibrium() const { return eq_; }
   const Eigen::Matrix<double, 4, kFullNq>& strut_kinematics() const { return strut_j_; }
@@ -127,7 +127,7 @@ class FullVehicleModel {
   void body_jacobian(Eigen::Matrix<double, kFullNq, kFullNq>& dq, Eigen::Matrix<double, kFullNq, kFullNq>& dqd) const;
 
   FullVehicleParams params_;
-  HydraulicNetwork network_;
+  IncompressibleNetwork network_;
   FullEquilibrium eq_;
   Eigen::Matrix<double, 4, kFullNq> strut_j_, tyre_g_;
   Eigen::Matrix<double, kFullNq, 1> mass_, weight_;   // generalised masses, gravity forces

@@ -12,7 +12,7 @@
 #include "hydrolink/hydraulics/circuit.hpp"
 #include "hydrolink/hydraulics/compressible_network.hpp"
 #include "hydrolink/inputs/excitation.hpp"
-#include "hydrolink/hydraulics/hydraulic_network.hpp"
+#include "hydrolink/hydraulics/incompressible_network.hpp"
 #include "hydrolink/core/params.hpp"
 
 namespace hydrolink {
@@ -66,7 +66,7 @@ class RollPlaneModel {
  public:
   struct Workspace {
     Fidelity fidelity{Fidelity::kIncompressible};
-    HydraulicNetwork::Workspace hyd;
+    IncompressibleNetwork::Workspace hyd;
     CompressibleNetwork::Workspace comp;  // sized for the compressible fidelity only
     double z[2], zd[2];
   };
@@ -76,7 +76,7 @@ class RollPlaneModel {
   explicit RollPlaneModel(RollPlaneParams params);
 
   const RollPlaneParams& params() const { return params_; }
-  const HydraulicNetwork& hydraulics() const { return network_; }
+  const IncompressibleNetwork& hydraulics() const { return network_; }
   const StaticEquilibrium& equilibrium() const { return equilibrium_; }
   // The compressible hydraulics, at rest at the same static equilibrium. Throws
   // std::invalid_argument (saying why) if the design is outside the compressible model.
@@ -121,7 +121,7 @@ class RollPlaneModel {
   int compressible_jacobian(const Excitation& ex, Workspace& ws, double t, const double* y, double* jac) const;
 
   RollPlaneParams params_;
-  HydraulicNetwork network_;
+  IncompressibleNetwork network_;
   StaticEquilibrium equilibrium_;
   PerSide static_force_{};
   Eigen::Matrix<double, 2, 4> strut_j_, tyre_g_;

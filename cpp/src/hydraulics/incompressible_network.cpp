@@ -1,4 +1,4 @@
-#include "hydrolink/hydraulics/hydraulic_network.hpp"
+#include "hydrolink/hydraulics/incompressible_network.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -14,7 +14,7 @@ const char* chamber_name(ChamberKind k) { return k == ChamberKind::kHead ? "cham
 }
 }  // namespace
 
-HydraulicNetwork::HydraulicNetwork(Netlist netlist, std::vector<StrutGeometry> struts, FluidParams fluid)
+IncompressibleNetwork::IncompressibleNetwork(Netlist netlist, std::vector<StrutGeometry> struts, FluidParams fluid)
     : netlist_(std::move(netlist)), struts_(std::move(struts)), fluid_(fluid) {
   const int ns = num_struts();
   const int nc = num_circuits();
@@ -125,7 +125,7 @@ HydraulicNetwork::HydraulicNetwork(Netlist netlist, std::vector<StrutGeometry> s
   }
 }
 
-HydraulicNetwork::Workspace HydraulicNetwork::make_workspace() const {
+IncompressibleNetwork::Workspace IncompressibleNetwork::make_workspace() const {
   const int ns = num_struts(), nc = num_circuits(), nn = num_nodes();
   Workspace ws;
   ws.gas_volume = Eigen::VectorXd::Zero(nc);
@@ -142,7 +142,7 @@ HydraulicNetwork::Workspace HydraulicNetwork::make_workspace() const {
   return ws;
 }
 
-bool HydraulicNetwork::evaluate(const double* z, const double* zd, Workspace& ws, bool derivatives,
+bool IncompressibleNetwork::evaluate(const double* z, const double* zd, Workspace& ws, bool derivatives,
                                 const double* added_volume) const {
   const int ns = num_struts(), nc = num_circuits(), nn = num_nodes();
   const double n = fluid_.polytropic_index;
@@ -206,7 +206,7 @@ bool HydraulicNetwork::evaluate(const double* z, const double* zd, Workspace& ws
   return true;
 }
 
-double HydraulicNetwork::chamber_pressure(const Workspace& ws, int strut, ChamberKind kind) const {
+double IncompressibleNetwork::chamber_pressure(const Workspace& ws, int strut, ChamberKind kind) const {
   const int node = chamber_node(strut, kind);
   return node >= 0 ? ws.node_pressure[node] : fluid_.atmospheric_pressure;
 }

@@ -17,7 +17,7 @@ struct StrutGeometry {
   double rod_side_area;  // m^2, A_1
 };
 
-class HydraulicNetwork {
+class IncompressibleNetwork {
  public:
   struct Workspace {
     Eigen::VectorXd gas_volume;       // (ncircuit) m^3
@@ -34,7 +34,7 @@ class HydraulicNetwork {
     int collapsed_circuit{-1};        // circuit whose gas volume reached <= 0, or -1
   };
 
-  HydraulicNetwork(Netlist netlist, std::vector<StrutGeometry> struts, FluidParams fluid);
+  IncompressibleNetwork(Netlist netlist, std::vector<StrutGeometry> struts, FluidParams fluid);
 
   int num_struts() const { return static_cast<int>(struts_.size()); }
   int num_circuits() const { return static_cast<int>(netlist_.circuits.size()); }
