@@ -121,3 +121,24 @@ def test_import_hydrolink_is_light():
 def test_one_gravity():
     assert hl.G == hl.excitation.G == hl.Config.__dataclass_fields__["gravity"].default == 9.81
     assert hl.preset("IC-3").gravity == hl.G
+
+
+def test_the_readme_layout_and_architecture_match_the_tree():
+    import re
+
+    root = PKG.parent.parent
+    readme = (root / "README.md").read_text()
+    layout = readme[readme.index("## Layout"):readme.index("## Benchmarks")]
+    for sub in sorted(p.name for p in PKG.iterdir() if (p / "__init__.py").exists()):
+        assert f"python/hydrolink/{sub}/" in layout, sub
+    for d in sorted(p.name for p in (root / "cpp" / "include" / "hydrolink").iterdir() if p.is_dir()):
+        assert f"{d}/" in layout, d
+    block = layout[layout.index("```\n") + 4:layout.rindex("```")]
+    named = [one for line in re.findall(r"^(\S.*?)(?:\s{2,}|$)", block, re.M) for one in line.split(", ")]
+    assert len(named) >= 12
+    for one in named:  # every path the section names exists
+        assert (root / one).exists(), one
+    arch = (root / "docs" / "architecture.md").read_text()
+    for mod in PKG.rglob("*.py"):
+        if mod.name != "__init__.py":
+            assert f"{mod.name} " in arch, f"docs/architecture.md does not say what {mod.relative_to(PKG)} holds"
