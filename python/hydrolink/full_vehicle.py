@@ -26,7 +26,7 @@ from . import _core, _deprecated, excitation
 from ._field_docs import document_fields
 from .compressible import fidelity_code
 from .config import Config
-from .simulation import JACOBIANS, METHODS, _time_grid, default_method
+from .simulation import JACOBIANS, METHODS, _time_grid, check_method, default_method
 
 #: Hydraulic layouts of the full vehicle (hl.FULL_LAYOUTS); "unconnected" and "roll" as for
 #: the roll-plane Config (hl.LAYOUTS).
@@ -197,8 +197,7 @@ def simulate_full(vehicle: FullVehicle, road=None, lateral=None, longitudinal=No
         delay = vehicle.wheelbase / float(speed)
     fid = fidelity_code(fidelity)
     method = method or default_method(fidelity)
-    if method not in METHODS:
-        raise ValueError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
+    check_method(method, fidelity)
     if jacobian not in JACOBIANS:
         raise ValueError(f"jacobian: expected one of {', '.join(map(repr, JACOBIANS))}, got {jacobian!r}")
     opts = _core.SolverOptions()

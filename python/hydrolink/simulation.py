@@ -137,7 +137,7 @@ def _prepare(config, road=None, lateral=None, t_end=5.0, dt=1e-3, rtol=1e-8, ato
     if lateral is not None and not isinstance(lateral, excitation.AccelerationInput):
         raise ValueError(f"lateral: expected an acceleration input from hl.excitation (rounded_step_acceleration, "
                          f"lane_change, sampled_acceleration), got {type(lateral).__name__}")
-    check_method(method)
+    check_method(method, fidelity)
     if jacobian not in JACOBIANS:
         raise ValueError(f"jacobian: expected one of {', '.join(map(repr, JACOBIANS))}, got {jacobian!r}")
     if not isinstance(on_error, str) or on_error not in ON_ERROR:
@@ -159,11 +159,19 @@ def _prepare(config, road=None, lateral=None, t_end=5.0, dt=1e-3, rtol=1e-8, ato
     return (config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0, fid), ON_ERROR[on_error]
 
 
-def check_method(method) -> None:
-    """ValueError naming ``method`` unless it is one of METHODS (the C++ core refuses an
-    explicit method for the stiff compressible fidelity, also a ValueError)."""
+#: Methods for the stiff compressible fidelity (the core refuses dopri5 there too; checked
+#: here as well so that a batch refuses such a job before any job runs).
+COMPRESSIBLE_METHODS = ("bdf", "adams")
+
+
+def check_method(method, fidelity: str = "incompressible") -> None:
+    """ValueError naming ``method`` unless it is one of METHODS and, for the compressible
+    fidelity, an implicit one."""
     if not isinstance(method, str) or method not in METHODS:
         raise ValueError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
+    if fidelity == "compressible" and method not in COMPRESSIBLE_METHODS:
+        raise ValueError(f"method: expected 'bdf' or 'adams' for the compressible fidelity (stiff: an explicit "
+                         f"Runge-Kutta method would need steps of microseconds), got {method!r}")
 
 
 def default_method(fidelity: str) -> str:

@@ -150,8 +150,8 @@ def test_bad_method_names_method(method):
         hl.simulate(hl.preset("IC-3"), t_end=0.1, method=method)
     with pytest.raises(ValueError, match="method: expected one of"):
         hl.transmissibility(hl.preset("IC-3"), [1.0], method=method, progress=False)
-    (err,) = hl.run_batch([dict(config=hl.preset("IC-3"), t_end=0.1, method=method)], progress=False)
-    assert err.kind == "ValueError" and "method" in err.message
+    with pytest.raises(ValueError, match=r"^jobs\[0\]: method: expected one of"):  # before any job runs
+        hl.run_batch([dict(config=hl.preset("IC-3"), t_end=0.1, method=method)], progress=False)
 
 
 def test_an_explicit_method_is_refused_for_the_stiff_compressible_fidelity():

@@ -159,3 +159,9 @@ def test_design_carries_the_load_and_pareto_front(tmp_path, monkeypatch):
     monkeypatch.setattr(opt, "run_batch", no_runs)
     again = opt.evaluate(designs[:3], cache=cache, duration=4.0, progress=False)
     assert [r["weighted_rms_vertical"] for r in again] == [r["weighted_rms_vertical"] for r in first]
+
+
+def test_an_explicit_method_for_the_compressible_fidelity_is_refused_before_the_batch_runs():
+    jobs = _jobs(2) + [dict(config=hl.preset("IC-3"), t_end=0.1, method="dopri5", fidelity="compressible")]
+    with pytest.raises(ValueError, match=r"^jobs\[2\]: method: expected 'bdf' or 'adams' for the compressible"):
+        hl.run_batch(jobs, progress=False)

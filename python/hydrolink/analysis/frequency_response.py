@@ -61,7 +61,7 @@ def _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samp
     # By default Adams for the thesis model; the compressible one is stiff: BDF with the
     # analytic Jacobian (the core refuses dopri5 for it, a ValueError).
     method = default_method(fidelity) if method is None else method
-    check_method(method)
+    check_method(method, fidelity)
     opts.method = METHODS[method]
     s.solver = opts
     s.fidelity = fidelity_code(fidelity)

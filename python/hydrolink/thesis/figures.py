@@ -3,7 +3,7 @@ helpers (pyplot, time_histories, save) are hydrolink.output.plotting."""
 
 from __future__ import annotations
 
-from typing import Dict, Sequence, Tuple
+from typing import Dict
 
 import numpy as np
 
