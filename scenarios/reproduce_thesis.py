@@ -4,7 +4,12 @@ table into docs/reproduction/ and writes docs/reproduction.md, one row per numbe
 thesis states (thesis, ours, relative difference, cause of any gap) and one checked row per
 ranking its text draws.
 
-    python scenarios/reproduce_thesis.py [--out docs]
+    python scenarios/reproduce_thesis.py [--out docs] [--identify [--seed 19]]
+
+--identify also recovers the inputs lost with the thesis' figures from its own numbers
+(hydrolink.thesis.identification: fitted to a named calibration set, predicting the rest)
+and checks every gap's cause by a computation (hydrolink.thesis.causes); the report then
+shows both readings, the documented default inputs and the identified ones.
 """
 
 from __future__ import annotations
@@ -41,6 +46,97 @@ def _table(rows):
         rel = r.relative
         out.append(f"| {r.section} | {r.quantity} | {_cell(r.thesis)} | {_cell(r.ours)} | {r.unit} | "
                    f"{'' if rel is None else f'{100 * rel:+.1f} %'} | {r.cause or 'agrees'} |")
+    return out
+
+
+def _diff(rel):
+    return "" if rel is None else f"{100 * rel:+.1f} %"
+
+
+def _identified_table(rows, rows_id, fits, checks):
+    """Both readings: the default inputs and the identified ones, calibration and
+    prediction rows in separate columns, every gap's computed check beside its cause."""
+    from hydrolink.thesis import identification as idf
+
+    out = ["| section | quantity | thesis | unit | default inputs | difference | calibration (identified) | difference | "
+           "prediction (identified) | difference | cause of a gap | computed check of the cause |",
+           "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---|---|"]
+    for a, b in zip(rows, rows_id):
+        role = idf.role(a.key, fits)
+        cal = (_cell(b.ours), _diff(b.relative)) if role == "calibration" else ("", "")
+        pre = (_cell(b.ours), _diff(b.relative)) if role == "prediction" else ("", "")
+        r = b if role else a
+        agrees = r.relative is not None and abs(r.relative) <= reproduction.AGREE
+        cause = "agrees" if agrees else (r.cause or "agrees")
+        if role and agrees and not (a.relative is not None and abs(a.relative) <= reproduction.AGREE):
+            cause = "agrees with the identified input"
+        chk = "; ".join(("**supports**: " if c.supported else "**does not support**: ") + c.text
+                        for c in checks.get(idf.row_id(r), [])) if not agrees else ""
+        out.append(f"| {a.section} | {a.quantity} | {_cell(a.thesis)} | {a.unit} | {_cell(a.ours)} | {_diff(a.relative)} | "
+                   f"{cal[0]} | {cal[1]} | {pre[0]} | {pre[1]} | {cause} | {chk} |")
+    return out
+
+
+def _identified_ranking_table(ranks, ranks_id, fits):
+    from hydrolink.thesis import identification as idf
+
+    out = ["| section | the thesis says | holds, default inputs | holds, identified inputs (prediction) | "
+           "what we find (identified inputs) | cause if not |", "|---|---|:---:|:---:|---|---|"]
+    for a, b in zip(ranks, ranks_id):
+        pred = idf.role(a.key, fits) == "prediction"
+        out.append(f"| {a.section} | {a.quantity} | {'yes' if a.holds else '**no**'} | "
+                   f"{('yes' if b.holds else '**no**') if pred else ''} | {b.ours if pred else a.ours} | "
+                   f"{(b if pred else a).cause} |")
+    return out
+
+
+def _identification_section(fits, t_fit, amp_cost, n_amp, seed):
+    from hydrolink.thesis import identification as idf
+
+    out = ["## The lost inputs, identified from the thesis' own numbers", "",
+           f"`python scenarios/reproduce_thesis.py --identify` (seed {seed}): for each input lost with its figure, the "
+           "free parameters below are fitted (bounded `scipy.optimize.least_squares` in log coordinates, from the "
+           f"documented default and {idf.STARTS} seeded random starts, at most {idf.MAX_NFEV} evaluations each) to a "
+           "named *calibration* set of thesis numbers, each weighted by the precision the thesis prints (half a unit "
+           "of its last digit, at least 1 %). Every other row that uses the input is a *prediction*: computed with "
+           "the fitted input, never fitted. The uncertainty is the linearised one, (J^T J)^-1 from the weighted "
+           "residuals' Jacobian (scaled by chi^2/dof when the fit has degrees of freedom left), propagated to each "
+           "prediction. The model is never tuned: only the inputs' parameters move, within the bounds stated. "
+           "\"Range\" in the checks: what inputs over the whole box of bounds "
+           f"({idf.RANGE_POINTS} log-spaced points per parameter, held ones too) give.", "",
+           "| input | parameter | default | identified | bounds | why these bounds | calibration set | chi^2 / dof | "
+           "model runs | wall time |", "|---|---|---:|---:|---|---|---|---:|---:|---:|"]
+    for f in fits:
+        first = True
+        for p in f.lost.parameters:
+            val = f.values[p.name]
+            ident = (f"{val:.4g} ± {f.std[p.name]:.2g}" if p.name in f.std else f"{val:.4g} (held)")
+            if p.name in f.at_bound:
+                ident += " (at a bound)"
+            cal = ", ".join(f"{k} ({f.calibration[k][0]:g})" for k in f.lost.calibration) if first else ""
+            stats = (f"{f.chi2:.3g} / {f.dof}", str(f.evaluations), f"{f.seconds:.1f} s") if first else ("", "", "")
+            out.append(f"| {f.lost.name} ({f.lost.figure}) | {p.name} [{p.unit}] | "
+                       f"{idf.studies.INPUTS[f.lost.study][p.name]:.4g} | {ident} | {p.lower:.4g}-{p.upper:.4g} | "
+                       f"{p.reason} | {cal} | {stats[0]} | {stats[1]} | {stats[2]} |")
+            first = False
+    out += ["", f"Fits and range checks: {t_fit:.1f} s, {sum(f.evaluations for f in fits)} model runs. Amplitude checks "
+            f"of the rows blamed on quadratic damping: {n_amp} transmissibility sweeps of "
+            f"{len(__import__('hydrolink.thesis.causes', fromlist=['x']).CHECK_FREQUENCIES)} frequencies, {amp_cost:.1f} s."]
+    return out
+
+
+def _still_out_table(rows_id, checks):
+    from hydrolink.thesis import identification as idf
+
+    out = ["| section | quantity | thesis | ours | difference | cause | supported by a computed check | the check |",
+           "|---|---|---:|---:|---:|---|:---:|---|"]
+    for r in rows_id:
+        if r.relative is None or abs(r.relative) <= reproduction.AGREE:
+            continue
+        cs = checks.get(idf.row_id(r), [])
+        sup = "yes" if any(c.supported for c in cs) else ("**no**" if cs else "no check")
+        out.append(f"| {r.section} | {r.quantity} | {_cell(r.thesis)} | {_cell(r.ours)} | {_diff(r.relative)} | "
+                   f"{r.cause} | {sup} | {'; '.join(c.text for c in cs)} |")
     return out
 
 
@@ -105,10 +201,69 @@ def _fidelity_section(fid):
     return out
 
 
+def _identify(args, d, d5, rows, rows5, ranks, ranks5, verdict):
+    """--identify: fit the lost inputs, recompute every study with them (the sweeps and
+    statics are reused: they use no lost input), check every gap's cause."""
+    from hydrolink.thesis import causes, identification as idf
+
+    seed = idf.SEED if args.seed is None else args.seed
+    t0 = time.perf_counter()
+    fits = idf.identify(seed=seed)
+    t_fit = time.perf_counter() - t0
+    inputs = idf.identified_inputs(fits)
+    d_id = reproduction.compute(inputs=inputs, reuse=d)
+    d5_id = reproduction.compute5(inputs=inputs, reuse=d5)
+    rows_id, rows5_id = reproduction.numbers(d_id), reproduction.numbers5(d5_id)
+    ranks_id, ranks5_id = reproduction.rankings(d_id), reproduction.rankings5(d5_id)
+    amps, t_amp, n_amp = causes.amplitude_sweeps(progress=not args.no_progress)
+    for k, by in amps.items():  # the 0.01 m point is the report's own sweep: the same number
+        r = next(r for r in rows + rows5 if r.key == k)
+        assert abs(by[0.01] / r.ours - 1) < 1e-6 or abs(by[0.01] - r.ours) < 1e-9, (k, by[0.01], r.ours)
+    checks = {}
+    for rs, rks in ((rows_id, ranks_id), (rows5_id, ranks5_id)):
+        for r in rs:
+            checks[idf.row_id(r)] = causes.check(r, rs, fits, amps, verdict, rks)
+    supported = {k: any(c.supported for c in cs) if cs else None for k, cs in checks.items()}
+    t3, t5 = idf.tally(rows, rows_id, fits, supported), idf.tally(rows5, rows5_id, fits, supported)
+    k3, k5 = idf.tally_rankings(ranks, ranks_id, fits), idf.tally_rankings(ranks5, ranks5_id, fits)
+    summary = ["Counts per chapter (`hydrolink.thesis.identification.tally`, from this run; "
+               "tests/python/test_identification.py regenerates them):", "",
+               "| chapter | numbers | within 2 %, default inputs | calibration rows | calibration within 2 % "
+               "(identified) | prediction rows | prediction within 2 % (identified) | rows using no lost input | "
+               "within 2 % | still out | still out, cause supported by a computed check |",
+               "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for name, t in (("3-4", t3), ("5", t5)):
+        summary.append(f"| {name} | {t['numbers']} | {t['default_within']} | {t['calibration']} | "
+                       f"{t['calibration_within']} | {t['prediction']} | {t['prediction_within']} | {t['other']} | "
+                       f"{t['other_within']} | {t['still_out']} | {t['still_out_supported']} |")
+    summary += ["", "| chapter | rankings | hold, default inputs | hold, identified inputs | of them predictions | "
+                "predictions that hold |", "|---|---:|---:|---:|---:|---:|"]
+    for name, k in (("3-4", k3), ("5", k5)):
+        summary.append(f"| {name} | {k['rankings']} | {k['default_hold']} | {k['identified_hold']} | {k['prediction']} | "
+                       f"{k['prediction_hold']} |")
+    summary += ["", "Identified inputs: " + "; ".join(
+        f"{f.lost.name} ({f.lost.figure}) " + ", ".join(
+            f"{p}" + (f" {v:.3g} ± {f.std[p]:.2g}" if p in f.std else f" {v:.3g} held") for p, v in f.values.items())
+        for f in fits) + ". The rows still out, their causes and the computations that check them are listed under "
+        "\"Rows still out\"; the default inputs stay the scenarios' (`hydrolink.thesis.studies.INPUTS`).", ""]
+    sections = [*_identification_section(fits, t_fit, t_amp, n_amp, seed), "",
+                "## Rows still out (identified inputs where a row uses one)", "",
+                "A cause counts as supported when a computation that could refute it does not. Chapter 3-4:", "",
+                *_still_out_table(rows_id, checks), "", "Chapter 5:", "", *_still_out_table(rows5_id, checks), ""]
+    return {"summary": summary, "sections": sections, "tally": (t3, t5, k3, k5),
+            "numbers": _identified_table(rows, rows_id, fits, checks),
+            "numbers5": _identified_table(rows5, rows5_id, fits, checks),
+            "rankings": _identified_ranking_table(ranks, ranks_id, fits),
+            "rankings5": _identified_ranking_table(ranks5, ranks5_id, fits)}
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=Path, default=ROOT / "docs", help="folder for reproduction.md and reproduction/")
     ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--identify", action="store_true",
+                    help="identify the lost inputs from the thesis' numbers and check every gap's cause (adds ~1-2 min)")
+    ap.add_argument("--seed", type=int, default=None, help="seed of the fits' random starts (default 19)")
     args = ap.parse_args(argv)
     figdir = args.out / "reproduction"
     t0 = time.perf_counter()
@@ -164,6 +319,7 @@ def main(argv=None) -> int:
     ranks5 = reproduction.rankings5(d5)
     ranks = reproduction.rankings(d)
     verdict = reproduction.gravity_verdict(d)
+    ident = _identify(args, d, d5, rows, rows5, ranks, ranks5, verdict) if args.identify else None
     elapsed = time.perf_counter() - t0
     n_sweeps = sum(len(s) for s in d["sweeps"].values())
     n_freq = len(studies.SWEEP_FREQUENCIES)
@@ -178,7 +334,7 @@ def main(argv=None) -> int:
         "P. Liu, *An analytical study of ride and handling performance of an interconnected vehicle suspension*,",
         "MASc thesis, Concordia University, 1994, with the corrections of `shared/spec/NOTES.md`.",
         "",
-        f"Generated by `python scenarios/reproduce_thesis.py` in {elapsed:.1f} s ({t_compute:.1f} s of it simulation:",
+        f"Generated by `python scenarios/reproduce_thesis.py{' --identify' if ident else ''}` in {elapsed:.1f} s ({t_compute:.1f} s of it simulation:",
         f"5 time studies of 5 suspensions, {n_sweeps} transmissibility sweeps of {n_freq} frequencies, and Chapter 5's",
         "damper studies, 4 more sweeps and 6 random-road runs of 60 s) on",
         f"{describe()}, hydrolink {hl.__version__}.",
@@ -191,6 +347,7 @@ def main(argv=None) -> int:
         "",
         "## Summary",
         "",
+        *(ident["summary"] if ident else []),
         f"- {agree} of {len(rows)} Chapter 3-4 numbers agree within {100 * reproduction.AGREE:.0f} %; every other row names its cause.",
         f"- {sum(r.holds for r in ranks)} of {len(ranks)} Chapter 3-4 rankings stated in the text hold here; "
         f"{sum(r.holds for r in ranks5)} of {len(ranks5)} of Chapter 5's.",
@@ -205,12 +362,13 @@ def main(argv=None) -> int:
         "  by default (`gravity_roll_moment=True`); `scenarios/transmissibility.py --no-gravity` gives the thesis' reading.",
         "  The Sec 4.5 rows (attenuation, transmissibility rankings) use that reading; Table 4.2 shows both.",
         "",
+        *(ident["sections"] if ident else []),
         "## Numbers",
         "",
-        *_table(rows),
-        "", "## Rankings the text states", "", *_ranking_table(ranks),
-        "", "## Chapter 5", "", "### Numbers", "", *_table(rows5),
-        "", "### Rankings the text states", "", *_ranking_table(ranks5),
+        *(ident["numbers"] if ident else _table(rows)),
+        "", "## Rankings the text states", "", *(ident["rankings"] if ident else _ranking_table(ranks)),
+        "", "## Chapter 5", "", "### Numbers", "", *(ident["numbers5"] if ident else _table(rows5)),
+        "", "### Rankings the text states", "", *(ident["rankings5"] if ident else _ranking_table(ranks5)),
         "", *_fidelity_section(fid),
         "", "## Figures", "",
     ]

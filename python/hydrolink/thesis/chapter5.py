@@ -60,15 +60,16 @@ def crossing(x, y, level) -> float:
     return float(x[i] + (level - y[i]) * (x[i + 1] - x[i]) / (y[i + 1] - y[i]))
 
 
-def peak_strut_velocity_vs_lateral(amplitudes=None, t_end: float = 8.0):
+def peak_strut_velocity_vs_lateral(amplitudes=None, t_end: float = 8.0, **overrides):
     """Fig 5.8: peak strut velocity [m/s] of IC-3 with the fixed orifice a_1 under rounded-
-    step lateral accelerations of the given final values [m/s^2]."""
+    step lateral accelerations of the given final values [m/s^2]; ``overrides`` (rate,
+    start) change the steady turn's other inputs."""
     a = np.linspace(0.5, 0.3 * excitation.G, 6) if amplitudes is None else np.asarray(amplitudes, float)
     cfg = configs()["fixed"]
     out = []
     for ai in a:
-        r = simulate(cfg, lateral=excitation.rounded_step_lateral(amplitude=float(ai), **{
-            k: v for k, v in studies.INPUTS["steady_turn"].items() if k != "amplitude"}), t_end=t_end, dt=2e-3)
+        _, lateral = studies.inputs("steady_turn", **{**overrides, "amplitude": float(ai)})
+        r = simulate(cfg, lateral=lateral, t_end=t_end, dt=2e-3)
         out.append(float(np.abs(r.zd).max()))
     return a, np.array(out)
 

@@ -42,14 +42,20 @@ class Row:
 
 # -- the data ------------------------------------------------------------------------------------
 
-def compute(progress: bool = False) -> dict:
+def compute(progress: bool = False, inputs: Optional[Dict[str, dict]] = None, reuse: Optional[dict] = None) -> dict:
     """Everything the report needs: static properties, modes, the five time studies, and
-    the transmissibility sweeps with and without the gravity roll moment."""
-    d = {"static": {n: static_properties(preset(n)) for n in PRESETS},
-         "modes": {n: natural_frequencies(preset(n)) for n in PRESETS},
-         "curves": studies.static_curves(PRESETS),
-         "runs": {s: studies.run(s) for s in studies.INPUTS}}
+    the transmissibility sweeps with and without the gravity roll moment. ``inputs``:
+    {study: overrides of studies.INPUTS} (the identified reading); ``reuse``: a computed
+    ``d`` whose input-independent parts (statics, modes, sweeps) are taken as they are."""
+    inputs = inputs or {}
+    d = {"runs": {s: studies.run(s, **inputs.get(s, {})) for s in studies.INPUTS}}
     d["summary"] = {s: studies.summary(r) for s, r in d["runs"].items()}
+    if reuse is not None:
+        d.update({k: reuse[k] for k in ("static", "modes", "curves", "sweeps", "peaks")})
+        return d
+    d.update({"static": {n: static_properties(preset(n)) for n in PRESETS},
+              "modes": {n: natural_frequencies(preset(n)) for n in PRESETS},
+              "curves": studies.static_curves(PRESETS)})
     d["sweeps"] = {g: studies.transmissibility_sweeps(PRESETS, gravity_roll_moment=g, progress=progress)
                    for g in (True, False)}
     d["peaks"] = {g: {k: resonances(tr) for k, tr in sw.items()} for g, sw in d["sweeps"].items()}
@@ -135,39 +141,10 @@ def numbers(d) -> List[Row]:
                         if abs(ratio - th) / th > AGREE else ""))
     re = _max_pipe_reynolds(d)
     rows.append(Row("Sec 3.7", "largest pipe Reynolds number in the studies (\"much smaller than\" 2200)", 2200, re,
-                    "-", "a bound, not a value: laminar pipe flow holds" if re < 2200 else "turbulent pipe flow: the laminar pipe model does not hold"))
+                    "-", "a bound, not a value: laminar pipe flow holds" if re < 2200 else "turbulent pipe flow: the laminar pipe model does not hold",
+                    key="pipe_reynolds_bound"))
 
-    s = d["summary"]
-    st = s["steady_turn"]
-    rows.append(Row("Sec 4.3.1", "steady sprung roll, unconnected", 0.065, st["unconnected"]["final_roll"], "rad"))
-    for n in IC + ("anti-roll-bar",):
-        rows.append(Row("Sec 4.3.1", f"steady sprung roll, {DISPLAY_NAMES[n]}", 0.038, st[n]["final_roll"], "rad",
-                        "" if n != "anti-roll-bar" else "the text says only \"similar\"; the bar's roll stiffness "
-                        "falls least with roll (Fig 3.6), so it rolls least"))
-    rows.append(Row("Sec 4.3.1", "roll oscillation frequency, unconnected", 0.63, st["unconnected"]["roll_frequency"], "Hz",
-                    LOST_4_1 + "; read off the figure by the thesis"))
-    for n in IC + ("anti-roll-bar",):
-        rows.append(Row("Sec 4.3.1", f"roll oscillation frequency, {DISPLAY_NAMES[n]} (\"near 0.8 Hz\")", 0.8,
-                        st[n]["roll_frequency"], "Hz", "an approximate value in the text"))
-    lc = s["lane_change"]
-    rows.append(Row("Sec 4.3.2", "peak sprung roll in the lane change, unconnected", 0.09, lc["unconnected"]["peak_roll"],
-                    "rad", LOST_4_2))
-    for n in IC:
-        rows.append(Row("Sec 4.3.2", f"peak sprung roll in the lane change, {DISPLAY_NAMES[n]} (\"approximately\")", 0.062,
-                        lc[n]["peak_roll"], "rad", LOST_4_2))
-    ib = d["runs"]["in_phase_bump"]
-    for n in ("unconnected", "anti-roll-bar", "IC-1", "IC-2"):
-        f = studies.free_oscillation_frequency(ib[n].t, ib[n].x_s, ib[n].qd[:, 0])
-        rows.append(Row("Sec 4.4", f"free bounce oscillation after the in-phase bump (below 20 % of its peak), "
-                        f"{DISPLAY_NAMES[n]} (\"near 1.2 Hz\")", 1.2, f, "Hz", "an approximate value in the text"))
-    f = studies.free_oscillation_frequency(ib["IC-3"].t, ib["IC-3"].x_s, ib["IC-3"].qd[:, 0])
-    rows.append(Row("Sec 4.4", "free bounce oscillation after the in-phase bump (below 20 % of its peak), IC-3 "
-                    "(\"near 1 Hz\")", 1.0, f, "Hz", "an approximate value in the text"))
-    acc = s["in_phase_bump"]
-    for n in ("IC-2", "IC-3"):
-        ratio = acc[n]["peak_vertical_acceleration"] / acc["unconnected"]["peak_vertical_acceleration"]
-        rows.append(Row("Sec 4.4", f"peak vertical acceleration, in-phase bump, {n} / unconnected (\"nearly 50 %\")", 0.5,
-                        ratio, "-", LOST_4_4))
+    rows += numbers_steady_turn(d) + numbers_lane_change(d) + numbers_in_phase_bump(d)
 
     for n in PRESETS:
         pk = d["peaks"][True][(n, "bounce")]
@@ -175,10 +152,12 @@ def numbers(d) -> List[Row]:
         (ds, us), (du, uu) = TABLE_4_1[n]
         rows += [
             Row("Table 4.1", f"damped bounce resonance, sprung, {DISPLAY_NAMES[n]}", ds, pk.sprung.frequency, "Hz",
-                "peak of the 0.01 m transmissibility; quadratic damping makes it amplitude dependent"),
+                "peak of the 0.01 m transmissibility; quadratic damping makes it amplitude dependent",
+                key=f"table_4_1_damped_sprung_{n}"),
             Row("Table 4.1", f"undamped bounce frequency, sprung, {DISPLAY_NAMES[n]}", us, nf.bounce_sprung, "Hz"),
             Row("Table 4.1", f"damped bounce resonance, unsprung, {DISPLAY_NAMES[n]}", du, pk.unsprung.frequency, "Hz",
-                "peak of the 0.01 m transmissibility; quadratic damping makes it amplitude dependent"),
+                "peak of the 0.01 m transmissibility; quadratic damping makes it amplitude dependent",
+                key=f"table_4_1_damped_unsprung_{n}"),
             Row("Table 4.1", f"undamped bounce frequency, unsprung, {DISPLAY_NAMES[n]}", uu, nf.bounce_unsprung, "Hz")]
     for n in PRESETS:
         nf = d["modes"][n]
@@ -187,9 +166,11 @@ def numbers(d) -> List[Row]:
             pk = d["peaks"][g][(n, "roll")]
             rows.append(Row("Table 4.2", f"damped roll resonance, sprung, {DISPLAY_NAMES[n]}, {tag}", ds,
                             pk.sprung.frequency, "Hz", "quadratic damping makes it amplitude dependent" if not g
-                            else "the thesis' sweep left the gravity term out (see the summary)"))
+                            else "the thesis' sweep left the gravity term out (see the summary)",
+                            key=f"table_4_2_damped_sprung_{n}_gravity_{'on' if g else 'off'}"))
             rows.append(Row("Table 4.2", f"damped roll resonance, unsprung, {DISPLAY_NAMES[n]}, {tag}", du,
-                            pk.unsprung.frequency, "Hz", "quadratic damping makes it amplitude dependent"))
+                            pk.unsprung.frequency, "Hz", "quadratic damping makes it amplitude dependent",
+                            key=f"table_4_2_damped_unsprung_{n}_gravity_{'on' if g else 'off'}"))
         cause = "" if n == "unconnected" else ("NOTES.md item 6: the 2-DOF roll problem with 735 kN m/rad gives 0.94 Hz; "
                                                "0.97 is unexplained")
         rows.append(Row("Table 4.2", f"undamped roll frequency, sprung, {DISPLAY_NAMES[n]}", us, nf.roll_sprung, "Hz", cause))
@@ -206,10 +187,62 @@ def numbers(d) -> List[Row]:
     sw = d["sweeps"][FRF_GRAVITY]
     for n, th in (("IC-3", 1.5), ("IC-2", 2.0), ("unconnected", 4.0), ("IC-1", 4.0)):
         rows.append(Row("Sec 4.5", f"bounce vibration attenuation (T_xs < 1) from, {DISPLAY_NAMES[n]}", th,
-                        _attenuation_from(sw[(n, "bounce")]), "Hz", "read off Fig 4.18 by the thesis"))
+                        _attenuation_from(sw[(n, "bounce")]), "Hz", "read off Fig 4.18 by the thesis",
+                        key=f"sec4_5_attenuation_{n}"))
     for row in rows:
         if not row.cause and row.relative is not None and abs(row.relative) > AGREE:
             row.cause = "unexplained"
+    return rows
+
+
+# The rows of the studies whose inputs were lost with the figures, one builder per study:
+# the report and the identification of those inputs (thesis/identification.py) compute
+# them with the same code. Each needs only d["runs"][study] and d["summary"][study].
+
+def numbers_steady_turn(d) -> List[Row]:
+    st = d["summary"]["steady_turn"]
+    rows = [Row("Sec 4.3.1", "steady sprung roll, unconnected", 0.065, st["unconnected"]["final_roll"], "rad",
+                key="steady_turn_final_roll_unconnected")]
+    for n in IC + ("anti-roll-bar",):
+        rows.append(Row("Sec 4.3.1", f"steady sprung roll, {DISPLAY_NAMES[n]}", 0.038, st[n]["final_roll"], "rad",
+                        "" if n != "anti-roll-bar" else "the text says only \"similar\"; the bar's roll stiffness "
+                        "falls least with roll (Fig 3.6), so it rolls least", key=f"steady_turn_final_roll_{n}"))
+    rows.append(Row("Sec 4.3.1", "roll oscillation frequency, unconnected", 0.63, st["unconnected"]["roll_frequency"], "Hz",
+                    LOST_4_1 + "; read off the figure by the thesis", key="steady_turn_roll_frequency_unconnected"))
+    for n in IC + ("anti-roll-bar",):
+        rows.append(Row("Sec 4.3.1", f"roll oscillation frequency, {DISPLAY_NAMES[n]} (\"near 0.8 Hz\")", 0.8,
+                        st[n]["roll_frequency"], "Hz", "an approximate value in the text",
+                        key=f"steady_turn_roll_frequency_{n}"))
+    return rows
+
+
+def numbers_lane_change(d) -> List[Row]:
+    lc = d["summary"]["lane_change"]
+    rows = [Row("Sec 4.3.2", "peak sprung roll in the lane change, unconnected", 0.09, lc["unconnected"]["peak_roll"],
+                "rad", LOST_4_2, key="lane_change_peak_roll_unconnected")]
+    for n in IC:
+        rows.append(Row("Sec 4.3.2", f"peak sprung roll in the lane change, {DISPLAY_NAMES[n]} (\"approximately\")", 0.062,
+                        lc[n]["peak_roll"], "rad", LOST_4_2, key=f"lane_change_peak_roll_{n}"))
+    return rows
+
+
+def numbers_in_phase_bump(d) -> List[Row]:
+    rows = []
+    ib = d["runs"]["in_phase_bump"]
+    for n in ("unconnected", "anti-roll-bar", "IC-1", "IC-2"):
+        f = studies.free_oscillation_frequency(ib[n].t, ib[n].x_s, ib[n].qd[:, 0])
+        rows.append(Row("Sec 4.4", f"free bounce oscillation after the in-phase bump (below 20 % of its peak), "
+                        f"{DISPLAY_NAMES[n]} (\"near 1.2 Hz\")", 1.2, f, "Hz", "an approximate value in the text",
+                        key=f"in_phase_bump_free_frequency_{n}"))
+    f = studies.free_oscillation_frequency(ib["IC-3"].t, ib["IC-3"].x_s, ib["IC-3"].qd[:, 0])
+    rows.append(Row("Sec 4.4", "free bounce oscillation after the in-phase bump (below 20 % of its peak), IC-3 "
+                    "(\"near 1 Hz\")", 1.0, f, "Hz", "an approximate value in the text",
+                    key="in_phase_bump_free_frequency_IC-3"))
+    acc = d["summary"]["in_phase_bump"]
+    for n in ("IC-2", "IC-3"):
+        ratio = acc[n]["peak_vertical_acceleration"] / acc["unconnected"]["peak_vertical_acceleration"]
+        rows.append(Row("Sec 4.4", f"peak vertical acceleration, in-phase bump, {n} / unconnected (\"nearly 50 %\")", 0.5,
+                        ratio, "-", LOST_4_4, key=f"in_phase_bump_acceleration_ratio_{n}"))
     return rows
 
 
@@ -427,15 +460,23 @@ def gravity_verdict(d) -> Dict[bool, float]:
 LOST_4_5_C5 = "input shape: the rounded step of Fig 4.5 is lost (ours 0.05 m, rate 30 1/s); our step is harsher"
 
 
-def compute5(progress: bool = False) -> dict:
+def compute5(progress: bool = False, inputs: Optional[Dict[str, dict]] = None, reuse: Optional[dict] = None) -> dict:
     """Chapter 5's studies: characteristics, the right-wheel step and lane change with both
-    dampers, the 6 Hz steady state, the damper sweeps and the random roads."""
+    dampers, the 6 Hz steady state, the damper sweeps and the random roads. ``inputs``
+    and ``reuse`` as for :func:`compute` (only the step, lane change and Fig 5.8's turns
+    use lost inputs)."""
     from . import chapter5
 
-    d = {"chars": chapter5.characteristics(), "strut_velocity": chapter5.strut_velocity_vs_frequency(),
-         "lateral": chapter5.peak_strut_velocity_vs_lateral(), "step": chapter5.compare("right_wheel_step"),
-         "lane": chapter5.compare("lane_change"), "harmonic": chapter5.steady_harmonic(),
-         "sweeps": chapter5.damper_sweeps(progress=progress)}
+    inputs = inputs or {}
+    turn = {**studies.INPUTS["steady_turn"], **inputs.get("steady_turn", {})}
+    d = {"lateral": chapter5.peak_strut_velocity_vs_lateral(rate=turn["rate"], start=turn["start"]),
+         "step": chapter5.compare("right_wheel_step", **inputs.get("right_wheel_step", {})),
+         "lane": chapter5.compare("lane_change", **inputs.get("lane_change", {}))}
+    if reuse is not None:
+        d.update({k: v for k, v in reuse.items() if k not in d})
+        return d
+    d.update({"chars": chapter5.characteristics(), "strut_velocity": chapter5.strut_velocity_vs_frequency(),
+              "harmonic": chapter5.steady_harmonic(), "sweeps": chapter5.damper_sweeps(progress=progress)})
     d["asphalt"] = chapter5.random_road("asphalt", 20.0, 60.0, seed=1, presets=("unconnected", "IC-3"))
     d["dirt"] = chapter5.random_road("dirt", 20.0, 60.0, seed=1, presets=("IC-3",))
     d["psd"] = {road: {k: chapter5.acceleration_psd(r) for k, r in d[road][1].items()} for road in ("asphalt", "dirt")}
@@ -465,53 +506,69 @@ def numbers5(d) -> List[Row]:
                     chapter5.crossing(ms.velocity, ms.stage.astype(float), 2.5), "m/s"))
     f, a = d["strut_velocity"]
     rows.append(Row("Sec 5.2.2", "frequency where the strut velocity reaches 0.09 m/s (0.01 m out of phase)", 1.9,
-                    chapter5.crossing(f, a, 0.09), "Hz", "read off Fig 5.7 by the thesis"))
+                    chapter5.crossing(f, a, 0.09), "Hz", "read off Fig 5.7 by the thesis", key="c5_strut_velocity_0_09_frequency"))
     rows.append(Row("Sec 5.2.2", "frequency where the strut velocity reaches 0.28 m/s", 4.7,
-                    chapter5.crossing(f, a, 0.28), "Hz", "read off Fig 5.7 by the thesis"))
+                    chapter5.crossing(f, a, 0.28), "Hz", "read off Fig 5.7 by the thesis", key="c5_strut_velocity_0_28_frequency"))
     rows.append(Row("Sec 5.2.2", "peak strut velocity under a 0.3 g rounded-step turn (\"below\" 0.09)", 0.09,
                     float(d["lateral"][1][-1]), "m/s", "a bound, not a value: it holds" if d["lateral"][1][-1] < 0.09
-                    else "the bound does not hold"))
+                    else "the bound does not hold", key="steady_turn_c5_strut_velocity_bound"))
     fx_b = d["sweeps"][("fixed", "bounce")]
     from ..analysis.frequency_response import resonances
     rows.append(Row("Sec 5.2.2", "sprung bounce resonant transmissibility of IC-3 with a_1 = 2e-4 m^2", 1.8,
-                    resonances(fx_b).sprung.value, "-", "quadratic damping: the peak depends on the 0.01 m amplitude"))
-    peaks = {k: (np.abs(r.qd[:, 0]).max(), np.abs(r.qd[:, 1]).max(), np.abs(r.qdd[:, 0]).max(), np.abs(r.qdd[:, 1]).max())
-             for k, r in d["step"].items()}
-    for i, (q, unit, th) in enumerate((("peak vertical velocity", "m/s", (0.14, 0.12)),
-                                       ("peak roll velocity", "rad/s", (0.12, 0.1)),
-                                       ("peak vertical acceleration", "m/s^2", (1.5, 1.25)),
-                                       ("peak roll acceleration", "rad/s^2", (1.24, 1.0)))):
-        for kind, t in zip(("fixed", "multistage"), th):
-            rows.append(Row("Sec 5.3", f"{q}, right-wheel step, {chapter5.LABELS[kind]}", t, float(peaks[kind][i]), unit,
-                            LOST_4_5_C5))
-        rows.append(Row("Sec 5.3", f"{q}: multi-stage / fixed", th[1] / th[0],
-                        float(peaks["multistage"][i] / peaks["fixed"][i]), "-", LOST_4_5_C5 + "; the harsher step opens "
-                        "the valve further, so the reduction is larger"))
+                    resonances(fx_b).sprung.value, "-", "quadratic damping: the peak depends on the 0.01 m amplitude",
+                    key="c5_fixed_bounce_peak"))
+    rows += numbers5_step(d)
     sw = d["sweeps"]
     fb, mb = sw[("fixed", "bounce")], sw[("multistage", "bounce")]
     fr, mr = sw[("fixed", "roll")], sw[("multistage", "roll")]
     cause_grid = "read off Figs 5.16/5.18 by the thesis; ours: first frequency with a 2 % gap"
-    rows.append(Row("Sec 5.4", "sprung bounce response identical with both dampers below", 2.2, _diverge(mb, fb), "Hz", cause_grid))
-    rows.append(Row("Sec 5.4", "sprung roll response identical with both dampers below", 1.9, _diverge(mr, fr), "Hz", cause_grid))
+    rows.append(Row("Sec 5.4", "sprung bounce response identical with both dampers below", 2.2, _diverge(mb, fb), "Hz", cause_grid, key="c5_bounce_identical_below"))
+    rows.append(Row("Sec 5.4", "sprung roll response identical with both dampers below", 1.9, _diverge(mr, fr), "Hz", cause_grid, key="c5_roll_identical_below"))
     sweep_cause = "read off Figs 5.16-5.19 by the thesis; quadratic damping makes the 0.01 m peaks amplitude dependent"
     hop_f, hop_m = resonances(fb).unsprung.frequency, resonances(mb).unsprung.frequency
     rows.append(Row("Sec 5.4", "sprung bounce transmissibility near wheel hop, fixed", 1.05,
-                    float(np.interp(hop_f, fb.freq, fb.sprung)), "-", sweep_cause))
+                    float(np.interp(hop_f, fb.freq, fb.sprung)), "-", sweep_cause, key="c5_sprung_at_hop_fixed"))
     rows.append(Row("Sec 5.4", "sprung bounce transmissibility near wheel hop, multi-stage", 0.27,
-                    float(np.interp(hop_m, mb.freq, mb.sprung)), "-", sweep_cause))
-    rows.append(Row("Sec 5.4", "unsprung bounce resonance, fixed", 3.5, hop_f, "Hz", sweep_cause))
-    rows.append(Row("Sec 5.4", "unsprung bounce resonance, multi-stage", 6.3, hop_m, "Hz", sweep_cause))
-    rows.append(Row("Sec 5.4", "unsprung roll resonance, fixed", 3.2, resonances(fr).unsprung.frequency, "Hz", sweep_cause))
-    rows.append(Row("Sec 5.4", "unsprung roll resonance, multi-stage", 6.1, resonances(mr).unsprung.frequency, "Hz", sweep_cause))
+                    float(np.interp(hop_m, mb.freq, mb.sprung)), "-", sweep_cause, key="c5_sprung_at_hop_multistage"))
+    rows.append(Row("Sec 5.4", "unsprung bounce resonance, fixed", 3.5, hop_f, "Hz", sweep_cause, key="c5_unsprung_bounce_resonance_fixed"))
+    rows.append(Row("Sec 5.4", "unsprung bounce resonance, multi-stage", 6.3, hop_m, "Hz", sweep_cause, key="c5_unsprung_bounce_resonance_multistage"))
+    rows.append(Row("Sec 5.4", "unsprung roll resonance, fixed", 3.2, resonances(fr).unsprung.frequency, "Hz", sweep_cause,
+                    key="c5_unsprung_roll_resonance_fixed"))
+    rows.append(Row("Sec 5.4", "unsprung roll resonance, multi-stage", 6.1, resonances(mr).unsprung.frequency, "Hz", sweep_cause,
+                    key="c5_unsprung_roll_resonance_multistage"))
     fq = np.linspace(0.5, 5.0, 4501)
     s = roads.psd("asphalt", 20.0, 2 * np.pi * fq)
     i = np.flatnonzero((s[1:-1] > s[:-2]) & (s[1:-1] > s[2:]))
     rows.append(Row("Sec 5.5.2", "local peak of the asphalt road PSD at 20 m/s", 1.8,
                     float(fq[i[0] + 1]) if i.size else float("nan"), "Hz",
-                    "eq (5.7): the second term peaks at v sqrt(tau^2 - lambda_2^2) / (2 pi) = 1.90 Hz; read off Fig 5.24"))
+                    "eq (5.7): the second term peaks at v sqrt(tau^2 - lambda_2^2) / (2 pi) = 1.90 Hz; read off Fig 5.24",
+                    key="c5_asphalt_psd_peak"))
     for row in rows:
         if not row.cause and row.relative is not None and abs(row.relative) > AGREE:
             row.cause = "unexplained"
+    return rows
+
+
+STEP_PEAKS = (("vertical_velocity", "peak vertical velocity", "m/s", (0.14, 0.12)),
+              ("roll_velocity", "peak roll velocity", "rad/s", (0.12, 0.1)),
+              ("vertical_acceleration", "peak vertical acceleration", "m/s^2", (1.5, 1.25)),
+              ("roll_acceleration", "peak roll acceleration", "rad/s^2", (1.24, 1.0)))
+
+
+def numbers5_step(d) -> List[Row]:
+    """Sec 5.3's peaks of the right-wheel step, IC-3 with both dampers (needs d["step"] only)."""
+    from . import chapter5
+
+    rows: List[Row] = []
+    peaks = {k: (np.abs(r.qd[:, 0]).max(), np.abs(r.qd[:, 1]).max(), np.abs(r.qdd[:, 0]).max(), np.abs(r.qdd[:, 1]).max())
+             for k, r in d["step"].items()}
+    for i, (m, q, unit, th) in enumerate(STEP_PEAKS):
+        for kind, t in zip(("fixed", "multistage"), th):
+            rows.append(Row("Sec 5.3", f"{q}, right-wheel step, {chapter5.LABELS[kind]}", t, float(peaks[kind][i]), unit,
+                            LOST_4_5_C5, key=f"c5_step_{m}_{kind}"))
+        rows.append(Row("Sec 5.3", f"{q}: multi-stage / fixed", th[1] / th[0],
+                        float(peaks["multistage"][i] / peaks["fixed"][i]), "-", LOST_4_5_C5 + "; the harsher step opens "
+                        "the valve further, so the reduction is larger", key=f"c5_step_{m}_ratio"))
     return rows
 
 
