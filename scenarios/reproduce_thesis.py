@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 import hydrolink as hl
-from hydrolink.thesis import figures, reproduction, studies
+from hydrolink.thesis import causes, figures, identification as idf, readings, reproduction, studies
 from hydrolink.output import plotting
 from hydrolink.output.atomic import atomic_path
 from hydrolink._machine import describe
@@ -56,8 +56,6 @@ def _diff(rel):
 def _identified_table(rows, rows_id, fits, checks):
     """Both readings: the default inputs and the identified ones, calibration and
     prediction rows in separate columns, every gap's computed check beside its cause."""
-    from hydrolink.thesis import identification as idf
-
     out = ["| section | quantity | thesis | unit | default inputs | difference | calibration (identified) | difference | "
            "prediction (identified) | difference | cause of a gap | computed check of the cause |",
            "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---|---|"]
@@ -68,18 +66,19 @@ def _identified_table(rows, rows_id, fits, checks):
         r = b if role else a
         agrees = r.relative is not None and abs(r.relative) <= reproduction.AGREE
         cause = "agrees" if agrees else (r.cause or "agrees")
-        if role and agrees and not (a.relative is not None and abs(a.relative) <= reproduction.AGREE):
+        default_agrees = a.relative is not None and abs(a.relative) <= reproduction.AGREE
+        if role and agrees and not default_agrees:
             cause = "agrees with the identified input"
+        elif role and not agrees and default_agrees:
+            cause = "agrees with the default input, not with the identified one"
         chk = "; ".join(("**supports**: " if c.supported else "**does not support**: ") + c.text
-                        for c in checks.get(idf.row_id(r), [])) if not agrees else ""
+                        for c in checks.get(readings.row_id(r), [])) if not agrees else ""
         out.append(f"| {a.section} | {a.quantity} | {_cell(a.thesis)} | {a.unit} | {_cell(a.ours)} | {_diff(a.relative)} | "
                    f"{cal[0]} | {cal[1]} | {pre[0]} | {pre[1]} | {cause} | {chk} |")
     return out
 
 
 def _identified_ranking_table(ranks, ranks_id, fits):
-    from hydrolink.thesis import identification as idf
-
     out = ["| section | the thesis says | holds, default inputs | holds, identified inputs (prediction) | "
            "what we find (identified inputs) | cause if not |", "|---|---|:---:|:---:|---|---|"]
     for a, b in zip(ranks, ranks_id):
@@ -91,8 +90,6 @@ def _identified_ranking_table(ranks, ranks_id, fits):
 
 
 def _identification_section(fits, t_fit, amp_cost, n_amp, seed):
-    from hydrolink.thesis import identification as idf
-
     out = ["## The lost inputs, identified from the thesis' own numbers", "",
            f"`python scenarios/reproduce_thesis.py --identify` (seed {seed}): for each input lost with its figure, the "
            "free parameters below are fitted (bounded `scipy.optimize.least_squares` in log coordinates, from the "
@@ -121,19 +118,17 @@ def _identification_section(fits, t_fit, amp_cost, n_amp, seed):
             first = False
     out += ["", f"Fits and range checks: {t_fit:.1f} s, {sum(f.evaluations for f in fits)} model runs. Amplitude checks "
             f"of the rows blamed on quadratic damping: {n_amp} transmissibility sweeps of "
-            f"{len(__import__('hydrolink.thesis.causes', fromlist=['x']).CHECK_FREQUENCIES)} frequencies, {amp_cost:.1f} s."]
+            f"{len(causes.CHECK_FREQUENCIES)} frequencies, {amp_cost:.1f} s."]
     return out
 
 
 def _still_out_table(rows_id, checks):
-    from hydrolink.thesis import identification as idf
-
     out = ["| section | quantity | thesis | ours | difference | cause | supported by a computed check | the check |",
            "|---|---|---:|---:|---:|---|:---:|---|"]
     for r in rows_id:
         if r.relative is None or abs(r.relative) <= reproduction.AGREE:
             continue
-        cs = checks.get(idf.row_id(r), [])
+        cs = checks.get(readings.row_id(r), [])
         sup = "yes" if any(c.supported for c in cs) else ("**no**" if cs else "no check")
         out.append(f"| {r.section} | {r.quantity} | {_cell(r.thesis)} | {_cell(r.ours)} | {_diff(r.relative)} | "
                    f"{r.cause} | {sup} | {'; '.join(c.text for c in cs)} |")
@@ -191,7 +186,7 @@ def _fidelity_section(fid):
             "| fidelity | peak roll [rad] | min chamber pressure [kPa abs] | time cavitating [s] | max pipe Re | steps | wall [ms] |",
             "|---|---:|---:|---:|---:|---:|---:|"]
     for r in (ri, rc):
-        out.append(f"| {r.fidelity} | {np.abs(r.theta_s).max():.5f} | {min(r.p1.min(), r.p2.min()) / 1e3:.1f} | "
+        out.append(f"| {r.fidelity} | {np.abs(r.roll).max():.5f} | {min(r.p1.min(), r.p2.min()) / 1e3:.1f} | "
                    f"{r.cavitating.any(axis=1).sum() * (r.t[1] - r.t[0]):.3f} | {r.pipe_reynolds.max():.0f} | "
                    f"{r.stats['steps']} | {1e3 * r.stats['wall_time']:.1f} |")
     out += ["", "The thesis model drives the rebounding chambers far below zero absolute pressure; the compressible",
@@ -201,60 +196,37 @@ def _fidelity_section(fid):
     return out
 
 
-def _identify(args, d, d5, rows, rows5, ranks, ranks5, verdict):
-    """--identify: fit the lost inputs, recompute every study with them (the sweeps and
-    statics are reused: they use no lost input), check every gap's cause."""
-    from hydrolink.thesis import causes, identification as idf
-
-    seed = idf.SEED if args.seed is None else args.seed
-    t0 = time.perf_counter()
-    fits = idf.identify(seed=seed)
-    t_fit = time.perf_counter() - t0
-    inputs = idf.identified_inputs(fits)
-    d_id = reproduction.compute(inputs=inputs, reuse=d)
-    d5_id = reproduction.compute5(inputs=inputs, reuse=d5)
-    rows_id, rows5_id = reproduction.numbers(d_id), reproduction.numbers5(d5_id)
-    ranks_id, ranks5_id = reproduction.rankings(d_id), reproduction.rankings5(d5_id)
-    amps, t_amp, n_amp = causes.amplitude_sweeps(progress=not args.no_progress)
-    for k, by in amps.items():  # the 0.01 m point is the report's own sweep: the same number
-        r = next(r for r in rows + rows5 if r.key == k)
-        assert abs(by[0.01] / r.ours - 1) < 1e-6 or abs(by[0.01] - r.ours) < 1e-9, (k, by[0.01], r.ours)
-    checks = {}
-    for rs, rks in ((rows_id, ranks_id), (rows5_id, ranks5_id)):
-        for r in rs:
-            checks[idf.row_id(r)] = causes.check(r, rs, fits, amps, verdict, rks)
-    supported = {k: any(c.supported for c in cs) if cs else None for k, cs in checks.items()}
-    t3, t5 = idf.tally(rows, rows_id, fits, supported), idf.tally(rows5, rows5_id, fits, supported)
-    k3, k5 = idf.tally_rankings(ranks, ranks_id, fits), idf.tally_rankings(ranks5, ranks5_id, fits)
-    summary = ["Counts per chapter (`hydrolink.thesis.identification.tally`, from this run; "
-               "tests/python/test_identification.py regenerates them):", "",
+def _identify(args, d, d5):
+    """--identify: both readings (hydrolink.thesis.identification.both_readings) as report
+    sections."""
+    b = readings.both_readings(d, d5, seed=idf.SEED if args.seed is None else args.seed, progress=not args.no_progress)
+    fits, checks = b["fits"], b["checks"]
+    summary = ["Counts per chapter (`hydrolink.thesis.readings.both_readings`, from this run; "
+               "tests/python/test_reproduction.py regenerates them and compares):", "",
                "| chapter | numbers | within 2 %, default inputs | calibration rows | calibration within 2 % "
                "(identified) | prediction rows | prediction within 2 % (identified) | rows using no lost input | "
                "within 2 % | still out | still out, cause supported by a computed check |",
-               "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
-    for name, t in (("3-4", t3), ("5", t5)):
-        summary.append(f"| {name} | {t['numbers']} | {t['default_within']} | {t['calibration']} | "
-                       f"{t['calibration_within']} | {t['prediction']} | {t['prediction_within']} | {t['other']} | "
-                       f"{t['other_within']} | {t['still_out']} | {t['still_out_supported']} |")
+               "|---|" + "---:|" * len(readings.TALLY_COLUMNS)]
+    for name, t in b["tally"].items():
+        summary.append(f"| {name} | " + " | ".join(str(t[c]) for c in readings.TALLY_COLUMNS) + " |")
     summary += ["", "| chapter | rankings | hold, default inputs | hold, identified inputs | of them predictions | "
-                "predictions that hold |", "|---|---:|---:|---:|---:|---:|"]
-    for name, k in (("3-4", k3), ("5", k5)):
-        summary.append(f"| {name} | {k['rankings']} | {k['default_hold']} | {k['identified_hold']} | {k['prediction']} | "
-                       f"{k['prediction_hold']} |")
+                "predictions that hold |", "|---|" + "---:|" * len(readings.TALLY_RANKING_COLUMNS)]
+    for name, k in b["tally_rankings"].items():
+        summary.append(f"| {name} | " + " | ".join(str(k[c]) for c in readings.TALLY_RANKING_COLUMNS) + " |")
     summary += ["", "Identified inputs: " + "; ".join(
         f"{f.lost.name} ({f.lost.figure}) " + ", ".join(
             f"{p}" + (f" {v:.3g} ± {f.std[p]:.2g}" if p in f.std else f" {v:.3g} held") for p, v in f.values.items())
         for f in fits) + ". The rows still out, their causes and the computations that check them are listed under "
         "\"Rows still out\"; the default inputs stay the scenarios' (`hydrolink.thesis.studies.INPUTS`).", ""]
-    sections = [*_identification_section(fits, t_fit, t_amp, n_amp, seed), "",
+    sections = [*_identification_section(fits, b["t_fit"], b["t_amp"], b["n_amp"], b["seed"]), "",
                 "## Rows still out (identified inputs where a row uses one)", "",
                 "A cause counts as supported when a computation that could refute it does not. Chapter 3-4:", "",
-                *_still_out_table(rows_id, checks), "", "Chapter 5:", "", *_still_out_table(rows5_id, checks), ""]
-    return {"summary": summary, "sections": sections, "tally": (t3, t5, k3, k5),
-            "numbers": _identified_table(rows, rows_id, fits, checks),
-            "numbers5": _identified_table(rows5, rows5_id, fits, checks),
-            "rankings": _identified_ranking_table(ranks, ranks_id, fits),
-            "rankings5": _identified_ranking_table(ranks5, ranks5_id, fits)}
+                *_still_out_table(b["rows_id"], checks), "", "Chapter 5:", "", *_still_out_table(b["rows5_id"], checks), ""]
+    return {"summary": summary, "sections": sections,
+            "numbers": _identified_table(b["rows"], b["rows_id"], fits, checks),
+            "numbers5": _identified_table(b["rows5"], b["rows5_id"], fits, checks),
+            "rankings": _identified_ranking_table(b["ranks"], b["ranks_id"], fits),
+            "rankings5": _identified_ranking_table(b["ranks5"], b["ranks5_id"], fits)}
 
 
 def main(argv=None) -> int:
@@ -319,7 +291,7 @@ def main(argv=None) -> int:
     ranks5 = reproduction.rankings5(d5)
     ranks = reproduction.rankings(d)
     verdict = reproduction.gravity_verdict(d)
-    ident = _identify(args, d, d5, rows, rows5, ranks, ranks5, verdict) if args.identify else None
+    ident = _identify(args, d, d5) if args.identify else None
     elapsed = time.perf_counter() - t0
     n_sweeps = sum(len(s) for s in d["sweeps"].values())
     n_freq = len(studies.SWEEP_FREQUENCIES)

@@ -5,7 +5,7 @@ C++/CVODE core.
     cfg = hl.preset("IC-3")
     road = hl.excitation.half_sine(height=0.05, duration=0.2, start=0.1, wheels="out-of-phase")
     res = hl.simulate(cfg, road=road, t_end=3.0)
-    res.theta_s.max()
+    res.roll.max()
 """
 
 from . import _core, analysis, batch, distributed, excitation
@@ -20,13 +20,13 @@ from .batch import JobError, run_batch
 from .compressible import FIDELITIES, CompressibleHydraulics
 from .config import DISPLAY_NAMES, G, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
 from .dampers import MultiStageDamper
-from .full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
+from .full_vehicle import LAYOUTS as FULL_LAYOUTS, FullResult, FullVehicle, mode_properties, simulate_full
 from .simulation import Result, SimulationError, simulate
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "Config", "preset", "MultiStageDamper", "CompressibleHydraulics", "FIDELITIES", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "anti_roll_bar_stiffness",
+    "Config", "preset", "MultiStageDamper", "CompressibleHydraulics", "FIDELITIES", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "FULL_LAYOUTS", "anti_roll_bar_stiffness",
     "G", "simulate", "Result", "SimulationError", "FullVehicle", "FullResult", "simulate_full", "mode_properties",
     "excitation", "analysis", "roads", "metrics", "batch", "distributed", "run_batch", "JobError",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",

@@ -148,6 +148,8 @@ def check(row, rows: Sequence, fits: Sequence, amplitudes: Optional[Dict[str, Di
     cause = row.cause or ""
     if row.relative is None:
         return out
+    if not np.isfinite(float(row.ours)):
+        return [Check(False, "no value with this input: the metric finds fewer than two free swings within the run")]
     fit = identification.fit_of(row.key, fits) if row.key else None
     if fit is not None and row.key in fit.ranges:
         out.append(lost_input_check(row, fit))

@@ -278,38 +278,3 @@ def fit_of(key: str, fits: Sequence[Fit]) -> Optional[Fit]:
         if key in f.lost.calibration or any(key.startswith(p) for p in f.lost.uses):
             return f
     return None
-
-
-# -- the report's counts -------------------------------------------------------------------------
-
-def row_id(row) -> str:
-    """A row's stable id: its key, or section and quantity."""
-    return row.key or f"{row.section}|{row.quantity}"
-
-
-def _agrees(row) -> bool:
-    return row.relative is not None and abs(row.relative) <= reproduction.AGREE
-
-
-def tally(rows, rows_id, fits: Sequence[Fit], supported: Dict[str, Optional[bool]]) -> Dict[str, int]:
-    """The summary's counts of one chapter from its rows in both readings (same order):
-    numbers, within 2 % with the default inputs, calibration / prediction rows (identified
-    inputs) and within 2 %, the others, the rows still out and those whose cause a computed
-    check supports (``supported``: row key -> verdict, None without a check)."""
-    num = [(a, b) for a, b in zip(rows, rows_id) if a.relative is not None]
-    c = {"numbers": len(num), "default_within": sum(_agrees(a) for a, _ in num)}
-    for r in ("calibration", "prediction", ""):
-        sel = [b for a, b in num if role(a.key, fits) == r]
-        name = r or "other"
-        c[f"{name}"], c[f"{name}_within"] = len(sel), sum(_agrees(b) for b in sel)
-    out = [b for _, b in num if not _agrees(b)]
-    c["still_out"] = len(out)
-    c["still_out_supported"] = sum(bool(supported.get(row_id(b))) for b in out)
-    return c
-
-
-def tally_rankings(ranks, ranks_id, fits: Sequence[Fit]) -> Dict[str, int]:
-    pred = [b for b in ranks_id if role(b.key, fits) == "prediction"]
-    return {"rankings": len(ranks), "default_hold": sum(bool(r.holds) for r in ranks),
-            "identified_hold": sum(bool(r.holds) for r in ranks_id), "prediction": len(pred),
-            "prediction_hold": sum(bool(r.holds) for r in pred)}
