@@ -53,6 +53,16 @@ def _diff(rel):
     return "" if rel is None else f"{100 * rel:+.1f} %"
 
 
+def _identified_cause(row, fits):
+    """A gap's cause in the identified reading: an input-shape cause names the identified
+    input, not the default one."""
+    f = idf.fit_of(row.key, fits)
+    if f is None or not row.cause.startswith("input shape"):
+        return row.cause
+    values = ", ".join(f"{k} {v:.3g}" for k, v in f.values.items())
+    return f"input shape: {f.lost.figure} is lost (identified {f.lost.name}: {values})"
+
+
 def _identified_table(rows, rows_id, fits, checks):
     """Both readings: the default inputs and the identified ones, calibration and
     prediction rows in separate columns, every gap's computed check beside its cause."""
@@ -65,14 +75,14 @@ def _identified_table(rows, rows_id, fits, checks):
         pre = (_cell(b.ours), _diff(b.relative)) if role == "prediction" else ("", "")
         r = b if role else a
         agrees = r.relative is not None and abs(r.relative) <= reproduction.AGREE
-        cause = "agrees" if agrees else (r.cause or "agrees")
+        cause = "agrees" if agrees else ((_identified_cause(r, fits) if role else r.cause) or "agrees")
         default_agrees = a.relative is not None and abs(a.relative) <= reproduction.AGREE
         if role and agrees and not default_agrees:
             cause = "agrees with the identified input"
         elif role and not agrees and default_agrees:
             cause = "agrees with the default input, not with the identified one"
         chk = "; ".join(("**supports**: " if c.supported else "**does not support**: ") + c.text
-                        for c in checks.get(readings.row_id(r), [])) if not agrees else ""
+                        for c in checks.get(readings.row_id(r), []))
         out.append(f"| {a.section} | {a.quantity} | {_cell(a.thesis)} | {a.unit} | {_cell(a.ours)} | {_diff(a.relative)} | "
                    f"{cal[0]} | {cal[1]} | {pre[0]} | {pre[1]} | {cause} | {chk} |")
     return out
@@ -122,7 +132,7 @@ def _identification_section(fits, t_fit, amp_cost, n_amp, seed):
     return out
 
 
-def _still_out_table(rows_id, checks):
+def _still_out_table(rows_id, checks, fits):
     out = ["| section | quantity | thesis | ours | difference | cause | supported by a computed check | the check |",
            "|---|---|---:|---:|---:|---|:---:|---|"]
     for r in rows_id:
@@ -131,7 +141,7 @@ def _still_out_table(rows_id, checks):
         cs = checks.get(readings.row_id(r), [])
         sup = "yes" if any(c.supported for c in cs) else ("**no**" if cs else "no check")
         out.append(f"| {r.section} | {r.quantity} | {_cell(r.thesis)} | {_cell(r.ours)} | {_diff(r.relative)} | "
-                   f"{r.cause} | {sup} | {'; '.join(c.text for c in cs)} |")
+                   f"{_identified_cause(r, fits)} | {sup} | {'; '.join(c.text for c in cs)} |")
     return out
 
 
@@ -221,7 +231,7 @@ def _identify(args, d, d5):
     sections = [*_identification_section(fits, b["t_fit"], b["t_amp"], b["n_amp"], b["seed"]), "",
                 "## Rows still out (identified inputs where a row uses one)", "",
                 "A cause counts as supported when a computation that could refute it does not. Chapter 3-4:", "",
-                *_still_out_table(b["rows_id"], checks), "", "Chapter 5:", "", *_still_out_table(b["rows5_id"], checks), ""]
+                *_still_out_table(b["rows_id"], checks, fits), "", "Chapter 5:", "", *_still_out_table(b["rows5_id"], checks, fits), ""]
     return {"summary": summary, "sections": sections,
             "numbers": _identified_table(b["rows"], b["rows_id"], fits, checks),
             "numbers5": _identified_table(b["rows5"], b["rows5_id"], fits, checks),

@@ -49,3 +49,35 @@ def test_every_gap_names_a_cause(data):
     for row in reproduction.numbers(data):
         if row.relative is not None and abs(row.relative) > reproduction.AGREE:
             assert row.cause, row.quantity
+
+
+def _table_after(lines, heading, first):
+    """{chapter: [ints]} from the Markdown table that follows ``heading`` in the report."""
+    i = next(i for i, l in enumerate(lines) if l.startswith(heading))
+    out = {}
+    for line in lines[i:]:
+        if line.startswith(f"| {first} |") or (out and line.startswith("| 5 |")):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            out[cells[0]] = [int(c) for c in cells[1:]]
+        elif out and not line.startswith("|"):
+            break
+    return out
+
+
+def test_the_reports_counts_are_regenerated_not_typed(data):
+    """docs/reproduction.md's summary counts (both readings, per chapter) are what a run of
+    `scenarios/reproduce_thesis.py --identify` gives now: recompute them and compare."""
+    from pathlib import Path
+
+    from hydrolink.thesis import readings
+
+    b = readings.both_readings(data, reproduction.compute5(progress=False))
+    lines = (Path(__file__).resolve().parents[2] / "docs" / "reproduction.md").read_text().splitlines()
+    numbers = _table_after(lines, "| chapter | numbers |", "3-4")
+    ranks = _table_after(lines, "| chapter | rankings |", "3-4")
+    for chapter in ("3-4", "5"):
+        assert numbers[chapter] == [b["tally"][chapter][c] for c in readings.TALLY_COLUMNS], chapter
+        assert ranks[chapter] == [b["tally_rankings"][chapter][c] for c in readings.TALLY_RANKING_COLUMNS], chapter
+    for t in b["tally"].values():
+        assert t["numbers"] == t["calibration"] + t["prediction"] + t["other"]
+    assert sum(t["calibration"] for t in b["tally"].values()) == sum(len(f.lost.calibration) for f in b["fits"])

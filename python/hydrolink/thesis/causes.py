@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
@@ -112,10 +112,22 @@ def reading_check(row) -> Check:
     """A value read off a (lost) figure or given approximately: is ours within the
     precision the thesis prints (half a unit of its last digit; the axes were lost with the
     figures) plus our own reading's?"""
-    p, own = identification.printed_precision(row.thesis), _own_resolution(row.key, float(row.ours))
+    p, own = identification.printed_precision(row.thesis, row.key), _own_resolution(row.key, float(row.ours))
     ok = abs(float(row.ours) - float(row.thesis)) <= p + own + 1e-12
     return Check(ok, f"printed {row.thesis:g} reads ±{p:g}" + (f", our grid ±{own:g}" if own else "") +
                  f": ours {float(row.ours):.4g} is {'inside' if ok else 'outside'}")
+
+
+def derived_ratio_check(row, rows) -> Check:
+    """A ratio of two printed thesis numbers (Sec 5.3's multi-stage / fixed) is known only
+    to their printed precisions: is ours inside that interval?"""
+    by = {r.key: r for r in rows}
+    num, den = by[row.key.replace("_ratio", "_multistage")], by[row.key.replace("_ratio", "_fixed")]
+    rel = (identification.printed_precision(num.thesis, num.key) / num.thesis
+           + identification.printed_precision(den.thesis, den.key) / den.thesis)
+    ok = abs(float(row.ours) / float(row.thesis) - 1) <= rel
+    return Check(ok, f"{num.thesis:g} / {den.thesis:g} as printed: ±{100 * rel:.1f} %; ours "
+                     f"{100 * row.relative:+.1f} % is {'inside' if ok else 'outside'}")
 
 
 def lost_input_check(row, fit) -> Check:
@@ -129,6 +141,8 @@ def lost_input_check(row, fit) -> Check:
     text = f"{fit.lost.figure} inputs within the bounds give {lo:.4g} to {hi:.4g}"
     if row.key not in fit.lost.calibration:
         text += f"; identified {ours:.4g} ± {sd:.2g}"
+    if abs(row.relative) <= reproduction.AGREE:
+        return Check(True, text + ": the identified input gives the thesis' value within 2 %")
     if not reach:
         return Check(False, text + ": no plausible input reaches the thesis' value, the lost input is not the cause")
     if band:
@@ -153,6 +167,8 @@ def check(row, rows: Sequence, fits: Sequence, amplitudes: Optional[Dict[str, Di
     fit = identification.fit_of(row.key, fits) if row.key else None
     if fit is not None and row.key in fit.ranges:
         out.append(lost_input_check(row, fit))
+    if row.key.startswith("c5_step_") and row.key.endswith("_ratio"):
+        out.append(derived_ratio_check(row, rows))
     if amplitudes and row.key in amplitudes and "quadratic damping" in cause:
         out.append(amplitude_check(float(row.thesis), amplitudes[row.key]))
     if "read off" in cause or "approximate value" in cause:

@@ -26,7 +26,6 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from . import reproduction, studies
-from ..config import PRESETS
 from ..excitation import G
 
 SEED = 19  #: the random starts of every fit (issue 19)
@@ -117,16 +116,23 @@ LOST_INPUTS: Tuple[LostInput, ...] = (
 )
 
 
-def printed_precision(value: float) -> float:
+#: Thesis numbers printed with a trailing zero, which a float loses: key -> half a unit of
+#: the printed last digit ("1.0 rad/s^2", Sec 5.3).
+PRINTED = {"c5_step_roll_acceleration_multistage": 0.05}
+
+
+def printed_precision(value: float, key: str = "") -> float:
     """Half a unit of the last digit the thesis prints (0.14 -> 0.005, 1.5 -> 0.05)."""
+    if key in PRINTED:
+        return PRINTED[key]
     text = repr(float(value))
     decimals = len(text.split(".")[1].rstrip("0")) if "." in text else 0
     return 0.5 * 10.0 ** (-decimals)
 
 
-def sigma(value: float) -> float:
+def sigma(value: float, key: str = "") -> float:
     """The weight of a thesis number in a fit: its printed precision, at least 1 %."""
-    return max(printed_precision(value), 0.01 * abs(value))
+    return max(printed_precision(value, key), 0.01 * abs(value))
 
 
 # -- the fit -------------------------------------------------------------------------------------
@@ -174,7 +180,7 @@ class _Model:
 
     def residuals(self, u):
         rows = self.rows(self.overrides(self.x(u)))
-        return np.array([(rows[k].ours - rows[k].thesis) / sigma(rows[k].thesis) for k in self.lost.calibration])
+        return np.array([(rows[k].ours - rows[k].thesis) / sigma(rows[k].thesis, k) for k in self.lost.calibration])
 
 
 def _finite(rows: Dict[str, reproduction.Row]):
@@ -212,8 +218,8 @@ def fit(lost: LostInput, seed: int = SEED, starts: int = STARTS, max_nfev: int =
             else:
                 jac[k][j] = np.nan
     rows = m.rows(m.overrides(x))
-    J = np.array([jac[k] / sigma(rows[k].thesis) for k in lost.calibration])
-    r = np.array([(rows[k].ours - rows[k].thesis) / sigma(rows[k].thesis) for k in lost.calibration])
+    J = np.array([jac[k] / sigma(rows[k].thesis, k) for k in lost.calibration])
+    r = np.array([(rows[k].ours - rows[k].thesis) / sigma(rows[k].thesis, k) for k in lost.calibration])
     chi2, dof = float(r @ r), len(lost.calibration) - n
     jtj = J.T @ J
     identifiable = bool(np.all(np.isfinite(jtj)) and np.linalg.cond(jtj) < 1e10)
