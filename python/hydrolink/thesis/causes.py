@@ -90,11 +90,13 @@ def amplitude_check(thesis: float, values: Dict[float, float]) -> Check:
     amps = sorted(values)
     rel = [values[a] / thesis - 1 for a in amps]
     text = "amplitude " + ", ".join(f"{1e3 * a:g} mm: {values[a]:.4g}" for a in amps)
-    where = [f"{1e3 * a:g} mm" for a, r in zip(amps, rel) if abs(r) <= reproduction.AGREE]
-    where += [f"{1e3 * (a0 + (a1 - a0) * r0 / (r0 - r1)):.1f} mm"
-              for a0, a1, r0, r1 in zip(amps[:-1], amps[1:], rel[:-1], rel[1:]) if r0 * r1 < 0]
-    if where:
-        return Check(True, f"{text}: the thesis' value is reached at {', '.join(dict.fromkeys(where))}")
+    within = [f"{1e3 * a:g} mm" for a, r in zip(amps, rel) if abs(r) <= reproduction.AGREE]
+    equal = [f"{1e3 * (a0 + (a1 - a0) * r0 / (r0 - r1)):.1f} mm"
+             for a0, a1, r0, r1 in zip(amps[:-1], amps[1:], rel[:-1], rel[1:]) if r0 * r1 < 0]
+    if within or equal:
+        said = ([f"within 2 % at {', '.join(within)}"] if within else []) + (
+            [f"equal (interpolated) at {', '.join(equal)}"] if equal else [])
+        return Check(True, f"{text}: the thesis' value, {'; '.join(said)} (the thesis states 10 mm)")
     return Check(False, f"{text}: no amplitude of {1e3 * amps[0]:g}-{1e3 * amps[-1]:g} mm reaches the thesis' value")
 
 
@@ -145,6 +147,11 @@ def lost_input_check(row, fit) -> Check:
         return Check(True, text + ": the identified input gives the thesis' value within 2 %")
     if not reach:
         return Check(False, text + ": no plausible input reaches the thesis' value, the lost input is not the cause")
+    if row.key in fit.lost.calibration:
+        w = identification.sigma(th, row.key)
+        ok = abs(ours - th) <= w
+        return Check(ok, text + f"; the fit of its calibration set (chi^2 {fit.chi2:.3g}, {fit.dof} dof) gives {ours:.4g}, "
+                     f"{'inside' if ok else 'outside'} the ±{w:.2g} the thesis prints")
     if band:
         return Check(True, text + ": the thesis' value is within two standard uncertainties of the prediction")
     return Check(False, text + ": a plausible input reaches it, the identified one does not (the cause stays open)")
