@@ -109,7 +109,7 @@ def _identified_ranking_table(ranks, ranks_id, fits):
     return out
 
 
-def _identification_section(fits, t_fit, amp_cost, n_amp, seed):
+def _identification_section(fits, t_fit, amp_cost, n_amp, seed, by_input):
     out = ["## The lost inputs, identified from the thesis' own numbers", "",
            f"`python scenarios/reproduce_thesis.py --identify` (seed {seed}): for each input lost with its figure, the "
            "free parameters below are fitted (bounded `scipy.optimize.least_squares` in log coordinates, from the "
@@ -136,6 +136,13 @@ def _identification_section(fits, t_fit, amp_cost, n_amp, seed):
                        f"{idf.studies.INPUTS[f.lost.study][p.name]:.4g} | {ident} | {p.lower:.4g}-{p.upper:.4g} | "
                        f"{p.reason} | {cal} | {stats[0]} | {stats[1]} | {stats[2]} |")
             first = False
+    out += ["", "What each identified input does (rows within 2 %; rankings that hold):", "",
+            "| input | calibration rows within 2 % | prediction rows within 2 %, identified | the same, default input | "
+            "rankings, default input | rankings, identified |", "|---|---:|---:|---:|---:|---:|"]
+    for name, c in by_input.items():
+        out.append(f"| {name} | {c['calibration_within']} of {c['calibration']} | {c['prediction_within']} of "
+                   f"{c['prediction']} | {c['prediction_default_within']} of {c['prediction']} | "
+                   f"{c['rankings_default_hold']} of {c['rankings']} | {c['rankings_identified_hold']} of {c['rankings']} |")
     out += ["", f"Fits and range checks: {t_fit:.1f} s, {sum(f.evaluations for f in fits)} model runs. Amplitude checks "
             f"of the rows blamed on quadratic damping: {n_amp} transmissibility sweeps of "
             f"{len(causes.CHECK_FREQUENCIES)} frequencies, {amp_cost:.1f} s."]
@@ -221,6 +228,9 @@ def _identify(args, d, d5):
     sections."""
     b = readings.both_readings(d, d5, seed=idf.SEED if args.seed is None else args.seed, progress=not args.no_progress)
     fits, checks = b["fits"], b["checks"]
+    print(f"identification (seed {b['seed']}): fits and range checks {b['t_fit']:.1f} s "
+          f"({sum(f.evaluations for f in fits)} model runs), amplitude checks {b['t_amp']:.1f} s ({b['n_amp']} sweeps); "
+          + "; ".join(f"{f.lost.name}: " + ", ".join(f"{k} {v:.4g}" for k, v in f.values.items()) for f in fits))
     summary = ["Counts per chapter (`hydrolink.thesis.readings.both_readings`, from this run; "
                "tests/python/test_reproduction.py regenerates them and compares):", "",
                "| chapter | numbers | within 2 %, default inputs | calibration rows | calibration within 2 % "
@@ -238,7 +248,7 @@ def _identify(args, d, d5):
             f"{p}" + (f" {v:.3g} ± {f.std[p]:.2g}" if p in f.std else f" {v:.3g} held") for p, v in f.values.items())
         for f in fits) + ". The rows still out, their causes and the computations that check them are listed under "
         "\"Rows still out\"; the default inputs stay the scenarios' (`hydrolink.thesis.studies.INPUTS`).", ""]
-    sections = [*_identification_section(fits, b["t_fit"], b["t_amp"], b["n_amp"], b["seed"]), "",
+    sections = [*_identification_section(fits, b["t_fit"], b["t_amp"], b["n_amp"], b["seed"], readings.tally_by_input(b)), "",
                 "## Rows still out (identified inputs where a row uses one)", "",
                 "A cause counts as supported when a computation that could refute it does not. Chapter 3-4:", "",
                 *_still_out_table(b["rows"], b["rows_id"], checks, fits), "", "Chapter 5:", "", *_still_out_table(b["rows5"], b["rows5_id"], checks, fits), ""]

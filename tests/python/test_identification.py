@@ -77,3 +77,18 @@ def test_reading_check_uses_the_printed_digit():
     row = reproduction.Row("Sec 5.2.2", "x", 1.9, 1.94, "Hz", "read off Fig 5.7 by the thesis", key="k")
     assert causes.reading_check(row).supported is True
     assert causes.reading_check(dataclasses.replace(row, ours=1.96)).supported is False
+
+
+def test_the_amplitude_checks_grid_reads_the_reports_peaks():
+    """The amplitude checks sweep a shorter grid than the report (0.5-8 Hz): at the
+    report's own 0.01 m it finds the same resonances, so its other amplitudes compare."""
+    from hydrolink.analysis.frequency_response import resonances, transmissibility
+    from hydrolink.config import preset
+    from hydrolink.thesis import studies
+
+    cfg = preset("IC-3")
+    full = resonances(transmissibility(cfg, studies.SWEEP_FREQUENCIES, "bounce", 0.01, progress=False))
+    short = resonances(transmissibility(cfg, causes.CHECK_FREQUENCIES, "bounce", 0.01, progress=False))
+    assert short.sprung.frequency == pytest.approx(full.sprung.frequency, rel=1e-9)
+    assert short.unsprung.frequency == pytest.approx(full.unsprung.frequency, rel=1e-9)
+    assert short.sprung.value == pytest.approx(full.sprung.value, rel=1e-9)

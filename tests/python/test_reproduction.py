@@ -81,3 +81,6 @@ def test_the_reports_counts_are_regenerated_not_typed(data):
     for t in b["tally"].values():
         assert t["numbers"] == t["calibration"] + t["prediction"] + t["other"]
     assert sum(t["calibration"] for t in b["tally"].values()) == sum(len(f.lost.calibration) for f in b["fits"])
+    by_input = readings.tally_by_input(b)
+    for k in ("calibration", "prediction"):
+        assert sum(c[k] for c in by_input.values()) == sum(t[k] for t in b["tally"].values()), k

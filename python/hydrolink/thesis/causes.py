@@ -18,8 +18,9 @@ import numpy as np
 from . import identification, reproduction, studies
 from ..config import PRESETS
 
-#: Sec 4.2.2: "0.005 m ... very good roads", "0.013 m or less" on medium-quality roads.
-AMPLITUDES = (0.005, 0.0075, 0.01, 0.013)
+#: Sec 4.2.2: "0.005 m ... very good roads", "0.013 m or less" on medium-quality roads;
+#: the thesis' own 0.01 m is the report's sweep, not run again.
+AMPLITUDES = (0.005, 0.0075, 0.013)
 
 
 @dataclass(frozen=True)

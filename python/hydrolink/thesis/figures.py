@@ -136,6 +136,10 @@ def random_road_figure(road_curves, psds, title: str):
     axes[0].loglog(fw, gw, lw=0.8, label="generated profile (Welch)")
     axes[0].loglog(f, target, "k--", lw=1.4, label="eq (5.7)")
     axes[0].set_xlim(0.1, 30)
+    # The y range of the plotted band: the Welch estimate runs to the Nyquist frequency,
+    # where it falls by 20 decades and would squash the band the figure is about.
+    shown = (np.asarray(f) >= 0.1) & (np.asarray(f) <= 30)
+    axes[0].set_ylim(np.min(np.asarray(target)[shown]) / 100, np.max(np.asarray(target)[shown]) * 100)
     axes[0].set_xlabel("Frequency [Hz]")
     axes[0].set_ylabel(r"Road PSD [m$^2$/Hz], one-sided")
     axes[0].set_title("Fig 5.24: road PSD at the vehicle's speed", fontsize=10)
