@@ -4,7 +4,12 @@ table into docs/reproduction/ and writes docs/reproduction.md, one row per numbe
 thesis states (thesis, ours, relative difference, cause of any gap) and one checked row per
 ranking its text draws.
 
-    python scenarios/reproduce_thesis.py [--out docs]
+    python scenarios/reproduce_thesis.py [--out docs] [--identify [--seed 19]]
+
+--identify also recovers the inputs lost with the thesis' figures from its own numbers
+(hydrolink.thesis.identification: fitted to a named calibration set, predicting the rest)
+and checks every gap's cause by a computation (hydrolink.thesis.causes); the report then
+shows both readings, the documented default inputs and the identified ones.
 """
 
 from __future__ import annotations
@@ -18,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 import hydrolink as hl
-from hydrolink.thesis import figures, reproduction, studies
+from hydrolink.thesis import causes, figures, identification as idf, readings, reproduction, studies
 from hydrolink.output import plotting
 from hydrolink.output.atomic import atomic_path
 from hydrolink._machine import describe
@@ -41,6 +46,119 @@ def _table(rows):
         rel = r.relative
         out.append(f"| {r.section} | {r.quantity} | {_cell(r.thesis)} | {_cell(r.ours)} | {r.unit} | "
                    f"{'' if rel is None else f'{100 * rel:+.1f} %'} | {r.cause or 'agrees'} |")
+    return out
+
+
+def _diff(rel):
+    return "" if rel is None else f"{100 * rel:+.1f} %"
+
+
+def _identified_cause(row, fits):
+    """A gap's cause in the identified reading: an input-shape cause names the identified
+    input, not the default one."""
+    f = idf.fit_of(row.key, fits)
+    if f is None or not row.cause.startswith("input shape"):
+        return row.cause
+    values = ", ".join(f"{k} {v:.3g}" for k, v in f.values.items())
+    return f"input shape: {f.lost.figure} is lost (identified {f.lost.name}: {values})"
+
+
+def _within(r):
+    return r.relative is not None and abs(r.relative) <= reproduction.AGREE
+
+
+def _cause(a, b, fits):
+    """The cause column of a row in both readings (a: default inputs, b: identified)."""
+    if not idf.role(a.key, fits):
+        return "agrees" if _within(a) else (a.cause or "agrees")
+    if _within(b):
+        return "agrees" if _within(a) else "agrees with the identified input"
+    if _within(a):
+        return "agrees with the default input, not with the identified one"
+    return _identified_cause(b, fits)
+
+
+def _identified_table(rows, rows_id, fits, checks):
+    """Both readings: the default inputs and the identified ones, calibration and
+    prediction rows in separate columns, every gap's computed check beside its cause."""
+    out = ["| section | quantity | thesis | unit | default inputs | difference | calibration (identified) | difference | "
+           "prediction (identified) | difference | cause of a gap | computed check of the cause |",
+           "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---|---|"]
+    for a, b in zip(rows, rows_id):
+        role = idf.role(a.key, fits)
+        cal = (_cell(b.ours), _diff(b.relative)) if role == "calibration" else ("", "")
+        pre = (_cell(b.ours), _diff(b.relative)) if role == "prediction" else ("", "")
+        r = b if role else a
+        agrees = _within(r)
+        cause = _cause(a, b, fits)
+        chk = "; ".join(("**supports**: " if c.supported else "**does not support**: ") + c.text
+                        for c in checks.get(readings.row_id(r), []))
+        out.append(f"| {a.section} | {a.quantity} | {_cell(a.thesis)} | {a.unit} | {_cell(a.ours)} | {_diff(a.relative)} | "
+                   f"{cal[0]} | {cal[1]} | {pre[0]} | {pre[1]} | {cause} | {chk} |")
+    return out
+
+
+def _identified_ranking_table(ranks, ranks_id, fits):
+    out = ["| section | the thesis says | holds, default inputs | holds, identified inputs (prediction) | "
+           "what we find (identified inputs) | cause if not |", "|---|---|:---:|:---:|---|---|"]
+    for a, b in zip(ranks, ranks_id):
+        pred = idf.role(a.key, fits) == "prediction"
+        out.append(f"| {a.section} | {a.quantity} | {'yes' if a.holds else '**no**'} | "
+                   f"{('yes' if b.holds else '**no**') if pred else ''} | {b.ours if pred else a.ours} | "
+                   f"{(b if pred else a).cause} |")
+    return out
+
+
+def _identification_section(fits, t_fit, amp_cost, n_amp, seed, by_input):
+    out = ["## The lost inputs, identified from the thesis' own numbers", "",
+           f"`python scenarios/reproduce_thesis.py --identify` (seed {seed}): for each input lost with its figure, the "
+           "free parameters below are fitted (bounded `scipy.optimize.least_squares` in log coordinates, from the "
+           f"documented default and {idf.STARTS} seeded random starts, at most {idf.MAX_NFEV} evaluations each) to a "
+           "named *calibration* set of thesis numbers, each weighted by the precision the thesis prints (half a unit "
+           "of its last digit, at least 1 %). Every other row that uses the input is a *prediction*: computed with "
+           "the fitted input, never fitted. The uncertainty is the linearised one, (J^T J)^-1 from the weighted "
+           "residuals' Jacobian (scaled by chi^2/dof when the fit has degrees of freedom left), propagated to each "
+           "prediction. The model is never tuned: only the inputs' parameters move, within the bounds stated. "
+           "\"Range\" in the checks: what inputs over the whole box of bounds "
+           f"({idf.RANGE_POINTS} log-spaced points per parameter, held ones too) give.", "",
+           "| input | parameter | default | identified | bounds | why these bounds | calibration set | chi^2 / dof | "
+           "model runs | wall time |", "|---|---|---:|---:|---|---|---|---:|---:|---:|"]
+    for f in fits:
+        first = True
+        for p in f.lost.parameters:
+            val = f.values[p.name]
+            ident = (f"{val:.4g} ± {f.std[p.name]:.2g}" if p.name in f.std else f"{val:.4g} (held)")
+            if p.name in f.at_bound:
+                ident += " (at a bound)"
+            cal = ", ".join(f"{k} ({f.calibration[k][0]:g})" for k in f.lost.calibration) if first else ""
+            stats = (f"{f.chi2:.3g} / {f.dof}", str(f.evaluations), f"{f.seconds:.1f} s") if first else ("", "", "")
+            out.append(f"| {f.lost.name} ({f.lost.figure}) | {p.name} [{p.unit}] | "
+                       f"{idf.studies.INPUTS[f.lost.study][p.name]:.4g} | {ident} | {p.lower:.4g}-{p.upper:.4g} | "
+                       f"{p.reason} | {cal} | {stats[0]} | {stats[1]} | {stats[2]} |")
+            first = False
+    out += ["", "What each identified input does (rows within 2 %; rankings that hold):", "",
+            "| input | calibration rows within 2 % | prediction rows within 2 %, identified | the same, default input | "
+            "rankings, default input | rankings, identified |", "|---|---:|---:|---:|---:|---:|"]
+    for name, c in by_input.items():
+        out.append(f"| {name} | {c['calibration_within']} of {c['calibration']} | {c['prediction_within']} of "
+                   f"{c['prediction']} | {c['prediction_default_within']} of {c['prediction']} | "
+                   f"{c['rankings_default_hold']} of {c['rankings']} | {c['rankings_identified_hold']} of {c['rankings']} |")
+    out += ["", f"Fits and range checks: {t_fit:.1f} s, {sum(f.evaluations for f in fits)} model runs. Amplitude checks "
+            f"of the rows blamed on quadratic damping: {n_amp} transmissibility sweeps of "
+            f"{len(causes.CHECK_FREQUENCIES)} frequencies, {amp_cost:.1f} s."]
+    return out
+
+
+def _still_out_table(rows, rows_id, checks, fits):
+    out = ["| section | quantity | thesis | ours | difference | cause | supported by a computed check | the check |",
+           "|---|---|---:|---:|---:|---|:---:|---|"]
+    for a, r in zip(rows, rows_id):
+        if r.relative is None or _within(r):
+            continue
+        cs = checks.get(readings.row_id(r), [])
+        sup = "yes" if any(c.supported for c in cs) else ("**no**" if cs else "no check")
+        out.append(f"| {r.section} | {r.quantity} | {_cell(r.thesis)} | {_cell(r.ours)} | {_diff(r.relative)} | "
+                   f"{_cause(a, r, fits)} | {sup} | {'; '.join(c.text for c in cs)} |")
     return out
 
 
@@ -105,10 +223,49 @@ def _fidelity_section(fid):
     return out
 
 
+def _identify(args, d, d5):
+    """--identify: both readings (hydrolink.thesis.identification.both_readings) as report
+    sections."""
+    b = readings.both_readings(d, d5, seed=idf.SEED if args.seed is None else args.seed, progress=not args.no_progress)
+    fits, checks = b["fits"], b["checks"]
+    print(f"identification (seed {b['seed']}): fits and range checks {b['t_fit']:.1f} s "
+          f"({sum(f.evaluations for f in fits)} model runs), amplitude checks {b['t_amp']:.1f} s ({b['n_amp']} sweeps); "
+          + "; ".join(f"{f.lost.name}: " + ", ".join(f"{k} {v:.4g}" for k, v in f.values.items()) for f in fits))
+    summary = ["Counts per chapter (`hydrolink.thesis.readings.both_readings`, from this run; "
+               "tests/python/test_reproduction.py regenerates them and compares):", "",
+               "| chapter | numbers | within 2 %, default inputs | calibration rows | calibration within 2 % "
+               "(identified) | prediction rows | prediction within 2 % (identified) | rows using no lost input | "
+               "within 2 % | still out | still out, cause supported by a computed check |",
+               "|---|" + "---:|" * len(readings.TALLY_COLUMNS)]
+    for name, t in b["tally"].items():
+        summary.append(f"| {name} | " + " | ".join(str(t[c]) for c in readings.TALLY_COLUMNS) + " |")
+    summary += ["", "| chapter | rankings | hold, default inputs | hold, identified inputs | of them predictions | "
+                "predictions that hold |", "|---|" + "---:|" * len(readings.TALLY_RANKING_COLUMNS)]
+    for name, k in b["tally_rankings"].items():
+        summary.append(f"| {name} | " + " | ".join(str(k[c]) for c in readings.TALLY_RANKING_COLUMNS) + " |")
+    summary += ["", "Identified inputs: " + "; ".join(
+        f"{f.lost.name} ({f.lost.figure}) " + ", ".join(
+            f"{p}" + (f" {v:.3g} ± {f.std[p]:.2g}" if p in f.std else f" {v:.3g} held") for p, v in f.values.items())
+        for f in fits) + ". The rows still out, their causes and the computations that check them are listed under "
+        "\"Rows still out\"; the default inputs stay the scenarios' (`hydrolink.thesis.studies.INPUTS`).", ""]
+    sections = [*_identification_section(fits, b["t_fit"], b["t_amp"], b["n_amp"], b["seed"], readings.tally_by_input(b)), "",
+                "## Rows still out (identified inputs where a row uses one)", "",
+                "A cause counts as supported when a computation that could refute it does not. Chapter 3-4:", "",
+                *_still_out_table(b["rows"], b["rows_id"], checks, fits), "", "Chapter 5:", "", *_still_out_table(b["rows5"], b["rows5_id"], checks, fits), ""]
+    return {"summary": summary, "sections": sections,
+            "numbers": _identified_table(b["rows"], b["rows_id"], fits, checks),
+            "numbers5": _identified_table(b["rows5"], b["rows5_id"], fits, checks),
+            "rankings": _identified_ranking_table(b["ranks"], b["ranks_id"], fits),
+            "rankings5": _identified_ranking_table(b["ranks5"], b["ranks5_id"], fits)}
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=Path, default=ROOT / "docs", help="folder for reproduction.md and reproduction/")
     ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--identify", action="store_true",
+                    help="identify the lost inputs from the thesis' numbers and check every gap's cause (adds ~1-2 min)")
+    ap.add_argument("--seed", type=int, default=None, help="seed of the fits' random starts (default 19)")
     args = ap.parse_args(argv)
     figdir = args.out / "reproduction"
     t0 = time.perf_counter()
@@ -164,6 +321,7 @@ def main(argv=None) -> int:
     ranks5 = reproduction.rankings5(d5)
     ranks = reproduction.rankings(d)
     verdict = reproduction.gravity_verdict(d)
+    ident = _identify(args, d, d5) if args.identify else None
     elapsed = time.perf_counter() - t0
     n_sweeps = sum(len(s) for s in d["sweeps"].values())
     n_freq = len(studies.SWEEP_FREQUENCIES)
@@ -178,19 +336,23 @@ def main(argv=None) -> int:
         "P. Liu, *An analytical study of ride and handling performance of an interconnected vehicle suspension*,",
         "MASc thesis, Concordia University, 1994, with the corrections of `shared/spec/NOTES.md`.",
         "",
-        f"Generated by `python scenarios/reproduce_thesis.py` in {elapsed:.1f} s ({t_compute:.1f} s of it simulation:",
+        f"Generated by `python scenarios/reproduce_thesis.py{' --identify' if ident else ''}` in {elapsed:.1f} s ({t_compute:.1f} s of it simulation:",
         f"5 time studies of 5 suspensions, {n_sweeps} transmissibility sweeps of {n_freq} frequencies, and Chapter 5's",
-        "damper studies, 4 more sweeps and 6 random-road runs of 60 s) on",
+        "damper studies, 4 more sweeps and 6 random-road runs of 60 s"
+        + ("; the identification's fits and cause checks, their cost given below" if ident else "") + ") on",
         f"{describe()}, hydrolink {hl.__version__}.",
         "Regenerate it with that command; every number below comes from that run.",
         "",
         "Inputs whose shapes were lost with the thesis' figures use documented choices",
         "(`hydrolink.thesis.studies.INPUTS`): steady turn = rounded step to 2.5 m/s² with rate 4 1/s (Fig 4.1);",
         "lane change = one sine cycle of 0.3 g at 0.3 Hz (Fig 4.2); half-sine bumps 0.05 m over 0.2 s (Fig 4.4);",
-        "rounded step 0.05 m with rate 30 1/s under the right tyre (Fig 4.5). Rows that depend on them say so.",
+        "rounded step 0.05 m with rate 30 1/s under the right tyre (Fig 4.5). Rows that depend on them say so."
+        + (" The scenarios keep these defaults; the report shows beside them the inputs identified from the thesis' "
+           "own numbers (the next sections)." if ident else ""),
         "",
         "## Summary",
         "",
+        *(ident["summary"] if ident else []),
         f"- {agree} of {len(rows)} Chapter 3-4 numbers agree within {100 * reproduction.AGREE:.0f} %; every other row names its cause.",
         f"- {sum(r.holds for r in ranks)} of {len(ranks)} Chapter 3-4 rankings stated in the text hold here; "
         f"{sum(r.holds for r in ranks5)} of {len(ranks5)} of Chapter 5's.",
@@ -205,12 +367,13 @@ def main(argv=None) -> int:
         "  by default (`gravity_roll_moment=True`); `scenarios/transmissibility.py --no-gravity` gives the thesis' reading.",
         "  The Sec 4.5 rows (attenuation, transmissibility rankings) use that reading; Table 4.2 shows both.",
         "",
+        *(ident["sections"] if ident else []),
         "## Numbers",
         "",
-        *_table(rows),
-        "", "## Rankings the text states", "", *_ranking_table(ranks),
-        "", "## Chapter 5", "", "### Numbers", "", *_table(rows5),
-        "", "### Rankings the text states", "", *_ranking_table(ranks5),
+        *(ident["numbers"] if ident else _table(rows)),
+        "", "## Rankings the text states", "", *(ident["rankings"] if ident else _ranking_table(ranks)),
+        "", "## Chapter 5", "", "### Numbers", "", *(ident["numbers5"] if ident else _table(rows5)),
+        "", "### Rankings the text states", "", *(ident["rankings5"] if ident else _ranking_table(ranks5)),
         "", *_fidelity_section(fid),
         "", "## Figures", "",
     ]
