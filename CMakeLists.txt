@@ -61,7 +61,7 @@ set(HYDROLINK_VEHICLES_SOURCES
   cpp/src/vehicles/full_vehicle_presets.cpp
   cpp/src/vehicles/presets.cpp
   cpp/src/vehicles/vehicle.cpp
-  cpp/src/vehicles/vehicle_compressible.cpp
+  cpp/src/vehicles/vehicle_model.cpp
 )
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_VEHICLES_SOURCES})
 set(HYDROLINK_SOLVERS_SOURCES
@@ -73,7 +73,6 @@ list(APPEND HYDROLINK_SOURCES ${HYDROLINK_SOLVERS_SOURCES})
 set(HYDROLINK_RUNS_SOURCES
   cpp/src/runs/batch.cpp
   cpp/src/runs/frequency_response.cpp
-  cpp/src/runs/full_vehicle_simulate.cpp
   cpp/src/runs/grid_run.cpp
   cpp/src/runs/simulate.cpp
   cpp/src/runs/vehicle_system.cpp

@@ -21,11 +21,11 @@ void register_excitation(py::module_& m) {
       .def("__add__", [](std::shared_ptr<RoadInput> a, std::shared_ptr<RoadInput> b) {
         return std::make_shared<RoadSum>(std::vector<std::shared_ptr<const RoadInput>>{a, b});
       }, py::is_operator());
-  py::class_<LateralInput, std::shared_ptr<LateralInput>>(m, "LateralInput", py::dynamic_attr())
-      .def("__call__", &LateralInput::evaluate, py::arg("t"))
-      .def("kinks", [](const LateralInput& r) { std::vector<double> k; r.kinks(k); return k; })
-      .def("__add__", [](std::shared_ptr<LateralInput> a, std::shared_ptr<LateralInput> b) {
-        return std::make_shared<LateralSum>(std::vector<std::shared_ptr<const LateralInput>>{a, b});
+  py::class_<AccelerationInput, std::shared_ptr<AccelerationInput>>(m, "AccelerationInput", py::dynamic_attr())
+      .def("__call__", &AccelerationInput::evaluate, py::arg("t"))
+      .def("kinks", [](const AccelerationInput& r) { std::vector<double> k; r.kinks(k); return k; })
+      .def("__add__", [](std::shared_ptr<AccelerationInput> a, std::shared_ptr<AccelerationInput> b) {
+        return std::make_shared<AccelerationSum>(std::vector<std::shared_ptr<const AccelerationInput>>{a, b});
       }, py::is_operator());
   py::class_<HalfSineRoad, RoadInput, std::shared_ptr<HalfSineRoad>>(m, "HalfSineRoad", py::dynamic_attr())
       .def(py::init<double, double, double, PerSide>(), py::arg("height"), py::arg("duration"), py::arg("start"),
@@ -36,22 +36,22 @@ void register_excitation(py::module_& m) {
   py::class_<HarmonicRoad, RoadInput, std::shared_ptr<HarmonicRoad>>(m, "HarmonicRoad", py::dynamic_attr())
       .def(py::init<double, double, double, PerSide>(), py::arg("amplitude"), py::arg("frequency"), py::arg("start"),
            py::arg("gain"));
-  py::class_<RoundedStepLateral, LateralInput, std::shared_ptr<RoundedStepLateral>>(m, "RoundedStepLateral", py::dynamic_attr())
+  py::class_<RoundedStepLateral, AccelerationInput, std::shared_ptr<RoundedStepLateral>>(m, "RoundedStepLateral", py::dynamic_attr())
       .def(py::init<double, double, double>(), py::arg("amplitude"), py::arg("rate"), py::arg("start"));
-  py::class_<LaneChangeLateral, LateralInput, std::shared_ptr<LaneChangeLateral>>(m, "LaneChangeLateral", py::dynamic_attr())
+  py::class_<LaneChangeLateral, AccelerationInput, std::shared_ptr<LaneChangeLateral>>(m, "LaneChangeLateral", py::dynamic_attr())
       .def(py::init<double, double, double, double>(), py::arg("amplitude"), py::arg("frequency"), py::arg("cycles"),
            py::arg("start"));
   py::class_<SampledRoad, RoadInput, std::shared_ptr<SampledRoad>>(m, "SampledRoad", py::dynamic_attr())
       .def(py::init<const std::vector<double>&, const std::vector<double>&, const std::vector<double>&>(),
            py::arg("t"), py::arg("left"), py::arg("right"));
-  py::class_<SampledLateral, LateralInput, std::shared_ptr<SampledLateral>>(m, "SampledLateral", py::dynamic_attr())
+  py::class_<SampledLateral, AccelerationInput, std::shared_ptr<SampledLateral>>(m, "SampledLateral", py::dynamic_attr())
       .def(py::init<const std::vector<double>&, const std::vector<double>&>(), py::arg("t"), py::arg("ay"));
   py::class_<RoadSum, RoadInput, std::shared_ptr<RoadSum>>(m, "RoadSum", py::dynamic_attr())
       .def(py::init([](const std::vector<std::shared_ptr<RoadInput>>& parts) {
         return std::make_shared<RoadSum>(std::vector<std::shared_ptr<const RoadInput>>(parts.begin(), parts.end()));
       }), py::arg("parts"));
-  py::class_<LateralSum, LateralInput, std::shared_ptr<LateralSum>>(m, "LateralSum", py::dynamic_attr())
-      .def(py::init([](const std::vector<std::shared_ptr<LateralInput>>& parts) {
-        return std::make_shared<LateralSum>(std::vector<std::shared_ptr<const LateralInput>>(parts.begin(), parts.end()));
+  py::class_<AccelerationSum, AccelerationInput, std::shared_ptr<AccelerationSum>>(m, "AccelerationSum", py::dynamic_attr())
+      .def(py::init([](const std::vector<std::shared_ptr<AccelerationInput>>& parts) {
+        return std::make_shared<AccelerationSum>(std::vector<std::shared_ptr<const AccelerationInput>>(parts.begin(), parts.end()));
       }), py::arg("parts"));
 }

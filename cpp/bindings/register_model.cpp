@@ -98,6 +98,7 @@ void register_model(py::module_& m) {
   m.def("layout_names", &layout_names);
 
   py::class_<StaticEquilibrium>(m, "StaticEquilibrium")
+      .def_readonly("q", &StaticEquilibrium::q)
       .def_readonly("load", &StaticEquilibrium::load)
       .def_readonly("deflection", &StaticEquilibrium::deflection)
       .def_readonly("p1", &StaticEquilibrium::p1)
@@ -105,6 +106,7 @@ void register_model(py::module_& m) {
       .def_readonly("p3", &StaticEquilibrium::p3)
       .def_readonly("gas_volume", &StaticEquilibrium::gas_volume)
       .def_readonly("gas_pressure", &StaticEquilibrium::gas_pressure)
+      .def_readonly("tyre_load", &StaticEquilibrium::tyre_load)
       .def_readonly("iterations", &StaticEquilibrium::iterations);
   py::class_<StrutState>(m, "StrutState")
       .def_readonly("force", &StrutState::force)
@@ -125,30 +127,36 @@ void register_model(py::module_& m) {
       .def_readonly("road_displacement", &Linearization::road_displacement)
       .def_readonly("road_rate", &Linearization::road_rate)
       .def_readonly("lateral", &Linearization::lateral);
-  py::class_<RollPlaneModel>(m, "RollPlaneModel")
-      .def(py::init([](const Design& d) { return RollPlaneModel(build_params(d)); }), py::arg("design"))
-      .def_property_readonly("equilibrium", &RollPlaneModel::equilibrium)
-      .def_property_readonly("static_force", &RollPlaneModel::static_force)
-      .def_property_readonly("netlist_name", [](const RollPlaneModel& r) { return r.params().netlist.name; })
-      .def_property_readonly("strut_kinematics", &RollPlaneModel::strut_kinematics)
-      .def_property_readonly("tyre_kinematics", &RollPlaneModel::tyre_kinematics)
-      .def("strut_state", &RollPlaneModel::strut_state, py::arg("z"), py::arg("zd"),
-           "Strut state at deflection z from design height and velocity zd (one strut unit).")
-      .def("linearize", &RollPlaneModel::linearize, py::arg("gravity_roll_moment"))
-      .def("state_size", &RollPlaneModel::state_size, py::arg("fidelity"))
-      .def("rest_state", &RollPlaneModel::rest_state, py::arg("fidelity"))
+  // The one vehicle model; RollPlaneModel(design) and FullVehicleModel(design) build it.
+  py::class_<VehicleModel>(m, "VehicleModel")
+      .def_property_readonly("num_axles", &VehicleModel::num_axles)
+      .def_property_readonly("num_stations", &VehicleModel::num_stations)
+      .def_property_readonly("equilibrium", &VehicleModel::equilibrium)
+      .def_property_readonly("static_force", &VehicleModel::static_force)
+      .def_property_readonly("netlist_name", [](const VehicleModel& r) { return r.params().netlist.name; })
+      .def_property_readonly("num_circuits", [](const VehicleModel& r) { return r.hydraulics().num_circuits(); })
+      .def_property_readonly("strut_kinematics", [](const VehicleModel& r) { return Eigen::MatrixXd(r.strut_kinematics()); })
+      .def_property_readonly("tyre_kinematics", [](const VehicleModel& r) { return Eigen::MatrixXd(r.tyre_kinematics()); })
+      .def("strut_state", &VehicleModel::strut_state, py::arg("z"), py::arg("zd"),
+           "Strut state at deflections z from design height and velocities zd (one strut unit per station).")
+      .def("linearize", &VehicleModel::linearize, py::arg("gravity_roll_moment"))
+      .def("state_size", &VehicleModel::state_size, py::arg("fidelity"))
+      .def("rest_state", &VehicleModel::rest_state, py::arg("fidelity"))
       .def_property_readonly("hydraulic_state_names",
-                             [](const RollPlaneModel& r) { return r.compressible().state_names(); })
+                             [](const VehicleModel& r) { return r.compressible().state_names(); })
       .def("jacobian",
-           [](const RollPlaneModel& r, Fidelity fidelity, const std::vector<double>& y) {
+           [](const VehicleModel& r, Fidelity fidelity, const std::vector<double>& y) {
              const int n = r.state_size(fidelity);
              if (static_cast<int>(y.size()) != n)
                throw std::invalid_argument("y: expected " + std::to_string(n) + " values, got " + std::to_string(y.size()));
              auto ws = r.make_workspace(fidelity);
              Eigen::MatrixXd j(n, n);
              if (r.jacobian(Excitation{}, ws, 0.0, y.data(), j.data()) != 0)
-               throw std::domain_error("jacobian: the state is outside the model (a gas volume, chamber volume or pressure is not positive)");
+               throw std::domain_error("jacobian: not available (self-levelling) or the state is outside the model (a gas "
+                                       "volume, chamber volume or pressure is not positive)");
              return j;
            },
            py::arg("fidelity"), py::arg("y"), "Jacobian df/dy of the state derivative (no inputs), e.g. at rest_state().");
+  m.def("RollPlaneModel", [](const Design& d) { return VehicleModel(build_params(d)); }, py::arg("design"),
+        "The one-axle (roll-plane) build of the vehicle model.");
 }

@@ -77,6 +77,8 @@ void register_simulate(py::module_& m) {
              put("cavitating", r.cavitating);
              put("fluid_mass", r.fluid_mass);
              put("hydraulic_state", r.hydraulic_state);
+             put("longitudinal", r.longitudinal);
+             put("levelled_volume", r.levelled_volume);
              return d;
            })
       .def_readonly("stats", &Result::stats)
@@ -133,7 +135,7 @@ void register_simulate(py::module_& m) {
       .def_property_readonly("done", [](const SweepControl& c) { return c.done.load(); })
       .def("cancel", [](SweepControl& c) { c.cancel = true; });
   m.def("frequency_sweep",
-        [](const RollPlaneModel& model, const std::vector<double>& freqs, const SteadyStateSettings& settings,
+        [](const VehicleModel& model, const std::vector<double>& freqs, const SteadyStateSettings& settings,
            int threads, SweepControl* control) {
           py::gil_scoped_release release;
           return frequency_sweep(model, freqs, settings, threads, control ? &control->done : nullptr,
@@ -151,21 +153,25 @@ void register_simulate(py::module_& m) {
       .def_readonly("t", &BatchOutcome::t)
       .def_readonly("flag", &BatchOutcome::flag)
       .def_readonly("state", &BatchOutcome::state);
-  // jobs: (model, road, lateral, times, options, y0) tuples; the models stay referenced
-  // by the list for the whole call.
+  // jobs: (model, road, lateral, times, options, y0, fidelity) tuples, all seven given (the
+  // fidelity is never guessed); the models stay referenced by the list for the whole call.
   m.def("simulate_batch",
         [](const std::vector<py::tuple>& jobs, int threads, SweepControl* control) {
           std::vector<BatchJob> cjobs;
           cjobs.reserve(jobs.size());
-          for (const auto& j : jobs) {
+          for (size_t i = 0; i < jobs.size(); ++i) {
+            const py::tuple& j = jobs[i];
+            if (j.size() != 7)
+              throw std::invalid_argument("jobs[" + std::to_string(i) + "]: expected 7 entries (model, road, lateral, "
+                                          "times, options, y0, fidelity), got " + std::to_string(j.size()));
             BatchJob b;
-            b.model = j[0].cast<const RollPlaneModel*>();
+            b.model = j[0].cast<const VehicleModel*>();
             b.excitation.road = j[1].is_none() ? nullptr : j[1].cast<std::shared_ptr<RoadInput>>();
-            b.excitation.lateral = j[2].is_none() ? nullptr : j[2].cast<std::shared_ptr<LateralInput>>();
+            b.excitation.lateral = j[2].is_none() ? nullptr : j[2].cast<std::shared_ptr<AccelerationInput>>();
             b.times = grid_values(j[3].cast<Grid>());
             b.options = j[4].cast<SolverOptions>();
             b.y0 = j[5].cast<std::vector<double>>();
-            if (j.size() > 6) b.fidelity = j[6].cast<Fidelity>();
+            b.fidelity = j[6].cast<Fidelity>();
             cjobs.push_back(std::move(b));
           }
           py::gil_scoped_release release;
@@ -176,19 +182,22 @@ void register_simulate(py::module_& m) {
 
   // Benchmark support: seconds per right-hand-side evaluation (the floor a run cannot beat).
   m.def("rhs_cost",
-        [](const RollPlaneModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<LateralInput> lateral,
+        [](const VehicleModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<AccelerationInput> lateral,
            long n) {
           Excitation ex{road, lateral};
           double sink = 0.0, dt = 0.0;
           {
             py::gil_scoped_release release;  // released only while C++ runs: Python objects need it back
             auto ws = model.make_workspace();
-            double y[kNy] = {0.01, 0.005, 0.002, 0.001, 0.05, 0.02, 0.1, 0.05}, yd[kNy];
+            // A state off equilibrium (the first eight values are the roll plane's reference state).
+            const double y8[8] = {0.01, 0.005, 0.002, 0.001, 0.05, 0.02, 0.1, 0.05};
+            double y[2 * kMaxNq], yd[2 * kMaxNq];
+            for (int i = 0; i < model.mechanical_states(); ++i) y[i] = i < 8 ? y8[i] : 0.01;
             const auto t0 = std::chrono::steady_clock::now();
             for (long i = 0; i < n; ++i) {
               y[0] = 0.01 + 1e-9 * static_cast<double>(i % 7);  // defeat hoisting
               model.derivatives(ex, ws, 0.15 + 1e-7 * static_cast<double>(i % 13), y, yd);
-              sink += yd[5];
+              sink += yd[model.num_coordinates() + 1];
             }
             dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           }
@@ -196,16 +205,20 @@ void register_simulate(py::module_& m) {
         },
         py::arg("model"), py::arg("road"), py::arg("lateral"), py::arg("n") = 1000000);
 
+  // One run of either vehicle. The full vehicle's rear wheels get rear_road, or the front
+  // road delayed by rear_delay [s]; longitudinal (a_x) needs its pitch.
   m.def("simulate",
-        [](const RollPlaneModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<LateralInput> lateral,
-           const Grid& t, const SolverOptions& options, const std::vector<double>& y0,
-           OnError on_error, Fidelity fidelity) {
-          Excitation ex{road, lateral};
+        [](const VehicleModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<AccelerationInput> lateral,
+           const Grid& t, const SolverOptions& options, const std::vector<double>& y0, OnError on_error,
+           Fidelity fidelity, std::shared_ptr<AccelerationInput> longitudinal, std::shared_ptr<RoadInput> rear_road,
+           double rear_delay) {
+          Excitation ex{road, lateral, longitudinal, rear_road, rear_delay};
           const std::vector<double> times = grid_values(t);
           py::gil_scoped_release release;  // the whole run in C++, other Python threads go on
           return simulate(model, ex, times, options, y0, on_error, fidelity);
         },
         py::arg("model"), py::arg("road"), py::arg("lateral"), py::arg("times"), py::arg("options"),
         py::arg("y0") = std::vector<double>{}, py::arg("on_error") = OnError::kRaise,
-        py::arg("fidelity") = Fidelity::kIncompressible);
+        py::arg("fidelity") = Fidelity::kIncompressible, py::arg("longitudinal") = nullptr,
+        py::arg("rear_road") = nullptr, py::arg("rear_delay") = 0.0);
 }

@@ -16,7 +16,7 @@ from . import _core
 WHEELS = {"both": (1.0, 1.0), "left": (1.0, 0.0), "right": (0.0, 1.0), "out-of-phase": (1.0, -1.0)}
 
 RoadInput = _core.RoadInput
-LateralInput = _core.LateralInput
+AccelerationInput = _core.AccelerationInput
 
 
 def _spec(obj, builder: str, *args, **kwargs):
@@ -36,10 +36,10 @@ def _reduce(self):
     return (_rebuild, spec)
 
 
-for _cls in (RoadInput, LateralInput):
+for _cls in (RoadInput, AccelerationInput):
     _cls.__reduce__ = _reduce
 RoadInput.__add__ = lambda a, b: road_sum(a, b)
-LateralInput.__add__ = lambda a, b: lateral_sum(a, b)
+AccelerationInput.__add__ = lambda a, b: lateral_sum(a, b)
 
 
 def _wheels(wheels: str):
@@ -79,7 +79,7 @@ def sampled_road(t, left, right) -> RoadInput:
     return _spec(_core.SampledRoad(t, left, right), "sampled_road", t, left, right)
 
 
-def sampled_lateral(t, ay) -> LateralInput:
+def sampled_lateral(t, ay) -> AccelerationInput:
     """A recorded lateral acceleration a_y [m/s^2] at times t [s] (strictly increasing)."""
     t, ay = _array("t", t), _array("ay", ay)
     return _spec(_core.SampledLateral(t, ay), "sampled_lateral", t, ay)
@@ -93,12 +93,12 @@ def road_sum(*parts: RoadInput) -> RoadInput:
     return _spec(_core.RoadSum(list(parts)), "road_sum", *parts)
 
 
-def lateral_sum(*parts: LateralInput) -> LateralInput:
+def lateral_sum(*parts: AccelerationInput) -> AccelerationInput:
     """Several lateral inputs at once: their accelerations add."""
     for i, p in enumerate(parts):
-        if not isinstance(p, LateralInput):
+        if not isinstance(p, AccelerationInput):
             raise ValueError(f"parts[{i}]: expected a lateral input, got {type(p).__name__}")
-    return _spec(_core.LateralSum(list(parts)), "lateral_sum", *parts)
+    return _spec(_core.AccelerationSum(list(parts)), "lateral_sum", *parts)
 
 
 # -- Chapter 4 inputs -------------------------------------------------------------------------
@@ -108,7 +108,7 @@ def lateral_sum(*parts: LateralInput) -> LateralInput:
 G = 9.81  #: m/s^2, for inputs stated in g
 
 
-def rounded_step_lateral(amplitude: float = 2.5, rate: float = 4.0, start: float = 0.0) -> LateralInput:
+def rounded_step_lateral(amplitude: float = 2.5, rate: float = 4.0, start: float = 0.0) -> AccelerationInput:
     """Steady-turn lateral acceleration (Fig 4.1): a_y = amplitude [1 - (1 + rate tau)
     e^(-rate tau)], tau = t - start. amplitude [m/s^2] is the final a_y (2.5 in the thesis);
     rate [1/s]: 4 reaches 90 % after 0.97 s (our choice)."""
@@ -117,7 +117,7 @@ def rounded_step_lateral(amplitude: float = 2.5, rate: float = 4.0, start: float
 
 
 def lane_change(amplitude: float = 0.3 * G, frequency: float = 0.3, cycles: float = 1.0,
-                start: float = 0.0) -> LateralInput:
+                start: float = 0.0) -> AccelerationInput:
     """Lane-change lateral acceleration (Fig 4.2, a measured record now lost), modelled as
     ``cycles`` sine cycles a_y = amplitude sin(2 pi frequency (t - start)): the thesis states
     a peak of about 0.3 g at about 0.3 Hz, at 110 km/h. Give a measured record instead with

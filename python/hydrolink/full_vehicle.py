@@ -25,7 +25,7 @@ import numpy as np
 from . import _core
 from .compressible import fidelity_code
 from .config import Config
-from .simulation import JACOBIANS, METHODS, _time_grid, default_method
+from .simulation import JACOBIANS, METHODS, ON_ERROR, _simulation_error, _time_grid, default_method
 
 LAYOUTS = tuple(_core.full_layout_names())
 STATIONS = ("FL", "FR", "RL", "RR")
@@ -137,15 +137,19 @@ class FullResult:
     """Time histories of a full-vehicle run. q, qd, qdd (n, 7): z_b [m], phi [rad, + lifts the
     front], theta [rad, + lifts the right], z_f, theta_f, z_r, theta_r about static
     equilibrium; per station (n, 4) in the order FL, FR, RL, RR: z, zd, p1, p2, p3,
-    gas_volume, strut_force, tyre_force, road, damper_stage, cavitating; levelled_volume
-    (n, ncircuit) [m^3]; lateral, longitudinal (n,) [m/s^2]; stats."""
+    gas_volume, orifice_flow, strut_force, tyre_force, road, damper_stage, gas_temperature,
+    cavitating; pipe_flow, pipe_reynolds (n, npipe); fluid_mass (n, ncircuit, compressible);
+    hydraulic_state (n, nh, compressible); levelled_volume (n, ncircuit) [m^3]; lateral,
+    longitudinal (n,) [m/s^2]; stats; complete and error as hl.Result (on_error="partial")."""
 
-    _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "strut_force", "tyre_force", "road",
-               "damper_stage", "cavitating", "levelled_volume", "lateral", "longitudinal")
+    _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow", "strut_force",
+               "tyre_force", "road", "damper_stage", "gas_temperature", "pipe_flow", "pipe_reynolds", "cavitating",
+               "fluid_mass", "hydraulic_state", "levelled_volume", "lateral", "longitudinal")
 
     def __init__(self, raw, vehicle: FullVehicle, method: str, fidelity: str):
+        arrays = raw.take_arrays()  # moved out of the C++ result, not copied
         for name in self._ARRAYS:
-            a = np.array(getattr(raw, name))
+            a = arrays[name]
             if name == "cavitating":
                 a = a.astype(bool)
             a.flags.writeable = False
@@ -155,6 +159,9 @@ class FullResult:
                                                   "error_test_failures", "restarts", "wall_time")}
         self.stats.update(method=method, fidelity=fidelity)
         self.vehicle, self.fidelity = vehicle, fidelity
+        self.complete = bool(raw.complete)
+        self.error = None if self.complete else _simulation_error(raw.failure_message, raw.failure_t,
+                                                                   raw.failure_flag, raw.failure_state)
 
     z_b = property(lambda self: self.q[:, 0], doc="body bounce [m]")
     pitch = property(lambda self: self.q[:, 1], doc="body pitch [rad], positive lifts the front")
@@ -171,16 +178,17 @@ class FullResult:
 def simulate_full(vehicle: FullVehicle, road=None, lateral=None, longitudinal=None, *, rear_road=None,
                   speed: Optional[float] = None, t_end: float = 5.0, dt: float = 1e-3, t=None, rtol: float = 1e-8,
                   atol: float = 1e-10, method: Optional[str] = None, jacobian: str = "analytic", max_steps: int = 200_000,
-                  max_step: float = 0.0, y0=None, fidelity: str = "incompressible") -> FullResult:
+                  max_step: float = 0.0, y0=None, fidelity: str = "incompressible",
+                  on_error: str = "raise") -> FullResult:
     """Integrate the full vehicle from static equilibrium (or ``y0``). ``road``: the input
     under the front wheels (left, right); the rear wheels get ``rear_road``, or the front road
     delayed by wheelbase / ``speed`` [m/s] (None or 0 speed with no rear road: the rear
     wheels see the front road at the same time). ``lateral``, ``longitudinal``: accelerations
-    (a_x < 0 brakes). Otherwise as hl.simulate."""
+    (a_x < 0 brakes). Otherwise as hl.simulate, also ``on_error="partial"``."""
     if not isinstance(vehicle, FullVehicle):
         raise ValueError(f"vehicle: expected a hl.FullVehicle, got {type(vehicle).__name__}")
     for name, v, kind in (("road", road, _core.RoadInput), ("rear_road", rear_road, _core.RoadInput),
-                          ("lateral", lateral, _core.LateralInput), ("longitudinal", longitudinal, _core.LateralInput)):
+                          ("lateral", lateral, _core.AccelerationInput), ("longitudinal", longitudinal, _core.AccelerationInput)):
         if v is not None and not isinstance(v, kind):
             raise ValueError(f"{name}: expected an input from hl.excitation, got {type(v).__name__}")
     delay = 0.0
@@ -194,12 +202,14 @@ def simulate_full(vehicle: FullVehicle, road=None, lateral=None, longitudinal=No
         raise ValueError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
     if jacobian not in JACOBIANS:
         raise ValueError(f"jacobian: expected one of {', '.join(map(repr, JACOBIANS))}, got {jacobian!r}")
+    if not isinstance(on_error, str) or on_error not in ON_ERROR:
+        raise ValueError(f"on_error: expected one of {', '.join(map(repr, ON_ERROR))}, got {on_error!r}")
     opts = _core.SolverOptions()
     opts.rtol, opts.atol, opts.max_step, opts.max_steps = float(rtol), float(atol), float(max_step), int(max_steps)
     opts.method, opts.jacobian = METHODS[method], JACOBIANS[jacobian]
     y = [] if y0 is None else [float(v) for v in np.asarray(y0, dtype=float).ravel()]
-    raw = _core.simulate_full(vehicle.model, road, rear_road, delay, lateral, longitudinal,
-                              _time_grid(t_end, dt, t), opts, y, fid)
+    raw = _core.simulate(vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, ON_ERROR[on_error], fid,
+                         longitudinal=longitudinal, rear_road=rear_road, rear_delay=delay)
     return FullResult(raw, vehicle, method, fidelity)
 
 
@@ -223,10 +233,11 @@ def mode_properties(vehicle: FullVehicle, velocity: float = 0.1) -> Dict[str, Di
     m = vehicle.model
     z = list(m.equilibrium.deflection)
     units = np.array([vehicle.config.struts_per_side // 2] * 4, dtype=float)
-    f0, k, _ = m.strut_forces(z, [0.0] * 4)
+    st0 = m.strut_state(z, [0.0] * 4)
+    f0, k = st0.force, st0.dforce_dz
     out = {}
     for mode, v in _patterns(vehicle).items():
-        f, _, _ = m.strut_forces(z, list(v * velocity))
+        f = m.strut_state(z, list(v * velocity)).force
         out[mode] = {"stiffness": float(-v @ (units * (np.asarray(k) @ v))),
                      "damping": float(-v @ (units * (np.asarray(f) - np.asarray(f0))) / velocity)}
     return out

@@ -128,7 +128,7 @@ def _prepare(config, road=None, lateral=None, t_end=5.0, dt=1e-3, rtol=1e-8, ato
         raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(config).__name__}")
     if road is not None and not isinstance(road, _core.RoadInput):
         raise ValueError(f"road: expected a road input from hl.excitation, got {type(road).__name__}")
-    if lateral is not None and not isinstance(lateral, _core.LateralInput):
+    if lateral is not None and not isinstance(lateral, _core.AccelerationInput):
         raise ValueError(f"lateral: expected a lateral input from hl.excitation, got {type(lateral).__name__}")
     check_method(method)
     if jacobian not in JACOBIANS:

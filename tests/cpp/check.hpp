@@ -73,8 +73,8 @@ inline int run_all() {
 #define TEST_MAIN() int main() { return ::check::run_all(); }
 
 namespace check {
-inline hydrolink::RollPlaneModel model(const std::string& preset) {
-  return hydrolink::RollPlaneModel(hydrolink::build_params(hydrolink::preset(preset)));
+inline hydrolink::VehicleModel model(const std::string& preset) {
+  return hydrolink::VehicleModel(hydrolink::build_params(hydrolink::preset(preset)));
 }
 // A half-sine bump of height h [m] under the tyres (gain per side) from `start` [s].
 inline hydrolink::Excitation bump(double h, hydrolink::PerSide gain, double start = 0.1, double duration = 0.2) {

@@ -24,7 +24,7 @@ using namespace hydrolink;
 TEST(the_dopri5_step_loop_allocates_nothing) {
   // 2 s of IC-3 over the out-of-phase bump, output every 1 ms, stopping and restarting at
   // the bump's kinks as simulate() does.
-  const RollPlaneModel m = check::model("IC-3");
+  const VehicleModel m = check::model("IC-3");
   const Excitation ex = check::bump(0.05, {1.0, -1.0});
   VehicleSystem sys(m, ex, Fidelity::kIncompressible);
   std::vector<double> y = m.rest_state(Fidelity::kIncompressible);

@@ -45,7 +45,7 @@ double max_abs_diff(const RowMatrix& a, const RowMatrix& b) { return (a - b).cwi
 
 TEST(rest_state_has_zero_derivatives) {
   for (const Design& d : {design("unconnected"), design("IC-3"), everything()}) {
-    const RollPlaneModel m(build_params(d));
+    const VehicleModel m(build_params(d));
     auto ws = m.make_workspace(Fidelity::kCompressible);
     std::vector<double> y = m.rest_state(Fidelity::kCompressible), ydot(y.size());
     CHECK(m.derivatives(Excitation{}, ws, 0.0, y.data(), ydot.data()) == 0);
@@ -60,7 +60,7 @@ TEST(rest_state_has_zero_derivatives) {
 
 TEST(analytic_jacobian_matches_central_differences) {
   for (const Design& d : {design("unconnected"), design("IC-3"), everything()}) {
-    const RollPlaneModel m(build_params(d));
+    const VehicleModel m(build_params(d));
     const int n = m.state_size(Fidelity::kCompressible);
     auto ws = m.make_workspace(Fidelity::kCompressible);
     std::vector<double> y = m.rest_state(Fidelity::kCompressible);
@@ -102,7 +102,7 @@ TEST(analytic_jacobian_matches_central_differences) {
 TEST(fluid_mass_is_conserved_in_every_circuit) {
   // Inputs that keep every pressure above the vapour pressure (cavitation: see below).
   for (const Design& d : {design("IC-3"), everything()}) {
-    const RollPlaneModel m(build_params(d));
+    const VehicleModel m(build_params(d));
     Excitation ex = bump(0.02);
     ex.lateral = std::make_shared<LaneChangeLateral>(3.0, 0.5, 1.0, 0.0);
     const Result r = simulate(m, ex, check::grid(3.0, 1e-3), bdf(1e-9), {}, OnError::kRaise, Fidelity::kCompressible);
@@ -119,7 +119,7 @@ TEST(fluid_mass_is_conserved_in_every_circuit) {
 TEST(cavitation_keeps_pressures_positive_and_is_flagged) {
   // A 50 mm out-of-phase bump with a lane change drives the thesis model's chambers to
   // -232 kPa absolute; the compressible fluid cavitates instead, and says so.
-  const RollPlaneModel m(build_params(design("IC-3")));
+  const VehicleModel m(build_params(design("IC-3")));
   Excitation ex = bump(0.05);
   ex.lateral = std::make_shared<LaneChangeLateral>(3.0, 0.5, 1.0, 0.0);
   const std::vector<double> t = check::grid(3.0, 1e-3);
@@ -155,7 +155,7 @@ TEST(converges_to_the_incompressible_model) {
     if (lane_change) ex.lateral = std::make_shared<LaneChangeLateral>(0.3 * 9.81, 0.3, 1.0, 0.2);
     else ex = bump(0.02);
     const std::vector<double> t = check::grid(lane_change ? 4.0 : 1.0, 2e-3);
-    const RollPlaneModel mi(build_params(d));
+    const VehicleModel mi(build_params(d));
     const Result ri = simulate(mi, ex, t, bdf(1e-9));
     const double scale = ri.q.col(lane_change ? 1 : 0).cwiseAbs().maxCoeff();
     double previous = INFINITY;
@@ -163,7 +163,7 @@ TEST(converges_to_the_incompressible_model) {
       Design df = d;
       df.compressible.bulk_modulus *= factor;
       df.compressible.inertance_factor = 1.0 / factor;
-      const RollPlaneModel mc(build_params(df));
+      const VehicleModel mc(build_params(df));
       const Result rc = simulate(mc, ex, t, bdf(1e-9), {}, OnError::kRaise, Fidelity::kCompressible);
       const double diff = max_abs_diff(rc.q, ri.q) / scale;
       std::printf("  %s, bulk modulus x%g: max |q_c - q_i| / max |q_i| = %.3e\n", lane_change ? "lane change" : "bump",
@@ -178,19 +178,19 @@ TEST(converges_to_the_incompressible_model) {
 TEST(invalid_compressible_parameters_are_named) {
   Design d = preset("IC-3");
   d.compressible.bulk_modulus = -1.0;
-  CHECK_THROWS_WITH(RollPlaneModel(build_params(d)), std::invalid_argument, "bulk_modulus");
+  CHECK_THROWS_WITH(VehicleModel(build_params(d)), std::invalid_argument, "bulk_modulus");
   d = preset("IC-3");
   d.compressible.pipe_segments = 0;
-  CHECK_THROWS_WITH(RollPlaneModel(build_params(d)), std::invalid_argument, "pipe_segments");
+  CHECK_THROWS_WITH(VehicleModel(build_params(d)), std::invalid_argument, "pipe_segments");
   d = preset("IC-3");
   d.compressible.turbulent_reynolds = 1000.0;
-  CHECK_THROWS_WITH(RollPlaneModel(build_params(d)), std::invalid_argument, "turbulent_reynolds");
+  CHECK_THROWS_WITH(VehicleModel(build_params(d)), std::invalid_argument, "turbulent_reynolds");
 }
 
 TEST(a_design_outside_the_compressible_model_still_runs_incompressible) {
   Design d = preset("unconnected");
   d.vehicle.sprung_mass = 104259.6;  // sits 0.16 m down: chamber II would hold negative volume
-  const RollPlaneModel m(build_params(d));
+  const VehicleModel m(build_params(d));
   CHECK(m.state_size(Fidelity::kIncompressible) == kNy);
   CHECK_THROWS_WITH(m.state_size(Fidelity::kCompressible), std::invalid_argument, "head_column");
   CHECK_THROWS_WITH(simulate(m, Excitation{}, check::grid(0.1, 0.01), bdf(), {}, OnError::kRaise, Fidelity::kCompressible),

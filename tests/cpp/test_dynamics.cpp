@@ -18,8 +18,8 @@ SolverOptions tight(double atol = 1e-12) {
 double max_abs(const RowMatrix& m) { return m.cwiseAbs().maxCoeff(); }
 
 // Linear response to the same bump by classical RK4 on M qdd + C qd + K q = B u (independent of CVODE).
-RowMatrix linear_response(const RollPlaneModel& m, const Excitation& ex, const std::vector<double>& t, int sub) {
-  const Linearization lin = m.linearize(m.params().vehicle.gravity_roll_moment);
+RowMatrix linear_response(const VehicleModel& m, const Excitation& ex, const std::vector<double>& t, int sub) {
+  const Linearization lin = m.linearize(m.params().gravity_moments);
   const Eigen::Matrix4d minv = lin.mass.inverse();
   auto f = [&](double tt, const Eigen::Matrix<double, 8, 1>& y) {
     PerSide x{0, 0}, xd{0, 0};
@@ -48,7 +48,7 @@ RowMatrix linear_response(const RollPlaneModel& m, const Excitation& ex, const s
 
 TEST(zero_input_stays_at_rest) {
   for (const auto& name : preset_names()) {
-    const RollPlaneModel m = check::model(name);
+    const VehicleModel m = check::model(name);
     const Result r = simulate(m, Excitation{}, check::grid(5.0, 0.01), SolverOptions{});
     CHECK(max_abs(r.q) < 1e-12);
     CHECK(max_abs(r.qd) < 1e-12);
@@ -61,7 +61,7 @@ TEST(small_inputs_match_the_linearised_model) {
   // amplitude approaches the linear one as O(amplitude).
   const auto t = check::grid(2.0, 0.005);
   for (const char* name : {"unconnected", "anti-roll-bar", "IC-2", "IC-3"}) {
-    const RollPlaneModel m = check::model(name);
+    const VehicleModel m = check::model(name);
     double err[2];
     int i = 0;
     for (double eps : {1e-4, 1e-6}) {
@@ -78,7 +78,7 @@ TEST(small_inputs_match_the_linearised_model) {
 
 TEST(fluid_volume_is_conserved_in_interconnected_circuits) {
   for (const char* name : {"IC-1", "IC-2", "IC-3"}) {
-    const RollPlaneModel m = check::model(name);
+    const VehicleModel m = check::model(name);
     const StrutParams& a = m.params().struts[0];
     const StrutParams& b = m.params().struts[1];
     const auto t = check::grid(1.5, 1e-4);
@@ -108,9 +108,9 @@ TEST(fluid_volume_is_conserved_in_interconnected_circuits) {
 
 TEST(free_decay_never_creates_energy) {
   for (const auto& name : preset_names()) {
-    const RollPlaneModel m = check::model(name);
-    const Eigen::Vector4d mass(m.params().vehicle.sprung_mass, m.params().vehicle.sprung_inertia,
-                               m.params().vehicle.unsprung_mass, m.params().vehicle.unsprung_inertia);
+    const VehicleModel m = check::model(name);
+    const Eigen::Vector4d mass(m.params().body_mass, m.params().roll_inertia,
+                               m.params().axles[0].mass, m.params().axles[0].roll_inertia);
     auto ws = m.make_workspace();
     // Potential about equilibrium: U(q) = -int_0^1 Q(s q) . q ds along a straight path,
     // Q the generalised force at rest (gas springs, tyres, bar, gravity roll moment).
@@ -149,7 +149,7 @@ TEST(free_decay_never_creates_energy) {
 TEST(left_and_right_inputs_give_mirror_responses) {
   const auto t = check::grid(2.0, 0.01);
   for (const auto& name : preset_names()) {
-    const RollPlaneModel m = check::model(name);
+    const VehicleModel m = check::model(name);
     const Result l = simulate(m, check::bump(0.05, {1.0, 0.0}), t, tight());
     const Result r = simulate(m, check::bump(0.05, {0.0, 1.0}), t, tight());
     const double sx = max_abs(l.q.col(0)), sth = max_abs(l.q.col(1));
@@ -163,7 +163,7 @@ TEST(left_and_right_inputs_give_mirror_responses) {
 }
 
 TEST(solution_converges_as_tolerances_tighten) {
-  const RollPlaneModel m = check::model("IC-3");
+  const VehicleModel m = check::model("IC-3");
   const auto t = check::grid(2.0, 0.01);
   const Excitation ex = check::bump(0.05, {1.0, -1.0});
   SolverOptions ref = tight(1e-14);
@@ -189,7 +189,7 @@ TEST(solution_converges_as_tolerances_tighten) {
 }
 
 TEST(finite_difference_jacobian_gives_the_same_answer) {
-  const RollPlaneModel m = check::model("IC-1");
+  const VehicleModel m = check::model("IC-1");
   const auto t = check::grid(1.0, 0.01);
   const Excitation ex = check::bump(0.05, {1.0, -1.0});
   SolverOptions a = tight(), b = tight();

@@ -19,8 +19,11 @@ Design asymmetric(const std::string& name) {
 }  // namespace
 
 TEST(unconnected_asymmetric_equilibrium_matches_closed_form) {
-  const Design d = asymmetric("unconnected");
-  const RollPlaneModel m(build_params(d));
+  // Without a moment that depends on the roll angle (no gravity roll moment, no bar) the
+  // lever rule (eq 2.6) is the exact balance, whatever the struts' deflections.
+  Design d = asymmetric("unconnected");
+  d.vehicle.gravity_roll_moment = false;
+  const VehicleModel m(build_params(d));
   const StaticEquilibrium& eq = m.equilibrium();
   const double g = d.vehicle.gravity, ll = 0.62, lr = 0.78, nu = 4, pa = d.fluid.atmospheric_pressure, n = d.fluid.polytropic_index;
   const double w[2] = {d.vehicle.sprung_mass * g * lr / (nu * (ll + lr)), d.vehicle.sprung_mass * g * ll / (nu * (ll + lr))};
@@ -38,10 +41,33 @@ TEST(unconnected_asymmetric_equilibrium_matches_closed_form) {
   CHECK(eq.load[kLeft] > eq.load[kRight]);
 }
 
+TEST(asymmetric_equilibrium_balances_the_bar_and_the_gravity_roll_moment) {
+  // The one equilibrium convention (vehicle_model.hpp): a Newton from the design position,
+  // the bar unstressed and the gravity moment zero there. At rest the body leans, and the
+  // strut loads carry the bar torque and m_s g h_2 theta_s besides the lever rule's moment.
+  for (const char* name : {"unconnected", "IC-3"}) {
+    Design d = asymmetric(name);
+    d.vehicle.anti_roll_stiffness = 2e5;
+    const VehicleModel m(build_params(d));
+    const StaticEquilibrium& eq = m.equilibrium();
+    const VehicleParams& v = d.vehicle;
+    const double nu = v.struts_per_side, ll = v.strut_half_track[kLeft], lr = v.strut_half_track[kRight];
+    const double th_s = eq.q[kThetaS], th_u = eq.q[kThetaU], w = v.sprung_mass * v.gravity;
+    std::printf("  %s: theta_s %.3g rad, theta_u %.3g rad at rest\n", name, th_s, th_u);
+    CHECK(std::fabs(th_s) > 1e-4);  // it does lean: the check below is not trivially met
+    CHECK_NEAR(nu * (eq.load[kLeft] + eq.load[kRight]), w, 1e-9 * w);
+    const double moment = nu * (-eq.load[kLeft] * ll + eq.load[kRight] * lr) +
+                          v.sprung_mass * v.roll_centre_height * v.gravity * th_s - v.anti_roll_stiffness * (th_s - th_u);
+    CHECK_NEAR(moment, 0.0, 1e-9 * w);
+    // The tyres carry the whole weight.
+    CHECK_NEAR(eq.tyre_load[0] + eq.tyre_load[1], w + v.unsprung_mass * v.gravity, 1e-9 * w);
+  }
+}
+
 TEST(interconnected_asymmetric_equilibrium_matches_closed_form) {
   for (const char* name : {"IC-1", "IC-2", "IC-3"}) {
     const Design d = asymmetric(name);
-    const RollPlaneModel m(build_params(d));
+    const VehicleModel m(build_params(d));
     const StaticEquilibrium& eq = m.equilibrium();
     const double pa = d.fluid.atmospheric_pressure, n = d.fluid.polytropic_index;
     const StrutParams &l = d.struts[0], &r = d.struts[1];
@@ -69,7 +95,7 @@ TEST(symmetric_presets_sit_near_design_height) {
   // Table 3.3: the presets carry the 14110 kg body at design height (IC-2/3 carry about
   // 14115 kg, NOTES.md item 8, so they sit a fraction of a millimetre high).
   for (const auto& name : preset_names()) {
-    const RollPlaneModel m = check::model(name);
+    const VehicleModel m = check::model(name);
     const StaticEquilibrium& eq = m.equilibrium();
     CHECK(std::fabs(eq.deflection[0]) < 2e-4);
     CHECK_NEAR(eq.deflection[0], eq.deflection[1], 1e-15);
@@ -80,7 +106,7 @@ TEST(analytic_jacobian_matches_central_differences) {
   for (const auto& name : preset_names()) {
     Design d = asymmetric(name);
     d.vehicle.anti_roll_stiffness = 1e5;
-    const RollPlaneModel m(build_params(d));
+    const VehicleModel m(build_params(d));
     Excitation ex;
     ex.road = std::make_shared<HalfSineRoad>(0.03, 0.2, 0.0, PerSide{1.0, -0.5});
     auto ws = m.make_workspace();
@@ -110,7 +136,7 @@ TEST(linearised_stiffness_reproduces_table_3_3_rates) {
   struct Row { const char* name; double area; double p0; double v0; };
   for (const Row& r : {Row{"unconnected", 0.0289, 7e5, 0.00672}, Row{"IC-1", 0.0289, 7e5, 0.00672},
                        Row{"IC-3", 0.02473 - 0.00547, 1e6, 0.00672}}) {
-    const RollPlaneModel m = check::model(r.name);
+    const VehicleModel m = check::model(r.name);
     const StrutState st = m.strut_state({0.0, 0.0}, {0.0, 0.0});
     const double kv = -4.0 * st.dforce_dz.sum();
     const double expected = 2 * 4 * 1.38 * r.p0 * r.area * r.area / r.v0;

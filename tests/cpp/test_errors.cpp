@@ -38,15 +38,15 @@ TEST(netlist_errors_are_clear) {
   Design d = preset("IC-3");
   RollPlaneParams p = build_params(d);
   p.netlist.circuits[1].nodes[1].chamber = {1, ChamberKind::kRod};  // I_r twice, I_l nowhere
-  CHECK_THROWS_WITH(RollPlaneModel(std::move(p)), std::invalid_argument, "in two places");
+  CHECK_THROWS_WITH(VehicleModel(std::move(p)), std::invalid_argument, "in two places");
   RollPlaneParams q = build_params(d);
   q.netlist.circuits.pop_back();
-  CHECK_THROWS_WITH(RollPlaneModel(std::move(q)), std::invalid_argument, "in no circuit");
+  CHECK_THROWS_WITH(VehicleModel(std::move(q)), std::invalid_argument, "in no circuit");
 }
 
 TEST(state_with_no_gas_volume_is_a_simulation_error) {
   // x_s - x_u = -0.3 m compresses the unconnected struts past their 0.232 m of gas.
-  const RollPlaneModel m = check::model("unconnected");
+  const VehicleModel m = check::model("unconnected");
   auto ws = m.make_workspace();
   const double y[kNy] = {-0.3, 0, 0, 0, 0, 0, 0, 0};
   double yd[kNy];
@@ -68,7 +68,7 @@ TEST(state_with_no_gas_volume_is_a_simulation_error) {
 TEST(a_one_metre_bump_ends_in_a_result_or_a_clear_error) {
   // The gas law stiffens without bound, so the struts survive; the run must then be finite.
   for (const auto& name : preset_names()) {
-    const RollPlaneModel m = check::model(name);
+    const VehicleModel m = check::model(name);
     Excitation ex;
     ex.road = std::make_shared<HalfSineRoad>(1.0, 0.1, 0.1, PerSide{1.0, -1.0});
     try {
@@ -82,7 +82,7 @@ TEST(a_one_metre_bump_ends_in_a_result_or_a_clear_error) {
 }
 
 TEST(too_much_work_names_the_flag) {
-  const RollPlaneModel m = check::model("IC-3");
+  const VehicleModel m = check::model("IC-3");
   Excitation ex;
   ex.road = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.0, PerSide{1.0, -1.0});
   SolverOptions o;
@@ -91,7 +91,7 @@ TEST(too_much_work_names_the_flag) {
 }
 
 TEST(bad_solver_options_and_grids) {
-  const RollPlaneModel m = check::model("IC-3");
+  const VehicleModel m = check::model("IC-3");
   SolverOptions o;
   o.rtol = -1;
   CHECK_THROWS_WITH(simulate(m, Excitation{}, {0.0, 1.0}, o), std::invalid_argument, "rtol");

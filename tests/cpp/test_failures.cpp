@@ -8,7 +8,11 @@
 #include "check.hpp"
 #include "hydrolink/core/errors.hpp"
 #include "hydrolink/inputs/half_sine.hpp"
+#include "hydrolink/inputs/rounded_step.hpp"
+#include "hydrolink/runs/grid_run.hpp"
+#include "hydrolink/runs/vehicle_system.hpp"
 #include "hydrolink/solvers/integrator.hpp"
+#include "hydrolink/vehicles/full_vehicle_presets.hpp"
 
 using namespace hydrolink;
 
@@ -66,7 +70,7 @@ SimulationError integrate(OdeSystem& sys, Method method) {
   return SimulationError("", t, "", {});
 }
 
-void check_partial_is_the_prefix(const RollPlaneModel& m, const Excitation& ex, const SolverOptions& failing,
+void check_partial_is_the_prefix(const VehicleModel& m, const Excitation& ex, const SolverOptions& failing,
                                  const char* flag) {
   const auto t = check::grid(0.5, 0.01);
   const Result part = simulate(m, ex, t, failing, {}, OnError::kPartial);
@@ -75,9 +79,11 @@ void check_partial_is_the_prefix(const RollPlaneModel& m, const Excitation& ex, 
   CHECK(!part.complete);
   CHECK(part.failure.flag == flag);
   if (part.failure.flag != flag) std::printf("  flag was %s: %s\n", part.failure.flag.c_str(), part.failure.message.c_str());
-  CHECK(part.failure.state.size() == 8 && std::isfinite(part.failure.t));
+  CHECK(static_cast<int>(part.failure.state.size()) == m.state_size(Fidelity::kIncompressible) &&
+        std::isfinite(part.failure.t));
   CHECK(part.t.size() < static_cast<Eigen::Index>(t.size()));
   CHECK(part.q.rows() == part.t.size() && part.p2.rows() == part.t.size() && part.damper_stage.rows() == part.t.size());
+  CHECK(part.longitudinal.size() == part.t.size() && part.levelled_volume.rows() == part.t.size());
   if (std::string(flag) == "CV_TOO_MUCH_WORK") {
     // Up to the failure the same steps were taken: the prefix of the full run, bit for bit.
     const Result full = simulate(m, ex, t, ok);
@@ -115,8 +121,77 @@ TEST(error_test_failures_end_the_run) {
   check_partial_is_the_prefix(check::model("IC-1"), check::bump(1e100, {1.0, 1.0}, 0.05, 0.1), SolverOptions{}, "CV_ERR_FAILURE");
 }
 
+// The full vehicle runs through the same driver: partial runs, named failures.
+namespace {
+VehicleModel full_ic3() { return VehicleModel(build_full_params(full_preset("IC-3"))); }
+Excitation full_bump(double h, double start, double duration) {
+  Excitation ex = check::bump(h, {1.0, -1.0}, start, duration);
+  ex.rear_delay = 0.05;  // the rear axle meets it later
+  return ex;
+}
+}  // namespace
+
+TEST(full_vehicle_too_much_work_partial_is_the_prefix_of_the_full_run) {
+  SolverOptions o;
+  o.max_steps = 40;
+  check_partial_is_the_prefix(full_ic3(), full_bump(0.05, 0.2, 0.02), o, "CV_TOO_MUCH_WORK");
+}
+
+TEST(full_vehicle_error_test_failures_end_the_run) {
+  check_partial_is_the_prefix(full_ic3(), full_bump(1e100, 0.05, 0.1), SolverOptions{}, "CV_ERR_FAILURE");
+}
+
+TEST(full_vehicle_non_finite_right_hand_side_is_named) {
+  // A pitch rate whose orifice flows square beyond the double range: the right-hand side
+  // is refused as non-finite at the first sample, the error names the derivative, and a
+  // partial run has no rows.
+  const VehicleModel m = full_ic3();
+  std::vector<double> y0(m.mechanical_states(), 0.0);
+  y0[m.num_coordinates() + kPhi] = 1e200;
+  const Result r = simulate(m, Excitation{}, check::grid(0.5, 0.01), SolverOptions{}, y0, OnError::kPartial);
+  std::printf("  %s\n", r.failure.message.c_str());
+  CHECK(!r.complete && r.t.size() == 0 && r.q.rows() == 0 && r.failure.t == 0.0);
+  CHECK(r.failure.message.find("not finite") != std::string::npos);
+  CHECK(r.failure.message.find("/dt = ") != std::string::npos);  // names the derivative
+  CHECK_THROWS_WITH(simulate(m, Excitation{}, check::grid(0.5, 0.01), SolverOptions{}, y0), SimulationError,
+                    "not finite");
+}
+
+TEST(one_axle_refuses_rear_and_longitudinal_inputs) {
+  Excitation ex;
+  ex.longitudinal = std::make_shared<RoundedStepLateral>(-3.0, 5.0, 0.0);
+  CHECK_THROWS_WITH(simulate(check::model("IC-3"), ex, check::grid(0.1, 0.01), SolverOptions{}), std::invalid_argument,
+                    "longitudinal");
+  Excitation rear;
+  rear.rear_road = std::make_shared<HalfSineRoad>(0.01, 0.2, 0.0, PerSide{1.0, 1.0});
+  CHECK_THROWS_WITH(simulate(check::model("IC-3"), rear, check::grid(0.1, 0.01), SolverOptions{}),
+                    std::invalid_argument, "rear_road");
+}
+
+TEST(record_evaluations_are_counted) {
+  // The derived outputs cost one more right-hand-side evaluation per row: simulate()'s
+  // stats are the stepper's own (the same run on the same grid without outputs) plus one
+  // per row, exactly.
+  const VehicleModel m = check::model("IC-3");
+  const Excitation ex = check::bump(0.05, {1.0, -1.0});
+  const auto t = check::grid(1.0, 0.01);
+  for (Method method : {Method::kDopri5, Method::kAdams}) {
+    SolverOptions o;
+    o.method = method;
+    const Result r = simulate(m, ex, t, o);
+    VehicleSystem sys(m, ex, Fidelity::kIncompressible);
+    std::vector<double> y = m.rest_state(Fidelity::kIncompressible);
+    SolverStats bare;
+    run_on_grid(sys, run_options(m, ex, o, Fidelity::kIncompressible), t, ex.kinks(), y,
+                [](size_t, double, const double*) {}, bare);
+    std::printf("  %ld rhs evaluations: %ld the stepper's, %zu rows\n", r.stats.rhs_evals, bare.rhs_evals, t.size());
+    CHECK(r.stats.steps == bare.steps);
+    CHECK(r.stats.rhs_evals == bare.rhs_evals + static_cast<long>(t.size()));
+  }
+}
+
 TEST(a_collapsed_gas_volume_at_the_start) {
-  const RollPlaneModel m = check::model("unconnected");
+  const VehicleModel m = check::model("unconnected");
   const std::vector<double> y0 = {-0.3, 0, 0, 0, 0, 0, 0, 0};
   const Result r = simulate(m, Excitation{}, {0.0, 1.0}, SolverOptions{}, y0, OnError::kPartial);
   CHECK(!r.complete && r.t.size() == 0 && r.failure.flag == "RHS_DOMAIN");
@@ -125,7 +200,7 @@ TEST(a_collapsed_gas_volume_at_the_start) {
 
 TEST(a_state_next_to_collapse_fails_in_the_solver) {
   // 1 mm of gas left and closing at 1 m/s: every step CVODE tries collapses it.
-  const RollPlaneModel m = check::model("unconnected");
+  const VehicleModel m = check::model("unconnected");
   const double room = m.equilibrium().gas_volume[0] / m.params().struts[0].head_area;
   const std::vector<double> y0 = {-(room - 1e-3), 0, 0, 0, -1.0, 0, 0, 0};
   for (Method method : {Method::kAdams, Method::kBdf}) {

@@ -11,15 +11,15 @@ using namespace hydrolink;
 namespace {
 // IC-3 with a small pipe and a wide orifice: damping dominated by laminar pipe flow, so
 // linear (Sec. 3.5.2), and well damped, so steady state comes in a few cycles.
-RollPlaneModel linear_damped_ic3() {
+VehicleModel linear_damped_ic3() {
   Design d = preset("IC-3");
   d.pipe.diameter = 0.018;
   for (auto& s : d.struts) s.orifice_area = 3e-3;
-  return RollPlaneModel(build_params(d));
+  return VehicleModel(build_params(d));
 }
 
-std::array<double, 4> analytic(const RollPlaneModel& m, double f, ResponseMode mode, double amp) {
-  const Linearization lin = m.linearize(m.params().vehicle.gravity_roll_moment);
+std::array<double, 4> analytic(const VehicleModel& m, double f, ResponseMode mode, double amp) {
+  const Linearization lin = m.linearize(m.params().gravity_moments);
   const double w = 2 * M_PI * f;
   using C = std::complex<double>;
   Eigen::Matrix4cd a = lin.stiffness.cast<C>() - w * w * lin.mass.cast<C>() + C(0, w) * lin.damping.cast<C>();
@@ -31,7 +31,7 @@ std::array<double, 4> analytic(const RollPlaneModel& m, double f, ResponseMode m
 }  // namespace
 
 TEST(linear_limit_matches_the_analytic_frequency_response) {
-  const RollPlaneModel m = linear_damped_ic3();
+  const VehicleModel m = linear_damped_ic3();
   for (ResponseMode mode : {ResponseMode::kBounce, ResponseMode::kRoll}) {
     SteadyStateSettings s;
     s.mode = mode;
@@ -55,7 +55,7 @@ TEST(linear_limit_matches_the_analytic_frequency_response) {
 }
 
 TEST(sweeps_give_the_same_numbers_on_one_or_two_threads) {
-  const RollPlaneModel m = check::model("IC-2");
+  const VehicleModel m = check::model("IC-2");
   SteadyStateSettings s;
   s.mode = ResponseMode::kRoll;
   const std::vector<double> freqs = {0.5, 1.0, 2.0, 4.0, 8.0};
@@ -69,7 +69,7 @@ TEST(sweeps_give_the_same_numbers_on_one_or_two_threads) {
 }
 
 TEST(a_sweep_can_be_cancelled) {
-  const RollPlaneModel m = check::model("IC-3");
+  const VehicleModel m = check::model("IC-3");
   SteadyStateSettings s;
   s.tolerance = 1e-12;  // never steady: only cancel ends it early
   std::atomic<bool> cancel{false};
@@ -82,7 +82,7 @@ TEST(a_sweep_can_be_cancelled) {
 }
 
 TEST(bad_settings_are_rejected) {
-  const RollPlaneModel m = check::model("IC-3");
+  const VehicleModel m = check::model("IC-3");
   SteadyStateSettings s;
   s.samples_per_cycle = 2;
   CHECK_THROWS_WITH(frequency_sweep(m, {1.0}, s, 1), std::invalid_argument, "samples_per_cycle");

@@ -13,10 +13,10 @@
 using namespace hydrolink;
 
 namespace {
-FullVehicleModel full(const std::string& preset_name, const std::string& layout) {
+VehicleModel full(const std::string& preset_name, const std::string& layout) {
   FullDesign d = full_preset(preset_name);
   d.layout = layout;
-  return FullVehicleModel(build_full_params(d));
+  return VehicleModel(build_full_params(d));
 }
 SolverOptions opts(Method m = Method::kAdams, double rtol = 1e-9) {
   SolverOptions o;
@@ -29,11 +29,11 @@ SolverOptions opts(Method m = Method::kAdams, double rtol = 1e-9) {
 
 TEST(every_layout_rests_at_static_equilibrium) {
   for (const std::string& layout : full_layout_names()) {
-    const FullVehicleModel m = full(layout == "unconnected" ? "unconnected" : "IC-3", layout);
+    const VehicleModel m = full(layout == "unconnected" ? "unconnected" : "IC-3", layout);
     for (Fidelity f : {Fidelity::kIncompressible, Fidelity::kCompressible}) {
       auto ws = m.make_workspace(f);
       std::vector<double> y = m.rest_state(f), yd(y.size());
-      CHECK(m.derivatives(FullExcitation{}, ws, 0.0, y.data(), yd.data()) == 0);
+      CHECK(m.derivatives(Excitation{}, ws, 0.0, y.data(), yd.data()) == 0);
       double worst = 0.0;
       for (size_t i = 0; i < y.size(); ++i) worst = std::max(worst, std::fabs(yd[i]) / std::max(1.0, std::fabs(y[i])));
       if (worst > 1e-9) std::printf("  %s: largest rate at rest %.3g\n", layout.c_str(), worst);
@@ -43,14 +43,14 @@ TEST(every_layout_rests_at_static_equilibrium) {
     const auto& eq = m.equilibrium();
     double total = 0.0;
     for (double w : eq.tyre_load) total += w;
-    const FullVehicleParams& p = m.params();
+    const VehicleModelParams& p = m.params();
     CHECK_NEAR(total, (p.body_mass + p.axles[0].mass + p.axles[1].mass) * p.gravity, 1e-6 * total);
   }
 }
 
 TEST(analytic_jacobian_matches_central_differences) {
   for (const std::string& layout : {std::string("roll"), std::string("x")}) {
-    const FullVehicleModel m = full("IC-3", layout);
+    const VehicleModel m = full("IC-3", layout);
     for (Fidelity f : {Fidelity::kIncompressible, Fidelity::kCompressible}) {
       const int n = m.state_size(f);
       auto ws = m.make_workspace(f);
@@ -58,7 +58,7 @@ TEST(analytic_jacobian_matches_central_differences) {
       for (int i = 0; i < kFullNy; ++i) y[i] = 0.003 * std::sin(2.0 + i) * (i < kFullNq ? 1.0 : 30.0);
       for (int i = kFullNy; i < n; ++i) y[i] *= 1.0 + 0.02 * std::sin(1.0 + i);
       Eigen::MatrixXd ja(n, n), jn(n, n);
-      CHECK(m.jacobian(FullExcitation{}, ws, 0.0, y.data(), ja.data()) == 0);
+      CHECK(m.jacobian(Excitation{}, ws, 0.0, y.data(), ja.data()) == 0);
       std::vector<double> yp, ym, fp(n), fm(n);
       for (int k = 0; k < n; ++k) {
         // 1e-5 relative: smaller steps are dominated by round-off in the pressure columns.
@@ -67,8 +67,8 @@ TEST(analytic_jacobian_matches_central_differences) {
         ym = y;
         yp[k] += h;
         ym[k] -= h;
-        m.derivatives(FullExcitation{}, ws, 0.0, yp.data(), fp.data());
-        m.derivatives(FullExcitation{}, ws, 0.0, ym.data(), fm.data());
+        m.derivatives(Excitation{}, ws, 0.0, yp.data(), fp.data());
+        m.derivatives(Excitation{}, ws, 0.0, ym.data(), fm.data());
         for (int i = 0; i < n; ++i) jn(i, k) = (fp[i] - fm[i]) / (2 * h);
       }
       double worst = 0.0;
@@ -82,23 +82,25 @@ TEST(analytic_jacobian_matches_central_differences) {
   }
 }
 
-TEST(two_identical_axles_under_the_same_input_are_the_roll_plane_model) {
+// The one model built with one axle (the roll plane) and with two identical axles under
+// the same input (the full vehicle) moves the same way.
+TEST(the_one_axle_build_equals_two_identical_axles) {
   for (const std::string& name : {std::string("unconnected"), std::string("anti-roll-bar"), std::string("IC-3")}) {
-    const RollPlaneModel rp(build_params(preset(name)));
+    const VehicleModel rp(build_params(preset(name)));
     FullDesign d = full_preset(name);
-    const FullVehicleModel fv(build_full_params(d));
+    const VehicleModel fv(build_full_params(d));
     auto road = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.1, PerSide{1.0, -0.5});
     auto lat = std::make_shared<LaneChangeLateral>(0.3 * 9.81, 0.3, 1.0, 0.0);
     Excitation ex;
     ex.road = road;
     ex.lateral = lat;
-    FullExcitation fex;
-    fex.front = road;
+    Excitation fex;
+    fex.road = road;
     fex.rear_delay = 0.0;  // both axles at once
     fex.lateral = lat;
     const std::vector<double> t = check::grid(4.0, 1e-2);
     const Result a = simulate(rp, ex, t, opts());
-    const FullResult b = simulate_full(fv, fex, t, opts());
+    const Result b = simulate(fv, fex, t, opts());
     const double pairs[4][2] = {{0, kZb}, {1, kTheta}, {2, kZf}, {3, kThetaF}};
     for (const auto& pr : pairs) {
       const int i = static_cast<int>(pr[0]), j = static_cast<int>(pr[1]);
@@ -115,13 +117,9 @@ TEST(two_identical_axles_under_the_same_input_are_the_roll_plane_model) {
 TEST(layouts_stiffen_the_modes_they_couple) {
   // Static rates about equilibrium: pitch coupling stiffens pitch, roll coupling roll, and
   // the X layout stiffens both while warp stays soft.
-  auto rates = [](const FullVehicleModel& m) {
-    Eigen::Vector4d f;
-    Eigen::Matrix4d k, c;
-    const std::vector<double> z = m.equilibrium().deflection;
-    const double zd[4] = {0, 0, 0, 0};
-    m.strut_forces(z.data(), zd, f, k, c);
-    const Eigen::Matrix<double, 4, kFullNq>& j = m.strut_kinematics();
+  auto rates = [](const VehicleModel& m) {
+    const Eigen::Matrix4d k = m.strut_state(m.equilibrium().deflection, {0, 0, 0, 0}).dforce_dz;
+    const Eigen::Matrix<double, 4, kFullNq> j = m.strut_kinematics();
     Eigen::Vector4d out;
     for (int mode = 0; mode < 3; ++mode) {  // bounce, pitch, roll: body columns with axles fixed
       const Eigen::Vector4d v = j.col(mode);
@@ -152,7 +150,7 @@ TEST(invalid_netlists_and_parameters_are_named) {
   // A chamber in two circuits.
   FullVehicleParams p = build_full_params(full_preset("IC-3"));
   p.netlist.circuits[1].nodes.push_back(p.netlist.circuits[0].nodes[1]);
-  CHECK_THROWS_WITH(FullVehicleModel{p}, std::invalid_argument, "in two places");
+  CHECK_THROWS_WITH(VehicleModel{p}, std::invalid_argument, "in two places");
   std::vector<std::shared_ptr<const Damper>> dampers(4, std::make_shared<FixedOrifice>(3e-4));
   CHECK_THROWS_WITH(paired_netlist("bad", p.struts, {0, -1, -1, -1}, PipeParams{}, dampers), std::invalid_argument,
                     "not another strut");
@@ -162,7 +160,7 @@ TEST(self_levelling_restores_ride_height_after_a_rear_payload) {
   // Start at the unloaded equilibrium, then carry 30 % more body mass 1.5 m behind the c.g.
   FullDesign d = full_preset("IC-3");
   d.layout = "roll";
-  const FullVehicleModel unloaded(build_full_params(d));
+  const VehicleModel unloaded(build_full_params(d));
   FullDesign dl = d;
   const double m0 = dl.vehicle.body_mass, dm = 0.3 * m0, xp = -1.5;
   dl.vehicle.body_mass = m0 + dm;
@@ -170,11 +168,11 @@ TEST(self_levelling_restores_ride_height_after_a_rear_payload) {
   dl.vehicle.pitch_inertia += m0 * xc * xc + dm * (xp - xc) * (xp - xc);
   dl.vehicle.cg_to_front -= xc;
   dl.vehicle.levelling_time_constant = 2.0;
-  const FullVehicleModel loaded(build_full_params(dl));
+  const VehicleModel loaded(build_full_params(dl));
   // The unloaded design position in the loaded model's coordinates; stations measure from design height.
   std::vector<double> y0(loaded.state_size(Fidelity::kIncompressible), 0.0);
   for (int i = 0; i < kFullNq; ++i) y0[i] = unloaded.equilibrium().q[i] - loaded.equilibrium().q[i];
-  const FullResult r = simulate_full(loaded, FullExcitation{}, check::grid(20.0, 0.05), opts(Method::kBdf, 1e-8), y0);
+  const Result r = simulate(loaded, Excitation{}, check::grid(20.0, 0.05), opts(Method::kBdf, 1e-8), y0);
   // The body still rings after the step (the turbulent orifices barely damp small motions:
   // the amplitude falls as 1/t), so the levelled height is the mean over the last 5 s.
   const Eigen::Index n5 = std::lround(5.0 / 0.05), last = r.t.size() - n5;

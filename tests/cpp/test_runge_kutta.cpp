@@ -122,7 +122,7 @@ TEST(global_error_follows_rtol_at_steps_and_between_them) {
 }
 
 TEST(agrees_with_cvode_on_the_thesis_model) {
-  const RollPlaneModel m = check::model("IC-3");
+  const VehicleModel m = check::model("IC-3");
   const Excitation ex = check::bump(0.05, {1.0, -1.0});
   const auto t = check::grid(3.0, 1e-3);
   SolverOptions ref;
@@ -182,7 +182,7 @@ TEST(too_much_work) {
 }
 
 TEST(too_much_work_through_simulate_keeps_the_prefix) {
-  const RollPlaneModel m = check::model("IC-3");
+  const VehicleModel m = check::model("IC-3");
   const Excitation ex = check::bump(0.05, {1.0, -1.0}, 0.2, 0.02);
   const auto t = check::grid(0.5, 0.01);
   SolverOptions o = dopri();
@@ -238,7 +238,7 @@ TEST(an_output_behind_the_last_step_is_ill_input) {
 }
 
 TEST(an_explicit_method_is_refused_for_the_compressible_fidelity) {
-  const RollPlaneModel m = check::model("IC-3");
+  const VehicleModel m = check::model("IC-3");
   CHECK_THROWS_WITH(simulate(m, check::bump(0.05, {1.0, -1.0}), check::grid(0.1, 0.01), dopri(), {}, OnError::kRaise,
                              Fidelity::kCompressible),
                     std::invalid_argument, "method: expected 'bdf' or 'adams' for the compressible fidelity");

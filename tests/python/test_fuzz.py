@@ -452,7 +452,13 @@ def test_static_equilibrium_holds_and_rest_stays_at_rest(cfg):
     ll, lr = cfg.side("strut_half_track")
     n = cfg.struts_per_side
     assert n * sum(eq.load) == pytest.approx(cfg.sprung_mass * cfg.gravity, rel=1e-12)  # eq 2.6, forces
-    assert n * (lr * eq.load[1] - ll * eq.load[0]) == pytest.approx(0.0, abs=1e-12 * n * sum(eq.load))  # moments
+    # Moments about the c.g.: the struts' (eq 2.6's lever rule), the gravity roll moment and the
+    # bar at the leaning equilibrium (the model's one convention: a Newton from the design
+    # position, where the bar is unstressed and the gravity moment zero; vehicle_model.hpp).
+    th_s, th_u = cfg.model.equilibrium.q[1], cfg.model.equilibrium.q[3]
+    gravity = cfg.sprung_mass * cfg.roll_centre_height * cfg.gravity * th_s if cfg.gravity_roll_moment else 0.0
+    moment = n * (lr * eq.load[1] - ll * eq.load[0]) + gravity - cfg.anti_roll_stiffness * (th_s - th_u)
+    assert moment == pytest.approx(0.0, abs=1e-12 * n * sum(eq.load) * max(ll, lr))
     res = hl.simulate(cfg, t_end=2.0, dt=0.05, **TIGHT)
     # The bound of tests/cpp/test_dynamics.cpp (zero_input_stays_at_rest); measured 0 exactly
     # over 60 random designs (python benchmarks/invariant_margins.py).

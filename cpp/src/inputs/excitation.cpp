@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace hydrolink {
 
@@ -38,34 +39,60 @@ void RoadSum::kinks(std::vector<double>& out) const {
 
 double RoadSum::max_step() const { return smallest_max_step(parts_); }
 
-LateralSum::LateralSum(std::vector<std::shared_ptr<const LateralInput>> parts) : parts_(std::move(parts)) {}
+AccelerationSum::AccelerationSum(std::vector<std::shared_ptr<const AccelerationInput>> parts)
+    : parts_(std::move(parts)) {}
 
-double LateralSum::evaluate(double t) const {
+double AccelerationSum::evaluate(double t) const {
   double a = 0.0;
   for (const auto& p : parts_) a += p->evaluate(t);
   return a;
 }
 
-void LateralSum::kinks(std::vector<double>& out) const {
+void AccelerationSum::kinks(std::vector<double>& out) const {
   for (const auto& p : parts_) p->kinks(out);
 }
 
-double LateralSum::max_step() const { return smallest_max_step(parts_); }
+double AccelerationSum::max_step() const { return smallest_max_step(parts_); }
+
+void Excitation::axle_road(int axle, double t, PerSide& x, PerSide& xd) const {
+  x = {0.0, 0.0};
+  xd = {0.0, 0.0};
+  if (axle == 0 || rear_road == nullptr) {
+    if (road) road->evaluate(axle == 0 ? t : t - rear_delay, x, xd);  // the rear wheels follow the front ones
+  } else {
+    rear_road->evaluate(t, x, xd);
+  }
+}
 
 std::vector<double> Excitation::kinks() const {
-  std::vector<double> k;
-  if (road) road->kinks(k);
+  std::vector<double> k, front;
+  if (road) road->kinks(front);
+  k = front;
+  if (rear_road) rear_road->kinks(k);
+  else if (rear_delay > 0.0)
+    for (double x : front) k.push_back(x + rear_delay);
   if (lateral) lateral->kinks(k);
+  if (longitudinal) longitudinal->kinks(k);
   std::sort(k.begin(), k.end());
   k.erase(std::unique(k.begin(), k.end()), k.end());
   return k;
 }
 
 double Excitation::max_step() const {
-  const double a = road ? road->max_step() : 0.0;
-  const double b = lateral ? lateral->max_step() : 0.0;
-  if (a > 0.0 && b > 0.0) return std::min(a, b);
-  return a > 0.0 ? a : b;
+  double h = 0.0;
+  for (double x : {road ? road->max_step() : 0.0, rear_road ? rear_road->max_step() : 0.0,
+                   lateral ? lateral->max_step() : 0.0, longitudinal ? longitudinal->max_step() : 0.0})
+    if (x > 0.0 && (h == 0.0 || x < h)) h = x;
+  return h;
+}
+
+void Excitation::check(int num_axles) const {
+  if (!(rear_delay >= 0.0) || !std::isfinite(rear_delay))
+    detail::throw_invalid("rear_delay", rear_delay, ">= 0 s (wheelbase / speed)");
+  if (num_axles < 2 && rear_road)
+    throw std::invalid_argument("rear_road: the one-axle (roll-plane) vehicle has no rear axle");
+  if (num_axles < 2 && longitudinal)
+    throw std::invalid_argument("longitudinal: the one-axle (roll-plane) vehicle has no pitch for a_x to act on");
 }
 
 }  // namespace hydrolink

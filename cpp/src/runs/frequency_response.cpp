@@ -5,12 +5,14 @@
 #include <deque>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "hydrolink/inputs/harmonic.hpp"
 #include "hydrolink/runs/simulate.hpp"
 #include "hydrolink/core/thread_pool.hpp"
 #include "hydrolink/runs/vehicle_system.hpp"
+#include "hydrolink/vehicles/vehicle.hpp"
 
 namespace hydrolink {
 
@@ -27,7 +29,7 @@ void SteadyStateSettings::validate() const {
   check_method(solver.method, fidelity == Fidelity::kCompressible, "the compressible fidelity");
 }
 
-SteadyStateResponse steady_state_response(const RollPlaneModel& model, double frequency,
+SteadyStateResponse steady_state_response(const VehicleModel& model, double frequency,
                                           const SteadyStateSettings& s, const std::atomic<bool>* cancel) {
   SteadyStateResponse out;
   out.frequency = frequency;
@@ -36,13 +38,14 @@ SteadyStateResponse steady_state_response(const RollPlaneModel& model, double fr
   out.strut_velocity_amplitude.fill(std::numeric_limits<double>::quiet_NaN());
   try {
     detail::require_positive("frequency", frequency);
+    if (model.num_axles() != 1)
+      throw std::invalid_argument("steady-state response: the one-axle (roll-plane) vehicle only, got " +
+                                  std::to_string(model.num_axles()) + " axles");
     const PerSide gain = s.mode == ResponseMode::kBounce ? PerSide{1.0, 1.0} : PerSide{1.0, -1.0};
     Excitation ex;
     ex.road = std::make_shared<HarmonicRoad>(s.amplitude, frequency, 0.0, gain);
     VehicleSystem sys(model, ex, s.fidelity);
-    SolverOptions opt = s.solver;
-    const double h = ex.max_step();
-    if (opt.max_step == 0.0 || h < opt.max_step) opt.max_step = h;
+    const SolverOptions opt = run_options(model, ex, s.solver, s.fidelity);
     std::vector<double> state = model.rest_state(s.fidelity);
     double* y = state.data();
     const std::unique_ptr<Stepper> integ = make_stepper(sys, opt, 0.0, y);
@@ -65,7 +68,11 @@ SteadyStateResponse steady_state_response(const RollPlaneModel& model, double fr
         double reached;
         integ->advance(tout, std::numeric_limits<double>::infinity(), y, reached);
         std::copy(y, y + kNy, buf[k].begin());
-        for (int k2 = 0; k2 < 2; ++k2) buf[k][8 + k2] = model.strut_kinematics().row(k2).dot(Eigen::Map<const Eigen::Vector4d>(y + kNq));
+        for (int k2 = 0; k2 < 2; ++k2) {
+          double zd = 0.0;  // eq (2.10)
+          for (int j = 0; j < kNq; ++j) zd += model.strut_kinematics()(k2, j) * y[kNq + j];
+          buf[k][8 + k2] = zd;
+        }
       }
       std::array<double, 10> lo, hi;  // q, qd, z'
       for (int i = 0; i < 10; ++i) {
@@ -115,7 +122,7 @@ SteadyStateResponse steady_state_response(const RollPlaneModel& model, double fr
   return out;
 }
 
-std::vector<SteadyStateResponse> frequency_sweep(const RollPlaneModel& model, const std::vector<double>& freqs,
+std::vector<SteadyStateResponse> frequency_sweep(const VehicleModel& model, const std::vector<double>& freqs,
                                                  const SteadyStateSettings& settings, int threads,
                                                  std::atomic<long>* done, const std::atomic<bool>* cancel) {
   settings.validate();

@@ -1,11 +1,13 @@
 #include "hydrolink/runs/vehicle_system.hpp"
 
+#include "hydrolink/runs/grid_run.hpp"
+
 #include <cmath>
 #include <sstream>
 
 namespace hydrolink {
 
-VehicleSystem::VehicleSystem(const RollPlaneModel& m, const Excitation& ex, Fidelity fidelity)
+VehicleSystem::VehicleSystem(const VehicleModel& m, const Excitation& ex, Fidelity fidelity)
     : model_(m), ex_(ex), ws_(m.make_workspace(fidelity)), size_(m.state_size(fidelity)) {}
 
 int VehicleSystem::rhs(double t, const double* y, double* ydot) {
@@ -57,25 +59,40 @@ void VehicleSystem::note_failure() {
   }
   const int c = ws_.hyd.collapsed_circuit;
   if (c < 0) return;
-  const int strut = model_.params().netlist.circuits[c].nodes.front().chamber.strut;
+  const int station = model_.params().netlist.circuits[c].nodes.front().chamber.strut;
   if (std::isnan(ws_.hyd.gas_volume[c])) {  // not a collapse: the solver tried a NaN state
     os << "the solver tried a non-finite state (the inputs or parameters drive the model beyond "
           "floating-point range)";
   } else {
-    os << "the gas volume of the " << side_name(strut) << " strut's accumulator (circuit " << c
+    os << "the gas volume of the " << model_.station_name(station) << " strut's accumulator (circuit " << c
        << ") was driven to " << ws_.hyd.gas_volume[c] << " m^3 (it must stay > 0)";
   }
   cause_ = os.str();
 }
 
 void VehicleSystem::note_non_finite(double t, int i, double v) {
-  static const char* names[kNy] = {"x_s", "theta_s", "x_u", "theta_u", "xd_s", "thetad_s", "xd_u", "thetad_u"};
+  const int nq = model_.num_coordinates(), nm = model_.mechanical_states();
   std::ostringstream os;
   os.precision(10);
-  const std::string name = i < kNy ? names[i] : model_.compressible().state_names()[i - kNy];
+  const std::string name = i < nq   ? model_.coordinate_name(i)
+                           : i < nm ? model_.coordinate_name(i - nq) + "_dot"
+                           : ws_.fidelity == Fidelity::kCompressible
+                               ? model_.compressible().state_names()[i - nm]
+                               : "levelled_volume[" + std::to_string(i - nm) + "]";
   os << "the right-hand side is not finite at t = " << t << " s (d" << name << "/dt = " << v
      << "): the inputs or parameters drive the model beyond floating-point range";
   cause_ = os.str();
+}
+
+SolverOptions run_options(const VehicleModel& model, const Excitation& ex, const SolverOptions& options,
+                          Fidelity fidelity) {
+  options.validate();
+  check_method(options.method, fidelity == Fidelity::kCompressible, "the compressible fidelity");
+  ex.check(model.num_axles());
+  SolverOptions opt = options;
+  limit_max_step(opt, ex.max_step());
+  if (opt.method == Method::kBdf && !model.has_jacobian()) opt.jacobian = JacobianKind::kFiniteDifference;
+  return opt;
 }
 
 }  // namespace hydrolink

@@ -1,7 +1,8 @@
-// Inputs to the roll-plane model, evaluated in C++ inside the right-hand side: road
-// displacements under the two tyres (x_tl, x_tr and their rates, eqs 2.3-2.4) and the
-// lateral acceleration a_y that makes the roll moment (eqs 4.1-4.3). Each input names its
-// kinks (times where it or its slope jumps) so the integrator stops and restarts there.
+// Inputs to the vehicle model, evaluated in C++ inside the right-hand side: road
+// displacements under an axle's two tyres (x_tl, x_tr and their rates, eqs 2.3-2.4) and
+// body accelerations: lateral a_y makes the roll moment (eqs 4.1-4.3), longitudinal a_x the
+// pitch moment. Each input names its kinks (times where it or its slope jumps) so the
+// integrator stops and restarts there.
 #pragma once
 
 #include <memory>
@@ -21,10 +22,12 @@ class RoadInput {
   virtual double max_step() const { return 0.0; }
 };
 
-class LateralInput {
+// An acceleration of the body [m/s^2] over time; which one (lateral, longitudinal) is the
+// channel of the Excitation it is given to.
+class AccelerationInput {
  public:
-  virtual ~LateralInput() = default;
-  virtual double evaluate(double t) const = 0;  // a_y [m/s^2]
+  virtual ~AccelerationInput() = default;
+  virtual double evaluate(double t) const = 0;  // m/s^2
   virtual void kinks(std::vector<double>& out) const { (void)out; }
   virtual double max_step() const { return 0.0; }
 };
@@ -42,24 +45,35 @@ class RoadSum final : public RoadInput {
   std::vector<std::shared_ptr<const RoadInput>> parts_;
 };
 
-class LateralSum final : public LateralInput {
+// Several acceleration inputs at once: they add.
+class AccelerationSum final : public AccelerationInput {
  public:
-  explicit LateralSum(std::vector<std::shared_ptr<const LateralInput>> parts);
+  explicit AccelerationSum(std::vector<std::shared_ptr<const AccelerationInput>> parts);
   double evaluate(double t) const override;
   void kinks(std::vector<double>& out) const override;
   double max_step() const override;
 
  private:
-  std::vector<std::shared_ptr<const LateralInput>> parts_;
+  std::vector<std::shared_ptr<const AccelerationInput>> parts_;
 };
 
-// What one run is driven by; either part may be empty (no input).
+// What one run is driven by; every part may be empty (no input). The road is under the
+// front axle (the roll plane's only one); the rear axle gets rear_road, or the front road
+// delayed by rear_delay = wheelbase / speed when rear_road is empty.
 struct Excitation {
   std::shared_ptr<const RoadInput> road;
-  std::shared_ptr<const LateralInput> lateral;
-  // Sorted, unique kink times of both parts.
+  std::shared_ptr<const AccelerationInput> lateral;       // a_y, positive to the right
+  std::shared_ptr<const AccelerationInput> longitudinal;  // a_x, < 0 braking (needs a pitch: 2 axles)
+  std::shared_ptr<const RoadInput> rear_road;
+  double rear_delay{0.0};  // s
+  // Road displacement and rate under axle `axle`'s tyres (left, right). Allocation-free.
+  void axle_road(int axle, double t, PerSide& x, PerSide& xd) const;
+  // Sorted, unique kink times of every part (the delayed road's shifted by rear_delay).
   std::vector<double> kinks() const;
+  // The smallest step limit of the parts (0 = none).
   double max_step() const;
+  // std::invalid_argument if the parts do not fit a vehicle of num_axles axles.
+  void check(int num_axles) const;
 };
 
 }  // namespace hydrolink

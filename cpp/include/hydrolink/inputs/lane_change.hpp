@@ -8,7 +8,7 @@
 
 namespace hydrolink {
 
-class LaneChangeLateral final : public LateralInput {
+class LaneChangeLateral final : public AccelerationInput {
  public:
   LaneChangeLateral(double amplitude, double frequency, double cycles, double start);
   double evaluate(double t) const override;

@@ -22,7 +22,7 @@ class RoundedStepRoad final : public RoadInput {
   PerSide gain_;
 };
 
-class RoundedStepLateral final : public LateralInput {
+class RoundedStepLateral final : public AccelerationInput {
  public:
   RoundedStepLateral(double amplitude, double rate, double start);
   double evaluate(double t) const override;

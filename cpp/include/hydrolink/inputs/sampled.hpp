@@ -37,7 +37,7 @@ class SampledRoad final : public RoadInput {
   Pchip left_, right_;
 };
 
-class SampledLateral final : public LateralInput {
+class SampledLateral final : public AccelerationInput {
  public:
   SampledLateral(const std::vector<double>& t, const std::vector<double>& ay);
   double evaluate(double t) const override;

@@ -1,6 +1,6 @@
-// Many runs over a pool of C++ threads: each job its own model, excitation, grid and
-// solver options (each run has its own CVODE context). A failed job reports its error and
-// the others go on.
+// Many runs over a pool of C++ threads: each job its own model (either vehicle),
+// excitation, grid, solver options and fidelity (each run has its own solver context). A
+// failed job reports its error and the others go on.
 #pragma once
 
 #include <atomic>
@@ -12,7 +12,7 @@
 namespace hydrolink {
 
 struct BatchJob {
-  const RollPlaneModel* model{nullptr};  // not owned: the caller keeps it alive
+  const VehicleModel* model{nullptr};  // not owned: the caller keeps it alive
   Excitation excitation;
   std::vector<double> times;
   SolverOptions options;

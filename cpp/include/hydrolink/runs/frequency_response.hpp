@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "hydrolink/solvers/stepper.hpp"
-#include "hydrolink/vehicles/vehicle.hpp"
+#include "hydrolink/vehicles/vehicle_model.hpp"
 
 namespace hydrolink {
 
@@ -39,14 +39,15 @@ struct SteadyStateResponse {
   std::string error;                    // non-empty if the run failed or was cancelled
 };
 
-// One frequency. Never throws for a solver failure: the error is in the result.
-SteadyStateResponse steady_state_response(const RollPlaneModel& model, double frequency,
+// One frequency of the one-axle (roll-plane) vehicle. Never throws for a solver failure:
+// the error is in the result.
+SteadyStateResponse steady_state_response(const VehicleModel& model, double frequency,
                                           const SteadyStateSettings& settings,
                                           const std::atomic<bool>* cancel = nullptr);
 
 // Many frequencies over `threads` threads (<= 0: all cores). `done` counts finished
 // frequencies (for a progress bar); setting `cancel` stops the sweep promptly.
-std::vector<SteadyStateResponse> frequency_sweep(const RollPlaneModel& model, const std::vector<double>& frequencies,
+std::vector<SteadyStateResponse> frequency_sweep(const VehicleModel& model, const std::vector<double>& frequencies,
                                                  const SteadyStateSettings& settings, int threads,
                                                  std::atomic<long>* done = nullptr,
                                                  const std::atomic<bool>* cancel = nullptr);

@@ -1,0 +1,445 @@
+#include "hydrolink/vehicles/vehicle_model.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace hydrolink {
+
+namespace {
+// The static-equilibrium Newton (one for every build). Converged when the largest
+// generalised-force residual is below kNewtonTolerance times the vehicle's weight;
+// accepted if below kNewtonAcceptance times it once the steps stop reducing it (round-off).
+constexpr double kNewtonTolerance = 1e-12;
+constexpr double kNewtonAcceptance = 1e-9;
+constexpr int kNewtonIterations = 100;
+constexpr int kStepHalvings = 60;
+// m; a station further than this from design height at rest means the "design" no longer
+// describes the vehicle: its gas springs do not match the load.
+constexpr double kMaxStaticDeflection = 0.5;
+
+std::vector<StrutGeometry> geometry(const VehicleModelParams& p) {
+  std::vector<StrutGeometry> g;
+  for (const auto& s : p.struts) g.push_back({s.head_area, s.rod_side_area});
+  return g;
+}
+
+// The structure the builders cannot get wrong by a value: checked before the network is built.
+const VehicleModelParams& checked(const VehicleModelParams& p) {
+  const size_t n = p.axles.size();
+  if (n < 1 || n > kMaxAxles) detail::throw_invalid("axles", static_cast<double>(n), "1 or 2 axles");
+  if (p.axle_position.size() != n)
+    detail::throw_invalid("axle_position", static_cast<double>(p.axle_position.size()), "one per axle");
+  if (p.struts.size() != 2 * n)
+    detail::throw_invalid("struts", static_cast<double>(p.struts.size()), "one per station (2 per axle)");
+  if (p.station_names.size() != 2 * n)
+    detail::throw_invalid("station_names", static_cast<double>(p.station_names.size()), "one per station");
+  return p;
+}
+}  // namespace
+
+VehicleModel::VehicleModel(VehicleModelParams params)
+    : params_(std::move(params)), network_(checked(params_).netlist, geometry(params_), params_.fluid) {
+  const int na = num_axles(), ns = num_stations();
+  if (network_.num_struts() != ns)
+    throw std::invalid_argument("netlist: " + std::to_string(network_.num_struts()) + " struts for a vehicle of " +
+                                std::to_string(ns) + " wheel stations");
+  nq_ = (na > 1 ? 3 : 2) + 2 * na;
+  strut_j_.setZero(ns, nq_);
+  tyre_g_.setZero(ns, nq_);
+  units_.resize(ns);
+  tyre_k_.resize(ns);
+  tyre_c_.resize(ns);
+  mass_.resize(nq_);
+  mass_[body_bounce()] = params_.body_mass;
+  if (body_pitch() >= 0) mass_[body_pitch()] = params_.pitch_inertia;
+  mass_[body_roll()] = params_.roll_inertia;
+  for (int i = 0; i < ns; ++i) {
+    const int a = i / 2, side = i % 2;
+    const AxleParams& ax = params_.axles[a];
+    const double x = params_.axle_position[a];
+    const double y = side == kLeft ? -ax.strut_half_track[kLeft] : ax.strut_half_track[kRight];
+    const double yw = side == kLeft ? -ax.tyre_half_track[kLeft] : ax.tyre_half_track[kRight];
+    // eq (2.16) per axle: z = (z_b + x phi + y theta) - (z_axle + y theta_axle)
+    strut_j_(i, body_bounce()) = 1.0;
+    if (body_pitch() >= 0) strut_j_(i, body_pitch()) = x;
+    strut_j_(i, body_roll()) = y;
+    strut_j_(i, axle_bounce(a)) = -1.0;
+    strut_j_(i, axle_roll(a)) = -y;
+    // Tyre contact heights: z_axle + y_w theta_axle (eqs 2.3, 2.4)
+    tyre_g_(i, axle_bounce(a)) = 1.0;
+    tyre_g_(i, axle_roll(a)) = yw;
+    units_[i] = ax.struts_per_station;
+    tyre_k_[i] = ax.tyre_stiffness[side];
+    tyre_c_[i] = ax.tyre_damping[side];
+    mass_[axle_bounce(a)] = ax.mass;
+    mass_[axle_roll(a)] = ax.roll_inertia;
+  }
+  solve_equilibrium();
+  HydraulicRest rest;
+  rest.strut_deflection = eq_.deflection;
+  rest.gas_volume = eq_.gas_volume;
+  rest.gas_pressure = eq_.gas_pressure;
+  // A design the thesis model can run may still be outside the compressible one (a static
+  // deflection that empties a chamber): that is an error of a compressible run, not of the
+  // design. Invalid compressible parameters are the design's error at once.
+  validate(params_.compressible);
+  try {
+    compressible_.emplace(network_, geometry(params_), params_.fluid, params_.compressible, rest);
+  } catch (const std::invalid_argument& e) {
+    compressible_error_ = e.what();
+  }
+}
+
+const CompressibleNetwork& VehicleModel::compressible() const {
+  if (!compressible_)
+    throw std::invalid_argument("fidelity 'compressible' is not available for this design: " + compressible_error_);
+  return *compressible_;
+}
+
+std::string VehicleModel::coordinate_name(int i) const {
+  static const char* const roll_plane[] = {"x_s", "theta_s", "x_u", "theta_u"};
+  static const char* const full[] = {"z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r"};
+  return num_axles() == 1 ? roll_plane[i] : full[i];
+}
+
+int VehicleModel::state_size(Fidelity f) const {
+  return mechanical_states() + (f == Fidelity::kCompressible ? compressible().num_states() : levelling_states());
+}
+
+std::vector<double> VehicleModel::rest_state(Fidelity f) const {
+  std::vector<double> y(state_size(f), 0.0);
+  if (f == Fidelity::kCompressible)
+    for (int i = 0; i < compressible_->num_states(); ++i) y[mechanical_states() + i] = compressible_->rest_state()[i];
+  return y;
+}
+
+std::vector<double> VehicleModel::state_scale(Fidelity f) const {
+  std::vector<double> s(state_size(f), 1.0);
+  const int nm = mechanical_states();
+  if (f == Fidelity::kCompressible)
+    for (int i = 0; i < compressible_->num_states(); ++i) s[nm + i] = compressible_->state_scale()[i];
+  else
+    for (int i = 0; i < levelling_states(); ++i) s[nm + i] = 1e-2;  // m^3 per m of piston travel
+  return s;
+}
+
+VehicleModel::Workspace VehicleModel::make_workspace(Fidelity f) const {
+  Workspace ws;
+  ws.fidelity = f;
+  ws.hyd = network_.make_workspace();
+  if (f == Fidelity::kCompressible) {
+    if (levelling_states() > 0)
+      throw std::invalid_argument("fidelity 'compressible': self-levelling (levelling_time_constant > 0) is modelled "
+                                  "for the incompressible fidelity only");
+    ws.comp = compressible().make_workspace();
+  }
+  return ws;
+}
+
+void VehicleModel::bar_and_gravity(const double* q, bool gravity, double* gen) const {
+  const VehicleModelParams& p = params_;
+  const double g = gravity && p.gravity_moments ? p.gravity : 0.0;
+  gen[body_roll()] += p.body_mass * p.roll_centre_height * g * q[body_roll()];  // eq (4.3)
+  if (body_pitch() >= 0) gen[body_pitch()] += p.body_mass * p.pitch_centre_height * g * q[body_pitch()];
+  for (int a = 0; a < num_axles(); ++a) {  // eqs (2.23), (2.27), (2.29) per axle
+    const double bar = p.axles[a].anti_roll_stiffness * (q[body_roll()] - q[axle_roll(a)]);
+    gen[body_roll()] -= bar;
+    gen[axle_roll(a)] += bar;
+  }
+}
+
+void VehicleModel::body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd) const {
+  dq.noalias() = -(tyre_g_.transpose() * tyre_k_.asDiagonal() * tyre_g_);
+  dqd.noalias() = -(tyre_g_.transpose() * tyre_c_.asDiagonal() * tyre_g_);
+  // The bars and gravity moments are linear in q: their columns are their values at unit q.
+  double e[kMaxNq], col[kMaxNq];
+  for (int j = 0; j < nq_; ++j) {
+    for (int i = 0; i < nq_; ++i) e[i] = col[i] = 0.0;
+    e[j] = 1.0;
+    bar_and_gravity(e, gravity, col);
+    for (int i = 0; i < nq_; ++i) dq(i, j) += col[i];
+  }
+}
+
+void VehicleModel::solve_equilibrium() {
+  // Newton on the generalised forces R(q) = 0 from the design position (q = 0: every
+  // strut at design height, the tyres at their lever-rule loads), halving steps that would
+  // collapse a gas volume or not reduce the residual.
+  const VehicleModelParams& p = params_;
+  const int ns = num_stations(), na = num_axles();
+  const std::string& fields = p.equilibrium_fields;
+  auto fail = [&](const std::string& what) { throw std::invalid_argument("static equilibrium: " + what + fields); };
+  // Static tyre loads: the lever rule, body weight over the axles then the sides (eq 2.6),
+  // plus the axle's own weight; the weights act on the body and the axles.
+  StationVector tyre_static(ns);
+  QVector weight = QVector::Zero(nq_);
+  weight[body_bounce()] = -p.body_mass * p.gravity;
+  double total_weight = p.body_mass * p.gravity;
+  for (int i = 0; i < ns; ++i) {
+    const int a = i / 2, side = i % 2;
+    const AxleParams& ax = p.axles[a];
+    const double share = na == 1 ? 1.0
+                                 : std::fabs(p.axle_position[1 - a]) / (p.axle_position[0] - p.axle_position[1]);
+    const double ls = ax.strut_half_track[kLeft], rs = ax.strut_half_track[kRight];
+    const double lw = ax.tyre_half_track[kLeft], rw = ax.tyre_half_track[kRight];
+    const double body = p.body_mass * p.gravity * share * (side == kLeft ? rs / (ls + rs) : ls / (ls + rs));
+    const double own = ax.mass * p.gravity * (side == kLeft ? rw / (lw + rw) : lw / (lw + rw));
+    tyre_static[i] = body + own;
+  }
+  for (int a = 0; a < na; ++a) {
+    weight[axle_bounce(a)] = -p.axles[a].mass * p.gravity;
+    total_weight += p.axles[a].mass * p.gravity;
+  }
+  if (!std::isfinite(total_weight) || !tyre_static.allFinite() || !(tyre_static.minCoeff() > 0.0)) {
+    std::ostringstream os;
+    os << "the weight " << total_weight << " N is out of floating-point range";
+    fail(os.str());
+  }
+  auto ws = network_.make_workspace();
+  const double zd[kMaxStations] = {0.0, 0.0, 0.0, 0.0};
+  QMatrix kbody(nq_, nq_), cbody(nq_, nq_);
+  body_jacobian(true, kbody, cbody);
+  StationVector z(ns);
+  auto residual = [&](const QVector& x, QVector& r, QMatrix* jac) {
+    z.noalias() = strut_j_ * x;
+    if (!network_.evaluate(z.data(), zd, ws, jac != nullptr)) return false;
+    const StationVector f = units_.cwiseProduct(ws.force);
+    const StationVector ft = tyre_static - tyre_k_.cwiseProduct(tyre_g_ * x);
+    r.noalias() = strut_j_.transpose() * f + tyre_g_.transpose() * ft;
+    r += weight;
+    bar_and_gravity(x.data(), true, r.data());
+    if (jac) {
+      const StationMatrix k = ws.dforce_dz;
+      jac->noalias() = strut_j_.transpose() * units_.asDiagonal() * k * strut_j_;
+      *jac += kbody;
+    }
+    return r.allFinite();
+  };
+  QVector q = QVector::Zero(nq_), r(nq_), rt(nq_), trial(nq_), step(nq_);
+  QMatrix jac(nq_, nq_);
+  if (!residual(q, r, &jac)) fail("the forces at the design position are not finite");
+  const double tol = kNewtonTolerance * total_weight;
+  int it = 0;
+  for (; it < kNewtonIterations && r.cwiseAbs().maxCoeff() > tol; ++it) {
+    if (!jac.allFinite()) fail("the suspension's stiffness is not finite");
+    step = -jac.fullPivLu().solve(r);
+    double lambda = 1.0;
+    bool moved = false;
+    for (int h = 0; h < kStepHalvings; ++h, lambda *= 0.5) {
+      trial = q + lambda * step;
+      if (residual(trial, rt, nullptr) && rt.cwiseAbs().maxCoeff() < r.cwiseAbs().maxCoeff() * (1.0 - 1e-4 * lambda)) {
+        q = trial;
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) break;
+    residual(q, r, &jac);
+  }
+  if (!(r.cwiseAbs().maxCoeff() <= kNewtonAcceptance * total_weight) || !q.allFinite()) {
+    std::ostringstream os;
+    os << "no position carries the vehicle (residual " << r.cwiseAbs().maxCoeff() << " N after " << it
+       << " Newton steps)";
+    fail(os.str());
+  }
+  z.noalias() = strut_j_ * q;
+  for (int i = 0; i < ns; ++i)
+    if (std::fabs(z[i]) > kMaxStaticDeflection) {
+      std::ostringstream os;
+      os << "station " << station_name(i) << " sits " << z[i] << " m from design height (expected within +-"
+         << kMaxStaticDeflection << " m): the gas springs do not match the load";
+      fail(os.str());
+    }
+  network_.evaluate(z.data(), zd, ws, false);
+  eq_.q.assign(q.data(), q.data() + nq_);
+  eq_.deflection.assign(z.data(), z.data() + ns);
+  eq_.load.assign(ws.force.data(), ws.force.data() + ns);
+  eq_.gas_volume.assign(ws.gas_volume.data(), ws.gas_volume.data() + ws.gas_volume.size());
+  eq_.gas_pressure.assign(ws.gas_pressure.data(), ws.gas_pressure.data() + ws.gas_pressure.size());
+  const StationVector ft = tyre_static - tyre_k_.cwiseProduct(tyre_g_ * q);
+  eq_.tyre_load.assign(ft.data(), ft.data() + ns);
+  eq_.p1.resize(ns);
+  eq_.p2.resize(ns);
+  eq_.p3.resize(ns);
+  for (int s = 0; s < ns; ++s) {
+    eq_.p1[s] = network_.chamber_pressure(ws, s, ChamberKind::kRod);
+    eq_.p2[s] = network_.chamber_pressure(ws, s, ChamberKind::kHead);
+    eq_.p3[s] = ws.gas_pressure[network_.strut_circuit(s)];
+  }
+  eq_.iterations = it;
+  static_force_ = ws.force;
+}
+
+StrutState VehicleModel::strut_state(const std::vector<double>& z, const std::vector<double>& zd) const {
+  const int ns = num_stations();
+  if (static_cast<int>(z.size()) != ns || static_cast<int>(zd.size()) != ns)
+    throw std::invalid_argument("strut_state: z and zd need " + std::to_string(ns) + " values each (one per station)");
+  auto ws = network_.make_workspace();
+  if (!network_.evaluate(z.data(), zd.data(), ws, true)) {
+    std::ostringstream os;
+    os << "strut_state: at deflection (";
+    for (int s = 0; s < ns; ++s) os << (s ? ", " : "") << z[s];
+    os << ") m the gas volume of circuit " << ws.collapsed_circuit << " is " << ws.gas_volume[ws.collapsed_circuit]
+       << " m^3 (must be > 0)";
+    throw std::domain_error(os.str());
+  }
+  StrutState st;
+  st.dforce_dz = ws.dforce_dz;
+  st.dforce_dzd = ws.dforce_dzd;
+  for (auto* v : {&st.force, &st.p1, &st.p2, &st.p3, &st.gas_volume, &st.orifice_flow, &st.damper_pressure,
+                  &st.damper_area})
+    v->assign(ns, 0.0);
+  st.damper_stage.assign(ns, 1);
+  for (int s = 0; s < ns; ++s) {
+    st.force[s] = ws.force[s];
+    st.p1[s] = network_.chamber_pressure(ws, s, ChamberKind::kRod);
+    st.p2[s] = network_.chamber_pressure(ws, s, ChamberKind::kHead);
+    const int c = network_.strut_circuit(s);
+    st.p3[s] = ws.gas_pressure[c];
+    st.gas_volume[s] = ws.gas_volume[c];
+    const int d = network_.strut_damper_node(s);
+    if (d >= 0) {
+      st.orifice_flow[s] = ws.node_flow[d];
+      const DamperState ds = network_.damper_state(ws, d);
+      st.damper_pressure[s] = ds.pressure_drop;
+      st.damper_area[s] = ds.area;
+      st.damper_stage[s] = ds.stage;
+    }
+  }
+  return st;
+}
+
+void VehicleModel::strut_motion(const double* y, Workspace& ws) const {
+  for (int s = 0; s < num_stations(); ++s) {
+    double z = eq_.deflection[s], zd = 0.0;
+    for (int j = 0; j < nq_; ++j) {
+      z += strut_j_(s, j) * y[j];         // eq (2.16)
+      zd += strut_j_(s, j) * y[nq_ + j];  // eq (2.10)
+    }
+    ws.z[s] = z;
+    ws.zd[s] = zd;
+  }
+}
+
+void VehicleModel::tyre_forces(const Excitation& ex, double t, const double* y, double* ft) const {
+  for (int a = 0; a < num_axles(); ++a) {
+    PerSide xt, xtd;
+    ex.axle_road(a, t, xt, xtd);
+    for (int side = 0; side < 2; ++side) {
+      const int s = 2 * a + side;
+      double x = 0.0, xd = 0.0;
+      for (int j = 0; j < nq_; ++j) {
+        x += tyre_g_(s, j) * y[j];
+        xd += tyre_g_(s, j) * y[nq_ + j];
+      }
+      ft[s] = tyre_k_[s] * (xt[side] - x) + tyre_c_[s] * (xtd[side] - xd);  // eqs (2.3), (2.4)
+    }
+  }
+}
+
+void VehicleModel::accelerations(const Excitation& ex, double t, const double* y, const double* strut_force,
+                                 double* qdd) const {
+  const VehicleModelParams& p = params_;
+  const int ns = num_stations();
+  // Generalised strut forces, increments over the static force (eqs 2.19, 2.53), and the
+  // tyre force increments: about equilibrium the preloads and weights cancel.
+  double f[kMaxStations], ft[kMaxStations];
+  for (int s = 0; s < ns; ++s) f[s] = units_[s] * (strut_force[s] - static_force_[s]);
+  tyre_forces(ex, t, y, ft);
+  double gen[kMaxNq];
+  for (int j = 0; j < nq_; ++j) {
+    double g = 0.0;
+    for (int s = 0; s < ns; ++s) g += strut_j_(s, j) * f[s] + tyre_g_(s, j) * ft[s];
+    gen[j] = g;
+  }
+  // eqs (4.1)-(4.3): T = m h (a_y + g theta); braking (a_x < 0) throws the body forward
+  // above the pitch axis: the nose dips (phi < 0).
+  const double ay = ex.lateral ? ex.lateral->evaluate(t) : 0.0;
+  gen[body_roll()] += p.body_mass * p.roll_centre_height * ay;
+  if (body_pitch() >= 0 && ex.longitudinal) gen[body_pitch()] += p.body_mass * p.pitch_centre_height * ex.longitudinal->evaluate(t);
+  bar_and_gravity(y, true, gen);
+  for (int j = 0; j < nq_; ++j) qdd[j] = gen[j] / mass_[j];
+}
+
+int VehicleModel::derivatives(const Excitation& ex, Workspace& ws, double t, const double* y, double* ydot) const {
+  strut_motion(y, ws);
+  const int nm = mechanical_states();
+  const double* force;
+  if (ws.fidelity == Fidelity::kCompressible) {
+    const CompressibleNetwork& net = *compressible_;
+    if (!net.evaluate(ws.z, ws.zd, y + nm, ws.comp, false)) return 1;
+    force = ws.comp.force.data();
+    for (int i = 0; i < net.num_states(); ++i) ydot[nm + i] = ws.comp.hdot[i];
+  } else {
+    const int nl = levelling_states();
+    if (!network_.evaluate(ws.z, ws.zd, ws.hyd, false, nl ? y + nm : nullptr)) return 1;
+    force = ws.hyd.force.data();
+    for (int c = 0; c < nl; ++c) {  // the levelling valve of circuit c watches its chamber II's strut
+      const int s = params_.netlist.circuits[c].nodes.front().chamber.strut;
+      ydot[nm + c] = -params_.struts[s].head_area * ws.z[s] / params_.levelling_time_constant;
+    }
+  }
+  for (int i = 0; i < nq_; ++i) ydot[i] = y[nq_ + i];
+  accelerations(ex, t, y, force, ydot + nq_);
+  return 0;
+}
+
+int VehicleModel::jacobian(const Excitation& ex, Workspace& ws, double t, const double* y, double* jac) const {
+  (void)ex;
+  (void)t;
+  if (levelling_states() > 0) return -1;
+  strut_motion(y, ws);
+  const int nm = mechanical_states(), n = state_size(ws.fidelity), nh = n - nm;
+  QMatrix kq(nq_, nq_), cq(nq_, nq_);
+  body_jacobian(true, kq, cq);
+  Eigen::Map<Eigen::MatrixXd> j(jac, n, n);
+  j.setZero();
+  j.block(0, nq_, nq_, nq_).setIdentity();
+  if (ws.fidelity == Fidelity::kCompressible) {
+    // The struts act only through their chamber pressures (no stiffness of their own at fixed h).
+    const CompressibleNetwork& net = *compressible_;
+    if (!net.evaluate(ws.z, ws.zd, y + nm, ws.comp, true)) return 1;
+    j.block(nq_, nm, nq_, nh).noalias() = strut_j_.transpose() * units_.asDiagonal() * net.force_gradient();
+    // Hydraulics: through the strut deflections z = z_eq + J q and velocities J qd.
+    j.block(nm, 0, nh, nq_).noalias() = ws.comp.dh_dz * strut_j_;
+    j.block(nm, nq_, nh, nq_).noalias() = ws.comp.dh_dzd * strut_j_;
+    j.block(nm, nm, nh, nh) = ws.comp.dh_dh;
+  } else {
+    if (!network_.evaluate(ws.z, ws.zd, ws.hyd, true)) return 1;
+    const StationMatrix kz = ws.hyd.dforce_dz, cz = ws.hyd.dforce_dzd;
+    kq.noalias() += strut_j_.transpose() * units_.asDiagonal() * kz * strut_j_;
+    cq.noalias() += strut_j_.transpose() * units_.asDiagonal() * cz * strut_j_;
+  }
+  for (int i = 0; i < nq_; ++i) {
+    j.block(nq_ + i, 0, 1, nq_) = kq.row(i) / mass_[i];
+    j.block(nq_ + i, nq_, 1, nq_) = cq.row(i) / mass_[i];
+    if (nh > 0) j.block(nq_ + i, nm, 1, nh) /= mass_[i];
+  }
+  return 0;
+}
+
+Linearization VehicleModel::linearize(bool gravity_moments) const {
+  const int ns = num_stations();
+  auto ws = make_workspace();
+  std::vector<double> y(mechanical_states(), 0.0);
+  strut_motion(y.data(), ws);
+  network_.evaluate(ws.z, ws.zd, ws.hyd, true);
+  QMatrix kq(nq_, nq_), cq(nq_, nq_);
+  body_jacobian(gravity_moments, kq, cq);
+  const StationMatrix kz = ws.hyd.dforce_dz, cz = ws.hyd.dforce_dzd;
+  kq.noalias() += strut_j_.transpose() * units_.asDiagonal() * kz * strut_j_;
+  cq.noalias() += strut_j_.transpose() * units_.asDiagonal() * cz * strut_j_;
+  Linearization lin;
+  lin.mass = Eigen::MatrixXd(mass_.asDiagonal());
+  lin.stiffness = -kq;
+  lin.damping = -cq;
+  lin.road_displacement = tyre_g_.transpose() * tyre_k_.asDiagonal();
+  lin.road_rate = tyre_g_.transpose() * tyre_c_.asDiagonal();
+  lin.lateral = Eigen::VectorXd::Zero(nq_);
+  lin.lateral[body_roll()] = params_.body_mass * params_.roll_centre_height;
+  (void)ns;
+  return lin;
+}
+
+}  // namespace hydrolink
