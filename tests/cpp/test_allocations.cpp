@@ -7,8 +7,10 @@
 #include <new>
 
 #include "check.hpp"
+#include "hydrolink/inputs/rounded_step.hpp"
 #include "hydrolink/solvers/runge_kutta.hpp"
 #include "hydrolink/runs/vehicle_system.hpp"
+#include "hydrolink/vehicles/full_vehicle_presets.hpp"
 
 static std::atomic<long> g_allocations{0};
 void* operator new(std::size_t n) {
@@ -46,6 +48,33 @@ TEST(the_dopri5_step_loop_allocates_nothing) {
   std::printf("  %ld allocations in %ld steps, %ld restarts\n", allocations, rk.stats().steps, rk.stats().restarts);
   CHECK(allocations == 0);
   CHECK(rk.stats().steps > 100 && rk.stats().restarts == 2);
+}
+
+TEST(the_right_hand_side_allocates_nothing_in_either_build_at_either_fidelity) {
+  // The one model's derivatives() and (incompressible) jacobian(), one axle and two, off
+  // equilibrium under a road and a lateral input.
+  const VehicleModel roll_plane = check::model("IC-3");
+  const VehicleModel full(build_full_params(full_preset("IC-3")));
+  Excitation ex = check::bump(0.05, {1.0, -1.0});
+  ex.lateral = std::make_shared<RoundedStepLateral>(2.0, 5.0, 0.0);
+  for (const VehicleModel* m : {&roll_plane, &full}) {
+    for (Fidelity f : {Fidelity::kIncompressible, Fidelity::kCompressible}) {
+      auto ws = m->make_workspace(f);
+      std::vector<double> y = m->rest_state(f), yd(y.size()), jac(y.size() * y.size());
+      for (int i = 0; i < m->mechanical_states(); ++i) y[i] = 1e-3 * (1 + i % 3);
+      const long before = g_allocations.load();
+      int bad = 0;
+      for (int k = 0; k < 100; ++k) {
+        bad += m->derivatives(ex, ws, 0.15 + 1e-4 * k, y.data(), yd.data());
+        if (f == Fidelity::kIncompressible) bad += m->jacobian(ex, ws, 0.15, y.data(), jac.data());
+      }
+      const long allocations = g_allocations.load() - before;
+      std::printf("  %d axle(s), %s: %ld allocations in 100 calls\n", m->num_axles(),
+                  f == Fidelity::kCompressible ? "compressible" : "incompressible", allocations);
+      CHECK(bad == 0);
+      CHECK(allocations == 0);
+    }
+  }
 }
 
 TEST_MAIN()

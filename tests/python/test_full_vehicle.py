@@ -59,6 +59,23 @@ def test_rear_wheels_follow_the_front_after_wheelbase_over_speed():
     assert res.pitch[i_front] > 0 and res.pitch[i_rear] < 0 and res.t[i_front] < res.t[i_rear]
 
 
+def test_a_failed_full_vehicle_run_can_return_its_prefix():
+    # The one run driver: on_error="partial" as for hl.simulate, every array cut at the failure.
+    v = hl.FullVehicle(hl.preset("IC-3"), layout="roll")
+    bump = hl.excitation.half_sine(0.05, 0.02, 0.2, "out-of-phase")
+    with pytest.raises(hl.SimulationError, match="CV_TOO_MUCH_WORK"):
+        hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, max_steps=40)
+    res = hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, max_steps=40, on_error="partial")
+    assert not res.complete and res.error.flag == "CV_TOO_MUCH_WORK"
+    n = len(res.t)
+    assert 2 <= n < 51 and res.q.shape == (n, 7) and res.p2.shape == (n, 4) and res.longitudinal.shape == (n,)
+    full = hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01)
+    assert full.complete and full.error is None
+    np.testing.assert_array_equal(full.q[:n], res.q)  # the same steps up to the failure
+    with pytest.raises(ValueError, match="on_error"):
+        hl.simulate_full(v, on_error="ignore")
+
+
 def test_manoeuvres_pitch_and_roll_the_body_the_right_way():
     brake = layouts.run("roll", "braking")
     accel = layouts.run("roll", "acceleration")
