@@ -18,6 +18,14 @@ constexpr int kStepHalvings = 60;
 // describes the vehicle: its gas springs do not match the load.
 constexpr double kMaxStaticDeflection = 0.5;
 
+// The coordinate layout at a compile-time number of axles (VehicleModel's index functions).
+template <int NA>
+struct Layout {
+  static constexpr int nq = (NA > 1 ? 3 : 2) + 2 * NA, ns = 2 * NA;
+  static constexpr int pitch = NA > 1 ? 1 : -1, roll = NA > 1 ? 2 : 1;
+  static constexpr int axle_roll(int a) { return (NA > 1 ? 3 : 2) + 2 * a + 1; }
+};
+
 std::vector<StrutGeometry> geometry(const VehicleModelParams& p) {
   std::vector<StrutGeometry> g;
   for (const auto& s : p.struts) g.push_back({s.head_area, s.rod_side_area});
@@ -75,6 +83,11 @@ VehicleModel::VehicleModel(VehicleModelParams params)
     mass_[axle_bounce(a)] = ax.mass;
     mass_[axle_roll(a)] = ax.roll_inertia;
   }
+  for (int i = 0; i < ns; ++i)
+    for (int j = 0; j < nq_; ++j) {
+      j_[i][j] = strut_j_(i, j);
+      g_[i][j] = tyre_g_(i, j);
+    }
   solve_equilibrium();
   HydraulicRest rest;
   rest.strut_deflection = eq_.deflection;
@@ -138,14 +151,21 @@ VehicleModel::Workspace VehicleModel::make_workspace(Fidelity f) const {
 }
 
 void VehicleModel::bar_and_gravity(const double* q, bool gravity, double* gen) const {
+  if (num_axles() == 1) bar_and_gravity_n<1>(q, gravity, gen);
+  else bar_and_gravity_n<2>(q, gravity, gen);
+}
+
+template <int NA>
+void VehicleModel::bar_and_gravity_n(const double* q, bool gravity, double* gen) const {
+  using L = Layout<NA>;
   const VehicleModelParams& p = params_;
   const double g = gravity && p.gravity_moments ? p.gravity : 0.0;
-  gen[body_roll()] += p.body_mass * p.roll_centre_height * g * q[body_roll()];  // eq (4.3)
-  if (body_pitch() >= 0) gen[body_pitch()] += p.body_mass * p.pitch_centre_height * g * q[body_pitch()];
-  for (int a = 0; a < num_axles(); ++a) {  // eqs (2.23), (2.27), (2.29) per axle
-    const double bar = p.axles[a].anti_roll_stiffness * (q[body_roll()] - q[axle_roll(a)]);
-    gen[body_roll()] -= bar;
-    gen[axle_roll(a)] += bar;
+  gen[L::roll] += p.body_mass * p.roll_centre_height * g * q[L::roll];  // eq (4.3)
+  if constexpr (L::pitch >= 0) gen[L::pitch] += p.body_mass * p.pitch_centre_height * g * q[L::pitch];
+  for (int a = 0; a < NA; ++a) {  // eqs (2.23), (2.27), (2.29) per axle
+    const double bar = p.axles[a].anti_roll_stiffness * (q[L::roll] - q[L::axle_roll(a)]);
+    gen[L::roll] -= bar;
+    gen[L::axle_roll(a)] += bar;
   }
 }
 
@@ -172,7 +192,7 @@ void VehicleModel::solve_equilibrium() {
   auto fail = [&](const std::string& what) { throw std::invalid_argument("static equilibrium: " + what + fields); };
   // Static tyre loads: the lever rule, body weight over the axles then the sides (eq 2.6),
   // plus the axle's own weight; the weights act on the body and the axles.
-  StationVector tyre_static(ns);
+  Eigen::VectorXd tyre_static(ns);  // (not the RHS: the heap is fine here)
   QVector weight = QVector::Zero(nq_);
   weight[body_bounce()] = -p.body_mass * p.gravity;
   double total_weight = p.body_mass * p.gravity;
@@ -311,27 +331,41 @@ StrutState VehicleModel::strut_state(const std::vector<double>& z, const std::ve
 }
 
 void VehicleModel::strut_motion(const double* y, Workspace& ws) const {
-  for (int s = 0; s < num_stations(); ++s) {
-    double z = eq_.deflection[s], zd = 0.0;
-    for (int j = 0; j < nq_; ++j) {
-      z += strut_j_(s, j) * y[j];         // eq (2.16)
-      zd += strut_j_(s, j) * y[nq_ + j];  // eq (2.10)
+  if (num_axles() == 1) strut_motion_n<1>(y, ws);
+  else strut_motion_n<2>(y, ws);
+}
+
+template <int NA>
+void VehicleModel::strut_motion_n(const double* y, Workspace& ws) const {
+  using L = Layout<NA>;
+  for (int s = 0; s < L::ns; ++s) {
+    double z = 0.0, zd = 0.0;
+    for (int j = 0; j < L::nq; ++j) {
+      z += j_[s][j] * y[j];           // eq (2.16)
+      zd += j_[s][j] * y[L::nq + j];  // eq (2.10)
     }
-    ws.z[s] = z;
+    ws.z[s] = eq_.deflection[s] + z;
     ws.zd[s] = zd;
   }
 }
 
 void VehicleModel::tyre_forces(const Excitation& ex, double t, const double* y, double* ft) const {
-  for (int a = 0; a < num_axles(); ++a) {
+  if (num_axles() == 1) tyre_forces_n<1>(ex, t, y, ft);
+  else tyre_forces_n<2>(ex, t, y, ft);
+}
+
+template <int NA>
+void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft) const {
+  using L = Layout<NA>;
+  for (int a = 0; a < NA; ++a) {
     PerSide xt, xtd;
     ex.axle_road(a, t, xt, xtd);
     for (int side = 0; side < 2; ++side) {
       const int s = 2 * a + side;
       double x = 0.0, xd = 0.0;
-      for (int j = 0; j < nq_; ++j) {
-        x += tyre_g_(s, j) * y[j];
-        xd += tyre_g_(s, j) * y[nq_ + j];
+      for (int j = 0; j < L::nq; ++j) {
+        x += g_[s][j] * y[j];
+        xd += g_[s][j] * y[L::nq + j];
       }
       ft[s] = tyre_k_[s] * (xt[side] - x) + tyre_c_[s] * (xtd[side] - xd);  // eqs (2.3), (2.4)
     }
@@ -340,26 +374,36 @@ void VehicleModel::tyre_forces(const Excitation& ex, double t, const double* y, 
 
 void VehicleModel::accelerations(const Excitation& ex, double t, const double* y, const double* strut_force,
                                  double* qdd) const {
+  if (num_axles() == 1) accelerations_n<1>(ex, t, y, strut_force, qdd);
+  else accelerations_n<2>(ex, t, y, strut_force, qdd);
+}
+
+template <int NA>
+void VehicleModel::accelerations_n(const Excitation& ex, double t, const double* y, const double* strut_force,
+                                   double* qdd) const {
+  using L = Layout<NA>;
   const VehicleModelParams& p = params_;
-  const int ns = num_stations();
   // Generalised strut forces, increments over the static force (eqs 2.19, 2.53), and the
   // tyre force increments: about equilibrium the preloads and weights cancel.
-  double f[kMaxStations], ft[kMaxStations];
-  for (int s = 0; s < ns; ++s) f[s] = units_[s] * (strut_force[s] - static_force_[s]);
-  tyre_forces(ex, t, y, ft);
-  double gen[kMaxNq];
-  for (int j = 0; j < nq_; ++j) {
-    double g = 0.0;
-    for (int s = 0; s < ns; ++s) g += strut_j_(s, j) * f[s] + tyre_g_(s, j) * ft[s];
-    gen[j] = g;
+  double f[L::ns], ft[L::ns];
+  for (int s = 0; s < L::ns; ++s) f[s] = units_[s] * (strut_force[s] - static_force_[s]);
+  tyre_forces_n<NA>(ex, t, y, ft);
+  double gen[L::nq];
+  for (int j = 0; j < L::nq; ++j) {
+    double struts = 0.0, tyres = 0.0;
+    for (int s = 0; s < L::ns; ++s) {
+      struts += j_[s][j] * f[s];
+      tyres += g_[s][j] * ft[s];
+    }
+    gen[j] = struts + tyres;
   }
   // eqs (4.1)-(4.3): T = m h (a_y + g theta); braking (a_x < 0) throws the body forward
   // above the pitch axis: the nose dips (phi < 0).
-  const double ay = ex.lateral ? ex.lateral->evaluate(t) : 0.0;
-  gen[body_roll()] += p.body_mass * p.roll_centre_height * ay;
-  if (body_pitch() >= 0 && ex.longitudinal) gen[body_pitch()] += p.body_mass * p.pitch_centre_height * ex.longitudinal->evaluate(t);
-  bar_and_gravity(y, true, gen);
-  for (int j = 0; j < nq_; ++j) qdd[j] = gen[j] / mass_[j];
+  if (ex.lateral) gen[L::roll] += p.body_mass * p.roll_centre_height * ex.lateral->evaluate(t);
+  if constexpr (L::pitch >= 0)
+    if (ex.longitudinal) gen[L::pitch] += p.body_mass * p.pitch_centre_height * ex.longitudinal->evaluate(t);
+  bar_and_gravity_n<NA>(y, true, gen);
+  for (int j = 0; j < L::nq; ++j) qdd[j] = gen[j] / mass_[j];
 }
 
 int VehicleModel::derivatives(const Excitation& ex, Workspace& ws, double t, const double* y, double* ydot) const {

@@ -215,6 +215,13 @@ class VehicleModel {
   // d gen / d q and d gen / d qd of the tyres, the bars and the gravity moments:
   // everything but the struts.
   void body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd) const;
+  // The same at a compile-time number of axles (loops the compiler unrolls): what the
+  // right-hand side runs; the functions above dispatch to them.
+  template <int NA> void strut_motion_n(const double* y, Workspace& ws) const;
+  template <int NA> void tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft) const;
+  template <int NA> void accelerations_n(const Excitation& ex, double t, const double* y, const double* strut_force,
+                                         double* qdd) const;
+  template <int NA> void bar_and_gravity_n(const double* q, bool gravity, double* gen) const;
 
   VehicleModelParams params_;
   IncompressibleNetwork network_;
@@ -222,6 +229,7 @@ class VehicleModel {
   StaticEquilibrium eq_;
   StationVector static_force_, units_, tyre_k_, tyre_c_;
   KinematicMatrix strut_j_, tyre_g_;
+  double j_[kMaxStations][kMaxNq]{}, g_[kMaxStations][kMaxNq]{};  // strut_j_, tyre_g_ row by row, for the RHS
   QVector mass_;
   std::optional<CompressibleNetwork> compressible_;
   std::string compressible_error_;  // why compressible_ is empty
