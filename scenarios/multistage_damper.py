@@ -26,7 +26,7 @@ def main(argv=None):
     ms = chars[1.0]
     v1 = chapter5.crossing(ms.velocity, ms.stage.astype(float), 1.5)
     v2 = chapter5.crossing(ms.velocity, ms.stage.astype(float), 2.5)
-    print("Multi-stage damper on IC-3 (Sec. 5.2, defaults of NOTES.md), thesis in brackets")
+    print("Multi-stage damper on IC-3 (Sec. 5.2, defaults of the thesis reading notes), thesis in brackets")
     print(f"  stage II from {v1:.3f} m/s [0.09], stage III from {v2:.3f} m/s [0.28] (roll mode)")
     print(f"  0.09 m/s reached at {chapter5.crossing(f, amp, 0.09):.2f} Hz [1.9], "
           f"0.28 m/s at {chapter5.crossing(f, amp, 0.28):.2f} Hz [4.7] (0.01 m out-of-phase)")

@@ -69,7 +69,7 @@ def static_equilibrium(cfg: Config) -> StaticEquilibrium:
 
 @dataclass(frozen=True)
 class NaturalFrequencies:
-    """Undamped natural frequencies [Hz] of the linearised model (NOTES.md item 6)."""
+    """Undamped natural frequencies [Hz] of the linearised model (reading notes item 6)."""
 
     bounce_sprung: float
     bounce_unsprung: float

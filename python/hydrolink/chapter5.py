@@ -1,5 +1,5 @@
 """The thesis' Chapter 5 studies: IC-3 with the fixed orifice a_1 = 2e-4 m^2 against the
-multi-stage damper (NOTES.md: Chapter 5's fixed-orifice comparisons use a_1), and the
+multi-stage damper (thesis reading notes: Chapter 5's fixed-orifice comparisons use a_1), and the
 random-road ride. Shared by the scenario scripts and the reproduction report."""
 
 from __future__ import annotations

@@ -1,5 +1,5 @@
 """Dampers, chosen per configuration: ``cfg.replace(damper="fixed")`` (the orifice of
-``orifice_area``), ``damper="multistage"`` (Sec. 5.2 with the defaults of NOTES.md) or
+``orifice_area``), ``damper="multistage"`` (Sec. 5.2 with the defaults of the thesis reading notes) or
 ``damper=hl.MultiStageDamper(...)``; a ``(left, right)`` pair gives each strut its own."""
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ class MultiStageDamper:
     ``smoothing`` [Pa] rounds the valve's opening over about that width (0: sharp)."""
 
     stage1_area: float = 2e-4  #: m^2, a_1 (Sec. 5.2.2)
-    open_area: float = 6.1e-4  #: m^2, a_2 (NOTES.md: 0.28 m/s at p_02 in IC-3's roll mode)
+    open_area: float = 6.1e-4  #: m^2, a_2 (thesis reading notes: 0.28 m/s at p_02 in IC-3's roll mode)
     crack_pressure: float = 150e3  #: Pa, p_01
     open_pressure: float = 156e3  #: Pa, p_02
     rebound_crack_pressure: Optional[float] = None  #: Pa
@@ -51,7 +51,7 @@ class MultiStageDamper:
 def open_area_for(head_area: float, rod_side_area: float, velocity: float = 0.28, pressure: float = 156e3,
                   density: float = 797.0, discharge_coefficient: float = 0.7) -> float:
     """a_2 that reaches ``pressure`` at strut ``velocity`` in the roll mode of an
-    interconnected pair, |Q_23| = (A_1 + A_2) |z'| (NOTES.md): (A_1+A_2) v / (C_d sqrt(2 p/rho))."""
+    interconnected pair, |Q_23| = (A_1 + A_2) |z'| (thesis reading notes): (A_1+A_2) v / (C_d sqrt(2 p/rho))."""
     return (head_area + rod_side_area) * velocity / (discharge_coefficient * math.sqrt(2.0 * pressure / density))
 
 

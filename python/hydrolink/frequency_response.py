@@ -21,7 +21,7 @@ MODES = {"bounce": _core.ResponseMode.bounce, "roll": _core.ResponseMode.roll}
 @dataclass(frozen=True)
 class Transmissibility:
     """freq [Hz]; sprung, unsprung: T_xs, T_xu (bounce) = X / X_e, or T_theta_s, T_theta_u
-    (roll) = Theta / Theta_e with Theta_e = amplitude / l_w (NOTES.md item 5); cycles: cycles
+    (roll) = Theta / Theta_e with Theta_e = amplitude / l_w (reading notes item 5); cycles: cycles
     to steady state; amplitude: the four raw amplitudes (x_s, theta_s, x_u, theta_u)."""
 
     freq: np.ndarray

@@ -40,8 +40,9 @@ def linear_modes(cfg: Config, fidelity: str = "compressible", gravity_roll_momen
     y0 = model.rest_state(fid)
     jac = np.asarray(model.jacobian(fid, y0))
     names = list(_MECHANICAL) + (list(model.hydraulic_state_names) if fidelity == "compressible" else [])
-    # Scale states to comparable units (m, rad; Pa / 1e4 ...) before reading eigenvectors:
-    # the same scale the solver's absolute tolerances use.
+    # Scale states to comparable units before reading eigenvectors: m, rad; m^3 and m^3/s / 1e-2,
+    # K / 1e3, m^2 / 1e-4; Pa / 1e10, about beta / column length (1.5e9 Pa / 0.15 m): the
+    # pressure a metre of strut travel makes, so that pressures do not swamp the mechanical share.
     scale = np.ones(len(names))
     if fidelity == "compressible":
         for i, n in enumerate(names[8:], start=8):

@@ -121,7 +121,7 @@ def numbers(d) -> List[Row]:
             if abs(o - th) / th > AGREE:
                 cause = "unexplained"
             elif n in ("IC-2", "IC-3") and k in ("load", "rate", "defl", "roll") and abs(o - th) / th > 1e-3:
-                cause = "rounding: Table 3.2's IC-2/IC-3 struts carry 14115 kg, not 14110 (NOTES.md item 8)"
+                cause = "rounding: Table 3.2's IC-2/IC-3 struts carry 14115 kg, not 14110 (reading notes item 8)"
             rows.append(Row("Table 3.3", f"{q}, {DISPLAY_NAMES[n]}", th, o, u, cause))
     un, ic = d["static"]["unconnected"].roll_stiffness, d["static"]["IC-1"].roll_stiffness
     rows.append(Row("Sec 3.7", "roll stiffness of the unconnected suspension below the others", 0.36, 1 - un / ic, "-"))
@@ -190,7 +190,7 @@ def numbers(d) -> List[Row]:
                             else "the thesis' sweep left the gravity term out (see the summary)"))
             rows.append(Row("Table 4.2", f"damped roll resonance, unsprung, {DISPLAY_NAMES[n]}, {tag}", du,
                             pk.unsprung.frequency, "Hz", "quadratic damping makes it amplitude dependent"))
-        cause = "" if n == "unconnected" else ("NOTES.md item 6: the 2-DOF roll problem with 735 kN m/rad gives 0.94 Hz; "
+        cause = "" if n == "unconnected" else ("reading notes item 6: the 2-DOF roll problem with 735 kN m/rad gives 0.94 Hz; "
                                                "0.97 is unexplained")
         rows.append(Row("Table 4.2", f"undamped roll frequency, sprung, {DISPLAY_NAMES[n]}", us, nf.roll_sprung, "Hz", cause))
         rows.append(Row("Table 4.2", f"undamped roll frequency, unsprung, {DISPLAY_NAMES[n]}", uu, nf.roll_unsprung, "Hz"))

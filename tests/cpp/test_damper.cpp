@@ -11,7 +11,7 @@ using namespace hydrolink;
 
 namespace {
 const FluidParams kFluid{};
-// IC-3's roll mode: |Q_23| = (A_1 + A_2) |z'| (NOTES.md).
+// IC-3's roll mode: |Q_23| = (A_1 + A_2) |z'| (thesis reading notes).
 double roll_flow(double v) { return (0.00547 + 0.02473) * v; }
 }  // namespace
 
@@ -23,7 +23,7 @@ TEST(stage_one_is_the_fixed_orifice_and_the_notes_transition_velocities) {
     CHECK_NEAR(m.pressure_drop, f.pressure_drop, 1e-9 * std::max(1.0, f.pressure_drop));
     CHECK(m.stage == 1);
   }
-  // NOTES.md: p_01 = 150 kPa at about 0.09 m/s, p_02 = 156 kPa at about 0.28 m/s.
+  // reading notes: p_01 = 150 kPa at about 0.09 m/s, p_02 = 156 kPa at about 0.28 m/s.
   CHECK_NEAR(a1.evaluate(roll_flow(0.09), kFluid).pressure_drop, 150e3, 0.01 * 150e3);
   const DamperState open = d.evaluate(roll_flow(0.28), kFluid);
   CHECK_NEAR(open.pressure_drop, 156e3, 0.01 * 156e3);

@@ -193,6 +193,7 @@ TEST(finite_difference_jacobian_gives_the_same_answer) {
   const auto t = check::grid(1.0, 0.01);
   const Excitation ex = check::bump(0.05, {1.0, -1.0});
   SolverOptions a = tight(), b = tight();
+  a.method = b.method = Method::kBdf;  // the Jacobian kind is BDF's (Adams iterates without one)
   b.jacobian = JacobianKind::kFiniteDifference;
   const Result ra = simulate(m, ex, t, a), rb = simulate(m, ex, t, b);
   CHECK(max_abs(ra.q - rb.q) < 1e-7 * max_abs(ra.q));

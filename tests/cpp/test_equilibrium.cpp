@@ -67,7 +67,7 @@ TEST(interconnected_asymmetric_equilibrium_matches_closed_form) {
 
 TEST(symmetric_presets_sit_near_design_height) {
   // Table 3.3: the presets carry the 14110 kg body at design height (IC-2/3 carry about
-  // 14115 kg, NOTES.md item 8, so they sit a fraction of a millimetre high).
+  // 14115 kg, reading notes item 8, so they sit a fraction of a millimetre high).
   for (const auto& name : preset_names()) {
     const RollPlaneModel m = check::model(name);
     const StaticEquilibrium& eq = m.equilibrium();

@@ -41,7 +41,7 @@ def test_characteristics_match_the_notes_presets():
     c = hl.damper_characteristic(chapter5.configs()["multistage"], np.linspace(0, 0.5, 501))
     v_crack = c.velocity[np.argmax(c.stage >= 2)]
     v_open = c.velocity[np.argmax(c.stage >= 3)]
-    assert v_crack == pytest.approx(0.09, abs=0.002)  # NOTES.md: p_01 at 0.09 m/s, p_02 at 0.28 m/s
+    assert v_crack == pytest.approx(0.09, abs=0.002)  # reading notes: p_01 at 0.09 m/s, p_02 at 0.28 m/s
     assert v_open == pytest.approx(0.28, abs=0.002)
     stage2 = c.stage == 2
     assert c.pressure[stage2].min() >= 150e3 - 1 and c.pressure[stage2].max() <= 156e3 + 1

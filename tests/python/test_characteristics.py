@@ -16,7 +16,7 @@ def _orifice_gain(cfg):
 def test_unconnected_damping_eq_3_44_same_in_bounce_and_roll():
     cfg = hl.preset("unconnected")
     a2 = cfg.side("head_area")[0]
-    expected = _orifice_gain(cfg) * a2**3 * V * np.abs(V)  # eq (3.44) with C_d^2 (NOTES.md item 7)
+    expected = _orifice_gain(cfg) * a2**3 * V * np.abs(V)  # eq (3.44) with C_d^2 (reading notes item 7)
     np.testing.assert_allclose(hl.damping_force_curve(cfg, V, "bounce"), expected, rtol=1e-10, atol=1e-6)
     np.testing.assert_allclose(hl.damping_force_curve(cfg, V, "roll"), expected, rtol=1e-10, atol=1e-6)
 

@@ -28,7 +28,7 @@ def test_linear_limit_equals_the_analytic_response(mode):
 
 def test_roll_transmissibility_is_normalised_by_the_static_roll_angle():
     # Quasi-static without the gravity moment, the whole vehicle follows the road's roll
-    # 0.01 / 1.03 rad (NOTES.md item 5): T = 1.
+    # 0.01 / 1.03 rad (reading notes item 5): T = 1.
     cfg = _linear_ic3().replace(gravity_roll_moment=False)
     tr = hl.transmissibility(cfg, [0.02], "roll", amplitude=0.01, progress=False)
     assert tr.sprung[0] == pytest.approx(1.0, rel=0.01)

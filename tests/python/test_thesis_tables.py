@@ -69,7 +69,7 @@ def _two_dof(m1, m2, k, kt):
 def test_modes_equal_the_two_dof_problems_of_notes_item_6(name):
     # Symmetric designs decouple into a bounce and a roll 2-DOF problem. The thesis prints
     # 0.97 Hz for the 735 kN m/rad suspensions' sprung roll; this computation gives about
-    # 0.94 Hz (NOTES.md item 6) - we report it, we do not tune it.
+    # 0.94 Hz (reading notes item 6) - we report it, we do not tune it.
     cfg = hl.preset(name)
     sp = hl.static_properties(cfg)
     kt = cfg.side("tyre_stiffness")[0]

@@ -31,7 +31,7 @@ void add_counters(SolverStats& to, const SolverStats& c) {
 }
 
 std::string flag_name(int flag) {
-  char* s = CVodeGetReturnFlagName(flag);  // malloc'd (BUILD.md)
+  char* s = CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS 6.4: ours to free
   std::string out = s ? s : "CV_UNKNOWN";
   std::free(s);
   return out;

@@ -26,7 +26,7 @@ std::vector<std::string> preset_names() { return {"unconnected", "anti-roll-bar"
 std::vector<std::string> layout_names() { return {"unconnected", "roll-interconnected"}; }
 
 Design preset(const std::string& name) {
-  // Table 3.2; IC-1's A_1 is 0.00361 m^2 (printed "6.00361", NOTES.md item 2).
+  // Table 3.2; IC-1's A_1 is 0.00361 m^2 (printed "6.00361", reading notes item 2).
   if (name == "unconnected") return with_struts(name, 0.00672, 7e5, 0.0289, 0.0, "unconnected");
   if (name == "anti-roll-bar") {
     Design d = with_struts(name, 0.00672, 7e5, 0.0289, 0.0, "unconnected");

@@ -1,7 +1,7 @@
 // The damping restriction between a strut's chamber II and its accumulator, as a
 // component the hydraulic circuit calls: given the volume flow through it, it returns
-// the pressure drop, its slope, and the stage it operates in. The fixed orifice is one
-// kind; the multi-stage valve of Chapter 5 will be another.
+// the pressure drop, its slope, and the stage it operates in. Two kinds exist: the fixed
+// orifice (fixed_orifice.hpp) and the multi-stage valve of Chapter 5 (multistage_damper.hpp).
 #pragma once
 
 #include "hydrolink/core/params.hpp"

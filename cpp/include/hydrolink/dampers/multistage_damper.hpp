@@ -1,4 +1,4 @@
-// The passive multi-stage damper of Sec. 5.2 (Figs 5.1-5.6, NOTES.md): a fixed orifice a_1
+// The passive multi-stage damper of Sec. 5.2 (Figs 5.1-5.6, thesis reading notes): a fixed orifice a_1
 // (stage I) in parallel with a pressure-control valve that starts to open when the drop
 // |p_23| reaches the crack pressure p_01 and is fully open, total area a_2, at p_02 (stage
 // II in between, stage III beyond). Between them the total area grows linearly with |p_23|
@@ -18,7 +18,7 @@ namespace hydrolink {
 
 struct MultiStageParams {
   double stage1_area{2e-4};          // m^2, a_1: the fixed orifice (Sec. 5.2.2)
-  double open_area{6.1e-4};          // m^2, a_2: fully open (NOTES.md: from 0.28 m/s at p_02 in IC-3's roll mode)
+  double open_area{6.1e-4};          // m^2, a_2: fully open (thesis reading notes: from 0.28 m/s at p_02 in IC-3's roll mode)
   double crack_pressure{150e3};      // Pa, p_01, compression
   double open_pressure{156e3};       // Pa, p_02, compression
   double rebound_crack_pressure{0};  // Pa, p_01 in rebound; 0 = as compression

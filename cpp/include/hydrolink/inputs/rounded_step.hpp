@@ -1,7 +1,7 @@
 // Rounded step a(t) = A [1 - (1 + g tau) e^(-g tau)], tau = t - t0 >= 0 (0 before): C^1 at
 // t0, 1 - 5e^-4 of the way (99.9 %) at g tau = 9.2. The steady-turn lateral acceleration
 // (Fig 4.1) and the rounded step displacement under a tyre (Fig 4.5); both figures are
-// lost, so the rate g is a parameter (NOTES.md, "What the figures showed").
+// lost, so the rate g is a parameter (reading notes, "What the figures showed").
 #pragma once
 
 #include "hydrolink/inputs/excitation.hpp"

@@ -20,7 +20,9 @@ const char* method_name(Method m);  // "bdf", "adams", "dopri5"
 struct SolverOptions {
   double rtol{1e-8};          // -, relative tolerance
   double atol{1e-10};         // state units (m, rad, m/s, rad/s), absolute tolerance
-  Method method{Method::kBdf};
+  // Adams, the documented default (docs/model.md) for the thesis' mildly stiff model, as
+  // hl.simulate's; the stiff compressible fidelity needs kBdf (Python's default_method picks it).
+  Method method{Method::kAdams};
   JacobianKind jacobian{JacobianKind::kAnalytic};  // BDF only
   long max_steps{200000};     // per output interval (CVodeSetMaxNumSteps)
   double max_step{0.0};       // s, 0 = no limit beyond the excitation's own

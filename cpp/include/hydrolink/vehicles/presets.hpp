@@ -29,7 +29,7 @@ struct Design {
   CompressibleParams compressible;  // the compressible fidelity's parameters
 };
 
-// "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3" (Table 3.2, NOTES.md item 2).
+// "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3" (Table 3.2, reading notes item 2).
 Design preset(const std::string& name);
 std::vector<std::string> preset_names();
 std::vector<std::string> layout_names();

@@ -1,6 +1,6 @@
 // The 4-DOF roll-plane vehicle (eqs 2.1-2.4, 2.26-2.33) on a hydraulic netlist.
 // q = [x_s, theta_s, x_u, theta_u] about static equilibrium; positive roll lifts the right
-// side; strut deflection z positive in extension (NOTES.md conventions).
+// side; strut deflection z positive in extension (the reading notes' conventions).
 #pragma once
 
 #include <Eigen/Dense>
