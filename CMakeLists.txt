@@ -41,9 +41,11 @@ set(HYDROLINK_HYDRAULICS_SOURCES
   cpp/src/hydraulics/circuit.cpp
   cpp/src/hydraulics/compressible_network.cpp
   cpp/src/hydraulics/incompressible_network.cpp
+  cpp/src/hydraulics/network_topology.cpp
 )
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_HYDRAULICS_SOURCES})
 set(HYDROLINK_DAMPERS_SOURCES
+  cpp/src/dampers/damper_spec.cpp
   cpp/src/dampers/multistage_damper.cpp
 )
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_DAMPERS_SOURCES})

@@ -51,6 +51,9 @@ void register_model(py::module_& m) {
       .def_readwrite("rebound_open_pressure", &MultiStageParams::rebound_open_pressure)
       .def_readwrite("tuning", &MultiStageParams::tuning)
       .def_readwrite("smoothing", &MultiStageParams::smoothing);
+  py::enum_<DamperKind>(m, "DamperKind")
+      .value("fixed", DamperKind::kFixed)
+      .value("multistage", DamperKind::kMultiStage);
   py::class_<DamperSpec>(m, "DamperSpec")
       .def(py::init<>())
       .def_readwrite("kind", &DamperSpec::kind)

@@ -76,7 +76,10 @@ class CompressibleHydraulics:
         p = _core.CompressibleParams()
         for f in fields(self):
             if f.name == "gas_model":
-                p.gas_model = [GAS_MODELS[x] for x in self.side("gas_model")]
+                # one model for every accumulator, or (left, right): the roll-plane netlists'
+                # circuits 0 and 1 are the left and right struts' accumulators
+                v = self.gas_model
+                p.gas_model = [GAS_MODELS[v]] if isinstance(v, str) else [GAS_MODELS[x] for x in v]
             else:
                 setattr(p, f.name, getattr(self, f.name))
         return p

@@ -39,7 +39,7 @@ class MultiStageDamper:
 
     def to_core(self) -> "_core.DamperSpec":
         spec = _core.DamperSpec()
-        spec.kind = "multistage"
+        spec.kind = _core.DamperKind.multistage
         p = _core.MultiStageParams()
         for f in fields(self):
             v = getattr(self, f.name)
@@ -69,6 +69,6 @@ def normalise(value):
 def to_core(value) -> "_core.DamperSpec":
     if value == "fixed":
         spec = _core.DamperSpec()
-        spec.kind = "fixed"
+        spec.kind = _core.DamperKind.fixed
         return spec
     return value.to_core()

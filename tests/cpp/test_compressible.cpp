@@ -7,6 +7,7 @@
 #include "check.hpp"
 #include "hydrolink/inputs/half_sine.hpp"
 #include "hydrolink/inputs/lane_change.hpp"
+#include "hydrolink/vehicles/full_vehicle_presets.hpp"
 
 using namespace hydrolink;
 
@@ -19,7 +20,7 @@ Design design(const std::string& preset_name) {
 // opening dynamics, three pipe segments, air, compliant walls, turbulent friction.
 Design everything() {
   Design d = preset("IC-3");
-  for (auto& dm : d.dampers) dm.kind = "multistage";
+  for (auto& dm : d.dampers) dm.kind = DamperKind::kMultiStage;
   d.compressible.gas_model = {GasModel::kThermal, GasModel::kPolytropic};
   d.compressible.valve_time_constant = 0.005;
   d.compressible.pipe_segments = 3;
@@ -195,6 +196,33 @@ TEST(a_design_outside_the_compressible_model_still_runs_incompressible) {
   CHECK_THROWS_WITH(m.state_size(Fidelity::kCompressible), std::invalid_argument, "head_column");
   CHECK_THROWS_WITH(simulate(m, Excitation{}, check::grid(0.1, 0.01), bdf(), {}, OnError::kRaise, Fidelity::kCompressible),
                     std::invalid_argument, "fidelity 'compressible'");
+}
+
+TEST(the_gas_model_is_chosen_per_accumulator) {
+  // One thermal accumulator of four: only circuit 1 gets a temperature state.
+  FullDesign f = full_preset("IC-3");
+  f.vehicle.compressible.gas_model = {GasModel::kPolytropic, GasModel::kThermal, GasModel::kPolytropic,
+                                      GasModel::kPolytropic};
+  const FullVehicleModel one(build_full_params(f));
+  int thermal = 0;
+  for (const std::string& n : one.compressible().state_names())
+    if (n.rfind("T_gas", 0) == 0) {
+      ++thermal;
+      CHECK(n == "T_gas[circuit 1]");
+    }
+  CHECK(thermal == 1);
+  // A roll-plane design's (left, right) pair becomes the four stations' accumulators.
+  Design d = preset("IC-3");
+  d.compressible.gas_model = {GasModel::kThermal, GasModel::kPolytropic};
+  const FullVehicleModel sides(build_full_params(full_design(d)));
+  std::vector<std::string> temperatures;
+  for (const std::string& n : sides.compressible().state_names())
+    if (n.rfind("T_gas", 0) == 0) temperatures.push_back(n);
+  CHECK(temperatures == std::vector<std::string>({"T_gas[circuit 0]", "T_gas[circuit 2]"}));
+  // Three models for four accumulators: the compressible fidelity names the field.
+  f.vehicle.compressible.gas_model.pop_back();
+  const FullVehicleModel bad(build_full_params(f));
+  CHECK_THROWS_WITH(bad.compressible(), std::invalid_argument, "gas_model (entries): expected 1 (every accumulator) or 4");
 }
 
 TEST_MAIN()

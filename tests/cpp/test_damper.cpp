@@ -127,7 +127,7 @@ TEST(bad_multistage_settings) {
 TEST(a_multistage_ic3_runs_and_reports_its_stages) {
   Design d = preset("IC-3");
   for (auto& s : d.struts) s.orifice_area = 2e-4;
-  for (auto& s : d.dampers) s.kind = "multistage";
+  for (auto& s : d.dampers) s.kind = DamperKind::kMultiStage;
   const RollPlaneModel m(build_params(d));
   Excitation ex;
   ex.road = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.1, PerSide{1.0, -1.0});

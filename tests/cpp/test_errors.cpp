@@ -6,6 +6,7 @@
 #include "check.hpp"
 #include "hydrolink/core/errors.hpp"
 #include "hydrolink/inputs/half_sine.hpp"
+#include "hydrolink/vehicles/full_vehicle_presets.hpp"
 
 using namespace hydrolink;
 
@@ -20,8 +21,9 @@ TEST(invalid_parameters_name_the_field) {
   d.struts[0].gas_volume = NAN;
   CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "gas_volume[left]: expected a finite number");
   d = preset("IC-3");
-  d.struts[0].rod_side_area = 0.0;
-  CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "roll-interconnected");
+  d.struts[0].rod_side_area = 0.0;  // chamber I piped to the other strut: the netlist's check
+  CHECK_THROWS_WITH(RollPlaneModel(build_params(d)), std::invalid_argument,
+                    "rod_side_area[left]: expected > 0 for layout 'roll-interconnected'");
   d = preset("IC-1");
   d.pipe.diameter = 0.0;
   CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "pipe_diameter");
@@ -32,6 +34,68 @@ TEST(static_pressure_at_or_below_atmospheric_is_rejected) {
   Design d = preset("unconnected");
   d.struts[0].static_pressure = 101300.0;
   CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "static_pressure[left]: expected > atmospheric_pressure");
+}
+
+namespace {
+// The std::invalid_argument a call throws, or "" if it throws none.
+template <class F>
+std::string invalid_argument_of(F&& call) {
+  try {
+    call();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+// Every strut and damper check lives in validate() and the netlist's topology, not in the
+// presets: a model built from parameters directly fails with the preset path's message.
+TEST(models_built_from_params_directly_are_checked_like_the_presets) {
+  {  // the gas charged at atmospheric pressure, roll plane
+    Design d = preset("unconnected");
+    RollPlaneParams direct = build_params(d);
+    d.struts[0].static_pressure = direct.struts[0].static_pressure = 101300.0;
+    const std::string via_preset = invalid_argument_of([&] { build_params(d); });
+    CHECK(via_preset.find("static_pressure[left]: expected > atmospheric_pressure = 101300") == 0);
+    CHECK(via_preset.find("got 101300") != std::string::npos);
+    CHECK(invalid_argument_of([&] { RollPlaneModel m(direct); }) == via_preset);
+  }
+  {  // the same on the full vehicle, named by station
+    FullDesign d = full_preset("IC-3");
+    FullVehicleParams direct = build_full_params(d);
+    d.vehicle.struts[2].static_pressure = direct.struts[2].static_pressure = 9e4;
+    const std::string via_preset = invalid_argument_of([&] { build_full_params(d); });
+    CHECK(via_preset.find("static_pressure[RL]: expected > atmospheric_pressure") == 0);
+    CHECK(via_preset.find("got 90000") != std::string::npos);
+    CHECK(invalid_argument_of([&] { FullVehicleModel m(direct); }) == via_preset);
+  }
+  {  // a single-acting strut (A_1 = 0) whose chamber I the netlist pipes to the other strut
+    Design d = preset("IC-3");
+    RollPlaneParams direct = build_params(d);
+    d.struts[1].rod_side_area = direct.struts[1].rod_side_area = 0.0;
+    const std::string via_preset = invalid_argument_of([&] { RollPlaneModel m(build_params(d)); });
+    CHECK(via_preset.find("rod_side_area[right]: expected > 0 for layout 'roll-interconnected'") == 0);
+    CHECK(via_preset.find("got 0") != std::string::npos);
+    CHECK(invalid_argument_of([&] { RollPlaneModel m(direct); }) == via_preset);
+    FullDesign f = full_preset("IC-3");
+    FullVehicleParams full = build_full_params(f);
+    f.vehicle.struts[3].rod_side_area = full.struts[3].rod_side_area = 0.0;
+    const std::string full_preset_path = invalid_argument_of([&] { FullVehicleModel m(build_full_params(f)); });
+    CHECK(full_preset_path.find("rod_side_area[RR]: expected > 0 for layout 'roll'") == 0);
+    CHECK(invalid_argument_of([&] { FullVehicleModel m(full); }) == full_preset_path);
+  }
+  {  // a multi-stage valve that closes as it opens: the damper's own check, by either path
+    Design d = preset("IC-3");
+    d.dampers[0].kind = DamperKind::kMultiStage;
+    d.dampers[0].multistage.open_area = 1e-4;  // below stage1_area = 2e-4
+    const std::string via_preset = invalid_argument_of([&] { build_params(d); });
+    CHECK(via_preset.find("damper[left].open_area: expected > stage1_area = 0.0002") == 0);
+    CHECK(via_preset.find("got 0.0001") != std::string::npos);
+    CHECK(invalid_argument_of([&] { MultiStageDamper m(d.dampers[0].multistage, "damper[left]"); }) == via_preset);
+    d.dampers[0].kind = static_cast<DamperKind>(7);
+    CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "damper[left].kind: expected 0 (fixed) or 1 (multistage), got 7");
+  }
 }
 
 TEST(netlist_errors_are_clear) {

@@ -67,18 +67,22 @@ void validate(const FluidParams& f) {
   require_positive("atmospheric_pressure", f.atmospheric_pressure);
 }
 
-void validate(const StrutParams& s, int side) {
-  require_positive(sided("head_area", side), s.head_area);
-  require_nonnegative(sided("rod_side_area", side), s.rod_side_area);
+void validate(const StrutParams& s, const std::string& name, const FluidParams& fluid) {
+  auto field = [&](const char* f) { return std::string(f) + "[" + name + "]"; };
+  require_positive(field("head_area"), s.head_area);
+  require_nonnegative(field("rod_side_area"), s.rod_side_area);
   if (!(s.rod_side_area < s.head_area)) {
     std::ostringstream range;
     range.precision(12);
-    range << "< head_area[" << side_name(side) << "] = " << s.head_area;
-    throw_invalid(sided("rod_side_area", side), s.rod_side_area, range.str());
+    range << "< head_area[" << name << "] = " << s.head_area;
+    throw_invalid(field("rod_side_area"), s.rod_side_area, range.str());
   }
-  require_positive(sided("gas_volume", side), s.gas_volume);
-  require_positive(sided("static_pressure", side), s.static_pressure);
-  require_positive(sided("orifice_area", side), s.orifice_area);
+  require_positive(field("gas_volume"), s.gas_volume);
+  require_positive(field("static_pressure"), s.static_pressure);
+  if (!(s.static_pressure > fluid.atmospheric_pressure))
+    throw_invalid(field("static_pressure"), s.static_pressure,
+                  "> atmospheric_pressure = " + std::to_string(fluid.atmospheric_pressure) + " Pa");
+  require_positive(field("orifice_area"), s.orifice_area);
 }
 
 void validate(const PipeParams& p) {
@@ -116,6 +120,11 @@ void validate(const CompressibleParams& c) {
   if (!(c.heat_capacity_ratio > 1.0 && c.heat_capacity_ratio <= 1.7))
     throw_invalid("heat_capacity_ratio", c.heat_capacity_ratio, "in (1, 1.7]");
   require_positive("thermal_time_constant", c.thermal_time_constant);
+  if (c.gas_model.empty()) throw_invalid("gas_model (entries)", 0, ">= 1: one for every accumulator or one per circuit");
+  for (size_t i = 0; i < c.gas_model.size(); ++i)
+    if (c.gas_model[i] != GasModel::kPolytropic && c.gas_model[i] != GasModel::kThermal)
+      throw_invalid("gas_model[" + std::to_string(i) + "]", static_cast<int>(c.gas_model[i]),
+                    "0 (polytropic) or 1 (thermal)");
   require_positive("gas_temperature", c.gas_temperature);
 }
 

@@ -25,8 +25,8 @@ void MultiStageParams::validate(const char* where) const {
   detail::require_nonnegative(w + "smoothing", smoothing);
 }
 
-MultiStageDamper::MultiStageDamper(const MultiStageParams& p) : p_(p) {
-  p_.validate("damper");
+MultiStageDamper::MultiStageDamper(const MultiStageParams& p, const std::string& where) : p_(p) {
+  p_.validate(where.c_str());
   c01_ = p_.tuning * p_.crack_pressure;  // eq (5.6)
   c02_ = p_.tuning * p_.open_pressure;
   r01_ = p_.tuning * (p_.rebound_crack_pressure > 0 ? p_.rebound_crack_pressure : p_.crack_pressure);

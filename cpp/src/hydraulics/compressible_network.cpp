@@ -14,90 +14,91 @@ namespace {
 const char* chamber_label(ChamberKind k) { return k == ChamberKind::kHead ? "II" : "I"; }
 }  // namespace
 
+GasModel accumulator_gas_model(const CompressibleParams& p, int circuit, int num_circuits) {
+  const int n = static_cast<int>(p.gas_model.size());
+  if (n != 1 && n != num_circuits)
+    detail::throw_invalid("gas_model (entries)", n,
+                          "1 (every accumulator) or " + std::to_string(num_circuits) + " (one per circuit)");
+  return p.gas_model[n == 1 ? 0 : circuit];
+}
+
 CompressibleNetwork::CompressibleNetwork(const IncompressibleNetwork& inc, std::vector<StrutGeometry> struts,
                                          FluidParams fluid, CompressibleParams params, const HydraulicRest& rest)
-    : struts_(std::move(struts)), fluid_(fluid), params_(params), dampers_(inc.netlist().dampers) {
+    : topo_(inc.shared_topology()), struts_(std::move(struts)), fluid_(fluid), params_(params) {
   validate(params_);
-  const Netlist& net = inc.netlist();
-  const int ns = num_struts(), nc = static_cast<int>(net.circuits.size());
+  const NetworkTopology& topo = *topo_;
+  const int ns = num_struts(), nc = topo.num_circuits();
+  if (ns != topo.num_struts())
+    throw std::invalid_argument("compressible network: " + std::to_string(ns) + " struts for a netlist of " +
+                                std::to_string(topo.num_struts()));
+  // Pressure nodes: first the netlist's chambers, numbered as in the topology, then the
+  // inner nodes of segmented pipes. Volumes at design height.
   chamber_node_.assign(2 * ns, -1);
-  strut_circuit_.assign(ns, -1);
-  // Pass 1: one pressure node per chamber, volumes at design height.
-  std::vector<std::vector<int>> circuit_node(nc);  // netlist node k of circuit c -> pressure node
-  for (int c = 0; c < nc; ++c) {
-    for (const CircuitNode& cn : net.circuits[c].nodes) {
-      const int s = cn.chamber.strut;
-      const bool head = cn.chamber.kind == ChamberKind::kHead;
-      Node nd;
-      nd.strut = s;
-      nd.circuit = c;
-      nd.sign = head ? 1.0 : -1.0;
-      nd.area = head ? struts_[s].head_area : struts_[s].rod_side_area;
-      nd.volume0 = head ? nd.area * params_.head_column + params_.head_dead_volume
-                        : nd.area * params_.rod_column + params_.rod_dead_volume;
-      chamber_node_[2 * s + static_cast<int>(cn.chamber.kind)] = num_nodes();
-      if (head) strut_circuit_[s] = c;
-      circuit_node[c].push_back(num_nodes());
-      std::ostringstream name;
-      name << "p[strut " << s << " chamber " << chamber_label(cn.chamber.kind) << "]";
-      names_.push_back(name.str());
-      nodes_.push_back(nd);
-    }
+  for (int i = 0; i < topo.num_nodes(); ++i) {
+    const NetworkTopology::Node& tn = topo.node(i);
+    const bool head = tn.chamber.kind == ChamberKind::kHead;
+    Node nd;
+    nd.strut = tn.chamber.strut;
+    nd.circuit = tn.circuit;
+    nd.sign = tn.sign;
+    nd.area = tn.area;
+    nd.volume0 = head ? nd.area * params_.head_column + params_.head_dead_volume
+                      : nd.area * params_.rod_column + params_.rod_dead_volume;
+    chamber_node_[2 * nd.strut + static_cast<int>(tn.chamber.kind)] = i;
+    std::ostringstream name;
+    name << "p[strut " << nd.strut << " chamber " << chamber_label(tn.chamber.kind) << "]";
+    names_.push_back(name.str());
+    nodes_.push_back(nd);
   }
-  // Pass 2: links. An orifice is one branch; a pipe N segments with N - 1 inner nodes, its
-  // volume split evenly between the segments' ends.
-  std::vector<std::vector<int>> own_branch(nc);  // first branch leaving netlist node k
+  // Links. An orifice is one branch; a pipe N segments with N - 1 inner nodes, its volume
+  // split evenly between the segments' ends.
+  std::vector<int> own_branch(topo.num_nodes(), -1);  // first branch leaving each chamber
   std::vector<int> valve_branches;
-  for (int c = 0; c < nc; ++c) {
-    const Circuit& circ = net.circuits[c];
-    own_branch[c].assign(circ.nodes.size(), -1);
-    for (size_t k = 0; k < circ.nodes.size(); ++k) {
-      const CircuitNode& cn = circ.nodes[k];
-      const int child = circuit_node[c][k];
-      const int parent = cn.parent < 0 ? -1 - c : circuit_node[c][cn.parent];
-      if (cn.link.kind == LinkKind::kOrifice) {
-        Branch b;
-        b.up = child;
-        b.down = parent;
-        b.damper = cn.link.damper;
-        own_branch[c][k] = num_branches();
-        if (params_.valve_time_constant > 0.0 && dampers_[b.damper]->variable_area())
-          valve_branches.push_back(num_branches());
-        branches_.push_back(b);
-        continue;
+  for (int i = 0; i < topo.num_nodes(); ++i) {
+    const NetworkTopology::Node& tn = topo.node(i);
+    const int c = tn.circuit;
+    const int parent = tn.parent < 0 ? -1 - c : tn.parent;
+    own_branch[i] = num_branches();
+    if (tn.link.kind == LinkKind::kOrifice) {
+      Branch b;
+      b.up = i;
+      b.down = parent;
+      b.damper = tn.link.damper;
+      if (params_.valve_time_constant > 0.0 && damper(b).variable_area()) valve_branches.push_back(num_branches());
+      branches_.push_back(b);
+      continue;
+    }
+    const int n = params_.pipe_segments;
+    const double length = tn.link.pipe.length, diameter = tn.link.pipe.diameter;
+    const double area = 0.25 * M_PI * diameter * diameter;
+    const double seg_volume = area * length / n;
+    nodes_[i].volume0 += 0.5 * seg_volume;
+    if (parent >= 0) nodes_[parent].volume0 += 0.5 * seg_volume;
+    int up = i;
+    pipe_first_branch_.push_back(num_branches());
+    for (int k = 0; k < n; ++k) {
+      int down = parent;
+      if (k < n - 1) {
+        Node inner;
+        inner.circuit = c;
+        inner.volume0 = seg_volume;
+        down = num_nodes();
+        std::ostringstream name;
+        name << "p[pipe of circuit " << c << ", inner node " << k + 1 << "]";
+        names_.push_back(name.str());
+        nodes_.push_back(inner);
       }
-      const int n = params_.pipe_segments;
-      const double length = cn.link.pipe.length, diameter = cn.link.pipe.diameter;
-      const double area = 0.25 * M_PI * diameter * diameter;
-      const double seg_volume = area * length / n;
-      nodes_[child].volume0 += 0.5 * seg_volume;
-      if (parent >= 0) nodes_[parent].volume0 += 0.5 * seg_volume;
-      int up = child;
-      own_branch[c][k] = num_branches();
-      pipe_first_branch_.push_back(num_branches());
-      for (int i = 0; i < n; ++i) {
-        int down = parent;
-        if (i < n - 1) {
-          Node inner;
-          inner.circuit = c;
-          inner.volume0 = seg_volume;
-          down = num_nodes();
-          std::ostringstream name;
-          name << "p[pipe of circuit " << c << ", inner node " << i + 1 << "]";
-          names_.push_back(name.str());
-          nodes_.push_back(inner);
-        }
-        Branch b;
-        b.up = up;
-        b.down = down;
-        b.pipe = true;
-        b.length = length / n;
-        b.diameter = diameter;
-        b.minor_loss = (params_.entry_loss + params_.exit_loss) / n;
-        b.inertance = params_.inertance_factor * fluid_.density * b.length / area;
-        branches_.push_back(b);
-        up = down;
-      }
+      Branch b;
+      b.up = up;
+      b.down = down;
+      b.pipe = true;
+      b.length = length / n;
+      b.diameter = diameter;
+      b.minor_loss = (params_.entry_loss + params_.exit_loss) / n;
+      b.inertance = params_.inertance_factor * fluid_.density * b.length / area;
+      b.area_scale = tn.area;
+      branches_.push_back(b);
+      up = down;
     }
   }
   // State layout: node pressures, gas volumes, gas temperatures, pipe flows, valve areas.
@@ -110,8 +111,7 @@ CompressibleNetwork::CompressibleNetwork(const IncompressibleNetwork& inc, std::
     names_.push_back("V_gas[circuit " + std::to_string(c) + "]");
   }
   for (int c = 0; c < nc; ++c) {
-    const int owner = net.circuits[c].nodes.front().chamber.strut;
-    if (params_.gas_model[owner % 2] == GasModel::kThermal) {  // by side: even struts left, odd right
+    if (accumulator_gas_model(params_, c, nc) == GasModel::kThermal) {
       accumulators_[c].temperature_state = nh_++;
       names_.push_back("T_gas[circuit " + std::to_string(c) + "]");
     }
@@ -133,21 +133,10 @@ CompressibleNetwork::CompressibleNetwork(const IncompressibleNetwork& inc, std::
     if (branches_[b].down >= 0) node_in_[branches_[b].down].push_back(b);
     else acc_in_[-1 - branches_[b].down].push_back(b);
   }
-  // A strut's damper: the first orifice on the path from its chamber II to the accumulator.
+  // A strut's damper: the branch of the topology's damper node.
   strut_damper_branch_.assign(ns, -1);
-  for (int s = 0; s < ns; ++s) {
-    const int c = strut_circuit_[s];
-    if (c < 0) continue;
-    const Circuit& circ = net.circuits[c];
-    int k = -1;
-    for (size_t i = 0; i < circ.nodes.size(); ++i)
-      if (circ.nodes[i].chamber.strut == s && circ.nodes[i].chamber.kind == ChamberKind::kHead) k = static_cast<int>(i);
-    for (; k >= 0; k = circ.nodes[k].parent)
-      if (circ.nodes[k].link.kind == LinkKind::kOrifice) {
-        strut_damper_branch_[s] = own_branch[c][k];
-        break;
-      }
-  }
+  for (int s = 0; s < ns; ++s)
+    if (topo.strut_damper_node(s) >= 0) strut_damper_branch_[s] = own_branch[topo.strut_damper_node(s)];
   // Rest: every node of a circuit at its gas pressure, no flow, the wall temperature.
   if (static_cast<int>(rest.gas_volume.size()) != nc || static_cast<int>(rest.gas_pressure.size()) != nc ||
       static_cast<int>(rest.strut_deflection.size()) != ns)
@@ -156,7 +145,7 @@ CompressibleNetwork::CompressibleNetwork(const IncompressibleNetwork& inc, std::
   scale_ = Eigen::VectorXd::Ones(nh_);
   for (int j = 0; j < np; ++j) {
     rest_[j] = rest.gas_pressure[nodes_[j].circuit];
-    scale_[j] = 1e4;  // Pa: an absolute pressure never near zero but in cavitation
+    scale_[j] = kPressureScale * rest_[j];
     if (nodes_[j].strut >= 0) {
       const double v = nodes_[j].volume0 + nodes_[j].sign * nodes_[j].area * rest.strut_deflection[nodes_[j].strut];
       if (!(v > 0.0)) {
@@ -175,20 +164,20 @@ CompressibleNetwork::CompressibleNetwork(const IncompressibleNetwork& inc, std::
     a.rest_volume = rest.gas_volume[c];
     a.rest_pv = rest.gas_pressure[c] * rest.gas_volume[c];  // once, not a pow per RHS call
     rest_[a.volume_state] = a.rest_volume;
-    scale_[a.volume_state] = 1e-2;  // m^3 per m of piston travel, about
+    scale_[a.volume_state] = kGasVolumeScale * a.rest_volume;
     if (a.temperature_state >= 0) {
       a.charge = rest.gas_pressure[c] * a.rest_volume / params_.gas_temperature;
       rest_[a.temperature_state] = params_.gas_temperature;
-      scale_[a.temperature_state] = 1e3;
+      scale_[a.temperature_state] = kTemperatureScale * params_.gas_temperature;
     } else {
       a.charge = rest.gas_pressure[c] * std::pow(a.rest_volume, n);
     }
   }
   for (const Branch& b : branches_) {
-    if (b.flow_state >= 0) scale_[b.flow_state] = 1e-2;  // m^3/s per m/s of piston speed
+    if (b.flow_state >= 0) scale_[b.flow_state] = kReferencePistonSpeed * b.area_scale;
     if (b.valve_state >= 0) {
-      rest_[b.valve_state] = dampers_[b.damper]->area_at(0.0, nullptr);
-      scale_[b.valve_state] = 1e-4;
+      rest_[b.valve_state] = damper(b).area_at(0.0, nullptr);
+      scale_[b.valve_state] = kValveAreaScale * rest_[b.valve_state];
     }
   }
   dforce_dh_ = Eigen::MatrixXd::Zero(ns, nh_);
@@ -303,7 +292,7 @@ bool CompressibleNetwork::evaluate(const double* z, const double* zd, const doub
       continue;
     }
     double da = 0.0;
-    const double target = dampers_[br.damper]->area_at(drop, &da);
+    const double target = damper(br).area_at(drop, &da);
     const double area = br.valve_state >= 0 ? h[br.valve_state] : target;
     ws.branch_area[b] = area;
     const OrificeFlow of = orifice_flow(drop, area, fluid_.discharge_coefficient, fluid_.density,
@@ -436,7 +425,7 @@ void CompressibleNetwork::add_flow_gradient(Workspace& ws, int row, int b, doubl
 int CompressibleNetwork::damper_stage(const Workspace& ws, int branch) const {
   const Branch& br = branches_[branch];
   if (br.pipe || br.damper < 0) return 0;
-  return dampers_[br.damper]->stage_at(ws.branch_drop[branch]);
+  return damper(br).stage_at(ws.branch_drop[branch]);
 }
 
 void CompressibleNetwork::circuit_mass(const Workspace& ws, double* mass) const {

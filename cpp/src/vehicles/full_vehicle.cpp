@@ -19,7 +19,7 @@ std::string axle_field(int a, const char* f) { return std::string(a == 0 ? "fron
 std::vector<StrutGeometry> station_geometry(const FullVehicleParams& p) {
   validate(p);
   std::vector<StrutGeometry> g;
-  for (const auto& s : p.struts) g.push_back({s.head_area, s.rod_side_area});
+  for (int i = 0; i < 4; ++i) g.push_back({p.struts[i].head_area, p.struts[i].rod_side_area, kStation[i]});
   return g;
 }
 }  // namespace
@@ -54,7 +54,7 @@ void validate(const FullVehicleParams& p) {
   }
   validate(p.fluid);
   if (p.struts.size() != 4) throw_invalid("struts", static_cast<double>(p.struts.size()), "4 stations (FL, FR, RL, RR)");
-  for (int i = 0; i < 4; ++i) validate(p.struts[i], i % 2);
+  for (int i = 0; i < 4; ++i) validate(p.struts[i], kStation[i], p.fluid);
 }
 
 void FullExcitation::road(double t, double* x, double* xd) const {

@@ -2,8 +2,6 @@
 
 #include <stdexcept>
 
-#include "hydrolink/dampers/fixed_orifice.hpp"
-
 namespace hydrolink {
 
 FullDesign full_preset(const std::string& name, double wheelbase) { return full_design(preset(name), wheelbase); }
@@ -40,6 +38,8 @@ FullDesign full_design(const Design& d, double wheelbase) {
   v.fluid = d.fluid;
   v.struts = {d.struts[0], d.struts[1], d.struts[0], d.struts[1]};
   v.compressible = d.compressible;
+  const std::vector<GasModel>& gas = d.compressible.gas_model;  // the roll plane's accumulators, per side
+  if (gas.size() == 2) v.compressible.gas_model = {gas[0], gas[1], gas[0], gas[1]};  // one circuit per station
   f.pipe = d.pipe;
   f.layout = d.layout == "roll-interconnected" ? "roll" : "unconnected";
   f.dampers = {d.dampers[0], d.dampers[1], d.dampers[0], d.dampers[1]};
@@ -61,29 +61,10 @@ FullVehicleParams build_full_params(const FullDesign& d) {
   validate(p);
   static const char* station[4] = {"FL", "FR", "RL", "RR"};
   std::vector<std::shared_ptr<const Damper>> dampers;
-  for (int s = 0; s < 4; ++s) {
-    if (!(p.struts[s].static_pressure > p.fluid.atmospheric_pressure))
-      detail::throw_invalid(std::string("static_pressure[") + station[s] + "]", p.struts[s].static_pressure,
-                            "> atmospheric_pressure = " + std::to_string(p.fluid.atmospheric_pressure) + " Pa");
-    const DamperSpec& spec = d.dampers[s];
-    if (spec.kind == "fixed") {
-      dampers.push_back(std::make_shared<FixedOrifice>(p.struts[s].orifice_area));
-    } else if (spec.kind == "multistage") {
-      spec.multistage.validate((std::string("damper[") + station[s] + "]").c_str());
-      dampers.push_back(std::make_shared<MultiStageDamper>(spec.multistage));
-    } else {
-      throw std::invalid_argument(std::string("damper[") + station[s] + "]: expected 'fixed' or 'multistage', got '" +
-                                  spec.kind + "'");
-    }
-  }
+  for (int s = 0; s < 4; ++s) dampers.push_back(make_damper(d.dampers[s], p.struts[s], station[s]));
   const std::vector<int> partner = layout_partners(d.layout);
-  if (d.layout != "unconnected") {
-    validate(d.pipe);
-    for (int s = 0; s < 4; ++s)
-      if (!(p.struts[s].rod_side_area > 0.0))
-        detail::throw_invalid(std::string("rod_side_area[") + station[s] + "]", p.struts[s].rod_side_area,
-                              "> 0 for layout '" + d.layout + "' (0 means a single-acting, unconnected strut)");
-  }
+  // A chamber I of zero area in the netlist is the model's error (NetworkTopology).
+  if (d.layout != "unconnected") validate(d.pipe);
   p.netlist = paired_netlist(d.layout, p.struts, partner, d.pipe, dampers);
   return p;
 }

@@ -2,8 +2,6 @@
 
 #include <stdexcept>
 
-#include "hydrolink/dampers/fixed_orifice.hpp"
-
 namespace hydrolink {
 
 namespace {
@@ -49,34 +47,13 @@ RollPlaneParams build_params(const Design& d) {
   p.compressible = d.compressible;
   validate(p.vehicle);
   validate(p.fluid);
-  for (int s = 0; s < 2; ++s) {
-    validate(p.struts[s], s);
-    if (!(p.struts[s].static_pressure > p.fluid.atmospheric_pressure)) {
-      detail::throw_invalid(std::string("static_pressure[") + side_name(s) + "]", p.struts[s].static_pressure,
-                            "> atmospheric_pressure = " + std::to_string(p.fluid.atmospheric_pressure) + " Pa");
-    }
-  }
+  for (int s = 0; s < 2; ++s) validate(p.struts[s], side_name(s), p.fluid);
   StrutDampers dampers;
-  for (int s = 0; s < 2; ++s) {
-    const DamperSpec& spec = d.dampers[s];
-    if (spec.kind == "fixed") {
-      dampers[s] = std::make_shared<FixedOrifice>(d.struts[s].orifice_area);
-    } else if (spec.kind == "multistage") {
-      spec.multistage.validate((std::string("damper[") + side_name(s) + "]").c_str());
-      dampers[s] = std::make_shared<MultiStageDamper>(spec.multistage);
-    } else {
-      throw std::invalid_argument(std::string("damper[") + side_name(s) + "]: expected 'fixed' or 'multistage', got '" +
-                                  spec.kind + "'");
-    }
-  }
+  for (int s = 0; s < 2; ++s) dampers[s] = make_damper(d.dampers[s], d.struts[s], side_name(s));
   if (d.layout == "unconnected") {
     p.netlist = unconnected_netlist(d.struts, dampers);
   } else if (d.layout == "roll-interconnected") {
-    validate(d.pipe);
-    for (int s = 0; s < 2; ++s)
-      if (!(d.struts[s].rod_side_area > 0.0))
-        detail::throw_invalid(std::string("rod_side_area[") + side_name(s) + "]", d.struts[s].rod_side_area,
-                              "> 0 for layout 'roll-interconnected' (0 means a single-acting, unconnected strut)");
+    validate(d.pipe);  // a chamber I of zero area in the netlist is the model's error (NetworkTopology)
     p.netlist = roll_interconnected_netlist(d.struts, d.pipe, dampers);
   } else {
     throw std::invalid_argument("layout: expected 'unconnected' or 'roll-interconnected', got '" + d.layout + "'");

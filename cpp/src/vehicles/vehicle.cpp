@@ -10,9 +10,9 @@ namespace {
 std::vector<StrutGeometry> geometry(const RollPlaneParams& p) {
   validate(p.vehicle);
   validate(p.fluid);
-  for (int s = 0; s < 2; ++s) validate(p.struts[s], s);
+  for (int s = 0; s < 2; ++s) validate(p.struts[s], side_name(s), p.fluid);
   std::vector<StrutGeometry> g;
-  for (const auto& s : p.struts) g.push_back({s.head_area, s.rod_side_area});
+  for (int s = 0; s < 2; ++s) g.push_back({p.struts[s].head_area, p.struts[s].rod_side_area, side_name(s)});
   return g;
 }
 }  // namespace

@@ -60,7 +60,9 @@ struct PipeParams {
 // Throws std::invalid_argument naming the field, its value and the allowed range.
 void validate(const VehicleParams& v);
 void validate(const FluidParams& f);
-void validate(const StrutParams& s, int side);
+// A strut's fields named field[name] ("head_area[left]", "static_pressure[FL]"); its gas
+// must be charged above the atmosphere (static_pressure > fluid.atmospheric_pressure).
+void validate(const StrutParams& s, const std::string& name, const FluidParams& fluid);
 void validate(const PipeParams& p);
 
 namespace detail {

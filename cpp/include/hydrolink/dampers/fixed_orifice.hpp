@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 
 #include "hydrolink/dampers/damper.hpp"
 
@@ -9,7 +10,10 @@ namespace hydrolink {
 
 class FixedOrifice final : public Damper {
  public:
-  explicit FixedOrifice(double area) : area_(area) {}
+  // Throws std::invalid_argument naming `field` unless area > 0 and finite.
+  explicit FixedOrifice(double area, const std::string& field = "orifice_area") : area_(area) {
+    detail::require_positive(field, area);
+  }
   double area() const { return area_; }
 
   // eq (2.44): p_23 = (rho/2) (Q_23 / (C_d a))^2 sgn(Q_23). C^1 in Q: slope 0 at Q = 0.

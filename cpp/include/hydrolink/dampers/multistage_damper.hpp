@@ -12,6 +12,8 @@
 // transitions are an artefact of the analysis (Sec. 5.3, Fig 5.13).
 #pragma once
 
+#include <string>
+
 #include "hydrolink/dampers/damper.hpp"
 
 namespace hydrolink {
@@ -30,7 +32,8 @@ struct MultiStageParams {
 
 class MultiStageDamper final : public Damper {
  public:
-  explicit MultiStageDamper(const MultiStageParams& p);
+  // Validates p, naming its fields `where`.stage1_area etc. (std::invalid_argument).
+  explicit MultiStageDamper(const MultiStageParams& p, const std::string& where = "damper");
   DamperState evaluate(double flow, const FluidParams& fluid) const override;
   double area_at(double pressure_drop, double* slope) const override;
   int stage_at(double pressure_drop) const override;

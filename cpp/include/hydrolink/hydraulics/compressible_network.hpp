@@ -24,8 +24,13 @@
 #include "hydrolink/hydraulics/circuit.hpp"
 #include "hydrolink/hydraulics/compressible_params.hpp"
 #include "hydrolink/hydraulics/incompressible_network.hpp"
+#include "hydrolink/hydraulics/network_topology.hpp"
 
 namespace hydrolink {
+
+// The gas model of accumulator (circuit) `circuit` of `num_circuits`: params.gas_model's
+// only entry, or its entry for that circuit. Throws std::invalid_argument for another count.
+GasModel accumulator_gas_model(const CompressibleParams& params, int circuit, int num_circuits);
 
 // The network's rest state: the incompressible static equilibrium it starts from.
 struct HydraulicRest {
@@ -69,7 +74,8 @@ class CompressibleNetwork {
 
   // The state at static equilibrium (every derivative zero there).
   const Eigen::VectorXd& rest_state() const { return rest_; }
-  // Typical magnitude of each state, for absolute tolerances (Pa, m^3, K, m^3/s, m^2).
+  // Typical magnitude of each state, for absolute tolerances (Pa, m^3, K, m^3/s, m^2): see
+  // the k...Scale constants below for how each is derived from the rest state.
   const Eigen::VectorXd& state_scale() const { return scale_; }
   // Names of the states, e.g. "p[strut 0 chamber II]", "Q[pipe of circuit 0, segment 1]".
   const std::vector<std::string>& state_names() const { return names_; }
@@ -85,7 +91,7 @@ class CompressibleNetwork {
   // of each pipe link.
   int chamber_node(int strut, ChamberKind kind) const { return chamber_node_[2 * strut + static_cast<int>(kind)]; }
   int strut_damper_branch(int strut) const { return strut_damper_branch_[strut]; }
-  int strut_circuit(int strut) const { return strut_circuit_[strut]; }
+  int strut_circuit(int strut) const { return topo_->strut_circuit(strut); }
   const std::vector<int>& pipe_branches() const { return pipe_first_branch_; }
   // The damper's stage at a branch's current drop and area (after evaluate()).
   int damper_stage(const Workspace& ws, int branch) const;
@@ -93,6 +99,21 @@ class CompressibleNetwork {
   void circuit_mass(const Workspace& ws, double* mass) const;
 
  private:
+  // Absolute-tolerance scales (atol_i = atol * scale_i), each a multiple of a rest quantity
+  // so that one atol means the same relative resolution on every design:
+  // an absolute pressure is never near zero (but in cavitation): a percent of the circuit's
+  // rest pressure (7-10 kPa on the thesis' 0.7-1 MPa struts, where a fixed 1e4 Pa was used);
+  static constexpr double kPressureScale = 1e-2;
+  // a gas volume changes by a fraction of itself: its rest volume;
+  static constexpr double kGasVolumeScale = 1.0;
+  // a gas temperature stays near the wall's: the wall temperature;
+  static constexpr double kTemperatureScale = 1.0;
+  // a pipe carries what its chamber displaces, area times piston speed: at 1 m/s, beyond
+  // every strut speed of the thesis' inputs;
+  static constexpr double kReferencePistonSpeed = 1.0;  // m/s
+  // a valve's area moves between its stage-I and its open area: its area at rest.
+  static constexpr double kValveAreaScale = 1.0;
+
   struct Node {
     int strut{-1};         // -1: an inner pipe node
     int circuit{0};
@@ -109,6 +130,7 @@ class CompressibleNetwork {
     int valve_state{-1};   // orifice with valve dynamics: state index of its area
     double inertance{0.0}; // kg/m^4, rho L_s / A (times inertance_factor)
     double length{0.0}, diameter{0.0}, minor_loss{0.0};
+    double area_scale{0.0};  // m^2, pipe segment: the piston area of the chamber it drains
   };
   struct Accumulator {
     int volume_state{0};
@@ -120,17 +142,18 @@ class CompressibleNetwork {
   // Adds coef * dQ_b/dh to row `row` of dh_dh (Q_b's dependence on pressures, gas, valve).
   void add_flow_gradient(Workspace& ws, int row, int b, double coef) const;
   double down_pressure(const Workspace& ws, const Branch& br) const;
+  const Damper& damper(const Branch& br) const { return *topo_->netlist().dampers[br.damper]; }
 
+  std::shared_ptr<const NetworkTopology> topo_;  // the incompressible network's, shared
   std::vector<StrutGeometry> struts_;
   FluidParams fluid_;
   CompressibleParams params_;
-  std::vector<std::shared_ptr<const Damper>> dampers_;
   std::vector<Node> nodes_;
   std::vector<Branch> branches_;
   std::vector<Accumulator> accumulators_;
   std::vector<std::vector<int>> node_in_, node_out_;   // branches ending / starting at each node
   std::vector<std::vector<int>> acc_in_;               // branches ending at each accumulator
-  std::vector<int> chamber_node_, strut_damper_branch_, strut_circuit_, pipe_first_branch_;
+  std::vector<int> chamber_node_, strut_damper_branch_, pipe_first_branch_;
   int nh_{0}, gas_offset_{0};
   Eigen::VectorXd rest_, scale_;
   std::vector<std::string> names_;

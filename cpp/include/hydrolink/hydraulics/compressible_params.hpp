@@ -4,7 +4,7 @@
 // incompressible model ignores all of them.
 #pragma once
 
-#include <array>
+#include <vector>
 
 namespace hydrolink {
 
@@ -38,8 +38,9 @@ struct CompressibleParams {
   double turbulent_reynolds{4000.0};   // -, lower end of turbulent flow
   double entry_loss{0.5};              // -, K of the pipe's entry
   double exit_loss{1.0};               // -, K of the pipe's exit
-  // Accumulator gas, per strut's accumulator: [0] left, [1] right (struts 0, 2, .. are left).
-  std::array<GasModel, 2> gas_model{{GasModel::kPolytropic, GasModel::kPolytropic}};
+  // Accumulator gas: one model for every accumulator, or one per accumulator in netlist
+  // circuit order (the roll-plane netlists: circuit 0 the left strut's, 1 the right's).
+  std::vector<GasModel> gas_model{GasModel::kPolytropic};
   double heat_capacity_ratio{1.4};     // -, gamma of the gas (nitrogen)
   double thermal_time_constant{2.0};   // s, tau of the heat exchange with the wall (Pourmovahed & Otis 1990)
   double gas_temperature{293.15};      // K, wall (ambient) temperature = the gas temperature at rest

@@ -2,20 +2,18 @@
 // volumes follow algebraically from the strut deflections, the flow in each link from the
 // strut velocities (a tree rooted at the accumulator carries what its subtree displaces),
 // and each chamber pressure is its accumulator's gas pressure plus the drops along the
-// path. Const after construction; all scratch lives in a Workspace.
+// path. The netlist is flattened once (network_topology.hpp), shared with the compressible
+// evaluator. Const after construction; all scratch lives in a Workspace.
 #pragma once
 
 #include <Eigen/Dense>
+#include <memory>
 #include <vector>
 
 #include "hydrolink/hydraulics/circuit.hpp"
+#include "hydrolink/hydraulics/network_topology.hpp"
 
 namespace hydrolink {
-
-struct StrutGeometry {
-  double head_area;      // m^2, A_2
-  double rod_side_area;  // m^2, A_1
-};
 
 class IncompressibleNetwork {
  public:
@@ -36,10 +34,13 @@ class IncompressibleNetwork {
 
   IncompressibleNetwork(Netlist netlist, std::vector<StrutGeometry> struts, FluidParams fluid);
 
-  int num_struts() const { return static_cast<int>(struts_.size()); }
-  int num_circuits() const { return static_cast<int>(netlist_.circuits.size()); }
-  int num_nodes() const { return static_cast<int>(node_circuit_.size()); }
-  const Netlist& netlist() const { return netlist_; }
+  int num_struts() const { return topo_->num_struts(); }
+  int num_circuits() const { return topo_->num_circuits(); }
+  int num_nodes() const { return topo_->num_nodes(); }
+  const Netlist& netlist() const { return topo_->netlist(); }
+  // The flattened netlist, shared with the CompressibleNetwork built on this one.
+  const NetworkTopology& topology() const { return *topo_; }
+  const std::shared_ptr<const NetworkTopology>& shared_topology() const { return topo_; }
   Workspace make_workspace() const;
 
   // z: deflection from design height, zd: velocity (nstrut each, positive = extension).
@@ -52,36 +53,27 @@ class IncompressibleNetwork {
   // Pressure of a strut's chamber after evaluate(); atmospheric if vented.
   double chamber_pressure(const Workspace& ws, int strut, ChamberKind kind) const;
   // Node of a strut's chamber, or -1 if vented.
-  int chamber_node(int strut, ChamberKind kind) const { return chamber_node_[2 * strut + static_cast<int>(kind)]; }
-  int node_circuit(int node) const { return node_circuit_[node]; }
+  int chamber_node(int strut, ChamberKind kind) const { return topo_->chamber_node(strut, kind); }
+  int node_circuit(int node) const { return topo_->node(node).circuit; }
   // Circuit holding a strut's chamber II: its accumulator is "the strut's" (p_3).
-  int strut_circuit(int strut) const { return node_circuit_[chamber_node(strut, ChamberKind::kHead)]; }
+  int strut_circuit(int strut) const { return topo_->strut_circuit(strut); }
   // Node whose link is the strut's own damper (the orifice on the path from chamber II), or -1.
-  int strut_damper_node(int strut) const { return strut_damper_node_[strut]; }
+  int strut_damper_node(int strut) const { return topo_->strut_damper_node(strut); }
   // The damper of an orifice node re-evaluated at the node's flow (for analysis, not the RHS).
   DamperState damper_state(const Workspace& ws, int node) const {
-    return netlist_.dampers[node_link_[node].damper]->evaluate(ws.node_flow[node], fluid_);
+    return topo_->damper(node).evaluate(ws.node_flow[node], fluid_);
   }
   // d(gas volume)/dz for a circuit (volume bookkeeping; used by conservation tests).
   const Eigen::MatrixXd& gas_volume_gradient() const { return gas_dz_; }
   const FluidParams& fluid() const { return fluid_; }
   // Nodes whose link is a pipe, in netlist order; the link of a node.
-  const std::vector<int>& pipe_nodes() const { return pipe_nodes_; }
-  const Link& netlist_link(int node) const { return node_link_[node]; }
+  const std::vector<int>& pipe_nodes() const { return topo_->pipe_nodes(); }
+  const Link& netlist_link(int node) const { return topo_->node(node).link; }
 
  private:
-  Netlist netlist_;
-  std::vector<StrutGeometry> struts_;
+  std::shared_ptr<const NetworkTopology> topo_;
   FluidParams fluid_;
-  // Flattened nodes (circuit by circuit), parents before children.
-  std::vector<int> node_circuit_;      // circuit of each node
-  std::vector<int> node_parent_;       // global parent index, -1 = accumulator
-  std::vector<int> node_strut_;
-  std::vector<Link> node_link_;
   std::vector<double> node_pipe_resistance_;  // Pa s/m^3, 128 mu L / (pi D^4) (eq 2.38)
-  std::vector<int> chamber_node_;      // (2 nstrut) node of each chamber or -1
-  std::vector<int> strut_damper_node_;
-  std::vector<int> pipe_nodes_;
   Eigen::VectorXd gas_v0_;             // (ncircuit)
   Eigen::VectorXd gas_charge_;         // (ncircuit) p_0 v_0^n
   Eigen::MatrixXd gas_dz_;             // (ncircuit x nstrut) dV_gas/dz

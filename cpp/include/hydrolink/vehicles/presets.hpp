@@ -6,17 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "hydrolink/dampers/multistage_damper.hpp"
+#include "hydrolink/dampers/damper_spec.hpp"
 #include "hydrolink/vehicles/vehicle.hpp"
 
 namespace hydrolink {
-
-// Which damper a strut has: "fixed" (the orifice of StrutParams::orifice_area) or
-// "multistage" (Sec. 5.2, with its settings).
-struct DamperSpec {
-  std::string kind{"fixed"};
-  MultiStageParams multistage{};
-};
 
 struct Design {
   std::string name;
