@@ -45,7 +45,7 @@ void validate(const FullVehicleParams& p) {
   }
   validate(p.fluid);
   if (p.struts.size() != 4) throw_invalid("struts", static_cast<double>(p.struts.size()), "4 stations (FL, FR, RL, RR)");
-  for (int i = 0; i < 4; ++i) validate(p.struts[i], i % 2);
+  for (int i = 0; i < 4; ++i) validate(p.struts[i], kStation[i], p.fluid);
 }
 
 VehicleModelParams vehicle_model_params(const FullVehicleParams& p) {

@@ -5,7 +5,7 @@ namespace hydrolink {
 VehicleModelParams vehicle_model_params(const RollPlaneParams& p) {
   validate(p.vehicle);
   validate(p.fluid);
-  for (int s = 0; s < 2; ++s) validate(p.struts[s], s);
+  for (int s = 0; s < 2; ++s) validate(p.struts[s], side_name(s), p.fluid);
   const VehicleParams& v = p.vehicle;
   VehicleModelParams m;
   m.body_mass = v.sprung_mass;

@@ -28,7 +28,9 @@ struct Layout {
 
 std::vector<StrutGeometry> geometry(const VehicleModelParams& p) {
   std::vector<StrutGeometry> g;
-  for (const auto& s : p.struts) g.push_back({s.head_area, s.rod_side_area});
+  for (size_t i = 0; i < p.struts.size(); ++i)
+    g.push_back({p.struts[i].head_area, p.struts[i].rod_side_area,
+                 i < p.station_names.size() ? p.station_names[i] : std::string()});
   return g;
 }
 

@@ -6,17 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "hydrolink/dampers/multistage_damper.hpp"
+#include "hydrolink/dampers/damper_spec.hpp"
 #include "hydrolink/vehicles/vehicle.hpp"
 
 namespace hydrolink {
-
-// Which damper a strut has: "fixed" (the orifice of StrutParams::orifice_area) or
-// "multistage" (Sec. 5.2, with its settings).
-struct DamperSpec {
-  std::string kind{"fixed"};
-  MultiStageParams multistage{};
-};
 
 struct Design {
   std::string name;
@@ -29,7 +22,7 @@ struct Design {
   CompressibleParams compressible;  // the compressible fidelity's parameters
 };
 
-// "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3" (Table 3.2, NOTES.md item 2).
+// "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3" (Table 3.2, reading notes item 2).
 Design preset(const std::string& name);
 std::vector<std::string> preset_names();
 std::vector<std::string> layout_names();

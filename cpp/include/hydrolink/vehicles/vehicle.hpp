@@ -1,7 +1,7 @@
 // The thesis' 4-DOF roll-plane vehicle (eqs 2.1-2.4, 2.26-2.33) on a hydraulic netlist: the
 // one-axle build of the vehicle model (vehicle_model.hpp). q = [x_s, theta_s, x_u, theta_u]
 // about static equilibrium; positive roll lifts the right side; strut deflection z positive
-// in extension (NOTES.md conventions). Stations: 0 left, 1 right.
+// in extension (the reading notes' conventions). Stations: 0 left, 1 right.
 #pragma once
 
 #include <array>

@@ -8,7 +8,7 @@
 // axle [bounce, roll]. N = 1 is the thesis' roll plane, q = [x_s, theta_s, x_u, theta_u]
 // (vehicle.hpp builds it from RollPlaneParams); N = 2 the full vehicle, q = [z_b, phi, theta, z_f, theta_f,
 // z_r, theta_r] (full_vehicle.hpp builds it from FullVehicleParams). Positive roll lifts the right side, positive
-// pitch the front; a station's deflection is positive in extension (NOTES.md conventions):
+// pitch the front; a station's deflection is positive in extension (the reading notes' conventions):
 //   z_i = (z_b + x_i phi + y_i theta) - (z_axle + y_i theta_axle)       eq (2.16) per axle,
 // with the station at x_i (its axle ahead of the c.g. > 0) and y_i = -l_l (left) or +l_r
 // (right); its tyre acts at y = -l_wl, +l_wr of the axle. Stations are ordered axle by axle,
