@@ -27,7 +27,7 @@ WHEELS = {"both": (1.0, 1.0), "left": (1.0, 0.0), "right": (0.0, 1.0), "out-of-p
 
 RoadInput = _core.RoadInput
 #: An acceleration a(t) [m/s^2], lateral or longitudinal by where it is passed.
-AccelerationInput = _core.LateralInput
+AccelerationInput = _core.AccelerationInput
 
 
 def _spec(obj, builder: str, *args, **kwargs):
@@ -129,7 +129,7 @@ def acceleration_sum(*parts: AccelerationInput) -> AccelerationInput:
     for i, p in enumerate(parts):
         if not isinstance(p, AccelerationInput):
             raise ValueError(f"parts[{i}]: expected an acceleration input, got {type(p).__name__}")
-    return _spec(_core.LateralSum(list(parts)), "acceleration_sum", *parts)
+    return _spec(_core.AccelerationSum(list(parts)), "acceleration_sum", *parts)
 
 
 # -- Chapter 4 inputs -------------------------------------------------------------------------

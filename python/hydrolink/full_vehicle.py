@@ -26,7 +26,7 @@ from . import _core, _deprecated, excitation
 from ._field_docs import document_fields
 from .compressible import fidelity_code
 from .config import Config
-from .simulation import JACOBIANS, METHODS, _time_grid, check_method, default_method
+from .simulation import JACOBIANS, METHODS, ON_ERROR, _simulation_error, _time_grid, check_method, default_method
 
 #: Hydraulic layouts of the full vehicle (hl.FULL_LAYOUTS); "unconnected" and "roll" as for
 #: the roll-plane Config (hl.LAYOUTS).
@@ -142,15 +142,19 @@ class FullResult:
     front], theta [rad, + lifts the right], z_f, theta_f, z_r, theta_r about static
     equilibrium (the body's also by name: bounce, pitch, roll, as on the roll-plane Result);
     per station (n, 4) in the order FL, FR, RL, RR: z, zd, p1, p2, p3,
-    gas_volume, strut_force, tyre_force, road, damper_stage, cavitating; levelled_volume
-    (n, ncircuit) [m^3]; lateral, longitudinal (n,) [m/s^2]; stats."""
+    gas_volume, orifice_flow, strut_force, tyre_force, road, damper_stage, gas_temperature,
+    cavitating; pipe_flow, pipe_reynolds (n, npipe); fluid_mass (n, ncircuit, compressible);
+    hydraulic_state (n, nh, compressible); levelled_volume (n, ncircuit) [m^3]; lateral,
+    longitudinal (n,) [m/s^2]; stats; complete and error as hl.Result (on_error="partial")."""
 
-    _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "strut_force", "tyre_force", "road",
-               "damper_stage", "cavitating", "levelled_volume", "lateral", "longitudinal")
+    _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow", "strut_force",
+               "tyre_force", "road", "damper_stage", "gas_temperature", "pipe_flow", "pipe_reynolds", "cavitating",
+               "fluid_mass", "hydraulic_state", "levelled_volume", "lateral", "longitudinal")
 
     def __init__(self, raw, vehicle: FullVehicle, method: str, fidelity: str):
+        arrays = raw.take_arrays()  # moved out of the C++ result, not copied
         for name in self._ARRAYS:
-            a = np.array(getattr(raw, name))
+            a = arrays[name]
             if name == "cavitating":
                 a = a.astype(bool)
             a.flags.writeable = False
@@ -160,6 +164,9 @@ class FullResult:
                                                   "error_test_failures", "restarts", "wall_time")}
         self.stats.update(method=method, fidelity=fidelity)
         self.vehicle, self.fidelity = vehicle, fidelity
+        self.complete = bool(raw.complete)
+        self.error = None if self.complete else _simulation_error(raw.failure_message, raw.failure_t,
+                                                                   raw.failure_flag, raw.failure_state)
 
     # The same names as the roll-plane Result's: bounce, roll.
     bounce = property(lambda self: self.q[:, 0], doc="z_b: body bounce [m], positive up")
@@ -178,12 +185,13 @@ class FullResult:
 def simulate_full(vehicle: FullVehicle, road=None, lateral=None, longitudinal=None, *, rear_road=None,
                   speed: Optional[float] = None, t_end: float = 5.0, dt: float = 1e-3, t=None, rtol: float = 1e-8,
                   atol: float = 1e-10, method: Optional[str] = None, jacobian: str = "analytic", max_steps: int = 200_000,
-                  max_step: float = 0.0, y0=None, fidelity: str = "incompressible") -> FullResult:
+                  max_step: float = 0.0, y0=None, fidelity: str = "incompressible",
+                  on_error: str = "raise") -> FullResult:
     """Integrate the full vehicle from static equilibrium (or ``y0``). ``road``: the input
     under the front wheels (left, right); the rear wheels get ``rear_road``, or the front road
     delayed by wheelbase / ``speed`` [m/s] (None or 0 speed with no rear road: the rear
     wheels see the front road at the same time). ``lateral``, ``longitudinal``: accelerations
-    (a_x < 0 brakes). Otherwise as hl.simulate."""
+    (a_x < 0 brakes). Otherwise as hl.simulate, also ``on_error="partial"``."""
     if not isinstance(vehicle, FullVehicle):
         raise ValueError(f"vehicle: expected a hl.FullVehicle, got {type(vehicle).__name__}")
     for name, v, kind in (("road", road, excitation.RoadInput), ("rear_road", rear_road, excitation.RoadInput),
@@ -200,12 +208,14 @@ def simulate_full(vehicle: FullVehicle, road=None, lateral=None, longitudinal=No
     check_method(method, fidelity)
     if jacobian not in JACOBIANS:
         raise ValueError(f"jacobian: expected one of {', '.join(map(repr, JACOBIANS))}, got {jacobian!r}")
+    if not isinstance(on_error, str) or on_error not in ON_ERROR:
+        raise ValueError(f"on_error: expected one of {', '.join(map(repr, ON_ERROR))}, got {on_error!r}")
     opts = _core.SolverOptions()
     opts.rtol, opts.atol, opts.max_step, opts.max_steps = float(rtol), float(atol), float(max_step), int(max_steps)
     opts.method, opts.jacobian = METHODS[method], JACOBIANS[jacobian]
     y = [] if y0 is None else [float(v) for v in np.asarray(y0, dtype=float).ravel()]
-    raw = _core.simulate_full(vehicle.model, road, rear_road, delay, lateral, longitudinal,
-                              _time_grid(t_end, dt, t), opts, y, fid)
+    raw = _core.simulate(vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, ON_ERROR[on_error], fid,
+                         longitudinal=longitudinal, rear_road=rear_road, rear_delay=delay)
     return FullResult(raw, vehicle, method, fidelity)
 
 
@@ -229,10 +239,11 @@ def mode_properties(vehicle: FullVehicle, velocity: float = 0.1) -> Dict[str, Di
     m = vehicle.model
     z = list(m.equilibrium.deflection)
     units = np.array([vehicle.config.struts_per_side // 2] * 4, dtype=float)
-    f0, k, _ = m.strut_forces(z, [0.0] * 4)
+    st0 = m.strut_state(z, [0.0] * 4)
+    f0, k = st0.force, st0.dforce_dz
     out = {}
     for mode, v in _patterns(vehicle).items():
-        f, _, _ = m.strut_forces(z, list(v * velocity))
+        f = m.strut_state(z, list(v * velocity)).force
         out[mode] = {"stiffness": float(-v @ (units * (np.asarray(k) @ v))),
                      "damping": float(-v @ (units * (np.asarray(f) - np.asarray(f0))) / velocity)}
     return out

@@ -30,8 +30,10 @@ def test_damper_choice_in_the_config():
 def test_multistage_result_reports_stages_and_stage_one_equals_the_fixed_orifice():
     cfgs = chapter5.configs()
     small = hl.excitation.half_sine(0.002, 0.5, 0.1, "out-of-phase")  # slow and small: stage I only
-    a = hl.simulate(cfgs["fixed"], road=small, t_end=2.0, dt=0.01)
-    b = hl.simulate(cfgs["multistage"], road=small, t_end=2.0, dt=0.01)
+    # Tight solver tolerances: the two runs' own errors (about atol = 1e-10 m at the default
+    # ones, on a 1e-6 m axle motion) must not decide a comparison of the dampers.
+    a = hl.simulate(cfgs["fixed"], road=small, t_end=2.0, dt=0.01, rtol=1e-11, atol=1e-14)
+    b = hl.simulate(cfgs["multistage"], road=small, t_end=2.0, dt=0.01, rtol=1e-11, atol=1e-14)
     assert set(np.unique(b.damper_stage)) == {1}
     np.testing.assert_allclose(a.q, b.q, rtol=1e-6, atol=1e-10)
     big = hl.simulate(cfgs["multistage"], road=hl.excitation.rounded_step(), t_end=2.0, dt=0.002)
@@ -42,7 +44,7 @@ def test_characteristics_match_the_notes_presets():
     c = hl.damper_characteristic(chapter5.configs()["multistage"], np.linspace(0, 0.5, 501))
     v_crack = c.velocity[np.argmax(c.stage >= 2)]
     v_open = c.velocity[np.argmax(c.stage >= 3)]
-    assert v_crack == pytest.approx(0.09, abs=0.002)  # NOTES.md: p_01 at 0.09 m/s, p_02 at 0.28 m/s
+    assert v_crack == pytest.approx(0.09, abs=0.002)  # reading notes: p_01 at 0.09 m/s, p_02 at 0.28 m/s
     assert v_open == pytest.approx(0.28, abs=0.002)
     stage2 = c.stage == 2
     assert c.pressure[stage2].min() >= 150e3 - 1 and c.pressure[stage2].max() <= 156e3 + 1

@@ -1,4 +1,4 @@
-// The passive multi-stage damper of Sec. 5.2 (Figs 5.1-5.6, NOTES.md): a fixed orifice a_1
+// The passive multi-stage damper of Sec. 5.2 (Figs 5.1-5.6, thesis reading notes): a fixed orifice a_1
 // (stage I) in parallel with a pressure-control valve that starts to open when the drop
 // |p_23| reaches the crack pressure p_01 and is fully open, total area a_2, at p_02 (stage
 // II in between, stage III beyond). Between them the total area grows linearly with |p_23|
@@ -12,13 +12,15 @@
 // transitions are an artefact of the analysis (Sec. 5.3, Fig 5.13).
 #pragma once
 
+#include <string>
+
 #include "hydrolink/dampers/damper.hpp"
 
 namespace hydrolink {
 
 struct MultiStageParams {
   double stage1_area{2e-4};          // m^2, a_1: the fixed orifice (Sec. 5.2.2)
-  double open_area{6.1e-4};          // m^2, a_2: fully open (NOTES.md: from 0.28 m/s at p_02 in IC-3's roll mode)
+  double open_area{6.1e-4};          // m^2, a_2: fully open (thesis reading notes: from 0.28 m/s at p_02 in IC-3's roll mode)
   double crack_pressure{150e3};      // Pa, p_01, compression
   double open_pressure{156e3};       // Pa, p_02, compression
   double rebound_crack_pressure{0};  // Pa, p_01 in rebound; 0 = as compression
@@ -30,7 +32,8 @@ struct MultiStageParams {
 
 class MultiStageDamper final : public Damper {
  public:
-  explicit MultiStageDamper(const MultiStageParams& p);
+  // Validates p, naming its fields `where`.stage1_area etc. (std::invalid_argument).
+  explicit MultiStageDamper(const MultiStageParams& p, const std::string& where = "damper");
   DamperState evaluate(double flow, const FluidParams& fluid) const override;
   double area_at(double pressure_drop, double* slope) const override;
   int stage_at(double pressure_drop) const override;
