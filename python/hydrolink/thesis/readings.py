@@ -81,3 +81,30 @@ def both_readings(d, d5, seed: int = SEED, progress: bool = False) -> dict:
 TALLY_COLUMNS = ("numbers", "default_within", "calibration", "calibration_within", "prediction", "prediction_within",
                  "other", "other_within", "still_out", "still_out_supported")
 TALLY_RANKING_COLUMNS = ("rankings", "default_hold", "identified_hold", "prediction", "prediction_hold")
+
+
+def tally_by_input(b: dict) -> Dict[str, Dict[str, int]]:
+    """Per lost input: its calibration and prediction rows within 2 % (identified), its
+    prediction rows within 2 % with the default input, and its rankings that hold in
+    both readings."""
+    from .identification import fit_of
+
+    out = {}
+    for f in b["fits"]:
+        c = dict.fromkeys(("calibration", "calibration_within", "prediction", "prediction_within",
+                           "prediction_default_within", "rankings", "rankings_default_hold", "rankings_identified_hold"), 0)
+        for a, r in zip(b["rows"] + b["rows5"], b["rows_id"] + b["rows5_id"]):
+            if a.relative is None or fit_of(a.key, b["fits"]) is not f:
+                continue
+            k = role(a.key, b["fits"])
+            c[k] += 1
+            c[f"{k}_within"] += _agrees(r)
+            if k == "prediction":
+                c["prediction_default_within"] += _agrees(a)
+        for a, r in zip(b["ranks"] + b["ranks5"], b["ranks_id"] + b["ranks5_id"]):
+            if fit_of(a.key, b["fits"]) is f:
+                c["rankings"] += 1
+                c["rankings_default_hold"] += bool(a.holds)
+                c["rankings_identified_hold"] += bool(r.holds)
+        out[f.lost.name] = c
+    return out
