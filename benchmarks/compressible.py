@@ -5,7 +5,7 @@ One 10 s run of IC-3 with fidelity="compressible" (default hl.CompressibleHydrau
 16 states, stiff: chamber pressures with a 1.5 GPa bulk modulus, gas volumes, pipe flows)
 under a 0.3 g lane change (one 0.3 Hz sine cycle from t = 0) plus an out-of-phase half-sine
 bump (0.02 m over 0.2 s at t = 1 s); rtol 1e-8, atol hydrolink's default 1e-10 times its
-per-state scales (m and rad 1, Pa 1e4, m^3 1e-2, m^3/s 1e-2) for every solver; output
+per-state scales (m and rad 1, Pa 1e4, m^3 6.7e-3, m^3/s 5.5e-3) for every solver; output
 every 1 ms. hydrolink (C++/CVODE BDF, analytic and difference-quotient Jacobian) vs
 scipy.integrate.solve_ivp (BDF, LSODA with their own finite-difference Jacobians; RK45,
 explicit, capped by wall time), scikit-sundae (CVODE BDF, Python right-hand side) and

@@ -26,8 +26,10 @@ import hydrolink as hl
 NY = 16
 NAMES = ("p[strut 0 chamber II]", "p[strut 1 chamber I]", "p[strut 1 chamber II]", "p[strut 0 chamber I]",
          "V_gas[circuit 0]", "V_gas[circuit 1]", "Q[branch 1, pipe segment]", "Q[branch 3, pipe segment]")
-#: hydrolink's per-state absolute-tolerance scales (CompressibleNetwork: Pa, m^3, m^3/s)
-STATE_SCALE = np.array([1.0] * 8 + [1e4] * 4 + [1e-2] * 2 + [1e-2] * 2)
+#: hydrolink's per-state absolute-tolerance scales for IC-3 (CompressibleNetwork: 1 for the
+#: mechanics, 1 % of the rest pressure [Pa], the rest gas volume [m^3], chamber I's area
+#: times 1 m/s [m^3/s])
+STATE_SCALE = np.array(hl.preset("IC-3").model.state_scale(hl._core.Fidelity.compressible))
 
 
 def parameters(cfg: "hl.Config", lane=(0.3 * 9.81, 0.3, 1.0, 0.0), bump=(0.02, 0.2, 1.0, 1.0, -1.0)):

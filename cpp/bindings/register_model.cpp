@@ -140,6 +140,7 @@ void register_model(py::module_& m) {
       .def("linearize", &RollPlaneModel::linearize, py::arg("gravity_roll_moment"))
       .def("state_size", &RollPlaneModel::state_size, py::arg("fidelity"))
       .def("rest_state", &RollPlaneModel::rest_state, py::arg("fidelity"))
+      .def("state_scale", &RollPlaneModel::state_scale, py::arg("fidelity"))  // atol = atol * scale per state
       .def_property_readonly("hydraulic_state_names",
                              [](const RollPlaneModel& r) { return r.compressible().state_names(); })
       .def("jacobian",

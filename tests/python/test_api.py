@@ -1,6 +1,7 @@
 """The Python API surface: names, shapes, immutability, errors."""
 
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -208,24 +209,29 @@ def test_simulation_error_carries_time_flag_and_state():
 
 
 def test_runs_release_the_gil():
-    # Two runs in two threads while this thread keeps counting: with the GIL held by a run,
-    # the counter would stall for the whole run.
+    # Two runs in two threads while this thread keeps ticking. A run that held the GIL would
+    # stop this thread for its whole length (the C++ core never hands the GIL back), so the
+    # longest pause between two ticks would be about the runs' wall time; with the GIL
+    # released it is a scheduling pause. (A merely counting test, ticks > 1000, also passed
+    # with the GIL held: the ticks before and after the runs sufficed.)
     cfg = hl.preset("IC-3")
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
     out = {}
-    ticks = [0]
-    done = threading.Event()
 
     def run(k):
-        out[k] = hl.simulate(cfg, road=road, t_end=60.0, dt=0.01, rtol=1e-10, atol=1e-12)
+        out[k] = hl.simulate(cfg, road=road, t_end=1200.0, dt=0.05, rtol=1e-10, atol=1e-12)
 
     threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]
+    start = last = time.perf_counter()
     for th in threads:
         th.start()
+    longest = 0.0
     while any(th.is_alive() for th in threads):
-        ticks[0] += 1
-    done.set()
+        now = time.perf_counter()
+        longest, last = max(longest, now - last), now
+    wall = time.perf_counter() - start
     for th in threads:
         th.join()
     np.testing.assert_array_equal(out[0].q, out[1].q)
-    assert ticks[0] > 1000
+    assert wall > 0.5, wall  # long enough for a stall to show beside scheduling pauses
+    assert longest < 0.25 * wall, (longest, wall)
