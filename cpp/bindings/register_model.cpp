@@ -145,6 +145,7 @@ void register_model(py::module_& m) {
       .def("linearize", &VehicleModel::linearize, py::arg("gravity_roll_moment"))
       .def("state_size", &VehicleModel::state_size, py::arg("fidelity"))
       .def("rest_state", &VehicleModel::rest_state, py::arg("fidelity"))
+      .def("state_scale", &VehicleModel::state_scale, py::arg("fidelity"))  // atol = atol * scale per state
       .def_property_readonly("hydraulic_state_names",
                              [](const VehicleModel& r) { return r.compressible().state_names(); })
       .def("jacobian",
