@@ -12,7 +12,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 export XDG_CONFIG_HOME := $(CURDIR)/build/xdg/config
 export XDG_DATA_HOME   := $(CURDIR)/build/xdg/data
 
-.PHONY: all setup system-deps install demo test ctest pytest bench fuzz sanitize valgrind clean
+.PHONY: all setup system-deps install demo test ctest pytest lint docs bench fuzz sanitize valgrind clean
 
 all: test
 
@@ -30,10 +30,10 @@ $(DEPS): pyproject.toml | $(VPY)
 	$(VPIP) install -q "scikit-build-core>=0.9" "pybind11>=2.11" cmake ninja
 	touch $@
 
-# The package and its runtime + test dependencies (from pyproject.toml). Incremental:
+# The package and its runtime + test + lint dependencies (from pyproject.toml). Incremental:
 # scikit-build-core keeps its build tree under build/.
 install: system-deps $(DEPS)
-	$(VPIP) install -q --no-build-isolation ".[test]"
+	$(VPIP) install -q --no-build-isolation ".[test,lint]"
 
 setup: install
 
@@ -50,7 +50,18 @@ ctest: system-deps $(DEPS)
 pytest: install
 	$(VPY) -m pytest
 
+# mypy --strict on python/hydrolink and scenarios/ (settings in pyproject.toml, [tool.mypy]);
+# the compiled module's types are python/hydrolink/_core.pyi.
+lint: install
+	$(VPY) -m mypy
+
 test: ctest pytest
+
+# The API reference (docs/api, Sphinx autodoc + napoleon) as HTML in build/docs/html; any
+# warning fails the build.
+docs: install
+	$(VPIP) install -q --no-build-isolation ".[docs]"
+	$(VPY) -m sphinx -E -b html -W --keep-going -q docs/api build/docs/html
 
 bench: setup
 	$(VPY) benchmarks/solver_methods.py

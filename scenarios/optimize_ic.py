@@ -63,7 +63,7 @@ def main(argv=None):
     print(f"{'':<12}" + "".join(f" {h:>11}" for _, h, _ in cols))
     for label, r in [("IC-3", ref)] + [(f"front {i + 1}", r) for i, r in enumerate(front[:10])]:
         print(f"{label:<12}" + "".join(f" {format(r[k], f):>11}" for k, _, f in cols))
-    plt = plotting.pyplot()
+    plt = plotting.pyplot
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
     ok = [r for r in rows if "weighted_rms_vertical" in r]
     for ax, (xk, yk, xl, yl) in zip(axes, [("weighted_rms_vertical", "steady_roll", r"$a_{wz}$ (Wk) [m/s$^2$]",

@@ -17,7 +17,10 @@ from typing import Tuple, Union
 
 from . import _core
 
+#: The accumulator gas models of ``CompressibleHydraulics.gas_model``.
 GAS_MODELS = {"polytropic": _core.GasModel.polytropic, "thermal": _core.GasModel.thermal}
+#: The model fidelities ``hl.simulate(..., fidelity=...)`` takes: "incompressible" (the
+#: thesis' model, the default) and "compressible" (see :class:`CompressibleHydraulics`).
 FIDELITIES = {"incompressible": _core.Fidelity.incompressible, "compressible": _core.Fidelity.compressible}
 
 
@@ -48,7 +51,7 @@ class CompressibleHydraulics:
     thermal_time_constant: float = 2.0  #: s, heat exchange with the wall (Pourmovahed & Otis 1990)
     gas_temperature: float = 293.15  #: K, wall temperature = gas temperature at rest
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for f in fields(self):
             v = getattr(self, f.name)
             name = f"compressible.{f.name}"
@@ -68,7 +71,8 @@ class CompressibleHydraulics:
             else:
                 object.__setattr__(self, f.name, float(v))
 
-    def side(self, name: str):
+    def side(self, name: str) -> tuple[str, str]:
+        """``(left, right)`` of a per-side field (``gas_model``)."""
         v = getattr(self, name)
         return v if isinstance(v, tuple) else (v, v)
 
@@ -82,7 +86,7 @@ class CompressibleHydraulics:
         return p
 
 
-def normalise(value) -> CompressibleHydraulics:
+def normalise(value: object) -> CompressibleHydraulics:
     if value is None:
         return CompressibleHydraulics()
     if isinstance(value, CompressibleHydraulics):
@@ -92,7 +96,7 @@ def normalise(value) -> CompressibleHydraulics:
     raise ValueError(f"compressible: expected a hl.CompressibleHydraulics (or a dict of its fields), got {value!r}")
 
 
-def fidelity_code(fidelity: str):
+def fidelity_code(fidelity: str) -> _core.Fidelity:
     if not isinstance(fidelity, str) or fidelity not in FIDELITIES:
         raise ValueError(f"fidelity: expected one of {', '.join(map(repr, FIDELITIES))}, got {fidelity!r}")
     return FIDELITIES[fidelity]

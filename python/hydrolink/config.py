@@ -11,15 +11,21 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from numbers import Real
-from typing import Tuple, Union
+from typing import Optional, Tuple, Union
 
 from . import _core, compressible as _compressible, dampers
+from .compressible import CompressibleHydraulics
+from .dampers import Damper, MultiStageDamper
 
 G = 9.81  #: m/s^2, standard gravity: the default of Config.gravity and the g of inputs stated in g
 
+#: A per-side field: one number for both sides or a ``(left, right)`` pair.
 PerSide = Union[float, Tuple[float, float]]
+#: A damper choice: ``"fixed"``, ``"multistage"``, a :class:`MultiStageDamper` or a ``(left, right)`` pair.
+DamperChoice = Union[Damper, Tuple[Damper, Damper]]
 
 #: Fields that may differ between the left and right side.
 PER_SIDE_FIELDS = (
@@ -77,11 +83,11 @@ class Config:
     # anti-roll bar
     anti_roll_stiffness: float = 0.0  #: N m/rad, k_g (see anti_roll_bar_stiffness)
     # damper: "fixed" (orifice_area), "multistage" or hl.MultiStageDamper(...); or a (left, right) pair
-    damper: object = "fixed"
+    damper: DamperChoice = "fixed"
     # the compressible fidelity's parameters (hl.simulate(..., fidelity="compressible"))
-    compressible: object = None
+    compressible: CompressibleHydraulics = CompressibleHydraulics()
 
-    _model: object = field(default=None, init=False, repr=False, compare=False)
+    _model: Optional[_core.RollPlaneModel] = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
@@ -106,7 +112,7 @@ class Config:
             elif f.name == "struts_per_side":
                 # Finite first (int(nan) and int(inf) raise their own, unnamed errors) and
                 # bounded as in C++ (a C int: 10**30 would fail in the binding as a TypeError).
-                if (isinstance(value, bool) or not isinstance(value, Real) or not math.isfinite(value)
+                if (isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value)
                         or value != int(value) or not 1 <= value <= 1000):
                     raise ValueError(f"struts_per_side: expected an integer in [1, 1000], got {value!r}")
                 object.__setattr__(self, f.name, int(value))
@@ -136,17 +142,20 @@ class Config:
         return "roll-interconnected" if min(self.side("rod_side_area")) > 0.0 else "unconnected"
 
     @property
-    def model(self) -> "_core.RollPlaneModel":
+    def model(self) -> _core.RollPlaneModel:
         """The compiled model (validated, static equilibrium solved)."""
+        assert self._model is not None  # built by __post_init__, which every construction runs
         return self._model
 
-    def replace(self, **changes) -> "Config":
+    def replace(self, **changes: object) -> Config:
         """A validated copy with some fields changed: ``cfg.replace(orifice_area=2e-4)``."""
         names = {f.name for f in dataclasses.fields(self) if not f.name.startswith("_")}
         unknown = sorted(set(changes) - names)
         if unknown:
             raise ValueError(f"unknown config field(s): {', '.join(unknown)}; known fields: {', '.join(sorted(names))}")
-        return dataclasses.replace(self, **changes)
+        # The names are checked above and the values by __post_init__, at run time: what a
+        # caller passes is not known statically.
+        return dataclasses.replace(self, **changes)  # type: ignore[arg-type]
 
     def to_design(self) -> "_core.Design":
         d = _core.Design()
@@ -170,7 +179,8 @@ class Config:
                 setattr(sp, k, self.side(k)[s])
             struts.append(sp)
         d.struts = struts
-        d.dampers = [dampers.to_core(x) for x in self.side("damper")]
+        pair = self.damper if isinstance(self.damper, tuple) else (self.damper, self.damper)
+        d.dampers = [dampers.to_core(x) for x in pair]
         pipe = _core.PipeParams()
         pipe.length = self.pipe_length
         pipe.diameter = self.pipe_diameter
@@ -178,28 +188,30 @@ class Config:
         d.compressible = self.compressible.to_core()
         return d
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple[Callable[[dict[str, object]], Config], tuple[dict[str, object]]]:
         # The compiled model does not pickle; rebuild it from the fields (Dask workers).
         return (_rebuild_config, (self.as_dict(),))
 
-    def as_dict(self) -> dict:
+    def as_dict(self) -> dict[str, object]:
+        """The fields by name (what ``Config(**cfg.as_dict())`` rebuilds)."""
         return {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")}
 
 
-def _rebuild_config(fields: dict) -> "Config":
-    return Config(**fields)
+def _rebuild_config(fields: dict[str, object]) -> Config:
+    # The fields of a Config by name (as_dict()), validated again by __post_init__.
+    return Config(**fields)  # type: ignore[arg-type]
 
 
-def _number(name: str, value) -> float:
+def _number(name: str, value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, Real):
         raise ValueError(f"{name}: expected a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
+    number = float(value)
+    if not math.isfinite(number):
         raise ValueError(f"{name}: expected a finite number, got {value!r}")
-    return value
+    return number
 
 
-def _per_side(name: str, value):
+def _per_side(name: str, value: object) -> PerSide:
     if isinstance(value, (tuple, list)):
         if len(value) != 2:
             raise ValueError(f"{name}: expected a number or a (left, right) pair, got {value!r}")
@@ -217,6 +229,7 @@ DISPLAY_NAMES = {
     "IC-3": "Interconnected IC-3",
 }
 
+#: The preset names :func:`preset` takes (Table 3.2).
 PRESETS = tuple(_core.preset_names())
 
 
@@ -225,21 +238,27 @@ def preset(name: str) -> Config:
     "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3"."""
     d = _core.preset(name)  # ValueError for an unknown name, listing the known ones
     v, f, s, p = d.vehicle, d.fluid, d.struts, d.pipe
-    fields = dict(
+    def pair(k: str) -> tuple[float, float]:
+        return (getattr(s[0], k), getattr(s[1], k))
+
+    return Config(
         name=d.name,
         sprung_mass=v.sprung_mass, unsprung_mass=v.unsprung_mass, sprung_inertia=v.sprung_inertia,
-        unsprung_inertia=v.unsprung_inertia, tyre_stiffness=tuple(v.tyre_stiffness),
-        tyre_damping=tuple(v.tyre_damping), strut_half_track=tuple(v.strut_half_track),
-        tyre_half_track=tuple(v.tyre_half_track), roll_centre_height=v.roll_centre_height,
+        unsprung_inertia=v.unsprung_inertia, tyre_stiffness=_pair(v.tyre_stiffness),
+        tyre_damping=_pair(v.tyre_damping), strut_half_track=_pair(v.strut_half_track),
+        tyre_half_track=_pair(v.tyre_half_track), roll_centre_height=v.roll_centre_height,
         struts_per_side=v.struts_per_side, gravity=v.gravity, gravity_roll_moment=v.gravity_roll_moment,
         anti_roll_stiffness=v.anti_roll_stiffness,
         density=f.density, viscosity=f.viscosity, discharge_coefficient=f.discharge_coefficient,
         polytropic_index=f.polytropic_index, atmospheric_pressure=f.atmospheric_pressure,
         pipe_length=p.length, pipe_diameter=p.diameter,
+        gas_volume=pair("gas_volume"), static_pressure=pair("static_pressure"), head_area=pair("head_area"),
+        rod_side_area=pair("rod_side_area"), orifice_area=pair("orifice_area"),
     )
-    for k in ("gas_volume", "static_pressure", "head_area", "rod_side_area", "orifice_area"):
-        fields[k] = (getattr(s[0], k), getattr(s[1], k))
-    return Config(**fields)
+
+
+def _pair(values: list[float]) -> tuple[float, float]:
+    return (values[0], values[1])
 
 
 def anti_roll_bar_stiffness(shear_modulus: float, diameter: float, length: float, lever: float) -> float:

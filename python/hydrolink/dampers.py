@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
-from typing import Optional
+from typing import Optional, Union
 
 from . import _core
 
@@ -14,8 +14,8 @@ from . import _core
 @dataclass(frozen=True)
 class MultiStageDamper:
     """Pressure-control-valve damper (Sec. 5.2, Figs 5.1-5.6): the fixed orifice
-    ``stage1_area`` alone while |p_23| <= crack pressure (stage I); the valve opens, the
-    total area growing linearly with |p_23| to ``open_area`` at the open pressure (stage II);
+    ``stage1_area`` alone while abs(p_23) <= crack pressure (stage I); the valve opens, the
+    total area growing linearly with abs(p_23) to ``open_area`` at the open pressure (stage II);
     fully open beyond (stage III). ``tuning`` is delta of eq (5.6), scaling both presets;
     ``rebound_*`` presets apply to flow out of the accumulator (None: as compression);
     ``smoothing`` [Pa] rounds the valve's opening over about that width (0: sharp)."""
@@ -29,7 +29,7 @@ class MultiStageDamper:
     tuning: float = 1.0  #: -, delta (eq 5.6)
     smoothing: float = 0.0  #: Pa
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for f in fields(self):
             v = getattr(self, f.name)
             if v is None and f.name.startswith("rebound_"):
@@ -51,12 +51,17 @@ class MultiStageDamper:
 def open_area_for(head_area: float, rod_side_area: float, velocity: float = 0.28, pressure: float = 156e3,
                   density: float = 797.0, discharge_coefficient: float = 0.7) -> float:
     """a_2 that reaches ``pressure`` at strut ``velocity`` in the roll mode of an
-    interconnected pair, |Q_23| = (A_1 + A_2) |z'| (NOTES.md): (A_1+A_2) v / (C_d sqrt(2 p/rho))."""
+    interconnected pair, abs(Q_23) = (A_1 + A_2) abs(z') (NOTES.md): (A_1+A_2) v / (C_d sqrt(2 p/rho))."""
     return (head_area + rod_side_area) * velocity / (discharge_coefficient * math.sqrt(2.0 * pressure / density))
 
 
-def normalise(value):
-    """'fixed' | 'multistage' | MultiStageDamper -> 'fixed' or a MultiStageDamper."""
+#: A damper as a configuration holds it: ``"fixed"`` or a :class:`MultiStageDamper`
+#: (``"multistage"`` is normalised to the latter).
+Damper = Union[str, "MultiStageDamper"]
+
+
+def normalise(value: object) -> Damper:
+    """'fixed', 'multistage' or a MultiStageDamper -> 'fixed' or a MultiStageDamper."""
     if value == "fixed":
         return "fixed"
     if value == "multistage":
@@ -66,8 +71,8 @@ def normalise(value):
     raise ValueError(f"damper: expected 'fixed', 'multistage' or a hl.MultiStageDamper, got {value!r}")
 
 
-def to_core(value) -> "_core.DamperSpec":
-    if value == "fixed":
+def to_core(value: Damper) -> _core.DamperSpec:
+    if isinstance(value, str):
         spec = _core.DamperSpec()
         spec.kind = "fixed"
         return spec

@@ -18,9 +18,9 @@ _MECHANICAL = ("x_s", "theta_s", "x_u", "theta_u", "xd_s", "thetad_s", "xd_u", "
 
 @dataclass(frozen=True)
 class LinearMode:
-    frequency: float  #: Hz, damped natural frequency |Im lambda| / 2 pi (0 for a real mode)
-    damping_ratio: float  #: -, -Re lambda / |lambda|
-    time_constant: float  #: s, 1 / |Re lambda|
+    frequency: float  #: Hz, damped natural frequency abs(Im lambda) / 2 pi (0 for a real mode)
+    damping_ratio: float  #: -, -Re lambda / abs(lambda)
+    time_constant: float  #: s, 1 / abs(Re lambda)
     kind: str  #: "mechanical" or "hydraulic": where most of the scaled eigenvector is
     dominant: str  #: the state with the largest scaled share
     eigenvalue: complex  #: 1/s

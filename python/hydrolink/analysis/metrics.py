@@ -39,7 +39,7 @@ def _weighting_ba(name: str):
 
 
 def weighting_response(frequency, weighting: str = "Wk") -> np.ndarray:
-    """|W(f)| of an ISO 2631-1 weighting at frequencies [Hz]."""
+    """abs(W(f)) of an ISO 2631-1 weighting at frequencies [Hz]."""
     b, a = _weighting_ba(weighting)
     s = 2j * np.pi * np.asarray(frequency, float)
     return np.abs(np.polyval(b, s) / np.polyval(a, s))

@@ -38,7 +38,7 @@ def _check(road: str, speed: float):
 
 def psd(road: str, speed: float, omega) -> np.ndarray:
     """Two-sided road PSD S(omega) [m^2 s/rad]: eq (5.7) for "asphalt", "paved", "dirt";
-    ISO 8608's Gd(n) = Gd(n0) (n/n0)^-2 for classes "A".."H" (n = |omega| / (2 pi v))."""
+    ISO 8608's Gd(n) = Gd(n0) (n/n0)^-2 for classes "A".."H" (n = abs(omega) / (2 pi v))."""
     _check(road, speed)
     w = np.asarray(omega, float)
     v = float(speed)
@@ -82,7 +82,7 @@ def coefficients(road: str, speed: float) -> Tuple[float, ...]:
 
 @dataclass(frozen=True)
 class ShapingFilter:
-    """H(s) = num(s) / den(s) (highest power first) with S(omega) = |H(i omega)|^2 S0."""
+    """H(s) = num(s) / den(s) (highest power first) with S(omega) = abs(H(i omega))^2 S0."""
 
     num: np.ndarray
     den: np.ndarray
@@ -162,10 +162,10 @@ def profile(road: str, speed: float = 20.0, duration: float = 60.0, dt: float = 
 
 
 def track_coherence(road: str, speed: float, omega, track_width: float) -> np.ndarray:
-    """Coherence |gamma| between parallel tracks ``track_width`` [m] apart on an isotropic
+    """Coherence abs(gamma) between parallel tracks ``track_width`` [m] apart on an isotropic
     surface (Dodds & Robson 1973, "The description of road surface roughness", J. Sound
     Vib. 31(2)): for a track PSD proportional to n^-2 the isotropy hypothesis gives
-    gamma = kappa B K1(kappa B), kappa = 2 pi n = |omega| / v (exact for ISO 8608's waviness 2;
+    gamma = kappa B K1(kappa B), kappa = 2 pi n = abs(omega) / v (exact for ISO 8608's waviness 2;
     used for Table 5.1's surfaces as an approximation)."""
     from scipy.special import k1
 

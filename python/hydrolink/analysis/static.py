@@ -155,7 +155,7 @@ def damping_force_curve(cfg: Config, velocity, mode: str = "bounce") -> np.ndarr
 @dataclass(frozen=True)
 class DamperCharacteristic:
     """One (left) strut's damper against its velocity at design height (Figs 5.1, 5.2,
-    5.5, 5.6): force [N] (positive resisting), pressure drop |p_23| [Pa], open area [m^2],
+    5.5, 5.6): force [N] (positive resisting), pressure drop abs(p_23) [Pa], open area [m^2],
     stage, and the damping parameter alpha = f / (c_c z') of eq (5.4)."""
 
     velocity: np.ndarray

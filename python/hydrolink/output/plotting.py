@@ -3,10 +3,17 @@
 
 from __future__ import annotations
 
+import os
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
-from typing import Dict, Sequence, Tuple
 
+import matplotlib
 import numpy as np
+import numpy.typing as npt
+from matplotlib.figure import Figure
+
+matplotlib.use("Agg")  # no screen needed: every figure is written to a file
+from matplotlib import pyplot as pyplot  # noqa: E402  (after the backend is chosen; re-exported)
 
 from ..config import DISPLAY_NAMES
 from ..simulation import Result
@@ -14,19 +21,15 @@ from .atomic import atomic_path
 from .recording import colour
 
 
-def pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")  # no screen needed
-    import matplotlib.pyplot as plt
-
-    return plt
+#: One panel of :func:`time_histories`: (y label, panel title, getter(result) -> samples).
+Panel = tuple[str, str, Callable[[Result], npt.ArrayLike]]
 
 
-def time_histories(runs: Dict[str, Result], panels: Sequence[Tuple[str, str, callable]], title: str):
-    """One panel per (ylabel, panel title, getter(result) -> array) with every run in it."""
-    plt = pyplot()
-    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 2.6 * len(panels)), sharex=True, squeeze=False)
+def time_histories(runs: Mapping[str, Result], panels: Sequence[Panel], title: str) -> Figure:
+    """One panel per (ylabel, panel title, getter(result) -> array) with every run in it,
+    each run in its colour (:func:`hydrolink.output.recording.colour`) and named by
+    :data:`hydrolink.DISPLAY_NAMES` where it has a thesis name."""
+    fig, axes = pyplot.subplots(len(panels), 1, figsize=(8, 2.6 * len(panels)), sharex=True, squeeze=False)
     for ax, (ylabel, panel_title, get) in zip(axes[:, 0], panels):
         for i, (label, res) in enumerate(runs.items()):
             rgb = np.array(colour(label, i)) / 255.0
@@ -41,7 +44,7 @@ def time_histories(runs: Dict[str, Result], panels: Sequence[Tuple[str, str, cal
     return fig
 
 
-def save(fig, path) -> Path:
+def save(fig: Figure, path: str | os.PathLike[str]) -> Path:
     """Write the figure atomically (a failed or interrupted write leaves no file and keeps
     an existing one) and close it, also when the write fails (open figures pile up)."""
     path = Path(path)
@@ -49,5 +52,5 @@ def save(fig, path) -> Path:
         with atomic_path(path) as tmp:
             fig.savefig(tmp, dpi=120, format=path.suffix.lstrip(".") or "png")
     finally:
-        pyplot().close(fig)
+        pyplot.close(fig)
     return path

@@ -16,7 +16,7 @@ from ..simulation import Result
 def _sweep_panels(sweeps, title: str, panels, style):
     """2 x 2 transmissibility panels (mode, curve, y label, title); style(key, i) gives the
     line's (label, colour) for a sweep key (name, mode)."""
-    plt = pyplot()
+    plt = pyplot
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
     for ax, (mode, which, ylabel, panel) in zip(axes.flat, panels):
         for i, ((name, m), tr) in enumerate((k, v) for k, v in sweeps.items() if k[1] == mode):
@@ -46,7 +46,7 @@ def static_properties_figure(data):
     """Figs 3.5-3.8 from hydrolink.thesis.studies.static_curves()."""
     from .studies import DEFLECTION, ROLL, VELOCITY
 
-    plt = pyplot()
+    plt = pyplot
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
     spec = [("rate", DEFLECTION * 1e3, 1e-3, "Strut deflection z [mm] (extension > 0)", "Suspension rate [kN/m]",
              "Fig 3.5: suspension rate"),
@@ -76,7 +76,7 @@ _KIND_COLOUR = {"fixed": (31 / 255, 119 / 255, 180 / 255), "multistage": (214 / 
 def damper_characteristics_figure(chars, strut_velocity=None, lateral=None):
     """Figs 5.1-5.3, 5.5-5.8 from hydrolink.thesis.chapter5: characteristics {delta or "fixed": ...},
     strut_velocity (freqs, amplitude) and lateral (a_y, peak strut velocity)."""
-    plt = pyplot()
+    plt = pyplot
     fig, axes = plt.subplots(2, 3, figsize=(14, 7.5))
     for key, c in chars.items():
         label = "fixed orifice $a_1$" if key == "fixed" else rf"multi-stage, $\delta$ = {key:g}"
@@ -130,7 +130,7 @@ def random_road_figure(road_curves, psds, title: str):
     """Figs 5.20, 5.24-5.26: road PSD (eq 5.7 vs the generated profile's Welch estimate)
     and sprung acceleration PSDs. road_curves: (f, target G, welch f, welch G);
     psds: {label: (f, G)}."""
-    plt = pyplot()
+    plt = pyplot
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
     f, target, fw, gw = road_curves
     axes[0].loglog(fw, gw, lw=0.8, label="generated profile (Welch)")
@@ -158,7 +158,7 @@ def damper_comparison_figure(step, harmonic, lane):
     """Figs 5.9-5.14 from hydrolink.thesis.chapter5 runs {kind: Result}."""
     from .chapter5 import LABELS
 
-    plt = pyplot()
+    plt = pyplot
     fig, axes = plt.subplots(4, 2, figsize=(12, 13))
     panels = [(step, lambda r: r.qd[:, 0], r"$\dot x_s$ [m/s]", "Fig 5.9: vertical velocity, right-wheel step"),
               (step, lambda r: r.qd[:, 1], r"$\dot\theta_s$ [rad/s]", "Fig 5.10: roll velocity, right-wheel step"),
@@ -189,7 +189,7 @@ def fidelity_figure(runs: Dict[str, Result], conv, sweeps=None, title: str = "")
     """The two fidelities: roll angle and chamber pressures of one manoeuvre, pipe Reynolds
     number, the convergence of the compressible model to the incompressible one, and (if
     given) their transmissibility."""
-    plt = pyplot()
+    plt = pyplot
     rows = 3 if sweeps else 2
     fig, ax = plt.subplots(rows, 2, figsize=(11, 3.4 * rows), squeeze=False)
     for i, (label, res) in enumerate(runs.items()):
@@ -227,7 +227,7 @@ def fidelity_figure(runs: Dict[str, Result], conv, sweeps=None, title: str = "")
 
 def full_vehicle_figure(runs, title: str):
     """Body bounce, pitch, roll; chamber II pressures of the four stations; tyre forces."""
-    plt = pyplot()
+    plt = pyplot
     fig, ax = plt.subplots(3, 2, figsize=(11, 9), sharex=True)
     for i, (label, r) in enumerate(runs.items()):
         c = np.array(colour(label, i)) / 255.0
@@ -254,7 +254,7 @@ def full_vehicle_figure(runs, title: str):
 
 def self_levelling_figure(runs, title: str):
     """Ride height error per station, body pitch (absolute), chamber II pressures, pumped volume."""
-    plt = pyplot()
+    plt = pyplot
     fig, ax = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
     for i, (tag, r) in enumerate(runs.items()):
         c = np.array(colour(tag, i)) / 255.0
