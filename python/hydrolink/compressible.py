@@ -26,30 +26,32 @@ FIDELITIES = {"incompressible": _core.Fidelity.incompressible, "compressible": _
 
 @dataclass(frozen=True)
 class CompressibleHydraulics:
-    """Every field mirrors ``CompressibleParams`` in cpp/include/hydrolink/compressible_params.hpp."""
+    """The compressible model's parameters; every field mirrors ``CompressibleParams`` in
+    cpp/include/hydrolink/hydraulics/compressible_params.hpp and is checked there (``ValueError``
+    naming ``compressible.<field>``)."""
 
-    bulk_modulus: float = 1.5e9  #: Pa, of the oil
-    wall_bulk_modulus: float = 0.0  #: Pa, hose/wall compliance in series; 0 = rigid
-    air_fraction: float = 0.0  #: -, undissolved air by volume at atmospheric pressure
-    air_polytropic_index: float = 1.0  #: -, of the air bubbles
-    vapour_pressure: float = 2.0e3  #: Pa abs, cavitation threshold (flagged in res.cavitating)
-    head_column: float = 0.15  #: m, fluid column in chamber II at design height
-    rod_column: float = 0.15  #: m, in chamber I
-    head_dead_volume: float = 2.0e-4  #: m^3
-    rod_dead_volume: float = 1.0e-4  #: m^3
-    orifice_transition_pressure: float = 1.0e3  #: Pa, laminar-turbulent blend of the orifice law
-    valve_time_constant: float = 0.0  #: s, first-order lag of a multi-stage valve's area; 0 = none
-    pipe_segments: int = 1  #: -, lumped segments per pipe
-    inertance_factor: float = 1.0  #: -, scales the pipes' inertance rho L / A (1 = physical)
-    turbulent_friction: bool = True  #: False: laminar friction at every Reynolds number (eq 2.38)
-    laminar_reynolds: float = 2000.0  #: -, upper end of laminar pipe flow
-    turbulent_reynolds: float = 4000.0  #: -, lower end of turbulent (Blasius) pipe flow
-    entry_loss: float = 0.5  #: -, K of the pipe entry
-    exit_loss: float = 1.0  #: -, K of the pipe exit
-    gas_model: Union[str, Tuple[str, str]] = "polytropic"  #: "polytropic" | "thermal", or (left, right)
-    heat_capacity_ratio: float = 1.4  #: -, gamma of the gas
-    thermal_time_constant: float = 2.0  #: s, heat exchange with the wall (Pourmovahed & Otis 1990)
-    gas_temperature: float = 293.15  #: K, wall temperature = gas temperature at rest
+    bulk_modulus: float = 1.5e9  #: Pa, effective bulk modulus of the oil, > 0
+    wall_bulk_modulus: float = 0.0  #: Pa, hose/wall compliance in series, >= 0 (0 = rigid)
+    air_fraction: float = 0.0  #: -, undissolved air by volume at atmospheric pressure, in [0, 1)
+    air_polytropic_index: float = 1.0  #: -, of the air bubbles, in [1, 1.7]
+    vapour_pressure: float = 2.0e3  #: Pa abs, cavitation threshold (flagged in res.cavitating), > 0
+    head_column: float = 0.15  #: m, fluid column in chamber II at design height, >= 0
+    rod_column: float = 0.15  #: m, in chamber I, >= 0
+    head_dead_volume: float = 2.0e-4  #: m^3, of chamber II beyond its column, >= 0
+    rod_dead_volume: float = 1.0e-4  #: m^3, of chamber I, >= 0
+    orifice_transition_pressure: float = 1.0e3  #: Pa, laminar-turbulent blend of the orifice law, > 0
+    valve_time_constant: float = 0.0  #: s, first-order lag of a multi-stage valve's area, >= 0 (0 = none)
+    pipe_segments: int = 1  #: -, lumped segments per pipe, an integer in [1, 100]
+    inertance_factor: float = 1.0  #: -, scales the pipes' inertance rho L / A, > 0 (1 = physical)
+    turbulent_friction: bool = True  #: whether turbulent (Blasius) friction applies above laminar_reynolds; False: laminar at every Reynolds number (eq 2.38)
+    laminar_reynolds: float = 2000.0  #: -, upper end of laminar pipe flow, > 0
+    turbulent_reynolds: float = 4000.0  #: -, lower end of turbulent (Blasius) pipe flow, > laminar_reynolds
+    entry_loss: float = 0.5  #: -, loss coefficient K of the pipe entry, >= 0
+    exit_loss: float = 1.0  #: -, loss coefficient K of the pipe exit, >= 0
+    gas_model: Union[str, Tuple[str, str]] = "polytropic"  #: ``"polytropic"`` or ``"thermal"`` (:data:`GAS_MODELS`), or a (left, right) pair
+    heat_capacity_ratio: float = 1.4  #: -, gamma of the gas (thermal model), in (1, 1.7]
+    thermal_time_constant: float = 2.0  #: s, heat exchange with the wall (Pourmovahed & Otis 1990), > 0
+    gas_temperature: float = 293.15  #: K, wall temperature = gas temperature at rest, > 0
 
     def __post_init__(self) -> None:
         for f in fields(self):

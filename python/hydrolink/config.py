@@ -49,42 +49,46 @@ class Config:
     """One roll-plane vehicle with its suspension. Build with :func:`preset`, change with
     :meth:`replace`; every construction is validated (``ValueError`` naming the field)."""
 
-    name: str = "custom"
-    #: "auto": roll-interconnected if ``rod_side_area > 0`` on both sides, else unconnected.
+    name: str = "custom"  #: a label for tables, plots and recordings
+    #: One of :data:`LAYOUTS`; ``"auto"`` builds the roll-interconnected netlist if
+    #: ``rod_side_area > 0`` on both sides, else the unconnected one.
     layout: str = "auto"
     # vehicle (Table 3.1)
-    sprung_mass: float = 14110.0  #: kg, m_s
-    unsprung_mass: float = 3616.0  #: kg, m_u
-    sprung_inertia: float = 19300.0  #: kg m^2, I_s
-    unsprung_inertia: float = 3819.9  #: kg m^2, I_u
-    tyre_stiffness: PerSide = 3574.8e3  #: N/m per side, k_t
-    tyre_damping: PerSide = 9500.0  #: N s/m per side, c_t
-    strut_half_track: PerSide = 0.7  #: m, l_l, l_r (strut to sprung c.g.)
-    tyre_half_track: PerSide = 1.03  #: m, l_wl, l_wr
-    roll_centre_height: float = 0.62  #: m, h_2
-    struts_per_side: int = 4  #: N_u
-    gravity: float = G  #: m/s^2
-    gravity_roll_moment: bool = True  #: include m_s g h_2 theta_s in the roll moment (eq 4.3)
+    sprung_mass: float = 14110.0  #: kg, m_s, > 0
+    unsprung_mass: float = 3616.0  #: kg, m_u, > 0
+    sprung_inertia: float = 19300.0  #: kg m^2, I_s, > 0
+    unsprung_inertia: float = 3819.9  #: kg m^2, I_u, > 0
+    tyre_stiffness: PerSide = 3574.8e3  #: N/m per side, k_t, > 0
+    tyre_damping: PerSide = 9500.0  #: N s/m per side, c_t, >= 0
+    strut_half_track: PerSide = 0.7  #: m, l_l, l_r (strut to sprung c.g.), > 0
+    tyre_half_track: PerSide = 1.03  #: m, l_wl, l_wr (tyre to sprung c.g.), > 0
+    roll_centre_height: float = 0.62  #: m, h_2 (sprung c.g. above the roll centre), >= 0
+    struts_per_side: int = 4  #: -, N_u, struts per side that the one modelled strut stands for, an integer in [1, 1000]
+    gravity: float = G  #: m/s^2, > 0
+    gravity_roll_moment: bool = True  #: whether the roll moment includes m_s g h_2 theta_s (eq 4.3)
     # fluid and gas
-    density: float = 797.0  #: kg/m^3
-    viscosity: float = 0.6  #: Pa s
-    discharge_coefficient: float = 0.7  #: -, C_d
-    polytropic_index: float = 1.38  #: -, n
-    atmospheric_pressure: float = 101300.0  #: Pa
+    density: float = 797.0  #: kg/m^3, of the oil, > 0
+    viscosity: float = 0.6  #: Pa s, dynamic, of the oil, > 0
+    discharge_coefficient: float = 0.7  #: -, C_d of the orifices, in (0, 1]
+    polytropic_index: float = 1.38  #: -, n of the gas, in [1, 1.7] (isothermal to beyond adiabatic)
+    atmospheric_pressure: float = 101300.0  #: Pa abs, > 0
     # strut (Table 3.2)
-    gas_volume: PerSide = 0.00672  #: m^3, v_0 at design height
-    static_pressure: PerSide = 7.0e5  #: Pa abs, p_0 at design height
-    head_area: PerSide = 0.0289  #: m^2, A_2
-    rod_side_area: PerSide = 0.0  #: m^2, A_1 (0 = unconnected, single-acting)
-    orifice_area: PerSide = 3.0e-4  #: m^2, a
+    gas_volume: PerSide = 0.00672  #: m^3, v_0, gas volume at design height, > 0
+    static_pressure: PerSide = 7.0e5  #: Pa abs, p_0, gas pressure at design height, > 0
+    head_area: PerSide = 0.0289  #: m^2, A_2, piston head area, > 0
+    rod_side_area: PerSide = 0.0  #: m^2, A_1, annulus area, in [0, head_area) (0 = unconnected, single-acting)
+    orifice_area: PerSide = 3.0e-4  #: m^2, a, the fixed damper orifice, > 0
     # pipes (interconnected layouts)
-    pipe_length: float = 1.5  #: m, L
-    pipe_diameter: float = 0.03  #: m, D
+    pipe_length: float = 1.5  #: m, L of each interconnecting pipe, > 0
+    pipe_diameter: float = 0.03  #: m, inner D of each interconnecting pipe, > 0
     # anti-roll bar
-    anti_roll_stiffness: float = 0.0  #: N m/rad, k_g (see anti_roll_bar_stiffness)
-    # damper: "fixed" (orifice_area), "multistage" or hl.MultiStageDamper(...); or a (left, right) pair
+    anti_roll_stiffness: float = 0.0  #: N m/rad, k_g, >= 0 (from a bar's geometry: :func:`anti_roll_bar_stiffness`)
+    #: ``"fixed"`` (the orifice of ``orifice_area``), ``"multistage"`` (a
+    #: :class:`MultiStageDamper` with its defaults), a :class:`MultiStageDamper`, or a
+    #: ``(left, right)`` pair of those.
     damper: DamperChoice = "fixed"
-    # the compressible fidelity's parameters (hl.simulate(..., fidelity="compressible"))
+    #: The compressible fidelity's parameters (``hl.simulate(..., fidelity="compressible")``);
+    #: a dict of :class:`CompressibleHydraulics` fields is accepted too.
     compressible: CompressibleHydraulics = CompressibleHydraulics()
 
     _model: Optional[_core.RollPlaneModel] = field(default=None, init=False, repr=False, compare=False)

@@ -20,14 +20,14 @@ class MultiStageDamper:
     ``rebound_*`` presets apply to flow out of the accumulator (None: as compression);
     ``smoothing`` [Pa] rounds the valve's opening over about that width (0: sharp)."""
 
-    stage1_area: float = 2e-4  #: m^2, a_1 (Sec. 5.2.2)
-    open_area: float = 6.1e-4  #: m^2, a_2 (NOTES.md: 0.28 m/s at p_02 in IC-3's roll mode)
-    crack_pressure: float = 150e3  #: Pa, p_01
-    open_pressure: float = 156e3  #: Pa, p_02
-    rebound_crack_pressure: Optional[float] = None  #: Pa
-    rebound_open_pressure: Optional[float] = None  #: Pa
-    tuning: float = 1.0  #: -, delta (eq 5.6)
-    smoothing: float = 0.0  #: Pa
+    stage1_area: float = 2e-4  #: m^2, a_1, the stage-I orifice (Sec. 5.2.2), > 0
+    open_area: float = 6.1e-4  #: m^2, a_2, fully open, > stage1_area (NOTES.md: 0.28 m/s at p_02 in IC-3's roll mode)
+    crack_pressure: float = 150e3  #: Pa, p_01, the valve cracks, > 0
+    open_pressure: float = 156e3  #: Pa, p_02, the valve is fully open, > crack_pressure
+    rebound_crack_pressure: Optional[float] = None  #: Pa, >= 0 (None or 0: crack_pressure)
+    rebound_open_pressure: Optional[float] = None  #: Pa, > the rebound crack pressure (None or 0: open_pressure)
+    tuning: float = 1.0  #: -, delta (eq 5.6), scales both pressures, > 0
+    smoothing: float = 0.0  #: Pa, width over which the opening is rounded, >= 0 (0: sharp)
 
     def __post_init__(self) -> None:
         for f in fields(self):

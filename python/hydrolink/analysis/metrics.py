@@ -5,20 +5,45 @@ factor, acceleration PSDs, RMS dynamic tyre load (road holding) and strut workin
 from __future__ import annotations
 
 import math
-from typing import Dict, Optional
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Dict, NamedTuple, Optional, TypedDict
 
 import numpy as np
+import numpy.typing as npt
+
+from .._typing import FloatArray
+
+if TYPE_CHECKING:
+    from ..simulation import Result
 
 #: ISO 2631-1 weightings (parameters of ISO 8041, Table 3.1 of most meter manuals):
 #: band limits f1, f2; a-v transition f3, f4, Q4; upward step f5, Q5, f6, Q6; gain K.
-WEIGHTINGS = {
+class _Weighting(TypedDict):
+    f1: float
+    f2: float
+    f3: float
+    f4: float
+    q4: float
+    f5: Optional[float]
+    q5: float
+    f6: Optional[float]
+    q6: float
+    k: float
+
+
+WEIGHTINGS: Dict[str, _Weighting] = {
     "Wk": dict(f1=0.4, f2=100.0, f3=12.5, f4=12.5, q4=0.63, f5=2.37, q5=0.91, f6=3.35, q6=0.91, k=1.0),
     "Wd": dict(f1=0.4, f2=100.0, f3=2.0, f4=2.0, q4=0.63, f5=None, q5=1.0, f6=None, q6=1.0, k=1.0),
     "We": dict(f1=0.4, f2=100.0, f3=1.0, f4=1.0, q4=0.63, f5=None, q5=1.0, f6=None, q6=1.0, k=1.0),
 }
 
 
-def _weighting_ba(name: str):
+def _mul(p: Sequence[float] | FloatArray, q: Sequence[float] | FloatArray) -> FloatArray:
+    """The product of two polynomials' coefficients (highest power first), as float64."""
+    return np.convolve(np.asarray(p, np.float64), np.asarray(q, np.float64))
+
+
+def _weighting_ba(name: str) -> tuple[FloatArray, FloatArray]:
     """Analogue transfer function (b, a) of a weighting, the product of band limiting,
     a-v transition and upward step (ISO 2631-1 Annex A)."""
     if name not in WEIGHTINGS:
@@ -26,27 +51,27 @@ def _weighting_ba(name: str):
     p = WEIGHTINGS[name]
     w1, w2, w3, w4 = (2 * math.pi * p[k] for k in ("f1", "f2", "f3", "f4"))
     q1 = 1 / math.sqrt(2)
-    b = np.polymul([1.0, 0.0, 0.0], [w2**2])  # high-pass s^2 times low-pass w2^2
-    a = np.polymul([1.0, w1 / q1, w1**2], [1.0, w2 / q1, w2**2])
-    b = np.polymul(b, [1.0 / w3, 1.0])  # a-v transition (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2)
-    a = np.polymul(a, [1.0 / w4**2, 1.0 / (p["q4"] * w4), 1.0])
-    if p["f5"] is not None:  # upward step
+    b = _mul([1.0, 0.0, 0.0], [w2**2])  # high-pass s^2 times low-pass w2^2
+    a = _mul([1.0, w1 / q1, w1**2], [1.0, w2 / q1, w2**2])
+    b = _mul(b, [1.0 / w3, 1.0])  # a-v transition (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2)
+    a = _mul(a, [1.0 / w4**2, 1.0 / (p["q4"] * w4), 1.0])
+    if p["f5"] is not None and p["f6"] is not None:  # upward step
         w5, w6 = 2 * math.pi * p["f5"], 2 * math.pi * p["f6"]
         # (s^2/w5^2 + s/(Q5 w5) + 1) (w5/w6)^2 / (s^2/w6^2 + s/(Q6 w6) + 1)
-        b = np.polymul(b, np.array([1.0, w5 / p["q5"], w5**2]) / w6**2)
-        a = np.polymul(a, np.array([1.0, w6 / p["q6"], w6**2]) / w6**2)
-    return np.asarray(b) * p["k"], np.asarray(a)
+        b = _mul(b, np.array([1.0, w5 / p["q5"], w5**2]) / w6**2)
+        a = _mul(a, np.array([1.0, w6 / p["q6"], w6**2]) / w6**2)
+    return np.asarray(b, float) * p["k"], np.asarray(a, float)
 
 
-def weighting_response(frequency, weighting: str = "Wk") -> np.ndarray:
-    """abs(W(f)) of an ISO 2631-1 weighting at frequencies [Hz]."""
+def weighting_response(frequency: npt.ArrayLike, weighting: str = "Wk") -> FloatArray:
+    """abs(W(f)) of an ISO 2631-1 weighting (one of :data:`WEIGHTINGS`) at ``frequency`` [Hz]."""
     b, a = _weighting_ba(weighting)
     s = 2j * np.pi * np.asarray(frequency, float)
     return np.abs(np.polyval(b, s) / np.polyval(a, s))
 
 
-def _signal(x, fs):
-    x = np.asarray(x, float)
+def _signal(values: npt.ArrayLike, fs: float) -> FloatArray:
+    x = np.asarray(values, float)
     if x.ndim != 1 or x.size < 2:
         raise ValueError(f"signal: expected a 1-D array of at least 2 samples, got shape {x.shape}")
     if not np.all(np.isfinite(x)):
@@ -56,51 +81,70 @@ def _signal(x, fs):
     return x
 
 
-def weighted(signal, fs: float, weighting: str = "Wk") -> np.ndarray:
+def weighted(signal: npt.ArrayLike, fs: float, weighting: str = "Wk") -> FloatArray:
     """The signal filtered by an ISO 2631-1 weighting: the analogue filter discretised by the
     bilinear transform (as ISO 8041's reference code). Accurate where f << fs / 2; with a
-    1 kHz signal the warping is under 1 % up to 80 Hz."""
+    1 kHz signal the warping is under 1 % up to 80 Hz.
+
+    Args:
+        signal: 1-D, at least 2 finite samples, uniformly sampled.
+        fs: sampling rate [Hz], > 0.
+        weighting: one of :data:`WEIGHTINGS` ("Wk", "Wd", "We").
+    """
     from scipy import signal as sig
 
     x = _signal(signal, fs)
     b, a = _weighting_ba(weighting)
     bz, az = sig.bilinear(b, a, fs)
-    return sig.lfilter(bz, az, x)
+    out: FloatArray = np.asarray(sig.lfilter(bz, az, x), float)
+    return out
 
 
-def rms(x) -> float:
-    x = np.asarray(x, float)
+def rms(values: npt.ArrayLike) -> float:
+    """Root mean square of the samples (unweighted, in their unit)."""
+    x = np.asarray(values, float)
     return float(np.sqrt(np.mean(x * x)))
 
 
-def weighted_rms(signal, fs: float, weighting: str = "Wk") -> float:
+def weighted_rms(signal: npt.ArrayLike, fs: float, weighting: str = "Wk") -> float:
     """ISO 2631-1 frequency-weighted RMS: "Wk" vertical, "Wd" horizontal (m/s^2), "We"
-    rotational (rad/s^2)."""
+    rotational (rad/s^2); ``fs`` [Hz] > 0 (see :func:`weighted`)."""
     return rms(weighted(signal, fs, weighting))
 
 
-def vdv(signal, fs: float, weighting: Optional[str] = "Wk") -> float:
-    """Vibration dose value (int a_w^4 dt)^(1/4) [m/s^1.75] (ISO 2631-1 6.3.2)."""
+def vdv(signal: npt.ArrayLike, fs: float, weighting: Optional[str] = "Wk") -> float:
+    """Vibration dose value (int a_w^4 dt)^(1/4) [m/s^1.75] (ISO 2631-1 6.3.2); ``weighting``
+    None: of the signal as it is."""
     x = weighted(signal, fs, weighting) if weighting else _signal(signal, fs)
     return float((np.sum(x**4) / fs) ** 0.25)
 
 
-def crest_factor(signal, fs: float, weighting: Optional[str] = "Wk") -> float:
-    """Peak / RMS of the weighted signal (ISO 2631-1: the basic method is fine below 9)."""
+def crest_factor(signal: npt.ArrayLike, fs: float, weighting: Optional[str] = "Wk") -> float:
+    """Peak / RMS of the weighted signal, >= 1 (ISO 2631-1: the basic method is fine below 9);
+    ``weighting`` None: of the signal as it is."""
     x = weighted(signal, fs, weighting) if weighting else _signal(signal, fs)
     return float(np.max(np.abs(x)) / rms(x))
 
 
-def psd(signal, fs: float, resolution: float = 0.1):
-    """One-sided Welch PSD (f [Hz], G [unit^2/Hz]) with about ``resolution`` Hz bins."""
+class Spectrum(NamedTuple):
+    """A one-sided PSD: frequencies [Hz] and densities [unit^2/Hz]."""
+
+    f: FloatArray
+    density: FloatArray
+
+
+def psd(signal: npt.ArrayLike, fs: float, resolution: float = 0.1) -> Spectrum:
+    """One-sided Welch PSD (f [Hz], G [unit^2/Hz]) with about ``resolution`` Hz bins
+    (``fs`` [Hz] > 0); unpacks as ``f, g = psd(...)``."""
     from scipy import signal as sig
 
     x = _signal(signal, fs)
     nper = int(min(x.size, 2 ** math.ceil(math.log2(fs / resolution))))
-    return sig.welch(x, fs=fs, nperseg=nper)
+    f, g = sig.welch(x, fs=fs, nperseg=nper)
+    return Spectrum(np.asarray(f, float), np.asarray(g, float))
 
 
-def ride_metrics(res, skip: float = 0.0) -> Dict[str, float]:
+def ride_metrics(res: Result, skip: float = 0.0) -> Dict[str, float]:
     """Comfort, holding and space of one run (hydrolink Result) after ``skip`` seconds:
     weighted RMS vertical (Wk) and roll (We) acceleration, VDV, crest factor, RMS dynamic
     tyre load relative to the static load, RMS and peak strut working space."""

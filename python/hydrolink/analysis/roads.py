@@ -11,9 +11,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Tuple, Union
+from typing import Optional, Tuple
 
 import numpy as np
+import numpy.typing as npt
+
+from .._typing import FloatArray, Seed
 
 #: Table 5.1 (dirt's sigma_1^2 per NOTES.md item 3): lambda_1, lambda_2, tau [rad/m], sigma_1^2, sigma_2^2 [m^2].
 TABLE_5_1 = {
@@ -28,7 +31,7 @@ ISO_CUTOFF = 0.011  #: cycles/m: the generator's low-wavenumber corner (ISO 8608
 NOISE_CUTOFF = 64.0  #: Hz, the band limit of the white noise (Fig 5.22)
 
 
-def _check(road: str, speed: float):
+def _check(road: str, speed: float) -> None:
     if road not in TABLE_5_1 and road not in ISO_8608:
         known = ", ".join(map(repr, list(TABLE_5_1) + list(ISO_8608)))
         raise ValueError(f"road: expected one of {known}, got {road!r}")
@@ -36,9 +39,15 @@ def _check(road: str, speed: float):
         raise ValueError(f"speed: expected a number in (0, 200) m/s, got {speed!r}")
 
 
-def psd(road: str, speed: float, omega) -> np.ndarray:
+def psd(road: str, speed: float, omega: npt.ArrayLike) -> FloatArray:
     """Two-sided road PSD S(omega) [m^2 s/rad]: eq (5.7) for "asphalt", "paved", "dirt";
-    ISO 8608's Gd(n) = Gd(n0) (n/n0)^-2 for classes "A".."H" (n = abs(omega) / (2 pi v))."""
+    ISO 8608's Gd(n) = Gd(n0) (n/n0)^-2 for classes "A".."H" (n = abs(omega) / (2 pi v)).
+
+    Args:
+        road: a surface of :data:`TABLE_5_1` or an ISO class of :data:`ISO_8608`.
+        speed: v [m/s], in (0, 200).
+        omega: temporal angular frequencies [rad/s] (an ISO class is infinite at 0).
+    """
     _check(road, speed)
     w = np.asarray(omega, float)
     v = float(speed)
@@ -46,13 +55,15 @@ def psd(road: str, speed: float, omega) -> np.ndarray:
         n = np.abs(w) / (2 * np.pi * v)
         with np.errstate(divide="ignore"):
             g_spatial = ISO_8608[road] * (n / ISO_N0) ** -2.0  # one-sided, per cycle/m
-        return g_spatial / v / (4 * np.pi)  # one-sided per Hz -> two-sided per rad/s
+        iso: FloatArray = g_spatial / v / (4 * np.pi)  # one-sided per Hz -> two-sided per rad/s
+        return iso
     l1, l2, tau, s1, s2 = TABLE_5_1[road]
     w2 = w * w
     first = (s1 / np.pi) * (l1 * v / (w2 + (l1 * v) ** 2))  # eq (5.7)
     second = (s2 / np.pi) * (l2 * v * (w2 + (l2 * v) ** 2 + (tau * v) ** 2)
                              / ((w2 + (l2 * v) ** 2 - (tau * v) ** 2) ** 2 + 4 * (l2 * tau) ** 2 * v**4))
-    return first + second
+    out: FloatArray = first + second
+    return out
 
 
 def variance(road: str) -> float:
@@ -84,9 +95,9 @@ def coefficients(road: str, speed: float) -> Tuple[float, ...]:
 class ShapingFilter:
     """H(s) = num(s) / den(s) (highest power first) with S(omega) = abs(H(i omega))^2 S0."""
 
-    num: np.ndarray
-    den: np.ndarray
-    s0: float
+    num: FloatArray  #: numerator coefficients, highest power of s first
+    den: FloatArray  #: denominator coefficients, highest power of s first
+    s0: float  #: two-sided PSD of the driving white noise [per rad/s], > 0
 
 
 def shaping_filter(road: str, speed: float, s0: float = 1.0) -> ShapingFilter:
@@ -104,17 +115,20 @@ def shaping_filter(road: str, speed: float, s0: float = 1.0) -> ShapingFilter:
         return ShapingFilter(np.array([k]), np.array([1.0, 2 * np.pi * ISO_CUTOFF * v]), s0)
     l1, l2, tau, _, _ = TABLE_5_1[road]
     b1, b2, b3, _, _, _ = coefficients(road, v)
-    den = np.polymul([1.0, l1 * v], [1.0, 2 * l2 * v, (l2**2 + tau**2) * v**2])
+    den = np.asarray(np.polymul([1.0, l1 * v], [1.0, 2 * l2 * v, (l2**2 + tau**2) * v**2]), float)
     num = np.array([math.sqrt(b1 / s0), math.sqrt((b2 + 2 * math.sqrt(b1 * b3)) / s0), math.sqrt(b3 / s0)])
     return ShapingFilter(num, den, s0)
 
 
-def filter_psd(flt: ShapingFilter, omega) -> np.ndarray:
+def filter_psd(flt: ShapingFilter, omega: npt.ArrayLike) -> FloatArray:
+    """The PSD abs(H(i omega))^2 S0 the filter gives at ``omega`` [rad/s] (two-sided)."""
     s = 1j * np.asarray(omega, float)
-    return np.abs(np.polyval(flt.num, s) / np.polyval(flt.den, s)) ** 2 * flt.s0
+    out: FloatArray = np.abs(np.polyval(flt.num, s) / np.polyval(flt.den, s)) ** 2 * flt.s0
+    return out
 
 
-def band_limited_noise(n: int, h: float, rng, cutoff: float = NOISE_CUTOFF, s0: float = 1.0) -> np.ndarray:
+def band_limited_noise(n: int, h: float, rng: np.random.Generator, cutoff: float = NOISE_CUTOFF,
+                       s0: float = 1.0) -> FloatArray:
     """Gaussian white noise of two-sided PSD s0 [per rad/s] below ``cutoff`` Hz, sampled at
     step h: variance 2 pi s0 / h, then a zero-phase 8th-order Butterworth low-pass."""
     from scipy import signal
@@ -122,22 +136,22 @@ def band_limited_noise(n: int, h: float, rng, cutoff: float = NOISE_CUTOFF, s0: 
     w = rng.standard_normal(n) * math.sqrt(2 * math.pi * s0 / h)
     if cutoff < 0.5 / h:
         sos = signal.butter(8, cutoff, fs=1.0 / h, output="sos")
-        w = signal.sosfiltfilt(sos, w)
+        w = np.asarray(signal.sosfiltfilt(sos, w), float)
     return w
 
 
-def _filtered(road, speed, n, h, rng):
+def _filtered(road: str, speed: float, n: int, h: float, rng: np.random.Generator) -> FloatArray:
     from scipy import signal
 
     flt = shaping_filter(road, speed)
     w = band_limited_noise(n, h, rng, s0=flt.s0)
     sysd = signal.cont2discrete((flt.num, flt.den), h, method="bilinear")
     b, a = np.ravel(sysd[0]), np.ravel(sysd[1])
-    return signal.lfilter(b, a, w)
+    return np.asarray(signal.lfilter(b, a, w), float)
 
 
-def profile(road: str, speed: float = 20.0, duration: float = 60.0, dt: float = 1e-3, seed=None,
-            warmup: float = 20.0) -> Tuple[np.ndarray, np.ndarray]:
+def profile(road: str, speed: float = 20.0, duration: float = 60.0, dt: float = 1e-3, seed: Seed = None,
+            warmup: float = 20.0) -> Tuple[FloatArray, FloatArray]:
     """A road profile x(t) [m] met at ``speed`` [m/s] for ``duration`` [s], on t = 0, dt, ...:
     the shaping filter driven by band-limited (64 Hz) Gaussian white noise, seeded. The
     filter runs at a step of at most 1/1024 s and ``warmup`` s are discarded so the record
@@ -157,11 +171,11 @@ def profile(road: str, speed: float = 20.0, duration: float = 60.0, dt: float = 
     n_warm = int(math.ceil(warmup / h))
     n_out = int(round(duration / dt)) + 1
     x = _filtered(road, speed, n_warm + (n_out - 1) * m + 1, h, rng)[n_warm::m][:n_out]
-    t = np.arange(n_out) * dt
+    t = np.arange(n_out, dtype=float) * dt
     return t, x
 
 
-def track_coherence(road: str, speed: float, omega, track_width: float) -> np.ndarray:
+def track_coherence(road: str, speed: float, omega: npt.ArrayLike, track_width: float) -> FloatArray:
     """Coherence abs(gamma) between parallel tracks ``track_width`` [m] apart on an isotropic
     surface (Dodds & Robson 1973, "The description of road surface roughness", J. Sound
     Vib. 31(2)): for a track PSD proportional to n^-2 the isotropy hypothesis gives
@@ -173,11 +187,14 @@ def track_coherence(road: str, speed: float, omega, track_width: float) -> np.nd
     x = np.abs(np.asarray(omega, float)) / float(speed) * float(track_width)
     with np.errstate(invalid="ignore"):
         g = np.where(x > 0, x * k1(np.maximum(x, 1e-300)), 1.0)
-    return np.clip(g, 0.0, 1.0)
+    out: FloatArray = np.clip(g, 0.0, 1.0)
+    return out
 
 
-def two_track_profile(road: str, speed: float = 20.0, duration: float = 60.0, dt: float = 1e-3, seed=None,
-                      tracks: str = "correlated", track_width: float = 2.06):
+def two_track_profile(road: str, speed: float = 20.0, duration: float = 60.0, dt: float = 1e-3,
+                      seed: Optional[int] = None,
+                      tracks: str = "correlated",
+                      track_width: float = 2.06) -> Tuple[FloatArray, FloatArray, FloatArray]:
     """Left and right profiles: "identical" (the thesis' single profile: bounce only) or
     "correlated" by :func:`track_coherence` at ``track_width`` [m] (default the bus's tyre
     track 2 x 1.03 m), so roll is excited too. Returns (t, left, right)."""
