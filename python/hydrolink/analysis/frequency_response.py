@@ -9,8 +9,10 @@ from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
+import numpy.typing as npt
 
 from .. import _core
+from .._typing import FloatArray
 from ..compressible import fidelity_code
 from ..config import Config
 from ..simulation import METHODS, SimulationError, check_method, default_method
@@ -24,18 +26,18 @@ class Transmissibility:
     (roll) = Theta / Theta_e with Theta_e = amplitude / l_w (NOTES.md item 5); cycles: cycles
     to steady state; amplitude: the four raw amplitudes (x_s, theta_s, x_u, theta_u)."""
 
-    freq: np.ndarray
-    sprung: np.ndarray
-    unsprung: np.ndarray
-    cycles: np.ndarray
-    converged: np.ndarray
-    amplitude: np.ndarray
-    mode: str
-    input_amplitude: float
-    label: str = ""
-    wall_time: float = 0.0
-    rate_amplitude: Optional[np.ndarray] = None  #: (n, 4) amplitudes of the rates
-    strut_velocity: Optional[np.ndarray] = None  #: (n, 2) m/s, strut velocity amplitude (Fig 5.7)
+    freq: FloatArray  #: (n,) Hz, > 0
+    sprung: FloatArray  #: (n,) -, T_xs (bounce) or T_theta_s (roll)
+    unsprung: FloatArray  #: (n,) -, T_xu (bounce) or T_theta_u (roll)
+    cycles: npt.NDArray[np.int_]  #: (n,) cycles run to steady state (0: linear)
+    converged: npt.NDArray[np.bool_]  #: (n,) whether each frequency settled
+    amplitude: FloatArray  #: (n, 4) half peak-to-peak of x_s [m], theta_s [rad], x_u [m], theta_u [rad]
+    mode: str  #: "bounce" or "roll"
+    input_amplitude: float  #: m, the road amplitude at each tyre
+    label: str = ""  #: for legends
+    wall_time: float = 0.0  #: s, of the sweep
+    rate_amplitude: Optional[FloatArray] = None  #: (n, 4) amplitudes of the rates
+    strut_velocity: Optional[FloatArray] = None  #: (n, 2) m/s, strut velocity amplitude (Fig 5.7)
 
 
 def _reference(cfg: Config, mode: str, amplitude: float) -> float:
@@ -45,8 +47,9 @@ def _reference(cfg: Config, mode: str, amplitude: float) -> float:
     return 2.0 * abs(amplitude) / (lw + rw)  # Theta_e: the static roll angle of the input
 
 
-def _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle,
-              fidelity="incompressible", method=None):
+def _settings(mode: str, amplitude: float, tolerance: float, rtol: float, atol: float, max_cycles: int,
+              max_time: float, samples_per_cycle: int, fidelity: str = "incompressible",
+              method: Optional[str] = None) -> _core.SteadyStateSettings:
     if mode not in MODES:
         raise ValueError(f"mode: expected 'bounce' or 'roll', got {mode!r}")
     s = _core.SteadyStateSettings()
@@ -68,7 +71,7 @@ def _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samp
     return s
 
 
-def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float = 0.01, *,
+def transmissibility(cfg: Config, freqs: npt.ArrayLike, mode: str = "bounce", amplitude: float = 0.01, *,
                      threads: Optional[int] = None, progress: bool = True, tolerance: float = 1e-3,
                      rtol: float = 1e-8, atol: float = 1e-10, max_cycles: int = 4000, max_time: float = 400.0,
                      samples_per_cycle: int = 32, label: str = "",
@@ -92,7 +95,8 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
     settings = _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle, fidelity,
                          method)
     control = _core.SweepControl()
-    out, err = [], []
+    out: list[list[_core.SteadyStateResponse]] = []
+    err: list[BaseException] = []
     # Set by the worker when the C++ sweep has returned. Not Thread.join/is_alive: a
     # KeyboardInterrupt landing inside Thread.join() makes CPython (3.11) mark a running
     # thread as stopped (the bpo-45274 handling releases the thread's own lock), so the
@@ -100,7 +104,7 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
     # without an active exception") when that daemon thread tried to retake the GIL.
     finished = threading.Event()
 
-    def run():
+    def run() -> None:
         try:
             out.append(_core.frequency_sweep(cfg.model, f.tolist(), settings, int(threads or 0), control))
         except BaseException as e:  # re-raised in the caller's thread
@@ -136,10 +140,11 @@ def transmissibility(cfg: Config, freqs, mode: str = "bounce", amplitude: float 
     failed = [(r.frequency, r.error) for r in results if not r.converged]
     if failed:
         listed = "; ".join(f"{fr:g} Hz: {e}" for fr, e in failed[:5])
-        err = SimulationError(f"transmissibility of {cfg.name} ({mode}) failed at {len(failed)} frequencies: {listed}")
+        sweep_error = SimulationError(f"transmissibility of {cfg.name} ({mode}) failed at {len(failed)} "
+                                      f"frequencies: {listed}")
         # The attributes every SimulationError has; a sweep has no single time or state.
-        err.t, err.flag, err.state = float("nan"), "SWEEP_FAILED", []
-        raise err
+        sweep_error.t, sweep_error.flag, sweep_error.state = float("nan"), "SWEEP_FAILED", []
+        raise sweep_error
     amp = np.array([r.amplitude for r in results])
     ref = _reference(cfg, mode, amplitude)
     cols = (0, 2) if mode == "bounce" else (1, 3)
@@ -163,13 +168,13 @@ def _wait_uninterrupted(event: threading.Event) -> None:
             continue
 
 
-def linear_transmissibility(cfg: Config, freqs, mode: str = "bounce") -> Transmissibility:
+def linear_transmissibility(cfg: Config, freqs: npt.ArrayLike, mode: str = "bounce") -> Transmissibility:
     """Analytic frequency response of the model linearised at static equilibrium:
     (K - w^2 M + i w C) Q = (B_x + i w B_xd) g (orifices add no linear damping)."""
     if mode not in MODES:
         raise ValueError(f"mode: expected 'bounce' or 'roll', got {mode!r}")
     lin = cfg.model.linearize(cfg.gravity_roll_moment)
-    m, c, k = (np.asarray(x) for x in (lin.mass, lin.damping, lin.stiffness))
+    m, c, k = lin.mass, lin.damping, lin.stiffness
     bx, bxd = np.asarray(lin.road_displacement), np.asarray(lin.road_rate)
     g = np.array([1.0, 1.0]) if mode == "bounce" else np.array([1.0, -1.0])
     f = np.atleast_1d(np.asarray(freqs, dtype=float))
@@ -186,17 +191,21 @@ def linear_transmissibility(cfg: Config, freqs, mode: str = "bounce") -> Transmi
 
 @dataclass(frozen=True)
 class Peak:
+    """A resonance: its frequency and the transmissibility there."""
+
     frequency: float  #: Hz
     value: float  #: transmissibility at the peak
 
 
 @dataclass(frozen=True)
 class Resonances:
+    """The two resonances of a transmissibility curve (:func:`resonances`)."""
+
     sprung: Peak  #: peak of tr.sprung below `split` Hz
     unsprung: Peak  #: peak of tr.unsprung above `split` Hz
 
 
-def _peak(f, y, mask, what):
+def _peak(f: FloatArray, y: FloatArray, mask: npt.NDArray[np.bool_], what: str) -> Peak:
     idx = np.flatnonzero(mask)
     if idx.size == 0:
         raise ValueError(f"resonances: no frequencies {what}")
@@ -221,6 +230,6 @@ def resonances(tr: Transmissibility, split: float = 2.0) -> Resonances:
     """Sprung-mass peak (below ``split`` Hz) and wheel-hop peak of the unsprung curve
     (above it), each refined between grid points: 1/T^2 against f^2 through the largest
     sample and its neighbours is a parabola whose vertex is the peak."""
-    f = np.asarray(tr.freq)
-    return Resonances(sprung=_peak(f, np.asarray(tr.sprung), f < split, f"below {split} Hz"),
-                      unsprung=_peak(f, np.asarray(tr.unsprung), f > split, f"above {split} Hz"))
+    f = np.asarray(tr.freq, float)
+    return Resonances(sprung=_peak(f, np.asarray(tr.sprung, float), f < split, f"below {split} Hz"),
+                      unsprung=_peak(f, np.asarray(tr.unsprung, float), f > split, f"above {split} Hz"))

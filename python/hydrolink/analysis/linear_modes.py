@@ -6,7 +6,7 @@ the chambers' compliance); each mode is classed by where its (scaled) eigenvecto
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import List
+from typing import List, Optional
 
 import numpy as np
 
@@ -18,6 +18,8 @@ _MECHANICAL = ("x_s", "theta_s", "x_u", "theta_u", "xd_s", "thetad_s", "xd_u", "
 
 @dataclass(frozen=True)
 class LinearMode:
+    """One eigenvalue of the model linearised at rest, with where its eigenvector lies."""
+
     frequency: float  #: Hz, damped natural frequency abs(Im lambda) / 2 pi (0 for a real mode)
     damping_ratio: float  #: -, -Re lambda / abs(lambda)
     time_constant: float  #: s, 1 / abs(Re lambda)
@@ -26,7 +28,7 @@ class LinearMode:
     eigenvalue: complex  #: 1/s
 
 
-def linear_modes(cfg: Config, fidelity: str = "compressible", gravity_roll_moment: bool = None) -> List[LinearMode]:
+def linear_modes(cfg: Config, fidelity: str = "compressible", gravity_roll_moment: Optional[bool] = None) -> List[LinearMode]:
     """Oscillatory modes (by frequency) then real ones (slowest first) of the model
     linearised at rest. Zero eigenvalues are left out: in the compressible model each
     closed circuit's fluid mass is conserved, one zero eigenvalue a circuit, not a mode.

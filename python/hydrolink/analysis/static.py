@@ -4,26 +4,28 @@ on top of the C++ strut model, which supplies forces and their exact derivatives
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Tuple
+from typing import NamedTuple, Tuple
 
 import numpy as np
+import numpy.typing as npt
 
+from .._typing import FloatArray
 from ..config import Config
 
 
-def _relative_kinematics(cfg: Config) -> np.ndarray:
+def _relative_kinematics(cfg: Config) -> FloatArray:
     """z = R [x, phi]: strut deflections from relative heave x and roll phi (eq 3.24)."""
     ll, lr = cfg.side("strut_half_track")
     return np.array([[1.0, -ll], [1.0, lr]])
 
 
-def _relative_stiffness(cfg: Config, z) -> Tuple[np.ndarray, np.ndarray]:
+def _relative_stiffness(cfg: Config, z: npt.ArrayLike) -> Tuple[FloatArray, FloatArray]:
     """Generalised suspension forces (N_u struts) and stiffness in (x, phi) at deflection z
     from design height: the gas springs only (no bar)."""
-    st = cfg.model.strut_state(list(z), [0.0, 0.0])
+    st = cfg.model.strut_state(np.asarray(z, np.float64), [0.0, 0.0])
     r = _relative_kinematics(cfg)
     kz = -cfg.struts_per_side * np.asarray(st.dforce_dz)  # eqs (3.13)-(3.15), all struts
-    return cfg.struts_per_side * np.asarray(st.force), r.T @ kz @ r
+    return cfg.struts_per_side * np.asarray(st.force, np.float64), r.T @ kz @ r
 
 
 @dataclass(frozen=True)
@@ -39,6 +41,7 @@ class StaticProperties:
 
 
 def static_properties(cfg: Config) -> StaticProperties:
+    """Table 3.3's properties of ``cfg`` at design ride height."""
     force, k = _relative_stiffness(cfg, (0.0, 0.0))
     load = float(force.sum())
     rate = float(k[0, 0])
@@ -62,8 +65,13 @@ class StaticEquilibrium:
 
 
 def static_equilibrium(cfg: Config) -> StaticEquilibrium:
+    """The static equilibrium the compiled model solved when ``cfg`` was built."""
     e = cfg.model.equilibrium
-    return StaticEquilibrium(tuple(e.load), tuple(e.deflection), tuple(e.p1), tuple(e.p2), tuple(e.p3),
+
+    def pair(values: list[float]) -> Tuple[float, float]:
+        return (values[0], values[1])
+
+    return StaticEquilibrium(pair(e.load), pair(e.deflection), pair(e.p1), pair(e.p2), pair(e.p3),
                              tuple(e.gas_volume))
 
 
@@ -71,30 +79,38 @@ def static_equilibrium(cfg: Config) -> StaticEquilibrium:
 class NaturalFrequencies:
     """Undamped natural frequencies [Hz] of the linearised model (NOTES.md item 6)."""
 
-    bounce_sprung: float
-    bounce_unsprung: float
-    roll_sprung: float
-    roll_unsprung: float
+    bounce_sprung: float  #: Hz, body bounce
+    bounce_unsprung: float  #: Hz, axle hop
+    roll_sprung: float  #: Hz, body roll
+    roll_unsprung: float  #: Hz, axle roll
 
-    def damped(self, zeta: float = 0.2) -> "NaturalFrequencies":
-        """f sqrt(1 - zeta^2): Table 4.3's "computed" row uses zeta = 0.2."""
+    def damped(self, zeta: float = 0.2) -> NaturalFrequencies:
+        """f sqrt(1 - zeta^2), ``zeta`` in [0, 1): Table 4.3's "computed" row uses zeta = 0.2."""
         if not 0.0 <= zeta < 1.0:
             raise ValueError(f"zeta: expected in [0, 1), got {zeta!r}")
         s = np.sqrt(1.0 - zeta**2)
-        return NaturalFrequencies(*(s * f for f in (self.bounce_sprung, self.bounce_unsprung,
-                                                    self.roll_sprung, self.roll_unsprung)))
+        return NaturalFrequencies(float(s * self.bounce_sprung), float(s * self.bounce_unsprung),
+                                  float(s * self.roll_sprung), float(s * self.roll_unsprung))
 
 
-def modes(cfg: Config, gravity_roll_moment: bool = False):
+class Modes(NamedTuple):
+    """Undamped modes: frequencies [Hz] ascending (4,) and mass-normalised mode shapes as
+    columns (4, 4) over (x_s, theta_s, x_u, theta_u)."""
+
+    frequencies: FloatArray
+    shapes: FloatArray
+
+
+def modes(cfg: Config, gravity_roll_moment: bool = False) -> Modes:
     """Undamped modes of M qdd + K q = 0 at static equilibrium: (frequencies [Hz] ascending,
-    mode shapes as columns, mass-normalised)."""
+    mode shapes as columns, mass-normalised); unpacks as ``f, v = modes(cfg)``."""
     lin = cfg.model.linearize(gravity_roll_moment)
     m, k = np.asarray(lin.mass), np.asarray(lin.stiffness)
     mi = np.diag(1.0 / np.sqrt(np.diag(m)))
     w2, v = np.linalg.eigh(mi @ k @ mi)  # symmetric: M is diagonal, K symmetric
     if np.any(w2 <= 0.0):
         raise ValueError(f"{cfg.name}: the linearised model is not stable (eigenvalues {w2})")
-    return np.sqrt(w2) / (2 * np.pi), mi @ v
+    return Modes(np.sqrt(w2) / (2 * np.pi), mi @ v)
 
 
 def natural_frequencies(cfg: Config, gravity_roll_moment: bool = False) -> NaturalFrequencies:
@@ -108,23 +124,31 @@ def natural_frequencies(cfg: Config, gravity_roll_moment: bool = False) -> Natur
     roll = [fi for fi, col in zip(f, e.T) if col[0] + col[2] < col[1] + col[3]]
     if len(bounce) != 2 or len(roll) != 2:
         raise ValueError(f"{cfg.name}: modes do not separate into bounce and roll pairs")
-    return NaturalFrequencies(bounce[0], bounce[1], roll[0], roll[1])
+    return NaturalFrequencies(float(bounce[0]), float(bounce[1]), float(roll[0]), float(roll[1]))
 
 
 # -- characteristic curves (Figs 3.5-3.8) ---------------------------------------------------
 
-def suspension_rate_curve(cfg: Config, deflection) -> np.ndarray:
+def suspension_rate_curve(cfg: Config, deflection: npt.ArrayLike) -> FloatArray:
     """Bounce suspension rate [N/m] vs strut deflection z_l = z_r from design height (Fig 3.5)."""
     return np.array([_relative_stiffness(cfg, (z, z))[1][0, 0] for z in np.asarray(deflection, float)])
 
 
-def roll_stiffness_curve(cfg: Config, roll_angle, tol: float = 1e-12):
+class RollStiffnessCurve(NamedTuple):
+    """Roll stiffness [N m/rad] and the heave [m] that balances the load, per roll angle."""
+
+    stiffness: FloatArray
+    heave: FloatArray
+
+
+def roll_stiffness_curve(cfg: Config, roll_angle: npt.ArrayLike, tol: float = 1e-12) -> RollStiffnessCurve:
     """Roll stiffness [N m/rad] vs relative roll angle phi [rad], the heave x solved from
     vertical equilibrium at each angle (eqs 3.26-3.29, 3.36-3.39; Fig 3.6).
     Returns (stiffness, heave)."""
     r = _relative_kinematics(cfg)
     load = _relative_stiffness(cfg, (0.0, 0.0))[0].sum()
-    out_k, out_x = [], []
+    out_k: list[float] = []
+    out_x: list[float] = []
     x = 0.0
     for phi in np.asarray(roll_angle, float):
         for _ in range(50):  # Newton on total force = design load (eqs 3.27, 3.37)
@@ -132,15 +156,15 @@ def roll_stiffness_curve(cfg: Config, roll_angle, tol: float = 1e-12):
             res = force.sum() - load
             if abs(res) <= tol * load:
                 break
-            x += res / k[0, 0]
+            x += float(res / k[0, 0])
         else:
             raise ValueError(f"roll_stiffness_curve: no heave balances the load at phi = {phi!r} rad")
-        out_k.append(k[1, 1] - k[0, 1] ** 2 / k[0, 0] + cfg.anti_roll_stiffness)
+        out_k.append(float(k[1, 1] - k[0, 1] ** 2 / k[0, 0]) + cfg.anti_roll_stiffness)
         out_x.append(x)
-    return np.array(out_k), np.array(out_x)
+    return RollStiffnessCurve(np.array(out_k), np.array(out_x))
 
 
-def damping_force_curve(cfg: Config, velocity, mode: str = "bounce") -> np.ndarray:
+def damping_force_curve(cfg: Config, velocity: npt.ArrayLike, mode: str = "bounce") -> FloatArray:
     """Damping force [N] of one left strut vs its velocity ż_l at design height (Figs 3.7,
     3.8): "bounce" moves both struts alike, "roll" the right one opposite. Positive when it
     resists (eqs 3.44, 3.47, 3.48)."""
@@ -158,16 +182,16 @@ class DamperCharacteristic:
     5.5, 5.6): force [N] (positive resisting), pressure drop abs(p_23) [Pa], open area [m^2],
     stage, and the damping parameter alpha = f / (c_c z') of eq (5.4)."""
 
-    velocity: np.ndarray
-    force: np.ndarray
-    pressure: np.ndarray
-    area: np.ndarray
-    stage: np.ndarray
-    alpha: np.ndarray
+    velocity: FloatArray  #: m/s, of the left strut
+    force: FloatArray  #: N, positive resisting
+    pressure: FloatArray  #: Pa, abs(p_23) across the damper
+    area: FloatArray  #: m^2, open area
+    stage: npt.NDArray[np.int_]  #: 1, 2 or 3 (Sec. 5.2)
+    alpha: FloatArray  #: -, f / (c_c z'), 0 at rest
     critical_damping: float  #: N s/m, c_c = 2 sqrt(k m) of one strut and its share of the body
 
 
-def damper_characteristic(cfg: Config, velocity, mode: str = "roll") -> DamperCharacteristic:
+def damper_characteristic(cfg: Config, velocity: npt.ArrayLike, mode: str = "roll") -> DamperCharacteristic:
     """``mode``: "roll" moves the right strut opposite to the left (the thesis' reference
     for the multi-stage presets), "bounce" alike. c_c uses one strut's bounce rate at design
     height and its share m_s / (2 N_u) of the sprung mass (our reading of eq 5.4)."""
@@ -178,7 +202,7 @@ def damper_characteristic(cfg: Config, velocity, mode: str = "roll") -> DamperCh
     f0 = cfg.model.strut_state([0.0, 0.0], [0.0, 0.0]).force[0]
     n = 2 * cfg.struts_per_side
     cc = 2.0 * np.sqrt(static_properties(cfg).suspension_rate / n * cfg.sprung_mass / n)
-    out = {k: [] for k in ("force", "pressure", "area", "stage")}
+    out: dict[str, list[float]] = {k: [] for k in ("force", "pressure", "area", "stage")}
     for vi in v:
         st = cfg.model.strut_state([0.0, 0.0], [vi, sign * vi])
         out["force"].append(-(st.force[0] - f0))
