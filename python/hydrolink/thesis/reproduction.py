@@ -6,14 +6,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable, Dict, List, Optional
+from collections.abc import Iterable, Mapping
+from typing import Callable, Dict, List, Optional, Tuple, TypedDict, Union
 
 import numpy as np
+import numpy.typing as npt
 
 from . import studies
-from ..analysis.static import natural_frequencies, static_properties
+from .._typing import FloatArray
+from ..analysis.frequency_response import Resonances, Transmissibility, resonances
+from ..analysis.metrics import Spectrum
+from ..analysis.static import DamperCharacteristic, NaturalFrequencies, StaticProperties, natural_frequencies, static_properties
 from ..config import DISPLAY_NAMES, PRESETS, preset
-from ..analysis.frequency_response import resonances
+from ..simulation import Result
 
 IC = ("IC-1", "IC-2", "IC-3")
 AGREE = 0.02  # |relative difference| we call agreement
@@ -24,6 +29,8 @@ FRF_GRAVITY = False
 
 @dataclass
 class Row:
+    """One line of the report: what the thesis states beside what hydrolink computes."""
+
     section: str
     quantity: str
     thesis: object  # number, or the thesis' words for a ranking
@@ -42,26 +49,41 @@ class Row:
 
 # -- the data ------------------------------------------------------------------------------------
 
-def compute(progress: bool = False) -> dict:
+#: Sweeps by (preset, mode) and their resonances.
+Sweeps = Dict[Tuple[str, str], Transmissibility]
+
+
+class Chapter4(TypedDict):
+    """What :func:`compute` returns."""
+
+    static: Dict[str, StaticProperties]  #: by preset
+    modes: Dict[str, NaturalFrequencies]  #: by preset
+    curves: Dict[str, studies.StaticCurves]  #: by preset
+    runs: Dict[str, Dict[str, Result]]  #: by study, then preset
+    summary: Dict[str, Dict[str, Dict[str, float]]]  #: by study, preset, metric
+    sweeps: Dict[bool, Sweeps]  #: by gravity roll moment on/off
+    peaks: Dict[bool, Dict[Tuple[str, str], Resonances]]  #: the same
+
+
+def compute(progress: bool = False) -> Chapter4:
     """Everything the report needs: static properties, modes, the five time studies, and
     the transmissibility sweeps with and without the gravity roll moment."""
-    d = {"static": {n: static_properties(preset(n)) for n in PRESETS},
-         "modes": {n: natural_frequencies(preset(n)) for n in PRESETS},
-         "curves": studies.static_curves(PRESETS),
-         "runs": {s: studies.run(s) for s in studies.INPUTS}}
-    d["summary"] = {s: studies.summary(r) for s, r in d["runs"].items()}
-    d["sweeps"] = {g: studies.transmissibility_sweeps(PRESETS, gravity_roll_moment=g, progress=progress)
-                   for g in (True, False)}
-    d["peaks"] = {g: {k: resonances(tr) for k, tr in sw.items()} for g, sw in d["sweeps"].items()}
-    return d
+    runs = {s: studies.run(s) for s in studies.INPUTS}
+    sweeps = {g: studies.transmissibility_sweeps(PRESETS, gravity_roll_moment=g, progress=progress)
+              for g in (True, False)}
+    return Chapter4(static={n: static_properties(preset(n)) for n in PRESETS},
+                    modes={n: natural_frequencies(preset(n)) for n in PRESETS},
+                    curves=studies.static_curves(PRESETS), runs=runs,
+                    summary={s: studies.summary(r) for s, r in runs.items()}, sweeps=sweeps,
+                    peaks={g: {k: resonances(tr) for k, tr in sw.items()} for g, sw in sweeps.items()})
 
 
-def _rms_after(t, y, t0):
+def _rms_after(t: npt.ArrayLike, y: npt.ArrayLike, t0: float) -> float:
     sel = np.asarray(t) >= t0
     return float(np.sqrt(np.mean(np.asarray(y)[sel] ** 2)))
 
 
-def _attenuation_from(tr) -> float:
+def _attenuation_from(tr: Transmissibility) -> float:
     """Frequency [Hz] above which T_xs stays below 1 (interpolated crossing)."""
     f, y = np.asarray(tr.freq), np.asarray(tr.sprung)
     above = np.flatnonzero(y >= 1.0)
@@ -73,7 +95,7 @@ def _attenuation_from(tr) -> float:
     return float(f[i] + (1.0 - y[i]) * (f[i + 1] - f[i]) / (y[i + 1] - y[i]))
 
 
-def _max_pipe_reynolds(d) -> float:
+def _max_pipe_reynolds(d: Chapter4) -> float:
     """Largest pipe Reynolds number 4 rho |Q| / (pi mu D) over the time studies (Sec. 3.7)."""
     worst = 0.0
     for runs in d["runs"].values():
@@ -81,7 +103,7 @@ def _max_pipe_reynolds(d) -> float:
             r, cfg = runs[name], preset(name)
             a1 = max(cfg.side("rod_side_area"))
             q = a1 * np.abs(r.zd).max()  # the pipe into chamber I carries A_1 z'
-            worst = max(worst, 4 * cfg.density * q / (math.pi * cfg.viscosity * cfg.pipe_diameter))
+            worst = max(worst, float(4 * cfg.density * q / (math.pi * cfg.viscosity * cfg.pipe_diameter)))
     return worst
 
 
@@ -107,7 +129,8 @@ LOST_4_4 = "input shape: the bump size of Fig 4.4 is lost (ours: 0.05 m over 0.2
 LOST_4_5 = "input shape: the step of Fig 4.5 is lost (ours: 0.05 m, rate 30 1/s)"
 
 
-def numbers(d) -> List[Row]:
+def numbers(d: Chapter4) -> List[Row]:
+    """The thesis' numbers of Chapters 3 and 4 beside ours."""
     rows: List[Row] = []
     names = {"load": ("load-carrying capacity", "kg"), "rate": ("suspension rate", "kN/m"),
              "defl": ("effective static deflection", "m"), "roll": ("roll stiffness", "kN m/rad"),
@@ -195,9 +218,10 @@ def numbers(d) -> List[Row]:
         rows.append(Row("Table 4.2", f"undamped roll frequency, sprung, {DISPLAY_NAMES[n]}", us, nf.roll_sprung, "Hz", cause))
         rows.append(Row("Table 4.2", f"undamped roll frequency, unsprung, {DISPLAY_NAMES[n]}", uu, nf.roll_unsprung, "Hz"))
     damped = d["modes"]["unconnected"].damped(0.2)
-    for q, th, o in zip(("bounce, sprung", "bounce, unsprung", "roll, sprung", "roll, unsprung"), TABLE_4_3["computed"],
-                        (damped.bounce_sprung, damped.bounce_unsprung, damped.roll_sprung, damped.roll_unsprung)):
-        rows.append(Row("Table 4.3", f"computed (zeta = 0.2) natural frequency, unconnected, {q}", th, o, "Hz"))
+    for q, stated, o in zip(("bounce, sprung", "bounce, unsprung", "roll, sprung", "roll, unsprung"),
+                            TABLE_4_3["computed"],
+                            (damped.bounce_sprung, damped.bounce_unsprung, damped.roll_sprung, damped.roll_unsprung)):
+        rows.append(Row("Table 4.3", f"computed (zeta = 0.2) natural frequency, unconnected, {q}", stated, o, "Hz"))
     for q, th, o in zip(("bounce, sprung", "bounce, unsprung", "roll, unsprung"), (1.49, 7.99, 9.99),
                         (damped.bounce_sprung, damped.bounce_unsprung, damped.roll_unsprung)):
         rows.append(Row("Table 4.3", f"measured natural frequency, {q} (the bus, not the model)", th, o, "Hz",
@@ -220,37 +244,41 @@ class Ranking:
     key: str
     section: str
     statement: str
-    test: Callable[[dict], bool]
-    finding: Callable[[dict], str]
+    test: Callable[[Chapter4], bool]
+    finding: Callable[[Chapter4], str]
     cause: str = ""
 
 
-def _s(d, study, metric):
+def _s(d: Chapter4, study: str, metric: str) -> Dict[str, float]:
     return {n: v[metric] for n, v in d["summary"][study].items()}
 
 
-def _lowest(values, among=None):
-    among = among or list(values)
-    return min(among, key=lambda n: values[n])
+def _lowest(values: Mapping[str, float], among: Optional[Iterable[str]] = None) -> str:
+    return min(among or list(values), key=lambda n: values[n])
 
 
-def _highest(values, among=None):
-    among = among or list(values)
-    return max(among, key=lambda n: values[n])
+def _highest(values: Mapping[str, float], among: Optional[Iterable[str]] = None) -> str:
+    return max(among or list(values), key=lambda n: values[n])
 
 
-def _fmt(values, unit):
+def _fmt(values: Mapping[str, float], unit: str) -> str:
     return ", ".join(f"{n} {v:.4g}" for n, v in sorted(values.items(), key=lambda kv: kv[1])) + f" {unit}"
 
 
-def _sw(d, n, mode):
+def _ranked(values: Mapping[str, float]) -> List[str]:
+    """The names, lowest value first."""
+    return sorted(values, key=lambda n: values[n])
+
+
+def _sw(d: Chapter4, n: str, mode: str) -> Transmissibility:
     return d["sweeps"][FRF_GRAVITY][(n, mode)]
 
 
-def _band(tr, lo, hi, which="sprung"):
+def _band(tr: Transmissibility, lo: float, hi: float, which: str = "sprung") -> FloatArray:
     f = np.asarray(tr.freq)
     sel = (f >= lo) & (f <= hi)
-    return np.asarray(getattr(tr, which))[sel]
+    values = tr.sprung if which == "sprung" else tr.unsprung
+    return np.asarray(values, float)[sel]
 
 
 RANKINGS: List[Ranking] = [
@@ -258,10 +286,10 @@ RANKINGS: List[Ranking] = [
             lambda d: _lowest(_s(d, "steady_turn", "peak_roll")) == "IC-1",
             lambda d: _fmt(_s(d, "steady_turn", "peak_roll"), "rad")),
     Ranking("steady_turn_ic3_second", "Sec 4.3.1", "IC-3 gives the second lowest peak sprung roll",
-            lambda d: sorted(_s(d, "steady_turn", "peak_roll"), key=_s(d, "steady_turn", "peak_roll").get)[1] == "IC-3",
+            lambda d: _ranked(_s(d, "steady_turn", "peak_roll"))[1] == "IC-3",
             lambda d: _fmt(_s(d, "steady_turn", "peak_roll"), "rad")),
     Ranking("steady_turn_arb_third", "Sec 4.3.1", "the anti-roll bar gives the third lowest peak sprung roll",
-            lambda d: sorted(_s(d, "steady_turn", "peak_roll"), key=_s(d, "steady_turn", "peak_roll").get)[2] == "anti-roll-bar",
+            lambda d: _ranked(_s(d, "steady_turn", "peak_roll"))[2] == "anti-roll-bar",
             lambda d: _fmt(_s(d, "steady_turn", "peak_roll"), "rad")),
     Ranking("steady_turn_ic2_largest_of_ic", "Sec 4.3.1", "IC-2 gives the largest peak sprung roll of the interconnected",
             lambda d: _highest(_s(d, "steady_turn", "peak_roll"), IC) == "IC-2",
@@ -374,7 +402,7 @@ RANKINGS: List[Ranking] = [
 ]
 
 
-def _arb_ratio_finding(d):
+def _arb_ratio_finding(d: Chapter4) -> str:
     tr_b, tr_u = _sw(d, "anti-roll-bar", "roll"), _sw(d, "unconnected", "roll")
     f = np.asarray(tr_b.freq)
     sel = (f >= 0.8) & (f <= 4.0)
@@ -386,24 +414,28 @@ def _arb_ratio_finding(d):
     return text
 
 
-def _lags(d):
+def _lags(d: Chapter4) -> Dict[str, float]:
     out = {}
     for n, r in d["runs"]["lane_change"].items():
         out[n] = float(r.t[np.argmax(r.roll)] - r.t[np.argmax(r.lateral)])
     return out
 
 
-def _decay(d, study, name, col):
+def _decay(d: Chapter4, study: str, name: str, col: int) -> float:
     r = d["runs"][study][name]
     y = r.bounce if col == 0 else r.qdd[:, 0]
     return _rms_after(r.t, y, 1.5)
 
 
-def _peaks(d, mode, which):
-    return {n: getattr(d["peaks"][FRF_GRAVITY][(n, mode)], which).value for n in PRESETS}
+def _peaks(d: Chapter4, mode: str, which: str) -> Dict[str, float]:
+    def value(r: Resonances) -> float:
+        return r.sprung.value if which == "sprung" else r.unsprung.value
+
+    return {n: value(d["peaks"][FRF_GRAVITY][(n, mode)]) for n in PRESETS}
 
 
-def rankings(d) -> List[Row]:
+def rankings(d: Chapter4) -> List[Row]:
+    """Every ranking of :data:`RANKINGS` tested on ``d``."""
     rows = []
     for rk in RANKINGS:
         ok = bool(rk.test(d))
@@ -412,7 +444,7 @@ def rankings(d) -> List[Row]:
     return rows
 
 
-def gravity_verdict(d) -> Dict[bool, float]:
+def gravity_verdict(d: Chapter4) -> Dict[bool, float]:
     """Mean |relative difference| of the damped sprung roll resonances from Table 4.2, with
     (True) and without (False) the gravity roll moment."""
     out = {}
@@ -427,33 +459,49 @@ def gravity_verdict(d) -> Dict[bool, float]:
 LOST_4_5_C5 = "input shape: the rounded step of Fig 4.5 is lost (ours 0.05 m, rate 30 1/s); our step is harsher"
 
 
-def compute5(progress: bool = False) -> dict:
+class Chapter5(TypedDict):
+    """What :func:`compute5` returns."""
+
+    chars: Dict[Union[str, float], DamperCharacteristic]  #: by tuning delta, and "fixed"
+    strut_velocity: Tuple[FloatArray, FloatArray]  #: Fig 5.7: Hz, m/s
+    lateral: Tuple[FloatArray, FloatArray]  #: Fig 5.8: m/s^2, m/s
+    step: Dict[str, Result]  #: by damper kind
+    lane: Dict[str, Result]  #: by damper kind
+    harmonic: Dict[str, Result]  #: by damper kind
+    sweeps: Dict[Tuple[str, str], Transmissibility]  #: by (damper kind, mode)
+    asphalt: Tuple[Tuple[FloatArray, FloatArray, FloatArray], Dict[str, Result]]  #: profile and runs
+    dirt: Tuple[Tuple[FloatArray, FloatArray, FloatArray], Dict[str, Result]]  #: profile and runs
+    psd: Dict[str, Dict[str, Spectrum]]  #: by road, then run
+
+
+def compute5(progress: bool = False) -> Chapter5:
     """Chapter 5's studies: characteristics, the right-wheel step and lane change with both
     dampers, the 6 Hz steady state, the damper sweeps and the random roads."""
     from . import chapter5
 
-    d = {"chars": chapter5.characteristics(), "strut_velocity": chapter5.strut_velocity_vs_frequency(),
-         "lateral": chapter5.peak_strut_velocity_vs_lateral(), "step": chapter5.compare("right_wheel_step"),
-         "lane": chapter5.compare("lane_change"), "harmonic": chapter5.steady_harmonic(),
-         "sweeps": chapter5.damper_sweeps(progress=progress)}
-    d["asphalt"] = chapter5.random_road("asphalt", 20.0, 60.0, seed=1, presets=("unconnected", "IC-3"))
-    d["dirt"] = chapter5.random_road("dirt", 20.0, 60.0, seed=1, presets=("IC-3",))
-    d["psd"] = {road: {k: chapter5.acceleration_psd(r) for k, r in d[road][1].items()} for road in ("asphalt", "dirt")}
-    return d
+    asphalt = chapter5.random_road("asphalt", 20.0, 60.0, seed=1, presets=("unconnected", "IC-3"))
+    dirt = chapter5.random_road("dirt", 20.0, 60.0, seed=1, presets=("IC-3",))
+    return Chapter5(chars=chapter5.characteristics(), strut_velocity=chapter5.strut_velocity_vs_frequency(),
+                    lateral=chapter5.peak_strut_velocity_vs_lateral(), step=chapter5.compare("right_wheel_step"),
+                    lane=chapter5.compare("lane_change"), harmonic=chapter5.steady_harmonic(),
+                    sweeps=chapter5.damper_sweeps(progress=progress), asphalt=asphalt, dirt=dirt,
+                    psd={road: {k: chapter5.acceleration_psd(r) for k, r in runs.items()}
+                         for road, (_, runs) in (("asphalt", asphalt), ("dirt", dirt))})
 
 
-def _band_mean(fg, lo, hi):
+def _band_mean(fg: Spectrum, lo: float, hi: float) -> float:
     f, g = fg
     sel = (f >= lo) & (f <= hi)
     return float(np.mean(g[sel]))
 
 
-def _diverge(a, b, rel=0.02):
+def _diverge(a: Transmissibility, b: Transmissibility, rel: float = 0.02) -> float:
     dif = np.abs(a.sprung / b.sprung - 1) > rel
     return float(a.freq[np.argmax(dif)]) if dif.any() else float("nan")
 
 
-def numbers5(d) -> List[Row]:
+def numbers5(d: Chapter5) -> List[Row]:
+    """The thesis' numbers of Chapter 5 beside ours."""
     from . import chapter5
     from ..analysis import roads
 
@@ -505,9 +553,9 @@ def numbers5(d) -> List[Row]:
     rows.append(Row("Sec 5.4", "unsprung roll resonance, multi-stage", 6.1, resonances(mr).unsprung.frequency, "Hz", sweep_cause))
     fq = np.linspace(0.5, 5.0, 4501)
     s = roads.psd("asphalt", 20.0, 2 * np.pi * fq)
-    i = np.flatnonzero((s[1:-1] > s[:-2]) & (s[1:-1] > s[2:]))
+    maxima = np.flatnonzero((s[1:-1] > s[:-2]) & (s[1:-1] > s[2:]))
     rows.append(Row("Sec 5.5.2", "local peak of the asphalt road PSD at 20 m/s", 1.8,
-                    float(fq[i[0] + 1]) if i.size else float("nan"), "Hz",
+                    float(fq[maxima[0] + 1]) if maxima.size else float("nan"), "Hz",
                     "eq (5.7): the second term peaks at v sqrt(tau^2 - lambda_2^2) / (2 pi) = 1.90 Hz; read off Fig 5.24"))
     for row in rows:
         if not row.cause and row.relative is not None and abs(row.relative) > AGREE:
@@ -515,7 +563,8 @@ def numbers5(d) -> List[Row]:
     return rows
 
 
-def rankings5(d) -> List[Row]:
+def rankings5(d: Chapter5) -> List[Row]:
+    """Chapter 5's rankings tested on ``d``."""
     from . import chapter5
 
     psd = d["psd"]

@@ -5,18 +5,26 @@ defaults of hydrolink.excitation."""
 
 from __future__ import annotations
 
-from typing import Dict, Iterable, Optional
+import os
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Dict, Iterable, Optional, Tuple, TypedDict
 
 import numpy as np
+import numpy.typing as npt
 
 from .. import excitation
-from ..config import DISPLAY_NAMES, PRESETS, preset
+from .._typing import FloatArray
+from ..config import DISPLAY_NAMES, G, PRESETS, Config, preset
 from ..simulation import Result, simulate
 
+if TYPE_CHECKING:
+    from ..analysis.frequency_response import Transmissibility
+    from ..output.plotting import Panel
+
 #: Default inputs of the studies (the thesis' where it says, ours where the figure is lost).
-INPUTS = {
+INPUTS: Dict[str, Dict[str, float]] = {
     "steady_turn": dict(amplitude=2.5, rate=4.0, start=0.5),      # Fig 4.1: 2.5 m/s^2 stated
-    "lane_change": dict(amplitude=0.3 * excitation.G, frequency=0.3, cycles=1.0, start=0.5),  # Fig 4.2: 0.3 g, 0.3 Hz
+    "lane_change": dict(amplitude=0.3 * G, frequency=0.3, cycles=1.0, start=0.5),  # Fig 4.2: 0.3 g, 0.3 Hz
     "in_phase_bump": dict(height=0.05, duration=0.2, start=0.1),   # Fig 4.4: shape only
     "out_of_phase_bump": dict(height=0.05, duration=0.2, start=0.1),
     "right_wheel_step": dict(height=0.05, rate=30.0, start=0.1),   # Fig 4.5: shape only
@@ -27,7 +35,7 @@ DURATION = {"steady_turn": 8.0, "lane_change": 10.0, "in_phase_bump": 4.0, "out_
 
 #: Figure panels (y label, title, getter), table columns (key, header, unit, format) and
 #: titles of each study, shared by the scenario scripts and the reproduction report.
-PANELS = {
+PANELS: Dict[str, list[Panel]] = {
     "steady_turn": [
         (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.6)", lambda r: r.roll),
         (r"$\dot{\theta}_s$ [rad/s]", "Roll velocity of the sprung mass (Fig 4.7)", lambda r: r.qd[:, 1]),
@@ -49,7 +57,9 @@ PANELS = {
         (r"$\ddot{x}_s$ [m/s$^2$]", "Vertical acceleration of the sprung mass (Fig 4.16)", lambda r: r.qdd[:, 0]),
         (r"$\ddot{\theta}_s$ [rad/s$^2$]", "Roll acceleration of the sprung mass (Fig 4.17)", lambda r: r.qdd[:, 1])],
 }
-COLUMNS = {
+#: One column of a printed table: (summary key, header, unit, format spec).
+Column = Tuple[str, str, str, str]
+COLUMNS: Dict[str, list[Column]] = {
     "steady_turn": [("final_roll", "steady roll", "rad", ".4f"), ("peak_roll", "peak roll", "rad", ".4f"),
                     ("roll_frequency", "roll osc.", "Hz", ".3f"), ("peak_roll_rate", "peak roll rate", "rad/s", ".4f"),
                     ("peak_axle_roll", "peak axle roll", "rad", ".5f")],
@@ -76,7 +86,8 @@ TITLES = {
 }
 
 
-def inputs(study: str, **overrides):
+def inputs(study: str,
+           **overrides: float) -> Tuple[Optional[excitation.RoadInput], Optional[excitation.AccelerationInput]]:
     """(road, lateral) of a study, defaults overridden by keyword."""
     p = {**INPUTS[study], **overrides}
     if study == "steady_turn":
@@ -93,7 +104,7 @@ def inputs(study: str, **overrides):
 
 
 def run(study: str, presets: Optional[Iterable[str]] = None, t_end: Optional[float] = None, dt: float = 2e-3,
-        configs: Optional[Dict[str, object]] = None, **overrides) -> Dict[str, Result]:
+        configs: Optional[Dict[str, Config]] = None, **overrides: float) -> Dict[str, Result]:
     """Run a study on the named presets (default: all five) or on given configs."""
     road, lateral = inputs(study, **overrides)
     cfgs = configs or {name: preset(name) for name in (presets or PRESETS)}
@@ -103,21 +114,22 @@ def run(study: str, presets: Optional[Iterable[str]] = None, t_end: Optional[flo
 
 # -- metrics -----------------------------------------------------------------------------------
 
-def peak(y) -> float:
+def peak(y: npt.ArrayLike) -> float:
+    """The largest magnitude of the samples."""
     return float(np.max(np.abs(y)))
 
 
-def oscillation_frequency(t, rate, half_periods: int = 4, after: float = 0.0) -> float:
+def oscillation_frequency(t: npt.ArrayLike, rate: npt.ArrayLike, half_periods: int = 4, after: float = 0.0) -> float:
     """Frequency [Hz] of an oscillation from the zero crossings of its rate (the extrema of
     the signal, whatever it settles to): 1 / (2 x the mean of the first ``half_periods``
     half periods). Crossings of a rate below 2 % of its peak are ripple and ignored. NaN
     with fewer than two crossings (an overdamped response). ``after``: ignore earlier times
     (e.g. while an input still acts)."""
-    t, v = np.asarray(t, float), np.asarray(rate, float)
-    t, v = t[t >= after], v[t >= after]
+    times, v = np.asarray(t, float), np.asarray(rate, float)
+    times, v = times[times >= after], v[times >= after]
     big = np.abs(v) >= 0.02 * np.abs(v).max()
     sign = np.sign(v[big])
-    tb = t[big]
+    tb = times[big]
     flips = np.flatnonzero(sign[1:] != sign[:-1])
     if flips.size < 2:
         return float("nan")
@@ -125,20 +137,21 @@ def oscillation_frequency(t, rate, half_periods: int = 4, after: float = 0.0) ->
     return float(1.0 / (2.0 * np.diff(crossings[: half_periods + 1]).mean()))
 
 
-def free_oscillation_frequency(t, y, rate, fraction: float = 0.2) -> float:
+def free_oscillation_frequency(t: npt.ArrayLike, y: npt.ArrayLike, rate: npt.ArrayLike,
+                               fraction: float = 0.2) -> float:
     """Frequency [Hz] of the free oscillation once it has decayed: from the time after which
     |y| stays below ``fraction`` of its peak (quadratic orifice damping stiffens a strut at
     high velocity, so the first swings after a shock are faster than the free oscillation)."""
-    t, y = np.asarray(t, float), np.asarray(y, float)
-    above = np.flatnonzero(np.abs(y) > fraction * np.abs(y).max())
-    start = t[above[-1]] if above.size else t[0]
-    return oscillation_frequency(t, rate, after=start)
+    times, values = np.asarray(t, float), np.asarray(y, float)
+    above = np.flatnonzero(np.abs(values) > fraction * np.abs(values).max())
+    start = float(times[above[-1]] if above.size else times[0])
+    return oscillation_frequency(times, rate, after=start)
 
 
 def summary(results: Dict[str, Result]) -> Dict[str, Dict[str, float]]:
     """Key numbers of each run: peaks of roll angle, roll rate, roll and vertical
     acceleration, axle roll, the final roll angle and the roll oscillation frequency."""
-    out = {}
+    out: Dict[str, Dict[str, float]] = {}
     for name, r in results.items():
         out[name] = {
             "peak_roll": peak(r.roll),
@@ -156,7 +169,7 @@ def summary(results: Dict[str, Result]) -> Dict[str, Dict[str, float]]:
     return out
 
 
-def print_table(title: str, rows: Dict[str, Dict[str, float]], columns) -> None:
+def print_table(title: str, rows: Dict[str, Dict[str, float]], columns: Sequence[Column]) -> None:
     """columns: (key, header, unit, format)."""
     print(title)
     print(f"{'suspension':<32}" + "".join(f" {h:>14}" for _, h, _, _ in columns))
@@ -167,7 +180,8 @@ def print_table(title: str, rows: Dict[str, Dict[str, float]], columns) -> None:
 
 # -- the scenario scripts' common body -------------------------------------------------------------
 
-def scenario_main(study: str, argv, *, description: str, out_dir) -> Dict[str, Result]:
+def scenario_main(study: str, argv: Optional[Sequence[str]], *, description: str,
+                  out_dir: str | os.PathLike[str]) -> Dict[str, Result]:
     """Parse --preset/--save/--png/--t-end/--dt, run the study, print the table, write the
     Rerun recording and the figure (atomically), and return the results."""
     import argparse
@@ -202,17 +216,19 @@ def scenario_main(study: str, argv, *, description: str, out_dir) -> Dict[str, R
 SWEEP_FREQUENCIES = np.unique(np.concatenate([np.linspace(0.2, 2.0, 37), np.linspace(2.0, 12.0, 41)]))
 
 
-def transmissibility_sweeps(presets: Optional[Iterable[str]] = None, freqs=None, modes=("bounce", "roll"),
-                            gravity_roll_moment: bool = True, amplitude: float = 0.01, progress: bool = True):
+def transmissibility_sweeps(presets: Optional[Iterable[str]] = None, freqs: Optional[npt.ArrayLike] = None,
+                            modes: Sequence[str] = ("bounce", "roll"), gravity_roll_moment: bool = True,
+                            amplitude: float = 0.01,
+                            progress: bool = True) -> Dict[Tuple[str, str], Transmissibility]:
     """(preset, mode) -> Transmissibility for the 0.01 m harmonic inputs of Sec. 4.5."""
     from ..analysis.frequency_response import transmissibility
 
-    freqs = SWEEP_FREQUENCIES if freqs is None else freqs
-    out = {}
+    grid = SWEEP_FREQUENCIES if freqs is None else freqs
+    out: Dict[Tuple[str, str], Transmissibility] = {}
     for name in presets or PRESETS:
         cfg = preset(name).replace(gravity_roll_moment=gravity_roll_moment)
         for mode in modes:
-            out[(name, mode)] = transmissibility(cfg, freqs, mode, amplitude, progress=progress, label=name)
+            out[(name, mode)] = transmissibility(cfg, grid, mode, amplitude, progress=progress, label=name)
     return out
 
 
@@ -223,11 +239,20 @@ ROLL = np.linspace(0.0, 0.1, 51)  #: rad, Fig 3.6
 VELOCITY = np.linspace(0.0, 0.5, 51)  #: m/s, Figs 3.7, 3.8
 
 
-def static_curves(names=None):
+class StaticCurves(TypedDict):
+    """One suspension's curves of Figs 3.5-3.8 on DEFLECTION, ROLL and VELOCITY."""
+
+    rate: FloatArray  #: N/m, bounce suspension rate against DEFLECTION
+    roll: FloatArray  #: N m/rad, roll stiffness against ROLL
+    bounce_damping: FloatArray  #: N, damping force against VELOCITY, bounce
+    roll_damping: FloatArray  #: N, the same, roll
+
+
+def static_curves(names: Optional[Iterable[str]] = None) -> Dict[str, StaticCurves]:
     """Figs 3.5-3.8: rate vs deflection, roll stiffness vs roll, damping vs velocity."""
     from ..analysis.static import damping_force_curve, roll_stiffness_curve, suspension_rate_curve
 
-    out = {}
+    out: Dict[str, StaticCurves] = {}
     for name in names or PRESETS:
         cfg = preset(name)
         out[name] = {
