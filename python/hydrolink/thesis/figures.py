@@ -3,17 +3,38 @@ helpers (pyplot, time_histories, save) are hydrolink.output.plotting."""
 
 from __future__ import annotations
 
-from typing import Dict, Sequence, Tuple
+from collections.abc import Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Dict, List, Literal, Optional, Tuple, Union
 
 import numpy as np
+from matplotlib.figure import Figure
 
+from .._typing import FloatArray
 from ..config import DISPLAY_NAMES
 from ..output.plotting import pyplot
 from ..output.recording import colour
 from ..simulation import Result
 
+if TYPE_CHECKING:
+    from ..analysis.frequency_response import Transmissibility
+    from ..analysis.metrics import Spectrum
+    from ..analysis.static import DamperCharacteristic
+    from ..full_vehicle import FullResult
+    from .studies import StaticCurves
 
-def _sweep_panels(sweeps, title: str, panels, style):
+#: One panel of a 2 x 2 sweep figure: (mode, "sprung" or "unsprung", y label, title).
+SweepPanel = Tuple[str, str, str, str]
+#: A line's colour: an RGB triple in [0, 1] (None: matplotlib's next).
+Colour = Union[Tuple[float, float, float], FloatArray, None]
+
+
+def _rgb(label: str, i: int) -> FloatArray:
+    """The recording's colour of ``label`` as matplotlib wants it (floats in [0, 1])."""
+    return np.array(colour(label, i), float) / 255.0
+
+
+def _sweep_panels(sweeps: Mapping[Tuple[str, str], Transmissibility], title: str, panels: Sequence[SweepPanel],
+                  style: Callable[[str, int], Tuple[str, Colour]]) -> Figure:
     """2 x 2 transmissibility panels (mode, curve, y label, title); style(key, i) gives the
     line's (label, colour) for a sweep key (name, mode)."""
     plt = pyplot
@@ -21,7 +42,7 @@ def _sweep_panels(sweeps, title: str, panels, style):
     for ax, (mode, which, ylabel, panel) in zip(axes.flat, panels):
         for i, ((name, m), tr) in enumerate((k, v) for k, v in sweeps.items() if k[1] == mode):
             label, col = style(name, i)
-            ax.plot(tr.freq, getattr(tr, which), color=col, label=label, lw=1.4)
+            ax.plot(tr.freq, tr.sprung if which == "sprung" else tr.unsprung, color=col, label=label, lw=1.4)
         ax.set_xlabel("Frequency [Hz]")
         ax.set_ylabel(ylabel)
         ax.set_title(panel, fontsize=10)
@@ -32,23 +53,24 @@ def _sweep_panels(sweeps, title: str, panels, style):
     return fig
 
 
-def transmissibility_figure(sweeps, title: str):
+def transmissibility_figure(sweeps: Mapping[Tuple[str, str], Transmissibility], title: str) -> Figure:
     """Figs 4.18-4.21 from {(preset, mode): Transmissibility}."""
     panels = [("bounce", "sprung", r"$T_{xs} = X_s/X_e$", "Fig 4.18: sprung mass, in-phase input"),
               ("bounce", "unsprung", r"$T_{xu} = X_u/X_e$", "Fig 4.19: unsprung mass, in-phase input"),
               ("roll", "sprung", r"$T_{\theta s} = \Theta_s/\Theta_e$", "Fig 4.20: sprung mass, out-of-phase input"),
               ("roll", "unsprung", r"$T_{\theta u} = \Theta_u/\Theta_e$", "Fig 4.21: unsprung mass, out-of-phase input")]
     return _sweep_panels(sweeps, title, panels,
-                         lambda name, i: (DISPLAY_NAMES.get(name, name), np.array(colour(name, i)) / 255))
+                         lambda name, i: (DISPLAY_NAMES.get(name, name), _rgb(name, i)))
 
 
-def static_properties_figure(data):
+def static_properties_figure(data: Mapping[str, StaticCurves]) -> Figure:
     """Figs 3.5-3.8 from hydrolink.thesis.studies.static_curves()."""
     from .studies import DEFLECTION, ROLL, VELOCITY
 
     plt = pyplot
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
-    spec = [("rate", DEFLECTION * 1e3, 1e-3, "Strut deflection z [mm] (extension > 0)", "Suspension rate [kN/m]",
+    spec: List[Tuple[Literal["rate", "roll", "bounce_damping", "roll_damping"], FloatArray, float, str, str, str]] = [
+            ("rate", DEFLECTION * 1e3, 1e-3, "Strut deflection z [mm] (extension > 0)", "Suspension rate [kN/m]",
              "Fig 3.5: suspension rate"),
             ("roll", ROLL, 1e-3, "Relative roll angle [rad]", "Roll stiffness [kN m/rad]", "Fig 3.6: roll stiffness"),
             ("bounce_damping", VELOCITY, 1e-3, "Strut velocity [m/s]", "Damping force [kN]",
@@ -57,7 +79,7 @@ def static_properties_figure(data):
              "Fig 3.8: one strut, roll mode")]
     for ax, (key, x, s, xl, yl, title) in zip(axes.flat, spec):
         for i, (name, d) in enumerate(data.items()):
-            ax.plot(x, d[key] * s, color=np.array(colour(name, i)) / 255, lw=1.4, label=DISPLAY_NAMES.get(name, name))
+            ax.plot(x, d[key] * s, color=_rgb(name, i), lw=1.4, label=DISPLAY_NAMES.get(name, name))
         ax.set_xlabel(xl)
         ax.set_ylabel(yl)
         ax.set_title(title, fontsize=10)
@@ -70,17 +92,19 @@ def static_properties_figure(data):
 
 # -- Chapter 5 ---------------------------------------------------------------------------------
 
-_KIND_COLOUR = {"fixed": (31 / 255, 119 / 255, 180 / 255), "multistage": (214 / 255, 39 / 255, 40 / 255)}
+_KIND_COLOUR: Dict[str, Tuple[float, float, float]] = {"fixed": (31 / 255, 119 / 255, 180 / 255), "multistage": (214 / 255, 39 / 255, 40 / 255)}
 
 
-def damper_characteristics_figure(chars, strut_velocity=None, lateral=None):
+def damper_characteristics_figure(chars: Mapping[Union[str, float], DamperCharacteristic],
+                                  strut_velocity: Optional[Tuple[FloatArray, FloatArray]] = None,
+                                  lateral: Optional[Tuple[FloatArray, FloatArray]] = None) -> Figure:
     """Figs 5.1-5.3, 5.5-5.8 from hydrolink.thesis.chapter5: characteristics {delta or "fixed": ...},
     strut_velocity (freqs, amplitude) and lateral (a_y, peak strut velocity)."""
     plt = pyplot
     fig, axes = plt.subplots(2, 3, figsize=(14, 7.5))
     for key, c in chars.items():
         label = "fixed orifice $a_1$" if key == "fixed" else rf"multi-stage, $\delta$ = {key:g}"
-        style = dict(ls="--", color="k") if key == "fixed" else {}
+        style: Dict[str, str] = dict(ls="--", color="k") if key == "fixed" else {}
         axes[0, 0].plot(c.velocity, c.force / 1e3, label=label, **style)
         axes[0, 1].plot(c.velocity, c.alpha, label=label, **style)
         axes[0, 2].plot(c.velocity, c.area * 1e4, label=label, **style)
@@ -117,7 +141,7 @@ def damper_characteristics_figure(chars, strut_velocity=None, lateral=None):
     return fig
 
 
-def damper_sweeps_figure(sweeps, title: str):
+def damper_sweeps_figure(sweeps: Mapping[Tuple[str, str], Transmissibility], title: str) -> Figure:
     """Figs 5.16-5.19 from {(kind, mode): Transmissibility}."""
     panels = [("bounce", "sprung", r"$T_{xs}$", "Fig 5.16: sprung mass, in-phase"),
               ("bounce", "unsprung", r"$T_{xu}$", "Fig 5.17: unsprung mass, in-phase"),
@@ -126,7 +150,8 @@ def damper_sweeps_figure(sweeps, title: str):
     return _sweep_panels(sweeps, title, panels, lambda kind, i: (kind, _KIND_COLOUR.get(kind)))
 
 
-def random_road_figure(road_curves, psds, title: str):
+def random_road_figure(road_curves: Tuple[FloatArray, FloatArray, FloatArray, FloatArray],
+                       psds: Mapping[str, Spectrum], title: str) -> Figure:
     """Figs 5.20, 5.24-5.26: road PSD (eq 5.7 vs the generated profile's Welch estimate)
     and sprung acceleration PSDs. road_curves: (f, target G, welch f, welch G);
     psds: {label: (f, G)}."""
@@ -154,13 +179,15 @@ def random_road_figure(road_curves, psds, title: str):
     return fig
 
 
-def damper_comparison_figure(step, harmonic, lane):
+def damper_comparison_figure(step: Mapping[str, Result], harmonic: Mapping[str, Result],
+                             lane: Mapping[str, Result]) -> Figure:
     """Figs 5.9-5.14 from hydrolink.thesis.chapter5 runs {kind: Result}."""
     from .chapter5 import LABELS
 
     plt = pyplot
     fig, axes = plt.subplots(4, 2, figsize=(12, 13))
-    panels = [(step, lambda r: r.qd[:, 0], r"$\dot x_s$ [m/s]", "Fig 5.9: vertical velocity, right-wheel step"),
+    panels: List[Tuple[Mapping[str, Result], Callable[[Result], FloatArray], str, str]] = [
+              (step, lambda r: r.qd[:, 0], r"$\dot x_s$ [m/s]", "Fig 5.9: vertical velocity, right-wheel step"),
               (step, lambda r: r.qd[:, 1], r"$\dot\theta_s$ [rad/s]", "Fig 5.10: roll velocity, right-wheel step"),
               (step, lambda r: r.qdd[:, 0], r"$\ddot x_s$ [m/s$^2$]", "Fig 5.11: vertical acceleration, right-wheel step"),
               (step, lambda r: r.qdd[:, 1], r"$\ddot\theta_s$ [rad/s$^2$]", "Fig 5.12: roll acceleration, right-wheel step"),
@@ -185,7 +212,9 @@ def damper_comparison_figure(step, harmonic, lane):
     return fig
 
 
-def fidelity_figure(runs: Dict[str, Result], conv, sweeps=None, title: str = ""):
+def fidelity_figure(runs: Mapping[str, Result], conv: Mapping[str, Sequence[Tuple[float, float]]],
+                    sweeps: Optional[Mapping[Tuple[str, str, str], Transmissibility]] = None,
+                    title: str = "") -> Figure:
     """The two fidelities: roll angle and chamber pressures of one manoeuvre, pipe Reynolds
     number, the convergence of the compressible model to the incompressible one, and (if
     given) their transmissibility."""
@@ -193,7 +222,7 @@ def fidelity_figure(runs: Dict[str, Result], conv, sweeps=None, title: str = "")
     rows = 3 if sweeps else 2
     fig, ax = plt.subplots(rows, 2, figsize=(11, 3.4 * rows), squeeze=False)
     for i, (label, res) in enumerate(runs.items()):
-        c = np.array(colour(label, i)) / 255.0
+        c = _rgb(label, i)
         ax[0, 0].plot(res.t, res.roll, color=c, lw=1.3, label=label)
         ax[0, 1].plot(res.t, res.p1[:, 0] / 1e3, color=c, lw=1.3, label=f"{label}: p1 left")
         ax[0, 1].plot(res.t, res.p2[:, 0] / 1e3, color=c, lw=1.0, ls="--", label=f"{label}: p2 left")
@@ -225,12 +254,12 @@ def fidelity_figure(runs: Dict[str, Result], conv, sweeps=None, title: str = "")
     return fig
 
 
-def full_vehicle_figure(runs, title: str):
+def full_vehicle_figure(runs: Mapping[str, FullResult], title: str) -> Figure:
     """Body bounce, pitch, roll; chamber II pressures of the four stations; tyre forces."""
     plt = pyplot
     fig, ax = plt.subplots(3, 2, figsize=(11, 9), sharex=True)
     for i, (label, r) in enumerate(runs.items()):
-        c = np.array(colour(label, i)) / 255.0
+        c = _rgb(label, i)
         ax[0, 0].plot(r.t, r.bounce, color=c, label=label)
         ax[1, 0].plot(r.t, r.pitch, color=c, label=label)
         ax[2, 0].plot(r.t, r.roll, color=c, label=label)
@@ -252,12 +281,12 @@ def full_vehicle_figure(runs, title: str):
     return fig
 
 
-def self_levelling_figure(runs, title: str):
+def self_levelling_figure(runs: Mapping[str, FullResult], title: str) -> Figure:
     """Ride height error per station, body pitch (absolute), chamber II pressures, pumped volume."""
     plt = pyplot
     fig, ax = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
     for i, (tag, r) in enumerate(runs.items()):
-        c = np.array(colour(tag, i)) / 255.0
+        c = _rgb(tag, i)
         err = r.z + np.asarray(r.vehicle.model.equilibrium.deflection)
         for s, ls in zip(range(4), ("-", "--", ":", "-.")):
             ax[0, 0].plot(r.t, err[:, s] * 1e3, color=c, ls=ls, label=f"{tag} {('FL', 'FR', 'RL', 'RR')[s]}")
