@@ -30,3 +30,20 @@ html_theme_options = {"nosidebar": False}
 html_static_path: list[str] = []
 templates_path: list[str] = []
 exclude_patterns: list[str] = []
+
+# help() shows a parameter class's fields as a "Fields" list appended to its docstring
+# (hydrolink._field_docs); here autodoc documents each field itself, typed, from the same
+# ``#:`` comments, so the appended list is left out of the class's text.
+_FIELDS_HEADING = "Fields (``name = default``"
+
+
+def _drop_fields_list(app, what, name, obj, options, lines):
+    if what == "class":
+        for i, line in enumerate(lines):
+            if line.startswith(_FIELDS_HEADING):
+                del lines[i:]
+                break
+
+
+def setup(app):
+    app.connect("autodoc-process-docstring", _drop_fields_list)

@@ -16,6 +16,7 @@ from dataclasses import dataclass, fields
 from typing import Tuple, Union
 
 from . import _core
+from ._field_docs import document_fields
 
 #: The accumulator gas models of ``CompressibleHydraulics.gas_model``.
 GAS_MODELS = {"polytropic": _core.GasModel.polytropic, "thermal": _core.GasModel.thermal}
@@ -24,11 +25,16 @@ GAS_MODELS = {"polytropic": _core.GasModel.polytropic, "thermal": _core.GasModel
 FIDELITIES = {"incompressible": _core.Fidelity.incompressible, "compressible": _core.Fidelity.compressible}
 
 
+@document_fields
 @dataclass(frozen=True)
 class CompressibleHydraulics:
-    """The compressible model's parameters; every field mirrors ``CompressibleParams`` in
-    cpp/include/hydrolink/hydraulics/compressible_params.hpp and is checked there (``ValueError``
-    naming ``compressible.<field>``)."""
+    """The compressible fidelity's parameters, one configuration's (``Config.compressible``):
+    the oil's effective bulk modulus (with air and wall compliance), the chambers' columns and
+    dead volumes, the orifice law's laminar blend, the valves' lag, the pipes' segments,
+    inertance and friction, and the gas model of the accumulators. Every number is validated
+    finite here and in range by the C++ core (``ValueError`` naming ``compressible.<field>``).
+    Equations: docs/model.md, "Compressible hydraulics". The fields mirror the C++
+    ``CompressibleParams`` one to one."""
 
     bulk_modulus: float = 1.5e9  #: Pa, effective bulk modulus of the oil, > 0
     wall_bulk_modulus: float = 0.0  #: Pa, hose/wall compliance in series, >= 0 (0 = rigid)
@@ -37,18 +43,18 @@ class CompressibleHydraulics:
     vapour_pressure: float = 2.0e3  #: Pa abs, cavitation threshold (flagged in res.cavitating), > 0
     head_column: float = 0.15  #: m, fluid column in chamber II at design height, >= 0
     rod_column: float = 0.15  #: m, in chamber I, >= 0
-    head_dead_volume: float = 2.0e-4  #: m^3, of chamber II beyond its column, >= 0
-    rod_dead_volume: float = 1.0e-4  #: m^3, of chamber I, >= 0
+    head_dead_volume: float = 2.0e-4  #: m^3, chamber II's volume beyond the column (ports, fittings), >= 0
+    rod_dead_volume: float = 1.0e-4  #: m^3, chamber I's, >= 0
     orifice_transition_pressure: float = 1.0e3  #: Pa, laminar-turbulent blend of the orifice law, > 0
     valve_time_constant: float = 0.0  #: s, first-order lag of a multi-stage valve's area, >= 0 (0 = none)
     pipe_segments: int = 1  #: -, lumped segments per pipe, an integer in [1, 100]
     inertance_factor: float = 1.0  #: -, scales the pipes' inertance rho L / A, > 0 (1 = physical)
-    turbulent_friction: bool = True  #: whether turbulent (Blasius) friction applies above laminar_reynolds; False: laminar at every Reynolds number (eq 2.38)
+    turbulent_friction: bool = True  #: -, False: laminar friction at every Reynolds number (eq 2.38)
     laminar_reynolds: float = 2000.0  #: -, upper end of laminar pipe flow, > 0
     turbulent_reynolds: float = 4000.0  #: -, lower end of turbulent (Blasius) pipe flow, > laminar_reynolds
     entry_loss: float = 0.5  #: -, loss coefficient K of the pipe entry, >= 0
     exit_loss: float = 1.0  #: -, loss coefficient K of the pipe exit, >= 0
-    gas_model: Union[str, Tuple[str, str]] = "polytropic"  #: ``"polytropic"`` or ``"thermal"`` (:data:`GAS_MODELS`), or a (left, right) pair
+    gas_model: Union[str, Tuple[str, str]] = "polytropic"  #: -, "polytropic" or "thermal" (:data:`GAS_MODELS`; eqs in docs/model.md), or a (left, right) pair
     heat_capacity_ratio: float = 1.4  #: -, gamma of the gas (thermal model), in (1, 1.7]
     thermal_time_constant: float = 2.0  #: s, heat exchange with the wall (Pourmovahed & Otis 1990), > 0
     gas_temperature: float = 293.15  #: K, wall temperature = gas temperature at rest, > 0

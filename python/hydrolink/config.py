@@ -16,7 +16,8 @@ from dataclasses import dataclass, field
 from numbers import Real
 from typing import Optional, Tuple, Union
 
-from . import _core, compressible as _compressible, dampers
+from . import _core, _deprecated, compressible as _compressible, dampers
+from ._field_docs import document_fields
 from .compressible import CompressibleHydraulics
 from .dampers import Damper, MultiStageDamper
 
@@ -40,18 +41,24 @@ PER_SIDE_FIELDS = (
     "orifice_area",
 )
 
-#: Hydraulic layouts (netlists) the roll-plane vehicle can be built with.
-LAYOUTS = ("auto", "unconnected", "roll-interconnected")
+#: Hydraulic layouts (netlists) the roll-plane vehicle can be built with; "roll" joins the
+#: left and right struts (Fig 2.6), the name hl.FullVehicle gives the same netlist per axle.
+LAYOUTS = ("auto", "unconnected", "roll")
+#: The layout names of the C++ core (cpp/), where they differ; used at the binding only.
+_CORE_LAYOUT = {"roll": "roll-interconnected"}
+#: Old layout names, kept for one release (they warn).
+_OLD_LAYOUT = {"roll-interconnected": "roll"}
 
 
+@document_fields
 @dataclass(frozen=True)
 class Config:
     """One roll-plane vehicle with its suspension. Build with :func:`preset`, change with
     :meth:`replace`; every construction is validated (``ValueError`` naming the field)."""
 
-    name: str = "custom"  #: a label for tables, plots and recordings
-    #: One of :data:`LAYOUTS`; ``"auto"`` builds the roll-interconnected netlist if
-    #: ``rod_side_area > 0`` on both sides, else the unconnected one.
+    name: str = "custom"  #: -, a label for tables, plots and recordings
+    #: -, one of :data:`LAYOUTS`: "unconnected", "roll" (interconnected, Fig 2.6) or "auto":
+    #: "roll" if ``rod_side_area > 0`` on both sides, else "unconnected"
     layout: str = "auto"
     # vehicle (Table 3.1)
     sprung_mass: float = 14110.0  #: kg, m_s, > 0
@@ -65,7 +72,7 @@ class Config:
     roll_centre_height: float = 0.62  #: m, h_2 (sprung c.g. above the roll centre), >= 0
     struts_per_side: int = 4  #: -, N_u, struts per side that the one modelled strut stands for, an integer in [1, 1000]
     gravity: float = G  #: m/s^2, > 0
-    gravity_roll_moment: bool = True  #: whether the roll moment includes m_s g h_2 theta_s (eq 4.3)
+    gravity_roll_moment: bool = True  #: -, include m_s g h_2 theta_s in the roll moment (eq 4.3)
     # fluid and gas
     density: float = 797.0  #: kg/m^3, of the oil, > 0
     viscosity: float = 0.6  #: Pa s, dynamic, of the oil, > 0
@@ -83,12 +90,11 @@ class Config:
     pipe_diameter: float = 0.03  #: m, inner D of each interconnecting pipe, > 0
     # anti-roll bar
     anti_roll_stiffness: float = 0.0  #: N m/rad, k_g, >= 0 (from a bar's geometry: :func:`anti_roll_bar_stiffness`)
-    #: ``"fixed"`` (the orifice of ``orifice_area``), ``"multistage"`` (a
-    #: :class:`MultiStageDamper` with its defaults), a :class:`MultiStageDamper`, or a
-    #: ``(left, right)`` pair of those.
+    #: -, "fixed" (the orifice of ``orifice_area``), "multistage" (a :class:`MultiStageDamper`
+    #: with its defaults), a :class:`MultiStageDamper`, or a (left, right) pair of those
     damper: DamperChoice = "fixed"
-    #: The compressible fidelity's parameters (``hl.simulate(..., fidelity="compressible")``);
-    #: a dict of :class:`CompressibleHydraulics` fields is accepted too.
+    #: -, the compressible fidelity's parameters (used by ``hl.simulate(...,
+    #: fidelity="compressible")``); a dict of :class:`CompressibleHydraulics` fields is accepted too
     compressible: CompressibleHydraulics = CompressibleHydraulics()
 
     _model: Optional[_core.RollPlaneModel] = field(default=None, init=False, repr=False, compare=False)
@@ -127,10 +133,20 @@ class Config:
                 object.__setattr__(self, f.name, _number(f.name, value))
         if not isinstance(self.name, str):
             raise ValueError(f"name: expected a string, got {self.name!r}")
+        if isinstance(self.layout, str) and self.layout in _OLD_LAYOUT:
+            _deprecated.warn(f"layout={self.layout!r}", f"layout={_OLD_LAYOUT[self.layout]!r}", stacklevel=4)
+            object.__setattr__(self, "layout", _OLD_LAYOUT[self.layout])
         if self.layout not in LAYOUTS:
             raise ValueError(f"layout: expected one of {', '.join(map(repr, LAYOUTS))}, got {self.layout!r}")
         # Builds the C++ model: every range check and the static equilibrium happen there.
-        object.__setattr__(self, "_model", _core.RollPlaneModel(self.to_design()))
+        try:
+            model = _core.RollPlaneModel(self.to_design())
+        except ValueError as e:  # the core's messages use its layout names: give ours
+            message = str(e)
+            for ours, core in _CORE_LAYOUT.items():
+                message = message.replace(f"'{core}'", f"'{ours}'")
+            raise ValueError(message) from None
+        object.__setattr__(self, "_model", model)
 
     # -- views -------------------------------------------------------------------------
     def side(self, name: str) -> Tuple[float, float]:
@@ -140,10 +156,10 @@ class Config:
 
     @property
     def hydraulic_layout(self) -> str:
-        """The netlist this configuration builds: "unconnected" or "roll-interconnected"."""
+        """The netlist this configuration builds: "unconnected" or "roll"."""
         if self.layout != "auto":
             return self.layout
-        return "roll-interconnected" if min(self.side("rod_side_area")) > 0.0 else "unconnected"
+        return "roll" if min(self.side("rod_side_area")) > 0.0 else "unconnected"
 
     @property
     def model(self) -> _core.RollPlaneModel:
@@ -164,7 +180,7 @@ class Config:
     def to_design(self) -> "_core.Design":
         d = _core.Design()
         d.name = self.name
-        d.layout = self.hydraulic_layout
+        d.layout = _CORE_LAYOUT.get(self.hydraulic_layout, self.hydraulic_layout)
         v = _core.VehicleParams()
         for k in ("sprung_mass", "unsprung_mass", "sprung_inertia", "unsprung_inertia", "roll_centre_height",
                   "struts_per_side", "gravity", "anti_roll_stiffness", "gravity_roll_moment"):
