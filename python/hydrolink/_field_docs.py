@@ -7,18 +7,22 @@ from __future__ import annotations
 import dataclasses
 import inspect
 import re
+from typing import TypeVar
+
+_T = TypeVar("_T", bound=type)
 
 _FIELD = re.compile(r"^\s+(\w+)\s*:[^#]*?(?:#:\s*(.*\S))?\s*$")
 _ABOVE = re.compile(r"^\s+#:\s*(.*\S)\s*$")
 
 
-def field_comments(cls) -> dict:
+def field_comments(cls: type) -> dict[str, str]:
     """{field: its ``#:`` comment} from the class source ({} when the source is not there)."""
     try:
         lines = inspect.getsource(cls).splitlines()
     except (OSError, TypeError):
         return {}
-    out, above = {}, []
+    out: dict[str, str] = {}
+    above: list[str] = []
     for line in lines[1:]:
         m = _ABOVE.match(line)
         if m:
@@ -31,15 +35,15 @@ def field_comments(cls) -> dict:
     return out
 
 
-def _default(f: dataclasses.Field) -> str:
+def _default(f: dataclasses.Field[object]) -> str:
     if f.default is not dataclasses.MISSING:
         return repr(f.default)
-    if f.default_factory is not dataclasses.MISSING:  # type: ignore[misc]
-        return repr(f.default_factory())  # type: ignore[misc]
+    if f.default_factory is not dataclasses.MISSING:
+        return repr(f.default_factory())
     return "required"
 
 
-def document_fields(cls):
+def document_fields(cls: _T) -> _T:
     """Class decorator (after @dataclass): append "Fields" to the docstring, one entry per
     public field: ``name = default`` and, indented, "unit, meaning" from its comment."""
     comments = field_comments(cls)

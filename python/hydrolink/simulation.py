@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import math
-from typing import Optional
+from typing import List, Optional, Tuple, TypedDict, Union
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _core, _deprecated, excitation
+from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
 from .config import Config
 
@@ -30,11 +32,34 @@ MAX_SAMPLES = 10_000_000
 _MAX_STEPS_LIMIT = 2**63 - 1
 
 
-def _simulation_error(message: str, t: float, flag: str, state) -> "SimulationError":
+def _simulation_error(message: str, t: float, flag: str, state: npt.ArrayLike) -> SimulationError:
     """A SimulationError instance like the one the C++ core raises (with .t, .flag, .state)."""
     err = SimulationError(message)
-    err.t, err.flag, err.state = float(t), str(flag), list(state)
+    err.t, err.flag, err.state = float(t), str(flag), [float(x) for x in np.ravel(state)]
     return err
+
+
+class RunStats(TypedDict):
+    """The solver's counters of one run (``Result.stats``, ``FullResult.stats``)."""
+
+    steps: int  #: internal steps taken
+    rhs_evals: int  #: right-hand-side evaluations
+    jac_evals: int  #: Jacobian evaluations (BDF)
+    linear_setups: int  #: linear solver setups (BDF)
+    nonlinear_iterations: int  #: Newton (BDF) or fixed-point (Adams) iterations
+    nonlinear_failures: int  #: their convergence failures
+    error_test_failures: int  #: steps rejected by the local error test
+    restarts: int  #: integrator restarts at the inputs' kinks
+    wall_time: float  #: s, of the C++ run
+    method: str  #: "adams", "bdf" or "dopri5"
+    fidelity: str  #: "incompressible" or "compressible"
+
+
+def _run_stats(s: _core.SolverStats, method: str, fidelity: str) -> RunStats:
+    return RunStats(steps=s.steps, rhs_evals=s.rhs_evals, jac_evals=s.jac_evals, linear_setups=s.linear_setups,
+                    nonlinear_iterations=s.nonlinear_iterations, nonlinear_failures=s.nonlinear_failures,
+                    error_test_failures=s.error_test_failures, restarts=s.restarts, wall_time=s.wall_time,
+                    method=method, fidelity=fidelity)
 
 
 class Result:
@@ -63,33 +88,69 @@ class Result:
                "strut_force", "tyre_force", "road", "lateral", "damper_stage", "gas_temperature", "pipe_flow",
                "pipe_reynolds", "cavitating", "fluid_mass", "hydraulic_state")
 
-    def __init__(self, raw: "_core.Result", config: Config, method: str, fidelity: str = "incompressible"):
+    t: FloatArray  #: (n,) s
+    q: FloatArray  #: (n, 4) x_s [m], theta_s [rad], x_u [m], theta_u [rad] about static equilibrium
+    qd: FloatArray  #: (n, 4) their rates [m/s, rad/s]
+    qdd: FloatArray  #: (n, 4) their accelerations [m/s^2, rad/s^2]
+    z: FloatArray  #: (n, 2) m, strut deflection about equilibrium, extension > 0
+    zd: FloatArray  #: (n, 2) m/s, strut velocity
+    p1: FloatArray  #: (n, 2) Pa abs, chamber I
+    p2: FloatArray  #: (n, 2) Pa abs, chamber II
+    p3: FloatArray  #: (n, 2) Pa abs, the strut's accumulator
+    gas_volume: FloatArray  #: (n, 2) m^3, the strut's accumulator
+    orifice_flow: FloatArray  #: (n, 2) m^3/s, Q_23 through the damper
+    strut_force: FloatArray  #: (n, 2) N, generalised (N_u struts) increment over static
+    tyre_force: FloatArray  #: (n, 2) N, increment over static, positive pushing the axle up
+    road: FloatArray  #: (n, 2) m, road under each tyre
+    lateral: FloatArray  #: (n,) m/s^2, a_y
+    damper_stage: IntArray  #: (n, 2) 1, 2 or 3 (the fixed orifice: 1)
+    gas_temperature: FloatArray  #: (n, 2) K, the strut's accumulator
+    pipe_flow: FloatArray  #: (n, npipe) m^3/s, each pipe's flow towards its accumulator
+    pipe_reynolds: FloatArray  #: (n, npipe) -, its Reynolds number
+    cavitating: BoolArray  #: (n, 2) a chamber of the strut below the vapour pressure
+    fluid_mass: FloatArray  #: (n, ncircuit) kg, fluid in each circuit (compressible; n x 0 otherwise)
+    hydraulic_state: FloatArray  #: (n, nh) the compressible model's hydraulic states (n x 0 otherwise)
+
+    def __init__(self, raw: _core.Result, config: Config, method: str, fidelity: str = "incompressible"):
         arrays = raw.take_arrays()  # moved out of the C++ result, not copied
         for name in self._ARRAYS:
-            a = arrays[name]
+            a: npt.NDArray[Union[np.float64, np.int32, np.bool_]] = arrays[name]  # type: ignore[literal-required]  # name: one of _ARRAYS, the TypedDict's keys
             if name == "cavitating":
                 a = a.astype(bool)
             a.flags.writeable = False
             setattr(self, name, a)
-        self.fidelity = fidelity
-        self.hydraulic_state_names = (tuple(config.model.hydraulic_state_names) if fidelity == "compressible"
-                                      else ())
-        s = raw.stats
-        self.stats = {k: getattr(s, k) for k in ("steps", "rhs_evals", "jac_evals", "linear_setups",
-                                                  "nonlinear_iterations", "nonlinear_failures",
-                                                  "error_test_failures", "restarts", "wall_time")}
-        self.stats["method"] = method
-        self.stats["fidelity"] = fidelity
-        self.config = config
-        self.complete = bool(raw.complete)
-        self.error = None if self.complete else _simulation_error(raw.failure_message, raw.failure_t,
+        self.fidelity = fidelity  #: "incompressible" or "compressible"
+        #: names of hydraulic_state's columns (compressible; () otherwise)
+        self.hydraulic_state_names: Tuple[str, ...] = (tuple(config.model.hydraulic_state_names)
+                                                       if fidelity == "compressible" else ())
+        self.stats = _run_stats(raw.stats, method, fidelity)  #: the solver's counters and wall time
+        self.config = config  #: the configuration that ran
+        self.complete = bool(raw.complete)  #: the run reached the end of its grid
+        #: what a failed ``on_error="partial"`` run would have raised (None when complete)
+        self.error: Optional[SimulationError] = None if self.complete else _simulation_error(raw.failure_message, raw.failure_t,
                                                                    raw.failure_flag, raw.failure_state)
 
     # The same quantity has the same name on FullResult: bounce, roll (and pitch there).
-    bounce = property(lambda self: self.q[:, 0], doc="x_s: body (sprung mass) bounce [m], positive up")
-    roll = property(lambda self: self.q[:, 1], doc="theta_s: body (sprung mass) roll [rad], positive lifts the right side")
-    axle_bounce = property(lambda self: self.q[:, 2], doc="x_u: axle (unsprung mass) bounce [m]")
-    axle_roll = property(lambda self: self.q[:, 3], doc="theta_u: axle (unsprung mass) roll [rad]")
+    @property
+    def bounce(self) -> FloatArray:
+        """x_s: body (sprung mass) bounce [m], positive up."""
+        return self.q[:, 0]
+
+    @property
+    def roll(self) -> FloatArray:
+        """theta_s: body (sprung mass) roll [rad], positive lifts the right side."""
+        return self.q[:, 1]
+
+    @property
+    def axle_bounce(self) -> FloatArray:
+        """x_u: axle (unsprung mass) bounce [m]."""
+        return self.q[:, 2]
+
+    @property
+    def axle_roll(self) -> FloatArray:
+        """theta_u: axle (unsprung mass) roll [rad]."""
+        return self.q[:, 3]
+
     x_s = _deprecated.attribute("bounce", "Result.x_s", "Result.bounce")
     theta_s = _deprecated.attribute("roll", "Result.theta_s", "Result.roll")
     x_u = _deprecated.attribute("axle_bounce", "Result.x_u", "Result.axle_bounce")
@@ -97,11 +158,11 @@ class Result:
 
     def __repr__(self) -> str:
         span = f"t = {self.t[0]:g}..{self.t[-1]:g} s" if len(self.t) else "no samples"
-        tail = "" if self.complete else f", PARTIAL: {self.error.flag} at t = {self.error.t:g} s"
+        tail = "" if self.error is None else f", PARTIAL: {self.error.flag} at t = {self.error.t:g} s"
         return f"<hydrolink.Result {self.config.name}: {len(self.t)} samples, {span}, {self.stats['steps']} steps{tail}>"
 
 
-def _time_grid(t_end, dt, t):
+def _time_grid(t_end: float, dt: float, t: Optional[npt.ArrayLike]) -> FloatArray:
     if t is not None:
         grid = np.asarray(t, dtype=float)
         if grid.ndim != 1:
@@ -122,9 +183,17 @@ def _time_grid(t_end, dt, t):
     return np.linspace(0.0, n * dt, n + 1)
 
 
-def _prepare(config, road=None, lateral=None, t_end=5.0, dt=1e-3, rtol=1e-8, atol=1e-10, *, t=None,
-             method=None, jacobian="analytic", max_steps=200_000, max_step=0.0, q0=None, qd0=None,
-             on_error="raise", fidelity="incompressible"):
+#: What the core runs: (model, road, lateral, times, options, y0, fidelity), a simulate_batch job.
+RunArgs = Tuple[_core.RollPlaneModel, Optional[excitation.RoadInput], Optional[excitation.AccelerationInput],
+                FloatArray, _core.SolverOptions, List[float], _core.Fidelity]
+
+
+def _prepare(config: Config, road: Optional[excitation.RoadInput] = None,
+             lateral: Optional[excitation.AccelerationInput] = None, t_end: float = 5.0, dt: float = 1e-3,
+             rtol: float = 1e-8, atol: float = 1e-10, *, t: Optional[npt.ArrayLike] = None,
+             method: Optional[str] = None, jacobian: str = "analytic", max_steps: int = 200_000,
+             max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None, qd0: Optional[npt.ArrayLike] = None,
+             on_error: str = "raise", fidelity: str = "incompressible") -> Tuple[RunArgs, _core.OnError]:
     """Check simulate()'s arguments (ValueError naming the bad one) and build the C++ inputs:
     (model, road, lateral, times, options, y0, fidelity) and the on_error code."""
     fid = fidelity_code(fidelity)
@@ -153,13 +222,13 @@ def _prepare(config, road=None, lateral=None, t_end=5.0, dt=1e-3, rtol=1e-8, ato
         raise ValueError(f"max_steps: expected an integer in [1, 2**63 - 1], got {max_steps!r}")
     opts.rtol, opts.atol, opts.max_step, opts.max_steps = float(rtol), float(atol), float(max_step), int(max_steps)
     opts.method, opts.jacobian = METHODS[method], JACOBIANS[jacobian]
-    y0 = []
+    y0: List[float] = []
     if q0 is not None or qd0 is not None:
-        y0 = np.concatenate([_state4("q0", q0), _state4("qd0", qd0)]).tolist()
+        y0 = [float(x) for x in np.concatenate([_state4("q0", q0), _state4("qd0", qd0)])]
     return (config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0, fid), ON_ERROR[on_error]
 
 
-def check_method(method) -> None:
+def check_method(method: object) -> None:
     """ValueError naming ``method`` unless it is one of METHODS (the C++ core refuses an
     explicit method for the stiff compressible fidelity, also a ValueError)."""
     if not isinstance(method, str) or method not in METHODS:
@@ -171,10 +240,12 @@ def default_method(fidelity: str) -> str:
     return "bdf" if fidelity == "compressible" else DEFAULT_METHOD
 
 
-def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: float = 1e-3,
-             rtol: float = 1e-8, atol: float = 1e-10, *, t=None, method: Optional[str] = None,
-             jacobian: str = "analytic", max_steps: int = 200_000, max_step: float = 0.0,
-             q0=None, qd0=None, on_error: str = "raise", fidelity: str = "incompressible") -> Result:
+def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
+             lateral: Optional[excitation.AccelerationInput] = None, t_end: float = 5.0, dt: float = 1e-3,
+             rtol: float = 1e-8, atol: float = 1e-10, *, t: Optional[npt.ArrayLike] = None,
+             method: Optional[str] = None, jacobian: str = "analytic", max_steps: int = 200_000,
+             max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None, qd0: Optional[npt.ArrayLike] = None,
+             on_error: str = "raise", fidelity: str = "incompressible") -> Result:
     """Integrate the roll-plane model from static equilibrium (or q0, qd0).
 
     road: a road input (hl.excitation.half_sine, sampled_road, ...) or None;
@@ -193,10 +264,12 @@ def simulate(config: Config, road=None, lateral=None, t_end: float = 5.0, dt: fl
     args, code = _prepare(config, road, lateral, t_end, dt, rtol, atol, t=t, method=method, jacobian=jacobian,
                           max_steps=max_steps, max_step=max_step, q0=q0, qd0=qd0, on_error=on_error,
                           fidelity=fidelity)
-    return Result(_core.simulate(*args[:6], code, args[6]), config, method or default_method(fidelity), fidelity)
+    model, road_in, lateral_in, times, options, y0, fid = args
+    return Result(_core.simulate(model, road_in, lateral_in, times, options, y0, code, fid), config,
+                  method or default_method(fidelity), fidelity)
 
 
-def _state4(name, v):
+def _state4(name: str, v: Optional[npt.ArrayLike]) -> FloatArray:
     if v is None:
         return np.zeros(4)
     try:
