@@ -18,15 +18,18 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
-from typing import Dict, Optional
+from collections.abc import Callable
+from typing import Dict, Optional, Tuple
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _core, _deprecated, excitation
 from ._field_docs import document_fields
+from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
 from .config import Config
-from .simulation import JACOBIANS, METHODS, _time_grid, default_method
+from .simulation import JACOBIANS, METHODS, _run_stats, _time_grid, default_method
 
 #: Hydraulic layouts of the full vehicle (hl.FULL_LAYOUTS); "unconnected" and "roll" as for
 #: the roll-plane Config (hl.LAYOUTS).
@@ -45,18 +48,18 @@ class FullVehicle:
 
     config: Config  #: -, the roll-plane configuration split over the two axles
     layout: str = "auto"  #: -, one of hl.FULL_LAYOUTS or "auto": the config's ("roll" or "unconnected")
-    wheelbase: float = 6.0  #: m
-    cg_to_front: Optional[float] = None  #: m, a
-    body_length: float = 11.0  #: m, for the default pitch inertia m L^2 / 12
-    pitch_inertia: Optional[float] = None  #: kg m^2
+    wheelbase: float = 6.0  #: m, > 0
+    cg_to_front: Optional[float] = None  #: m, a, c.g. behind the front axle (None: wheelbase / 2)
+    body_length: float = 11.0  #: m, for the default pitch inertia m L^2 / 12, > 0
+    pitch_inertia: Optional[float] = None  #: kg m^2, > 0 (None: from body_length)
     pitch_centre_height: Optional[float] = None  #: m, c.g. above the pitch axis (None: roll_centre_height)
-    body_mass: Optional[float] = None  #: kg (None: the config's sprung_mass)
-    levelling_time_constant: float = 0.0  #: s, of the levelling valves (0: none)
+    body_mass: Optional[float] = None  #: kg, > 0 (None: the config's sprung_mass)
+    levelling_time_constant: float = 0.0  #: s, of the levelling valves, >= 0 (0: none)
     name: str = ""  #: -, label ("": config name and layout)
 
-    _model: object = field(default=None, init=False, repr=False, compare=False)
+    _model: Optional[_core.FullVehicleModel] = field(default=None, init=False, repr=False, compare=False)
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if not isinstance(self.config, Config):
             raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(self.config).__name__}")
         if self.layout != "auto" and self.layout not in LAYOUTS:
@@ -80,24 +83,31 @@ class FullVehicle:
 
     @property
     def hydraulic_layout(self) -> str:
+        """The layout this vehicle builds (``"auto"`` resolved)."""
         if self.layout != "auto":
             return self.layout
         return self.config.hydraulic_layout  # the roll-plane layouts' names are the full vehicle's
 
     @property
-    def model(self) -> "_core.FullVehicleModel":
+    def model(self) -> _core.FullVehicleModel:
+        """The compiled model (validated, static equilibrium solved)."""
+        assert self._model is not None  # built by __post_init__, which every construction runs
         return self._model
 
     @property
     def label(self) -> str:
+        """``name``, or the configuration's name and the layout."""
         if self.name:
             return self.name
         return self.config.name if self.config.name == self.hydraulic_layout else f"{self.config.name}-{self.hydraulic_layout}"
 
-    def replace(self, **changes) -> "FullVehicle":
-        return dataclasses.replace(self, **changes)
+    def replace(self, **changes: object) -> FullVehicle:
+        """A validated copy with some fields changed."""
+        # The values are checked by __post_init__ at run time, not known statically.
+        return dataclasses.replace(self, **changes)  # type: ignore[arg-type]
 
-    def to_design(self) -> "_core.FullDesign":
+    def to_design(self) -> _core.FullDesign:
+        """The C++ design this vehicle builds its model from."""
         if not self.wheelbase > 0:
             raise ValueError(f"wheelbase: expected > 0 m, got {self.wheelbase!r}")
         d = _core.full_design(self.config.to_design(), self.wheelbase)
@@ -122,19 +132,20 @@ class FullVehicle:
         d.name = self.label
         return d
 
-    def station_positions(self):
+    def station_positions(self) -> FloatArray:
         """(x, y) [m] of each station's strut from the c.g.: x forward, y to the right."""
         v = self.to_design().vehicle
         a, b = v.cg_to_front, v.wheelbase - v.cg_to_front
         ll, lr = self.config.side("strut_half_track")
         return np.array([[a, -ll], [a, lr], [-b, -ll], [-b, lr]])
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[Callable[[Dict[str, object]], FullVehicle], Tuple[Dict[str, object]]]:
         return (_rebuild, ({f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")},))
 
 
-def _rebuild(fields):
-    return FullVehicle(**fields)
+def _rebuild(fields: Dict[str, object]) -> FullVehicle:
+    # The fields of a FullVehicle by name (__reduce__), validated again by __post_init__.
+    return FullVehicle(**fields)  # type: ignore[arg-type]
 
 
 class FullResult:
@@ -148,37 +159,70 @@ class FullResult:
     _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "strut_force", "tyre_force", "road",
                "damper_stage", "cavitating", "levelled_volume", "lateral", "longitudinal")
 
-    def __init__(self, raw, vehicle: FullVehicle, method: str, fidelity: str):
+    t: FloatArray  #: (n,) s
+    q: FloatArray  #: (n, 7) z_b [m], phi [rad], theta [rad], z_f [m], theta_f [rad], z_r [m], theta_r [rad]
+    qd: FloatArray  #: (n, 7) their rates
+    qdd: FloatArray  #: (n, 7) their accelerations
+    z: FloatArray  #: (n, 4) m, strut deflection about equilibrium, FL, FR, RL, RR
+    zd: FloatArray  #: (n, 4) m/s, strut velocity
+    p1: FloatArray  #: (n, 4) Pa abs, chamber I
+    p2: FloatArray  #: (n, 4) Pa abs, chamber II
+    p3: FloatArray  #: (n, 4) Pa abs, the station's accumulator
+    gas_volume: FloatArray  #: (n, 4) m^3
+    strut_force: FloatArray  #: (n, 4) N, increment over static
+    tyre_force: FloatArray  #: (n, 4) N, increment over static
+    road: FloatArray  #: (n, 4) m, road under each wheel
+    damper_stage: IntArray  #: (n, 4) 1, 2 or 3
+    cavitating: BoolArray  #: (n, 4) a chamber below the vapour pressure
+    levelled_volume: FloatArray  #: (n, ncircuit) m^3, fluid the levelling valves pumped in
+    lateral: FloatArray  #: (n,) m/s^2, a_y
+    longitudinal: FloatArray  #: (n,) m/s^2, a_x (< 0 brakes)
+
+    def __init__(self, raw: _core.FullResult, vehicle: FullVehicle, method: str, fidelity: str):
         for name in self._ARRAYS:
-            a = np.array(getattr(raw, name))
+            a: npt.NDArray[np.generic] = np.array(getattr(raw, name))
             if name == "cavitating":
                 a = a.astype(bool)
             a.flags.writeable = False
             setattr(self, name, a)
-        s = raw.stats
-        self.stats = {k: getattr(s, k) for k in ("steps", "rhs_evals", "jac_evals", "nonlinear_failures",
-                                                  "error_test_failures", "restarts", "wall_time")}
-        self.stats.update(method=method, fidelity=fidelity)
-        self.vehicle, self.fidelity = vehicle, fidelity
+        self.stats = _run_stats(raw.stats, method, fidelity)  #: the solver's counters and wall time
+        self.vehicle = vehicle  #: the vehicle that ran
+        self.fidelity = fidelity  #: "incompressible" or "compressible"
 
     # The same names as the roll-plane Result's: bounce, roll.
-    bounce = property(lambda self: self.q[:, 0], doc="z_b: body bounce [m], positive up")
-    pitch = property(lambda self: self.q[:, 1], doc="phi: body pitch [rad], positive lifts the front")
-    roll = property(lambda self: self.q[:, 2], doc="theta: body roll [rad], positive lifts the right side")
+    @property
+    def bounce(self) -> FloatArray:
+        """z_b: body bounce [m], positive up."""
+        return self.q[:, 0]
+
+    @property
+    def pitch(self) -> FloatArray:
+        """phi: body pitch [rad], positive lifts the front."""
+        return self.q[:, 1]
+
+    @property
+    def roll(self) -> FloatArray:
+        """theta: body roll [rad], positive lifts the right side."""
+        return self.q[:, 2]
+
     z_b = _deprecated.attribute("bounce", "FullResult.z_b", "FullResult.bounce")
 
-    def acceleration_at(self, x: float, y: float) -> np.ndarray:
+    def acceleration_at(self, x: float, y: float) -> FloatArray:
         """Vertical acceleration [m/s^2] of the body at (x forward, y right) from the c.g."""
         return self.qdd[:, 0] + x * self.qdd[:, 1] + y * self.qdd[:, 2]
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"<hydrolink.FullResult {self.vehicle.label}: {len(self.t)} samples, {self.stats['steps']} steps>"
 
 
-def simulate_full(vehicle: FullVehicle, road=None, lateral=None, longitudinal=None, *, rear_road=None,
-                  speed: Optional[float] = None, t_end: float = 5.0, dt: float = 1e-3, t=None, rtol: float = 1e-8,
-                  atol: float = 1e-10, method: Optional[str] = None, jacobian: str = "analytic", max_steps: int = 200_000,
-                  max_step: float = 0.0, y0=None, fidelity: str = "incompressible") -> FullResult:
+def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = None,
+                  lateral: Optional[excitation.AccelerationInput] = None,
+                  longitudinal: Optional[excitation.AccelerationInput] = None, *,
+                  rear_road: Optional[excitation.RoadInput] = None, speed: Optional[float] = None,
+                  t_end: float = 5.0, dt: float = 1e-3, t: Optional[npt.ArrayLike] = None, rtol: float = 1e-8,
+                  atol: float = 1e-10, method: Optional[str] = None, jacobian: str = "analytic",
+                  max_steps: int = 200_000, max_step: float = 0.0, y0: Optional[npt.ArrayLike] = None,
+                  fidelity: str = "incompressible") -> FullResult:
     """Integrate the full vehicle from static equilibrium (or ``y0``). ``road``: the input
     under the front wheels (left, right); the rear wheels get ``rear_road``, or the front road
     delayed by wheelbase / ``speed`` [m/s] (None or 0 speed with no rear road: the rear
@@ -212,11 +256,12 @@ def simulate_full(vehicle: FullVehicle, road=None, lateral=None, longitudinal=No
 
 #: Modal strut-deflection patterns (FL, FR, RL, RR) with the axles held: body bounce,
 #: pitch and roll are the columns of the strut kinematics; warp lifts FL and RR.
-def _patterns(vehicle: FullVehicle) -> Dict[str, np.ndarray]:
+def _patterns(vehicle: FullVehicle) -> Dict[str, FloatArray]:
     j = np.asarray(vehicle.model.strut_kinematics)
     return {"bounce": j[:, 0], "pitch": j[:, 1], "roll": j[:, 2], "warp": np.array([1.0, -1.0, -1.0, 1.0]) / 2.0}
 
 
+#: Units of :func:`mode_properties`' (stiffness, damping) per mode.
 UNITS = {"bounce": ("N/m", "N s/m"), "pitch": ("N m/rad", "N m s/rad"), "roll": ("N m/rad", "N m s/rad"),
          "warp": ("N/m", "N s/m")}
 
@@ -231,7 +276,7 @@ def mode_properties(vehicle: FullVehicle, velocity: float = 0.1) -> Dict[str, Di
     z = list(m.equilibrium.deflection)
     units = np.array([vehicle.config.struts_per_side // 2] * 4, dtype=float)
     f0, k, _ = m.strut_forces(z, [0.0] * 4)
-    out = {}
+    out: Dict[str, Dict[str, float]] = {}
     for mode, v in _patterns(vehicle).items():
         f, _, _ = m.strut_forces(z, list(v * velocity))
         out[mode] = {"stiffness": float(-v @ (units * (np.asarray(k) @ v))),
