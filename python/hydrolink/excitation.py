@@ -17,50 +17,59 @@ Two kinds, each a C++ type:
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Tuple, TypeVar, Union
+
 import numpy as np
+import numpy.typing as npt
 
 from . import _core, _deprecated
+from ._typing import FloatArray
 from .config import G
 
 #: Per-tyre gains of a road input: "both" in phase, one wheel, or left +h / right -h.
-WHEELS = {"both": (1.0, 1.0), "left": (1.0, 0.0), "right": (0.0, 1.0), "out-of-phase": (1.0, -1.0)}
+WHEELS: dict[str, Tuple[float, float]] = {"both": (1.0, 1.0), "left": (1.0, 0.0), "right": (0.0, 1.0), "out-of-phase": (1.0, -1.0)}
 
 RoadInput = _core.RoadInput
 #: An acceleration a(t) [m/s^2], lateral or longitudinal by where it is passed.
 AccelerationInput = _core.LateralInput
 
 
-def _spec(obj, builder: str, *args, **kwargs):
+_Input = TypeVar("_Input", bound=Union[_core.RoadInput, _core.LateralInput])
+
+
+def _spec(obj: _Input, builder: str, *args: object, **kwargs: object) -> _Input:
     """Remember how an input was built, so it pickles (for Dask workers) by rebuilding."""
     obj._spec = (builder, args, kwargs)
     return obj
 
 
-def _rebuild(builder, args, kwargs):
+def _rebuild(builder: str, args: Tuple[object, ...], kwargs: dict[str, object]) -> object:
     return globals()[builder](*args, **kwargs)
 
 
-def _reduce(self):
+def _reduce(self: Union[RoadInput, AccelerationInput]) -> Tuple[object, _core._Spec]:
     spec = getattr(self, "_spec", None)
     if spec is None:
         raise TypeError(f"{type(self).__name__} built outside hydrolink.excitation cannot be pickled")
     return (_rebuild, spec)
 
 
+# The compiled classes get their Python side here, in one place: pickling by rebuilding and
+# ``+`` that keeps the result picklable (the stub types both as the module's own).
 for _cls in (RoadInput, AccelerationInput):
-    _cls.__reduce__ = _reduce
-RoadInput.__add__ = lambda a, b: road_sum(a, b)
-AccelerationInput.__add__ = lambda a, b: acceleration_sum(a, b)
+    _cls.__reduce__ = _reduce  # type: ignore[method-assign, assignment]
+RoadInput.__add__ = lambda a, b: road_sum(a, b)  # type: ignore[method-assign, assignment, return-value]
+AccelerationInput.__add__ = lambda a, b: acceleration_sum(a, b)  # type: ignore[method-assign, assignment, return-value]
 
 
-def _wheels(wheels: str):
+def _wheels(wheels: str) -> Tuple[float, float]:
     try:
         return WHEELS[wheels]
     except (KeyError, TypeError):
         raise ValueError(f"wheels: expected one of {', '.join(map(repr, WHEELS))}, got {wheels!r}") from None
 
 
-def _real(name, value):
+def _real(name: str, value: float) -> float:
     try:
         return float(value)
     except (TypeError, ValueError):
@@ -75,14 +84,14 @@ def half_sine(height: float = 0.05, duration: float = 0.2, start: float = 0.1, w
                                     list(_wheels(wheels))), "half_sine", height, duration, start, wheels)
 
 
-def _array(name, values):
+def _array(name: str, values: npt.ArrayLike) -> FloatArray:
     a = np.asarray(values, dtype=float)
     if a.ndim != 1:
         raise ValueError(f"{name}: expected a 1-D array, got shape {a.shape}")
     return a
 
 
-def _finite_slopes(t, name, values) -> None:
+def _finite_slopes(t: FloatArray, name: str, values: FloatArray) -> None:
     """The interpolant's slopes must be finite: samples near the largest float (1e308 m over
     0.2 s) would make the monotone cubic NaN inside the record, silently."""
     if t.shape != values.shape or t.size < 2 or not (np.isfinite(t).all() and np.isfinite(values).all()):
@@ -98,22 +107,22 @@ def _finite_slopes(t, name, values) -> None:
                          f"float can hold over {dt[i]!r} s; expected a finite slope")
 
 
-def sampled_road(t, left, right) -> RoadInput:
+def sampled_road(t: npt.ArrayLike, left: npt.ArrayLike, right: npt.ArrayLike) -> RoadInput:
     """A measured road profile under each tyre: displacement samples [m] at times t [s]
     (strictly increasing). Interpolated by monotone cubic (PCHIP); the end values are held
     outside the record."""
-    t, left, right = _array("t", t), _array("left", left), _array("right", right)
-    _finite_slopes(t, "left", left)
-    _finite_slopes(t, "right", right)
-    return _spec(_core.SampledRoad(t, left, right), "sampled_road", t, left, right)
+    times, x_left, x_right = _array("t", t), _array("left", left), _array("right", right)
+    _finite_slopes(times, "left", x_left)
+    _finite_slopes(times, "right", x_right)
+    return _spec(_core.SampledRoad(times, x_left, x_right), "sampled_road", times, x_left, x_right)
 
 
-def sampled_acceleration(t, a) -> AccelerationInput:
+def sampled_acceleration(t: npt.ArrayLike, a: npt.ArrayLike) -> AccelerationInput:
     """A recorded acceleration a [m/s^2] (lateral or longitudinal) at times t [s] (strictly
     increasing), interpolated as :func:`sampled_road`."""
-    t, a = _array("t", t), _array("a", a)
-    _finite_slopes(t, "a", a)
-    return _spec(_core.SampledLateral(t, a), "sampled_acceleration", t, a)
+    times, values = _array("t", t), _array("a", a)
+    _finite_slopes(times, "a", values)
+    return _spec(_core.SampledLateral(times, values), "sampled_acceleration", times, values)
 
 
 def road_sum(*parts: RoadInput) -> RoadInput:
@@ -175,9 +184,11 @@ def harmonic(amplitude: float = 0.01, frequency: float = 1.0, wheels: str = "bot
 
 
 # -- names before hydrolink's one-name-for-one-thing pass, kept for one release ---------------
-__getattr__ = _deprecated.module_getattr("hydrolink.excitation", {
-    "rounded_step_lateral": ("rounded_step_acceleration", rounded_step_acceleration),
-    "sampled_lateral": ("sampled_acceleration", lambda t, ay: sampled_acceleration(t, ay)),
-    "lateral_sum": ("acceleration_sum", acceleration_sum),
-    "LateralInput": ("AccelerationInput", AccelerationInput),
-})
+# Hidden from type checkers: typed code gets the new names, and a misspelt name stays an error.
+if not TYPE_CHECKING:
+    __getattr__ = _deprecated.module_getattr("hydrolink.excitation", {
+        "rounded_step_lateral": ("rounded_step_acceleration", rounded_step_acceleration),
+        "sampled_lateral": ("sampled_acceleration", lambda t, ay: sampled_acceleration(t, ay)),
+        "lateral_sum": ("acceleration_sum", acceleration_sum),
+        "LateralInput": ("AccelerationInput", AccelerationInput),
+    })
