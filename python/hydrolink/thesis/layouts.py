@@ -5,11 +5,12 @@ self_levelling.py."""
 
 from __future__ import annotations
 
-from typing import Dict, Optional
+from typing import Dict, Optional, Tuple, TypedDict
 
 import numpy as np
 
 from .. import _core, excitation
+from .._typing import FloatArray
 from ..analysis import roads
 from ..config import G, preset
 from ..full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
@@ -24,12 +25,37 @@ LAYOUT_VEHICLES = {"unconnected": ("unconnected", "unconnected"), "roll": ("IC-3
 SEATS = {"driver": (4.0, -0.6), "passenger": (-3.0, 0.9)}
 
 
-def vehicle(layout: str, **changes) -> FullVehicle:
+class ManoeuvreInputs(TypedDict, total=False):
+    """The inputs of a manoeuvre, as :func:`hydrolink.simulate_full` takes them."""
+
+    road: excitation.RoadInput
+    rear_road: excitation.RoadInput
+    lateral: excitation.AccelerationInput
+    longitudinal: excitation.AccelerationInput
+    speed: float
+
+
+class LayoutRow(TypedDict):
+    """One layout's numbers in docs/layouts.md's table (:func:`comparison`)."""
+
+    props: Dict[str, Dict[str, float]]  #: mode_properties(): per mode, stiffness and damping
+    roll: float  #: rad, steady body roll in the 2.5 m/s^2 turn
+    pitch: float  #: rad, steady body pitch braking at 0.3 g
+    rms_driver: float  #: m/s^2, Wk-weighted RMS vertical acceleration at the driver's seat, random road
+    rms_passenger: float  #: m/s^2, the same at the passenger's seat
+    tyre_rms: float  #: N, the largest station's RMS dynamic tyre force, random road
+    steps: int  #: solver steps of the random-road run
+    wall: float  #: s, its wall time
+
+
+def vehicle(layout: str) -> FullVehicle:
+    """The thesis bus in ``layout`` (a key of :data:`LAYOUT_VEHICLES`)."""
     base, lay = LAYOUT_VEHICLES[layout]
-    return FullVehicle(preset(base), layout=lay, **changes)
+    return FullVehicle(preset(base), layout=lay)
 
 
-def manoeuvre(name: str, speed: float = 20.0, seed: int = 1, duration: Optional[float] = None):
+def manoeuvre(name: str, speed: float = 20.0, seed: int = 1,
+              duration: Optional[float] = None) -> Tuple[ManoeuvreInputs, float]:
     """name -> (simulate_full keyword arguments, t_end): the manoeuvres of the issue."""
     if name == "braking":  # 0.3 g, rounded step
         return dict(longitudinal=excitation.rounded_step_acceleration(-0.3 * G, 4.0, 0.5)), duration or 6.0
@@ -58,8 +84,10 @@ def manoeuvre(name: str, speed: float = 20.0, seed: int = 1, duration: Optional[
 MANOEUVRES = ("braking", "acceleration", "turn", "lane-change", "combined", "twist", "bump", "random")
 
 
-def run(layout: str, name: str, fidelity: str = "incompressible", dt: float = 2e-3, **kw) -> FullResult:
-    inputs, t_end = manoeuvre(name, **kw)
+def run(layout: str, name: str, fidelity: str = "incompressible", dt: float = 2e-3, speed: float = 20.0,
+        seed: int = 1, duration: Optional[float] = None) -> FullResult:
+    """One manoeuvre of :data:`MANOEUVRES` (:func:`manoeuvre`) on ``layout``'s vehicle."""
+    inputs, t_end = manoeuvre(name, speed=speed, seed=seed, duration=duration)
     return simulate_full(vehicle(layout), t_end=t_end, dt=dt if name != "random" else 1e-3, fidelity=fidelity, **inputs)
 
 
@@ -70,9 +98,9 @@ def seat_rms(res: FullResult, skip: float = 2.0) -> Dict[str, float]:
     return {seat: weighted_rms(res.acceleration_at(x, y)[sel], fs, "Wk") for seat, (x, y) in SEATS.items()}
 
 
-def comparison(progress: bool = False) -> Dict[str, dict]:
+def comparison(progress: bool = False) -> Dict[str, LayoutRow]:
     """layout -> the numbers of docs/layouts.md's table."""
-    rows = {}
+    rows: Dict[str, LayoutRow] = {}
     for layout in LAYOUT_VEHICLES:
         v = vehicle(layout)
         props = mode_properties(v)
@@ -81,7 +109,7 @@ def comparison(progress: bool = False) -> Dict[str, dict]:
         road = run(layout, "random")
         rms = seat_rms(road)
         tyre = float(np.sqrt(np.mean(road.tyre_force[road.t >= 2.0] ** 2, axis=0)).max())
-        rows[layout] = dict(props=props, roll=float(turn.roll[-1]), pitch=float(brake.pitch[-1]),
+        rows[layout] = LayoutRow(props=props, roll=float(turn.roll[-1]), pitch=float(brake.pitch[-1]),
                             rms_driver=rms["driver"], rms_passenger=rms["passenger"], tyre_rms=tyre,
                             steps=road.stats["steps"], wall=road.stats["wall_time"])
         if progress:
@@ -101,7 +129,7 @@ def payload_step(layout: str = "roll", payload: float = 0.3, x: float = -1.5, le
     xc = dm * x / (m0 + dm)  # the new c.g., forward of the old one (x < 0: it moves back)
     a = a0 - xc              # so the front axle is further ahead of it
     inertia = v0.pitch_inertia + m0 * xc**2 + dm * (x - xc) ** 2
-    out = {}
+    out: Dict[str, FullResult] = {}
     for tag, tau in (("no levelling", 0.0), (f"levelling tau {levelling:g} s", levelling)):
         loaded = base.replace(body_mass=m0 + dm, cg_to_front=a, pitch_inertia=inertia, levelling_time_constant=tau,
                               name=f"{base.label}-{'levelled' if tau else 'passive'}")
@@ -114,6 +142,6 @@ def payload_step(layout: str = "roll", payload: float = 0.3, x: float = -1.5, le
     return out
 
 
-def height_error(res: FullResult) -> np.ndarray:
+def height_error(res: FullResult) -> FloatArray:
     """(n, 4) each station's deflection from design height [m] (positive = above)."""
-    return res.z + np.asarray(res.vehicle.model.equilibrium.deflection)
+    return res.z + np.asarray(res.vehicle.model.equilibrium.deflection, np.float64)
