@@ -34,7 +34,11 @@ from .simulation import JACOBIANS, METHODS, _run_stats, _time_grid, default_meth
 #: Hydraulic layouts of the full vehicle (hl.FULL_LAYOUTS); "unconnected" and "roll" as for
 #: the roll-plane Config (hl.LAYOUTS).
 LAYOUTS = tuple(_core.full_layout_names())
+#: The wheel stations, in the order of every per-station array: front left, front right,
+#: rear left, rear right.
 STATIONS = ("FL", "FR", "RL", "RR")
+#: The 7 coordinates of ``FullResult.q``: body bounce [m], pitch [rad], roll [rad], front axle
+#: bounce [m] and roll [rad], rear axle bounce [m] and roll [rad].
 COORDINATES = ("z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r")
 
 

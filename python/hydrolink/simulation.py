@@ -14,6 +14,10 @@ from .compressible import fidelity_code
 from .config import Config
 
 SimulationError = _core.SimulationError
+SimulationError.__doc__ = """A run that failed (a RuntimeError): the message says why, ``t`` [s] is the time
+reached, ``flag`` the solver's flag (e.g. "CV_TOO_MUCH_WORK", "CV_CONV_FAILURE") and
+``state`` the last good state vector. Raised by :func:`simulate`, :func:`simulate_full`
+and the sweeps; ``simulate(..., on_error="partial")`` returns the samples before it instead."""
 
 #: CVODE methods: "adams" (non-stiff, fixed-point iteration) and "bdf" (Newton, dense);
 #: "dopri5": explicit Dormand-Prince 5(4) with dense output (non-stiff only: refused for
