@@ -1,9 +1,11 @@
 """Sphinx settings of the API reference (``make docs``: build/docs/html, warnings fail it).
 
 autodoc imports the installed package (``make docs`` installs it first); napoleon reads the
-Google-style sections (Args, Returns, Raises) of the docstrings; ``#:`` comments document
-the fields of the parameter dataclasses.
+Google-style sections (Args, Returns, Raises) of function and class docstrings; ``#:``
+comments document the fields of the parameter dataclasses and the module constants.
 """
+
+from sphinx.ext.napoleon import Config as NapoleonConfig, GoogleDocstring
 
 import hydrolink
 
@@ -11,9 +13,9 @@ project = "hydrolink"
 author = "hydrolink developers"
 release = version = hydrolink.__version__
 
-extensions = ["sphinx.ext.autodoc", "sphinx.ext.napoleon"]
-napoleon_google_docstring = True
-napoleon_numpy_docstring = False
+# napoleon is applied by hand below (_napoleon), not loaded as an extension: it would read the
+# first "word: text" of every field comment ("m^2, a_2 (NOTES.md: ...)") as a type.
+extensions = ["sphinx.ext.autodoc"]
 autodoc_member_order = "bysource"
 autodoc_typehints = "signature"
 autodoc_preserve_defaults = True
@@ -23,7 +25,12 @@ autodoc_type_aliases = {
     "PerSide": "hydrolink.config.PerSide",
     "DamperChoice": "hydrolink.config.DamperChoice",
     "Damper": "hydrolink.dampers.Damper",
-    "FloatArray": "hydrolink.typing.FloatArray",
+    "FloatArray": "hydrolink._typing.FloatArray",
+    "IntArray": "hydrolink._typing.IntArray",
+    "BoolArray": "hydrolink._typing.BoolArray",
+    "Seed": "hydrolink._typing.Seed",
+    "npt.ArrayLike": "numpy.typing.ArrayLike",
+    "Panel": "hydrolink.output.plotting.Panel",
 }
 html_theme = "alabaster"
 html_theme_options = {"nosidebar": False}
@@ -45,5 +52,16 @@ def _drop_fields_list(app, what, name, obj, options, lines):
                 break
 
 
+_NAPOLEON = NapoleonConfig(napoleon_google_docstring=True, napoleon_numpy_docstring=False)
+
+
+def _napoleon(app, what, name, obj, options, lines):
+    """Google-style sections of functions, methods, classes and modules; attribute and data
+    docs (the ``#:`` comments) are left as written."""
+    if what in ("function", "method", "class", "exception", "module"):
+        lines[:] = GoogleDocstring(lines, _NAPOLEON, app, what, name, obj, options).lines()
+
+
 def setup(app):
     app.connect("autodoc-process-docstring", _drop_fields_list)
+    app.connect("autodoc-process-docstring", _napoleon)
