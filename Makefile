@@ -30,10 +30,11 @@ $(DEPS): pyproject.toml | $(VPY)
 	$(VPIP) install -q "scikit-build-core>=0.9" "pybind11>=2.11" cmake ninja
 	touch $@
 
-# The package and its runtime + test + lint dependencies (from pyproject.toml). Incremental:
+# The package and its runtime, test, lint and docs dependencies (pyproject.toml's extras,
+# in one pip call). Incremental:
 # scikit-build-core keeps its build tree under build/.
 install: system-deps $(DEPS)
-	$(VPIP) install -q --no-build-isolation ".[test,lint]"
+	$(VPIP) install -q --no-build-isolation ".[test,lint,docs]"
 
 setup: install
 
@@ -57,10 +58,10 @@ lint: install
 
 test: ctest pytest
 
-# The API reference (docs/api, Sphinx autodoc + napoleon) as HTML in build/docs/html; any
-# warning fails the build.
+# The API reference (docs/api, Sphinx autodoc + napoleon) as HTML in build/docs/html, read
+# afresh each time (-E: a changed docstring is not hidden by Sphinx's cache); any warning
+# fails the build.
 docs: install
-	$(VPIP) install -q --no-build-isolation ".[docs]"
 	$(VPY) -m sphinx -E -b html -W --keep-going -q docs/api build/docs/html
 
 bench: setup
