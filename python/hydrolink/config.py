@@ -17,7 +17,7 @@ from numbers import Real
 from typing import Optional, Tuple, Union
 
 from . import _core, _deprecated, compressible as _compressible, dampers
-from ._field_docs import document_fields
+from ._field_docs import document_fields, field_comments
 from .compressible import CompressibleHydraulics
 from .dampers import Damper, MultiStageDamper
 
@@ -98,6 +98,8 @@ class Config:
     compressible: CompressibleHydraulics = CompressibleHydraulics()
 
     _model: Optional[_core.RollPlaneModel] = field(default=None, init=False, repr=False, compare=False)
+    #: the preset this configuration was made from (preset(), then replace()), or None
+    _preset: Optional[str] = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
@@ -175,7 +177,43 @@ class Config:
             raise ValueError(f"unknown config field(s): {', '.join(unknown)}; known fields: {', '.join(sorted(names))}")
         # The names are checked above and the values by __post_init__, at run time: what a
         # caller passes is not known statically.
-        return dataclasses.replace(self, **changes)  # type: ignore[arg-type]
+        new = dataclasses.replace(self, **changes)  # type: ignore[arg-type]
+        object.__setattr__(new, "_preset", self._preset)
+        return new
+
+    @property
+    def preset_name(self) -> Optional[str]:
+        """The preset this configuration was made from (by :func:`preset`, then
+        :meth:`replace`), or None."""
+        return self._preset
+
+    def changes(self, base: Union[Config, str, None] = None) -> dict[str, tuple[object, object]]:
+        """{field: (value here, value in ``base``)} for every field that differs (``name``
+        aside); ``base``: a Config or a preset name, default the preset this one came from."""
+        if base is None:
+            if self._preset is None:
+                raise ValueError("base: expected a Config or a preset name (this configuration was not made from a preset)")
+            base = self._preset
+        ref = preset(base) if isinstance(base, str) else base
+        if not isinstance(ref, Config):
+            raise ValueError(f"base: expected a Config or a preset name, got {base!r}")
+        return {k: (v, getattr(ref, k)) for k, v in self.as_dict().items() if k != "name" and v != getattr(ref, k)}
+
+    def describe_changes(self, base: Union[Config, str, None] = None) -> str:
+        """One line for a run's log: what this configuration changes in its preset (or in
+        ``base``), with units: "IC-3 fixed: preset IC-3 with orifice_area = 0.0002 m^2
+        (preset: 0.0003)"."""
+        name = base if isinstance(base, str) else (self._preset if base is None else (base.name or "base"))
+        diff = self.changes(base)
+        if not diff:
+            return f"{self.name}: preset {name} as it is"
+        units = field_comments(Config)
+        parts = []
+        for k, (v, ref) in diff.items():
+            unit = units.get(k, "").split(",")[0].strip()
+            unit = "" if unit in ("", "-") else f" {unit}"
+            parts.append(f"{k} = {_short(v)}{unit} (preset: {_short(ref)})")
+        return f"{self.name}: preset {name} with " + ", ".join(parts)
 
     def to_design(self) -> "_core.Design":
         d = _core.Design()
@@ -208,18 +246,36 @@ class Config:
         d.compressible = self.compressible.to_core()
         return d
 
-    def __reduce__(self) -> tuple[Callable[[dict[str, object]], Config], tuple[dict[str, object]]]:
+    def __reduce__(self) -> tuple[Callable[[dict[str, object], Optional[str]], Config],
+                                  tuple[dict[str, object], Optional[str]]]:
         # The compiled model does not pickle; rebuild it from the fields (Dask workers).
-        return (_rebuild_config, (self.as_dict(),))
+        return (_rebuild_config, (self.as_dict(), self._preset))
 
     def as_dict(self) -> dict[str, object]:
         """The fields by name (what ``Config(**cfg.as_dict())`` rebuilds)."""
         return {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")}
 
 
-def _rebuild_config(fields: dict[str, object]) -> Config:
+def _rebuild_config(fields: dict[str, object], preset_name: Optional[str] = None) -> Config:
     # The fields of a Config by name (as_dict()), validated again by __post_init__.
-    return Config(**fields)  # type: ignore[arg-type]
+    cfg = Config(**fields)  # type: ignore[arg-type]
+    object.__setattr__(cfg, "_preset", preset_name)
+    return cfg
+
+
+def _short(value: object) -> str:
+    """A field's value for one log line: numbers in %g, a damper or compressible struct by
+    its class and the fields that differ from its defaults."""
+    if isinstance(value, float):
+        return f"{value:g}"
+    if isinstance(value, tuple):
+        return "(" + ", ".join(_short(v) for v in value) + ")"
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        default = type(value)()
+        changed = [f"{f.name}={_short(getattr(value, f.name))}" for f in dataclasses.fields(value)
+                   if getattr(value, f.name) != getattr(default, f.name)]
+        return f"{type(value).__name__}({', '.join(changed)})"
+    return repr(value) if isinstance(value, str) else str(value)
 
 
 def _number(name: str, value: object) -> float:
@@ -261,7 +317,7 @@ def preset(name: str) -> Config:
     def pair(k: str) -> tuple[float, float]:
         return (getattr(s[0], k), getattr(s[1], k))
 
-    return Config(
+    cfg = Config(
         name=d.name,
         sprung_mass=v.sprung_mass, unsprung_mass=v.unsprung_mass, sprung_inertia=v.sprung_inertia,
         unsprung_inertia=v.unsprung_inertia, tyre_stiffness=_pair(v.tyre_stiffness),
@@ -275,6 +331,8 @@ def preset(name: str) -> Config:
         gas_volume=pair("gas_volume"), static_pressure=pair("static_pressure"), head_area=pair("head_area"),
         rod_side_area=pair("rod_side_area"), orifice_area=pair("orifice_area"),
     )
+    object.__setattr__(cfg, "_preset", d.name)
+    return cfg
 
 
 def _pair(values: list[float]) -> tuple[float, float]:
