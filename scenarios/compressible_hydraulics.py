@@ -9,6 +9,8 @@ modulus grows, and writes out/compressible_hydraulics.rrd and .png.
     python scenarios/compressible_hydraulics.py [--preset IC-3] [--bulk-modulus 1.5e9] [--pipe-segments 1]
 """
 
+from __future__ import annotations
+
 import argparse
 import dataclasses
 import sys
@@ -23,7 +25,7 @@ from hydrolink.output import plotting, recording
 OUT = Path(__file__).resolve().parent.parent / "out"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--preset", default="IC-3", choices=hl.PRESETS)
     ap.add_argument("--bulk-modulus", type=float, default=hl.CompressibleHydraulics().bulk_modulus, help="Pa")

@@ -4,12 +4,15 @@ a rounded step under the right tyre (velocities, accelerations), the steady roll
 acceleration under 0.01 m out-of-phase input near 6 Hz (Fig 5.13), and the lane change.
 Prints the peaks beside the thesis' and writes out/damper_comparison.rrd and .png."""
 
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
 
 import numpy as np
 
+import hydrolink as hl
 from hydrolink.thesis import chapter5, figures, studies
 from hydrolink.output import plotting, recording
 
@@ -18,14 +21,14 @@ THESIS = {"peak vertical velocity [m/s]": (0.14, 0.12), "peak roll velocity [rad
           "peak vertical acceleration [m/s^2]": (1.5, 1.25), "peak roll acceleration [rad/s^2]": (1.24, 1.0)}
 
 
-def step_peaks(runs):
+def step_peaks(runs: dict[str, hl.Result]) -> dict[str, dict[str, float]]:
     return {k: {"peak vertical velocity [m/s]": float(np.abs(r.qd[:, 0]).max()),
                 "peak roll velocity [rad/s]": float(np.abs(r.qd[:, 1]).max()),
                 "peak vertical acceleration [m/s^2]": float(np.abs(r.qdd[:, 0]).max()),
                 "peak roll acceleration [rad/s^2]": float(np.abs(r.qdd[:, 1]).max())} for k, r in runs.items()}
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--save", type=Path, default=OUT / "damper_comparison.rrd")
     ap.add_argument("--png", type=Path, default=None)

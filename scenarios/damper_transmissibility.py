@@ -4,6 +4,8 @@
 roll moment). Prints the numbers the thesis states and writes
 out/damper_transmissibility.rrd and .png."""
 
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
@@ -17,14 +19,14 @@ from hydrolink.output import plotting, recording
 OUT = Path(__file__).resolve().parent.parent / "out"
 
 
-def divergence(tr_a, tr_b, rel=0.02) -> float:
+def divergence(tr_a: hl.Transmissibility, tr_b: hl.Transmissibility, rel: float = 0.02) -> float:
     """Lowest frequency [Hz] from which the sprung curves differ by more than ``rel``."""
     d = np.abs(tr_a.sprung / tr_b.sprung - 1) > rel
     return float(tr_a.freq[np.argmax(d)]) if d.any() else float("nan")
 
 
-def summary(sweeps):
-    out = {}
+def summary(sweeps: dict[tuple[str, str], hl.Transmissibility]) -> dict[str, dict[str, float]]:
+    out: dict[str, dict[str, float]] = {}
     for mode in ("bounce", "roll"):
         fx, ms = sweeps[("fixed", mode)], sweeps[("multistage", mode)]
         out[mode] = {"identical_below": divergence(fx, ms),
@@ -37,7 +39,7 @@ def summary(sweeps):
     return out
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--save", type=Path, default=OUT / "damper_transmissibility.rrd")
     ap.add_argument("--png", type=Path, default=None)

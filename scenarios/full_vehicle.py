@@ -8,6 +8,8 @@ struts, every circuit's pressures) and .png.
     python scenarios/full_vehicle.py --manoeuvre braking [--layout x] [--fidelity compressible]
 """
 
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
@@ -20,7 +22,7 @@ from hydrolink.output import plotting, recording
 OUT = Path(__file__).resolve().parent.parent / "out"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--manoeuvre", default="combined", choices=layouts.MANOEUVRES)
     ap.add_argument("--layout", action="append", choices=list(layouts.LAYOUT_VEHICLES),

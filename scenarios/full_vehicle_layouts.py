@@ -8,6 +8,8 @@ Writes docs/layouts.md (the table, the command, the machine) and docs/layouts/*.
     python scenarios/full_vehicle_layouts.py [--out docs]
 """
 
+from __future__ import annotations
+
 import argparse
 import sys
 import time
@@ -22,7 +24,7 @@ from hydrolink._machine import describe
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=Path, default=ROOT / "docs")
     args = ap.parse_args(argv)
@@ -65,8 +67,8 @@ def main(argv=None):
         " | ".join(f"{m} damping" for m in mode_units) + " |",
         "|---|" + "---:|" * 8,
     ]
-    for lay, r in rows.items():
-        p = r["props"]
+    for lay, row in rows.items():
+        p = row["props"]
         ks = " | ".join(f"{p[m]['stiffness'] / 1e3:.0f} ({p[m]['stiffness'] / un[m]['stiffness']:.2f})" for m in mode_units)
         cs = " | ".join(f"{p[m]['damping'] / 1e3:.0f} ({p[m]['damping'] / un[m]['damping']:.2f})" for m in mode_units)
         lines.append(f"| {lay} | {ks} | {cs} |")
@@ -84,9 +86,9 @@ def main(argv=None):
         "| layout | roll under 2.5 m/s² [rad] | pitch under 0.3 g braking [rad] | Wk RMS driver [m/s²] | Wk RMS passenger [m/s²] | RMS tyre load [kN] | steps (ride run) | wall [s] |",
         "|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
-    for lay, r in rows.items():
-        lines.append(f"| {lay} | {r['roll']:.4f} | {r['pitch']:.5f} | {r['rms_driver']:.4f} | {r['rms_passenger']:.4f} | "
-                     f"{r['tyre_rms'] / 1e3:.2f} | {r['steps']} | {r['wall']:.2f} |")
+    for lay, row in rows.items():
+        lines.append(f"| {lay} | {row['roll']:.4f} | {row['pitch']:.5f} | {row['rms_driver']:.4f} | "
+                     f"{row['rms_passenger']:.4f} | {row['tyre_rms'] / 1e3:.2f} | {row['steps']} | {row['wall']:.2f} |")
     lines += ["", "## Figures", ""]
     for f in figs:
         lines += [f"![{f.stem}](layouts/{f.name})", ""]

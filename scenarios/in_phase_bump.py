@@ -3,6 +3,8 @@
 attenuation. Writes out/in_phase_bump.rrd and .png. Bump size lost with Fig 4.4: 0.05 m
 over 0.2 s is our choice."""
 
+from __future__ import annotations
+
 import sys
 from pathlib import Path
 
@@ -11,7 +13,7 @@ from hydrolink.thesis import studies
 OUT = Path(__file__).resolve().parent.parent / "out"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     studies.scenario_main("in_phase_bump", argv, description=__doc__, out_dir=OUT)
     return 0
 

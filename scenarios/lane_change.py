@@ -3,6 +3,8 @@
 4.9-4.11; the measured record of Fig 4.2 is lost, the thesis states its peak and
 frequency). Writes out/lane_change.rrd and .png."""
 
+from __future__ import annotations
+
 import sys
 from pathlib import Path
 
@@ -11,7 +13,7 @@ from hydrolink.thesis import studies
 OUT = Path(__file__).resolve().parent.parent / "out"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     studies.scenario_main("lane_change", argv, description=__doc__, out_dir=OUT)
     return 0
 

@@ -6,6 +6,8 @@ opens), and the peak strut velocity under rounded-step lateral accelerations. Pr
 transition velocities and frequencies beside the thesis' and writes
 out/multistage_damper.rrd and .png."""
 
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
@@ -16,7 +18,7 @@ from hydrolink.output import plotting, recording
 OUT = Path(__file__).resolve().parent.parent / "out"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--save", type=Path, default=OUT / "multistage_damper.rrd")
     ap.add_argument("--png", type=Path, default=None)

@@ -11,6 +11,8 @@ second run (or an interrupted one) resumes. --dask runs the batch on a local Das
 Default: 48 designs (about a minute here); --designs 400 for a fuller front.
 """
 
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
@@ -24,7 +26,7 @@ from hydrolink.output import plotting, recording
 OUT = Path(__file__).resolve().parent.parent / "out"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--designs", type=int, default=48)
     ap.add_argument("--seed", type=int, default=0)

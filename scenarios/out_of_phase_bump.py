@@ -7,6 +7,8 @@ out/out_of_phase_bump.rrd (open it with `rerun out/out_of_phase_bump.rrd`) and
 out/out_of_phase_bump.png. The bump's size is lost with Fig 4.4; 0.05 m over 0.2 s is
 our choice (hydrolink.thesis.studies.INPUTS)."""
 
+from __future__ import annotations
+
 import sys
 from pathlib import Path
 
@@ -15,7 +17,7 @@ from hydrolink.thesis import studies
 OUT = Path(__file__).resolve().parent.parent / "out"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     studies.scenario_main("out_of_phase_bump", argv, description=__doc__, out_dir=OUT)
     return 0
 

@@ -10,6 +10,8 @@ out/random_road.png.
   --tracks identical|correlated    (correlated: isotropic two-track coherence; excites roll)
 """
 
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
@@ -26,7 +28,7 @@ COLUMNS = [("weighted_rms_vertical", "a_wz Wk", ".4f"), ("weighted_rms_roll", "a
            ("peak_working_space", "peak space", ".4f")]
 
 
-def parser():
+def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--road", default="asphalt", choices=list(roads.TABLE_5_1) + list(roads.ISO_8608))
     ap.add_argument("--speed", type=float, default=20.0)
@@ -38,7 +40,7 @@ def parser():
     return ap
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     (t, left, right), runs = chapter5.random_road(args.road, args.speed, args.duration, args.seed, tracks=args.tracks)
     table = chapter5.ride_table(runs)

@@ -13,7 +13,9 @@ import argparse
 import os
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
+from typing import TypedDict
 
 import numpy as np
 
@@ -22,11 +24,21 @@ from hydrolink.thesis import figures, reproduction, studies
 from hydrolink.output import plotting
 from hydrolink.output.atomic import atomic_path
 from hydrolink._machine import describe
+from hydrolink.thesis.fidelity import ModeRow
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def _cell(v, unit=""):
+class FidelityData(TypedDict):
+    """The two fidelities' section: mode table, convergence, sweeps and the bump at both."""
+
+    modes: list[ModeRow]
+    conv: dict[str, list[tuple[float, float]]]
+    sweeps: dict[tuple[str, str, str], hl.Transmissibility]
+    bump: dict[str, hl.Result]
+
+
+def _cell(v: object, unit: str = "") -> str:
     if isinstance(v, float):
         if not np.isfinite(v):
             return "n/a"
@@ -34,7 +46,7 @@ def _cell(v, unit=""):
     return str(v)
 
 
-def _table(rows):
+def _table(rows: Sequence[reproduction.Row]) -> list[str]:
     """Markdown rows of numbers: thesis, ours, relative difference, cause."""
     out = ["| section | quantity | thesis | ours | unit | difference | cause of a gap |", "|---|---|---:|---:|---|---:|---|"]
     for r in rows:
@@ -44,14 +56,14 @@ def _table(rows):
     return out
 
 
-def _ranking_table(rows):
+def _ranking_table(rows: Sequence[reproduction.Row]) -> list[str]:
     out = ["| section | the thesis says | holds here | what we find | cause if not |", "|---|---|:---:|---|---|"]
     for r in rows:
         out.append(f"| {r.section} | {r.quantity} | {'yes' if r.holds else '**no**'} | {r.ours} | {r.cause} |")
     return out
 
 
-def _fidelity_section(fid):
+def _fidelity_section(fid: FidelityData) -> list[str]:
     """Beyond the thesis: what the compressible model changes (Sec. 6.4's future work)."""
     out = ["## Two fidelity levels: the thesis' incompressible model and the compressible one", "",
            "Not a thesis number: the thesis' Sec. 6.4 asks for fluid compressibility and unsteady pipe flow.",
@@ -62,11 +74,11 @@ def _fidelity_section(fid):
            "### Modes linearised at static equilibrium (no gravity roll moment)", "",
            "| suspension | fidelity | sprung roll [Hz] | ζ roll | sprung bounce [Hz] | ζ bounce | hydraulic modes [Hz] | fastest real mode |",
            "|---|---|---:|---:|---:|---:|---|---:|"]
-    for r in fid["modes"]:
-        hyd = ", ".join(f"{f:.0f}" for f in r["hydraulic_hz"]) or "none"
-        fast = "none" if not np.isfinite(r["fastest_s"]) else f"{1e6 * r['fastest_s']:.1f} µs"
-        out.append(f"| {r['preset']} | {r['fidelity']} | {r['roll_hz']:.3f} | {r['roll_zeta']:.4f} | "
-                   f"{r['bounce_hz']:.3f} | {r['bounce_zeta']:.4f} | {hyd} | {fast} |")
+    for m in fid["modes"]:
+        hyd = ", ".join(f"{f:.0f}" for f in m["hydraulic_hz"]) or "none"
+        fast = "none" if not np.isfinite(m["fastest_s"]) else f"{1e6 * m['fastest_s']:.1f} µs"
+        out.append(f"| {m['preset']} | {m['fidelity']} | {m['roll_hz']:.3f} | {m['roll_zeta']:.4f} | "
+                   f"{m['bounce_hz']:.3f} | {m['bounce_zeta']:.4f} | {hyd} | {fast} |")
     out += ["", "The damping ratios differ because the two orifice laws differ at small flow: the thesis' turbulent",
             "orifice has zero slope at zero flow (no linear damping: ζ comes from the tyres alone), the compressible",
             "model's blend is laminar below 1 kPa, so the linearised model has orifice damping. Large motions see the",
@@ -105,7 +117,7 @@ def _fidelity_section(fid):
     return out
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=Path, default=ROOT / "docs", help="folder for reproduction.md and reproduction/")
     ap.add_argument("--no-progress", action="store_true")
@@ -150,7 +162,7 @@ def main(argv=None) -> int:
     # Beyond the thesis: the compressible fidelity beside the thesis' model.
     from hydrolink.thesis import fidelity
     tf = time.perf_counter()
-    fid = dict(modes=fidelity.mode_table(("unconnected", "IC-3")), conv=fidelity.convergence(),
+    fid = FidelityData(modes=fidelity.mode_table(("unconnected", "IC-3")), conv=fidelity.convergence(),
                sweeps=fidelity.sweeps(("IC-3",), progress=not args.no_progress),
                bump=fidelity.both(hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"),
                                   t_end=2.0, dt=1e-3))
@@ -168,7 +180,7 @@ def main(argv=None) -> int:
     n_sweeps = sum(len(s) for s in d["sweeps"].values())
     n_freq = len(studies.SWEEP_FREQUENCIES)
 
-    def agreeing(rs):
+    def agreeing(rs: Sequence[reproduction.Row]) -> int:
         return sum(1 for r in rs if r.relative is not None and abs(r.relative) <= reproduction.AGREE)
 
     agree = agreeing(rows)
@@ -192,8 +204,8 @@ def main(argv=None) -> int:
         "## Summary",
         "",
         f"- {agree} of {len(rows)} Chapter 3-4 numbers agree within {100 * reproduction.AGREE:.0f} %; every other row names its cause.",
-        f"- {sum(r.holds for r in ranks)} of {len(ranks)} Chapter 3-4 rankings stated in the text hold here; "
-        f"{sum(r.holds for r in ranks5)} of {len(ranks5)} of Chapter 5's.",
+        f"- {sum(bool(r.holds) for r in ranks)} of {len(ranks)} Chapter 3-4 rankings stated in the text hold here; "
+        f"{sum(bool(r.holds) for r in ranks5)} of {len(ranks5)} of Chapter 5's.",
         f"- Chapter 5: {agreeing(rows5)} of {len(rows5)} numbers agree within "
         f"{100 * reproduction.AGREE:.0f} %; the multi-stage damper uses NOTES.md's defaults (a_2 = 6.1e-4 m^2) and the",
         "  Chapter 5 fixed orifice is a_1 = 2e-4 m^2.",
@@ -221,8 +233,8 @@ def main(argv=None) -> int:
         tmp.write_text("\n".join(lines) + "\n")
     print(f"wrote {args.out / 'reproduction.md'} and {len(written)} figures in {figdir} ({elapsed:.1f} s)")
     print(f"{agree}/{len(rows)} Chapter 3-4 numbers agree within {100 * reproduction.AGREE:.0f} %, "
-          f"{sum(r.holds for r in ranks)}/{len(ranks)} rankings hold; Chapter 5: "
-          f"{agreeing(rows5)}/{len(rows5)} numbers, {sum(r.holds for r in ranks5)}/{len(ranks5)} rankings")
+          f"{sum(bool(r.holds) for r in ranks)}/{len(ranks)} rankings hold; Chapter 5: "
+          f"{agreeing(rows5)}/{len(rows5)} numbers, {sum(bool(r.holds) for r in ranks5)}/{len(ranks5)} rankings")
     return 0
 
 

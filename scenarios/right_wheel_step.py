@@ -3,6 +3,8 @@
 bounce and roll shock response. Writes out/right_wheel_step.rrd and .png. The step's size
 and rise are lost with Fig 4.5: 0.05 m, rate 30 1/s (90 % in 0.13 s) are our choice."""
 
+from __future__ import annotations
+
 import sys
 from pathlib import Path
 
@@ -11,7 +13,7 @@ from hydrolink.thesis import studies
 OUT = Path(__file__).resolve().parent.parent / "out"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     studies.scenario_main("right_wheel_step", argv, description=__doc__, out_dir=OUT)
     return 0
 

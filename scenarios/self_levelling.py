@@ -7,6 +7,8 @@ pressures settle back. Writes out/self_levelling.rrd and .png.
     python scenarios/self_levelling.py [--layout roll] [--tau 2.0] [--payload 0.3]
 """
 
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
@@ -19,7 +21,7 @@ from hydrolink.output import plotting, recording
 OUT = Path(__file__).resolve().parent.parent / "out"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--layout", default="roll", choices=list(layouts.LAYOUT_VEHICLES))
     ap.add_argument("--tau", type=float, default=2.0, help="levelling time constant [s]")

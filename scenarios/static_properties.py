@@ -5,6 +5,8 @@ amplification at design height; rate vs deflection, roll stiffness vs roll angle
 from static equilibrium), single-strut damping force vs velocity in bounce and roll.
 Writes out/static_properties.rrd and .png."""
 
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
@@ -22,7 +24,7 @@ TABLE_3_3 = {  # load [kg], rate [kN/m], deflection [m], roll stiffness [kN m/ra
     "IC-3": (14110, 610, 0.227, 735, 2.46)}
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--preset", action="append", choices=hl.PRESETS)
     ap.add_argument("--save", type=Path, default=OUT / "static_properties.rrd")

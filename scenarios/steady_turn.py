@@ -3,6 +3,8 @@
 Roll angle and rate of the body, roll of the axle. Writes out/steady_turn.rrd and .png.
 The rise of Fig 4.1 is lost: rate 4 1/s (90 % in 0.97 s) is our choice."""
 
+from __future__ import annotations
+
 import sys
 from pathlib import Path
 
@@ -11,7 +13,7 @@ from hydrolink.thesis import studies
 OUT = Path(__file__).resolve().parent.parent / "out"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     studies.scenario_main("steady_turn", argv, description=__doc__, out_dir=OUT)
     return 0
 

@@ -7,6 +7,8 @@ writes out/transmissibility.rrd and .png.
   --no-gravity   leave the gravity roll moment m_s g h_2 theta_s out (eq 4.3)
 """
 
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
@@ -26,7 +28,7 @@ TABLE_4_2 = {"unconnected": (0.67, 4.2), "anti-roll-bar": (0.86, 4.3), "IC-1": (
              "IC-3": (0.84, 4.1)}
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--preset", action="append", choices=hl.PRESETS)
     ap.add_argument("--save", type=Path, default=OUT / "transmissibility.rrd")
