@@ -52,9 +52,12 @@ pytest: install
 	$(VPY) -m pytest
 
 # mypy --strict on python/hydrolink and scenarios/ (settings in pyproject.toml, [tool.mypy]);
-# the compiled module's types are python/hydrolink/_core.pyi.
+# the compiled module's types are python/hydrolink/_core.pyi, checked against the built
+# module by mypy.stubtest (its deliberate differences: tests/stubtest-allowlist.txt).
 lint: install
 	$(VPY) -m mypy
+	$(VPY) -m mypy.stubtest hydrolink._core --mypy-config-file pyproject.toml \
+	  --allowlist tests/stubtest-allowlist.txt
 
 test: ctest pytest
 

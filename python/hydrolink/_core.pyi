@@ -334,6 +334,7 @@ class SolverStats:
     @property
     def wall_time(self) -> float: ...
 
+@type_check_only
 class ResultArrays(TypedDict):
     """What Result.take_arrays() returns (a stub-only name: the module gives a plain dict)."""
     t: _FloatArray
