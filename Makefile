@@ -12,7 +12,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 export XDG_CONFIG_HOME := $(CURDIR)/build/xdg/config
 export XDG_DATA_HOME   := $(CURDIR)/build/xdg/data
 
-.PHONY: all setup system-deps install demo test ctest pytest bench fuzz sanitize valgrind clean
+.PHONY: all setup system-deps install demo test ctest pytest bench fuzz sanitize valgrind viewer-check clean
 
 all: test
 
@@ -100,6 +100,17 @@ valgrind: system-deps $(DEPS)
 	for t in test_failures test_runge_kutta; do \
 	  valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 \
 	    build/cpp/$$t || exit 1; done
+
+# The real-viewer check: every scenario's recording rendered by the Rerun viewer itself,
+# headless (Xvfb + Mesa's software Vulkan driver; the GL backend cannot draw R32Float),
+# screenshots kept in out/screenshots/ (<name>.png as it opens, <name>_all_views.png every
+# view) and each view's region checked not blank (tools/viewer_check.py). Installs xvfb and
+# mesa-vulkan-drivers from Debian when missing.
+viewer-check: install
+	@{ command -v Xvfb >/dev/null 2>&1 && dpkg -s mesa-vulkan-drivers >/dev/null 2>&1; } || { \
+	  echo "installing xvfb mesa-vulkan-drivers (Debian)"; $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq xvfb mesa-vulkan-drivers; }
+	$(VPY) tools/viewer_check.py
 
 clean:
 	rm -rf build out

@@ -39,12 +39,15 @@ def main(argv=None):
     runs = fidelity.both(cfg, road=road, t_end=2.0, dt=1e-3)
 
     print(f"{cfg.name}, out-of-phase bump {args.height} m over 0.2 s")
-    print(f"{'fidelity':>16} {'peak roll [rad]':>16} {'min p [kPa abs]':>16} {'cavitating [s]':>15} "
-          f"{'max pipe Re':>12} {'steps':>7} {'wall [ms]':>10}")
+    print("chamber pressures I and II of each strut, min and max [kPa abs]")
+    print(f"{'fidelity':>16} {'peak roll [rad]':>16} {'min left':>9} {'max left':>9} {'min right':>9} {'max right':>9} "
+          f"{'cavitating [s]':>15} {'max pipe Re':>12} {'steps':>7} {'wall [ms]':>10}")
     for label, r in runs.items():
         cav = r.cavitating.any(axis=1).sum() * (r.t[1] - r.t[0])
-        print(f"{r.fidelity:>16} {np.abs(r.theta_s).max():16.5f} {min(r.p1.min(), r.p2.min()) / 1e3:16.1f} "
-              f"{cav:15.3f} {r.pipe_reynolds.max() if r.pipe_reynolds.size else 0:12.1f} {r.stats['steps']:7d} "
+        e = figures.strut_extremes(r)
+        print(f"{r.fidelity:>16} {np.abs(r.theta_s).max():16.5f} "
+              + " ".join(f"{e[k] / 1e3:9.0f}" for k in ("min_left", "max_left", "min_right", "max_right"))
+              + f" {cav:15.3f} {r.pipe_reynolds.max() if r.pipe_reynolds.size else 0:12.1f} {r.stats['steps']:7d} "
               f"{1e3 * r.stats['wall_time']:10.1f}")
 
     print("\nModes linearised at rest (without the gravity roll moment):")

@@ -56,9 +56,13 @@ def main(argv=None):
     curves = {}
     for (kind, mode), tr in sweeps.items():
         for which in ("sprung", "unsprung"):
-            curves[f"{mode}_{which}/{kind}"] = (tr.freq, getattr(tr, which), f"{kind} {mode} {which}",
+            curves[f"{mode}_{which}/{kind}"] = (tr.freq, getattr(tr, which),
+                                                f"IC-3 {kind} {mode} transmissibility, {which} [-]",
                                                 (31, 119, 180) if kind == "fixed" else (214, 39, 40))
-    rrd = recording.record_curves(args.save, curves, "hydrolink_damper_transmissibility", "frequency_mHz", 1000.0)
+    views = [(f"{mode.capitalize()}: {which} mass transmissibility [-] against frequency [mHz]", [f"{mode}_{which}"])
+             for mode in ("bounce", "roll") for which in ("sprung", "unsprung")]
+    rrd = recording.record_curves(args.save, curves, "hydrolink_damper_transmissibility", "frequency_mHz", 1000.0,
+                                  views=views)
     png = plotting.save(figures.damper_sweeps_figure(sweeps, "IC-3 transmissibility: fixed orifice vs multi-stage damper"),
                         args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")

@@ -33,18 +33,25 @@ def main(argv=None):
           f"0.28 m/s at {chapter5.crossing(f, amp, 0.28):.2f} Hz [4.7] (0.01 m out-of-phase)")
     print(f"  peak strut velocity under a 0.3 g rounded step: {lat[1][-1]:.3f} m/s [below 0.09]")
     print(f"  critical damping of one strut c_c = {ms.critical_damping:.0f} N s/m")
+    # The characteristics against strut velocity (Figs 5.2-5.6) on the timeline velocity_mm_s;
+    # strut velocity against frequency and against lateral acceleration are in the PNG (the
+    # viewer plots against one timeline at a time).
     curves = {}
-    for key, c in chars.items():
+    for i, (key, c) in enumerate(chars.items()):
         name = "fixed" if key == "fixed" else f"delta_{key:g}".replace(".", "_")
-        col = (0, 0, 0) if key == "fixed" else recording.colour("", int(10 * key))
-        curves[f"force_vs_velocity_um_s/{name}"] = (c.velocity, c.force, f"{name} force [N]", col)
-        curves[f"alpha_vs_velocity_um_s/{name}"] = (c.velocity, c.alpha, f"{name} alpha", col)
-        curves[f"area_vs_velocity_um_s/{name}"] = (c.velocity, c.area, f"{name} area [m^2]", col)
-        curves[f"pressure_vs_velocity_um_s/{name}"] = (c.velocity, c.pressure, f"{name} |p23| [Pa]", col)
-        curves[f"stage_vs_velocity_um_s/{name}"] = (c.velocity, c.stage, f"{name} stage", col)
-    curves["strut_velocity_vs_frequency_uHz/multistage"] = (f, amp, "strut velocity [m/s]", (214, 39, 40))
-    curves["peak_strut_velocity_vs_lateral_um_s2/fixed"] = (lat[0], lat[1], "peak strut velocity [m/s]", (31, 119, 180))
-    rrd = recording.record_curves(args.save, curves, "hydrolink_multistage_damper", "x_micro", 1e6)
+        col = (200, 200, 200) if key == "fixed" else recording.colour("", i)
+        what = "fixed orifice" if key == "fixed" else f"multi-stage, delta {key:g}"
+        curves[f"force/{name}"] = (c.velocity, c.force / 1e3, f"{what}: damping force [kN]", col)
+        curves[f"alpha/{name}"] = (c.velocity, c.alpha, f"{what}: alpha [-]", col)
+        curves[f"area/{name}"] = (c.velocity, 1e6 * c.area, f"{what}: orifice area [mm²]", col)
+        curves[f"pressure/{name}"] = (c.velocity, c.pressure / 1e3, f"{what}: |p23| [kPa]", col)
+        curves[f"stage/{name}"] = (c.velocity, c.stage, f"{what}: stage [1 fixed orifice, 2 opening, 3 open]", col)
+    views = [(f"{title} against strut velocity [mm/s]", [fam]) for fam, title in (
+        ("force", "Damping force [kN]"), ("alpha", "Alpha [-]"), ("area", "Orifice area [mm²]"),
+        ("pressure", "Pressure drop |p23| [kPa]"), ("stage", "Stage [1 fixed orifice, 2 opening, 3 open]"))]
+    rrd = recording.record_curves(args.save, curves, "hydrolink_multistage_damper", "velocity_mm_s", 1e3, views=views,
+                                  note="Strut velocity against frequency and against lateral acceleration are in "
+                                       "out/multistage_damper.png.")
     png = plotting.save(figures.damper_characteristics_figure(chars, (f, amp), lat), args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0

@@ -82,9 +82,26 @@ def main(argv=None):
     fig.suptitle("Interconnected strut designs on an asphalt road at 20 m/s")
     fig.tight_layout()
     png = plotting.save(fig, args.png or args.save.with_suffix(".png"))
-    curves = {f"front/{k}": (np.arange(len(front)), [r[k] for r in front], k, (214, 39, 40))
-              for k in ("weighted_rms_vertical", "steady_roll", "rms_dynamic_tyre_load")}
-    rrd = recording.record_curves(args.save, curves, "hydrolink_optimize_ic", "front_index", 1.0)
+    # The design front against its comfort axis: a_wz on the timeline a_wz_mm_s2 (mm/s^2,
+    # rounded; designs on the same mm/s^2 merge, so the front is logged in that order).
+    by_comfort = sorted(front, key=lambda r: r["weighted_rms_vertical"])
+    seen, distinct = set(), []
+    for r in by_comfort:
+        key = round(r["weighted_rms_vertical"] * 1e3)
+        if key not in seen:
+            seen.add(key)
+            distinct.append(r)
+    x = [r["weighted_rms_vertical"] for r in distinct]
+    curves = {"steady_roll/front": (x, [1e3 * r["steady_roll"] for r in distinct],
+                                    "Pareto front: steady roll at 2.5 m/s² [mrad]", (214, 39, 40)),
+              "rms_dynamic_tyre_load/front": (x, [r["rms_dynamic_tyre_load"] for r in distinct],
+                                              "Pareto front: RMS dynamic tyre load / static [-]", (31, 119, 180))}
+    rrd = recording.record_curves(
+        args.save, curves, "hydrolink_optimize_ic", "a_wz_mm_s2", 1e3, points=True,
+        views=[("Steady roll at 2.5 m/s² [mrad] against comfort a_wz (Wk) [mm/s²]", ["steady_roll"]),
+               ("RMS dynamic tyre load / static [-] against comfort a_wz (Wk) [mm/s²]", ["rms_dynamic_tyre_load"])],
+        note=f"The {len(distinct)} Pareto-front designs ({len(front)} before merging equal a_wz to the mm/s²); "
+             "every design, feasible or not, is in out/optimize_ic.png.")
     print(f"wrote {rrd} and {png}")
     return 0
 

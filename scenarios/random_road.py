@@ -41,14 +41,22 @@ def main(argv=None):
           f"(road RMS {left.std() * 1e3:.2f} mm); first 5 s skipped")
     print(f"{'run':<26}" + "".join(f" {h:>12}" for _, h, _, _ in COLUMNS))
     print(f"{'':<26}" + "".join(f" {'[' + u + ']':>12}" for _, _, u, _ in COLUMNS))
+    identical = args.tracks == "identical"
     for label, row in table.items():
-        print(f"{label:<26}" + "".join(f" {format(row[k], fmt):>12}" for k, _, _, fmt in COLUMNS))
+        # Identical tracks excite no roll: its metric is round-off, not a result.
+        print(f"{label:<26}" + "".join(f" {'n/a' if identical and k == 'weighted_rms_roll' else format(row[k], fmt):>12}"
+                                       for k, _, _, fmt in COLUMNS))
+    if identical:
+        print("a_wroll n/a: identical tracks excite no roll (--tracks correlated does)")
     road_curves = chapter5.road_psd_curves(args.road, args.speed, t, left)
     psds = {label: chapter5.acceleration_psd(r) for label, r in runs.items()}
     rrd = recording.record_runs(args.save, {k.replace(" ", "_"): r for k, r in runs.items()}, "hydrolink_random_road")
-    png = plotting.save(figures.random_road_figure(road_curves, psds, f"{args.road} road at {args.speed:g} m/s"),
+    png = plotting.save(figures.random_road_figure(road_curves, psds, f"{args.road} road at {args.speed:g} m/s, "
+                                                   f"{args.tracks} tracks", table, identical),
                         args.png or args.save.with_suffix(".png"))
-    print(f"wrote {rrd} and {png}")
+    k = recording.display_stride(len(t))
+    print(f"wrote {rrd} ({rrd.stat().st_size / 1e6:.1f} MB: {'every sample' if k == 1 else f'every {k}th sample'} "
+          f"shown) and {png}")
     return 0
 
 

@@ -38,14 +38,16 @@ def main(argv=None):
               f" {sp.static_deflection:>7.4f} [{t[2]:5}] {sp.roll_stiffness / 1e3:>8.1f} [{t[3]:5}]"
               f" {sp.roll_stiffness_amplification:>5.3f} [{t[4]:4}]")
     data = studies.static_curves(names)
-    ent = {}
-    for name, d in data.items():
-        col = recording.colour(name)
-        ent[f"rate_vs_deflection_um/{name}"] = (studies.DEFLECTION, d["rate"], f"{name} rate [N/m]", col)
-        ent[f"roll_stiffness_vs_roll_urad/{name}"] = (studies.ROLL, d["roll"], f"{name} roll stiffness [N m/rad]", col)
-        ent[f"bounce_damping_vs_velocity_um_s/{name}"] = (studies.VELOCITY, d["bounce_damping"], f"{name} bounce [N]", col)
-        ent[f"roll_damping_vs_velocity_um_s/{name}"] = (studies.VELOCITY, d["roll_damping"], f"{name} roll [N]", col)
-    rrd = recording.record_curves(args.save, ent, "hydrolink_static_properties", "x_micro", 1e6)
+    # The viewer plots against one timeline at a time: the recording holds the rate against
+    # deflection (Fig 3.5); roll stiffness against roll angle and damping against velocity
+    # (Figs 3.6-3.8) are in the PNG.
+    ent = {f"suspension_rate/{name}": (studies.DEFLECTION, d["rate"] / 1e3, f"{name} suspension rate [kN/m]",
+                                       recording.colour(name)) for name, d in data.items()}
+    rrd = recording.record_curves(args.save, ent, "hydrolink_static_properties", "deflection_mm", 1e3,
+                                  views=[("Suspension rate [kN/m] against strut deflection [mm] (Fig 3.5)",
+                                          ["suspension_rate"])],
+                                  note="Roll stiffness against roll angle and damping force against velocity "
+                                       "(Figs 3.6-3.8) are in out/static_properties.png.")
     png = plotting.save(figures.static_properties_figure(data), args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return 0

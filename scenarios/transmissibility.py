@@ -52,8 +52,11 @@ def main(argv=None):
     for (name, mode), tr in sweeps.items():
         col = recording.colour(name)
         for which in ("sprung", "unsprung"):
-            curves[f"{mode}_{which}/{name}"] = (tr.freq, getattr(tr, which), f"{name} {mode} {which}", col)
-    rrd = recording.record_curves(args.save, curves, "hydrolink_transmissibility", "frequency_mHz", 1000.0)
+            curves[f"{mode}_{which}/{name}"] = (tr.freq, getattr(tr, which),
+                                                f"{name} {mode} transmissibility, {which} [-]", col)
+    views = [(f"{mode.capitalize()}: {which} mass transmissibility [-] against frequency [mHz]", [f"{mode}_{which}"])
+             for mode in ("bounce", "roll") for which in ("sprung", "unsprung")]
+    rrd = recording.record_curves(args.save, curves, "hydrolink_transmissibility", "frequency_mHz", 1000.0, views=views)
     png = plotting.save(figures.transmissibility_figure(sweeps, f"Transmissibility, 0.01 m harmonic inputs ({grav} gravity roll moment)"),
                         args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")

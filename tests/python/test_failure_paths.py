@@ -111,8 +111,8 @@ def test_an_interrupted_recording_leaves_no_file_and_keeps_the_old_one(tmp_path,
     res = hl.simulate(hl.preset("IC-1"), t_end=0.1, dt=0.01)
     real = recording._log_run
 
-    def interrupted(rec, label, r, i):
-        real(rec, label, r, i)  # the file has content by now
+    def interrupted(rec, label, r, i, *more):
+        real(rec, label, r, i, *more)  # the file has content by now
         raise KeyboardInterrupt
 
     monkeypatch.setattr(recording, "_log_run", interrupted)

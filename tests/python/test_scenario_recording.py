@@ -31,23 +31,27 @@ def test_scenario_writes_a_recording_that_reads_back(tmp_path, capsys):
     for label in ("IC-3", "unconnected"):
         for e in ("body", "axle", "struts"):
             assert f"/world/{label}/{e}" in entities
-        for s in ("roll_angle", "vertical_acceleration", "roll_acceleration"):
+        for s in ("roll_angle", "vertical_acceleration", "roll_acceleration", "bounce"):
             assert f"/signals/{label}/body/{s}" in entities
         for side in ("left", "right"):
-            for s in ("p1", "p2", "p3", "damper_stage"):
+            for s in ("chamber_I", "chamber_II", "accumulator", "damper_stage", "deflection"):
                 assert f"/signals/{label}/strut_{side}/{s}" in entities
+    assert "/signals/IC-3_multistage/strut_left/damper_stage" in entities  # beside the fixed-orifice IC-3
 
-    # The values are the run's: repeat the run and compare the logged roll angle and p2.
+    # The values are the run's, in the units the series names state: repeat the run and
+    # compare the logged roll angle [mrad] and chamber II pressure [kPa abs].
     scalars = recording.read_scalars(rrd)
     res = hl.simulate(hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"),
                       t_end=1.5, dt=2e-3)
     t, roll = scalars["/signals/IC-3/body/roll_angle"]
     np.testing.assert_allclose(t, res.t, atol=1e-9)
-    np.testing.assert_allclose(roll, res.theta_s, rtol=1e-9, atol=1e-15)
-    _, p2 = scalars["/signals/IC-3/strut_right/p2"]
-    np.testing.assert_allclose(p2, res.p2[:, 1], rtol=1e-9)
+    np.testing.assert_allclose(roll, 1e3 * res.theta_s, rtol=1e-9, atol=1e-9)
+    _, p2 = scalars["/signals/IC-3/strut_right/chamber_II"]
+    np.testing.assert_allclose(p2, res.p2[:, 1] / 1e3, rtol=1e-9)
     _, stage = scalars["/signals/IC-3/strut_left/damper_stage"]
-    assert set(stage) == {1.0}
+    assert set(stage) == {1.0}  # the fixed orifice
+    _, stage = scalars["/signals/IC-3_multistage/strut_left/damper_stage"]
+    assert {1.0, 2.0, 3.0} <= set(stage)  # the multi-stage valve opens over the bump
 
 
 def test_a_failed_recording_leaves_no_file_and_keeps_the_old_one(tmp_path, monkeypatch):

@@ -1,144 +1,399 @@
-"""Rerun recordings of runs: one place for entity paths, colours and the blueprint.
+"""Rerun recordings of runs: one place for entity paths, units, colours and blueprints.
 
-Entity tree (per run label, e.g. the preset name):
-  world/<label>/body, world/<label>/axle   boxes whose transforms follow bounce and roll,
-                                           seen from behind (x right, y forward, z up)
-  world/<label>/struts                     the two struts as line strips
-  signals/<label>/body/{roll_angle, vertical_acceleration, roll_acceleration}
-  signals/<label>/strut_{left,right}/{p1, p2, p3, damper_stage, deflection}
-  signals/<label>/road/{left, right}         the road under each tyre
-on the timeline "time" (seconds). Real scale: millimetres of motion look small.
+Roll-plane runs (record_runs), per run label (e.g. the preset name):
+  world/<label>/{body, axle, struts, name}   the vehicle seen from behind (x right, y forward, z up)
+  signals/<label>/body/{bounce, roll_angle, vertical_acceleration, roll_acceleration}
+  signals/<label>/strut_{left,right}/{chamber_I, chamber_II, accumulator, gas_temperature,
+                                      deflection, damper_flow, damper_stage, cavitating}
+  signals/<label>/tyre_{left,right}/force, signals/<label>/road/{left,right}
+  signals/<label>/pipe_<from>_to_<to>/{flow, reynolds}   e.g. pipe_right_I_to_left_II
+  signals/reference/vapour_pressure                     the cavitation threshold
+  warnings/<label>                                       text log: cavitation, tyre lift-off
+Full-vehicle runs (record_full_runs): the same with the stations FL, FR, RL, RR for the
+struts and body/{bounce, pitch, roll, vertical_acceleration}.
+Curves against another quantity (record_curves): curves/<family>/<run> on a sequence
+timeline named for that quantity and its unit (e.g. "deflection_mm").
+
+Every series is logged in the unit its name states (mm, mrad, kPa abs, kN, L/s); values
+whose magnitude is below ROUND_OFF of that unit are logged as zero (numerical noise of a
+symmetric run would otherwise fill a plot). Every view lists its entities explicitly: the
+viewer's filter language has no mid-path wildcard. Plot legends are off (they cover the
+curves); the colour key is the text panel above the tabs and the labels in the 3-D view.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Dict, Iterable
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Set, Tuple
 
 import numpy as np
 
 from .atomic import atomic_path
 from ..simulation import Result
 
+RGB = Tuple[int, int, int]
+
 #: One colour per preset (RGB), used by the recording and by plots.
-COLOURS = {
+COLOURS: Dict[str, RGB] = {
     "unconnected": (31, 119, 180),
     "anti-roll-bar": (255, 127, 14),
     "IC-1": (44, 160, 44),
     "IC-2": (214, 39, 40),
     "IC-3": (148, 103, 189),
 }
-_FALLBACK = [(140, 86, 75), (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207)]
+_FALLBACK: List[RGB] = [(140, 86, 75), (227, 119, 194), (23, 190, 207), (188, 189, 34), (255, 187, 120),
+                        (152, 223, 138), (255, 152, 150), (197, 176, 213)]
+_COLOUR_NAMES: Dict[RGB, str] = {
+    (31, 119, 180): "blue", (255, 127, 14): "orange", (44, 160, 44): "green", (214, 39, 40): "red",
+    (148, 103, 189): "purple", (140, 86, 75): "brown", (227, 119, 194): "pink", (23, 190, 207): "cyan",
+    (188, 189, 34): "olive", (255, 187, 120): "light orange", (152, 223, 138): "light green",
+    (255, 152, 150): "light red", (197, 176, 213): "light purple", (0, 0, 0): "black", (200, 200, 200): "light grey"}
 
 BODY_HEIGHT = 1.4    # m, drawn height of the body centre above the axle centre
 BODY_HALF = (1.25, 1.0, 0.35)   # m, half sizes of the drawn body box (x lateral, y, z)
 AXLE_HALF = (1.1, 0.12, 0.12)
 SPACING = 3.2        # m between vehicles placed side by side
+FULL_SPACING = 4.0   # m between full vehicles placed side by side
+AXLE_GREY: RGB = (150, 150, 150)
+STRUT_GREY: RGB = (200, 200, 200)
+NAME_COLOUR: RGB = (235, 235, 235)
+VAPOUR_PRESSURE = 2.0e3  # Pa abs, hl.CompressibleHydraulics().vapour_pressure: the line drawn in pressure views
+#: Below this magnitude (in the unit a series is logged in) a value is numerical noise.
+ROUND_OFF = 1e-9
+#: Runs longer than this many samples are shown every k-th sample (the PNG and the printed
+#: metrics use every sample): a person cannot see more, and the file stays small.
+MAX_DISPLAY_SAMPLES = 4000
 
-SIGNALS_BODY = ("roll_angle", "vertical_acceleration", "roll_acceleration")
-SIGNALS_STRUT = ("p1", "p2", "p3", "damper_stage", "deflection")
+SIDES = ("left", "right")
+STATIONS = ("FL", "FR", "RL", "RR")
+CHAMBERS = (("chamber_I", "chamber I"), ("chamber_II", "chamber II"), ("accumulator", "accumulator gas"))
+STAGE_MEANING = "1 fixed orifice, 2 valve opening, 3 valve open"
 
 
-def colour(label: str, index: int = 0):
-    return COLOURS.get(label, _FALLBACK[index % len(_FALLBACK)])
+def colour(label: str, index: int = 0) -> RGB:
+    if label in COLOURS:
+        return COLOURS[label]
+    for name, rgb in COLOURS.items():  # "IC-3 multistage", "step_fixed" ...: the preset's colour family
+        if label.startswith(name + " ") or label.startswith(name + "_"):
+            return rgb if index == 0 else _FALLBACK[index % len(_FALLBACK)]
+    return _FALLBACK[index % len(_FALLBACK)]
 
 
-def _rot(theta):
+def colour_name(rgb: Sequence[int]) -> str:
+    return _COLOUR_NAMES.get(tuple(int(c) for c in rgb), "rgb" + str(tuple(int(c) for c in rgb)))
+
+
+def _run_colours(labels: Sequence[str]) -> Dict[str, RGB]:
+    """Distinct colours for the runs of one recording: the preset's own where it is free."""
+    out: Dict[str, RGB] = {}
+    used: Set[RGB] = set()
+    for label in labels:
+        c = COLOURS.get(label) or next((rgb for name, rgb in COLOURS.items()
+                                        if label.startswith((name + " ", name + "_")) and rgb not in used), None)
+        if c is None or c in used:
+            c = next(rgb for rgb in _FALLBACK if rgb not in used)
+        used.add(c)
+        out[label] = c
+    return out
+
+
+def slug(label: str) -> str:
+    """A run label as an entity-path part (the viewer takes a space as a path error)."""
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in label)
+
+
+def shown(y: Any) -> np.ndarray:
+    """Values as a viewer should show them: numerical noise below ROUND_OFF is zero."""
+    a = np.asarray(y, dtype=float)
+    return np.where(np.abs(a) < ROUND_OFF, 0.0, a)
+
+
+def display_stride(n: int, max_samples: int = MAX_DISPLAY_SAMPLES) -> int:
+    """Every how many samples a run of n samples is shown (1: all)."""
+    return max(1, int(np.ceil(n / max_samples)))
+
+
+# -- views --------------------------------------------------------------------------------------
+
+@dataclass
+class _Tabs:
+    """The views of a recording grouped in named tabs: tab -> list of (title, entity paths)."""
+
+    tabs: Dict[str, List[Tuple[str, List[str]]]] = field(default_factory=dict)
+
+    def add(self, tab: str, title: str, paths: Iterable[str]) -> None:
+        paths = list(paths)
+        if paths:
+            self.tabs.setdefault(tab, []).append((title, paths))
+
+
+def _series_view(title: str, paths: Sequence[str]) -> Any:
+    import rerun.blueprint as rrb
+
+    return rrb.TimeSeriesView(name=title, origin="/", contents=[f"+ /{p}" for p in paths],
+                              plot_legend=rrb.PlotLegend(visible=False))
+
+
+def _tab_container(name: str, views: Sequence[Tuple[str, List[str]]]) -> Any:
+    import rerun.blueprint as rrb
+
+    return rrb.Grid(*[_series_view(t, p) for t, p in views], name=name, grid_columns=2 if len(views) > 1 else 1)
+
+
+def _key_markdown(colours: Mapping[str, RGB], note: str) -> str:
+    key = " · ".join(f"**{label}**: {colour_name(c)}" for label, c in colours.items())
+    return f"Colours: {key}  \n{note}"
+
+
+def _log_key(rec: Any, colours: Mapping[str, RGB], note: str) -> None:
+    import rerun as rr
+
+    rec.log("about/key", rr.TextDocument(_key_markdown(colours, note), media_type=rr.MediaType.MARKDOWN), static=True)
+
+
+def _scalar(rec: Any, path: str, t: Any, y: Any, name: str, col: Sequence[int], width: float = 1.5) -> None:
+    import rerun as rr
+
+    rec.send_columns(path, indexes=[t], columns=rr.Scalars.columns(scalars=shown(y)))
+    rec.log(path, rr.SeriesLines(colors=[col], names=[name], widths=[width]), static=True)
+
+
+def _camera(n: int, spacing: float, depth: float) -> Any:
+    """An eye behind and above the row of n vehicles that frames all of them."""
+    import rerun.blueprint as rrb
+
+    width = (n - 1) * spacing + 3.0
+    cx = 0.5 * (n - 1) * spacing
+    dist = max(6.0, 1.25 * width + depth)
+    return rrb.EyeControls3D(position=[cx, -dist, 0.45 * dist], look_target=[cx, 0.0, 0.9], eye_up=[0.0, 0.0, 1.0])
+
+
+def _scene_view(name: str, n: int, spacing: float, depth: float) -> Any:
+    import rerun.blueprint as rrb
+
+    return rrb.Spatial3DView(name=name, origin="/world", eye_controls=_camera(n, spacing, depth))
+
+
+# -- roll-plane runs ----------------------------------------------------------------------------
+
+def pipe_names(res: Result) -> List[str]:
+    """Each pipe named by what it joins (the roll interconnection, eq 2.38: chamber I of the
+    opposite strut to chamber II; pipe k feeds strut k's circuit)."""
+    n = res.pipe_flow.shape[1]
+    if n == 2:
+        return ["pipe_right_I_to_left_II", "pipe_left_I_to_right_II"]
+    return [f"pipe_{k}" for k in range(n)]
+
+
+def _log_vehicle_name(rec: Any, base: str, label: str, col: Sequence[int], height: float) -> None:
+    import rerun as rr
+
+    # Light label text above the body: a label drawn on the body's own colour is unreadable.
+    rec.log(f"{base}/name", rr.Points3D([[0.0, 0.0, height]], radii=[0.01], colors=[NAME_COLOUR], labels=[label],
+                                       show_labels=True), static=True)
+
+
+def _log_run(rec: Any, label: str, res: Result, index: int, col: Sequence[int] = (0, 0, 0),
+             tabs: Optional[_Tabs] = None) -> None:
+    import rerun as rr
+
+    k = display_stride(len(res.t))
+    ts = res.t[::k]
+    t = rr.TimeColumn("time", duration=ts)
+    base = f"world/{slug(label)}"
+    ll, lr = res.config.side("strut_half_track")
+    rec.log(base, rr.Transform3D(translation=[index * SPACING, 0.0, 0.0]), static=True)
+    rec.log(f"{base}/body", rr.Boxes3D(half_sizes=[BODY_HALF], colors=[col], fill_mode="solid"), static=True)
+    rec.log(f"{base}/axle", rr.Boxes3D(half_sizes=[AXLE_HALF], colors=[AXLE_GREY], fill_mode="solid"), static=True)
+    _log_vehicle_name(rec, base, label, col, BODY_HEIGHT + BODY_HALF[2] + 0.6)
+    n = len(ts)
+    zero = np.zeros(n)
+    xs, th_s, xu, th_u = res.x_s[::k], res.theta_s[::k], res.x_u[::k], res.theta_u[::k]
+    rec.send_columns(f"{base}/body", indexes=[t], columns=rr.Transform3D.columns(
+        translation=np.c_[zero, zero, BODY_HEIGHT + xs], rotation_axis_angle=_rot(th_s)))
+    rec.send_columns(f"{base}/axle", indexes=[t], columns=rr.Transform3D.columns(
+        translation=np.c_[zero, zero, xu], rotation_axis_angle=_rot(th_u)))
+    # Strut end points in the vehicle frame: axle mount and body mount at -l_l and +l_r.
+    strips = []
+    for y in (-ll, lr):
+        bottom = np.c_[np.full(n, y), zero, xu + y * th_u]
+        top = np.c_[np.full(n, y), zero, BODY_HEIGHT - BODY_HALF[2] + xs + y * th_s]
+        strips.append(np.stack([bottom, top], axis=1))
+    arr = np.stack(strips, axis=1)  # (n, 2 struts, 2 points, 3)
+    rec.send_columns(f"{base}/struts", indexes=[t],
+                     columns=rr.LineStrips3D.columns(strips=arr.reshape(-1, 2, 3)).partition([2] * n))
+    rec.log(f"{base}/struts", rr.LineStrips3D.from_fields(colors=[STRUT_GREY], radii=[0.04]), static=True)
+
+    sig = f"signals/{slug(label)}"
+    tabs = tabs if tabs is not None else _Tabs()
+
+    def put(path: str, y: Any, name: str) -> None:
+        _scalar(rec, f"{sig}/{path}", t, np.asarray(y)[::k], f"{label} {name}", col)
+
+    put("body/bounce", 1e3 * res.x_s, "body bounce [mm]")
+    put("body/roll_angle", 1e3 * res.theta_s, "body roll angle [mrad]")
+    put("body/vertical_acceleration", res.qdd[:, 0], "body vertical acceleration [m/s²]")
+    put("body/roll_acceleration", res.qdd[:, 1], "body roll acceleration [rad/s²]")
+    for s, side in enumerate(SIDES):
+        st = f"strut_{side}"
+        for key, (p, what) in zip(("chamber_I", "chamber_II", "accumulator"),
+                                  ((res.p1, "chamber I"), (res.p2, "chamber II"), (res.p3, "accumulator gas"))):
+            put(f"{st}/{key}", p[:, s] / 1e3, f"{side} {what} [kPa abs]")
+        put(f"{st}/gas_temperature", res.gas_temperature[:, s], f"{side} accumulator gas temperature [K]")
+        put(f"{st}/deflection", 1e3 * res.z[:, s], f"{side} strut deflection, extension > 0 [mm]")
+        put(f"{st}/damper_flow", 1e3 * res.orifice_flow[:, s], f"{side} damper flow to accumulator [L/s]")
+        put(f"{st}/damper_stage", res.damper_stage[:, s].astype(float), f"{side} damper stage [{STAGE_MEANING}]")
+        put(f"{st}/cavitating", res.cavitating[:, s].astype(float), f"{side} cavitating [1 = below vapour pressure]")
+        put(f"tyre_{side}/force", res.tyre_force[:, s] / 1e3, f"{side} tyre force over static [kN]")
+        put(f"road/{side}", 1e3 * res.road[:, s], f"road under the {side} tyre [mm]")
+    for j, pipe in enumerate(pipe_names(res)):
+        put(f"{pipe}/flow", 1e3 * res.pipe_flow[:, j], f"{pipe.replace('_', ' ')}: flow to the accumulator [L/s]")
+        put(f"{pipe}/reynolds", res.pipe_reynolds[:, j], f"{pipe.replace('_', ' ')}: Reynolds number [-]")
+    _log_warnings(rec, label, res.t, res.cavitating, SIDES, res.tyre_force,
+                  _static_tyre_loads(res), "strut")
+
+
+def _static_tyre_loads(res: Result) -> np.ndarray:
+    """Static load [N] on each tyre (sprung + unsprung weight shared by the two sides)."""
+    c = res.config
+    return np.full(2, 0.5 * (c.sprung_mass + c.unsprung_mass) * c.gravity)
+
+
+def _log_warnings(rec: Any, label: str, t: np.ndarray, cavitating: np.ndarray, names: Sequence[str],
+                  tyre_force: np.ndarray, static_load: np.ndarray, what: str) -> None:
+    """A text log of the moments a run leaves the model's comfort zone: a chamber below the
+    vapour pressure, a tyre whose load falls to zero (lift-off); one line when none."""
+    import rerun as rr
+
+    lines: List[Tuple[float, str, str]] = []
+    for s, name in enumerate(names):
+        for flag, text in ((cavitating[:, s], f"{what} {name}: a chamber below the vapour pressure (cavitation)"),
+                           (tyre_force[:, s] <= -static_load[s], f"tyre {name}: no load (lift-off)")):
+            on = np.flatnonzero(np.diff(np.r_[0, np.asarray(flag, int)]) == 1)
+            off = np.flatnonzero(np.diff(np.r_[np.asarray(flag, int), 0]) == -1)
+            for a, b in zip(on, off):
+                lines.append((float(t[a]), text + f" for {t[b] - t[a] + (t[1] - t[0] if len(t) > 1 else 0):.3f} s", "WARN"))
+    path = f"warnings/{slug(label)}"
+    # Logged on the timeline, not static: the viewer's text log lists only timed rows.
+    rec.set_time("time", duration=float(t[0]) if len(t) else 0.0)
+    if not lines:
+        rec.log(path, rr.TextLog(f"{label}: no cavitation, every tyre loaded throughout", level="INFO"))
+    else:
+        rec.log(path, rr.TextLog(f"{label}: {len(lines)} warning(s) follow, at their times", level="WARN"))
+    for when, text, level in sorted(lines):
+        rec.set_time("time", duration=when)
+        rec.log(path, rr.TextLog(f"{label}: {text}", level=level))
+    rec.reset_time()
+
+
+def _roll_plane_tabs(runs: Mapping[str, Result]) -> _Tabs:
+    labels = list(runs)
+    tabs = _Tabs()
+
+    def each(suffix: str, only: Optional[Iterable[str]] = None) -> List[str]:
+        return [f"signals/{slug(lab)}/{suffix}" for lab in (labels if only is None else only)]
+
+    for suffix, title in (("body/roll_angle", "Body roll angle [mrad]"), ("body/roll_acceleration", "Body roll acceleration [rad/s²]"),
+                          ("body/bounce", "Body bounce [mm]"), ("body/vertical_acceleration", "Body vertical acceleration [m/s²]")):
+        tabs.add("Body motion", title, each(suffix))
+    for key, what in CHAMBERS:
+        for side in SIDES:
+            vapour = ["signals/reference/vapour_pressure"] if key != "accumulator" else []
+            tabs.add("Strut pressures", f"{side.capitalize()} strut, {what} [kPa abs]", each(f"strut_{side}/{key}") + vapour)
+    for side in SIDES:
+        tabs.add("Deflection and damper", f"{side.capitalize()} strut deflection, extension > 0 [mm]", each(f"strut_{side}/deflection"))
+    for side in SIDES:
+        tabs.add("Deflection and damper", f"{side.capitalize()} damper flow to the accumulator [L/s]", each(f"strut_{side}/damper_flow"))
+    for side in SIDES:
+        tabs.add("Deflection and damper", f"{side.capitalize()} damper stage [{STAGE_MEANING}]", each(f"strut_{side}/damper_stage"))
+    piped = [lab for lab, r in runs.items() if r.pipe_flow.shape[1]]
+    if piped:
+        for pipe in pipe_names(runs[piped[0]]):
+            tabs.add("Pipes", f"{pipe.replace('_', ' ')}: flow to the accumulator [L/s]", each(f"{pipe}/flow", piped))
+        for pipe in pipe_names(runs[piped[0]]):
+            tabs.add("Pipes", f"{pipe.replace('_', ' ')}: Reynolds number [-]", each(f"{pipe}/reynolds", piped))
+    for side in SIDES:
+        tabs.add("Tyres and road", f"{side.capitalize()} tyre force over static [kN]", each(f"tyre_{side}/force"))
+    for side in SIDES:
+        tabs.add("Tyres and road", f"Road under the {side} tyre [mm]", each(f"road/{side}"))
+    for side in SIDES:
+        tabs.add("Warnings", f"{side.capitalize()} strut cavitating [1 = below vapour pressure]", each(f"strut_{side}/cavitating"))
+    for side in SIDES:
+        tabs.add("Warnings", f"{side.capitalize()} accumulator gas temperature [K]", each(f"strut_{side}/gas_temperature"))
+    return tabs
+
+
+def _warnings_log_view() -> Any:
+    import rerun.blueprint as rrb
+
+    return rrb.TextLogView(name="Warnings (cavitation, tyre lift-off)", origin="/warnings")
+
+
+def blueprint(runs: Mapping[str, Result], colours: Mapping[str, RGB], note: str) -> Any:
+    """Tabs: body motion beside the 3-D scene, strut pressures with the vapour-pressure line,
+    deflection and damper, pipes, tyres and road, warnings (with the text log)."""
+    import rerun.blueprint as rrb
+
+    return _tabbed(_roll_plane_tabs(runs), _scene_view("Vehicles, seen from behind (real scale)", len(runs), SPACING, 0.0))
+
+
+def _tabbed(tabs: _Tabs, scene: Any) -> Any:
+    """The key above the tabs; the first tab beside the 3-D scene, the warnings' series
+    beside their text log, every other tab a grid."""
+    import rerun.blueprint as rrb
+
+    containers = []
+    for i, (name, views) in enumerate(tabs.tabs.items()):
+        if i == 0:
+            containers.append(rrb.Horizontal(scene, rrb.Vertical(*[_series_view(t, p) for t, p in views]),
+                                             name=name, column_shares=[1, 1]))
+        elif name == "Warnings":
+            containers.append(rrb.Horizontal(_warnings_log_view(), rrb.Grid(*[_series_view(t, p) for t, p in views],
+                                                                             grid_columns=2),
+                                             name=name, column_shares=[1, 2]))
+        else:
+            containers.append(_tab_container(name, views))
+    key = rrb.TextDocumentView(name="Key", origin="/about/key")
+    return rrb.Blueprint(rrb.Vertical(key, rrb.Tabs(*containers, active_tab=0), row_shares=[1, 11]),
+                         rrb.TimePanel(timeline="time", state="collapsed", play_state="paused"), collapse_panels=True)
+
+
+def _rot(theta: Any) -> List[Any]:
     # Positive roll lifts the right side (+x): a rotation about -y (the view from behind).
     import rerun as rr
     return [rr.RotationAxisAngle(axis=[0.0, -1.0, 0.0], angle=float(a)) for a in theta]
 
 
-def _log_run(rec, label: str, res: Result, index: int) -> None:
-    import rerun as rr
-
-    t = rr.TimeColumn("time", duration=res.t)
-    col = colour(label, index)
-    base = f"world/{label}"
-    ll, lr = res.config.side("strut_half_track")
-    rec.log(base, rr.Transform3D(translation=[index * SPACING, 0.0, 0.0]), static=True)
-    rec.log(f"{base}/body", rr.Boxes3D(half_sizes=[BODY_HALF], colors=[col], labels=[label], fill_mode="solid"),
-            static=True)
-    rec.log(f"{base}/axle", rr.Boxes3D(half_sizes=[AXLE_HALF], colors=[(90, 90, 90)]), static=True)
-    n = len(res.t)
-    zero = np.zeros(n)
-    rec.send_columns(f"{base}/body", indexes=[t], columns=rr.Transform3D.columns(
-        translation=np.c_[zero, zero, BODY_HEIGHT + res.x_s], rotation_axis_angle=_rot(res.theta_s)))
-    rec.send_columns(f"{base}/axle", indexes=[t], columns=rr.Transform3D.columns(
-        translation=np.c_[zero, zero, res.x_u], rotation_axis_angle=_rot(res.theta_u)))
-    # Strut end points in the vehicle frame: axle mount and body mount at -l_l and +l_r.
-    strips = []
-    for s, y in ((0, -ll), (1, lr)):
-        bottom = np.c_[np.full(n, y), zero, res.x_u + y * res.theta_u]
-        top = np.c_[np.full(n, y), zero, BODY_HEIGHT - BODY_HALF[2] + res.x_s + y * res.theta_s]
-        strips.append(np.stack([bottom, top], axis=1))
-    strips = np.stack(strips, axis=1)  # (n, 2 struts, 2 points, 3)
-    rec.send_columns(f"{base}/struts", indexes=[t],
-                     columns=rr.LineStrips3D.columns(strips=strips.reshape(-1, 2, 3)).partition([2] * n))
-    rec.log(f"{base}/struts", rr.LineStrips3D.from_fields(colors=[(60, 60, 60)], radii=[0.03]), static=True)
-
-    sig = f"signals/{label}"
-    body = {"roll_angle": res.theta_s, "vertical_acceleration": res.qdd[:, 0], "roll_acceleration": res.qdd[:, 1]}
-    for name, y in body.items():
-        rec.send_columns(f"{sig}/body/{name}", indexes=[t], columns=rr.Scalars.columns(scalars=y))
-        rec.log(f"{sig}/body/{name}", rr.SeriesLines(colors=[col], names=[f"{label} {name}"]), static=True)
-    for s, side in enumerate(("left", "right")):
-        rec.send_columns(f"{sig}/road/{side}", indexes=[t], columns=rr.Scalars.columns(scalars=res.road[:, s]))
-        rec.log(f"{sig}/road/{side}", rr.SeriesLines(colors=[col], names=[f"{label} road {side}"]), static=True)
-        strut = {"p1": res.p1[:, s], "p2": res.p2[:, s], "p3": res.p3[:, s],
-                 "damper_stage": res.damper_stage[:, s].astype(float), "deflection": res.z[:, s],
-                 "cavitating": res.cavitating[:, s].astype(float), "gas_temperature": res.gas_temperature[:, s]}
-        for name, y in strut.items():
-            path = f"{sig}/strut_{side}/{name}"
-            rec.send_columns(path, indexes=[t], columns=rr.Scalars.columns(scalars=y))
-            rec.log(path, rr.SeriesLines(colors=[col], names=[f"{label} {side} {name}"]), static=True)
-    for k in range(res.pipe_reynolds.shape[1]):  # each pipe's flow and Reynolds number
-        for name, y in (("flow", res.pipe_flow[:, k]), ("reynolds", res.pipe_reynolds[:, k])):
-            path = f"{sig}/pipe_{k}/{name}"
-            rec.send_columns(path, indexes=[t], columns=rr.Scalars.columns(scalars=y))
-            rec.log(path, rr.SeriesLines(colors=[col], names=[f"{label} pipe {k} {name}"]), static=True)
+def _note(runs: Mapping[str, Any]) -> str:
+    n = max(len(r.t) for r in runs.values())
+    k = display_stride(n)
+    dt = float(np.median(np.diff(next(iter(runs.values())).t))) if n > 1 else 0.0
+    shown_as = f"every sample (Δt {1e3 * dt:g} ms)" if k == 1 else \
+        f"every {k}th sample (Δt {1e3 * k * dt:g} ms; the PNG and the printed metrics use all {n})"
+    groups: List[List[str]] = []
+    for label, r in runs.items():
+        for g in groups:
+            q0 = runs[g[0]].q
+            if r.q.shape == q0.shape and np.allclose(r.q, q0, rtol=1e-9, atol=1e-12):
+                g.append(label)
+                break
+        else:
+            groups.append([label])
+    alike = "; ".join(" and ".join(g) for g in groups if len(g) > 1)
+    alike = f" Runs with the same body motion (their curves lie on each other): {alike}." if alike else ""
+    return f"Time histories show {shown_as}; values below {ROUND_OFF:g} of their unit are shown as zero.{alike}"
 
 
-def blueprint(labels: Iterable[str]):
-    import rerun.blueprint as rrb
-
-    labels = list(labels)
-
-    def series(title, suffix):
-        return rrb.TimeSeriesView(name=title, origin="/signals",
-                                  contents=[f"/signals/{lab}/{suffix}" for lab in labels])
-
-    return rrb.Blueprint(
-        rrb.Horizontal(
-            rrb.Spatial3DView(name="Vehicles, seen from behind", origin="/world"),
-            rrb.Vertical(
-                series("Sprung roll angle [rad]", "body/roll_angle"),
-                series("Sprung roll acceleration [rad/s²]", "body/roll_acceleration"),
-                series("Sprung vertical acceleration [m/s²]", "body/vertical_acceleration"),
-            ),
-            rrb.Vertical(
-                series("Left strut p1, p2, p3 [Pa]", "strut_left/p*"),
-                series("Right strut p1, p2, p3 [Pa]", "strut_right/p*"),
-                series("Damper stage", "strut_*/damper_stage"),
-            ),
-            column_shares=[2, 2, 2],
-        ),
-        collapse_panels=True,
-    )
-
-
-def record_runs(path, runs: Dict[str, Result], application: str) -> Path:
-    """Write one .rrd with every run of ``runs`` (label -> Result), atomically."""
+def _save(path: Any, application: str, bp: Any, body: Any) -> Path:
     import rerun as rr
 
     path = Path(path)
     with atomic_path(path) as tmp:
         rec = rr.RecordingStream(application)
         try:
-            rec.save(str(tmp), default_blueprint=blueprint(runs))
-            rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-            for i, (label, res) in enumerate(runs.items()):
-                _log_run(rec, label, res, i)
+            rec.save(str(tmp), default_blueprint=bp)
+            body(rec)
             rec.flush()
         finally:
             # Close the file sink before atomic_path renames or deletes the file: a sink
@@ -147,7 +402,36 @@ def record_runs(path, runs: Dict[str, Result], application: str) -> Path:
     return path
 
 
-def read_scalars(path) -> Dict[str, tuple]:
+def record_runs(path: Any, runs: Dict[str, Result], application: str) -> Path:
+    """Write one .rrd with every run of ``runs`` (label -> Result), atomically."""
+    # _log_run looked up at each call (tests replace it to interrupt a recording).
+    return _record_vehicles(path, runs, application, lambda *a: _log_run(*a),
+                            lambda note: blueprint(runs, _run_colours(list(runs)), note))
+
+
+def _record_vehicles(path: Any, runs: Mapping[str, Any], application: str, log_one: Any, make_blueprint: Any) -> Path:
+    """The key, every run (log_one(rec, label, result, index, colour)) and the vapour-pressure
+    line into one recording with the blueprint make_blueprint(note)."""
+    import rerun as rr
+
+    colours = _run_colours(list(runs))
+    note = _note(runs)
+
+    def body(rec: Any) -> None:
+        rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        _log_key(rec, colours, note)
+        for i, (label, res) in enumerate(runs.items()):
+            log_one(rec, label, res, i, colours[label])
+        t = np.array([min(r.t[0] for r in runs.values()), max(r.t[-1] for r in runs.values())])
+        _scalar(rec, "signals/reference/vapour_pressure", rr.TimeColumn("time", duration=t),
+                np.full(2, VAPOUR_PRESSURE / 1e3), "vapour pressure [kPa abs]", (200, 200, 200), 1.0)
+
+    return _save(path, application, make_blueprint(note), body)
+
+
+# -- reading back ---------------------------------------------------------------------------------
+
+def read_scalars(path: Any) -> Dict[str, Tuple[np.ndarray, np.ndarray]]:
     """Read a recording back: entity path -> (time [s], values) of every scalar series,
     gathering all chunks of an entity (the SDK may split one over several)."""
     import rerun as rr
@@ -170,47 +454,93 @@ def read_scalars(path) -> Dict[str, tuple]:
     return out
 
 
-def entity_paths(path) -> set:
+def entity_paths(path: Any) -> Set[str]:
     """Every entity path in a recording."""
     import rerun as rr
 
     return {chunk.entity_path for chunk in rr.chunk.RrdReader(str(path)).stream().to_chunks()}
 
 
-def record_curves(path, curves: Dict[str, tuple], application: str, axis: str, scale: float) -> Path:
-    """Characteristics (y against x, not against time) as scalar series on a sequence
-    timeline ``axis`` holding round(x * scale): e.g. axis "frequency_mHz", scale 1000.
-    curves: entity path -> (x, y, label, colour)."""
+# -- curves against another quantity --------------------------------------------------------------
+
+def record_curves(path: Any, curves: Dict[str, tuple], application: str, axis: str, scale: float,
+                  views: Optional[Sequence[Tuple[str, Sequence[str]]]] = None, note: str = "",
+                  points: bool = False) -> Path:
+    """Characteristics (y against x, not against time) as scalar series on one sequence
+    timeline ``axis``, named for the quantity and its unit, holding round(x * scale): e.g.
+    axis "frequency_mHz", scale 1000; the viewer opens on that timeline. curves: entity
+    path "<family>/<run>" -> (x, y, label with unit, colour). views: (title, families)
+    (default: one view per family). Every x of a curve must fall on its own integer of the
+    timeline (ValueError otherwise: two points would merge). Curves against another
+    quantity belong in another recording or the PNG (the viewer has one timeline at a time).
+    points: also mark each sample (a design front is discrete)."""
     import rerun as rr
     import rerun.blueprint as rrb
 
-    path = Path(path)
-    roots = sorted({e.split("/")[1] for e in curves if "/" in e})
-    views = [rrb.TimeSeriesView(name=root.replace("_", " "), origin=f"/curves/{root}") for root in roots]
-    with atomic_path(path) as tmp:
-        rec = rr.RecordingStream(application)
-        try:
-            rec.save(str(tmp), default_blueprint=rrb.Blueprint(rrb.Grid(*views), collapse_panels=True))
-            for entity, (x, y, label, col) in curves.items():
-                seq = np.round(np.asarray(x, float) * scale).astype(np.int64)
-                rec.send_columns(f"curves/{entity}", indexes=[rr.TimeColumn(axis, sequence=seq)],
-                                 columns=rr.Scalars.columns(scalars=np.asarray(y, float)))
-                rec.log(f"curves/{entity}", rr.SeriesLines(colors=[col], names=[label]), static=True)
-            rec.flush()
-        finally:
-            rec.disconnect()  # as in record_runs
-    return path
+    families: Dict[str, List[str]] = {}
+    for entity in curves:
+        families.setdefault(entity.split("/")[0], []).append(entity)
+    views = list(views) if views is not None else [(fam.replace("_", " "), [fam]) for fam in families]
+    seqs: Dict[str, np.ndarray] = {}
+    for entity, (x, *_rest) in curves.items():
+        seq = np.round(np.asarray(x, float) * scale).astype(np.int64)
+        if len(np.unique(seq)) != len(seq):
+            raise ValueError(f"scale: {scale:g} puts two x of {entity!r} on one integer of timeline {axis!r}; "
+                             "expected a scale that separates them")
+        seqs[entity] = seq
+    colours: Dict[str, RGB] = {}
+    for entity, (_x, _y, _lab, col) in curves.items():
+        colours.setdefault(entity.split("/")[-1].replace("_", " "), tuple(col))
+    same = _coinciding(curves, families)
+    series = []
+    for title, fams in views:
+        paths = [e for fam in fams for e in families.get(fam, [])]
+        series.append(rrb.TimeSeriesView(name=title, origin="/", contents=[f"+ /curves/{e}" for e in paths],
+                                         plot_legend=rrb.PlotLegend(visible=False)))
+    key_note = (f"Horizontal axis: the timeline **{axis}**. " + same + note).strip()
+    bp = rrb.Blueprint(rrb.Vertical(rrb.TextDocumentView(name="Key", origin="/about/key"),
+                                    rrb.Grid(*series, grid_columns=2 if len(series) > 1 else 1), row_shares=[1, 8]),
+                       rrb.TimePanel(timeline=axis, state="collapsed", play_state="paused"), collapse_panels=True)
+
+    def body(rec: Any) -> None:
+        key = " · ".join(f"**{lab}**: {colour_name(c)}" for lab, c in colours.items())
+        rec.log("about/key", rr.TextDocument(f"{key_note}  \nColours: {key}", media_type=rr.MediaType.MARKDOWN),
+                static=True)
+        for entity, (x, y, label, col) in curves.items():
+            rec.send_columns(f"curves/{entity}", indexes=[rr.TimeColumn(axis, sequence=seqs[entity])],
+                             columns=rr.Scalars.columns(scalars=shown(y)))
+            rec.log(f"curves/{entity}", rr.SeriesLines(colors=[col], names=[label], widths=[2.0]), static=True)
+            if points:
+                rec.log(f"curves/{entity}", rr.SeriesPoints(colors=[col], names=[label], marker_sizes=[4.0]), static=True)
+
+    return _save(path, application, bp, body)
+
+
+def _coinciding(curves: Mapping[str, tuple], families: Mapping[str, List[str]]) -> str:
+    """A sentence naming curves of a family that lie on each other (one hides the other)."""
+    out = []
+    for fam, ents in families.items():
+        groups: List[List[str]] = []
+        for e in ents:
+            y = np.asarray(curves[e][1], float)
+            for g in groups:
+                y0 = np.asarray(curves[g[0]][1], float)
+                if y.shape == y0.shape and np.allclose(y, y0, rtol=1e-9, atol=1e-12):
+                    g.append(e)
+                    break
+            else:
+                groups.append([e])
+        out += [f"{', '.join(x.split('/')[-1] for x in g)} coincide in {fam.replace('_', ' ')}" for g in groups if len(g) > 1]
+    return ("Curves on top of each other: " + "; ".join(out) + ". ") if out else ""
 
 
 # -- the full vehicle ---------------------------------------------------------------------------
-# world/<label>/{body, front_axle, rear_axle, struts}: x lateral (right), y forward, z up, as
-# the roll-plane vehicles; signals/<label>/body/{bounce, pitch, roll, ...} and
-# signals/<label>/<FL|FR|RL|RR>/{p1, p2, p3, deflection, tyre_force}.
+# world/<label>/{body, front_axle, rear_axle, struts, name}: x lateral (right), y forward, z up,
+# as the roll-plane vehicles; signals/<label>/body/{bounce, pitch, roll, vertical_acceleration}
+# and signals/<label>/<FL|FR|RL|RR>/{chamber_I, chamber_II, accumulator, deflection,
+# damper_stage, cavitating}, signals/<label>/tyre_<station>/force.
 
-FULL_SPACING = 4.0  # m between full vehicles placed side by side
-
-
-def _quaternions(pitch, roll):
+def _quaternions(pitch: Any, roll: Any) -> np.ndarray:
     """xyzw quaternions of pitch (about +x: lifts the front, +y) then roll (about -y: lifts +x)."""
     hp, hr = 0.5 * np.asarray(pitch), 0.5 * np.asarray(roll)
     qp = np.c_[np.sin(hp), np.zeros_like(hp), np.zeros_like(hp), np.cos(hp)]
@@ -221,74 +551,102 @@ def _quaternions(pitch, roll):
                  w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2, w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2]
 
 
-def record_full_runs(path, runs: Dict[str, "FullResult"], application: str) -> Path:
-    """One .rrd with every full-vehicle run (label -> FullResult), atomically."""
-    import rerun as rr
+def _full_blueprint(runs: Mapping[str, Any], note: str) -> Any:
     import rerun.blueprint as rrb
 
-    path = Path(path)
     labels = list(runs)
-    bp = rrb.Blueprint(rrb.Horizontal(
-        rrb.Spatial3DView(name="Vehicles", origin="/world"),
-        rrb.Vertical(*[rrb.TimeSeriesView(name=n, origin="/signals", contents=[f"/signals/{lab}/body/{s}" for lab in labels])
-                       for n, s in (("Body bounce [m]", "bounce"), ("Body pitch [rad]", "pitch"), ("Body roll [rad]", "roll"))]),
-        rrb.Vertical(*[rrb.TimeSeriesView(name=f"{st} chambers I, II and gas [Pa]", origin="/signals",
-                                          contents=[f"/signals/{lab}/{st}/p*" for lab in labels]) for st in ("FL", "FR", "RL", "RR")]),
-    ))
-    with atomic_path(path) as tmp:
-        rec = rr.RecordingStream(application)
-        try:
-            rec.save(str(tmp), default_blueprint=bp)
-            rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-            for i, (label, res) in enumerate(runs.items()):
-                _log_full_run(rec, label, res, i)
-            rec.flush()
-        finally:
-            rec.disconnect()
-    return path
+    tabs = _Tabs()
+
+    def each(suffix: str) -> List[str]:
+        return [f"signals/{slug(lab)}/{suffix}" for lab in labels]
+
+    for suffix, title in (("body/bounce", "Body bounce [mm]"), ("body/pitch", "Body pitch, + lifts the front [mrad]"),
+                          ("body/roll", "Body roll, + lifts the right [mrad]"),
+                          ("body/vertical_acceleration", "Body vertical acceleration [m/s²]")):
+        tabs.add("Body motion", title, each(suffix))
+    for key, what in CHAMBERS:
+        for st in STATIONS:
+            vapour = ["signals/reference/vapour_pressure"] if key != "accumulator" else []
+            tabs.add(f"Pressures: {what}", f"{st} {what} [kPa abs]", each(f"{st}/{key}") + vapour)
+    for st in STATIONS:
+        tabs.add("Deflection and damper", f"{st} strut deflection, extension > 0 [mm]", each(f"{st}/deflection"))
+    for st in STATIONS:
+        tabs.add("Deflection and damper", f"{st} damper stage [{STAGE_MEANING}]", each(f"{st}/damper_stage"))
+    for st in STATIONS:
+        tabs.add("Tyres and road", f"{st} tyre force over static [kN]", each(f"tyre_{st}/force"))
+    for st in STATIONS:
+        tabs.add("Tyres and road", f"Road under {st} [mm]", each(f"road/{st}"))
+    for st in STATIONS:
+        tabs.add("Warnings", f"{st} strut cavitating [1 = below vapour pressure]", each(f"{st}/cavitating"))
+    return _tabbed(tabs, _scene_view("Vehicles, seen from behind (real scale)", len(runs), FULL_SPACING, 4.0))
 
 
-def _log_full_run(rec, label, res, index):
+def record_full_runs(path: Any, runs: Dict[str, Any], application: str) -> Path:
+    """One .rrd with every full-vehicle run (label -> FullResult), atomically."""
+    return _record_vehicles(path, runs, application, lambda *a: _log_full_run(*a),
+                            lambda note: _full_blueprint(runs, note))
+
+
+def _log_full_run(rec: Any, label: str, res: Any, index: int, col: Sequence[int] = (0, 0, 0)) -> None:
     import rerun as rr
 
-    t = rr.TimeColumn("time", duration=res.t)
-    col = colour(label, index)
-    base = f"world/{label}"
+    k = display_stride(len(res.t))
+    ts = res.t[::k]
+    q = res.q[::k]
+    t = rr.TimeColumn("time", duration=ts)
+    base = f"world/{slug(label)}"
     veh = res.vehicle
     pos = veh.station_positions()  # (x forward, y right)
     wb = veh.wheelbase
     half = (float(np.abs(pos[:, 1]).max()) + 0.3, 0.5 * veh.body_length, 0.35)
     rec.log(base, rr.Transform3D(translation=[index * FULL_SPACING, 0.0, 0.0]), static=True)
-    rec.log(f"{base}/body", rr.Boxes3D(half_sizes=[half], colors=[col], labels=[label], fill_mode="solid"), static=True)
-    n = len(res.t)
+    rec.log(f"{base}/body", rr.Boxes3D(half_sizes=[half], colors=[col], fill_mode="solid"), static=True)
+    _log_vehicle_name(rec, base, label, col, BODY_HEIGHT + 0.35 + 0.6)
+    n = len(ts)
     zero = np.zeros(n)
     a = pos[0, 0]
     cg_y = a - 0.5 * wb  # the c.g. forward of mid-wheelbase
     rec.send_columns(f"{base}/body", indexes=[t], columns=rr.Transform3D.columns(
-        translation=np.c_[zero, zero + cg_y, BODY_HEIGHT + res.q[:, 0]], quaternion=_quaternions(res.q[:, 1], res.q[:, 2])))
-    for k, (name, x) in enumerate((("front_axle", a), ("rear_axle", pos[2, 0]))):
-        rec.log(f"{base}/{name}", rr.Boxes3D(half_sizes=[AXLE_HALF], colors=[(90, 90, 90)]), static=True)
+        translation=np.c_[zero, zero + cg_y, BODY_HEIGHT + q[:, 0]], quaternion=_quaternions(q[:, 1], q[:, 2])))
+    for j, (name, x) in enumerate((("front_axle", a), ("rear_axle", pos[2, 0]))):
+        rec.log(f"{base}/{name}", rr.Boxes3D(half_sizes=[AXLE_HALF], colors=[AXLE_GREY], fill_mode="solid"), static=True)
         rec.send_columns(f"{base}/{name}", indexes=[t], columns=rr.Transform3D.columns(
-            translation=np.c_[zero, zero + cg_y + x, res.q[:, 3 + 2 * k]], rotation_axis_angle=_rot(res.q[:, 4 + 2 * k])))
+            translation=np.c_[zero, zero + cg_y + x, q[:, 3 + 2 * j]], rotation_axis_angle=_rot(q[:, 4 + 2 * j])))
     strips = []
     for s in range(4):
         x, y = pos[s]
-        k = s // 2
-        bottom = np.c_[np.full(n, y), np.full(n, cg_y + x), res.q[:, 3 + 2 * k] + y * res.q[:, 4 + 2 * k]]
-        top = np.c_[np.full(n, y), np.full(n, cg_y + x),
-                    BODY_HEIGHT - 0.35 + res.q[:, 0] + x * res.q[:, 1] + y * res.q[:, 2]]
+        j = s // 2
+        bottom = np.c_[np.full(n, y), np.full(n, cg_y + x), q[:, 3 + 2 * j] + y * q[:, 4 + 2 * j]]
+        top = np.c_[np.full(n, y), np.full(n, cg_y + x), BODY_HEIGHT - 0.35 + q[:, 0] + x * q[:, 1] + y * q[:, 2]]
         strips.append(np.stack([bottom, top], axis=1))
-    strips = np.stack(strips, axis=1)
+    arr = np.stack(strips, axis=1)
     rec.send_columns(f"{base}/struts", indexes=[t],
-                     columns=rr.LineStrips3D.columns(strips=strips.reshape(-1, 2, 3)).partition([4] * n))
-    rec.log(f"{base}/struts", rr.LineStrips3D.from_fields(colors=[(60, 60, 60)], radii=[0.03]), static=True)
-    sig = f"signals/{label}"
-    body = {"bounce": res.q[:, 0], "pitch": res.q[:, 1], "roll": res.q[:, 2], "vertical_acceleration": res.qdd[:, 0]}
-    for name, y in body.items():
-        rec.send_columns(f"{sig}/body/{name}", indexes=[t], columns=rr.Scalars.columns(scalars=y))
-        rec.log(f"{sig}/body/{name}", rr.SeriesLines(colors=[col], names=[f"{label} {name}"]), static=True)
-    for s, st in enumerate(("FL", "FR", "RL", "RR")):
-        for name, y in (("p1", res.p1[:, s]), ("p2", res.p2[:, s]), ("p3", res.p3[:, s]), ("deflection", res.z[:, s]),
-                        ("tyre_force", res.tyre_force[:, s])):
-            rec.send_columns(f"{sig}/{st}/{name}", indexes=[t], columns=rr.Scalars.columns(scalars=y))
-            rec.log(f"{sig}/{st}/{name}", rr.SeriesLines(colors=[col], names=[f"{label} {st} {name}"]), static=True)
+                     columns=rr.LineStrips3D.columns(strips=arr.reshape(-1, 2, 3)).partition([4] * n))
+    rec.log(f"{base}/struts", rr.LineStrips3D.from_fields(colors=[STRUT_GREY], radii=[0.04]), static=True)
+    sig = f"signals/{slug(label)}"
+
+    def put(path: str, y: Any, name: str) -> None:
+        _scalar(rec, f"{sig}/{path}", t, np.asarray(y)[::k], f"{label} {name}", col)
+
+    put("body/bounce", 1e3 * res.q[:, 0], "body bounce [mm]")
+    put("body/pitch", 1e3 * res.q[:, 1], "body pitch [mrad]")
+    put("body/roll", 1e3 * res.q[:, 2], "body roll [mrad]")
+    put("body/vertical_acceleration", res.qdd[:, 0], "body vertical acceleration [m/s²]")
+    for s, st in enumerate(STATIONS):
+        for key, p, what in (("chamber_I", res.p1, "chamber I"), ("chamber_II", res.p2, "chamber II"),
+                             ("accumulator", res.p3, "accumulator gas")):
+            put(f"{st}/{key}", p[:, s] / 1e3, f"{st} {what} [kPa abs]")
+        put(f"{st}/deflection", 1e3 * res.z[:, s], f"{st} strut deflection, extension > 0 [mm]")
+        put(f"{st}/damper_stage", res.damper_stage[:, s].astype(float), f"{st} damper stage [{STAGE_MEANING}]")
+        put(f"{st}/cavitating", res.cavitating[:, s].astype(float), f"{st} cavitating [1 = below vapour pressure]")
+        put(f"tyre_{st}/force", res.tyre_force[:, s] / 1e3, f"{st} tyre force over static [kN]")
+        put(f"road/{st}", 1e3 * res.road[:, s], f"road under {st} [mm]")
+    static = np.full(4, veh_static_tyre_load(res))
+    _log_warnings(rec, label, res.t, res.cavitating, STATIONS, res.tyre_force, static, "strut")
+
+
+def veh_static_tyre_load(res: Any) -> float:
+    """Mean static load [N] of one of the four tyres: the vehicle's weight over four."""
+    c = res.vehicle.config
+    body = res.vehicle.body_mass if res.vehicle.body_mass is not None else c.sprung_mass
+    return 0.25 * (body + c.unsprung_mass) * c.gravity  # the unsprung mass is split over the two axles

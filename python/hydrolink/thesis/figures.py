@@ -126,15 +126,34 @@ def damper_sweeps_figure(sweeps, title: str):
     return _sweep_panels(sweeps, title, panels, lambda kind, i: (kind, _KIND_COLOUR.get(kind)))
 
 
-def random_road_figure(road_curves, psds, title: str):
+#: The metrics random_road_figure shows: (key of hydrolink.analysis.metrics.ride_metrics,
+#: title, unit, factor to that unit).
+RIDE_BARS = (("weighted_rms_vertical", "Comfort: a_wz (Wk)", "m/s²", 1.0),
+             ("weighted_rms_roll", "Comfort: roll a_wroll (We)", "rad/s²", 1.0),
+             ("rms_dynamic_tyre_load", "Road holding: RMS dynamic tyre load", "/ static", 1.0),
+             ("rms_working_space", "Working space, RMS", "mm", 1e3))
+
+
+def random_road_figure(road_curves, psds, title: str, table=None, identical_tracks: bool = False):
     """Figs 5.20, 5.24-5.26: road PSD (eq 5.7 vs the generated profile's Welch estimate)
-    and sprung acceleration PSDs. road_curves: (f, target G, welch f, welch G);
-    psds: {label: (f, G)}."""
+    and sprung acceleration PSDs; with ``table`` ({label: ride_metrics}) the comfort,
+    road-holding and working-space metrics the scenario compares, one bar per run (the roll
+    metric "n/a" for identical tracks: the road excites no roll). road_curves: (f, target
+    G, welch f, welch G); psds: {label: (f, G)}."""
     plt = pyplot()
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    if table:
+        fig = plt.figure(figsize=(13, 8.2))
+        grid = fig.add_gridspec(2, len(RIDE_BARS), height_ratios=[1.25, 1])
+        axes = [fig.add_subplot(grid[0, :2]), fig.add_subplot(grid[0, 2:])]
+        bars = [fig.add_subplot(grid[1, i]) for i in range(len(RIDE_BARS))]
+    else:
+        fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+        bars = []
     f, target, fw, gw = road_curves
     axes[0].loglog(fw, gw, lw=0.8, label="generated profile (Welch)")
     axes[0].loglog(f, target, "k--", lw=1.4, label="eq (5.7)")
+    # Fitted to the road's own band: the filtered profile's estimate falls by decades above it.
+    axes[0].set_ylim(float(np.min(target)) / 30.0, float(np.max(target)) * 10.0)
     axes[0].set_xlim(0.1, 30)
     axes[0].set_xlabel("Frequency [Hz]")
     axes[0].set_ylabel(r"Road PSD [m$^2$/Hz], one-sided")
@@ -149,6 +168,23 @@ def random_road_figure(road_curves, psds, title: str):
     axes[1].set_title("Figs 5.25, 5.26: sprung-mass vertical acceleration", fontsize=10)
     axes[1].legend(fontsize=8)
     axes[1].grid(True, alpha=0.3)
+    labels = list(table or {})
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for ax, (key, name, unit, factor) in zip(bars, RIDE_BARS):
+        ax.set_title(f"{name} [{unit}]", fontsize=9)
+        ax.set_xticks(range(len(labels)), labels, rotation=30, ha="right", fontsize=8)
+        if key == "weighted_rms_roll" and identical_tracks:
+            ax.text(0.5, 0.5, "n/a: identical tracks\n(the road excites no roll)", ha="center", va="center",
+                    transform=ax.transAxes, fontsize=9)
+            ax.set_xticks([])
+            ax.set_yticks([])
+            continue
+        values = [factor * table[lab][key] for lab in labels]
+        ax.bar(range(len(labels)), values, color=[colours[i % len(colours)] for i in range(len(labels))])
+        for i, v in enumerate(values):
+            ax.text(i, v, f"{v:.3g}", ha="center", va="bottom", fontsize=8)
+        ax.set_ylim(0, 1.18 * max(values) if max(values) > 0 else 1.0)
+        ax.grid(True, axis="y", alpha=0.3)
     fig.suptitle(title)
     fig.tight_layout()
     return fig
@@ -190,39 +226,76 @@ def fidelity_figure(runs: Dict[str, Result], conv, sweeps=None, title: str = "")
     number, the convergence of the compressible model to the incompressible one, and (if
     given) their transmissibility."""
     plt = pyplot()
-    rows = 3 if sweeps else 2
+    rows = 4 if sweeps else 3
     fig, ax = plt.subplots(rows, 2, figsize=(11, 3.4 * rows), squeeze=False)
+    top = [(-np.inf, 0.0, ""), (-np.inf, 0.0, "")]  # each strut's highest pressure: (p, t, run)
     for i, (label, res) in enumerate(runs.items()):
         c = np.array(colour(label, i)) / 255.0
         ax[0, 0].plot(res.t, res.theta_s, color=c, lw=1.3, label=label)
-        ax[0, 1].plot(res.t, res.p1[:, 0] / 1e3, color=c, lw=1.3, label=f"{label}: p1 left")
-        ax[0, 1].plot(res.t, res.p2[:, 0] / 1e3, color=c, lw=1.0, ls="--", label=f"{label}: p2 left")
+        for s, side in enumerate(("left", "right")):  # both struts: the extremes are not on one side
+            for p, name, ls in ((res.p1, "p1 (chamber I)", "-"), (res.p2, "p2 (chamber II)", "--")):
+                ax[1, s].plot(res.t, p[:, s] / 1e3, color=c, lw=1.2, ls=ls, label=f"{label}: {name}")
+                k = int(np.argmax(p[:, s]))
+                if p[k, s] > top[s][0]:
+                    top[s] = (float(p[k, s]), float(res.t[k]), label)
         if res.pipe_reynolds.shape[1]:
-            ax[1, 0].plot(res.t, res.pipe_reynolds[:, 0], color=c, lw=1.2, label=label)
+            ax[0, 1].plot(res.t, res.pipe_reynolds[:, 0], color=c, lw=1.2, label=label)
     ax[0, 0].set(title="Sprung roll", xlabel="Time [s]", ylabel="θ_s [rad]")
-    ax[0, 1].axhline(0.0, color="k", lw=0.8)
-    ax[0, 1].set(title="Left strut chambers (absolute)", xlabel="Time [s]", ylabel="pressure [kPa]")
-    ax[1, 0].set(title="Reynolds number, pipe of circuit 0", xlabel="Time [s]", ylabel="Re")
+    for s, side in enumerate(("Left", "Right")):
+        p, t, label = top[s]
+        if label:
+            ax[1, s].annotate(f"max {p / 1e6:.2f} MPa ({label})", (t, p / 1e3), fontsize=8,
+                              xytext=(8, -4), textcoords="offset points")
+        ax[1, s].axhline(0.0, color="k", lw=0.8)
+        ax[1, s].set(title=f"{side} strut chambers (absolute)", xlabel="Time [s]", ylabel="pressure [kPa]")
+    ax[0, 1].set(title="Reynolds number, pipe right I → left II", xlabel="Time [s]", ylabel="Re")
     for name, pts in conv.items():
         f, d = np.array(pts).T
-        ax[1, 1].loglog(f, d, "o-", label=name)
-    ax[1, 1].set(title="Compressible → incompressible", xlabel="bulk modulus / nominal (inertance × nominal / it)",
+        ax[2, 0].loglog(f, d, "o-", label=name)
+    ax[2, 0].set(title="Compressible → incompressible", xlabel="bulk modulus / nominal (inertance × nominal / it)",
                  ylabel="max |Δθ_s| / max |θ_s|")
+    _extremes_table(ax[2, 1], runs)
     if sweeps:
         for col, mode in enumerate(("bounce", "roll")):
             for (name, m, fid), tr in sweeps.items():
                 if m == mode:
-                    ax[2, col].loglog(tr.freq, tr.sprung, ls="-" if fid == "compressible" else "--",
+                    ax[3, col].loglog(tr.freq, tr.sprung, ls="-" if fid == "compressible" else "--",
                                       label=f"{name} {fid}")
-            ax[2, col].set(title=f"Sprung {mode} transmissibility (no gravity roll moment)", xlabel="Frequency [Hz]",
+            ax[3, col].set(title=f"Sprung {mode} transmissibility (no gravity roll moment)", xlabel="Frequency [Hz]",
                            ylabel="T_xs" if mode == "bounce" else "T_θs")
     for a in ax.flat:
-        a.grid(True, which="both", alpha=0.3)
-        a.legend(fontsize=7)
+        if a.lines:
+            a.grid(True, which="both", alpha=0.3)
+            a.legend(fontsize=7)
     if title:
         fig.suptitle(title)
     fig.tight_layout()
     return fig
+
+
+def strut_extremes(res: Result) -> Dict[str, float]:
+    """Lowest and highest chamber pressure [Pa abs] of each strut (chambers I and II)."""
+    out = {}
+    for s, side in enumerate(("left", "right")):
+        out[f"min_{side}"] = float(min(res.p1[:, s].min(), res.p2[:, s].min()))
+        out[f"max_{side}"] = float(max(res.p1[:, s].max(), res.p2[:, s].max()))
+    return out
+
+
+def _extremes_table(ax, runs: Dict[str, Result]) -> None:
+    """The chamber-pressure extremes of every strut as a table in an axes."""
+    rows = []
+    for label, res in runs.items():
+        e = strut_extremes(res)
+        rows.append([label] + [f"{e[k] / 1e3:.0f}" for k in ("min_left", "max_left", "min_right", "max_right")])
+    ax.axis("off")
+    table = ax.table(cellText=rows, colLabels=["run", "min left", "max left", "min right", "max right"],
+                     loc="center", cellLoc="center")
+    table.auto_set_font_size(False)
+    table.set_fontsize(8)
+    table.scale(1.0, 1.4)
+    table.auto_set_column_width([0])
+    ax.set_title("Chamber pressure extremes, I and II [kPa abs]", fontsize=10)
 
 
 def full_vehicle_figure(runs, title: str):

@@ -167,9 +167,10 @@ def print_table(title: str, rows: Dict[str, Dict[str, float]], columns) -> None:
 
 # -- the scenario scripts' common body -------------------------------------------------------------
 
-def scenario_main(study: str, argv, *, description: str, out_dir) -> Dict[str, Result]:
+def scenario_main(study: str, argv, *, description: str, out_dir, extra=None) -> Dict[str, Result]:
     """Parse --preset/--save/--png/--t-end/--dt, run the study, print the table, write the
-    Rerun recording and the figure (atomically), and return the results."""
+    Rerun recording and the figure (atomically), and return the results. ``extra``: a
+    function of the chosen presets giving more configs to run beside them (label -> Config)."""
     import argparse
     from pathlib import Path
 
@@ -183,6 +184,9 @@ def scenario_main(study: str, argv, *, description: str, out_dir) -> Dict[str, R
     ap.add_argument("--dt", type=float, default=2e-3, help="output step [s] (default 0.002)")
     args = ap.parse_args(argv)
     results = run(study, args.preset, t_end=args.t_end, dt=args.dt)
+    more = extra(list(args.preset or PRESETS)) if extra is not None else {}
+    if more:
+        results.update(run(study, t_end=args.t_end, dt=args.dt, configs=more))
     title = TITLES[study]
     print_table(title, summary(results), COLUMNS[study])
     cavitating = [DISPLAY_NAMES.get(n, n) for n, r in results.items() if min(r.p1.min(), r.p2.min()) < 0.0]
@@ -192,7 +196,7 @@ def scenario_main(study: str, argv, *, description: str, out_dir) -> Dict[str, R
               "(scenarios/compressible_hydraulics.py)")
     rrd = recording.record_runs(args.save, results, f"hydrolink_{study}")
     png = plotting.save(plotting.time_histories(results, PANELS[study], title), args.png or args.save.with_suffix(".png"))
-    print(f"wrote {rrd} and {png}")
+    print(f"wrote {rrd} ({rrd.stat().st_size / 1e6:.1f} MB) and {png}")
     return results
 
 
