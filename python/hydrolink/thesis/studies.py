@@ -208,9 +208,11 @@ def print_configs(runs: Iterable[Union[Config, FullVehicle, Result, FullResult]]
 # -- the scenario scripts' common body -------------------------------------------------------------
 
 def scenario_main(study: str, argv: Optional[Sequence[str]], *, description: str,
-                  out_dir: str | os.PathLike[str]) -> Dict[str, Result]:
+                  out_dir: str | os.PathLike[str],
+                  extra: Optional[Callable[[Sequence[str]], Dict[str, Config]]] = None) -> Dict[str, Result]:
     """Parse --preset/--save/--png/--t-end/--dt, run the study, print the table, write the
-    Rerun recording and the figure (atomically), and return the results."""
+    Rerun recording and the figure (atomically), and return the results. ``extra``: a
+    function of the chosen presets giving more configs to run beside them (label -> Config)."""
     import argparse
     from pathlib import Path
 
@@ -224,6 +226,9 @@ def scenario_main(study: str, argv: Optional[Sequence[str]], *, description: str
     ap.add_argument("--dt", type=float, default=2e-3, help="output step [s] (default 0.002)")
     args = ap.parse_args(argv)
     results = run(study, args.preset, t_end=args.t_end, dt=args.dt)
+    more = extra(list(args.preset or PRESETS)) if extra is not None else {}
+    if more:
+        results.update(run(study, t_end=args.t_end, dt=args.dt, configs=more))
     title = TITLES[study]
     print_configs(results.values())
     print_table(title, summary(results), COLUMNS[study])
@@ -234,7 +239,7 @@ def scenario_main(study: str, argv: Optional[Sequence[str]], *, description: str
               "(scenarios/compressible_hydraulics.py)")
     rrd = recording.record_runs(args.save, results, f"hydrolink_{study}")
     png = plotting.save(plotting.time_histories(results, PANELS[study], title), args.png or args.save.with_suffix(".png"))
-    print(f"wrote {rrd} and {png}")
+    print(f"wrote {rrd} ({rrd.stat().st_size / 1e6:.1f} MB) and {png}")
     return results
 
 
