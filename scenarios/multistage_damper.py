@@ -39,7 +39,7 @@ def main(argv: list[str] | None = None) -> int:
     # The characteristics against strut velocity (Figs 5.2-5.6) on the timeline velocity_mm_s;
     # strut velocity against frequency and against lateral acceleration are in the PNG (the
     # viewer plots against one timeline at a time).
-    curves = {}
+    curves: dict[str, recording.Curve] = {}
     for i, (key, c) in enumerate(chars.items()):
         name = "fixed" if key == "fixed" else f"delta_{key:g}".replace(".", "_")
         col = (200, 200, 200) if key == "fixed" else recording.colour("", i)

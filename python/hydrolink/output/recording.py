@@ -23,16 +23,32 @@ curves); the colour key is the text panel above the tabs and the labels in the 3
 
 from __future__ import annotations
 
+import os
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Set, Tuple
+from typing import TYPE_CHECKING, Dict, Iterable, List, Mapping, Optional, Sequence, Set, Tuple, TypeVar, Union
 
 import numpy as np
+import numpy.typing as npt
 
+from .._typing import FloatArray
 from .atomic import atomic_path
 from ..simulation import Result
 
+if TYPE_CHECKING:  # imported where used: rerun is not loaded by import hydrolink
+    import rerun as rr
+    import rerun.blueprint as rrb
+
+    from ..full_vehicle import FullResult
+
+#: An RGB colour, each channel in [0, 255].
 RGB = Tuple[int, int, int]
+#: A file to write or read.
+PathLike = Union[str, "os.PathLike[str]"]
+#: One curve of :func:`record_curves`: x, y, the series' name (with its unit) and its colour.
+Curve = Tuple[npt.ArrayLike, npt.ArrayLike, str, Sequence[int]]
+_AnyResult = TypeVar("_AnyResult", Result, "FullResult")
 
 #: One colour per preset (RGB), used by the recording and by plots.
 COLOURS: Dict[str, RGB] = {
@@ -72,6 +88,8 @@ STAGE_MEANING = "1 fixed orifice, 2 valve opening, 3 valve open"
 
 
 def colour(label: str, index: int = 0) -> RGB:
+    """The colour of a run: its preset's (:data:`COLOURS`, also for labels that start with a
+    preset's name), else the ``index``-th of a fallback palette."""
     if label in COLOURS:
         return COLOURS[label]
     for name, rgb in COLOURS.items():  # "IC-3 multistage", "step_fixed" ...: the preset's colour family
@@ -81,7 +99,9 @@ def colour(label: str, index: int = 0) -> RGB:
 
 
 def colour_name(rgb: Sequence[int]) -> str:
-    return _COLOUR_NAMES.get(tuple(int(c) for c in rgb), "rgb" + str(tuple(int(c) for c in rgb)))
+    """A colour's name for the recording's key ("blue", ...), else its "rgb(r, g, b)"."""
+    key = (int(rgb[0]), int(rgb[1]), int(rgb[2]))
+    return _COLOUR_NAMES.get(key, "rgb" + str(key))
 
 
 def _run_colours(labels: Sequence[str]) -> Dict[str, RGB]:
@@ -103,10 +123,11 @@ def slug(label: str) -> str:
     return "".join(c if c.isalnum() or c in "-_." else "_" for c in label)
 
 
-def shown(y: Any) -> np.ndarray:
+def shown(y: npt.ArrayLike) -> FloatArray:
     """Values as a viewer should show them: numerical noise below ROUND_OFF is zero."""
-    a = np.asarray(y, dtype=float)
-    return np.where(np.abs(a) < ROUND_OFF, 0.0, a)
+    a = np.asarray(y, dtype=np.float64)
+    out: FloatArray = np.where(np.abs(a) < ROUND_OFF, 0.0, a)
+    return out
 
 
 def display_stride(n: int, max_samples: int = MAX_DISPLAY_SAMPLES) -> int:
@@ -128,14 +149,14 @@ class _Tabs:
             self.tabs.setdefault(tab, []).append((title, paths))
 
 
-def _series_view(title: str, paths: Sequence[str]) -> Any:
+def _series_view(title: str, paths: Sequence[str]) -> rrb.TimeSeriesView:
     import rerun.blueprint as rrb
 
     return rrb.TimeSeriesView(name=title, origin="/", contents=[f"+ /{p}" for p in paths],
                               plot_legend=rrb.PlotLegend(visible=False))
 
 
-def _tab_container(name: str, views: Sequence[Tuple[str, List[str]]]) -> Any:
+def _tab_container(name: str, views: Sequence[Tuple[str, List[str]]]) -> rrb.Grid:
     import rerun.blueprint as rrb
 
     return rrb.Grid(*[_series_view(t, p) for t, p in views], name=name, grid_columns=2 if len(views) > 1 else 1)
@@ -146,20 +167,20 @@ def _key_markdown(colours: Mapping[str, RGB], note: str) -> str:
     return f"Colours: {key}  \n{note}"
 
 
-def _log_key(rec: Any, colours: Mapping[str, RGB], note: str) -> None:
+def _log_key(rec: rr.RecordingStream, colours: Mapping[str, RGB], note: str) -> None:
     import rerun as rr
 
     rec.log("about/key", rr.TextDocument(_key_markdown(colours, note), media_type=rr.MediaType.MARKDOWN), static=True)
 
 
-def _scalar(rec: Any, path: str, t: Any, y: Any, name: str, col: Sequence[int], width: float = 1.5) -> None:
+def _scalar(rec: rr.RecordingStream, path: str, t: rr.TimeColumn, y: npt.ArrayLike, name: str, col: Sequence[int], width: float = 1.5) -> None:
     import rerun as rr
 
     rec.send_columns(path, indexes=[t], columns=rr.Scalars.columns(scalars=shown(y)))
     rec.log(path, rr.SeriesLines(colors=[col], names=[name], widths=[width]), static=True)
 
 
-def _camera(n: int, spacing: float, depth: float) -> Any:
+def _camera(n: int, spacing: float, depth: float) -> rrb.EyeControls3D:
     """An eye behind and above the row of n vehicles that frames all of them."""
     import rerun.blueprint as rrb
 
@@ -169,7 +190,7 @@ def _camera(n: int, spacing: float, depth: float) -> Any:
     return rrb.EyeControls3D(position=[cx, -dist, 0.45 * dist], look_target=[cx, 0.0, 0.9], eye_up=[0.0, 0.0, 1.0])
 
 
-def _scene_view(name: str, n: int, spacing: float, depth: float) -> Any:
+def _scene_view(name: str, n: int, spacing: float, depth: float) -> rrb.Spatial3DView:
     import rerun.blueprint as rrb
 
     return rrb.Spatial3DView(name=name, origin="/world", eye_controls=_camera(n, spacing, depth))
@@ -186,7 +207,7 @@ def pipe_names(res: Result) -> List[str]:
     return [f"pipe_{k}" for k in range(n)]
 
 
-def _log_vehicle_name(rec: Any, base: str, label: str, col: Sequence[int], height: float) -> None:
+def _log_vehicle_name(rec: rr.RecordingStream, base: str, label: str, col: Sequence[int], height: float) -> None:
     import rerun as rr
 
     # Light label text above the body: a label drawn on the body's own colour is unreadable.
@@ -194,7 +215,7 @@ def _log_vehicle_name(rec: Any, base: str, label: str, col: Sequence[int], heigh
                                        show_labels=True), static=True)
 
 
-def _log_run(rec: Any, label: str, res: Result, index: int, col: Sequence[int] = (0, 0, 0),
+def _log_run(rec: rr.RecordingStream, label: str, res: Result, index: int, col: Sequence[int] = (0, 0, 0),
              tabs: Optional[_Tabs] = None) -> None:
     import rerun as rr
 
@@ -228,7 +249,7 @@ def _log_run(rec: Any, label: str, res: Result, index: int, col: Sequence[int] =
     sig = f"signals/{slug(label)}"
     tabs = tabs if tabs is not None else _Tabs()
 
-    def put(path: str, y: Any, name: str) -> None:
+    def put(path: str, y: npt.ArrayLike, name: str) -> None:
         _scalar(rec, f"{sig}/{path}", t, np.asarray(y)[::k], f"{label} {name}", col)
 
     put("body/bounce", 1e3 * res.bounce, "body bounce [mm]")
@@ -260,7 +281,7 @@ def _static_tyre_loads(res: Result) -> np.ndarray:
     return np.full(2, 0.5 * (c.sprung_mass + c.unsprung_mass) * c.gravity)
 
 
-def _log_warnings(rec: Any, label: str, t: np.ndarray, cavitating: np.ndarray, names: Sequence[str],
+def _log_warnings(rec: rr.RecordingStream, label: str, t: np.ndarray, cavitating: np.ndarray, names: Sequence[str],
                   tyre_force: np.ndarray, static_load: np.ndarray, what: str) -> None:
     """A text log of the moments a run leaves the model's comfort zone: a chamber below the
     vapour pressure, a tyre whose load falls to zero (lift-off); one line when none."""
@@ -324,13 +345,13 @@ def _roll_plane_tabs(runs: Mapping[str, Result]) -> _Tabs:
     return tabs
 
 
-def _warnings_log_view() -> Any:
+def _warnings_log_view() -> rrb.TextLogView:
     import rerun.blueprint as rrb
 
     return rrb.TextLogView(name="Warnings (cavitation, tyre lift-off)", origin="/warnings")
 
 
-def blueprint(runs: Mapping[str, Result], colours: Mapping[str, RGB], note: str) -> Any:
+def blueprint(runs: Mapping[str, Result], colours: Mapping[str, RGB], note: str) -> rrb.Blueprint:
     """Tabs: body motion beside the 3-D scene, strut pressures with the vapour-pressure line,
     deflection and damper, pipes, tyres and road, warnings (with the text log)."""
     import rerun.blueprint as rrb
@@ -338,12 +359,12 @@ def blueprint(runs: Mapping[str, Result], colours: Mapping[str, RGB], note: str)
     return _tabbed(_roll_plane_tabs(runs), _scene_view("Vehicles, seen from behind (real scale)", len(runs), SPACING, 0.0))
 
 
-def _tabbed(tabs: _Tabs, scene: Any) -> Any:
+def _tabbed(tabs: _Tabs, scene: rrb.Spatial3DView) -> rrb.Blueprint:
     """The key above the tabs; the first tab beside the 3-D scene, the warnings' series
     beside their text log, every other tab a grid."""
     import rerun.blueprint as rrb
 
-    containers = []
+    containers: List[rrb.Container] = []
     for i, (name, views) in enumerate(tabs.tabs.items()):
         if i == 0:
             containers.append(rrb.Horizontal(scene, rrb.Vertical(*[_series_view(t, p) for t, p in views]),
@@ -359,13 +380,13 @@ def _tabbed(tabs: _Tabs, scene: Any) -> Any:
                          rrb.TimePanel(timeline="time", state="collapsed", play_state="paused"), collapse_panels=True)
 
 
-def _rot(theta: Any) -> List[Any]:
+def _rot(theta: npt.ArrayLike) -> List[rr.RotationAxisAngle]:
     # Positive roll lifts the right side (+x): a rotation about -y (the view from behind).
     import rerun as rr
-    return [rr.RotationAxisAngle(axis=[0.0, -1.0, 0.0], angle=float(a)) for a in theta]
+    return [rr.RotationAxisAngle(axis=[0.0, -1.0, 0.0], angle=float(a)) for a in np.asarray(theta, np.float64)]
 
 
-def _note(runs: Mapping[str, Any]) -> str:
+def _note(runs: Mapping[str, Union[Result, FullResult]]) -> str:
     n = max(len(r.t) for r in runs.values())
     k = display_stride(n)
     dt = float(np.median(np.diff(next(iter(runs.values())).t))) if n > 1 else 0.0
@@ -385,11 +406,12 @@ def _note(runs: Mapping[str, Any]) -> str:
     return f"Time histories show {shown_as}; values below {ROUND_OFF:g} of their unit are shown as zero.{alike}"
 
 
-def _save(path: Any, application: str, bp: Any, body: Any) -> Path:
+def _save(path: PathLike, application: str, bp: rrb.Blueprint,
+          body: Callable[[rr.RecordingStream], None]) -> Path:
     import rerun as rr
 
-    path = Path(path)
-    with atomic_path(path) as tmp:
+    target = Path(path)
+    with atomic_path(target) as tmp:
         rec = rr.RecordingStream(application)
         try:
             rec.save(str(tmp), default_blueprint=bp)
@@ -399,17 +421,20 @@ def _save(path: Any, application: str, bp: Any, body: Any) -> Path:
             # Close the file sink before atomic_path renames or deletes the file: a sink
             # left open by a failed run would write on into it from the SDK's thread.
             rec.disconnect()
-    return path
+    return target
 
 
-def record_runs(path: Any, runs: Dict[str, Result], application: str) -> Path:
+def record_runs(path: PathLike, runs: Mapping[str, Result], application: str) -> Path:
     """Write one .rrd with every run of ``runs`` (label -> Result), atomically."""
     # _log_run looked up at each call (tests replace it to interrupt a recording).
-    return _record_vehicles(path, runs, application, lambda *a: _log_run(*a),
+    return _record_vehicles(path, runs, application,
+                            lambda rec, label, res, i, col: _log_run(rec, label, res, i, col),
                             lambda note: blueprint(runs, _run_colours(list(runs)), note))
 
 
-def _record_vehicles(path: Any, runs: Mapping[str, Any], application: str, log_one: Any, make_blueprint: Any) -> Path:
+def _record_vehicles(path: PathLike, runs: Mapping[str, _AnyResult], application: str,
+                     log_one: Callable[[rr.RecordingStream, str, _AnyResult, int, RGB], None],
+                     make_blueprint: Callable[[str], rrb.Blueprint]) -> Path:
     """The key, every run (log_one(rec, label, result, index, colour)) and the vapour-pressure
     line into one recording with the blueprint make_blueprint(note)."""
     import rerun as rr
@@ -417,7 +442,7 @@ def _record_vehicles(path: Any, runs: Mapping[str, Any], application: str, log_o
     colours = _run_colours(list(runs))
     note = _note(runs)
 
-    def body(rec: Any) -> None:
+    def body(rec: rr.RecordingStream) -> None:
         rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         _log_key(rec, colours, note)
         for i, (label, res) in enumerate(runs.items()):
@@ -431,12 +456,12 @@ def _record_vehicles(path: Any, runs: Mapping[str, Any], application: str, log_o
 
 # -- reading back ---------------------------------------------------------------------------------
 
-def read_scalars(path: Any) -> Dict[str, Tuple[np.ndarray, np.ndarray]]:
+def read_scalars(path: PathLike) -> Dict[str, Tuple[FloatArray, FloatArray]]:
     """Read a recording back: entity path -> (time [s], values) of every scalar series,
     gathering all chunks of an entity (the SDK may split one over several)."""
     import rerun as rr
 
-    parts: Dict[str, list] = {}
+    parts: Dict[str, List[Tuple[FloatArray, FloatArray]]] = {}
     for chunk in rr.chunk.RrdReader(str(path)).stream().to_chunks():
         batch = chunk.to_record_batch()
         names = batch.schema.names
@@ -445,7 +470,7 @@ def read_scalars(path: Any) -> Dict[str, Tuple[np.ndarray, np.ndarray]]:
         t = batch.column("time").cast("int64").to_numpy() * 1e-9
         v = np.array([row[0] for row in batch.column("Scalars:scalars").to_pylist()], dtype=float)
         parts.setdefault(chunk.entity_path, []).append((t, v))
-    out = {}
+    out: Dict[str, Tuple[FloatArray, FloatArray]] = {}
     for entity, chunks in parts.items():
         t = np.concatenate([c[0] for c in chunks])
         v = np.concatenate([c[1] for c in chunks])
@@ -454,7 +479,7 @@ def read_scalars(path: Any) -> Dict[str, Tuple[np.ndarray, np.ndarray]]:
     return out
 
 
-def entity_paths(path: Any) -> Set[str]:
+def entity_paths(path: PathLike) -> Set[str]:
     """Every entity path in a recording."""
     import rerun as rr
 
@@ -463,7 +488,7 @@ def entity_paths(path: Any) -> Set[str]:
 
 # -- curves against another quantity --------------------------------------------------------------
 
-def record_curves(path: Any, curves: Dict[str, tuple], application: str, axis: str, scale: float,
+def record_curves(path: PathLike, curves: Mapping[str, Curve], application: str, axis: str, scale: float,
                   views: Optional[Sequence[Tuple[str, Sequence[str]]]] = None, note: str = "",
                   points: bool = False) -> Path:
     """Characteristics (y against x, not against time) as scalar series on one sequence
@@ -490,7 +515,7 @@ def record_curves(path: Any, curves: Dict[str, tuple], application: str, axis: s
         seqs[entity] = seq
     colours: Dict[str, RGB] = {}
     for entity, (_x, _y, _lab, col) in curves.items():
-        colours.setdefault(entity.split("/")[-1].replace("_", " "), tuple(col))
+        colours.setdefault(entity.split("/")[-1].replace("_", " "), (int(col[0]), int(col[1]), int(col[2])))
     same = _coinciding(curves, families)
     series = []
     for title, fams in views:
@@ -502,7 +527,7 @@ def record_curves(path: Any, curves: Dict[str, tuple], application: str, axis: s
                                     rrb.Grid(*series, grid_columns=2 if len(series) > 1 else 1), row_shares=[1, 8]),
                        rrb.TimePanel(timeline=axis, state="collapsed", play_state="paused"), collapse_panels=True)
 
-    def body(rec: Any) -> None:
+    def body(rec: rr.RecordingStream) -> None:
         key = " · ".join(f"**{lab}**: {colour_name(c)}" for lab, c in colours.items())
         rec.log("about/key", rr.TextDocument(f"{key_note}  \nColours: {key}", media_type=rr.MediaType.MARKDOWN),
                 static=True)
@@ -516,7 +541,7 @@ def record_curves(path: Any, curves: Dict[str, tuple], application: str, axis: s
     return _save(path, application, bp, body)
 
 
-def _coinciding(curves: Mapping[str, tuple], families: Mapping[str, List[str]]) -> str:
+def _coinciding(curves: Mapping[str, Curve], families: Mapping[str, List[str]]) -> str:
     """A sentence naming curves of a family that lie on each other (one hides the other)."""
     out = []
     for fam, ents in families.items():
@@ -540,18 +565,19 @@ def _coinciding(curves: Mapping[str, tuple], families: Mapping[str, List[str]]) 
 # and signals/<label>/<FL|FR|RL|RR>/{chamber_I, chamber_II, accumulator, deflection,
 # damper_stage, cavitating}, signals/<label>/tyre_<station>/force.
 
-def _quaternions(pitch: Any, roll: Any) -> np.ndarray:
+def _quaternions(pitch: npt.ArrayLike, roll: npt.ArrayLike) -> FloatArray:
     """xyzw quaternions of pitch (about +x: lifts the front, +y) then roll (about -y: lifts +x)."""
     hp, hr = 0.5 * np.asarray(pitch), 0.5 * np.asarray(roll)
     qp = np.c_[np.sin(hp), np.zeros_like(hp), np.zeros_like(hp), np.cos(hp)]
     qr = np.c_[np.zeros_like(hr), -np.sin(hr), np.zeros_like(hr), np.cos(hr)]
     x1, y1, z1, w1 = qp.T
     x2, y2, z2, w2 = qr.T
-    return np.c_[w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2, w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
-                 w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2, w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2]
+    out: FloatArray = np.c_[w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2, w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+                            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2, w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2]
+    return out
 
 
-def _full_blueprint(runs: Mapping[str, Any], note: str) -> Any:
+def _full_blueprint(runs: Mapping[str, FullResult], note: str) -> rrb.Blueprint:
     import rerun.blueprint as rrb
 
     labels = list(runs)
@@ -581,13 +607,14 @@ def _full_blueprint(runs: Mapping[str, Any], note: str) -> Any:
     return _tabbed(tabs, _scene_view("Vehicles, seen from behind (real scale)", len(runs), FULL_SPACING, 4.0))
 
 
-def record_full_runs(path: Any, runs: Dict[str, Any], application: str) -> Path:
+def record_full_runs(path: PathLike, runs: Mapping[str, FullResult], application: str) -> Path:
     """One .rrd with every full-vehicle run (label -> FullResult), atomically."""
-    return _record_vehicles(path, runs, application, lambda *a: _log_full_run(*a),
+    return _record_vehicles(path, runs, application,
+                            lambda rec, label, res, i, col: _log_full_run(rec, label, res, i, col),
                             lambda note: _full_blueprint(runs, note))
 
 
-def _log_full_run(rec: Any, label: str, res: Any, index: int, col: Sequence[int] = (0, 0, 0)) -> None:
+def _log_full_run(rec: rr.RecordingStream, label: str, res: FullResult, index: int, col: Sequence[int] = (0, 0, 0)) -> None:
     import rerun as rr
 
     k = display_stride(len(res.t))
@@ -625,7 +652,7 @@ def _log_full_run(rec: Any, label: str, res: Any, index: int, col: Sequence[int]
     rec.log(f"{base}/struts", rr.LineStrips3D.from_fields(colors=[STRUT_GREY], radii=[0.04]), static=True)
     sig = f"signals/{slug(label)}"
 
-    def put(path: str, y: Any, name: str) -> None:
+    def put(path: str, y: npt.ArrayLike, name: str) -> None:
         _scalar(rec, f"{sig}/{path}", t, np.asarray(y)[::k], f"{label} {name}", col)
 
     put("body/bounce", 1e3 * res.q[:, 0], "body bounce [mm]")
@@ -645,8 +672,8 @@ def _log_full_run(rec: Any, label: str, res: Any, index: int, col: Sequence[int]
     _log_warnings(rec, label, res.t, res.cavitating, STATIONS, res.tyre_force, static, "strut")
 
 
-def veh_static_tyre_load(res: Any) -> float:
+def veh_static_tyre_load(res: FullResult) -> float:
     """Mean static load [N] of one of the four tyres: the vehicle's weight over four."""
     c = res.vehicle.config
     body = res.vehicle.body_mass if res.vehicle.body_mass is not None else c.sprung_mass
-    return 0.25 * (body + c.unsprung_mass) * c.gravity  # the unsprung mass is split over the two axles
+    return float(0.25 * (body + c.unsprung_mass) * c.gravity)  # the unsprung mass is split over the two axles

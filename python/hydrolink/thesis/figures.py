@@ -169,6 +169,7 @@ def random_road_figure(road_curves: Tuple[FloatArray, FloatArray, FloatArray, Fl
     metric "n/a" for identical tracks: the road excites no roll). road_curves: (f, target
     G, welch f, welch G); psds: {label: (f, G)}."""
     plt = pyplot
+    bars: List[Axes] = []
     if table:
         fig = plt.figure(figsize=(13, 8.2))
         grid = fig.add_gridspec(2, len(RIDE_BARS), height_ratios=[1.25, 1])
@@ -176,7 +177,6 @@ def random_road_figure(road_curves: Tuple[FloatArray, FloatArray, FloatArray, Fl
         bars = [fig.add_subplot(grid[1, i]) for i in range(len(RIDE_BARS))]
     else:
         fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
-        bars: List[Axes] = []
     f, target, fw, gw = road_curves
     axes[0].loglog(fw, gw, lw=0.8, label="generated profile (Welch)")
     axes[0].loglog(f, target, "k--", lw=1.4, label="eq (5.7)")
@@ -196,7 +196,8 @@ def random_road_figure(road_curves: Tuple[FloatArray, FloatArray, FloatArray, Fl
     axes[1].set_title("Figs 5.25, 5.26: sprung-mass vertical acceleration", fontsize=10)
     axes[1].legend(fontsize=8)
     axes[1].grid(True, alpha=0.3)
-    labels = list(table or {})
+    rows = table or {}
+    labels = list(rows)
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for ax, (key, name, unit, factor) in zip(bars, RIDE_BARS):
         ax.set_title(f"{name} [{unit}]", fontsize=9)
@@ -207,7 +208,7 @@ def random_road_figure(road_curves: Tuple[FloatArray, FloatArray, FloatArray, Fl
             ax.set_xticks([])
             ax.set_yticks([])
             continue
-        values = [factor * table[lab][key] for lab in labels]
+        values = [factor * rows[lab][key] for lab in labels]
         ax.bar(range(len(labels)), values, color=[colours[i % len(colours)] for i in range(len(labels))])
         for i, v in enumerate(values):
             ax.text(i, v, f"{v:.3g}", ha="center", va="bottom", fontsize=8)
@@ -265,11 +266,11 @@ def fidelity_figure(runs: Mapping[str, Result], conv: Mapping[str, Sequence[Tupl
         c = _rgb(label, i)
         ax[0, 0].plot(res.t, res.roll, color=c, lw=1.3, label=label)
         for s, side in enumerate(("left", "right")):  # both struts: the extremes are not on one side
-            for p, name, ls in ((res.p1, "p1 (chamber I)", "-"), (res.p2, "p2 (chamber II)", "--")):
-                ax[1, s].plot(res.t, p[:, s] / 1e3, color=c, lw=1.2, ls=ls, label=f"{label}: {name}")
-                k = int(np.argmax(p[:, s]))
-                if p[k, s] > top[s][0]:
-                    top[s] = (float(p[k, s]), float(res.t[k]), label)
+            for pressure, name, ls in ((res.p1, "p1 (chamber I)", "-"), (res.p2, "p2 (chamber II)", "--")):
+                ax[1, s].plot(res.t, pressure[:, s] / 1e3, color=c, lw=1.2, ls=ls, label=f"{label}: {name}")
+                k = int(np.argmax(pressure[:, s]))
+                if pressure[k, s] > top[s][0]:
+                    top[s] = (float(pressure[k, s]), float(res.t[k]), label)
         if res.pipe_reynolds.shape[1]:
             ax[0, 1].plot(res.t, res.pipe_reynolds[:, 0], color=c, lw=1.2, label=label)
     ax[0, 0].set(title="Sprung roll", xlabel="Time [s]", ylabel="θ_s [rad]")
