@@ -59,7 +59,7 @@ lint: install
 	$(VPY) -m mypy.stubtest hydrolink._core --mypy-config-file pyproject.toml \
 	  --allowlist tests/stubtest-allowlist.txt
 
-test: ctest pytest
+test: ctest pytest lint
 
 # The API reference (docs/api, Sphinx autodoc + napoleon) as HTML in build/docs/html, read
 # afresh each time (-E: a changed docstring is not hidden by Sphinx's cache); any warning

@@ -86,15 +86,15 @@ def main(argv: list[str] | None = None) -> int:
     png = plotting.save(fig, args.png or args.save.with_suffix(".png"))
     # The design front against its comfort axis: a_wz on the timeline a_wz_mm_s2 (mm/s^2,
     # rounded; designs on the same mm/s^2 merge, so the front is logged in that order).
-    by_comfort = sorted(front, key=lambda r: r["weighted_rms_vertical"])
+    by_comfort = sorted(front, key=lambda r: opt.number(r, "weighted_rms_vertical"))
     seen, distinct = set(), []
     for r in by_comfort:
-        key = round(r["weighted_rms_vertical"] * 1e3)
+        key = round(opt.number(r, "weighted_rms_vertical") * 1e3)
         if key not in seen:
             seen.add(key)
             distinct.append(r)
-    x = [r["weighted_rms_vertical"] for r in distinct]
-    curves = {"steady_roll/front": (x, [1e3 * r["steady_roll"] for r in distinct],
+    x = [opt.number(r, "weighted_rms_vertical") for r in distinct]
+    curves: dict[str, recording.Curve] = {"steady_roll/front": (x, [1e3 * opt.number(r, "steady_roll") for r in distinct],
                                     "Pareto front: steady roll at 2.5 m/s² [mrad]", (214, 39, 40)),
               "rms_dynamic_tyre_load/front": (x, [r["rms_dynamic_tyre_load"] for r in distinct],
                                               "Pareto front: RMS dynamic tyre load / static [-]", (31, 119, 180))}

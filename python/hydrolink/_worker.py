@@ -5,7 +5,11 @@ from __future__ import annotations
 
 import sys
 import threading
-from typing import Any, Callable, Optional
+from typing import Callable, List, Optional, TypeVar
+
+from . import _core
+
+_T = TypeVar("_T")
 
 
 def show_progress(progress: Optional[bool]) -> bool:
@@ -19,12 +23,13 @@ def show_progress(progress: Optional[bool]) -> bool:
     return progress
 
 
-def run_cancellable(call: Callable[[], Any], control, *, total: int, desc: str, unit: str,
-                    progress: Optional[bool], name: str) -> Any:
+def run_cancellable(call: Callable[[], _T], control: _core.SweepControl, *, total: int, desc: str, unit: str,
+                    progress: Optional[bool], name: str) -> _T:
     """``call()`` in a daemon thread; ``control`` is the core's SweepControl (``done``,
     ``cancel()``) the call reports to. Returns what the call returned, raises what it raised;
     Ctrl-C cancels it, waits for it to return, and raises KeyboardInterrupt."""
-    out, err = [], []
+    out: List[_T] = []
+    err: List[BaseException] = []
     # Set by the worker when the C++ call has returned. Not Thread.join/is_alive: a
     # KeyboardInterrupt landing inside Thread.join() makes CPython (3.11) mark a running
     # thread as stopped (the bpo-45274 handling releases the thread's own lock), so the
@@ -32,7 +37,7 @@ def run_cancellable(call: Callable[[], Any], control, *, total: int, desc: str, 
     # without an active exception") when that daemon thread tried to retake the GIL.
     finished = threading.Event()
 
-    def run():
+    def run() -> None:
         try:
             out.append(call())
         except BaseException as e:  # re-raised in the caller's thread

@@ -10,11 +10,25 @@ from __future__ import annotations
 import difflib
 import inspect
 from dataclasses import dataclass
-from typing import Callable, Dict, List, Optional, Sequence, Union
+from collections.abc import Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Dict, List, Optional, Tuple, Union, cast
 
 from . import _core
 from ._worker import run_cancellable
-from .simulation import Result, _prepare, default_method, simulate
+from .config import Config
+from .simulation import Result, RunArgs, _prepare, default_method, simulate
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+#: One job: hl.simulate's keyword arguments by name, the configuration under "config".
+Job = Mapping[str, object]
+#: What a metrics function returns for one run: name -> value.
+Metrics = Dict[str, float]
+#: A metrics function: of the result, or of the result and its job.
+MetricsFunction = Union[Callable[[Result], Metrics], Callable[[Result, Job], Metrics]]
+#: One job's place in run_batch's answer.
+BatchResult = Union[Result, "JobError", Metrics]
 
 
 @dataclass(frozen=True)
@@ -22,11 +36,11 @@ class JobError:
     """The failure of one job while running: kind "SimulationError" (with t, flag and the
     message) or "cancelled". (A job with bad arguments is refused before any job runs.)"""
 
-    index: int
-    kind: str
-    message: str
-    t: float = float("nan")
-    flag: str = ""
+    index: int  #: -, the job's place in the batch, from 0
+    kind: str  #: -, "SimulationError" or "cancelled"
+    message: str  #: -, what went wrong
+    t: float = float("nan")  #: s, the time the run reached (NaN: none)
+    flag: str = ""  #: -, the solver's flag (e.g. "CV_TOO_MUCH_WORK"), "" when cancelled
 
     def __bool__(self) -> bool:  # a failed job is falsy: [r for r in results if r]
         return False
@@ -36,7 +50,7 @@ class JobError:
 JOB_KEYS = ("config",) + tuple(p for p in inspect.signature(simulate).parameters if p != "config")
 
 
-def check_job(index: int, job) -> None:
+def check_job(index: int, job: object) -> None:
     """ValueError "jobs[i]: ..." unless ``job`` is a dict with "config" and known keys only
     (an unknown key is named with the nearest known one)."""
     if not isinstance(job, dict):
@@ -53,26 +67,29 @@ def check_job(index: int, job) -> None:
         raise ValueError(f"jobs[{index}]: on_error: a batch reports failed jobs as hl.JobError; drop the key")
 
 
-def prepare_jobs(jobs: Sequence[Dict]):
+def prepare_jobs(jobs: Sequence[Job]) -> List[Tuple[Config, RunArgs, str, str]]:
     """Check every job and build its C++ arguments: [(config, arguments, method, fidelity)];
     the first bad job raises ValueError "jobs[i]: <key>: ..." before anything runs."""
     if isinstance(jobs, (dict, str)) or not hasattr(jobs, "__len__"):
         raise ValueError(f"jobs: expected a sequence of job dicts, got {type(jobs).__name__}")
-    prepared = []
+    prepared: List[Tuple[Config, RunArgs, str, str]] = []
     for i, job in enumerate(jobs):
         check_job(i, job)
         kw = dict(job)
         cfg = kw.pop("config")
-        fidelity = kw.get("fidelity", "incompressible")
         try:
-            args = _prepare(cfg, **kw)[0]
+            # The keys are checked above (check_job) and every value by _prepare, at run
+            # time: a job's values are not known statically.
+            args = _prepare(cfg, **kw)[0]  # type: ignore[arg-type]
         except ValueError as e:
             raise ValueError(f"jobs[{i}]: {e}") from None
-        prepared.append((cfg, args, kw.get("method") or default_method(fidelity), fidelity))
+        assert isinstance(cfg, Config)  # _prepare refused anything else
+        fidelity = str(kw.get("fidelity", "incompressible"))
+        prepared.append((cfg, args, str(kw.get("method") or default_method(fidelity)), fidelity))
     return prepared
 
 
-def _metrics_caller(metrics: Optional[Callable]) -> Optional[Callable]:
+def _metrics_caller(metrics: Optional[MetricsFunction]) -> Optional[Callable[[Result, Job], Metrics]]:
     """metrics(result) or metrics(result, job), by how many arguments it takes."""
     if metrics is None:
         return None
@@ -83,14 +100,15 @@ def _metrics_caller(metrics: Optional[Callable]) -> Optional[Callable]:
                   if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD) and p.default is p.empty]
         varargs = any(p.kind == p.VAR_POSITIONAL for p in inspect.signature(metrics).parameters.values())
     except (TypeError, ValueError):  # a builtin without a signature: one argument
-        params, varargs = [None], False
+        return lambda result, job: cast(Callable[[Result], Metrics], metrics)(result)
+    # Which of the two kinds it is shows only at run time, in its signature.
     if len(params) >= 2 or varargs:
-        return metrics
-    return lambda result, job: metrics(result)
+        return cast(Callable[[Result, Job], Metrics], metrics)
+    return lambda result, job: cast(Callable[[Result], Metrics], metrics)(result)
 
 
-def run_batch(jobs: Sequence[Dict], threads: Optional[int] = None, progress: Optional[bool] = None,
-              metrics: Optional[Callable] = None) -> List[Union[Result, JobError, Dict]]:
+def run_batch(jobs: Sequence[Job], threads: Optional[int] = None, progress: Optional[bool] = None,
+              metrics: Optional[MetricsFunction] = None) -> List[BatchResult]:
     """Run every job; returns, in order, a Result (or, with ``metrics``, the dict
     ``metrics(result)`` or ``metrics(result, job)``) or a JobError for each job that failed
     while running. Every job is checked first: a bad one raises ValueError naming its index
@@ -100,10 +118,10 @@ def run_batch(jobs: Sequence[Dict], threads: Optional[int] = None, progress: Opt
     prepared = prepare_jobs(jobs)
     call_metrics = _metrics_caller(metrics)
     control = _core.SweepControl()
-    outcomes = run_cancellable(lambda: _core.simulate_batch([tuple(p[1]) for p in prepared], int(threads or 0), control),
+    outcomes = run_cancellable(lambda: _core.simulate_batch([p[1] for p in prepared], int(threads or 0), control),
                                control, total=len(prepared), desc="runs", unit="run", progress=progress,
                                name="hydrolink-batch")
-    results: List = []
+    results: List[BatchResult] = []
     for i, ((cfg, _, method, fidelity), outcome) in enumerate(zip(prepared, outcomes)):
         if outcome.ok:
             r = Result(outcome.result, cfg, method, fidelity)
@@ -113,7 +131,7 @@ def run_batch(jobs: Sequence[Dict], threads: Optional[int] = None, progress: Opt
     return results
 
 
-def table(results, columns: Optional[Dict[str, Sequence]] = None):
+def table(results: Sequence[BatchResult], columns: Optional[Mapping[str, Sequence[object]]] = None) -> pd.DataFrame:
     """A pandas DataFrame of metric dicts, one row per job, with optional design-parameter
     columns (name -> one value per job) first. Only if a job failed is there an ``error``
     column: "" for the jobs that ran, "<kind>: <message>" for those that failed (their
@@ -123,7 +141,8 @@ def table(results, columns: Optional[Dict[str, Sequence]] = None):
     except ImportError as e:
         raise ImportError('hl.batch.table needs pandas: pip install "hydrolink[dask]" (or pandas)') from e
 
-    rows, failed = [], False
+    rows: List[Dict[str, object]] = []
+    failed = False
     for i, r in enumerate(results):
         row = {k: v[i] for k, v in (columns or {}).items()}
         if isinstance(r, JobError):

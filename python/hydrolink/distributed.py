@@ -12,19 +12,24 @@ closed again. Every worker needs hydrolink installed (the same version)."""
 from __future__ import annotations
 
 import math
-from typing import Callable, Dict, Optional, Sequence
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Dict, List, Optional
 
 from ._worker import show_progress
-from .batch import JobError, prepare_jobs, run_batch as _local_batch, table
+from .batch import BatchResult, Job, JobError, MetricsFunction, prepare_jobs, run_batch as _local_batch, table
+
+if TYPE_CHECKING:
+    import pandas as pd
+    from dask.distributed import Client
 
 
-def _run_chunk(jobs, metrics, threads):
+def _run_chunk(jobs: List[Job], metrics: MetricsFunction, threads: int) -> List[BatchResult]:
     return _local_batch(jobs, threads=threads, progress=False, metrics=metrics)
 
 
-def run_batch(jobs: Sequence[Dict], metrics: Callable, client=None, chunk_size: Optional[int] = None,
-              columns: Optional[Dict[str, Sequence]] = None, progress: Optional[bool] = None,
-              threads_per_task: int = 1):
+def run_batch(jobs: Sequence[Job], metrics: MetricsFunction, client: Optional[Client] = None,
+              chunk_size: Optional[int] = None, columns: Optional[Mapping[str, Sequence[object]]] = None,
+              progress: Optional[bool] = None, threads_per_task: int = 1) -> pd.DataFrame:
     """Run ``jobs`` (as hl.run_batch) on Dask and return hl.batch.table(...) of their
     metrics. Every job is checked here first (ValueError naming the job and key, before
     anything is sent). ``metrics`` (of ``(result)`` or ``(result, job)``) must be picklable (a
@@ -38,7 +43,7 @@ def run_batch(jobs: Sequence[Dict], metrics: Callable, client=None, chunk_size: 
 
     own = client is None
     cluster = None
-    if own:
+    if client is None:
         import os
 
         cluster = LocalCluster(n_workers=max(1, os.cpu_count() or 1), threads_per_worker=1, processes=True,
@@ -50,7 +55,7 @@ def run_batch(jobs: Sequence[Dict], metrics: Callable, client=None, chunk_size: 
         chunks = [list(jobs[i:i + size]) for i in range(0, len(jobs), size)]
         futures = client.map(_run_chunk, chunks, metrics=metrics, threads=threads_per_task, pure=False)
         index = {f.key: k for k, f in enumerate(futures)}
-        done = [None] * len(chunks)
+        done: Dict[int, List[BatchResult]] = {}
         bar = None
         if show_progress(progress):
             from tqdm.auto import tqdm
@@ -63,7 +68,7 @@ def run_batch(jobs: Sequence[Dict], metrics: Callable, client=None, chunk_size: 
                 bar.update(len(chunks[k]))
         if bar is not None:
             bar.close()
-        results = [r for chunk in done for r in chunk]
+        results = [r for k in range(len(chunks)) for r in done[k]]
         # indices inside a chunk are local: renumber the errors to the whole batch
         results = [JobError(i, r.kind, r.message, r.t, r.flag) if isinstance(r, JobError) else r
                    for i, r in enumerate(results)]
@@ -71,4 +76,5 @@ def run_batch(jobs: Sequence[Dict], metrics: Callable, client=None, chunk_size: 
     finally:
         if own:
             client.close()
-            cluster.close()
+            if cluster is not None:
+                cluster.close()

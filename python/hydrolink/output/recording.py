@@ -1,6 +1,7 @@
 """Rerun recordings of runs: one place for entity paths, units, colours and blueprints.
 
-Roll-plane runs (record_runs), per run label (e.g. the preset name):
+Roll-plane runs (record_runs), per run label (e.g. the preset name)::
+
   world/<label>/{body, axle, struts, name}   the vehicle seen from behind (x right, y forward, z up)
   signals/<label>/body/{bounce, roll_angle, vertical_acceleration, roll_acceleration}
   signals/<label>/strut_{left,right}/{chamber_I, chamber_II, accumulator, gas_temperature,
@@ -9,6 +10,7 @@ Roll-plane runs (record_runs), per run label (e.g. the preset name):
   signals/<label>/pipe_<from>_to_<to>/{flow, reynolds}   e.g. pipe_right_I_to_left_II
   signals/reference/vapour_pressure                     the cavitation threshold
   warnings/<label>                                       text log: cavitation, tyre lift-off
+
 Full-vehicle runs (record_full_runs): the same with the stations FL, FR, RL, RR for the
 struts and body/{bounce, pitch, roll, vertical_acceleration}.
 Curves against another quantity (record_curves): curves/<family>/<run> on a sequence

@@ -10,7 +10,7 @@ import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Dict, List, Optional, Sequence
+from typing import TYPE_CHECKING, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -21,6 +21,23 @@ from ..batch import JobError, run_batch
 from ..config import Config, preset
 from ..dampers import MultiStageDamper
 from ..analysis.metrics import ride_metrics
+from ..batch import BatchResult, Job
+from ..simulation import Result
+
+if TYPE_CHECKING:
+    from dask.distributed import Client
+
+#: One design's row (a line of the JSON cache): "key", the design variables, the metrics,
+#: "error" when it failed, "feasible".
+Row = Dict[str, Union[float, str, bool]]
+
+
+def number(row: Row, key: str, default: float = math.inf) -> float:
+    """A row's number under ``key`` (``default`` when absent)."""
+    v = row.get(key, default)
+    if isinstance(v, str):
+        raise ValueError(f"row {row.get('key')!r}: {key} is {v!r}, expected a number")
+    return float(v)
 
 #: Search ranges: name -> (low, high). p_0 follows from the load (the design carries the body
 #: at design height), so it is not searched.
@@ -71,25 +88,27 @@ def _key(x: Dict[str, float], road: str, speed: float, duration: float, seed: in
 
 def evaluate(designs: Sequence[Dict[str, float]], cache: Optional[Path] = None, road: str = "asphalt",
              speed: float = 20.0, duration: float = 20.0, seed: int = 1, roll_limit: float = 0.045,
-             space_limit: float = 0.08, progress: Optional[bool] = None, client=None) -> List[Dict]:
+             space_limit: float = 0.08, progress: Optional[bool] = None,
+             client: Optional[Client] = None) -> List[Row]:
     """Metrics of every design (cached by design and road in ``cache``, a JSON-lines file):
     weighted RMS vertical acceleration (comfort), RMS dynamic tyre load (holding), steady
     roll under 2.5 m/s^2, peak working space, and whether the constraints hold."""
-    done: Dict[str, Dict] = {}
+    done: Dict[str, Row] = {}
     if cache is not None and Path(cache).exists():
         for line in Path(cache).read_text().splitlines():
             if line.strip():
-                row = json.loads(line)
-                done[row["key"]] = row
+                cached: Row = json.loads(line)
+                done[str(cached["key"])] = cached
     t, x = roads.profile(road, speed, duration, 1e-3, seed=seed)
     profile = excitation.sampled_road(t, x, x)
-    todo, rows = [], []
+    todo: List[Tuple[Row, Job]] = []
+    rows: List[Row] = []
     for d in designs:
         k = _key(d, road, speed, duration, seed)
         if k in done:
             rows.append(done[k])
             continue
-        row = {"key": k, **d}
+        row: Row = {"key": k, **d}
         try:
             cfg = design_config(d)
             row["static_pressure"] = float(cfg.side("static_pressure")[0])
@@ -104,16 +123,17 @@ def evaluate(designs: Sequence[Dict[str, float]], cache: Optional[Path] = None, 
             from ..distributed import run_batch as dask_batch
 
             df = dask_batch([j for _, j in todo], metrics=_ride, client=client, progress=progress)
-            metrics = [None if r.get("error") else {k: r[k] for k in df.columns if k != "error"}
-                       for _, r in df.iterrows()]  # an "error" column only if a job failed
+            metrics: Sequence[Union[BatchResult, None]] = [
+                None if r.get("error") else {str(k): float(r[k]) for k in df.columns if k != "error"}
+                for _, r in df.iterrows()]  # an "error" column only if a job failed
         else:
             metrics = run_batch([j for _, j in todo], progress=progress, metrics=_ride)
         new = []
         for (row, _), m in zip(todo, metrics):
-            if isinstance(m, JobError) or m is None:
-                row["error"] = m.message if isinstance(m, JobError) else "failed"
-            else:
+            if isinstance(m, dict):
                 row.update(m)
+            else:
+                row["error"] = m.message if isinstance(m, JobError) else "failed"
             new.append(row)
         if cache is not None:
             Path(cache).parent.mkdir(parents=True, exist_ok=True)
@@ -121,12 +141,12 @@ def evaluate(designs: Sequence[Dict[str, float]], cache: Optional[Path] = None, 
                 for row in new:
                     f.write(json.dumps(row) + "\n")
     for row in rows:
-        row["feasible"] = ("error" not in row and row.get("steady_roll", math.inf) <= roll_limit
-                           and row.get("peak_working_space", math.inf) <= space_limit)
+        row["feasible"] = ("error" not in row and number(row, "steady_roll") <= roll_limit
+                           and number(row, "peak_working_space") <= space_limit)
     return rows
 
 
-def _ride(res) -> Dict[str, float]:
+def _ride(res: Result) -> Dict[str, float]:
     m = ride_metrics(res, skip=2.0)
     return {k: m[k] for k in ("weighted_rms_vertical", "rms_dynamic_tyre_load", "peak_working_space")}
 
@@ -134,13 +154,14 @@ def _ride(res) -> Dict[str, float]:
 OBJECTIVES = ("weighted_rms_vertical", "steady_roll", "rms_dynamic_tyre_load")
 
 
-def pareto(rows: Sequence[Dict], objectives: Sequence[str] = OBJECTIVES) -> List[Dict]:
+def pareto(rows: Sequence[Row], objectives: Sequence[str] = OBJECTIVES) -> List[Row]:
     """The feasible rows no other feasible row beats in every objective (all minimised)."""
     feas = [r for r in rows if r.get("feasible")]
     front = []
     for r in feas:
-        dominated = any(all(o[k] <= r[k] for k in objectives) and any(o[k] < r[k] for k in objectives)
+        dominated = any(all(number(o, k) <= number(r, k) for k in objectives)
+                        and any(number(o, k) < number(r, k) for k in objectives)
                         for o in feas if o is not r)
         if not dominated:
             front.append(r)
-    return sorted(front, key=lambda r: r[objectives[0]])
+    return sorted(front, key=lambda r: number(r, objectives[0]))
