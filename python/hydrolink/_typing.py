@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from typing import Union
 
 import numpy as np
@@ -13,5 +14,7 @@ FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int32]
 #: A boolean array (cavitation flags, masks).
 BoolArray = npt.NDArray[np.bool_]
+#: A file to write or read: a str or a path.
+PathLike = Union[str, "os.PathLike[str]"]
 #: What a seed may be: None (fresh entropy), an int or a numpy SeedSequence.
 Seed = Union[None, int, np.random.SeedSequence]

@@ -25,7 +25,6 @@ curves); the colour key is the text panel above the tabs and the labels in the 3
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -34,7 +33,7 @@ from typing import TYPE_CHECKING, Dict, Iterable, List, Mapping, Optional, Seque
 import numpy as np
 import numpy.typing as npt
 
-from .._typing import FloatArray
+from .._typing import FloatArray, PathLike
 from .atomic import atomic_path
 from ..simulation import Result
 
@@ -46,8 +45,6 @@ if TYPE_CHECKING:  # imported where used: rerun is not loaded by import hydrolin
 
 #: An RGB colour, each channel in [0, 255].
 RGB = Tuple[int, int, int]
-#: A file to write or read.
-PathLike = Union[str, "os.PathLike[str]"]
 #: One curve of :func:`record_curves`: x, y, the series' name (with its unit) and its colour.
 Curve = Tuple[npt.ArrayLike, npt.ArrayLike, str, Sequence[int]]
 _AnyResult = TypeVar("_AnyResult", Result, "FullResult")

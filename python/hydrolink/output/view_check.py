@@ -7,9 +7,19 @@ scenarios/../tools/viewer_check.py (the real viewer's screenshots)."""
 
 from __future__ import annotations
 
+import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Set, Tuple
+from typing import TYPE_CHECKING, Any, Dict, List, Optional, Set, Tuple
+
+from .._typing import PathLike
+
+if TYPE_CHECKING:
+    import rerun as rr
+    import rerun.blueprint as rrb
+
+# The blueprint's rows are Arrow values read back as Python (to_pylist()): strings, numbers,
+# lists and bytes by component, so their values are typed Any.
 
 #: ViewBlueprint:class_identifier -> the component a view of that class draws (None: any data).
 DRAWS = {"TimeSeries": "Scalars:scalars", "TextDocument": "TextDocument:text", "TextLog": "TextLog:text", "3D": None}
@@ -18,6 +28,8 @@ CONTAINER_KINDS = {1: "Tabs", 2: "Horizontal", 3: "Vertical", 4: "Grid"}
 
 @dataclass
 class View:
+    """One view of a recording's blueprint."""
+
     id: str
     kind: str
     name: str
@@ -37,19 +49,23 @@ class Entity:
 
 @dataclass
 class Layout:
+    """A recording's blueprint: its views in order, the time panel's timeline, the root
+    container and every container's components."""
+
     views: List[View]
     timeline: Optional[str]
     root: str
     containers: Dict[str, Dict[str, Any]]
 
 
-def _reader(path: Any) -> Any:
+def _reader(path: PathLike) -> rr.chunk.RrdReader:
     import rerun as rr
 
     return rr.chunk.RrdReader(str(path))
 
 
-def entities(path: Any) -> Dict[str, Entity]:
+def entities(path: PathLike) -> Dict[str, Entity]:
+    """What the recording holds at each entity path."""
     out: Dict[str, Entity] = {}
     for chunk in _reader(path).stream().to_chunks():
         e = out.setdefault(chunk.entity_path, Entity())
@@ -62,7 +78,7 @@ def entities(path: Any) -> Dict[str, Entity]:
     return out
 
 
-def layout(path: Any) -> Layout:
+def layout(path: PathLike) -> Layout:
     """The default blueprint saved in the recording: its views (with the tab each is in),
     containers and the timeline the time panel opens on."""
     reader = _reader(path)
@@ -111,9 +127,7 @@ def _one(v: Any) -> Any:
     return v[0] if isinstance(v, list) and len(v) == 1 else v
 
 
-def _uuid(raw: Any) -> Any:
-    import uuid
-
+def _uuid(raw: Any) -> uuid.UUID:
     raw = raw[0] if isinstance(raw, list) and raw and isinstance(raw[0], list) else raw
     return uuid.UUID(bytes=bytes(raw))
 
@@ -156,7 +170,7 @@ def drawn(view: View, ents: Dict[str, Entity], timeline: Optional[str]) -> Set[s
     return out
 
 
-def problems(path: Any) -> List[str]:
+def problems(path: PathLike) -> List[str]:
     """Every view that draws nothing, and every logged series that no view shows."""
     ents = entities(path)
     lay = layout(path)
@@ -180,7 +194,7 @@ def problems(path: Any) -> List[str]:
     return out
 
 
-def all_views_blueprint(path: Any, columns: int = 5) -> Tuple[Any, List[View]]:
+def all_views_blueprint(path: PathLike, columns: int = 5) -> Tuple[rrb.Blueprint, List[View]]:
     """A blueprint with every view of the recording's own side by side in one grid (tabs
     hide all but one): what the viewer check renders to see each view's pixels."""
     import rerun.blueprint as rrb
