@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 import hydrolink as hl
-from hydrolink.thesis import fidelity, figures
+from hydrolink.thesis import fidelity, figures, studies
 from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
@@ -38,6 +38,7 @@ def main(argv=None):
     road = hl.excitation.half_sine(args.height, 0.2, 0.1, "out-of-phase")
     runs = fidelity.both(cfg, road=road, t_end=2.0, dt=1e-3)
 
+    studies.print_configs([cfg])
     print(f"{cfg.name}, out-of-phase bump {args.height} m over 0.2 s")
     print("chamber pressures I and II of each strut, min and max [kPa abs]")
     print(f"{'fidelity':>16} {'peak roll [rad]':>16} {'min left':>9} {'max left':>9} {'min right':>9} {'max right':>9} "
@@ -45,7 +46,7 @@ def main(argv=None):
     for label, r in runs.items():
         cav = r.cavitating.any(axis=1).sum() * (r.t[1] - r.t[0])
         e = figures.strut_extremes(r)
-        print(f"{r.fidelity:>16} {np.abs(r.theta_s).max():16.5f} "
+        print(f"{r.fidelity:>16} {np.abs(r.roll).max():16.5f} "
               + " ".join(f"{e[k] / 1e3:9.0f}" for k in ("min_left", "max_left", "min_right", "max_right"))
               + f" {cav:15.3f} {r.pipe_reynolds.max() if r.pipe_reynolds.size else 0:12.1f} {r.stats['steps']:7d} "
               f"{1e3 * r.stats['wall_time']:10.1f}")

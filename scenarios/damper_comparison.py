@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hydrolink.thesis import chapter5, figures
+from hydrolink.thesis import chapter5, figures, studies
 from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
@@ -34,11 +34,12 @@ def main(argv=None):
     harmonic = chapter5.steady_harmonic()
     lane = chapter5.compare("lane_change")
     peaks = step_peaks(step)
+    studies.print_configs(step.values())
     print("Right-wheel rounded step (0.05 m, rate 30 1/s: Fig 4.5 is lost), thesis in brackets")
     print(f"{'':<36} {'fixed':>16} {'multi-stage':>16}")
     for q, (tf, tm) in THESIS.items():
         print(f"{q:<36} {peaks['fixed'][q]:>9.3f} [{tf:4}] {peaks['multistage'][q]:>9.3f} [{tm:4}]")
-    lane_peaks = {k: float(np.abs(r.theta_s).max()) for k, r in lane.items()}
+    lane_peaks = {k: float(np.abs(r.roll).max()) for k, r in lane.items()}
     print(f"lane change peak roll: fixed {lane_peaks['fixed']:.4f} rad, multi-stage {lane_peaks['multistage']:.4f} rad "
           "[identical: the struts stay in stage I]")
     steady = {k: float(np.abs(r.qdd[r.t >= r.t[-1] - 1.0, 1]).max()) for k, r in harmonic.items()}

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hydrolink.thesis import layouts, figures
+from hydrolink.thesis import figures, layouts, studies
 from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
@@ -35,12 +35,13 @@ def main(argv=None):
     for lay in args.layout or list(layouts.LAYOUT_VEHICLES):
         res = layouts.run(lay, args.manoeuvre, fidelity=args.fidelity, duration=args.duration)
         runs[res.vehicle.label] = res
+    studies.print_configs(runs.values())
     print(f"{args.manoeuvre}, {args.fidelity}")
     print(f"{'layout':>20} {'peak |pitch| [rad]':>19} {'peak |roll| [rad]':>18} {'peak |bounce| [m]':>18} "
           f"{'Wk rms driver':>14} {'Wk rms passenger':>17} {'steps':>7}")
     for label, r in runs.items():
         rms = layouts.seat_rms(r, skip=min(2.0, 0.25 * r.t[-1]))
-        print(f"{label:>20} {np.abs(r.pitch).max():19.5f} {np.abs(r.roll).max():18.5f} {np.abs(r.z_b).max():18.5f} "
+        print(f"{label:>20} {np.abs(r.pitch).max():19.5f} {np.abs(r.roll).max():18.5f} {np.abs(r.bounce).max():18.5f} "
               f"{rms['driver']:14.4f} {rms['passenger']:17.4f} {r.stats['steps']:7d}")
     rrd = recording.record_full_runs(save, runs, f"hydrolink_full_vehicle_{args.manoeuvre}")
     png = plotting.save(figures.full_vehicle_figure(runs, f"Full vehicle: {args.manoeuvre} ({args.fidelity})"),

@@ -15,7 +15,8 @@ from dataclasses import dataclass, field
 from numbers import Real
 from typing import Tuple, Union
 
-from . import _core, compressible as _compressible, dampers
+from . import _core, _deprecated, compressible as _compressible, dampers
+from ._field_docs import document_fields, field_comments
 
 G = 9.81  #: m/s^2, standard gravity: the default of Config.gravity and the g of inputs stated in g
 
@@ -34,17 +35,24 @@ PER_SIDE_FIELDS = (
     "orifice_area",
 )
 
-#: Hydraulic layouts (netlists) the roll-plane vehicle can be built with.
-LAYOUTS = ("auto", "unconnected", "roll-interconnected")
+#: Hydraulic layouts (netlists) the roll-plane vehicle can be built with; "roll" joins the
+#: left and right struts (Fig 2.6), the name hl.FullVehicle gives the same netlist per axle.
+LAYOUTS = ("auto", "unconnected", "roll")
+#: The layout names of the C++ core (cpp/), where they differ; used at the binding only.
+_CORE_LAYOUT = {"roll": "roll-interconnected"}
+#: Old layout names, kept for one release (they warn).
+_OLD_LAYOUT = {"roll-interconnected": "roll"}
 
 
+@document_fields
 @dataclass(frozen=True)
 class Config:
     """One roll-plane vehicle with its suspension. Build with :func:`preset`, change with
     :meth:`replace`; every construction is validated (``ValueError`` naming the field)."""
 
-    name: str = "custom"
-    #: "auto": roll-interconnected if ``rod_side_area > 0`` on both sides, else unconnected.
+    name: str = "custom"  #: -, for tables, plots and recordings
+    #: -, "unconnected", "roll" (interconnected, Fig 2.6) or "auto": "roll" if
+    #: ``rod_side_area > 0`` on both sides, else "unconnected"
     layout: str = "auto"
     # vehicle (Table 3.1)
     sprung_mass: float = 14110.0  #: kg, m_s
@@ -56,9 +64,9 @@ class Config:
     strut_half_track: PerSide = 0.7  #: m, l_l, l_r (strut to sprung c.g.)
     tyre_half_track: PerSide = 1.03  #: m, l_wl, l_wr
     roll_centre_height: float = 0.62  #: m, h_2
-    struts_per_side: int = 4  #: N_u
+    struts_per_side: int = 4  #: -, N_u, struts per side (1 to 1000)
     gravity: float = G  #: m/s^2
-    gravity_roll_moment: bool = True  #: include m_s g h_2 theta_s in the roll moment (eq 4.3)
+    gravity_roll_moment: bool = True  #: -, include m_s g h_2 theta_s in the roll moment (eq 4.3)
     # fluid and gas
     density: float = 797.0  #: kg/m^3
     viscosity: float = 0.6  #: Pa s
@@ -76,12 +84,16 @@ class Config:
     pipe_diameter: float = 0.03  #: m, D
     # anti-roll bar
     anti_roll_stiffness: float = 0.0  #: N m/rad, k_g (see anti_roll_bar_stiffness)
-    # damper: "fixed" (orifice_area), "multistage" or hl.MultiStageDamper(...); or a (left, right) pair
+    #: -, "fixed" (the orifice of orifice_area), "multistage" or hl.MultiStageDamper(...); or a
+    #: (left, right) pair
     damper: object = "fixed"
-    # the compressible fidelity's parameters (hl.simulate(..., fidelity="compressible"))
+    #: -, the compressible fidelity's parameters, hl.CompressibleHydraulics (None: its defaults;
+    #: used by hl.simulate(..., fidelity="compressible"))
     compressible: object = None
 
     _model: object = field(default=None, init=False, repr=False, compare=False)
+    #: the preset this configuration was made from (preset(), then replace()), or None
+    _preset: object = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
@@ -117,10 +129,20 @@ class Config:
                 object.__setattr__(self, f.name, _number(f.name, value))
         if not isinstance(self.name, str):
             raise ValueError(f"name: expected a string, got {self.name!r}")
+        if isinstance(self.layout, str) and self.layout in _OLD_LAYOUT:
+            _deprecated.warn(f"layout={self.layout!r}", f"layout={_OLD_LAYOUT[self.layout]!r}", stacklevel=4)
+            object.__setattr__(self, "layout", _OLD_LAYOUT[self.layout])
         if self.layout not in LAYOUTS:
             raise ValueError(f"layout: expected one of {', '.join(map(repr, LAYOUTS))}, got {self.layout!r}")
         # Builds the C++ model: every range check and the static equilibrium happen there.
-        object.__setattr__(self, "_model", _core.RollPlaneModel(self.to_design()))
+        try:
+            model = _core.RollPlaneModel(self.to_design())
+        except ValueError as e:  # the core's messages use its layout names: give ours
+            message = str(e)
+            for ours, core in _CORE_LAYOUT.items():
+                message = message.replace(f"'{core}'", f"'{ours}'")
+            raise ValueError(message) from None
+        object.__setattr__(self, "_model", model)
 
     # -- views -------------------------------------------------------------------------
     def side(self, name: str) -> Tuple[float, float]:
@@ -130,10 +152,10 @@ class Config:
 
     @property
     def hydraulic_layout(self) -> str:
-        """The netlist this configuration builds: "unconnected" or "roll-interconnected"."""
+        """The netlist this configuration builds: "unconnected" or "roll"."""
         if self.layout != "auto":
             return self.layout
-        return "roll-interconnected" if min(self.side("rod_side_area")) > 0.0 else "unconnected"
+        return "roll" if min(self.side("rod_side_area")) > 0.0 else "unconnected"
 
     @property
     def model(self) -> "_core.RollPlaneModel":
@@ -146,12 +168,48 @@ class Config:
         unknown = sorted(set(changes) - names)
         if unknown:
             raise ValueError(f"unknown config field(s): {', '.join(unknown)}; known fields: {', '.join(sorted(names))}")
-        return dataclasses.replace(self, **changes)
+        new = dataclasses.replace(self, **changes)
+        object.__setattr__(new, "_preset", self._preset)
+        return new
+
+    @property
+    def preset_name(self) -> "str | None":
+        """The preset this configuration was made from (by :func:`preset`, then
+        :meth:`replace`), or None."""
+        return self._preset
+
+    def changes(self, base: "Config | str | None" = None) -> dict:
+        """{field: (value here, value in ``base``)} for every field that differs (``name``
+        aside); ``base``: a Config or a preset name, default the preset this one came from."""
+        if base is None:
+            if self._preset is None:
+                raise ValueError("base: expected a Config or a preset name (this configuration was not made from a preset)")
+            base = self._preset
+        ref = preset(base) if isinstance(base, str) else base
+        if not isinstance(ref, Config):
+            raise ValueError(f"base: expected a Config or a preset name, got {base!r}")
+        return {k: (v, getattr(ref, k)) for k, v in self.as_dict().items() if k != "name" and v != getattr(ref, k)}
+
+    def describe_changes(self, base: "Config | str | None" = None) -> str:
+        """One line for a run's log: what this configuration changes in its preset (or in
+        ``base``), with units: "IC-3 fixed: preset IC-3 with orifice_area = 0.0002 m^2
+        (preset: 0.0003)"."""
+        name = base if isinstance(base, str) else (self._preset if base is None else (base.name or "base"))
+        diff = self.changes(base)
+        if not diff:
+            return f"{self.name}: preset {name} as it is"
+        units = field_comments(Config)
+        parts = []
+        for k, (v, ref) in diff.items():
+            unit = units.get(k, "").split(",")[0].strip()
+            unit = "" if unit in ("", "-") else f" {unit}"
+            parts.append(f"{k} = {_short(v)}{unit} (preset: {_short(ref)})")
+        return f"{self.name}: preset {name} with " + ", ".join(parts)
 
     def to_design(self) -> "_core.Design":
         d = _core.Design()
         d.name = self.name
-        d.layout = self.hydraulic_layout
+        d.layout = _CORE_LAYOUT.get(self.hydraulic_layout, self.hydraulic_layout)
         v = _core.VehicleParams()
         for k in ("sprung_mass", "unsprung_mass", "sprung_inertia", "unsprung_inertia", "roll_centre_height",
                   "struts_per_side", "gravity", "anti_roll_stiffness", "gravity_roll_moment"):
@@ -180,14 +238,31 @@ class Config:
 
     def __reduce__(self):
         # The compiled model does not pickle; rebuild it from the fields (Dask workers).
-        return (_rebuild_config, (self.as_dict(),))
+        return (_rebuild_config, (self.as_dict(), self._preset))
 
     def as_dict(self) -> dict:
         return {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")}
 
 
-def _rebuild_config(fields: dict) -> "Config":
-    return Config(**fields)
+def _rebuild_config(fields: dict, preset_name=None) -> "Config":
+    cfg = Config(**fields)
+    object.__setattr__(cfg, "_preset", preset_name)
+    return cfg
+
+
+def _short(value) -> str:
+    """A field's value for one log line: numbers in %g, a damper or compressible struct by
+    its class and the fields that differ from its defaults."""
+    if isinstance(value, float):
+        return f"{value:g}"
+    if isinstance(value, tuple):
+        return "(" + ", ".join(_short(v) for v in value) + ")"
+    if dataclasses.is_dataclass(value):
+        default = type(value)()
+        changed = [f"{f.name}={_short(getattr(value, f.name))}" for f in dataclasses.fields(value)
+                   if getattr(value, f.name) != getattr(default, f.name)]
+        return f"{type(value).__name__}({', '.join(changed)})"
+    return repr(value) if isinstance(value, str) else str(value)
 
 
 def _number(name: str, value) -> float:
@@ -239,7 +314,7 @@ def preset(name: str) -> Config:
     )
     for k in ("gas_volume", "static_pressure", "head_area", "rod_side_area", "orifice_area"):
         fields[k] = (getattr(s[0], k), getattr(s[1], k))
-    return Config(**fields)
+    return _rebuild_config(fields, d.name)
 
 
 def anti_roll_bar_stiffness(shear_modulus: float, diameter: float, length: float, lever: float) -> float:

@@ -22,16 +22,20 @@ from typing import Dict, Optional
 
 import numpy as np
 
-from . import _core
+from . import _core, _deprecated, excitation
+from ._field_docs import document_fields
 from .compressible import fidelity_code
 from .config import Config
 from .simulation import JACOBIANS, METHODS, _time_grid, default_method
 
+#: Hydraulic layouts of the full vehicle (hl.FULL_LAYOUTS); "unconnected" and "roll" as for
+#: the roll-plane Config (hl.LAYOUTS).
 LAYOUTS = tuple(_core.full_layout_names())
 STATIONS = ("FL", "FR", "RL", "RR")
 COORDINATES = ("z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r")
 
 
+@document_fields
 @dataclass(frozen=True)
 class FullVehicle:
     """A full vehicle built from a roll-plane ``Config`` (validated; ``ValueError`` naming
@@ -39,16 +43,16 @@ class FullVehicle:
     body of ``body_length`` [m]; ``levelling_time_constant`` > 0 adds a levelling valve per
     circuit (incompressible fidelity)."""
 
-    config: Config
-    layout: str = "auto"  #: "auto": "roll" for an interconnected config, else "unconnected"
+    config: Config  #: -, the roll-plane configuration split over the two axles
+    layout: str = "auto"  #: -, one of hl.FULL_LAYOUTS or "auto": the config's ("roll" or "unconnected")
     wheelbase: float = 6.0  #: m
     cg_to_front: Optional[float] = None  #: m, a
     body_length: float = 11.0  #: m, for the default pitch inertia m L^2 / 12
     pitch_inertia: Optional[float] = None  #: kg m^2
     pitch_centre_height: Optional[float] = None  #: m, c.g. above the pitch axis (None: roll_centre_height)
     body_mass: Optional[float] = None  #: kg (None: the config's sprung_mass)
-    levelling_time_constant: float = 0.0  #: s
-    name: str = ""
+    levelling_time_constant: float = 0.0  #: s, of the levelling valves (0: none)
+    name: str = ""  #: -, label ("": config name and layout)
 
     _model: object = field(default=None, init=False, repr=False, compare=False)
 
@@ -78,7 +82,7 @@ class FullVehicle:
     def hydraulic_layout(self) -> str:
         if self.layout != "auto":
             return self.layout
-        return "roll" if self.config.hydraulic_layout == "roll-interconnected" else "unconnected"
+        return self.config.hydraulic_layout  # the roll-plane layouts' names are the full vehicle's
 
     @property
     def model(self) -> "_core.FullVehicleModel":
@@ -136,7 +140,8 @@ def _rebuild(fields):
 class FullResult:
     """Time histories of a full-vehicle run. q, qd, qdd (n, 7): z_b [m], phi [rad, + lifts the
     front], theta [rad, + lifts the right], z_f, theta_f, z_r, theta_r about static
-    equilibrium; per station (n, 4) in the order FL, FR, RL, RR: z, zd, p1, p2, p3,
+    equilibrium (the body's also by name: bounce, pitch, roll, as on the roll-plane Result);
+    per station (n, 4) in the order FL, FR, RL, RR: z, zd, p1, p2, p3,
     gas_volume, strut_force, tyre_force, road, damper_stage, cavitating; levelled_volume
     (n, ncircuit) [m^3]; lateral, longitudinal (n,) [m/s^2]; stats."""
 
@@ -156,9 +161,11 @@ class FullResult:
         self.stats.update(method=method, fidelity=fidelity)
         self.vehicle, self.fidelity = vehicle, fidelity
 
-    z_b = property(lambda self: self.q[:, 0], doc="body bounce [m]")
-    pitch = property(lambda self: self.q[:, 1], doc="body pitch [rad], positive lifts the front")
-    roll = property(lambda self: self.q[:, 2], doc="body roll [rad], positive lifts the right side")
+    # The same names as the roll-plane Result's: bounce, roll.
+    bounce = property(lambda self: self.q[:, 0], doc="z_b: body bounce [m], positive up")
+    pitch = property(lambda self: self.q[:, 1], doc="phi: body pitch [rad], positive lifts the front")
+    roll = property(lambda self: self.q[:, 2], doc="theta: body roll [rad], positive lifts the right side")
+    z_b = _deprecated.attribute("bounce", "FullResult.z_b", "FullResult.bounce")
 
     def acceleration_at(self, x: float, y: float) -> np.ndarray:
         """Vertical acceleration [m/s^2] of the body at (x forward, y right) from the c.g."""
@@ -179,8 +186,8 @@ def simulate_full(vehicle: FullVehicle, road=None, lateral=None, longitudinal=No
     (a_x < 0 brakes). Otherwise as hl.simulate."""
     if not isinstance(vehicle, FullVehicle):
         raise ValueError(f"vehicle: expected a hl.FullVehicle, got {type(vehicle).__name__}")
-    for name, v, kind in (("road", road, _core.RoadInput), ("rear_road", rear_road, _core.RoadInput),
-                          ("lateral", lateral, _core.LateralInput), ("longitudinal", longitudinal, _core.LateralInput)):
+    for name, v, kind in (("road", road, excitation.RoadInput), ("rear_road", rear_road, excitation.RoadInput),
+                          ("lateral", lateral, excitation.AccelerationInput), ("longitudinal", longitudinal, excitation.AccelerationInput)):
         if v is not None and not isinstance(v, kind):
             raise ValueError(f"{name}: expected an input from hl.excitation, got {type(v).__name__}")
     delay = 0.0

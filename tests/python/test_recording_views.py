@@ -89,7 +89,7 @@ def test_round_off_is_shown_as_zero_and_long_runs_are_thinned(tmp_path: Path) ->
     k = recording.display_stride(len(res.t))
     assert k == 3 and len(t) == len(res.t[::k])
     # At rest without input the roll is round-off of the equilibrium: shown as exactly zero.
-    np.testing.assert_array_equal(roll, recording.shown(1e3 * res.theta_s[::k]))
+    np.testing.assert_array_equal(roll, recording.shown(1e3 * res.roll[::k]))
     assert np.all(roll == 0.0)
     _, p1 = scalars["/signals/IC-3/strut_left/chamber_I"]
     np.testing.assert_allclose(p1, res.p1[::k, 0] / 1e3, rtol=1e-12)

@@ -45,7 +45,7 @@ def test_scenario_writes_a_recording_that_reads_back(tmp_path, capsys):
                       t_end=1.5, dt=2e-3)
     t, roll = scalars["/signals/IC-3/body/roll_angle"]
     np.testing.assert_allclose(t, res.t, atol=1e-9)
-    np.testing.assert_allclose(roll, 1e3 * res.theta_s, rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(roll, 1e3 * res.roll, rtol=1e-9, atol=1e-9)
     _, p2 = scalars["/signals/IC-3/strut_right/chamber_II"]
     np.testing.assert_allclose(p2, res.p2[:, 1] / 1e3, rtol=1e-9)
     _, stage = scalars["/signals/IC-3/strut_left/damper_stage"]

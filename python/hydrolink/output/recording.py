@@ -5,7 +5,8 @@ Roll-plane runs (record_runs), per run label (e.g. the preset name):
   signals/<label>/body/{bounce, roll_angle, vertical_acceleration, roll_acceleration}
   signals/<label>/strut_{left,right}/{chamber_I, chamber_II, accumulator, gas_temperature,
                                       deflection, damper_flow, damper_stage, cavitating}
-  signals/<label>/tyre_{left,right}/force, signals/<label>/road/{left,right}
+  signals/<label>/tyre_{left,right}/force, signals/<label>/road/{left,right},
+  signals/<label>/input/lateral_acceleration (full vehicle: and longitudinal_acceleration)
   signals/<label>/pipe_<from>_to_<to>/{flow, reynolds}   e.g. pipe_right_I_to_left_II
   signals/reference/vapour_pressure                     the cavitation threshold
   warnings/<label>                                       text log: cavitation, tyre lift-off
@@ -209,7 +210,7 @@ def _log_run(rec: Any, label: str, res: Result, index: int, col: Sequence[int] =
     _log_vehicle_name(rec, base, label, col, BODY_HEIGHT + BODY_HALF[2] + 0.6)
     n = len(ts)
     zero = np.zeros(n)
-    xs, th_s, xu, th_u = res.x_s[::k], res.theta_s[::k], res.x_u[::k], res.theta_u[::k]
+    xs, th_s, xu, th_u = res.bounce[::k], res.roll[::k], res.axle_bounce[::k], res.axle_roll[::k]
     rec.send_columns(f"{base}/body", indexes=[t], columns=rr.Transform3D.columns(
         translation=np.c_[zero, zero, BODY_HEIGHT + xs], rotation_axis_angle=_rot(th_s)))
     rec.send_columns(f"{base}/axle", indexes=[t], columns=rr.Transform3D.columns(
@@ -231,8 +232,8 @@ def _log_run(rec: Any, label: str, res: Result, index: int, col: Sequence[int] =
     def put(path: str, y: Any, name: str) -> None:
         _scalar(rec, f"{sig}/{path}", t, np.asarray(y)[::k], f"{label} {name}", col)
 
-    put("body/bounce", 1e3 * res.x_s, "body bounce [mm]")
-    put("body/roll_angle", 1e3 * res.theta_s, "body roll angle [mrad]")
+    put("body/bounce", 1e3 * res.bounce, "body bounce [mm]")
+    put("body/roll_angle", 1e3 * res.roll, "body roll angle [mrad]")
     put("body/vertical_acceleration", res.qdd[:, 0], "body vertical acceleration [m/s²]")
     put("body/roll_acceleration", res.qdd[:, 1], "body roll acceleration [rad/s²]")
     for s, side in enumerate(SIDES):
@@ -247,6 +248,7 @@ def _log_run(rec: Any, label: str, res: Result, index: int, col: Sequence[int] =
         put(f"{st}/cavitating", res.cavitating[:, s].astype(float), f"{side} cavitating [1 = below vapour pressure]")
         put(f"tyre_{side}/force", res.tyre_force[:, s] / 1e3, f"{side} tyre force over static [kN]")
         put(f"road/{side}", 1e3 * res.road[:, s], f"road under the {side} tyre [mm]")
+    put("input/lateral_acceleration", res.lateral, "lateral acceleration input [m/s²]")
     for j, pipe in enumerate(pipe_names(res)):
         put(f"{pipe}/flow", 1e3 * res.pipe_flow[:, j], f"{pipe.replace('_', ' ')}: flow to the accumulator [L/s]")
         put(f"{pipe}/reynolds", res.pipe_reynolds[:, j], f"{pipe.replace('_', ' ')}: Reynolds number [-]")
@@ -317,6 +319,7 @@ def _roll_plane_tabs(runs: Mapping[str, Result]) -> _Tabs:
         tabs.add("Tyres and road", f"{side.capitalize()} tyre force over static [kN]", each(f"tyre_{side}/force"))
     for side in SIDES:
         tabs.add("Tyres and road", f"Road under the {side} tyre [mm]", each(f"road/{side}"))
+    tabs.add("Tyres and road", "Lateral acceleration input [m/s²]", each("input/lateral_acceleration"))
     for side in SIDES:
         tabs.add("Warnings", f"{side.capitalize()} strut cavitating [1 = below vapour pressure]", each(f"strut_{side}/cavitating"))
     for side in SIDES:
@@ -576,6 +579,8 @@ def _full_blueprint(runs: Mapping[str, Any], note: str) -> Any:
         tabs.add("Tyres and road", f"{st} tyre force over static [kN]", each(f"tyre_{st}/force"))
     for st in STATIONS:
         tabs.add("Tyres and road", f"Road under {st} [mm]", each(f"road/{st}"))
+    tabs.add("Tyres and road", "Lateral acceleration input [m/s²]", each("input/lateral_acceleration"))
+    tabs.add("Tyres and road", "Longitudinal acceleration input [m/s²]", each("input/longitudinal_acceleration"))
     for st in STATIONS:
         tabs.add("Warnings", f"{st} strut cavitating [1 = below vapour pressure]", each(f"{st}/cavitating"))
     return _tabbed(tabs, _scene_view("Vehicles, seen from behind (real scale)", len(runs), FULL_SPACING, 4.0))
@@ -641,6 +646,8 @@ def _log_full_run(rec: Any, label: str, res: Any, index: int, col: Sequence[int]
         put(f"{st}/cavitating", res.cavitating[:, s].astype(float), f"{st} cavitating [1 = below vapour pressure]")
         put(f"tyre_{st}/force", res.tyre_force[:, s] / 1e3, f"{st} tyre force over static [kN]")
         put(f"road/{st}", 1e3 * res.road[:, s], f"road under {st} [mm]")
+    put("input/lateral_acceleration", res.lateral, "lateral acceleration input [m/s²]")
+    put("input/longitudinal_acceleration", res.longitudinal, "longitudinal acceleration input [m/s²]")
     static = np.full(4, veh_static_tyre_load(res))
     _log_warnings(rec, label, res.t, res.cavitating, STATIONS, res.tyre_force, static, "strut")
 

@@ -195,7 +195,8 @@ def all_views_blueprint(path: Any, columns: int = 5) -> Tuple[Any, List[View]]:
             kw["plot_legend"] = rrb.PlotLegend(visible=False)
         built.append(classes[v.kind](**kw))
     cols = min(columns, len(built))
-    panel = rrb.TimePanel(timeline=lay.timeline, state="collapsed") if lay.timeline else rrb.TimePanel(state="collapsed")
+    panel = rrb.TimePanel(timeline=lay.timeline, state="collapsed", play_state="paused") if lay.timeline else \
+        rrb.TimePanel(state="collapsed", play_state="paused")
     return rrb.Blueprint(rrb.Grid(*built, grid_columns=cols), panel, collapse_panels=True), lay.views
 
 

@@ -5,12 +5,14 @@ defaults of hydrolink.excitation."""
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Dict, Iterable, Optional
 
 import numpy as np
 
 from .. import excitation
-from ..config import DISPLAY_NAMES, PRESETS, preset
+from ..config import DISPLAY_NAMES, PRESETS, Config, preset
+from ..full_vehicle import FullVehicle
 from ..simulation import Result, simulate
 
 #: Default inputs of the studies (the thesis' where it says, ours where the figure is lost).
@@ -29,20 +31,20 @@ DURATION = {"steady_turn": 8.0, "lane_change": 10.0, "in_phase_bump": 4.0, "out_
 #: titles of each study, shared by the scenario scripts and the reproduction report.
 PANELS = {
     "steady_turn": [
-        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.6)", lambda r: r.theta_s),
+        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.6)", lambda r: r.roll),
         (r"$\dot{\theta}_s$ [rad/s]", "Roll velocity of the sprung mass (Fig 4.7)", lambda r: r.qd[:, 1]),
-        (r"$\theta_u$ [rad]", "Roll angle of the unsprung mass (Fig 4.8)", lambda r: r.theta_u),
+        (r"$\theta_u$ [rad]", "Roll angle of the unsprung mass (Fig 4.8)", lambda r: r.axle_roll),
         (r"$a_y$ [m/s$^2$]", "Lateral acceleration (Fig 4.1)", lambda r: r.lateral)],
     "lane_change": [
-        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.9)", lambda r: r.theta_s),
+        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.9)", lambda r: r.roll),
         (r"$\dot{\theta}_s$ [rad/s]", "Roll velocity of the sprung mass (Fig 4.10)", lambda r: r.qd[:, 1]),
-        (r"$\theta_u$ [rad]", "Roll angle of the unsprung mass (Fig 4.11)", lambda r: r.theta_u),
+        (r"$\theta_u$ [rad]", "Roll angle of the unsprung mass (Fig 4.11)", lambda r: r.axle_roll),
         (r"$a_y$ [m/s$^2$]", "Lateral acceleration (model of Fig 4.2)", lambda r: r.lateral)],
     "in_phase_bump": [
-        (r"$x_s$ [m]", "Displacement of the sprung mass (Fig 4.12)", lambda r: r.x_s),
+        (r"$x_s$ [m]", "Displacement of the sprung mass (Fig 4.12)", lambda r: r.bounce),
         (r"$\ddot{x}_s$ [m/s$^2$]", "Vertical acceleration of the sprung mass (Fig 4.13)", lambda r: r.qdd[:, 0])],
     "out_of_phase_bump": [
-        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.14)", lambda r: r.theta_s),
+        (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.14)", lambda r: r.roll),
         (r"$\ddot{\theta}_s$ [rad/s$^2$]", "Roll acceleration of the sprung mass (Fig 4.15)", lambda r: r.qdd[:, 1]),
         (r"$p_2$ left [kPa abs]", "Chamber II pressure, left strut", lambda r: r.p2[:, 0] / 1e3)],
     "right_wheel_step": [
@@ -80,7 +82,7 @@ def inputs(study: str, **overrides):
     """(road, lateral) of a study, defaults overridden by keyword."""
     p = {**INPUTS[study], **overrides}
     if study == "steady_turn":
-        return None, excitation.rounded_step_lateral(**p)
+        return None, excitation.rounded_step_acceleration(**p)
     if study == "lane_change":
         return None, excitation.lane_change(**p)
     if study == "in_phase_bump":
@@ -141,14 +143,14 @@ def summary(results: Dict[str, Result]) -> Dict[str, Dict[str, float]]:
     out = {}
     for name, r in results.items():
         out[name] = {
-            "peak_roll": peak(r.theta_s),
+            "peak_roll": peak(r.roll),
             "peak_roll_rate": peak(r.qd[:, 1]),
             "peak_roll_acceleration": peak(r.qdd[:, 1]),
-            "peak_bounce": peak(r.x_s),
+            "peak_bounce": peak(r.bounce),
             "peak_vertical_acceleration": peak(r.qdd[:, 0]),
-            "peak_axle_roll": peak(r.theta_u),
-            "final_roll": float(r.theta_s[-1]),
-            "final_axle_roll": float(r.theta_u[-1]),
+            "peak_axle_roll": peak(r.axle_roll),
+            "final_roll": float(r.roll[-1]),
+            "final_axle_roll": float(r.axle_roll[-1]),
             "roll_frequency": oscillation_frequency(r.t, r.qd[:, 1]),
             "peak_pressure": float(max(r.p1.max(), r.p2.max(), r.p3.max())),
             "min_pressure": float(min(r.p1.min(), r.p2.min())),
@@ -163,6 +165,26 @@ def print_table(title: str, rows: Dict[str, Dict[str, float]], columns) -> None:
     print(f"{'':<32}" + "".join(f" {'[' + u + ']':>14}" for _, _, u, _ in columns))
     for name, row in rows.items():
         print(f"{DISPLAY_NAMES.get(name, name):<32}" + "".join(f" {format(row[k], fmt):>14}" for k, _, _, fmt in columns))
+
+
+def print_configs(runs) -> None:
+    """What was run, where it differs from its preset: one line per configuration (a Config,
+    a FullVehicle or the result of either), duplicates once. "ran IC-3 fixed: preset IC-3
+    with orifice_area = 0.0002 m^2 (preset: 0.0003)"."""
+    seen = set()
+    for item in runs:
+        if not isinstance(item, (Config, FullVehicle)):  # a result: what it ran
+            item = getattr(item, "vehicle", None) or item.config
+        if isinstance(item, FullVehicle):
+            extra = [f"{f.name} = {getattr(item, f.name)!r}" for f in dataclasses.fields(item)
+                     if f.name not in ("config", "name") and not f.name.startswith("_")
+                     and getattr(item, f.name) != f.default]
+            line = f"{item.label} ({', '.join(extra) or 'default full vehicle'}) on {item.config.describe_changes()}"
+        else:
+            line = item.describe_changes()
+        if line not in seen:
+            seen.add(line)
+            print(f"ran {line}")
 
 
 # -- the scenario scripts' common body -------------------------------------------------------------
@@ -188,6 +210,7 @@ def scenario_main(study: str, argv, *, description: str, out_dir, extra=None) ->
     if more:
         results.update(run(study, t_end=args.t_end, dt=args.dt, configs=more))
     title = TITLES[study]
+    print_configs(results.values())
     print_table(title, summary(results), COLUMNS[study])
     cavitating = [DISPLAY_NAMES.get(n, n) for n, r in results.items() if min(r.p1.min(), r.p2.min()) < 0.0]
     if cavitating:
@@ -206,15 +229,20 @@ def scenario_main(study: str, argv, *, description: str, out_dir, extra=None) ->
 SWEEP_FREQUENCIES = np.unique(np.concatenate([np.linspace(0.2, 2.0, 37), np.linspace(2.0, 12.0, 41)]))
 
 
+def sweep_configs(presets: Optional[Iterable[str]] = None, gravity_roll_moment: bool = True) -> Dict[str, Config]:
+    """The configurations :func:`transmissibility_sweeps` runs: the presets, with or without
+    the gravity roll moment."""
+    return {name: preset(name).replace(gravity_roll_moment=gravity_roll_moment) for name in presets or PRESETS}
+
+
 def transmissibility_sweeps(presets: Optional[Iterable[str]] = None, freqs=None, modes=("bounce", "roll"),
-                            gravity_roll_moment: bool = True, amplitude: float = 0.01, progress: bool = True):
+                            gravity_roll_moment: bool = True, amplitude: float = 0.01, progress: Optional[bool] = None):
     """(preset, mode) -> Transmissibility for the 0.01 m harmonic inputs of Sec. 4.5."""
     from ..analysis.frequency_response import transmissibility
 
     freqs = SWEEP_FREQUENCIES if freqs is None else freqs
     out = {}
-    for name in presets or PRESETS:
-        cfg = preset(name).replace(gravity_roll_moment=gravity_roll_moment)
+    for name, cfg in sweep_configs(presets, gravity_roll_moment).items():
         for mode in modes:
             out[(name, mode)] = transmissibility(cfg, freqs, mode, amplitude, progress=progress, label=name)
     return out
