@@ -70,7 +70,9 @@ def screenshot(files: Sequence[Path], png: Path, display: str, timeout: float = 
     """Render files (a recording, optionally a blueprint) in the viewer and save its screenshot."""
     env = dict(os.environ, DISPLAY=display, WGPU_BACKEND="vulkan")
     png.unlink(missing_ok=True)
-    proc = subprocess.run([rerun_cli(), "--window-size", f"{WINDOW[0]}x{WINDOW[1]}", "--screenshot-to", str(png),
+    # --port auto: a viewer of its own; by default a second viewer streams its data into
+    # one already running (another check, a person's viewer) and renders nothing itself.
+    proc = subprocess.run([rerun_cli(), "--port", "auto", "--window-size", f"{WINDOW[0]}x{WINDOW[1]}", "--screenshot-to", str(png),
                            *map(str, files)], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                           timeout=timeout)
     if proc.returncode != 0 or not png.exists():

@@ -498,8 +498,14 @@ def record_curves(path: Any, curves: Dict[str, tuple], application: str, axis: s
     series = []
     for title, fams in views:
         paths = [e for fam in fams for e in families.get(fam, [])]
+        lo = int(min(seqs[e].min() for e in paths)) if paths else 0
+        hi = int(max(seqs[e].max() for e in paths)) if paths else 1
+        # The x axis fitted to the curves: a sequence timeline otherwise opens on a window
+        # of about a thousand steps around the cursor (transmissibility: 0.2..1.2 Hz only).
+        axis_x = rrb.TimeAxis(view_range=rr.TimeRange(start=rr.TimeRangeBoundary.absolute(seq=lo),
+                                                      end=rr.TimeRangeBoundary.absolute(seq=hi)))
         series.append(rrb.TimeSeriesView(name=title, origin="/", contents=[f"+ /curves/{e}" for e in paths],
-                                         plot_legend=rrb.PlotLegend(visible=False)))
+                                         plot_legend=rrb.PlotLegend(visible=False), axis_x=axis_x))
     key_note = (f"Horizontal axis: the timeline **{axis}**. " + same + note).strip()
     bp = rrb.Blueprint(rrb.Vertical(rrb.TextDocumentView(name="Key", origin="/about/key"),
                                     rrb.Grid(*series, grid_columns=2 if len(series) > 1 else 1), row_shares=[1, 8]),
