@@ -61,7 +61,7 @@ def main(argv=None):
                                                    f"{args.tracks} tracks", table, identical),
                         args.png or args.save.with_suffix(".png"))
     k = recording.display_stride(len(t))
-    print(f"wrote {rrd} ({rrd.stat().st_size / 1e6:.1f} MB: {'every sample' if k == 1 else f'every {k}th sample'} "
+    print(f"wrote {rrd} ({rrd.stat().st_size / 1e6:.1f} MB: {'every sample' if k == 1 else f'every {recording.ordinal(k)} sample'} "
           f"shown) and {png}")
     return 0
 

@@ -373,12 +373,13 @@ def _note(runs: Mapping[str, Any]) -> str:
     k = display_stride(n)
     dt = float(np.median(np.diff(next(iter(runs.values())).t))) if n > 1 else 0.0
     shown_as = f"every sample (Δt {1e3 * dt:g} ms)" if k == 1 else \
-        f"every {k}th sample (Δt {1e3 * k * dt:g} ms; the PNG and the printed metrics use all {n})"
+        f"every {ordinal(k)} sample (Δt {1e3 * k * dt:g} ms; the PNG and the printed metrics use all {n})"
     groups: List[List[str]] = []
     for label, r in runs.items():
         for g in groups:
             q0 = runs[g[0]].q
-            if r.q.shape == q0.shape and np.allclose(r.q, q0, rtol=1e-9, atol=1e-12):
+            # Alike to a nanometre / nanoradian: no plot can tell them apart.
+            if r.q.shape == q0.shape and np.allclose(r.q, q0, rtol=0.0, atol=1e-9):
                 g.append(label)
                 break
         else:
@@ -386,6 +387,11 @@ def _note(runs: Mapping[str, Any]) -> str:
     alike = "; ".join(" and ".join(g) for g in groups if len(g) > 1)
     alike = f" Runs with the same body motion (their curves lie on each other): {alike}." if alike else ""
     return f"Time histories show {shown_as}; values below {ROUND_OFF:g} of their unit are shown as zero.{alike}"
+
+
+def ordinal(k: int) -> str:
+    """1st, 2nd, 3rd, 4th ... (for "every 16th sample shown")."""
+    return f"{k}{'th' if 10 <= k % 100 <= 20 else {1: 'st', 2: 'nd', 3: 'rd'}.get(k % 10, 'th')}"
 
 
 def _save(path: Any, application: str, bp: Any, body: Any) -> Path:
