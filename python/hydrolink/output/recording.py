@@ -6,7 +6,8 @@ Roll-plane runs (record_runs), per run label (e.g. the preset name)::
   signals/<label>/body/{bounce, roll_angle, vertical_acceleration, roll_acceleration}
   signals/<label>/strut_{left,right}/{chamber_I, chamber_II, accumulator, gas_temperature,
                                       deflection, damper_flow, damper_stage, cavitating}
-  signals/<label>/tyre_{left,right}/force, signals/<label>/road/{left,right}
+  signals/<label>/tyre_{left,right}/force, signals/<label>/road/{left,right},
+  signals/<label>/input/lateral_acceleration (full vehicle: and longitudinal_acceleration)
   signals/<label>/pipe_<from>_to_<to>/{flow, reynolds}   e.g. pipe_right_I_to_left_II
   signals/reference/vapour_pressure                     the cavitation threshold
   warnings/<label>                                       text log: cavitation, tyre lift-off
@@ -267,6 +268,7 @@ def _log_run(rec: rr.RecordingStream, label: str, res: Result, index: int, col: 
         put(f"{st}/cavitating", res.cavitating[:, s].astype(float), f"{side} cavitating [1 = below vapour pressure]")
         put(f"tyre_{side}/force", res.tyre_force[:, s] / 1e3, f"{side} tyre force over static [kN]")
         put(f"road/{side}", 1e3 * res.road[:, s], f"road under the {side} tyre [mm]")
+    put("input/lateral_acceleration", res.lateral, "lateral acceleration input [m/s²]")
     for j, pipe in enumerate(pipe_names(res)):
         put(f"{pipe}/flow", 1e3 * res.pipe_flow[:, j], f"{pipe.replace('_', ' ')}: flow to the accumulator [L/s]")
         put(f"{pipe}/reynolds", res.pipe_reynolds[:, j], f"{pipe.replace('_', ' ')}: Reynolds number [-]")
@@ -337,6 +339,7 @@ def _roll_plane_tabs(runs: Mapping[str, Result]) -> _Tabs:
         tabs.add("Tyres and road", f"{side.capitalize()} tyre force over static [kN]", each(f"tyre_{side}/force"))
     for side in SIDES:
         tabs.add("Tyres and road", f"Road under the {side} tyre [mm]", each(f"road/{side}"))
+    tabs.add("Tyres and road", "Lateral acceleration input [m/s²]", each("input/lateral_acceleration"))
     for side in SIDES:
         tabs.add("Warnings", f"{side.capitalize()} strut cavitating [1 = below vapour pressure]", each(f"strut_{side}/cavitating"))
     for side in SIDES:
@@ -390,12 +393,13 @@ def _note(runs: Mapping[str, Union[Result, FullResult]]) -> str:
     k = display_stride(n)
     dt = float(np.median(np.diff(next(iter(runs.values())).t))) if n > 1 else 0.0
     shown_as = f"every sample (Δt {1e3 * dt:g} ms)" if k == 1 else \
-        f"every {k}th sample (Δt {1e3 * k * dt:g} ms; the PNG and the printed metrics use all {n})"
+        f"every {ordinal(k)} sample (Δt {1e3 * k * dt:g} ms; the PNG and the printed metrics use all {n})"
     groups: List[List[str]] = []
     for label, r in runs.items():
         for g in groups:
             q0 = runs[g[0]].q
-            if r.q.shape == q0.shape and np.allclose(r.q, q0, rtol=1e-9, atol=1e-12):
+            # Alike to a nanometre / nanoradian: no plot can tell them apart.
+            if r.q.shape == q0.shape and np.allclose(r.q, q0, rtol=0.0, atol=1e-9):
                 g.append(label)
                 break
         else:
@@ -403,6 +407,11 @@ def _note(runs: Mapping[str, Union[Result, FullResult]]) -> str:
     alike = "; ".join(" and ".join(g) for g in groups if len(g) > 1)
     alike = f" Runs with the same body motion (their curves lie on each other): {alike}." if alike else ""
     return f"Time histories show {shown_as}; values below {ROUND_OFF:g} of their unit are shown as zero.{alike}"
+
+
+def ordinal(k: int) -> str:
+    """1st, 2nd, 3rd, 4th ... (for "every 16th sample shown")."""
+    return f"{k}{'th' if 10 <= k % 100 <= 20 else {1: 'st', 2: 'nd', 3: 'rd'}.get(k % 10, 'th')}"
 
 
 def _save(path: PathLike, application: str, bp: rrb.Blueprint,
@@ -519,8 +528,14 @@ def record_curves(path: PathLike, curves: Mapping[str, Curve], application: str,
     series = []
     for title, fams in views:
         paths = [e for fam in fams for e in families.get(fam, [])]
+        lo = int(min(seqs[e].min() for e in paths)) if paths else 0
+        hi = int(max(seqs[e].max() for e in paths)) if paths else 1
+        # The x axis fitted to the curves: a sequence timeline otherwise opens on a window
+        # of about a thousand steps around the cursor (transmissibility: 0.2..1.2 Hz only).
+        axis_x = rrb.TimeAxis(view_range=rr.TimeRange(start=rr.TimeRangeBoundary.absolute(seq=lo),
+                                                      end=rr.TimeRangeBoundary.absolute(seq=hi)))
         series.append(rrb.TimeSeriesView(name=title, origin="/", contents=[f"+ /curves/{e}" for e in paths],
-                                         plot_legend=rrb.PlotLegend(visible=False)))
+                                         plot_legend=rrb.PlotLegend(visible=False), axis_x=axis_x))
     key_note = (f"Horizontal axis: the timeline **{axis}**. " + same + note).strip()
     bp = rrb.Blueprint(rrb.Vertical(rrb.TextDocumentView(name="Key", origin="/about/key"),
                                     rrb.Grid(*series, grid_columns=2 if len(series) > 1 else 1), row_shares=[1, 8]),
@@ -601,6 +616,8 @@ def _full_blueprint(runs: Mapping[str, FullResult], note: str) -> rrb.Blueprint:
         tabs.add("Tyres and road", f"{st} tyre force over static [kN]", each(f"tyre_{st}/force"))
     for st in STATIONS:
         tabs.add("Tyres and road", f"Road under {st} [mm]", each(f"road/{st}"))
+    tabs.add("Tyres and road", "Lateral acceleration input [m/s²]", each("input/lateral_acceleration"))
+    tabs.add("Tyres and road", "Longitudinal acceleration input [m/s²]", each("input/longitudinal_acceleration"))
     for st in STATIONS:
         tabs.add("Warnings", f"{st} strut cavitating [1 = below vapour pressure]", each(f"{st}/cavitating"))
     return _tabbed(tabs, _scene_view("Vehicles, seen from behind (real scale)", len(runs), FULL_SPACING, 4.0))
@@ -667,6 +684,8 @@ def _log_full_run(rec: rr.RecordingStream, label: str, res: FullResult, index: i
         put(f"{st}/cavitating", res.cavitating[:, s].astype(float), f"{st} cavitating [1 = below vapour pressure]")
         put(f"tyre_{st}/force", res.tyre_force[:, s] / 1e3, f"{st} tyre force over static [kN]")
         put(f"road/{st}", 1e3 * res.road[:, s], f"road under {st} [mm]")
+    put("input/lateral_acceleration", res.lateral, "lateral acceleration input [m/s²]")
+    put("input/longitudinal_acceleration", res.longitudinal, "longitudinal acceleration input [m/s²]")
     static = np.full(4, veh_static_tyre_load(res))
     _log_warnings(rec, label, res.t, res.cavitating, STATIONS, res.tyre_force, static, "strut")
 
