@@ -5,6 +5,8 @@ Google-style sections (Args, Returns, Raises) of function and class docstrings; 
 comments document the fields of the parameter dataclasses and the module constants.
 """
 
+import re
+
 from sphinx.ext.napoleon import Config as NapoleonConfig, GoogleDocstring
 
 import hydrolink
@@ -31,6 +33,14 @@ autodoc_type_aliases = {
     "Seed": "hydrolink._typing.Seed",
     "npt.ArrayLike": "numpy.typing.ArrayLike",
     "Panel": "hydrolink.output.plotting.Panel",
+    "PathLike": "hydrolink._typing.PathLike",
+    "Curve": "hydrolink.output.recording.Curve",
+    "RGB": "hydrolink.output.recording.RGB",
+    "Job": "hydrolink.batch.Job",
+    "Metrics": "hydrolink.batch.Metrics",
+    "MetricsFunction": "hydrolink.batch.MetricsFunction",
+    "BatchResult": "hydrolink.batch.BatchResult",
+    "RunArgs": "hydrolink.simulation.RunArgs",
 }
 html_theme = "alabaster"
 html_theme_options = {"nosidebar": False}
@@ -62,6 +72,17 @@ def _napoleon(app, what, name, obj, options, lines):
         lines[:] = GoogleDocstring(lines, _NAPOLEON, app, what, name, obj, options).lines()
 
 
+_ALIAS_REPR = re.compile(r"TypeAliasForwardRef\('(?:[\w.]*\.)?(\w+)'\)")
+
+
+def _alias_names(app, what, name, obj, options, signature, return_annotation):
+    """An alias nested in a generic (``Sequence[Job]``) comes out as its repr,
+    TypeAliasForwardRef('hydrolink.batch.Job'): shown by its name like the others."""
+    fix = (lambda text: _ALIAS_REPR.sub(r"\1", text) if text else text)
+    return fix(signature), fix(return_annotation)
+
+
 def setup(app):
+    app.connect("autodoc-process-signature", _alias_names)
     app.connect("autodoc-process-docstring", _drop_fields_list)
     app.connect("autodoc-process-docstring", _napoleon)
