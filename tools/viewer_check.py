@@ -106,6 +106,8 @@ def blank_views(png: Path, views: Sequence, columns: int = GRID_COLUMNS) -> List
             cell = img[int(y0 + 28 * s):int(y0 + 0.95 * ch), int(x0 + 0.06 * cw):int(x0 + 0.97 * cw)]
             sat = cell.max(axis=2) - cell.min(axis=2)
             hits = int(((sat > 60) & (cell.max(axis=2) > 90)).sum())
+            if v.kind == "3D":  # small and far in a grid cell: its bodies or their light labels
+                hits += int((cell.min(axis=2) > 180).sum())
             need = 30 if v.kind == "3D" else 150
         if hits < need:
             blank.append(f"{v.name!r} ({v.kind}, {hits} data pixels)")
@@ -119,9 +121,9 @@ class Xvfb:
         while Path(f"/tmp/.X{display}-lock").exists():
             display += 1
         self.display = f":{display}"
-        # A screen larger than the window keeps the pointer (at the screen's centre) off
-        # the viewer: its hover tooltip would cover a plot.
-        self.proc = subprocess.Popen(["Xvfb", self.display, "-screen", "0", "3400x2200x24", "-nolisten", "tcp",
+        # A screen over twice the window (the viewer draws at 2 pixels per point here) keeps
+        # the pointer, at the screen's centre, off the viewer: its tooltip would cover a plot.
+        self.proc = subprocess.Popen(["Xvfb", self.display, "-screen", "0", "6600x4200x24", "-nolisten", "tcp",
                                       "-extension", "Composite"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         for _ in range(100):
             if Path(f"/tmp/.X11-unix/X{display}").exists():
