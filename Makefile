@@ -12,7 +12,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 export XDG_CONFIG_HOME := $(CURDIR)/build/xdg/config
 export XDG_DATA_HOME   := $(CURDIR)/build/xdg/data
 
-.PHONY: all setup system-deps install demo test ctest pytest bench fuzz sanitize valgrind clean
+.PHONY: all setup system-deps install demo test ctest pytest lint docs bench fuzz sanitize valgrind viewer-check clean
 
 all: test
 
@@ -30,10 +30,11 @@ $(DEPS): pyproject.toml | $(VPY)
 	$(VPIP) install -q "scikit-build-core>=0.9" "pybind11>=2.11" cmake ninja
 	touch $@
 
-# The package and its runtime + test dependencies (from pyproject.toml). Incremental:
+# The package and its runtime, test, lint and docs dependencies (pyproject.toml's extras,
+# in one pip call). Incremental:
 # scikit-build-core keeps its build tree under build/.
 install: system-deps $(DEPS)
-	$(VPIP) install -q --no-build-isolation ".[test]"
+	$(VPIP) install -q --no-build-isolation ".[test,lint,docs]"
 
 setup: install
 
@@ -50,7 +51,21 @@ ctest: system-deps $(DEPS)
 pytest: install
 	$(VPY) -m pytest
 
-test: ctest pytest
+# mypy --strict on python/hydrolink and scenarios/ (settings in pyproject.toml, [tool.mypy]);
+# the compiled module's types are python/hydrolink/_core.pyi, checked against the built
+# module by mypy.stubtest (its deliberate differences: tests/stubtest-allowlist.txt).
+lint: install
+	$(VPY) -m mypy
+	$(VPY) -m mypy.stubtest hydrolink._core --mypy-config-file pyproject.toml \
+	  --allowlist tests/stubtest-allowlist.txt
+
+test: ctest pytest lint
+
+# The API reference (docs/api, Sphinx autodoc + napoleon) as HTML in build/docs/html, read
+# afresh each time (-E: a changed docstring is not hidden by Sphinx's cache); any warning
+# fails the build.
+docs: install
+	$(VPY) -m sphinx -E -b html -W --keep-going -q docs/api build/docs/html
 
 bench: setup
 	$(VPY) benchmarks/solver_methods.py
@@ -100,6 +115,17 @@ valgrind: system-deps $(DEPS)
 	for t in test_failures test_runge_kutta; do \
 	  valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 \
 	    build/cpp/$$t || exit 1; done
+
+# The real-viewer check: every scenario's recording rendered by the Rerun viewer itself,
+# headless (Xvfb + Mesa's software Vulkan driver; the GL backend cannot draw R32Float),
+# screenshots kept in out/screenshots/ (<name>.png as it opens, <name>_all_views.png every
+# view) and each view's region checked not blank (tools/viewer_check.py). Installs xvfb and
+# mesa-vulkan-drivers from Debian when missing.
+viewer-check: install
+	@{ command -v Xvfb >/dev/null 2>&1 && dpkg -s mesa-vulkan-drivers >/dev/null 2>&1; } || { \
+	  echo "installing xvfb mesa-vulkan-drivers (Debian)"; $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq xvfb mesa-vulkan-drivers; }
+	$(VPY) tools/viewer_check.py
 
 clean:
 	rm -rf build out

@@ -10,6 +10,8 @@ out/random_road.png.
   --tracks identical|correlated    (correlated: isotropic two-track coherence; excites roll)
 """
 
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
@@ -26,7 +28,7 @@ COLUMNS = [("weighted_rms_vertical", "a_wz Wk", ".4f"), ("weighted_rms_roll", "a
            ("peak_working_space", "peak space", ".4f")]
 
 
-def parser():
+def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--road", default="asphalt", choices=list(roads.TABLE_5_1) + list(roads.ISO_8608))
     ap.add_argument("--speed", type=float, default=20.0)
@@ -38,7 +40,7 @@ def parser():
     return ap
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     (t, left, right), runs = chapter5.random_road(args.road, args.speed, args.duration, args.seed, tracks=args.tracks)
     table = chapter5.ride_table(runs)
@@ -47,14 +49,22 @@ def main(argv=None):
           f"(road RMS {left.std() * 1e3:.2f} mm); first 5 s skipped")
     print(f"{'run':<26}" + "".join(f" {h:>12}" for _, h, _ in COLUMNS))
     print(f"{'':<26}" + "".join(f" {'[' + metrics.RIDE_METRICS[k][0] + ']':>12}" for k, _, _ in COLUMNS))
+    identical = args.tracks == "identical"
     for label, row in table.items():
-        print(f"{label:<26}" + "".join(f" {format(row[k], fmt):>12}" for k, _, fmt in COLUMNS))
+        # Identical tracks excite no roll: its metric is round-off, not a result.
+        print(f"{label:<26}" + "".join(f" {'n/a' if identical and k == 'weighted_rms_roll' else format(row[k], fmt):>12}"
+                                       for k, _, fmt in COLUMNS))
+    if identical:
+        print("a_wroll n/a: identical tracks excite no roll (--tracks correlated does)")
     road_curves = chapter5.road_psd_curves(args.road, args.speed, t, left)
     psds = {label: chapter5.acceleration_psd(r) for label, r in runs.items()}
     rrd = recording.record_runs(args.save, {k.replace(" ", "_"): r for k, r in runs.items()}, "hydrolink_random_road")
-    png = plotting.save(figures.random_road_figure(road_curves, psds, f"{args.road} road at {args.speed:g} m/s"),
+    png = plotting.save(figures.random_road_figure(road_curves, psds, f"{args.road} road at {args.speed:g} m/s, "
+                                                   f"{args.tracks} tracks", table, identical),
                         args.png or args.save.with_suffix(".png"))
-    print(f"wrote {rrd} and {png}")
+    k = recording.display_stride(len(t))
+    print(f"wrote {rrd} ({rrd.stat().st_size / 1e6:.1f} MB: {'every sample' if k == 1 else f'every {recording.ordinal(k)} sample'} "
+          f"shown) and {png}")
     return 0
 
 

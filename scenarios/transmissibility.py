@@ -7,6 +7,8 @@ writes out/transmissibility.rrd and .png.
   --no-gravity   leave the gravity roll moment m_s g h_2 theta_s out (eq 4.3)
 """
 
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
@@ -26,7 +28,7 @@ TABLE_4_2 = {"unconnected": (0.67, 4.2), "anti-roll-bar": (0.86, 4.3), "IC-1": (
              "IC-3": (0.84, 4.1)}
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--preset", action="append", choices=hl.PRESETS)
     ap.add_argument("--save", type=Path, default=OUT / "transmissibility.rrd")
@@ -53,8 +55,11 @@ def main(argv=None):
     for (name, mode), tr in sweeps.items():
         col = recording.colour(name)
         for which in ("sprung", "unsprung"):
-            curves[f"{mode}_{which}/{name}"] = (tr.freq, getattr(tr, which), f"{name} {mode} {which}", col)
-    rrd = recording.record_curves(args.save, curves, "hydrolink_transmissibility", "frequency_mHz", 1000.0)
+            curves[f"{mode}_{which}/{name}"] = (tr.freq, getattr(tr, which),
+                                                f"{name} {mode} transmissibility, {which} [-]", col)
+    views = [(f"{mode.capitalize()}: {which} mass transmissibility [-] against frequency [mHz]", [f"{mode}_{which}"])
+             for mode in ("bounce", "roll") for which in ("sprung", "unsprung")]
+    rrd = recording.record_curves(args.save, curves, "hydrolink_transmissibility", "frequency_mHz", 1000.0, views=views)
     png = plotting.save(figures.transmissibility_figure(sweeps, f"Transmissibility, 0.01 m harmonic inputs ({grav} gravity roll moment)"),
                         args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")

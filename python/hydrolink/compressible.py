@@ -18,7 +18,10 @@ from typing import Tuple, Union
 from . import _core
 from ._field_docs import document_fields
 
+#: The accumulator gas models of ``CompressibleHydraulics.gas_model``.
 GAS_MODELS = {"polytropic": _core.GasModel.polytropic, "thermal": _core.GasModel.thermal}
+#: The model fidelities ``hl.simulate(..., fidelity=...)`` takes: "incompressible" (the
+#: thesis' model, the default) and "compressible" (see :class:`CompressibleHydraulics`).
 FIDELITIES = {"incompressible": _core.Fidelity.incompressible, "compressible": _core.Fidelity.compressible}
 
 
@@ -29,34 +32,34 @@ class CompressibleHydraulics:
     the oil's effective bulk modulus (with air and wall compliance), the chambers' columns and
     dead volumes, the orifice law's laminar blend, the valves' lag, the pipes' segments,
     inertance and friction, and the gas model of the accumulators. Every number is validated
-    finite (``ValueError`` naming ``compressible.<field>``); the C++ core checks the ranges.
+    finite here and in range by the C++ core (``ValueError`` naming ``compressible.<field>``).
     Equations: docs/model.md, "Compressible hydraulics". The fields mirror the C++
     ``CompressibleParams`` one to one."""
 
-    bulk_modulus: float = 1.5e9  #: Pa, of the oil
-    wall_bulk_modulus: float = 0.0  #: Pa, hose/wall compliance in series; 0 = rigid
-    air_fraction: float = 0.0  #: -, undissolved air by volume at atmospheric pressure
-    air_polytropic_index: float = 1.0  #: -, of the air bubbles
-    vapour_pressure: float = 2.0e3  #: Pa abs, cavitation threshold (flagged in res.cavitating)
-    head_column: float = 0.15  #: m, fluid column in chamber II at design height
-    rod_column: float = 0.15  #: m, in chamber I
-    head_dead_volume: float = 2.0e-4  #: m^3, chamber II's volume beyond the column (ports, fittings)
-    rod_dead_volume: float = 1.0e-4  #: m^3, chamber I's
-    orifice_transition_pressure: float = 1.0e3  #: Pa, laminar-turbulent blend of the orifice law
-    valve_time_constant: float = 0.0  #: s, first-order lag of a multi-stage valve's area; 0 = none
-    pipe_segments: int = 1  #: -, lumped segments per pipe (1 to 100)
-    inertance_factor: float = 1.0  #: -, scales the pipes' inertance rho L / A (1 = physical)
+    bulk_modulus: float = 1.5e9  #: Pa, effective bulk modulus of the oil, > 0
+    wall_bulk_modulus: float = 0.0  #: Pa, hose/wall compliance in series, >= 0 (0 = rigid)
+    air_fraction: float = 0.0  #: -, undissolved air by volume at atmospheric pressure, in [0, 1)
+    air_polytropic_index: float = 1.0  #: -, of the air bubbles, in [1, 1.7]
+    vapour_pressure: float = 2.0e3  #: Pa abs, cavitation threshold (flagged in res.cavitating), > 0
+    head_column: float = 0.15  #: m, fluid column in chamber II at design height, >= 0
+    rod_column: float = 0.15  #: m, in chamber I, >= 0
+    head_dead_volume: float = 2.0e-4  #: m^3, chamber II's volume beyond the column (ports, fittings), >= 0
+    rod_dead_volume: float = 1.0e-4  #: m^3, chamber I's, >= 0
+    orifice_transition_pressure: float = 1.0e3  #: Pa, laminar-turbulent blend of the orifice law, > 0
+    valve_time_constant: float = 0.0  #: s, first-order lag of a multi-stage valve's area, >= 0 (0 = none)
+    pipe_segments: int = 1  #: -, lumped segments per pipe, an integer in [1, 100]
+    inertance_factor: float = 1.0  #: -, scales the pipes' inertance rho L / A, > 0 (1 = physical)
     turbulent_friction: bool = True  #: -, False: laminar friction at every Reynolds number (eq 2.38)
-    laminar_reynolds: float = 2000.0  #: -, upper end of laminar pipe flow
-    turbulent_reynolds: float = 4000.0  #: -, lower end of turbulent (Blasius) pipe flow
-    entry_loss: float = 0.5  #: -, K of the pipe entry
-    exit_loss: float = 1.0  #: -, K of the pipe exit
-    gas_model: Union[str, Tuple[str, str]] = "polytropic"  #: -, "polytropic" or "thermal" (eqs in docs/model.md), or a (left, right) pair
-    heat_capacity_ratio: float = 1.4  #: -, gamma of the gas
-    thermal_time_constant: float = 2.0  #: s, heat exchange with the wall (Pourmovahed & Otis 1990)
-    gas_temperature: float = 293.15  #: K, wall temperature = gas temperature at rest
+    laminar_reynolds: float = 2000.0  #: -, upper end of laminar pipe flow, > 0
+    turbulent_reynolds: float = 4000.0  #: -, lower end of turbulent (Blasius) pipe flow, > laminar_reynolds
+    entry_loss: float = 0.5  #: -, loss coefficient K of the pipe entry, >= 0
+    exit_loss: float = 1.0  #: -, loss coefficient K of the pipe exit, >= 0
+    gas_model: Union[str, Tuple[str, str]] = "polytropic"  #: -, "polytropic" or "thermal" (:data:`GAS_MODELS`; eqs in docs/model.md), or a (left, right) pair
+    heat_capacity_ratio: float = 1.4  #: -, gamma of the gas (thermal model), in (1, 1.7]
+    thermal_time_constant: float = 2.0  #: s, heat exchange with the wall (Pourmovahed & Otis 1990), > 0
+    gas_temperature: float = 293.15  #: K, wall temperature = gas temperature at rest, > 0
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for f in fields(self):
             v = getattr(self, f.name)
             name = f"compressible.{f.name}"
@@ -76,7 +79,8 @@ class CompressibleHydraulics:
             else:
                 object.__setattr__(self, f.name, float(v))
 
-    def side(self, name: str):
+    def side(self, name: str) -> tuple[str, str]:
+        """``(left, right)`` of a per-side field (``gas_model``)."""
         v = getattr(self, name)
         return v if isinstance(v, tuple) else (v, v)
 
@@ -93,7 +97,7 @@ class CompressibleHydraulics:
         return p
 
 
-def normalise(value) -> CompressibleHydraulics:
+def normalise(value: object) -> CompressibleHydraulics:
     if value is None:
         return CompressibleHydraulics()
     if isinstance(value, CompressibleHydraulics):
@@ -103,7 +107,7 @@ def normalise(value) -> CompressibleHydraulics:
     raise ValueError(f"compressible: expected a hl.CompressibleHydraulics (or a dict of its fields), got {value!r}")
 
 
-def fidelity_code(fidelity: str):
+def fidelity_code(fidelity: str) -> _core.Fidelity:
     if not isinstance(fidelity, str) or fidelity not in FIDELITIES:
         raise ValueError(f"fidelity: expected one of {', '.join(map(repr, FIDELITIES))}, got {fidelity!r}")
     return FIDELITIES[fidelity]

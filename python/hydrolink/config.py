@@ -11,16 +11,22 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from numbers import Real
-from typing import Tuple, Union
+from typing import Optional, Tuple, Union
 
 from . import _core, _deprecated, compressible as _compressible, dampers
 from ._field_docs import document_fields, field_comments
+from .compressible import CompressibleHydraulics
+from .dampers import Damper, MultiStageDamper
 
 G = 9.81  #: m/s^2, standard gravity: the default of Config.gravity and the g of inputs stated in g
 
+#: A per-side field: one number for both sides or a ``(left, right)`` pair.
 PerSide = Union[float, Tuple[float, float]]
+#: A damper choice: ``"fixed"``, ``"multistage"``, a :class:`MultiStageDamper` or a ``(left, right)`` pair.
+DamperChoice = Union[Damper, Tuple[Damper, Damper]]
 
 #: Fields that may differ between the left and right side.
 PER_SIDE_FIELDS = (
@@ -50,50 +56,50 @@ class Config:
     """One roll-plane vehicle with its suspension. Build with :func:`preset`, change with
     :meth:`replace`; every construction is validated (``ValueError`` naming the field)."""
 
-    name: str = "custom"  #: -, for tables, plots and recordings
-    #: -, "unconnected", "roll" (interconnected, Fig 2.6) or "auto": "roll" if
-    #: ``rod_side_area > 0`` on both sides, else "unconnected"
+    name: str = "custom"  #: -, a label for tables, plots and recordings
+    #: -, one of :data:`LAYOUTS`: "unconnected", "roll" (interconnected, Fig 2.6) or "auto":
+    #: "roll" if ``rod_side_area > 0`` on both sides, else "unconnected"
     layout: str = "auto"
     # vehicle (Table 3.1)
-    sprung_mass: float = 14110.0  #: kg, m_s
-    unsprung_mass: float = 3616.0  #: kg, m_u
-    sprung_inertia: float = 19300.0  #: kg m^2, I_s
-    unsprung_inertia: float = 3819.9  #: kg m^2, I_u
-    tyre_stiffness: PerSide = 3574.8e3  #: N/m per side, k_t
-    tyre_damping: PerSide = 9500.0  #: N s/m per side, c_t
-    strut_half_track: PerSide = 0.7  #: m, l_l, l_r (strut to sprung c.g.)
-    tyre_half_track: PerSide = 1.03  #: m, l_wl, l_wr
-    roll_centre_height: float = 0.62  #: m, h_2
-    struts_per_side: int = 4  #: -, N_u, struts per side (1 to 1000)
-    gravity: float = G  #: m/s^2
+    sprung_mass: float = 14110.0  #: kg, m_s, > 0
+    unsprung_mass: float = 3616.0  #: kg, m_u, > 0
+    sprung_inertia: float = 19300.0  #: kg m^2, I_s, > 0
+    unsprung_inertia: float = 3819.9  #: kg m^2, I_u, > 0
+    tyre_stiffness: PerSide = 3574.8e3  #: N/m per side, k_t, > 0
+    tyre_damping: PerSide = 9500.0  #: N s/m per side, c_t, >= 0
+    strut_half_track: PerSide = 0.7  #: m, l_l, l_r (strut to sprung c.g.), > 0
+    tyre_half_track: PerSide = 1.03  #: m, l_wl, l_wr (tyre to sprung c.g.), > 0
+    roll_centre_height: float = 0.62  #: m, h_2 (sprung c.g. above the roll centre), >= 0
+    struts_per_side: int = 4  #: -, N_u, struts per side that the one modelled strut stands for, an integer in [1, 1000]
+    gravity: float = G  #: m/s^2, > 0
     gravity_roll_moment: bool = True  #: -, include m_s g h_2 theta_s in the roll moment (eq 4.3)
     # fluid and gas
-    density: float = 797.0  #: kg/m^3
-    viscosity: float = 0.6  #: Pa s
-    discharge_coefficient: float = 0.7  #: -, C_d
-    polytropic_index: float = 1.38  #: -, n
-    atmospheric_pressure: float = 101300.0  #: Pa
+    density: float = 797.0  #: kg/m^3, of the oil, > 0
+    viscosity: float = 0.6  #: Pa s, dynamic, of the oil, > 0
+    discharge_coefficient: float = 0.7  #: -, C_d of the orifices, in (0, 1]
+    polytropic_index: float = 1.38  #: -, n of the gas, in [1, 1.7] (isothermal to beyond adiabatic)
+    atmospheric_pressure: float = 101300.0  #: Pa abs, > 0
     # strut (Table 3.2)
-    gas_volume: PerSide = 0.00672  #: m^3, v_0 at design height
-    static_pressure: PerSide = 7.0e5  #: Pa abs, p_0 at design height
-    head_area: PerSide = 0.0289  #: m^2, A_2
-    rod_side_area: PerSide = 0.0  #: m^2, A_1 (0 = unconnected, single-acting)
-    orifice_area: PerSide = 3.0e-4  #: m^2, a
+    gas_volume: PerSide = 0.00672  #: m^3, v_0, gas volume at design height, > 0
+    static_pressure: PerSide = 7.0e5  #: Pa abs, p_0, gas pressure at design height, > 0
+    head_area: PerSide = 0.0289  #: m^2, A_2, piston head area, > 0
+    rod_side_area: PerSide = 0.0  #: m^2, A_1, annulus area, in [0, head_area) (0 = unconnected, single-acting)
+    orifice_area: PerSide = 3.0e-4  #: m^2, a, the fixed damper orifice, > 0
     # pipes (interconnected layouts)
-    pipe_length: float = 1.5  #: m, L
-    pipe_diameter: float = 0.03  #: m, D
+    pipe_length: float = 1.5  #: m, L of each interconnecting pipe, > 0
+    pipe_diameter: float = 0.03  #: m, inner D of each interconnecting pipe, > 0
     # anti-roll bar
-    anti_roll_stiffness: float = 0.0  #: N m/rad, k_g (see anti_roll_bar_stiffness)
-    #: -, "fixed" (the orifice of orifice_area), "multistage" or hl.MultiStageDamper(...); or a
-    #: (left, right) pair
-    damper: object = "fixed"
-    #: -, the compressible fidelity's parameters, hl.CompressibleHydraulics (None: its defaults;
-    #: used by hl.simulate(..., fidelity="compressible"))
-    compressible: object = None
+    anti_roll_stiffness: float = 0.0  #: N m/rad, k_g, >= 0 (from a bar's geometry: :func:`anti_roll_bar_stiffness`)
+    #: -, "fixed" (the orifice of ``orifice_area``), "multistage" (a :class:`MultiStageDamper`
+    #: with its defaults), a :class:`MultiStageDamper`, or a (left, right) pair of those
+    damper: DamperChoice = "fixed"
+    #: -, the compressible fidelity's parameters (used by ``hl.simulate(...,
+    #: fidelity="compressible")``); a dict of :class:`CompressibleHydraulics` fields is accepted too
+    compressible: CompressibleHydraulics = CompressibleHydraulics()
 
-    _model: object = field(default=None, init=False, repr=False, compare=False)
+    _model: Optional[_core.RollPlaneModel] = field(default=None, init=False, repr=False, compare=False)
     #: the preset this configuration was made from (preset(), then replace()), or None
-    _preset: object = field(default=None, init=False, repr=False, compare=False)
+    _preset: Optional[str] = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
@@ -118,7 +124,7 @@ class Config:
             elif f.name == "struts_per_side":
                 # Finite first (int(nan) and int(inf) raise their own, unnamed errors) and
                 # bounded as in C++ (a C int: 10**30 would fail in the binding as a TypeError).
-                if (isinstance(value, bool) or not isinstance(value, Real) or not math.isfinite(value)
+                if (isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value)
                         or value != int(value) or not 1 <= value <= 1000):
                     raise ValueError(f"struts_per_side: expected an integer in [1, 1000], got {value!r}")
                 object.__setattr__(self, f.name, int(value))
@@ -158,27 +164,30 @@ class Config:
         return "roll" if min(self.side("rod_side_area")) > 0.0 else "unconnected"
 
     @property
-    def model(self) -> "_core.RollPlaneModel":
+    def model(self) -> _core.RollPlaneModel:
         """The compiled model (validated, static equilibrium solved)."""
+        assert self._model is not None  # built by __post_init__, which every construction runs
         return self._model
 
-    def replace(self, **changes) -> "Config":
+    def replace(self, **changes: object) -> Config:
         """A validated copy with some fields changed: ``cfg.replace(orifice_area=2e-4)``."""
         names = {f.name for f in dataclasses.fields(self) if not f.name.startswith("_")}
         unknown = sorted(set(changes) - names)
         if unknown:
             raise ValueError(f"unknown config field(s): {', '.join(unknown)}; known fields: {', '.join(sorted(names))}")
-        new = dataclasses.replace(self, **changes)
+        # The names are checked above and the values by __post_init__, at run time: what a
+        # caller passes is not known statically.
+        new = dataclasses.replace(self, **changes)  # type: ignore[arg-type]
         object.__setattr__(new, "_preset", self._preset)
         return new
 
     @property
-    def preset_name(self) -> "str | None":
+    def preset_name(self) -> Optional[str]:
         """The preset this configuration was made from (by :func:`preset`, then
         :meth:`replace`), or None."""
         return self._preset
 
-    def changes(self, base: "Config | str | None" = None) -> dict:
+    def changes(self, base: Union[Config, str, None] = None) -> dict[str, tuple[object, object]]:
         """{field: (value here, value in ``base``)} for every field that differs (``name``
         aside); ``base``: a Config or a preset name, default the preset this one came from."""
         if base is None:
@@ -190,7 +199,7 @@ class Config:
             raise ValueError(f"base: expected a Config or a preset name, got {base!r}")
         return {k: (v, getattr(ref, k)) for k, v in self.as_dict().items() if k != "name" and v != getattr(ref, k)}
 
-    def describe_changes(self, base: "Config | str | None" = None) -> str:
+    def describe_changes(self, base: Union[Config, str, None] = None) -> str:
         """One line for a run's log: what this configuration changes in its preset (or in
         ``base``), with units: "IC-3 fixed: preset IC-3 with orifice_area = 0.0002 m^2
         (preset: 0.0003)"."""
@@ -228,7 +237,8 @@ class Config:
                 setattr(sp, k, self.side(k)[s])
             struts.append(sp)
         d.struts = struts
-        d.dampers = [dampers.to_core(x) for x in self.side("damper")]
+        pair = self.damper if isinstance(self.damper, tuple) else (self.damper, self.damper)
+        d.dampers = [dampers.to_core(x) for x in pair]
         pipe = _core.PipeParams()
         pipe.length = self.pipe_length
         pipe.diameter = self.pipe_diameter
@@ -236,28 +246,31 @@ class Config:
         d.compressible = self.compressible.to_core()
         return d
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple[Callable[[dict[str, object], Optional[str]], Config],
+                                  tuple[dict[str, object], Optional[str]]]:
         # The compiled model does not pickle; rebuild it from the fields (Dask workers).
         return (_rebuild_config, (self.as_dict(), self._preset))
 
-    def as_dict(self) -> dict:
+    def as_dict(self) -> dict[str, object]:
+        """The fields by name (what ``Config(**cfg.as_dict())`` rebuilds)."""
         return {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")}
 
 
-def _rebuild_config(fields: dict, preset_name=None) -> "Config":
-    cfg = Config(**fields)
+def _rebuild_config(fields: dict[str, object], preset_name: Optional[str] = None) -> Config:
+    # The fields of a Config by name (as_dict()), validated again by __post_init__.
+    cfg = Config(**fields)  # type: ignore[arg-type]
     object.__setattr__(cfg, "_preset", preset_name)
     return cfg
 
 
-def _short(value) -> str:
+def _short(value: object) -> str:
     """A field's value for one log line: numbers in %g, a damper or compressible struct by
     its class and the fields that differ from its defaults."""
     if isinstance(value, float):
         return f"{value:g}"
     if isinstance(value, tuple):
         return "(" + ", ".join(_short(v) for v in value) + ")"
-    if dataclasses.is_dataclass(value):
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
         default = type(value)()
         changed = [f"{f.name}={_short(getattr(value, f.name))}" for f in dataclasses.fields(value)
                    if getattr(value, f.name) != getattr(default, f.name)]
@@ -265,16 +278,16 @@ def _short(value) -> str:
     return repr(value) if isinstance(value, str) else str(value)
 
 
-def _number(name: str, value) -> float:
+def _number(name: str, value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, Real):
         raise ValueError(f"{name}: expected a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
+    number = float(value)
+    if not math.isfinite(number):
         raise ValueError(f"{name}: expected a finite number, got {value!r}")
-    return value
+    return number
 
 
-def _per_side(name: str, value):
+def _per_side(name: str, value: object) -> PerSide:
     if isinstance(value, (tuple, list)):
         if len(value) != 2:
             raise ValueError(f"{name}: expected a number or a (left, right) pair, got {value!r}")
@@ -292,6 +305,7 @@ DISPLAY_NAMES = {
     "IC-3": "Interconnected IC-3",
 }
 
+#: The preset names :func:`preset` takes (Table 3.2).
 PRESETS = tuple(_core.preset_names())
 
 
@@ -300,21 +314,29 @@ def preset(name: str) -> Config:
     "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3"."""
     d = _core.preset(name)  # ValueError for an unknown name, listing the known ones
     v, f, s, p = d.vehicle, d.fluid, d.struts, d.pipe
-    fields = dict(
+    def pair(k: str) -> tuple[float, float]:
+        return (getattr(s[0], k), getattr(s[1], k))
+
+    cfg = Config(
         name=d.name,
         sprung_mass=v.sprung_mass, unsprung_mass=v.unsprung_mass, sprung_inertia=v.sprung_inertia,
-        unsprung_inertia=v.unsprung_inertia, tyre_stiffness=tuple(v.tyre_stiffness),
-        tyre_damping=tuple(v.tyre_damping), strut_half_track=tuple(v.strut_half_track),
-        tyre_half_track=tuple(v.tyre_half_track), roll_centre_height=v.roll_centre_height,
+        unsprung_inertia=v.unsprung_inertia, tyre_stiffness=_pair(v.tyre_stiffness),
+        tyre_damping=_pair(v.tyre_damping), strut_half_track=_pair(v.strut_half_track),
+        tyre_half_track=_pair(v.tyre_half_track), roll_centre_height=v.roll_centre_height,
         struts_per_side=v.struts_per_side, gravity=v.gravity, gravity_roll_moment=v.gravity_roll_moment,
         anti_roll_stiffness=v.anti_roll_stiffness,
         density=f.density, viscosity=f.viscosity, discharge_coefficient=f.discharge_coefficient,
         polytropic_index=f.polytropic_index, atmospheric_pressure=f.atmospheric_pressure,
         pipe_length=p.length, pipe_diameter=p.diameter,
+        gas_volume=pair("gas_volume"), static_pressure=pair("static_pressure"), head_area=pair("head_area"),
+        rod_side_area=pair("rod_side_area"), orifice_area=pair("orifice_area"),
     )
-    for k in ("gas_volume", "static_pressure", "head_area", "rod_side_area", "orifice_area"):
-        fields[k] = (getattr(s[0], k), getattr(s[1], k))
-    return _rebuild_config(fields, d.name)
+    object.__setattr__(cfg, "_preset", d.name)
+    return cfg
+
+
+def _pair(values: list[float]) -> tuple[float, float]:
+    return (values[0], values[1])
 
 
 def anti_roll_bar_stiffness(shear_modulus: float, diameter: float, length: float, lever: float) -> float:
