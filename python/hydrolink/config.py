@@ -97,7 +97,7 @@ class Config:
     #: fidelity="compressible")``); a dict of :class:`CompressibleHydraulics` fields is accepted too
     compressible: CompressibleHydraulics = CompressibleHydraulics()
 
-    _model: Optional[_core.RollPlaneModel] = field(default=None, init=False, repr=False, compare=False)
+    _model: Optional[_core.VehicleModel] = field(default=None, init=False, repr=False, compare=False)
     #: the preset this configuration was made from (preset(), then replace()), or None
     _preset: Optional[str] = field(default=None, init=False, repr=False, compare=False)
 
@@ -164,7 +164,7 @@ class Config:
         return "roll" if min(self.side("rod_side_area")) > 0.0 else "unconnected"
 
     @property
-    def model(self) -> _core.RollPlaneModel:
+    def model(self) -> _core.VehicleModel:
         """The compiled model (validated, static equilibrium solved)."""
         assert self._model is not None  # built by __post_init__, which every construction runs
         return self._model

@@ -34,7 +34,7 @@ RoadInput = _core.RoadInput
 AccelerationInput = _core.AccelerationInput
 
 
-_Input = TypeVar("_Input", bound=Union[_core.RoadInput, _core.LateralInput])
+_Input = TypeVar("_Input", bound=Union[_core.RoadInput, _core.AccelerationInput])
 
 
 def _spec(obj: _Input, builder: str, *args: object, **kwargs: object) -> _Input:

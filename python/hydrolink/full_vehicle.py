@@ -62,7 +62,7 @@ class FullVehicle:
     levelling_time_constant: float = 0.0  #: s, of the levelling valves, >= 0 (0: none)
     name: str = ""  #: -, label ("": config name and layout)
 
-    _model: Optional[_core.FullVehicleModel] = field(default=None, init=False, repr=False, compare=False)
+    _model: Optional[_core.VehicleModel] = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if not isinstance(self.config, Config):
@@ -94,7 +94,7 @@ class FullVehicle:
         return self.config.hydraulic_layout  # the roll-plane layouts' names are the full vehicle's
 
     @property
-    def model(self) -> _core.FullVehicleModel:
+    def model(self) -> _core.VehicleModel:
         """The compiled model (validated, static equilibrium solved)."""
         assert self._model is not None  # built by __post_init__, which every construction runs
         return self._model

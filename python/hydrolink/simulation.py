@@ -188,7 +188,7 @@ def _time_grid(t_end: float, dt: float, t: Optional[npt.ArrayLike]) -> FloatArra
 
 
 #: What the core runs: (model, road, lateral, times, options, y0, fidelity), a simulate_batch job.
-RunArgs = Tuple[_core.RollPlaneModel, Optional[excitation.RoadInput], Optional[excitation.AccelerationInput],
+RunArgs = Tuple[_core.VehicleModel, Optional[excitation.RoadInput], Optional[excitation.AccelerationInput],
                 FloatArray, _core.SolverOptions, List[float], _core.Fidelity]
 
 
