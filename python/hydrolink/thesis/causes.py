@@ -187,7 +187,7 @@ def check(row, rows: Sequence, fits: Sequence, amplitudes: Optional[Dict[str, Di
         out.append(Check(ok, f"without the gravity term: {twin.ours:.4g} ({100 * twin.relative:+.1f} %); mean of "
                          f"Table 4.2's sprung rows {100 * verdict[False]:.1f} % off without, {100 * verdict[True]:.1f} % with"
                          if twin is not None else "no twin row"))
-    if cause.startswith("NOTES.md item 6"):
+    if cause.startswith("reading notes item 6"):
         un = next((r for r in rows if r.quantity == "undamped roll frequency, sprung, Unconnected"), None)
         ok = un is not None and abs(un.relative) <= reproduction.AGREE
         out.append(Check(ok, "the same 2-DOF computation gives the unconnected's 0.76 Hz "
