@@ -78,9 +78,9 @@ def test_reproduction_report(tmp_path):
     check(("Table 3.3", "load-carrying capacity, Interconnected IC-2"),
           2 * n_u * (1e6 - pa) * (0.02166 - 0.0024) / g, 14110)
     # Steady roll under the 2.5 m/s^2 rounded-step turn and a Chapter 5 peak, run here.
-    turn = hl.excitation.rounded_step_lateral(2.5, 4.0, 0.5)
+    turn = hl.excitation.rounded_step_acceleration(2.5, 4.0, 0.5)
     for name, label in (("unconnected", "unconnected"), ("IC-3", "Interconnected IC-3")):
-        roll = hl.simulate(hl.preset(name), lateral=turn, t_end=8.0, dt=2e-3).theta_s[-1]
+        roll = hl.simulate(hl.preset(name), lateral=turn, t_end=8.0, dt=2e-3).roll[-1]
         check(("Sec 4.3.1", f"steady sprung roll, {label}"), roll, 0.065 if name == "unconnected" else 0.038)
     ms = hl.preset("IC-3").replace(orifice_area=2e-4, damper="multistage")
     step = hl.simulate(ms, road=hl.excitation.rounded_step(0.05, 30.0, 0.1, "right"), t_end=4.0, dt=1e-3)
