@@ -20,7 +20,7 @@ import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TypedDict
+from typing import Dict, List, Optional, TypedDict
 
 import numpy as np
 
@@ -29,7 +29,10 @@ from hydrolink.thesis import causes, figures, identification as idf, readings, r
 from hydrolink.output import plotting
 from hydrolink.output.atomic import atomic_path
 from hydrolink._machine import describe
+from hydrolink.thesis.causes import Check
 from hydrolink.thesis.fidelity import ModeRow
+from hydrolink.thesis.identification import Fit
+from hydrolink.thesis.reproduction import Chapter4, Chapter5, Row
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -41,6 +44,21 @@ class FidelityData(TypedDict):
     conv: dict[str, list[tuple[float, float]]]
     sweeps: dict[tuple[str, str, str], hl.Transmissibility]
     bump: dict[str, hl.Result]
+
+
+class Identified(TypedDict):
+    """--identify's parts of the report, as markdown lines."""
+
+    summary: list[str]  #: the counts, in the summary
+    sections: list[str]  #: the identification and the rows still out
+    numbers: list[str]  #: Chapters 3-4's numbers in both readings
+    numbers5: list[str]  #: Chapter 5's
+    rankings: list[str]  #: Chapters 3-4's rankings in both readings
+    rankings5: list[str]  #: Chapter 5's
+
+
+#: row_id -> the computed checks of its cause (readings.both_readings).
+Checks = Dict[str, List[Check]]
 
 
 def _cell(v: object, unit: str = "") -> str:
@@ -61,11 +79,11 @@ def _table(rows: Sequence[reproduction.Row]) -> list[str]:
     return out
 
 
-def _diff(rel):
+def _diff(rel: Optional[float]) -> str:
     return "" if rel is None else f"{100 * rel:+.1f} %"
 
 
-def _identified_cause(row, fits):
+def _identified_cause(row: Row, fits: Sequence[Fit]) -> str:
     """A gap's cause in the identified reading: an input-shape cause names the identified
     input, not the default one."""
     f = idf.fit_of(row.key, fits)
@@ -75,11 +93,11 @@ def _identified_cause(row, fits):
     return f"input shape: {f.lost.figure} is lost (identified {f.lost.name}: {values})"
 
 
-def _within(r):
+def _within(r: Row) -> bool:
     return r.relative is not None and abs(r.relative) <= reproduction.AGREE
 
 
-def _cause(a, b, fits):
+def _cause(a: Row, b: Row, fits: Sequence[Fit]) -> str:
     """The cause column of a row in both readings (a: default inputs, b: identified)."""
     if not idf.role(a.key, fits):
         return "agrees" if _within(a) else (a.cause or "agrees")
@@ -90,7 +108,7 @@ def _cause(a, b, fits):
     return _identified_cause(b, fits)
 
 
-def _identified_table(rows, rows_id, fits, checks):
+def _identified_table(rows: Sequence[Row], rows_id: Sequence[Row], fits: Sequence[Fit], checks: Checks) -> list[str]:
     """Both readings: the default inputs and the identified ones, calibration and
     prediction rows in separate columns, every gap's computed check beside its cause."""
     out = ["| section | quantity | thesis | unit | default inputs | difference | calibration (identified) | difference | "
@@ -110,7 +128,7 @@ def _identified_table(rows, rows_id, fits, checks):
     return out
 
 
-def _identified_ranking_table(ranks, ranks_id, fits):
+def _identified_ranking_table(ranks: Sequence[Row], ranks_id: Sequence[Row], fits: Sequence[Fit]) -> list[str]:
     out = ["| section | the thesis says | holds, default inputs | holds, identified inputs (prediction) | "
            "what we find (identified inputs) | cause if not |", "|---|---|:---:|:---:|---|---|"]
     for a, b in zip(ranks, ranks_id):
@@ -121,7 +139,8 @@ def _identified_ranking_table(ranks, ranks_id, fits):
     return out
 
 
-def _identification_section(fits, t_fit, amp_cost, n_amp, seed, by_input):
+def _identification_section(fits: Sequence[Fit], t_fit: float, amp_cost: float, n_amp: int, seed: int,
+                            by_input: Dict[str, Dict[str, int]]) -> list[str]:
     out = ["## The lost inputs, identified from the thesis' own numbers", "",
            f"`python scenarios/reproduce_thesis.py --identify` (seed {seed}): for each input lost with its figure, the "
            "free parameters below are fitted (bounded `scipy.optimize.least_squares` in log coordinates, from the "
@@ -145,7 +164,7 @@ def _identification_section(fits, t_fit, amp_cost, n_amp, seed, by_input):
             cal = ", ".join(f"{k} ({f.calibration[k][0]:g})" for k in f.lost.calibration) if first else ""
             stats = (f"{f.chi2:.3g} / {f.dof}", str(f.evaluations), f"{f.seconds:.1f} s") if first else ("", "", "")
             out.append(f"| {f.lost.name} ({f.lost.figure}) | {p.name} [{p.unit}] | "
-                       f"{idf.studies.INPUTS[f.lost.study][p.name]:.4g} | {ident} | {p.lower:.4g}-{p.upper:.4g} | "
+                       f"{studies.INPUTS[f.lost.study][p.name]:.4g} | {ident} | {p.lower:.4g}-{p.upper:.4g} | "
                        f"{p.reason} | {cal} | {stats[0]} | {stats[1]} | {stats[2]} |")
             first = False
     out += ["", "What each identified input does (rows within 2 %; rankings that hold):", "",
@@ -161,7 +180,7 @@ def _identification_section(fits, t_fit, amp_cost, n_amp, seed, by_input):
     return out
 
 
-def _still_out_table(rows, rows_id, checks, fits):
+def _still_out_table(rows: Sequence[Row], rows_id: Sequence[Row], checks: Checks, fits: Sequence[Fit]) -> list[str]:
     out = ["| section | quantity | thesis | ours | difference | cause | supported by a computed check | the check |",
            "|---|---|---:|---:|---:|---|:---:|---|"]
     for a, r in zip(rows, rows_id):
@@ -235,7 +254,7 @@ def _fidelity_section(fid: FidelityData) -> list[str]:
     return out
 
 
-def _identify(args, d, d5):
+def _identify(args: argparse.Namespace, d: Chapter4, d5: Chapter5) -> Identified:
     """--identify: both readings (hydrolink.thesis.identification.both_readings) as report
     sections."""
     b = readings.both_readings(d, d5, seed=idf.SEED if args.seed is None else args.seed, progress=not args.no_progress)

@@ -24,9 +24,12 @@ from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
+import numpy.typing as npt
 
 from . import reproduction, studies
-from ..excitation import G
+from .reproduction import number
+from .._typing import FloatArray
+from ..config import G
 
 SEED = 19  #: the random starts of every fit (issue 19)
 STARTS = 3  #: seeded random starts beside the documented default
@@ -53,31 +56,31 @@ class LostInput:
     parameters: Tuple[Parameter, ...]
     calibration: Tuple[str, ...]  # row keys fitted
     uses: Tuple[str, ...]  # key prefixes of every row (numbers, rankings) that uses the input
-    rows: Callable[[dict], List[reproduction.Row]]  # overrides -> the rows that need only this input
+    rows: Callable[[Dict[str, float]], List[reproduction.Row]]  # overrides -> the rows that need only this input
 
     def defaults(self) -> Dict[str, float]:
         return {p.name: float(studies.INPUTS[self.study][p.name]) for p in self.parameters}
 
 
-def _steady_turn_rows(ov):
-    runs = studies.run("steady_turn", **ov)
+def _steady_turn_rows(ov: Dict[str, float]) -> List[reproduction.Row]:
+    runs = reproduction.run_study("steady_turn", ov)
     return reproduction.numbers_steady_turn({"runs": {"steady_turn": runs},
                                              "summary": {"steady_turn": studies.summary(runs)}})
 
 
-def _lane_change_rows(ov):
-    runs = studies.run("lane_change", **ov)
+def _lane_change_rows(ov: Dict[str, float]) -> List[reproduction.Row]:
+    runs = reproduction.run_study("lane_change", ov)
     return reproduction.numbers_lane_change({"runs": {"lane_change": runs},
                                              "summary": {"lane_change": studies.summary(runs)}})
 
 
-def _bump_rows(ov):
-    runs = studies.run("in_phase_bump", **ov)
+def _bump_rows(ov: Dict[str, float]) -> List[reproduction.Row]:
+    runs = reproduction.run_study("in_phase_bump", ov)
     return reproduction.numbers_in_phase_bump({"runs": {"in_phase_bump": runs},
                                                "summary": {"in_phase_bump": studies.summary(runs)}})
 
 
-def _step_rows(ov):
+def _step_rows(ov: Dict[str, float]) -> List[reproduction.Row]:
     from . import chapter5
 
     return reproduction.numbers5_step({"step": chapter5.compare("right_wheel_step", **ov)})
@@ -157,33 +160,35 @@ class Fit:
 class _Model:
     """The rows of one lost input as a function of its fitted parameters, counted."""
 
-    def __init__(self, lost: LostInput):
+    def __init__(self, lost: LostInput) -> None:
         self.lost = lost
         self.fitted = [p for p in lost.parameters if p.fitted]
         self.held = {p.name: float(studies.INPUTS[lost.study][p.name]) for p in lost.parameters if not p.fitted}
-        self.lo = np.log([p.lower for p in self.fitted])
-        self.hi = np.log([p.upper for p in self.fitted])
+        self.lo: FloatArray = np.log([p.lower for p in self.fitted])
+        self.hi: FloatArray = np.log([p.upper for p in self.fitted])
         self.evaluations = 0
 
-    def x(self, u):
+    def x(self, u: npt.ArrayLike) -> FloatArray:
         return np.exp(self.lo + np.asarray(u, float) * (self.hi - self.lo))
 
-    def u(self, x):
-        return (np.log(np.asarray(x, float)) - self.lo) / (self.hi - self.lo)
+    def u(self, x: npt.ArrayLike) -> FloatArray:
+        log_x: FloatArray = np.log(np.asarray(x, float))
+        return (log_x - self.lo) / (self.hi - self.lo)
 
-    def overrides(self, x):
+    def overrides(self, x: FloatArray) -> Dict[str, float]:
         return {**self.held, **{p.name: float(v) for p, v in zip(self.fitted, x)}}
 
-    def rows(self, overrides) -> Dict[str, reproduction.Row]:
+    def rows(self, overrides: Dict[str, float]) -> Dict[str, reproduction.Row]:
         self.evaluations += 1
         return {r.key: r for r in self.lost.rows(overrides)}
 
-    def residuals(self, u):
+    def residuals(self, u: npt.ArrayLike) -> FloatArray:
         rows = self.rows(self.overrides(self.x(u)))
-        return np.array([(rows[k].ours - rows[k].thesis) / sigma(rows[k].thesis, k) for k in self.lost.calibration])
+        return np.array([(number(rows[k].ours) - number(rows[k].thesis)) / sigma(number(rows[k].thesis), k)
+                         for k in self.lost.calibration])
 
 
-def _finite(rows: Dict[str, reproduction.Row]):
+def _finite(rows: Dict[str, reproduction.Row]) -> Dict[str, float]:
     return {k: float(r.ours) for k, r in rows.items() if isinstance(r.ours, float) and math.isfinite(r.ours)}
 
 
@@ -198,10 +203,13 @@ def fit(lost: LostInput, seed: int = SEED, starts: int = STARTS, max_nfev: int =
     u_default = m.u([lost.defaults()[p.name] for p in m.fitted])
     tried, best = [], None
     for u0 in [u_default] + [rng.uniform(0.05, 0.95, n) for _ in range(starts)]:
-        sol = least_squares(m.residuals, u0, bounds=(0.0, 1.0), diff_step=1e-2, max_nfev=max_nfev, x_scale=1.0)
+        # scipy documents diff_step as a float or an array; its stubs know only the array.
+        sol = least_squares(m.residuals, u0, bounds=(0.0, 1.0), diff_step=1e-2,  # type: ignore[arg-type]
+                            max_nfev=max_nfev, x_scale=1.0)
         tried.append(({p.name: float(v) for p, v in zip(m.fitted, m.x(u0))}, float(2 * sol.cost)))
         if best is None or sol.cost < best.cost:
             best = sol
+    assert best is not None  # the documented default is always a start
     x = m.x(best.x)
     # Central differences in u at the optimum (one-sided at a bound): the calibration
     # residuals' Jacobian and every numeric row's sensitivity.
@@ -218,8 +226,9 @@ def fit(lost: LostInput, seed: int = SEED, starts: int = STARTS, max_nfev: int =
             else:
                 jac[k][j] = np.nan
     rows = m.rows(m.overrides(x))
-    J = np.array([jac[k] / sigma(rows[k].thesis, k) for k in lost.calibration])
-    r = np.array([(rows[k].ours - rows[k].thesis) / sigma(rows[k].thesis, k) for k in lost.calibration])
+    J = np.array([jac[k] / sigma(number(rows[k].thesis), k) for k in lost.calibration])
+    r = np.array([(number(rows[k].ours) - number(rows[k].thesis)) / sigma(number(rows[k].thesis), k)
+                  for k in lost.calibration])
     chi2, dof = float(r @ r), len(lost.calibration) - n
     jtj = J.T @ J
     identifiable = bool(np.all(np.isfinite(jtj)) and np.linalg.cond(jtj) < 1e10)
@@ -230,13 +239,14 @@ def fit(lost: LostInput, seed: int = SEED, starts: int = STARTS, max_nfev: int =
     for k, g in jac.items():
         if k in lost.calibration:
             continue
-        pred_std[k] = float(math.sqrt(max(0.0, g @ cov_u @ g))) if identifiable and np.all(np.isfinite(g)) else float("inf")
+        pred_std[k] = float(math.sqrt(max(0.0, float(g @ cov_u @ g)))) if identifiable and np.all(np.isfinite(g)) else float("inf")
     at_bound = [p.name for p, u in zip(m.fitted, best.x) if u < 1e-3 or u > 1 - 1e-3]
     ranges = plausible_ranges(lost, m)
     for k, v in base.items():  # the fitted input is a plausible one too
         lo, hi = ranges.get(k, (v, v))
         ranges[k] = (min(lo, v), max(hi, v))
-    return Fit(lost, m.overrides(x), std, at_bound, {k: (float(rows[k].thesis), float(rows[k].ours)) for k in lost.calibration},
+    return Fit(lost, m.overrides(x), std, at_bound, {k: (number(rows[k].thesis), number(rows[k].ours))
+               for k in lost.calibration},
                pred_std, ranges, chi2, dof, m.evaluations, time.perf_counter() - t0, identifiable, tried)
 
 
@@ -259,9 +269,9 @@ def identify(seed: int = SEED) -> List[Fit]:
     return [fit(lost, seed=seed) for lost in LOST_INPUTS]
 
 
-def identified_inputs(fits: Sequence[Fit]) -> Dict[str, dict]:
+def identified_inputs(fits: Sequence[Fit]) -> reproduction.Inputs:
     """{study: overrides} for reproduction.compute(inputs=...), every study of each input."""
-    out = {}
+    out: reproduction.Inputs = {}
     for f in fits:
         for s in (f.lost.study,) + f.lost.also:
             out[s] = dict(f.values)

@@ -5,22 +5,23 @@ cause checked (thesis/causes.py), and the counts of the report's summary."""
 from __future__ import annotations
 
 import time
-from typing import Dict, Optional, Sequence
+from typing import Dict, List, Optional, Sequence, TypedDict
 
 from . import causes, reproduction
+from .reproduction import Chapter4, Chapter5, Row
 from .identification import SEED, Fit, identified_inputs, identify, role
 
 
-def row_id(row) -> str:
+def row_id(row: Row) -> str:
     """A row's stable id: its key, or section and quantity."""
     return row.key or f"{row.section}|{row.quantity}"
 
 
-def _agrees(row) -> bool:
+def _agrees(row: Row) -> bool:
     return row.relative is not None and abs(row.relative) <= reproduction.AGREE
 
 
-def tally(rows, rows_id, fits: Sequence[Fit], supported: Dict[str, Optional[bool]]) -> Dict[str, int]:
+def tally(rows: Sequence[Row], rows_id: Sequence[Row], fits: Sequence[Fit], supported: Dict[str, Optional[bool]]) -> Dict[str, int]:
     """The summary's counts of one chapter from its rows in both readings (same order):
     numbers, within 2 % with the default inputs, calibration / prediction rows (identified
     inputs) and within 2 %, the others, the rows still out and those whose cause a computed
@@ -37,14 +38,35 @@ def tally(rows, rows_id, fits: Sequence[Fit], supported: Dict[str, Optional[bool
     return c
 
 
-def tally_rankings(ranks, ranks_id, fits: Sequence[Fit]) -> Dict[str, int]:
+def tally_rankings(ranks: Sequence[Row], ranks_id: Sequence[Row], fits: Sequence[Fit]) -> Dict[str, int]:
     pred = [b for b in ranks_id if role(b.key, fits) == "prediction"]
     return {"rankings": len(ranks), "default_hold": sum(bool(r.holds) for r in ranks),
             "identified_hold": sum(bool(r.holds) for r in ranks_id), "prediction": len(pred),
             "prediction_hold": sum(bool(r.holds) for r in pred)}
 
 
-def both_readings(d, d5, seed: int = SEED, progress: bool = False) -> dict:
+class Readings(TypedDict):
+    """What :func:`both_readings` returns."""
+
+    fits: List[Fit]  #: one per lost input (identification.LOST_INPUTS)
+    t_fit: float  #: wall time of the fits [s]
+    seed: int
+    rows: List[Row]  #: Chapters 3-4's numbers, default inputs
+    rows5: List[Row]  #: Chapter 5's, default inputs
+    ranks: List[Row]  #: Chapters 3-4's rankings, default inputs
+    ranks5: List[Row]
+    rows_id: List[Row]  #: the same with the identified inputs
+    rows5_id: List[Row]
+    ranks_id: List[Row]
+    ranks5_id: List[Row]
+    t_amp: float  #: wall time of the amplitude checks' sweeps [s]
+    n_amp: int  #: their number
+    checks: Dict[str, List[causes.Check]]  #: row_id -> every computed check of its cause
+    tally: Dict[str, Dict[str, int]]  #: chapter ("3-4", "5") -> counts (TALLY_COLUMNS)
+    tally_rankings: Dict[str, Dict[str, int]]  #: chapter -> counts (TALLY_RANKING_COLUMNS)
+
+
+def both_readings(d: Chapter4, d5: Chapter5, seed: int = SEED, progress: bool = False) -> Readings:
     """The report's identified reading beside the default one: fit the lost inputs,
     recompute every study with them (statics and sweeps, which use no lost input, are
     reused from ``d``, ``d5``), check every gap's cause, count. Used by
@@ -55,27 +77,25 @@ def both_readings(d, d5, seed: int = SEED, progress: bool = False) -> dict:
     inputs = identified_inputs(fits)
     d_id = reproduction.compute(inputs=inputs, reuse=d)
     d5_id = reproduction.compute5(inputs=inputs, reuse=d5)
-    out = {"fits": fits, "t_fit": t_fit, "seed": seed,
-           "rows": reproduction.numbers(d), "rows5": reproduction.numbers5(d5),
-           "ranks": reproduction.rankings(d), "ranks5": reproduction.rankings5(d5),
-           "rows_id": reproduction.numbers(d_id), "rows5_id": reproduction.numbers5(d5_id),
-           "ranks_id": reproduction.rankings(d_id), "ranks5_id": reproduction.rankings5(d5_id)}
-    amps, out["t_amp"], out["n_amp"] = causes.amplitude_sweeps(progress=progress)
-    by_key = {r.key: r for r in out["rows"] + out["rows5"] if r.key}
+    rows, rows5 = reproduction.numbers(d), reproduction.numbers5(d5)
+    ranks, ranks5 = reproduction.rankings(d), reproduction.rankings5(d5)
+    rows_id, rows5_id = reproduction.numbers(d_id), reproduction.numbers5(d5_id)
+    ranks_id, ranks5_id = reproduction.rankings(d_id), reproduction.rankings5(d5_id)
+    amps, t_amp, n_amp = causes.amplitude_sweeps(progress=progress)
+    by_key = {r.key: r for r in rows + rows5 if r.key}
     for k, by in amps.items():  # the thesis' 0.01 m: the report's own sweep (test_identification
-        by[0.01] = float(by_key[k].ours)  # checks that the checks' grid reads it the same)
+        by[0.01] = reproduction.number(by_key[k].ours)  # checks that the checks' grid reads it the same)
     verdict = reproduction.gravity_verdict(d)
-    checks = {}
-    for rs, rks in ((out["rows_id"], out["ranks_id"]), (out["rows5_id"], out["ranks5_id"])):
+    checks: Dict[str, List[causes.Check]] = {}
+    for rs, rks in ((rows_id, ranks_id), (rows5_id, ranks5_id)):
         for r in rs:
             checks[row_id(r)] = causes.check(r, rs, fits, amps, verdict, rks)
-    out["checks"] = checks
     supported = {k: any(c.supported for c in cs) if cs else None for k, cs in checks.items()}
-    out["tally"] = {"3-4": tally(out["rows"], out["rows_id"], fits, supported),
-                    "5": tally(out["rows5"], out["rows5_id"], fits, supported)}
-    out["tally_rankings"] = {"3-4": tally_rankings(out["ranks"], out["ranks_id"], fits),
-                             "5": tally_rankings(out["ranks5"], out["ranks5_id"], fits)}
-    return out
+    return {"fits": fits, "t_fit": t_fit, "seed": seed, "rows": rows, "rows5": rows5, "ranks": ranks, "ranks5": ranks5,
+            "rows_id": rows_id, "rows5_id": rows5_id, "ranks_id": ranks_id, "ranks5_id": ranks5_id,
+            "t_amp": t_amp, "n_amp": n_amp, "checks": checks,
+            "tally": {"3-4": tally(rows, rows_id, fits, supported), "5": tally(rows5, rows5_id, fits, supported)},
+            "tally_rankings": {"3-4": tally_rankings(ranks, ranks_id, fits), "5": tally_rankings(ranks5, ranks5_id, fits)}}
 
 
 TALLY_COLUMNS = ("numbers", "default_within", "calibration", "calibration_within", "prediction", "prediction_within",
@@ -83,7 +103,7 @@ TALLY_COLUMNS = ("numbers", "default_within", "calibration", "calibration_within
 TALLY_RANKING_COLUMNS = ("rankings", "default_hold", "identified_hold", "prediction", "prediction_hold")
 
 
-def tally_by_input(b: dict) -> Dict[str, Dict[str, int]]:
+def tally_by_input(b: Readings) -> Dict[str, Dict[str, int]]:
     """Per lost input: its calibration and prediction rows within 2 % (identified), its
     prediction rows within 2 % with the default input, and its rankings that hold in
     both readings."""

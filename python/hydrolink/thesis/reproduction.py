@@ -47,42 +47,67 @@ class Row:
         return None
 
 
+def number(value: object) -> float:
+    """A numeric thesis or ours value of a :class:`Row` as a float (a ranking's words are
+    not one: TypeError)."""
+    if not isinstance(value, (int, float)):
+        raise TypeError(f"value: expected a number, got {value!r}")
+    return float(value)
+
+
+def run_study(study: str, overrides: Dict[str, float]) -> Dict[str, Result]:
+    """studies.run of ``study`` on every preset with its input's ``overrides``."""
+    # The overrides are the input's parameters (studies.INPUTS' keys), none of run()'s own names.
+    return studies.run(study, **overrides)  # type: ignore[arg-type]
+
+
 # -- the data ------------------------------------------------------------------------------------
 
 #: Sweeps by (preset, mode) and their resonances.
 Sweeps = Dict[Tuple[str, str], Transmissibility]
 
 
-class Chapter4(TypedDict):
+#: {study: overrides of studies.INPUTS' parameters} (the identified reading of the lost inputs).
+Inputs = Dict[str, Dict[str, float]]
+
+
+class StudyRuns(TypedDict):
+    """The time studies of Chapter 4: all the rows of a lost input's study need
+    (numbers_steady_turn etc., thesis/identification.py)."""
+
+    runs: Dict[str, Dict[str, Result]]  #: by study, then preset
+    summary: Dict[str, Dict[str, Dict[str, float]]]  #: by study, preset, metric
+
+
+class Chapter4(StudyRuns):
     """What :func:`compute` returns."""
 
     static: Dict[str, StaticProperties]  #: by preset
     modes: Dict[str, NaturalFrequencies]  #: by preset
     curves: Dict[str, studies.StaticCurves]  #: by preset
-    runs: Dict[str, Dict[str, Result]]  #: by study, then preset
-    summary: Dict[str, Dict[str, Dict[str, float]]]  #: by study, preset, metric
     sweeps: Dict[bool, Sweeps]  #: by gravity roll moment on/off
     peaks: Dict[bool, Dict[Tuple[str, str], Resonances]]  #: the same
 
 
-def compute(progress: bool = False, inputs: Optional[Dict[str, dict]] = None, reuse: Optional[dict] = None) -> dict:
+def compute(progress: bool = False, inputs: Optional[Inputs] = None, reuse: Optional[Chapter4] = None) -> Chapter4:
     """Everything the report needs: static properties, modes, the five time studies, and
     the transmissibility sweeps with and without the gravity roll moment. ``inputs``:
     {study: overrides of studies.INPUTS} (the identified reading); ``reuse``: a computed
     ``d`` whose input-independent parts (statics, modes, sweeps) are taken as they are."""
     inputs = inputs or {}
-    d = {"runs": {s: studies.run(s, **inputs.get(s, {})) for s in studies.INPUTS}}
-    d["summary"] = {s: studies.summary(r) for s, r in d["runs"].items()}
+    runs = {s: run_study(s, inputs.get(s, {})) for s in studies.INPUTS}
+    summary = {s: studies.summary(r) for s, r in runs.items()}
     if reuse is not None:
-        d.update({k: reuse[k] for k in ("static", "modes", "curves", "sweeps", "peaks")})
-        return d
-    d.update({"static": {n: static_properties(preset(n)) for n in PRESETS},
-              "modes": {n: natural_frequencies(preset(n)) for n in PRESETS},
-              "curves": studies.static_curves(PRESETS)})
-    d["sweeps"] = {g: studies.transmissibility_sweeps(PRESETS, gravity_roll_moment=g, progress=progress)
-                   for g in (True, False)}
-    d["peaks"] = {g: {k: resonances(tr) for k, tr in sw.items()} for g, sw in d["sweeps"].items()}
-    return d
+        return {"runs": runs, "summary": summary, "static": reuse["static"], "modes": reuse["modes"],
+                "curves": reuse["curves"], "sweeps": reuse["sweeps"], "peaks": reuse["peaks"]}
+    static = {n: static_properties(preset(n)) for n in PRESETS}
+    modes = {n: natural_frequencies(preset(n)) for n in PRESETS}
+    curves = studies.static_curves(PRESETS)
+    sweeps = {g: studies.transmissibility_sweeps(PRESETS, gravity_roll_moment=g, progress=progress)
+              for g in (True, False)}
+    peaks = {g: {k: resonances(tr) for k, tr in sw.items()} for g, sw in sweeps.items()}
+    return {"runs": runs, "summary": summary, "static": static, "modes": modes, "curves": curves,
+            "sweeps": sweeps, "peaks": peaks}
 
 
 def _rms_after(t: npt.ArrayLike, y: npt.ArrayLike, t0: float) -> float:
@@ -224,7 +249,7 @@ def numbers(d: Chapter4) -> List[Row]:
 # the report and the identification of those inputs (thesis/identification.py) compute
 # them with the same code. Each needs only d["runs"][study] and d["summary"][study].
 
-def numbers_steady_turn(d) -> List[Row]:
+def numbers_steady_turn(d: StudyRuns) -> List[Row]:
     st = d["summary"]["steady_turn"]
     rows = [Row("Sec 4.3.1", "steady sprung roll, unconnected", 0.065, st["unconnected"]["final_roll"], "rad",
                 key="steady_turn_final_roll_unconnected")]
@@ -241,7 +266,7 @@ def numbers_steady_turn(d) -> List[Row]:
     return rows
 
 
-def numbers_lane_change(d) -> List[Row]:
+def numbers_lane_change(d: StudyRuns) -> List[Row]:
     lc = d["summary"]["lane_change"]
     rows = [Row("Sec 4.3.2", "peak sprung roll in the lane change, unconnected", 0.09, lc["unconnected"]["peak_roll"],
                 "rad", LOST_4_2, key="lane_change_peak_roll_unconnected")]
@@ -251,7 +276,7 @@ def numbers_lane_change(d) -> List[Row]:
     return rows
 
 
-def numbers_in_phase_bump(d) -> List[Row]:
+def numbers_in_phase_bump(d: StudyRuns) -> List[Row]:
     rows = []
     ib = d["runs"]["in_phase_bump"]
     for n in ("unconnected", "anti-roll-bar", "IC-1", "IC-2"):
@@ -493,14 +518,19 @@ def gravity_verdict(d: Chapter4) -> Dict[bool, float]:
 LOST_4_5_C5 = "input shape: the rounded step of Fig 4.5 is lost (ours 0.05 m, rate 30 1/s); our step is harsher"
 
 
-class Chapter5(TypedDict):
+class StepRuns(TypedDict):
+    """Sec 5.3's right-wheel step with both dampers: all :func:`numbers5_step` needs."""
+
+    step: Dict[str, Result]  #: by damper kind
+
+
+class Chapter5(StepRuns):
     """What :func:`compute5` returns."""
 
+    lateral: Tuple[FloatArray, FloatArray]  #: Fig 5.8: m/s^2, m/s
+    lane: Dict[str, Result]  #: by damper kind
     chars: Dict[Union[str, float], DamperCharacteristic]  #: by tuning delta, and "fixed"
     strut_velocity: Tuple[FloatArray, FloatArray]  #: Fig 5.7: Hz, m/s
-    lateral: Tuple[FloatArray, FloatArray]  #: Fig 5.8: m/s^2, m/s
-    step: Dict[str, Result]  #: by damper kind
-    lane: Dict[str, Result]  #: by damper kind
     harmonic: Dict[str, Result]  #: by damper kind
     sweeps: Dict[Tuple[str, str], Transmissibility]  #: by (damper kind, mode)
     asphalt: Tuple[Tuple[FloatArray, FloatArray, FloatArray], Dict[str, Result]]  #: profile and runs
@@ -508,7 +538,7 @@ class Chapter5(TypedDict):
     psd: Dict[str, Dict[str, Spectrum]]  #: by road, then run
 
 
-def compute5(progress: bool = False, inputs: Optional[Dict[str, dict]] = None, reuse: Optional[dict] = None) -> dict:
+def compute5(progress: bool = False, inputs: Optional[Inputs] = None, reuse: Optional[Chapter5] = None) -> Chapter5:
     """Chapter 5's studies: characteristics, the right-wheel step and lane change with both
     dampers, the 6 Hz steady state, the damper sweeps and the random roads. ``inputs``
     and ``reuse`` as for :func:`compute` (only the step, lane change and Fig 5.8's turns
@@ -517,18 +547,23 @@ def compute5(progress: bool = False, inputs: Optional[Dict[str, dict]] = None, r
 
     inputs = inputs or {}
     turn = {**studies.INPUTS["steady_turn"], **inputs.get("steady_turn", {})}
-    d = {"lateral": chapter5.peak_strut_velocity_vs_lateral(rate=turn["rate"], start=turn["start"]),
-         "step": chapter5.compare("right_wheel_step", **inputs.get("right_wheel_step", {})),
-         "lane": chapter5.compare("lane_change", **inputs.get("lane_change", {}))}
+    lateral = chapter5.peak_strut_velocity_vs_lateral(rate=turn["rate"], start=turn["start"])
+    step = chapter5.compare("right_wheel_step", **inputs.get("right_wheel_step", {}))
+    lane = chapter5.compare("lane_change", **inputs.get("lane_change", {}))
     if reuse is not None:
-        d.update({k: v for k, v in reuse.items() if k not in d})
-        return d
-    d.update({"chars": chapter5.characteristics(), "strut_velocity": chapter5.strut_velocity_vs_frequency(),
-              "harmonic": chapter5.steady_harmonic(), "sweeps": chapter5.damper_sweeps(progress=progress)})
-    d["asphalt"] = chapter5.random_road("asphalt", 20.0, 60.0, seed=1, presets=("unconnected", "IC-3"))
-    d["dirt"] = chapter5.random_road("dirt", 20.0, 60.0, seed=1, presets=("IC-3",))
-    d["psd"] = {road: {k: chapter5.acceleration_psd(r) for k, r in d[road][1].items()} for road in ("asphalt", "dirt")}
-    return d
+        return {"lateral": lateral, "step": step, "lane": lane, "chars": reuse["chars"],
+                "strut_velocity": reuse["strut_velocity"], "harmonic": reuse["harmonic"], "sweeps": reuse["sweeps"],
+                "asphalt": reuse["asphalt"], "dirt": reuse["dirt"], "psd": reuse["psd"]}
+    chars = chapter5.characteristics()
+    strut_velocity = chapter5.strut_velocity_vs_frequency()
+    harmonic = chapter5.steady_harmonic()
+    sweeps = chapter5.damper_sweeps(progress=progress)
+    asphalt = chapter5.random_road("asphalt", 20.0, 60.0, seed=1, presets=("unconnected", "IC-3"))
+    dirt = chapter5.random_road("dirt", 20.0, 60.0, seed=1, presets=("IC-3",))
+    psd = {road: {k: chapter5.acceleration_psd(r) for k, r in runs[1].items()}
+           for road, runs in (("asphalt", asphalt), ("dirt", dirt))}
+    return {"lateral": lateral, "step": step, "lane": lane, "chars": chars, "strut_velocity": strut_velocity,
+            "harmonic": harmonic, "sweeps": sweeps, "asphalt": asphalt, "dirt": dirt, "psd": psd}
 
 
 def _band_mean(fg: Spectrum, lo: float, hi: float) -> float:
@@ -604,7 +639,7 @@ STEP_PEAKS = (("vertical_velocity", "peak vertical velocity", "m/s", (0.14, 0.12
               ("roll_acceleration", "peak roll acceleration", "rad/s^2", (1.24, 1.0)))
 
 
-def numbers5_step(d) -> List[Row]:
+def numbers5_step(d: StepRuns) -> List[Row]:
     """Sec 5.3's peaks of the right-wheel step, IC-3 with both dampers (needs d["step"] only)."""
     from . import chapter5
 
