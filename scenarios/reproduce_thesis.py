@@ -20,7 +20,7 @@ import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Dict, List, Optional, TypedDict
+from typing import TypedDict
 
 import numpy as np
 
@@ -58,7 +58,7 @@ class Identified(TypedDict):
 
 
 #: row_id -> the computed checks of its cause (readings.both_readings).
-Checks = Dict[str, List[Check]]
+Checks = dict[str, list[Check]]
 
 
 def _cell(v: object, unit: str = "") -> str:
@@ -79,7 +79,7 @@ def _table(rows: Sequence[reproduction.Row]) -> list[str]:
     return out
 
 
-def _diff(rel: Optional[float]) -> str:
+def _diff(rel: float | None) -> str:
     return "" if rel is None else f"{100 * rel:+.1f} %"
 
 
@@ -140,7 +140,7 @@ def _identified_ranking_table(ranks: Sequence[Row], ranks_id: Sequence[Row], fit
 
 
 def _identification_section(fits: Sequence[Fit], t_fit: float, amp_cost: float, n_amp: int, seed: int,
-                            by_input: Dict[str, Dict[str, int]]) -> list[str]:
+                            by_input: dict[str, dict[str, int]]) -> list[str]:
     out = ["## The lost inputs, identified from the thesis' own numbers", "",
            f"`python scenarios/reproduce_thesis.py --identify` (seed {seed}): for each input lost with its figure, the "
            "free parameters below are fitted (bounded `scipy.optimize.least_squares` in log coordinates, from the "
