@@ -126,10 +126,12 @@ def test_one_gravity():
 def test_the_readme_layout_and_architecture_match_the_tree():
     import re
 
-    root = PKG.parent.parent
+    # The checkout, not the installed package (make test runs against site-packages).
+    root = pathlib.Path(__file__).resolve().parents[2]
+    src = root / "python" / "hydrolink"
     readme = (root / "README.md").read_text()
     layout = readme[readme.index("## Layout"):readme.index("## Benchmarks")]
-    for sub in sorted(p.name for p in PKG.iterdir() if (p / "__init__.py").exists()):
+    for sub in sorted(p.name for p in src.iterdir() if (p / "__init__.py").exists()):
         assert f"python/hydrolink/{sub}/" in layout, sub
     for d in sorted(p.name for p in (root / "cpp" / "include" / "hydrolink").iterdir() if p.is_dir()):
         assert f"{d}/" in layout, d
@@ -139,6 +141,6 @@ def test_the_readme_layout_and_architecture_match_the_tree():
     for one in named:  # every path the section names exists
         assert (root / one).exists(), one
     arch = (root / "docs" / "architecture.md").read_text()
-    for mod in PKG.rglob("*.py"):
+    for mod in src.rglob("*.py"):
         if mod.name != "__init__.py":
-            assert f"{mod.name} " in arch, f"docs/architecture.md does not say what {mod.relative_to(PKG)} holds"
+            assert f"{mod.name} " in arch, f"docs/architecture.md does not say what {mod.relative_to(src)} holds"
