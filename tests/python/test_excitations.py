@@ -99,3 +99,11 @@ def test_samples_whose_slope_overflows_are_refused(build, name):
     with pytest.raises(ValueError, match=f"^{name}: samples 0 and 1"):
         build(1.7976931348623157e308)
     assert np.isfinite(np.asarray(_road(build(1e300), 0.2) if name != "a" else build(1e300)(0.2))).all()
+
+
+def test_a_harmonic_road_whose_rate_overflows_is_refused():
+    # Found by the sanitizer run's fuzz: a finite amplitude whose rate 2 pi f A is inf gave an
+    # infinite tyre force from a finite road.
+    with pytest.raises(ValueError, match=r"amplitude: expected \|amplitude\| 2 pi frequency finite"):
+        hl.excitation.harmonic(1.7976931348623157e308, 1.0)
+    hl.excitation.harmonic(1e300, 1.0)  # its rate is still a number
