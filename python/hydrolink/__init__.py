@@ -22,12 +22,13 @@ from .config import DISPLAY_NAMES, G, LAYOUTS, PRESETS, Config, anti_roll_bar_st
 from .dampers import MultiStageDamper
 from .full_vehicle import LAYOUTS as FULL_LAYOUTS, FullResult, FullVehicle, mode_properties, simulate_full
 from .simulation import Result, SimulationError, simulate
+from .validity import ModelValidityWarning
 
 __version__ = "0.1.0"
 
 __all__ = [
     "Config", "preset", "MultiStageDamper", "CompressibleHydraulics", "FIDELITIES", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "FULL_LAYOUTS", "anti_roll_bar_stiffness",
-    "G", "simulate", "Result", "SimulationError", "FullVehicle", "FullResult", "simulate_full", "mode_properties",
+    "G", "simulate", "Result", "SimulationError", "ModelValidityWarning", "FullVehicle", "FullResult", "simulate_full", "mode_properties",
     "excitation", "analysis", "roads", "metrics", "batch", "distributed", "run_batch", "JobError",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
     "natural_frequencies", "NaturalFrequencies", "modes", "linear_modes", "LinearMode",
