@@ -21,6 +21,7 @@ from .compressible import FIDELITIES, CompressibleHydraulics
 from .config import DISPLAY_NAMES, G, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
 from .dampers import MultiStageDamper
 from .full_vehicle import LAYOUTS as FULL_LAYOUTS, FullResult, FullVehicle, mode_properties, simulate_full
+from .manoeuvre_files import Manoeuvre, manoeuvre_from_csv
 from .simulation import Result, SimulationError, simulate
 from .validity import ModelValidityWarning
 
@@ -29,7 +30,7 @@ __version__ = "0.1.0"
 __all__ = [
     "Config", "preset", "MultiStageDamper", "CompressibleHydraulics", "FIDELITIES", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "FULL_LAYOUTS", "anti_roll_bar_stiffness",
     "G", "simulate", "Result", "SimulationError", "ModelValidityWarning", "FullVehicle", "FullResult", "simulate_full", "mode_properties",
-    "excitation", "analysis", "roads", "metrics", "batch", "distributed", "run_batch", "JobError",
+    "excitation", "Manoeuvre", "manoeuvre_from_csv", "analysis", "roads", "metrics", "batch", "distributed", "run_batch", "JobError",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
     "natural_frequencies", "NaturalFrequencies", "modes", "linear_modes", "LinearMode",
     "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve", "damper_characteristic",
