@@ -135,7 +135,29 @@ def test_dask_local_cluster_equals_the_local_batch():
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
         dist = hl.distributed.run_batch(jobs, metrics=peak_roll, client=client, chunk_size=2, progress=False)
-    assert dist.equals(local)
+        planned = hl.distributed.run_batch(jobs, metrics=peak_roll, client=client, progress=False)  # cost-based
+        with pytest.raises(ValueError, match="chunk_size: expected an int >= 1 or None, got 0"):
+            hl.distributed.run_batch(jobs, metrics=peak_roll, client=client, chunk_size=0)
+    assert dist.equals(local) and planned.equals(local)
+
+
+def test_chunks_follow_the_cost_of_the_jobs():
+    plan = hl.distributed.plan_chunks
+    # costly jobs go one per chunk; cheap ones are gathered to about the target
+    assert plan([0.9] * 8, 2) == [(i, i + 1) for i in range(8)]
+    assert plan([0.1] * 40, 2, target=0.5) == [(i, i + 5) for i in range(0, 40, 5)]
+    # at least two chunks per worker, their number a multiple of the workers, so equal jobs
+    # end together (the old default cut 10 jobs into 5 chunks of 2: 6 jobs on one worker)
+    assert [b - a for a, b in plan([0.005] * 98, 2, target=0.5)] == [24, 25, 24, 25]
+    assert [b - a for a, b in plan([0.01] * 10, 2, target=10.0)] == [2, 3, 2, 3]
+    assert [b - a for a, b in plan([0.01] * 10, 3, target=10.0)] == [2, 1, 2, 2, 1, 2]
+    assert [b - a for a, b in plan([2.0, 0.1, 0.1], 2)] == [1, 2]  # a costly job alone
+    # chunks are consecutive and cover every job once
+    for costs in ([2.0, 0.1, 0.1], [0.3, 0.01, 0.5, 0.2] * 7, [1e-4] * 3):
+        chunks = plan(costs, 3)
+        assert chunks[0][0] == 0 and chunks[-1][1] == len(costs)
+        assert all(a < b for a, b in chunks) and all(chunks[i][1] == chunks[i + 1][0] for i in range(len(chunks) - 1))
+    assert plan([], 2) == []
 
 
 def test_design_carries_the_load_and_pareto_front(tmp_path, monkeypatch):
