@@ -2,8 +2,11 @@
 worker, ceil(n / 4 workers)), fixed chunk sizes, and the default that follows the measured
 cost of a job (hl.distributed.plan_chunks), on one LocalCluster of single-threaded
 workers (one per core) started once, so its start-up is not in any figure. The variants
-are interleaved and repeated; each figure is the median, each ratio against the old
-default measured in the same run.
+are interleaved and repeated; the figures are the best and the median of the repeats,
+each ratio against the old default's (best to best, median to median) in the same run.
+"busiest worker" is the share of all the chunks' compute time (Dask's task stream) that
+the busiest worker did, median over the repeats: 1/workers is perfect balance, and it
+depends less on the machine's load than the wall time does.
 
     python benchmarks/dask_chunking.py [--repeats 3]
 """
@@ -43,13 +46,14 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
-    from dask.distributed import Client, LocalCluster
+    from dask.distributed import Client, LocalCluster, get_task_stream
 
     workers = max(1, os.cpu_count() or 1)
     cases = {"10 road jobs (paved, 6 s, IC-3)": road_jobs(10, 6.0), "100 short jobs (0.5 s bump)": bump_jobs(100)}
     print(f"# hl.distributed chunking — {describe()}")
-    print(f"# command: python benchmarks/dask_chunking.py --repeats {args.repeats}; median of {args.repeats}, "
-          f"LocalCluster of {workers} single-threaded workers (started once)\n")
+    print(f"# command: python benchmarks/dask_chunking.py --repeats {args.repeats}; best and median of "
+          f"{args.repeats}, LocalCluster of {workers} single-threaded workers (started once); "
+          f"load average before: {os.getloadavg()[0]:.1f}\n")
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
             Client(cluster) as client:
         hl.distributed.run_batch(bump_jobs(workers), metrics=peak_roll, client=client, progress=False)  # warm workers
@@ -59,24 +63,35 @@ def main() -> None:
                         f"chunk_size={math.ceil(len(jobs) / workers)}": math.ceil(len(jobs) / workers),
                         "cost-based default (chunk_size=None)": None}
             times = {v: [] for v in variants}
+            shares = {v: [] for v in variants}
             reference = None
             for _ in range(args.repeats):
                 for v, size in variants.items():
-                    t0 = time.perf_counter()
-                    df = hl.distributed.run_batch(jobs, metrics=peak_roll, client=client, chunk_size=size,
-                                                  progress=False)
-                    times[v].append(time.perf_counter() - t0)
+                    with get_task_stream(client) as stream:
+                        t0 = time.perf_counter()
+                        df = hl.distributed.run_batch(jobs, metrics=peak_roll, client=client, chunk_size=size,
+                                                      progress=False)
+                        times[v].append(time.perf_counter() - t0)
+                    busy: dict = {}
+                    for task in stream.data:
+                        for ss in task["startstops"]:
+                            if ss["action"] == "compute":
+                                busy[task["worker"]] = busy.get(task["worker"], 0.0) + ss["stop"] - ss["start"]
+                    shares[v].append(max(busy.values()) / sum(busy.values()))
                     if reference is None:
                         reference = df
                     assert df.equals(reference), v  # every chunking gives the same table
-            base = statistics.median(times[next(iter(variants))])
+            first = times[next(iter(variants))]
+            best0, med0 = min(first), statistics.median(first)
             print(f"## {name}\n")
-            print("| chunking | time [s] | time / old default | runs (s) |")
-            print("|---|---:|---:|---|")
+            print("| chunking | best [s] | best / old default | median [s] | median / old default | busiest worker "
+                  "| runs [s] |")
+            print("|---|---:|---:|---:|---:|---:|---|")
             for v, ts in times.items():
-                med = statistics.median(ts)
-                print(f"| {v} | {med:.2f} | {med / base:.2f}x | {', '.join(f'{t:.2f}' for t in ts)} |")
-            print()
+                b, m = min(ts), statistics.median(ts)
+                print(f"| {v} | {b:.2f} | {b / best0:.2f}x | {m:.2f} | {m / med0:.2f}x | "
+                      f"{statistics.median(shares[v]):.0%} | {', '.join(f'{t:.2f}' for t in ts)} |")
+            print(f"\nload average after: {os.getloadavg()[0]:.1f}\n")
 
 
 if __name__ == "__main__":

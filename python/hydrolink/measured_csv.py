@@ -66,7 +66,7 @@ def read_columns(path: PathLike, wanted: Mapping[str, Tuple[str, ...]],
         if k not in wanted:
             raise ValueError(f"units: unknown column {k!r}; expected one of {', '.join(map(repr, wanted))}")
     try:
-        text = p.read_text(encoding="utf-8")
+        text = p.read_text(encoding="utf-8-sig")  # a spreadsheet's byte-order mark is not a column name
     except UnicodeDecodeError as e:
         raise ValueError(f"{p}: not a UTF-8 text file ({e.reason} at byte {e.start})") from None
     header: Optional[List[str]] = None

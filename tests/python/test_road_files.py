@@ -77,6 +77,16 @@ def test_bad_csv_files_name_the_file_line_and_what_was_expected(tmp_path, text, 
     assert str(f) in str(err.value)
 
 
+def test_a_spreadsheet_byte_order_mark_and_a_profile_made_by_hand(tmp_path):
+    f = tmp_path / "excel.csv"
+    f.write_bytes("\ufefft [s], left [m], right [m]\r\n0, 0, 0\r\n1, 0.01, 0\r\n".encode("utf-8"))
+    assert hl.roads.load_csv(f).kind == "time"
+    with pytest.raises(ValueError, match="kind: expected 'distance' or 'time'"):
+        hl.roads.RoadProfile(np.arange(3.0), np.zeros(3), np.zeros(3), "space")
+    with pytest.raises(ValueError, match=r"right: expected a 1-D array as long as abscissa \(3,\), got shape \(2,\)"):
+        hl.roads.RoadProfile(np.arange(3.0), np.zeros(3), np.zeros(2), "time")
+
+
 def test_a_missing_or_binary_file(tmp_path):
     with pytest.raises(ValueError, match="path: no such file"):
         hl.roads.load_csv(tmp_path / "none.csv")

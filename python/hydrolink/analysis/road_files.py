@@ -44,6 +44,16 @@ class RoadProfile:
     kind: str  #: "distance" or "time"
     source: str = ""  #: the file it was read from
 
+    def __post_init__(self) -> None:
+        if self.kind not in ("distance", "time"):
+            raise ValueError(f"kind: expected 'distance' or 'time', got {self.kind!r}")
+        for name in ("abscissa", "left", "right"):
+            a = np.asarray(getattr(self, name), dtype=float)
+            if a.ndim != 1 or a.shape != np.shape(self.abscissa):
+                raise ValueError(f"{name}: expected a 1-D array as long as abscissa {np.shape(self.abscissa)}, "
+                                 f"got shape {a.shape}")
+            object.__setattr__(self, name, a)
+
     def times(self, speed: Optional[float] = None) -> FloatArray:
         """Times [s] at which the vehicle meets the samples: a distance profile driven at
         ``speed`` [m/s] from its first sample at t = 0; a time profile's own times."""
