@@ -6,7 +6,8 @@ are interleaved and repeated; the figures are the best and the median of the rep
 each ratio against the old default's (best to best, median to median) in the same run.
 "busiest worker" is the share of all the chunks' compute time (Dask's task stream) that
 the busiest worker did, median over the repeats: 1/workers is perfect balance, and it
-depends less on the machine's load than the wall time does.
+depends less on the machine's load than the wall time does; "compute" is the sum of the
+chunks' compute times (median), what more tasks would add in overhead.
 
     python benchmarks/dask_chunking.py [--repeats 3]
 """
@@ -64,6 +65,7 @@ def main() -> None:
                         "cost-based default (chunk_size=None)": None}
             times = {v: [] for v in variants}
             shares = {v: [] for v in variants}
+            computes = {v: [] for v in variants}
             reference = None
             for _ in range(args.repeats):
                 for v, size in variants.items():
@@ -78,6 +80,7 @@ def main() -> None:
                             if ss["action"] == "compute":
                                 busy[task["worker"]] = busy.get(task["worker"], 0.0) + ss["stop"] - ss["start"]
                     shares[v].append(max(busy.values()) / sum(busy.values()))
+                    computes[v].append(sum(busy.values()))
                     if reference is None:
                         reference = df
                     assert df.equals(reference), v  # every chunking gives the same table
@@ -85,12 +88,13 @@ def main() -> None:
             best0, med0 = min(first), statistics.median(first)
             print(f"## {name}\n")
             print("| chunking | best [s] | best / old default | median [s] | median / old default | busiest worker "
-                  "| runs [s] |")
-            print("|---|---:|---:|---:|---:|---:|---|")
+                  "| compute [s] | runs [s] |")
+            print("|---|---:|---:|---:|---:|---:|---:|---|")
             for v, ts in times.items():
                 b, m = min(ts), statistics.median(ts)
                 print(f"| {v} | {b:.2f} | {b / best0:.2f}x | {m:.2f} | {m / med0:.2f}x | "
-                      f"{statistics.median(shares[v]):.0%} | {', '.join(f'{t:.2f}' for t in ts)} |")
+                      f"{statistics.median(shares[v]):.0%} | {statistics.median(computes[v]):.2f} | "
+                      f"{', '.join(f'{t:.2f}' for t in ts)} |")
             print(f"\nload average after: {os.getloadavg()[0]:.1f}\n")
 
 
