@@ -2,7 +2,7 @@
 C++ batch on the worker, so a task is worth its scheduling overhead) and come back as a
 pandas DataFrame of metrics with the design parameters as columns.
 
-    from dask.distributed import Client, Future
+    from dask.distributed import Client
     client = Client("tcp://scheduler:8786")            # a real cluster
     df = hl.distributed.run_batch(jobs, metrics=fn, client=client, columns={"a": areas})
 
@@ -12,8 +12,9 @@ closed again. Every worker needs hydrolink installed (the same version).
 Chunks by default follow the measured cost of a job (:func:`plan_chunks`): the first job
 of each worker goes alone, timed on the worker; the rest are cut into runs of consecutive
 jobs of about ``TARGET_CHUNK`` seconds each (a job's cost estimated as the pilots' seconds
-per simulated second times its simulated duration), and never fewer than two chunks per
-worker, so the last chunks balance the workers."""
+per simulated second times its simulated duration), at least two chunks per worker and
+their number a multiple of the workers, so the workers finish together. ``chunk_size=k``
+gives fixed chunks of k jobs instead."""
 
 from __future__ import annotations
 
