@@ -34,13 +34,36 @@ void register_full_vehicle(py::module_& m) {
       .def_readwrite("struts", &FullVehicleParams::struts)
       .def_readwrite("compressible", &FullVehicleParams::compressible)
       .def_readwrite("levelling_time_constant", &FullVehicleParams::levelling_time_constant);
+  // A netlist as data (hydraulics/circuit.hpp), for FullDesign.circuits (layout "custom").
+  py::enum_<ChamberKind>(m, "ChamberKind").value("head", ChamberKind::kHead).value("rod", ChamberKind::kRod);
+  py::enum_<LinkKind>(m, "LinkKind").value("orifice", LinkKind::kOrifice).value("pipe", LinkKind::kPipe);
+  py::class_<ChamberRef>(m, "ChamberRef")
+      .def(py::init<>())
+      .def_readwrite("strut", &ChamberRef::strut)
+      .def_readwrite("kind", &ChamberRef::kind);
+  py::class_<Link>(m, "Link")
+      .def(py::init<>())
+      .def_readwrite("kind", &Link::kind)
+      .def_readwrite("damper", &Link::damper)
+      .def_readwrite("pipe", &Link::pipe);
+  py::class_<CircuitNode>(m, "CircuitNode")
+      .def(py::init<>())
+      .def_readwrite("chamber", &CircuitNode::chamber)
+      .def_readwrite("parent", &CircuitNode::parent)
+      .def_readwrite("link", &CircuitNode::link);
+  py::class_<Circuit>(m, "Circuit")
+      .def(py::init<>())
+      .def_readwrite("gas_volume", &Circuit::gas_volume)
+      .def_readwrite("gas_pressure", &Circuit::gas_pressure)
+      .def_readwrite("nodes", &Circuit::nodes);
   py::class_<FullDesign>(m, "FullDesign")
       .def(py::init<>())
       .def_readwrite("name", &FullDesign::name)
       .def_readwrite("vehicle", &FullDesign::vehicle)
       .def_readwrite("pipe", &FullDesign::pipe)
       .def_readwrite("layout", &FullDesign::layout)
-      .def_readwrite("dampers", &FullDesign::dampers);
+      .def_readwrite("dampers", &FullDesign::dampers)
+      .def_readwrite("circuits", &FullDesign::circuits);
   m.def("full_design", &full_design, py::arg("roll_plane"), py::arg("wheelbase") = 6.0);
   m.def("full_layout_names", &full_layout_names);
   m.def("FullVehicleModel", [](const FullDesign& d) { return VehicleModel(build_full_params(d)); }, py::arg("design"),

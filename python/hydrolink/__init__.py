@@ -21,6 +21,8 @@ from .compressible import FIDELITIES, CompressibleHydraulics
 from .config import DISPLAY_NAMES, G, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
 from .dampers import MultiStageDamper
 from .full_vehicle import LAYOUTS as FULL_LAYOUTS, FullResult, FullVehicle, mode_properties, simulate_full
+from .hardware import Axle, Circuit, Node, Strut
+from .vehicle_file import VehicleFileError, load_vehicle, save_vehicle, vehicle_names
 from .simulation import Result, SimulationError, simulate
 from .validity import ModelValidityWarning
 
@@ -29,6 +31,7 @@ __version__ = "0.1.0"
 __all__ = [
     "Config", "preset", "MultiStageDamper", "CompressibleHydraulics", "FIDELITIES", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "FULL_LAYOUTS", "anti_roll_bar_stiffness",
     "G", "simulate", "Result", "SimulationError", "ModelValidityWarning", "FullVehicle", "FullResult", "simulate_full", "mode_properties",
+    "Axle", "Strut", "Circuit", "Node", "load_vehicle", "save_vehicle", "vehicle_names", "VehicleFileError",
     "excitation", "analysis", "roads", "metrics", "batch", "distributed", "run_batch", "JobError",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
     "natural_frequencies", "NaturalFrequencies", "modes", "linear_modes", "LinearMode",

@@ -516,6 +516,42 @@ class FullVehicleParams:
     compressible: CompressibleParams
     levelling_time_constant: float
 
+class ChamberKind(_PybindEnum):
+    __members__: ClassVar[dict[str, ChamberKind]]
+    head: ClassVar[ChamberKind]
+    rod: ClassVar[ChamberKind]
+
+class LinkKind(_PybindEnum):
+    __members__: ClassVar[dict[str, LinkKind]]
+    orifice: ClassVar[LinkKind]
+    pipe: ClassVar[LinkKind]
+
+class ChamberRef:
+    def __init__(self) -> None: ...
+    strut: int
+    kind: ChamberKind
+
+class Link:
+    def __init__(self) -> None: ...
+    kind: LinkKind
+    damper: int
+    pipe: PipeParams
+
+class CircuitNode:
+    def __init__(self) -> None: ...
+    chamber: ChamberRef
+    parent: int
+    link: Link
+
+class Circuit:
+    def __init__(self) -> None: ...
+    gas_volume: float
+    gas_pressure: float
+    @property
+    def nodes(self) -> list[CircuitNode]: ...
+    @nodes.setter
+    def nodes(self, value: Sequence[CircuitNode]) -> None: ...
+
 class FullDesign:
     def __init__(self) -> None: ...
     name: str
@@ -526,6 +562,10 @@ class FullDesign:
     def dampers(self) -> list[DamperSpec]: ...
     @dampers.setter
     def dampers(self, value: Sequence[DamperSpec]) -> None: ...
+    @property
+    def circuits(self) -> list[Circuit]: ...
+    @circuits.setter
+    def circuits(self, value: Sequence[Circuit]) -> None: ...
 
 def full_design(roll_plane: Design, wheelbase: float = 6.0) -> FullDesign: ...
 def full_layout_names() -> list[str]: ...

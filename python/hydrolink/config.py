@@ -305,38 +305,27 @@ DISPLAY_NAMES = {
     "IC-3": "Interconnected IC-3",
 }
 
-#: The preset names :func:`preset` takes (Table 3.2).
-PRESETS = tuple(_core.preset_names())
+#: The preset names :func:`preset` takes (Table 3.2): the files
+#: python/hydrolink/vehicles/<name>.toml (tests/python/test_vehicle_file.py checks they are
+#: the C++ core's presets, which the C++ tests use).
+PRESETS = tuple(DISPLAY_NAMES)
+
+
+#: Reads a preset's file: hydrolink.vehicle_file registers it when the package is imported
+#: (the file format builds Configs, so this module cannot import it).
+_preset_reader: Optional[Callable[[str], Config]] = None
 
 
 def preset(name: str) -> Config:
     """One of the five configurations of Table 3.2 on the bus of Table 3.1:
-    "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3"."""
-    d = _core.preset(name)  # ValueError for an unknown name, listing the known ones
-    v, f, s, p = d.vehicle, d.fluid, d.struts, d.pipe
-    def pair(k: str) -> tuple[float, float]:
-        return (getattr(s[0], k), getattr(s[1], k))
-
-    cfg = Config(
-        name=d.name,
-        sprung_mass=v.sprung_mass, unsprung_mass=v.unsprung_mass, sprung_inertia=v.sprung_inertia,
-        unsprung_inertia=v.unsprung_inertia, tyre_stiffness=_pair(v.tyre_stiffness),
-        tyre_damping=_pair(v.tyre_damping), strut_half_track=_pair(v.strut_half_track),
-        tyre_half_track=_pair(v.tyre_half_track), roll_centre_height=v.roll_centre_height,
-        struts_per_side=v.struts_per_side, gravity=v.gravity, gravity_roll_moment=v.gravity_roll_moment,
-        anti_roll_stiffness=v.anti_roll_stiffness,
-        density=f.density, viscosity=f.viscosity, discharge_coefficient=f.discharge_coefficient,
-        polytropic_index=f.polytropic_index, atmospheric_pressure=f.atmospheric_pressure,
-        pipe_length=p.length, pipe_diameter=p.diameter,
-        gas_volume=pair("gas_volume"), static_pressure=pair("static_pressure"), head_area=pair("head_area"),
-        rod_side_area=pair("rod_side_area"), orifice_area=pair("orifice_area"),
-    )
-    object.__setattr__(cfg, "_preset", d.name)
+    "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3", read from the vehicle file
+    shipped with the package (python/hydrolink/vehicles/<name>.toml)."""
+    if not isinstance(name, str) or name not in PRESETS:
+        raise ValueError(f"preset: expected one of {', '.join(map(repr, PRESETS))}, got {name!r}")
+    assert _preset_reader is not None, "hydrolink.vehicle_file registers the preset reader on import"
+    cfg = _preset_reader(name)
+    object.__setattr__(cfg, "_preset", name)
     return cfg
-
-
-def _pair(values: list[float]) -> tuple[float, float]:
-    return (values[0], values[1])
 
 
 def anti_roll_bar_stiffness(shear_modulus: float, diameter: float, length: float, lever: float) -> float:

@@ -10,7 +10,15 @@ evenly over a front and a rear axle (half the struts, unsprung mass, axle roll i
 tyre rates each), so that with both axles under the same input the full vehicle is the
 roll-plane model twice (tested). Layouts: "unconnected" (each strut its own accumulator),
 "roll" (FL-FR, RL-RR: Fig 2.6 on each axle), "pitch" (front chamber II piped to the rear
-chamber I, per side), "x" (FL-RR, FR-RL).
+chamber I, per side), "x" (FL-RR, FR-RL), or "custom": any netlist given as ``circuits``.
+
+Per-axle hardware (different struts, tracks, tyres, unsprung masses and bars front and
+rear): ``axles=(front, rear)`` of :class:`hl.Axle` replaces the even split; the config then
+gives the body's roll inertia, roll-centre height, fluid, gravity and compressible
+parameters (and the body mass unless ``body_mass``).
+
+    front = hl.Axle(mass=700.0, roll_inertia=450.0, strut=hl.Strut(rod_side_area=0.01))
+    truck = hl.FullVehicle(cfg, axles=(front, hl.Axle.from_config(cfg)), circuits=(...))
 """
 
 from __future__ import annotations
@@ -24,17 +32,20 @@ from typing import Dict, Optional, Tuple
 import numpy as np
 import numpy.typing as npt
 
-from . import _core, _deprecated, excitation
+from . import _core, _deprecated, dampers as _dampers, excitation
 from ._field_docs import document_fields
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
 from .config import Config
+from .hardware import Axle, Circuit
 from .simulation import (JACOBIANS, METHODS, ON_ERROR, SimulationError, _run_stats, _simulation_error, _time_grid,
                          check_method, default_method)
 
 #: Hydraulic layouts of the full vehicle (hl.FULL_LAYOUTS); "unconnected" and "roll" as for
 #: the roll-plane Config (hl.LAYOUTS).
 LAYOUTS = tuple(_core.full_layout_names())
+#: The layout of a vehicle with its own netlist (``FullVehicle.circuits``).
+CUSTOM = "custom"
 #: The wheel stations, in the order of every per-station array: front left, front right,
 #: rear left, rear right.
 STATIONS = ("FL", "FR", "RL", "RR")
@@ -51,8 +62,10 @@ class FullVehicle:
     body of ``body_length`` [m]; ``levelling_time_constant`` > 0 adds a levelling valve per
     circuit (incompressible fidelity)."""
 
-    config: Config  #: -, the roll-plane configuration split over the two axles
-    layout: str = "auto"  #: -, one of hl.FULL_LAYOUTS or "auto": the config's ("roll" or "unconnected")
+    config: Config  #: -, the roll-plane configuration split over the two axles (unless ``axles``)
+    #: -, one of hl.FULL_LAYOUTS, "custom" (the netlist of ``circuits``) or "auto": "custom"
+    #: with circuits, else the config's ("roll" or "unconnected")
+    layout: str = "auto"
     wheelbase: float = 6.0  #: m, > 0
     cg_to_front: Optional[float] = None  #: m, a, c.g. behind the front axle (None: wheelbase / 2)
     body_length: float = 11.0  #: m, for the default pitch inertia m L^2 / 12, > 0
@@ -61,14 +74,31 @@ class FullVehicle:
     body_mass: Optional[float] = None  #: kg, > 0 (None: the config's sprung_mass)
     levelling_time_constant: float = 0.0  #: s, of the levelling valves, >= 0 (0: none)
     name: str = ""  #: -, label ("": config name and layout)
+    #: -, (front, rear) :class:`hl.Axle` with their struts (None: the config split evenly)
+    axles: Optional[Tuple[Axle, Axle]] = None
+    #: -, the netlist of :class:`hl.Circuit` for layout "custom" (None: the named layout's)
+    circuits: Optional[Tuple[Circuit, ...]] = None
 
     _model: Optional[_core.VehicleModel] = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if not isinstance(self.config, Config):
             raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(self.config).__name__}")
-        if self.layout != "auto" and self.layout not in LAYOUTS:
-            raise ValueError(f"layout: expected 'auto' or one of {', '.join(map(repr, LAYOUTS))}, got {self.layout!r}")
+        if self.layout != "auto" and self.layout not in LAYOUTS + (CUSTOM,):
+            raise ValueError(f"layout: expected 'auto', 'custom' or one of {', '.join(map(repr, LAYOUTS))}, got {self.layout!r}")
+        if self.axles is not None:
+            if (not isinstance(self.axles, (tuple, list)) or len(self.axles) != 2
+                    or not all(isinstance(a, Axle) for a in self.axles)):
+                raise ValueError(f"axles: expected a (front, rear) pair of hl.Axle, got {self.axles!r}")
+            object.__setattr__(self, "axles", tuple(self.axles))
+        if self.circuits is not None:
+            if not isinstance(self.circuits, (tuple, list)) or not all(isinstance(c, Circuit) for c in self.circuits):
+                raise ValueError(f"circuits: expected a sequence of hl.Circuit, got {self.circuits!r}")
+            object.__setattr__(self, "circuits", tuple(self.circuits))
+            if self.layout not in ("auto", CUSTOM):
+                raise ValueError(f"layout: expected 'custom' (or 'auto') with circuits, got {self.layout!r}")
+        elif self.layout == CUSTOM:
+            raise ValueError("circuits: expected the netlist (a sequence of hl.Circuit) for layout 'custom', got None")
         for name in ("wheelbase", "cg_to_front", "body_length", "pitch_inertia", "pitch_centre_height", "body_mass",
                      "levelling_time_constant"):
             v = getattr(self, name)
@@ -81,7 +111,7 @@ class FullVehicle:
             v = getattr(self, name)
             if v is not None and not v > 0:
                 raise ValueError(f"{name}: expected > 0, got {v!r}")
-        if self.config.struts_per_side % 2:
+        if self.axles is None and self.config.struts_per_side % 2:
             raise ValueError(f"config.struts_per_side: expected an even number to split over two axles, "
                              f"got {self.config.struts_per_side}")
         object.__setattr__(self, "_model", _core.FullVehicleModel(self.to_design()))
@@ -91,6 +121,8 @@ class FullVehicle:
         """The layout this vehicle builds (``"auto"`` resolved)."""
         if self.layout != "auto":
             return self.layout
+        if self.circuits is not None:
+            return CUSTOM
         return self.config.hydraulic_layout  # the roll-plane layouts' names are the full vehicle's
 
     @property
@@ -132,6 +164,13 @@ class FullVehicle:
         if self.pitch_centre_height is not None:
             v.pitch_centre_height = self.pitch_centre_height
         v.levelling_time_constant = self.levelling_time_constant
+        if self.axles is not None:
+            v.axles = [a.to_core() for a in self.axles]
+            struts = [s for a in self.axles for s in a.struts()]  # FL, FR, RL, RR
+            v.struts = [s.to_core() for s in struts]
+            d.dampers = [_dampers.to_core(s.damper) for s in struts]
+        if self.circuits is not None:
+            d.circuits = [c.to_core() for c in self.circuits]
         d.vehicle = v
         d.layout = self.hydraulic_layout
         d.name = self.label
@@ -141,8 +180,17 @@ class FullVehicle:
         """(x, y) [m] of each station's strut from the c.g.: x forward, y to the right."""
         v = self.to_design().vehicle
         a, b = v.cg_to_front, v.wheelbase - v.cg_to_front
-        ll, lr = self.config.side("strut_half_track")
-        return np.array([[a, -ll], [a, lr], [-b, -ll], [-b, lr]])
+        (fl, fr), (rl, rr) = (tuple(ax.strut_half_track) for ax in v.axles)
+        return np.array([[a, -fl], [a, fr], [-b, -rl], [-b, rr]])
+
+    def struts_per_station(self) -> Tuple[int, int, int, int]:
+        """N_u of each station (FL, FR, RL, RR): the identical struts it stands for."""
+        front, rear = (ax.struts_per_station for ax in self.to_design().vehicle.axles)
+        return (front, front, rear, rear)
+
+    def unsprung_mass(self) -> float:
+        """kg, both axles'."""
+        return float(sum(ax.mass for ax in self.to_design().vehicle.axles))
 
     def __reduce__(self) -> Tuple[Callable[[Dict[str, object]], FullVehicle], Tuple[Dict[str, object]]]:
         return (_rebuild, ({f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")},))
@@ -294,7 +342,7 @@ def mode_properties(vehicle: FullVehicle, velocity: float = 0.1) -> Dict[str, Di
     nonlinear. Rates of IC struts with a fixed orifice and the thesis bus: see docs/layouts.md."""
     m = vehicle.model
     z = list(m.equilibrium.deflection)
-    units = np.array([vehicle.config.struts_per_side // 2] * 4, dtype=float)
+    units = np.array(vehicle.struts_per_station(), dtype=float)
     st0 = m.strut_state(z, [0.0] * 4)
     f0, k = st0.force, st0.dforce_dz
     out: Dict[str, Dict[str, float]] = {}

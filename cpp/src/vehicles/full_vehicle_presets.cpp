@@ -62,6 +62,14 @@ FullVehicleParams build_full_params(const FullDesign& d) {
   static const char* station[4] = {"FL", "FR", "RL", "RR"};
   std::vector<std::shared_ptr<const Damper>> dampers;
   for (int s = 0; s < 4; ++s) dampers.push_back(make_damper(d.dampers[s], p.struts[s], station[s]));
+  if (d.layout == "custom") {  // the netlist as given: NetworkTopology rejects an invalid one with the reason
+    p.netlist.name = "custom";
+    p.netlist.circuits = d.circuits;
+    p.netlist.dampers = dampers;
+    return p;
+  }
+  if (!d.circuits.empty())
+    throw std::invalid_argument("circuits: given for layout '" + d.layout + "', expected layout 'custom' with circuits");
   const std::vector<int> partner = layout_partners(d.layout);
   // A chamber I of zero area in the netlist is the model's error (NetworkTopology).
   if (d.layout != "unconnected") validate(d.pipe);

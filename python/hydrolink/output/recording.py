@@ -694,4 +694,4 @@ def veh_static_tyre_load(res: FullResult) -> float:
     """Mean static load [N] of one of the four tyres: the vehicle's weight over four."""
     c = res.vehicle.config
     body = res.vehicle.body_mass if res.vehicle.body_mass is not None else c.sprung_mass
-    return float(0.25 * (body + c.unsprung_mass) * c.gravity)  # the unsprung mass is split over the two axles
+    return float(0.25 * (body + res.vehicle.unsprung_mass()) * c.gravity)

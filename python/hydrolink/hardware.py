@@ -1,0 +1,234 @@
+"""Per-axle hardware of a full vehicle: the strut types (:class:`Strut`), the axles
+(:class:`Axle`) and any hydraulic netlist of the four stations (:class:`Circuit` of
+:class:`Node`). ``hl.FullVehicle(config, axles=(front, rear), circuits=...)`` takes them;
+without them the roll-plane config is split evenly over two identical axles, as before.
+
+    front = hl.Axle(mass=900.0, roll_inertia=600.0, tyre_stiffness=1.0e6, strut=hl.Strut(gas_volume=3e-3))
+    rear = hl.Axle.from_config(hl.preset("unconnected"))       # half the roll-plane axle
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Tuple, Union
+
+from . import _core, dampers
+from ._field_docs import document_fields
+from .config import Config, PerSide
+from .dampers import Damper
+
+#: The wheel stations, in the order of every per-station array and of the C++ netlist's
+#: struts: front left, front right, rear left, rear right.
+STATIONS = ("FL", "FR", "RL", "RR")
+#: A station's chambers: "head" is chamber II (A_2), "rod" chamber I (the annulus, A_1).
+CHAMBERS = {"head": _core.ChamberKind.head, "rod": _core.ChamberKind.rod}
+#: How a chamber joins its parent: "orifice" (its station's damper) or "pipe" (laminar, eq 2.38).
+LINKS = ("orifice", "pipe")
+
+
+def _number(name: str, value: object) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{name}: expected a number, got {value!r}")
+    try:
+        number = float(value)
+    except OverflowError:
+        number = math.inf
+    if not math.isfinite(number):
+        raise ValueError(f"{name}: expected a finite number, got {value!r}")
+    return number
+
+
+def _pair(name: str, value: object) -> PerSide:
+    if isinstance(value, (tuple, list)):
+        if len(value) != 2:
+            raise ValueError(f"{name}: expected a number or a (left, right) pair, got {value!r}")
+        left, right = _number(f"{name}[left]", value[0]), _number(f"{name}[right]", value[1])
+        return left if left == right else (left, right)
+    return _number(name, value)
+
+
+def _side(value: PerSide) -> Tuple[float, float]:
+    return value if isinstance(value, tuple) else (value, value)
+
+
+@document_fields
+@dataclass(frozen=True)
+class Strut:
+    """One strut type (Table 3.2's strut): its areas, gas charge and damper. Ranges are
+    checked when a vehicle is built (by the C++ core, naming the station)."""
+
+    head_area: float = 0.0289  #: m^2, A_2, piston head area, > 0
+    rod_side_area: float = 0.0  #: m^2, A_1, annulus area, in [0, head_area) (0: single-acting)
+    gas_volume: float = 0.00672  #: m^3, v_0, gas volume at design height, > 0
+    static_pressure: float = 7.0e5  #: Pa abs, p_0, gas pressure at design height, > 0
+    orifice_area: float = 3.0e-4  #: m^2, a, the fixed damper orifice, > 0
+    damper: Damper = "fixed"  #: -, "fixed", "multistage" or a :class:`MultiStageDamper`
+
+    def __post_init__(self) -> None:
+        for f in dataclasses.fields(self):
+            if f.name == "damper":
+                object.__setattr__(self, "damper", dampers.normalise(self.damper))
+            else:
+                object.__setattr__(self, f.name, _number(f.name, getattr(self, f.name)))
+
+    @classmethod
+    def from_config(cls, config: Config, side: int) -> Strut:
+        """The strut of ``config``'s left (``side`` 0) or right (1) side."""
+        d = config.damper
+        return cls(**{k: config.side(k)[side] for k in ("head_area", "rod_side_area", "gas_volume", "static_pressure",
+                                                         "orifice_area")},
+                   damper=d[side] if isinstance(d, tuple) else d)
+
+    def to_core(self) -> _core.StrutParams:
+        s = _core.StrutParams()
+        for k in ("head_area", "rod_side_area", "gas_volume", "static_pressure", "orifice_area"):
+            setattr(s, k, getattr(self, k))
+        return s
+
+
+#: An axle's strut: one :class:`Strut` for both stations or a ``(left, right)`` pair.
+StrutChoice = Union[Strut, Tuple[Strut, Strut]]
+
+
+@document_fields
+@dataclass(frozen=True)
+class Axle:
+    """One beam axle with its two wheel stations (C++ ``AxleParams``)."""
+
+    mass: float = 1808.0  #: kg, unsprung mass of the axle, > 0
+    roll_inertia: float = 1909.95  #: kg m^2, of the axle about its centre, > 0
+    tyre_stiffness: PerSide = 1787.4e3  #: N/m per wheel, > 0
+    tyre_damping: PerSide = 4750.0  #: N s/m per wheel, >= 0
+    strut_half_track: PerSide = 0.7  #: m, strut to the body's centre plane, > 0
+    tyre_half_track: PerSide = 1.03  #: m, tyre to the axle's centre, > 0
+    struts_per_station: int = 2  #: -, identical struts at each wheel station, an integer in [1, 1000]
+    anti_roll_stiffness: float = 0.0  #: N m/rad, the bar between body and this axle, >= 0
+    strut: StrutChoice = Strut()  #: -, the strut type at both stations, or a (left, right) pair
+
+    def __post_init__(self) -> None:
+        for k in ("mass", "roll_inertia", "anti_roll_stiffness"):
+            object.__setattr__(self, k, _number(k, getattr(self, k)))
+        for k in ("tyre_stiffness", "tyre_damping", "strut_half_track", "tyre_half_track"):
+            object.__setattr__(self, k, _pair(k, getattr(self, k)))
+        n = self.struts_per_station
+        if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= 1000:
+            raise ValueError(f"struts_per_station: expected an integer in [1, 1000], got {n!r}")
+        s = self.strut
+        if isinstance(s, (tuple, list)):
+            if len(s) != 2 or not all(isinstance(x, Strut) for x in s):
+                raise ValueError(f"strut: expected a hl.Strut or a (left, right) pair of them, got {s!r}")
+            object.__setattr__(self, "strut", s[0] if s[0] == s[1] else (s[0], s[1]))
+        elif not isinstance(s, Strut):
+            raise ValueError(f"strut: expected a hl.Strut or a (left, right) pair of them, got {s!r}")
+
+    def struts(self) -> Tuple[Strut, Strut]:
+        """(left, right) strut."""
+        s = self.strut
+        return s if isinstance(s, tuple) else (s, s)
+
+    def side(self, name: str) -> Tuple[float, float]:
+        """(left, right) of a per-wheel field."""
+        v = getattr(self, name)
+        return _side(v)
+
+    @classmethod
+    def from_config(cls, config: Config) -> Axle:
+        """Half the roll-plane axle of ``config``: half its struts, unsprung mass, axle roll
+        inertia, tyre rates and anti-roll bar (what FullVehicle(config) builds per axle)."""
+        if config.struts_per_side % 2:
+            raise ValueError(f"config.struts_per_side: expected an even number to split over two axles, "
+                             f"got {config.struts_per_side}")
+        left, right = Strut.from_config(config, 0), Strut.from_config(config, 1)
+        return cls(mass=0.5 * config.unsprung_mass, roll_inertia=0.5 * config.unsprung_inertia,
+                   tyre_stiffness=tuple(0.5 * v for v in config.side("tyre_stiffness")),  # type: ignore[arg-type]
+                   tyre_damping=tuple(0.5 * v for v in config.side("tyre_damping")),  # type: ignore[arg-type]
+                   strut_half_track=config.strut_half_track, tyre_half_track=config.tyre_half_track,
+                   struts_per_station=config.struts_per_side // 2, anti_roll_stiffness=0.5 * config.anti_roll_stiffness,
+                   strut=(left, right))
+
+    def to_core(self) -> _core.AxleParams:
+        a = _core.AxleParams()
+        a.mass, a.roll_inertia = self.mass, self.roll_inertia
+        for k in ("tyre_stiffness", "tyre_damping", "strut_half_track", "tyre_half_track"):
+            setattr(a, k, list(self.side(k)))
+        a.struts_per_station, a.anti_roll_stiffness = self.struts_per_station, self.anti_roll_stiffness
+        return a
+
+
+def _chamber(name: str, value: object) -> Tuple[int, str]:
+    station, _, kind = str(value).partition(".")
+    if not isinstance(value, str) or station not in STATIONS or kind not in CHAMBERS:
+        raise ValueError(f"{name}: expected '<station>.<chamber>' with station one of {', '.join(STATIONS)} and "
+                         f"chamber 'head' or 'rod' (e.g. 'FL.head'), got {value!r}")
+    return STATIONS.index(station), kind
+
+
+@dataclass(frozen=True)
+class Node:
+    """One chamber of a circuit and its link to its parent: ``chamber`` "FL.head" (chamber
+    II of the front-left struts) or "RR.rod" (chamber I); ``parent`` "accumulator" or an
+    earlier node's chamber; ``link`` "orifice" (the station's damper) or "pipe"."""
+
+    chamber: str  #: -, "<station>.<head|rod>", station one of FL, FR, RL, RR
+    parent: str = "accumulator"  #: -, "accumulator" or the chamber of an earlier node of the circuit
+    link: str = "orifice"  #: -, "orifice" (the damper of this chamber's station) or "pipe"
+    pipe_length: float = 1.5  #: m, of a pipe link, > 0
+    pipe_diameter: float = 0.03  #: m, inner, of a pipe link, > 0
+
+    def __post_init__(self) -> None:
+        _chamber("chamber", self.chamber)
+        if self.parent != "accumulator":
+            _chamber("parent", self.parent)
+        if self.link not in LINKS:
+            raise ValueError(f"link: expected 'orifice' or 'pipe', got {self.link!r}")
+        for k in ("pipe_length", "pipe_diameter"):
+            object.__setattr__(self, k, _number(k, getattr(self, k)))
+
+
+@dataclass(frozen=True)
+class Circuit:
+    """One circuit of a netlist: a gas accumulator and a tree of chambers hanging from it
+    (parents before children). Chambers in no circuit are vented."""
+
+    gas_volume: float  #: m^3, the accumulator's gas volume at design height, > 0
+    gas_pressure: float  #: Pa abs, its pressure at design height, > 0
+    nodes: Tuple[Node, ...] = ()  #: -, the chambers, parents first
+
+    def __post_init__(self) -> None:
+        for k in ("gas_volume", "gas_pressure"):
+            object.__setattr__(self, k, _number(k, getattr(self, k)))
+        if not isinstance(self.nodes, (tuple, list)) or not all(isinstance(n, Node) for n in self.nodes):
+            raise ValueError(f"nodes: expected a sequence of hl.Node, got {self.nodes!r}")
+        object.__setattr__(self, "nodes", tuple(self.nodes))
+        seen: list[str] = []
+        for i, n in enumerate(self.nodes):
+            if n.parent != "accumulator" and n.parent not in seen:
+                raise ValueError(f"nodes[{i}].parent: expected 'accumulator' or the chamber of an earlier node "
+                                 f"({', '.join(map(repr, seen)) or 'none yet'}), got {n.parent!r}")
+            seen.append(n.chamber)
+
+    def to_core(self) -> _core.Circuit:
+        c = _core.Circuit()
+        c.gas_volume, c.gas_pressure = self.gas_volume, self.gas_pressure
+        order = [n.chamber for n in self.nodes]
+        nodes = []
+        for n in self.nodes:
+            station, kind = _chamber("chamber", n.chamber)
+            cn = _core.CircuitNode()
+            ref = _core.ChamberRef()
+            ref.strut, ref.kind = station, CHAMBERS[kind]
+            cn.chamber = ref
+            cn.parent = -1 if n.parent == "accumulator" else order.index(n.parent)
+            link = _core.Link()
+            if n.link == "orifice":
+                link.kind, link.damper = _core.LinkKind.orifice, station
+            else:
+                pipe = _core.PipeParams()
+                pipe.length, pipe.diameter = n.pipe_length, n.pipe_diameter
+                link.kind, link.pipe = _core.LinkKind.pipe, pipe
+            cn.link = link
+            nodes.append(cn)
+        c.nodes = nodes
+        return c

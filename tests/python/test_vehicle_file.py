@@ -1,0 +1,143 @@
+"""Vehicle files (python/hydrolink/vehicle_file.py, docs/vehicles.md): the presets are the
+shipped files and equal the C++ core's presets (which the C++ tests use); load(save(v)) ==
+v; bad files give a ValueError naming the file, the key path, the value and the line."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import hydrolink as hl
+from hydrolink import _core
+from hydrolink import vehicle_file as vf
+
+
+def core_preset(name: str) -> hl.Config:
+    """The Config of the C++ core's preset (cpp/src/vehicles/presets.cpp), field by field."""
+    d = _core.preset(name)
+    v, f, s, p = d.vehicle, d.fluid, d.struts, d.pipe
+
+    def pair(k: str) -> tuple[float, float]:
+        return (getattr(s[0], k), getattr(s[1], k))
+
+    def two(x: list[float]) -> tuple[float, float]:
+        return (x[0], x[1])
+
+    return hl.Config(
+        name=d.name, sprung_mass=v.sprung_mass, unsprung_mass=v.unsprung_mass, sprung_inertia=v.sprung_inertia,
+        unsprung_inertia=v.unsprung_inertia, tyre_stiffness=two(v.tyre_stiffness), tyre_damping=two(v.tyre_damping),
+        strut_half_track=two(v.strut_half_track), tyre_half_track=two(v.tyre_half_track),
+        roll_centre_height=v.roll_centre_height, struts_per_side=v.struts_per_side, gravity=v.gravity,
+        gravity_roll_moment=v.gravity_roll_moment, anti_roll_stiffness=v.anti_roll_stiffness,
+        density=f.density, viscosity=f.viscosity, discharge_coefficient=f.discharge_coefficient,
+        polytropic_index=f.polytropic_index, atmospheric_pressure=f.atmospheric_pressure,
+        pipe_length=p.length, pipe_diameter=p.diameter, gas_volume=pair("gas_volume"),
+        static_pressure=pair("static_pressure"), head_area=pair("head_area"), rod_side_area=pair("rod_side_area"),
+        orifice_area=pair("orifice_area"))
+
+
+@pytest.mark.parametrize("name", hl.PRESETS)
+def test_preset_files_are_the_core_presets(name: str) -> None:
+    assert hl.preset(name) == core_preset(name)
+    assert hl.preset(name).preset_name == name
+
+
+def test_preset_names_are_the_core_and_the_files() -> None:
+    assert hl.PRESETS == tuple(_core.preset_names())
+    assert set(hl.PRESETS) <= set(vf.vehicle_names())
+
+
+def test_shipped_files_are_package_data() -> None:
+    # scikit-build-core installs python/hydrolink whole (wheel.packages): the .toml files go with it
+    assert vf.VEHICLE_DIR == Path(hl.__file__).parent / "vehicles"
+    assert all((vf.VEHICLE_DIR / f"{n}.toml").is_file() for n in hl.PRESETS)
+
+
+def test_roll_plane_round_trip(tmp_path: Path) -> None:
+    cfg = hl.preset("IC-2").replace(damper=(hl.MultiStageDamper(rebound_crack_pressure=1e5), "fixed"),
+                                     tyre_stiffness=(3.5e6, 3.6e6),
+                                     compressible=hl.CompressibleHydraulics(gas_model=("thermal", "polytropic")))
+    assert vf.load_vehicle(vf.save_vehicle(cfg, tmp_path / "v.toml")) == cfg
+
+
+@pytest.mark.parametrize("name", ["truck", "offroad-x"])
+def test_full_round_trip(name: str, tmp_path: Path) -> None:
+    v = hl.load_vehicle(name)
+    assert isinstance(v, hl.FullVehicle)
+    assert hl.load_vehicle(hl.save_vehicle(v, tmp_path / "v.toml")) == v
+
+
+def test_split_vehicle_saves_with_explicit_axles(tmp_path: Path) -> None:
+    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x", cg_to_front=2.8)
+    back = hl.load_vehicle(hl.save_vehicle(bus, tmp_path / "bus.toml"))
+    assert isinstance(back, hl.FullVehicle) and back.axles is not None
+    a, b = bus.model.equilibrium, back.model.equilibrium
+    assert a.deflection == b.deflection and a.p2 == b.p2 and a.tyre_load == b.tyre_load
+
+
+def test_units_are_converted_and_checked() -> None:
+    text = (vf.VEHICLE_DIR / "IC-3.toml").read_text()
+    text = text.replace("gas_volume = 0.00672", 'gas_volume = "6.72 L"').replace(
+        "static_pressure = 1000000.0", 'static_pressure = "10 bar"')
+    assert 'gas_volume = "6.72 L"' in text and 'static_pressure = "10 bar"' in text
+    cfg = vf.loads_vehicle(text, "ic3.toml")
+    assert isinstance(cfg, hl.Config)
+    assert cfg.gas_volume == pytest.approx(0.00672, rel=1e-15) and cfg.static_pressure == pytest.approx(1e6, rel=1e-15)
+    bad = text.replace('gas_volume = "6.72 L"', 'gas_volume = "6.72 kg"')
+    with pytest.raises(ValueError, match=r"ic3\.toml:\d+: strut\.gas_volume: .*'6\.72 kg'.*m\^3") as e:
+        vf.loads_vehicle(bad, "ic3.toml")
+    assert e.value.line == bad.splitlines().index('gas_volume = "6.72 kg"') + 1  # type: ignore[attr-defined]
+
+
+def _truck_text() -> str:
+    return (vf.VEHICLE_DIR / "truck.toml").read_text()
+
+
+@pytest.mark.parametrize("old, new, pattern", [
+    ("gas_volume = ", "gas_volme = ", r"strut\.\w+\.gas_volme: unknown key; did you mean 'gas_volume'\?"),
+    ('[axle.rear]', '[axle.reer]', r"axle\.reer: unknown key; did you mean 'rear'\?"),
+    ("format = ", "formt = ", r"formt: unknown key; did you mean 'format'\?"),
+    ("version = 1", "version = 2", r"version: got 2: expected 1"),
+    ('type = "full"', 'type = "half"', r"type: got 'half'"),
+    ("wheelbase = ", "wheelbase_ = ", r"body\.wheelbase_: unknown key; did you mean 'wheelbase'\?"),
+])
+def test_bad_keys_are_named(old: str, new: str, pattern: str) -> None:
+    text = _truck_text()
+    assert old in text
+    with pytest.raises(ValueError, match=r"truck\.toml(:\d+)?: " + pattern):
+        vf.loads_vehicle(text.replace(old, new, 1), "truck.toml")
+
+
+def test_missing_key_names_itself() -> None:
+    lines = [ln for ln in _truck_text().splitlines() if not ln.startswith("wheelbase")]
+    with pytest.raises(ValueError, match=r"truck\.toml:\d+: body\.wheelbase: missing"):
+        vf.loads_vehicle("\n".join(lines), "truck.toml")
+
+
+def test_out_of_range_value_names_key_value_and_line() -> None:
+    text = _truck_text()
+    i = text.index("[axle.rear]")
+    j = text.index("mass = ", i)
+    end = text.index("\n", j)
+    bad = text[:j] + "mass = -5.0" + text[end:]
+    with pytest.raises(ValueError, match=r"truck\.toml:\d+: axle\.rear\.mass: .*-5") as e:
+        vf.loads_vehicle(bad, "truck.toml")
+    assert e.value.line == bad[:j].count("\n") + 1  # type: ignore[attr-defined]
+
+
+def test_invalid_netlist_is_rejected_with_reason() -> None:
+    text = _truck_text()
+    bad = text.replace('chamber = "RR.head"', 'chamber = "RL.head"', 1)
+    with pytest.raises(ValueError, match=r"truck\.toml(:\d+)?: circuit.*in two places"):
+        vf.loads_vehicle(bad, "truck.toml")
+
+
+def test_not_toml_gives_the_line() -> None:
+    with pytest.raises(ValueError, match=r"x\.toml:3: not valid TOML"):
+        vf.loads_vehicle('format = "hydrolink-vehicle"\nversion = 1\nname = \n', "x.toml")
+
+
+def test_unknown_shipped_name() -> None:
+    with pytest.raises(ValueError, match="not a shipped vehicle.*truck"):
+        hl.load_vehicle("lorry")
