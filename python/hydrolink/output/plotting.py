@@ -6,6 +6,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
+from typing import Protocol, TypeVar
 
 import matplotlib
 import numpy as np
@@ -25,7 +26,18 @@ from .recording import colour
 Panel = tuple[str, str, Callable[[Result], npt.ArrayLike]]
 
 
-def time_histories(runs: Mapping[str, Result], panels: Sequence[Panel], title: str) -> Figure:
+class _Timed(Protocol):
+    """A run: roll-plane Result or FullResult (anything with its time samples ``t``)."""
+
+    @property
+    def t(self) -> npt.NDArray[np.float64]: ...
+
+
+_Run = TypeVar("_Run", bound=_Timed)
+
+
+def time_histories(runs: Mapping[str, _Run], panels: Sequence[tuple[str, str, Callable[[_Run], npt.ArrayLike]]],
+                   title: str) -> Figure:
     """One panel per (ylabel, panel title, getter(result) -> array) with every run in it,
     each run in its colour (:func:`hydrolink.output.recording.colour`) and named by
     :data:`hydrolink.DISPLAY_NAMES` where it has a thesis name."""
