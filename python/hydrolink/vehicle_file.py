@@ -184,6 +184,8 @@ _COMPRESSIBLE_UNITS = {"bulk_modulus": "Pa", "wall_bulk_modulus": "Pa", "vapour_
 
 
 def _compressible_keys() -> Dict[str, Key]:
+    from ._field_docs import field_comments
+    docs = {k: v.split(",", 1)[1].strip() if "," in v else v for k, v in field_comments(CompressibleHydraulics).items()}
     out = {}
     for f in dataclasses.fields(CompressibleHydraulics):
         if f.name == "gas_model":
@@ -193,14 +195,14 @@ def _compressible_keys() -> Dict[str, Key]:
         elif f.name == "pipe_segments":
             out[f.name] = Key("", "int", f.default, "lumped segments per pipe, in [1, 100]")
         else:
-            out[f.name] = Key(_COMPRESSIBLE_UNITS.get(f.name, ""), "number", f.default, "")
+            out[f.name] = Key(_COMPRESSIBLE_UNITS.get(f.name, ""), "number", f.default, docs.get(f.name, ""))
     return out
 
 
 COMPRESSIBLE = _compressible_keys()
 _TOP = {"format": Key(None, "str", _REQUIRED, f"'{FORMAT}'"), "version": Key("", "int", _REQUIRED, f"{VERSION}"),
         "type": Key(None, "str", _REQUIRED, "'roll-plane' or 'full'"), "name": Key(None, "str", "custom", "a label"),
-        "description": Key(None, "str", "", "free text")}
+        "description": Key(None, "str", "", "free text (read, not kept)")}
 _TOP_ROLL = dict(_TOP, layout=Key(None, "str", "auto", "'auto', 'unconnected' or 'roll'"))
 
 
@@ -379,6 +381,7 @@ def _key_lines(text: str) -> Dict[str, int]:
                 i = counts.get(name, 0)
                 counts[name] = i + 1
                 table = f"{name}[{i}]"
+                out.setdefault(name, n)
             else:
                 table = name
             out.setdefault(table, n)
@@ -754,3 +757,37 @@ def _read_preset(name: str) -> Config:
 
 
 _config._preset_reader = _read_preset
+
+
+def schema_tables() -> str:
+    """Markdown tables of every key (unit, default, meaning and range), for docs/vehicles.md
+    (tests/python/test_vehicle_file.py checks the document holds them)."""
+    def fmt(v: Any) -> str:
+        if v is _REQUIRED:
+            return "required"
+        if v is None:
+            return "(absent)"
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if isinstance(v, str):
+            return f'"{v}"'
+        return f"{v:g}" if isinstance(v, float) else str(v)
+
+    def table(title: str, keys: Mapping[str, Key]) -> str:
+        rows = [f"#### `{title}`", "", "| key | unit | default | meaning, range |", "|---|---|---|---|"]
+        for k, spec in keys.items():
+            unit = spec.unit if spec.unit else ("-" if spec.unit == "" else "")
+            rows.append(f"| `{k}` | {unit} | {fmt(spec.default)} | {spec.doc} |")
+        return "\n".join(rows)
+
+    parts = ["### Roll-plane files (`type = \"roll-plane\"`)", "",
+             table("top level", _TOP_ROLL)]
+    parts += [table(f"[{s}]", keys) for s, keys in ROLL_PLANE.items()]
+    parts += ["### Full-vehicle files (`type = \"full\"`)", "", table("top level", _TOP), table("[body]", FULL_BODY),
+              table("[environment]", FULL_ENVIRONMENT), table("[fluid]", ROLL_PLANE["fluid"]),
+              table("[hydraulics]", FULL_HYDRAULICS), table("[strut.<name>]", STRUT),
+              table("[axle.front], [axle.rear]", AXLE), table("[[circuit]]", CIRCUIT),
+              table("[[circuit]] nodes = [{...}]", NODE),
+              "### Both types", "", table("damper: \"fixed\", \"multistage\" or a table with type = \"multistage\"", MULTISTAGE),
+              table("[compressible]", COMPRESSIBLE)]
+    return "\n\n".join(parts) + "\n"

@@ -98,3 +98,18 @@ def test_offroad_x_is_soft_in_warp() -> None:
     props = hl.mode_properties(v)
     assert props["warp"]["stiffness"] < 0.5 * props["bounce"]["stiffness"]
     assert props["roll"]["stiffness"] > 10 * props["warp"]["stiffness"]
+
+
+def test_example_vehicles_scenario(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    import importlib.util
+    from pathlib import Path
+    spec = importlib.util.spec_from_file_location(
+        "example_vehicles", Path(__file__).resolve().parents[2] / "scenarios" / "example_vehicles.py")
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    rrd = tmp_path / "ex.rrd"
+    assert mod.main(["--manoeuvre", "twist", "--duration", "1.0", "--save", str(rrd)]) == 0
+    out = capsys.readouterr().out
+    assert "truck (custom)" in out and "offroad-x (x)" in out
+    assert rrd.stat().st_size > 1000 and rrd.with_suffix(".png").stat().st_size > 10_000

@@ -141,3 +141,9 @@ def test_not_toml_gives_the_line() -> None:
 def test_unknown_shipped_name() -> None:
     with pytest.raises(ValueError, match="not a shipped vehicle.*truck"):
         hl.load_vehicle("lorry")
+
+
+def test_docs_list_every_key() -> None:
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "vehicles.md").read_text()
+    assert vf.schema_tables() in doc  # regenerate: python -c "import hydrolink.vehicle_file as v; print(v.schema_tables())"
+    assert (vf.VEHICLE_DIR / "truck.toml").read_text() in doc  # the annotated example is the shipped file
