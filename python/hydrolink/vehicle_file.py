@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import functools
 import math
 import os
 import re
@@ -749,7 +750,10 @@ def save_vehicle(vehicle: Vehicle, path: PathLike) -> Path:
 
 
 
+@functools.lru_cache(maxsize=None)
 def _read_preset(name: str) -> Config:
+    # Read once per session: a Config is immutable, and the thesis' studies build presets
+    # thousands of times (parsing the file is ~4x the cost of building the model).
     cfg = load_vehicle(VEHICLE_DIR / f"{name}.toml")
     if not isinstance(cfg, Config):  # a shipped file of the wrong type is a packaging bug
         raise RuntimeError(f"{VEHICLE_DIR / name}.toml: expected a roll-plane vehicle, got {type(cfg).__name__}")
