@@ -156,6 +156,28 @@ TEST(invalid_netlists_and_parameters_are_named) {
                     "not another strut");
 }
 
+TEST(a_custom_netlist_is_the_named_layout_it_spells_out) {
+  // layout "custom" takes FullDesign::circuits as given (a vehicle file's [[circuit]]s);
+  // the X layout's circuits spelt out give the X layout's model.
+  FullDesign named = full_preset("IC-3");
+  named.layout = "x";
+  const FullVehicleParams ref = build_full_params(named);
+  FullDesign custom = full_preset("IC-3");
+  custom.layout = "custom";
+  custom.circuits = ref.netlist.circuits;
+  const FullVehicleParams own = build_full_params(custom);
+  CHECK(own.netlist.name == "custom");
+  const VehicleModel a(ref), b(own);
+  for (int s = 0; s < 4; ++s) {
+    CHECK(a.equilibrium().deflection[s] == b.equilibrium().deflection[s]);
+    CHECK(a.equilibrium().p2[s] == b.equilibrium().p2[s]);
+  }
+  custom.circuits.pop_back();  // RR's chamber II in no circuit: rejected with the reason
+  CHECK_THROWS_WITH(VehicleModel{build_full_params(custom)}, std::invalid_argument, "in no circuit");
+  named.circuits = ref.netlist.circuits;  // circuits only with layout "custom"
+  CHECK_THROWS_WITH(build_full_params(named), std::invalid_argument, "circuits");
+}
+
 TEST(self_levelling_restores_ride_height_after_a_rear_payload) {
   // Start at the unloaded equilibrium, then carry 30 % more body mass 1.5 m behind the c.g.
   FullDesign d = full_preset("IC-3");
