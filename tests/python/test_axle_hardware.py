@@ -80,6 +80,8 @@ def test_truck_front_and_rear_differ() -> None:
     e = truck.model.equilibrium
     assert e.tyre_load[2] > e.tyre_load[0]  # the c.g. sits nearer the rear axle
     assert truck.model.num_circuits == 4 and truck.struts_per_station() == (1, 1, 1, 1)
+    import pickle
+    assert pickle.loads(pickle.dumps(truck)) == truck  # batches ship vehicles to worker processes
     res = hl.simulate_full(truck, lateral=LAT, t_end=4.0, dt=1e-2)
     bus = hl.simulate_full(hl.FullVehicle(hl.preset("IC-3")), lateral=LAT, t_end=4.0, dt=1e-2)
     assert res.complete and np.sign(res.roll[-1]) == np.sign(bus.roll[-1]) != 0
