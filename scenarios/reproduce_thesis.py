@@ -26,6 +26,7 @@ import numpy as np
 
 import hydrolink as hl
 from hydrolink.thesis import causes, figures, identification as idf, readings, reproduction, studies
+from hydrolink.thesis.presets import preset as thesis_preset
 from hydrolink.output import plotting
 from hydrolink.output.atomic import atomic_path
 from hydrolink._machine import describe
@@ -340,7 +341,7 @@ def main(argv: list[str] | None = None) -> int:
     tf = time.perf_counter()
     fid = FidelityData(modes=fidelity.mode_table(("unconnected", "IC-3")), conv=fidelity.convergence(),
                sweeps=fidelity.sweeps(("IC-3",), progress=not args.no_progress),
-               bump=fidelity.both(hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"),
+               bump=fidelity.both(thesis_preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"),
                                   t_end=2.0, dt=1e-3))
     t_compute += time.perf_counter() - tf
     fig = figures.fidelity_figure(fid["bump"], fid["conv"], fid["sweeps"],

@@ -29,6 +29,8 @@ void register_full_vehicle(py::module_& m) {
       .def_readwrite("pitch_centre_height", &FullVehicleParams::pitch_centre_height)
       .def_readwrite("gravity", &FullVehicleParams::gravity)
       .def_readwrite("gravity_moments", &FullVehicleParams::gravity_moments)
+      .def_readwrite("tyre_lift_off", &FullVehicleParams::tyre_lift_off)
+      .def_readwrite("tyre_contact_smoothing", &FullVehicleParams::tyre_contact_smoothing)
       .def_readwrite("axles", &FullVehicleParams::axles)
       .def_readwrite("fluid", &FullVehicleParams::fluid)
       .def_readwrite("struts", &FullVehicleParams::struts)

@@ -22,7 +22,9 @@ void register_model(py::module_& m) {
       .def_readwrite("struts_per_side", &VehicleParams::struts_per_side)
       .def_readwrite("gravity", &VehicleParams::gravity)
       .def_readwrite("anti_roll_stiffness", &VehicleParams::anti_roll_stiffness)
-      .def_readwrite("gravity_roll_moment", &VehicleParams::gravity_roll_moment);
+      .def_readwrite("gravity_roll_moment", &VehicleParams::gravity_roll_moment)
+      .def_readwrite("tyre_lift_off", &VehicleParams::tyre_lift_off)
+      .def_readwrite("tyre_contact_smoothing", &VehicleParams::tyre_contact_smoothing);
   py::class_<FluidParams>(m, "FluidParams")
       .def(py::init<>())
       .def_readwrite("density", &FluidParams::density)

@@ -75,6 +75,7 @@ void register_simulate(py::module_& m) {
              put("pipe_flow", r.pipe_flow);
              put("pipe_reynolds", r.pipe_reynolds);
              put("cavitating", r.cavitating);
+             put("in_contact", r.in_contact);
              put("fluid_mass", r.fluid_mass);
              put("hydraulic_state", r.hydraulic_state);
              put("longitudinal", r.longitudinal);

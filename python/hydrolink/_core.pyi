@@ -94,6 +94,8 @@ class VehicleParams:
     gravity: float
     anti_roll_stiffness: float
     gravity_roll_moment: bool
+    tyre_lift_off: bool
+    tyre_contact_smoothing: float
 
 class FluidParams:
     def __init__(self) -> None: ...
@@ -376,6 +378,7 @@ class ResultArrays(TypedDict):
     pipe_flow: _FloatArray
     pipe_reynolds: _FloatArray
     cavitating: _IntArray
+    in_contact: _IntArray
     fluid_mass: _FloatArray
     hydraulic_state: _FloatArray
     levelled_volume: _FloatArray
@@ -504,6 +507,8 @@ class FullVehicleParams:
     pitch_centre_height: float
     gravity: float
     gravity_moments: bool
+    tyre_lift_off: bool
+    tyre_contact_smoothing: float
     @property
     def axles(self) -> list[AxleParams]: ...
     @axles.setter

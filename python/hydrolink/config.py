@@ -73,6 +73,12 @@ class Config:
     struts_per_side: int = 4  #: -, N_u, struts per side that the one modelled strut stands for, an integer in [1, 1000]
     gravity: float = G  #: m/s^2, > 0
     gravity_roll_moment: bool = True  #: -, include m_s g h_2 theta_s in the roll moment (eq 4.3)
+    #: -, the tyre can only push (static load + increment >= 0, off the ground it carries nothing);
+    #: False: the thesis' linear tyre that can pull (the reproduction's reading)
+    tyre_lift_off: bool = True
+    #: -, the width w of the tyre contact law's rounding as a share of the static tyre load, in [0, 1]
+    #: (0: the exact kink; docs/model.md)
+    tyre_contact_smoothing: float = 0.01
     # fluid and gas
     density: float = 797.0  #: kg/m^3, of the oil, > 0
     viscosity: float = 0.6  #: Pa s, dynamic, of the oil, > 0
@@ -128,9 +134,9 @@ class Config:
                         or value != int(value) or not 1 <= value <= 1000):
                     raise ValueError(f"struts_per_side: expected an integer in [1, 1000], got {value!r}")
                 object.__setattr__(self, f.name, int(value))
-            elif f.name == "gravity_roll_moment":
+            elif f.name in ("gravity_roll_moment", "tyre_lift_off"):
                 if not isinstance(value, bool):
-                    raise ValueError(f"gravity_roll_moment: expected True or False, got {value!r}")
+                    raise ValueError(f"{f.name}: expected True or False, got {value!r}")
             else:
                 object.__setattr__(self, f.name, _number(f.name, value))
         if not isinstance(self.name, str):
@@ -221,7 +227,8 @@ class Config:
         d.layout = _CORE_LAYOUT.get(self.hydraulic_layout, self.hydraulic_layout)
         v = _core.VehicleParams()
         for k in ("sprung_mass", "unsprung_mass", "sprung_inertia", "unsprung_inertia", "roll_centre_height",
-                  "struts_per_side", "gravity", "anti_roll_stiffness", "gravity_roll_moment"):
+                  "struts_per_side", "gravity", "anti_roll_stiffness", "gravity_roll_moment", "tyre_lift_off",
+                  "tyre_contact_smoothing"):
             setattr(v, k, getattr(self, k))
         for k in ("tyre_stiffness", "tyre_damping", "strut_half_track", "tyre_half_track"):
             setattr(v, k, list(self.side(k)))
@@ -324,6 +331,7 @@ def preset(name: str) -> Config:
         tyre_damping=_pair(v.tyre_damping), strut_half_track=_pair(v.strut_half_track),
         tyre_half_track=_pair(v.tyre_half_track), roll_centre_height=v.roll_centre_height,
         struts_per_side=v.struts_per_side, gravity=v.gravity, gravity_roll_moment=v.gravity_roll_moment,
+        tyre_lift_off=v.tyre_lift_off, tyre_contact_smoothing=v.tyre_contact_smoothing,
         anti_roll_stiffness=v.anti_roll_stiffness,
         density=f.density, viscosity=f.viscosity, discharge_coefficient=f.discharge_coefficient,
         polytropic_index=f.polytropic_index, atmospheric_pressure=f.atmospheric_pressure,

@@ -159,12 +159,13 @@ class FullResult:
     equilibrium (the body's also by name: bounce, pitch, roll, as on the roll-plane Result);
     per station (n, 4) in the order FL, FR, RL, RR: z, zd, p1, p2, p3,
     gas_volume, orifice_flow, strut_force, tyre_force, road, damper_stage, gas_temperature,
-    cavitating; pipe_flow, pipe_reynolds (n, npipe); fluid_mass (n, ncircuit, compressible);
+    cavitating, in_contact; pipe_flow, pipe_reynolds (n, npipe); fluid_mass (n, ncircuit, compressible);
     hydraulic_state (n, nh, compressible); levelled_volume (n, ncircuit) [m^3]; lateral,
     longitudinal (n,) [m/s^2]; stats; complete and error as hl.Result (on_error="partial")."""
 
     _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow", "strut_force",
                "tyre_force", "road", "damper_stage", "gas_temperature", "pipe_flow", "pipe_reynolds", "cavitating",
+               "in_contact",
                "fluid_mass", "hydraulic_state", "levelled_volume", "lateral", "longitudinal")
 
     t: FloatArray  #: (n,) s
@@ -186,6 +187,7 @@ class FullResult:
     pipe_flow: FloatArray  #: (n, npipe) m^3/s, each interconnecting pipe's flow
     pipe_reynolds: FloatArray  #: (n, npipe) -, its Reynolds number
     cavitating: BoolArray  #: (n, 4) a chamber below the vapour pressure
+    in_contact: BoolArray  #: (n, 4) the tyre touches the road (total tyre force > 0)
     fluid_mass: FloatArray  #: (n, ncircuit) kg, fluid in each circuit (compressible; n x 0 otherwise)
     hydraulic_state: FloatArray  #: (n, nh) the compressible model's hydraulic states (n x 0 otherwise)
     levelled_volume: FloatArray  #: (n, ncircuit) m^3, fluid the levelling valves pumped in
@@ -196,7 +198,7 @@ class FullResult:
         arrays = raw.take_arrays()  # moved out of the C++ result, not copied
         for name in self._ARRAYS:
             a: npt.NDArray[np.generic] = arrays[name]  # type: ignore[literal-required]  # name: one of _ARRAYS, the TypedDict's keys
-            if name == "cavitating":
+            if name in ("cavitating", "in_contact"):
                 a = a.astype(bool)
             a.flags.writeable = False
             setattr(self, name, a)

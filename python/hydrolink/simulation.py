@@ -79,7 +79,8 @@ class Result:
     gas_temperature (n, 2) [K]; pipe_flow, pipe_reynolds (n, npipe): each pipe's flow
     [m^3/s] towards its accumulator and Reynolds number; cavitating (n, 2) bool: a chamber of
     the strut below the vapour pressure (the incompressible model can even go below zero
-    absolute); fidelity: "incompressible" or "compressible"; compressible runs also have
+    absolute); in_contact (n, 2) bool: the tyre touches the road (total tyre force > 0; with
+    ``tyre_lift_off`` the tyre_force is then -static); fidelity: "incompressible" or "compressible"; compressible runs also have
     fluid_mass (n, ncircuit) [kg] and hydraulic_state (n, nh) with hydraulic_state_names.
 
     complete: True for a run that reached the end of its grid. A run made with
@@ -90,7 +91,7 @@ class Result:
 
     _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow",
                "strut_force", "tyre_force", "road", "lateral", "damper_stage", "gas_temperature", "pipe_flow",
-               "pipe_reynolds", "cavitating", "fluid_mass", "hydraulic_state")
+               "pipe_reynolds", "cavitating", "in_contact", "fluid_mass", "hydraulic_state")
 
     t: FloatArray  #: (n,) s
     q: FloatArray  #: (n, 4) x_s [m], theta_s [rad], x_u [m], theta_u [rad] about static equilibrium
@@ -112,6 +113,7 @@ class Result:
     pipe_flow: FloatArray  #: (n, npipe) m^3/s, each pipe's flow towards its accumulator
     pipe_reynolds: FloatArray  #: (n, npipe) -, its Reynolds number
     cavitating: BoolArray  #: (n, 2) a chamber of the strut below the vapour pressure
+    in_contact: BoolArray  #: (n, 2) the tyre touches the road (total tyre force > 0)
     fluid_mass: FloatArray  #: (n, ncircuit) kg, fluid in each circuit (compressible; n x 0 otherwise)
     hydraulic_state: FloatArray  #: (n, nh) the compressible model's hydraulic states (n x 0 otherwise)
 
@@ -119,7 +121,7 @@ class Result:
         arrays = raw.take_arrays()  # moved out of the C++ result, not copied
         for name in self._ARRAYS:
             a: npt.NDArray[Union[np.float64, np.int32, np.bool_]] = arrays[name]  # type: ignore[literal-required]  # name: one of _ARRAYS, the TypedDict's keys
-            if name == "cavitating":
+            if name in ("cavitating", "in_contact"):
                 a = a.astype(bool)
             a.flags.writeable = False
             setattr(self, name, a)

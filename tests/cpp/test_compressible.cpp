@@ -119,8 +119,12 @@ TEST(fluid_mass_is_conserved_in_every_circuit) {
 
 TEST(cavitation_keeps_pressures_positive_and_is_flagged) {
   // A 50 mm out-of-phase bump with a lane change drives the thesis model's chambers to
-  // -232 kPa absolute; the compressible fluid cavitates instead, and says so.
-  const VehicleModel m(build_params(design("IC-3")));
+  // -232 kPa absolute; the compressible fluid cavitates instead, and says so. With the
+  // thesis' tyre that can pull: with lift-off the wheel leaves the ground and the chambers
+  // are spared (the fluid is what is tested here).
+  Design d = design("IC-3");
+  d.vehicle.tyre_lift_off = false;
+  const VehicleModel m(build_params(d));
   Excitation ex = bump(0.05);
   ex.lateral = std::make_shared<LaneChangeLateral>(3.0, 0.5, 1.0, 0.0);
   const std::vector<double> t = check::grid(3.0, 1e-3);

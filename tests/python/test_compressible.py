@@ -88,7 +88,7 @@ def test_difference_from_the_thesis_model_shrinks_with_stiffer_oil():
 
 
 def test_cavitation_is_flagged_where_the_thesis_model_goes_below_zero_absolute():
-    cfg = hl.preset("IC-3")
+    cfg = hl.preset("IC-3").replace(tyre_lift_off=False)  # the thesis' tyre: lift-off spares the chambers
     big = hl.excitation.half_sine(height=0.05, duration=0.2, start=0.1, wheels="out-of-phase")
     lat = hl.excitation.lane_change(amplitude=3.0, frequency=0.5, start=0.0)
     ri = hl.simulate(cfg, road=big, lateral=lat, t_end=2.0)

@@ -48,11 +48,13 @@ NOMINAL = {
     "discharge_coefficient": 0.7, "polytropic_index": 1.38, "atmospheric_pressure": 101300.0,
     "gas_volume": 0.00672, "static_pressure": 7.0e5, "head_area": 0.0289, "rod_side_area": 0.00361,
     "orifice_area": 3.0e-4, "pipe_length": 1.5, "pipe_diameter": 0.03, "anti_roll_stiffness": 264.6e3,
+    "tyre_contact_smoothing": 0.01,
 }
 # "damper" (added on main while this fuzzer was written) is not fuzzed yet: its settings are
 # range-checked by MultiStageParams::validate and tested in tests/cpp/test_damper.cpp.
 # "compressible" (the compressible fidelity's parameters) is fuzzed by its own test below.
-assert set(NOMINAL) | {"struts_per_side", "gravity_roll_moment", "name", "layout", "damper", "compressible"} == set(
+assert set(NOMINAL) | {"struts_per_side", "gravity_roll_moment", "tyre_lift_off", "name", "layout", "damper",
+                      "compressible"} == set(
     f for f in hl.Config().as_dict()), "a Config field is missing from the fuzzer"
 
 SPECIAL = [0.0, -0.0, -1.0, 1.0, 5e-324, 1e-300, -1e-300, 1e300, -1e300, 1.7976931348623157e308, NAN, INF, -INF]
@@ -86,14 +88,15 @@ def field_value(name: str, wild: bool):
 def config_changes(draw, max_fields: int = 4, wild: bool = True):
     """A preset and a few fields changed (per-side fields as a number or a (left, right) pair)."""
     base = draw(st.sampled_from(hl.PRESETS))
-    names = draw(st.lists(st.sampled_from(sorted(NOMINAL) + ["struts_per_side", "gravity_roll_moment", "layout"]),
+    names = draw(st.lists(st.sampled_from(sorted(NOMINAL) + ["struts_per_side", "gravity_roll_moment", "tyre_lift_off",
+                                                             "layout"]),
                           max_size=max_fields, unique=True))
     changes = {}
     for n in names:
         if n == "struts_per_side":
             changes[n] = draw(st.integers(1, 8) if not wild else
                               st.one_of(st.integers(-3, 12), st.sampled_from([0, 1001, 10**30, 2.5, NAN, INF, True, "4"])))
-        elif n == "gravity_roll_moment":
+        elif n in ("gravity_roll_moment", "tyre_lift_off"):
             changes[n] = draw(st.sampled_from([True, False] + ([0, 1, None] if wild else [])))
         elif n == "layout":
             changes[n] = draw(st.sampled_from(list(hl.LAYOUTS) + (["diagonal", "", None] if wild else [])))

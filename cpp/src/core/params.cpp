@@ -29,9 +29,15 @@ void require_nonnegative(const std::string& field, double value) {
   if (!(value >= 0.0)) throw_invalid(field, value, ">= 0");
 }
 
+void require_tyre_contact_smoothing(double value) {
+  require_nonnegative("tyre_contact_smoothing", value);
+  if (!(value <= 1.0)) throw_invalid("tyre_contact_smoothing", value, "in [0, 1] (a share of the static tyre load)");
+}
+
 }  // namespace detail
 
 using detail::require_finite;
+using detail::require_tyre_contact_smoothing;
 using detail::require_nonnegative;
 using detail::require_positive;
 using detail::throw_invalid;
@@ -54,6 +60,7 @@ void validate(const VehicleParams& v) {
     throw_invalid("struts_per_side", v.struts_per_side, "an integer in [1, 1000]");
   require_positive("gravity", v.gravity);
   require_nonnegative("anti_roll_stiffness", v.anti_roll_stiffness);
+  require_tyre_contact_smoothing(v.tyre_contact_smoothing);
 }
 
 void validate(const FluidParams& f) {

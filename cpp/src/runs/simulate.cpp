@@ -38,6 +38,7 @@ Result allocate(const VehicleModel& model, Fidelity fidelity, size_t n) {
   r.longitudinal.resize(n);
   r.damper_stage.resize(n, ns);
   r.cavitating.resize(n, ns);
+  r.in_contact.resize(n, ns);
   return r;
 }
 
@@ -163,6 +164,8 @@ void record(const VehicleModel& model, const Excitation& ex, VehicleSystem& sys,
     r.z(row, s) = ws.z[s] - eq.deflection[s];
     r.zd(row, s) = ws.zd[s];
     r.strut_force(row, s) = model.struts_at(s) * (force[s] - model.static_force()[s]);
+    // -static exactly off the ground (the contact law's value there): the sum is then 0.
+    r.in_contact(row, s) = r.tyre_force(row, s) + eq.tyre_load[s] > 0.0;
   }
   r.lateral[row] = ex.lateral ? ex.lateral->evaluate(t) : 0.0;
   r.longitudinal[row] = ex.longitudinal ? ex.longitudinal->evaluate(t) : 0.0;
@@ -176,6 +179,7 @@ void truncate(Result& r, Eigen::Index n) {
   for (const auto& [name, v] : Outputs(r).vectors) v->conservativeResize(n);
   r.damper_stage.conservativeResize(n, Eigen::NoChange);
   r.cavitating.conservativeResize(n, Eigen::NoChange);
+  r.in_contact.conservativeResize(n, Eigen::NoChange);
 }
 
 }  // namespace

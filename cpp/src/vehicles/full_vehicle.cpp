@@ -28,6 +28,7 @@ void validate(const FullVehicleParams& p) {
   require_nonnegative("pitch_centre_height", p.pitch_centre_height);
   require_positive("gravity", p.gravity);
   require_nonnegative("levelling_time_constant", p.levelling_time_constant);
+  require_tyre_contact_smoothing(p.tyre_contact_smoothing);
   for (int a = 0; a < 2; ++a) {
     const AxleParams& x = p.axles[a];
     require_positive(axle_field(a, "mass"), x.mass);
@@ -58,6 +59,8 @@ VehicleModelParams vehicle_model_params(const FullVehicleParams& p) {
   m.pitch_centre_height = p.pitch_centre_height;
   m.gravity = p.gravity;
   m.gravity_moments = p.gravity_moments;
+  m.tyre_lift_off = p.tyre_lift_off;
+  m.tyre_contact_smoothing = p.tyre_contact_smoothing;
   m.axles.assign(p.axles.begin(), p.axles.end());
   m.axle_position = {p.cg_to_front, -(p.wheelbase - p.cg_to_front)};
   m.fluid = p.fluid;

@@ -21,6 +21,8 @@ FullDesign full_design(const Design& d, double wheelbase) {
   v.pitch_centre_height = r.roll_centre_height;
   v.gravity = r.gravity;
   v.gravity_moments = r.gravity_roll_moment;
+  v.tyre_lift_off = r.tyre_lift_off;
+  v.tyre_contact_smoothing = r.tyre_contact_smoothing;
   for (AxleParams& a : v.axles) {
     a.mass = 0.5 * r.unsprung_mass;
     a.roll_inertia = 0.5 * r.unsprung_inertia;

@@ -13,6 +13,8 @@ VehicleModelParams vehicle_model_params(const RollPlaneParams& p) {
   m.roll_centre_height = v.roll_centre_height;
   m.gravity = v.gravity;
   m.gravity_moments = v.gravity_roll_moment;
+  m.tyre_lift_off = v.tyre_lift_off;
+  m.tyre_contact_smoothing = v.tyre_contact_smoothing;
   AxleParams axle;
   axle.mass = v.unsprung_mass;
   axle.roll_inertia = v.unsprung_inertia;

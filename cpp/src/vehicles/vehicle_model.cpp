@@ -171,9 +171,15 @@ void VehicleModel::bar_and_gravity_n(const double* q, bool gravity, double* gen)
   }
 }
 
-void VehicleModel::body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd) const {
-  dq.noalias() = -(tyre_g_.transpose() * tyre_k_.asDiagonal() * tyre_g_);
-  dqd.noalias() = -(tyre_g_.transpose() * tyre_c_.asDiagonal() * tyre_g_);
+void VehicleModel::body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd, const double* tyre_slope) const {
+  StationVector k = tyre_k_, c = tyre_c_;
+  if (tyre_slope)  // the contact law phi(F): d phi / d y = phi'(F) dF / dy
+    for (int s = 0; s < num_stations(); ++s) {
+      k[s] *= tyre_slope[s];
+      c[s] *= tyre_slope[s];
+    }
+  dq.noalias() = -(tyre_g_.transpose() * k.asDiagonal() * tyre_g_);
+  dqd.noalias() = -(tyre_g_.transpose() * c.asDiagonal() * tyre_g_);
   // The bars and gravity moments are linear in q: their columns are their values at unit q.
   double e[kMaxNq], col[kMaxNq];
   for (int j = 0; j < nq_; ++j) {
@@ -281,6 +287,14 @@ void VehicleModel::solve_equilibrium() {
   eq_.gas_pressure.assign(ws.gas_pressure.data(), ws.gas_pressure.data() + ws.gas_pressure.size());
   const StationVector ft = tyre_static - tyre_k_.cwiseProduct(tyre_g_ * q);
   eq_.tyre_load.assign(ft.data(), ft.data() + ns);
+  for (int i = 0; i < ns; ++i)
+    if (p.tyre_lift_off && !(ft[i] > 0.0)) {  // a tyre that can only push must carry the vehicle at rest
+      std::ostringstream os;
+      os << "the " << station_name(i) << " tyre carries " << ft[i] << " N at rest (a tyre can only push: > 0)";
+      fail(os.str());
+    }
+  tyre_static_ = ft;
+  contact_width_ = p.tyre_contact_smoothing * ft;
   eq_.p1.resize(ns);
   eq_.p2.resize(ns);
   eq_.p3.resize(ns);
@@ -351,13 +365,13 @@ void VehicleModel::strut_motion_n(const double* y, Workspace& ws) const {
   }
 }
 
-void VehicleModel::tyre_forces(const Excitation& ex, double t, const double* y, double* ft) const {
-  if (num_axles() == 1) tyre_forces_n<1>(ex, t, y, ft);
-  else tyre_forces_n<2>(ex, t, y, ft);
+void VehicleModel::tyre_forces(const Excitation& ex, double t, const double* y, double* ft, double* slope) const {
+  if (num_axles() == 1) tyre_forces_n<1>(ex, t, y, ft, slope);
+  else tyre_forces_n<2>(ex, t, y, ft, slope);
 }
 
 template <int NA>
-void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft) const {
+void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft, double* slope) const {
   using L = Layout<NA>;
   for (int a = 0; a < NA; ++a) {
     PerSide xt, xtd;
@@ -369,7 +383,23 @@ void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y
         x += g_[s][j] * y[j];
         xd += g_[s][j] * y[L::nq + j];
       }
-      ft[s] = tyre_k_[s] * (xt[side] - x) + tyre_c_[s] * (xtd[side] - xd);  // eqs (2.3), (2.4)
+      const double lin = tyre_k_[s] * (xt[side] - x) + tyre_c_[s] * (xtd[side] - xd);  // eqs (2.3), (2.4)
+      // The contact law phi of the total force F (docs/model.md): F itself at or above the
+      // width w (so rest and every thesis run in full contact are untouched, bit for bit),
+      // nothing at or below 0 (off the ground: no spring, no damper), between them the cubic
+      // F^2 (2w - F) / w^2 that meets both with value and slope (C1, never above F).
+      const double f = tyre_static_[s] + lin, w = contact_width_[s];
+      double dphi = 1.0;
+      if (!params_.tyre_lift_off || f >= w) {
+        ft[s] = lin;
+      } else if (f <= 0.0) {
+        ft[s] = -tyre_static_[s];
+        dphi = 0.0;
+      } else {
+        ft[s] = f * f * (2.0 * w - f) / (w * w) - tyre_static_[s];
+        dphi = f * (4.0 * w - 3.0 * f) / (w * w);
+      }
+      if (slope) slope[s] = dphi;
     }
   }
 }
@@ -389,7 +419,7 @@ void VehicleModel::accelerations_n(const Excitation& ex, double t, const double*
   // tyre force increments: about equilibrium the preloads and weights cancel.
   double f[L::ns], ft[L::ns];
   for (int s = 0; s < L::ns; ++s) f[s] = units_[s] * (strut_force[s] - static_force_[s]);
-  tyre_forces_n<NA>(ex, t, y, ft);
+  tyre_forces_n<NA>(ex, t, y, ft, nullptr);
   double gen[L::nq];
   for (int j = 0; j < L::nq; ++j) {
     double struts = 0.0, tyres = 0.0;
@@ -432,13 +462,13 @@ int VehicleModel::derivatives(const Excitation& ex, Workspace& ws, double t, con
 }
 
 int VehicleModel::jacobian(const Excitation& ex, Workspace& ws, double t, const double* y, double* jac) const {
-  (void)ex;
-  (void)t;
   if (levelling_states() > 0) return -1;
   strut_motion(y, ws);
   const int nm = mechanical_states(), n = state_size(ws.fidelity), nh = n - nm;
+  double ft[kMaxStations], slope[kMaxStations];
+  tyre_forces(ex, t, y, ft, slope);
   QMatrix kq(nq_, nq_), cq(nq_, nq_);
-  body_jacobian(true, kq, cq);
+  body_jacobian(true, kq, cq, slope);
   Eigen::Map<Eigen::MatrixXd> j(jac, n, n);
   j.setZero();
   j.block(0, nq_, nq_, nq_).setIdentity();

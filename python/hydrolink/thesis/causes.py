@@ -89,7 +89,7 @@ def amplitude_sweeps(amplitudes: Sequence[float] = AMPLITUDES, progress: bool = 
     [s], number of sweeps)."""
     from . import chapter5
     from ..analysis.frequency_response import transmissibility
-    from ..config import preset
+    from .presets import preset
 
     t0 = time.perf_counter()
     need = sorted({v[:4] for v in AMPLITUDE_ROWS.values()}, key=str)

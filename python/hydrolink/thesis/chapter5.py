@@ -15,7 +15,8 @@ from .._typing import FloatArray
 from ..analysis import roads
 from . import studies
 from ..analysis.static import DamperCharacteristic, damper_characteristic
-from ..config import G, Config, preset
+from ..config import G, Config
+from .presets import preset
 from ..dampers import MultiStageDamper
 from ..analysis.frequency_response import Transmissibility, transmissibility
 from ..analysis.metrics import Spectrum, psd, ride_metrics

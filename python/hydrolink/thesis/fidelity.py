@@ -13,7 +13,8 @@ import numpy.typing as npt
 
 from .. import excitation
 from ..compressible import CompressibleHydraulics
-from ..config import Config, preset
+from ..config import Config
+from .presets import preset
 from ..analysis.linear_modes import linear_modes
 from ..simulation import Result, simulate
 

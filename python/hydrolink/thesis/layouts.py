@@ -13,7 +13,8 @@ from .. import _core, excitation
 from .._typing import FloatArray
 from ..compressible import fidelity_code
 from ..analysis import roads
-from ..config import G, preset
+from ..config import G
+from .presets import preset
 from ..full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
 from ..analysis.metrics import weighted_rms
 

@@ -18,7 +18,8 @@ from .. import excitation
 from ..analysis import roads
 from ..analysis.static import static_properties
 from ..batch import JobError, run_batch
-from ..config import Config, preset
+from ..config import Config
+from .presets import preset
 from ..dampers import MultiStageDamper
 from ..analysis.metrics import ride_metrics
 from ..batch import BatchResult, Job

@@ -17,7 +17,8 @@ from .._typing import FloatArray
 from ..analysis.frequency_response import Resonances, Transmissibility, resonances
 from ..analysis.metrics import Spectrum
 from ..analysis.static import DamperCharacteristic, NaturalFrequencies, StaticProperties, natural_frequencies, static_properties
-from ..config import DISPLAY_NAMES, PRESETS, preset
+from ..config import DISPLAY_NAMES, PRESETS
+from .presets import preset
 from ..simulation import Result
 
 IC = ("IC-1", "IC-2", "IC-3")

@@ -15,7 +15,8 @@ import numpy.typing as npt
 
 from .. import excitation
 from .._typing import FloatArray
-from ..config import DISPLAY_NAMES, G, PRESETS, Config, preset
+from ..config import DISPLAY_NAMES, G, PRESETS, Config
+from .presets import preset
 from ..full_vehicle import FullResult, FullVehicle
 from ..simulation import Result, simulate
 

@@ -29,6 +29,12 @@ struct VehicleParams {
   double gravity{9.81};                 // m/s^2 (9.81 reproduces Table 3.3's 14110 kg)
   double anti_roll_stiffness{0.0};      // N m/rad, k_g (eq 2.24); 0 = no bar
   bool gravity_roll_moment{true};       // include T'' = m_s g h_2 theta_s (eq 4.3)
+  // The tyre can only push (total force = static load + increment >= 0; off the ground it
+  // carries nothing, damping included). false = the thesis' linear tyre, which can pull.
+  bool tyre_lift_off{true};
+  // -, the width of the contact law's rounding as a share of the static tyre load: below
+  // that total force the law bends smoothly (C1) to zero (docs/model.md); 0 = the exact kink.
+  double tyre_contact_smoothing{0.01};
 };
 
 // Hydraulic fluid and gas (Table 3.1).
@@ -71,6 +77,7 @@ namespace detail {
 void require_positive(const std::string& field, double value);
 void require_nonnegative(const std::string& field, double value);
 void require_finite(const std::string& field, double value);
+void require_tyre_contact_smoothing(double value);  // in [0, 1]
 }  // namespace detail
 
 }  // namespace hydrolink

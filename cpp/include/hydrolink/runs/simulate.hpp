@@ -35,6 +35,7 @@ struct Result {
   RowMatrix pipe_flow;          // (n x npipe) m^3/s, each pipe's flow (compressible: its first segment) towards the accumulator
   RowMatrix pipe_reynolds;      // (n x npipe) -, its Reynolds number
   RowMatrixI cavitating;        // (n x nstation) 1 where a chamber of the strut is below the vapour pressure
+  RowMatrixI in_contact;        // (n x nstation) 1 where the tyre touches the road (total tyre force > 0)
   RowMatrix fluid_mass;         // (n x ncircuit) kg, fluid in each circuit (compressible only; n x 0 otherwise)
   RowMatrix hydraulic_state;    // (n x nh) the compressible model's hydraulic states (n x 0 otherwise)
   RowMatrix levelled_volume;    // (n x ncircuit) m^3 pumped in by the levelling valves (n x 0 without)

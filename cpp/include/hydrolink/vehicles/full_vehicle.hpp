@@ -40,6 +40,8 @@ struct FullVehicleParams {
   double pitch_centre_height{0.62}; // m, c.g. above the pitch axis (pitch moment m h (a_x + g phi))
   double gravity{9.81};             // m/s^2
   bool gravity_moments{true};       // m g h theta and m g h phi terms
+  bool tyre_lift_off{true};         // the tyres can only push (VehicleParams::tyre_lift_off)
+  double tyre_contact_smoothing{0.01};  // -, share of the static tyre load (VehicleParams)
   std::array<AxleParams, 2> axles;  // front, rear
   FluidParams fluid;
   std::vector<StrutParams> struts;  // 4 stations: FL, FR, RL, RR

@@ -79,6 +79,11 @@ struct VehicleModelParams {
   double pitch_centre_height{0.62};    // m, c.g. above the pitch axis: m h (a_x + g phi) (N > 1 only)
   double gravity{9.81};                // m/s^2
   bool gravity_moments{true};          // the m g h theta (and m g h phi) terms
+  // The tyre contact (docs/model.md): with lift-off the total tyre force F = F_static + k (x_t - x)
+  // + c (xd_t - xd) is replaced by phi(F): 0 for F <= 0, F for F >= w, F^2 (2w - F) / w^2 between
+  // (C1, below F, zero slope at 0), w = tyre_contact_smoothing * F_static of the station.
+  bool tyre_lift_off{true};            // false: the thesis' linear tyre that can pull
+  double tyre_contact_smoothing{0.01}; // -, w as a share of the static tyre load; 0 = the exact kink
   std::vector<AxleParams> axles;       // 1 or 2, front first
   std::vector<double> axle_position;   // m, each axle ahead of the body's c.g. (> 0) or behind
   FluidParams fluid;
@@ -200,8 +205,10 @@ class VehicleModel {
   // M qdd + C qd + K q = ... about equilibrium, with or without the gravity moments.
   Linearization linearize(bool gravity_moments) const;
 
-  // Tyre force increments over static (positive pushing the axle up) at state y, time t.
-  void tyre_forces(const Excitation& ex, double t, const double* y, double* ft) const;
+  // Tyre force increments over static (positive pushing the axle up) at state y, time t,
+  // after the contact law (>= -static load with lift-off); slope (optional): d phi / d F
+  // of each station's contact law (1 in full contact, 0 off the ground).
+  void tyre_forces(const Excitation& ex, double t, const double* y, double* ft, double* slope = nullptr) const;
 
  private:
   void solve_equilibrium();
@@ -214,11 +221,13 @@ class VehicleModel {
   void bar_and_gravity(const double* q, bool gravity, double* gen) const;
   // d gen / d q and d gen / d qd of the tyres, the bars and the gravity moments:
   // everything but the struts.
-  void body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd) const;
+  // tyre_slope: the contact law's slope per station (nullptr: 1, the tyres in full contact).
+  void body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd, const double* tyre_slope = nullptr) const;
   // The same at a compile-time number of axles (loops the compiler unrolls): what the
   // right-hand side runs; the functions above dispatch to them.
   template <int NA> void strut_motion_n(const double* y, Workspace& ws) const;
-  template <int NA> void tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft) const;
+  template <int NA> void tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft,
+                                       double* slope) const;
   template <int NA> void accelerations_n(const Excitation& ex, double t, const double* y, const double* strut_force,
                                          double* qdd) const;
   template <int NA> void bar_and_gravity_n(const double* q, bool gravity, double* gen) const;
@@ -228,6 +237,7 @@ class VehicleModel {
   int nq_{0};
   StaticEquilibrium eq_;
   StationVector static_force_, units_, tyre_k_, tyre_c_;
+  StationVector tyre_static_, contact_width_;  // N: static tyre loads at equilibrium, the contact law's w
   KinematicMatrix strut_j_, tyre_g_;
   double j_[kMaxStations][kMaxNq]{}, g_[kMaxStations][kMaxNq]{};  // strut_j_, tyre_g_ row by row, for the RHS
   QVector mass_;
