@@ -95,6 +95,9 @@ ROLL_PLANE: Dict[str, Dict[str, Key]] = {
         "anti_roll_stiffness": _k("N m/rad", "number", "anti_roll_stiffness", "k_g of the anti-roll bar, >= 0"),
         "gravity": _k("m/s^2", "number", "gravity", "g, > 0"),
         "gravity_roll_moment": _k(None, "bool", "gravity_roll_moment", "include m_s g h_2 theta_s (eq 4.3)"),
+        "tyre_lift_off": _k(None, "bool", "tyre_lift_off", "the tyre can only push (false: the thesis' linear tyre that can pull)"),
+        "tyre_contact_smoothing": _k("", "number", "tyre_contact_smoothing",
+                                     "width of the contact law's rounding, a share of the static tyre load, in [0, 1]"),
     },
     "fluid": {
         "density": _k("kg/m^3", "number", "density", "of the oil, > 0"),
@@ -130,6 +133,8 @@ FULL_BODY: Dict[str, Key] = {
 FULL_ENVIRONMENT: Dict[str, Key] = {
     "gravity": Key("m/s^2", "number", 9.81, "g, > 0"),
     "gravity_moments": Key(None, "bool", True, "include the m g h theta and m g h phi moments"),
+    "tyre_lift_off": Key(None, "bool", True, "the tyres can only push (false: linear tyres that can pull)"),
+    "tyre_contact_smoothing": Key("", "number", 0.01, "width of the contact law's rounding, a share of the static tyre load, in [0, 1]"),
 }
 FULL_HYDRAULICS: Dict[str, Key] = {
     "layout": Key(None, "str", "unconnected", "'unconnected', 'roll', 'pitch', 'x' or 'custom' (the [[circuit]]s)"),
@@ -613,7 +618,8 @@ def _roll_plane_equivalent(name: str, body: Mapping[str, Any], env: Mapping[str,
                 strut_half_track=f.strut_half_track, tyre_half_track=f.tyre_half_track,
                 roll_centre_height=body["roll_centre_height"],
                 struts_per_side=f.struts_per_station + rear.struts_per_station, gravity=env["gravity"],
-                gravity_roll_moment=env["gravity_moments"], anti_roll_stiffness=f.anti_roll_stiffness + rear.anti_roll_stiffness,
+                gravity_roll_moment=env["gravity_moments"], tyre_lift_off=env["tyre_lift_off"],
+                tyre_contact_smoothing=env["tyre_contact_smoothing"], anti_roll_stiffness=f.anti_roll_stiffness + rear.anti_roll_stiffness,
                 gas_volume=left.gas_volume, static_pressure=left.static_pressure, head_area=left.head_area,
                 rod_side_area=0.0, orifice_area=left.orifice_area, pipe_length=hyd["pipe_length"],
                 pipe_diameter=hyd["pipe_diameter"], damper="fixed", compressible=comp, **fluid)
@@ -695,7 +701,9 @@ def _full_document(v: FullVehicle) -> Dict[str, Any]:
     if v.pitch_centre_height is not None:
         body["pitch_centre_height"] = v.pitch_centre_height
     doc: Dict[str, Any] = {"format": FORMAT, "version": VERSION, "type": "full", "name": v.name or v.label, "body": body,
-                           "environment": {"gravity": c.gravity, "gravity_moments": c.gravity_roll_moment},
+                           "environment": {"gravity": c.gravity, "gravity_moments": c.gravity_roll_moment,
+                                           "tyre_lift_off": c.tyre_lift_off,
+                                           "tyre_contact_smoothing": c.tyre_contact_smoothing},
                            "fluid": {k: getattr(c, k) for k in ROLL_PLANE["fluid"]},
                            "hydraulics": {"layout": v.hydraulic_layout, "pipe_length": c.pipe_length,
                                           "pipe_diameter": c.pipe_diameter,
