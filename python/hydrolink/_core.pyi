@@ -94,6 +94,8 @@ class VehicleParams:
     gravity: float
     anti_roll_stiffness: float
     gravity_roll_moment: bool
+    tyre_lift_off: bool
+    tyre_contact_smoothing: float
 
 class FluidParams:
     def __init__(self) -> None: ...
@@ -376,6 +378,7 @@ class ResultArrays(TypedDict):
     pipe_flow: _FloatArray
     pipe_reynolds: _FloatArray
     cavitating: _IntArray
+    in_contact: _IntArray
     fluid_mass: _FloatArray
     hydraulic_state: _FloatArray
     levelled_volume: _FloatArray
@@ -504,6 +507,8 @@ class FullVehicleParams:
     pitch_centre_height: float
     gravity: float
     gravity_moments: bool
+    tyre_lift_off: bool
+    tyre_contact_smoothing: float
     @property
     def axles(self) -> list[AxleParams]: ...
     @axles.setter
@@ -516,6 +521,42 @@ class FullVehicleParams:
     compressible: CompressibleParams
     levelling_time_constant: float
 
+class ChamberKind(_PybindEnum):
+    __members__: ClassVar[dict[str, ChamberKind]]
+    head: ClassVar[ChamberKind]
+    rod: ClassVar[ChamberKind]
+
+class LinkKind(_PybindEnum):
+    __members__: ClassVar[dict[str, LinkKind]]
+    orifice: ClassVar[LinkKind]
+    pipe: ClassVar[LinkKind]
+
+class ChamberRef:
+    def __init__(self) -> None: ...
+    strut: int
+    kind: ChamberKind
+
+class Link:
+    def __init__(self) -> None: ...
+    kind: LinkKind
+    damper: int
+    pipe: PipeParams
+
+class CircuitNode:
+    def __init__(self) -> None: ...
+    chamber: ChamberRef
+    parent: int
+    link: Link
+
+class Circuit:
+    def __init__(self) -> None: ...
+    gas_volume: float
+    gas_pressure: float
+    @property
+    def nodes(self) -> list[CircuitNode]: ...
+    @nodes.setter
+    def nodes(self, value: Sequence[CircuitNode]) -> None: ...
+
 class FullDesign:
     def __init__(self) -> None: ...
     name: str
@@ -526,6 +567,10 @@ class FullDesign:
     def dampers(self) -> list[DamperSpec]: ...
     @dampers.setter
     def dampers(self, value: Sequence[DamperSpec]) -> None: ...
+    @property
+    def circuits(self) -> list[Circuit]: ...
+    @circuits.setter
+    def circuits(self, value: Sequence[Circuit]) -> None: ...
 
 def full_design(roll_plane: Design, wheelbase: float = 6.0) -> FullDesign: ...
 def full_layout_names() -> list[str]: ...
