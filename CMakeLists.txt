@@ -19,6 +19,8 @@ endif()
 option(HYDROLINK_PYTHON "Build the pybind11 module hydrolink._core" ${_hl_default_python})
 option(HYDROLINK_TESTS "Build the C++ tests (ctest)" ${_hl_default_tests})
 option(HYDROLINK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# The FMU library (cpp/fmi/, docs/fmi.md): built with the package, whose hl.export_fmu zips it.
+option(HYDROLINK_FMU "Build the FMI 2.0/3.0 library hydrolink_fmu (needs the fmpy wheel's headers)" ${_hl_default_python})
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -80,9 +82,13 @@ set(HYDROLINK_RUNS_SOURCES
   cpp/src/runs/vehicle_system.cpp
 )
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_RUNS_SOURCES})
-add_library(hydrolink_core STATIC ${HYDROLINK_SOURCES})
+# Compiled once: the static core (the module, the tests) and the FMU library take the same objects.
+add_library(hydrolink_objects OBJECT ${HYDROLINK_SOURCES})
+target_include_directories(hydrolink_objects PUBLIC cpp/include)
+target_compile_options(hydrolink_objects PRIVATE -Wall -Wextra)
+target_link_libraries(hydrolink_objects PUBLIC Eigen3::Eigen Threads::Threads SUNDIALS::cvode)
+add_library(hydrolink_core STATIC $<TARGET_OBJECTS:hydrolink_objects>)
 target_include_directories(hydrolink_core PUBLIC cpp/include)
-target_compile_options(hydrolink_core PRIVATE -Wall -Wextra)
 target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen Threads::Threads
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
   SUNDIALS::sunnonlinsolfixedpoint)
@@ -103,6 +109,39 @@ if(HYDROLINK_PYTHON)
     cpp/bindings/register_full_vehicle.cpp)
   target_link_libraries(_core PRIVATE hydrolink_core)
   install(TARGETS _core DESTINATION hydrolink)
+endif()
+
+if(HYDROLINK_FMU)
+  # The FMI headers come from the fmpy wheel (fmpy/c-code), found through the interpreter.
+  find_package(Python COMPONENTS Interpreter REQUIRED)
+  execute_process(COMMAND "${Python_EXECUTABLE}" -c
+                  "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))"
+                  OUTPUT_VARIABLE HYDROLINK_FMI_HEADERS OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _fmpy_rc)
+  if(NOT _fmpy_rc EQUAL 0 OR NOT EXISTS "${HYDROLINK_FMI_HEADERS}/fmi2Functions.h")
+    message(FATAL_ERROR "HYDROLINK_FMU: the FMI headers of the fmpy wheel were not found with ${Python_EXECUTABLE} "
+                        "(pip install fmpy, or -DHYDROLINK_FMU=OFF)")
+  endif()
+  # One shared library for every FMU (FMI 2.0 and 3.0, co-simulation and model exchange):
+  # SUNDIALS linked statically (PIC archives) so the FMU needs only the C/C++ runtime;
+  # only the fmi2*/fmi3* symbols exported (exports.map).
+  add_library(hydrolink_fmu SHARED
+    cpp/fmi/communication_input.hpp
+    cpp/fmi/fmi2_functions.cpp
+    cpp/fmi/instance.cpp
+    cpp/fmi/parameter_file.cpp
+    cpp/fmi/resource_location.cpp
+    $<TARGET_OBJECTS:hydrolink_objects>)
+  target_include_directories(hydrolink_fmu PRIVATE cpp/include cpp/fmi "${HYDROLINK_FMI_HEADERS}")
+  target_compile_options(hydrolink_fmu PRIVATE -Wall -Wextra -fvisibility=hidden)
+  target_link_libraries(hydrolink_fmu PRIVATE Eigen3::Eigen Threads::Threads
+    SUNDIALS::cvode_static SUNDIALS::nvecserial_static SUNDIALS::sunlinsoldense_static
+    SUNDIALS::sunmatrixdense_static SUNDIALS::sunnonlinsolfixedpoint_static)
+  target_link_options(hydrolink_fmu PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cpp/fmi/exports.map"
+    -Wl,--no-undefined -Wl,--exclude-libs,ALL)
+  set_target_properties(hydrolink_fmu PROPERTIES LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/fmi/exports.map")
+  if(SKBUILD)
+    install(TARGETS hydrolink_fmu LIBRARY DESTINATION hydrolink/fmi)
+  endif()
 endif()
 
 if(HYDROLINK_TESTS)

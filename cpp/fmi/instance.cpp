@@ -1,0 +1,295 @@
+#include "instance.hpp"
+
+#include <cmath>
+#include <exception>
+#include <sstream>
+#include <stdexcept>
+
+#include "hydrolink/core/errors.hpp"
+#include "hydrolink/runs/vehicle_system.hpp"
+#include "hydrolink/vehicles/vehicle.hpp"
+
+namespace hydrolink::fmi {
+
+namespace {
+constexpr int kRealPerCoordinate = 3, kRealPerStation = 7, kIntPerStation = 2;
+}
+
+Instance::Instance(std::string name, const std::string& resources_dir, Kind kind, Logger log)
+    : name_(std::move(name)), resources_(resources_dir), kind_(kind), log_(std::move(log)) {
+  read_parameter_file(resources_ + "/parameters.txt", file_);
+  check_design();
+  fidelity_ = file_.fidelity == "compressible" ? Fidelity::kCompressible : Fidelity::kIncompressible;
+  if (fidelity_ == Fidelity::kCompressible) options_.method = Method::kBdf;  // stiff (as hl.simulate's default)
+}
+
+template <class F> Status Instance::guard(const char* what, F&& f) {
+  try {
+    return f();
+  } catch (const std::exception& e) {
+    return error(std::string(what) + ": " + e.what());
+  } catch (...) {
+    return error(std::string(what) + ": unknown error");
+  }
+}
+
+Status Instance::error(const std::string& message) {
+  if (log_) log_(Status::kError, "logStatusError", message);
+  return Status::kError;
+}
+
+// The design's own validation (std::invalid_argument naming the field): what a set value
+// must pass before it is kept.
+void Instance::check_design() const { (void)build_params(file_.design); }
+
+Status Instance::setup_experiment(bool tolerance_defined, double tolerance, double start_time) {
+  return guard("setup experiment", [&] {
+    if (tolerance_defined) {
+      if (!(tolerance > 0.0) || !std::isfinite(tolerance))
+        return error("tolerance = " + std::to_string(tolerance) + ": expected > 0");
+      options_.rtol = tolerance;
+      options_.atol = 1e-2 * tolerance;  // the core's default ratio (rtol 1e-8, atol 1e-10)
+    }
+    if (!std::isfinite(start_time)) return error("start time: expected a finite number");
+    start_ = t_ = start_time;
+    return Status::kOk;
+  });
+}
+
+Status Instance::enter_initialization() { return Status::kOk; }
+
+Status Instance::exit_initialization() {
+  return guard("exit initialization", [&] {
+    model_ = std::make_unique<VehicleModel>(build_params(file_.design));
+    if (fidelity_ == Fidelity::kCompressible) (void)model_->compressible();  // throws if outside that model
+    y_ = model_->rest_state(fidelity_);
+    t_ = start_;
+    real_out_.assign(model_->num_coordinates() * kRealPerCoordinate + model_->num_stations() * kRealPerStation, 0.0);
+    int_out_.assign(model_->num_stations() * kIntPerStation, 0);
+    initialized_ = true;
+    failed_ = false;
+    outputs_now();
+    return Status::kOk;
+  });
+}
+
+Status Instance::reset() {
+  return guard("reset", [&] {
+    read_parameter_file(resources_ + "/parameters.txt", file_);
+    model_.reset();
+    initialized_ = failed_ = false;
+    road_ = RoadSample{};
+    lateral_ = lateral_rate_ = 0.0;
+    t_ = start_;
+    return Status::kOk;
+  });
+}
+
+Status Instance::set_real(unsigned vr, double value) {
+  return guard("set real", [&] {
+    if (vr >= kInputBase && vr < kInputBase + kNumInputs) {
+      if (!std::isfinite(value)) return error("input " + std::to_string(vr) + " = " + std::to_string(value) + ": expected a finite number");
+      const unsigned i = vr - kInputBase;
+      if (i < 2) road_.x[i] = value;
+      else if (i < 4) road_.xd[i - 2] = value;
+      else lateral_ = value;
+      stale_ = true;
+      return Status::kOk;
+    }
+    if (vr >= kParameterBase && vr < kParameterBase + file_.reals.size()) {
+      const RealField& f = file_.reals[vr - kParameterBase];
+      if (initialized_) return error(f.key + ": a fixed parameter, set before initialization (or after reset)");
+      std::ostringstream os;
+      os.precision(17);
+      os << value;
+      if (!std::isfinite(value)) return error(f.key + " = " + os.str() + ": expected a finite number");
+      const double old = *f.value;
+      *f.value = value;
+      try {
+        check_design();
+      } catch (const std::exception& e) {
+        *f.value = old;  // the instance keeps a valid design
+        return error(f.key + " = " + os.str() + " refused: " + e.what());
+      }
+      return Status::kOk;
+    }
+    return error("value reference " + std::to_string(vr) + " is not a settable Float64 variable");
+  });
+}
+
+Status Instance::get_real(unsigned vr, double& value) {
+  return guard("get real", [&] {
+    if (vr >= kInputBase && vr < kInputBase + kNumInputs) {
+      const unsigned i = vr - kInputBase;
+      value = i < 2 ? road_.x[i] : i < 4 ? road_.xd[i - 2] : lateral_;
+      return Status::kOk;
+    }
+    if (vr >= kParameterBase && vr < kParameterBase + file_.reals.size()) {
+      value = *file_.reals[vr - kParameterBase].value;
+      return Status::kOk;
+    }
+    if (vr >= kRealOutputBase && vr < kRealOutputBase + real_out_.size()) {
+      refresh_outputs();
+      value = real_out_[vr - kRealOutputBase];
+      return Status::kOk;
+    }
+    if (!initialized_ && vr >= kRealOutputBase && vr < kIntegerOutputBase) {
+      value = 0.0;  // before initialization the outputs are not computed yet
+      return Status::kOk;
+    }
+    return error("value reference " + std::to_string(vr) + " is not a Float64 variable");
+  });
+}
+
+Status Instance::get_integer(unsigned vr, int& value) {
+  return guard("get integer", [&] {
+    if (vr >= kIntegerOutputBase && vr < kIntegerOutputBase + int_out_.size()) {
+      refresh_outputs();
+      value = int_out_[vr - kIntegerOutputBase];
+      return Status::kOk;
+    }
+    if (!initialized_ && vr >= kIntegerOutputBase && vr < kParameterBase) {
+      value = 0;
+      return Status::kOk;
+    }
+    return error("value reference " + std::to_string(vr) + " is not an integer variable");
+  });
+}
+
+Status Instance::set_input_derivative(unsigned vr, int order, double value) {
+  return guard("set input derivative", [&] {
+    if (order != 1) return error("input derivative of order " + std::to_string(order) + ": only order 1 is supported");
+    if (!std::isfinite(value)) return error("input derivative: expected a finite number");
+    if (vr < kInputBase || vr >= kInputBase + kNumInputs) return error("value reference " + std::to_string(vr) + " is not an input");
+    const unsigned i = vr - kInputBase;
+    if (i < 2) road_.dx[i] = value;
+    else if (i < 4) road_.dxd[i - 2] = value;
+    else lateral_rate_ = value;
+    if (i < 4) road_.interpolate = true;
+    return Status::kOk;
+  });
+}
+
+Excitation Instance::excitation(double t0, double h) const {
+  Excitation ex;
+  ex.road = std::make_shared<CommunicationRoad>(road_, t0, h);
+  ex.lateral = std::make_shared<CommunicationAcceleration>(lateral_, lateral_rate_, t0);
+  return ex;
+}
+
+void Instance::take_outputs(const Result& r, Eigen::Index row) {
+  const int nq = model_->num_coordinates(), ns = model_->num_stations();
+  double* o = real_out_.data();
+  for (int i = 0; i < nq; ++i) {
+    o[kRealPerCoordinate * i] = r.q(row, i);
+    o[kRealPerCoordinate * i + 1] = r.qd(row, i);
+    o[kRealPerCoordinate * i + 2] = r.qdd(row, i);
+  }
+  o += kRealPerCoordinate * nq;
+  for (int s = 0; s < ns; ++s) {
+    const double v[kRealPerStation] = {r.z(row, s),  r.zd(row, s),          r.p1(row, s),        r.p2(row, s),
+                                       r.p3(row, s), r.strut_force(row, s), r.tyre_force(row, s)};
+    for (int k = 0; k < kRealPerStation; ++k) o[kRealPerStation * s + k] = v[k];
+    int_out_[kIntPerStation * s] = r.damper_stage(row, s);
+    int_out_[kIntPerStation * s + 1] = r.cavitating(row, s);
+  }
+}
+
+// The outputs at (t_, y_): the first row of a run that starts there (simulate() records
+// its start before it steps), so the outputs are the core's own, as hl.simulate's.
+// Model exchange: the importer moved (t, y) or the inputs since the outputs were computed.
+void Instance::refresh_outputs() {
+  if (stale_ && initialized_ && kind_ == Kind::kModelExchange) outputs_now();
+  stale_ = false;
+}
+
+void Instance::outputs_now() {
+  const double h = 1e-6 * std::max(1.0, std::fabs(t_));
+  const Result r = simulate(*model_, excitation(t_, 0.0), {t_, t_ + h}, options_, y_, OnError::kRaise, fidelity_);
+  take_outputs(r, 0);
+}
+
+Status Instance::do_step(double t, double h) {
+  return guard("do step", [&] {
+    if (!initialized_) return error("doStep before initialization");
+    if (failed_) return error("doStep after a failed step: reset the instance");
+    if (!(h > 0.0) || !std::isfinite(h)) return error("communication step size = " + std::to_string(h) + ": expected > 0");
+    if (std::fabs(t - t_) > 1e-9 * std::max(1.0, std::fabs(t_)))
+      return error("doStep at t = " + std::to_string(t) + " but the instance is at t = " + std::to_string(t_));
+    try {
+      const Result r = simulate(*model_, excitation(t, h), {t, t + h}, options_, y_, OnError::kRaise, fidelity_);
+      const int nq = model_->num_coordinates();
+      size_t k = 0;
+      for (int i = 0; i < nq; ++i) y_[k++] = r.q(1, i);
+      for (int i = 0; i < nq; ++i) y_[k++] = r.qd(1, i);
+      for (Eigen::Index i = 0; i < r.hydraulic_state.cols(); ++i) y_[k++] = r.hydraulic_state(1, i);
+      for (Eigen::Index i = 0; i < r.levelled_volume.cols(); ++i) y_[k++] = r.levelled_volume(1, i);
+      take_outputs(r, 1);
+    } catch (...) {
+      failed_ = true;
+      throw;
+    }
+    t_ = t + h;
+    road_.dx = road_.dxd = PerSide{{0.0, 0.0}};  // derivatives hold for one step (FMI 2.0, 4.2.1)
+    road_.interpolate = false;
+    lateral_rate_ = 0.0;
+    return Status::kOk;
+  });
+}
+
+size_t Instance::num_states() const {
+  if (!model_) {
+    const VehicleModel m(build_params(file_.design));
+    return static_cast<size_t>(m.state_size(fidelity_));
+  }
+  return y_.size();
+}
+
+Status Instance::set_time(double t) {
+  if (!std::isfinite(t)) return error("time: expected a finite number");
+  t_ = t;
+  stale_ = true;
+  return Status::kOk;
+}
+
+Status Instance::set_states(const double* x, size_t n) {
+  if (!initialized_ || n != y_.size()) return error("set states: expected " + std::to_string(y_.size()) + " states after initialization");
+  for (size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(x[i])) return error("state " + std::to_string(i) + ": expected a finite number");
+    y_[i] = x[i];
+  }
+  stale_ = true;
+  return Status::kOk;
+}
+
+Status Instance::get_states(double* x, size_t n) const {
+  if (!initialized_ || n != y_.size()) return Status::kError;
+  for (size_t i = 0; i < n; ++i) x[i] = y_[i];
+  return Status::kOk;
+}
+
+Status Instance::get_nominal_states(double* x, size_t n) const {
+  if (!model_ || n != y_.size()) {
+    for (size_t i = 0; i < n; ++i) x[i] = 1.0;
+    return Status::kOk;
+  }
+  const std::vector<double> scale = model_->state_scale(fidelity_);
+  for (size_t i = 0; i < n; ++i) x[i] = scale[i];
+  return Status::kOk;
+}
+
+Status Instance::get_derivatives(double* dx, size_t n) {
+  return guard("get derivatives", [&] {
+    if (!initialized_ || n != y_.size()) return error("get derivatives: expected " + std::to_string(y_.size()) + " states");
+    const Excitation ex = excitation(t_, 0.0);
+    VehicleSystem sys(*model_, ex, fidelity_);
+    const int rc = sys.rhs(t_, y_.data(), dx);
+    if (rc != 0) {
+      if (log_) log_(Status::kDiscard, "logStatusDiscard", "state outside the model at t = " + std::to_string(t_) + ": " + sys.failure_cause());
+      return Status::kDiscard;
+    }
+    return Status::kOk;
+  });
+}
+
+}  // namespace hydrolink::fmi

@@ -1,0 +1,95 @@
+// One FMU instance of a hydrolink vehicle model, independent of the FMI version: what the
+// fmi2* and fmi3* entry points (fmi2_functions.cpp, fmi3_functions.cpp) call. It owns the
+// design read from resources/parameters.txt, the model built from it at the end of
+// initialisation, the inputs, the state and the outputs of the last communication point.
+// Every method returns a Status and never throws: a bad value or a failed run is logged
+// (naming the parameter or the solver's flag) and returned as kError.
+//
+// Value references (hydrolink/fmi/variables.py writes the same list into modelDescription.xml):
+//   1..5       inputs: road[left], road[right], road_rate[left], road_rate[right], lateral_acceleration
+//   100..      Float64 outputs: per coordinate (x_s, theta_s, x_u, theta_u) its value, rate and
+//              acceleration; per station (left, right) strut_deflection, strut_velocity, p1, p2, p3,
+//              strut_force, tyre_force
+//   300..      integer outputs: per station damper_stage, cavitating
+//   1000 + i   the parameter file's i-th real-valued key (fixed parameters)
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "communication_input.hpp"
+#include "hydrolink/runs/simulate.hpp"
+#include "hydrolink/vehicles/vehicle_model.hpp"
+#include "parameter_file.hpp"
+
+namespace hydrolink::fmi {
+
+// The same numbers as fmi2Status and fmi3Status.
+enum class Status : int { kOk = 0, kWarning = 1, kDiscard = 2, kError = 3, kFatal = 4 };
+
+constexpr unsigned kInputBase = 1, kNumInputs = 5;
+constexpr unsigned kRealOutputBase = 100, kIntegerOutputBase = 300, kParameterBase = 1000;
+
+class Instance {
+ public:
+  using Logger = std::function<void(Status, const std::string& category, const std::string& message)>;
+  enum class Kind { kCoSimulation, kModelExchange };
+
+  // Reads resources_dir/parameters.txt and checks the design (builds it once). Throws
+  // std::invalid_argument (the caller logs it and returns no instance).
+  Instance(std::string name, const std::string& resources_dir, Kind kind, Logger log);
+
+  Status setup_experiment(bool tolerance_defined, double tolerance, double start_time);
+  Status enter_initialization();
+  Status exit_initialization();  // builds the model: equilibrium, outputs at the start
+  Status reset();                // back to the file's parameters, instantiated
+
+  Status set_real(unsigned vr, double value);
+  Status get_real(unsigned vr, double& value);
+  Status get_integer(unsigned vr, int& value);
+  Status set_input_derivative(unsigned vr, int order, double value);
+
+  // Co-simulation: integrate [t, t + h] with the inputs of t (interpolated when their
+  // derivatives were given), outputs at t + h.
+  Status do_step(double t, double h);
+
+  // Model exchange: the state y about equilibrium (the core's order) and dy/dt.
+  size_t num_states() const;
+  Status set_time(double t);
+  Status set_states(const double* x, size_t n);
+  Status get_states(double* x, size_t n) const;
+  Status get_derivatives(double* dx, size_t n);
+  Status get_nominal_states(double* x, size_t n) const;
+
+  double time() const { return t_; }
+  const std::string& name() const { return name_; }
+  const std::string& guid() const { return file_.guid; }
+
+ private:
+  template <class F> Status guard(const char* what, F&& f);
+  Status error(const std::string& message);
+  void check_design() const;
+  Excitation excitation(double t0, double h) const;
+  void take_outputs(const Result& r, Eigen::Index row);
+  void outputs_now();
+  void refresh_outputs();
+
+  std::string name_, resources_;
+  Kind kind_;
+  Logger log_;
+  ParameterFile file_;
+  std::unique_ptr<VehicleModel> model_;
+  Fidelity fidelity_{Fidelity::kIncompressible};
+  SolverOptions options_;
+  bool initialized_{false}, failed_{false}, stale_{false};
+  double t_{0.0}, start_{0.0};
+  std::vector<double> y_;
+  RoadSample road_;
+  double lateral_{0.0}, lateral_rate_{0.0};
+  std::vector<double> real_out_;
+  std::vector<int> int_out_;
+};
+
+}  // namespace hydrolink::fmi

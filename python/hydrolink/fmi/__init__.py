@@ -1,0 +1,90 @@
+"""FMI 2.0 and 3.0 FMUs of the roll-plane model: :func:`export_fmu` (docs/fmi.md).
+
+The FMU's binary is the package's ``libhydrolink_fmu.so`` (cpp/fmi/, built with the
+package: SUNDIALS linked in, only the fmi2*/fmi3* symbols exported); this module writes
+the modelDescription.xml, the parameter file and the zip around it."""
+
+from __future__ import annotations
+
+import os
+import uuid
+import zipfile
+from pathlib import Path
+from typing import Union
+
+from ..compressible import FIDELITIES, fidelity_code
+from ..config import Config
+from ..output.atomic import atomic_path
+from . import model_description
+from .parameter_file import design_lines, render
+from .variables import Variable, inputs, outputs, parameters, states
+
+FMI_VERSIONS = ("2.0", "3.0")
+KINDS = ("co-simulation", "model-exchange")
+MODEL_IDENTIFIER = "hydrolink_roll_plane"
+_PLATFORM = {"2.0": "linux64", "3.0": "x86_64-linux"}
+
+
+def library_path() -> Path:
+    """The FMU library built with the package (HYDROLINK_FMU_LIBRARY overrides it)."""
+    env = os.environ.get("HYDROLINK_FMU_LIBRARY")
+    path = Path(env) if env else Path(__file__).with_name("libhydrolink_fmu.so")
+    if not path.is_file():
+        raise FileNotFoundError(f"the FMU library {path} is missing: build the package (pip install .) or set "
+                                "HYDROLINK_FMU_LIBRARY to a libhydrolink_fmu.so built with -DHYDROLINK_FMU=ON")
+    return path
+
+
+def model_variables(cfg: Config, fidelity: str, kind: str, lines: list) -> list[Variable]:  # type: ignore[type-arg]
+    """Inputs, outputs, parameters and (model exchange) the states and their derivatives."""
+    out = inputs() + outputs() + parameters(lines)
+    if kind == "model-exchange":
+        ys = states(cfg.model.state_size(fidelity_code(fidelity)))
+        first = len(out)
+        out += ys
+        out += [Variable(f"der({y.name})", y.vr + 1000, "local", description=f"d{y.name}/dt",
+                         derivative_of=first + i) for i, y in enumerate(ys)]
+    return out
+
+
+def export_fmu(model: Config, path: Union[str, "os.PathLike[str]"], fmi_version: str = "3.0",
+               kind: str = "co-simulation", fidelity: str = "incompressible", stop_time: float = 5.0,
+               step_size: float = 1e-3) -> Path:
+    """Write an FMU of ``model`` (a :class:`hydrolink.Config`, the roll plane) to ``path``
+    and return the path. fmi_version: "3.0" or "2.0"; kind: "co-simulation" or
+    "model-exchange"; fidelity: "incompressible" or "compressible"; stop_time, step_size:
+    the DefaultExperiment. Written atomically: an error leaves no file. Raises ValueError
+    for a bad argument (naming it)."""
+    if not isinstance(model, Config):
+        raise ValueError(f"model: expected a hydrolink.Config (the roll plane), got {type(model).__name__}; "
+                         "the full vehicle's FMU is not built yet")
+    if fmi_version not in FMI_VERSIONS:
+        raise ValueError(f"fmi_version: expected one of {FMI_VERSIONS}, got {fmi_version!r}")
+    if kind not in KINDS:
+        raise ValueError(f"kind: expected one of {KINDS}, got {kind!r}")
+    if fidelity not in FIDELITIES:
+        raise ValueError(f"fidelity: expected one of {tuple(FIDELITIES)}, got {fidelity!r}")
+    for name, value in (("stop_time", stop_time), ("step_size", step_size)):
+        if not (isinstance(value, (int, float)) and 0 < value < float("inf")):
+            raise ValueError(f"{name}: expected a finite number > 0, got {value!r}")
+    if fmi_version == "3.0":
+        raise ValueError("fmi_version: '3.0' is not built yet; use '2.0'")
+    library = library_path()
+    probe = render(design_lines(model, fidelity, ""))
+    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"hydrolink:{fmi_version}:{kind}:{probe}")) + "}"
+    lines = design_lines(model, fidelity, guid)
+    variables = model_variables(model, fidelity, kind, lines)
+    build = model_description.fmi3 if fmi_version == "3.0" else model_description.fmi2
+    xml = build(variables, model_name=f"hydrolink {model.name or 'roll plane'}", identifier=MODEL_IDENTIFIER,
+                guid=guid, kind=kind, description=f"hydrolink roll-plane model, {fidelity}, {model.name}",
+                stop_time=float(stop_time), step=float(step_size))
+    target = Path(path)
+    with atomic_path(target) as tmp:
+        with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+            z.writestr("modelDescription.xml", xml)
+            z.write(library, f"binaries/{_PLATFORM[fmi_version]}/{MODEL_IDENTIFIER}.so")
+            z.writestr("resources/parameters.txt", render(lines))
+    return target
+
+
+__all__ = ["FMI_VERSIONS", "KINDS", "export_fmu", "library_path"]

@@ -1,0 +1,106 @@
+"""The FMU's variables: names, value references, causality, units and ranges. The value
+references follow cpp/fmi/instance.hpp (inputs 1-5, Float64 outputs from 100, integer
+outputs from 300, parameters from 1000 in parameter-file order, model-exchange states from
+2000 and their derivatives from 3000); the names mirror the Result's (``q.x_s``,
+``p2.left``) and the C++ struct paths (``vehicle.sprung_mass``)."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Optional
+
+from .._field_docs import field_comments
+from ..compressible import CompressibleHydraulics
+from ..config import Config
+from ..dampers import MultiStageDamper
+from .parameter_file import Line
+
+COORDINATES = (("x_s", "m"), ("theta_s", "rad"), ("x_u", "m"), ("theta_u", "rad"))
+STATIONS = ("left", "right")
+INPUT_BASE, REAL_OUTPUT_BASE, INTEGER_OUTPUT_BASE, PARAMETER_BASE = 1, 100, 300, 1000
+STATE_BASE, DERIVATIVE_BASE = 2000, 3000
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One ScalarVariable (FMI 2.0) / Float64 or Int32 (FMI 3.0)."""
+    name: str
+    vr: int
+    causality: str            # "input" | "output" | "parameter" | "local"
+    kind: str = "Real"        # "Real" | "Integer"
+    unit: str = ""
+    start: Optional[float] = None
+    minimum: Optional[float] = None
+    maximum: Optional[float] = None
+    description: str = ""
+    derivative_of: Optional[int] = None  # index (0-based) in the variable list of the state
+
+
+def _per_s(unit: str, power: int) -> str:
+    return unit + ("/s" if power == 1 else "/s^2")
+
+
+def inputs() -> list[Variable]:
+    names = [(f"road.{s}", "m", f"road elevation under the {s} tyre") for s in STATIONS]
+    names += [(f"road_rate.{s}", "m/s", f"its rate (tyre damping)") for s in STATIONS]
+    names += [("lateral", "m/s^2", "lateral acceleration a_y of the body, positive to the right")]
+    return [Variable(n, INPUT_BASE + i, "input", unit=u, start=0.0, description=d) for i, (n, u, d) in enumerate(names)]
+
+
+def outputs() -> list[Variable]:
+    real: list[tuple[str, str, str]] = []
+    for c, u in COORDINATES:
+        real += [(f"q.{c}", u, f"{c} about static equilibrium"), (f"qd.{c}", _per_s(u, 1), f"rate of {c}"),
+                 (f"qdd.{c}", _per_s(u, 2), f"acceleration of {c}")]
+    for s in STATIONS:
+        real += [(f"z.{s}", "m", "strut deflection about equilibrium, extension > 0"),
+                 (f"zd.{s}", "m/s", "strut velocity"), (f"p1.{s}", "Pa", "chamber I pressure (abs)"),
+                 (f"p2.{s}", "Pa", "chamber II pressure (abs)"), (f"p3.{s}", "Pa", "accumulator gas pressure (abs)"),
+                 (f"strut_force.{s}", "N", "force of the station's struts, increment over static"),
+                 (f"tyre_force.{s}", "N", "tyre force increment over static, > 0 pushing the axle up")]
+    out = [Variable(n, REAL_OUTPUT_BASE + i, "output", unit=u, description=d) for i, (n, u, d) in enumerate(real)]
+    ints: list[tuple[str, str]] = []
+    for s in STATIONS:
+        ints += [(f"damper_stage.{s}", "damper stage 1, 2, 3"),
+                 (f"cavitating.{s}", "1 where a chamber is below the vapour pressure")]
+    out += [Variable(n, INTEGER_OUTPUT_BASE + i, "output", kind="Integer", description=d)
+            for i, (n, d) in enumerate(ints)]
+    return out
+
+
+_RANGE = re.compile(r"(>=|>|in [\[(])\s*([-+0-9.e]+)(?:,\s*([-+0-9.e]+)[\])])?")
+
+
+def _doc(key: str) -> str:
+    """The ``#:`` comment of the Python field a key mirrors (unit, symbol, range)."""
+    leaf = key.rsplit(".", 1)[-1].split("[")[0]
+    if key.startswith("compressible."):
+        return field_comments(CompressibleHydraulics).get(leaf, "")
+    if ".multistage." in key:
+        return field_comments(MultiStageDamper).get(leaf, "")
+    if key.startswith("pipe."):
+        return field_comments(Config).get(f"pipe_{leaf}", "")
+    return field_comments(Config).get(leaf, "")
+
+
+def parameters(lines: list[Line]) -> list[Variable]:
+    """The real-valued lines as fixed parameters, with units and the documented ranges."""
+    out = []
+    for i, line in enumerate(x for x in lines if x.real):
+        doc = _doc(line.key)
+        unit = doc.split(",")[0].replace(" per side", "").replace(" abs", "").strip()
+        lo = hi = None
+        m = _RANGE.search(doc)
+        if m:
+            lo = float(m.group(2))
+            hi = float(m.group(3)) if m.group(3) else None
+        out.append(Variable(line.key, PARAMETER_BASE + i, "parameter", unit="" if unit == "-" else unit,
+                            start=float(line.text), minimum=lo, maximum=hi, description=doc))
+    return out
+
+
+def states(n: int) -> list[Variable]:
+    """Model exchange: the core's state y (q, qd about equilibrium, then the hydraulics)."""
+    return [Variable(f"y[{i}]", STATE_BASE + i, "local", description="state of the core (VehicleModel)")
+            for i in range(n)]
