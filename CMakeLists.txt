@@ -127,6 +127,7 @@ if(HYDROLINK_FMU)
   add_library(hydrolink_fmu SHARED
     cpp/fmi/communication_input.hpp
     cpp/fmi/fmi2_functions.cpp
+    cpp/fmi/fmi3_functions.cpp
     cpp/fmi/instance.cpp
     cpp/fmi/parameter_file.cpp
     cpp/fmi/resource_location.cpp

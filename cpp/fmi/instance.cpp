@@ -63,6 +63,10 @@ Status Instance::exit_initialization() {
     model_ = std::make_unique<VehicleModel>(build_params(file_.design));
     if (fidelity_ == Fidelity::kCompressible) (void)model_->compressible();  // throws if outside that model
     y_ = model_->rest_state(fidelity_);
+    for (const auto& [i, v] : initial_state_) {
+      if (i >= y_.size()) return error("y[" + std::to_string(i) + "]: the model has " + std::to_string(y_.size()) + " states");
+      y_[i] = v;
+    }
     t_ = start_;
     real_out_.assign(model_->num_coordinates() * kRealPerCoordinate + model_->num_stations() * kRealPerStation, 0.0);
     int_out_.assign(model_->num_stations() * kIntPerStation, 0);
@@ -79,6 +83,7 @@ Status Instance::reset() {
     model_.reset();
     initialized_ = failed_ = false;
     road_ = RoadSample{};
+    initial_state_.clear();
     lateral_ = lateral_rate_ = 0.0;
     t_ = start_;
     return Status::kOk;
@@ -113,12 +118,22 @@ Status Instance::set_real(unsigned vr, double value) {
       }
       return Status::kOk;
     }
+    if (vr >= kStateBase && vr < kDerivativeBase) {
+      if (initialized_) return error("y[" + std::to_string(vr - kStateBase) + "]: the start state is set before initialization");
+      if (!std::isfinite(value)) return error("y[" + std::to_string(vr - kStateBase) + "]: expected a finite number");
+      initial_state_.emplace_back(vr - kStateBase, value);
+      return Status::kOk;
+    }
     return error("value reference " + std::to_string(vr) + " is not a settable Float64 variable");
   });
 }
 
 Status Instance::get_real(unsigned vr, double& value) {
   return guard("get real", [&] {
+    if (vr == kTime) {
+      value = t_;
+      return Status::kOk;
+    }
     if (vr >= kInputBase && vr < kInputBase + kNumInputs) {
       const unsigned i = vr - kInputBase;
       value = i < 2 ? road_.x[i] : i < 4 ? road_.xd[i - 2] : lateral_;
@@ -131,6 +146,16 @@ Status Instance::get_real(unsigned vr, double& value) {
     if (vr >= kRealOutputBase && vr < kRealOutputBase + real_out_.size()) {
       refresh_outputs();
       value = real_out_[vr - kRealOutputBase];
+      return Status::kOk;
+    }
+    if (initialized_ && vr >= kStateBase && vr < kStateBase + y_.size()) {
+      value = y_[vr - kStateBase];
+      return Status::kOk;
+    }
+    if (initialized_ && vr >= kDerivativeBase && vr < kDerivativeBase + y_.size()) {
+      std::vector<double> dy(y_.size());
+      if (Status s = get_derivatives(dy.data(), dy.size()); s != Status::kOk) return s;
+      value = dy[vr - kDerivativeBase];
       return Status::kOk;
     }
     if (!initialized_ && vr >= kRealOutputBase && vr < kIntegerOutputBase) {

@@ -6,12 +6,15 @@
 // (naming the parameter or the solver's flag) and returned as kError.
 //
 // Value references (hydrolink/fmi/variables.py writes the same list into modelDescription.xml):
+//   0          time (the independent variable)
 //   1..5       inputs: road[left], road[right], road_rate[left], road_rate[right], lateral_acceleration
 //   100..      Float64 outputs: per coordinate (x_s, theta_s, x_u, theta_u) its value, rate and
 //              acceleration; per station (left, right) strut_deflection, strut_velocity, p1, p2, p3,
 //              strut_force, tyre_force
 //   300..      integer outputs: per station damper_stage, cavitating
 //   1000 + i   the parameter file's i-th real-valued key (fixed parameters)
+//   2000 + i   model exchange: the state y[i] (settable before initialization: the start
+//              state, default the rest state); 3000 + i its derivative
 #pragma once
 
 #include <functional>
@@ -29,8 +32,9 @@ namespace hydrolink::fmi {
 // The same numbers as fmi2Status and fmi3Status.
 enum class Status : int { kOk = 0, kWarning = 1, kDiscard = 2, kError = 3, kFatal = 4 };
 
-constexpr unsigned kInputBase = 1, kNumInputs = 5;
+constexpr unsigned kTime = 0, kInputBase = 1, kNumInputs = 5;
 constexpr unsigned kRealOutputBase = 100, kIntegerOutputBase = 300, kParameterBase = 1000;
+constexpr unsigned kStateBase = 2000, kDerivativeBase = 3000;  // model exchange: y[i], der(y[i])
 
 class Instance {
  public:
@@ -86,6 +90,7 @@ class Instance {
   bool initialized_{false}, failed_{false}, stale_{false};
   double t_{0.0}, start_{0.0};
   std::vector<double> y_;
+  std::vector<std::pair<size_t, double>> initial_state_;  // y[i] set before initialization
   RoadSample road_;
   double lateral_{0.0}, lateral_rate_{0.0};
   std::vector<double> real_out_;

@@ -17,7 +17,7 @@ from ..config import Config
 from ..output.atomic import atomic_path
 from . import model_description
 from .parameter_file import design_lines, render
-from .variables import Variable, inputs, outputs, parameters, states
+from .variables import Variable, independent, inputs, outputs, parameters, states
 
 FMI_VERSIONS = ("2.0", "3.0")
 KINDS = ("co-simulation", "model-exchange")
@@ -37,9 +37,9 @@ def library_path() -> Path:
 
 def model_variables(cfg: Config, fidelity: str, kind: str, lines: list) -> list[Variable]:  # type: ignore[type-arg]
     """Inputs, outputs, parameters and (model exchange) the states and their derivatives."""
-    out = inputs() + outputs() + parameters(lines)
+    out = independent() + inputs() + outputs() + parameters(lines)
     if kind == "model-exchange":
-        ys = states(cfg.model.state_size(fidelity_code(fidelity)))
+        ys = states(list(cfg.model.rest_state(fidelity_code(fidelity))))
         first = len(out)
         out += ys
         out += [Variable(f"der({y.name})", y.vr + 1000, "local", description=f"d{y.name}/dt",
@@ -67,8 +67,6 @@ def export_fmu(model: Config, path: Union[str, "os.PathLike[str]"], fmi_version:
     for name, value in (("stop_time", stop_time), ("step_size", step_size)):
         if not (isinstance(value, (int, float)) and 0 < value < float("inf")):
             raise ValueError(f"{name}: expected a finite number > 0, got {value!r}")
-    if fmi_version == "3.0":
-        raise ValueError("fmi_version: '3.0' is not built yet; use '2.0'")
     library = library_path()
     probe = render(design_lines(model, fidelity, ""))
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"hydrolink:{fmi_version}:{kind}:{probe}")) + "}"

@@ -44,12 +44,16 @@ def fmi2(variables: list[Variable], *, model_name: str, identifier: str, guid: s
         attrs = {"name": v.name, "valueReference": str(v.vr), "causality": v.causality}
         if v.description:
             attrs["description"] = v.description
-        if v.causality == "parameter":
+        if v.causality == "independent":
+            attrs["variability"] = "continuous"
+        elif v.causality == "parameter":
             attrs.update(variability="fixed", initial="exact")
         elif v.kind == "Integer":
             attrs["variability"] = "discrete"
         elif v.causality == "input":
             attrs["variability"] = "continuous"
+        elif v.start is not None:
+            attrs.update(variability="continuous", initial="exact")  # the states: a settable start
         else:
             attrs.update(variability="continuous", initial="calculated")
         sv = ET.SubElement(mv, "ScalarVariable", attrs)
@@ -77,8 +81,7 @@ def fmi2(variables: list[Variable], *, model_name: str, identifier: str, guid: s
         el = ET.SubElement(ms, "Derivatives")
         for v in ders:
             ET.SubElement(el, "Unknown", index=str(index[v.vr]))
-    initial = [v for v in variables if v.causality == "output" or v.derivative_of is not None or
-               (v.causality == "local" and v.kind == "Real")]
+    initial = [v for v in variables if v.causality == "output" or v.derivative_of is not None]
     if initial:
         el = ET.SubElement(ms, "InitialUnknowns")
         for v in sorted(initial, key=lambda v: index[v.vr]):
@@ -106,12 +109,16 @@ def fmi3(variables: list[Variable], *, model_name: str, identifier: str, guid: s
         attrs = {"name": v.name, "valueReference": str(v.vr), "causality": v.causality}
         if v.description:
             attrs["description"] = v.description
-        if v.causality == "parameter":
+        if v.causality == "independent":
+            attrs["variability"] = "continuous"
+        elif v.causality == "parameter":
             attrs.update(variability="fixed", initial="exact")
         elif v.kind == "Integer":
             attrs["variability"] = "discrete"
         elif v.causality == "input":
             attrs["variability"] = "continuous"
+        elif v.start is not None:
+            attrs.update(variability="continuous", initial="exact")
         else:
             attrs.update(variability="continuous", initial="calculated")
         if v.unit:
@@ -133,7 +140,7 @@ def fmi3(variables: list[Variable], *, model_name: str, identifier: str, guid: s
         if v.derivative_of is not None:
             ET.SubElement(ms, "ContinuousStateDerivative", valueReference=str(v.vr))
     for v in variables:
-        if v.causality == "output" or v.derivative_of is not None or (v.causality == "local" and v.kind == "Real"):
+        if v.causality == "output" or v.derivative_of is not None:
             ET.SubElement(ms, "InitialUnknown", valueReference=str(v.vr))
     ET.indent(root)
     return ET.tostring(root, encoding="UTF-8", xml_declaration=True)

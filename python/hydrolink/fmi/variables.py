@@ -1,5 +1,5 @@
 """The FMU's variables: names, value references, causality, units and ranges. The value
-references follow cpp/fmi/instance.hpp (inputs 1-5, Float64 outputs from 100, integer
+references follow cpp/fmi/instance.hpp (time 0, inputs 1-5, Float64 outputs from 100, integer
 outputs from 300, parameters from 1000 in parameter-file order, model-exchange states from
 2000 and their derivatives from 3000); the names mirror the Result's (``q.x_s``,
 ``p2.left``) and the C++ struct paths (``vehicle.sprung_mass``)."""
@@ -39,6 +39,11 @@ class Variable:
 
 def _per_s(unit: str, power: int) -> str:
     return unit + ("/s" if power == 1 else "/s^2")
+
+
+def independent() -> list[Variable]:
+    """time, the independent variable (value reference 0)."""
+    return [Variable("time", 0, "independent", unit="s", description="simulation time")]
 
 
 def inputs() -> list[Variable]:
@@ -100,7 +105,8 @@ def parameters(lines: list[Line]) -> list[Variable]:
     return out
 
 
-def states(n: int) -> list[Variable]:
-    """Model exchange: the core's state y (q, qd about equilibrium, then the hydraulics)."""
-    return [Variable(f"y[{i}]", STATE_BASE + i, "local", description="state of the core (VehicleModel)")
-            for i in range(n)]
+def states(rest: list[float]) -> list[Variable]:
+    """Model exchange: the core's state y (q, qd about equilibrium, then the hydraulics),
+    starting at the rest state ``rest`` unless set before initialization."""
+    return [Variable(f"y[{i}]", STATE_BASE + i, "local", start=float(v), description="state of the core (VehicleModel)")
+            for i, v in enumerate(rest)]
