@@ -24,12 +24,23 @@ struct Component {
   std::unique_ptr<Instance> instance;
 };
 
+std::string escape_percent(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    out += c;
+    if (c == '%') out += '%';
+  }
+  return out;
+}
+
 void log_message(const fmi2CallbackFunctions* cb, const std::string& name, bool logging, Status status,
                  const std::string& category, const std::string& message) {
   // Errors are always reported (FMI 2.0 2.1.5); the rest only with logging on.
   if (!cb || !cb->logger || (!logging && status != Status::kError && status != Status::kFatal)) return;
-  cb->logger(cb->componentEnvironment, name.c_str(), static_cast<fmi2Status>(status), category.c_str(), "%s",
-             message.c_str());
+  // The message as the format, '%' escaped: importers that ignore the varargs (FMPy) still
+  // print it whole.
+  cb->logger(cb->componentEnvironment, name.c_str(), static_cast<fmi2Status>(status), category.c_str(),
+             escape_percent(message).c_str());
 }
 
 Component* as(fmi2Component c) { return static_cast<Component*>(c); }
@@ -91,7 +102,8 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     return comp.release();
   } catch (const std::exception& e) {
     if (functions && functions->logger)
-      functions->logger(functions->componentEnvironment, name.c_str(), fmi2Error, "logStatusError", "%s", e.what());
+      functions->logger(functions->componentEnvironment, name.c_str(), fmi2Error, "logStatusError",
+                        escape_percent(e.what()).c_str());
   } catch (...) {
   }
   return nullptr;

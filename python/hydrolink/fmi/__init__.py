@@ -17,7 +17,7 @@ from ..config import Config
 from ..output.atomic import atomic_path
 from . import model_description
 from .parameter_file import design_lines, render
-from .variables import Variable, independent, inputs, outputs, parameters, states
+from .variables import COORDINATES, Variable, independent, inputs, outputs, parameters, states
 
 FMI_VERSIONS = ("2.0", "3.0")
 KINDS = ("co-simulation", "model-exchange")
@@ -39,7 +39,7 @@ def model_variables(cfg: Config, fidelity: str, kind: str, lines: list) -> list[
     """Inputs, outputs, parameters and (model exchange) the states and their derivatives."""
     out = independent() + inputs() + outputs() + parameters(lines)
     if kind == "model-exchange":
-        ys = states(list(cfg.model.rest_state(fidelity_code(fidelity))))
+        ys = states(cfg.model.state_size(fidelity_code(fidelity)), 2 * len(COORDINATES))
         first = len(out)
         out += ys
         out += [Variable(f"der({y.name})", y.vr + 1000, "local", description=f"d{y.name}/dt",

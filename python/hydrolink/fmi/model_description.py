@@ -81,7 +81,8 @@ def fmi2(variables: list[Variable], *, model_name: str, identifier: str, guid: s
         el = ET.SubElement(ms, "Derivatives")
         for v in ders:
             ET.SubElement(el, "Unknown", index=str(index[v.vr]))
-    initial = [v for v in variables if v.causality == "output" or v.derivative_of is not None]
+    initial = [v for v in variables if v.causality == "output" or v.derivative_of is not None or
+               (v.causality == "local" and v.start is None)]
     if initial:
         el = ET.SubElement(ms, "InitialUnknowns")
         for v in sorted(initial, key=lambda v: index[v.vr]):
@@ -140,7 +141,7 @@ def fmi3(variables: list[Variable], *, model_name: str, identifier: str, guid: s
         if v.derivative_of is not None:
             ET.SubElement(ms, "ContinuousStateDerivative", valueReference=str(v.vr))
     for v in variables:
-        if v.causality == "output" or v.derivative_of is not None:
+        if v.causality == "output" or v.derivative_of is not None or (v.causality == "local" and v.start is None):
             ET.SubElement(ms, "InitialUnknown", valueReference=str(v.vr))
     ET.indent(root)
     return ET.tostring(root, encoding="UTF-8", xml_declaration=True)

@@ -105,8 +105,10 @@ def parameters(lines: list[Line]) -> list[Variable]:
     return out
 
 
-def states(rest: list[float]) -> list[Variable]:
-    """Model exchange: the core's state y (q, qd about equilibrium, then the hydraulics),
-    starting at the rest state ``rest`` unless set before initialization."""
-    return [Variable(f"y[{i}]", STATE_BASE + i, "local", start=float(v), description="state of the core (VehicleModel)")
-            for i, v in enumerate(rest)]
+def states(n: int, n_mechanical: int) -> list[Variable]:
+    """Model exchange: the core's state y (q, qd about equilibrium, then the hydraulics).
+    The mechanical ones start at 0 (static equilibrium) unless set before initialization;
+    the hydraulic ones at the model's rest state, calculated at initialization (it moves
+    with the parameters)."""
+    return [Variable(f"y[{i}]", STATE_BASE + i, "local", start=0.0 if i < n_mechanical else None,
+                     description="state of the core (VehicleModel)") for i in range(n)]
