@@ -142,6 +142,11 @@ if(HYDROLINK_FMU)
   set_target_properties(hydrolink_fmu PROPERTIES LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/fmi/exports.map")
   if(SKBUILD)
     install(TARGETS hydrolink_fmu LIBRARY DESTINATION hydrolink/fmi)
+  else()
+    # The entry points alone, for make valgrind (tests/fmi/fmu_smoke.cpp).
+    add_executable(fmu_smoke tests/fmi/fmu_smoke.cpp)
+    target_include_directories(fmu_smoke PRIVATE "${HYDROLINK_FMI_HEADERS}")
+    target_link_libraries(fmu_smoke PRIVATE hydrolink_fmu)
   endif()
 endif()
 

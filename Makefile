@@ -12,7 +12,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 export XDG_CONFIG_HOME := $(CURDIR)/build/xdg/config
 export XDG_DATA_HOME   := $(CURDIR)/build/xdg/data
 
-.PHONY: all setup system-deps install demo test ctest pytest lint docs bench fuzz sanitize valgrind viewer-check clean
+.PHONY: all setup system-deps install demo test ctest pytest lint docs bench fuzz sanitize valgrind viewer-check fmu clean
 
 all: test
 
@@ -27,7 +27,7 @@ $(VPY):
 
 $(DEPS): pyproject.toml | $(VPY)
 	$(VPIP) install -q --upgrade pip
-	$(VPIP) install -q "scikit-build-core>=0.9" "pybind11>=2.11" cmake ninja
+	$(VPIP) install -q "scikit-build-core>=0.9" "pybind11>=2.11" "fmpy>=0.3.20" cmake ninja
 	touch $@
 
 # The package and its runtime, test, lint and docs dependencies (pyproject.toml's extras,
@@ -106,8 +106,10 @@ sanitize: install
 # valgrind on the failure paths (tests/cpp/test_failures.cpp: a normal run, too much work,
 # an error-test failure, collapsed gas volumes, a throwing RHS and Jacobian; and
 # tests/cpp/test_runge_kutta.cpp: the dopri5 stepper's runs and RK_* failures): no leak, no
-# invalid access. Installs valgrind from Debian when missing.
-valgrind: system-deps $(DEPS)
+# invalid access. Then the FMU library through its FMI 2.0/3.0 entry points alone
+# (tests/fmi/fmu_smoke.cpp: many instances, run, reset, re-run, free, bad values refused) on
+# an exported FMU's resources. Installs valgrind from Debian when missing.
+valgrind: install
 	@command -v valgrind >/dev/null 2>&1 || { echo "installing valgrind (Debian)"; \
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq valgrind; }
 	$(CMAKE) -S . -B build/cpp $(NINJA) -DCMAKE_BUILD_TYPE=Release
@@ -115,6 +117,18 @@ valgrind: system-deps $(DEPS)
 	for t in test_failures test_runge_kutta; do \
 	  valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 \
 	    build/cpp/$$t || exit 1; done
+	$(CMAKE) -S . -B build/fmu $(NINJA) -DCMAKE_BUILD_TYPE=Release -DHYDROLINK_FMU=ON -DHYDROLINK_TESTS=OFF \
+	  -DPython_EXECUTABLE=$(abspath $(VPY))
+	$(CMAKE) --build build/fmu --target fmu_smoke
+	rm -rf build/fmu/smoke && $(VPY) -c "import hydrolink as hl, zipfile; \
+	  zipfile.ZipFile(hl.export_fmu(hl.preset('IC-3'), 'build/fmu/smoke/IC-3.fmu', fmi_version='2.0')).extractall('build/fmu/smoke')"
+	valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 -q \
+	  build/fmu/fmu_smoke $(CURDIR)/build/fmu/smoke/resources
+
+# The FMUs (docs/fmi.md): the five thesis presets as FMI 3.0 and 2.0 co-simulation
+# and model-exchange FMUs in out/fmu/ (hl.export_fmu; the library is built with the package).
+fmu: install
+	$(VPY) -m hydrolink.fmi out/fmu
 
 # The real-viewer check: every scenario's recording rendered by the Rerun viewer itself,
 # headless (Xvfb + Mesa's software Vulkan driver; the GL backend cannot draw R32Float),

@@ -20,6 +20,7 @@ from .batch import JobError, run_batch
 from .compressible import FIDELITIES, CompressibleHydraulics
 from .config import DISPLAY_NAMES, G, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
 from .dampers import MultiStageDamper
+from .fmi import export_fmu
 from .full_vehicle import LAYOUTS as FULL_LAYOUTS, FullResult, FullVehicle, mode_properties, simulate_full
 from .simulation import Result, SimulationError, simulate
 from .validity import ModelValidityWarning
@@ -34,4 +35,5 @@ __all__ = [
     "natural_frequencies", "NaturalFrequencies", "modes", "linear_modes", "LinearMode",
     "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve", "damper_characteristic",
     "transmissibility", "linear_transmissibility", "resonances", "Transmissibility", "Resonances", "Peak",
+    "export_fmu",
 ]

@@ -14,9 +14,8 @@ from typing import Union
 
 from ..compressible import FIDELITIES, fidelity_code
 from ..config import Config
-from ..output.atomic import atomic_path
 from . import model_description
-from .parameter_file import design_lines, render
+from .parameter_file import Line, design_lines, render
 from .variables import COORDINATES, Variable, independent, inputs, outputs, parameters, states
 
 FMI_VERSIONS = ("2.0", "3.0")
@@ -35,7 +34,7 @@ def library_path() -> Path:
     return path
 
 
-def model_variables(cfg: Config, fidelity: str, kind: str, lines: list) -> list[Variable]:  # type: ignore[type-arg]
+def model_variables(cfg: Config, fidelity: str, kind: str, lines: list[Line]) -> list[Variable]:
     """Inputs, outputs, parameters and (model exchange) the states and their derivatives."""
     out = independent() + inputs() + outputs() + parameters(lines)
     if kind == "model-exchange":
@@ -67,6 +66,8 @@ def export_fmu(model: Config, path: Union[str, "os.PathLike[str]"], fmi_version:
     for name, value in (("stop_time", stop_time), ("step_size", step_size)):
         if not (isinstance(value, (int, float)) and 0 < value < float("inf")):
             raise ValueError(f"{name}: expected a finite number > 0, got {value!r}")
+    from ..output.atomic import atomic_path  # imported when used: `import hydrolink` stays light
+
     library = library_path()
     probe = render(design_lines(model, fidelity, ""))
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"hydrolink:{fmi_version}:{kind}:{probe}")) + "}"

@@ -17,10 +17,43 @@ def _units(variables: list[Variable]) -> list[str]:
     return sorted({v.unit for v in variables if v.unit})
 
 
-def _common(root: ET.Element, variables: list[Variable], stop_time: float, step: float) -> None:
+def _attributes(v: Variable) -> dict[str, str]:
+    """name, valueReference, causality, variability, initial: the same in both versions."""
+    attrs = {"name": v.name, "valueReference": str(v.vr), "causality": v.causality}
+    if v.description:
+        attrs["description"] = v.description
+    if v.causality == "parameter":
+        attrs.update(variability="fixed", initial="exact")
+    elif v.kind == "Integer":
+        attrs["variability"] = "discrete"
+    elif v.causality in ("input", "independent"):
+        attrs["variability"] = "continuous"
+    elif v.start is not None:
+        attrs.update(variability="continuous", initial="exact")  # the states: a settable start
+    else:
+        attrs.update(variability="continuous", initial="calculated")
+    return attrs
+
+
+def _units_and_experiment(root: ET.Element, variables: list[Variable], kind: str, stop_time: float,
+                          step: float) -> None:
     units = ET.SubElement(root, "UnitDefinitions")
     for u in _units(variables):
         ET.SubElement(units, "Unit", name=u)
+    experiment = {"startTime": "0.0", "stopTime": _num(stop_time), "tolerance": "1e-08"}
+    if kind == "co-simulation":
+        experiment["stepSize"] = _num(step)
+    ET.SubElement(root, "DefaultExperiment", experiment)
+
+
+def _initial_unknown(v: Variable) -> bool:
+    """Outputs, derivatives and the states without a start value (FMI: InitialUnknowns)."""
+    return v.causality == "output" or v.derivative_of is not None or (v.causality == "local" and v.start is None)
+
+
+def _text(root: ET.Element) -> bytes:
+    ET.indent(root)
+    return bytes(ET.tostring(root, encoding="UTF-8", xml_declaration=True))
 
 
 def fmi2(variables: list[Variable], *, model_name: str, identifier: str, guid: str, kind: str,
@@ -36,26 +69,10 @@ def fmi2(variables: list[Variable], *, model_name: str, identifier: str, guid: s
     else:
         ET.SubElement(root, "ModelExchange", modelIdentifier=identifier, canBeInstantiatedOnlyOncePerProcess="false",
                       canNotUseMemoryManagementFunctions="true")
-    _common(root, variables, stop_time, step)
-    ET.SubElement(root, "DefaultExperiment", startTime="0.0", stopTime=_num(stop_time), tolerance="1e-08",
-                  **({"stepSize": _num(step)} if kind == "co-simulation" else {}))
+    _units_and_experiment(root, variables, kind, stop_time, step)
     mv = ET.SubElement(root, "ModelVariables")
     for v in variables:
-        attrs = {"name": v.name, "valueReference": str(v.vr), "causality": v.causality}
-        if v.description:
-            attrs["description"] = v.description
-        if v.causality == "independent":
-            attrs["variability"] = "continuous"
-        elif v.causality == "parameter":
-            attrs.update(variability="fixed", initial="exact")
-        elif v.kind == "Integer":
-            attrs["variability"] = "discrete"
-        elif v.causality == "input":
-            attrs["variability"] = "continuous"
-        elif v.start is not None:
-            attrs.update(variability="continuous", initial="exact")  # the states: a settable start
-        else:
-            attrs.update(variability="continuous", initial="calculated")
+        attrs = _attributes(v)
         sv = ET.SubElement(mv, "ScalarVariable", attrs)
         t: dict[str, str] = {}
         if v.unit:
@@ -81,14 +98,12 @@ def fmi2(variables: list[Variable], *, model_name: str, identifier: str, guid: s
         el = ET.SubElement(ms, "Derivatives")
         for v in ders:
             ET.SubElement(el, "Unknown", index=str(index[v.vr]))
-    initial = [v for v in variables if v.causality == "output" or v.derivative_of is not None or
-               (v.causality == "local" and v.start is None)]
+    initial = [v for v in variables if _initial_unknown(v)]
     if initial:
         el = ET.SubElement(ms, "InitialUnknowns")
         for v in sorted(initial, key=lambda v: index[v.vr]):
             ET.SubElement(el, "Unknown", index=str(index[v.vr]))
-    ET.indent(root)
-    return ET.tostring(root, encoding="UTF-8", xml_declaration=True)
+    return _text(root)
 
 
 def fmi3(variables: list[Variable], *, model_name: str, identifier: str, guid: str, kind: str,
@@ -102,26 +117,10 @@ def fmi3(variables: list[Variable], *, model_name: str, identifier: str, guid: s
                       canReturnEarlyAfterIntermediateUpdate="false", hasEventMode="false")
     else:
         ET.SubElement(root, "ModelExchange", modelIdentifier=identifier, canBeInstantiatedOnlyOncePerProcess="false")
-    _common(root, variables, stop_time, step)
-    ET.SubElement(root, "DefaultExperiment", startTime="0.0", stopTime=_num(stop_time), tolerance="1e-08",
-                  **({"stepSize": _num(step)} if kind == "co-simulation" else {}))
+    _units_and_experiment(root, variables, kind, stop_time, step)
     mv = ET.SubElement(root, "ModelVariables")
     for v in variables:
-        attrs = {"name": v.name, "valueReference": str(v.vr), "causality": v.causality}
-        if v.description:
-            attrs["description"] = v.description
-        if v.causality == "independent":
-            attrs["variability"] = "continuous"
-        elif v.causality == "parameter":
-            attrs.update(variability="fixed", initial="exact")
-        elif v.kind == "Integer":
-            attrs["variability"] = "discrete"
-        elif v.causality == "input":
-            attrs["variability"] = "continuous"
-        elif v.start is not None:
-            attrs.update(variability="continuous", initial="exact")
-        else:
-            attrs.update(variability="continuous", initial="calculated")
+        attrs = _attributes(v)
         if v.unit:
             attrs["unit"] = v.unit
         if v.start is not None:
@@ -141,7 +140,6 @@ def fmi3(variables: list[Variable], *, model_name: str, identifier: str, guid: s
         if v.derivative_of is not None:
             ET.SubElement(ms, "ContinuousStateDerivative", valueReference=str(v.vr))
     for v in variables:
-        if v.causality == "output" or v.derivative_of is not None or (v.causality == "local" and v.start is None):
+        if _initial_unknown(v):
             ET.SubElement(ms, "InitialUnknown", valueReference=str(v.vr))
-    ET.indent(root)
-    return ET.tostring(root, encoding="UTF-8", xml_declaration=True)
+    return _text(root)
