@@ -279,6 +279,38 @@ def check(args: argparse.Namespace) -> int:
     return OK
 
 
+# -- export-fmu -----------------------------------------------------------------------------
+
+def _export_fmu_arguments(p: argparse.ArgumentParser) -> None:
+    _vehicle_argument(p)
+    p.add_argument("--fmi-version", choices=("3.0", "2.0"), default="3.0", help="FMI version (default 3.0)")
+    p.add_argument("--kind", choices=("co-simulation", "model-exchange"), default="co-simulation",
+                   help="FMU kind (default co-simulation)")
+    p.add_argument("--fidelity", choices=("incompressible", "compressible"), default="incompressible",
+                   help="hydraulic model (default incompressible, the thesis')")
+    p.add_argument("--out", type=Path, default=None, help="the .fmu to write (default out/fmu/<vehicle>.fmu)")
+
+
+@subcommand("export-fmu", "write an FMI 3.0 or 2.0 FMU of a roll-plane vehicle (docs/fmi.md)",
+            "A Functional Mock-up Unit any FMI importer runs (FMPy, Simulink, Dymola, ...): the\n"
+            "vehicle's parameters as FMU parameters, the road and a_y as inputs, motions, pressures,\n"
+            "forces and damper stages as outputs. Roll-plane vehicles (the full vehicle's FMU is not\n"
+            "built yet).\n\n"
+            "examples:\n  hydrolink export-fmu IC-3\n  hydrolink export-fmu my_vehicle.toml --fmi-version 2.0 "
+            "--kind model-exchange --out out/my.fmu",
+            _export_fmu_arguments)
+def export_fmu_command(args: argparse.Namespace) -> int:
+    from .fmi import export_fmu
+    v = _load(args.vehicle)
+    if not isinstance(v, Config):
+        raise BadInput(f"export-fmu: {args.vehicle} is a full vehicle; FMUs are built for roll-plane vehicles "
+                       "(type = 'roll-plane') so far")
+    out = args.out or Path("out") / "fmu" / f"{Path(args.vehicle).stem}.fmu"
+    path = export_fmu(v, out, fmi_version=args.fmi_version, kind=args.kind, fidelity=args.fidelity)
+    print(f"wrote {path} (FMI {args.fmi_version} {args.kind}, {args.fidelity})")
+    return OK
+
+
 # -- main -----------------------------------------------------------------------------------
 
 def parser() -> argparse.ArgumentParser:
@@ -287,7 +319,8 @@ def parser() -> argparse.ArgumentParser:
         prog="hydrolink", formatter_class=argparse.RawDescriptionHelpFormatter,
         description="Interconnected hydro-pneumatic suspensions: vehicles from files (docs/vehicles.md).",
         epilog="examples:\n  hydrolink info truck\n  hydrolink run truck --manoeuvre turn --out out/truck.rrd\n"
-               "  hydrolink sweep IC-3 --mode roll\n  hydrolink check my_vehicle.toml\n\n"
+               "  hydrolink sweep IC-3 --mode roll\n  hydrolink check my_vehicle.toml\n"
+               "  hydrolink export-fmu IC-3 --fmi-version 2.0\n\n"
                "exit codes: 0 ok, 2 bad input (file or arguments), 1 a run that failed")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for c in SUBCOMMANDS.values():

@@ -240,3 +240,18 @@ def test_export_refuses_bad_arguments(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="model"):
         export_fmu("IC-3", tmp_path / "x.fmu")  # type: ignore[arg-type]
     assert not list(tmp_path.iterdir())  # nothing half-written
+
+
+def test_cli_export_fmu(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """``hydrolink export-fmu VEHICLE``: a shipped vehicle's FMU, valid; a full vehicle is
+    bad input (exit 2), nothing written."""
+    from hydrolink import cli
+
+    out = tmp_path / "ic3.fmu"
+    assert cli.main(["export-fmu", "IC-3", "--fmi-version", "2.0", "--kind", "model-exchange", "--out", str(out)]) == 0
+    assert "wrote" in capsys.readouterr().out
+    assert validate_fmu(str(out)) == []
+    assert read_model_description(str(out)).modelExchange is not None
+    assert cli.main(["export-fmu", "truck", "--out", str(tmp_path / "truck.fmu")]) == 2
+    assert "full vehicle" in capsys.readouterr().err
+    assert not (tmp_path / "truck.fmu").exists()
