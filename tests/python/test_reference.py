@@ -15,10 +15,12 @@ import pytest
 
 import hydrolink as hl
 from hydrolink import _field_docs
+from hydrolink import fmi
+from hydrolink.fmi import parameter_file as fmi_parameter_file, variables as fmi_variables
 from hydrolink.output import atomic, plotting, recording
 
 PAGES = Path(__file__).resolve().parents[2] / "docs" / "api"
-MODULES = [hl.excitation, hl.roads, hl.metrics, hl.batch, hl.distributed, hl.analysis.static,
+MODULES = [hl.excitation, fmi, fmi_variables, fmi_parameter_file, hl.roads, hl.metrics, hl.batch, hl.distributed, hl.analysis.static,
            hl.analysis.linear_modes, hl.analysis.frequency_response, recording, plotting, atomic]
 
 

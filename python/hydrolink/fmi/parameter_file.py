@@ -17,9 +17,9 @@ _SIDES = ("left", "right")
 @dataclass(frozen=True)
 class Line:
     """One line of the file: the key, its text, and whether it is an FMU parameter."""
-    key: str
-    text: str
-    real: bool
+    key: str    #: -, the C++ struct path (``struts[left].head_area``)
+    text: str   #: -, the value as written
+    real: bool  #: -, a real-valued line: an FMU parameter
 
 
 def _real(key: str, value: float) -> Line:

@@ -25,16 +25,16 @@ STATE_BASE, DERIVATIVE_BASE = 2000, 3000
 @dataclass(frozen=True)
 class Variable:
     """One ScalarVariable (FMI 2.0) / Float64 or Int32 (FMI 3.0)."""
-    name: str
-    vr: int
-    causality: str            # "input" | "output" | "parameter" | "local"
-    kind: str = "Real"        # "Real" | "Integer"
-    unit: str = ""
-    start: Optional[float] = None
-    minimum: Optional[float] = None
-    maximum: Optional[float] = None
-    description: str = ""
-    derivative_of: Optional[int] = None  # index (0-based) in the variable list of the state
+    name: str                             #: -, the variable's name (``q.theta_s``, ``vehicle.sprung_mass``)
+    vr: int                               #: -, its value reference (cpp/fmi/instance.hpp)
+    causality: str                        #: -, "independent", "input", "output", "parameter" or "local"
+    kind: str = "Real"                    #: -, "Real" (Float64) or "Integer" (Int32)
+    unit: str = ""                        #: -, the unit's name ("" for none)
+    start: Optional[float] = None         #: its start value (None: calculated by the FMU)
+    minimum: Optional[float] = None       #: the documented lower bound, or None
+    maximum: Optional[float] = None       #: the documented upper bound, or None
+    description: str = ""                 #: -, what it is
+    derivative_of: Optional[int] = None   #: -, the state's index (0-based) in the variable list, for a derivative
 
 
 def _per_s(unit: str, power: int) -> str:
@@ -47,6 +47,7 @@ def independent() -> list[Variable]:
 
 
 def inputs() -> list[Variable]:
+    """The road under each tyre, its rate, and the lateral acceleration."""
     names = [(f"road.{s}", "m", f"road elevation under the {s} tyre") for s in STATIONS]
     names += [(f"road_rate.{s}", "m/s", f"its rate (tyre damping)") for s in STATIONS]
     names += [("lateral", "m/s^2", "lateral acceleration a_y of the body, positive to the right")]
@@ -54,6 +55,7 @@ def inputs() -> list[Variable]:
 
 
 def outputs() -> list[Variable]:
+    """Motions, strut deflections, pressures, forces (Real); damper stage, cavitation (Integer)."""
     real: list[tuple[str, str, str]] = []
     for c, u in COORDINATES:
         real += [(f"q.{c}", u, f"{c} about static equilibrium"), (f"qd.{c}", _per_s(u, 1), f"rate of {c}"),
