@@ -148,6 +148,19 @@ def test_co_simulation_equals_simulate_bump(fmus: Callable[..., Path], tmp_path:
     assert np.max(np.abs(rows[off, -1] - want[off])) <= 1e-6 * np.max(np.abs(want))
 
 
+def test_co_simulation_compressible(fmus: Callable[..., Path], tmp_path: Path) -> None:
+    """The compressible fidelity's FMU (BDF, restarted at every 1 ms step) on the bump:
+    within 1e-5 of the peak of hl.simulate's continuous run (measured: at most 3.6e-6, in
+    the strut force; the stiff pressures carry the restarts' differences)."""
+    cfg = hl.preset("IC-3")
+    road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+    ref = hl.simulate(cfg, road=road, t_end=0.6, dt=1e-3, rtol=1e-10, atol=1e-12, fidelity="compressible")
+    slave = Slave(fmus("IC-3", "2.0", "co-simulation", "compressible"), tmp_path)
+    rows = slave.run(ref.t, _road_inputs(road), [n for n, _, _ in CHECKED])
+    slave.close()
+    _assert_equal(rows, ref, 1e-5)
+
+
 def test_co_simulation_equals_simulate_lane_change(fmus: Callable[..., Path], tmp_path: Path) -> None:
     """Lane change (0.3 g, 0.25 Hz: kinks at 0 and 4 s on the grid), a_y interpolated
     linearly over each 1 ms step from its derivative."""
