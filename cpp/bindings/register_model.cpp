@@ -38,7 +38,12 @@ void register_model(py::module_& m) {
       .def_readwrite("rod_side_area", &StrutParams::rod_side_area)
       .def_readwrite("gas_volume", &StrutParams::gas_volume)
       .def_readwrite("static_pressure", &StrutParams::static_pressure)
-      .def_readwrite("orifice_area", &StrutParams::orifice_area);
+      .def_readwrite("orifice_area", &StrutParams::orifice_area)
+      .def_readwrite("bump_travel", &StrutParams::bump_travel)
+      .def_readwrite("rebound_travel", &StrutParams::rebound_travel)
+      .def_readwrite("stop_stiffness", &StrutParams::stop_stiffness)
+      .def_readwrite("stop_cubic_stiffness", &StrutParams::stop_cubic_stiffness)
+      .def_readwrite("stop_damping", &StrutParams::stop_damping);
   py::class_<PipeParams>(m, "PipeParams")
       .def(py::init<>())
       .def_readwrite("length", &PipeParams::length)

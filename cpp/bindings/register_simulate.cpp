@@ -67,6 +67,7 @@ void register_simulate(py::module_& m) {
              put("gas_volume", r.gas_volume);
              put("orifice_flow", r.orifice_flow);
              put("strut_force", r.strut_force);
+             put("stop_force", r.stop_force);
              put("tyre_force", r.tyre_force);
              put("road", r.road);
              put("lateral", r.lateral);

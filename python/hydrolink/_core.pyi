@@ -112,6 +112,11 @@ class StrutParams:
     gas_volume: float
     static_pressure: float
     orifice_area: float
+    bump_travel: float
+    rebound_travel: float
+    stop_stiffness: float
+    stop_cubic_stiffness: float
+    stop_damping: float
 
 class PipeParams:
     def __init__(self) -> None: ...
@@ -369,6 +374,7 @@ class ResultArrays(TypedDict):
     gas_volume: _FloatArray
     orifice_flow: _FloatArray
     strut_force: _FloatArray
+    stop_force: _FloatArray
     tyre_force: _FloatArray
     road: _FloatArray
     lateral: _FloatArray

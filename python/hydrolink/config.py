@@ -39,6 +39,11 @@ PER_SIDE_FIELDS = (
     "head_area",
     "rod_side_area",
     "orifice_area",
+    "bump_travel",
+    "rebound_travel",
+    "stop_stiffness",
+    "stop_cubic_stiffness",
+    "stop_damping",
 )
 
 #: Hydraulic layouts (netlists) the roll-plane vehicle can be built with; "roll" joins the
@@ -91,6 +96,12 @@ class Config:
     head_area: PerSide = 0.0289  #: m^2, A_2, piston head area, > 0
     rod_side_area: PerSide = 0.0  #: m^2, A_1, annulus area, in [0, head_area) (0 = unconnected, single-acting)
     orifice_area: PerSide = 3.0e-4  #: m^2, a, the fixed damper orifice, > 0
+    # end stops (docs/model.md): an elastomer beyond the travel, F = k d + k3 d^3 + c d', never pulling
+    bump_travel: PerSide = 0.07  #: m, compression from the static position to the bump stop, > 0 (inf: none)
+    rebound_travel: PerSide = 0.10  #: m, extension from the static position to the rebound stop, > 0 (inf: none)
+    stop_stiffness: PerSide = 3.0e5  #: N/m, k of each strut's stops, >= 0
+    stop_cubic_stiffness: PerSide = 1.2e9  #: N/m^3, k3 of each strut's stops, >= 0
+    stop_damping: PerSide = 3.0e3  #: N s/m, c of each strut's stops, >= 0
     # pipes (interconnected layouts)
     pipe_length: float = 1.5  #: m, L of each interconnecting pipe, > 0
     pipe_diameter: float = 0.03  #: m, inner D of each interconnecting pipe, > 0
@@ -240,7 +251,8 @@ class Config:
         struts = []
         for s in (0, 1):
             sp = _core.StrutParams()
-            for k in ("head_area", "rod_side_area", "gas_volume", "static_pressure", "orifice_area"):
+            for k in ("head_area", "rod_side_area", "gas_volume", "static_pressure", "orifice_area", "bump_travel",
+                      "rebound_travel", "stop_stiffness", "stop_cubic_stiffness", "stop_damping"):
                 setattr(sp, k, self.side(k)[s])
             struts.append(sp)
         d.struts = struts
@@ -338,6 +350,8 @@ def preset(name: str) -> Config:
         pipe_length=p.length, pipe_diameter=p.diameter,
         gas_volume=pair("gas_volume"), static_pressure=pair("static_pressure"), head_area=pair("head_area"),
         rod_side_area=pair("rod_side_area"), orifice_area=pair("orifice_area"),
+        bump_travel=pair("bump_travel"), rebound_travel=pair("rebound_travel"), stop_stiffness=pair("stop_stiffness"),
+        stop_cubic_stiffness=pair("stop_cubic_stiffness"), stop_damping=pair("stop_damping"),
     )
     object.__setattr__(cfg, "_preset", d.name)
     return cfg

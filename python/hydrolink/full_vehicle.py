@@ -158,15 +158,14 @@ class FullResult:
     front], theta [rad, + lifts the right], z_f, theta_f, z_r, theta_r about static
     equilibrium (the body's also by name: bounce, pitch, roll, as on the roll-plane Result);
     per station (n, 4) in the order FL, FR, RL, RR: z, zd, p1, p2, p3,
-    gas_volume, orifice_flow, strut_force, tyre_force, road, damper_stage, gas_temperature,
+    gas_volume, orifice_flow, strut_force, stop_force, tyre_force, road, damper_stage, gas_temperature,
     cavitating, in_contact; pipe_flow, pipe_reynolds (n, npipe); fluid_mass (n, ncircuit, compressible);
     hydraulic_state (n, nh, compressible); levelled_volume (n, ncircuit) [m^3]; lateral,
     longitudinal (n,) [m/s^2]; stats; complete and error as hl.Result (on_error="partial")."""
 
     _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow", "strut_force",
-               "tyre_force", "road", "damper_stage", "gas_temperature", "pipe_flow", "pipe_reynolds", "cavitating",
-               "in_contact",
-               "fluid_mass", "hydraulic_state", "levelled_volume", "lateral", "longitudinal")
+               "stop_force", "tyre_force", "road", "damper_stage", "gas_temperature", "pipe_flow", "pipe_reynolds",
+               "cavitating", "in_contact", "fluid_mass", "hydraulic_state", "levelled_volume", "lateral", "longitudinal")
 
     t: FloatArray  #: (n,) s
     q: FloatArray  #: (n, 7) z_b [m], phi [rad], theta [rad], z_f [m], theta_f [rad], z_r [m], theta_r [rad]
@@ -180,6 +179,7 @@ class FullResult:
     gas_volume: FloatArray  #: (n, 4) m^3
     orifice_flow: FloatArray  #: (n, 4) m^3/s, through the station's damper
     strut_force: FloatArray  #: (n, 4) N, increment over static
+    stop_force: FloatArray  #: (n, 4) N, the struts' end stops: > 0 extending (bump stop), < 0 (rebound stop)
     tyre_force: FloatArray  #: (n, 4) N, increment over static
     road: FloatArray  #: (n, 4) m, road under each wheel
     damper_stage: IntArray  #: (n, 4) 1, 2 or 3

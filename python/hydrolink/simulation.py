@@ -74,7 +74,9 @@ class Result:
     columns; the names FullResult uses for its body too); z, zd (n, 2): strut deflection [m] (extension > 0) and
     velocity about equilibrium; p1, p2, p3 (n, 2): chamber I, chamber II and accumulator
     pressure [Pa abs]; gas_volume (n, 2) [m^3]; orifice_flow (n, 2): Q_23 [m^3/s];
-    strut_force, tyre_force (n, 2): generalised increments over static [N]; road (n, 2) [m];
+    strut_force, tyre_force (n, 2): generalised increments over static [N] (strut_force the
+    hydraulics'); stop_force (n, 2): the struts' end stops [N], > 0 extending (bump stop), < 0
+    at the rebound stop, 0 clear (the strut's total is strut_force + stop_force); road (n, 2) [m];
     lateral (n,) [m/s^2]; damper_stage (n, 2) int; stats: solver counters and wall time.
     gas_temperature (n, 2) [K]; pipe_flow, pipe_reynolds (n, npipe): each pipe's flow
     [m^3/s] towards its accumulator and Reynolds number; cavitating (n, 2) bool: a chamber of
@@ -90,8 +92,8 @@ class Result:
     """
 
     _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow",
-               "strut_force", "tyre_force", "road", "lateral", "damper_stage", "gas_temperature", "pipe_flow",
-               "pipe_reynolds", "cavitating", "in_contact", "fluid_mass", "hydraulic_state")
+               "strut_force", "stop_force", "tyre_force", "road", "lateral", "damper_stage", "gas_temperature",
+               "pipe_flow", "pipe_reynolds", "cavitating", "in_contact", "fluid_mass", "hydraulic_state")
 
     t: FloatArray  #: (n,) s
     q: FloatArray  #: (n, 4) x_s [m], theta_s [rad], x_u [m], theta_u [rad] about static equilibrium
@@ -105,6 +107,7 @@ class Result:
     gas_volume: FloatArray  #: (n, 2) m^3, the strut's accumulator
     orifice_flow: FloatArray  #: (n, 2) m^3/s, Q_23 through the damper
     strut_force: FloatArray  #: (n, 2) N, generalised (N_u struts) increment over static
+    stop_force: FloatArray  #: (n, 2) N, the struts' end stops: > 0 extending (bump stop), < 0 (rebound stop)
     tyre_force: FloatArray  #: (n, 2) N, increment over static, positive pushing the axle up
     road: FloatArray  #: (n, 2) m, road under each tyre
     lateral: FloatArray  #: (n,) m/s^2, a_y

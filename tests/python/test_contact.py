@@ -1,6 +1,7 @@
-"""Tyre lift-off (issue 15): the tyre only pushes, a wheel off the ground flies free until it
-lands, the energy balances over a jump, rest is rest, and tyre_lift_off=False is the
-thesis' linear tyre."""
+"""Tyre lift-off and end stops (issue 15): the tyre only pushes, a wheel off the ground flies
+free until it lands, the 0.3 m obstacle hits the bump stop and stays within the stop's
+compression, the energy balances over the jump, rest is rest, the thesis' studies stay clear
+of the stops, and tyre_lift_off=False is the thesis' linear tyre."""
 
 import numpy as np
 import pytest
@@ -60,7 +61,7 @@ def test_a_wheel_off_the_ground_flies_free(jump):
     static = _static(cfg)
     l, lw = np.asarray(cfg.side("strut_half_track")), np.asarray(cfg.side("tyre_half_track"))
     ft = np.where(res.in_contact, res.tyre_force, -static)
-    strut = res.strut_force + res.stop_force if hasattr(res, "stop_force") else res.strut_force
+    strut = res.strut_force + res.stop_force
     bounce = (-strut.sum(axis=1) + ft.sum(axis=1)) / cfg.unsprung_mass
     roll = (-(strut[:, 1] * l[1] - strut[:, 0] * l[0]) + (ft[:, 1] * lw[1] - ft[:, 0] * lw[0]) +
             cfg.anti_roll_stiffness * (res.q[:, 1] - res.q[:, 3])) / cfg.unsprung_inertia
@@ -69,9 +70,42 @@ def test_a_wheel_off_the_ground_flies_free(jump):
     np.testing.assert_allclose(res.qdd[off, 3], roll[off], rtol=1e-9, atol=1e-9)
 
 
+def test_the_obstacle_hits_the_bump_stop_and_stays_within_its_compression(jump):
+    """The strut passes its bump travel by the stop's compression d only: where it is deepest
+    (d' = 0) the stop carries N_u (k d + k3 d^3), and d stays a fraction of the travel."""
+    cfg, res = jump
+    assert np.all(np.isfinite(res.stop_force)) and np.all(np.isfinite(res.z))
+    travel = np.asarray(cfg.side("bump_travel"))
+    into = -res.z - travel  # compression beyond the bump travel
+    s = int(np.argmax(into.max(axis=0)))
+    i = int(np.argmax(into[:, s]))
+    d = into[i, s]
+    assert d > 0.0 and res.stop_force[:, s].max() > 0.0, "the 0.3 m obstacle reaches the bump stop"
+    k, k3, c = (cfg.side(n)[s] for n in ("stop_stiffness", "stop_cubic_stiffness", "stop_damping"))
+    n = cfg.struts_per_side
+    elastic = n * (k * d + k3 * d**3)
+    assert abs(res.stop_force[i, s] - elastic) <= n * c * abs(res.zd[i, s]) + 1e-6 * elastic
+    assert d < 0.5 * travel[s]
+    # Away from the stops, no stop force; the rebound stop pulls, the bump stop pushes.
+    clear = (-res.z < travel) & (res.z < np.asarray(cfg.side("rebound_travel")))
+    assert np.all(res.stop_force[clear] == 0.0)
+    assert np.all(res.stop_force[res.z > 0.0] <= 0.0) and np.all(res.stop_force[res.z < 0.0] >= 0.0)
+
+
+def test_the_thesis_studies_stay_clear_of_the_stops():
+    """The largest strut strokes of the thesis' studies (the unconnected bus's lane change,
+    IC-3's in-phase bump) stay inside the travel: its numbers do not move."""
+    for name, kw in (("unconnected", dict(lateral=hl.excitation.lane_change())),
+                     ("IC-3", dict(road=hl.excitation.half_sine(0.05, 0.2, 0.1)))):
+        cfg = thesis_preset(name)
+        res = hl.simulate(cfg, t_end=6.0, dt=1e-2, **kw)
+        assert np.all(res.stop_force == 0.0)
+        assert res.z.max() < 0.9 * min(cfg.side("rebound_travel")) and -res.z.min() < 0.9 * min(cfg.side("bump_travel"))
+
+
 def test_energy_balances_over_the_jump(jump):
     """Kinetic energy plus the gravity roll moment's potential about equilibrium changes by the
-    work of the strut (and stop) and tyre force increments: the model's power balance, to
+    work of the strut, end-stop and tyre force increments: the model's power balance, to
     0.1 % of the largest kinetic energy (the trapezoid rule on 0.2 ms samples)."""
     cfg, res = jump
     m = np.array([cfg.sprung_mass, cfg.sprung_inertia, cfg.unsprung_mass, cfg.unsprung_inertia])
@@ -79,7 +113,7 @@ def test_energy_balances_over_the_jump(jump):
     potential = -0.5 * cfg.sprung_mass * cfg.gravity * cfg.roll_centre_height * res.q[:, 1] ** 2
     lw = np.asarray(cfg.side("tyre_half_track"))
     contact_rate = res.qd[:, [2]] + np.outer(res.qd[:, 3], [-lw[0], lw[1]])
-    strut = res.strut_force + res.stop_force if hasattr(res, "stop_force") else res.strut_force
+    strut = res.strut_force + res.stop_force
     power = (strut * res.zd).sum(axis=1) + (res.tyre_force * contact_rate).sum(axis=1)
     work = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(res.t))])
     energy = kinetic + potential - (kinetic[0] + potential[0])
@@ -115,3 +149,5 @@ def test_the_full_vehicle_lifts_off_too():
     thesis = hl.simulate_full(hl.FullVehicle(thesis_preset("IC-3")), road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"),
                               speed=10.0, t_end=1.5)
     assert (thesis.tyre_force + static).min() < 0.0
+    assert res.stop_force.shape == (len(res.t), 4) and np.all(np.isfinite(res.stop_force))
+    assert res.stop_force[:, 0].max() > 0.0  # FL's bump stop

@@ -48,7 +48,8 @@ NOMINAL = {
     "discharge_coefficient": 0.7, "polytropic_index": 1.38, "atmospheric_pressure": 101300.0,
     "gas_volume": 0.00672, "static_pressure": 7.0e5, "head_area": 0.0289, "rod_side_area": 0.00361,
     "orifice_area": 3.0e-4, "pipe_length": 1.5, "pipe_diameter": 0.03, "anti_roll_stiffness": 264.6e3,
-    "tyre_contact_smoothing": 0.01,
+    "tyre_contact_smoothing": 0.01, "bump_travel": 0.07, "rebound_travel": 0.10, "stop_stiffness": 3.0e5,
+    "stop_cubic_stiffness": 1.2e9, "stop_damping": 3.0e3,
 }
 # "damper" (added on main while this fuzzer was written) is not fuzzed yet: its settings are
 # range-checked by MultiStageParams::validate and tested in tests/cpp/test_damper.cpp.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace hydrolink {
 namespace detail {
@@ -90,6 +91,11 @@ void validate(const StrutParams& s, const std::string& name, const FluidParams& 
     throw_invalid(field("static_pressure"), s.static_pressure,
                   "> atmospheric_pressure = " + std::to_string(fluid.atmospheric_pressure) + " Pa");
   require_positive(field("orifice_area"), s.orifice_area);
+  for (const auto& [f, v] : {std::pair<const char*, double>{"bump_travel", s.bump_travel}, {"rebound_travel", s.rebound_travel}})
+    if (!(v > 0.0)) throw_invalid(field(f), v, "> 0 m (inf: no stop)");  // NaN fails too
+  require_nonnegative(field("stop_stiffness"), s.stop_stiffness);
+  require_nonnegative(field("stop_cubic_stiffness"), s.stop_cubic_stiffness);
+  require_nonnegative(field("stop_damping"), s.stop_damping);
 }
 
 void validate(const PipeParams& p) {

@@ -32,7 +32,7 @@ Result allocate(const VehicleModel& model, Fidelity fidelity, size_t n) {
   r.fluid_mass.resize(n, comp ? model.compressible().num_circuits() : 0);
   for (RowMatrix* m : {&r.q, &r.qd, &r.qdd}) m->resize(n, nq);
   for (RowMatrix* m : {&r.z, &r.zd, &r.p1, &r.p2, &r.p3, &r.gas_volume, &r.orifice_flow, &r.strut_force,
-                       &r.tyre_force, &r.road, &r.gas_temperature})
+                       &r.stop_force, &r.tyre_force, &r.road, &r.gas_temperature})
     m->resize(n, ns);
   r.lateral.resize(n);
   r.longitudinal.resize(n);
@@ -99,12 +99,12 @@ void record_compressible(const VehicleModel& model, const VehicleModel::Workspac
 
 // Every array of the result by name, for the non-finite check and for truncate().
 struct Outputs {
-  std::pair<const char*, RowMatrix*> matrices[19];
+  std::pair<const char*, RowMatrix*> matrices[20];
   std::pair<const char*, Eigen::VectorXd*> vectors[2];
   explicit Outputs(Result& r)
       : matrices{{"q", &r.q}, {"qd", &r.qd}, {"qdd", &r.qdd}, {"z", &r.z}, {"zd", &r.zd}, {"p1", &r.p1},
                  {"p2", &r.p2}, {"p3", &r.p3}, {"gas_volume", &r.gas_volume}, {"orifice_flow", &r.orifice_flow},
-                 {"strut_force", &r.strut_force}, {"tyre_force", &r.tyre_force}, {"road", &r.road},
+                 {"strut_force", &r.strut_force}, {"stop_force", &r.stop_force}, {"tyre_force", &r.tyre_force}, {"road", &r.road},
                  {"hydraulic_state", &r.hydraulic_state}, {"pipe_flow", &r.pipe_flow},
                  {"pipe_reynolds", &r.pipe_reynolds}, {"gas_temperature", &r.gas_temperature},
                  {"fluid_mass", &r.fluid_mass}, {"levelled_volume", &r.levelled_volume}},
@@ -164,6 +164,7 @@ void record(const VehicleModel& model, const Excitation& ex, VehicleSystem& sys,
     r.z(row, s) = ws.z[s] - eq.deflection[s];
     r.zd(row, s) = ws.zd[s];
     r.strut_force(row, s) = model.struts_at(s) * (force[s] - model.static_force()[s]);
+    r.stop_force(row, s) = model.struts_at(s) * ws.stop[s];
     // -static exactly off the ground (the contact law's value there): the sum is then 0.
     r.in_contact(row, s) = r.tyre_force(row, s) + eq.tyre_load[s] > 0.0;
   }

@@ -404,21 +404,42 @@ void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y
   }
 }
 
+void VehicleModel::end_stops(Workspace& ws) const {
+  for (int s = 0; s < num_stations(); ++s) {
+    // The stop's compression d beyond the travel from the static position, and its rate:
+    // the bump stop's when compressed (d = -dz - travel), the rebound stop's when extended.
+    const StrutParams& sp = params_.struts[s];
+    const double dz = ws.z[s] - eq_.deflection[s];
+    const double bump = -dz - sp.bump_travel, rebound = dz - sp.rebound_travel;
+    const double d = bump > 0.0 ? bump : rebound, rate = bump > 0.0 ? -ws.zd[s] : ws.zd[s];
+    const double sign = bump > 0.0 ? 1.0 : -1.0;  // the bump stop extends the strut, the rebound stop compresses it
+    ws.stop[s] = ws.stop_k[s] = ws.stop_c[s] = 0.0;
+    if (!(d > 0.0)) continue;
+    // F = k d + k3 d^3 + c d' (the elastomer), never pulling: a stop leaving faster than its
+    // rubber recovers lets go.
+    const double f = (sp.stop_stiffness + sp.stop_cubic_stiffness * d * d) * d + sp.stop_damping * rate;
+    if (!(f > 0.0)) continue;
+    ws.stop[s] = sign * f;
+    ws.stop_k[s] = -(sp.stop_stiffness + 3.0 * sp.stop_cubic_stiffness * d * d);  // d(sign f)/dz: dd/dz = -sign
+    ws.stop_c[s] = -sp.stop_damping;
+  }
+}
+
 void VehicleModel::accelerations(const Excitation& ex, double t, const double* y, const double* strut_force,
-                                 double* qdd) const {
-  if (num_axles() == 1) accelerations_n<1>(ex, t, y, strut_force, qdd);
-  else accelerations_n<2>(ex, t, y, strut_force, qdd);
+                                 const Workspace& ws, double* qdd) const {
+  if (num_axles() == 1) accelerations_n<1>(ex, t, y, strut_force, ws, qdd);
+  else accelerations_n<2>(ex, t, y, strut_force, ws, qdd);
 }
 
 template <int NA>
 void VehicleModel::accelerations_n(const Excitation& ex, double t, const double* y, const double* strut_force,
-                                   double* qdd) const {
+                                   const Workspace& ws, double* qdd) const {
   using L = Layout<NA>;
   const VehicleModelParams& p = params_;
   // Generalised strut forces, increments over the static force (eqs 2.19, 2.53), and the
   // tyre force increments: about equilibrium the preloads and weights cancel.
   double f[L::ns], ft[L::ns];
-  for (int s = 0; s < L::ns; ++s) f[s] = units_[s] * (strut_force[s] - static_force_[s]);
+  for (int s = 0; s < L::ns; ++s) f[s] = units_[s] * (strut_force[s] - static_force_[s] + ws.stop[s]);
   tyre_forces_n<NA>(ex, t, y, ft, nullptr);
   double gen[L::nq];
   for (int j = 0; j < L::nq; ++j) {
@@ -440,6 +461,7 @@ void VehicleModel::accelerations_n(const Excitation& ex, double t, const double*
 
 int VehicleModel::derivatives(const Excitation& ex, Workspace& ws, double t, const double* y, double* ydot) const {
   strut_motion(y, ws);
+  end_stops(ws);
   const int nm = mechanical_states();
   const double* force;
   if (ws.fidelity == Fidelity::kCompressible) {
@@ -457,18 +479,26 @@ int VehicleModel::derivatives(const Excitation& ex, Workspace& ws, double t, con
     }
   }
   for (int i = 0; i < nq_; ++i) ydot[i] = y[nq_ + i];
-  accelerations(ex, t, y, force, ydot + nq_);
+  accelerations(ex, t, y, force, ws, ydot + nq_);
   return 0;
 }
 
 int VehicleModel::jacobian(const Excitation& ex, Workspace& ws, double t, const double* y, double* jac) const {
   if (levelling_states() > 0) return -1;
   strut_motion(y, ws);
+  end_stops(ws);
   const int nm = mechanical_states(), n = state_size(ws.fidelity), nh = n - nm;
   double ft[kMaxStations], slope[kMaxStations];
   tyre_forces(ex, t, y, ft, slope);
   QMatrix kq(nq_, nq_), cq(nq_, nq_);
   body_jacobian(true, kq, cq, slope);
+  StationVector ks(num_stations()), cs(num_stations());  // the end stops, all units of a station
+  for (int s = 0; s < num_stations(); ++s) {
+    ks[s] = units_[s] * ws.stop_k[s];
+    cs[s] = units_[s] * ws.stop_c[s];
+  }
+  kq.noalias() += strut_j_.transpose() * ks.asDiagonal() * strut_j_;
+  cq.noalias() += strut_j_.transpose() * cs.asDiagonal() * strut_j_;
   Eigen::Map<Eigen::MatrixXd> j(jac, n, n);
   j.setZero();
   j.block(0, nq_, nq_, nq_).setIdentity();

@@ -5,12 +5,12 @@ Roll-plane runs (record_runs), per run label (e.g. the preset name)::
   world/<label>/{body, axle, struts, name}   the vehicle seen from behind (x right, y forward, z up)
   signals/<label>/body/{bounce, roll_angle, vertical_acceleration, roll_acceleration}
   signals/<label>/strut_{left,right}/{chamber_I, chamber_II, accumulator, gas_temperature,
-                                      deflection, damper_flow, damper_stage, cavitating}
-  signals/<label>/tyre_{left,right}/force, signals/<label>/road/{left,right},
+                                      deflection, stop_force, damper_flow, damper_stage, cavitating}
+  signals/<label>/tyre_{left,right}/{force, in_contact}, signals/<label>/road/{left,right},
   signals/<label>/input/lateral_acceleration (full vehicle: and longitudinal_acceleration)
   signals/<label>/pipe_<from>_to_<to>/{flow, reynolds}   e.g. pipe_right_I_to_left_II
   signals/reference/vapour_pressure                     the cavitation threshold
-  warnings/<label>                                       text log: cavitation, tyre lift-off
+  warnings/<label>                                       text log: cavitation, tyre lift-off, end stops
 
 Full-vehicle runs (record_full_runs): the same with the stations FL, FR, RL, RR for the
 struts and body/{bounce, pitch, roll, vertical_acceleration}.
@@ -263,35 +263,33 @@ def _log_run(rec: rr.RecordingStream, label: str, res: Result, index: int, col: 
             put(f"{st}/{key}", p[:, s] / 1e3, f"{side} {what} [kPa abs]")
         put(f"{st}/gas_temperature", res.gas_temperature[:, s], f"{side} accumulator gas temperature [K]")
         put(f"{st}/deflection", 1e3 * res.z[:, s], f"{side} strut deflection, extension > 0 [mm]")
+        put(f"{st}/stop_force", res.stop_force[:, s] / 1e3, f"{side} end-stop force, extending > 0 [kN]")
         put(f"{st}/damper_flow", 1e3 * res.orifice_flow[:, s], f"{side} damper flow to accumulator [L/s]")
         put(f"{st}/damper_stage", res.damper_stage[:, s].astype(float), f"{side} damper stage [{STAGE_MEANING}]")
         put(f"{st}/cavitating", res.cavitating[:, s].astype(float), f"{side} cavitating [1 = below vapour pressure]")
         put(f"tyre_{side}/force", res.tyre_force[:, s] / 1e3, f"{side} tyre force over static [kN]")
+        put(f"tyre_{side}/in_contact", res.in_contact[:, s].astype(float), f"{side} tyre on the ground [1 = in contact]")
         put(f"road/{side}", 1e3 * res.road[:, s], f"road under the {side} tyre [mm]")
     put("input/lateral_acceleration", res.lateral, "lateral acceleration input [m/s²]")
     for j, pipe in enumerate(pipe_names(res)):
         put(f"{pipe}/flow", 1e3 * res.pipe_flow[:, j], f"{pipe.replace('_', ' ')}: flow to the accumulator [L/s]")
         put(f"{pipe}/reynolds", res.pipe_reynolds[:, j], f"{pipe.replace('_', ' ')}: Reynolds number [-]")
-    _log_warnings(rec, label, res.t, res.cavitating, SIDES, res.tyre_force,
-                  _static_tyre_loads(res), "strut")
-
-
-def _static_tyre_loads(res: Result) -> np.ndarray:
-    """Static load [N] on each tyre (sprung + unsprung weight shared by the two sides)."""
-    c = res.config
-    return np.full(2, 0.5 * (c.sprung_mass + c.unsprung_mass) * c.gravity)
+    _log_warnings(rec, label, res.t, res.cavitating, SIDES, res.in_contact, res.stop_force, "strut")
 
 
 def _log_warnings(rec: rr.RecordingStream, label: str, t: np.ndarray, cavitating: np.ndarray, names: Sequence[str],
-                  tyre_force: np.ndarray, static_load: np.ndarray, what: str) -> None:
+                  in_contact: np.ndarray, stop_force: np.ndarray, what: str) -> None:
     """A text log of the moments a run leaves the model's comfort zone: a chamber below the
-    vapour pressure, a tyre whose load falls to zero (lift-off); one line when none."""
+    vapour pressure, a tyre off the ground (no load: lift-off, or the thesis' tyre pulling),
+    a strut on an end stop; one line when none."""
     import rerun as rr
 
     lines: List[Tuple[float, str, str]] = []
     for s, name in enumerate(names):
         for flag, text in ((cavitating[:, s], f"{what} {name}: a chamber below the vapour pressure (cavitation)"),
-                           (tyre_force[:, s] <= -static_load[s], f"tyre {name}: no load (lift-off)")):
+                           (~np.asarray(in_contact[:, s], bool), f"tyre {name}: no load (lift-off)"),
+                           (stop_force[:, s] > 0.0, f"{what} {name}: on its bump stop"),
+                           (stop_force[:, s] < 0.0, f"{what} {name}: on its rebound stop")):
             on = np.flatnonzero(np.diff(np.r_[0, np.asarray(flag, int)]) == 1)
             off = np.flatnonzero(np.diff(np.r_[np.asarray(flag, int), 0]) == -1)
             for a, b in zip(on, off):
@@ -300,7 +298,8 @@ def _log_warnings(rec: rr.RecordingStream, label: str, t: np.ndarray, cavitating
     # Logged on the timeline, not static: the viewer's text log lists only timed rows.
     rec.set_time("time", duration=float(t[0]) if len(t) else 0.0)
     if not lines:
-        rec.log(path, rr.TextLog(f"{label}: no cavitation, every tyre loaded throughout", level="INFO"))
+        rec.log(path, rr.TextLog(f"{label}: no cavitation, every tyre loaded and every strut clear of its stops "
+                                 "throughout", level="INFO"))
     else:
         rec.log(path, rr.TextLog(f"{label}: {len(lines)} warning(s) follow, at their times", level="WARN"))
     for when, text, level in sorted(lines):
@@ -326,6 +325,8 @@ def _roll_plane_tabs(runs: Mapping[str, Result]) -> _Tabs:
     for side in SIDES:
         tabs.add("Deflection and damper", f"{side.capitalize()} strut deflection, extension > 0 [mm]", each(f"strut_{side}/deflection"))
     for side in SIDES:
+        tabs.add("Deflection and damper", f"{side.capitalize()} end-stop force, extending > 0 [kN]", each(f"strut_{side}/stop_force"))
+    for side in SIDES:
         tabs.add("Deflection and damper", f"{side.capitalize()} damper flow to the accumulator [L/s]", each(f"strut_{side}/damper_flow"))
     for side in SIDES:
         tabs.add("Deflection and damper", f"{side.capitalize()} damper stage [{STAGE_MEANING}]", each(f"strut_{side}/damper_stage"))
@@ -337,6 +338,8 @@ def _roll_plane_tabs(runs: Mapping[str, Result]) -> _Tabs:
             tabs.add("Pipes", f"{pipe.replace('_', ' ')}: Reynolds number [-]", each(f"{pipe}/reynolds", piped))
     for side in SIDES:
         tabs.add("Tyres and road", f"{side.capitalize()} tyre force over static [kN]", each(f"tyre_{side}/force"))
+    for side in SIDES:
+        tabs.add("Tyres and road", f"{side.capitalize()} tyre on the ground [1 = in contact]", each(f"tyre_{side}/in_contact"))
     for side in SIDES:
         tabs.add("Tyres and road", f"Road under the {side} tyre [mm]", each(f"road/{side}"))
     tabs.add("Tyres and road", "Lateral acceleration input [m/s²]", each("input/lateral_acceleration"))
@@ -350,7 +353,7 @@ def _roll_plane_tabs(runs: Mapping[str, Result]) -> _Tabs:
 def _warnings_log_view() -> rrb.TextLogView:
     import rerun.blueprint as rrb
 
-    return rrb.TextLogView(name="Warnings (cavitation, tyre lift-off)", origin="/warnings")
+    return rrb.TextLogView(name="Warnings (cavitation, tyre lift-off, end stops)", origin="/warnings")
 
 
 def blueprint(runs: Mapping[str, Result], colours: Mapping[str, RGB], note: str) -> rrb.Blueprint:
@@ -611,9 +614,13 @@ def _full_blueprint(runs: Mapping[str, FullResult], note: str) -> rrb.Blueprint:
     for st in STATIONS:
         tabs.add("Deflection and damper", f"{st} strut deflection, extension > 0 [mm]", each(f"{st}/deflection"))
     for st in STATIONS:
+        tabs.add("Deflection and damper", f"{st} end-stop force, extending > 0 [kN]", each(f"{st}/stop_force"))
+    for st in STATIONS:
         tabs.add("Deflection and damper", f"{st} damper stage [{STAGE_MEANING}]", each(f"{st}/damper_stage"))
     for st in STATIONS:
         tabs.add("Tyres and road", f"{st} tyre force over static [kN]", each(f"tyre_{st}/force"))
+    for st in STATIONS:
+        tabs.add("Tyres and road", f"{st} tyre on the ground [1 = in contact]", each(f"tyre_{st}/in_contact"))
     for st in STATIONS:
         tabs.add("Tyres and road", f"Road under {st} [mm]", each(f"road/{st}"))
     tabs.add("Tyres and road", "Lateral acceleration input [m/s²]", each("input/lateral_acceleration"))
@@ -680,14 +687,15 @@ def _log_full_run(rec: rr.RecordingStream, label: str, res: FullResult, index: i
                              ("accumulator", res.p3, "accumulator gas")):
             put(f"{st}/{key}", p[:, s] / 1e3, f"{st} {what} [kPa abs]")
         put(f"{st}/deflection", 1e3 * res.z[:, s], f"{st} strut deflection, extension > 0 [mm]")
+        put(f"{st}/stop_force", res.stop_force[:, s] / 1e3, f"{st} end-stop force, extending > 0 [kN]")
         put(f"{st}/damper_stage", res.damper_stage[:, s].astype(float), f"{st} damper stage [{STAGE_MEANING}]")
         put(f"{st}/cavitating", res.cavitating[:, s].astype(float), f"{st} cavitating [1 = below vapour pressure]")
         put(f"tyre_{st}/force", res.tyre_force[:, s] / 1e3, f"{st} tyre force over static [kN]")
+        put(f"tyre_{st}/in_contact", res.in_contact[:, s].astype(float), f"{st} tyre on the ground [1 = in contact]")
         put(f"road/{st}", 1e3 * res.road[:, s], f"road under {st} [mm]")
     put("input/lateral_acceleration", res.lateral, "lateral acceleration input [m/s²]")
     put("input/longitudinal_acceleration", res.longitudinal, "longitudinal acceleration input [m/s²]")
-    static = np.full(4, veh_static_tyre_load(res))
-    _log_warnings(rec, label, res.t, res.cavitating, STATIONS, res.tyre_force, static, "strut")
+    _log_warnings(rec, label, res.t, res.cavitating, STATIONS, res.in_contact, res.stop_force, "strut")
 
 
 def veh_static_tyre_load(res: FullResult) -> float:

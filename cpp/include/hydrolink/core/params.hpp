@@ -55,6 +55,20 @@ struct StrutParams {
   double gas_volume{0.00672};           // m^3, v_0 at design height
   double static_pressure{7.0e5};        // Pa absolute, p_0 at design height
   double orifice_area{3.0e-4};          // m^2, a (fixed orifice between II and III)
+  // End stops (docs/model.md): travel from the STATIC position to the bump stop (compression)
+  // and to the rebound stop (extension); beyond it an elastomer pushes back with
+  // F = k d + k3 d^3 + c d' (d the stop's compression, never pulling). Why these defaults: a
+  // bus strut of this size strokes about 0.07..0.1 m each way from ride height; the thesis'
+  // studies stay clear of both (their largest: 0.047 m compression, 0.077 m extension in the
+  // unconnected bus's lane change, 0.085 m at the identification's largest amplitude), so
+  // their numbers do not move. An elastomer bump stop is a few 1e5 N/m at first touch and
+  // stiffens steeply, here to about 5 static strut loads (17 kN a strut) at 0.04 m
+  // compression; its damping a few kN s/m. +inf travel: no stop.
+  double bump_travel{0.07};             // m, > 0
+  double rebound_travel{0.10};          // m, > 0
+  double stop_stiffness{3.0e5};         // N/m, k, >= 0
+  double stop_cubic_stiffness{1.2e9};   // N/m^3, k3, >= 0
+  double stop_damping{3.0e3};           // N s/m, c, >= 0
 };
 
 // A laminar interconnecting pipe (eq 2.38).

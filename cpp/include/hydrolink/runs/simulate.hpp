@@ -25,7 +25,8 @@ struct Result {
   RowMatrix p1, p2, p3;         // (n x nstation) Pa abs: chamber I, chamber II, the station's accumulator
   RowMatrix gas_volume;         // (n x nstation) m^3, the station's accumulator
   RowMatrix orifice_flow;       // (n x nstation) m^3/s, Q_23 through the station's damper
-  RowMatrix strut_force;        // (n x nstation) N, all struts of the station (N_u), increment over static
+  RowMatrix strut_force;        // (n x nstation) N, all struts of the station (N_u), increment over static (hydraulic)
+  RowMatrix stop_force;         // (n x nstation) N, their end stops: > 0 extending (bump stop), < 0 at the rebound stop
   RowMatrix tyre_force;         // (n x nstation) N, increment over static, positive pushing the axle up
   RowMatrix road;               // (n x nstation) m, the road under each tyre
   Eigen::VectorXd lateral;      // (n) m/s^2, a_y

@@ -140,6 +140,8 @@ class VehicleModel {
     IncompressibleNetwork::Workspace hyd;
     CompressibleNetwork::Workspace comp;  // sized for the compressible fidelity only
     double z[kMaxStations], zd[kMaxStations];
+    // The end stops' force on one strut unit (positive extending it) and its slopes d/dz, d/dzd.
+    double stop[kMaxStations], stop_k[kMaxStations], stop_c[kMaxStations];
   };
 
   // Checks the structure (1 or 2 axles, a strut per station, the netlist's stations) and
@@ -214,8 +216,12 @@ class VehicleModel {
   void solve_equilibrium();
   // Strut deflections (from design height) and velocities of state y into ws.z, ws.zd.
   void strut_motion(const double* y, Workspace& ws) const;
-  // Generalised accelerations from the strut forces (one unit each, absolute) and the inputs.
-  void accelerations(const Excitation& ex, double t, const double* y, const double* strut_force, double* qdd) const;
+  // The end stops of every station at ws.z, ws.zd into ws.stop, ws.stop_k, ws.stop_c.
+  void end_stops(Workspace& ws) const;
+  // Generalised accelerations from the strut forces (one unit each, absolute, end stops in
+  // ws.stop) and the inputs.
+  void accelerations(const Excitation& ex, double t, const double* y, const double* strut_force, const Workspace& ws,
+                     double* qdd) const;
   // Generalised forces of the bars and the gravity moments at q (about the design position
   // or equilibrium alike: both are linear in q).
   void bar_and_gravity(const double* q, bool gravity, double* gen) const;
@@ -229,7 +235,7 @@ class VehicleModel {
   template <int NA> void tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft,
                                        double* slope) const;
   template <int NA> void accelerations_n(const Excitation& ex, double t, const double* y, const double* strut_force,
-                                         double* qdd) const;
+                                         const Workspace& ws, double* qdd) const;
   template <int NA> void bar_and_gravity_n(const double* q, bool gravity, double* gen) const;
 
   VehicleModelParams params_;
