@@ -19,6 +19,16 @@ from ._field_docs import document_fields
 from .config import Config, PerSide
 from .dampers import Damper
 
+def _stop_default(name: str) -> float:
+    """Config's default of an end-stop field: one place for the numbers (docs/model.md)."""
+    v = Config.__dataclass_fields__[name].default
+    assert isinstance(v, float)
+    return v
+
+
+#: The strut fields the C++ StrutParams has (all but the damper).
+STRUT_FIELDS = ("head_area", "rod_side_area", "gas_volume", "static_pressure", "orifice_area", "bump_travel",
+                "rebound_travel", "stop_stiffness", "stop_cubic_stiffness", "stop_damping")
 #: The wheel stations, in the order of every per-station array and of the C++ netlist's
 #: struts: front left, front right, rear left, rear right.
 STATIONS = ("FL", "FR", "RL", "RR")
@@ -65,6 +75,12 @@ class Strut:
     static_pressure: float = 7.0e5  #: Pa abs, p_0, gas pressure at design height, > 0
     orifice_area: float = 3.0e-4  #: m^2, a, the fixed damper orifice, > 0
     damper: Damper = "fixed"  #: -, "fixed", "multistage" or a :class:`MultiStageDamper`
+    # end stops (docs/model.md), the defaults Config's: F = k d + k3 d^3 + c d' beyond the travel, never pulling
+    bump_travel: float = _stop_default("bump_travel")  #: m, compression from the static position to the bump stop, > 0
+    rebound_travel: float = _stop_default("rebound_travel")  #: m, extension from the static position to the rebound stop, > 0
+    stop_stiffness: float = _stop_default("stop_stiffness")  #: N/m, k of the stops, >= 0
+    stop_cubic_stiffness: float = _stop_default("stop_cubic_stiffness")  #: N/m^3, k3 of the stops, >= 0
+    stop_damping: float = _stop_default("stop_damping")  #: N s/m, c of the stops, >= 0
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
@@ -77,13 +93,11 @@ class Strut:
     def from_config(cls, config: Config, side: int) -> Strut:
         """The strut of ``config``'s left (``side`` 0) or right (1) side."""
         d = config.damper
-        return cls(**{k: config.side(k)[side] for k in ("head_area", "rod_side_area", "gas_volume", "static_pressure",
-                                                         "orifice_area")},
-                   damper=d[side] if isinstance(d, tuple) else d)
+        return cls(**{k: config.side(k)[side] for k in STRUT_FIELDS}, damper=d[side] if isinstance(d, tuple) else d)
 
     def to_core(self) -> _core.StrutParams:
         s = _core.StrutParams()
-        for k in ("head_area", "rod_side_area", "gas_volume", "static_pressure", "orifice_area"):
+        for k in STRUT_FIELDS:
             setattr(s, k, getattr(self, k))
         return s
 

@@ -112,6 +112,11 @@ ROLL_PLANE: Dict[str, Dict[str, Key]] = {
         "head_area": _k("m^2", "pair", "head_area", "A_2, > 0", True),
         "rod_side_area": _k("m^2", "pair", "rod_side_area", "A_1, in [0, head_area) (0: single-acting)"),
         "orifice_area": _k("m^2", "pair", "orifice_area", "a, the fixed orifice, > 0", True),
+        "bump_travel": _k("m", "pair", "bump_travel", "compression from the static position to the bump stop, > 0"),
+        "rebound_travel": _k("m", "pair", "rebound_travel", "extension from the static position to the rebound stop, > 0"),
+        "stop_stiffness": _k("N/m", "pair", "stop_stiffness", "k of the stops (F = k d + k3 d^3 + c d'), >= 0"),
+        "stop_cubic_stiffness": _k("N/m^3", "pair", "stop_cubic_stiffness", "k3 of the stops, >= 0"),
+        "stop_damping": _k("N s/m", "pair", "stop_damping", "c of the stops, >= 0"),
     },
     "pipe": {
         "pipe_length": _k("m", "number", "pipe_length", "L of each interconnecting pipe, > 0"),
@@ -159,6 +164,8 @@ STRUT: Dict[str, Key] = {
     "gas_volume": Key("m^3", "number", _REQUIRED, "v_0, the strut's accumulator at design height, > 0"),
     "static_pressure": Key("Pa", "number", _REQUIRED, "p_0 (absolute) at design height, > 0"),
     "orifice_area": Key("m^2", "number", _REQUIRED, "a, the fixed orifice (also the 'fixed' damper), > 0"),
+    **{k: dataclasses.replace(ROLL_PLANE["strut"][k], kind="number") for k in
+       ("bump_travel", "rebound_travel", "stop_stiffness", "stop_cubic_stiffness", "stop_damping")},
 }
 #: [..damper] tables: type = "fixed" or "multistage" with the MultiStageDamper fields.
 MULTISTAGE: Dict[str, Key] = {

@@ -35,7 +35,9 @@ def core_preset(name: str) -> hl.Config:
         polytropic_index=f.polytropic_index, atmospheric_pressure=f.atmospheric_pressure,
         pipe_length=p.length, pipe_diameter=p.diameter, gas_volume=pair("gas_volume"),
         static_pressure=pair("static_pressure"), head_area=pair("head_area"), rod_side_area=pair("rod_side_area"),
-        orifice_area=pair("orifice_area"))
+        orifice_area=pair("orifice_area"), bump_travel=pair("bump_travel"), rebound_travel=pair("rebound_travel"),
+        stop_stiffness=pair("stop_stiffness"), stop_cubic_stiffness=pair("stop_cubic_stiffness"),
+        stop_damping=pair("stop_damping"))
 
 
 @pytest.mark.parametrize("name", hl.PRESETS)
@@ -148,3 +150,15 @@ def test_docs_list_every_key() -> None:
     doc = (Path(__file__).resolve().parents[2] / "docs" / "vehicles.md").read_text()
     assert vf.schema_tables() in doc  # regenerate: python -c "import hydrolink.vehicle_file as v; print(v.schema_tables())"
     assert (vf.VEHICLE_DIR / "truck.toml").read_text() in doc  # the annotated example is the shipped file
+
+
+def test_end_stops_reach_the_core() -> None:
+    truck = hl.load_vehicle("truck")
+    assert isinstance(truck, hl.FullVehicle) and truck.axles is not None
+    rear = truck.axles[1].struts()[0]
+    assert (rear.bump_travel, rear.rebound_travel) == pytest.approx((0.09, 0.11), rel=1e-15)
+    core = truck.to_design().vehicle.struts
+    assert core[2].bump_travel == rear.bump_travel and core[0].bump_travel == hl.Strut().bump_travel
+    text = (vf.VEHICLE_DIR / "truck.toml").read_text().replace('bump_travel = "90 mm"', 'bump_travel = "-90 mm"')
+    with pytest.raises(ValueError, match=r"strut\.rear\.bump_travel.*-0\.09"):
+        vf.loads_vehicle(text, "truck.toml")
