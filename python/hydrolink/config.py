@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from numbers import Real
 from typing import Optional, Tuple, Union
 
-from . import _core, _deprecated, compressible as _compressible, dampers
+from . import _core, _deprecated, compressible as _compressible, dampers, plausibility
 from ._field_docs import document_fields, field_comments
 from .compressible import CompressibleHydraulics
 from .dampers import Damper, MultiStageDamper
@@ -149,6 +149,8 @@ class Config:
                 message = message.replace(f"'{core}'", f"'{ours}'")
             raise ValueError(message) from None
         object.__setattr__(self, "_model", model)
+        # Consistent but unusual values (a wrong unit, most likely): a warning, not a refusal.
+        plausibility.check_fields("Config", ((f.name, getattr(self, f.name)) for f in dataclasses.fields(self)))
 
     # -- views -------------------------------------------------------------------------
     def side(self, name: str) -> Tuple[float, float]:

@@ -22,12 +22,14 @@ from typing import TYPE_CHECKING, Tuple, TypeVar, Union
 import numpy as np
 import numpy.typing as npt
 
-from . import _core, _deprecated
+from . import _core, _deprecated, plausibility
 from ._typing import FloatArray
 from .config import G
 
 #: Per-tyre gains of a road input: "both" in phase, one wheel, or left +h / right -h.
 WHEELS: dict[str, Tuple[float, float]] = {"both": (1.0, 1.0), "left": (1.0, 0.0), "right": (0.0, 1.0), "out-of-phase": (1.0, -1.0)}
+
+_X = "hl.excitation"  # the inputs' rows of hydrolink.plausibility.RANGES
 
 RoadInput = _core.RoadInput
 #: An acceleration a(t) [m/s^2], lateral or longitudinal by where it is passed.
@@ -80,8 +82,10 @@ def half_sine(height: float = 0.05, duration: float = 0.2, start: float = 0.1, w
     """Half-sine bump (Fig 4.4): x = height sin(pi (t - start)/duration) for
     start <= t <= start + duration. height [m] (may be negative: a pothole), duration [s],
     start [s]; wheels: "both", "left", "right" or "out-of-phase" (left +h, right -h)."""
-    return _spec(_core.HalfSineRoad(_real("height", height), _real("duration", duration), _real("start", start),
+    road = _spec(_core.HalfSineRoad(_real("height", height), _real("duration", duration), _real("start", start),
                                     list(_wheels(wheels))), "half_sine", height, duration, start, wheels)
+    plausibility.check(_X, "height", float(height), "half_sine: height")
+    return road
 
 
 def _array(name: str, values: npt.ArrayLike) -> FloatArray:
@@ -122,7 +126,10 @@ def sampled_acceleration(t: npt.ArrayLike, a: npt.ArrayLike) -> AccelerationInpu
     increasing), interpolated as :func:`sampled_road`."""
     times, values = _array("t", t), _array("a", a)
     _finite_slopes(times, "a", values)
-    return _spec(_core.SampledLateral(times, values), "sampled_acceleration", times, values)
+    inp = _spec(_core.SampledLateral(times, values), "sampled_acceleration", times, values)
+    peak = float(np.max(np.abs(values))) if values.size else 0.0
+    plausibility.check(_X, "amplitude (acceleration)", peak, "sampled_acceleration: max |a|")
+    return inp
 
 
 def road_sum(*parts: RoadInput) -> RoadInput:
@@ -153,8 +160,10 @@ def rounded_step_acceleration(amplitude: float = 2.5, rate: float = 4.0, start: 
     turn of Fig 4.1 (2.5 m/s^2 in the thesis), as ``longitudinal=`` braking (< 0, e.g.
     -0.3 * hl.G) or accelerating (> 0); rate [1/s]: 4 reaches 90 % after 0.97 s (our
     choice); start [s]."""
-    return _spec(_core.RoundedStepLateral(_real("amplitude", amplitude), _real("rate", rate), _real("start", start)),
-                 "rounded_step_acceleration", amplitude, rate, start)
+    inp = _spec(_core.RoundedStepLateral(_real("amplitude", amplitude), _real("rate", rate), _real("start", start)),
+                "rounded_step_acceleration", amplitude, rate, start)
+    plausibility.check(_X, "amplitude (acceleration)", float(amplitude), "rounded_step_acceleration: amplitude")
+    return inp
 
 
 def lane_change(amplitude: float = 0.3 * G, frequency: float = 0.3, cycles: float = 1.0,
@@ -162,25 +171,38 @@ def lane_change(amplitude: float = 0.3 * G, frequency: float = 0.3, cycles: floa
     """Lane-change lateral acceleration (Fig 4.2, a measured record now lost), modelled as
     ``cycles`` sine cycles a_y = amplitude sin(2 pi frequency (t - start)): the thesis states
     a peak of about 0.3 g at about 0.3 Hz, at 110 km/h. Give a measured record instead with
-    :func:`sampled_acceleration`."""
-    return _spec(_core.LaneChangeLateral(_real("amplitude", amplitude), _real("frequency", frequency),
-                                         _real("cycles", cycles), _real("start", start)),
-                 "lane_change", amplitude, frequency, cycles, start)
+    :func:`sampled_acceleration`. An amplitude, frequency and cycles that move the vehicle
+    less than 1 m or more than 20 m sideways warn (``lane_change(amplitude=0.3)`` meant in g
+    moves it 0.53 m; the default 5.2 m): see :mod:`hydrolink.plausibility`."""
+    inp = _spec(_core.LaneChangeLateral(_real("amplitude", amplitude), _real("frequency", frequency),
+                                        _real("cycles", cycles), _real("start", start)),
+                "lane_change", amplitude, frequency, cycles, start)
+    plausibility.check(_X, "amplitude (acceleration)", float(amplitude), "lane_change: amplitude")
+    if amplitude != 0.0:
+        plausibility.check(_X, "lateral offset (lane_change)",
+                           plausibility.lane_change_offset(float(amplitude), float(frequency), float(cycles)),
+                           f"lane_change(amplitude={float(amplitude):g} m/s^2, frequency={float(frequency):g} Hz, "
+                           f"cycles={float(cycles):g}): lateral offset")
+    return inp
 
 
 def rounded_step(height: float = 0.05, rate: float = 30.0, start: float = 0.1, wheels: str = "right") -> RoadInput:
     """Rounded step displacement at the tyre-terrain interface (Fig 4.5): x = height [1 -
     (1 + rate tau) e^(-rate tau)]; height [m], rate [1/s] (30: 90 % after 0.13 s, our
     choice), start [s]; wheels as for :func:`half_sine` (the thesis: "right")."""
-    return _spec(_core.RoundedStepRoad(_real("height", height), _real("rate", rate), _real("start", start),
+    road = _spec(_core.RoundedStepRoad(_real("height", height), _real("rate", rate), _real("start", start),
                                        list(_wheels(wheels))), "rounded_step", height, rate, start, wheels)
+    plausibility.check(_X, "height", float(height), "rounded_step: height")
+    return road
 
 
 def harmonic(amplitude: float = 0.01, frequency: float = 1.0, wheels: str = "both", start: float = 0.0) -> RoadInput:
     """Harmonic road input x = amplitude sin(2 pi frequency (t - start)) from ``start``;
     "both" in phase (bounce), "out-of-phase" (roll), Sec. 4.2.2 (0.01 m in the thesis)."""
-    return _spec(_core.HarmonicRoad(_real("amplitude", amplitude), _real("frequency", frequency), _real("start", start),
+    road = _spec(_core.HarmonicRoad(_real("amplitude", amplitude), _real("frequency", frequency), _real("start", start),
                                     list(_wheels(wheels))), "harmonic", amplitude, frequency, wheels, start)
+    plausibility.check(_X, "amplitude (road)", float(amplitude), "harmonic: amplitude")
+    return road
 
 
 # -- names before hydrolink's one-name-for-one-thing pass, kept for one release ---------------

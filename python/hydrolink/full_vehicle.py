@@ -24,7 +24,7 @@ from typing import Dict, Optional, Tuple
 import numpy as np
 import numpy.typing as npt
 
-from . import _core, _deprecated, excitation
+from . import _core, _deprecated, excitation, plausibility
 from ._field_docs import document_fields
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
@@ -85,6 +85,7 @@ class FullVehicle:
             raise ValueError(f"config.struts_per_side: expected an even number to split over two axles, "
                              f"got {self.config.struts_per_side}")
         object.__setattr__(self, "_model", _core.FullVehicleModel(self.to_design()))
+        plausibility.check_fields("FullVehicle", ((f.name, getattr(self, f.name)) for f in dataclasses.fields(self)))
 
     @property
     def hydraulic_layout(self) -> str:

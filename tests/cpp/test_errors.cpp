@@ -36,6 +36,30 @@ TEST(static_pressure_at_or_below_atmospheric_is_rejected) {
   CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "static_pressure[left]: expected > atmospheric_pressure");
 }
 
+// Physically inconsistent parameters (issue 15 part 4): the bound and its reason, so the C++
+// API, the Python API and an FMU refuse them alike.
+TEST(inconsistent_parameters_name_the_bound_and_its_reason) {
+  Design d = preset("IC-3");
+  d.struts[0].orifice_area = 300.0;  // mm^2 given as m^2
+  CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "orifice_area[left]: expected < head_area[left]");
+  d = preset("unconnected");
+  d.struts[1].orifice_area = d.struts[1].head_area;
+  CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "as large as the piston");
+  d = preset("IC-3");
+  d.vehicle.strut_half_track = {700.0, 700.0};  // mm given as m
+  CHECK_THROWS_WITH(build_params(d), std::invalid_argument,
+                    "strut_half_track[left]: expected < tyre_half_track[left] = 1.03 m (the strut stands on the axle");
+  FullDesign full = full_preset("IC-3");
+  full.vehicle.axles[1].strut_half_track[1] = full.vehicle.axles[1].tyre_half_track[1];
+  CHECK_THROWS_WITH(build_full_params(full), std::invalid_argument,
+                    "rear.strut_half_track[right]: expected < rear.tyre_half_track[right]");
+  d = preset("unconnected");
+  d.vehicle.sprung_mass *= 8.0;  // the gas compressed to ~21 % of its design volume at rest
+  CHECK_THROWS_WITH(VehicleModel(build_params(d)), std::invalid_argument,
+                    "static equilibrium: static_pressure[left] = 700000 Pa with gas_volume[left] = 0.00672 m^3: at rest "
+                    "the load compresses");
+}
+
 namespace {
 // The std::invalid_argument a call throws, or "" if it throws none.
 template <class F>

@@ -94,6 +94,7 @@ def test_one_acceleration_input_for_lateral_and_longitudinal():
     (lambda v: ex.sampled_road([0.0, 0.201], [v, -v], [0.0, 0.0]), "left"),
     (lambda v: ex.sampled_acceleration([0.0, 0.201], [0.0, v]), "a"),
 ])
+@pytest.mark.filterwarnings("ignore::hydrolink.ModelValidityWarning")  # 1e300 m/s^2 is unusual, on purpose
 def test_samples_whose_slope_overflows_are_refused(build, name):
     # found by the fuzz: 1.8e308 m over 0.2 s made the interpolant NaN inside the record
     with pytest.raises(ValueError, match=f"^{name}: samples 0 and 1"):
@@ -101,6 +102,7 @@ def test_samples_whose_slope_overflows_are_refused(build, name):
     assert np.isfinite(np.asarray(_road(build(1e300), 0.2) if name != "a" else build(1e300)(0.2))).all()
 
 
+@pytest.mark.filterwarnings("ignore::hydrolink.ModelValidityWarning")  # 1e300 m is unusual, on purpose
 def test_a_harmonic_road_whose_rate_overflows_is_refused():
     # Found by the sanitizer run's fuzz: a finite amplitude whose rate 2 pi f A is inf gave an
     # infinite tyre force from a finite road.

@@ -40,6 +40,7 @@ def test_too_much_work_partial_is_the_prefix_of_the_full_run():
         np.testing.assert_array_equal(getattr(part, name), getattr(full, name)[:n])  # bit for bit
 
 
+@pytest.mark.filterwarnings("ignore::hydrolink.ModelValidityWarning")  # a 1e100 m bump, on purpose
 def test_an_error_test_failure_is_partial_too():
     # A 1e100 m bump from t = 0.05 s: no step is small enough for CVODE's error test.
     road = hl.excitation.half_sine(1e100, 0.1, 0.05)

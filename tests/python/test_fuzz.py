@@ -29,6 +29,10 @@ from hypothesis import strategies as st
 import hydrolink as hl
 from hydrolink import config as hl_config
 
+# Wild draws are unusual values by construction: their ModelValidityWarning (a hint that a
+# unit is wrong, hydrolink.plausibility) is expected here; what is checked is the outcome.
+pytestmark = pytest.mark.filterwarnings("ignore::hydrolink.ModelValidityWarning")
+
 NAN, INF = float("nan"), float("inf")
 OUTPUTS = ("q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "strut_force", "tyre_force")
 NIGHTLY_EXAMPLES = int(os.environ.get("HYDROLINK_FUZZ_EXAMPLES", "10000"))

@@ -29,9 +29,24 @@ void require_nonnegative(const std::string& field, double value) {
   if (!(value >= 0.0)) throw_invalid(field, value, ">= 0");
 }
 
+void require_inboard(const std::string& strut_field, double strut_half_track, const std::string& tyre_field,
+                     double tyre_half_track) {
+  // The strut stands on the beam axle between the body and the wheel: at or beyond the
+  // tyre's half track it would be inside (or outside) the wheel (700 given in mm is 680 m
+  // outside it).
+  if (!(strut_half_track < tyre_half_track)) {
+    std::ostringstream range;
+    range.precision(12);
+    range << "< " << tyre_field << " = " << tyre_half_track
+          << " m (the strut stands on the axle inboard of its wheel)";
+    throw_invalid(strut_field, strut_half_track, range.str());
+  }
+}
+
 }  // namespace detail
 
 using detail::require_finite;
+using detail::require_inboard;
 using detail::require_nonnegative;
 using detail::require_positive;
 using detail::throw_invalid;
@@ -49,6 +64,8 @@ void validate(const VehicleParams& v) {
     require_positive(sided("strut_half_track", s), v.strut_half_track[s]);
     require_positive(sided("tyre_half_track", s), v.tyre_half_track[s]);
   }
+  for (int s = 0; s < 2; ++s) require_inboard(sided("strut_half_track", s), v.strut_half_track[s],
+                                              sided("tyre_half_track", s), v.tyre_half_track[s]);
   require_nonnegative("roll_centre_height", v.roll_centre_height);
   if (v.struts_per_side < 1 || v.struts_per_side > 1000)
     throw_invalid("struts_per_side", v.struts_per_side, "an integer in [1, 1000]");
@@ -83,6 +100,16 @@ void validate(const StrutParams& s, const std::string& name, const FluidParams& 
     throw_invalid(field("static_pressure"), s.static_pressure,
                   "> atmospheric_pressure = " + std::to_string(fluid.atmospheric_pressure) + " Pa");
   require_positive(field("orifice_area"), s.orifice_area);
+  // The orifice is a passage in the strut's valve block between chamber II and the
+  // accumulator: it cannot be as large as the piston whose flow it throttles (300 given as
+  // mm^2 is 10 000 piston areas).
+  if (!(s.orifice_area < s.head_area)) {
+    std::ostringstream range;
+    range.precision(12);
+    range << "< head_area[" << name << "] = " << s.head_area
+          << " m^2 (the damper orifice is a passage inside the strut: it cannot be as large as the piston)";
+    throw_invalid(field("orifice_area"), s.orifice_area, range.str());
+  }
 }
 
 void validate(const PipeParams& p) {

@@ -8,7 +8,7 @@ namespace {
 const char* const kStation[4] = {"FL", "FR", "RL", "RR"};
 // Every equilibrium failure names all the fields that set the loads and the springs.
 const char* const kEquilibriumFields =
-    " (the load: body_mass, wheelbase, cg_to_front, gravity and the axles' masses; the gas springs that carry it: "
+    " (the load: body_mass, wheelbase, cg_to_front, gravity and the axles' masses on their tyre_stiffness; the gas springs that carry it: "
     "static_pressure, gas_volume, head_area, rod_side_area; the gravity moments m g h that can overturn a body on "
     "soft springs: roll_centre_height, pitch_centre_height; the pitch inertia: pitch_inertia, body_length)";
 std::string axle_field(int a, const char* f) { return std::string(a == 0 ? "front." : "rear.") + f; }
@@ -38,6 +38,8 @@ void validate(const FullVehicleParams& p) {
       require_nonnegative(axle_field(a, "tyre_damping") + side, x.tyre_damping[s]);
       require_positive(axle_field(a, "strut_half_track") + side, x.strut_half_track[s]);
       require_positive(axle_field(a, "tyre_half_track") + side, x.tyre_half_track[s]);
+      require_inboard(axle_field(a, "strut_half_track") + side, x.strut_half_track[s],
+                      axle_field(a, "tyre_half_track") + side, x.tyre_half_track[s]);
     }
     if (x.struts_per_station < 1 || x.struts_per_station > 1000)
       throw_invalid(axle_field(a, "struts_per_station"), x.struts_per_station, "an integer in [1, 1000]");

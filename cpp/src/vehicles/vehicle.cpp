@@ -32,7 +32,7 @@ VehicleModelParams vehicle_model_params(const RollPlaneParams& p) {
   // name all the fields that set them, so the message points at whichever was changed.
   m.equilibrium_fields =
       " (the static load comes from sprung_mass, unsprung_mass, gravity, strut_half_track, tyre_half_track and "
-      "struts_per_side, with the gravity roll moment of roll_centre_height and the bar's anti_roll_stiffness; the "
+      "struts_per_side, the tyres' tyre_stiffness, with the gravity roll moment of roll_centre_height and the bar's anti_roll_stiffness; the "
       "gas springs that carry it from static_pressure, gas_volume, head_area, rod_side_area, polytropic_index and "
       "atmospheric_pressure)";
   m.station_names = {side_name(kLeft), side_name(kRight)};

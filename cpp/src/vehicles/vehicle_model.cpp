@@ -17,6 +17,11 @@ constexpr int kStepHalvings = 60;
 // m; a station further than this from design height at rest means the "design" no longer
 // describes the vehicle: its gas springs do not match the load.
 constexpr double kMaxStaticDeflection = 0.5;
+// -; the gas volume at rest over its design value must lie in [f, 1/f]: a charge that the
+// static load compresses to a quarter of its volume (the gas pressure 1/f^n = 6.8 times
+// static_pressure at n = 1.38), or lets expand four times, was not made for this load; the
+// usual cause is a wrong unit or a static_pressure meant as gauge or in bar.
+constexpr double kMinStaticGasFraction = 0.25;
 
 // The coordinate layout at a compile-time number of axles (VehicleModel's index functions).
 template <int NA>
@@ -241,6 +246,7 @@ void VehicleModel::solve_equilibrium() {
   QVector q = QVector::Zero(nq_), r(nq_), rt(nq_), trial(nq_), step(nq_);
   QMatrix jac(nq_, nq_);
   if (!residual(q, r, &jac)) fail("the forces at the design position are not finite");
+  const Eigen::VectorXd design_gas = ws.gas_volume;  // at q = 0: the design gas volumes
   const double tol = kNewtonTolerance * total_weight;
   int it = 0;
   for (; it < kNewtonIterations && r.cwiseAbs().maxCoeff() > tol; ++it) {
@@ -274,6 +280,22 @@ void VehicleModel::solve_equilibrium() {
       fail(os.str());
     }
   network_.evaluate(z.data(), zd, ws, false);
+  for (int i = 0; i < ns; ++i) {
+    const int c = network_.strut_circuit(i);
+    const double fraction = ws.gas_volume[c] / design_gas[c];
+    if (!(fraction >= kMinStaticGasFraction && fraction <= 1.0 / kMinStaticGasFraction)) {
+      const std::string at = "[" + station_name(i) + "]";
+      std::ostringstream os;
+      os.precision(6);
+      os << "static_pressure" << at << " = " << p.struts[i].static_pressure << " Pa with gas_volume" << at << " = "
+         << p.struts[i].gas_volume << " m^3: at rest the load " << (fraction < 1.0 ? "compresses" : "expands")
+         << " the accumulator gas of station " << station_name(i) << " to " << 100.0 * fraction
+         << " % of its design volume (expected " << 100.0 * kMinStaticGasFraction << " to "
+         << 100.0 / kMinStaticGasFraction
+         << " %: this gas charge cannot carry the load near design height; is static_pressure absolute, in Pa?)";
+      fail(os.str());
+    }
+  }
   eq_.q.assign(q.data(), q.data() + nq_);
   eq_.deflection.assign(z.data(), z.data() + ns);
   eq_.load.assign(ws.force.data(), ws.force.data() + ns);

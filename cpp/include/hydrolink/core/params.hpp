@@ -71,6 +71,9 @@ namespace detail {
 void require_positive(const std::string& field, double value);
 void require_nonnegative(const std::string& field, double value);
 void require_finite(const std::string& field, double value);
+// strut_half_track < tyre_half_track: the strut stands on the axle inboard of its wheel.
+void require_inboard(const std::string& strut_field, double strut_half_track, const std::string& tyre_field,
+                     double tyre_half_track);
 }  // namespace detail
 
 }  // namespace hydrolink
