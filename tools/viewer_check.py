@@ -44,6 +44,7 @@ SCENARIOS: Dict[str, List[str]] = {
     "damper_transmissibility": ["--points", "9"],
     "random_road": ["--duration", "10"],
     "compressible_hydraulics": [],
+    "harsh_events": ["--t-end", "1"],
     "optimize_ic": ["--designs", "6", "--cache", "{tmp}/optimize_ic.jsonl"],
     "full_vehicle": ["--manoeuvre", "lane-change"],
     "self_levelling": ["--t-end", "6"],

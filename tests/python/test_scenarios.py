@@ -25,6 +25,7 @@ def _load(name):
     ("transmissibility", ["--points", "5"]),
     ("transmissibility", ["--points", "4", "--no-gravity"]),
     ("static_properties", []),
+    ("harsh_events", ["--t-end", "1"]),
 ])
 def test_scenario_writes_rrd_and_png(name, extra, tmp_path, capsys):
     rrd = tmp_path / f"{name}.rrd"
