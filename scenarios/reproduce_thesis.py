@@ -255,6 +255,66 @@ def _fidelity_section(fid: FidelityData) -> list[str]:
     return out
 
 
+def _lift_off_summary(rows: Sequence[reproduction.LiftOffRow], text: Sequence[tuple[Row, Row]]) -> list[str]:
+    """The summary's bullet on the lift-off section."""
+    off = [r for r in rows if r["off_ground"] > 0.0]
+    change, what = max(((r["push"][k] / r["pull"][k] - 1.0, f"{label}, {r['study']}, {r['preset']}")
+                        for r in rows for k, label, _ in reproduction.LIFT_OFF_STUDIES[r["study"]] if r["pull"][k]),
+                       key=lambda c: abs(c[0]))
+    flips = sum(a.holds != b.holds for a, b in text)
+    return [f"- **Tyre lift-off** (a finding of our own, its section below). With a tyre that can only push,",
+            f"  {len(off)} of {len(rows)} runs of the bump and step studies leave the ground (for up to "
+            f"{max((r['off_ground'] for r in rows), default=0.0):.3f} s); the peaks move by up to "
+            f"{100 * change:+.0f} % ({what}),",
+            f"  and {flips} of the text's {len(text)} rankings on these studies change their verdict. The rows keep "
+            "the thesis' tyre that can pull."]
+
+
+def _lift_off_section(rows: Sequence[reproduction.LiftOffRow], text: Sequence[tuple[Row, Row]],
+                      seconds: float) -> list[str]:
+    """A finding of our own: the bump and step studies again with a tyre that can only push."""
+    ranked = reproduction.lift_off_rankings(rows)
+    off = [r for r in rows if r["off_ground"] > 0.0]
+    changed = [(a, b) for a, b in text if a.holds != b.holds]
+    out = ["## A finding of our own: tyre lift-off in the bump and step studies", "",
+           "The thesis' tyre is a linear spring that can pull (reading notes item 9). Every row above keeps that",
+           "reading (`tyre_lift_off=False`, `hydrolink.thesis.presets`), as the frequency responses keep the thesis'",
+           "reading of the gravity term; here the bump and step studies run again, same inputs and grid, with",
+           f"`tyre_lift_off=True`, the default a user gets ({seconds:.1f} s of simulation,",
+           "`hydrolink.thesis.reproduction.lift_off_runs`). \"min load\" is the smallest total tyre force over the",
+           "static tyre load (below 0: the thesis' tyre pulls the axle down), \"pulling\" the longest time one tyre of",
+           "the thesis pulls, \"off the ground\" the longest time one tyre spends off the road with lift-off (the",
+           "wheel leaves as the load reaches 0 and flies on until it lands). Sampled every 2 ms.", "",
+           f"- {len(off)} of {len(rows)} runs leave the ground with lift-off ("
+           + ", ".join(sorted({r['study'] for r in off})) + "); the longest flight "
+           f"{max((r['off_ground'] for r in rows), default=0.0):.3f} s.",
+           f"- Of the text's {len(text)} rankings on these studies, {sum(bool(a.holds) for a, _ in text)} hold with the "
+           f"thesis' tyre and {sum(bool(b.holds) for _, b in text)} with lift-off"
+           + (": " + "; ".join(f"{a.key} {'holds' if a.holds else 'fails'} with the thesis' tyre, "
+                               f"{'holds' if b.holds else 'fails'} with lift-off ({b.ours})" for a, b in changed)
+              if changed else "; no ranking changes its verdict") + ".",
+           ]
+    for (study, key), (pull, push) in ranked.items():
+        label = next(lab for k, lab, _ in reproduction.LIFT_OFF_STUDIES[study] if k == key)
+        mine = [r for r in rows if r["study"] == study]
+        worst = max(mine, key=lambda r: abs(r["push"][key] / r["pull"][key] - 1.0))
+        out.append(f"- {studies.TITLES[study].split(' (')[0]}, {label}, lowest first: "
+                   + (f"{' < '.join(pull)} with either tyre" if pull == push else
+                      f"{' < '.join(pull)} with the thesis' tyre, {' < '.join(push)} with lift-off (the order changes)")
+                   + f"; the largest change {100 * (worst['push'][key] / worst['pull'][key] - 1.0):+.1f} % "
+                   f"({worst['preset']}).")
+    out += ["", "| study | suspension | number | thesis' tyre | lift-off | change | min load, thesis' tyre | "
+            "min load, lift-off | pulling [s] | off the ground [s] |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        for i, (key, label, unit) in enumerate(reproduction.LIFT_OFF_STUDIES[r["study"]]):
+            a, b = r["pull"][key], r["push"][key]
+            tail = (f"| {r['min_load_pull']:.2f} | {r['min_load_push']:.2f} | {r['pulling']:.3f} | {r['off_ground']:.3f} |"
+                    if i == 0 else "| | | | |")
+            out.append(f"| {r['study'] if i == 0 else ''} | {r['preset'] if i == 0 else ''} | {label} [{unit}] | {a:.4g} "
+                       f"| {b:.4g} | {100 * (b / a - 1.0) if a else 0.0:+.1f} % {tail}")
+    return out + [""]
+
+
 def _identify(args: argparse.Namespace, d: Chapter4, d5: Chapter5) -> Identified:
     """--identify: both readings (hydrolink.thesis.identification.both_readings) as report
     sections."""
@@ -348,6 +408,12 @@ def main(argv: list[str] | None = None) -> int:
                                    "IC-3: the thesis' incompressible model vs the compressible one")
     written.append((plotting.save(fig, figdir / "fidelity_comparison.png"),
                     "Beyond the thesis: incompressible vs compressible hydraulics, IC-3"))
+    tl = time.perf_counter()
+    lifted = reproduction.lift_off_runs(d)
+    t_lift = time.perf_counter() - tl
+    lift = reproduction.lift_off_effect(d, lifted)
+    lift_text = reproduction.lift_off_text_rankings(d, lifted)
+    t_compute += t_lift
     rows = reproduction.numbers(d)
     rows5 = reproduction.numbers5(d5)
     ranks5 = reproduction.rankings5(d5)
@@ -398,6 +464,7 @@ def main(argv: list[str] | None = None) -> int:
         + "; its manoeuvres keep it (the steady-turn rolls 0.065/0.038 rad reproduce with it). hydrolink keeps it on",
         "  by default (`gravity_roll_moment=True`); `scenarios/transmissibility.py --no-gravity` gives the thesis' reading.",
         "  The Sec 4.5 rows (attenuation, transmissibility rankings) use that reading; Table 4.2 shows both.",
+        *_lift_off_summary(lift, lift_text),
         "",
         *(ident["sections"] if ident else []),
         "## Numbers",
@@ -407,6 +474,7 @@ def main(argv: list[str] | None = None) -> int:
         "", "## Chapter 5", "", "### Numbers", "", *(ident["numbers5"] if ident else _table(rows5)),
         "", "### Rankings the text states", "", *(ident["rankings5"] if ident else _ranking_table(ranks5)),
         "", *_fidelity_section(fid),
+        "", *_lift_off_section(lift, lift_text, t_lift),
         "", "## Figures", "",
     ]
     for path, caption in written:

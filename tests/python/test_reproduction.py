@@ -84,3 +84,21 @@ def test_the_reports_counts_are_regenerated_not_typed(data):
     by_input = readings.tally_by_input(b)
     for k in ("calibration", "prediction"):
         assert sum(c[k] for c in by_input.values()) == sum(t[k] for t in b["tally"].values()), k
+
+
+def test_lift_off_changes_the_bumps_not_the_thesis_rows(data):
+    """The report's lift-off section: the thesis' rows keep the tyre that pulls; with
+    lift-off every tyre load stays >= 0, the 0.05 m bumps lift wheels off, the step does not."""
+    assert not any(r.config.tyre_lift_off for s in reproduction.LIFT_OFF_STUDIES for r in data["runs"][s].values())
+    push = reproduction.lift_off_runs(data)
+    assert all(r.config.tyre_lift_off for runs in push.values() for r in runs.values())
+    rows = reproduction.lift_off_effect(data, push)
+    assert len(rows) == 3 * 5
+    for r in rows:
+        assert r["min_load_push"] >= -1e-6, r
+        if r["study"] == "in_phase_bump":
+            assert r["min_load_pull"] < 0.0 and r["pulling"] > 0.0 and r["off_ground"] >= r["pulling"], r
+        if r["study"] == "right_wheel_step":
+            assert r["off_ground"] == 0.0 and r["push"] == pytest.approx(r["pull"], rel=1e-6), r
+    pairs = reproduction.lift_off_text_rankings(data, push)
+    assert pairs and all(a.key == b.key and a.key.startswith(reproduction.LIFT_OFF_RANKING_PREFIXES) for a, b in pairs)

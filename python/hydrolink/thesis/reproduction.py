@@ -7,7 +7,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from collections.abc import Iterable, Mapping
-from typing import Callable, Dict, List, Optional, Tuple, TypedDict, Union
+from typing import Callable, Dict, List, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -494,10 +494,12 @@ def _peaks(d: Chapter4, mode: str, which: str) -> Dict[str, float]:
     return {n: value(d["peaks"][FRF_GRAVITY][(n, mode)]) for n in PRESETS}
 
 
-def rankings(d: Chapter4) -> List[Row]:
-    """Every ranking of :data:`RANKINGS` tested on ``d``."""
+def rankings(d: Chapter4, prefixes: Tuple[str, ...] = ("",)) -> List[Row]:
+    """Every ranking of :data:`RANKINGS` (whose key starts with one of ``prefixes``) tested on ``d``."""
     rows = []
     for rk in RANKINGS:
+        if not rk.key.startswith(prefixes):
+            continue
         ok = bool(rk.test(d))
         rows.append(Row(rk.section, rk.statement, "stated", rk.finding(d), holds=ok, key=rk.key,
                         cause="" if ok else (rk.cause or "unexplained")))
@@ -512,6 +514,96 @@ def gravity_verdict(d: Chapter4) -> Dict[bool, float]:
         errs = [abs(d["peaks"][g][(n, "roll")].sprung.frequency / TABLE_4_2[n][0][0] - 1) for n in PRESETS]
         out[g] = float(np.mean(errs))
     return out
+
+
+# -- a finding of our own: what tyre lift-off changes in the bump and step studies -----------------
+
+#: The bump and step studies (the thesis' tyre pulls in the bumps, reading notes item 9),
+#: with the numbers compared: (summary key, label, unit); each is ranked by its first (the
+#: text's own metric of the study).
+LIFT_OFF_STUDIES: Dict[str, Tuple[Tuple[str, str, str], ...]] = {
+    "in_phase_bump": (("peak_bounce", "peak bounce", "m"),
+                      ("peak_vertical_acceleration", "peak vertical acceleration", "m/s^2")),
+    "out_of_phase_bump": (("peak_roll", "peak roll", "rad"), ("peak_roll_acceleration", "peak roll acceleration", "rad/s^2")),
+    "right_wheel_step": (("peak_vertical_acceleration", "peak vertical acceleration", "m/s^2"),
+                         ("peak_roll_acceleration", "peak roll acceleration", "rad/s^2")),
+}
+
+
+class LiftOffRow(TypedDict):
+    """One study and preset, the thesis' tyre (can pull) beside the tyre that can only push."""
+
+    study: str
+    preset: str
+    pull: Dict[str, float]  #: the study's numbers (LIFT_OFF_STUDIES) with the thesis' tyre
+    push: Dict[str, float]  #: the same with tyre lift-off
+    min_load_pull: float  #: -, the smallest total tyre force over the static load, thesis' tyre (< 0: it pulls)
+    min_load_push: float  #: -, the same with lift-off (>= 0)
+    off_ground: float  #: s, the longest time one tyre is off the road, with lift-off
+    pulling: float  #: s, the longest time one tyre pulls, thesis' tyre
+
+
+def _tyre_load_share(res: Result) -> FloatArray:
+    """Total tyre force over the static tyre load, (n, 2)."""
+    static = np.asarray(res.config.model.equilibrium.tyre_load, float)
+    return np.asarray((res.tyre_force + static[None, :]) / static[None, :], float)
+
+
+def lift_off_runs(d: StudyRuns) -> Dict[str, Dict[str, Result]]:
+    """The bump and step studies of ``d`` (run as the thesis reads them, with a tyre that can
+    pull) run again with the same inputs, grid and ``tyre_lift_off=True``: by study, then
+    preset. Only the tyre changes: every other field is the study's configuration."""
+    from ..simulation import simulate
+
+    out: Dict[str, Dict[str, Result]] = {}
+    for study in LIFT_OFF_STUDIES:
+        road, lateral = studies.inputs(study)
+        out[study] = {name: simulate(pull.config.replace(tyre_lift_off=True), road=road, lateral=lateral,
+                                     t_end=float(pull.t[-1]), dt=float(pull.t[1] - pull.t[0]))
+                      for name, pull in d["runs"][study].items()}
+    return out
+
+
+def lift_off_effect(d: StudyRuns, push: Dict[str, Dict[str, Result]]) -> List[LiftOffRow]:
+    """A row per study and preset: the thesis' runs of ``d`` beside :func:`lift_off_runs`."""
+    rows: List[LiftOffRow] = []
+    for study, metrics in LIFT_OFF_STUDIES.items():
+        for name, pull in d["runs"][study].items():
+            lifted = push[study][name]
+            dt = float(pull.t[1] - pull.t[0])
+            s_pull, s_push = studies.summary({name: pull})[name], studies.summary({name: lifted})[name]
+            share_pull, share_push = _tyre_load_share(pull), _tyre_load_share(lifted)
+            rows.append(LiftOffRow(
+                study=study, preset=name, pull={k: s_pull[k] for k, _, _ in metrics},
+                push={k: s_push[k] for k, _, _ in metrics},
+                min_load_pull=float(share_pull.min()), min_load_push=float(share_push.min()),
+                off_ground=float((~np.asarray(lifted.in_contact, bool)).sum(axis=0).max() * dt),
+                pulling=float((share_pull < 0.0).sum(axis=0).max() * dt)))
+    return rows
+
+
+def lift_off_rankings(rows: Sequence[LiftOffRow]) -> Dict[Tuple[str, str], Tuple[List[str], List[str]]]:
+    """(study, number) -> (presets ranked by it, lowest first, with the thesis' tyre; the
+    same with lift-off)."""
+    out: Dict[Tuple[str, str], Tuple[List[str], List[str]]] = {}
+    for study, metrics in LIFT_OFF_STUDIES.items():
+        mine = [r for r in rows if r["study"] == study]
+        for key, _, _ in metrics:
+            out[(study, key)] = ([r["preset"] for r in sorted(mine, key=lambda r: r["pull"][key])],
+                                 [r["preset"] for r in sorted(mine, key=lambda r: r["push"][key])])
+    return out
+
+
+#: The rankings of the text (RANKINGS) that the bump and step studies decide, by key prefix.
+LIFT_OFF_RANKING_PREFIXES = ("in_phase_", "out_of_phase_", "step_")
+
+
+def lift_off_text_rankings(d: Chapter4, push: Dict[str, Dict[str, Result]]) -> List[Tuple[Row, Row]]:
+    """Each ranking of the text on the bump and step studies, (with the thesis' tyre, with
+    lift-off): :func:`rankings` on ``d`` and on ``d`` with those studies' runs replaced."""
+    lifted: Chapter4 = {**d, "runs": {**d["runs"], **push},
+                        "summary": {**d["summary"], **{s: studies.summary(r) for s, r in push.items()}}}
+    return list(zip(rankings(d, LIFT_OFF_RANKING_PREFIXES), rankings(lifted, LIFT_OFF_RANKING_PREFIXES)))
 
 
 # -- Chapter 5 -----------------------------------------------------------------------------------
