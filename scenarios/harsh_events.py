@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Harsh events beyond the thesis' small motions (issue 15, part 5): a kerb strike (0.15 m
 step under the right tyre), a 0.3 m deep pothole under the left tyre and a washboard road,
-at speed, for IC-3 and the unconnected bus at both fidelities, with tyre lift-off (the
-presets' default). Prints the peaks, the time each run spends off the ground, the strut
-travel and the cavitation; writes out/harsh_events.png (all three events) and
+at speed, for IC-3 and the unconnected bus at both fidelities, with tyre lift-off and the
+struts' end stops (the presets' defaults). Prints the peaks, the time each run spends off
+the ground and on the stops, the strut travel and the cavitation; writes out/harsh_events.png (all three events) and
 out/harsh_events.rrd (the runs of one event, --record: the pothole by default).
 
     python scenarios/harsh_events.py [--preset IC-3 --preset unconnected] [--speed 10] [--t-end 2] [--record pothole]

@@ -92,6 +92,13 @@ RANGES: dict[Tuple[str, str], Range] = {(r.where, r.name): r for r in (
     Range(_C, "head_area", 1e-4, 0.1, "m^2", "an 11 mm to a 36 cm bore (the thesis 19 cm)"),
     Range(_C, "rod_side_area", 1e-5, 0.1, "m^2", "the annulus of such a bore", zero_ok=True),
     Range(_C, "orifice_area", 1e-7, 5e-3, "m^2", "0.1 mm^2 (a car's bleed) to 50 cm^2 (the thesis 3 cm^2)"),
+    Range(_C, "bump_travel", 0.01, 0.5, "m", "strut compression to the bump stop: a car's ~0.07 m to an off-road "
+          "truck's (inf: no stop, not checked)"),
+    Range(_C, "rebound_travel", 0.01, 0.5, "m", "strut extension to the rebound stop (inf: no stop, not checked)"),
+    Range(_C, "stop_stiffness", 1e3, 1e8, "N/m", "elastomer stops, linear part (the default 3e5)", zero_ok=True),
+    Range(_C, "stop_cubic_stiffness", 1e5, 1e12, "N/m^3", "elastomer stops, cubic part (the default 1.2e9)",
+          zero_ok=True),
+    Range(_C, "stop_damping", 10.0, 1e5, "N s/m", "elastomer stops' damping (the default 3000)", zero_ok=True),
     Range(_C, "pipe_length", 0.1, 30.0, "m", "across one axle to the length of an articulated truck"),
     Range(_C, "pipe_diameter", 2e-3, 0.1, "m", "a 2 mm hose to a 10 cm pipe (the thesis 3 cm)"),
     # -- the full vehicle --

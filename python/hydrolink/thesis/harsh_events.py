@@ -1,7 +1,7 @@
 """Harsh events beyond the thesis' small motions (issue 15, part 5): a kerb strike, a deep
 pothole and a washboard road at speed, for IC-3 and the unconnected bus at both fidelities,
-with tyre lift-off (the struts' end stops, issue 15 part 2, are not on this branch yet: the
-strut travel is reported, the stop contact is not). Used by scenarios/harsh_events.py.
+with tyre lift-off and the struts' end stops (the presets' defaults). Used by
+scenarios/harsh_events.py.
 
 The road is a point contact under each tyre (the thesis' tyre, now unable to pull): it
 follows the kerb and the pothole's profile exactly where the tyre touches, and a wheel that
@@ -76,7 +76,7 @@ def run(configs: Sequence[Config], evs: Sequence[Event], dt: float = 1e-3,
 
 
 def default_configs(names: Sequence[str] = PRESETS) -> List[Config]:
-    """The presets as the user gets them (tyre lift-off on)."""
+    """The presets as the user gets them (tyre lift-off and end stops on)."""
     return [preset(n) for n in names]
 
 
@@ -90,6 +90,8 @@ class Row(TypedDict):
     max_tyre_load: float  #: N, the largest total tyre force (static + increment)
     min_tyre_load: float  #: N, the smallest (0 when a wheel left the road)
     time_off_ground: float  #: s, the longest time any tyre was off the road (summed samples)
+    time_on_stops: float  #: s, samples with any end stop in contact, times dt
+    peak_stop_force: float  #: N, max |stop force| of a station (all its struts)
     strut_travel: Tuple[float, float]  #: m, the most compressed and most extended strut deflection
     cavitating: float  #: s, samples with a chamber below the vapour pressure, times dt
     min_pressure: float  #: Pa abs, the lowest chamber pressure (I or II)
@@ -101,9 +103,12 @@ def numbers(label: str, res: Result) -> Row:
     dt = float(res.t[1] - res.t[0]) if len(res.t) > 1 else 0.0
     load = res.tyre_force + np.asarray(res.config.model.equilibrium.tyre_load)[None, :]
     off = ~np.asarray(res.in_contact, bool)
+    stop = np.asarray(res.stop_force)
     return Row(label=label, complete=bool(res.complete), peak_roll=float(np.abs(res.roll).max()),
                peak_bounce=float(np.abs(res.bounce).max()), max_tyre_load=float(load.max()),
                min_tyre_load=float(max(load.min(), 0.0)), time_off_ground=float(off.sum(axis=0).max() * dt),
+               time_on_stops=float((stop != 0.0).any(axis=1).sum() * dt),
+               peak_stop_force=float(np.abs(stop).max()) if stop.size else 0.0,
                strut_travel=(float(res.z.min()), float(res.z.max())),
                cavitating=float(np.asarray(res.cavitating).any(axis=1).sum() * dt),
                min_pressure=float(min(res.p1.min(), res.p2.min())), steps=int(res.stats["steps"]))
@@ -117,20 +122,21 @@ def table(runs: Mapping[str, Result]) -> List[Row]:
 def format_table(rows: Sequence[Row]) -> str:
     """The rows as a fixed-width text table."""
     head = (f"{'run':34} {'roll [rad]':>10} {'bounce [m]':>10} {'max tyre [kN]':>13} {'off ground [s]':>14} "
-            f"{'travel [mm]':>15} {'cavit. [s]':>10} {'min p [kPa]':>11}")
+            f"{'on stops [s]':>12} {'stop [kN]':>9} {'travel [mm]':>15} {'cavit. [s]':>10} {'min p [kPa]':>11}")
     lines = [head]
     for r in rows:
         lo, hi = r["strut_travel"]
         lines.append(f"{r['label'] + ('' if r['complete'] else ' (stopped)'):34} {r['peak_roll']:10.4f} "
                      f"{r['peak_bounce']:10.4f} {r['max_tyre_load'] / 1e3:13.0f} {r['time_off_ground']:14.3f} "
+                     f"{r['time_on_stops']:12.3f} {r['peak_stop_force'] / 1e3:9.0f} "
                      f"{lo * 1e3:7.0f}/{hi * 1e3:<7.0f} {r['cavitating']:10.3f} {r['min_pressure'] / 1e3:11.0f}")
     return "\n".join(lines)
 
 
 def figure(runs: Mapping[str, Result], evs: Sequence[Event], title: str = "Harsh events") -> Figure:
     """One column per event: the total tyre load of each run on the struck side (0: off the
-    ground), its strut deflection, the sprung roll (bounce on the washboard) and the strut's
-    lowest chamber pressure with the vapour pressure."""
+    ground), its strut deflection with the stops' travel, the sprung roll (bounce on the
+    washboard) and the strut's lowest chamber pressure with the vapour pressure."""
     plt = pyplot
     fig, ax = plt.subplots(4, len(evs), figsize=(5.2 * len(evs), 13), squeeze=False)
     for col, ev in enumerate(evs):
@@ -153,6 +159,12 @@ def figure(runs: Mapping[str, Result], evs: Sequence[Event], title: str = "Harsh
         ax[0, col].set(title=ev.description, xlabel="Time [s]", ylabel=f"{side} tyre load [kN] (0: off the road)")
         ax[0, col].title.set_fontsize(8)
         cfg0 = next(iter(mine.values())).config if mine else None
+        if cfg0 is not None:  # the stops are at the static position's deflection +- their travel
+            bump, rebound = cfg0.side("bump_travel")[0], cfg0.side("rebound_travel")[0]
+            ax[1, col].axhline(-bump * 1e3, color="k", lw=0.8, ls=":")
+            ax[1, col].axhline(rebound * 1e3, color="k", lw=0.8, ls=":")
+            ax[1, col].set_title(f"dotted: the stops' travel from rest, -{bump * 1e3:.0f} / +{rebound * 1e3:.0f} mm",
+                                 fontsize=8)
         ax[1, col].set(xlabel="Time [s]", ylabel=f"{side} strut deflection [mm] (+ extension)")
         ax[2, col].set(xlabel="Time [s]", ylabel="sprung bounce x_s [m]" if ev.name == "washboard"
                        else "sprung roll θ_s [rad]")
