@@ -8,7 +8,7 @@ C++/CVODE core.
     res.roll.max()
 """
 
-from . import _core, analysis, batch, distributed, excitation
+from . import _core, analysis, batch, distributed, excitation, validity
 from .analysis import metrics, roads
 from .analysis.frequency_response import (Peak, Resonances, Transmissibility, linear_transmissibility, resonances,
                                           transmissibility)
@@ -29,7 +29,7 @@ __version__ = "0.1.0"
 __all__ = [
     "Config", "preset", "MultiStageDamper", "CompressibleHydraulics", "FIDELITIES", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "FULL_LAYOUTS", "anti_roll_bar_stiffness",
     "G", "simulate", "Result", "SimulationError", "ModelValidityWarning", "FullVehicle", "FullResult", "simulate_full", "mode_properties",
-    "excitation", "analysis", "roads", "metrics", "batch", "distributed", "run_batch", "JobError",
+    "excitation", "analysis", "roads", "metrics", "batch", "distributed", "run_batch", "JobError", "validity",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
     "natural_frequencies", "NaturalFrequencies", "modes", "linear_modes", "LinearMode",
     "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve", "damper_characteristic",

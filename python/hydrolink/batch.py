@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Dict, List, Optional, Tuple, Union, cast
 
-from . import _core
+from . import _core, validity
 from ._worker import run_cancellable
 from .config import Config
 from .simulation import Result, RunArgs, _prepare, default_method, simulate
@@ -110,7 +110,8 @@ def _metrics_caller(metrics: Optional[MetricsFunction]) -> Optional[Callable[[Re
 def run_batch(jobs: Sequence[Job], threads: Optional[int] = None, progress: Optional[bool] = None,
               metrics: Optional[MetricsFunction] = None) -> List[BatchResult]:
     """Run every job; returns, in order, a Result (or, with ``metrics``, the dict
-    ``metrics(result)`` or ``metrics(result, job)``) or a JobError for each job that failed
+    ``metrics(result)`` or ``metrics(result, job)``, with the run's ``flag_<condition>``
+    columns of hl.validity.flags added) or a JobError for each job that failed
     while running. Every job is checked first: a bad one raises ValueError naming its index
     and key before any job runs. ``threads``: C++ threads (default all cores);
     ``progress``: a bar (True), none (False) or, by default, one only on a terminal.
@@ -124,8 +125,9 @@ def run_batch(jobs: Sequence[Job], threads: Optional[int] = None, progress: Opti
     results: List[BatchResult] = []
     for i, ((cfg, _, method, fidelity), outcome) in enumerate(zip(prepared, outcomes)):
         if outcome.ok:
-            r = Result(outcome.result, cfg, method, fidelity)
-            results.append(call_metrics(r, jobs[i]) if call_metrics else r)
+            _, road, lateral = prepared[i][1][:3]
+            r = Result(outcome.result, cfg, method, fidelity, inputs={"road": road, "lateral": lateral})
+            results.append({**call_metrics(r, jobs[i]), **validity.flags(r.warnings)} if call_metrics else r)
         else:
             results.append(JobError(i, outcome.kind, outcome.error, outcome.t, outcome.flag))
     return results

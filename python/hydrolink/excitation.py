@@ -17,7 +17,7 @@ Two kinds, each a C++ type:
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Tuple, TypeVar, Union
+from typing import TYPE_CHECKING, Optional, Tuple, TypeVar, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -58,6 +58,32 @@ def _reduce(self: Union[RoadInput, AccelerationInput]) -> Tuple[object, _core._S
 # ``+`` that keeps the result picklable (the stub types both as the module's own).
 for _cls in (RoadInput, AccelerationInput):
     _cls.__reduce__ = _reduce  # type: ignore[method-assign, assignment]
+def sample_times(x: object) -> list[FloatArray]:
+    """The sample times [s] of every sampled record an input is made of (sampled_road,
+    sampled_acceleration, also inside sums); none for an input defined at every time."""
+    spec = getattr(x, "_spec", None)
+    if spec is None:
+        return []
+    builder, args, _ = spec
+    if builder in ("sampled_road", "sampled_acceleration"):
+        return [np.asarray(args[0], float)]
+    if builder in ("road_sum", "acceleration_sum"):
+        return [r for part in args for r in sample_times(part)]
+    return []
+
+
+def time_span(x: object) -> Optional[Tuple[float, float]]:
+    """(first, last) time [s] an input has data for: the span all its sampled records share
+    (outside its record a sampled input holds its end value); None for an input defined at
+    every time (the analytic ones). Also the inputs' ``time_span`` attribute."""
+    records = sample_times(x)
+    if not records:
+        return None
+    return (max(float(r[0]) for r in records), min(float(r[-1]) for r in records))
+
+
+for _cls in (RoadInput, AccelerationInput):
+    _cls.time_span = property(time_span)  # type: ignore[method-assign, assignment]
 RoadInput.__add__ = lambda a, b: road_sum(a, b)  # type: ignore[method-assign, assignment, return-value]
 AccelerationInput.__add__ = lambda a, b: acceleration_sum(a, b)  # type: ignore[method-assign, assignment, return-value]
 

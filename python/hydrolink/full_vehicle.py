@@ -19,12 +19,12 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 from collections.abc import Callable
-from typing import Dict, Optional, Tuple
+from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
 
-from . import _core, _deprecated, excitation
+from . import _core, _deprecated, excitation, validity
 from ._field_docs import document_fields
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
@@ -161,7 +161,11 @@ class FullResult:
     gas_volume, orifice_flow, strut_force, tyre_force, road, damper_stage, gas_temperature,
     cavitating; pipe_flow, pipe_reynolds (n, npipe); fluid_mass (n, ncircuit, compressible);
     hydraulic_state (n, nh, compressible); levelled_volume (n, ncircuit) [m^3]; lateral,
-    longitudinal (n,) [m/s^2]; stats; complete and error as hl.Result (on_error="partial")."""
+    longitudinal (n,) [m/s^2]; stats; complete and error as hl.Result (on_error="partial");
+    warnings: the run's hydrolink.validity.Finding list, as hl.Result's."""
+
+    #: the columns of ``q`` that are angles (validity.detect)
+    _ANGLES = {"body pitch": 1, "body roll": 2, "front axle roll": 4, "rear axle roll": 6}
 
     _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow", "strut_force",
                "tyre_force", "road", "damper_stage", "gas_temperature", "pipe_flow", "pipe_reynolds", "cavitating",
@@ -192,7 +196,8 @@ class FullResult:
     lateral: FloatArray  #: (n,) m/s^2, a_y
     longitudinal: FloatArray  #: (n,) m/s^2, a_x (< 0 brakes)
 
-    def __init__(self, raw: _core.Result, vehicle: FullVehicle, method: str, fidelity: str):
+    def __init__(self, raw: _core.Result, vehicle: FullVehicle, method: str, fidelity: str,
+                 inputs: Optional[validity.Inputs] = None):
         arrays = raw.take_arrays()  # moved out of the C++ result, not copied
         for name in self._ARRAYS:
             a: npt.NDArray[np.generic] = arrays[name]  # type: ignore[literal-required]  # name: one of _ARRAYS, the TypedDict's keys
@@ -207,6 +212,9 @@ class FullResult:
         #: what a failed ``on_error="partial"`` run would have raised (None when complete)
         self.error: Optional[SimulationError] = None if self.complete else _simulation_error(
             raw.failure_message, raw.failure_t, raw.failure_flag, raw.failure_state)
+        #: where the model's assumptions broke during the run (hydrolink.validity.Finding)
+        self.warnings: List[validity.Finding] = validity.detect(self, vehicle.config, angles=self._ANGLES,
+                                                                stations=STATIONS, sides=(0, 1, 0, 1), inputs=inputs)
 
     # The same names as the roll-plane Result's: bounce, roll.
     @property
@@ -246,7 +254,8 @@ def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = N
     under the front wheels (left, right); the rear wheels get ``rear_road``, or the front road
     delayed by wheelbase / ``speed`` [m/s] (None or 0 speed with no rear road: the rear
     wheels see the front road at the same time). ``lateral``, ``longitudinal``: accelerations
-    (a_x < 0 brakes). Otherwise as hl.simulate, also ``on_error="partial"``."""
+    (a_x < 0 brakes). Otherwise as hl.simulate, also ``on_error="partial"`` and the one
+    hl.ModelValidityWarning for a run whose assumptions broke (``res.warnings``)."""
     if not isinstance(vehicle, FullVehicle):
         raise ValueError(f"vehicle: expected a hl.FullVehicle, got {type(vehicle).__name__}")
     for name, v, kind in (("road", road, excitation.RoadInput), ("rear_road", rear_road, excitation.RoadInput),
@@ -271,7 +280,10 @@ def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = N
     y = [] if y0 is None else [float(v) for v in np.asarray(y0, dtype=float).ravel()]
     raw = _core.simulate(vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, ON_ERROR[on_error], fid,
                          longitudinal=longitudinal, rear_road=rear_road, rear_delay=delay)
-    return FullResult(raw, vehicle, method, fidelity)
+    res = FullResult(raw, vehicle, method, fidelity, inputs={"road": road, "rear_road": rear_road, "lateral": lateral,
+                                                               "longitudinal": longitudinal})
+    validity.emit(vehicle.label, res.warnings)
+    return res
 
 
 #: Modal strut-deflection patterns (FL, FR, RL, RR) with the axles held: body bounce,

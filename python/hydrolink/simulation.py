@@ -8,7 +8,7 @@ from typing import List, Optional, Tuple, TypedDict, Union
 import numpy as np
 import numpy.typing as npt
 
-from . import _core, _deprecated, excitation
+from . import _core, _deprecated, excitation, validity
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
 from .config import Config
@@ -82,6 +82,11 @@ class Result:
     absolute); fidelity: "incompressible" or "compressible"; compressible runs also have
     fluid_mass (n, ncircuit) [kg] and hydraulic_state (n, nh) with hydraulic_state_names.
 
+    warnings: the list of :class:`hydrolink.validity.Finding` of the run, one per condition
+    under which the model's assumptions broke (cavitation, large angles, turbulent pipes, a
+    damper beyond its range, inputs that do not cover the run; docs/model.md); empty for a
+    run inside them.
+
     complete: True for a run that reached the end of its grid. A run made with
     ``on_error="partial"`` that failed has complete False, only the samples computed before
     the failure (a prefix of the grid, possibly empty), and error: the hl.SimulationError it
@@ -115,7 +120,12 @@ class Result:
     fluid_mass: FloatArray  #: (n, ncircuit) kg, fluid in each circuit (compressible; n x 0 otherwise)
     hydraulic_state: FloatArray  #: (n, nh) the compressible model's hydraulic states (n x 0 otherwise)
 
-    def __init__(self, raw: _core.Result, config: Config, method: str, fidelity: str = "incompressible"):
+    #: the columns of ``q`` that are angles, and the per-side columns (validity.detect)
+    _ANGLES = {"body roll": 1, "axle roll": 3}
+    _STATIONS = ("left", "right")
+
+    def __init__(self, raw: _core.Result, config: Config, method: str, fidelity: str = "incompressible",
+                 inputs: Optional[validity.Inputs] = None):
         arrays = raw.take_arrays()  # moved out of the C++ result, not copied
         for name in self._ARRAYS:
             a: npt.NDArray[Union[np.float64, np.int32, np.bool_]] = arrays[name]  # type: ignore[literal-required]  # name: one of _ARRAYS, the TypedDict's keys
@@ -133,6 +143,9 @@ class Result:
         #: what a failed ``on_error="partial"`` run would have raised (None when complete)
         self.error: Optional[SimulationError] = None if self.complete else _simulation_error(raw.failure_message, raw.failure_t,
                                                                    raw.failure_flag, raw.failure_state)
+        #: where the model's assumptions broke during the run (hydrolink.validity.Finding)
+        self.warnings: List[validity.Finding] = validity.detect(self, config, angles=self._ANGLES,
+                                                                stations=self._STATIONS, sides=(0, 1), inputs=inputs)
 
     # The same quantity has the same name on FullResult: bounce, roll (and pitch there).
     @property
@@ -269,6 +282,7 @@ def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
     "finite-difference" (BDF); fidelity: "incompressible" (the thesis' model) or
     "compressible" (pressures, gas, pipe flows as states; parameters in cfg.compressible,
     atol scaled per state: Pa, m^3, K, m^3/s).
+    A run whose assumptions broke (``res.warnings``) emits one hl.ModelValidityWarning.
     Raises ValueError for bad arguments, hl.SimulationError (with .t, .flag, .state) if
     the run fails; with on_error="partial" a failed run instead returns the samples computed
     before the failure, with ``res.complete`` False and ``res.error`` the SimulationError.
@@ -277,8 +291,10 @@ def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
                           max_steps=max_steps, max_step=max_step, q0=q0, qd0=qd0, on_error=on_error,
                           fidelity=fidelity)
     model, road_in, lateral_in, times, options, y0, fid = args
-    return Result(_core.simulate(model, road_in, lateral_in, times, options, y0, code, fid), config,
-                  method or default_method(fidelity), fidelity)
+    res = Result(_core.simulate(model, road_in, lateral_in, times, options, y0, code, fid), config,
+                 method or default_method(fidelity), fidelity, inputs={"road": road_in, "lateral": lateral_in})
+    validity.emit(config.name, res.warnings)
+    return res
 
 
 def _state4(name: str, v: Optional[npt.ArrayLike]) -> FloatArray:

@@ -78,7 +78,8 @@ def test_simulate_outputs():
     road = hl.excitation.half_sine(height=0.05, duration=0.2, start=0.1, wheels="out-of-phase")
     t = np.linspace(0, 2, 501)
     lat = hl.excitation.sampled_acceleration(t, 0.5 * np.sin(2 * np.pi * 0.3 * t))
-    res = hl.simulate(cfg, road=road, lateral=lat, t_end=2.0, dt=4e-3, rtol=1e-8, atol=1e-10)
+    with pytest.warns(hl.ModelValidityWarning, match="cavitation"):  # the thesis' bump, below zero absolute
+        res = hl.simulate(cfg, road=road, lateral=lat, t_end=2.0, dt=4e-3, rtol=1e-8, atol=1e-10)
     n = 501
     assert res.t.shape == (n,)
     for name in ("q", "qd", "qdd"):
@@ -101,7 +102,7 @@ def test_simulate_outputs():
 def test_sampled_road_reproduces_the_half_sine():
     cfg = hl.preset("IC-1")
     bump = hl.excitation.half_sine(0.03, 0.25, 0.2, "right")
-    ts = np.linspace(0, 1.0, 2001)
+    ts = np.linspace(0, 2.0, 4001)  # the whole run: a shorter record would hold its end (input_coverage)
     right = np.array([bump(t)[0][1] for t in ts])
     sampled = hl.excitation.sampled_road(ts, np.zeros_like(ts), right)
     a = hl.simulate(cfg, road=bump, t_end=2.0, dt=0.01)
@@ -127,8 +128,11 @@ def test_steady_lateral_acceleration_matches_the_linear_static_roll():
 def test_adams_bdf_and_jacobians_agree():
     cfg = hl.preset("IC-3")
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "left")
-    runs = [hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-9, atol=1e-12, method=m, jacobian=j)
-            for m, j in (("adams", "analytic"), ("bdf", "analytic"), ("bdf", "finite-difference"))]
+    with hl.validity.collecting():  # the 0.05 m bump cavitates in each: the same findings, compared below
+        runs = [hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-9, atol=1e-12, method=m, jacobian=j)
+                for m, j in (("adams", "analytic"), ("bdf", "analytic"), ("bdf", "finite-difference"))]
+    assert [f.condition for f in runs[0].warnings] == ["cavitation"]
+    assert all([f.condition for f in r.warnings] == ["cavitation"] for r in runs)
     scale = np.abs(runs[0].q).max()
     for r in runs[1:]:
         assert np.abs(r.q - runs[0].q).max() < 1e-6 * scale
@@ -137,8 +141,9 @@ def test_adams_bdf_and_jacobians_agree():
 def test_dopri5_agrees_with_cvode_and_says_so():
     cfg = hl.preset("IC-3")
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
-    ref = hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-11, atol=1e-13, method="bdf")
-    rk = hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-9, atol=1e-12, method="dopri5")
+    with hl.validity.collecting():  # the thesis' bump cavitates (test_validity); the methods are compared here
+        ref = hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-11, atol=1e-13, method="bdf")
+        rk = hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-9, atol=1e-12, method="dopri5")
     assert np.abs(rk.q - ref.q).max() < 1e-6 * np.abs(ref.q).max()
     assert rk.stats["method"] == "dopri5" and rk.stats["restarts"] == 2  # the bump's two kinks
     assert rk.stats["steps"] > 0 and rk.stats["rhs_evals"] >= 6 * rk.stats["steps"]
@@ -229,7 +234,8 @@ def test_runs_release_the_gil():
     out = {}
 
     def run(k):
-        out[k] = hl.simulate(cfg, road=road, t_end=3600.0, dt=0.05, rtol=1e-10, atol=1e-12)
+        with hl.validity.collecting():  # per thread (a context variable): the bump cavitates
+            out[k] = hl.simulate(cfg, road=road, t_end=3600.0, dt=0.05, rtol=1e-10, atol=1e-12)
 
     threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]
     start = last = time.perf_counter()
@@ -270,7 +276,7 @@ def test_help_describes_every_field_with_its_unit(cls):
 def test_ride_metrics_keys_are_the_documented_ones():
     res = hl.simulate(hl.preset("IC-3"), road=hl.excitation.harmonic(0.01, 2.0, "left"), t_end=2.0, dt=1e-2)
     m = hl.metrics.ride_metrics(res, skip=0.5)
-    assert list(m) == list(hl.metrics.RIDE_METRICS)
+    assert list(m) == list(hl.metrics.RIDE_METRICS) + [f"flag_{c}" for c in hl.validity.CONDITIONS]
     for key, (unit, meaning) in hl.metrics.RIDE_METRICS.items():
         assert f"{key} [{unit}]" in hl.metrics.ride_metrics.__doc__ and meaning in hl.metrics.ride_metrics.__doc__
         assert np.isfinite(m[key]) and m[key] > 0

@@ -15,6 +15,10 @@ def _jobs(n=6):
             for a in np.linspace(2e-4, 5e-4, n)]
 
 
+#: the columns every batch row gets (hl.validity.flags)
+FLAGS = [f"flag_{c}" for c in hl.validity.CONDITIONS]
+
+
 def peak_roll(res):  # module level: picklable for Dask
     return {"peak_roll": float(np.abs(res.roll).max()), "steps": res.stats["steps"]}
 
@@ -28,8 +32,10 @@ def test_batch_equals_single_runs_and_keeps_going_after_failures():
     for i, job in enumerate(jobs):
         if isinstance(out[i], hl.Result):
             kw = dict(job)
-            single = hl.simulate(kw.pop("config"), **kw)
+            with hl.validity.collecting():  # the thesis' bump cavitates: a batch collects, as here
+                single = hl.simulate(kw.pop("config"), **kw)
             np.testing.assert_array_equal(out[i].q, single.q)
+            assert out[i].warnings == single.warnings
     assert sum(isinstance(r, hl.Result) for r in out) == 4
 
 
@@ -102,7 +108,7 @@ def test_the_error_column_only_when_a_job_failed():
     jobs[1] = dict(jobs[1], max_steps=3)
     rows = hl.run_batch(jobs, progress=False, metrics=peak_roll)
     df = hl.batch.table(rows, columns={"job": [0, 1, 2]})
-    assert list(df.columns) == ["job", "peak_roll", "steps", "error"]
+    assert list(df.columns) == ["job", "peak_roll", "steps", *FLAGS, "error"]
     assert df["error"].tolist()[0] == "" and df["error"].tolist()[1].startswith("SimulationError: ")
     assert np.isnan(df["peak_roll"][1]) and df["peak_roll"][0] > 0
 
@@ -112,7 +118,9 @@ def test_threads_do_not_change_results_and_metrics_make_a_table():
     b = hl.run_batch(_jobs(), threads=2, progress=False, metrics=peak_roll)
     assert a == b
     df = hl.batch.table(a, columns={"orifice_area": np.linspace(2e-4, 5e-4, 6)})
-    assert list(df.columns) == ["orifice_area", "peak_roll", "steps"]  # no failure: no error column
+    assert list(df.columns) == ["orifice_area", "peak_roll", "steps", *FLAGS]  # no failure: no error column
+    # the issue's orifice sweep: all but the largest orifice go below zero absolute
+    assert df["flag_cavitation"].tolist() == [True] * 5 + [False]
     assert len(df) == 6 and (df["peak_roll"] > 0).all()
 
 
@@ -136,6 +144,7 @@ def test_dask_local_cluster_equals_the_local_batch():
             Client(cluster) as client:
         dist = hl.distributed.run_batch(jobs, metrics=peak_roll, client=client, chunk_size=2, progress=False)
     assert dist.equals(local)
+    assert set(FLAGS) <= set(dist.columns) and dist["flag_cavitation"].tolist() == [True] * 5 + [False]
 
 
 def test_design_carries_the_load_and_pareto_front(tmp_path, monkeypatch):

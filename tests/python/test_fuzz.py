@@ -262,7 +262,8 @@ def check_run(cfg, road, lateral, kw):
     """The run's outcome is one of the three allowed answers; returns which."""
     note(f"simulate({kw})")
     try:
-        res = hl.simulate(cfg, road=road, lateral=lateral, **kw)
+        with hl.validity.collecting():  # wild designs leave the model's range: the findings are checked below
+            res = hl.simulate(cfg, road=road, lateral=lateral, **kw)
     except ValueError as e:
         assert _names_field(str(e), kw), f"ValueError names none of {sorted(kw)}: {e}"
         return "argument rejected"
@@ -272,6 +273,7 @@ def check_run(cfg, road, lateral, kw):
     for name in OUTPUTS:
         a = getattr(res, name)
         assert np.all(np.isfinite(a)), f"{name} has non-finite values in a run that returned"
+    check_findings(res)
     if res.complete:
         assert res.error is None and len(res.t) >= 2
     else:
@@ -279,6 +281,15 @@ def check_run(cfg, road, lateral, kw):
         check_simulation_error(res.error)
         return f"partial {res.error.flag}"
     return "finished"
+
+
+def check_findings(res):
+    """Every finding names a known condition, lies inside the run and adds up its spans."""
+    for f in res.warnings:
+        assert f.condition in hl.validity.CONDITIONS and f.message and f.advice and f.unit, f
+        assert all(res.t[0] <= a <= b <= res.t[-1] for a, b in f.spans) and f.spans, f
+        assert res.t[0] <= f.first_time <= res.t[-1] and math.isfinite(f.extent), f
+        assert f.duration == pytest.approx(sum(b - a for a, b in f.spans), abs=1e-12), f
 
 
 def check_simulation_error(e):
@@ -473,8 +484,9 @@ def test_mirror_symmetry_of_a_left_and_a_right_bump(cfg, h):
     # bounce alike, roll opposite, left and right swapped. The C++ test's 1e-6 of the peak;
     # measured at most 3.8e-9 over 60 random designs (python benchmarks/invariant_margins.py).
     t_end, dt = 1.5, 0.01
-    a = hl.simulate(cfg, road=hl.excitation.half_sine(h, 0.2, 0.1, "left"), t_end=t_end, dt=dt, **TIGHT)
-    b = hl.simulate(mirrored(cfg), road=hl.excitation.half_sine(h, 0.2, 0.1, "right"), t_end=t_end, dt=dt, **TIGHT)
+    with hl.validity.collecting():  # random designs under a bump may cavitate: not what is checked here
+        a = hl.simulate(cfg, road=hl.excitation.half_sine(h, 0.2, 0.1, "left"), t_end=t_end, dt=dt, **TIGHT)
+        b = hl.simulate(mirrored(cfg), road=hl.excitation.half_sine(h, 0.2, 0.1, "right"), t_end=t_end, dt=dt, **TIGHT)
     sign = np.array([1.0, -1.0, 1.0, -1.0])
     scale = np.abs(a.q).max(axis=0)
     assert scale[1] > 1e-5  # the bump rolls the body: the check is not vacuous
@@ -529,7 +541,8 @@ def test_free_decay_never_creates_energy(cfg, direction):
 def test_fluid_volume_is_conserved(cfg, h):
     # Each accumulator's gas volume changes by exactly what its chambers gained (geometry),
     # and by minus what flowed through its orifice (the integral of the flow output).
-    res = hl.simulate(cfg, road=hl.excitation.half_sine(h, 0.2, 0.05, "out-of-phase"), t_end=0.6, dt=2e-4, **TIGHT)
+    with hl.validity.collecting():  # the balance holds in the model's equations, cavitating or not
+        res = hl.simulate(cfg, road=hl.excitation.half_sine(h, 0.2, 0.05, "out-of-phase"), t_end=0.6, dt=2e-4, **TIGHT)
     v0 = np.array(hl.static_equilibrium(cfg).gas_volume)
     a2, a1 = np.array(cfg.side("head_area")), np.array(cfg.side("rod_side_area"))
     gained = np.c_[a2[0] * res.z[:, 0] - a1[1] * res.z[:, 1], a2[1] * res.z[:, 1] - a1[0] * res.z[:, 0]]
@@ -611,11 +624,13 @@ def test_fuzz_full_vehicle(changes, base):
         return
     road = hl.excitation.half_sine(0.03, 0.1, 0.05, "left")
     try:
-        res = hl.simulate_full(bus, road=road, speed=20.0, t_end=0.3, dt=0.01, max_steps=20000)
+        with hl.validity.collecting():
+            res = hl.simulate_full(bus, road=road, speed=20.0, t_end=0.3, dt=0.01, max_steps=20000)
     except hl.SimulationError as e:
         check_simulation_error(e)
         event(f"SimulationError {e.flag}")
         return
     for name in ("q", "qd", "qdd", "p1", "p2", "p3", "strut_force", "tyre_force"):
         assert np.all(np.isfinite(getattr(res, name))), name
+    check_findings(res)
     event("finished")

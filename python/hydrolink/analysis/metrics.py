@@ -12,6 +12,7 @@ import numpy as np
 import numpy.typing as npt
 
 from .._typing import FloatArray
+from ..validity import flags
 
 if TYPE_CHECKING:
     from ..simulation import Result
@@ -162,7 +163,9 @@ def ride_metrics(res: Result, skip: float = 0.0) -> Dict[str, float]:
     """Comfort, road holding and working space of one roll-plane run (hl.Result) from
     ``skip`` [s] on (the start's transient left out). Needs a uniform time grid of at least
     16 samples after ``skip`` (ValueError otherwise). Returns {key: value} with the keys of
-    :data:`RIDE_METRICS` (listed below with their units)."""
+    :data:`RIDE_METRICS` (listed below with their units) and, for a design search to exclude
+    invalid designs, a bool ``flag_<condition>`` per condition of hl.validity.CONDITIONS
+    (True: the run's ``res.warnings`` has it, anywhere in the run)."""
     sel = res.t >= skip
     t = res.t[sel]
     if t.size < 16:
@@ -184,6 +187,8 @@ def ride_metrics(res: Result, skip: float = 0.0) -> Dict[str, float]:
         "rms_working_space": float(max(rms(res.z[sel, 0]), rms(res.z[sel, 1]))),
         "peak_working_space": float(np.abs(res.z[sel]).max()),
     }
+    # bool columns: True where the model's assumptions broke anywhere in the run (validity.flags)
+    out.update(flags(res.warnings))
     return out
 
 

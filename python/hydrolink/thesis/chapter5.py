@@ -20,6 +20,7 @@ from ..dampers import MultiStageDamper
 from ..analysis.frequency_response import Transmissibility, transmissibility
 from ..analysis.metrics import Spectrum, psd, ride_metrics
 from ..simulation import Result, simulate
+from ..validity import collecting
 
 #: (t, left, right) of a two-track road profile: s, m, m.
 Profile = Tuple[FloatArray, FloatArray, FloatArray]
@@ -41,6 +42,7 @@ def compare(study: str, t_end: Optional[float] = None, dt: float = 1e-3, **overr
     return studies.run(study, t_end=t_end, dt=dt, configs=configs(), **overrides)  # type: ignore[arg-type]
 
 
+@collecting()  # the thesis' reading on purpose: findings stay on res.warnings
 def steady_harmonic(frequency: float = 6.0, amplitude: float = 0.01, cycles: int = 60,
                     dt: float = 2e-4) -> Dict[str, Result]:
     """Fig 5.13: 0.01 m out-of-phase input near 6 Hz, both dampers, run ``cycles`` cycles
@@ -70,6 +72,7 @@ def crossing(x: npt.ArrayLike, y: npt.ArrayLike, level: float) -> float:
     return float(xs[i] + (level - ys[i]) * (xs[i + 1] - xs[i]) / (ys[i + 1] - ys[i]))
 
 
+@collecting()  # the thesis' reading on purpose: findings stay on res.warnings
 def peak_strut_velocity_vs_lateral(amplitudes: Optional[npt.ArrayLike] = None, t_end: float = 8.0,
                                    **overrides: float) -> Tuple[FloatArray, FloatArray]:
     """Fig 5.8: peak strut velocity [m/s] of IC-3 with the fixed orifice a_1 under rounded-
@@ -108,6 +111,7 @@ def damper_sweeps(freqs: Optional[npt.ArrayLike] = None,
     return out
 
 
+@collecting()  # the thesis' reading on purpose: findings stay on res.warnings
 def random_road(road: str = "asphalt", speed: float = 20.0, duration: float = 60.0, seed: int = 1,
                 presets: Iterable[str] = ("unconnected", "IC-3"), dt: float = 1e-3,
                 tracks: str = "identical") -> Tuple[Profile, Dict[str, Result]]:

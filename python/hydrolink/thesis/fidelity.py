@@ -16,6 +16,7 @@ from ..compressible import CompressibleHydraulics
 from ..config import Config, preset
 from ..analysis.linear_modes import linear_modes
 from ..simulation import Result, simulate
+from ..validity import collecting
 
 if TYPE_CHECKING:
     from ..analysis.frequency_response import Transmissibility
@@ -42,6 +43,7 @@ def convergence_inputs() -> Dict[str, ConvergenceInput]:
             "lane change": (None, excitation.lane_change(start=0.2), 4.0)}
 
 
+@collecting()  # the thesis' reading on purpose: findings stay on res.warnings
 def convergence(cfg: Optional[Config] = None, factors: Sequence[float] = FACTORS, rtol: float = 1e-9) -> Dict[str, List[Tuple[float, float]]]:
     """input -> [(factor, max |q_c - q_i| / max |q_i| of the input's main coordinate)] as the
     bulk modulus grows by ``factor`` and the pipe inertance shrinks by it."""
@@ -62,6 +64,7 @@ def convergence(cfg: Optional[Config] = None, factors: Sequence[float] = FACTORS
     return out
 
 
+@collecting()  # the thesis' reading on purpose: findings stay on res.warnings
 def both(cfg: Config, road: Optional[excitation.RoadInput] = None,
          lateral: Optional[excitation.AccelerationInput] = None, t_end: float = 5.0,
          dt: float = 1e-3) -> Dict[str, Result]:

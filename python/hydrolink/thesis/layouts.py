@@ -16,6 +16,7 @@ from ..analysis import roads
 from ..config import G, preset
 from ..full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
 from ..analysis.metrics import weighted_rms
+from ..validity import collecting
 
 #: The four layouts on the thesis bus: the thesis' unconnected struts, and IC-3's struts
 #: (A_1 > 0) in each interconnected layout.
@@ -85,6 +86,7 @@ def manoeuvre(name: str, speed: float = 20.0, seed: int = 1,
 MANOEUVRES = ("braking", "acceleration", "turn", "lane-change", "combined", "twist", "bump", "random")
 
 
+@collecting()  # the thesis' reading on purpose: findings stay on res.warnings
 def run(layout: str, name: str, fidelity: str = "incompressible", dt: float = 2e-3, speed: float = 20.0,
         seed: int = 1, duration: Optional[float] = None) -> FullResult:
     """One manoeuvre of :data:`MANOEUVRES` (:func:`manoeuvre`) on ``layout``'s vehicle."""
@@ -118,6 +120,7 @@ def comparison(progress: bool = False) -> Dict[str, LayoutRow]:
     return rows
 
 
+@collecting()  # the thesis' reading on purpose: findings stay on res.warnings
 def payload_step(layout: str = "roll", payload: float = 0.3, x: float = -1.5, levelling: float = 2.0,
                  t_end: float = 20.0, dt: float = 0.01) -> Dict[str, FullResult]:
     """Add ``payload`` (a fraction of the body mass) ``x`` [m] from the c.g. at t = 0 to a

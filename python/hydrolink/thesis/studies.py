@@ -18,6 +18,7 @@ from .._typing import FloatArray
 from ..config import DISPLAY_NAMES, G, PRESETS, Config, preset
 from ..full_vehicle import FullResult, FullVehicle
 from ..simulation import Result, simulate
+from ..validity import collecting
 
 if TYPE_CHECKING:
     from ..analysis.frequency_response import Transmissibility
@@ -54,7 +55,7 @@ PANELS: Dict[str, list[Panel]] = {
     "out_of_phase_bump": [
         (r"$\theta_s$ [rad]", "Roll angle of the sprung mass (Fig 4.14)", lambda r: r.roll),
         (r"$\ddot{\theta}_s$ [rad/s$^2$]", "Roll acceleration of the sprung mass (Fig 4.15)", lambda r: r.qdd[:, 1]),
-        (r"$p_2$ left [kPa abs]", "Chamber II pressure, left strut", lambda r: r.p2[:, 0] / 1e3)],
+        (r"$p_2$ left [kPa abs]", "Chamber II pressure, left strut", lambda r: r.p2[:, 0] / 1e3, 1e3)],
     "right_wheel_step": [
         (r"$\ddot{x}_s$ [m/s$^2$]", "Vertical acceleration of the sprung mass (Fig 4.16)", lambda r: r.qdd[:, 0]),
         (r"$\ddot{\theta}_s$ [rad/s$^2$]", "Roll acceleration of the sprung mass (Fig 4.17)", lambda r: r.qdd[:, 1])],
@@ -105,6 +106,7 @@ def inputs(study: str,
     raise ValueError(f"study: expected one of {', '.join(INPUTS)}, got {study!r}")
 
 
+@collecting()  # the thesis' reading on purpose: findings stay on res.warnings
 def run(study: str, presets: Optional[Iterable[str]] = None, t_end: Optional[float] = None, dt: float = 2e-3,
         configs: Optional[Dict[str, Config]] = None, **overrides: float) -> Dict[str, Result]:
     """Run a study on the named presets (default: all five) or on given configs."""
@@ -232,11 +234,10 @@ def scenario_main(study: str, argv: Optional[Sequence[str]], *, description: str
     title = TITLES[study]
     print_configs(results.values())
     print_table(title, summary(results), COLUMNS[study])
-    cavitating = [DISPLAY_NAMES.get(n, n) for n, r in results.items() if min(r.p1.min(), r.p2.min()) < 0.0]
-    if cavitating:
-        print("note: the thesis' incompressible model gives negative absolute pressure during fast strut motion in "
-              f"{', '.join(cavitating)}; real oil would cavitate there: fidelity='compressible' models it "
-              "(scenarios/compressible_hydraulics.py)")
+    for name, r in results.items():  # the runs collect their findings (the thesis' reading): said here
+        for f in r.warnings:
+            print(f"note: {DISPLAY_NAMES.get(name, name)}: {f.condition} from t = {f.first_time:.3g} s for "
+                  f"{f.duration:.3g} s: {f.message}; {f.advice}")
     rrd = recording.record_runs(args.save, results, f"hydrolink_{study}")
     png = plotting.save(plotting.time_histories(results, PANELS[study], title), args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} ({rrd.stat().st_size / 1e6:.1f} MB) and {png}")
