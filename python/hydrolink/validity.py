@@ -41,8 +41,7 @@ class ModelValidityWarning(UserWarning):
 
 
 #: The conditions a finding may name (the ``flag_<condition>`` columns, in this order).
-CONDITIONS = ("cavitation", "large_angle", "tyre_lift_off", "end_stop", "turbulent_pipe", "damper_range",
-              "input_coverage")
+CONDITIONS = ("cavitation", "large_angle", "tyre_lift_off", "turbulent_pipe", "damper_range", "input_coverage")
 
 #: rad. The equations take sin x = x and cos x = 1 for every roll and pitch angle (eqs 2.1-2.4,
 #: 2.26-2.33); cos x departs from 1 by 1 % at arccos(0.99) = 0.1415 rad (8.1 deg), sin x / x
@@ -92,6 +91,7 @@ class _Run(Protocol):
     orifice_flow: npt.NDArray[np.float64]
     pipe_reynolds: npt.NDArray[np.float64]
     cavitating: npt.NDArray[np.bool_]
+    in_contact: npt.NDArray[np.bool_]
     fidelity: str
 
 
@@ -226,10 +226,20 @@ def _input_coverage(res: _Run, inputs: Inputs) -> List[Finding]:
     return out
 
 
-def _stop_and_contact(res: object, stations: Sequence[str]) -> List[Finding]:
-    """Tyre off the ground (``in_contact``) and end stop reached (``stop_force``), for
-    results that carry them."""
-    return []
+def _tyre_lift_off(res: _Run, config: Config, stations: Sequence[str]) -> List[Finding]:
+    off = ~np.asarray(res.in_contact, bool)
+    if off.size == 0 or not off.any():
+        return []
+    rows = _any(off, 1)
+    longest = max(b - a for a, b in _spans(res.t, rows))
+    where = _where(stations, _any(off, 0))
+    if config.tyre_lift_off:
+        return [_finding("tyre_lift_off", res.t, rows, f"tyre {where} off the ground (no load), longest {longest:.3g} s",
+                         longest, "s", "the wheel leaves the road: no road holding, a landing impact; check the "
+                         "input's size")]
+    return [_finding("tyre_lift_off", res.t, rows, f"tyre {where} pulling the axle down (total tyre force < 0: the "
+                     f"thesis' linear tyre, tyre_lift_off=False), longest {longest:.3g} s", longest, "s",
+                     "a real tyre leaves the ground instead; run with tyre_lift_off=True")]
 
 
 def detect(res: _Run, config: Config, *, angles: Mapping[str, int], stations: Sequence[str],
@@ -239,7 +249,7 @@ def detect(res: _Run, config: Config, *, angles: Mapping[str, int], stations: Se
     in the config's per-side fields; ``inputs`` the inputs it ran with."""
     if res.t.size == 0:
         return []
-    return (_cavitation(res, config, stations) + _large_angle(res, angles) + _stop_and_contact(res, stations)
+    return (_cavitation(res, config, stations) + _large_angle(res, angles) + _tyre_lift_off(res, config, stations)
             + _turbulent_pipe(res, config) + _damper_range(res, config, stations, sides)
             + _input_coverage(res, inputs or {}))
 

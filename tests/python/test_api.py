@@ -78,7 +78,7 @@ def test_simulate_outputs():
     road = hl.excitation.half_sine(height=0.05, duration=0.2, start=0.1, wheels="out-of-phase")
     t = np.linspace(0, 2, 501)
     lat = hl.excitation.sampled_acceleration(t, 0.5 * np.sin(2 * np.pi * 0.3 * t))
-    with pytest.warns(hl.ModelValidityWarning, match="cavitation"):  # the thesis' bump, below zero absolute
+    with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):  # the thesis' bump lifts the wheels
         res = hl.simulate(cfg, road=road, lateral=lat, t_end=2.0, dt=4e-3, rtol=1e-8, atol=1e-10)
     n = 501
     assert res.t.shape == (n,)
@@ -128,11 +128,10 @@ def test_steady_lateral_acceleration_matches_the_linear_static_roll():
 def test_adams_bdf_and_jacobians_agree():
     cfg = hl.preset("IC-3")
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "left")
-    with hl.validity.collecting():  # the 0.05 m bump cavitates in each: the same findings, compared below
+    with hl.validity.collecting():  # the 0.05 m bump lifts a wheel in each: the same findings, compared below
         runs = [hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-9, atol=1e-12, method=m, jacobian=j)
                 for m, j in (("adams", "analytic"), ("bdf", "analytic"), ("bdf", "finite-difference"))]
-    assert [f.condition for f in runs[0].warnings] == ["cavitation"]
-    assert all([f.condition for f in r.warnings] == ["cavitation"] for r in runs)
+    assert all([f.condition for f in r.warnings] == ["tyre_lift_off"] for r in runs)
     scale = np.abs(runs[0].q).max()
     for r in runs[1:]:
         assert np.abs(r.q - runs[0].q).max() < 1e-6 * scale
@@ -141,7 +140,7 @@ def test_adams_bdf_and_jacobians_agree():
 def test_dopri5_agrees_with_cvode_and_says_so():
     cfg = hl.preset("IC-3")
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
-    with hl.validity.collecting():  # the thesis' bump cavitates (test_validity); the methods are compared here
+    with hl.validity.collecting():  # the thesis' bump lifts the wheels (test_validity); the methods are compared here
         ref = hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-11, atol=1e-13, method="bdf")
         rk = hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-9, atol=1e-12, method="dopri5")
     assert np.abs(rk.q - ref.q).max() < 1e-6 * np.abs(ref.q).max()
@@ -234,7 +233,7 @@ def test_runs_release_the_gil():
     out = {}
 
     def run(k):
-        with hl.validity.collecting():  # per thread (a context variable): the bump cavitates
+        with hl.validity.collecting():  # per thread (a context variable): the bump lifts the wheels
             out[k] = hl.simulate(cfg, road=road, t_end=3600.0, dt=0.05, rtol=1e-10, atol=1e-12)
 
     threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]

@@ -32,7 +32,7 @@ def test_batch_equals_single_runs_and_keeps_going_after_failures():
     for i, job in enumerate(jobs):
         if isinstance(out[i], hl.Result):
             kw = dict(job)
-            with hl.validity.collecting():  # the thesis' bump cavitates: a batch collects, as here
+            with hl.validity.collecting():  # the thesis' bump lifts the wheels: a batch collects, as here
                 single = hl.simulate(kw.pop("config"), **kw)
             np.testing.assert_array_equal(out[i].q, single.q)
             assert out[i].warnings == single.warnings
@@ -119,8 +119,8 @@ def test_threads_do_not_change_results_and_metrics_make_a_table():
     assert a == b
     df = hl.batch.table(a, columns={"orifice_area": np.linspace(2e-4, 5e-4, 6)})
     assert list(df.columns) == ["orifice_area", "peak_roll", "steps", *FLAGS]  # no failure: no error column
-    # the issue's orifice sweep: all but the largest orifice go below zero absolute
-    assert df["flag_cavitation"].tolist() == [True] * 5 + [False]
+    # the issue's orifice sweep: the tyre leaves the ground in all but the largest orifice
+    assert df["flag_tyre_lift_off"].tolist() == [True] * 5 + [False]
     assert len(df) == 6 and (df["peak_roll"] > 0).all()
 
 
@@ -144,7 +144,7 @@ def test_dask_local_cluster_equals_the_local_batch():
             Client(cluster) as client:
         dist = hl.distributed.run_batch(jobs, metrics=peak_roll, client=client, chunk_size=2, progress=False)
     assert dist.equals(local)
-    assert set(FLAGS) <= set(dist.columns) and dist["flag_cavitation"].tolist() == [True] * 5 + [False]
+    assert set(FLAGS) <= set(dist.columns) and dist["flag_tyre_lift_off"].tolist() == [True] * 5 + [False]
 
 
 def test_design_carries_the_load_and_pareto_front(tmp_path, monkeypatch):

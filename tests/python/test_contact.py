@@ -14,7 +14,8 @@ OBSTACLE = dict(height=0.3, duration=0.2, start=0.1)  # the issue's 0.3 m obstac
 @pytest.fixture(scope="module")
 def jump():
     cfg = hl.preset("IC-3")
-    return cfg, hl.simulate(cfg, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), t_end=3.0, dt=2e-4)
+    with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off.*off the ground"):  # and says so
+        return cfg, hl.simulate(cfg, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), t_end=3.0, dt=2e-4)
 
 
 def _linear(cfg, res):
@@ -94,7 +95,8 @@ def test_rest_is_rest():
 
 def test_lift_off_false_is_the_linear_tyre_and_lift_off_changes_nothing_in_contact():
     cfg = thesis_preset("IC-3")
-    res = hl.simulate(cfg, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), t_end=1.0, dt=1e-3)
+    with pytest.warns(hl.ModelValidityWarning, match="pulling the axle down"):
+        res = hl.simulate(cfg, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), t_end=1.0, dt=1e-3)
     after = res.t > 0.3  # past the obstacle: the road level and still
     np.testing.assert_allclose(res.tyre_force[after, 0], _linear(cfg, res)[after], rtol=1e-12, atol=1e-6)
     assert res.tyre_force[:, 0].min() < -_static(cfg)[0]            # the thesis' tyre pulls
@@ -108,10 +110,12 @@ def test_lift_off_false_is_the_linear_tyre_and_lift_off_changes_nothing_in_conta
 
 def test_the_full_vehicle_lifts_off_too():
     bus = hl.FullVehicle(hl.preset("IC-3"))
-    res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), speed=10.0, t_end=1.5)
+    with pytest.warns(hl.ModelValidityWarning, match="tyre FL.* off the ground"):
+        res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), speed=10.0, t_end=1.5)
     static = np.asarray(bus.model.equilibrium.tyre_load)
     assert res.in_contact.shape == (len(res.t), 4) and not res.in_contact[:, 0].all()
     assert (res.tyre_force + static).min() >= 0.0 and np.all(np.isfinite(res.tyre_force))
-    thesis = hl.simulate_full(hl.FullVehicle(thesis_preset("IC-3")), road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"),
-                              speed=10.0, t_end=1.5)
+    with pytest.warns(hl.ModelValidityWarning, match="pulling the axle down"):
+        thesis = hl.simulate_full(hl.FullVehicle(thesis_preset("IC-3")),
+                                  road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), speed=10.0, t_end=1.5)
     assert (thesis.tyre_force + static).min() < 0.0

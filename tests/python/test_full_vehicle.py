@@ -43,10 +43,10 @@ def test_two_identical_axles_under_one_input_are_the_roll_plane_model():
     cfg = hl.preset("IC-3")
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
     lat = hl.excitation.lane_change()
-    with hl.validity.collecting():  # the thesis' bump cavitates: the findings are compared below
+    with hl.validity.collecting():  # the thesis' bump lifts the wheels: the findings are compared below
         rp = hl.simulate(cfg, road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
         fv = hl.simulate_full(hl.FullVehicle(cfg), road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
-    assert [f.condition for f in rp.warnings] == [f.condition for f in fv.warnings] == ["cavitation"]
+    assert [f.condition for f in rp.warnings] == [f.condition for f in fv.warnings] == ["tyre_lift_off"]
     assert fv.warnings[0].first_time == rp.warnings[0].first_time
     for a, b in ((rp.bounce, fv.bounce), (rp.roll, fv.roll), (rp.axle_bounce, fv.q[:, 3]), (rp.axle_roll, fv.q[:, 4])):
         assert np.abs(a - b).max() <= 1e-6 * np.abs(a).max()
@@ -55,7 +55,7 @@ def test_two_identical_axles_under_one_input_are_the_roll_plane_model():
 
 def test_rear_wheels_follow_the_front_after_wheelbase_over_speed():
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
-    with pytest.warns(hl.ModelValidityWarning, match="cavitation"):  # the 0.05 m bump, as on the roll plane
+    with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):  # the 0.05 m bump, as on the roll plane
         res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1, "left"), speed=20.0, t_end=1.0, dt=1e-3)
     k = int(round(bus.wheelbase / 20.0 / 1e-3))
     assert np.allclose(res.road[k:, 2], res.road[:-k, 0]) and res.road[:, 1].max() == 0.0
@@ -70,12 +70,12 @@ def test_a_failed_full_vehicle_run_can_return_its_prefix():
     bump = hl.excitation.half_sine(0.05, 0.02, 0.2, "out-of-phase")
     with pytest.raises(hl.SimulationError, match="CV_TOO_MUCH_WORK"):
         hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, max_steps=40)
-    with hl.validity.collecting():  # the prefix may or may not reach the bump's cavitation
+    with hl.validity.collecting():  # the prefix may or may not reach the bump's lift-off
         res = hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, max_steps=40, on_error="partial")
     assert not res.complete and res.error.flag == "CV_TOO_MUCH_WORK"
     n = len(res.t)
     assert 2 <= n < 51 and res.q.shape == (n, 7) and res.p2.shape == (n, 4) and res.longitudinal.shape == (n,)
-    with pytest.warns(hl.ModelValidityWarning, match="cavitation"):
+    with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):
         full = hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01)
     assert full.complete and full.error is None
     np.testing.assert_array_equal(full.q[:n], res.q)  # the same steps up to the failure

@@ -8,6 +8,7 @@ import pytest
 
 import hydrolink as hl
 from hydrolink.output import recording
+from hydrolink.thesis.presets import preset as thesis_preset
 
 from conftest import ROOT
 
@@ -42,7 +43,7 @@ def test_scenario_writes_a_recording_that_reads_back(tmp_path, capsys):
     # compare the logged roll angle [mrad] and chamber II pressure [kPa abs].
     scalars = recording.read_scalars(rrd)
     with pytest.warns(hl.ModelValidityWarning, match="cavitation"):  # the study's run, outside its collecting()
-        res = hl.simulate(hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"),
+        res = hl.simulate(thesis_preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"),
                           t_end=1.5, dt=2e-3)
     t, roll = scalars["/signals/IC-3/body/roll_angle"]
     np.testing.assert_allclose(t, res.t, atol=1e-9)

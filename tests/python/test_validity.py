@@ -9,6 +9,7 @@ import pytest
 
 import hydrolink as hl
 from hydrolink import validity
+from hydrolink.thesis.presets import preset as thesis_preset
 
 OUT_OF_PHASE = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")  # the thesis' study (Figs 4.14, 4.15)
 
@@ -39,16 +40,18 @@ def test_a_5_m_half_sine_breaks_the_small_angles_and_says_so_once():
 
 
 def test_the_ic1_out_of_phase_bump_cavitates_in_the_thesis_model_only():
+    # the demo's reading (the thesis' linear tyre): -653 kPa abs in IC-1's chamber II
     with pytest.warns(hl.ModelValidityWarning, match="run fidelity='compressible'"):
-        res = hl.simulate(hl.preset("IC-1"), road=OUT_OF_PHASE, t_end=1.0, dt=2e-3)
+        res = hl.simulate(thesis_preset("IC-1"), road=OUT_OF_PHASE, t_end=1.0, dt=2e-3)
     (f,) = [f for f in res.warnings if f.condition == "cavitation"]
     assert f.unit == "Pa abs" and f.extent == pytest.approx(min(res.p1.min(), res.p2.min())) and f.extent < -5e5
     assert f.advice == "the thesis model has no cavitation; run fidelity='compressible'"
     lo, hi = f.spans[0]
     inside = (res.t >= lo) & (res.t <= hi)
     assert res.cavitating[inside].any(axis=1).all() and not res.cavitating[res.t < lo].any()
-    comp = hl.simulate(hl.preset("IC-1"), road=OUT_OF_PHASE, t_end=0.6, dt=2e-3, fidelity="compressible")
-    assert "cavitation" not in _conditions(comp)  # it models the vapour instead
+    with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):  # the linear tyre still pulls
+        comp = hl.simulate(thesis_preset("IC-1"), road=OUT_OF_PHASE, t_end=0.6, dt=2e-3, fidelity="compressible")
+    assert "cavitation" not in _conditions(comp) and comp.cavitating.any()  # it models the vapour instead
 
 
 def test_warnings_are_silenced_as_usual_and_collected_inside_collecting():
@@ -57,7 +60,7 @@ def test_warnings_are_silenced_as_usual_and_collected_inside_collecting():
         quiet = hl.simulate(hl.preset("IC-3"), road=OUT_OF_PHASE, t_end=0.6)
     with validity.collecting():
         collected = hl.simulate(hl.preset("IC-3"), road=OUT_OF_PHASE, t_end=0.6)
-    assert _conditions(quiet) == _conditions(collected) == ["cavitation"]
+    assert _conditions(quiet) == _conditions(collected) == ["tyre_lift_off"]
     with pytest.warns(hl.ModelValidityWarning):  # collecting() ends with its block
         hl.simulate(hl.preset("IC-3"), road=OUT_OF_PHASE, t_end=0.6)
 
@@ -123,7 +126,7 @@ def test_the_full_vehicle_finds_its_own_angles_and_inputs():
 
 
 def test_ride_metrics_and_batch_rows_carry_the_flags():
-    # the issue's orifice sweep: the thesis' bump makes some designs cavitate
+    # the issue's orifice sweep: the thesis' bump lifts the wheels of some designs
     jobs = [dict(config=hl.preset("IC-3").replace(orifice_area=a), road=OUT_OF_PHASE, t_end=1.0, dt=1e-2)
             for a in (1e-4, 3e-4)] + [dict(config=hl.preset("IC-3"), road=hl.excitation.half_sine(0.01, 0.2, 0.1),
                                            t_end=1.0, dt=1e-2)]
@@ -131,7 +134,7 @@ def test_ride_metrics_and_batch_rows_carry_the_flags():
     df = hl.batch.table(rows, columns={"orifice_area": [1e-4, 3e-4, 3e-4]})
     flags = [f"flag_{c}" for c in validity.CONDITIONS]
     assert set(flags) <= set(df.columns) and all(df[c].dtype == bool for c in flags)
-    assert df["flag_cavitation"].tolist() == [True, True, False]
+    assert df["flag_tyre_lift_off"].tolist() == [True, True, False]
     valid = df[~df[flags].any(axis=1)]
     assert len(valid) == 1
     results = hl.run_batch(jobs, progress=False)
@@ -144,17 +147,33 @@ def test_the_figure_marks_the_findings_and_the_vapour_pressure():
     from hydrolink.output import plotting
 
     with validity.collecting():
-        runs = {"IC-1": hl.simulate(hl.preset("IC-1"), road=OUT_OF_PHASE, t_end=1.0, dt=2e-3)}
+        runs = {"IC-1": hl.simulate(thesis_preset("IC-1"), road=OUT_OF_PHASE, t_end=1.0, dt=2e-3)}
     panels = [("roll [rad]", "roll", lambda r: r.roll), ("p2 [kPa abs]", "p2", lambda r: r.p2[:, 0] / 1e3, 1e3)]
     fig = plotting.time_histories(runs, panels, "test")
-    (lo, hi), = runs["IC-1"].warnings[0].spans
+    starts = sorted(a for f in runs["IC-1"].warnings for a, _ in f.spans)
+    assert "cavitation" in _conditions(runs["IC-1"]) and starts
     for ax in fig.axes:
         bands = [p for p in ax.patches if isinstance(p, (Polygon, Rectangle))]
-        assert len(bands) == 1
-        xs = bands[0].get_xy()[:, 0] if isinstance(bands[0], Polygon) else [bands[0].get_x()]
-        assert min(xs) == pytest.approx(lo)
+        left = sorted(min(p.get_xy()[:, 0]) if isinstance(p, Polygon) else p.get_x() for p in bands)
+        assert left == pytest.approx(starts)  # one band per span of every finding
     vapour = [ln for ln in fig.axes[1].lines if ln.get_linestyle() == "--"]
     assert len(vapour) == 1 and vapour[0].get_ydata()[0] == pytest.approx(2.0)  # 2 kPa abs
     assert not [ln for ln in fig.axes[0].lines if ln.get_linestyle() == "--"]
     assert any(f"cavitation in {hl.DISPLAY_NAMES['IC-1']}" in t.get_text().replace("\n", " ") for t in fig.texts)
     plotting.pyplot.close(fig)
+
+
+def test_a_tyre_off_the_ground_and_the_thesis_tyre_that_pulls():
+    road = hl.excitation.half_sine(0.05, 0.2, 0.1, "both")  # the thesis' in-phase bump lifts the wheels
+    with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):
+        res = hl.simulate(hl.preset("IC-1"), road=road, t_end=1.0)
+    (f,) = [f for f in res.warnings if f.condition == "tyre_lift_off"]
+    off = ~res.in_contact.all(axis=1)
+    assert f.first_time == res.t[np.flatnonzero(off)[0]] and "off the ground" in f.message and f.unit == "s"
+    assert f.extent == pytest.approx(max(b - a for a, b in f.spans)) and 0 < f.extent <= f.duration
+    with pytest.warns(hl.ModelValidityWarning, match="pulling the axle down"):
+        linear = hl.simulate(hl.preset("IC-1").replace(tyre_lift_off=False), road=road, t_end=1.0)
+    (g,) = [g for g in linear.warnings if g.condition == "tyre_lift_off"]
+    assert "tyre_lift_off=True" in g.advice
+    cfg = hl.preset("IC-1")
+    assert linear.tyre_force.min() < -0.5 * (cfg.sprung_mass + cfg.unsprung_mass) * cfg.gravity  # it does pull
