@@ -18,6 +18,7 @@ from .presets import preset
 from ..full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
 from ..manoeuvres import MANOEUVRES as MANOEUVRES, ManoeuvreInputs as ManoeuvreInputs, manoeuvre as manoeuvre
 from ..analysis.metrics import weighted_rms
+from ..validity import collecting
 
 #: The four layouts on the thesis bus: the thesis' unconnected struts, and IC-3's struts
 #: (A_1 > 0) in each interconnected layout.
@@ -47,6 +48,7 @@ def vehicle(layout: str) -> FullVehicle:
     return FullVehicle(preset(base), layout=lay)
 
 
+@collecting()  # the thesis' reading on purpose: findings stay on res.warnings
 def run(layout: str, name: str, fidelity: str = "incompressible", dt: float = 2e-3, speed: float = 20.0,
         seed: int = 1, duration: Optional[float] = None) -> FullResult:
     """One manoeuvre of :data:`MANOEUVRES` (:func:`manoeuvre`) on ``layout``'s vehicle."""
@@ -80,6 +82,7 @@ def comparison(progress: bool = False) -> Dict[str, LayoutRow]:
     return rows
 
 
+@collecting()  # the thesis' reading on purpose: findings stay on res.warnings
 def payload_step(layout: str = "roll", payload: float = 0.3, x: float = -1.5, levelling: float = 2.0,
                  t_end: float = 20.0, dt: float = 0.01) -> Dict[str, FullResult]:
     """Add ``payload`` (a fraction of the body mass) ``x`` [m] from the c.g. at t = 0 to a
