@@ -74,6 +74,7 @@ set(HYDROLINK_SOLVERS_SOURCES
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_SOLVERS_SOURCES})
 set(HYDROLINK_RUNS_SOURCES
   cpp/src/runs/batch.cpp
+  cpp/src/runs/derived_outputs.cpp
   cpp/src/runs/frequency_response.cpp
   cpp/src/runs/grid_run.cpp
   cpp/src/runs/simulate.cpp

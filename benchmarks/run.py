@@ -133,18 +133,28 @@ def main():
     n_out = len(t_eval)
     print(f"one RHS evaluation: {1e9 * cost:.0f} ns; the floor of a run = (its RHS evaluations + one per output "
           f"for the recorded accelerations, {n_out}) x {1e9 * cost:.0f} ns\n")
-    print("| run | RHS evals | floor [ms] | run [ms] | run / floor | without the outputs [ms] | RHS | run / floor |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|")
-    floors = {}
+    print("| run | RHS evals | floor [ms] | run [ms] | run / floor | without the outputs [ms] | RHS | run / floor "
+          "| states only (outputs=\"states\") [ms] | its floor [ms] | run / floor | all / states only |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    floors, states_floors = {}, {}
     for key, label, atol in (("adams", "adams", ATOL), ("dopri5", "dopri5", ATOL),
                              ("dopri5-eq", f"dopri5, atol {eq_atol:g}", eq_atol)):
         wall, res = runs[key]
         floor = (res.stats["rhs_evals"] + n_out) * cost
         method = "dopri5" if key.startswith("dopri5") else key
         w0, r0 = best(lambda: hl.simulate(cfg, road=road, t=[0.0, T_END], rtol=RTOL, atol=atol, method=method), rep)
+        # The same run on the same grid recording the states only (issue 17): its floor is the
+        # stepper's own RHS evaluations, none a sample. The "all" run is re-timed beside it.
+        wall_all, _ = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=atol,
+                                               method=method), rep)
+        ws, rs = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=atol, method=method,
+                                          outputs="states"), rep)
+        sfloor = rs.stats["rhs_evals"] * cost
         floors[key] = wall / floor
+        states_floors[key] = ws / sfloor
         print(f"| {label} | {res.stats['rhs_evals']} | {1e3 * floor:.2f} | {1e3 * wall:.2f} | {wall / floor:.1f}x | "
-              f"{1e3 * w0:.2f} | {r0.stats['rhs_evals']} | {w0 / (r0.stats['rhs_evals'] * cost):.1f}x |")
+              f"{1e3 * w0:.2f} | {r0.stats['rhs_evals']} | {w0 / (r0.stats['rhs_evals'] * cost):.1f}x | "
+              f"{1e3 * ws:.2f} | {1e3 * sfloor:.2f} | {ws / sfloor:.2f}x | {wall_all / ws:.2f}x |")
     if numba_bare is not None:
         print(f"\nnumbalsoda LSODA on the same run with outputs at 0 and {T_END:g} s only: {1e3 * numba_bare:.2f} ms "
               f"(it returns the 8 states at each output; hydrolink records {len(hl.Result._ARRAYS)} arrays, "
@@ -186,12 +196,19 @@ def main():
           f"(each settles to its own 1e-3 steady-state tolerance)")
 
     print("\n## Batch scaling: 40 runs of the out-of-phase bump, best of 5\n")
+    print("| method | outputs | 1 thread [s] | 2 threads [s] | scaling | 2 threads: all / this |")
+    print("|---|---|---:|---:|---:|---:|")
+    scaling = {}
     for method in ("adams", "dopri5"):
-        jobs = [dict(config=cfg.replace(orifice_area=a), road=road, t_end=T_END, dt=DT, method=method)
-                for a in np.linspace(2e-4, 5e-4, 40)]
-        w1, _ = best(lambda: hl.run_batch(jobs, threads=1, progress=False), 5)
-        w2, _ = best(lambda: hl.run_batch(jobs, threads=2, progress=False), 5)
-        print(f"{method}: 1 thread {w1:.2f} s, 2 threads {w2:.2f} s: {w1 / w2:.2f}x")
+        base2 = None
+        for outputs in ("all", "states"):
+            jobs = [dict(config=cfg.replace(orifice_area=a), road=road, t_end=T_END, dt=DT, method=method,
+                         outputs=outputs) for a in np.linspace(2e-4, 5e-4, 40)]
+            w1, _ = best(lambda: hl.run_batch(jobs, threads=1, progress=False), 5)
+            w2, _ = best(lambda: hl.run_batch(jobs, threads=2, progress=False), 5)
+            base2 = base2 or w2
+            scaling[method, outputs] = w1 / w2
+            print(f"| {method} | {outputs} | {w1:.3f} | {w2:.3f} | {w1 / w2:.2f}x | {base2 / w2:.2f}x |")
 
     print("\n## Memory per run\n")
     import tracemalloc
@@ -213,6 +230,14 @@ def main():
           f"{floors['dopri5-eq']:.1f}x (equal accuracy); adams {floors['adams']:.1f}x")
     print(f"- 5 presets x 200 frequencies under 2 s: dopri5 {sweeps['dopri5 time']:.2f} s, "
           f"adams {sweeps['adams time']:.2f} s")
+    print("\n## Issue 17 targets (items 3 and 4), from the numbers above\n")
+    print(f"- a run that asks for states only within 1.5x of its RHS floor: dopri5 {states_floors['dopri5']:.2f}x, "
+          f"dopri5 at equal accuracy {states_floors['dopri5-eq']:.2f}x; adams {states_floors['adams']:.2f}x")
+    print(f"- 5 presets x 200 frequencies < 0.5 s on 2 cores: dopri5 {sweeps['dopri5 time']:.2f} s, "
+          f"adams {sweeps['adams time']:.2f} s")
+    print(f"- a batch of 40 short runs >= 1.8x on 2 threads: dopri5 {scaling['dopri5', 'all']:.2f}x (all outputs), "
+          f"{scaling['dopri5', 'states']:.2f}x (states only); adams {scaling['adams', 'all']:.2f}x, "
+          f"{scaling['adams', 'states']:.2f}x")
 
 
 if __name__ == "__main__":

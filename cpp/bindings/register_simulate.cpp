@@ -3,11 +3,13 @@
 #include <pybind11/stl.h>
 
 #include "hydrolink/runs/batch.hpp"
+#include "hydrolink/runs/derived_outputs.hpp"
 #include "hydrolink/core/errors.hpp"
 #include "hydrolink/runs/frequency_response.hpp"
 #include "hydrolink/runs/simulate.hpp"
 #include <atomic>
 #include <chrono>
+#include <optional>
 
 #include "registrars.hpp"
 
@@ -18,6 +20,23 @@ namespace {
 // An output grid from numpy in one copy of its buffer: the list caster would make and read
 // a Python float per sample (about 0.3 ms for 10001 of them, a tenth of a dopri5 run).
 using Grid = py::array_t<double, py::array::c_style | py::array::forcecast>;
+// A read-only numpy view of an Eigen array owned by `base` (1-D for a column).
+template <class M>
+py::array view(const M& m, py::handle base, bool flat = false) {
+  using T = typename M::Scalar;
+  const auto rows = static_cast<py::ssize_t>(m.rows()), cols = static_cast<py::ssize_t>(m.cols());
+  const auto size = static_cast<py::ssize_t>(sizeof(T));
+  py::array a = flat ? py::array(py::dtype::of<T>(), {rows}, {size}, m.data(), base)
+                     : py::array(py::dtype::of<T>(), {rows, cols}, {cols * size, size}, m.data(), base);
+  a.attr("flags").attr("writeable") = false;
+  return a;
+}
+
+// outputs: None (every derived array) or the names to record during the run.
+OutputSet outputs_of(const std::optional<std::vector<std::string>>& names) {
+  return names ? output_set(*names) : OutputSet().set();
+}
+
 std::vector<double> grid_values(const Grid& t) {
   if (t.ndim() != 1) throw std::invalid_argument("t: expected a 1-D array of output times, got " +
                                                  std::to_string(t.ndim()) + " dimensions");
@@ -48,39 +67,49 @@ void register_simulate(py::module_& m) {
       .def_readonly("error_test_failures", &SolverStats::error_test_failures)
       .def_readonly("restarts", &SolverStats::restarts)
       .def_readonly("wall_time", &SolverStats::wall_time);
+  m.def("derived_output_names", [] {
+    std::vector<std::string> names;
+    for (const DerivedArray& a : derived_arrays()) names.emplace_back(a.name);
+    return names;
+  }, "The arrays a Result derives from its states, in a fixed order.");
+  m.def("state_output_names", &state_names, "The arrays every Result holds: t and the states.");
   py::class_<Result>(m, "Result")
-      // Every array once, moved into numpy without a copy (the Result is left empty): a
-      // 10001-sample run's 2.8 MB are handed over instead of copied.
-      .def("take_arrays",
-           [](Result& r) {
+      // The arrays it holds (the states and the derived arrays derived so far) as read-only
+      // numpy views of its own buffers, no copy (each view keeps the Result alive); the
+      // 0/1 flags as a bool copy.
+      .def("arrays",
+           [](py::object self) {
+             const Result& r = self.cast<const Result&>();
              py::dict d;
-             auto put = [&d](const char* name, auto& a) { d[name] = py::cast(std::move(a)); };
-             put("t", r.t);
-             put("q", r.q);
-             put("qd", r.qd);
-             put("qdd", r.qdd);
-             put("z", r.z);
-             put("zd", r.zd);
-             put("p1", r.p1);
-             put("p2", r.p2);
-             put("p3", r.p3);
-             put("gas_volume", r.gas_volume);
-             put("orifice_flow", r.orifice_flow);
-             put("strut_force", r.strut_force);
-             put("tyre_force", r.tyre_force);
-             put("road", r.road);
-             put("lateral", r.lateral);
-             put("damper_stage", r.damper_stage);
-             put("gas_temperature", r.gas_temperature);
-             put("pipe_flow", r.pipe_flow);
-             put("pipe_reynolds", r.pipe_reynolds);
-             put("cavitating", r.cavitating);
-             put("fluid_mass", r.fluid_mass);
-             put("hydraulic_state", r.hydraulic_state);
-             put("longitudinal", r.longitudinal);
-             put("levelled_volume", r.levelled_volume);
+             d["t"] = view(r.t, self, true);
+             d["q"] = view(r.q, self);
+             d["qd"] = view(r.qd, self);
+             d["hydraulic_state"] = view(r.hydraulic_state, self);
+             d["levelled_volume"] = view(r.levelled_volume, self);
+             const std::vector<DerivedArray>& table = derived_arrays();
+             for (size_t i = 0; i < table.size(); ++i) {
+               if (!r.derived[i]) continue;
+               const DerivedArray& a = table[i];
+               if (a.real) d[a.name] = view(r.*a.real, self, a.width == Width::kOne);
+               else if (a.boolean) d[a.name] = view(r.*a.integer, self).attr("astype")("bool");
+               else d[a.name] = view(r.*a.integer, self);
+             }
              return d;
            })
+      // Derives the named arrays (derive_outputs) from the states, for all samples, in C++
+      // with the GIL released; the inputs must be the run's.
+      .def("derive",
+           [](Result& r, const VehicleModel& model, const std::vector<std::string>& names,
+              std::shared_ptr<RoadInput> road, std::shared_ptr<AccelerationInput> lateral,
+              std::shared_ptr<AccelerationInput> longitudinal, std::shared_ptr<RoadInput> rear_road,
+              double rear_delay) {
+             const OutputSet which = output_set(names);
+             Excitation ex{road, lateral, longitudinal, rear_road, rear_delay};
+             py::gil_scoped_release release;
+             derive_outputs(model, ex, r, which);
+           },
+           py::arg("model"), py::arg("names"), py::arg("road"), py::arg("lateral"), py::arg("longitudinal") = nullptr,
+           py::arg("rear_road") = nullptr, py::arg("rear_delay") = 0.0)
       .def_readonly("stats", &Result::stats)
       .def_readonly("complete", &Result::complete)
       .def_property_readonly("failure_message", [](const Result& r) { return r.failure.message; })
@@ -153,17 +182,18 @@ void register_simulate(py::module_& m) {
       .def_readonly("t", &BatchOutcome::t)
       .def_readonly("flag", &BatchOutcome::flag)
       .def_readonly("state", &BatchOutcome::state);
-  // jobs: (model, road, lateral, times, options, y0, fidelity) tuples, all seven given (the
-  // fidelity is never guessed); the models stay referenced by the list for the whole call.
+  // jobs: (model, road, lateral, times, options, y0, fidelity, outputs) tuples, all eight
+  // given (the fidelity is never guessed; outputs None: all); the models stay referenced by
+  // the list for the whole call.
   m.def("simulate_batch",
         [](const std::vector<py::tuple>& jobs, int threads, SweepControl* control) {
           std::vector<BatchJob> cjobs;
           cjobs.reserve(jobs.size());
           for (size_t i = 0; i < jobs.size(); ++i) {
             const py::tuple& j = jobs[i];
-            if (j.size() != 7)
-              throw std::invalid_argument("jobs[" + std::to_string(i) + "]: expected 7 entries (model, road, lateral, "
-                                          "times, options, y0, fidelity), got " + std::to_string(j.size()));
+            if (j.size() != 8)
+              throw std::invalid_argument("jobs[" + std::to_string(i) + "]: expected 8 entries (model, road, lateral, "
+                                          "times, options, y0, fidelity, outputs), got " + std::to_string(j.size()));
             BatchJob b;
             b.model = j[0].cast<const VehicleModel*>();
             b.excitation.road = j[1].is_none() ? nullptr : j[1].cast<std::shared_ptr<RoadInput>>();
@@ -172,6 +202,7 @@ void register_simulate(py::module_& m) {
             b.options = j[4].cast<SolverOptions>();
             b.y0 = j[5].cast<std::vector<double>>();
             b.fidelity = j[6].cast<Fidelity>();
+            b.outputs = outputs_of(j[7].cast<std::optional<std::vector<std::string>>>());
             cjobs.push_back(std::move(b));
           }
           py::gil_scoped_release release;
@@ -211,14 +242,15 @@ void register_simulate(py::module_& m) {
         [](const VehicleModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<AccelerationInput> lateral,
            const Grid& t, const SolverOptions& options, const std::vector<double>& y0, OnError on_error,
            Fidelity fidelity, std::shared_ptr<AccelerationInput> longitudinal, std::shared_ptr<RoadInput> rear_road,
-           double rear_delay) {
+           double rear_delay, const std::optional<std::vector<std::string>>& outputs) {
           Excitation ex{road, lateral, longitudinal, rear_road, rear_delay};
           const std::vector<double> times = grid_values(t);
+          const OutputSet which = outputs_of(outputs);
           py::gil_scoped_release release;  // the whole run in C++, other Python threads go on
-          return simulate(model, ex, times, options, y0, on_error, fidelity);
+          return simulate(model, ex, times, options, y0, on_error, fidelity, which);
         },
         py::arg("model"), py::arg("road"), py::arg("lateral"), py::arg("times"), py::arg("options"),
         py::arg("y0") = std::vector<double>{}, py::arg("on_error") = OnError::kRaise,
         py::arg("fidelity") = Fidelity::kIncompressible, py::arg("longitudinal") = nullptr,
-        py::arg("rear_road") = nullptr, py::arg("rear_delay") = 0.0);
+        py::arg("rear_road") = nullptr, py::arg("rear_delay") = 0.0, py::arg("outputs") = py::none());
 }

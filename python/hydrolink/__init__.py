@@ -8,7 +8,7 @@ C++/CVODE core.
     res.roll.max()
 """
 
-from . import _core, analysis, batch, distributed, excitation
+from . import _core, analysis, batch, distributed, excitation, outputs
 from .analysis import metrics, roads
 from .analysis.frequency_response import (Peak, Resonances, Transmissibility, linear_transmissibility, resonances,
                                           transmissibility)

@@ -7,7 +7,7 @@ The units of each field are in the C++ header named beside its class; the Python
 """
 
 from collections.abc import Sequence
-from typing import ClassVar, TypedDict, type_check_only
+from typing import ClassVar, type_check_only
 
 import numpy as np
 import numpy.typing as npt
@@ -352,36 +352,14 @@ class SolverStats:
     @property
     def wall_time(self) -> float: ...
 
-@type_check_only
-class ResultArrays(TypedDict):
-    """What Result.take_arrays() returns (a stub-only name: the module gives a plain dict)."""
-    t: _FloatArray
-    q: _FloatArray
-    qd: _FloatArray
-    qdd: _FloatArray
-    z: _FloatArray
-    zd: _FloatArray
-    p1: _FloatArray
-    p2: _FloatArray
-    p3: _FloatArray
-    gas_volume: _FloatArray
-    orifice_flow: _FloatArray
-    strut_force: _FloatArray
-    tyre_force: _FloatArray
-    road: _FloatArray
-    lateral: _FloatArray
-    longitudinal: _FloatArray
-    damper_stage: _IntArray
-    gas_temperature: _FloatArray
-    pipe_flow: _FloatArray
-    pipe_reynolds: _FloatArray
-    cavitating: _IntArray
-    fluid_mass: _FloatArray
-    hydraulic_state: _FloatArray
-    levelled_volume: _FloatArray
+def derived_output_names() -> list[str]: ...
+def state_output_names() -> list[str]: ...
 
 class Result:
-    def take_arrays(self) -> ResultArrays: ...
+    def arrays(self) -> dict[str, npt.NDArray[np.generic]]: ...
+    def derive(self, model: VehicleModel, names: Sequence[str], road: RoadInput | None,
+               lateral: AccelerationInput | None, longitudinal: AccelerationInput | None = None,
+               rear_road: RoadInput | None = None, rear_delay: float = 0.0) -> None: ...
     @property
     def stats(self) -> SolverStats: ...
     @property
@@ -457,7 +435,7 @@ class BatchOutcome:
 
 # One job, all seven entries given (the binding never guesses the fidelity).
 _BatchJob = tuple[VehicleModel, RoadInput | None, AccelerationInput | None, npt.ArrayLike, SolverOptions, _Floats,
-                  Fidelity]
+                  Fidelity, Sequence[str] | None]
 
 def simulate_batch(jobs: Sequence[_BatchJob], threads: int = 0,
                    control: SweepControl | None = None) -> list[BatchOutcome]: ...
@@ -466,7 +444,8 @@ def rhs_cost(model: VehicleModel, road: RoadInput | None, lateral: AccelerationI
 def simulate(model: VehicleModel, road: RoadInput | None, lateral: AccelerationInput | None, times: npt.ArrayLike,
              options: SolverOptions, y0: _Floats = ..., on_error: OnError = ...,
              fidelity: Fidelity = ..., longitudinal: AccelerationInput | None = None,
-             rear_road: RoadInput | None = None, rear_delay: float = 0.0) -> Result: ...
+             rear_road: RoadInput | None = None, rear_delay: float = 0.0,
+             outputs: Sequence[str] | None = None) -> Result: ...
 
 # --- the full vehicle (register_full_vehicle.cpp; vehicles/full_vehicle*.hpp) -----------
 

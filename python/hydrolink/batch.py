@@ -124,7 +124,8 @@ def run_batch(jobs: Sequence[Job], threads: Optional[int] = None, progress: Opti
     results: List[BatchResult] = []
     for i, ((cfg, _, method, fidelity), outcome) in enumerate(zip(prepared, outcomes)):
         if outcome.ok:
-            r = Result(outcome.result, cfg, method, fidelity)
+            args = prepared[i][1]
+            r = Result(outcome.result, cfg, method, fidelity, (args[0], args[1], args[2], None, None, 0.0))
             results.append(call_metrics(r, jobs[i]) if call_metrics else r)
         else:
             results.append(JobError(i, outcome.kind, outcome.error, outcome.t, outcome.flag))

@@ -28,6 +28,7 @@ from . import _core, _deprecated, excitation
 from ._field_docs import document_fields
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
+from .outputs import DERIVED, STATES, DerivedArrays, Outputs, RunInputs, output_names
 from .config import Config
 from .simulation import (JACOBIANS, METHODS, ON_ERROR, SimulationError, _run_stats, _simulation_error, _time_grid,
                          check_method, default_method)
@@ -153,7 +154,7 @@ def _rebuild(fields: Dict[str, object]) -> FullVehicle:
     return FullVehicle(**fields)  # type: ignore[arg-type]
 
 
-class FullResult:
+class FullResult(DerivedArrays):
     """Time histories of a full-vehicle run. q, qd, qdd (n, 7): z_b [m], phi [rad, + lifts the
     front], theta [rad, + lifts the right], z_f, theta_f, z_r, theta_r about static
     equilibrium (the body's also by name: bounce, pitch, roll, as on the roll-plane Result);
@@ -161,11 +162,11 @@ class FullResult:
     gas_volume, orifice_flow, strut_force, tyre_force, road, damper_stage, gas_temperature,
     cavitating; pipe_flow, pipe_reynolds (n, npipe); fluid_mass (n, ncircuit, compressible);
     hydraulic_state (n, nh, compressible); levelled_volume (n, ncircuit) [m^3]; lateral,
-    longitudinal (n,) [m/s^2]; stats; complete and error as hl.Result (on_error="partial")."""
+    longitudinal (n,) [m/s^2]; stats; complete and error as hl.Result (on_error="partial").
+    The derived arrays (all but t and the states) as on hl.Result: recorded during the run
+    for those ``outputs=`` names, computed on first access otherwise (hl.outputs)."""
 
-    _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow", "strut_force",
-               "tyre_force", "road", "damper_stage", "gas_temperature", "pipe_flow", "pipe_reynolds", "cavitating",
-               "fluid_mass", "hydraulic_state", "levelled_volume", "lateral", "longitudinal")
+    _ARRAYS = STATES + DERIVED
 
     t: FloatArray  #: (n,) s
     q: FloatArray  #: (n, 7) z_b [m], phi [rad], theta [rad], z_f [m], theta_f [rad], z_r [m], theta_r [rad]
@@ -192,14 +193,10 @@ class FullResult:
     lateral: FloatArray  #: (n,) m/s^2, a_y
     longitudinal: FloatArray  #: (n,) m/s^2, a_x (< 0 brakes)
 
-    def __init__(self, raw: _core.Result, vehicle: FullVehicle, method: str, fidelity: str):
-        arrays = raw.take_arrays()  # moved out of the C++ result, not copied
-        for name in self._ARRAYS:
-            a: npt.NDArray[np.generic] = arrays[name]  # type: ignore[literal-required]  # name: one of _ARRAYS, the TypedDict's keys
-            if name == "cavitating":
-                a = a.astype(bool)
-            a.flags.writeable = False
-            setattr(self, name, a)
+    def __init__(self, raw: _core.Result, vehicle: FullVehicle, method: str, fidelity: str,
+                 inputs: Optional[RunInputs] = None):
+        # inputs: the run's (model, road, lateral, longitudinal, rear_road, rear_delay).
+        self._hold(raw, inputs or (vehicle.model, None, None, None, None, 0.0))
         self.stats = _run_stats(raw.stats, method, fidelity)  #: the solver's counters and wall time
         self.vehicle = vehicle  #: the vehicle that ran
         self.fidelity = fidelity  #: "incompressible" or "compressible"
@@ -241,12 +238,12 @@ def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = N
                   t_end: float = 5.0, dt: float = 1e-3, t: Optional[npt.ArrayLike] = None, rtol: float = 1e-8,
                   atol: float = 1e-10, method: Optional[str] = None, jacobian: str = "analytic",
                   max_steps: int = 200_000, max_step: float = 0.0, y0: Optional[npt.ArrayLike] = None,
-                  fidelity: str = "incompressible", on_error: str = "raise") -> FullResult:
+                  fidelity: str = "incompressible", on_error: str = "raise", outputs: Outputs = "all") -> FullResult:
     """Integrate the full vehicle from static equilibrium (or ``y0``). ``road``: the input
     under the front wheels (left, right); the rear wheels get ``rear_road``, or the front road
     delayed by wheelbase / ``speed`` [m/s] (None or 0 speed with no rear road: the rear
     wheels see the front road at the same time). ``lateral``, ``longitudinal``: accelerations
-    (a_x < 0 brakes). Otherwise as hl.simulate, also ``on_error="partial"``."""
+    (a_x < 0 brakes). Otherwise as hl.simulate, also ``on_error="partial"`` and ``outputs``."""
     if not isinstance(vehicle, FullVehicle):
         raise ValueError(f"vehicle: expected a hl.FullVehicle, got {type(vehicle).__name__}")
     for name, v, kind in (("road", road, excitation.RoadInput), ("rear_road", rear_road, excitation.RoadInput),
@@ -268,10 +265,11 @@ def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = N
     opts = _core.SolverOptions()
     opts.rtol, opts.atol, opts.max_step, opts.max_steps = float(rtol), float(atol), float(max_step), int(max_steps)
     opts.method, opts.jacobian = METHODS[method], JACOBIANS[jacobian]
+    names = output_names(outputs)
     y = [] if y0 is None else [float(v) for v in np.asarray(y0, dtype=float).ravel()]
     raw = _core.simulate(vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, ON_ERROR[on_error], fid,
-                         longitudinal=longitudinal, rear_road=rear_road, rear_delay=delay)
-    return FullResult(raw, vehicle, method, fidelity)
+                         longitudinal=longitudinal, rear_road=rear_road, rear_delay=delay, outputs=names)
+    return FullResult(raw, vehicle, method, fidelity, (vehicle.model, road, lateral, longitudinal, rear_road, delay))
 
 
 #: Modal strut-deflection patterns (FL, FR, RL, RR) with the axles held: body bounce,

@@ -9,6 +9,7 @@ import numpy as np
 import numpy.typing as npt
 
 from . import _core, _deprecated, excitation
+from .outputs import DERIVED, STATES, DerivedArrays, Outputs, RunInputs, output_names
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
 from .config import Config
@@ -66,7 +67,7 @@ def _run_stats(s: _core.SolverStats, method: str, fidelity: str) -> RunStats:
                     method=method, fidelity=fidelity)
 
 
-class Result:
+class Result(DerivedArrays):
     """Time histories of one run, as numpy arrays; [:, 0] is left, [:, 1] right.
 
     t (n,) s; q, qd, qdd (n, 4): x_s [m], theta_s [rad], x_u [m], theta_u [rad] about static
@@ -86,11 +87,14 @@ class Result:
     ``on_error="partial"`` that failed has complete False, only the samples computed before
     the failure (a prefix of the grid, possibly empty), and error: the hl.SimulationError it
     would have raised (with .t, .flag, .state); error is None for a complete run.
+
+    t, q, qd and hydraulic_state are the run's states; the other arrays are derived from
+    them: during the run for those ``simulate(..., outputs=...)`` asked for (all by
+    default), on first access otherwise (hl.outputs; the same values bit for bit).
     """
 
-    _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow",
-               "strut_force", "tyre_force", "road", "lateral", "damper_stage", "gas_temperature", "pipe_flow",
-               "pipe_reynolds", "cavitating", "fluid_mass", "hydraulic_state")
+    # The roll plane has neither levelling nor a longitudinal input.
+    _ARRAYS = tuple(n for n in STATES + DERIVED if n not in ("levelled_volume", "longitudinal"))
 
     t: FloatArray  #: (n,) s
     q: FloatArray  #: (n, 4) x_s [m], theta_s [rad], x_u [m], theta_u [rad] about static equilibrium
@@ -115,14 +119,11 @@ class Result:
     fluid_mass: FloatArray  #: (n, ncircuit) kg, fluid in each circuit (compressible; n x 0 otherwise)
     hydraulic_state: FloatArray  #: (n, nh) the compressible model's hydraulic states (n x 0 otherwise)
 
-    def __init__(self, raw: _core.Result, config: Config, method: str, fidelity: str = "incompressible"):
-        arrays = raw.take_arrays()  # moved out of the C++ result, not copied
-        for name in self._ARRAYS:
-            a: npt.NDArray[Union[np.float64, np.int32, np.bool_]] = arrays[name]  # type: ignore[literal-required]  # name: one of _ARRAYS, the TypedDict's keys
-            if name == "cavitating":
-                a = a.astype(bool)
-            a.flags.writeable = False
-            setattr(self, name, a)
+    def __init__(self, raw: _core.Result, config: Config, method: str, fidelity: str = "incompressible",
+                 inputs: Optional[RunInputs] = None):
+        # inputs: the run's (model, road, lateral, longitudinal, rear_road, rear_delay), to
+        # derive the arrays the run did not record.
+        self._hold(raw, inputs or (config.model, None, None, None, None, 0.0))
         self.fidelity = fidelity  #: "incompressible" or "compressible"
         #: names of hydraulic_state's columns (compressible; () otherwise)
         self.hydraulic_state_names: Tuple[str, ...] = (tuple(config.model.hydraulic_state_names)
@@ -187,9 +188,10 @@ def _time_grid(t_end: float, dt: float, t: Optional[npt.ArrayLike]) -> FloatArra
     return np.linspace(0.0, n * dt, n + 1)
 
 
-#: What the core runs: (model, road, lateral, times, options, y0, fidelity), a simulate_batch job.
+#: What the core runs: (model, road, lateral, times, options, y0, fidelity, outputs), a
+#: simulate_batch job (outputs: None for all, else the names of the derived arrays to record).
 RunArgs = Tuple[_core.VehicleModel, Optional[excitation.RoadInput], Optional[excitation.AccelerationInput],
-                FloatArray, _core.SolverOptions, List[float], _core.Fidelity]
+                FloatArray, _core.SolverOptions, List[float], _core.Fidelity, Optional[List[str]]]
 
 
 def _prepare(config: Config, road: Optional[excitation.RoadInput] = None,
@@ -197,9 +199,10 @@ def _prepare(config: Config, road: Optional[excitation.RoadInput] = None,
              rtol: float = 1e-8, atol: float = 1e-10, *, t: Optional[npt.ArrayLike] = None,
              method: Optional[str] = None, jacobian: str = "analytic", max_steps: int = 200_000,
              max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None, qd0: Optional[npt.ArrayLike] = None,
-             on_error: str = "raise", fidelity: str = "incompressible") -> Tuple[RunArgs, _core.OnError]:
+             on_error: str = "raise", fidelity: str = "incompressible",
+             outputs: Outputs = "all") -> Tuple[RunArgs, _core.OnError]:
     """Check simulate()'s arguments (ValueError naming the bad one) and build the C++ inputs:
-    (model, road, lateral, times, options, y0, fidelity) and the on_error code."""
+    (model, road, lateral, times, options, y0, fidelity, outputs) and the on_error code."""
     fid = fidelity_code(fidelity)
     if method is None:
         method = default_method(fidelity)
@@ -229,7 +232,8 @@ def _prepare(config: Config, road: Optional[excitation.RoadInput] = None,
     y0: List[float] = []
     if q0 is not None or qd0 is not None:
         y0 = [float(x) for x in np.concatenate([_state4("q0", q0), _state4("qd0", qd0)])]
-    return (config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0, fid), ON_ERROR[on_error]
+    return (config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0, fid,
+            output_names(outputs)), ON_ERROR[on_error]
 
 
 #: Methods for the stiff compressible fidelity (the core refuses dopri5 there too; checked
@@ -257,7 +261,7 @@ def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
              rtol: float = 1e-8, atol: float = 1e-10, *, t: Optional[npt.ArrayLike] = None,
              method: Optional[str] = None, jacobian: str = "analytic", max_steps: int = 200_000,
              max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None, qd0: Optional[npt.ArrayLike] = None,
-             on_error: str = "raise", fidelity: str = "incompressible") -> Result:
+             on_error: str = "raise", fidelity: str = "incompressible", outputs: Outputs = "all") -> Result:
     """Integrate the roll-plane model from static equilibrium (or q0, qd0).
 
     road: a road input (hl.excitation.half_sine, sampled_road, ...) or None;
@@ -272,13 +276,16 @@ def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
     Raises ValueError for bad arguments, hl.SimulationError (with .t, .flag, .state) if
     the run fails; with on_error="partial" a failed run instead returns the samples computed
     before the failure, with ``res.complete`` False and ``res.error`` the SimulationError.
+    outputs: the derived arrays recorded during the run: "all" (default), "states" (none:
+    no sample costs a right-hand-side evaluation) or a list of names (hl.outputs.DERIVED);
+    any other is computed on first access, with the same values.
     """
     args, code = _prepare(config, road, lateral, t_end, dt, rtol, atol, t=t, method=method, jacobian=jacobian,
                           max_steps=max_steps, max_step=max_step, q0=q0, qd0=qd0, on_error=on_error,
-                          fidelity=fidelity)
-    model, road_in, lateral_in, times, options, y0, fid = args
-    return Result(_core.simulate(model, road_in, lateral_in, times, options, y0, code, fid), config,
-                  method or default_method(fidelity), fidelity)
+                          fidelity=fidelity, outputs=outputs)
+    model, road_in, lateral_in, times, options, y0, fid, names = args
+    return Result(_core.simulate(model, road_in, lateral_in, times, options, y0, code, fid, outputs=names), config,
+                  method or default_method(fidelity), fidelity, (model, road_in, lateral_in, None, None, 0.0))
 
 
 def _state4(name: str, v: Optional[npt.ArrayLike]) -> FloatArray:

@@ -9,6 +9,7 @@
 #include "hydrolink/core/errors.hpp"
 #include "hydrolink/inputs/half_sine.hpp"
 #include "hydrolink/inputs/rounded_step.hpp"
+#include "hydrolink/runs/derived_outputs.hpp"
 #include "hydrolink/runs/grid_run.hpp"
 #include "hydrolink/runs/vehicle_system.hpp"
 #include "hydrolink/solvers/integrator.hpp"
@@ -188,6 +189,31 @@ TEST(record_evaluations_are_counted) {
     CHECK(r.stats.steps == bare.steps);
     CHECK(r.stats.rhs_evals == bare.rhs_evals + static_cast<long>(t.size()));
   }
+}
+
+TEST(derived_outputs_later_equal_the_recorded_ones) {
+  // A run asked for no derived outputs costs the stepper's evaluations only; deriving them
+  // afterwards from its states gives the recorded run's arrays bit for bit (one
+  // DerivedRecorder evaluates both at the same (t, y)), at either fidelity.
+  const VehicleModel m = check::model("IC-3");
+  const Excitation ex = check::bump(0.05, {1.0, -1.0});
+  const auto t = check::grid(0.5, 0.01);
+  for (Fidelity f : {Fidelity::kIncompressible, Fidelity::kCompressible}) {
+    SolverOptions o;
+    o.method = f == Fidelity::kCompressible ? Method::kBdf : Method::kDopri5;
+    const Result all = simulate(m, ex, t, o, {}, OnError::kRaise, f);
+    Result states = simulate(m, ex, t, o, {}, OnError::kRaise, f, OutputSet());
+    CHECK(states.derived.none() && states.p2.rows() == 0);
+    CHECK(states.stats.rhs_evals + static_cast<long>(t.size()) == all.stats.rhs_evals);
+    CHECK(states.q == all.q && states.hydraulic_state == all.hydraulic_state);
+    derive_outputs(m, ex, states, OutputSet().set());
+    for (const DerivedArray& a : derived_arrays()) {
+      const bool same = a.real ? (states.*a.real) == (all.*a.real) : (states.*a.integer) == (all.*a.integer);
+      if (!same) std::printf("  %s differs\n", a.name);
+      CHECK(same);
+    }
+  }
+  CHECK_THROWS_WITH(output_set({"p2", "pressure"}), std::invalid_argument, "outputs: unknown output 'pressure'");
 }
 
 TEST(a_collapsed_gas_volume_at_the_start) {

@@ -23,7 +23,7 @@ std::vector<BatchOutcome> simulate_batch(const std::vector<BatchJob>& jobs, int 
       } else {
         try {
           o.result = simulate(*jobs[i].model, jobs[i].excitation, jobs[i].times, jobs[i].options, jobs[i].y0, OnError::kRaise,
-                            jobs[i].fidelity);
+                            jobs[i].fidelity, jobs[i].outputs);
           o.ok = true;
         } catch (const SimulationError& e) {
           o.kind = "SimulationError";

@@ -18,6 +18,7 @@ struct BatchJob {
   SolverOptions options;
   std::vector<double> y0;
   Fidelity fidelity{Fidelity::kIncompressible};
+  OutputSet outputs{OutputSet().set()};  // the derived arrays recorded (simulate())
 };
 
 struct BatchOutcome {

@@ -1,0 +1,75 @@
+"""outputs=: a run records its states; the derived arrays are recorded during the run or
+computed on first access, with the same values bit for bit (hl.outputs)."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+import hydrolink as hl
+
+ROAD = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+LANE = hl.excitation.lane_change(0.3 * 9.81, 0.3, 1.0)
+
+
+def _same(a, b, names):
+    for n in names:
+        x, y = getattr(a, n), getattr(b, n)
+        assert x.dtype == y.dtype and x.shape == y.shape, n
+        np.testing.assert_array_equal(x, y, err_msg=n)
+
+
+def _runs():
+    cfg = hl.preset("IC-3")
+    bus = hl.FullVehicle(cfg)
+    yield "roll plane adams", lambda **kw: hl.simulate(cfg, road=ROAD, lateral=LANE, t_end=1.0, **kw)
+    yield "roll plane dopri5", lambda **kw: hl.simulate(cfg, road=ROAD, t_end=1.0, method="dopri5", **kw)
+    yield "roll plane compressible", lambda **kw: hl.simulate(cfg, road=ROAD, lateral=LANE, t_end=0.5,
+                                                              fidelity="compressible", **kw)
+    yield "full vehicle", lambda **kw: hl.simulate_full(bus, road=ROAD, lateral=LANE, speed=10.0, t_end=0.5, **kw)
+    yield "full vehicle compressible", lambda **kw: hl.simulate_full(bus, road=ROAD, lateral=LANE, speed=10.0,
+                                                                     t_end=0.3, fidelity="compressible", **kw)
+
+
+@pytest.mark.parametrize("name, run", list(_runs()), ids=[n for n, _ in _runs()])
+def test_states_only_then_derived_on_access_equals_the_recorded_run(name, run):
+    full = run()
+    lazy = run(outputs="states")
+    some = run(outputs=["p2", "tyre_force"])
+    n = len(full.t)
+    # Without outputs no sample costs a right-hand-side evaluation; the stepper's are the same.
+    assert lazy.stats["rhs_evals"] == full.stats["rhs_evals"] - n == some.stats["rhs_evals"] - n
+    assert "p2" not in vars(lazy) and "p2" in vars(some) and "qdd" not in vars(some)
+    _same(full, lazy, hl.outputs.STATES[:3])
+    _same(full, lazy, type(full)._ARRAYS)  # the first access derives every missing array
+    _same(full, some, type(full)._ARRAYS)
+    assert not lazy.p1.flags.writeable
+
+
+def test_a_states_only_result_pickles_with_every_array_and_batches_take_outputs():
+    cfg = hl.preset("IC-2")
+    res = hl.simulate(cfg, road=ROAD, t_end=0.5, outputs="states")
+    back = pickle.loads(pickle.dumps(res))
+    _same(hl.simulate(cfg, road=ROAD, t_end=0.5), back, hl.Result._ARRAYS)
+    jobs = [dict(config=cfg.replace(orifice_area=a), road=ROAD, t_end=0.5, outputs="states") for a in (2e-4, 4e-4)]
+    for job, r in zip(jobs, hl.run_batch(jobs, threads=2, progress=False)):
+        ref = hl.simulate(**job, )
+        assert "strut_force" not in vars(r)
+        _same(hl.simulate(**{**job, "outputs": "all"}), r, hl.Result._ARRAYS)
+        assert ref.stats["rhs_evals"] == r.stats["rhs_evals"]
+
+
+def test_a_partial_run_derives_its_prefix():
+    cfg = hl.preset("IC-3")
+    kw = dict(road=ROAD, t=np.r_[np.linspace(0.0, 0.1, 11), 1.0], max_steps=40, on_error="partial")
+    full, lazy = hl.simulate(cfg, **kw), hl.simulate(cfg, outputs="states", **kw)
+    assert not lazy.complete and 0 < len(lazy.t) < 12
+    _same(full, lazy, hl.Result._ARRAYS)
+
+
+@pytest.mark.parametrize("bad", ["none", ["p2", "pressure"], 3, [1]])
+def test_bad_outputs_name_the_argument(bad):
+    with pytest.raises(ValueError, match="outputs"):
+        hl.simulate(hl.preset("IC-3"), t_end=0.1, outputs=bad)
+    with pytest.raises(ValueError, match="outputs"):
+        hl.simulate_full(hl.FullVehicle(hl.preset("IC-3")), t_end=0.1, outputs=bad)
