@@ -1,16 +1,45 @@
 #include "hydrolink/runs/batch.hpp"
 
 #include <algorithm>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "hydrolink/core/errors.hpp"
 #include "hydrolink/core/thread_pool.hpp"
 
 namespace hydrolink {
 
+namespace {
+
+// Result buffers reused across batches instead of mapped fresh for every run. A run's
+// arrays (160 kB each for 10001 samples, 3.3 MB in all) are above glibc's mmap threshold:
+// each is a fresh mapping whose pages fault in, are cleared and charged one by one, and
+// unmapped when freed; two threads doing that contend for the kernel's mm lock, and a
+// batch of short runs spent 30 % of its time there (docs/performance.md). From the arenas
+// (threshold raised to glibc's 32 MB maximum), grown 128 MB at a time (top pad: virtual
+// only until touched) and kept when freed (trim threshold 512 MB), the buffers of results
+// already dropped are reused, already faulted in. Process-wide and once: the cost is that
+// up to 512 MB freed stays with the process.
+void reuse_result_buffers() {
+#if defined(__GLIBC__)
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+    mallopt(M_TOP_PAD, 128 * 1024 * 1024);
+  });
+#endif
+}
+
+}  // namespace
+
 std::vector<BatchOutcome> simulate_batch(const std::vector<BatchJob>& jobs, int threads, std::atomic<long>* done,
                                          const std::atomic<bool>* cancel) {
+  reuse_result_buffers();
   std::vector<BatchOutcome> out(jobs.size());
   parallel_for(jobs.size(), threads, [&](size_t i) {
       BatchOutcome& o = out[i];
