@@ -10,7 +10,8 @@ each with its time, its ratios to hydrolink, and its largest difference from a r
 the loosest atol of a ladder at which it is at least as accurate as hydrolink's Adams (equal
 accuracy; chosen in the run, not by hand). Then the right-hand-side floor, the explicit pair
 (RK45 vs DOP853, measured with scipy), sweep throughput, batch scaling, memory per run and
-the issue-6 targets against these numbers.
+the issue-6 targets against these numbers; for issue 17 (items 3, 4) the same runs recording the
+states only (outputs="states") against their own floor, and batches of both.
 
     python benchmarks/run.py [--quick]        # needs: pip install ".[bench]"
 """
@@ -18,6 +19,7 @@ the issue-6 targets against these numbers.
 from __future__ import annotations
 
 import argparse
+import resource
 import sys
 import time
 from pathlib import Path
@@ -129,37 +131,42 @@ def main():
     lsoda = next((w for n, w, _, _ in rows if n == "scipy solve_ivp LSODA"), None)
 
     print("\n## The right-hand-side floor\n")
-    cost, _ = hl._core.rhs_cost(cfg.model, road, None, 2_000_000)
     n_out = len(t_eval)
-    print(f"one RHS evaluation: {1e9 * cost:.0f} ns; the floor of a run = (its RHS evaluations + one per output "
-          f"for the recorded accelerations, {n_out}) x {1e9 * cost:.0f} ns\n")
+
+    def rhs_cost():
+        # Measured beside each row (best of 3 short ones): on a shared machine the load moves.
+        return min(hl._core.rhs_cost(cfg.model, road, None, 300_000)[0] for _ in range(3))
+
+    cost = rhs_cost()
+    print(f"one RHS evaluation: {1e9 * cost:.0f} ns (measured again beside each row); the floor of a run = its RHS "
+          f"evaluations (which count one per output for the recorded accelerations, {n_out}) x the cost of one\n")
     print("| run | RHS evals | floor [ms] | run [ms] | run / floor | without the outputs [ms] | RHS | run / floor "
-          "| states only (outputs=\"states\") [ms] | its floor [ms] | run / floor | all / states only |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "| states only (outputs=\"states\") [ms] | RHS | its floor [ms] | run / floor | all / states only |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     floors, states_floors = {}, {}
     for key, label, atol in (("adams", "adams", ATOL), ("dopri5", "dopri5", ATOL),
                              ("dopri5-eq", f"dopri5, atol {eq_atol:g}", eq_atol)):
-        wall, res = runs[key]
-        floor = (res.stats["rhs_evals"] + n_out) * cost
         method = "dopri5" if key.startswith("dopri5") else key
+        # The run with every output, its two-output twin and (issue 17) the same run on the
+        # same grid recording the states only: its floor is the stepper's own evaluations.
+        c = rhs_cost()
+        wall, res = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=atol,
+                                             method=method), rep)
         w0, r0 = best(lambda: hl.simulate(cfg, road=road, t=[0.0, T_END], rtol=RTOL, atol=atol, method=method), rep)
-        # The same run on the same grid recording the states only (issue 17): its floor is the
-        # stepper's own RHS evaluations, none a sample. The "all" run is re-timed beside it.
-        wall_all, _ = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=atol,
-                                               method=method), rep)
         ws, rs = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=atol, method=method,
                                           outputs="states"), rep)
-        sfloor = rs.stats["rhs_evals"] * cost
+        c = min(c, rhs_cost())
+        floor, sfloor = res.stats["rhs_evals"] * c, rs.stats["rhs_evals"] * c
         floors[key] = wall / floor
         states_floors[key] = ws / sfloor
         print(f"| {label} | {res.stats['rhs_evals']} | {1e3 * floor:.2f} | {1e3 * wall:.2f} | {wall / floor:.1f}x | "
-              f"{1e3 * w0:.2f} | {r0.stats['rhs_evals']} | {w0 / (r0.stats['rhs_evals'] * cost):.1f}x | "
-              f"{1e3 * ws:.2f} | {1e3 * sfloor:.2f} | {ws / sfloor:.2f}x | {wall_all / ws:.2f}x |")
+              f"{1e3 * w0:.2f} | {r0.stats['rhs_evals']} | {w0 / (r0.stats['rhs_evals'] * c):.1f}x | "
+              f"{1e3 * ws:.2f} | {rs.stats['rhs_evals']} | {1e3 * sfloor:.2f} | {ws / sfloor:.2f}x | {wall / ws:.2f}x |")
     if numba_bare is not None:
         print(f"\nnumbalsoda LSODA on the same run with outputs at 0 and {T_END:g} s only: {1e3 * numba_bare:.2f} ms "
               f"(it returns the 8 states at each output; hydrolink records {len(hl.Result._ARRAYS)} arrays, "
               f"with one RHS evaluation a sample)")
-    adams_floor = (runs["adams"][1].stats["rhs_evals"] + n_out) * cost
+    adams_floor = runs["adams"][1].stats["rhs_evals"] * cost
     print(f"\nagainst the Adams run's floor ({1e3 * adams_floor:.2f} ms, fewer RHS calls): dopri5 "
           f"{runs['dopri5'][0] / adams_floor:.1f}x, dopri5 at equal accuracy {runs['dopri5-eq'][0] / adams_floor:.1f}x")
 
@@ -196,19 +203,39 @@ def main():
           f"(each settles to its own 1e-3 steady-state tolerance)")
 
     print("\n## Batch scaling: 40 runs of the out-of-phase bump, best of 5\n")
-    print("| method | outputs | 1 thread [s] | 2 threads [s] | scaling | 2 threads: all / this |")
-    print("|---|---|---:|---:|---:|---:|")
+    print("CPU: the process's user + kernel seconds of the fastest batch (both threads); on a machine shared "
+          "with other jobs the wall-clock scaling needs two free cores, the CPU seconds do not: a 2-thread "
+          "batch that costs no more CPU than the 1-thread one would scale 2x on two free cores.\n")
+    print("| method | outputs | 1 thread [s] | 2 threads [s] | scaling | 2 threads: all / this "
+          "| CPU 1 thread [s] | CPU 2 threads [s] | kernel share 2 threads | page faults 2 threads "
+          "| 2 x CPU 1 / CPU 2 |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     scaling = {}
+
+    def batch(jobs, threads):
+        best_wall, cpu = None, None
+        for _ in range(5):
+            c0, t0 = resource.getrusage(resource.RUSAGE_SELF), time.perf_counter()
+            out = hl.run_batch(jobs, threads=threads, progress=False)
+            wall, c1 = time.perf_counter() - t0, resource.getrusage(resource.RUSAGE_SELF)
+            del out  # freed before the next batch: its buffers are the next one's (simulate_batch)
+            if best_wall is None or wall < best_wall:
+                best_wall = wall
+                cpu = (c1.ru_utime - c0.ru_utime, c1.ru_stime - c0.ru_stime, c1.ru_minflt - c0.ru_minflt)
+        return best_wall, cpu
+
     for method in ("adams", "dopri5"):
         base2 = None
         for outputs in ("all", "states"):
             jobs = [dict(config=cfg.replace(orifice_area=a), road=road, t_end=T_END, dt=DT, method=method,
                          outputs=outputs) for a in np.linspace(2e-4, 5e-4, 40)]
-            w1, _ = best(lambda: hl.run_batch(jobs, threads=1, progress=False), 5)
-            w2, _ = best(lambda: hl.run_batch(jobs, threads=2, progress=False), 5)
+            w1, (u1, k1, _) = batch(jobs, 1)
+            w2, (u2, k2, f2) = batch(jobs, 2)
             base2 = base2 or w2
             scaling[method, outputs] = w1 / w2
-            print(f"| {method} | {outputs} | {w1:.3f} | {w2:.3f} | {w1 / w2:.2f}x | {base2 / w2:.2f}x |")
+            print(f"| {method} | {outputs} | {w1:.3f} | {w2:.3f} | {w1 / w2:.2f}x | {base2 / w2:.2f}x | "
+                  f"{u1 + k1:.3f} | {u2 + k2:.3f} | {k2 / max(u2 + k2, 1e-9):.0%} | {f2} | "
+                  f"{2 * (u1 + k1) / max(u2 + k2, 1e-9):.2f}x |")
 
     print("\n## Memory per run\n")
     import tracemalloc
@@ -218,9 +245,12 @@ def main():
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     arrays = sum(getattr(res, n).nbytes for n in hl.Result._ARRAYS)
-    print(f"one 10001-sample run: result arrays {arrays / 1e6:.2f} MB, moved from the C++ result into numpy "
-          f"without a copy; peak Python-heap use during the call {peak / 1e6:.2f} MB (tracemalloc sees numpy's "
-          f"own allocations, not the moved C++ buffers)")
+    print(f"one 10001-sample run: result arrays {arrays / 1e6:.2f} MB, numpy views of the C++ result's "
+          f"buffers (no copy); peak Python-heap use during the call {peak / 1e6:.2f} MB (tracemalloc sees numpy's "
+          f"own allocations, not the C++ buffers)")
+    res = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, outputs="states")
+    held = sum(v.nbytes for k, v in vars(res).items() if k in hl.Result._ARRAYS)
+    print(f"the same run with outputs=\"states\": {held / 1e6:.2f} MB until a derived array is read")
 
     print("\n## Issue 6 targets, from the numbers above\n")
     if lsoda is not None:
