@@ -94,6 +94,8 @@ class VehicleParams:
     gravity: float
     anti_roll_stiffness: float
     gravity_roll_moment: bool
+    tyre_lift_off: bool
+    tyre_contact_smoothing: float
 
 class FluidParams:
     def __init__(self) -> None: ...
@@ -483,6 +485,8 @@ class FullVehicleParams:
     pitch_centre_height: float
     gravity: float
     gravity_moments: bool
+    tyre_lift_off: bool
+    tyre_contact_smoothing: float
     @property
     def axles(self) -> list[AxleParams]: ...
     @axles.setter

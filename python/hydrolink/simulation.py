@@ -80,7 +80,8 @@ class Result(DerivedArrays):
     gas_temperature (n, 2) [K]; pipe_flow, pipe_reynolds (n, npipe): each pipe's flow
     [m^3/s] towards its accumulator and Reynolds number; cavitating (n, 2) bool: a chamber of
     the strut below the vapour pressure (the incompressible model can even go below zero
-    absolute); fidelity: "incompressible" or "compressible"; compressible runs also have
+    absolute); in_contact (n, 2) bool: the tyre touches the road (total tyre force > 0; with
+    ``tyre_lift_off`` the tyre_force is then -static); fidelity: "incompressible" or "compressible"; compressible runs also have
     fluid_mass (n, ncircuit) [kg] and hydraulic_state (n, nh) with hydraulic_state_names.
 
     complete: True for a run that reached the end of its grid. A run made with
@@ -116,6 +117,7 @@ class Result(DerivedArrays):
     pipe_flow: FloatArray  #: (n, npipe) m^3/s, each pipe's flow towards its accumulator
     pipe_reynolds: FloatArray  #: (n, npipe) -, its Reynolds number
     cavitating: BoolArray  #: (n, 2) a chamber of the strut below the vapour pressure
+    in_contact: BoolArray  #: (n, 2) the tyre touches the road (total tyre force > 0)
     fluid_mass: FloatArray  #: (n, ncircuit) kg, fluid in each circuit (compressible; n x 0 otherwise)
     hydraulic_state: FloatArray  #: (n, nh) the compressible model's hydraulic states (n x 0 otherwise)
 

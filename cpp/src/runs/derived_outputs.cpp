@@ -33,6 +33,7 @@ const std::vector<DerivedArray>& derived_arrays() {
       {"longitudinal", Width::kOne, &Result::longitudinal},
       {"damper_stage", Width::kStations, &Result::damper_stage},
       {"cavitating", Width::kStations, &Result::cavitating, true},
+      {"in_contact", Width::kStations, &Result::in_contact, true},
   };
   return table;
 }
@@ -149,6 +150,8 @@ void derive_row(const VehicleModel& model, const Excitation& ex, const VehicleMo
     r.z(row, s) = ws.z[s] - eq.deflection[s];
     r.zd(row, s) = ws.zd[s];
     r.strut_force(row, s) = model.struts_at(s) * (force[s] - model.static_force()[s]);
+    // -static exactly off the ground (the contact law's value there): the sum is then 0.
+    r.in_contact(row, s) = r.tyre_force(row, s) + eq.tyre_load[s] > 0.0;
   }
   r.lateral(row, 0) = ex.lateral ? ex.lateral->evaluate(t) : 0.0;
   r.longitudinal(row, 0) = ex.longitudinal ? ex.longitudinal->evaluate(t) : 0.0;
