@@ -36,6 +36,7 @@ from . import _core, _deprecated, dampers as _dampers, excitation, plausibility,
 from ._field_docs import document_fields
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
+from .outputs import DERIVED, STATES, DerivedArrays, Outputs, RunInputs, output_names
 from .config import Config
 from .hardware import Axle, Circuit
 from .simulation import (JACOBIANS, METHODS, ON_ERROR, SimulationError, _run_stats, _simulation_error, _time_grid,
@@ -202,7 +203,7 @@ def _rebuild(fields: Dict[str, object]) -> FullVehicle:
     return FullVehicle(**fields)  # type: ignore[arg-type]
 
 
-class FullResult:
+class FullResult(DerivedArrays):
     """Time histories of a full-vehicle run. q, qd, qdd (n, 7): z_b [m], phi [rad, + lifts the
     front], theta [rad, + lifts the right], z_f, theta_f, z_r, theta_r about static
     equilibrium (the body's also by name: bounce, pitch, roll, as on the roll-plane Result);
@@ -216,9 +217,7 @@ class FullResult:
     #: the columns of ``q`` that are angles (validity.detect)
     _ANGLES = {"body pitch": 1, "body roll": 2, "front axle roll": 4, "rear axle roll": 6}
 
-    _ARRAYS = ("t", "q", "qd", "qdd", "z", "zd", "p1", "p2", "p3", "gas_volume", "orifice_flow", "strut_force",
-               "stop_force", "tyre_force", "road", "damper_stage", "gas_temperature", "pipe_flow", "pipe_reynolds",
-               "cavitating", "in_contact", "fluid_mass", "hydraulic_state", "levelled_volume", "lateral", "longitudinal")
+    _ARRAYS = STATES + DERIVED
 
     t: FloatArray  #: (n,) s
     q: FloatArray  #: (n, 7) z_b [m], phi [rad], theta [rad], z_f [m], theta_f [rad], z_r [m], theta_r [rad]
@@ -248,14 +247,9 @@ class FullResult:
     longitudinal: FloatArray  #: (n,) m/s^2, a_x (< 0 brakes)
 
     def __init__(self, raw: _core.Result, vehicle: FullVehicle, method: str, fidelity: str,
-                 inputs: Optional[validity.Inputs] = None):
-        arrays = raw.take_arrays()  # moved out of the C++ result, not copied
-        for name in self._ARRAYS:
-            a: npt.NDArray[np.generic] = arrays[name]  # type: ignore[literal-required]  # name: one of _ARRAYS, the TypedDict's keys
-            if name in ("cavitating", "in_contact"):
-                a = a.astype(bool)
-            a.flags.writeable = False
-            setattr(self, name, a)
+                 inputs: Optional[RunInputs] = None):
+        # inputs: the run's (model, road, lateral, longitudinal, rear_road, rear_delay).
+        self._hold(raw, inputs or (vehicle.model, None, None, None, None, 0.0))
         self.stats = _run_stats(raw.stats, method, fidelity)  #: the solver's counters and wall time
         self.vehicle = vehicle  #: the vehicle that ran
         self.fidelity = fidelity  #: "incompressible" or "compressible"
@@ -263,9 +257,10 @@ class FullResult:
         #: what a failed ``on_error="partial"`` run would have raised (None when complete)
         self.error: Optional[SimulationError] = None if self.complete else _simulation_error(
             raw.failure_message, raw.failure_t, raw.failure_flag, raw.failure_state)
-        #: where the model's assumptions broke during the run (hydrolink.validity.Finding)
-        self.warnings: List[validity.Finding] = validity.detect(self, vehicle.config, angles=self._ANGLES,
-                                                                stations=STATIONS, sides=(0, 1, 0, 1), inputs=inputs)
+
+    def _findings(self) -> List[validity.Finding]:
+        return validity.detect(self, self.vehicle.config, angles=self._ANGLES, stations=STATIONS, sides=(0, 1, 0, 1),
+                               inputs=self._run_inputs())
 
     # The same names as the roll-plane Result's: bounce, roll.
     @property
@@ -300,7 +295,7 @@ def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = N
                   t_end: float = 5.0, dt: float = 1e-3, t: Optional[npt.ArrayLike] = None, rtol: float = 1e-8,
                   atol: float = 1e-10, method: Optional[str] = None, jacobian: str = "analytic",
                   max_steps: int = 200_000, max_step: float = 0.0, y0: Optional[npt.ArrayLike] = None,
-                  fidelity: str = "incompressible", on_error: str = "raise") -> FullResult:
+                  fidelity: str = "incompressible", on_error: str = "raise", outputs: Outputs = "all") -> FullResult:
     """Integrate the full vehicle from static equilibrium (or ``y0``). ``road``: the input
     under the front wheels (left, right); the rear wheels get ``rear_road``, or the front road
     delayed by wheelbase / ``speed`` [m/s] (None or 0 speed with no rear road: the rear
@@ -328,12 +323,13 @@ def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = N
     opts = _core.SolverOptions()
     opts.rtol, opts.atol, opts.max_step, opts.max_steps = float(rtol), float(atol), float(max_step), int(max_steps)
     opts.method, opts.jacobian = METHODS[method], JACOBIANS[jacobian]
+    names = output_names(outputs)
     y = [] if y0 is None else [float(v) for v in np.asarray(y0, dtype=float).ravel()]
     raw = _core.simulate(vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, ON_ERROR[on_error], fid,
-                         longitudinal=longitudinal, rear_road=rear_road, rear_delay=delay)
-    res = FullResult(raw, vehicle, method, fidelity, inputs={"road": road, "rear_road": rear_road, "lateral": lateral,
-                                                               "longitudinal": longitudinal})
-    validity.emit(vehicle.label, res.warnings)
+                         longitudinal=longitudinal, rear_road=rear_road, rear_delay=delay, outputs=names)
+    res = FullResult(raw, vehicle, method, fidelity, (vehicle.model, road, lateral, longitudinal, rear_road, delay))
+    if names is None:  # every array recorded: the findings cost nothing more (else on access)
+        validity.emit(vehicle.label, res.warnings)
     return res
 
 
