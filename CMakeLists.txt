@@ -68,6 +68,7 @@ set(HYDROLINK_VEHICLES_SOURCES
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_VEHICLES_SOURCES})
 set(HYDROLINK_SOLVERS_SOURCES
   cpp/src/solvers/integrator.cpp
+  cpp/src/solvers/rosenbrock.cpp
   cpp/src/solvers/runge_kutta.cpp
   cpp/src/solvers/stepper.cpp
 )

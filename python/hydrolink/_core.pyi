@@ -49,6 +49,7 @@ class Method(_PybindEnum):
     bdf: ClassVar[Method]
     adams: ClassVar[Method]
     dopri5: ClassVar[Method]
+    rodas5p: ClassVar[Method]
 
 class JacobianKind(_PybindEnum):
     __members__: ClassVar[dict[str, JacobianKind]]

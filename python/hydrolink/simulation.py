@@ -23,7 +23,8 @@ and the sweeps; ``simulate(..., on_error="partial")`` returns the samples before
 #: "dopri5": explicit Dormand-Prince 5(4) with dense output (non-stiff only: refused for
 #: fidelity="compressible"). Adams is the default: it was faster than BDF on the thesis
 #: model (benchmarks/solver_methods.py).
-METHODS = {"bdf": _core.Method.bdf, "adams": _core.Method.adams, "dopri5": _core.Method.dopri5}
+METHODS = {"bdf": _core.Method.bdf, "adams": _core.Method.adams, "dopri5": _core.Method.dopri5,
+           "rodas5p": _core.Method.rodas5p}
 JACOBIANS = {"analytic": _core.JacobianKind.analytic, "finite-difference": _core.JacobianKind.finite_difference}
 DEFAULT_METHOD = "adams"
 #: What a failed run does: "raise" hl.SimulationError, or return the "partial" result.
@@ -234,7 +235,7 @@ def _prepare(config: Config, road: Optional[excitation.RoadInput] = None,
 
 #: Methods for the stiff compressible fidelity (the core refuses dopri5 there too; checked
 #: here as well so that a batch refuses such a job before any job runs).
-COMPRESSIBLE_METHODS = ("bdf", "adams")
+COMPRESSIBLE_METHODS = ("bdf", "rodas5p", "adams")
 
 
 def check_method(method: object, fidelity: str = "incompressible") -> None:
@@ -243,7 +244,7 @@ def check_method(method: object, fidelity: str = "incompressible") -> None:
     if not isinstance(method, str) or method not in METHODS:
         raise ValueError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
     if fidelity == "compressible" and method not in COMPRESSIBLE_METHODS:
-        raise ValueError(f"method: expected 'bdf' or 'adams' for the compressible fidelity (stiff: an explicit "
+        raise ValueError(f"method: expected 'bdf', 'rodas5p' or 'adams' for the compressible fidelity (stiff: an explicit "
                          f"Runge-Kutta method would need steps of microseconds), got {method!r}")
 
 

@@ -156,9 +156,9 @@ def test_bad_method_names_method(method):
 
 
 def test_an_explicit_method_is_refused_for_the_stiff_compressible_fidelity():
-    with pytest.raises(ValueError, match="method: expected 'bdf' or 'adams' for the compressible fidelity"):
+    with pytest.raises(ValueError, match="method: expected 'bdf', 'rodas5p' or 'adams' for the compressible fidelity"):
         hl.simulate(hl.preset("IC-3"), t_end=0.1, method="dopri5", fidelity="compressible")
-    with pytest.raises(ValueError, match="method: expected 'bdf' or 'adams'"):
+    with pytest.raises(ValueError, match="method: expected 'bdf', 'rodas5p' or 'adams'"):
         hl.transmissibility(hl.preset("IC-3"), [1.0], method="dopri5", fidelity="compressible", progress=False)
 
 

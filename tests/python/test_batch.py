@@ -163,5 +163,5 @@ def test_design_carries_the_load_and_pareto_front(tmp_path, monkeypatch):
 
 def test_an_explicit_method_for_the_compressible_fidelity_is_refused_before_the_batch_runs():
     jobs = _jobs(2) + [dict(config=hl.preset("IC-3"), t_end=0.1, method="dopri5", fidelity="compressible")]
-    with pytest.raises(ValueError, match=r"^jobs\[2\]: method: expected 'bdf' or 'adams' for the compressible"):
+    with pytest.raises(ValueError, match=r"^jobs\[2\]: method: expected 'bdf', 'rodas5p' or 'adams' for the compressible"):
         hl.run_batch(jobs, progress=False)

@@ -7,6 +7,7 @@
 #include "hydrolink/core/errors.hpp"
 #include "hydrolink/solvers/integrator.hpp"
 #include "hydrolink/core/params.hpp"
+#include "hydrolink/solvers/rosenbrock.hpp"
 #include "hydrolink/solvers/runge_kutta.hpp"
 
 namespace hydrolink {
@@ -16,6 +17,7 @@ const char* method_name(Method m) {
     case Method::kBdf: return "bdf";
     case Method::kAdams: return "adams";
     case Method::kDopri5: return "dopri5";
+    case Method::kRodas5p: return "rodas5p";
   }
   return "unknown";
 }
@@ -27,13 +29,13 @@ void SolverOptions::validate() const {
   if (atol > 1.0) detail::throw_invalid("atol", atol, "in (0, 1]");
   if (max_steps < 1) detail::throw_invalid("max_steps", static_cast<double>(max_steps), ">= 1");
   detail::require_nonnegative("max_step", max_step);
-  if (method != Method::kBdf && method != Method::kAdams && method != Method::kDopri5)
-    detail::throw_invalid("method", static_cast<double>(method), "bdf (0), adams (1) or dopri5 (2)");
+  if (method != Method::kBdf && method != Method::kAdams && method != Method::kDopri5 && method != Method::kRodas5p)
+    detail::throw_invalid("method", static_cast<double>(method), "bdf (0), adams (1), dopri5 (2) or rodas5p (3)");
 }
 
 void check_method(Method method, bool stiff, const std::string& what) {
   if (stiff && method == Method::kDopri5)
-    throw std::invalid_argument("method: expected 'bdf' or 'adams' for " + what +
+    throw std::invalid_argument("method: expected 'bdf', 'rodas5p' or 'adams' for " + what +
                                 " (stiff: an explicit Runge-Kutta method would need steps of microseconds), got '" +
                                 method_name(method) + "'");
 }
@@ -42,6 +44,7 @@ std::unique_ptr<Stepper> make_stepper(OdeSystem& system, const SolverOptions& op
   options.validate();
   check_method(options.method, system.stiff(), "a stiff system");
   if (options.method == Method::kDopri5) return std::make_unique<DormandPrince>(system, options, t0, y0);
+  if (options.method == Method::kRodas5p) return std::make_unique<Rodas5P>(system, options, t0, y0);
   return std::make_unique<Integrator>(system, options, t0, y0);
 }
 

@@ -1,6 +1,6 @@
 // What a run steps through, whichever integrator does it: the OdeSystem integrated, the
 // solver options and counters, and the Stepper interface that simulate() and the
-// steady-state sweeps drive (CVODE's Integrator, the Dormand-Prince Runge-Kutta).
+// steady-state sweeps drive (CVODE's Integrator, the Dormand-Prince Runge-Kutta, Rodas5P).
 // make_stepper() picks one from SolverOptions::method.
 #pragma once
 
@@ -11,11 +11,12 @@
 namespace hydrolink {
 
 // kBdf, kAdams: CVODE (integrator.hpp); kDopri5: explicit Dormand-Prince 5(4) with dense
-// output (runge_kutta.hpp), for non-stiff systems only.
-enum class Method : int { kBdf = 0, kAdams = 1, kDopri5 = 2 };
+// output (runge_kutta.hpp), for non-stiff systems only; kRodas5p: the L-stable Rosenbrock
+// method Rodas5P (rosenbrock.hpp), for stiff systems with an analytic Jacobian.
+enum class Method : int { kBdf = 0, kAdams = 1, kDopri5 = 2, kRodas5p = 3 };
 enum class JacobianKind : int { kAnalytic = 0, kFiniteDifference = 1 };
 
-const char* method_name(Method m);  // "bdf", "adams", "dopri5"
+const char* method_name(Method m);  // "bdf", "adams", "dopri5", "rodas5p"
 
 struct SolverOptions {
   double rtol{1e-8};          // -, relative tolerance

@@ -1,0 +1,64 @@
+// Rodas5P, a linearly implicit (Rosenbrock-Wanner) 5(4) method, stiffly accurate and
+// L-stable, with its 4th-order dense output, one of the Steppers (stepper.hpp), for STIFF
+// systems with an analytic Jacobian (the compressible fidelity). Source of the method and
+// its coefficients: G. Steinebach, "Construction of Rosenbrock-Wanner method Rodas5P and
+// numerical benchmarks within the Julia Differential Equations package", BIT Numerical
+// Mathematics 63, 27 (2023); the coefficients in the W-transformed form of
+// OrdinaryDiffEq.jl's Rodas5PTableau (SciML), to 16 digits. Why it is here: CVODE's BDF of
+// orders 3-5 is not A-stable near the imaginary axis, and the compressible model's oil
+// columns ring at 130 Hz with a damping ratio of 0.02, so BDF's step stays at the
+// stability limit (about 0.7 ms) whatever the tolerance (docs/performance.md, "What bounds
+// the stiff step"); an L-stable one-step method has no such limit.
+//
+// One step from (t, y) with h: W = I/(gamma h) - J(t, y), one LU; eight stages
+//   W k_i = f(t + c_i h, y + sum_j a_ij k_j) + d_i h df/dt + sum_j (C_ij / h) k_j,
+// y_new = the last stage's argument + k_8, the local error estimate k_8 (the stiffly
+// accurate pair). df/dt by a forward difference in t inside the step. The error test, the
+// weights, max_steps, tstop, reinit() at kinks and the failure flags as DormandPrince
+// (runge_kutta.hpp), with flags RODAS_*: RODAS_TOO_MUCH_WORK, RODAS_STEP_TOO_SMALL,
+// RODAS_RHS_FAIL (also a failed Jacobian), RODAS_SINGULAR (W not invertible),
+// RODAS_ILL_INPUT. Allocation-free after construction.
+#pragma once
+
+#include <Eigen/Dense>
+#include <exception>
+#include <string>
+
+#include "hydrolink/solvers/stepper.hpp"
+
+namespace hydrolink {
+
+class Rodas5P final : public Stepper {
+ public:
+  Rodas5P(OdeSystem& system, const SolverOptions& options, double t0, const double* y0);
+  bool advance(double tout, double tstop, double* y, double& t_reached) override;
+  void reinit(double t, const double* y) override;
+  SolverStats stats() const override;
+
+ private:
+  int call_rhs(double t, const double* y, double* ydot);  // counts, catches exceptions
+  int call_jacobian(double t, const double* y);           // into jac_
+  void step(double tstop);
+  void interpolate(double t, double* y) const;
+  [[noreturn]] void fail(const char* flag, const std::string& message);
+
+  OdeSystem& sys_;
+  const int n_;
+  double rtol_, max_step_;
+  long max_steps_;
+  Eigen::VectorXd atol_;
+  double t_, t_old_;
+  Eigen::VectorXd y_, f0_, dfdt_, u_, fu_, rhs_, ynew_;
+  Eigen::MatrixXd k_;        // (n, 8) the stages
+  Eigen::MatrixXd jac_, w_;  // (n, n)
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::MatrixXd dense_;    // (n, 4): y_old, then the three dense-output vectors
+  bool have_dense_{false};
+  bool from_right_{false};
+  double h_{0.0};
+  bool rejected_{false};
+  std::exception_ptr pending_;
+  SolverStats stats_;
+};
+
+}  // namespace hydrolink
