@@ -22,7 +22,7 @@ option(HYDROLINK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
-find_package(SUNDIALS 6.0 REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
+find_package(SUNDIALS 6.0 REQUIRED COMPONENTS arkode cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
 
 if(HYDROLINK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -67,6 +67,7 @@ set(HYDROLINK_VEHICLES_SOURCES
 )
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_VEHICLES_SOURCES})
 set(HYDROLINK_SOLVERS_SOURCES
+  cpp/src/solvers/arkode_dirk.cpp
   cpp/src/solvers/integrator.cpp
   cpp/src/solvers/rosenbrock.cpp
   cpp/src/solvers/runge_kutta.cpp
@@ -85,7 +86,7 @@ add_library(hydrolink_core STATIC ${HYDROLINK_SOURCES})
 target_include_directories(hydrolink_core PUBLIC cpp/include)
 target_compile_options(hydrolink_core PRIVATE -Wall -Wextra)
 target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen Threads::Threads
-  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
+  SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
   SUNDIALS::sunnonlinsolfixedpoint)
 
 if(HYDROLINK_PYTHON)
@@ -108,9 +109,13 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle test_runge_kutta test_allocations)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle test_runge_kutta test_stiff_steppers test_allocations)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})
   endforeach()
+  # Not a test: the step-by-step CVODE probe behind docs/performance.md's "What bounds the
+  # stiff step" (benchmarks/stiff_step_probe.py runs it).
+  add_executable(stiff_step_probe benchmarks/probes/stiff_step_probe.cpp)
+  target_link_libraries(stiff_step_probe PRIVATE hydrolink_core)
 endif()

@@ -50,6 +50,7 @@ class Method(_PybindEnum):
     adams: ClassVar[Method]
     dopri5: ClassVar[Method]
     rodas5p: ClassVar[Method]
+    arkode_dirk: ClassVar[Method]
 
 class JacobianKind(_PybindEnum):
     __members__: ClassVar[dict[str, JacobianKind]]

@@ -21,12 +21,13 @@ and the sweeps; ``simulate(..., on_error="partial")`` returns the samples before
 
 #: CVODE methods: "adams" (non-stiff, fixed-point iteration) and "bdf" (Newton, dense);
 #: "dopri5": explicit Dormand-Prince 5(4) with dense output (non-stiff only: refused for
-#: fidelity="compressible"). Adams is the default: it was faster than BDF on the thesis
-#: model (benchmarks/solver_methods.py).
+#: fidelity="compressible"); "rodas5p": the L-stable Rosenbrock method Rodas5P, and
+#: "arkode_dirk": ARKODE's L-stable 5th-order DIRK (stiff or not). DEFAULT_METHOD, dopri5, is what method=None runs on the incompressible model
+#: (default_method: rodas5p when compressible), measured fastest in docs/performance.md.
 METHODS = {"bdf": _core.Method.bdf, "adams": _core.Method.adams, "dopri5": _core.Method.dopri5,
-           "rodas5p": _core.Method.rodas5p}
+           "rodas5p": _core.Method.rodas5p, "arkode_dirk": _core.Method.arkode_dirk}
 JACOBIANS = {"analytic": _core.JacobianKind.analytic, "finite-difference": _core.JacobianKind.finite_difference}
-DEFAULT_METHOD = "adams"
+DEFAULT_METHOD = "dopri5"
 #: What a failed run does: "raise" hl.SimulationError, or return the "partial" result.
 ON_ERROR = {"raise": _core.OnError.raise_, "partial": _core.OnError.partial}
 #: Output samples one run may return. Each costs about 280 B in the C++ result and as much
@@ -56,7 +57,7 @@ class RunStats(TypedDict):
     error_test_failures: int  #: steps rejected by the local error test
     restarts: int  #: integrator restarts at the inputs' kinks
     wall_time: float  #: s, of the C++ run
-    method: str  #: "adams", "bdf" or "dopri5"
+    method: str  #: "dopri5", "rodas5p", "adams" or "bdf"
     fidelity: str  #: "incompressible" or "compressible"
 
 
@@ -235,7 +236,7 @@ def _prepare(config: Config, road: Optional[excitation.RoadInput] = None,
 
 #: Methods for the stiff compressible fidelity (the core refuses dopri5 there too; checked
 #: here as well so that a batch refuses such a job before any job runs).
-COMPRESSIBLE_METHODS = ("bdf", "rodas5p", "adams")
+COMPRESSIBLE_METHODS = ("bdf", "rodas5p", "arkode_dirk", "adams")
 
 
 def check_method(method: object, fidelity: str = "incompressible") -> None:
@@ -244,13 +245,15 @@ def check_method(method: object, fidelity: str = "incompressible") -> None:
     if not isinstance(method, str) or method not in METHODS:
         raise ValueError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
     if fidelity == "compressible" and method not in COMPRESSIBLE_METHODS:
-        raise ValueError(f"method: expected 'bdf', 'rodas5p' or 'adams' for the compressible fidelity (stiff: an explicit "
+        raise ValueError(f"method: expected 'bdf', 'rodas5p', 'arkode_dirk' or 'adams' for the compressible fidelity (stiff: an explicit "
                          f"Runge-Kutta method would need steps of microseconds), got {method!r}")
 
 
 def default_method(fidelity: str) -> str:
-    """Adams for the thesis model (non-stiff), BDF for the stiff compressible one."""
-    return "bdf" if fidelity == "compressible" else DEFAULT_METHOD
+    """What ``method=None`` runs: the method measured fastest at the requested accuracy for
+    the fidelity (docs/performance.md, "The default method"): dopri5 for the thesis'
+    non-stiff incompressible model, rodas5p for the stiff compressible one."""
+    return "rodas5p" if fidelity == "compressible" else DEFAULT_METHOD
 
 
 def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
@@ -265,8 +268,9 @@ def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
     lateral: an acceleration input (hl.excitation.rounded_step_acceleration, lane_change,
     sampled_acceleration) used as the lateral a_y, or None; output on t = 0, dt, ..., t_end or on the
     given array t; rtol, atol: CVODE tolerances (atol in state units, m and rad);
-    method: "adams", "bdf" or "dopri5" (default: adams, bdf when compressible; dopri5, an
-    explicit Runge-Kutta, is for the incompressible model only); jacobian: "analytic" or
+    method: "dopri5", "rodas5p", "adams" or "bdf" (default None: the fastest measured,
+    dopri5, rodas5p when compressible; dopri5, an explicit Runge-Kutta, is for the
+    incompressible model only; rodas5p, a Rosenbrock method, for either); jacobian: "analytic" or
     "finite-difference" (BDF); fidelity: "incompressible" (the thesis' model) or
     "compressible" (pressures, gas, pipe flows as states; parameters in cfg.compressible,
     atol scaled per state: Pa, m^3, K, m^3/s).

@@ -241,7 +241,7 @@ TEST(an_explicit_method_is_refused_for_the_compressible_fidelity) {
   const VehicleModel m = check::model("IC-3");
   CHECK_THROWS_WITH(simulate(m, check::bump(0.05, {1.0, -1.0}), check::grid(0.1, 0.01), dopri(), {}, OnError::kRaise,
                              Fidelity::kCompressible),
-                    std::invalid_argument, "method: expected 'bdf', 'rodas5p' or 'adams' for the compressible fidelity");
+                    std::invalid_argument, "method: expected 'bdf', 'rodas5p', 'arkode_dirk' or 'adams' for the compressible fidelity");
   VehicleSystem sys(m, Excitation{}, Fidelity::kCompressible);
   std::vector<double> y = m.rest_state(Fidelity::kCompressible);
   CHECK_THROWS_WITH(make_stepper(sys, dopri(), 0.0, y.data()), std::invalid_argument, "method");

@@ -156,9 +156,9 @@ def test_bad_method_names_method(method):
 
 
 def test_an_explicit_method_is_refused_for_the_stiff_compressible_fidelity():
-    with pytest.raises(ValueError, match="method: expected 'bdf', 'rodas5p' or 'adams' for the compressible fidelity"):
+    with pytest.raises(ValueError, match="method: expected 'bdf', 'rodas5p', 'arkode_dirk' or 'adams' for the compressible fidelity"):
         hl.simulate(hl.preset("IC-3"), t_end=0.1, method="dopri5", fidelity="compressible")
-    with pytest.raises(ValueError, match="method: expected 'bdf', 'rodas5p' or 'adams'"):
+    with pytest.raises(ValueError, match="method: expected 'bdf', 'rodas5p', 'arkode_dirk' or 'adams'"):
         hl.transmissibility(hl.preset("IC-3"), [1.0], method="dopri5", fidelity="compressible", progress=False)
 
 
@@ -208,7 +208,8 @@ def test_bad_excitations():
 
 def test_simulation_error_carries_time_flag_and_state():
     with pytest.raises(hl.SimulationError) as e:
-        hl.simulate(hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.0, "both"), t_end=1.0, max_steps=3)
+        hl.simulate(hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.0, "both"), t_end=1.0, max_steps=3,
+                    method="adams")
     err = e.value
     assert isinstance(err, RuntimeError)
     assert err.flag == "CV_TOO_MUCH_WORK"

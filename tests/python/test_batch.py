@@ -21,7 +21,8 @@ def peak_roll(res):  # module level: picklable for Dask
 
 def test_batch_equals_single_runs_and_keeps_going_after_failures():
     jobs = _jobs(4)
-    jobs.insert(3, dict(config=hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.0), max_steps=3))
+    jobs.insert(3, dict(config=hl.preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.0), max_steps=3,
+                        method="adams"))
     out = hl.run_batch(jobs, threads=2, progress=False)
     assert isinstance(out[3], hl.JobError) and out[3].kind == "SimulationError" and out[3].flag == "CV_TOO_MUCH_WORK"
     assert not out[3] and out[3].index == 3
@@ -163,5 +164,5 @@ def test_design_carries_the_load_and_pareto_front(tmp_path, monkeypatch):
 
 def test_an_explicit_method_for_the_compressible_fidelity_is_refused_before_the_batch_runs():
     jobs = _jobs(2) + [dict(config=hl.preset("IC-3"), t_end=0.1, method="dopri5", fidelity="compressible")]
-    with pytest.raises(ValueError, match=r"^jobs\[2\]: method: expected 'bdf', 'rodas5p' or 'adams' for the compressible"):
+    with pytest.raises(ValueError, match=r"^jobs\[2\]: method: expected 'bdf', 'rodas5p', 'arkode_dirk' or 'adams' for the compressible"):
         hl.run_batch(jobs, progress=False)

@@ -26,10 +26,10 @@ def test_a_complete_run_says_so():
 
 def test_too_much_work_partial_is_the_prefix_of_the_full_run():
     cfg = hl.preset("IC-3")
-    full = hl.simulate(cfg, road=BUMP, t_end=0.5, dt=0.01)
+    full = hl.simulate(cfg, road=BUMP, t_end=0.5, dt=0.01, method="adams")
     with pytest.raises(hl.SimulationError) as raised:
-        hl.simulate(cfg, road=BUMP, t_end=0.5, dt=0.01, max_steps=40)
-    part = hl.simulate(cfg, road=BUMP, t_end=0.5, dt=0.01, max_steps=40, on_error="partial")
+        hl.simulate(cfg, road=BUMP, t_end=0.5, dt=0.01, max_steps=40, method="adams")
+    part = hl.simulate(cfg, road=BUMP, t_end=0.5, dt=0.01, max_steps=40, on_error="partial", method="adams")
     assert not part.complete and "PARTIAL" in repr(part)
     err = part.error
     assert isinstance(err, hl.SimulationError) and err.flag == "CV_TOO_MUCH_WORK" == raised.value.flag
@@ -43,7 +43,7 @@ def test_too_much_work_partial_is_the_prefix_of_the_full_run():
 def test_an_error_test_failure_is_partial_too():
     # A 1e100 m bump from t = 0.05 s: no step is small enough for CVODE's error test.
     road = hl.excitation.half_sine(1e100, 0.1, 0.05)
-    part = hl.simulate(hl.preset("IC-1"), road=road, t_end=0.3, dt=0.01, on_error="partial")
+    part = hl.simulate(hl.preset("IC-1"), road=road, t_end=0.3, dt=0.01, on_error="partial", method="adams")
     assert part.error.flag == "CV_ERR_FAILURE" and part.error.t == pytest.approx(0.05)
     assert len(part.t) == 6 and np.all(part.q == 0.0)  # at rest until the bump
     assert np.all(np.isfinite(part.error.state))

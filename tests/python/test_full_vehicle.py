@@ -65,8 +65,9 @@ def test_a_failed_full_vehicle_run_can_return_its_prefix():
     v = hl.FullVehicle(hl.preset("IC-3"), layout="roll")
     bump = hl.excitation.half_sine(0.05, 0.02, 0.2, "out-of-phase")
     with pytest.raises(hl.SimulationError, match="CV_TOO_MUCH_WORK"):
-        hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, max_steps=40)
-    res = hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, max_steps=40, on_error="partial")
+        hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, max_steps=40, method="adams")
+    res = hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, max_steps=40, on_error="partial",
+                           method="adams")
     assert not res.complete and res.error.flag == "CV_TOO_MUCH_WORK"
     n = len(res.t)
     assert 2 <= n < 51 and res.q.shape == (n, 7) and res.p2.shape == (n, 4) and res.longitudinal.shape == (n,)
@@ -112,7 +113,7 @@ def test_compressible_full_vehicle_agrees_with_the_thesis_fidelity():
     lat = hl.excitation.rounded_step_acceleration(2.5, 4.0, 0.5)
     ri = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2)
     rc = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2, fidelity="compressible")
-    assert rc.stats["fidelity"] == "compressible" and rc.stats["method"] == "bdf"
+    assert rc.stats["fidelity"] == "compressible" and rc.stats["method"] == "rodas5p"
     assert abs(rc.roll[-1] - ri.roll[-1]) < 0.02 * abs(ri.roll[-1])
 
 

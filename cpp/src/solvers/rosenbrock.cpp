@@ -64,8 +64,7 @@ Rodas5P::Rodas5P(OdeSystem& system, const SolverOptions& options, double t0, con
       lu_(n_),
       dense_(n_, 4) {
   options.validate();
-  if (!system.has_jacobian())
-    throw std::invalid_argument("method: 'rodas5p' needs the model's analytic Jacobian (self-levelling has none): use 'bdf'");
+  fd_jacobian_ = options.jacobian == JacobianKind::kFiniteDifference || !system.has_jacobian();
   std::vector<double> scale(n_, 1.0);
   system.tolerance_scales(scale.data());
   for (int i = 0; i < n_; ++i) atol_[i] *= scale[i];
@@ -83,6 +82,20 @@ int Rodas5P::call_rhs(double t, const double* y, double* ydot) {
 
 int Rodas5P::call_jacobian(double t, const double* y) {
   ++stats_.jac_evals;
+  if (fd_jacobian_) {
+    // Forward differences, CVODE's increments: sqrt(eps) max(|y_j|, atol_j / rtol).
+    u_ = Eigen::Map<const Eigen::VectorXd>(y, n_);
+    for (int j = 0; j < n_; ++j) {
+      const double yj = u_[j];
+      const double inc = std::sqrt(kEps) * std::max(std::fabs(yj), atol_[j] / rtol_);
+      u_[j] = yj + inc;
+      const int r = call_rhs(t, u_.data(), fu_.data());
+      u_[j] = yj;
+      if (r != 0) return r;
+      jac_.col(j) = (fu_ - f0_) / inc;
+    }
+    return 0;
+  }
   try {
     return sys_.jacobian(t, y, jac_.data());
   } catch (...) {

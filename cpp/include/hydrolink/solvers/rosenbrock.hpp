@@ -1,6 +1,6 @@
 // Rodas5P, a linearly implicit (Rosenbrock-Wanner) 5(4) method, stiffly accurate and
 // L-stable, with its 4th-order dense output, one of the Steppers (stepper.hpp), for STIFF
-// systems with an analytic Jacobian (the compressible fidelity). Source of the method and
+// systems (the compressible fidelity). Source of the method and
 // its coefficients: G. Steinebach, "Construction of Rosenbrock-Wanner method Rodas5P and
 // numerical benchmarks within the Julia Differential Equations package", BIT Numerical
 // Mathematics 63, 27 (2023); the coefficients in the W-transformed form of
@@ -10,7 +10,8 @@
 // stability limit (about 0.7 ms) whatever the tolerance (docs/performance.md, "What bounds
 // the stiff step"); an L-stable one-step method has no such limit.
 //
-// One step from (t, y) with h: W = I/(gamma h) - J(t, y), one LU; eight stages
+// The Jacobian: the system's analytic one, or forward differences (jacobian =
+// kFiniteDifference, or a system without one: self-levelling). One step from (t, y) with h: W = I/(gamma h) - J(t, y), one LU; eight stages
 //   W k_i = f(t + c_i h, y + sum_j a_ij k_j) + d_i h df/dt + sum_j (C_ij / h) k_j,
 // y_new = the last stage's argument + k_8, the local error estimate k_8 (the stiffly
 // accurate pair). df/dt by a forward difference in t inside the step. The error test, the
@@ -53,6 +54,7 @@ class Rodas5P final : public Stepper {
   Eigen::MatrixXd jac_, w_;  // (n, n)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   Eigen::MatrixXd dense_;    // (n, 4): y_old, then the three dense-output vectors
+  bool fd_jacobian_{false};  // difference quotients: asked for, or the system has no Jacobian
   bool have_dense_{false};
   bool from_right_{false};
   double h_{0.0};
