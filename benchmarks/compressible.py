@@ -164,7 +164,8 @@ def main():
           f"{'' if args.rk45_budget == 45.0 else f' --rk45-budget {args.rk45_budget:g}'}; best of {rep} (RK45: once)")
     validate(cfg, p, y0, f, sk_available)
 
-    ref = hl.simulate(cfg, road=road, lateral=lat, t_end=T_END, dt=DT, rtol=REF_RTOL, atol=REF_ATOL, fidelity=FID)
+    ref = hl.simulate(cfg, road=road, lateral=lat, t_end=T_END, dt=DT, rtol=REF_RTOL, atol=REF_ATOL, fidelity=FID,
+                     method="bdf")
     ref_th = ref.q[:, 1]
     th_scale = np.abs(ref_th).max()
 
@@ -177,10 +178,25 @@ def main():
     rows, notes, stats = [], [], {}
     for jac in ("analytic", "finite-difference"):
         wall, res = best(lambda: hl.simulate(cfg, road=road, lateral=lat, t_end=T_END, dt=DT, rtol=RTOL, atol=ATOL,
-                                             fidelity=FID, jacobian=jac), rep)
+                                             fidelity=FID, jacobian=jac, method="bdf"), rep)
         stats[jac] = res.stats
         rows.append((f"hydrolink CVODE BDF ({jac} Jacobian)", wall, res.stats["steps"], res.stats["rhs_evals"],
                      err(res.q[:, 1])))
+    # The one-step L-stable methods (issue 17), beside the old default BDF; rodas5p is what
+    # method=None runs now.
+    for method in ("rodas5p", "arkode_dirk"):
+        wall, res = best(lambda: hl.simulate(cfg, road=road, lateral=lat, t_end=T_END, dt=DT, rtol=RTOL, atol=ATOL,
+                                             fidelity=FID, method=method), rep)
+        stats[method] = res.stats
+        rows.append((f"hydrolink {method} (analytic Jacobian){' = method=None' if method == 'rodas5p' else ''}",
+                     wall, res.stats["steps"], res.stats["rhs_evals"], err(res.q[:, 1])))
+    rodas_tol = {}
+    for tol in (1e-7, 1e-6, 1e-5):  # looser tolerances, for the equal-accuracy ratio below
+        wall, res = best(lambda: hl.simulate(cfg, road=road, lateral=lat, t_end=T_END, dt=DT, rtol=tol,
+                                             atol=tol * 1e-2, fidelity=FID, method="rodas5p"), rep)
+        rodas_tol[tol] = (wall, err(res.q[:, 1]))
+        rows.append((f"hydrolink rodas5p, rtol {tol:g}, atol {tol * 1e-2:g}", wall, res.stats["steps"],
+                     res.stats["rhs_evals"], err(res.q[:, 1])))
     from scipy.integrate import solve_ivp
 
     for method in ("BDF", "LSODA"):
@@ -259,11 +275,19 @@ def main():
     print("|---|" + "---:|" * len(keys))
     for jac, s in stats.items():
         print(f"| {jac} | " + " | ".join(str(s[k]) for k in keys) + " |")
+    nb = next(((w, e) for n, w, _, _, e in rows if n.startswith("numbalsoda")), None)
+    if nb is not None:
+        r5 = next(w for n, w, _, _, _ in rows if n.startswith("hydrolink rodas5p (analytic"))
+        eq = min(((w, t) for t, (w, e) in rodas_tol.items() if e <= nb[1]), default=None)
+        print(f"\nissue 17 target (>= 2x faster than numbalsoda): numbalsoda {1e3 * nb[0]:.1f} ms (difference "
+              f"{nb[1]:.1e}); rodas5p at rtol {RTOL:g} {1e3 * r5:.1f} ms: numbalsoda / rodas5p = {nb[0] / r5:.2f}x"
+              + ("" if eq is None else f"; at equal or better accuracy (rodas5p rtol {eq[1]:g}): "
+                 f"{1e3 * eq[0]:.1f} ms, {nb[0] / eq[0]:.2f}x") + f"; old default BDF {nb[0] / rows[0][1]:.2f}x")
     a, d = rows[0][1], rows[1][1]
     print(f"\nfinite-difference vs analytic Jacobian: {1e3 * d:.1f} vs {1e3 * a:.1f} ms ({d / a:.2f}x), "
           f"{stats['finite-difference']['rhs_evals'] - stats['analytic']['rhs_evals']:+d} RHS evals")
     wall_inc, res_inc = best(lambda: hl.simulate(cfg, road=road, lateral=lat, t_end=T_END, dt=DT, rtol=RTOL,
-                                                 atol=ATOL), rep)
+                                                 atol=ATOL, method="adams"), rep)
     print(f"for scale: the thesis' incompressible model on the same inputs (hydrolink, Adams, 8 states): "
           f"{1e3 * wall_inc:.1f} ms, {res_inc.stats['steps']} steps")
 

@@ -67,6 +67,8 @@ def main():
         return wall, res
 
     runs = {m: hydrolink_row(f"hydrolink ({m})", m) for m in ("adams", "bdf", "dopri5")}
+    runs["rodas5p"] = hydrolink_row("hydrolink (rodas5p)", "rodas5p")
+    rows.insert(3, rows.pop())  # beside the other hydrolink rows, before the equal-accuracy one
     # Equal accuracy: the loosest atol (10^(-1/2) steps) at which dopri5 is as accurate as Adams.
     adams_err = rows[0][2]
     for eq_atol in (1e-10, 3e-11, 1e-11, 3e-12, 1e-12):
@@ -126,6 +128,13 @@ def main():
     print(f"\nreference: hydrolink BDF at rtol 1e-12, atol 1e-14; difference = max over the four q of "
           f"max |q - reference| / max |reference|. Every solver rtol {RTOL:g}, atol {ATOL:g} except the "
           f"equal-accuracy dopri5 row (atol {eq_atol:g}).")
+    nb = next(((w, e) for n, w, e, _ in rows if n.startswith("numbalsoda")), None)
+    if nb is not None:
+        d5, d5e = rows[2][1], rows[2][2]
+        print(f"\nissue 17 target (default method >= 2x faster than numbalsoda): method=None runs "
+              f"{hl.simulation.default_method('incompressible')} (was adams): numbalsoda / default = {nb[0] / d5:.2f}x "
+              f"(difference {d5e:.1e} against numbalsoda's {nb[1]:.1e}); at equal accuracy (dopri5 atol {eq_atol:g}) "
+              f"{nb[0] / base_rk:.2f}x; the old default adams {nb[0] / base:.2f}x")
     lsoda = next((w for n, w, _, _ in rows if n == "scipy solve_ivp LSODA"), None)
 
     print("\n## The right-hand-side floor\n")

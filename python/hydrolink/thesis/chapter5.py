@@ -46,7 +46,8 @@ def steady_harmonic(frequency: float = 6.0, amplitude: float = 0.01, cycles: int
     """Fig 5.13: 0.01 m out-of-phase input near 6 Hz, both dampers, run ``cycles`` cycles
     (steady state); returns {kind: Result}."""
     road = excitation.harmonic(amplitude, frequency, "out-of-phase")
-    return {k: simulate(c, road=road, t_end=cycles / frequency, dt=dt) for k, c in configs().items()}
+    return {k: simulate(c, road=road, t_end=cycles / frequency, dt=dt, method=studies.METHODS["incompressible"])
+            for k, c in configs().items()}
 
 
 def strut_velocity_vs_frequency(freqs: Optional[npt.ArrayLike] = None,
@@ -55,7 +56,8 @@ def strut_velocity_vs_frequency(freqs: Optional[npt.ArrayLike] = None,
     IC-3; returns (freqs, amplitude)."""
     f = np.linspace(0.5, 8.0, 31) if freqs is None else np.asarray(freqs, float)
     cfg = configs()["multistage"].replace(gravity_roll_moment=False)
-    tr = transmissibility(cfg, f, "roll", 0.01, progress=progress, label="multi-stage")
+    tr = transmissibility(cfg, f, "roll", 0.01, progress=progress, label="multi-stage",
+                          method=studies.METHODS["incompressible"])
     assert tr.strut_velocity is not None  # a sweep by time integration measures it
     return f, tr.strut_velocity[:, 0]
 
@@ -80,7 +82,7 @@ def peak_strut_velocity_vs_lateral(amplitudes: Optional[npt.ArrayLike] = None, t
     out = []
     for ai in a:
         _, lateral = studies.inputs("steady_turn", **{**overrides, "amplitude": float(ai)})
-        r = simulate(cfg, lateral=lateral, t_end=t_end, dt=2e-3)
+        r = simulate(cfg, lateral=lateral, t_end=t_end, dt=2e-3, method=studies.METHODS["incompressible"])
         out.append(float(np.abs(r.zd).max()))
     return a, np.array(out)
 
@@ -104,7 +106,8 @@ def damper_sweeps(freqs: Optional[npt.ArrayLike] = None,
     out: Dict[Tuple[str, str], Transmissibility] = {}
     for kind, cfg in configs(gravity_roll_moment=False).items():
         for mode in ("bounce", "roll"):
-            out[(kind, mode)] = transmissibility(cfg, f, mode, 0.01, progress=progress, label=kind)
+            out[(kind, mode)] = transmissibility(cfg, f, mode, 0.01, progress=progress, label=kind,
+                                                 method=studies.METHODS["incompressible"])
     return out
 
 
@@ -118,7 +121,8 @@ def random_road(road: str = "asphalt", speed: float = 20.0, duration: float = 60
     runs: Dict[str, Result] = {}
     for name in presets:
         for kind, cfg in configs(base=name).items():
-            runs[f"{name} {kind}"] = simulate(cfg, road=profile, t_end=duration, dt=dt)
+            runs[f"{name} {kind}"] = simulate(cfg, road=profile, t_end=duration, dt=dt,
+                                              method=studies.METHODS["incompressible"])
     return (t, left, right), runs
 
 

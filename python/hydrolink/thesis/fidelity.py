@@ -16,6 +16,7 @@ from ..compressible import CompressibleHydraulics
 from ..config import Config, preset
 from ..analysis.linear_modes import linear_modes
 from ..simulation import Result, simulate
+from .studies import METHODS
 
 if TYPE_CHECKING:
     from ..analysis.frequency_response import Transmissibility
@@ -56,7 +57,7 @@ def convergence(cfg: Optional[Config] = None, factors: Sequence[float] = FACTORS
         for f in factors:
             comp = dataclasses.replace(ver, bulk_modulus=ver.bulk_modulus * f, inertance_factor=1.0 / f)
             res = simulate(cfg.replace(compressible=comp), road=road, lateral=lateral, t_end=t_end, dt=2e-3,
-                           rtol=rtol, fidelity="compressible")
+                           rtol=rtol, fidelity="compressible", method=METHODS["compressible"])
             rows.append((float(f), float(np.abs(res.q[:, col] - ref.q[:, col]).max() / scale)))
         out[name] = rows
     return out
@@ -67,7 +68,8 @@ def both(cfg: Config, road: Optional[excitation.RoadInput] = None,
          dt: float = 1e-3) -> Dict[str, Result]:
     """The same run at both fidelities: {"<name>-incompressible": ..., "<name>-compressible": ...}
     (labels without spaces: they are Rerun entity paths); the arguments as for hl.simulate."""
-    return {f"{cfg.name}-{fid}": simulate(cfg, road=road, lateral=lateral, t_end=t_end, dt=dt, fidelity=fid)
+    return {f"{cfg.name}-{fid}": simulate(cfg, road=road, lateral=lateral, t_end=t_end, dt=dt, fidelity=fid,
+                                          method=METHODS[fid])
             for fid in ("incompressible", "compressible")}
 
 
@@ -125,5 +127,5 @@ def sweeps(presets: Iterable[str] = ("IC-3",), modes: Sequence[str] = ("bounce",
         for mode in modes:
             for fid in ("incompressible", "compressible"):
                 out[(name, mode, fid)] = transmissibility(cfg, grid, mode, progress=progress, fidelity=fid,
-                                                          label=f"{name} {fid}")
+                                                          label=f"{name} {fid}", method=METHODS[fid])
     return out

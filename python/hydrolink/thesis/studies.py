@@ -33,6 +33,12 @@ INPUTS: Dict[str, Dict[str, float]] = {
 }
 DURATION = {"steady_turn": 8.0, "lane_change": 10.0, "in_phase_bump": 4.0, "out_of_phase_bump": 4.0,
             "right_wheel_step": 4.0}
+#: The methods the reproduction's numbers are computed with, per fidelity: the methods they
+#: were first computed with, not method=None's (dopri5, rodas5p since issue 17). At rtol 1e-8
+#: every method gives the same thesis rows to the digits printed, but the identification fits
+#: (0 degrees of freedom) land elsewhere within their uncertainty when the integrator's 1e-8
+#: level error changes: dopri5 moved the identified bump height from 0.0140 to 0.0122 m.
+METHODS = {"incompressible": "adams", "compressible": "bdf"}
 
 
 #: Figure panels (y label, title, getter), table columns (key, header, unit, format) and
@@ -110,7 +116,8 @@ def run(study: str, presets: Optional[Iterable[str]] = None, t_end: Optional[flo
     """Run a study on the named presets (default: all five) or on given configs."""
     road, lateral = inputs(study, **overrides)
     cfgs = configs or {name: preset(name) for name in (presets or PRESETS)}
-    return {name: simulate(cfg, road=road, lateral=lateral, t_end=t_end or DURATION[study], dt=dt)
+    return {name: simulate(cfg, road=road, lateral=lateral, t_end=t_end or DURATION[study], dt=dt,
+                           method=METHODS["incompressible"])
             for name, cfg in cfgs.items()}
 
 
@@ -266,7 +273,8 @@ def transmissibility_sweeps(presets: Optional[Iterable[str]] = None, freqs: Opti
     out: Dict[Tuple[str, str], Transmissibility] = {}
     for name, cfg in sweep_configs(presets, gravity_roll_moment).items():
         for mode in modes:
-            out[(name, mode)] = transmissibility(cfg, grid, mode, amplitude, progress=progress, label=name)
+            out[(name, mode)] = transmissibility(cfg, grid, mode, amplitude, progress=progress, label=name,
+                                                 method=METHODS["incompressible"])
     return out
 
 
