@@ -8,6 +8,7 @@
 
 #include "check.hpp"
 #include "hydrolink/inputs/rounded_step.hpp"
+#include "hydrolink/solvers/rosenbrock.hpp"
 #include "hydrolink/solvers/runge_kutta.hpp"
 #include "hydrolink/runs/vehicle_system.hpp"
 #include "hydrolink/vehicles/full_vehicle_presets.hpp"
@@ -48,6 +49,32 @@ TEST(the_dopri5_step_loop_allocates_nothing) {
   std::printf("  %ld allocations in %ld steps, %ld restarts\n", allocations, rk.stats().steps, rk.stats().restarts);
   CHECK(allocations == 0);
   CHECK(rk.stats().steps > 100 && rk.stats().restarts == 2);
+}
+
+TEST(the_rodas5p_step_loop_allocates_nothing_on_the_compressible_model) {
+  // As above at the compressible fidelity, with the analytic Jacobian and the LU each step.
+  const VehicleModel m = check::model("IC-3");
+  const Excitation ex = check::bump(0.05, {1.0, -1.0});
+  VehicleSystem sys(m, ex, Fidelity::kCompressible);
+  std::vector<double> y = m.rest_state(Fidelity::kCompressible);
+  SolverOptions o;
+  o.method = Method::kRodas5p;
+  o.max_step = ex.max_step();
+  Rodas5P rs(sys, o, 0.0, y.data());
+  double t = 0.0;
+  const long before = g_allocations.load();
+  for (int k = 1; k <= 500; ++k) {
+    const double tout = 1e-3 * k;
+    const double stop = tout <= 0.1 ? 0.1 : tout <= 0.3 ? 0.3 : INFINITY;
+    if (rs.advance(tout, stop, y.data(), t)) {
+      rs.reinit(t, y.data());
+      if (t < tout) rs.advance(tout, INFINITY, y.data(), t);
+    }
+  }
+  const long allocations = g_allocations.load() - before;
+  std::printf("  %ld allocations in %ld steps, %ld restarts\n", allocations, rs.stats().steps, rs.stats().restarts);
+  CHECK(allocations == 0);
+  CHECK(rs.stats().steps > 50 && rs.stats().restarts == 2);
 }
 
 TEST(the_right_hand_side_allocates_nothing_in_either_build_at_either_fidelity) {
