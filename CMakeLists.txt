@@ -24,7 +24,7 @@ option(HYDROLINK_FMU "Build the FMI 2.0/3.0 library hydrolink_fmu (needs the fmp
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
-find_package(SUNDIALS 6.0 REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
+find_package(SUNDIALS 6.0 REQUIRED COMPONENTS arkode cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
 
 if(HYDROLINK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -69,7 +69,9 @@ set(HYDROLINK_VEHICLES_SOURCES
 )
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_VEHICLES_SOURCES})
 set(HYDROLINK_SOLVERS_SOURCES
+  cpp/src/solvers/arkode_dirk.cpp
   cpp/src/solvers/integrator.cpp
+  cpp/src/solvers/rosenbrock.cpp
   cpp/src/solvers/runge_kutta.cpp
   cpp/src/solvers/stepper.cpp
 )
@@ -91,7 +93,7 @@ target_link_libraries(hydrolink_objects PUBLIC Eigen3::Eigen Threads::Threads SU
 add_library(hydrolink_core STATIC $<TARGET_OBJECTS:hydrolink_objects>)
 target_include_directories(hydrolink_core PUBLIC cpp/include)
 target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen Threads::Threads
-  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
+  SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
   SUNDIALS::sunnonlinsolfixedpoint)
 
 if(HYDROLINK_PYTHON)
@@ -153,9 +155,13 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle test_runge_kutta test_allocations test_contact)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle test_runge_kutta test_stiff_steppers test_allocations test_contact)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})
   endforeach()
+  # Not a test: the step-by-step CVODE probe behind docs/performance.md's "What bounds the
+  # stiff step" (benchmarks/stiff_step_probe.py runs it).
+  add_executable(stiff_step_probe benchmarks/probes/stiff_step_probe.cpp)
+  target_link_libraries(stiff_step_probe PRIVATE hydrolink_core)
 endif()
