@@ -48,9 +48,10 @@ def main() -> None:
             for w in WIDTHS:
                 res, wall, steps, evals = run(cfg.replace(tyre_contact_smoothing=w), road, fidelity)
                 eb = np.abs(res.q[:, 2] - ref.q[:, 2]).max() / np.abs(ref.q[:, 2]).max()
-                er = np.abs(res.q[:, 1] - ref.q[:, 1]).max() / np.abs(ref.q[:, 1]).max()
+                peak_roll = np.abs(ref.q[:, 1]).max()  # 0 (round-off) under a bump under both wheels
+                er = np.abs(res.q[:, 1] - ref.q[:, 1]).max() / peak_roll if peak_roll > 1e-9 else float("nan")
                 off = (~res.in_contact).sum(axis=0).max() * DT
-                print(f"| {name} | {fidelity} | {w:g} | {eb:.1e} | {er:.1e} | {off:.3f} s ({off_ref:.3f} s) | "
+                print(f"| {name} | {fidelity} | {w:g} | {eb:.1e} | {'-' if np.isnan(er) else f'{er:.1e}'} | {off:.3f} s ({off_ref:.3f} s) | "
                       f"{steps} | {evals} | {1e3 * wall:.1f} |")
 
 

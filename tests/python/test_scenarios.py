@@ -31,8 +31,12 @@ def test_scenario_writes_rrd_and_png(name, extra, tmp_path, capsys):
     assert _load(name).main(["--save", str(rrd), "--preset", "IC-3", "--preset", "unconnected", *extra]) == 0
     out = capsys.readouterr().out
     assert "Interconnected IC-3" in out and "Unconnected" in out
-    assert ("ran IC-3: preset IC-3 with gravity_roll_moment = False" if "--no-gravity" in extra
-            else "ran IC-3: preset IC-3 as it is") in out
+    # The thesis' studies run the thesis' tyre that can pull (hydrolink.thesis.presets), and say so.
+    if "--no-gravity" in extra:
+        expected = "with gravity_roll_moment = False (preset: True), tyre_lift_off = False"
+    else:
+        expected = "as it is" if name == "static_properties" else "with tyre_lift_off = False (preset: True)"
+    assert f"ran IC-3: preset IC-3 {expected}" in out
     assert rrd.stat().st_size > 1000
     assert rrd.with_suffix(".png").stat().st_size > 10_000
 
