@@ -99,9 +99,9 @@ class Config:
     # end stops (docs/model.md): an elastomer beyond the travel, F = k d + k3 d^3 + c d', never pulling
     bump_travel: PerSide = 0.07  #: m, compression from the static position to the bump stop, > 0 (inf: none)
     rebound_travel: PerSide = 0.10  #: m, extension from the static position to the rebound stop, > 0 (inf: none)
-    stop_stiffness: PerSide = 3.0e5  #: N/m, k of each strut's stops, >= 0
-    stop_cubic_stiffness: PerSide = 1.2e9  #: N/m^3, k3 of each strut's stops, >= 0
-    stop_damping: PerSide = 3.0e3  #: N s/m, c of each strut's stops, >= 0
+    stop_stiffness: PerSide = 3.0e5  #: N/m per side, k of each strut's stops, >= 0
+    stop_cubic_stiffness: PerSide = 1.2e9  #: N/m^3 per side, k3 of each strut's stops, >= 0
+    stop_damping: PerSide = 3.0e3  #: N s/m per side, c of each strut's stops, >= 0
     # pipes (interconnected layouts)
     pipe_length: float = 1.5  #: m, L of each interconnecting pipe, > 0
     pipe_diameter: float = 0.03  #: m, inner D of each interconnecting pipe, > 0

@@ -247,7 +247,7 @@ def test_runs_release_the_gil():
     assert longest < 0.25 * wall, (longest, wall)
 
 
-UNIT = r"(-|Pa( abs)?|Pa s|m|m\^2|m\^3|m/s\^2|kg|kg m\^2|kg/m\^3|N/m per side|N s/m per side|N m/rad|s|K)"
+UNIT = r"(-|Pa( abs)?|Pa s|m|m\^2|m\^3|m/s\^2|kg|kg m\^2|kg/m\^3|N/m per side|N s/m per side|N/m\^3 per side|N m/rad|s|K)"
 
 
 @pytest.mark.parametrize("cls", [hl.CompressibleHydraulics, hl.Config, hl.MultiStageDamper, hl.FullVehicle])
