@@ -7,6 +7,7 @@
 
 #include "hydrolink/core/errors.hpp"
 #include "hydrolink/runs/vehicle_system.hpp"
+#include "hydrolink/vehicles/full_vehicle.hpp"
 #include "hydrolink/vehicles/vehicle.hpp"
 
 namespace hydrolink::fmi {
@@ -19,6 +20,7 @@ Instance::Instance(std::string name, const std::string& resources_dir, Kind kind
     : name_(std::move(name)), resources_(resources_dir), kind_(kind), log_(std::move(log)) {
   read_parameter_file(resources_ + "/parameters.txt", file_);
   check_design();
+  if (file_.model == "full-vehicle") stations_ = 4, num_inputs_ = 10;
   fidelity_ = file_.fidelity == "compressible" ? Fidelity::kCompressible : Fidelity::kIncompressible;
   if (fidelity_ == Fidelity::kCompressible) options_.method = Method::kBdf;  // stiff (as hl.simulate's default)
 }
@@ -40,7 +42,28 @@ Status Instance::error(const std::string& message) {
 
 // The design's own validation (std::invalid_argument naming the field): what a set value
 // must pass before it is kept.
-void Instance::check_design() const { (void)build_params(file_.design); }
+void Instance::check_design() const {
+  if (file_.model == "full-vehicle") (void)vehicle_model_params(build_full_params(file_.full));
+  else (void)build_params(file_.design);
+}
+
+VehicleModel Instance::build_model() const {
+  if (file_.model == "full-vehicle") return VehicleModel(build_full_params(file_.full));
+  return VehicleModel(build_params(file_.design));
+}
+
+// Input i (0-based): station i's road, station i - n's road rate, then a_y, a_x.
+double* Instance::input(unsigned i) {
+  if (i < stations_) return &road_[i / 2].x[i % 2];
+  if (i < 2 * stations_) return &road_[(i - stations_) / 2].xd[(i - stations_) % 2];
+  return i == 2 * stations_ ? &lateral_ : &longitudinal_;
+}
+
+double* Instance::input_rate(unsigned i) {
+  if (i < stations_) return &road_[i / 2].dx[i % 2];
+  if (i < 2 * stations_) return &road_[(i - stations_) / 2].dxd[(i - stations_) % 2];
+  return i == 2 * stations_ ? &lateral_rate_ : &longitudinal_rate_;
+}
 
 Status Instance::setup_experiment(bool tolerance_defined, double tolerance, double start_time) {
   return guard("setup experiment", [&] {
@@ -60,7 +83,7 @@ Status Instance::enter_initialization() { return Status::kOk; }
 
 Status Instance::exit_initialization() {
   return guard("exit initialization", [&] {
-    model_ = std::make_unique<VehicleModel>(build_params(file_.design));
+    model_ = std::make_unique<VehicleModel>(build_model());
     if (fidelity_ == Fidelity::kCompressible) (void)model_->compressible();  // throws if outside that model
     y_ = model_->rest_state(fidelity_);
     for (const auto& [i, v] : initial_state_) {
@@ -82,9 +105,9 @@ Status Instance::reset() {
     read_parameter_file(resources_ + "/parameters.txt", file_);
     model_.reset();
     initialized_ = failed_ = false;
-    road_ = RoadSample{};
+    road_ = {};
     initial_state_.clear();
-    lateral_ = lateral_rate_ = 0.0;
+    lateral_ = lateral_rate_ = longitudinal_ = longitudinal_rate_ = 0.0;
     t_ = start_;
     return Status::kOk;
   });
@@ -92,12 +115,9 @@ Status Instance::reset() {
 
 Status Instance::set_real(unsigned vr, double value) {
   return guard("set real", [&] {
-    if (vr >= kInputBase && vr < kInputBase + kNumInputs) {
+    if (is_input(vr)) {
       if (!std::isfinite(value)) return error("input " + std::to_string(vr) + " = " + std::to_string(value) + ": expected a finite number");
-      const unsigned i = vr - kInputBase;
-      if (i < 2) road_.x[i] = value;
-      else if (i < 4) road_.xd[i - 2] = value;
-      else lateral_ = value;
+      *input(vr - kInputBase) = value;
       stale_ = true;
       return Status::kOk;
     }
@@ -134,9 +154,8 @@ Status Instance::get_real(unsigned vr, double& value) {
       value = t_;
       return Status::kOk;
     }
-    if (vr >= kInputBase && vr < kInputBase + kNumInputs) {
-      const unsigned i = vr - kInputBase;
-      value = i < 2 ? road_.x[i] : i < 4 ? road_.xd[i - 2] : lateral_;
+    if (is_input(vr)) {
+      value = *input(vr - kInputBase);
       return Status::kOk;
     }
     if (vr >= kParameterBase && vr < kParameterBase + file_.reals.size()) {
@@ -185,20 +204,22 @@ Status Instance::set_input_derivative(unsigned vr, int order, double value) {
   return guard("set input derivative", [&] {
     if (order != 1) return error("input derivative of order " + std::to_string(order) + ": only order 1 is supported");
     if (!std::isfinite(value)) return error("input derivative: expected a finite number");
-    if (vr < kInputBase || vr >= kInputBase + kNumInputs) return error("value reference " + std::to_string(vr) + " is not an input");
+    if (!is_input(vr)) return error("value reference " + std::to_string(vr) + " is not an input");
     const unsigned i = vr - kInputBase;
-    if (i < 2) road_.dx[i] = value;
-    else if (i < 4) road_.dxd[i - 2] = value;
-    else lateral_rate_ = value;
-    if (i < 4) road_.interpolate = true;
+    *input_rate(i) = value;
+    if (i < 2 * stations_) road_[(i % stations_) / 2].interpolate = true;
     return Status::kOk;
   });
 }
 
 Excitation Instance::excitation(double t0, double h) const {
   Excitation ex;
-  ex.road = std::make_shared<CommunicationRoad>(road_, t0, h);
+  ex.road = std::make_shared<CommunicationRoad>(road_[0], t0, h);
   ex.lateral = std::make_shared<CommunicationAcceleration>(lateral_, lateral_rate_, t0);
+  if (stations_ == 4) {  // the rear wheels' own road (no delay: the master gives each wheel's)
+    ex.rear_road = std::make_shared<CommunicationRoad>(road_[1], t0, h);
+    ex.longitudinal = std::make_shared<CommunicationAcceleration>(longitudinal_, longitudinal_rate_, t0);
+  }
   return ex;
 }
 
@@ -255,16 +276,18 @@ Status Instance::do_step(double t, double h) {
       throw;
     }
     t_ = t + h;
-    road_.dx = road_.dxd = PerSide{{0.0, 0.0}};  // derivatives hold for one step (FMI 2.0, 4.2.1)
-    road_.interpolate = false;
-    lateral_rate_ = 0.0;
+    for (RoadSample& r : road_) {  // derivatives hold for one step (FMI 2.0, 4.2.1)
+      r.dx = r.dxd = PerSide{{0.0, 0.0}};
+      r.interpolate = false;
+    }
+    lateral_rate_ = longitudinal_rate_ = 0.0;
     return Status::kOk;
   });
 }
 
 size_t Instance::num_states() const {
   if (!model_) {
-    const VehicleModel m(build_params(file_.design));
+    const VehicleModel m(build_model());
     return static_cast<size_t>(m.state_size(fidelity_));
   }
   return y_.size();

@@ -7,9 +7,12 @@
 //
 // Value references (hydrolink/fmi/variables.py writes the same list into modelDescription.xml):
 //   0          time (the independent variable)
-//   1..5       inputs: road[left], road[right], road_rate[left], road_rate[right], lateral_acceleration
-//   100..      Float64 outputs: per coordinate (x_s, theta_s, x_u, theta_u) its value, rate and
-//              acceleration; per station (left, right) strut_deflection, strut_velocity, p1, p2, p3,
+//   1..        inputs: the road under each station's tyre, then its rate, then the lateral
+//              acceleration (and for the full vehicle the longitudinal one): roll plane 1..5
+//              (stations left, right), full vehicle 1..10 (stations FL, FR, RL, RR)
+//   100..      Float64 outputs: per coordinate (roll plane x_s, theta_s, x_u, theta_u; full
+//              vehicle z_b, phi, theta, z_f, theta_f, z_r, theta_r) its value, rate and
+//              acceleration; per station strut_deflection, strut_velocity, p1, p2, p3,
 //              strut_force, tyre_force
 //   300..      integer outputs: per station damper_stage, cavitating
 //   1000 + i   the parameter file's i-th real-valued key (fixed parameters)
@@ -17,6 +20,7 @@
 //              state, default the rest state); 3000 + i its derivative
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -32,7 +36,7 @@ namespace hydrolink::fmi {
 // The same numbers as fmi2Status and fmi3Status.
 enum class Status : int { kOk = 0, kWarning = 1, kDiscard = 2, kError = 3, kFatal = 4 };
 
-constexpr unsigned kTime = 0, kInputBase = 1, kNumInputs = 5;
+constexpr unsigned kTime = 0, kInputBase = 1;
 constexpr unsigned kRealOutputBase = 100, kIntegerOutputBase = 300, kParameterBase = 1000;
 constexpr unsigned kStateBase = 2000, kDerivativeBase = 3000;  // model exchange: y[i], der(y[i])
 
@@ -79,6 +83,10 @@ class Instance {
   void take_outputs(const Result& r, Eigen::Index row);
   void outputs_now();
   void refresh_outputs();
+  VehicleModel build_model() const;  // from the file's design (roll plane or full vehicle)
+  bool is_input(unsigned vr) const { return vr >= kInputBase && vr < kInputBase + num_inputs_; }
+  double* input(unsigned i);         // the i-th input's value (0-based), or its rate with rate = true
+  double* input_rate(unsigned i);
 
   std::string name_, resources_;
   Kind kind_;
@@ -91,8 +99,10 @@ class Instance {
   double t_{0.0}, start_{0.0};
   std::vector<double> y_;
   std::vector<std::pair<size_t, double>> initial_state_;  // y[i] set before initialization
-  RoadSample road_;
-  double lateral_{0.0}, lateral_rate_{0.0};
+  // 2 (roll plane) or 4 (full vehicle) road stations; inputs 2 n + 1 (+ 1: longitudinal).
+  unsigned stations_{2}, num_inputs_{5};
+  std::array<RoadSample, 2> road_;  // per axle (front, rear): station s is axle s / 2, side s % 2
+  double lateral_{0.0}, lateral_rate_{0.0}, longitudinal_{0.0}, longitudinal_rate_{0.0};
   std::vector<double> real_out_;
   std::vector<int> int_out_;
 };

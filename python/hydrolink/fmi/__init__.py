@@ -1,4 +1,4 @@
-"""FMI 2.0 and 3.0 FMUs of the roll-plane model: :func:`export_fmu` (docs/fmi.md).
+"""FMI 2.0 and 3.0 FMUs of the roll-plane model and the full vehicle: :func:`export_fmu` (docs/fmi.md).
 
 The FMU's binary is the package's ``libhydrolink_fmu.so`` (cpp/fmi/, built with the
 package: SUNDIALS linked in, only the fmi2*/fmi3* symbols exported); this module writes
@@ -14,13 +14,17 @@ from typing import Union
 
 from ..compressible import FIDELITIES, fidelity_code
 from ..config import Config
+from ..full_vehicle import FullVehicle
 from . import model_description
-from .parameter_file import Line, design_lines, render
-from .variables import COORDINATES, Variable, independent, inputs, outputs, parameters, states
+from .parameter_file import Line, design_lines, full_design_lines, render
+from .variables import (COORDINATES, FULL_COORDINATES, FULL_STATIONS, Variable, independent, inputs, outputs,
+                        parameters, states)
 
 FMI_VERSIONS = ("2.0", "3.0")
 KINDS = ("co-simulation", "model-exchange")
 MODEL_IDENTIFIER = "hydrolink_roll_plane"
+#: The full vehicle's FMUs: the same library under its own name.
+FULL_MODEL_IDENTIFIER = "hydrolink_full_vehicle"
 _PLATFORM = {"2.0": "linux64", "3.0": "x86_64-linux"}
 
 
@@ -34,11 +38,15 @@ def library_path() -> Path:
     return path
 
 
-def model_variables(cfg: Config, fidelity: str, kind: str, lines: list[Line]) -> list[Variable]:
+def model_variables(model: Config | FullVehicle, fidelity: str, kind: str, lines: list[Line]) -> list[Variable]:
     """Inputs, outputs, parameters and (model exchange) the states and their derivatives."""
-    out = independent() + inputs() + outputs() + parameters(lines)
+    if isinstance(model, FullVehicle):
+        coordinates, io = FULL_COORDINATES, independent() + inputs(FULL_STATIONS) + outputs(FULL_COORDINATES, FULL_STATIONS)
+    else:
+        coordinates, io = COORDINATES, independent() + inputs() + outputs()
+    out = io + parameters(lines)
     if kind == "model-exchange":
-        ys = states(cfg.model.state_size(fidelity_code(fidelity)), 2 * len(COORDINATES))
+        ys = states(model.model.state_size(fidelity_code(fidelity)), 2 * len(coordinates))
         first = len(out)
         out += ys
         out += [Variable(f"der({y.name})", y.vr + 1000, "local", description=f"d{y.name}/dt",
@@ -46,17 +54,17 @@ def model_variables(cfg: Config, fidelity: str, kind: str, lines: list[Line]) ->
     return out
 
 
-def export_fmu(model: Config, path: Union[str, "os.PathLike[str]"], fmi_version: str = "3.0",
+def export_fmu(model: Config | FullVehicle, path: Union[str, "os.PathLike[str]"], fmi_version: str = "3.0",
                kind: str = "co-simulation", fidelity: str = "incompressible", stop_time: float = 5.0,
                step_size: float = 1e-3) -> Path:
-    """Write an FMU of ``model`` (a :class:`hydrolink.Config`, the roll plane) to ``path``
-    and return the path. fmi_version: "3.0" or "2.0"; kind: "co-simulation" or
+    """Write an FMU of ``model`` (a :class:`hydrolink.Config`, the roll plane, or a
+    :class:`hydrolink.FullVehicle`) to ``path`` and return the path. fmi_version: "3.0" or "2.0"; kind: "co-simulation" or
     "model-exchange"; fidelity: "incompressible" or "compressible"; stop_time, step_size:
     the DefaultExperiment. Written atomically: an error leaves no file. Raises ValueError
     for a bad argument (naming it)."""
-    if not isinstance(model, Config):
-        raise ValueError(f"model: expected a hydrolink.Config (the roll plane), got {type(model).__name__}; "
-                         "the full vehicle's FMU is not built yet")
+    if not isinstance(model, (Config, FullVehicle)):
+        raise ValueError(f"model: expected a hydrolink.Config (the roll plane) or hydrolink.FullVehicle, "
+                         f"got {type(model).__name__}")
     if fmi_version not in FMI_VERSIONS:
         raise ValueError(f"fmi_version: expected one of {FMI_VERSIONS}, got {fmi_version!r}")
     if kind not in KINDS:
@@ -69,21 +77,30 @@ def export_fmu(model: Config, path: Union[str, "os.PathLike[str]"], fmi_version:
     from ..output.atomic import atomic_path  # imported when used: `import hydrolink` stays light
 
     library = library_path()
-    probe = render(design_lines(model, fidelity, ""))
+    def lines_of(guid: str) -> list[Line]:
+        if isinstance(model, FullVehicle):
+            return full_design_lines(model, fidelity, guid)
+        return design_lines(model, fidelity, guid)
+
+    if isinstance(model, FullVehicle):
+        identifier, title, what = FULL_MODEL_IDENTIFIER, model.label, "full vehicle"
+    else:
+        identifier, title, what = MODEL_IDENTIFIER, model.name or "roll plane", "roll-plane model"
+    probe = render(lines_of(""))
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"hydrolink:{fmi_version}:{kind}:{probe}")) + "}"
-    lines = design_lines(model, fidelity, guid)
+    lines = lines_of(guid)
     variables = model_variables(model, fidelity, kind, lines)
     build = model_description.fmi3 if fmi_version == "3.0" else model_description.fmi2
-    xml = build(variables, model_name=f"hydrolink {model.name or 'roll plane'}", identifier=MODEL_IDENTIFIER,
-                guid=guid, kind=kind, description=f"hydrolink roll-plane model, {fidelity}, {model.name}",
+    xml = build(variables, model_name=f"hydrolink {title}", identifier=identifier,
+                guid=guid, kind=kind, description=f"hydrolink {what}, {fidelity}, {title}",
                 stop_time=float(stop_time), step=float(step_size))
     target = Path(path)
     with atomic_path(target) as tmp:
         with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
             z.writestr("modelDescription.xml", xml)
-            z.write(library, f"binaries/{_PLATFORM[fmi_version]}/{MODEL_IDENTIFIER}.so")
+            z.write(library, f"binaries/{_PLATFORM[fmi_version]}/{identifier}.so")
             z.writestr("resources/parameters.txt", render(lines))
     return target
 
 
-__all__ = ["FMI_VERSIONS", "KINDS", "export_fmu", "library_path"]
+__all__ = ["FMI_VERSIONS", "FULL_MODEL_IDENTIFIER", "KINDS", "MODEL_IDENTIFIER", "export_fmu", "library_path"]

@@ -1,7 +1,10 @@
-"""resources/parameters.txt of an FMU: the roll plane's design as ``key = value`` lines,
-keys the C++ struct paths (``vehicle.sprung_mass``, ``struts[left].head_area``), read by
-cpp/fmi/parameter_file.cpp into the same ``Design`` that ``Config.to_design()`` fills.
-The real-valued lines, in file order, are the FMU's parameters."""
+"""resources/parameters.txt of an FMU: the roll plane's or the full vehicle's design as
+``key = value`` lines, keys the C++ struct paths (``vehicle.sprung_mass``,
+``struts[left].head_area``; ``vehicle.axles[front].tyre_stiffness[left]``,
+``vehicle.struts[RL].head_area``, ``circuits[0].nodes[1].link.pipe.length``), read by
+cpp/fmi/parameter_file.cpp into the same ``Design`` / ``FullDesign`` that
+``Config.to_design()`` / ``FullVehicle.to_design()`` fill. The real-valued lines, in file
+order, are the FMU's parameters."""
 
 from __future__ import annotations
 
@@ -10,8 +13,11 @@ from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from ..config import Config
+    from ..full_vehicle import FullVehicle
 
 _SIDES = ("left", "right")
+_AXLES = ("front", "rear")
+_STATIONS = ("FL", "FR", "RL", "RR")
 
 
 @dataclass(frozen=True)
@@ -50,22 +56,89 @@ def design_lines(cfg: Config, fidelity: str, guid: str) -> list[Line]:
     lines += [_real(f"fluid.{k}", getattr(d.fluid, k)) for k in _fields(d.fluid)]
     for s, side in enumerate(_SIDES):
         lines += [_real(f"struts[{side}].{k}", getattr(d.struts[s], k)) for k in _fields(d.struts[s])]
-        damper = d.dampers[s]
-        lines.append(Line(f"dampers[{side}].kind", damper.kind.name, False))
-        lines += [_real(f"dampers[{side}].multistage.{k}", getattr(damper.multistage, k))
-                  for k in _fields(damper.multistage)]
+        lines += _damper_lines(f"dampers[{side}].", d.dampers[s])
     lines += [_real(f"pipe.{k}", getattr(d.pipe, k)) for k in _fields(d.pipe)]
-    c = d.compressible
+    lines += _compressible_lines("compressible.", d.compressible)
+    return lines
+
+
+def _scalar(key: str, value: object) -> Line:
+    """A bool, int, enum (by its name) or real field."""
+    if isinstance(value, bool):
+        return Line(key, "true" if value else "false", False)
+    if isinstance(value, int):
+        return Line(key, str(value), False)
+    if hasattr(value, "name") and not isinstance(value, float):  # a bound enum
+        return Line(key, str(getattr(value, "name")), False)
+    return _real(key, float(value))  # type: ignore[arg-type]  # a bound struct's float
+
+
+def _struct_lines(prefix: str, obj: object) -> list[Line]:
+    """A bound struct of scalars and per-side pairs (``[left]``, ``[right]``)."""
+    lines = []
+    for k in _fields(obj):
+        value = getattr(obj, k)
+        if isinstance(value, (list, tuple)):
+            lines += [_real(f"{prefix}{k}[{side}]", value[s]) for s, side in enumerate(_SIDES)]
+        else:
+            lines.append(_scalar(prefix + k, value))
+    return lines
+
+
+def _compressible_lines(prefix: str, c: object) -> list[Line]:
+    lines = []
     for k in _fields(c):
         value = getattr(c, k)
         if k == "gas_model":
-            lines.append(Line("compressible.gas_model", ",".join(g.name for g in value), False))
-        elif isinstance(value, bool):
-            lines.append(Line(f"compressible.{k}", "true" if value else "false", False))
-        elif isinstance(value, int):
-            lines.append(Line(f"compressible.{k}", str(value), False))
+            lines.append(Line(f"{prefix}gas_model", ",".join(g.name for g in value), False))
         else:
-            lines.append(_real(f"compressible.{k}", value))
+            lines.append(_scalar(prefix + k, value))
+    return lines
+
+
+def _damper_lines(prefix: str, damper: object) -> list[Line]:
+    kind = getattr(damper, "kind")
+    return [Line(f"{prefix}kind", kind.name, False)] + [
+        _real(f"{prefix}multistage.{k}", getattr(getattr(damper, "multistage"), k))
+        for k in _fields(getattr(damper, "multistage"))]
+
+
+def full_design_lines(vehicle: FullVehicle, fidelity: str, guid: str) -> list[Line]:
+    """Every line of the file for the full vehicle ``vehicle`` (its ``FullDesign``): the
+    body, per axle, per station (FL, FR, RL, RR) struts and dampers, and the netlist of
+    layout "custom" (``circuits.size`` and each circuit's ``nodes.size`` first)."""
+    d = vehicle.to_design()
+    lines = [Line("model", "full-vehicle", False), Line("fidelity", fidelity, False), Line("guid", guid, False),
+             Line("name", d.name or "unnamed", False), Line("layout", d.layout, False)]
+    v = d.vehicle
+    for k in _fields(v):
+        value = getattr(v, k)
+        if k == "axles":
+            for axle, ax in zip(_AXLES, value):
+                lines += _struct_lines(f"vehicle.axles[{axle}].", ax)
+        elif k == "struts":
+            for station, st in zip(_STATIONS, value):
+                lines += _struct_lines(f"vehicle.struts[{station}].", st)
+        elif k == "fluid":
+            lines += _struct_lines("vehicle.fluid.", value)
+        elif k == "compressible":
+            lines += _compressible_lines("vehicle.compressible.", value)
+        else:
+            lines.append(_scalar(f"vehicle.{k}", value))
+    lines += _struct_lines("pipe.", d.pipe)
+    for station, damper in zip(_STATIONS, d.dampers):
+        lines += _damper_lines(f"dampers[{station}].", damper)
+    lines.append(Line("circuits.size", str(len(d.circuits)), False))
+    for i, c in enumerate(d.circuits):
+        pre = f"circuits[{i}]."
+        lines += [_real(pre + "gas_volume", c.gas_volume), _real(pre + "gas_pressure", c.gas_pressure),
+                  Line(pre + "nodes.size", str(len(c.nodes)), False)]
+        for j, n in enumerate(c.nodes):
+            np_ = f"{pre}nodes[{j}]."
+            lines += [Line(np_ + "chamber.strut", str(n.chamber.strut), False), _scalar(np_ + "chamber.kind", n.chamber.kind),
+                      Line(np_ + "parent", str(n.parent), False), _scalar(np_ + "link.kind", n.link.kind),
+                      Line(np_ + "link.damper", str(n.link.damper), False)]
+            lines += _struct_lines(np_ + "link.pipe.", n.link.pipe)
     return lines
 
 

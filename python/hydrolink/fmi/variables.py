@@ -1,5 +1,5 @@
 """The FMU's variables: names, value references, causality, units and ranges. The value
-references follow cpp/fmi/instance.hpp (time 0, inputs 1-5, Float64 outputs from 100, integer
+references follow cpp/fmi/instance.hpp (time 0, inputs 1-5 (roll plane) or 1-10 (full vehicle), Float64 outputs from 100, integer
 outputs from 300, parameters from 1000 in parameter-file order, model-exchange states from
 2000 and their derivatives from 3000); the names mirror the Result's (``q.x_s``,
 ``p2.left``) and the C++ struct paths (``vehicle.sprung_mass``)."""
@@ -18,6 +18,10 @@ from .parameter_file import Line
 
 COORDINATES = (("x_s", "m"), ("theta_s", "rad"), ("x_u", "m"), ("theta_u", "rad"))
 STATIONS = ("left", "right")
+#: The full vehicle's coordinates (FullResult.q) and stations (hl.FULL_STATIONS' order).
+FULL_COORDINATES = (("z_b", "m"), ("phi", "rad"), ("theta", "rad"), ("z_f", "m"), ("theta_f", "rad"), ("z_r", "m"),
+                    ("theta_r", "rad"))
+FULL_STATIONS = ("FL", "FR", "RL", "RR")
 INPUT_BASE, REAL_OUTPUT_BASE, INTEGER_OUTPUT_BASE, PARAMETER_BASE = 1, 100, 300, 1000
 STATE_BASE, DERIVATIVE_BASE = 2000, 3000
 
@@ -46,21 +50,25 @@ def independent() -> list[Variable]:
     return [Variable("time", 0, "independent", unit="s", description="simulation time")]
 
 
-def inputs() -> list[Variable]:
-    """The road under each tyre, its rate, and the lateral acceleration."""
-    names = [(f"road.{s}", "m", f"road elevation under the {s} tyre") for s in STATIONS]
-    names += [(f"road_rate.{s}", "m/s", f"its rate (tyre damping)") for s in STATIONS]
+def inputs(stations: tuple[str, ...] = STATIONS) -> list[Variable]:
+    """The road under each tyre, its rate, the lateral acceleration and (full vehicle) the
+    longitudinal one."""
+    names = [(f"road.{s}", "m", f"road elevation under the {s} tyre") for s in stations]
+    names += [(f"road_rate.{s}", "m/s", f"its rate (tyre damping)") for s in stations]
     names += [("lateral", "m/s^2", "lateral acceleration a_y of the body, positive to the right")]
+    if stations == FULL_STATIONS:
+        names += [("longitudinal", "m/s^2", "longitudinal acceleration a_x of the body, < 0 braking")]
     return [Variable(n, INPUT_BASE + i, "input", unit=u, start=0.0, description=d) for i, (n, u, d) in enumerate(names)]
 
 
-def outputs() -> list[Variable]:
+def outputs(coordinates: tuple[tuple[str, str], ...] = COORDINATES,
+            stations: tuple[str, ...] = STATIONS) -> list[Variable]:
     """Motions, strut deflections, pressures, forces (Real); damper stage, cavitation (Integer)."""
     real: list[tuple[str, str, str]] = []
-    for c, u in COORDINATES:
+    for c, u in coordinates:
         real += [(f"q.{c}", u, f"{c} about static equilibrium"), (f"qd.{c}", _per_s(u, 1), f"rate of {c}"),
                  (f"qdd.{c}", _per_s(u, 2), f"acceleration of {c}")]
-    for s in STATIONS:
+    for s in stations:
         real += [(f"z.{s}", "m", "strut deflection about equilibrium, extension > 0"),
                  (f"zd.{s}", "m/s", "strut velocity"), (f"p1.{s}", "Pa", "chamber I pressure (abs)"),
                  (f"p2.{s}", "Pa", "chamber II pressure (abs)"), (f"p3.{s}", "Pa", "accumulator gas pressure (abs)"),
@@ -68,7 +76,7 @@ def outputs() -> list[Variable]:
                  (f"tyre_force.{s}", "N", "tyre force increment over static, > 0 pushing the axle up")]
     out = [Variable(n, REAL_OUTPUT_BASE + i, "output", unit=u, description=d) for i, (n, u, d) in enumerate(real)]
     ints: list[tuple[str, str]] = []
-    for s in STATIONS:
+    for s in stations:
         ints += [(f"damper_stage.{s}", "damper stage 1, 2, 3"),
                  (f"cavitating.{s}", "1 where a chamber is below the vapour pressure")]
     out += [Variable(n, INTEGER_OUTPUT_BASE + i, "output", kind="Integer", description=d)
@@ -79,9 +87,30 @@ def outputs() -> list[Variable]:
 _RANGE = re.compile(r"(>=|>|in [\[(])\s*([-+0-9.e]+)(?:,\s*([-+0-9.e]+)[\])])?")
 
 
+def _full_doc(key: str, leaf: str) -> str:
+    """A full vehicle's key: the field of FullVehicle, Axle, Strut, Node or Config it mirrors."""
+    from ..full_vehicle import FullVehicle
+    from ..hardware import Axle, Circuit, Node, Strut
+
+    if ".link.pipe." in key:
+        return field_comments(Node).get(f"pipe_{leaf}", "")
+    if key.startswith("circuits["):
+        return field_comments(Circuit).get(leaf, "")
+    if key.startswith("vehicle.axles["):
+        return field_comments(Axle).get(leaf, "")
+    if key.startswith("vehicle.struts["):
+        return field_comments(Strut).get(leaf, "")
+    if leaf == "roll_inertia":
+        return field_comments(Config).get("sprung_inertia", "")
+    return field_comments(FullVehicle).get(leaf, "") or _doc(key.removeprefix("vehicle."))
+
+
 def _doc(key: str) -> str:
     """The ``#:`` comment of the Python field a key mirrors (unit, symbol, range)."""
     leaf = key.rsplit(".", 1)[-1].split("[")[0]
+    if key.startswith(("vehicle.axles[", "vehicle.struts[", "circuits[", "vehicle.fluid.", "vehicle.compressible.",
+                       "vehicle.body_mass", "vehicle.pitch", "vehicle.wheelbase", "vehicle.cg_to", "vehicle.levelling")):
+        return _full_doc(key, leaf)
     if key.startswith("compressible."):
         return field_comments(CompressibleHydraulics).get(leaf, "")
     if ".multistage." in key:
