@@ -21,6 +21,7 @@ from fmpy.fmi2 import FMU2Slave  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
 from hydrolink.fmi import export_fmu, library_path  # noqa: E402
+from hydrolink.full_vehicle import STATIONS  # noqa: E402
 
 RUNTIME = {"libc.so.6", "libm.so.6", "libstdc++.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2", "linux-vdso.so.1"}
 
@@ -268,3 +269,129 @@ def test_cli_export_fmu(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> N
     assert cli.main(["export-fmu", "truck", "--out", str(tmp_path / "truck.fmu")]) == 2
     assert "full vehicle" in capsys.readouterr().err
     assert not (tmp_path / "truck.fmu").exists()
+
+
+# The full vehicle (hl.FullVehicle): the thesis bus on two axles, X-coupled.
+BUS_SPEED = 20.0  # m/s: the rear wheels meet the front's road wheelbase / speed = 0.3 s later
+
+
+@pytest.fixture(scope="module")
+def bus_fmus(tmp_path_factory: pytest.TempPathFactory) -> Callable[..., Path]:
+    """export_fmu of the IC-3 bus with layout "x", memoised per (version, kind, fidelity)."""
+    folder = tmp_path_factory.mktemp("bus_fmu")
+    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
+    cache: dict[tuple[str, str, str], Path] = {}
+
+    def get(version: str = "2.0", kind: str = "co-simulation", fidelity: str = "incompressible") -> Path:
+        key = (version, kind, fidelity)
+        if key not in cache:
+            cache[key] = export_fmu(bus, folder / f"bus_{'_'.join(key)}.fmu", fmi_version=version, kind=kind,
+                                    fidelity=fidelity, stop_time=1.0)
+        return cache[key]
+    return get
+
+
+# Every version, kind and fidelity among these three and the truck's below (FMI 2.0 model
+# exchange): FMPy's validation takes 3 s each for the full vehicle's 270 variables.
+@pytest.mark.parametrize(("version", "kind", "fidelity"), [("2.0", "co-simulation", "incompressible"),
+                                                           ("3.0", "model-exchange", "compressible"),
+                                                           ("3.0", "co-simulation", "compressible")])
+def test_full_vehicle_valid(bus_fmus: Callable[..., Path], version: str, kind: str, fidelity: str) -> None:
+    path = bus_fmus(version, kind, fidelity)
+    assert validate_fmu(str(path)) == []
+    platform = "linux64" if version == "2.0" else "x86_64-linux"
+    assert f"binaries/{platform}/hydrolink_full_vehicle.so" in zipfile.ZipFile(path).namelist()
+    names = {v.name for v in read_model_description(str(path)).modelVariables}
+    for s in STATIONS:
+        assert {f"road.{s}", f"road_rate.{s}", f"z.{s}", f"p2.{s}", f"strut_force.{s}", f"tyre_force.{s}",
+                f"damper_stage.{s}", f"vehicle.struts[{s}].orifice_area"} <= names
+    assert {"lateral", "longitudinal", "q.z_b", "q.phi", "q.theta", "qdd.theta_r", "vehicle.axles[rear].mass",
+            "vehicle.body_mass"} <= names
+
+
+def _wheel_inputs(road: Any, delay: float) -> Callable[[float], dict[str, float]]:
+    """The front wheels on ``road``, the rear ones on it ``delay`` later (simulate_full's speed)."""
+    def at(t: float) -> dict[str, float]:
+        out = {}
+        for axle, tt in (("F", t), ("R", t - delay)):
+            x, xd = road(tt) if tt >= 0 else ((0.0, 0.0), (0.0, 0.0))
+            for i, side in enumerate("LR"):
+                out[f"road.{axle}{side}"], out[f"road_rate.{axle}{side}"] = x[i], xd[i]
+        return out
+    return at
+
+
+FULL_CHECKED = [("q.z_b", "q", 0), ("q.phi", "q", 1), ("q.theta", "q", 2), ("q.theta_f", "q", 4),
+                ("qdd.phi", "qdd", 1), ("z.FL", "z", 0), ("z.RR", "z", 3), ("p2.FR", "p2", 1), ("p3.RL", "p3", 2),
+                ("strut_force.RR", "strut_force", 3)]
+
+
+def _assert_full_equal(rows: np.ndarray, ref: hl.FullResult, rel: float) -> None:
+    for j, (name, attr, col) in enumerate(FULL_CHECKED):
+        want = getattr(ref, attr)[:, col]
+        peak = np.max(np.abs(want - want[0]))
+        err = np.max(np.abs(rows[:, j] - want))
+        assert err <= rel * peak, f"{name}: max |FMU - hl.simulate_full| = {err:.3g}, peak {peak:.3g}"
+
+
+def test_full_vehicle_co_simulation_equals_simulate_full(bus_fmus: Callable[..., Path], tmp_path: Path) -> None:
+    """An out-of-phase bump under the front wheels, the rear ones 0.3 s later (20 m/s on a
+    6 m wheelbase), communication step 1 ms: every communication point equals
+    hl.simulate_full to 1e-6 of the peak; the stage and tyre forces too (off the bump's ends)."""
+    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
+    road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+    ref = hl.simulate_full(bus, road=road, speed=BUS_SPEED, t_end=1.0, dt=1e-3, rtol=1e-10, atol=1e-12)
+    slave = Slave(bus_fmus(), tmp_path)
+    rows = slave.run(ref.t, _wheel_inputs(road, bus.wheelbase / BUS_SPEED),
+                     [n for n, _, _ in FULL_CHECKED] + ["tyre_force.FL", "tyre_force.RR"])
+    stage = np.array(slave.fmu.getInteger([slave.vr[f"damper_stage.{s}"] for s in STATIONS]))
+    slave.close()
+    _assert_full_equal(rows[:, :-2], ref, 1e-6)
+    off = ~np.isin(np.round(ref.t, 9), [0.1, 0.3, 0.4, 0.6])  # the tyre force jumps with the road's rate there
+    for j, col in ((-2, 0), (-1, 3)):
+        want = ref.tyre_force[:, col]
+        assert np.max(np.abs(rows[off, j] - want[off])) <= 1e-6 * np.max(np.abs(want))
+    assert np.array_equal(stage, ref.damper_stage[-1])
+    assert np.max(np.abs(ref.q[:, 1])) > 1e-4  # the delayed rear bump pitches the body
+
+
+def test_full_vehicle_parameters_act_as_replace(bus_fmus: Callable[..., Path], tmp_path: Path) -> None:
+    """Body mass and the four orifices set through the FMU, under braking (a_x) and a
+    lane change: the run of FullVehicle.replace / config.replace, to 1e-6 of the peak. The
+    FMU's parameters are the C++ design's: its pitch inertia stays the exported one, where
+    FullVehicle derives it from the body mass unless given."""
+    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
+    new = hl.FullVehicle(hl.preset("IC-3").replace(orifice_area=(2e-4, 2e-4)), layout="x").replace(
+        body_mass=16000.0, pitch_inertia=bus.to_design().vehicle.pitch_inertia)
+    # Slow (0.1 Hz) so that the inputs' linear interpolation over a 1 ms step (the master's
+    # input derivatives) stays well below 1e-6 of the response: at 0.25 Hz it reaches 1.7e-6
+    # in the pitch acceleration, which a_x drives directly.
+    lateral = hl.excitation.lane_change(0.3 * hl.G, 0.1, 1.0, 0.0)
+    longitudinal = hl.excitation.lane_change(-0.3 * hl.G, 0.1, 0.5, 0.0)
+    kw: dict[str, Any] = dict(lateral=lateral, longitudinal=longitudinal, t_end=0.8, dt=1e-3, rtol=1e-10, atol=1e-12)
+    base, want = hl.simulate_full(bus, **kw), hl.simulate_full(new, **kw)
+    start = {"vehicle.body_mass": 16000.0} | {f"vehicle.struts[{s}].orifice_area": 2e-4 for s in STATIONS}
+    slave = Slave(bus_fmus(), tmp_path, start=start)
+    rows = slave.run(want.t, lambda t: {"lateral": lateral(t), "longitudinal": longitudinal(t)},
+                     [n for n, _, _ in FULL_CHECKED])
+    slave.close()
+    _assert_full_equal(rows, want, 1e-6)
+    peak = np.max(np.abs(want.q[:, 1]))
+    assert np.max(np.abs(want.q[:, 1] - base.q[:, 1])) > 0.05 * peak  # the change is visible in the pitch
+
+
+def test_full_vehicle_custom_circuits(tmp_path: Path) -> None:
+    """A vehicle file's own netlist (the truck: per-axle hardware, layout "custom") through
+    the parameter file: FMPy's CVode on the model-exchange FMU from a set start state
+    agrees with hl.simulate_full."""
+    truck = hl.load_vehicle("truck")
+    assert isinstance(truck, hl.FullVehicle) and truck.hydraulic_layout == "custom"
+    path = export_fmu(truck, tmp_path / "truck.fmu", fmi_version="2.0", kind="model-exchange")
+    assert validate_fmu(str(path)) == []
+    y0 = np.zeros(truck.model.state_size(hl._core.Fidelity.incompressible))
+    y0[0], y0[8] = 0.02, 0.1  # body bounce 2 cm, pitch rate 0.1 rad/s
+    ref = hl.simulate_full(truck, t_end=0.5, dt=1e-3, y0=y0)
+    res = fmpy.simulate_fmu(str(path), stop_time=0.5, output_interval=1e-3, relative_tolerance=1e-8,
+                            start_values={"y[0]": 0.02, "y[8]": 0.1}, output=[n for n, _, _ in FULL_CHECKED])
+    assert np.allclose(res["time"], ref.t)
+    _assert_full_equal(np.column_stack([res[n] for n, _, _ in FULL_CHECKED]), ref, 1e-5)
