@@ -291,20 +291,18 @@ def _export_fmu_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", type=Path, default=None, help="the .fmu to write (default out/fmu/<vehicle>.fmu)")
 
 
-@subcommand("export-fmu", "write an FMI 3.0 or 2.0 FMU of a roll-plane vehicle (docs/fmi.md)",
+@subcommand("export-fmu", "write an FMI 3.0 or 2.0 FMU of a vehicle (docs/fmi.md)",
             "A Functional Mock-up Unit any FMI importer runs (FMPy, Simulink, Dymola, ...): the\n"
-            "vehicle's parameters as FMU parameters, the road and a_y as inputs, motions, pressures,\n"
-            "forces and damper stages as outputs. Roll-plane vehicles (the full vehicle's FMU is not\n"
-            "built yet).\n\n"
-            "examples:\n  hydrolink export-fmu IC-3\n  hydrolink export-fmu my_vehicle.toml --fmi-version 2.0 "
+            "vehicle's parameters as FMU parameters, the road under each wheel and a_y (a full\n"
+            "vehicle: also a_x) as inputs, motions, pressures, forces and damper stages as outputs.\n"
+            "Roll-plane and full vehicles.\n\n"
+            "examples:\n  hydrolink export-fmu IC-3\n  hydrolink export-fmu truck\n"
+            "  hydrolink export-fmu my_vehicle.toml --fmi-version 2.0 "
             "--kind model-exchange --out out/my.fmu",
             _export_fmu_arguments)
 def export_fmu_command(args: argparse.Namespace) -> int:
     from .fmi import export_fmu
     v = _load(args.vehicle)
-    if not isinstance(v, Config):
-        raise BadInput(f"export-fmu: {args.vehicle} is a full vehicle; FMUs are built for roll-plane vehicles "
-                       "(type = 'roll-plane') so far")
     out = args.out or Path("out") / "fmu" / f"{Path(args.vehicle).stem}.fmu"
     path = export_fmu(v, out, fmi_version=args.fmi_version, kind=args.kind, fidelity=args.fidelity)
     print(f"wrote {path} (FMI {args.fmi_version} {args.kind}, {args.fidelity})")

@@ -257,8 +257,8 @@ def test_export_refuses_bad_arguments(tmp_path: Path) -> None:
 
 
 def test_cli_export_fmu(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """``hydrolink export-fmu VEHICLE``: a shipped vehicle's FMU, valid; a full vehicle is
-    bad input (exit 2), nothing written."""
+    """``hydrolink export-fmu VEHICLE``: a shipped vehicle's FMU, valid; a full vehicle's
+    (the truck) too; a missing vehicle is bad input (exit 2), nothing written."""
     from hydrolink import cli
 
     out = tmp_path / "ic3.fmu"
@@ -266,9 +266,13 @@ def test_cli_export_fmu(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> N
     assert "wrote" in capsys.readouterr().out
     assert validate_fmu(str(out)) == []
     assert read_model_description(str(out)).modelExchange is not None
-    assert cli.main(["export-fmu", "truck", "--out", str(tmp_path / "truck.fmu")]) == 2
-    assert "full vehicle" in capsys.readouterr().err
-    assert not (tmp_path / "truck.fmu").exists()
+    assert cli.main(["export-fmu", "truck", "--out", str(tmp_path / "truck.fmu")]) == 0
+    assert "wrote" in capsys.readouterr().out
+    names = {v.name for v in read_model_description(str(tmp_path / "truck.fmu")).modelVariables}
+    assert {"road.RR", "longitudinal", "q.phi", "circuits[0].gas_volume"} <= names
+    assert cli.main(["export-fmu", "no_such_vehicle.toml", "--out", str(tmp_path / "x.fmu")]) == 2
+    assert capsys.readouterr().err
+    assert not (tmp_path / "x.fmu").exists()
 
 
 # The full vehicle (hl.FullVehicle): the thesis bus on two axles, X-coupled.

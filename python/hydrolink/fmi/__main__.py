@@ -1,23 +1,28 @@
-"""``python -m hydrolink.fmi OUT``: the FMUs of the five thesis presets (``make fmu``), FMI
-3.0 and 2.0, co-simulation and model exchange, into the folder OUT (default out/fmu)."""
+"""``python -m hydrolink.fmi OUT``: the FMUs of the five thesis presets and of the full
+vehicle (the IC-3 bus on two axles, layout "x") (``make fmu``), FMI 3.0 and 2.0,
+co-simulation and model exchange, into the folder OUT (default out/fmu)."""
 
 from __future__ import annotations
 
 import sys
 from pathlib import Path
 
-from ..config import PRESETS, preset
+from ..config import PRESETS, Config, preset
+from ..full_vehicle import FullVehicle
 from . import FMI_VERSIONS, KINDS, export_fmu
 
 
 def export_presets(folder: Path) -> list[Path]:
-    """Every preset at the thesis' fidelity in every FMI version and kind: the paths written."""
+    """Every preset and the full vehicle (the IC-3 bus, X-coupled) at the thesis' fidelity in
+    every FMI version and kind: the paths written."""
+    models: dict[str, Config | FullVehicle] = {name: preset(name) for name in PRESETS}
+    models["IC-3-bus-x"] = FullVehicle(preset("IC-3"), layout="x")
     written = []
-    for name in PRESETS:
+    for name, model in models.items():
         for version in FMI_VERSIONS:
             for kind in KINDS:
                 suffix = "cs" if kind == "co-simulation" else "me"
-                written.append(export_fmu(preset(name), folder / f"{name}_fmi{version[0]}_{suffix}.fmu",
+                written.append(export_fmu(model, folder / f"{name}_fmi{version[0]}_{suffix}.fmu",
                                           fmi_version=version, kind=kind))
     return written
 
