@@ -40,6 +40,7 @@ def library_path() -> Path:
 
 def model_variables(model: Config | FullVehicle, fidelity: str, kind: str, lines: list[Line]) -> list[Variable]:
     """Inputs, outputs, parameters and (model exchange) the states and their derivatives."""
+    coordinates: tuple[tuple[str, str], ...]
     if isinstance(model, FullVehicle):
         coordinates, io = FULL_COORDINATES, independent() + inputs(FULL_STATIONS) + outputs(FULL_COORDINATES, FULL_STATIONS)
     else:
