@@ -124,8 +124,14 @@ valgrind: install
 	  zipfile.ZipFile(hl.export_fmu(hl.preset('IC-3'), 'build/fmu/smoke/IC-3.fmu', fmi_version='2.0')).extractall('build/fmu/smoke')"
 	valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 -q \
 	  build/fmu/fmu_smoke $(CURDIR)/build/fmu/smoke/resources
+	rm -rf build/fmu/smoke_bus && $(VPY) -c "import hydrolink as hl, zipfile; \
+	  zipfile.ZipFile(hl.export_fmu(hl.FullVehicle(hl.preset('IC-3'), layout='x'), 'build/fmu/smoke_bus/bus.fmu', \
+	  fmi_version='2.0')).extractall('build/fmu/smoke_bus')"
+	valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 -q \
+	  build/fmu/fmu_smoke $(CURDIR)/build/fmu/smoke_bus/resources
 
-# The FMUs (docs/fmi.md): the five thesis presets as FMI 3.0 and 2.0 co-simulation
+# The FMUs (docs/fmi.md): the five thesis presets and the full vehicle (the IC-3 bus on two
+# axles, X-coupled) as FMI 3.0 and 2.0 co-simulation
 # and model-exchange FMUs in out/fmu/ (hl.export_fmu; the library is built with the package).
 fmu: install
 	$(VPY) -m hydrolink.fmi out/fmu
