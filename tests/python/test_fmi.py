@@ -399,3 +399,29 @@ def test_full_vehicle_custom_circuits(tmp_path: Path) -> None:
                             start_values={"y[0]": 0.02, "y[8]": 0.1}, output=[n for n, _, _ in FULL_CHECKED])
     assert np.allclose(res["time"], ref.t)
     _assert_full_equal(np.column_stack([res[n] for n, _, _ in FULL_CHECKED]), ref, 1e-5)
+
+
+def test_full_vehicle_bad_values_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """A bad per-axle value through the FMU is an error naming it; a parameter file whose
+    netlist size is out of range or that lacks a key gives no instance, the log naming the key."""
+    truck = hl.load_vehicle("truck")
+    assert isinstance(truck, hl.FullVehicle)
+    path = export_fmu(truck, tmp_path / "truck.fmu", fmi_version="2.0")
+    slave = Slave(path, tmp_path)
+    with pytest.raises(FMICallException):
+        slave.fmu.setReal([slave.vr["vehicle.axles[rear].mass"]], [-5.0])
+    assert "vehicle.axles[rear].mass = -5 refused" in capsys.readouterr().out
+    slave.close()
+    md = read_model_description(str(path))
+    for old, new, key in (("circuits[0].nodes.size = 2", "circuits[0].nodes.size = 65", "circuits[0].nodes.size"),
+                          ("vehicle.struts[RL].head_area = ", "# ", "vehicle.struts[RL].head_area")):
+        folder = Path(extract(str(path), unzipdir=str(tmp_path / "bad")))
+        text = (folder / "resources" / "parameters.txt").read_text()
+        assert old in text
+        (folder / "resources" / "parameters.txt").write_text(text.replace(old, new))
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=str(folder), modelIdentifier=md.coSimulation.modelIdentifier,
+                        instanceName="bad")
+        with pytest.raises(Exception, match="instantiate"):
+            fmu.instantiate()
+        assert key in capsys.readouterr().out
+        shutil.rmtree(folder)
