@@ -138,7 +138,7 @@ if(HYDROLINK_FMU)
   target_include_directories(hydrolink_fmu PRIVATE cpp/include cpp/fmi "${HYDROLINK_FMI_HEADERS}")
   target_compile_options(hydrolink_fmu PRIVATE -Wall -Wextra -fvisibility=hidden)
   target_link_libraries(hydrolink_fmu PRIVATE Eigen3::Eigen Threads::Threads
-    SUNDIALS::cvode_static SUNDIALS::nvecserial_static SUNDIALS::sunlinsoldense_static
+    SUNDIALS::arkode_static SUNDIALS::cvode_static SUNDIALS::nvecserial_static SUNDIALS::sunlinsoldense_static
     SUNDIALS::sunmatrixdense_static SUNDIALS::sunnonlinsolfixedpoint_static)
   target_link_options(hydrolink_fmu PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cpp/fmi/exports.map"
     -Wl,--no-undefined -Wl,--exclude-libs,ALL)

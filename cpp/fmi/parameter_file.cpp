@@ -75,7 +75,9 @@ void add_enum_kind(std::map<std::string, Field>& t, const std::string& key, Damp
 void add_strut(std::map<std::string, Field>& t, const std::string& pre, StrutParams& st) {
   for (auto [k, p] : {std::pair{"head_area", &st.head_area}, {"rod_side_area", &st.rod_side_area},
                       {"gas_volume", &st.gas_volume}, {"static_pressure", &st.static_pressure},
-                      {"orifice_area", &st.orifice_area}})
+                      {"orifice_area", &st.orifice_area}, {"bump_travel", &st.bump_travel},
+                      {"rebound_travel", &st.rebound_travel}, {"stop_stiffness", &st.stop_stiffness},
+                      {"stop_cubic_stiffness", &st.stop_cubic_stiffness}, {"stop_damping", &st.stop_damping}})
     add_real(t, pre + k, p);
 }
 
@@ -149,7 +151,8 @@ std::map<std::string, Field> roll_plane_table(ParameterFile& f) {
   for (auto [k, p] : {std::pair{"sprung_mass", &v.sprung_mass}, {"unsprung_mass", &v.unsprung_mass},
                       {"sprung_inertia", &v.sprung_inertia}, {"unsprung_inertia", &v.unsprung_inertia},
                       {"roll_centre_height", &v.roll_centre_height}, {"gravity", &v.gravity},
-                      {"anti_roll_stiffness", &v.anti_roll_stiffness}})
+                      {"anti_roll_stiffness", &v.anti_roll_stiffness},
+                      {"tyre_contact_smoothing", &v.tyre_contact_smoothing}})
     add_real(t, std::string("vehicle.") + k, p);
   for (int s = 0; s < 2; ++s) {
     const std::string side = std::string("[") + side_name(s) + "]";
@@ -161,6 +164,7 @@ std::map<std::string, Field> roll_plane_table(ParameterFile& f) {
   }
   add_int(t, "vehicle.struts_per_side", &v.struts_per_side);
   add_bool(t, "vehicle.gravity_roll_moment", &v.gravity_roll_moment);
+  add_bool(t, "vehicle.tyre_lift_off", &v.tyre_lift_off);
   add_fluid(t, "fluid.", d.fluid);
   add_pipe(t, "pipe.", d.pipe);
   add_compressible(t, "compressible.", d.compressible);
@@ -183,9 +187,11 @@ std::map<std::string, Field> full_vehicle_table(ParameterFile& f) {
   for (auto [k, p] : {std::pair{"body_mass", &v.body_mass}, {"pitch_inertia", &v.pitch_inertia},
                       {"roll_inertia", &v.roll_inertia}, {"wheelbase", &v.wheelbase}, {"cg_to_front", &v.cg_to_front},
                       {"roll_centre_height", &v.roll_centre_height}, {"pitch_centre_height", &v.pitch_centre_height},
-                      {"gravity", &v.gravity}, {"levelling_time_constant", &v.levelling_time_constant}})
+                      {"gravity", &v.gravity}, {"levelling_time_constant", &v.levelling_time_constant},
+                      {"tyre_contact_smoothing", &v.tyre_contact_smoothing}})
     add_real(t, std::string("vehicle.") + k, p);
   add_bool(t, "vehicle.gravity_moments", &v.gravity_moments);
+  add_bool(t, "vehicle.tyre_lift_off", &v.tyre_lift_off);
   for (int a = 0; a < 2; ++a) {
     AxleParams& ax = v.axles[a];
     const std::string pre = std::string("vehicle.axles[") + kAxleNames[a] + "].";

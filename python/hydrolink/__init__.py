@@ -26,7 +26,7 @@ from .hardware import Axle, Circuit, Node, Strut
 from .manoeuvre_files import Manoeuvre, manoeuvre_from_csv
 from .vehicle_file import VehicleFileError, load_vehicle, save_vehicle, vehicle_names
 from .simulation import Result, SimulationError, simulate
-from .validity import ModelValidityWarning
+from .validity_warning import ModelValidityWarning
 
 __version__ = "0.1.0"
 

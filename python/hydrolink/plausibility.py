@@ -38,7 +38,7 @@ from dataclasses import dataclass
 from types import FrameType
 from typing import Iterable, Optional, Tuple
 
-from .validity import ModelValidityWarning
+from .validity_warning import ModelValidityWarning
 
 __all__ = ["Range", "RANGES", "check", "check_fields", "lane_change_offset", "markdown_table"]
 
@@ -164,7 +164,10 @@ def lane_change_offset(amplitude: float, frequency: float, cycles: float) -> flo
     0 <= t <= T = cycles / frequency, from rest: y(T) = (A / omega) (T - sin(omega T) / omega)."""
     omega = 2.0 * math.pi * frequency
     duration = cycles / frequency
-    return amplitude / omega * (duration - math.sin(omega * duration) / omega)
+    if not (math.isfinite(omega) and math.isfinite(duration) and omega > 0.0):
+        return math.inf  # a frequency at the edge of floating point: no lane change of any usual size
+    offset = amplitude / omega * (duration - math.sin(2.0 * math.pi * cycles) / omega)
+    return offset if math.isfinite(offset) else math.inf
 
 
 def markdown_table() -> str:

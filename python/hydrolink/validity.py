@@ -29,6 +29,8 @@ from typing import TYPE_CHECKING, Dict, List, Optional, Protocol, Tuple
 import numpy as np
 import numpy.typing as npt
 
+from .validity_warning import ModelValidityWarning
+
 if TYPE_CHECKING:
     from .config import Config
 
@@ -36,12 +38,8 @@ __all__ = ["ModelValidityWarning", "Finding", "CONDITIONS", "SMALL_ANGLE_BOUND",
            "DAMPER_VELOCITY_RANGE", "MS_SPACING", "collecting", "detect", "flags", "emit", "summary"]
 
 
-class ModelValidityWarning(UserWarning):
-    """A result or a parameter outside the range the model's equations hold for."""
-
-
 #: The conditions a finding may name (the ``flag_<condition>`` columns, in this order).
-CONDITIONS = ("cavitation", "large_angle", "tyre_lift_off", "turbulent_pipe", "damper_range", "input_coverage")
+CONDITIONS = ("cavitation", "large_angle", "tyre_lift_off", "end_stop", "turbulent_pipe", "damper_range", "input_coverage")
 
 #: rad. The equations take sin x = x and cos x = 1 for every roll and pitch angle (eqs 2.1-2.4,
 #: 2.26-2.33); cos x departs from 1 by 1 % at arccos(0.99) = 0.1415 rad (8.1 deg), sin x / x
@@ -92,6 +90,7 @@ class _Run(Protocol):
     pipe_reynolds: npt.NDArray[np.float64]
     cavitating: npt.NDArray[np.bool_]
     in_contact: npt.NDArray[np.bool_]
+    stop_force: npt.NDArray[np.float64]
     fidelity: str
 
 
@@ -242,6 +241,21 @@ def _tyre_lift_off(res: _Run, config: Config, stations: Sequence[str]) -> List[F
                      "a real tyre leaves the ground instead; run with tyre_lift_off=True")]
 
 
+def _end_stop(res: _Run, stations: Sequence[str]) -> List[Finding]:
+    force = np.asarray(res.stop_force, float)
+    on = force != 0.0  # the stop law is exactly 0 off the elastomer (cpp: never pulling)
+    if on.size == 0 or not on.any():
+        return []
+    rows = _any(on, 1)
+    bump, rebound = _where(stations, _any(force > 0.0, 0)), _where(stations, _any(force < 0.0, 0))
+    where = "; ".join(p for p in (f"bump stop at {bump}" if bump else "", f"rebound stop at {rebound}" if rebound
+                                  else "") if p)
+    peak = float(np.abs(force).max())
+    return [_finding("end_stop", res.t, rows, f"strut on its end stop ({where}), peak stop force {peak:.4g} N",
+                     peak, "N", "the strut used its whole travel: the elastomer stop carries the load (a harsh "
+                     "event, or travel and charge too small for it)")]
+
+
 def detect(res: _Run, config: Config, *, angles: Mapping[str, int], stations: Sequence[str],
            sides: Sequence[int], inputs: Optional[Inputs] = None) -> List[Finding]:
     """Every finding of one run: ``angles`` names the columns of ``res.q`` that are angles,
@@ -250,6 +264,7 @@ def detect(res: _Run, config: Config, *, angles: Mapping[str, int], stations: Se
     if res.t.size == 0:
         return []
     return (_cavitation(res, config, stations) + _large_angle(res, angles) + _tyre_lift_off(res, config, stations)
+            + _end_stop(res, stations)
             + _turbulent_pipe(res, config) + _damper_range(res, config, stations, sides)
             + _input_coverage(res, inputs or {}))
 

@@ -235,7 +235,7 @@ def test_runs_release_the_gil():
 
     def run(k):
         with hl.validity.collecting():  # per thread (a context variable): the bump lifts the wheels
-            out[k] = hl.simulate(cfg, road=road, t_end=3600.0, dt=0.05, rtol=1e-10, atol=1e-12)
+            out[k] = hl.simulate(cfg, road=road, t_end=3600.0, dt=0.05, rtol=1e-10, atol=1e-12, method="adams")  # adams: long enough
 
     threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]
     start = last = time.perf_counter()

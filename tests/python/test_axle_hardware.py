@@ -9,6 +9,9 @@ import pytest
 
 import hydrolink as hl
 
+# The runs here compare results or exercise tools; their findings are test_validity's.
+pytestmark = pytest.mark.usefixtures("collect_findings")
+
 ROAD = hl.excitation.half_sine(0.05, 0.2, 0.1, "left")
 LAT = hl.excitation.rounded_step_acceleration(2.5, 4.0, 0.5)
 
@@ -27,7 +30,10 @@ def test_identical_axles_are_the_split_vehicle_exactly(preset: str, layout: str,
     own = hl.FullVehicle(cfg, layout=layout, cg_to_front=2.7, axles=(axle, axle))
     assert own.model.equilibrium.q == split.model.equilibrium.q
     kw = dict(road=ROAD, lateral=LAT, speed=15.0, t_end=1.0, dt=1e-2, fidelity=fidelity)
-    _same(hl.simulate_full(split, **kw), hl.simulate_full(own, **kw))  # type: ignore[arg-type]
+    with hl.validity.collecting():  # the bump may lift a wheel: the same findings on both, compared below
+        a, b = hl.simulate_full(split, **kw), hl.simulate_full(own, **kw)  # type: ignore[arg-type]
+    _same(a, b)
+    assert a.warnings == b.warnings
     assert hl.mode_properties(own) == hl.mode_properties(split)
 
 

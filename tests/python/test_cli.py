@@ -12,6 +12,9 @@ import hydrolink as hl
 from hydrolink import cli
 from hydrolink import vehicle_file as vf
 
+# The runs here compare results or exercise tools; their findings are test_validity's.
+pytestmark = pytest.mark.usefixtures("collect_findings")
+
 ROOT = Path(__file__).resolve().parents[2]
 
 

@@ -99,7 +99,8 @@ def test_the_thesis_studies_stay_clear_of_the_stops():
     for name, kw in (("unconnected", dict(lateral=hl.excitation.lane_change())),
                      ("IC-3", dict(road=hl.excitation.half_sine(0.05, 0.2, 0.1)))):
         cfg = thesis_preset(name)
-        res = hl.simulate(cfg, t_end=6.0, dt=1e-2, **kw)
+        with hl.validity.collecting():  # the thesis' bump cavitates and its tyre pulls: not this test's point
+            res = hl.simulate(cfg, t_end=6.0, dt=1e-2, **kw)
         assert np.all(res.stop_force == 0.0)
         assert res.z.max() < 0.9 * min(cfg.side("rebound_travel")) and -res.z.min() < 0.9 * min(cfg.side("bump_travel"))
 

@@ -23,6 +23,9 @@ from fmpy.validation import validate_fmu  # noqa: E402
 from hydrolink.fmi import export_fmu, library_path  # noqa: E402
 from hydrolink.full_vehicle import STATIONS  # noqa: E402
 
+# The runs here compare results or exercise tools; their findings are test_validity's.
+pytestmark = pytest.mark.usefixtures("collect_findings")
+
 RUNTIME = {"libc.so.6", "libm.so.6", "libstdc++.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2", "linux-vdso.so.1"}
 
 
@@ -370,8 +373,11 @@ def test_full_vehicle_parameters_act_as_replace(bus_fmus: Callable[..., Path], t
     # Slow (0.1 Hz) so that the inputs' linear interpolation over a 1 ms step (the master's
     # input derivatives) stays well below 1e-6 of the response: at 0.25 Hz it reaches 1.7e-6
     # in the pitch acceleration, which a_x drives directly.
-    lateral = hl.excitation.lane_change(0.3 * hl.G, 0.1, 1.0, 0.0)
-    longitudinal = hl.excitation.lane_change(-0.3 * hl.G, 0.1, 0.5, 0.0)
+    # slow on purpose (see the comment above): 47 m sideways, beyond a lane change's usual range
+    with pytest.warns(hl.ModelValidityWarning, match="lateral offset"):
+        lateral = hl.excitation.lane_change(0.3 * hl.G, 0.1, 1.0, 0.0)
+    with pytest.warns(hl.ModelValidityWarning, match="lateral offset"):
+        longitudinal = hl.excitation.lane_change(-0.3 * hl.G, 0.1, 0.5, 0.0)
     kw: dict[str, Any] = dict(lateral=lateral, longitudinal=longitudinal, t_end=0.8, dt=1e-3, rtol=1e-10, atol=1e-12)
     base, want = hl.simulate_full(bus, **kw), hl.simulate_full(new, **kw)
     start = {"vehicle.body_mass": 16000.0} | {f"vehicle.struts[{s}].orifice_area": 2e-4 for s in STATIONS}

@@ -8,6 +8,9 @@ import pytest
 
 import hydrolink as hl
 
+# The runs here compare results or exercise tools; their findings are test_validity's.
+pytestmark = pytest.mark.usefixtures("collect_findings")
+
 ROAD = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
 LANE = hl.excitation.lane_change(0.3 * 9.81, 0.3, 1.0)
 

@@ -26,8 +26,10 @@ def test_a_normal_small_run_has_no_finding_and_no_warning():
 
 
 def test_a_5_m_half_sine_breaks_the_small_angles_and_says_so_once():
+    with pytest.warns(hl.ModelValidityWarning, match="usual range"):  # the input's own hint (plausibility)
+        road = hl.excitation.half_sine(5.0, 0.2, 0.1, "left")
     with pytest.warns(hl.ModelValidityWarning) as record:
-        res = hl.simulate(hl.preset("IC-3"), road=hl.excitation.half_sine(5.0, 0.2, 0.1, "left"), t_end=2.0)
+        res = hl.simulate(hl.preset("IC-3"), road=road, t_end=2.0)
     assert len(record) == 1  # one warning summarising every finding
     assert "large_angle" in str(record[0].message) and "res.warnings" in str(record[0].message)
     f = next(f for f in res.warnings if f.condition == "large_angle")
@@ -119,8 +121,10 @@ def test_the_full_vehicle_finds_its_own_angles_and_inputs():
     with pytest.warns(hl.ModelValidityWarning) as record:
         res = hl.simulate_full(bus, road=hl.excitation.sampled_road(t, 0.0 * t, 0.0 * t), t_end=2.0, dt=0.01)
     assert len(record) == 1 and _conditions(res) == ["input_coverage"]
+    with pytest.warns(hl.ModelValidityWarning, match="usual range"):
+        big = hl.excitation.half_sine(5.0, 0.2, 0.1, "both")
     with pytest.warns(hl.ModelValidityWarning, match="body pitch"):
-        res = hl.simulate_full(bus, road=hl.excitation.half_sine(5.0, 0.2, 0.1, "both"), speed=5.0, t_end=1.0,
+        res = hl.simulate_full(bus, road=big, speed=5.0, t_end=1.0,
                                on_error="partial")
     assert "large_angle" in _conditions(res)
 
@@ -177,3 +181,15 @@ def test_a_tyre_off_the_ground_and_the_thesis_tyre_that_pulls():
     assert "tyre_lift_off=True" in g.advice
     cfg = hl.preset("IC-1")
     assert linear.tyre_force.min() < -0.5 * (cfg.sprung_mass + cfg.unsprung_mass) * cfg.gravity  # it does pull
+
+
+def test_a_strut_on_its_end_stop():
+    # the 0.3 m obstacle under one wheel: IC-3 reaches its stops (test_contact measures how far)
+    with pytest.warns(hl.ModelValidityWarning, match="end_stop"):
+        res = hl.simulate(hl.preset("IC-3"), road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), t_end=2.0)
+    (f,) = [f for f in res.warnings if f.condition == "end_stop"]
+    on = (res.stop_force != 0).any(axis=1)
+    assert f.first_time == res.t[np.flatnonzero(on)[0]] and f.unit == "N"
+    assert f.extent == pytest.approx(np.abs(res.stop_force).max()) and f.extent > 1e3
+    assert "bump stop" in f.message and "rebound stop" in f.message
+    assert hl.validity.flags(res.warnings)["flag_end_stop"]

@@ -9,9 +9,15 @@ void rounded_step_shape(double rate, double tau, double& value, double& slope) {
     value = slope = 0.0;
     return;
   }
-  const double e = std::exp(-rate * tau);
-  value = 1.0 - (1.0 + rate * tau) * e;
-  slope = rate * rate * tau * e;
+  const double rt = rate * tau;
+  if (rt > 745.0) {  // exp(-rt) underflows to 0: the step is complete (and inf * 0 would be NaN)
+    value = 1.0;
+    slope = 0.0;
+    return;
+  }
+  const double e = std::exp(-rt);
+  value = 1.0 - (1.0 + rt) * e;
+  slope = rate * rt * e;  // rate^2 tau e^{-rate tau}, without forming rate^2 (overflows first)
 }
 
 RoundedStepRoad::RoundedStepRoad(double height, double rate, double start, PerSide gain)

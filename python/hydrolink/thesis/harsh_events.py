@@ -21,6 +21,7 @@ from ..config import Config, preset
 from ..output.plotting import pyplot
 from ..output.recording import colour
 from ..simulation import Result, simulate
+from ..validity import collecting
 
 #: The presets of the study and the fidelities each runs at.
 PRESETS = ("IC-3", "unconnected")
@@ -61,6 +62,7 @@ def events(speed: float = 10.0, kerb_height: float = 0.15, pothole_depth: float 
     ]
 
 
+@collecting()  # harsh on purpose: the table reports the findings (res.warnings) instead
 def run(configs: Sequence[Config], evs: Sequence[Event], dt: float = 1e-3,
         fidelities: Sequence[str] = FIDELITIES) -> Dict[str, Result]:
     """label -> result for every event, configuration and fidelity (labels without spaces:

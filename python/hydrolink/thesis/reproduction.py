@@ -549,6 +549,7 @@ def _tyre_load_share(res: Result) -> FloatArray:
     return np.asarray((res.tyre_force + static[None, :]) / static[None, :], float)
 
 
+@collecting()  # the section reads the runs' tyres itself: no warning per run
 def lift_off_runs(d: StudyRuns) -> Dict[str, Dict[str, Result]]:
     """The bump and step studies of ``d`` (run as the thesis reads them, with a tyre that can
     pull) run again with the same inputs, grid and ``tyre_lift_off=True``: by study, then
@@ -559,7 +560,8 @@ def lift_off_runs(d: StudyRuns) -> Dict[str, Dict[str, Result]]:
     for study in LIFT_OFF_STUDIES:
         road, lateral = studies.inputs(study)
         out[study] = {name: simulate(pull.config.replace(tyre_lift_off=True), road=road, lateral=lateral,
-                                     t_end=float(pull.t[-1]), dt=float(pull.t[1] - pull.t[0]))
+                                     t_end=float(pull.t[-1]), dt=float(pull.t[1] - pull.t[0]),
+                                     method=pull.stats["method"])  # the study's own method
                       for name, pull in d["runs"][study].items()}
     return out
 
