@@ -256,7 +256,9 @@ def _fidelity_section(fid: FidelityData) -> list[str]:
 
 
 def _lift_off_summary(rows: Sequence[reproduction.LiftOffRow], text: Sequence[tuple[Row, Row]]) -> list[str]:
-    """The summary's bullet on the lift-off section."""
+    """The summary's bullet on the lift-off section (none without its rows)."""
+    if not rows:
+        return []
     off = [r for r in rows if r["off_ground"] > 0.0]
     change, what = max(((r["push"][k] / r["pull"][k] - 1.0, f"{label}, {r['study']}, {r['preset']}")
                         for r in rows for k, label, _ in reproduction.LIFT_OFF_STUDIES[r["study"]] if r["pull"][k]),
@@ -272,7 +274,10 @@ def _lift_off_summary(rows: Sequence[reproduction.LiftOffRow], text: Sequence[tu
 
 def _lift_off_section(rows: Sequence[reproduction.LiftOffRow], text: Sequence[tuple[Row, Row]],
                       seconds: float) -> list[str]:
-    """A finding of our own: the bump and step studies again with a tyre that can only push."""
+    """A finding of our own: the bump and step studies again with a tyre that can only push
+    (none without its rows)."""
+    if not rows:
+        return []
     ranked = reproduction.lift_off_rankings(rows)
     off = [r for r in rows if r["off_ground"] > 0.0]
     changed = [(a, b) for a, b in text if a.holds != b.holds]

@@ -192,6 +192,9 @@ def test_an_interrupted_report_write_leaves_the_old_one(tmp_path, monkeypatch):
     monkeypatch.setattr(reproduction, "numbers", lambda d: [])
     monkeypatch.setattr(reproduction, "rankings", lambda d: [])
     monkeypatch.setattr(reproduction, "gravity_verdict", lambda d: {True: 0.1, False: 0.01})
+    monkeypatch.setattr(reproduction, "lift_off_runs", lambda d: {})
+    monkeypatch.setattr(reproduction, "lift_off_effect", lambda d, push: [])
+    monkeypatch.setattr(reproduction, "lift_off_text_rankings", lambda d, push: [])
     real_write = type(report).write_text
 
     def half_write(self, text, *a, **k):

@@ -36,7 +36,8 @@ def test_scenario_writes_rrd_and_png(name, extra, tmp_path, capsys):
     if "--no-gravity" in extra:
         expected = "with gravity_roll_moment = False (preset: True), tyre_lift_off = False"
     else:
-        expected = "as it is" if name == "static_properties" else "with tyre_lift_off = False (preset: True)"
+        # static properties have no tyre in them; the harsh events run the presets as users get them
+        expected = "as it is" if name in ("static_properties", "harsh_events") else "with tyre_lift_off = False (preset: True)"
     assert f"ran IC-3: preset IC-3 {expected}" in out
     assert rrd.stat().st_size > 1000
     assert rrd.with_suffix(".png").stat().st_size > 10_000

@@ -20,6 +20,7 @@ from ..analysis.static import DamperCharacteristic, NaturalFrequencies, StaticPr
 from ..config import DISPLAY_NAMES, PRESETS
 from .presets import preset
 from ..simulation import Result
+from ..validity import collecting
 
 IC = ("IC-1", "IC-2", "IC-3")
 AGREE = 0.02  # |relative difference| we call agreement
