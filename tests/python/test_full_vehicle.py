@@ -117,8 +117,9 @@ def test_self_levelling_restores_height_pitch_and_pressures():
 def test_compressible_full_vehicle_agrees_with_the_thesis_fidelity():
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="pitch")
     lat = hl.excitation.rounded_step_acceleration(2.5, 4.0, 0.5)
-    ri = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2)
-    rc = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2, fidelity="compressible")
+    with hl.validity.collecting():  # the pitch layout, soft in roll, reaches its rebound stops in this turn
+        ri = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2)
+        rc = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2, fidelity="compressible")
     assert rc.stats["fidelity"] == "compressible" and rc.stats["method"] == "rodas5p"
     assert abs(rc.roll[-1] - ri.roll[-1]) < 0.02 * abs(ri.roll[-1])
 
