@@ -39,7 +39,7 @@ else:  # pragma: no cover - Python 3.9/3.10 read with the tomli backport
 #: The ``format`` every vehicle file names, and the versions this reader takes.
 FORMAT = "hydrolink-vehicle"
 VERSION = 1
-#: The vehicles shipped with the package (python/hydrolink/vehicles/*.toml), by name.
+#: The vehicles shipped with the package (``python/hydrolink/vehicles/*.toml``), by name.
 VEHICLE_DIR = Path(__file__).parent / "vehicles"
 
 PathLike = Union[str, "os.PathLike[str]"]
