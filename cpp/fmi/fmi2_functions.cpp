@@ -7,6 +7,7 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <vector>
 
 #include "fmi2Functions.h"
 #include "instance.hpp"
@@ -141,8 +142,15 @@ fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
     return Status::kOk;
   });
 }
-fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference[], size_t nvr, fmi2Boolean[]) {
-  return nvr == 0 ? fmi2OK : unsupported(c, "fmi2GetBoolean (the FMU has no Boolean variables)");
+fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[]) {
+  return call(c, [&](Instance& in) {
+    for (size_t k = 0; k < nvr; ++k) {
+      bool v = false;
+      if (Status s = in.get_boolean(vr[k], v); s != Status::kOk) return s;
+      value[k] = v ? fmi2True : fmi2False;
+    }
+    return Status::kOk;
+  });
 }
 fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference[], size_t nvr, fmi2String[]) {
   return nvr == 0 ? fmi2OK : unsupported(c, "fmi2GetString (the FMU has no String variables)");
@@ -158,32 +166,69 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference[], size_t nv
   return nvr == 0 ? fmi2OK : unsupported(c, "fmi2SetInteger (the FMU's integers are outputs)");
 }
 fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2Boolean[]) {
-  return nvr == 0 ? fmi2OK : unsupported(c, "fmi2SetBoolean (the FMU has no Boolean variables)");
+  return nvr == 0 ? fmi2OK : unsupported(c, "fmi2SetBoolean (the FMU's Booleans are outputs)");
 }
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2String[]) {
   return nvr == 0 ? fmi2OK : unsupported(c, "fmi2SetString (the FMU has no String variables)");
 }
 
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate*) { return unsupported(c, "fmi2GetFMUstate"); }
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate) { return unsupported(c, "fmi2SetFMUstate"); }
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate*) { return unsupported(c, "fmi2FreeFMUstate"); }
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate, size_t*) {
-  return unsupported(c, "fmi2SerializedFMUstateSize");
+// The FMU state: Instance::pack()'s numbers on the heap; serialised as their bytes.
+using State = std::vector<double>;
+
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* state) {
+  return call(c, [&](Instance& in) {
+    if (!state) return Status::kError;
+    if (*state) *static_cast<State*>(*state) = in.pack();  // overwrite the importer's earlier state
+    else *state = new State(in.pack());
+    return Status::kOk;
+  });
 }
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate, fmi2Byte[], size_t) {
-  return unsupported(c, "fmi2SerializeFMUstate");
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state) {
+  return call(c, [&](Instance& in) { return state ? in.unpack(*static_cast<State*>(state)) : Status::kError; });
 }
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte[], size_t, fmi2FMUstate*) {
-  return unsupported(c, "fmi2DeSerializeFMUstate");
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* state) {
+  if (!c) return fmi2Error;
+  if (state) {
+    delete static_cast<State*>(*state);
+    *state = nullptr;
+  }
+  return fmi2OK;
 }
-fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t,
-                                        const fmi2ValueReference[], size_t, const fmi2Real[], fmi2Real[]) {
-  return unsupported(c, "fmi2GetDirectionalDerivative");
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t* size) {
+  if (!c || !state || !size) return fmi2Error;
+  *size = static_cast<State*>(state)->size() * sizeof(double);
+  return fmi2OK;
+}
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte bytes[], size_t size) {
+  if (!c || !state || !bytes) return fmi2Error;
+  const State& s = *static_cast<State*>(state);
+  if (size != s.size() * sizeof(double)) return unsupported(c, "fmi2SerializeFMUstate with a wrong size");
+  std::memcpy(bytes, s.data(), size);
+  return fmi2OK;
+}
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size_t size, fmi2FMUstate* state) {
+  if (!c || !bytes || !state) return fmi2Error;
+  if (size % sizeof(double) != 0) return unsupported(c, "fmi2DeSerializeFMUstate of a size not a multiple of 8");
+  auto s = std::make_unique<State>(size / sizeof(double));
+  std::memcpy(s->data(), bytes, size);
+  *state = s.release();  // a new state (the standard: the importer frees it)
+  return fmi2OK;
+}
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference unknowns[], size_t nu,
+                                        const fmi2ValueReference knowns[], size_t nk, const fmi2Real seed[],
+                                        fmi2Real out[]) {
+  return call(c, [&](Instance& in) { return in.directional_derivative(unknowns, nu, knowns, nk, seed, out); });
 }
 
-// Model exchange. No event indicators: the damper stages switch inside the right-hand
-// side, where the core's own runs handle them too.
-fmi2Status fmi2EnterEventMode(fmi2Component c) { return c ? fmi2OK : fmi2Error; }
+// Model exchange. The event indicators (Instance::get_event_indicators) mark where the
+// model switches; it is continuous there (C1-smoothed or a kink), so an event changes no
+// state and needs no discrete update.
+fmi2Status fmi2EnterEventMode(fmi2Component c) {
+  return call(c, [](Instance& i) {
+    i.set_event_mode(true);
+    return Status::kOk;
+  });
+}
 fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo* info) {
   if (!c || !info) return fmi2Error;
   info->newDiscreteStatesNeeded = fmi2False;
@@ -194,7 +239,12 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo* info) {
   info->nextEventTime = 0.0;
   return fmi2OK;
 }
-fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) { return c ? fmi2OK : fmi2Error; }
+fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) {
+  return call(c, [](Instance& i) {
+    i.set_event_mode(false);
+    return Status::kOk;
+  });
+}
 fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean, fmi2Boolean* enterEventMode,
                                        fmi2Boolean* terminateSimulation) {
   if (!c) return fmi2Error;
@@ -209,8 +259,8 @@ fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t n
 fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real derivatives[], size_t nx) {
   return call(c, [&](Instance& i) { return i.get_derivatives(derivatives, nx); });
 }
-fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real[], size_t ni) {
-  return ni == 0 ? (c ? fmi2OK : fmi2Error) : unsupported(c, "event indicators (the FMU declares none)");
+fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real indicators[], size_t ni) {
+  return call(c, [&](Instance& i) { return i.get_event_indicators(indicators, ni); });
 }
 fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t nx) {
   return call(c, [&](Instance& i) { return i.get_states(x, nx); });

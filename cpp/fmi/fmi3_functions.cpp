@@ -3,7 +3,9 @@
 // variables are scalars (nValues = nValueReferences).
 #include <exception>
 #include <memory>
+#include <cstring>
 #include <string>
+#include <vector>
 
 #include "fmi3Functions.h"
 #include "instance.hpp"
@@ -122,7 +124,12 @@ fmi3Status fmi3EnterInitializationMode(fmi3Instance instance, fmi3Boolean tolera
 fmi3Status fmi3ExitInitializationMode(fmi3Instance instance) {
   return call(instance, [](Instance& i) { return i.exit_initialization(); });
 }
-fmi3Status fmi3EnterEventMode(fmi3Instance instance) { return instance ? fmi3OK : fmi3Error; }
+fmi3Status fmi3EnterEventMode(fmi3Instance instance) {
+  return call(instance, [](Instance& i) {
+    i.set_event_mode(true);
+    return Status::kOk;
+  });
+}
 fmi3Status fmi3Terminate(fmi3Instance instance) { return instance ? fmi3OK : fmi3Error; }
 fmi3Status fmi3Reset(fmi3Instance instance) { return call(instance, [](Instance& i) { return i.reset(); }); }
 
@@ -157,7 +164,8 @@ fmi3Status fmi3GetInt32(fmi3Instance instance, const fmi3ValueReference valueRef
   });
 }
 
-// Model exchange: no event indicators (the damper stages switch inside the right-hand side).
+// Model exchange: the event indicators mark the switches (Instance::get_event_indicators);
+// the model is continuous there, so an event updates nothing.
 fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance) { return instance ? fmi3OK : fmi3Error; }
 fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean* discreteStatesNeedUpdate,
                                     fmi3Boolean* terminateSimulation, fmi3Boolean* nominalsOfContinuousStatesChanged,
@@ -170,7 +178,12 @@ fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean* discrete
   if (nextEventTime) *nextEventTime = 0.0;
   return fmi3OK;
 }
-fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance) { return instance ? fmi3OK : fmi3Error; }
+fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance) {
+  return call(instance, [](Instance& i) {
+    i.set_event_mode(false);
+    return Status::kOk;
+  });
+}
 fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance, fmi3Boolean, fmi3Boolean* enterEventMode,
                                        fmi3Boolean* terminateSimulation) {
   if (!instance) return fmi3Error;
@@ -187,8 +200,8 @@ fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 cont
 fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 derivatives[], size_t n) {
   return call(instance, [&](Instance& i) { return i.get_derivatives(derivatives, n); });
 }
-fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64[], size_t n) {
-  return n == 0 ? (instance ? fmi3OK : fmi3Error) : unsupported(instance, "event indicators (the FMU declares none)");
+fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 indicators[], size_t n) {
+  return call(instance, [&](Instance& i) { return i.get_event_indicators(indicators, n); });
 }
 fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64 continuousStates[], size_t n) {
   return call(instance, [&](Instance& i) { return i.get_states(continuousStates, n); });
@@ -198,14 +211,80 @@ fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 
 }
 fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t* nEventIndicators) {
   if (!instance || !nEventIndicators) return fmi3Error;
-  *nEventIndicators = 0;
-  return fmi3OK;
+  return call(instance, [&](Instance& i) {
+    *nEventIndicators = i.num_event_indicators();
+    return Status::kOk;
+  });
 }
 fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t* nContinuousStates) {
   if (!nContinuousStates) return fmi3Error;
   return call(instance, [&](Instance& i) {
     *nContinuousStates = i.num_states();
     return Status::kOk;
+  });
+}
+
+fmi3Status fmi3GetBoolean(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
+                          fmi3Boolean values[], size_t nValues) {
+  return call(instance, [&](Instance& in) {
+    if (nValues != nValueReferences) return Status::kError;
+    for (size_t k = 0; k < nValueReferences; ++k) {
+      bool v = false;
+      if (Status s = in.get_boolean(valueReferences[k], v); s != Status::kOk) return s;
+      values[k] = v;
+    }
+    return Status::kOk;
+  });
+}
+
+// The FMU state: Instance::pack()'s numbers on the heap; serialised as their bytes.
+using State = std::vector<double>;
+
+fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState* state) {
+  return call(instance, [&](Instance& in) {
+    if (!state) return Status::kError;
+    if (*state) *static_cast<State*>(*state) = in.pack();
+    else *state = new State(in.pack());
+    return Status::kOk;
+  });
+}
+fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState state) {
+  return call(instance, [&](Instance& in) { return state ? in.unpack(*static_cast<State*>(state)) : Status::kError; });
+}
+fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState* state) {
+  if (!instance) return fmi3Error;
+  if (state) {
+    delete static_cast<State*>(*state);
+    *state = nullptr;
+  }
+  return fmi3OK;
+}
+fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState state, size_t* size) {
+  if (!instance || !state || !size) return fmi3Error;
+  *size = static_cast<State*>(state)->size() * sizeof(double);
+  return fmi3OK;
+}
+fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState state, fmi3Byte bytes[], size_t size) {
+  if (!instance || !state || !bytes) return fmi3Error;
+  const State& s = *static_cast<State*>(state);
+  if (size != s.size() * sizeof(double)) return unsupported(instance, "fmi3SerializeFMUState with a wrong size");
+  std::memcpy(bytes, s.data(), size);
+  return fmi3OK;
+}
+fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte bytes[], size_t size, fmi3FMUState* state) {
+  if (!instance || !bytes || !state) return fmi3Error;
+  if (size % sizeof(double) != 0) return unsupported(instance, "fmi3DeserializeFMUState of a size not a multiple of 8");
+  auto s = std::make_unique<State>(size / sizeof(double));
+  std::memcpy(s->data(), bytes, size);
+  *state = s.release();  // a new state (the standard: the importer frees it)
+  return fmi3OK;
+}
+fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
+                                        const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
+                                        size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity) {
+  return call(instance, [&](Instance& in) {
+    if (nSeed != nKnowns || nSensitivity != nUnknowns) return Status::kError;
+    return in.directional_derivative(unknowns, nUnknowns, knowns, nKnowns, seed, sensitivity);
   });
 }
 
@@ -222,8 +301,8 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentCommunicationPoi
   return s;
 }
 
-// Not supported: the other variable types (the FMU has Float64 and Int32 variables only),
-// FMU states, derivatives, clocks.
+// Not supported: the other variable types (the FMU has Float64, Int32 and Boolean variables
+// only), adjoint derivatives, clocks.
 fmi3Status fmi3GetFloat32(fmi3Instance instance, const fmi3ValueReference[], size_t, fmi3Float32[], size_t) { return unsupported(instance, "fmi3GetFloat32"); }
 fmi3Status fmi3GetInt8(fmi3Instance instance, const fmi3ValueReference[], size_t, fmi3Int8[], size_t) { return unsupported(instance, "fmi3GetInt8"); }
 fmi3Status fmi3GetUInt8(fmi3Instance instance, const fmi3ValueReference[], size_t, fmi3UInt8[], size_t) { return unsupported(instance, "fmi3GetUInt8"); }
@@ -232,7 +311,6 @@ fmi3Status fmi3GetUInt16(fmi3Instance instance, const fmi3ValueReference[], size
 fmi3Status fmi3GetUInt32(fmi3Instance instance, const fmi3ValueReference[], size_t, fmi3UInt32[], size_t) { return unsupported(instance, "fmi3GetUInt32"); }
 fmi3Status fmi3GetInt64(fmi3Instance instance, const fmi3ValueReference[], size_t, fmi3Int64[], size_t) { return unsupported(instance, "fmi3GetInt64"); }
 fmi3Status fmi3GetUInt64(fmi3Instance instance, const fmi3ValueReference[], size_t, fmi3UInt64[], size_t) { return unsupported(instance, "fmi3GetUInt64"); }
-fmi3Status fmi3GetBoolean(fmi3Instance instance, const fmi3ValueReference[], size_t, fmi3Boolean[], size_t) { return unsupported(instance, "fmi3GetBoolean"); }
 fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference[], size_t, fmi3String[], size_t) { return unsupported(instance, "fmi3GetString"); }
 fmi3Status fmi3GetBinary(fmi3Instance instance, const fmi3ValueReference[], size_t, size_t[], fmi3Binary[], size_t) { return unsupported(instance, "fmi3GetBinary"); }
 fmi3Status fmi3GetClock(fmi3Instance instance, const fmi3ValueReference[], size_t, fmi3Clock[]) { return unsupported(instance, "fmi3GetClock"); }
@@ -251,13 +329,6 @@ fmi3Status fmi3SetBinary(fmi3Instance instance, const fmi3ValueReference[], size
 fmi3Status fmi3SetClock(fmi3Instance instance, const fmi3ValueReference[], size_t, const fmi3Clock[]) { return unsupported(instance, "fmi3SetClock"); }
 fmi3Status fmi3GetNumberOfVariableDependencies(fmi3Instance instance, fmi3ValueReference, size_t*) { return unsupported(instance, "fmi3GetNumberOfVariableDependencies"); }
 fmi3Status fmi3GetVariableDependencies(fmi3Instance instance, fmi3ValueReference, size_t[], fmi3ValueReference[], size_t[], fmi3DependencyKind[], size_t) { return unsupported(instance, "fmi3GetVariableDependencies"); }
-fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState*) { return unsupported(instance, "fmi3GetFMUState"); }
-fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState) { return unsupported(instance, "fmi3SetFMUState"); }
-fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState*) { return unsupported(instance, "fmi3FreeFMUState"); }
-fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState, size_t*) { return unsupported(instance, "fmi3SerializedFMUStateSize"); }
-fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState, fmi3Byte[], size_t) { return unsupported(instance, "fmi3SerializeFMUState"); }
-fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte[], size_t, fmi3FMUState*) { return unsupported(instance, "fmi3DeserializeFMUState"); }
-fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference[], size_t, const fmi3ValueReference[], size_t, const fmi3Float64[], size_t, fmi3Float64[], size_t) { return unsupported(instance, "fmi3GetDirectionalDerivative"); }
 fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance, const fmi3ValueReference[], size_t, const fmi3ValueReference[], size_t, const fmi3Float64[], size_t, fmi3Float64[], size_t) { return unsupported(instance, "fmi3GetAdjointDerivative"); }
 fmi3Status fmi3EnterConfigurationMode(fmi3Instance instance) { return unsupported(instance, "fmi3EnterConfigurationMode"); }
 fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance) { return unsupported(instance, "fmi3ExitConfigurationMode"); }

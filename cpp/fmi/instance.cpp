@@ -1,5 +1,6 @@
 #include "instance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <sstream>
@@ -13,7 +14,8 @@
 namespace hydrolink::fmi {
 
 namespace {
-constexpr int kRealPerCoordinate = 3, kRealPerStation = 7, kIntPerStation = 2;
+constexpr int kRealPerCoordinate = 3, kRealPerStation = 8, kIntPerStation = 2, kBoolPerStation = 1;
+constexpr double kStateMagic = 18508.0, kStateVersion = 1.0;  // "HL", the layout of pack()
 }
 
 Instance::Instance(std::string name, const std::string& resources_dir, Kind kind, Logger log)
@@ -52,6 +54,37 @@ VehicleModel Instance::build_model() const {
   return VehicleModel(build_params(file_.design));
 }
 
+void Instance::build_models() {
+  auto model = std::make_unique<VehicleModel>(build_model());
+  if (fidelity_ == Fidelity::kCompressible) (void)model->compressible();  // throws if outside that model
+  VehicleModelParams linear = model->params();
+  linear.tyre_lift_off = false;
+  linear_tyres_ = std::make_unique<VehicleModel>(std::move(linear));
+  model_ = std::move(model);
+}
+
+// A tunable parameter set after initialization: the model rebuilt from the new design, the
+// state kept. Refused (the old value and model kept) if the design is invalid or the new
+// model's rest state differs from the old one's (the state would change its meaning).
+Status Instance::rebuild(const RealField& f, double old, const std::string& value) {
+  std::unique_ptr<VehicleModel> keep = std::move(model_), keep_linear = std::move(linear_tyres_);
+  std::string why;
+  try {
+    build_models();
+    if (model_->rest_state(fidelity_) != keep->rest_state(fidelity_)) why = "it moves the rest state";
+  } catch (const std::exception& e) {
+    why = e.what();
+  }
+  if (why.empty()) {
+    outputs_now();
+    return Status::kOk;
+  }
+  *f.value = old;
+  model_ = std::move(keep);
+  linear_tyres_ = std::move(keep_linear);
+  return error(f.key + " = " + value + " refused: " + why);
+}
+
 // Input i (0-based): station i's road, station i - n's road rate, then a_y, a_x.
 double* Instance::input(unsigned i) {
   if (i < stations_) return &road_[i / 2].x[i % 2];
@@ -83,8 +116,7 @@ Status Instance::enter_initialization() { return Status::kOk; }
 
 Status Instance::exit_initialization() {
   return guard("exit initialization", [&] {
-    model_ = std::make_unique<VehicleModel>(build_model());
-    if (fidelity_ == Fidelity::kCompressible) (void)model_->compressible();  // throws if outside that model
+    build_models();
     y_ = model_->rest_state(fidelity_);
     for (const auto& [i, v] : initial_state_) {
       if (i >= y_.size()) return error("y[" + std::to_string(i) + "]: the model has " + std::to_string(y_.size()) + " states");
@@ -93,7 +125,9 @@ Status Instance::exit_initialization() {
     t_ = start_;
     real_out_.assign(model_->num_coordinates() * kRealPerCoordinate + model_->num_stations() * kRealPerStation, 0.0);
     int_out_.assign(model_->num_stations() * kIntPerStation, 0);
+    bool_out_.assign(model_->num_stations() * kBoolPerStation, 0);
     initialized_ = true;
+    event_mode_ = kind_ == Kind::kModelExchange;  // FMI: event mode follows initialization
     failed_ = false;
     outputs_now();
     return Status::kOk;
@@ -104,7 +138,8 @@ Status Instance::reset() {
   return guard("reset", [&] {
     read_parameter_file(resources_ + "/parameters.txt", file_);
     model_.reset();
-    initialized_ = failed_ = false;
+    linear_tyres_.reset();
+    initialized_ = failed_ = event_mode_ = false;
     road_ = {};
     initial_state_.clear();
     lateral_ = lateral_rate_ = longitudinal_ = longitudinal_rate_ = 0.0;
@@ -123,7 +158,9 @@ Status Instance::set_real(unsigned vr, double value) {
     }
     if (vr >= kParameterBase && vr < kParameterBase + file_.reals.size()) {
       const RealField& f = file_.reals[vr - kParameterBase];
-      if (initialized_) return error(f.key + ": a fixed parameter, set before initialization (or after reset)");
+      if (initialized_ && !f.tunable) return error(f.key + ": a fixed parameter, set before initialization (or after reset)");
+      if (initialized_ && kind_ == Kind::kModelExchange && !event_mode_)
+        return error(f.key + ": a tunable parameter of model exchange is set in event mode");
       std::ostringstream os;
       os.precision(17);
       os << value;
@@ -136,6 +173,7 @@ Status Instance::set_real(unsigned vr, double value) {
         *f.value = old;  // the instance keeps a valid design
         return error(f.key + " = " + os.str() + " refused: " + e.what());
       }
+      if (initialized_) return rebuild(f, old, os.str());
       return Status::kOk;
     }
     if (vr >= kStateBase && vr < kDerivativeBase) {
@@ -177,6 +215,12 @@ Status Instance::get_real(unsigned vr, double& value) {
       value = dy[vr - kDerivativeBase];
       return Status::kOk;
     }
+    if (initialized_ && vr >= kEventIndicatorBase && vr < kEventIndicatorBase + num_event_indicators()) {
+      std::vector<double> e(num_event_indicators());
+      if (Status s = get_event_indicators(e.data(), e.size()); s != Status::kOk) return s;
+      value = e[vr - kEventIndicatorBase];
+      return Status::kOk;
+    }
     if (!initialized_ && vr >= kRealOutputBase && vr < kIntegerOutputBase) {
       value = 0.0;  // before initialization the outputs are not computed yet
       return Status::kOk;
@@ -192,11 +236,26 @@ Status Instance::get_integer(unsigned vr, int& value) {
       value = int_out_[vr - kIntegerOutputBase];
       return Status::kOk;
     }
-    if (!initialized_ && vr >= kIntegerOutputBase && vr < kParameterBase) {
+    if (!initialized_ && vr >= kIntegerOutputBase && vr < kBooleanOutputBase) {
       value = 0;
       return Status::kOk;
     }
     return error("value reference " + std::to_string(vr) + " is not an integer variable");
+  });
+}
+
+Status Instance::get_boolean(unsigned vr, bool& value) {
+  return guard("get boolean", [&] {
+    if (vr >= kBooleanOutputBase && vr < kBooleanOutputBase + bool_out_.size()) {
+      refresh_outputs();
+      value = bool_out_[vr - kBooleanOutputBase] != 0;
+      return Status::kOk;
+    }
+    if (!initialized_ && vr >= kBooleanOutputBase && vr < kParameterBase) {
+      value = false;
+      return Status::kOk;
+    }
+    return error("value reference " + std::to_string(vr) + " is not a Boolean variable");
   });
 }
 
@@ -234,10 +293,11 @@ void Instance::take_outputs(const Result& r, Eigen::Index row) {
   o += kRealPerCoordinate * nq;
   for (int s = 0; s < ns; ++s) {
     const double v[kRealPerStation] = {r.z(row, s),  r.zd(row, s),          r.p1(row, s),        r.p2(row, s),
-                                       r.p3(row, s), r.strut_force(row, s), r.tyre_force(row, s)};
+                                       r.p3(row, s), r.strut_force(row, s), r.tyre_force(row, s), r.stop_force(row, s)};
     for (int k = 0; k < kRealPerStation; ++k) o[kRealPerStation * s + k] = v[k];
     int_out_[kIntPerStation * s] = r.damper_stage(row, s);
     int_out_[kIntPerStation * s + 1] = r.cavitating(row, s);
+    bool_out_[kBoolPerStation * s] = static_cast<char>(r.in_contact(row, s) != 0);
   }
 }
 
@@ -336,6 +396,170 @@ Status Instance::get_derivatives(double* dx, size_t n) {
       if (log_) log_(Status::kDiscard, "logStatusDiscard", "state outside the model at t = " + std::to_string(t_) + ": " + sys.failure_cause());
       return Status::kDiscard;
     }
+    return Status::kOk;
+  });
+}
+
+Status Instance::get_event_indicators(double* z, size_t n) {
+  return guard("get event indicators", [&] {
+    if (!initialized_ || n != num_event_indicators())
+      return error("get event indicators: expected " + std::to_string(num_event_indicators()) + " after initialization");
+    const Excitation ex = excitation(t_, 0.0);
+    VehicleSystem sys(*model_, ex, fidelity_);
+    std::vector<double> dy(y_.size());
+    if (sys.rhs(t_, y_.data(), dy.data()) != 0) {
+      if (log_) log_(Status::kDiscard, "logStatusDiscard", "state outside the model at t = " + std::to_string(t_) + ": " + sys.failure_cause());
+      return Status::kDiscard;
+    }
+    const VehicleModel::Workspace& ws = sys.workspace();
+    const StaticEquilibrium& eq = model_->equilibrium();
+    const int ns = model_->num_stations();
+    double ft[kMaxStations];
+    linear_tyres_->tyre_forces(ex, t_, y_.data(), ft);  // F - F_static of the tyre that can pull
+    for (int s = 0; s < ns; ++s) {
+      double* e = z + kIndicatorsPerStation * s;
+      e[0] = eq.tyre_load[s] + ft[s];  // the contact law's switch: F = 0 (phi(F) > 0 iff F > 0)
+      const StrutParams& sp = model_->params().struts[s];
+      const double dz = ws.z[s] - eq.deflection[s];
+      e[1] = std::max(-dz - sp.bump_travel, dz - sp.rebound_travel);  // as VehicleModel::end_stops
+      e[2] = e[3] = 1.0;  // no multistage damper at the station: never switches
+      const DamperSpec& d = file_.model == "full-vehicle" ? file_.full.dampers[s] : file_.design.dampers[s];
+      if (d.kind != DamperKind::kMultiStage) continue;
+      double drop = 0.0;
+      if (fidelity_ == Fidelity::kCompressible) {
+        const int b = model_->compressible().strut_damper_branch(s);
+        if (b < 0) continue;
+        drop = ws.comp.branch_drop[b];
+      } else {
+        const int node = model_->hydraulics().strut_damper_node(s);
+        if (node < 0) continue;
+        drop = model_->hydraulics().damper_state(ws.hyd, node).pressure_drop;
+      }
+      // The thresholds of MultiStageDamper (eq 5.6): compression for drop >= 0, rebound else.
+      const MultiStageParams& m = d.multistage;
+      const bool rebound = drop < 0.0;
+      const double p01 = m.tuning * (rebound && m.rebound_crack_pressure > 0 ? m.rebound_crack_pressure : m.crack_pressure);
+      const double p02 = m.tuning * (rebound && m.rebound_open_pressure > 0 ? m.rebound_open_pressure : m.open_pressure);
+      e[2] = std::fabs(drop) - p01;
+      e[3] = std::fabs(drop) - p02;
+    }
+    return Status::kOk;
+  });
+}
+
+Status Instance::directional_derivative(const unsigned* unknowns, size_t nu, const unsigned* knowns, size_t nk,
+                                        const double* seed, double* out) {
+  return guard("get directional derivative", [&] {
+    if (!initialized_) return error("directional derivative before initialization");
+    if (!model_->has_jacobian()) return error("directional derivative: this model (self-levelling) has no analytic Jacobian");
+    const size_t n = y_.size();
+    std::vector<double> v(n, 0.0);
+    for (size_t k = 0; k < nk; ++k) {
+      if (knowns[k] < kStateBase || knowns[k] >= kStateBase + n)
+        return error("directional derivative: known " + std::to_string(knowns[k]) +
+                     " is not a continuous state (value references " + std::to_string(kStateBase) + ".." +
+                     std::to_string(kStateBase + n - 1) + ")");
+      v[knowns[k] - kStateBase] += seed[k];
+    }
+    const Excitation ex = excitation(t_, 0.0);
+    VehicleSystem sys(*model_, ex, fidelity_);
+    std::vector<double> jac(n * n);
+    if (sys.jacobian(t_, y_.data(), jac.data()) != 0) {
+      if (log_) log_(Status::kDiscard, "logStatusDiscard", "state outside the model at t = " + std::to_string(t_) + ": " + sys.failure_cause());
+      return Status::kDiscard;
+    }
+    for (size_t k = 0; k < nu; ++k) {
+      if (unknowns[k] < kDerivativeBase || unknowns[k] >= kDerivativeBase + n)
+        return error("directional derivative: unknown " + std::to_string(unknowns[k]) + " is not a state derivative");
+      const size_t i = unknowns[k] - kDerivativeBase;
+      double sum = 0.0;
+      for (size_t j = 0; j < n; ++j) sum += jac[i + j * n] * v[j];  // column-major
+      out[k] = sum;
+    }
+    return Status::kOk;
+  });
+}
+
+// pack(): magic, version, then counted blocks: the parameters, the flags and times, the
+// options, y, the start states set, the inputs and their rates, the outputs.
+std::vector<double> Instance::pack() const {
+  std::vector<double> d{kStateMagic, kStateVersion, static_cast<double>(file_.reals.size())};
+  for (const RealField& f : file_.reals) d.push_back(*f.value);
+  d.insert(d.end(), {double(initialized_), double(failed_), double(event_mode_), t_, start_, options_.rtol, options_.atol,
+                     static_cast<double>(y_.size())});
+  d.insert(d.end(), y_.begin(), y_.end());
+  d.push_back(static_cast<double>(initial_state_.size()));
+  for (const auto& [i, v] : initial_state_) d.insert(d.end(), {static_cast<double>(i), v});
+  for (const RoadSample& r : road_)
+    d.insert(d.end(), {r.x[0], r.x[1], r.xd[0], r.xd[1], r.dx[0], r.dx[1], r.dxd[0], r.dxd[1], double(r.interpolate)});
+  d.insert(d.end(), {lateral_, lateral_rate_, longitudinal_, longitudinal_rate_, static_cast<double>(real_out_.size())});
+  d.insert(d.end(), real_out_.begin(), real_out_.end());
+  d.push_back(static_cast<double>(int_out_.size()));
+  d.insert(d.end(), int_out_.begin(), int_out_.end());
+  d.push_back(static_cast<double>(bool_out_.size()));
+  d.insert(d.end(), bool_out_.begin(), bool_out_.end());
+  return d;
+}
+
+Status Instance::unpack(const std::vector<double>& d) {
+  return guard("set FMU state", [&] {
+    size_t k = 0;
+    bool ok = true;
+    auto take = [&]() { return k < d.size() ? d[k++] : (ok = false, 0.0); };
+    auto count = [&](size_t limit) {
+      const double c = take();
+      if (!(c >= 0 && c <= static_cast<double>(limit) && c == std::floor(c))) ok = false;
+      return ok ? static_cast<size_t>(c) : size_t{0};
+    };
+    if (take() != kStateMagic || take() != kStateVersion || count(file_.reals.size()) != file_.reals.size())
+      return error("set FMU state: not a state of this FMU");
+    const size_t limit = d.size();
+    std::vector<double> params(file_.reals.size());
+    for (double& p : params) p = take();
+    const bool initialized = take() != 0, failed = take() != 0, event_mode = take() != 0;
+    const double t = take(), start = take(), rtol = take(), atol = take();
+    std::vector<double> y(count(limit));
+    for (double& v : y) v = take();
+    std::vector<std::pair<size_t, double>> initial(count(limit));
+    for (auto& [i, v] : initial) i = static_cast<size_t>(take()), v = take();
+    std::array<RoadSample, 2> road;
+    for (RoadSample& r : road) {
+      for (double* x : {&r.x[0], &r.x[1], &r.xd[0], &r.xd[1], &r.dx[0], &r.dx[1], &r.dxd[0], &r.dxd[1]}) *x = take();
+      r.interpolate = take() != 0;
+    }
+    const double lateral = take(), lateral_rate = take(), longitudinal = take(), longitudinal_rate = take();
+    std::vector<double> real_out(count(limit));
+    for (double& v : real_out) v = take();
+    std::vector<int> int_out(count(limit));
+    for (int& v : int_out) v = static_cast<int>(take());
+    std::vector<char> bool_out(count(limit));
+    for (char& v : bool_out) v = static_cast<char>(take() != 0);
+    if (!ok || k != d.size()) return error("set FMU state: a truncated or malformed state");
+    std::vector<double> old(file_.reals.size());
+    bool changed = !model_;
+    for (size_t i = 0; i < params.size(); ++i) {
+      old[i] = *file_.reals[i].value;
+      changed = changed || old[i] != params[i];
+      *file_.reals[i].value = params[i];
+    }
+    if (initialized && changed) {
+      try {
+        build_models();
+      } catch (...) {
+        for (size_t i = 0; i < params.size(); ++i) *file_.reals[i].value = old[i];
+        throw;
+      }
+    }
+    if (!initialized) model_.reset(), linear_tyres_.reset();
+    if (initialized && y.size() != static_cast<size_t>(model_->state_size(fidelity_)))
+      return error("set FMU state: the state has " + std::to_string(y.size()) + " values, the model " +
+                   std::to_string(model_->state_size(fidelity_)));
+    initialized_ = initialized, failed_ = failed, event_mode_ = event_mode;
+    t_ = t, start_ = start, options_.rtol = rtol, options_.atol = atol;
+    y_ = std::move(y), initial_state_ = std::move(initial), road_ = road;
+    lateral_ = lateral, lateral_rate_ = lateral_rate, longitudinal_ = longitudinal, longitudinal_rate_ = longitudinal_rate;
+    real_out_ = std::move(real_out), int_out_ = std::move(int_out), bool_out_ = std::move(bool_out);
+    stale_ = false;
     return Status::kOk;
   });
 }

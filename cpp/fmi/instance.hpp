@@ -13,11 +13,14 @@
 //   100..      Float64 outputs: per coordinate (roll plane x_s, theta_s, x_u, theta_u; full
 //              vehicle z_b, phi, theta, z_f, theta_f, z_r, theta_r) its value, rate and
 //              acceleration; per station strut_deflection, strut_velocity, p1, p2, p3,
-//              strut_force, tyre_force
+//              strut_force, tyre_force, stop_force
 //   300..      integer outputs: per station damper_stage, cavitating
-//   1000 + i   the parameter file's i-th real-valued key (fixed parameters)
+//   400..      Boolean outputs: per station in_contact
+//   1000 + i   the parameter file's i-th real-valued key (fixed, or tunable where the file's
+//              `tunable` line lists it: settable after initialization, the state kept)
 //   2000 + i   model exchange: the state y[i] (settable before initialization: the start
-//              state, default the rest state); 3000 + i its derivative
+//              state, default the rest state); 3000 + i its derivative; 4000 + i the i-th
+//              event indicator (get_event_indicators)
 #pragma once
 
 #include <array>
@@ -37,8 +40,9 @@ namespace hydrolink::fmi {
 enum class Status : int { kOk = 0, kWarning = 1, kDiscard = 2, kError = 3, kFatal = 4 };
 
 constexpr unsigned kTime = 0, kInputBase = 1;
-constexpr unsigned kRealOutputBase = 100, kIntegerOutputBase = 300, kParameterBase = 1000;
+constexpr unsigned kRealOutputBase = 100, kIntegerOutputBase = 300, kBooleanOutputBase = 400, kParameterBase = 1000;
 constexpr unsigned kStateBase = 2000, kDerivativeBase = 3000;  // model exchange: y[i], der(y[i])
+constexpr unsigned kEventIndicatorBase = 4000;  // model exchange: the event indicators (FMI 3.0 variables)
 
 class Instance {
  public:
@@ -57,6 +61,7 @@ class Instance {
   Status set_real(unsigned vr, double value);
   Status get_real(unsigned vr, double& value);
   Status get_integer(unsigned vr, int& value);
+  Status get_boolean(unsigned vr, bool& value);
   Status set_input_derivative(unsigned vr, int order, double value);
 
   // Co-simulation: integrate [t, t + h] with the inputs of t (interpolated when their
@@ -70,6 +75,23 @@ class Instance {
   Status get_states(double* x, size_t n) const;
   Status get_derivatives(double* dx, size_t n);
   Status get_nominal_states(double* x, size_t n) const;
+  // Model exchange: the importer's event mode (tunable parameters are set in it).
+  void set_event_mode(bool on) { event_mode_ = on; }
+  // Per station: the linear tyre force F (in contact while > 0), the end stops' reach
+  // max(-dz - bump_travel, dz - rebound_travel) (a stop engaged while > 0), and for a
+  // multistage damper |p_23| - p_01 and |p_23| - p_02 (its stage-I/II and II/III switches).
+  static constexpr unsigned kIndicatorsPerStation = 4;
+  size_t num_event_indicators() const { return kIndicatorsPerStation * stations_; }
+  Status get_event_indicators(double* z, size_t n);
+  // d der(y) / d y along `seed` (the knowns: states, value references kStateBase + i) from
+  // the core's analytic Jacobian; unknowns: derivatives (kDerivativeBase + i).
+  Status directional_derivative(const unsigned* unknowns, size_t nu, const unsigned* knowns, size_t nk,
+                                const double* seed, double* out);
+
+  // The FMU state (fmi2GetFMUstate / fmi3GetFMUState and their serialisation): everything
+  // a run depends on (parameters, time, state, inputs, outputs, flags) as numbers.
+  std::vector<double> pack() const;
+  Status unpack(const std::vector<double>& data);
 
   double time() const { return t_; }
   const std::string& name() const { return name_; }
@@ -84,6 +106,8 @@ class Instance {
   void outputs_now();
   void refresh_outputs();
   VehicleModel build_model() const;  // from the file's design (roll plane or full vehicle)
+  Status rebuild(const RealField& f, double old, const std::string& value);  // after a tunable set
+  void build_models();               // model_ and linear_tyres_ from the design
   bool is_input(unsigned vr) const { return vr >= kInputBase && vr < kInputBase + num_inputs_; }
   double* input(unsigned i);         // the i-th input's value (0-based), or its rate with rate = true
   double* input_rate(unsigned i);
@@ -93,9 +117,10 @@ class Instance {
   Logger log_;
   ParameterFile file_;
   std::unique_ptr<VehicleModel> model_;
+  std::unique_ptr<VehicleModel> linear_tyres_;  // the same without lift-off: the tyre indicator
   Fidelity fidelity_{Fidelity::kIncompressible};
   SolverOptions options_;
-  bool initialized_{false}, failed_{false}, stale_{false};
+  bool initialized_{false}, failed_{false}, stale_{false}, event_mode_{false};
   double t_{0.0}, start_{0.0};
   std::vector<double> y_;
   std::vector<std::pair<size_t, double>> initial_state_;  // y[i] set before initialization
@@ -105,6 +130,7 @@ class Instance {
   double lateral_{0.0}, lateral_rate_{0.0}, longitudinal_{0.0}, longitudinal_rate_{0.0};
   std::vector<double> real_out_;
   std::vector<int> int_out_;
+  std::vector<char> bool_out_;
 };
 
 }  // namespace hydrolink::fmi

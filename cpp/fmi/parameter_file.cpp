@@ -138,6 +138,7 @@ void add_header(std::map<std::string, Field>& t, ParameterFile& f, std::string& 
   add_string(t, "model", &f.model);
   add_string(t, "fidelity", &f.fidelity);
   add_string(t, "guid", &f.guid);
+  add_string(t, "tunable", &f.tunable);
   add_string(t, "name", &name);
   add_string(t, "layout", &layout);
 }
@@ -301,6 +302,15 @@ void read_parameter_file(const std::string& path, ParameterFile& out) {
     seen[l.key] = l.lineno;
     it->second.parse(l.value, l.where + " (" + l.key + ")");
     if (it->second.real) out.reals.push_back(RealField{l.key, it->second.real});
+  }
+  std::stringstream keys(out.tunable);
+  for (std::string key; std::getline(keys, key, ',');) {
+    key = trim(key);
+    if (key.empty()) continue;
+    bool found = false;
+    for (RealField& f : out.reals)
+      if (f.key == key) f.tunable = found = true;
+    if (!found) throw std::invalid_argument("parameter file " + path + ": tunable key '" + key + "' is not a real-valued key");
   }
   for (const auto& [key, field] : table)
     if (!seen.count(key)) throw std::invalid_argument("parameter file " + path + ": key '" + key + "' is missing");

@@ -18,6 +18,7 @@ namespace hydrolink::fmi {
 struct RealField {
   std::string key;
   double* value;
+  bool tunable{false};  // listed on the file's `tunable` line
 };
 
 struct ParameterFile {
@@ -26,6 +27,7 @@ struct ParameterFile {
   std::string model;             // "roll-plane" | "full-vehicle"
   std::string guid;              // the modelDescription's guid (FMI 2.0) / instantiationToken (3.0)
   std::string fidelity;          // "incompressible" | "compressible"
+  std::string tunable;           // the tunable keys, comma-separated (hydrolink/fmi/variables.py decides them)
   std::vector<RealField> reals;  // pointers into design, in file order
 };
 

@@ -17,8 +17,8 @@ from ..config import Config
 from ..full_vehicle import FullVehicle
 from . import model_description
 from .parameter_file import Line, design_lines, full_design_lines, render
-from .variables import (COORDINATES, FULL_COORDINATES, FULL_STATIONS, Variable, independent, inputs, outputs,
-                        parameters, states)
+from .variables import (COORDINATES, FULL_COORDINATES, FULL_STATIONS, STATIONS, Variable, event_indicators,
+                        independent, inputs, outputs, parameters, states)
 
 FMI_VERSIONS = ("2.0", "3.0")
 KINDS = ("co-simulation", "model-exchange")
@@ -39,20 +39,31 @@ def library_path() -> Path:
 
 
 def model_variables(model: Config | FullVehicle, fidelity: str, kind: str, lines: list[Line]) -> list[Variable]:
-    """Inputs, outputs, parameters and (model exchange) the states and their derivatives."""
+    """Inputs, outputs, parameters and (model exchange) the states, their derivatives and the
+    event indicators. der(q_i) = qd_i: its one dependency; the other derivatives depend on
+    every state and input."""
     coordinates: tuple[tuple[str, str], ...]
     if isinstance(model, FullVehicle):
-        coordinates, io = FULL_COORDINATES, independent() + inputs(FULL_STATIONS) + outputs(FULL_COORDINATES, FULL_STATIONS)
+        coordinates, stations = FULL_COORDINATES, FULL_STATIONS
+        io = independent() + inputs(FULL_STATIONS) + outputs(FULL_COORDINATES, FULL_STATIONS)
     else:
-        coordinates, io = COORDINATES, independent() + inputs() + outputs()
+        coordinates, stations, io = COORDINATES, STATIONS, independent() + inputs() + outputs()
     out = io + parameters(lines)
     if kind == "model-exchange":
-        ys = states(model.model.state_size(fidelity_code(fidelity)), 2 * len(coordinates))
+        nq = len(coordinates)
+        ys = states(model.model.state_size(fidelity_code(fidelity)), 2 * nq)
         first = len(out)
         out += ys
         out += [Variable(f"der({y.name})", y.vr + 1000, "local", description=f"d{y.name}/dt",
-                         derivative_of=first + i) for i, y in enumerate(ys)]
+                         derivative_of=first + i, depends_on=(first + nq + i,) if i < nq else None)
+                for i, y in enumerate(ys)]
+        out += event_indicators(stations)
     return out
+
+
+def _levelling(model: Config | FullVehicle) -> bool:
+    """Self-levelling: the core has no analytic Jacobian (no directional derivatives)."""
+    return float(getattr(model, "levelling_time_constant", 0.0) or 0.0) > 0.0
 
 
 def export_fmu(model: Config | FullVehicle, path: Union[str, "os.PathLike[str]"], fmi_version: str = "3.0",
@@ -91,10 +102,10 @@ def export_fmu(model: Config | FullVehicle, path: Union[str, "os.PathLike[str]"]
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"hydrolink:{fmi_version}:{kind}:{probe}")) + "}"
     lines = lines_of(guid)
     variables = model_variables(model, fidelity, kind, lines)
-    build = model_description.fmi3 if fmi_version == "3.0" else model_description.fmi2
-    xml = build(variables, model_name=f"hydrolink {title}", identifier=identifier,
-                guid=guid, kind=kind, description=f"hydrolink {what}, {fidelity}, {title}",
-                stop_time=float(stop_time), step=float(step_size))
+    xml = model_description.write(fmi_version, variables, model_name=f"hydrolink {title}", identifier=identifier,
+                                  guid=guid, kind=kind, description=f"hydrolink {what}, {fidelity}, {title}",
+                                  stop_time=float(stop_time), step=float(step_size),
+                                  directional_derivatives=kind == "model-exchange" and not _levelling(model))
     target = Path(path)
     with atomic_path(target) as tmp:
         with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:

@@ -4,7 +4,8 @@
 ``vehicle.struts[RL].head_area``, ``circuits[0].nodes[1].link.pipe.length``), read by
 cpp/fmi/parameter_file.cpp into the same ``Design`` / ``FullDesign`` that
 ``Config.to_design()`` / ``FullVehicle.to_design()`` fill. The real-valued lines, in file
-order, are the FMU's parameters."""
+order, are the FMU's parameters; the ``tunable`` line lists those that may change during a
+run (:data:`TUNABLE`)."""
 
 from __future__ import annotations
 
@@ -18,6 +19,14 @@ if TYPE_CHECKING:
 _SIDES = ("left", "right")
 _AXLES = ("front", "rear")
 _STATIONS = ("FL", "FR", "RL", "RR")
+#: The fields (by their last name) an FMU may change during a run: the dissipative ones and
+#: the end stops', which leave the static equilibrium and so the state's meaning as they
+#: are (the FMU checks the rest state and refuses a change that moves it). Not tunable: the
+#: masses, the springs and the gas charges (they move the equilibrium the state is about),
+#: the geometry, the fluid's stiffness and volumes (they change the hydraulic rest state).
+TUNABLE = ("orifice_area", "tyre_damping", "stop_stiffness", "stop_cubic_stiffness", "stop_damping",
+           "crack_pressure", "open_pressure", "rebound_crack_pressure", "rebound_open_pressure", "stage1_area",
+           "open_area", "tuning", "smoothing", "discharge_coefficient")
 
 
 @dataclass(frozen=True)
@@ -26,6 +35,11 @@ class Line:
     key: str    #: -, the C++ struct path (``struts[left].head_area``)
     text: str   #: -, the value as written
     real: bool  #: -, a real-valued line: an FMU parameter
+
+    @property
+    def tunable(self) -> bool:
+        """A real-valued line of a :data:`TUNABLE` field."""
+        return self.real and self.key.rsplit(".", 1)[-1].split("[")[0] in TUNABLE
 
 
 def _real(key: str, value: float) -> Line:
@@ -145,4 +159,5 @@ def full_design_lines(vehicle: FullVehicle, fidelity: str, guid: str) -> list[Li
 def render(lines: list[Line]) -> str:
     """The file's text."""
     head = "# hydrolink FMU parameters: key = value (cpp/fmi/parameter_file.hpp)\n"
-    return head + "".join(f"{line.key} = {line.text}\n" for line in lines)
+    tunable = Line("tunable", ",".join(line.key for line in lines if line.tunable), False)
+    return head + "".join(f"{line.key} = {line.text}\n" for line in [*lines, tunable])

@@ -1,7 +1,7 @@
 """The FMU's variables: names, value references, causality, units and ranges. The value
 references follow cpp/fmi/instance.hpp (time 0, inputs 1-5 (roll plane) or 1-10 (full vehicle), Float64 outputs from 100, integer
-outputs from 300, parameters from 1000 in parameter-file order, model-exchange states from
-2000 and their derivatives from 3000); the names mirror the Result's (``q.x_s``,
+outputs from 300, Boolean outputs from 400, parameters from 1000 in parameter-file order,
+model-exchange states from 2000, their derivatives from 3000, the event indicators from 4000); the names mirror the Result's (``q.x_s``,
 ``p2.left``) and the C++ struct paths (``vehicle.sprung_mass``)."""
 
 from __future__ import annotations
@@ -22,8 +22,16 @@ STATIONS = ("left", "right")
 FULL_COORDINATES = (("z_b", "m"), ("phi", "rad"), ("theta", "rad"), ("z_f", "m"), ("theta_f", "rad"), ("z_r", "m"),
                     ("theta_r", "rad"))
 FULL_STATIONS = ("FL", "FR", "RL", "RR")
-INPUT_BASE, REAL_OUTPUT_BASE, INTEGER_OUTPUT_BASE, PARAMETER_BASE = 1, 100, 300, 1000
-STATE_BASE, DERIVATIVE_BASE = 2000, 3000
+INPUT_BASE, REAL_OUTPUT_BASE, INTEGER_OUTPUT_BASE, BOOLEAN_OUTPUT_BASE, PARAMETER_BASE = 1, 100, 300, 400, 1000
+STATE_BASE, DERIVATIVE_BASE, EVENT_INDICATOR_BASE = 2000, 3000, 4000
+#: Model exchange: the event indicators per station (Instance::get_event_indicators), in order.
+EVENT_INDICATORS = (
+    ("tyre_contact", "N", "the tyre force before the contact law, F_static + k (x_t - x) + c (xd_t - xd): "
+                          "the tyre touches the road while > 0 (lift-off where it falls through 0)"),
+    ("end_stop", "m", "max(-z - bump_travel, z - rebound_travel): an end stop is engaged while > 0"),
+    ("damper_crack", "Pa", "|p_23| - p_01 of the station's multistage damper (compression or rebound): "
+                           "stage I below 0, the valve opens at 0; 1 without a multistage damper"),
+    ("damper_open", "Pa", "|p_23| - p_02: the valve is fully open (stage III) above 0; 1 without a multistage damper"))
 
 
 @dataclass(frozen=True)
@@ -32,13 +40,16 @@ class Variable:
     name: str                             #: -, the variable's name (``q.theta_s``, ``vehicle.sprung_mass``)
     vr: int                               #: -, its value reference (cpp/fmi/instance.hpp)
     causality: str                        #: -, "independent", "input", "output", "parameter" or "local"
-    kind: str = "Real"                    #: -, "Real" (Float64) or "Integer" (Int32)
+    kind: str = "Real"                    #: -, "Real" (Float64), "Integer" (Int32) or "Boolean"
     unit: str = ""                        #: -, the unit's name ("" for none)
     start: Optional[float] = None         #: its start value (None: calculated by the FMU)
     minimum: Optional[float] = None       #: the documented lower bound, or None
     maximum: Optional[float] = None       #: the documented upper bound, or None
     description: str = ""                 #: -, what it is
     derivative_of: Optional[int] = None   #: -, the state's index (0-based) in the variable list, for a derivative
+    tunable: bool = False                 #: -, a parameter settable during the run
+    depends_on: Optional[tuple[int, ...]] = None  #: -, a derivative's only dependencies (indices in the variable list), if known exactly
+    event_indicator: bool = False         #: -, a model-exchange event indicator
 
 
 def _per_s(unit: str, power: int) -> str:
@@ -63,7 +74,8 @@ def inputs(stations: tuple[str, ...] = STATIONS) -> list[Variable]:
 
 def outputs(coordinates: tuple[tuple[str, str], ...] = COORDINATES,
             stations: tuple[str, ...] = STATIONS) -> list[Variable]:
-    """Motions, strut deflections, pressures, forces (Real); damper stage, cavitation (Integer)."""
+    """Motions, strut deflections, pressures, forces (Real); damper stage, cavitation
+    (Integer); tyre contact (Boolean)."""
     real: list[tuple[str, str, str]] = []
     for c, u in coordinates:
         real += [(f"q.{c}", u, f"{c} about static equilibrium"), (f"qd.{c}", _per_s(u, 1), f"rate of {c}"),
@@ -73,7 +85,9 @@ def outputs(coordinates: tuple[tuple[str, str], ...] = COORDINATES,
                  (f"zd.{s}", "m/s", "strut velocity"), (f"p1.{s}", "Pa", "chamber I pressure (abs)"),
                  (f"p2.{s}", "Pa", "chamber II pressure (abs)"), (f"p3.{s}", "Pa", "accumulator gas pressure (abs)"),
                  (f"strut_force.{s}", "N", "force of the station's struts, increment over static"),
-                 (f"tyre_force.{s}", "N", "tyre force increment over static, > 0 pushing the axle up")]
+                 (f"tyre_force.{s}", "N", "tyre force increment over static, > 0 pushing the axle up"),
+                 (f"stop_force.{s}", "N", "end-stop force of the station's struts, > 0 at the bump stop "
+                                           "(extending), < 0 at the rebound stop, 0 free")]
     out = [Variable(n, REAL_OUTPUT_BASE + i, "output", unit=u, description=d) for i, (n, u, d) in enumerate(real)]
     ints: list[tuple[str, str]] = []
     for s in stations:
@@ -81,7 +95,17 @@ def outputs(coordinates: tuple[tuple[str, str], ...] = COORDINATES,
                  (f"cavitating.{s}", "1 where a chamber is below the vapour pressure")]
     out += [Variable(n, INTEGER_OUTPUT_BASE + i, "output", kind="Integer", description=d)
             for i, (n, d) in enumerate(ints)]
+    out += [Variable(f"in_contact.{s}", BOOLEAN_OUTPUT_BASE + i, "output", kind="Boolean",
+                     description="the tyre touches the road (total tyre force > 0); false: lifted off")
+            for i, s in enumerate(stations)]
     return out
+
+
+def event_indicators(stations: tuple[str, ...]) -> list[Variable]:
+    """Model exchange: the event indicators per station (FMI 3.0 declares them as variables)."""
+    return [Variable(f"event.{name}.{s}", EVENT_INDICATOR_BASE + len(EVENT_INDICATORS) * j + k, "local", unit=unit,
+                     description=doc, event_indicator=True)
+            for j, s in enumerate(stations) for k, (name, unit, doc) in enumerate(EVENT_INDICATORS)]
 
 
 _RANGE = re.compile(r"(>=|>|in [\[(])\s*([-+0-9.e]+)(?:,\s*([-+0-9.e]+)[\])])?")
@@ -121,7 +145,8 @@ def _doc(key: str) -> str:
 
 
 def parameters(lines: list[Line]) -> list[Variable]:
-    """The real-valued lines as fixed parameters, with units and the documented ranges."""
+    """The real-valued lines as parameters (fixed, or tunable: :data:`parameter_file.TUNABLE`),
+    with units and the documented ranges."""
     out = []
     for i, line in enumerate(x for x in lines if x.real):
         doc = _doc(line.key)
@@ -132,7 +157,7 @@ def parameters(lines: list[Line]) -> list[Variable]:
             lo = float(m.group(2))
             hi = float(m.group(3)) if m.group(3) else None
         out.append(Variable(line.key, PARAMETER_BASE + i, "parameter", unit="" if unit == "-" else unit,
-                            start=float(line.text), minimum=lo, maximum=hi, description=doc))
+                            start=float(line.text), minimum=lo, maximum=hi, description=doc, tunable=line.tunable))
     return out
 
 
