@@ -420,8 +420,15 @@ Status Instance::get_event_indicators(double* z, size_t n) {
       double* e = z + kIndicatorsPerStation * s;
       e[0] = eq.tyre_load[s] + ft[s];  // the contact law's switch: F = 0 (phi(F) > 0 iff F > 0)
       const StrutParams& sp = model_->params().struts[s];
+      // As VehicleModel::end_stops: the stop's compression d beyond the travel while free
+      // (d <= 0), its force F = k d + k3 d^3 + c d' over k once reached: > 0 exactly while
+      // the stop pushes (it lets go where F falls through 0, before d does when leaving fast).
       const double dz = ws.z[s] - eq.deflection[s];
-      e[1] = std::max(-dz - sp.bump_travel, dz - sp.rebound_travel);  // as VehicleModel::end_stops
+      const double bump = -dz - sp.bump_travel, reb = dz - sp.rebound_travel;
+      const double reach = bump > 0.0 ? bump : std::max(bump, reb), rate = bump > 0.0 ? -ws.zd[s] : ws.zd[s];
+      const double k = sp.stop_stiffness > 0.0 ? sp.stop_stiffness : 1.0;
+      e[1] = reach > 0.0 ? ((sp.stop_stiffness + sp.stop_cubic_stiffness * reach * reach) * reach + sp.stop_damping * rate) / k
+                         : reach;
       e[2] = e[3] = 1.0;  // no multistage damper at the station: never switches
       const DamperSpec& d = file_.model == "full-vehicle" ? file_.full.dampers[s] : file_.design.dampers[s];
       if (d.kind != DamperKind::kMultiStage) continue;

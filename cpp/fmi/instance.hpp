@@ -77,8 +77,9 @@ class Instance {
   Status get_nominal_states(double* x, size_t n) const;
   // Model exchange: the importer's event mode (tunable parameters are set in it).
   void set_event_mode(bool on) { event_mode_ = on; }
-  // Per station: the linear tyre force F (in contact while > 0), the end stops' reach
-  // max(-dz - bump_travel, dz - rebound_travel) (a stop engaged while > 0), and for a
+  // Per station: the linear tyre force F (in contact while > 0), the end stops' (their
+  // reach d while free, their force over the stop stiffness once reached: a stop pushes
+  // while > 0), and for a
   // multistage damper |p_23| - p_01 and |p_23| - p_02 (its stage-I/II and II/III switches).
   static constexpr unsigned kIndicatorsPerStation = 4;
   size_t num_event_indicators() const { return kIndicatorsPerStation * stations_; }

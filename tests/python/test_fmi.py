@@ -3,6 +3,7 @@ equal to hl.simulate, parameters as cfg.replace, bad values refused, many instan
 
 from __future__ import annotations
 
+import ctypes
 import shutil
 import subprocess
 import zipfile
@@ -90,14 +91,20 @@ class Slave:
         self.tolerance, self.start = tolerance, start or {}
 
     def run(self, t: np.ndarray, inputs: Callable[[float], dict[str, float]], outputs: list[str]) -> np.ndarray:
+        """Initialise at t[0] and step to t[-1]: the outputs at every t."""
         f = self.fmu
         f.setupExperiment(tolerance=self.tolerance, startTime=float(t[0]))
         for k, v in self.start.items():
             f.setReal([self.vr[k]], [v])
         f.enterInitializationMode()
         f.exitInitializationMode()
+        return np.vstack([f.getReal([self.vr[n] for n in outputs]), self.steps(t, inputs, outputs)])
+
+    def steps(self, t: np.ndarray, inputs: Callable[[float], dict[str, float]], outputs: list[str]) -> np.ndarray:
+        """Step an initialised instance from t[0] to t[-1]: the outputs at t[1:]."""
+        f = self.fmu
         outs = [self.vr[n] for n in outputs]
-        rows = [f.getReal(outs)]
+        rows = []
         for t0, t1 in zip(t[:-1], t[1:]):
             # The inputs' one-sided limits inside the step: a kink at a communication
             # point (the bump's start and end) belongs to the step it starts.
@@ -431,3 +438,217 @@ def test_full_vehicle_bad_values_refused(tmp_path: Path, capsys: pytest.CaptureF
             fmu.instantiate()
         assert key in capsys.readouterr().out
         shutil.rmtree(folder)
+
+
+# Tunable parameters, FMU state, event indicators, directional derivatives (docs/fmi.md).
+
+def test_tunable_parameter_mid_run_equals_chained_runs(fmus: Callable[..., Path], tmp_path: Path,
+                                                      capsys: pytest.CaptureFixture[str]) -> None:
+    """Co-simulation: after a 0.2 s out-of-phase bump, the orifice areas set to 2e-4 m^2 at
+    t = 0.25 s (between doStep calls) continue the run as hl.simulate of
+    cfg.replace(orifice_area=...) from the state reached does (measured: 2e-9 of the
+    peak); a bad tunable value is an error naming it, value and range, and the run goes on
+    with the old one."""
+    cfg = hl.preset("IC-3")
+    road = hl.excitation.half_sine(0.05, 0.2, 0.0, "out-of-phase")
+    first = hl.simulate(cfg, road=road, t_end=0.25, dt=1e-3, rtol=1e-10, atol=1e-12)
+    changed = cfg.replace(orifice_area=(2e-4, 2e-4))
+    second = hl.simulate(changed, t_end=0.25, dt=1e-3, rtol=1e-10, atol=1e-12, q0=first.q[-1], qd0=first.qd[-1])
+    unchanged = hl.simulate(cfg, t_end=0.25, dt=1e-3, rtol=1e-10, atol=1e-12, q0=first.q[-1], qd0=first.qd[-1])
+    md = read_model_description(str(fmus("IC-3")))
+    tunable = {v.name for v in md.modelVariables if v.variability == "tunable"}
+    assert {"struts[left].orifice_area", "dampers[left].multistage.crack_pressure", "vehicle.tyre_damping[left]",
+            "struts[left].stop_damping"} <= tunable
+    assert not {"vehicle.sprung_mass", "struts[left].static_pressure", "struts[left].gas_volume"} & tunable
+    slave = Slave(fmus("IC-3"), tmp_path, tolerance=1e-10)
+    f, vr = slave.fmu, slave.vr
+    rows1 = slave.run(first.t, _road_inputs(road), ["q.theta_s"])
+    with pytest.raises(FMICallException):
+        f.setReal([vr["struts[left].orifice_area"]], [-1e-4])
+    out = capsys.readouterr().out
+    assert "struts[left].orifice_area" in out and "-0.0001" in out and "> 0" in out, out
+    f.setReal([vr["struts[left].orifice_area"], vr["struts[right].orifice_area"]], [2e-4, 2e-4])
+    rows2 = slave.steps(first.t[-1] + second.t, _road_inputs(road), ["q.theta_s"])
+    slave.close()
+    peak = np.max(np.abs(first.q[:, 1]))
+    assert np.max(np.abs(rows1[:, 0] - first.q[:, 1])) <= 1e-6 * peak
+    assert np.max(np.abs(rows2[:, 0] - second.q[1:, 1])) <= 1e-6 * peak
+    assert np.max(np.abs(unchanged.q[:, 1] - second.q[:, 1])) > 0.05 * peak  # the change is visible
+
+
+def test_tunable_model_exchange_in_event_mode_only(fmus: Callable[..., Path], tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    """Model exchange: a tunable parameter is set in event mode (the derivatives change at
+    once, the state stays); in continuous-time mode it is refused, naming the rule."""
+    from fmpy.fmi2 import FMU2Model
+
+    path = fmus("IC-3", "2.0", "model-exchange")
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=extract(str(path), unzipdir=str(tmp_path / "me")),
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="me")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.setReal([vr["y[1]"], vr["y[5]"]], [0.02, 0.1])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    n = sum(v.name.startswith("y[") for v in md.modelVariables)
+    x0, d0 = np.zeros(n), np.zeros(n)
+    fmu.getContinuousStates(_ptr(x0), n)
+    fmu.getDerivatives(_ptr(d0), n)
+    fmu.setReal([vr["struts[left].orifice_area"]], [2e-4])  # still in event mode after initialization
+    fmu.enterContinuousTimeMode()
+    x1, d1 = np.zeros(n), np.zeros(n)
+    fmu.getContinuousStates(_ptr(x1), n)
+    fmu.getDerivatives(_ptr(d1), n)
+    assert np.array_equal(x0, x1) and not np.array_equal(d0, d1)
+    with pytest.raises(FMICallException):
+        fmu.setReal([vr["struts[right].orifice_area"]], [2e-4])
+    assert "event mode" in capsys.readouterr().out
+    fmu.terminate()
+    fmu.freeInstance()
+
+
+def test_fmu_state_restores_bit_for_bit(fmus: Callable[..., Path], tmp_path: Path) -> None:
+    """Co-simulation (FMI 2.0): save the state, run on (a tunable changed), restore it, or
+    its serialised bytes deserialised, and run on again: the same numbers bit for bit."""
+    road = hl.excitation.half_sine(0.05, 0.2, 0.02, "out-of-phase")
+    t = np.linspace(0.0, 0.1, 101)
+    names = ["q.theta_s", "p2.left", "strut_force.right", "tyre_force.left"]
+    slave = Slave(fmus("IC-3"), tmp_path)
+    f = slave.fmu
+    slave.run(t[:51], _road_inputs(road), names)
+    state = f.getFMUstate()
+    serialized = f.serializeFMUstate(state)
+    after = slave.steps(t[50:], _road_inputs(road), names)
+    f.setReal([slave.vr["struts[left].orifice_area"]], [1e-4])  # part of the state too
+    f.setFMUstate(state)
+    again = slave.steps(t[50:], _road_inputs(road), names)
+    f.setFMUstate(f.deSerializeFMUstate(serialized))
+    from_bytes = slave.steps(t[50:], _road_inputs(road), names)
+    f.freeFMUstate(state)
+    slave.close()
+    assert np.array_equal(after, again) and np.array_equal(after, from_bytes)
+    assert np.ptp(after[:, 0]) > 0
+
+
+def _ptr(a: np.ndarray) -> Any:
+    """A float64 array as the double* FMPy's low-level calls take."""
+    return np.ascontiguousarray(a, dtype=float).ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+
+
+def _me3(path: Path, tmp: Path, start: dict[str, float]) -> tuple[Any, dict[str, int], int]:
+    """An initialised FMI 3.0 model-exchange instance, its value references, its state count."""
+    from fmpy.fmi3 import FMU3Model
+
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU3Model(guid=md.guid, unzipDirectory=extract(str(path), unzipdir=str(tmp / "me3")),
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="me3")
+    fmu.instantiate()
+    fmu.setFloat64([vr[k] for k in start], list(start.values()))
+    fmu.enterInitializationMode(startTime=0.0)
+    fmu.exitInitializationMode()
+    return fmu, vr, sum(v.name.startswith("y[") for v in md.modelVariables)
+
+
+def test_fmu_state_model_exchange(fmus: Callable[..., Path], tmp_path: Path) -> None:
+    """Model exchange (FMI 3.0): the state saved, the instance moved (time, states, a
+    tunable parameter), the state restored (directly or from its bytes): the derivatives
+    and outputs at the saved point bit for bit."""
+    fmu, vr, n = _me3(fmus("IC-3", "3.0", "model-exchange", "compressible"), tmp_path, {"y[1]": 0.02})
+    ders, outs = [vr[f"der(y[{i}])"] for i in range(n)], [vr["q.theta_s"], vr["p2.left"], vr["qdd.theta_s"]]
+    fmu.setTime(0.1)
+    before = fmu.getFloat64(ders + outs)
+    state = fmu.getFMUState()
+    data = fmu.serializeFMUState(state)
+    fmu.setFloat64([vr["dampers[left].multistage.tuning"]], [2.0])  # still in event mode
+    fmu.enterContinuousTimeMode()
+    fmu.setTime(0.3)
+    fmu.setContinuousStates(_ptr(np.full(n, 0.01)), n)
+    moved = fmu.getFloat64(ders + outs)
+    fmu.setFMUState(state)
+    assert fmu.getFloat64(ders + outs) == before != moved
+    fmu.setFMUState(fmu.deserializeFMUState(data))
+    assert fmu.getFloat64(ders + outs) == before
+    fmu.freeFMUState(state)
+    fmu.terminate()
+    fmu.freeInstance()
+
+
+def _crossings(t: np.ndarray, flags: np.ndarray) -> np.ndarray:
+    """The sample intervals (t_k-1, t_k] in which any column of ``flags`` changes: t_k."""
+    k = np.nonzero(np.any(np.diff(flags.astype(int), axis=0) != 0, axis=1))[0] + 1
+    return t[k]
+
+
+def _events(res: Any) -> np.ndarray:
+    """FMPy records an event's time twice (before and after it)."""
+    t = res["time"]
+    return t[1:][np.diff(t) == 0]
+
+
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+def test_event_indicators_where_the_model_switches(tmp_path: Path, version: str) -> None:
+    """Model exchange under FMPy's CVode: the events (zero crossings of the indicators) fall
+    in the 0.1 ms sample where hl.simulate's in_contact, damper_stage or stop_force != 0
+    change, and every such change has its event: lift-off and touch-down of the
+    unconnected roll plane dropped 5 cm (axle), the multistage damper's stages and the
+    rebound stop of a variant with short travels."""
+    liftoff = hl.preset("unconnected")
+    staged = liftoff.replace(damper=hl.MultiStageDamper(crack_pressure=5e5, open_pressure=8e5),
+                             bump_travel=(0.04, 0.04), rebound_travel=(0.04, 0.04))
+    for cfg, t_end, flags in ((liftoff, 0.3, lambda r: r.in_contact),
+                              (staged, 0.06, lambda r: np.hstack([r.damper_stage, r.stop_force != 0]))):
+        ref = hl.simulate(cfg, t_end=t_end, dt=1e-4, q0=[0.0, 0.0, -0.05, 0.0])
+        want = _crossings(ref.t, flags(ref))
+        path = export_fmu(cfg, tmp_path / f"{cfg.name}{version}.fmu", fmi_version=version, kind="model-exchange")
+        assert read_model_description(str(path)).numberOfEventIndicators == 8
+        res = fmpy.simulate_fmu(str(path), stop_time=t_end, output_interval=1e-3, relative_tolerance=1e-8,
+                                start_values={"y[2]": -0.05}, output=["in_contact.left", "damper_stage.left"])
+        got = _events(res)
+        assert len(want) >= 2 and len(got) == len(want), (got, want)
+        assert np.all((got > want - 1e-4 - 1e-9) & (got <= want + 1e-9)), (got, want)
+        if cfg is liftoff:  # the Boolean output: off the ground between the two events only
+            t, lifted = res["time"], (res["time"] > got[0]) & (res["time"] < got[1])
+            assert lifted.any() and not res["in_contact.left"][lifted].any()
+            assert res["in_contact.left"][(t < got[0]) | (t > got[1])].all()
+
+
+@pytest.mark.parametrize("fidelity", ["incompressible", "compressible"])
+def test_directional_derivatives_match_differences(fmus: Callable[..., Path], tmp_path: Path,
+                                                   fidelity: str) -> None:
+    """d der(y) / d y_j through fmi3GetDirectionalDerivative (the core's analytic Jacobian)
+    against central differences of the derivatives, column by column, at steps 1e-5 and
+    1e-6 of each state's size (truncation against round-off: the better of the two) within
+    2e-5 of the column's size (measured worst: 1.1e-5, the compressible fidelity's theta_s
+    column, whose gap is linear in the step: a C1 law at the point)."""
+    fmu, vr, n = _me3(fmus("IC-3", "3.0", "model-exchange", fidelity), tmp_path,
+                      {"y[0]": 0.01, "y[1]": 0.02, "y[5]": 0.1})
+    fmu.enterContinuousTimeMode()
+    ders, states = [vr[f"der(y[{i}])"] for i in range(n)], [vr[f"y[{i}]"] for i in range(n)]
+    y0 = np.array(fmu.getFloat64(states))
+    scale = np.zeros(n)
+    fmu.getNominalsOfContinuousStates(_ptr(scale), n)
+
+    def gap(j: int, column: np.ndarray, rel: float) -> float:
+        h = rel * max(scale[j], abs(y0[j]))
+        plus, minus = y0.copy(), y0.copy()
+        plus[j] += h
+        minus[j] -= h
+        fmu.setContinuousStates(_ptr(plus), n)
+        dp = np.array(fmu.getFloat64(ders))
+        fmu.setContinuousStates(_ptr(minus), n)
+        dm = np.array(fmu.getFloat64(ders))
+        fmu.setContinuousStates(_ptr(y0), n)
+        fd = (dp - dm) / (2 * h)
+        return float(np.max(np.abs(column - fd)) / max(np.max(np.abs(fd)), 1e-300))
+
+    for j in range(n):
+        column = np.array(fmu.getDirectionalDerivative(ders, [states[j]], [1.0], n))
+        coarse, fine = gap(j, column, 1e-5), gap(j, column, 1e-6)
+        assert min(coarse, fine) <= 2e-5, (j, coarse, fine)
+    with pytest.raises(FMICallException):  # an input as the known: not provided (docs/fmi.md)
+        fmu.getDirectionalDerivative(ders, [vr["road.left"]], [1.0], n)
+    fmu.terminate()
+    fmu.freeInstance()

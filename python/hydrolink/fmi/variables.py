@@ -28,7 +28,9 @@ STATE_BASE, DERIVATIVE_BASE, EVENT_INDICATOR_BASE = 2000, 3000, 4000
 EVENT_INDICATORS = (
     ("tyre_contact", "N", "the tyre force before the contact law, F_static + k (x_t - x) + c (xd_t - xd): "
                           "the tyre touches the road while > 0 (lift-off where it falls through 0)"),
-    ("end_stop", "m", "max(-z - bump_travel, z - rebound_travel): an end stop is engaged while > 0"),
+    ("end_stop", "m", "the end stops: their reach d = max(-z - bump_travel, z - rebound_travel) while d <= 0, "
+                      "their force over the stop stiffness (k d + k3 d^3 + c d') / k once reached: a stop pushes "
+                      "(stop_force != 0) while > 0"),
     ("damper_crack", "Pa", "|p_23| - p_01 of the station's multistage damper (compression or rebound): "
                            "stage I below 0, the valve opens at 0; 1 without a multistage damper"),
     ("damper_open", "Pa", "|p_23| - p_02: the valve is fully open (stage III) above 0; 1 without a multistage damper"))
