@@ -1,6 +1,8 @@
 // The FMU library through its FMI 2.0 and 3.0 entry points alone, for `make valgrind`: many
 // instances in one process, each initialised, stepped, reset, re-run and freed, bad values
-// refused, a missing resource folder refused. Exit 1 on any unexpected status; valgrind
+// refused, a missing resource folder refused; FMU states saved, serialised, restored and
+// freed, tunable parameters set (and refused); model exchange's event indicators and
+// directional derivatives. Exit 1 on any unexpected status; valgrind
 // reports any leak or invalid access. argv[1]: an FMU's unzipped resources folder (its
 // parameters.txt carries the GUID, read back here).
 #include <cstdarg>
@@ -39,6 +41,27 @@ std::string guid_of(const std::string& resources) {
   return "";
 }
 
+// The value reference of a parameter: kParameterBase + its index among the real-valued
+// lines (cpp/fmi/instance.hpp): the file's lines in order, the header's keys not counted.
+fmi2ValueReference vr_of(const std::string& resources, const std::string& key) {
+  std::ifstream in(resources + "/parameters.txt");
+  std::string line;
+  fmi2ValueReference vr = 1000;
+  const std::string text_keys[] = {"model", "fidelity", "guid", "name", "layout", "tunable"};
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::string k = line.substr(0, line.find(" = "));
+    if (k == key) return vr;
+    bool text = false;
+    for (const std::string& t : text_keys) text = text || k == t;
+    const std::string v = line.substr(line.find(" = ") + 3);
+    // Python writes a real as repr(float): with a '.' or an exponent; an integer without.
+    const bool real = v.find_first_not_of("0123456789.e+-") == std::string::npos && v.find_first_of(".e") != std::string::npos;
+    if (!text && real) ++vr;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,6 +72,9 @@ int main(int argc, char** argv) {
   const std::string resources = argv[1], uri = "file://" + resources, guid = guid_of(resources);
   fmi2CallbackFunctions cb{logger2, nullptr, nullptr, nullptr, nullptr};
   const fmi2ValueReference road[2] = {1, 2}, roll = 101, mass = 1000;  // road.left/right, q.theta_s, the first parameter
+  fmi2ValueReference orifice = vr_of(resources, "struts[left].orifice_area");  // a tunable parameter
+  if (orifice == 0) orifice = vr_of(resources, "vehicle.struts[FL].orifice_area");  // the full vehicle's
+  check(orifice != 0, "a strut's orifice_area (tunable) in the file");
   for (int round = 0; round < 2; ++round) {
     std::vector<fmi2Component> all;
     for (int k = 0; k < 6; ++k) {
@@ -72,6 +98,31 @@ int main(int argc, char** argv) {
           check(fmi2DoStep(c, t, 1e-3, fmi2True) == fmi2OK, "doStep");
         }
         check(fmi2GetReal(c, &roll, 1, &value) == fmi2OK && value != 0.0, "roll after the road");
+        // The FMU state: saved, serialised, a tunable set (and a bad one refused), restored
+        // from the copy and from the bytes, freed; the importer's state reused once.
+        fmi2FMUstate state = nullptr, copy = nullptr;
+        check(fmi2GetFMUstate(c, &state) == fmi2OK && state, "get FMU state");
+        check(fmi2GetFMUstate(c, &state) == fmi2OK, "get FMU state into the same one");
+        size_t size = 0;
+        check(fmi2SerializedFMUstateSize(c, state, &size) == fmi2OK && size > 0, "serialized size");
+        std::vector<fmi2Byte> bytes(size);
+        check(fmi2SerializeFMUstate(c, state, bytes.data(), size) == fmi2OK, "serialize");
+        const double area = 1.5e-4, bad_area = -1.0;
+        check(fmi2SetReal(c, &orifice, 1, &area) == fmi2OK, "a tunable set after initialization");
+        check(fmi2SetReal(c, &orifice, 1, &bad_area) == fmi2Error, "a bad tunable value is an error");
+        check(fmi2SetReal(c, &mass, 1, &area) == fmi2Error, "a fixed parameter after initialization is an error");
+        check(fmi2DoStep(c, t, 1e-3, fmi2True) == fmi2OK, "doStep after the tunable set");
+        double after = 0.0, restored = 0.0;
+        check(fmi2GetReal(c, &roll, 1, &after) == fmi2OK, "roll after the set");
+        check(fmi2SetFMUstate(c, state) == fmi2OK, "set FMU state");
+        check(fmi2DeSerializeFMUstate(c, bytes.data(), size, &copy) == fmi2OK && copy, "deserialize");
+        check(fmi2SetFMUstate(c, copy) == fmi2OK, "set the deserialized state");
+        check(fmi2DeSerializeFMUstate(c, bytes.data(), 3, &copy) == fmi2Error, "a truncated state is refused");
+        check(fmi2DoStep(c, t, 1e-3, fmi2True) == fmi2OK, "doStep after the restore");
+        check(fmi2GetReal(c, &roll, 1, &restored) == fmi2OK && restored != after, "the restored parameters act");
+        check(fmi2FreeFMUstate(c, &state) == fmi2OK && !state, "free FMU state");
+        check(fmi2FreeFMUstate(c, &copy) == fmi2OK && !copy, "free the deserialized state");
+        t += 1e-3;
         check(fmi2DoStep(c, 5.0, 1e-3, fmi2True) == fmi2Error, "doStep at the wrong time is an error");
         check(fmi2Terminate(c) == fmi2OK && fmi2Reset(c) == fmi2OK, "terminate, reset");
       }
@@ -97,6 +148,31 @@ int main(int argc, char** argv) {
     std::vector<double> y(n), dy(n);
     check(fmi3GetContinuousStates(m, y.data(), n) == fmi3OK && y[1] == start, "states");
     check(fmi3GetContinuousStateDerivatives(m, dy.data(), n) == fmi3OK && dy[n / 2 + 1] != 0.0, "derivatives");
+    size_t ne = 0;
+    check(fmi3GetNumberOfEventIndicators(m, &ne) == fmi3OK && ne > 0 && ne % 4 == 0, "number of event indicators: 4 per station");
+    std::vector<double> e(ne);
+    check(fmi3GetEventIndicators(m, e.data(), ne) == fmi3OK && e[0] > 0.0, "event indicators: the tyres touch");
+    const fmi3ValueReference der1 = 3000 + static_cast<fmi3ValueReference>(n / 2 + 1), known = 2001;
+    const double seed = 1.0;
+    double dd = 0.0;
+    check(fmi3GetDirectionalDerivative(m, &der1, 1, &known, 1, &seed, 1, &dd, 1) == fmi3OK && dd != 0.0,
+          "directional derivative");
+    fmi3FMUState state = nullptr;
+    check(fmi3GetFMUState(m, &state) == fmi3OK && state, "fmi3 get FMU state");
+    const double area = 1.5e-4;
+    const fmi3ValueReference orifice3 = orifice;
+    check(fmi3SetFloat64(m, &orifice3, 1, &area, 1) == fmi3OK, "a tunable set in event mode");
+    check(fmi3EnterContinuousTimeMode(m) == fmi3OK, "continuous-time mode");
+    check(fmi3SetFloat64(m, &orifice3, 1, &area, 1) == fmi3Error, "a tunable set outside event mode is refused");
+    check(fmi3SetFMUState(m, state) == fmi3OK, "fmi3 set FMU state");
+    size_t size = 0;
+    check(fmi3SerializedFMUStateSize(m, state, &size) == fmi3OK, "fmi3 serialized size");
+    std::vector<fmi3Byte> bytes(size);
+    fmi3FMUState copy = nullptr;
+    check(fmi3SerializeFMUState(m, state, bytes.data(), size) == fmi3OK &&
+              fmi3DeserializeFMUState(m, bytes.data(), size, &copy) == fmi3OK && fmi3SetFMUState(m, copy) == fmi3OK,
+          "fmi3 serialize, deserialize, set");
+    check(fmi3FreeFMUState(m, &state) == fmi3OK && fmi3FreeFMUState(m, &copy) == fmi3OK, "fmi3 free FMU states");
     fmi3FreeInstance(m);
   }
   std::printf("fmu_smoke: %d failures\n", failures);
