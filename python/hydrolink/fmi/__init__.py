@@ -43,6 +43,7 @@ def model_variables(model: Config | FullVehicle, fidelity: str, kind: str, lines
     event indicators. der(q_i) = qd_i: its one dependency; the other derivatives depend on
     every state and input."""
     coordinates: tuple[tuple[str, str], ...]
+    stations: tuple[str, ...]
     if isinstance(model, FullVehicle):
         coordinates, stations = FULL_COORDINATES, FULL_STATIONS
         io = independent() + inputs(FULL_STATIONS) + outputs(FULL_COORDINATES, FULL_STATIONS)

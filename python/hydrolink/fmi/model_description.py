@@ -67,9 +67,10 @@ def write(version: str, variables: list[Variable], *, model_name: str, identifie
     the directional derivatives where ``directional_derivatives``."""
     v3 = version == "3.0"
     n_events = sum(v.event_indicator for v in variables)
-    root = ET.Element("fmiModelDescription", fmiVersion=version, modelName=model_name,
-                      **{"instantiationToken" if v3 else "guid": guid}, description=description,
-                      generationTool=TOOL, variableNamingConvention="flat")
+    root = ET.Element("fmiModelDescription", {"fmiVersion": version, "modelName": model_name,
+                                              "instantiationToken" if v3 else "guid": guid,
+                                              "description": description, "generationTool": TOOL,
+                                              "variableNamingConvention": "flat"})
     if not v3:
         root.set("numberOfEventIndicators", str(n_events))
     state = "FMUState" if v3 else "FMUstate"
