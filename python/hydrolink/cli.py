@@ -66,6 +66,21 @@ def _vehicle_argument(p: argparse.ArgumentParser) -> None:
                    help=f"a vehicle file (.toml, docs/vehicles.md) or a shipped vehicle: {', '.join(vehicle_names())}")
 
 
+FIDELITIES = ("incompressible", "compressible")
+
+
+def _common_arguments(p: argparse.ArgumentParser, out: str, out_default: Optional[Path] = None,
+                      fidelity: bool = True) -> None:
+    """The arguments the subcommands that compute and write share, one definition each:
+    VEHICLE, ``--fidelity`` (unless ``fidelity`` is False) and ``--out`` (``out``: what it
+    writes, for its help)."""
+    _vehicle_argument(p)
+    if fidelity:
+        p.add_argument("--fidelity", default="incompressible", choices=FIDELITIES,
+                       help="hydraulic model: incompressible (the thesis', default) or compressible")
+    p.add_argument("--out", type=Path, default=out_default, help=out)
+
+
 def _load(name: str) -> Vehicle:
     return load_vehicle(name)  # a VehicleFileError (ValueError) names the file, key and line
 
@@ -142,7 +157,8 @@ def info(args: argparse.Namespace) -> int:
 # -- run ------------------------------------------------------------------------------------
 
 def _run_arguments(p: argparse.ArgumentParser) -> None:
-    _vehicle_argument(p)
+    _common_arguments(p, "the Rerun recording to write (a PNG of the same name beside it); default out/run.rrd",
+                      Path("out/run.rrd"))
     p.add_argument("--road", default="none", choices=ROADS,
                    help="road input: a 0.05 m bump under the left wheels, a twist (FL and RR up), the asphalt "
                         "random road (two correlated tracks), or none (default)")
@@ -152,9 +168,6 @@ def _run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--speed", type=float, default=20.0, help="m/s, for the rear wheels' delay and the random road")
     p.add_argument("--t-end", type=float, default=None, help="s, simulated time (default: the inputs')")
     p.add_argument("--dt", type=float, default=2e-3, help="s, output step (default 0.002)")
-    p.add_argument("--fidelity", default="incompressible", choices=("incompressible", "compressible"))
-    p.add_argument("--out", type=Path, default=Path("out/run.rrd"),
-                   help="the Rerun recording to write (a PNG of the same name beside it); default out/run.rrd")
 
 
 def _inputs(args: argparse.Namespace) -> tuple[ManoeuvreInputs, float]:
@@ -221,14 +234,13 @@ def run(args: argparse.Namespace) -> int:
 # -- sweep ----------------------------------------------------------------------------------
 
 def _sweep_arguments(p: argparse.ArgumentParser) -> None:
-    _vehicle_argument(p)
+    _common_arguments(p, "the PNG to write (default out/sweep_<vehicle>_<mode>.png)", fidelity=False)
     p.add_argument("--mode", default="roll", choices=("bounce", "roll"), help="in-phase (bounce) or out-of-phase (roll) road")
     p.add_argument("--f-min", type=float, default=0.3, help="Hz (default 0.3)")
     p.add_argument("--f-max", type=float, default=20.0, help="Hz (default 20)")
     p.add_argument("--points", type=int, default=25, help="frequencies, log-spaced (default 25)")
     p.add_argument("--amplitude", type=float, default=0.01, help="m, road amplitude (default 0.01)")
     p.add_argument("--linear", action="store_true", help="the linearised model's response (fast) instead of time integration")
-    p.add_argument("--out", type=Path, default=None, help="the PNG to write (default out/sweep_<vehicle>_<mode>.png)")
 
 
 @subcommand("sweep", "transmissibility of a roll-plane vehicle: a table and a PNG",
@@ -282,13 +294,10 @@ def check(args: argparse.Namespace) -> int:
 # -- export-fmu -----------------------------------------------------------------------------
 
 def _export_fmu_arguments(p: argparse.ArgumentParser) -> None:
-    _vehicle_argument(p)
+    _common_arguments(p, "the .fmu to write (default out/fmu/<vehicle>.fmu)")
     p.add_argument("--fmi-version", choices=("3.0", "2.0"), default="3.0", help="FMI version (default 3.0)")
     p.add_argument("--kind", choices=("co-simulation", "model-exchange"), default="co-simulation",
                    help="FMU kind (default co-simulation)")
-    p.add_argument("--fidelity", choices=("incompressible", "compressible"), default="incompressible",
-                   help="hydraulic model (default incompressible, the thesis')")
-    p.add_argument("--out", type=Path, default=None, help="the .fmu to write (default out/fmu/<vehicle>.fmu)")
 
 
 @subcommand("export-fmu", "write an FMI 3.0 or 2.0 FMU of a vehicle (docs/fmi.md)",
