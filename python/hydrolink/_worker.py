@@ -1,5 +1,7 @@
-"""A long C++ call (a batch, a frequency sweep) in a worker thread, the GIL released: the
-caller's thread shows progress and turns Ctrl-C into a cancel. The one place for both."""
+"""A long C++ call (a batch, a frequency sweep, one long run) in a worker thread, the GIL
+released: the caller's thread shows progress and turns Ctrl-C into a cancel (a single run,
+which reports no progress and cannot be cancelled, shows its elapsed time). The one place
+for both."""
 
 from __future__ import annotations
 
@@ -23,11 +25,21 @@ def show_progress(progress: Optional[bool]) -> bool:
     return progress
 
 
-def run_cancellable(call: Callable[[], _T], control: _core.SweepControl, *, total: int, desc: str, unit: str,
-                    progress: Optional[bool], name: str) -> _T:
+def run_with_activity(call: Callable[[], _T], *, desc: str, progress: Optional[bool]) -> _T:
+    """``call()``, one C++ run that reports no progress: with ``progress`` (see
+    :func:`show_progress`) in a worker thread under a bar of the elapsed time, else right
+    here. Ctrl-C waits for the run to end (it cannot be cancelled), then raises."""
+    if not show_progress(progress):
+        return call()
+    return run_cancellable(call, None, total=None, desc=desc, unit="s", progress=True, name="hydrolink-run")
+
+
+def run_cancellable(call: Callable[[], _T], control: Optional[_core.SweepControl], *, total: Optional[int],
+                    desc: str, unit: str, progress: Optional[bool], name: str) -> _T:
     """``call()`` in a daemon thread; ``control`` is the core's SweepControl (``done``,
-    ``cancel()``) the call reports to. Returns what the call returned, raises what it raised;
-    Ctrl-C cancels it, waits for it to return, and raises KeyboardInterrupt."""
+    ``cancel()``) the call reports to (None: a call that reports nothing, under a bar of the
+    elapsed time). Returns what the call returned, raises what it raised; Ctrl-C cancels it,
+    waits for it to return, and raises KeyboardInterrupt."""
     out: List[_T] = []
     err: List[BaseException] = []
     # Set by the worker when the C++ call has returned. Not Thread.join/is_alive: a
@@ -51,19 +63,23 @@ def run_cancellable(call: Callable[[], _T], control: _core.SweepControl, *, tota
     if show_progress(progress):
         from tqdm.auto import tqdm
 
-        bar = tqdm(total=total, desc=desc, unit=unit, leave=False)
+        bar = (tqdm(total=total, desc=desc, unit=unit, leave=False) if control is not None
+               else tqdm(desc=desc, leave=False, bar_format="{desc}: {elapsed} elapsed"))
     try:
         while not finished.wait(0.05):
             if bar is not None:
-                bar.n = control.done
+                if control is not None:
+                    bar.n = control.done
                 bar.refresh()
     except KeyboardInterrupt:
-        control.cancel()  # each C++ worker stops at its next step boundary
+        if control is not None:
+            control.cancel()  # each C++ worker stops at its next step boundary
         _wait_uninterrupted(finished)
         raise
     finally:
         if bar is not None:
-            bar.n = control.done
+            if control is not None:
+                bar.n = control.done
             bar.close()
     worker.join()  # the C++ call has returned: only the thread's Python epilogue is left
     if err:

@@ -10,26 +10,30 @@ from __future__ import annotations
 
 import argparse
 import sys
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Dict, List, Optional
+from typing import Any, Dict, List, Optional, TextIO, Union
 
 import numpy as np
+import numpy.typing as npt
 
 from .analysis.frequency_response import linear_transmissibility, transmissibility
 from .analysis.static import static_properties
 from .config import Config
 from .full_vehicle import COORDINATES, STATIONS, FullResult, FullVehicle, mode_properties, simulate_full
-from .manoeuvres import ManoeuvreInputs, manoeuvre
-from .simulation import SimulationError, simulate
+from ._worker import run_with_activity
+from .manoeuvres import MANOEUVRES, ManoeuvreInputs, manoeuvre, manoeuvre_file, road_file
+from .simulation import Result, SimulationError, simulate
 from .vehicle_file import Vehicle, load_vehicle, vehicle_names
 
 #: Exit codes a script can use.
 OK, FAILED, BAD_INPUT = 0, 1, 2
 
+#: The roads ``--road`` takes by name (else a file); ``--manoeuvre`` takes none, any of
+#: :data:`MANOEUVRES` (scenarios/full_vehicle.py's, the roads among them) or a file.
 ROADS = ("none", "bump", "twist", "random")
-ACCELERATIONS = ("none", "braking", "acceleration", "turn", "lane-change", "combined")
 
 
 class BadInput(ValueError):
@@ -159,73 +163,161 @@ def info(args: argparse.Namespace) -> int:
 def _run_arguments(p: argparse.ArgumentParser) -> None:
     _common_arguments(p, "the Rerun recording to write (a PNG of the same name beside it); default out/run.rrd",
                       Path("out/run.rrd"))
-    p.add_argument("--road", default="none", choices=ROADS,
-                   help="road input: a 0.05 m bump under the left wheels, a twist (FL and RR up), the asphalt "
-                        "random road (two correlated tracks), or none (default)")
-    p.add_argument("--manoeuvre", default="none", choices=ACCELERATIONS,
-                   help="accelerations: braking 0.3 g, acceleration 0.15 g, a 2.5 m/s^2 turn, a lane change, "
-                        "braking in a turn (combined), or none (default)")
-    p.add_argument("--speed", type=float, default=20.0, help="m/s, for the rear wheels' delay and the random road")
+    p.add_argument("--road", default="none", metavar="ROAD",
+                   help=f"road input: {', '.join(ROADS)} (a 0.05 m bump under the left wheels, a twist: FL and "
+                        "RR up, the asphalt random road: two correlated tracks; default none), or a road file: "
+                        "a CSV profile ('x [m], left [mm], right [mm]' or 't [s], left [m], right [m]'; "
+                        "e.g. --road measured.csv) or an OpenCRG surface (--road track.crg: each axle's wheel "
+                        "tracks sampled at its tyres' half tracks)")
+    p.add_argument("--road-units", default=None, metavar="COLUMN=UNIT,...",
+                   help="units of road CSV columns whose header names none, or overriding it "
+                        "(e.g. --road-units x=m,left=mm,right=mm)")
+    p.add_argument("--road-increment", type=float, default=None, metavar="M",
+                   help="m, sampling step along an OpenCRG reference line (default the file's; "
+                        "e.g. --road-increment 0.1)")
+    p.add_argument("--manoeuvre", default="none", metavar="MANOEUVRE",
+                   help=f"accelerations, or any manoeuvre of scenarios/full_vehicle.py: {', '.join(MANOEUVRES)} "
+                        "(braking 0.3 g, acceleration 0.15 g, a 2.5 m/s^2 turn, a lane change, braking in a "
+                        "turn; twist, bump and random are the roads of --road), none (default), or a CSV of "
+                        "a_x(t) and/or a_y(t) (e.g. --manoeuvre brake.csv with the header 't [s], a_x [m/s^2], "
+                        "a_y [g]')")
+    p.add_argument("--manoeuvre-units", default=None, metavar="COLUMN=UNIT,...",
+                   help="units of manoeuvre CSV columns whose header names none (e.g. --manoeuvre-units t=s,a_y=g)")
+    p.add_argument("--speed", type=float, default=20.0,
+                   help="m/s (default 20): meets a distance profile (a road file, the random road) and delays "
+                        "the rear wheels by wheelbase / speed")
     p.add_argument("--t-end", type=float, default=None, help="s, simulated time (default: the inputs')")
     p.add_argument("--dt", type=float, default=2e-3, help="s, output step (default 0.002)")
 
 
-def _inputs(args: argparse.Namespace) -> tuple[ManoeuvreInputs, float]:
+def _units(option: str, text: Optional[str]) -> Optional[Dict[str, str]]:
+    """``x=m,left=mm`` -> {"x": "m", "left": "mm"}; BadInput naming ``option`` otherwise."""
+    if text is None:
+        return None
+    out: Dict[str, str] = {}
+    for item in text.split(","):
+        column, sep, unit = (part.strip() for part in item.partition("="))
+        if not (sep and column and unit):
+            raise BadInput(f"{option}: {item.strip()!r} in {text!r}; expected COLUMN=UNIT[,COLUMN=UNIT...], "
+                           "e.g. x=m,left=mm,right=mm")
+        out[column] = unit
+    return out
+
+
+def _input_file(option: str, value: str, kinds: Sequence[str]) -> Path:
+    """``value`` of ``option`` as an existing file; BadInput naming both otherwise."""
+    p = Path(value)
+    if not p.is_file():
+        raise BadInput(f"{option}: {value!r} is neither one of {', '.join(kinds)} nor a file "
+                       f"({'a directory' if p.is_dir() else 'no such file'})")
+    return p
+
+
+def _inputs(args: argparse.Namespace, vehicle: Vehicle) -> tuple[ManoeuvreInputs, float]:
+    """The run's inputs and t_end from --road, --manoeuvre (each a name or a file), --speed, --t-end."""
     if args.road == "none" and args.manoeuvre == "none":
         raise BadInput("run: expected --road or --manoeuvre (or both), got neither")
+    parts: List[tuple[str, ManoeuvreInputs, float]] = []
+    if args.road in ROADS:
+        if args.road != "none":
+            parts.append(("--road", *manoeuvre(args.road, speed=args.speed)))
+    else:
+        path = _input_file("--road", args.road, ROADS)
+        try:
+            parts.append(("--road", *road_file(path, vehicle, args.speed, _units("--road-units", args.road_units),
+                                               args.road_increment)))
+        except ImportError as e:  # pyopencrg missing: the file cannot be read here
+            raise BadInput(f"--road {path}: {e}") from None
+    if args.road in ROADS and (args.road_units is not None or args.road_increment is not None):
+        raise BadInput(f"--road-units, --road-increment: read a road file; --road is {args.road!r}")
+    if args.manoeuvre in MANOEUVRES or args.manoeuvre == "none":
+        if args.manoeuvre_units is not None:
+            raise BadInput(f"--manoeuvre-units: reads a manoeuvre CSV; --manoeuvre is {args.manoeuvre!r}")
+        if args.manoeuvre != "none":
+            parts.append(("--manoeuvre", *manoeuvre(args.manoeuvre, speed=args.speed)))
+    else:
+        path = _input_file("--manoeuvre", args.manoeuvre, ("none",) + MANOEUVRES)
+        parts.append(("--manoeuvre", *manoeuvre_file(path, _units("--manoeuvre-units", args.manoeuvre_units))))
     inputs: ManoeuvreInputs = {}
-    t_end = 0.0
-    for name in (args.road, args.manoeuvre):
-        if name != "none":
-            part, t = manoeuvre(name, speed=args.speed)
-            inputs.update(part)
-            t_end = max(t_end, t)
+    given: Dict[str, str] = {}
+    for option, part, _ in parts:
+        for key in ("road", "lateral", "longitudinal"):
+            if key in part and key in given:
+                raise BadInput(f"{given[key]} {getattr(args, given[key][2:])} and {option} "
+                               f"{getattr(args, option[2:])} both give the {key} input; expected one of them")
+            if key in part:
+                given[key] = option
+        inputs.update(part)
+    t_end = max(t for _, _, t in parts)
     return inputs, args.t_end if args.t_end is not None else t_end
+
+
+def _name(value: str) -> str:
+    """A road or manoeuvre for a title: a name, or a file's name without its folder."""
+    return value if value in ROADS or value in MANOEUVRES else Path(value).name
+
+
+def _peaks(res: Union[Result, FullResult]) -> List[List[object]]:
+    """The key peaks |.| of a run: body motions, tyre forces over static, strut deflections."""
+    rows: List[List[object]] = [["bounce", 1e3 * np.abs(res.bounce).max(), "mm"]]
+    if isinstance(res, FullResult):
+        rows.append(["pitch", np.degrees(np.abs(res.pitch).max()), "deg"])
+    rows.append(["roll", np.degrees(np.abs(res.roll).max()), "deg"])
+    if isinstance(res, FullResult):
+        return (rows + [[f"tyre force over static {s}", np.abs(res.tyre_force[:, i]).max() / 1e3, "kN"]
+                        for i, s in enumerate(STATIONS)]
+                + [[f"strut deflection {s}", 1e3 * np.abs(res.z[:, i]).max(), "mm"] for i, s in enumerate(STATIONS)])
+    return rows + [["tyre force over static", np.abs(res.tyre_force).max() / 1e3, "kN"],
+                   ["strut deflection", 1e3 * np.abs(res.z).max(), "mm"]]
+
+
+#: Simulated time [s] from which ``hydrolink run`` shows that it is working (on a terminal).
+LONG_RUN = 20.0
 
 
 @subcommand("run", "simulate a vehicle on a road and/or through a manoeuvre; write .rrd and .png",
             "Simulate from static equilibrium and print the peaks; writes the Rerun recording\n"
-            "(--out) and a PNG of the body's motion beside it.\n\n"
+            "(--out) and a PNG of the body's motion beside it. Roads and manoeuvres by name or\n"
+            "from files (docs/roads.md); a run of more than 20 s simulated shows an activity bar\n"
+            "with the elapsed time on a terminal.\n\n"
             "examples:\n  hydrolink run truck --manoeuvre turn --out out/truck_turn.rrd\n"
-            "  hydrolink run offroad-x --road twist --t-end 3\n"
-            "  hydrolink run IC-3 --road bump --manoeuvre lane-change",
+            "  hydrolink run offroad-x --manoeuvre twist --t-end 3\n"
+            "  hydrolink run IC-3 --road bump --manoeuvre lane-change\n"
+            "  hydrolink run truck --road measured.csv --speed 15 --manoeuvre brake.csv\n"
+            "  hydrolink run truck --road profile.csv --road-units x=m,left=mm,right=mm\n"
+            "  hydrolink run offroad-x --road track.crg --speed 10 --road-increment 0.1",
             _run_arguments)
 def run(args: argparse.Namespace) -> int:
     from .output import plotting, recording  # matplotlib and Rerun: imported when used
     v = _load(args.vehicle)
-    inputs, t_end = _inputs(args)
+    inputs, t_end = _inputs(args, v)
     if not (t_end > 0 and np.isfinite(t_end)):
         raise BadInput(f"--t-end: expected a time > 0 s, got {t_end!r}")
     label = _label(v)
+    panels: List[tuple[str, str, Callable[[Any], npt.ArrayLike]]] = [("Bounce [mm]", "body bounce", lambda r: 1e3 * r.bounce)]
+    # a long run shows that it is working (on a terminal only: no redraws in a log)
+    desc, progress = f"{label}: simulating {t_end:g} s", None if t_end >= LONG_RUN else False
+    res: Union[Result, FullResult]
     if isinstance(v, Config):
         if "longitudinal" in inputs:
             raise BadInput(f"--manoeuvre {args.manoeuvre}: a roll-plane vehicle has no pitch (no longitudinal input); "
                            "use a full vehicle")
-        res_rp = simulate(v, road=inputs.get("road"), lateral=inputs.get("lateral"), t_end=t_end, dt=args.dt,
-                          fidelity=args.fidelity)
-        rrd = recording.record_runs(args.out, {label: res_rp}, "hydrolink_run")
-        print(_table([["bounce", 1e3 * np.abs(res_rp.bounce).max(), "mm"],
-                      ["roll", np.degrees(np.abs(res_rp.roll).max()), "deg"],
-                      ["tyre force over static", np.abs(res_rp.tyre_force).max() / 1e3, "kN"],
-                      ["strut deflection", 1e3 * np.abs(res_rp.z).max(), "mm"]], ["peak |.|", "value", "unit"]))
-        panels_rp = [("Bounce [mm]", "body bounce", lambda r: 1e3 * r.bounce),
-                     ("Roll [deg]", "body roll", lambda r: np.degrees(r.roll))]
-        fig = plotting.time_histories({label: res_rp}, panels_rp, f"{label}: {args.road} road, {args.manoeuvre}")
+        cfg = v
+        res = run_with_activity(lambda: simulate(cfg, road=inputs.get("road"), lateral=inputs.get("lateral"),
+                                                 t_end=t_end, dt=args.dt, fidelity=args.fidelity),
+                                desc=desc, progress=progress)
+        rrd = recording.record_runs(args.out, {label: res}, "hydrolink_run")
+        panels.append(("Roll [deg]", "body roll", lambda r: np.degrees(r.roll)))
     else:
-        res = simulate_full(v, t_end=t_end, dt=args.dt, fidelity=args.fidelity, **inputs)
+        full = v
+        res = run_with_activity(lambda: simulate_full(full, t_end=t_end, dt=args.dt, fidelity=args.fidelity, **inputs),
+                                desc=desc, progress=progress)
         rrd = recording.record_full_runs(args.out, {label: res}, "hydrolink_run")
-        print(_table([["bounce", 1e3 * np.abs(res.bounce).max(), "mm"],
-                      ["pitch", np.degrees(np.abs(res.pitch).max()), "deg"],
-                      ["roll", np.degrees(np.abs(res.roll).max()), "deg"]]
-                     + [[f"tyre force over static {s}", np.abs(res.tyre_force[:, i]).max() / 1e3, "kN"]
-                        for i, s in enumerate(STATIONS)]
-                     + [[f"strut deflection {s}", 1e3 * np.abs(res.z[:, i]).max(), "mm"] for i, s in enumerate(STATIONS)],
-                     ["peak |.|", "value", "unit"]))
-        panels: List[tuple[str, str, Callable[[FullResult], object]]] = [
-            ("Bounce [mm]", "body bounce", lambda r: 1e3 * r.bounce),
-            ("Pitch [deg]", "body pitch, + lifts the front", lambda r: np.degrees(r.pitch)),
-            ("Roll [deg]", "body roll, + lifts the right", lambda r: np.degrees(r.roll))]
-        fig = plotting.time_histories({label: res}, panels, f"{label}: {args.road} road, {args.manoeuvre}")  # type: ignore[arg-type]
+        panels += [("Pitch [deg]", "body pitch, + lifts the front", lambda r: np.degrees(r.pitch)),
+                   ("Roll [deg]", "body roll, + lifts the right", lambda r: np.degrees(r.roll))]
+    print(_table(_peaks(res), ["peak |.|", "value", "unit"]))
+    title = f"{label}: {' + '.join(_name(x) for x in (args.road, args.manoeuvre) if x != 'none')}"
+    fig = plotting.time_histories({label: res}, panels, title)
     png = plotting.save(fig, Path(args.out).with_suffix(".png"))
     print(f"wrote {rrd} and {png}")
     return OK
@@ -320,6 +412,13 @@ def export_fmu_command(args: argparse.Namespace) -> int:
 
 # -- main -----------------------------------------------------------------------------------
 
+def _show_warning(message: Warning | str, category: type[Warning], filename: str, lineno: int,
+                  file: Optional[TextIO] = None, line: Optional[str] = None) -> None:
+    """A warning (a model-validity finding) as one line for the command's user, not the
+    source line that raised it."""
+    print(f"hydrolink: {category.__name__}: {message}", file=file or sys.stderr)
+
+
 def parser() -> argparse.ArgumentParser:
     """The ``hydrolink`` argument parser with every registered subcommand."""
     ap = argparse.ArgumentParser(
@@ -346,7 +445,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         return int(e.code) if isinstance(e.code, int) else BAD_INPUT
     command: Callable[[argparse.Namespace], int] = args._run
     try:
-        return command(args)
+        with warnings.catch_warnings():  # restores showwarning: an in-process caller keeps its own
+            warnings.showwarning = _show_warning
+            return command(args)
     except SimulationError as e:
         print(f"hydrolink {args.command}: the run failed: {e}", file=sys.stderr)
         return FAILED

@@ -1,14 +1,22 @@
 """The full vehicle's manoeuvres by name (braking, acceleration, turn, lane-change,
-combined, twist, bump, random): the inputs :func:`hydrolink.simulate_full` takes, used by
+combined, twist, bump, random) and measured ones from files (:func:`road_file`,
+:func:`manoeuvre_file`): the inputs :func:`hydrolink.simulate_full` takes, used by
 scenarios/full_vehicle.py (through hydrolink.thesis.layouts) and ``hydrolink run``."""
 
 from __future__ import annotations
 
-from typing import Optional, Tuple, TypedDict
+from pathlib import Path
+from typing import Mapping, Optional, Tuple, TypedDict, Union
+
+import numpy as np
 
 from . import excitation
+from ._typing import PathLike
 from .analysis import roads
-from .config import G
+from .analysis.road_files import checked_speed
+from .config import Config, G
+from .full_vehicle import FullVehicle
+from .manoeuvre_files import manoeuvre_from_csv
 
 
 class ManoeuvreInputs(TypedDict, total=False):
@@ -51,3 +59,68 @@ def manoeuvre(name: str, speed: float = 20.0, seed: int = 1,
 MANOEUVRES = ("braking", "acceleration", "turn", "lane-change", "combined", "twist", "bump", "random")
 
 
+
+
+def _tyre_offsets(vehicle: Union[Config, FullVehicle]) -> Tuple[Tuple[float, float], Tuple[float, float]]:
+    """OpenCRG lateral offsets (v_left, v_right) [m] of the front and rear wheel tracks: the
+    tyres' half tracks, left positive (a roll-plane vehicle: its one axle twice)."""
+    if isinstance(vehicle, Config):
+        left, right = vehicle.to_design().vehicle.tyre_half_track
+        return (left, -right), (left, -right)
+    (fl, fr), (rl, rr) = (tuple(a.tyre_half_track) for a in vehicle.to_design().vehicle.axles)
+    return (fl, -fr), (rl, -rr)
+
+
+def road_file(path: PathLike, vehicle: Union[Config, FullVehicle], speed: Optional[float] = 20.0,
+              units: Optional[Mapping[str, str]] = None,
+              increment: Optional[float] = None) -> Tuple[ManoeuvreInputs, float]:
+    """A measured road driven at ``speed`` [m/s] -> (inputs, t_end), as :func:`manoeuvre`.
+
+    ``path``: an OpenCRG surface (``.crg``: each axle's wheel tracks sampled at the
+    vehicle's tyre half tracks, every ``increment`` m) or else a CSV road profile
+    (hl.roads.load_csv; ``units`` for the columns the header gives none). A distance
+    profile is met at ``speed``; on a full vehicle the rear axle meets the road
+    wheelbase / ``speed`` later (a time record too). t_end: when the front wheels reach the
+    record's end. A roll-plane vehicle takes a time record without a speed (``speed=None``)."""
+    p = Path(path)
+    offsets = _tyre_offsets(vehicle)
+    if p.suffix.lower() == ".crg":
+        if units:
+            raise ValueError(f"units: an OpenCRG file carries its own units ({p}); expected None, got {dict(units)!r}")
+        front = roads.load_crg(p, offsets[0], increment)
+    else:
+        if increment is not None:
+            raise ValueError(f"increment: samples the OpenCRG surfaces only, not the CSV {p}; expected None, "
+                             f"got {increment!r}")
+        front = roads.load_csv(p, units)
+    full = isinstance(vehicle, FullVehicle)
+    if front.kind == "distance" or full:
+        speed = checked_speed(speed, f"{p} is a {front.kind} profile"
+                                    + (" met by a full vehicle (the rear axle's delay)" if full else ""))
+    times = front.times(speed if front.kind == "distance" else None)
+    inputs: ManoeuvreInputs = dict(road=excitation.sampled_road(times, front.left, front.right))
+    if isinstance(vehicle, FullVehicle):
+        assert speed is not None
+        if p.suffix.lower() == ".crg" and offsets[1] != offsets[0]:
+            # the rear wheels run on their own tracks, wheelbase / speed later; before that
+            # they stand on the first cross section, as simulate_full holds a delayed road
+            rear = roads.load_crg(p, offsets[1], increment)
+            t_rear = np.concatenate(([0.0], rear.times(speed) + vehicle.wheelbase / speed))
+            inputs["rear_road"] = excitation.sampled_road(t_rear, np.r_[rear.left[0], rear.left],
+                                                          np.r_[rear.right[0], rear.right])
+        else:
+            inputs["speed"] = speed  # simulate_full delays the front road by wheelbase / speed
+    return inputs, float(times[-1])
+
+
+def manoeuvre_file(path: PathLike, units: Optional[Mapping[str, str]] = None) -> Tuple[ManoeuvreInputs, float]:
+    """A recorded a_x(t) and/or a_y(t) CSV (hl.manoeuvre_from_csv) -> (inputs, t_end), as
+    :func:`manoeuvre`: t_end is the record's last time."""
+    m = manoeuvre_from_csv(path, units)
+    inputs: ManoeuvreInputs = {}
+    if m.longitudinal is not None:
+        inputs["longitudinal"] = m.longitudinal
+    if m.lateral is not None:
+        inputs["lateral"] = m.lateral
+    spans = [span for x in inputs.values() if (span := excitation.time_span(x)) is not None]
+    return inputs, max(s[1] for s in spans)
