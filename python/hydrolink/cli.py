@@ -186,7 +186,8 @@ def _run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--speed", type=float, default=20.0,
                    help="m/s (default 20): meets a distance profile (a road file, the random road) and delays "
                         "the rear wheels by wheelbase / speed")
-    p.add_argument("--t-end", type=float, default=None, help="s, simulated time (default: the inputs')")
+    p.add_argument("--t-end", type=float, default=None,
+                   help="s, simulated time (default: the inputs'; a road file's: until the front wheels reach its end)")
     p.add_argument("--dt", type=float, default=2e-3, help="s, output step (default 0.002)")
 
 
@@ -278,7 +279,7 @@ LONG_RUN = 20.0
 @subcommand("run", "simulate a vehicle on a road and/or through a manoeuvre; write .rrd and .png",
             "Simulate from static equilibrium and print the peaks; writes the Rerun recording\n"
             "(--out) and a PNG of the body's motion beside it. Roads and manoeuvres by name or\n"
-            "from files (docs/roads.md); a run of more than 20 s simulated shows an activity bar\n"
+            "from files (docs/roads.md); a run of 20 s simulated or more shows an activity bar\n"
             "with the elapsed time on a terminal.\n\n"
             "examples:\n  hydrolink run truck --manoeuvre turn --out out/truck_turn.rrd\n"
             "  hydrolink run offroad-x --manoeuvre twist --t-end 3\n"

@@ -153,7 +153,7 @@ def test_example_vehicles_run_every_manoeuvre_from_the_cli_and_python(
     assert cli.main(argv) == 0
     printed = _printed_peaks(capsys.readouterr().out)
     assert out.stat().st_size > 1000 and out.with_suffix(".png").stat().st_size > 10_000
-    inputs, _ = hl.manoeuvres.manoeuvre(name, speed=20.0)  # the same run, as a Python user writes it
+    inputs, _ = mn.manoeuvre(name, speed=20.0)  # the same run, as a Python user writes it
     res = hl.simulate_full(hl.load_vehicle(vehicle), t_end=T_END[name], dt=0.01, **inputs)
     _agree(printed, _python_peaks(res))
     row, least = MOVES[name]
