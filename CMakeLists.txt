@@ -60,10 +60,31 @@ set(HYDROLINK_INPUTS_SOURCES
   cpp/src/inputs/sampled.cpp
 )
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_INPUTS_SOURCES})
+# The thesis presets (preset("IC-3"), the C++ tests' vehicles) are the vehicle files the
+# Python package ships, the one source of their numbers: cpp/tools/generate_presets.py
+# turns them into the table behind preset() (preset_table.hpp), in the build tree. Any
+# Python >= 3.11 (tomllib) runs it: scikit-build-core's own, or -DPython_EXECUTABLE=...
+find_package(Python COMPONENTS Interpreter REQUIRED)
+set(HYDROLINK_PRESET_FILES)
+foreach(p unconnected anti-roll-bar IC-1 IC-2 IC-3)  # the order of preset_names()
+  list(APPEND HYDROLINK_PRESET_FILES ${CMAKE_CURRENT_SOURCE_DIR}/python/hydrolink/vehicles/${p}.toml)
+endforeach()
+set(HYDROLINK_PRESET_HEADERS  # the structs whose fields the files' keys name
+  ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/hydrolink/core/params.hpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/hydrolink/hydraulics/compressible_params.hpp)
+set(HYDROLINK_PRESET_TABLE ${CMAKE_CURRENT_BINARY_DIR}/generated/preset_table.cpp)
+add_custom_command(
+  OUTPUT ${HYDROLINK_PRESET_TABLE}
+  COMMAND "${Python_EXECUTABLE}" ${CMAKE_CURRENT_SOURCE_DIR}/cpp/tools/generate_presets.py
+          ${HYDROLINK_PRESET_TABLE} ${HYDROLINK_PRESET_HEADERS} -- ${HYDROLINK_PRESET_FILES}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/tools/generate_presets.py ${HYDROLINK_PRESET_FILES} ${HYDROLINK_PRESET_HEADERS}
+  COMMENT "Generating the C++ presets from python/hydrolink/vehicles/*.toml"
+  VERBATIM)
 set(HYDROLINK_VEHICLES_SOURCES
   cpp/src/vehicles/full_vehicle.cpp
   cpp/src/vehicles/full_vehicle_presets.cpp
   cpp/src/vehicles/presets.cpp
+  ${HYDROLINK_PRESET_TABLE}
   cpp/src/vehicles/vehicle.cpp
   cpp/src/vehicles/vehicle_model.cpp
 )

@@ -27,7 +27,7 @@ $(VPY):
 
 $(DEPS): pyproject.toml | $(VPY)
 	$(VPIP) install -q --upgrade pip
-	$(VPIP) install -q "scikit-build-core>=0.9" "pybind11>=2.11" "fmpy>=0.3.20" cmake ninja
+	$(VPIP) install -q "scikit-build-core>=0.9" "pybind11>=2.11" "fmpy>=0.3.20" "tomli>=2.0; python_version < '3.11'" cmake ninja
 	touch $@
 
 # The package and its runtime, test, lint and docs dependencies (pyproject.toml's extras,
@@ -41,7 +41,9 @@ setup: install
 demo: setup
 	$(VPY) scenarios/out_of_phase_bump.py
 
-NINJA := -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja
+# Every build runs cpp/tools/generate_presets.py (the C++ presets from the preset files) with
+# the venv's Python, the one the package is built with.
+NINJA := -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja -DPython_EXECUTABLE=$(abspath $(VPY))
 
 ctest: system-deps $(DEPS)
 	$(CMAKE) -S . -B build/cpp $(NINJA) -DCMAKE_BUILD_TYPE=Release

@@ -327,8 +327,8 @@ DISPLAY_NAMES = {
 }
 
 #: The preset names :func:`preset` takes (Table 3.2): the files
-#: python/hydrolink/vehicles/<name>.toml (tests/python/test_vehicle_file.py checks they are
-#: the C++ core's presets, which the C++ tests use).
+#: python/hydrolink/vehicles/<name>.toml, from which the build also generates the C++ core's
+#: presets (cpp/tools/generate_presets.py), which the C++ tests use.
 PRESETS = tuple(DISPLAY_NAMES)
 
 

@@ -1,6 +1,7 @@
 """Vehicle files (python/hydrolink/vehicle_file.py, docs/vehicles.md): the presets are the
-shipped files and equal the C++ core's presets (which the C++ tests use); load(save(v)) ==
-v; bad files give a ValueError naming the file, the key path, the value and the line."""
+shipped files, and the C++ core's presets (which the C++ tests use) are generated from them
+at build time; load(save(v)) == v; bad files give a ValueError naming the file, the key
+path, the value and the line."""
 
 from __future__ import annotations
 
@@ -13,37 +14,31 @@ from hydrolink import _core
 from hydrolink import vehicle_file as vf
 
 
-def core_preset(name: str) -> hl.Config:
-    """The Config of the C++ core's preset (cpp/src/vehicles/presets.cpp), field by field."""
-    d = _core.preset(name)
-    v, f, s, p = d.vehicle, d.fluid, d.struts, d.pipe
-
-    def pair(k: str) -> tuple[float, float]:
-        return (getattr(s[0], k), getattr(s[1], k))
-
-    def two(x: list[float]) -> tuple[float, float]:
-        return (x[0], x[1])
-
-    return hl.Config(
-        name=d.name, sprung_mass=v.sprung_mass, unsprung_mass=v.unsprung_mass, sprung_inertia=v.sprung_inertia,
-        unsprung_inertia=v.unsprung_inertia, tyre_stiffness=two(v.tyre_stiffness), tyre_damping=two(v.tyre_damping),
-        strut_half_track=two(v.strut_half_track), tyre_half_track=two(v.tyre_half_track),
-        roll_centre_height=v.roll_centre_height, struts_per_side=v.struts_per_side, gravity=v.gravity,
-        gravity_roll_moment=v.gravity_roll_moment, tyre_lift_off=v.tyre_lift_off,
-        tyre_contact_smoothing=v.tyre_contact_smoothing, anti_roll_stiffness=v.anti_roll_stiffness,
-        density=f.density, viscosity=f.viscosity, discharge_coefficient=f.discharge_coefficient,
-        polytropic_index=f.polytropic_index, atmospheric_pressure=f.atmospheric_pressure,
-        pipe_length=p.length, pipe_diameter=p.diameter, gas_volume=pair("gas_volume"),
-        static_pressure=pair("static_pressure"), head_area=pair("head_area"), rod_side_area=pair("rod_side_area"),
-        orifice_area=pair("orifice_area"), bump_travel=pair("bump_travel"), rebound_travel=pair("rebound_travel"),
-        stop_stiffness=pair("stop_stiffness"), stop_cubic_stiffness=pair("stop_cubic_stiffness"),
-        stop_damping=pair("stop_damping"))
+def as_data(obj: object) -> object:
+    """A bound C++ struct as plain nested data: every field the binding exposes, by name."""
+    if isinstance(obj, (bool, int, float, str)) or obj is None:
+        return obj
+    if isinstance(obj, (list, tuple)):
+        return [as_data(x) for x in obj]
+    if hasattr(obj, "__members__"):  # a bound enum
+        return repr(obj)
+    names = [a for a in dir(obj) if not a.startswith("_") and not callable(getattr(obj, a))]
+    assert names, f"{type(obj).__name__}: no fields bound"
+    return {a: as_data(getattr(obj, a)) for a in names}
 
 
 @pytest.mark.parametrize("name", hl.PRESETS)
-def test_preset_files_are_the_core_presets(name: str) -> None:
-    assert hl.preset(name) == core_preset(name)
-    assert hl.preset(name).preset_name == name
+def test_core_preset_is_the_file(name: str) -> None:
+    """The C++ preset(name) (which the C++ tests run) is generated at build time from the
+    same file hl.preset(name) reads (cpp/tools/generate_presets.py): one source, so this is
+    no longer a check that two copies agree but a check of the generator, which maps the
+    file's tables to the C++ fields and resolves layout "auto", the damper and gas_model
+    strings on its own, apart from the Python loader. Every bound field of the Design,
+    compressible parameters, dampers and layout included, must be what Config.to_design()
+    builds from the file: bit for bit (the shortest round-trip decimals it writes)."""
+    cfg = hl.preset(name)
+    assert cfg.preset_name == name
+    assert as_data(_core.preset(name)) == as_data(cfg.to_design())
 
 
 def test_preset_names_are_the_core_and_the_files() -> None:

@@ -1,41 +1,26 @@
 #include "hydrolink/vehicles/presets.hpp"
 
+#include "hydrolink/vehicles/preset_table.hpp"
+
 #include <stdexcept>
 
 namespace hydrolink {
 
-namespace {
-Design with_struts(const std::string& name, double v0, double p0, double a2, double a1, const char* layout) {
-  Design d;
-  d.name = name;
-  d.layout = layout;
-  for (auto& s : d.struts) {
-    s.gas_volume = v0;
-    s.static_pressure = p0;
-    s.head_area = a2;
-    s.rod_side_area = a1;
-    s.orifice_area = 3e-4;
-  }
-  return d;
+std::vector<std::string> preset_names() {
+  std::vector<std::string> names;
+  for (const Design& d : detail::preset_designs()) names.push_back(d.name);
+  return names;
 }
-}  // namespace
-
-std::vector<std::string> preset_names() { return {"unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3"}; }
 std::vector<std::string> layout_names() { return {"unconnected", "roll-interconnected"}; }
 
+// The numbers are the vehicle files' (python/hydrolink/vehicles/<name>.toml, Table 3.2 on
+// the bus of Table 3.1), compiled in by cpp/tools/generate_presets.py: preset_table.hpp.
 Design preset(const std::string& name) {
-  // Table 3.2; IC-1's A_1 is 0.00361 m^2 (printed "6.00361", reading notes item 2).
-  if (name == "unconnected") return with_struts(name, 0.00672, 7e5, 0.0289, 0.0, "unconnected");
-  if (name == "anti-roll-bar") {
-    Design d = with_struts(name, 0.00672, 7e5, 0.0289, 0.0, "unconnected");
-    d.vehicle.anti_roll_stiffness = 264.6e3;
-    return d;
-  }
-  if (name == "IC-1") return with_struts(name, 0.00672, 7e5, 0.03251, 0.00361, "roll-interconnected");
-  if (name == "IC-2") return with_struts(name, 0.00427, 1e6, 0.02166, 0.0024, "roll-interconnected");
-  if (name == "IC-3") return with_struts(name, 0.00672, 1e6, 0.02473, 0.00547, "roll-interconnected");
   std::string names;
-  for (const auto& n : preset_names()) names += (names.empty() ? "" : ", ") + ("'" + n + "'");
+  for (Design& d : detail::preset_designs()) {
+    if (d.name == name) return d;
+    names += (names.empty() ? "" : ", ") + ("'" + d.name + "'");
+  }
   throw std::invalid_argument("preset: expected one of " + names + ", got '" + name + "'");
 }
 

@@ -22,7 +22,9 @@ struct Design {
   CompressibleParams compressible;  // the compressible fidelity's parameters
 };
 
-// "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3" (Table 3.2, reading notes item 2).
+// "unconnected", "anti-roll-bar", "IC-1", "IC-2", "IC-3" (Table 3.2, reading notes item 2):
+// the vehicle files python/hydrolink/vehicles/<name>.toml, compiled in at build time
+// (cpp/tools/generate_presets.py, preset_table.hpp). Throws std::invalid_argument.
 Design preset(const std::string& name);
 std::vector<std::string> preset_names();
 std::vector<std::string> layout_names();
