@@ -152,6 +152,7 @@ if(HYDROLINK_FMU)
     cpp/fmi/communication_input.hpp
     cpp/fmi/fmi2_functions.cpp
     cpp/fmi/fmi3_functions.cpp
+    cpp/fmi/fmu_state.cpp
     cpp/fmi/instance.cpp
     cpp/fmi/parameter_file.cpp
     cpp/fmi/resource_location.cpp

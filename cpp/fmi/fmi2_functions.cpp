@@ -10,11 +10,13 @@
 #include <vector>
 
 #include "fmi2Functions.h"
+#include "fmu_state.hpp"
 #include "instance.hpp"
 #include "resource_location.hpp"
 
 using hydrolink::fmi::Instance;
 using hydrolink::fmi::Status;
+namespace fmu_state = hydrolink::fmi::fmu_state;
 
 namespace {
 
@@ -172,47 +174,26 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference[], size_t nvr
   return nvr == 0 ? fmi2OK : unsupported(c, "fmi2SetString (the FMU has no String variables)");
 }
 
-// The FMU state: Instance::pack()'s numbers on the heap; serialised as their bytes.
-using State = std::vector<double>;
-
+// The FMU state: fmu_state.cpp, shared with FMI 3.0.
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* state) {
-  return call(c, [&](Instance& in) {
-    if (!state) return Status::kError;
-    if (*state) *static_cast<State*>(*state) = in.pack();  // overwrite the importer's earlier state
-    else *state = new State(in.pack());
-    return Status::kOk;
-  });
+  return call(c, [&](Instance& in) { return fmu_state::get(in, state); });
 }
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state) {
-  return call(c, [&](Instance& in) { return state ? in.unpack(*static_cast<State*>(state)) : Status::kError; });
+  return call(c, [&](Instance& in) { return fmu_state::set(in, state); });
 }
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* state) {
   if (!c) return fmi2Error;
-  if (state) {
-    delete static_cast<State*>(*state);
-    *state = nullptr;
-  }
+  fmu_state::release(state);
   return fmi2OK;
 }
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t* size) {
-  if (!c || !state || !size) return fmi2Error;
-  *size = static_cast<State*>(state)->size() * sizeof(double);
-  return fmi2OK;
+  return c ? st(fmu_state::serialized_size(state, size)) : fmi2Error;
 }
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte bytes[], size_t size) {
-  if (!c || !state || !bytes) return fmi2Error;
-  const State& s = *static_cast<State*>(state);
-  if (size != s.size() * sizeof(double)) return unsupported(c, "fmi2SerializeFMUstate with a wrong size");
-  std::memcpy(bytes, s.data(), size);
-  return fmi2OK;
+  return call(c, [&](Instance&) { return fmu_state::serialize(state, bytes, size, "fmi2SerializeFMUstate"); });
 }
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size_t size, fmi2FMUstate* state) {
-  if (!c || !bytes || !state) return fmi2Error;
-  if (size % sizeof(double) != 0) return unsupported(c, "fmi2DeSerializeFMUstate of a size not a multiple of 8");
-  auto s = std::make_unique<State>(size / sizeof(double));
-  std::memcpy(s->data(), bytes, size);
-  *state = s.release();  // a new state (the standard: the importer frees it)
-  return fmi2OK;
+  return call(c, [&](Instance&) { return fmu_state::deserialize(bytes, size, state, "fmi2DeSerializeFMUstate"); });
 }
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference unknowns[], size_t nu,
                                         const fmi2ValueReference knowns[], size_t nk, const fmi2Real seed[],

@@ -8,11 +8,13 @@
 #include <vector>
 
 #include "fmi3Functions.h"
+#include "fmu_state.hpp"
 #include "instance.hpp"
 #include "resource_location.hpp"
 
 using hydrolink::fmi::Instance;
 using hydrolink::fmi::Status;
+namespace fmu_state = hydrolink::fmi::fmu_state;
 
 namespace {
 
@@ -237,47 +239,26 @@ fmi3Status fmi3GetBoolean(fmi3Instance instance, const fmi3ValueReference valueR
   });
 }
 
-// The FMU state: Instance::pack()'s numbers on the heap; serialised as their bytes.
-using State = std::vector<double>;
-
+// The FMU state: fmu_state.cpp, shared with FMI 2.0.
 fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState* state) {
-  return call(instance, [&](Instance& in) {
-    if (!state) return Status::kError;
-    if (*state) *static_cast<State*>(*state) = in.pack();
-    else *state = new State(in.pack());
-    return Status::kOk;
-  });
+  return call(instance, [&](Instance& in) { return fmu_state::get(in, state); });
 }
 fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState state) {
-  return call(instance, [&](Instance& in) { return state ? in.unpack(*static_cast<State*>(state)) : Status::kError; });
+  return call(instance, [&](Instance& in) { return fmu_state::set(in, state); });
 }
 fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState* state) {
   if (!instance) return fmi3Error;
-  if (state) {
-    delete static_cast<State*>(*state);
-    *state = nullptr;
-  }
+  fmu_state::release(state);
   return fmi3OK;
 }
 fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState state, size_t* size) {
-  if (!instance || !state || !size) return fmi3Error;
-  *size = static_cast<State*>(state)->size() * sizeof(double);
-  return fmi3OK;
+  return instance ? static_cast<fmi3Status>(fmu_state::serialized_size(state, size)) : fmi3Error;
 }
 fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState state, fmi3Byte bytes[], size_t size) {
-  if (!instance || !state || !bytes) return fmi3Error;
-  const State& s = *static_cast<State*>(state);
-  if (size != s.size() * sizeof(double)) return unsupported(instance, "fmi3SerializeFMUState with a wrong size");
-  std::memcpy(bytes, s.data(), size);
-  return fmi3OK;
+  return call(instance, [&](Instance&) { return fmu_state::serialize(state, bytes, size, "fmi3SerializeFMUState"); });
 }
 fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte bytes[], size_t size, fmi3FMUState* state) {
-  if (!instance || !bytes || !state) return fmi3Error;
-  if (size % sizeof(double) != 0) return unsupported(instance, "fmi3DeserializeFMUState of a size not a multiple of 8");
-  auto s = std::make_unique<State>(size / sizeof(double));
-  std::memcpy(s->data(), bytes, size);
-  *state = s.release();  // a new state (the standard: the importer frees it)
-  return fmi3OK;
+  return call(instance, [&](Instance&) { return fmu_state::deserialize(bytes, size, state, "fmi3DeserializeFMUState"); });
 }
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
                                         const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
