@@ -135,7 +135,17 @@ void register_simulate(py::module_& m) {
     }
   });
 
-  py::enum_<ResponseMode>(m, "ResponseMode").value("bounce", ResponseMode::kBounce).value("roll", ResponseMode::kRoll);
+  py::enum_<ResponseMode>(m, "ResponseMode")
+      .value("bounce", ResponseMode::kBounce)
+      .value("roll", ResponseMode::kRoll)
+      .value("pitch", ResponseMode::kPitch)
+      .value("warp", ResponseMode::kWarp);
+  py::class_<ResponsePattern>(m, "ResponsePattern")
+      .def_readonly("road_gain", &ResponsePattern::road_gain)
+      .def_readonly("body", &ResponsePattern::body)
+      .def_readonly("axles", &ResponsePattern::axles)
+      .def_readonly("road_reference", &ResponsePattern::road_reference);
+  m.def("response_pattern", &response_pattern, py::arg("model"), py::arg("mode"));
   py::class_<SteadyStateSettings>(m, "SteadyStateSettings")
       .def(py::init<>())
       .def_readwrite("mode", &SteadyStateSettings::mode)
@@ -153,6 +163,7 @@ void register_simulate(py::module_& m) {
       .def_readonly("amplitude", &SteadyStateResponse::amplitude)
       .def_readonly("rate_amplitude", &SteadyStateResponse::rate_amplitude)
       .def_readonly("strut_velocity_amplitude", &SteadyStateResponse::strut_velocity_amplitude)
+      .def_readonly("mode_amplitude", &SteadyStateResponse::mode_amplitude)
       .def_readonly("cycles", &SteadyStateResponse::cycles)
       .def_readonly("converged", &SteadyStateResponse::converged)
       .def_readonly("error", &SteadyStateResponse::error);

@@ -89,4 +89,17 @@ TEST(bad_settings_are_rejected) {
   CHECK_THROWS_WITH(frequency_sweep(m, {1.0, -2.0}, SteadyStateSettings{}, 1), std::invalid_argument, "freqs[1]");
 }
 
+
+TEST(pitch_and_warp_need_two_axles) {
+  const VehicleModel m = check::model("IC-2");
+  CHECK_THROWS_WITH(response_pattern(m, ResponseMode::kPitch), std::invalid_argument, "two axles");
+  const ResponsePattern roll = response_pattern(m, ResponseMode::kRoll);
+  CHECK_NEAR(roll.road_reference, 2.0 / (m.params().axles[0].tyre_half_track[0] + m.params().axles[0].tyre_half_track[1]), 1e-15);
+  SteadyStateSettings s;
+  s.mode = ResponseMode::kWarp;
+  const auto r = steady_state_response(m, 1.0, s);  // never throws: the reason is in the result
+  CHECK(!r.converged);
+  CHECK(r.error.find("two axles") != std::string::npos);
+}
+
 TEST_MAIN()

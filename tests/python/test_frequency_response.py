@@ -93,3 +93,48 @@ def test_sweep_errors():
     with pytest.raises(hl.SimulationError, match="2 Hz: not steady after 10 cycles") as e:
         hl.transmissibility(cfg, [2.0], tolerance=1e-12, max_cycles=10, progress=False)
     assert e.value.flag == "SWEEP_FAILED" and e.value.state == []  # was: no such attributes
+
+
+def test_a_full_vehicle_of_two_identical_axles_has_the_roll_planes_transmissibility():
+    # hl.FullVehicle(cfg) splits the roll plane evenly over two identical axles: under the
+    # same input at both, it is the roll-plane model twice (the sweep's tolerance 1e-3).
+    cfg = hl.preset("IC-3")
+    split = hl.FullVehicle(cfg)
+    f = [0.6, 1.4, 5.0]
+    for plane_mode, full_mode in (("roll", "roll"), ("bounce", "heave")):
+        plane = hl.transmissibility(cfg, f, plane_mode, progress=False)
+        full = hl.transmissibility(split, f, full_mode, progress=False)
+        np.testing.assert_allclose(full.sprung, plane.sprung, rtol=1e-3)
+        np.testing.assert_allclose(full.unsprung, plane.unsprung, rtol=1e-3)
+        assert full.amplitude.shape == (3, 7) and full.strut_velocity.shape == (3, 4)
+
+
+@pytest.mark.parametrize("mode", ["heave", "roll", "pitch", "warp"])
+def test_full_vehicle_linear_limit_equals_the_analytic_response(mode):
+    vehicle = hl.FullVehicle(_linear_ic3(), layout="x")
+    f = np.array([0.5, 1.3, 4.0, 9.0])
+    tr = hl.transmissibility(vehicle, f, mode, amplitude=1e-6, tolerance=1e-5, rtol=1e-10, atol=1e-18, progress=False)
+    lin = hl.linear_transmissibility(vehicle, f, mode)
+    np.testing.assert_allclose(tr.unsprung, lin.unsprung, rtol=0.01)
+    if mode == "warp":
+        # The symmetric vehicle's body does not roll under the road's warp: rounding level.
+        assert np.abs(tr.sprung).max() < 1e-6 and np.abs(lin.sprung).max() < 1e-9
+    else:
+        np.testing.assert_allclose(tr.sprung, lin.sprung, rtol=0.01)
+    assert tr.converged.all()
+
+
+def test_full_vehicle_quasi_static_modes_follow_the_road():
+    # At a vanishing frequency the body follows the road's heave, roll and pitch (T = 1);
+    # a rigid body cannot follow its warp: the struts resist it and the tyres give, T < 1 by
+    # the static solution of the linear model.
+    vehicle = hl.FullVehicle(_linear_ic3().replace(gravity_roll_moment=False))
+    for mode in ("heave", "roll", "pitch", "warp"):
+        tr = hl.transmissibility(vehicle, [0.02], mode, amplitude=0.01, progress=False)
+        lin = hl.linear_transmissibility(vehicle, [0.0], mode)
+        assert tr.unsprung[0] == pytest.approx(lin.unsprung[0], rel=0.01), mode
+        assert (lin.unsprung[0] < 0.95) if mode == "warp" else (tr.unsprung[0] == pytest.approx(1.0, rel=0.01)), mode
+    with pytest.raises(ValueError, match="mode: expected one of 'heave'"):
+        hl.transmissibility(vehicle, [1.0], mode="bounce", progress=False)
+    with pytest.raises(ValueError, match="vehicle: expected"):
+        hl.transmissibility("IC-3", [1.0], progress=False)  # type: ignore[arg-type]

@@ -29,33 +29,90 @@ void SteadyStateSettings::validate() const {
   check_method(solver.method, fidelity == Fidelity::kCompressible, "the compressible fidelity");
 }
 
+ResponsePattern response_pattern(const VehicleModel& model, ResponseMode mode) {
+  const int na = model.num_axles(), nq = model.num_coordinates();
+  if (na == 1 && (mode == ResponseMode::kPitch || mode == ResponseMode::kWarp))
+    throw std::invalid_argument(std::string("mode: ") + (mode == ResponseMode::kPitch ? "pitch" : "warp") +
+                                " needs two axles, the vehicle has one (expected bounce or roll)");
+  ResponsePattern p;
+  p.road_gain.assign(2 * na, 1.0);
+  p.body.assign(nq, 0.0);
+  p.axles.assign(nq, 0.0);
+  for (int a = 0; a < na; ++a) {
+    const double front = a == 0 ? 1.0 : -1.0;  // pitch and warp: the rear axle against the front
+    const double side = mode == ResponseMode::kRoll || mode == ResponseMode::kWarp ? -1.0 : 1.0;
+    const double axle = mode == ResponseMode::kPitch || mode == ResponseMode::kWarp ? front : 1.0;
+    p.road_gain[2 * a] = axle;
+    p.road_gain[2 * a + 1] = axle * side;
+  }
+  switch (mode) {
+    case ResponseMode::kBounce:
+      p.body[model.body_bounce()] = 1.0;
+      for (int a = 0; a < na; ++a) p.axles[model.axle_bounce(a)] = 1.0 / na;
+      break;
+    case ResponseMode::kRoll:
+      p.body[model.body_roll()] = 1.0;
+      for (int a = 0; a < na; ++a) p.axles[model.axle_roll(a)] = 1.0 / na;
+      break;
+    case ResponseMode::kPitch: {
+      const double l = model.params().axle_position[0] - model.params().axle_position[1];
+      p.body[model.body_pitch()] = 1.0;
+      p.axles[model.axle_bounce(0)] = 1.0 / l;
+      p.axles[model.axle_bounce(1)] = -1.0 / l;
+      break;
+    }
+    case ResponseMode::kWarp:
+      p.body[model.body_roll()] = 1.0;
+      p.axles[model.axle_roll(0)] = 0.5;
+      p.axles[model.axle_roll(1)] = -0.5;
+      break;
+  }
+  // The axles following the road: tyre heights x_l = z - l_wl theta, x_r = z + l_wr theta.
+  double ref = 0.0;
+  for (int a = 0; a < na; ++a) {
+    const PerSide& lw = model.params().axles[a].tyre_half_track;
+    const double xl = p.road_gain[2 * a], xr = p.road_gain[2 * a + 1], track = lw[0] + lw[1];
+    ref += p.axles[model.axle_bounce(a)] * (lw[1] * xl + lw[0] * xr) / track +
+           p.axles[model.axle_roll(a)] * (xr - xl) / track;
+  }
+  p.road_reference = std::fabs(ref);
+  return p;
+}
+
 SteadyStateResponse steady_state_response(const VehicleModel& model, double frequency,
                                           const SteadyStateSettings& s, const std::atomic<bool>* cancel) {
   SteadyStateResponse out;
   out.frequency = frequency;
-  out.amplitude.fill(std::numeric_limits<double>::quiet_NaN());
-  out.rate_amplitude.fill(std::numeric_limits<double>::quiet_NaN());
-  out.strut_velocity_amplitude.fill(std::numeric_limits<double>::quiet_NaN());
+  const int nq = model.num_coordinates(), ns = model.num_stations();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.amplitude.assign(nq, nan);
+  out.rate_amplitude.assign(nq, nan);
+  out.strut_velocity_amplitude.assign(ns, nan);
+  out.mode_amplitude.fill(nan);
   try {
     detail::require_positive("frequency", frequency);
-    if (model.num_axles() != 1)
-      throw std::invalid_argument("steady-state response: the one-axle (roll-plane) vehicle only, got " +
-                                  std::to_string(model.num_axles()) + " axles");
-    const PerSide gain = s.mode == ResponseMode::kBounce ? PerSide{1.0, 1.0} : PerSide{1.0, -1.0};
+    const ResponsePattern pat = response_pattern(model, s.mode);
     Excitation ex;
-    ex.road = std::make_shared<HarmonicRoad>(s.amplitude, frequency, 0.0, gain);
+    ex.road = std::make_shared<HarmonicRoad>(s.amplitude, frequency, 0.0, PerSide{pat.road_gain[0], pat.road_gain[1]});
+    if (model.num_axles() > 1)
+      ex.rear_road = std::make_shared<HarmonicRoad>(s.amplitude, frequency, 0.0, PerSide{pat.road_gain[2], pat.road_gain[3]});
     VehicleSystem sys(model, ex, s.fidelity);
     const SolverOptions opt = run_options(model, ex, s.solver, s.fidelity);
     std::vector<double> state = model.rest_state(s.fidelity);
     double* y = state.data();
     const std::unique_ptr<Stepper> integ = make_stepper(sys, opt, 0.0, y);
     const double period = 1.0 / frequency;
-    const int watched[2] = {s.mode == ResponseMode::kBounce ? kXs : kThetaS, s.mode == ResponseMode::kBounce ? kXu : kThetaU};
+    // One sample: q, qd (2 nq), the strut velocities (ns), the two mode coordinates.
+    constexpr int kCols = 2 * kMaxNq + kMaxStations + 2;
+    const int nc = 2 * nq + ns + 2, im = 2 * nq + ns;
+    const auto& J = model.strut_kinematics();
     std::deque<std::array<double, 2>> history;
     const int N = s.samples_per_cycle;
-    std::vector<std::array<double, 10>> buf(N + 1);
+    std::vector<std::array<double, kCols>> buf(N + 1);
     for (auto& b : buf) b.fill(0.0);
+    std::array<double, kCols> lo{}, hi{};
     const int max_cycles = std::min<long>(s.max_cycles, std::max<long>(s.min_cycles, std::lround(s.max_time * frequency)));
+    const double floor = 1e-4 * std::fabs(s.amplitude) * pat.road_reference;
     for (int c = 0; c < max_cycles; ++c) {
       if (cancel && cancel->load()) {
         out.error = "cancelled";
@@ -67,15 +124,21 @@ SteadyStateResponse steady_state_response(const VehicleModel& model, double freq
         const double tout = (c + static_cast<double>(k) / N) * period;
         double reached;
         integ->advance(tout, std::numeric_limits<double>::infinity(), y, reached);
-        std::copy(y, y + kNy, buf[k].begin());
-        for (int k2 = 0; k2 < 2; ++k2) {
+        std::copy(y, y + 2 * nq, buf[k].begin());
+        for (int st = 0; st < ns; ++st) {
           double zd = 0.0;  // eq (2.10)
-          for (int j = 0; j < kNq; ++j) zd += model.strut_kinematics()(k2, j) * y[kNq + j];
-          buf[k][8 + k2] = zd;
+          for (int j = 0; j < nq; ++j) zd += J(st, j) * y[nq + j];
+          buf[k][2 * nq + st] = zd;
         }
+        double mb = 0.0, ma = 0.0;
+        for (int j = 0; j < nq; ++j) {
+          mb += pat.body[j] * y[j];
+          ma += pat.axles[j] * y[j];
+        }
+        buf[k][im] = mb;
+        buf[k][im + 1] = ma;
       }
-      std::array<double, 10> lo, hi;  // q, qd, z'
-      for (int i = 0; i < 10; ++i) {
+      for (int i = 0; i < nc; ++i) {
         int imax = 1, imin = 1;
         for (int k = 2; k <= N; ++k) {
           if (buf[k][i] > buf[imax][i]) imax = k;
@@ -91,13 +154,14 @@ SteadyStateResponse steady_state_response(const VehicleModel& model, double freq
         hi[i] = c > 0 ? std::max(buf[imax][i], vertex(imax)) : buf[imax][i];
         lo[i] = c > 0 ? std::min(buf[imin][i], vertex(imin)) : buf[imin][i];
       }
-      for (int i = 0; i < 4; ++i) {
+      for (int i = 0; i < nq; ++i) {
         out.amplitude[i] = 0.5 * (hi[i] - lo[i]);
-        out.rate_amplitude[i] = 0.5 * (hi[4 + i] - lo[4 + i]);
+        out.rate_amplitude[i] = 0.5 * (hi[nq + i] - lo[nq + i]);
       }
-      for (int i = 0; i < 2; ++i) out.strut_velocity_amplitude[i] = 0.5 * (hi[8 + i] - lo[8 + i]);
+      for (int i = 0; i < ns; ++i) out.strut_velocity_amplitude[i] = 0.5 * (hi[2 * nq + i] - lo[2 * nq + i]);
+      for (int i = 0; i < 2; ++i) out.mode_amplitude[i] = 0.5 * (hi[im + i] - lo[im + i]);
       out.cycles = c + 1;
-      history.push_back({out.amplitude[watched[0]], out.amplitude[watched[1]]});
+      history.push_back(out.mode_amplitude);
       if (static_cast<int>(history.size()) > s.window) history.pop_front();
       if (out.cycles >= s.min_cycles && static_cast<int>(history.size()) == s.window) {
         bool steady = true;
@@ -107,7 +171,9 @@ SteadyStateResponse steady_state_response(const VehicleModel& model, double freq
             mn = std::min(mn, a[j]);
             mx = std::max(mx, a[j]);
           }
-          steady = (mx - mn) <= s.tolerance * mx;
+          // Relative, down to 1e-4 of the road's mode amplitude: a coordinate the mode does not
+          // move (the body's roll in the warp of a symmetric vehicle) settles at rounding level.
+          steady = (mx - mn) <= s.tolerance * std::max(mx, floor);
         }
         if (steady) {
           out.converged = true;

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Optional
+from typing import Optional, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -17,43 +17,70 @@ from ..compressible import fidelity_code
 from ..config import Config
 from ..simulation import METHODS, SimulationError, check_method, default_method
 
+from ..full_vehicle import FullVehicle
+
+#: The modes of each vehicle: the roll plane's (Sec. 4.2.2) and the full vehicle's.
 MODES = {"bounce": _core.ResponseMode.bounce, "roll": _core.ResponseMode.roll}
+FULL_MODES = {"heave": _core.ResponseMode.bounce, "roll": _core.ResponseMode.roll,
+              "pitch": _core.ResponseMode.pitch, "warp": _core.ResponseMode.warp}
+
+Vehicle = Union[Config, FullVehicle]
 
 
 @dataclass(frozen=True)
 class Transmissibility:
-    """freq [Hz]; sprung, unsprung: T_xs, T_xu (bounce) = X / X_e, or T_theta_s, T_theta_u
-    (roll) = Theta / Theta_e with Theta_e = amplitude / l_w (reading notes item 5); cycles: cycles
-    to steady state; amplitude: the four raw amplitudes (x_s, theta_s, x_u, theta_u)."""
+    """freq [Hz]; sprung, unsprung: the body's and the axles' amplitude of the mode's
+    coordinate over the road's. Roll plane: T_xs, T_xu (bounce) = X / X_e, or T_theta_s,
+    T_theta_u (roll) = Theta / Theta_e with Theta_e = 2 amplitude / (l_wl + l_wr) (reading
+    notes item 5). Full vehicle (q = z_b, phi, theta, z_f, theta_f, z_r, theta_r): "heave"
+    (all wheels in phase) z_b and (z_f + z_r) / 2 over the amplitude; "roll" (left against
+    right) theta and (theta_f + theta_r) / 2 over Theta_e (averaged over the axles);
+    "pitch" (front against rear) phi and (z_f - z_r) / l over Phi_e = 2 amplitude / l (l
+    the wheelbase); "warp" (FL and RR against FR and RL) the body's roll theta (a rigid
+    body cannot warp: the share of the road's warp that rolls it) and the axles' warp
+    (theta_f - theta_r) / 2, over Theta_e. A full vehicle of two identical axles split from
+    a roll-plane config has the roll plane's bounce and roll curves (tested). cycles:
+    cycles to steady state; amplitude: the raw amplitudes of every coordinate."""
 
     freq: FloatArray  #: (n,) Hz, > 0
-    sprung: FloatArray  #: (n,) -, T_xs (bounce) or T_theta_s (roll)
-    unsprung: FloatArray  #: (n,) -, T_xu (bounce) or T_theta_u (roll)
+    sprung: FloatArray  #: (n,) -, the body's transmissibility of the mode (T_xs, T_theta_s, ...)
+    unsprung: FloatArray  #: (n,) -, the axles' (T_xu, T_theta_u, ...)
     cycles: npt.NDArray[np.int_]  #: (n,) cycles run to steady state (0: linear)
     converged: npt.NDArray[np.bool_]  #: (n,) whether each frequency settled
-    amplitude: FloatArray  #: (n, 4) half peak-to-peak of x_s [m], theta_s [rad], x_u [m], theta_u [rad]
-    mode: str  #: "bounce" or "roll"
+    #: (n, nq) half peak-to-peak of each coordinate (x_s [m], theta_s [rad], x_u [m], theta_u
+    #: [rad]; or the full vehicle's seven)
+    amplitude: FloatArray
+    mode: str  #: "bounce" or "roll"; full vehicle "heave", "roll", "pitch" or "warp"
     input_amplitude: float  #: m, the road amplitude at each tyre
     label: str = ""  #: for legends
     wall_time: float = 0.0  #: s, of the sweep
-    rate_amplitude: Optional[FloatArray] = None  #: (n, 4) amplitudes of the rates
-    strut_velocity: Optional[FloatArray] = None  #: (n, 2) m/s, strut velocity amplitude (Fig 5.7)
+    rate_amplitude: Optional[FloatArray] = None  #: (n, nq) amplitudes of the rates
+    strut_velocity: Optional[FloatArray] = None  #: (n, nstation) m/s, strut velocity amplitude (Fig 5.7)
 
 
-def _reference(cfg: Config, mode: str, amplitude: float) -> float:
-    if mode == "bounce":
-        return abs(amplitude)
-    lw, rw = cfg.side("tyre_half_track")
-    return 2.0 * abs(amplitude) / (lw + rw)  # Theta_e: the static roll angle of the input
+def _mode(vehicle: Vehicle, mode: str) -> _core.ResponseMode:
+    modes = FULL_MODES if isinstance(vehicle, FullVehicle) else MODES
+    if mode not in modes:
+        raise ValueError(f"mode: expected one of {', '.join(map(repr, modes))} for a "
+                         f"{'full vehicle' if isinstance(vehicle, FullVehicle) else 'roll-plane Config'}, got {mode!r}")
+    return modes[mode]
 
 
-def _settings(mode: str, amplitude: float, tolerance: float, rtol: float, atol: float, max_cycles: int,
+def _check_vehicle(vehicle: object) -> Vehicle:
+    if not isinstance(vehicle, (Config, FullVehicle)):
+        raise ValueError(f"vehicle: expected a hydrolink Config or FullVehicle, got {type(vehicle).__name__}")
+    return vehicle
+
+
+def _name(vehicle: Vehicle) -> str:
+    return vehicle.label if isinstance(vehicle, FullVehicle) else vehicle.name
+
+
+def _settings(mode: _core.ResponseMode, amplitude: float, tolerance: float, rtol: float, atol: float, max_cycles: int,
               max_time: float, samples_per_cycle: int, fidelity: str = "incompressible",
               method: Optional[str] = None) -> _core.SteadyStateSettings:
-    if mode not in MODES:
-        raise ValueError(f"mode: expected 'bounce' or 'roll', got {mode!r}")
     s = _core.SteadyStateSettings()
-    s.mode = MODES[mode]
+    s.mode = mode
     s.amplitude = float(amplitude)
     s.tolerance = float(tolerance)
     s.max_cycles = int(max_cycles)
@@ -71,74 +98,86 @@ def _settings(mode: str, amplitude: float, tolerance: float, rtol: float, atol: 
     return s
 
 
-def transmissibility(cfg: Config, freqs: npt.ArrayLike, mode: str = "bounce", amplitude: float = 0.01, *,
+def transmissibility(vehicle: Vehicle, freqs: npt.ArrayLike, mode: str = "bounce", amplitude: float = 0.01, *,
                      threads: Optional[int] = None, progress: Optional[bool] = None, tolerance: float = 1e-3,
                      rtol: float = 1e-8, atol: float = 1e-10, max_cycles: int = 4000, max_time: float = 400.0,
                      samples_per_cycle: int = 32, label: str = "",
                      fidelity: str = "incompressible", method: Optional[str] = None) -> Transmissibility:
-    """Steady-state transmissibility of ``cfg`` at each frequency [Hz] under a harmonic road
-    input of ``amplitude`` [m] at both tyres, in phase ("bounce") or out of phase ("roll").
-    Each frequency runs from rest until the response amplitude over ``5`` consecutive
-    cycles agrees within ``tolerance``; frequencies run in parallel C++ threads (all cores
-    by default) with the GIL released. Raises SimulationError naming any frequency that
-    failed or did not settle; Ctrl-C cancels the sweep promptly. ``fidelity``: the thesis'
-    "incompressible" model or the "compressible" one; ``method``: as for hl.simulate
-    ("dopri5", "rodas5p", "adams", "bdf"; default None: dopri5, rodas5p when compressible); ``progress``: a bar
-    (True), none (False) or, by default, one only when stderr is a terminal."""
-    if not isinstance(cfg, Config):
-        raise ValueError(f"cfg: expected a hydrolink Config, got {type(cfg).__name__}")
+    """Steady-state transmissibility of ``vehicle`` (a roll-plane ``Config`` or a
+    ``FullVehicle``) at each frequency [Hz] under a harmonic road input of ``amplitude`` [m]
+    at every tyre in the pattern of ``mode``: roll plane "bounce" (in phase) or "roll" (out
+    of phase); full vehicle "heave", "roll", "pitch" or "warp" (see :class:`Transmissibility`).
+    Each frequency runs from rest until the mode's body and axle amplitudes over ``5``
+    consecutive cycles agree within ``tolerance``; frequencies run in parallel C++ threads
+    (all cores by default) with the GIL released. Raises SimulationError naming any
+    frequency that failed or did not settle; Ctrl-C cancels the sweep promptly. ``fidelity``:
+    the thesis' "incompressible" model or the "compressible" one; ``method``: as for
+    hl.simulate ("dopri5", "rodas5p", "adams", "bdf"; default None: dopri5, rodas5p when
+    compressible); ``progress``: a bar (True), none (False) or, by default, one only when
+    stderr is a terminal."""
+    vehicle = _check_vehicle(vehicle)
     f = np.atleast_1d(np.asarray(freqs, dtype=float))
     if f.ndim != 1 or f.size == 0:
         raise ValueError(f"freqs: expected a non-empty 1-D array of frequencies [Hz], got shape {f.shape}")
     bad = np.flatnonzero(~(np.isfinite(f) & (f > 0)))
     if bad.size:
         raise ValueError(f"freqs[{bad[0]}]: expected a finite frequency > 0 Hz, got {f[bad[0]]!r}")
-    settings = _settings(mode, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle, fidelity,
+    code = _mode(vehicle, mode)
+    settings = _settings(code, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle, fidelity,
                          method)
+    model = vehicle.model
+    name = _name(vehicle)
     control = _core.SweepControl()
     t0 = time.perf_counter()
-    results = run_cancellable(lambda: _core.frequency_sweep(cfg.model, f.tolist(), settings, int(threads or 0), control),
-                              control, total=f.size, desc=f"{label or cfg.name} {mode}", unit="freq",
+    results = run_cancellable(lambda: _core.frequency_sweep(model, f.tolist(), settings, int(threads or 0), control),
+                              control, total=f.size, desc=f"{label or name} {mode}", unit="freq",
                               progress=progress, name="hydrolink-sweep")
     failed = [(r.frequency, r.error) for r in results if not r.converged]
     if failed:
         listed = "; ".join(f"{fr:g} Hz: {e}" for fr, e in failed[:5])
-        sweep_error = SimulationError(f"transmissibility of {cfg.name} ({mode}) failed at {len(failed)} "
+        sweep_error = SimulationError(f"transmissibility of {name} ({mode}) failed at {len(failed)} "
                                       f"frequencies: {listed}")
         # The attributes every SimulationError has; a sweep has no single time or state.
         sweep_error.t, sweep_error.flag, sweep_error.state = float("nan"), "SWEEP_FAILED", []
         raise sweep_error
-    amp = np.array([r.amplitude for r in results])
-    ref = _reference(cfg, mode, amplitude)
-    cols = (0, 2) if mode == "bounce" else (1, 3)
-    return Transmissibility(freq=f, sprung=amp[:, cols[0]] / ref, unsprung=amp[:, cols[1]] / ref,
+    modal = np.array([r.mode_amplitude for r in results])
+    ref = _core.response_pattern(model, code).road_reference * abs(amplitude)
+    return Transmissibility(freq=f, sprung=modal[:, 0] / ref, unsprung=modal[:, 1] / ref,
                             cycles=np.array([r.cycles for r in results]),
-                            converged=np.array([r.converged for r in results]), amplitude=amp, mode=mode,
-                            input_amplitude=float(amplitude), label=label or cfg.name,
+                            converged=np.array([r.converged for r in results]),
+                            amplitude=np.array([r.amplitude for r in results]), mode=mode,
+                            input_amplitude=float(amplitude), label=label or name,
                             wall_time=time.perf_counter() - t0,
                             rate_amplitude=np.array([r.rate_amplitude for r in results]),
                             strut_velocity=np.array([r.strut_velocity_amplitude for r in results]))
 
 
-def linear_transmissibility(cfg: Config, freqs: npt.ArrayLike, mode: str = "bounce") -> Transmissibility:
+def linear_transmissibility(vehicle: Vehicle, freqs: npt.ArrayLike, mode: str = "bounce") -> Transmissibility:
     """Analytic frequency response of the model linearised at static equilibrium:
-    (K - w^2 M + i w C) Q = (B_x + i w B_xd) g (orifices add no linear damping)."""
-    if mode not in MODES:
-        raise ValueError(f"mode: expected 'bounce' or 'roll', got {mode!r}")
-    lin = cfg.model.linearize(cfg.gravity_roll_moment)
+    (K - w^2 M + i w C) Q = (B_x + i w B_xd) g (orifices add no linear damping), g the
+    mode's road pattern; either vehicle, the modes and ratios of :func:`transmissibility`."""
+    vehicle = _check_vehicle(vehicle)
+    code = _mode(vehicle, mode)
+    model = vehicle.model
+    cfg = vehicle.config if isinstance(vehicle, FullVehicle) else vehicle
+    lin = model.linearize(cfg.gravity_roll_moment)
     m, c, k = lin.mass, lin.damping, lin.stiffness
     bx, bxd = np.asarray(lin.road_displacement), np.asarray(lin.road_rate)
-    g = np.array([1.0, 1.0]) if mode == "bounce" else np.array([1.0, -1.0])
+    pat = _core.response_pattern(model, code)
+    g = np.asarray(pat.road_gain)
+    rows = np.array([pat.body, pat.axles])
     f = np.atleast_1d(np.asarray(freqs, dtype=float))
-    amp = np.empty((f.size, 4))
+    amp = np.empty((f.size, rows.shape[1]))
+    modal = np.empty((f.size, 2))
     for i, fi in enumerate(f):
         w = 2 * np.pi * fi
-        amp[i] = np.abs(np.linalg.solve(k - w * w * m + 1j * w * c, (bx + 1j * w * bxd) @ g))
-    ref = _reference(cfg, mode, 1.0)
-    cols = (0, 2) if mode == "bounce" else (1, 3)
-    return Transmissibility(freq=f, sprung=amp[:, cols[0]] / ref, unsprung=amp[:, cols[1]] / ref,
+        q = np.linalg.solve(k - w * w * m + 1j * w * c, (bx + 1j * w * bxd) @ g)
+        amp[i] = np.abs(q)
+        modal[i] = np.abs(rows @ q)
+    ref = pat.road_reference
+    return Transmissibility(freq=f, sprung=modal[:, 0] / ref, unsprung=modal[:, 1] / ref,
                             cycles=np.zeros(f.size, int), converged=np.ones(f.size, bool), amplitude=amp,
-                            mode=mode, input_amplitude=1.0, label=f"{cfg.name} (linear)")
+                            mode=mode, input_amplitude=1.0, label=f"{_name(vehicle)} (linear)")
 
 
 @dataclass(frozen=True)

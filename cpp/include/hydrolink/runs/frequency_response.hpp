@@ -1,6 +1,9 @@
 // Frequency response by time integration to steady state (Sec. 4.5): a harmonic road
-// input in phase (bounce) or out of phase (roll) is run cycle by cycle until the response
-// amplitude stops changing; sweeps run frequencies in parallel C++ threads.
+// input in one of the vehicle's modes is run cycle by cycle until the response amplitude
+// stops changing; sweeps run frequencies in parallel C++ threads. Either vehicle of the one
+// VehicleModel: the roll plane (bounce, roll: both tyres in phase or out of phase) or the
+// full vehicle (heave = bounce: all wheels in phase; roll: left against right; pitch: front
+// against rear; warp: diagonal, FL and RR against FR and RL).
 #pragma once
 
 #include <array>
@@ -13,7 +16,24 @@
 
 namespace hydrolink {
 
-enum class ResponseMode : int { kBounce = 0, kRoll = 1 };
+enum class ResponseMode : int { kBounce = 0, kRoll = 1, kPitch = 2, kWarp = 3 };
+
+// A mode as the sweep drives and reads it: the road displacement under each tyre per unit
+// road amplitude, and the mode's coordinate of the body and of the axles as rows c (nq) of
+// c . q. One axle: bounce x_s, x_u; roll theta_s, theta_u. Two axles: heave z_b and
+// (z_f + z_r) / 2; roll theta and (theta_f + theta_r) / 2; pitch phi and (z_f - z_r) / l
+// (l the wheelbase); warp: the body's roll theta (a rigid body has no warp: what of the
+// road's warp reaches it) and the axles' warp (theta_f - theta_r) / 2.
+struct ResponsePattern {
+  std::vector<double> road_gain;   // (nstation) -, station order (left, right per axle)
+  std::vector<double> body, axles;  // (nq) rows of the mode coordinates
+  // The axles' mode coordinate with every axle following the road (the tyres' heights at
+  // unit amplitude): the reference of a transmissibility (1 for bounce; 2 / (l_wl + l_wr)
+  // rad/m for the roll plane's roll, Theta_e of Sec. 4.2.2; averaged over the axles).
+  double road_reference{1.0};
+};
+// std::invalid_argument for pitch or warp of a one-axle vehicle.
+ResponsePattern response_pattern(const VehicleModel& model, ResponseMode mode);
 
 struct SteadyStateSettings {
   ResponseMode mode{ResponseMode::kBounce};
@@ -31,15 +51,16 @@ struct SteadyStateSettings {
 
 struct SteadyStateResponse {
   double frequency{0.0};                // Hz
-  std::array<double, 4> amplitude{};    // half peak-to-peak of x_s, theta_s, x_u, theta_u, last cycle
-  std::array<double, 4> rate_amplitude{};   // the same of their rates
-  std::array<double, 2> strut_velocity_amplitude{};  // m/s, half peak-to-peak of z'_l, z'_r (Fig 5.7)
+  std::vector<double> amplitude;        // (nq) half peak-to-peak of each coordinate q, last cycle
+  std::vector<double> rate_amplitude;   // (nq) the same of their rates
+  std::vector<double> strut_velocity_amplitude;  // (nstation) m/s, of the strut velocities z' (Fig 5.7)
+  std::array<double, 2> mode_amplitude{};  // of the pattern's body and axle coordinates (what converges)
   int cycles{0};                        // cycles run
   bool converged{false};
   std::string error;                    // non-empty if the run failed or was cancelled
 };
 
-// One frequency of the one-axle (roll-plane) vehicle. Never throws for a solver failure:
+// One frequency of either vehicle. Never throws for a solver failure:
 // the error is in the result.
 SteadyStateResponse steady_state_response(const VehicleModel& model, double frequency,
                                           const SteadyStateSettings& settings,
