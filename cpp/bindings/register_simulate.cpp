@@ -156,6 +156,7 @@ void register_simulate(py::module_& m) {
       .def_readwrite("max_cycles", &SteadyStateSettings::max_cycles)
       .def_readwrite("max_time", &SteadyStateSettings::max_time)
       .def_readwrite("samples_per_cycle", &SteadyStateSettings::samples_per_cycle)
+      .def_readwrite("chain_length", &SteadyStateSettings::chain_length)
       .def_readwrite("solver", &SteadyStateSettings::solver)
       .def_readwrite("fidelity", &SteadyStateSettings::fidelity);
   py::class_<SteadyStateResponse>(m, "SteadyStateResponse")

@@ -404,6 +404,7 @@ class SteadyStateSettings:
     max_cycles: int
     max_time: float
     samples_per_cycle: int
+    chain_length: int
     solver: SolverOptions
     fidelity: Fidelity
 

@@ -25,6 +25,7 @@ void SteadyStateSettings::validate() const {
   if (max_cycles < min_cycles) detail::throw_invalid("max_cycles", max_cycles, ">= min_cycles = " + std::to_string(min_cycles));
   detail::require_positive("max_time", max_time);
   if (samples_per_cycle < 8) detail::throw_invalid("samples_per_cycle", samples_per_cycle, ">= 8");
+  if (chain_length < 1) detail::throw_invalid("chain_length", chain_length, ">= 1");
   solver.validate();
   check_method(solver.method, fidelity == Fidelity::kCompressible, "the compressible fidelity");
 }
@@ -80,7 +81,8 @@ ResponsePattern response_pattern(const VehicleModel& model, ResponseMode mode) {
 }
 
 SteadyStateResponse steady_state_response(const VehicleModel& model, double frequency,
-                                          const SteadyStateSettings& s, const std::atomic<bool>* cancel) {
+                                          const SteadyStateSettings& s, const std::atomic<bool>* cancel,
+                                          const std::vector<double>* start, std::vector<double>* end) {
   SteadyStateResponse out;
   out.frequency = frequency;
   const int nq = model.num_coordinates(), ns = model.num_stations();
@@ -99,6 +101,7 @@ SteadyStateResponse steady_state_response(const VehicleModel& model, double freq
     VehicleSystem sys(model, ex, s.fidelity);
     const SolverOptions opt = run_options(model, ex, s.solver, s.fidelity);
     std::vector<double> state = model.rest_state(s.fidelity);
+    if (start && start->size() == state.size()) state = *start;
     double* y = state.data();
     const std::unique_ptr<Stepper> integ = make_stepper(sys, opt, 0.0, y);
     const double period = 1.0 / frequency;
@@ -177,6 +180,7 @@ SteadyStateResponse steady_state_response(const VehicleModel& model, double freq
         }
         if (steady) {
           out.converged = true;
+          if (end) *end = state;
           return out;
         }
       }
@@ -194,14 +198,26 @@ std::vector<SteadyStateResponse> frequency_sweep(const VehicleModel& model, cons
   settings.validate();
   for (size_t i = 0; i < freqs.size(); ++i) detail::require_positive("freqs[" + std::to_string(i) + "]", freqs[i]);
   std::vector<SteadyStateResponse> out(freqs.size());
-  // Highest frequencies first: they take the most cycles, so the pool ends evenly.
+  // Sorted ascending and cut into chains of chain_length: each frequency of a chain starts
+  // from the steady state of the one before it (a failed one: the next starts from rest).
   std::vector<size_t> order(freqs.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return freqs[a] > freqs[b]; });
-  parallel_for(order.size(), threads, [&](size_t k) {
-    const size_t i = order[k];
-    out[i] = steady_state_response(model, freqs[i], settings, cancel);  // never throws
-    if (done) done->fetch_add(1);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return freqs[a] < freqs[b]; });
+  const size_t L = static_cast<size_t>(settings.chain_length);
+  const size_t nchain = (order.size() + L - 1) / L;
+  // Highest chains first: they take the most cycles, so the pool ends evenly.
+  parallel_for(nchain, threads, [&](size_t k) {
+    const size_t c = nchain - 1 - k;
+    std::vector<double> state;
+    bool warm = false;
+    for (size_t j = c * L; j < std::min(order.size(), (c + 1) * L); ++j) {
+      const size_t i = order[j];
+      std::vector<double> next;
+      out[i] = steady_state_response(model, freqs[i], settings, cancel, warm ? &state : nullptr, &next);  // never throws
+      warm = out[i].converged;
+      if (warm) state.swap(next);
+      if (done) done->fetch_add(1);
+    }
   });
   return out;
 }

@@ -78,8 +78,9 @@ def _name(vehicle: Vehicle) -> str:
 
 def _settings(mode: _core.ResponseMode, amplitude: float, tolerance: float, rtol: float, atol: float, max_cycles: int,
               max_time: float, samples_per_cycle: int, fidelity: str = "incompressible",
-              method: Optional[str] = None) -> _core.SteadyStateSettings:
+              method: Optional[str] = None, chain_length: int = 1) -> _core.SteadyStateSettings:
     s = _core.SteadyStateSettings()
+    s.chain_length = int(chain_length)
     s.mode = mode
     s.amplitude = float(amplitude)
     s.tolerance = float(tolerance)
@@ -102,7 +103,8 @@ def transmissibility(vehicle: Vehicle, freqs: npt.ArrayLike, mode: str = "bounce
                      threads: Optional[int] = None, progress: Optional[bool] = None, tolerance: float = 1e-3,
                      rtol: float = 1e-8, atol: float = 1e-10, max_cycles: int = 4000, max_time: float = 400.0,
                      samples_per_cycle: int = 32, label: str = "",
-                     fidelity: str = "incompressible", method: Optional[str] = None) -> Transmissibility:
+                     fidelity: str = "incompressible", method: Optional[str] = None,
+                     chain_length: int = 1) -> Transmissibility:
     """Steady-state transmissibility of ``vehicle`` (a roll-plane ``Config`` or a
     ``FullVehicle``) at each frequency [Hz] under a harmonic road input of ``amplitude`` [m]
     at every tyre in the pattern of ``mode``: roll plane "bounce" (in phase) or "roll" (out
@@ -114,7 +116,8 @@ def transmissibility(vehicle: Vehicle, freqs: npt.ArrayLike, mode: str = "bounce
     the thesis' "incompressible" model or the "compressible" one; ``method``: as for
     hl.simulate ("dopri5", "rodas5p", "adams", "bdf"; default None: dopri5, rodas5p when
     compressible); ``progress``: a bar (True), none (False) or, by default, one only when
-    stderr is a terminal."""
+    stderr is a terminal. ``chain_length``: the sorted frequencies run in chains of this
+    many, each from the steady state of the one before (1: each from rest)."""
     vehicle = _check_vehicle(vehicle)
     f = np.atleast_1d(np.asarray(freqs, dtype=float))
     if f.ndim != 1 or f.size == 0:
@@ -124,7 +127,7 @@ def transmissibility(vehicle: Vehicle, freqs: npt.ArrayLike, mode: str = "bounce
         raise ValueError(f"freqs[{bad[0]}]: expected a finite frequency > 0 Hz, got {f[bad[0]]!r}")
     code = _mode(vehicle, mode)
     settings = _settings(code, amplitude, tolerance, rtol, atol, max_cycles, max_time, samples_per_cycle, fidelity,
-                         method)
+                         method, chain_length)
     model = vehicle.model
     name = _name(vehicle)
     control = _core.SweepControl()

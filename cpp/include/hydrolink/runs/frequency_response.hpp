@@ -44,6 +44,11 @@ struct SteadyStateSettings {
   int max_cycles{4000};
   double max_time{400.0};      // s of simulated time per frequency
   int samples_per_cycle{32};   // samples a cycle; extrema refined by a parabola through the largest and its neighbours
+  // A sweep runs its frequencies (sorted) in chains of this many, each from the steady state
+  // the previous one ended in (at the road's phase 0, where every cycle ends) instead of from
+  // rest: a shorter transient. 1 = every frequency from rest. Fixed chains, so the numbers do
+  // not depend on the thread count.
+  int chain_length{1};
   SolverOptions solver{};
   Fidelity fidelity{Fidelity::kIncompressible};
   void validate() const;       // std::invalid_argument naming the field
@@ -61,10 +66,13 @@ struct SteadyStateResponse {
 };
 
 // One frequency of either vehicle. Never throws for a solver failure:
-// the error is in the result.
+// the error is in the result. `start`: the state to start from (nullptr: rest); `end`: if
+// given, receives the state at the end of the last cycle (a whole number of periods).
 SteadyStateResponse steady_state_response(const VehicleModel& model, double frequency,
                                           const SteadyStateSettings& settings,
-                                          const std::atomic<bool>* cancel = nullptr);
+                                          const std::atomic<bool>* cancel = nullptr,
+                                          const std::vector<double>* start = nullptr,
+                                          std::vector<double>* end = nullptr);
 
 // Many frequencies over `threads` threads (<= 0: all cores). `done` counts finished
 // frequencies (for a progress bar); setting `cancel` stops the sweep promptly.
