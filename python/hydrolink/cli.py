@@ -326,9 +326,16 @@ def run(args: argparse.Namespace) -> int:
 
 # -- sweep ----------------------------------------------------------------------------------
 
+#: The sweep's modes: the roll plane's bounce and roll, the full vehicle's heave, roll, pitch,
+#: warp (hl.transmissibility's); "heave" of a roll-plane vehicle is its bounce.
+SWEEP_MODES = ("roll", "heave", "pitch", "warp", "bounce")
+
+
 def _sweep_arguments(p: argparse.ArgumentParser) -> None:
     _common_arguments(p, "the PNG to write (default out/sweep_<vehicle>_<mode>.png)", fidelity=False)
-    p.add_argument("--mode", default="roll", choices=("bounce", "roll"), help="in-phase (bounce) or out-of-phase (roll) road")
+    p.add_argument("--mode", default="roll", choices=SWEEP_MODES,
+                   help="road pattern: roll (left against right, default), heave/bounce (in phase); full "
+                        "vehicles also pitch (front against rear) and warp (diagonal)")
     p.add_argument("--f-min", type=float, default=0.3, help="Hz (default 0.3)")
     p.add_argument("--f-max", type=float, default=20.0, help="Hz (default 20)")
     p.add_argument("--points", type=int, default=25, help="frequencies, log-spaced (default 25)")
@@ -336,36 +343,45 @@ def _sweep_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--linear", action="store_true", help="the linearised model's response (fast) instead of time integration")
 
 
-@subcommand("sweep", "transmissibility of a roll-plane vehicle: a table and a PNG",
+@subcommand("sweep", "transmissibility of a vehicle (roll plane or full): a table and a PNG",
             "Steady-state transmissibility under a harmonic road (time integration to steady state\n"
-            "in parallel C++ threads, or --linear). Roll-plane vehicles (the core's steady-state\n"
-            "sweep is one-axle).\n\n"
-            "examples:\n  hydrolink sweep IC-3 --mode roll\n  hydrolink sweep unconnected --mode bounce --linear",
+            "in parallel C++ threads, or --linear): the body's (sprung) and the axles' (unsprung)\n"
+            "amplitude of the mode's coordinate over the road's (hl.Transmissibility). Roll-plane\n"
+            "vehicles: bounce (heave) and roll; full vehicles: heave, roll, pitch and warp.\n\n"
+            "examples:\n  hydrolink sweep IC-3 --mode roll\n  hydrolink sweep unconnected --mode bounce --linear\n"
+            "  hydrolink sweep truck --mode pitch --f-max 15",
             _sweep_arguments)
 def sweep(args: argparse.Namespace) -> int:
     from .output import plotting
     v = _load(args.vehicle)
-    if not isinstance(v, Config):
-        raise BadInput(f"sweep: {args.vehicle} is a full vehicle; the steady-state sweep takes roll-plane vehicles "
-                       "(type = 'roll-plane'); use 'hydrolink run' for a full vehicle")
     if not (0 < args.f_min < args.f_max) or args.points < 2:
         raise BadInput(f"--f-min, --f-max, --points: expected 0 < f-min < f-max and points >= 2, "
                        f"got {args.f_min!r}, {args.f_max!r}, {args.points!r}")
+    mode = args.mode
+    if isinstance(v, Config):
+        mode = "bounce" if mode == "heave" else mode
+        if mode not in ("bounce", "roll"):
+            raise BadInput(f"--mode: {mode!r} needs a full vehicle; {args.vehicle} is a roll-plane vehicle "
+                           "(expected bounce, heave or roll)")
+    elif mode == "bounce":
+        mode = "heave"
+    name = _label(v)
     freqs = np.geomspace(args.f_min, args.f_max, args.points)
-    tr = (linear_transmissibility(v, freqs, args.mode) if args.linear
-          else transmissibility(v, freqs, args.mode, amplitude=args.amplitude))
+    # chain_length: each frequency from the previous one's steady state (docs/performance.md).
+    tr = (linear_transmissibility(v, freqs, mode) if args.linear
+          else transmissibility(v, freqs, mode, amplitude=args.amplitude, chain_length=8))
     print(_table([[f, s, u] for f, s, u in zip(tr.freq, tr.sprung, tr.unsprung)],
-                 ["frequency [Hz]", f"sprung T_{args.mode}", f"unsprung T_{args.mode}"]))
+                 ["frequency [Hz]", f"sprung T_{mode}", f"unsprung T_{mode}"]))
     fig, ax = plotting.pyplot.subplots(figsize=(7, 4))
-    ax.loglog(tr.freq, tr.sprung, "o-", ms=3, label="sprung")
-    ax.loglog(tr.freq, tr.unsprung, "s-", ms=3, label="unsprung")
+    ax.loglog(tr.freq, tr.sprung, "o-", ms=3, label="sprung (body)")
+    ax.loglog(tr.freq, tr.unsprung, "s-", ms=3, label="unsprung (axles)")
     ax.set_xlabel("Frequency [Hz]")
     ax.set_ylabel("Transmissibility [-]")
-    ax.set_title(f"{v.name}: {args.mode} transmissibility{' (linearised)' if args.linear else ''}")
+    ax.set_title(f"{name}: {mode} transmissibility{' (linearised)' if args.linear else ''}")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    png = plotting.save(fig, args.out or Path("out") / f"sweep_{v.name}_{args.mode}.png")
+    png = plotting.save(fig, args.out or Path("out") / f"sweep_{name}_{mode}.png")
     print(f"wrote {png}")
     return OK
 

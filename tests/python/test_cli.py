@@ -93,8 +93,21 @@ def test_sweep(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     png = tmp_path / "sweep.png"
     assert cli.main(["sweep", "IC-3", "--mode", "roll", "--linear", "--points", "6", "--out", str(png)]) == 0
     assert "sprung T_roll" in capsys.readouterr().out and png.stat().st_size > 10_000
-    assert cli.main(["sweep", "truck"]) == 2
-    assert "roll-plane" in capsys.readouterr().err
+    assert cli.main(["sweep", "IC-3", "--mode", "pitch", "--linear"]) == 2
+    assert "needs a full vehicle" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("mode", ["roll", "warp"])
+def test_sweep_of_a_full_vehicle_file(mode: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # The time-integrated sweep of a shipped full vehicle: its table is hl.transmissibility's.
+    png = tmp_path / f"truck_{mode}.png"
+    args = ["sweep", "truck", "--mode", mode, "--points", "3", "--f-min", "0.8", "--f-max", "6", "--out", str(png)]
+    assert cli.main(args) == 0
+    out = capsys.readouterr().out
+    assert f"sprung T_{mode}" in out and png.stat().st_size > 10_000
+    tr = hl.transmissibility(cli._load("truck"), np.geomspace(0.8, 6.0, 3), mode, chain_length=8, progress=False)
+    for f, s, u in zip(tr.freq, tr.sprung, tr.unsprung):
+        assert f"{f:.6g}" in out and f"{s:.6g}" in out and f"{u:.6g}" in out, (f, s, u)
 
 
 # -- every manoeuvre of scenarios/full_vehicle.py on the example vehicles, CLI and Python ----------
