@@ -19,6 +19,7 @@ states only (outputs="states") against their own floor, and batches of both.
 from __future__ import annotations
 
 import argparse
+import os
 import resource
 import sys
 import time
@@ -43,10 +44,121 @@ def best(fn, repeat):
     return min(times), out
 
 
+def _load() -> str:
+    one, five, fifteen = os.getloadavg()
+    return f"load average {one:.1f} / {five:.1f} / {fifteen:.1f} on {os.cpu_count()} cores"
+
+
+def _cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
+
+
+def sweep_section(args):
+    """5 presets x 200 frequencies: wall and CPU time of each setting beside the load, and
+    each setting's largest difference from a tight-tolerance sweep."""
+    print("\n## Sweep throughput: 5 presets x 200 frequencies (0.2-12 Hz), bounce, all cores\n")
+    freqs = np.linspace(0.2, 12.0, 200 if not args.quick else 60)
+    settings = {
+        "adams": dict(method="adams"),
+        "dopri5": dict(method="dopri5"),
+        # Each frequency from the previous one's steady state (chains of 8), rtol 1e-6: the
+        # steady-state tolerance 1e-3, not the integration, sets the accuracy (measured below).
+        "dopri5 continued": dict(method="dopri5", chain_length=8, rtol=1e-6, atol=1e-9),
+        "reference": dict(method="dopri5", chain_length=8, tolerance=1e-5, rtol=1e-10, atol=1e-13),
+    }
+    sweeps = {}
+    print("| setting | options | frequencies | wall [s] | CPU [s] | cycles a frequency | max rel. difference "
+          "from the reference | load during |")
+    print("|---|---|---:|---:|---:|---:|---:|---|")
+    out = {}
+    for label in ("reference", "adams", "dopri5", "dopri5 continued"):
+        c0, t0 = _cpu(), time.perf_counter()
+        out[label] = [hl.transmissibility(hl.preset(name), freqs, "bounce", progress=False, **settings[label])
+                      for name in hl.PRESETS]
+        sweeps[label + " time"], sweeps[label + " cpu"] = time.perf_counter() - t0, _cpu() - c0
+        sweeps[label + " load"] = _load()
+    for label in ("adams", "dopri5", "dopri5 continued", "reference"):
+        diff = max(float(np.max(np.abs(getattr(b, k) - getattr(a, k)) / np.abs(getattr(a, k))))
+                   for a, b in zip(out["reference"], out[label]) for k in ("sprung", "unsprung"))
+        sweeps[label + " diff"] = diff
+        cycles = np.mean(np.concatenate([t.cycles for t in out[label]]))
+        opts = ", ".join(f"{k}={v}" for k, v in settings[label].items())
+        print(f"| {label} | {opts} | {5 * len(freqs)} | {sweeps[label + ' time']:.2f} | {sweeps[label + ' cpu']:.2f} "
+              f"| {cycles:.1f} | {diff:.1e} | {sweeps[label + ' load']} |")
+    print("\nCPU: the process's user + kernel seconds (both threads); on 2 free cores the wall time is about half "
+          "of it. The reference: steady-state tolerance 1e-5, rtol 1e-10.")
+    return sweeps
+
+
+def batch_section(args, cfg, road):
+    """A batch of 40 short runs on 1 and 2 threads, several repeats: wall time, and each
+    thread's CPU time (CLOCK_THREAD_CPUTIME_ID, summed over the jobs it ran), which other
+    processes on the machine do not stretch."""
+    from hydrolink import _core, batch as hl_batch
+
+    repeats = 3 if args.quick else 7
+    print(f"\n## Batch scaling: 40 runs of the out-of-phase bump, {repeats} repeats\n")
+    print("C++ batch (_core.simulate_batch, no Python result wrapping): per repeat the wall time and each worker "
+          "thread's CPU time over its jobs. On a loaded machine the wall time includes waiting for a core; the "
+          "threads' CPU does not: the 2-thread batch's wall time on two free cores is its busiest thread's CPU "
+          "(plus the thread start), so 'CPU scaling' = CPU of the 1-thread batch / CPU of the busiest thread of "
+          "the 2-thread one is the scaling the code allows. hl.run_batch adds the Python wrapping of each "
+          "result (serial).\n")
+    print("| method | outputs | threads | wall [s] min / median | per-thread CPU [s] (median repeat) "
+          "| busiest thread CPU [s] min / median | hl.run_batch wall [s] min | load |")
+    print("|---|---|---:|---:|---|---:|---:|---|")
+    scaling = {}
+    for method in ("adams", "dopri5"):
+        for outputs in ("all", "states"):
+            jobs = [dict(config=cfg.replace(orifice_area=a), road=road, t_end=T_END, dt=DT, method=method,
+                         outputs=outputs) for a in np.linspace(2e-4, 5e-4, 40)]
+            cargs = [p[1] for p in hl_batch.prepare_jobs(jobs)]
+            stats = {}
+            for threads in (1, 2):
+                walls, busiest, per = [], [], []
+                for _ in range(repeats):
+                    t0 = time.perf_counter()
+                    res = _core.simulate_batch(cargs, threads)
+                    walls.append(time.perf_counter() - t0)
+                    cpu = np.zeros(threads)
+                    for o in res:
+                        cpu[o.worker] += o.cpu_time
+                    del res  # freed before the next batch: its buffers are the next one's
+                    busiest.append(cpu.max())
+                    per.append(cpu)
+                py_wall = min(best(lambda: hl.run_batch(jobs, threads=threads, progress=False), 1)[0]
+                              for _ in range(2 if args.quick else 3))
+                med = int(np.argsort(walls)[len(walls) // 2])
+                stats[threads] = (min(walls), float(np.median(walls)), min(busiest), float(np.median(busiest)),
+                                  py_wall, float(np.sum(per[0])))
+                print(f"| {method} | {outputs} | {threads} | {min(walls):.3f} / {np.median(walls):.3f} | "
+                      f"{' + '.join(f'{c:.3f}' for c in per[med])} | {min(busiest):.3f} / {np.median(busiest):.3f} | "
+                      f"{py_wall:.3f} | {_load()} |")
+            one, two = stats[1], stats[2]
+            scaling[method, outputs] = dict(wall=one[0] / two[0], cpu=one[2] / two[2], python=one[4] / two[4])
+    print("\n| method | outputs | wall scaling (min 1 / min 2) | CPU scaling (1-thread CPU / busiest of 2) "
+          "| hl.run_batch wall scaling |")
+    print("|---|---|---:|---:|---:|")
+    for (method, outputs), s in scaling.items():
+        print(f"| {method} | {outputs} | {s['wall']:.2f}x | {s['cpu']:.2f}x | {s['python']:.2f}x |")
+    return scaling
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="fewer repeats, skip the slowest alternatives")
+    ap.add_argument("--only", choices=("sweep", "batch"), default=None,
+                    help="run one section only (the sweep throughput or the batch scaling)")
     args = ap.parse_args()
+    if args.only:
+        print(f"# hydrolink benchmarks — {describe()}")
+        print(f"# command: python benchmarks/run.py{' --quick' if args.quick else ''} --only {args.only}")
+        if args.only == "sweep":
+            sweep_section(args)
+        else:
+            batch_section(args, hl.preset("IC-3"), hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"))
+        return
     rep = 3 if args.quick else 7
     cfg = hl.preset("IC-3")
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
@@ -195,56 +307,8 @@ def main():
             qs.append(sol.sol(te)[:4].T)
             y = sol.y[:, -1]
         print(f"| {method} | {nstep} | {nfev} | {err(np.vstack(qs)):.1e} |")
-    print("\n## Sweep throughput: 5 presets x 200 frequencies (0.2-12 Hz), bounce, all cores\n")
-    freqs = np.linspace(0.2, 12.0, 200 if not args.quick else 60)
-    sweeps = {}
-    for method in ("adams", "dopri5"):
-        t0 = time.perf_counter()
-        sweeps[method] = [hl.transmissibility(hl.preset(name), freqs, "bounce", progress=False, method=method)
-                          for name in hl.PRESETS]
-        sweeps[method + " time"] = time.perf_counter() - t0
-    sweep_diff = max(float(np.max(np.abs(getattr(b, k) - getattr(a, k)) / np.abs(getattr(a, k))))
-                     for a, b in zip(sweeps["adams"], sweeps["dopri5"]) for k in ("sprung", "unsprung"))
-    for method in ("adams", "dopri5"):
-        w = sweeps[method + " time"]
-        print(f"{method}: {5 * len(freqs)} frequencies in {w:.2f} s = {5 * len(freqs) / w:.0f} frequencies/s")
-    print(f"largest relative difference of a transmissibility between the two: {sweep_diff:.1e} "
-          f"(each settles to its own 1e-3 steady-state tolerance)")
-
-    print("\n## Batch scaling: 40 runs of the out-of-phase bump, best of 5\n")
-    print("CPU: the process's user + kernel seconds of the fastest batch (both threads); on a machine shared "
-          "with other jobs the wall-clock scaling needs two free cores, the CPU seconds do not: a 2-thread "
-          "batch that costs no more CPU than the 1-thread one would scale 2x on two free cores.\n")
-    print("| method | outputs | 1 thread [s] | 2 threads [s] | scaling | 2 threads: all / this "
-          "| CPU 1 thread [s] | CPU 2 threads [s] | kernel share 2 threads | page faults 2 threads "
-          "| 2 x CPU 1 / CPU 2 |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
-    scaling = {}
-
-    def batch(jobs, threads):
-        best_wall, cpu = None, None
-        for _ in range(5):
-            c0, t0 = resource.getrusage(resource.RUSAGE_SELF), time.perf_counter()
-            out = hl.run_batch(jobs, threads=threads, progress=False)
-            wall, c1 = time.perf_counter() - t0, resource.getrusage(resource.RUSAGE_SELF)
-            del out  # freed before the next batch: its buffers are the next one's (simulate_batch)
-            if best_wall is None or wall < best_wall:
-                best_wall = wall
-                cpu = (c1.ru_utime - c0.ru_utime, c1.ru_stime - c0.ru_stime, c1.ru_minflt - c0.ru_minflt)
-        return best_wall, cpu
-
-    for method in ("adams", "dopri5"):
-        base2 = None
-        for outputs in ("all", "states"):
-            jobs = [dict(config=cfg.replace(orifice_area=a), road=road, t_end=T_END, dt=DT, method=method,
-                         outputs=outputs) for a in np.linspace(2e-4, 5e-4, 40)]
-            w1, (u1, k1, _) = batch(jobs, 1)
-            w2, (u2, k2, f2) = batch(jobs, 2)
-            base2 = base2 or w2
-            scaling[method, outputs] = w1 / w2
-            print(f"| {method} | {outputs} | {w1:.3f} | {w2:.3f} | {w1 / w2:.2f}x | {base2 / w2:.2f}x | "
-                  f"{u1 + k1:.3f} | {u2 + k2:.3f} | {k2 / max(u2 + k2, 1e-9):.0%} | {f2} | "
-                  f"{2 * (u1 + k1) / max(u2 + k2, 1e-9):.2f}x |")
+    sweeps = sweep_section(args)
+    scaling = batch_section(args, cfg, road)
 
     print("\n## Memory per run\n")
     import tracemalloc
@@ -272,11 +336,11 @@ def main():
     print("\n## Issue 17 targets (items 3 and 4), from the numbers above\n")
     print(f"- a run that asks for states only within 1.5x of its RHS floor: dopri5 {states_floors['dopri5']:.2f}x, "
           f"dopri5 at equal accuracy {states_floors['dopri5-eq']:.2f}x; adams {states_floors['adams']:.2f}x")
-    print(f"- 5 presets x 200 frequencies < 0.5 s on 2 cores: dopri5 {sweeps['dopri5 time']:.2f} s, "
-          f"adams {sweeps['adams time']:.2f} s")
-    print(f"- a batch of 40 short runs >= 1.8x on 2 threads: dopri5 {scaling['dopri5', 'all']:.2f}x (all outputs), "
-          f"{scaling['dopri5', 'states']:.2f}x (states only); adams {scaling['adams', 'all']:.2f}x, "
-          f"{scaling['adams', 'states']:.2f}x")
+    print(f"- 5 presets x 200 frequencies < 0.5 s on 2 cores: dopri5 continued {sweeps['dopri5 continued time']:.2f} s "
+          f"wall, {sweeps['dopri5 continued cpu']:.2f} s CPU ({sweeps['dopri5 continued load']}); dopri5 from rest "
+          f"{sweeps['dopri5 time']:.2f} s wall, {sweeps['dopri5 cpu']:.2f} s CPU; adams {sweeps['adams time']:.2f} s")
+    print("- a batch of 40 short runs >= 1.8x on 2 threads (wall / CPU of the busiest thread): "
+          + "; ".join(f"{m} {o} {s['wall']:.2f}x / {s['cpu']:.2f}x" for (m, o), s in scaling.items()))
 
 
 if __name__ == "__main__":

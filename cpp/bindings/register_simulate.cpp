@@ -188,6 +188,8 @@ void register_simulate(py::module_& m) {
         py::arg("control") = nullptr);
 
   py::class_<BatchOutcome>(m, "BatchOutcome")
+      .def_readonly("cpu_time", &BatchOutcome::cpu_time)
+      .def_readonly("worker", &BatchOutcome::worker)
       .def_readonly("ok", &BatchOutcome::ok)
       .def_property_readonly("result", [](BatchOutcome& o) -> Result& { return o.result; },
                              py::return_value_policy::reference_internal)

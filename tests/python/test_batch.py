@@ -197,3 +197,13 @@ def test_an_explicit_method_for_the_compressible_fidelity_is_refused_before_the_
     jobs = _jobs(2) + [dict(config=hl.preset("IC-3"), t_end=0.1, method="dopri5", fidelity="compressible")]
     with pytest.raises(ValueError, match=r"^jobs\[2\]: method: expected 'bdf', 'rodas5p', 'arkode_dirk' or 'adams' for the compressible"):
         hl.run_batch(jobs, progress=False)
+
+
+def test_batch_outcomes_report_their_thread_and_cpu_time():
+    # What benchmarks/run.py reads a batch's scaling from on a shared machine.
+    from hydrolink import _core, batch
+    args = [p[1] for p in batch.prepare_jobs(_jobs(6))]
+    one = _core.simulate_batch(args, 1)
+    two = _core.simulate_batch(args, 2)
+    assert {o.worker for o in one} == {0} and {o.worker for o in two} <= {0, 1}
+    assert all(o.ok and 0 < o.cpu_time < 10 for o in one + two)

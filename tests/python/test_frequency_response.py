@@ -138,3 +138,20 @@ def test_full_vehicle_quasi_static_modes_follow_the_road():
         hl.transmissibility(vehicle, [1.0], mode="bounce", progress=False)
     with pytest.raises(ValueError, match="vehicle: expected"):
         hl.transmissibility("IC-3", [1.0], progress=False)  # type: ignore[arg-type]
+
+
+def test_continued_sweeps_keep_the_numbers_and_the_thread_independence():
+    # chain_length: each frequency from the previous one's steady state; fixed chains over
+    # the sorted frequencies, whatever their order and the thread count.
+    cfg = hl.preset("IC-1")
+    f = np.array([4.0, 0.5, 8.0, 1.0, 2.0, 1.5, 0.7, 3.0])
+    one = hl.transmissibility(cfg, f, "roll", chain_length=4, threads=1, progress=False)
+    two = hl.transmissibility(cfg, f, "roll", chain_length=4, threads=2, progress=False)
+    np.testing.assert_array_equal(one.sprung, two.sprung)
+    np.testing.assert_array_equal(one.cycles, two.cycles)
+    rest = hl.transmissibility(cfg, f, "roll", progress=False)
+    np.testing.assert_allclose(one.sprung, rest.sprung, rtol=3e-3)  # each settles to 1e-3
+    np.testing.assert_allclose(one.unsprung, rest.unsprung, rtol=3e-3)
+    assert one.cycles.sum() < rest.cycles.sum()
+    with pytest.raises(ValueError, match="chain_length"):
+        hl.transmissibility(cfg, f, "roll", chain_length=0, progress=False)

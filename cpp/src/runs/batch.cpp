@@ -1,6 +1,7 @@
 #include "hydrolink/runs/batch.hpp"
 
 #include <algorithm>
+#include <ctime>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -35,14 +36,30 @@ void reuse_result_buffers() {
 #endif
 }
 
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 }  // namespace
 
 std::vector<BatchOutcome> simulate_batch(const std::vector<BatchJob>& jobs, int threads, std::atomic<long>* done,
                                          const std::atomic<bool>* cancel) {
   reuse_result_buffers();
   std::vector<BatchOutcome> out(jobs.size());
+  std::mutex workers_mutex;
+  std::vector<std::thread::id> workers{std::this_thread::get_id()};  // the caller is worker 0
   parallel_for(jobs.size(), threads, [&](size_t i) {
       BatchOutcome& o = out[i];
+      {
+        std::lock_guard<std::mutex> lock(workers_mutex);
+        const auto id = std::this_thread::get_id();
+        const auto it = std::find(workers.begin(), workers.end(), id);
+        o.worker = static_cast<int>(it - workers.begin());
+        if (it == workers.end()) workers.push_back(id);
+      }
+      const double cpu0 = thread_cpu_seconds();
       if (cancel && cancel->load()) {
         o.kind = "cancelled";
         o.error = "cancelled before it started";
@@ -68,6 +85,7 @@ std::vector<BatchOutcome> simulate_batch(const std::vector<BatchJob>& jobs, int 
           o.error = e.what();
         }
       }
+      o.cpu_time = thread_cpu_seconds() - cpu0;
       if (done) done->fetch_add(1);
   });
   return out;

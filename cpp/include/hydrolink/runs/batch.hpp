@@ -29,6 +29,11 @@ struct BatchOutcome {
   double t{0.0};          // time reached (SimulationError)
   std::string flag;
   std::vector<double> state;
+  // What the job cost, to read a batch's scaling on a shared machine: the CPU time of the
+  // thread that ran it, over the job (CLOCK_THREAD_CPUTIME_ID: not its wall time, which
+  // other processes stretch), and which of the batch's threads that was (0 = the caller).
+  double cpu_time{0.0};   // s
+  int worker{0};
 };
 
 // threads <= 0: all cores. `done` counts finished jobs; `cancel` stops the batch promptly
