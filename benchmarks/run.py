@@ -105,7 +105,7 @@ def batch_section(args, cfg, road):
           "(plus the thread start), so 'CPU scaling' = CPU of the 1-thread batch / CPU of the busiest thread of "
           "the 2-thread one is the scaling the code allows. hl.run_batch adds the Python wrapping of each "
           "result (serial).\n")
-    print("| method | outputs | threads | wall [s] min / median | per-thread CPU [s] (median repeat) "
+    print("| method | outputs | threads | wall [s] min / median | per-thread CPU [s] (the repeat of median wall) "
           "| busiest thread CPU [s] min / median | hl.run_batch wall [s] min | load |")
     print("|---|---|---:|---:|---|---:|---:|---|")
     scaling = {}

@@ -101,7 +101,8 @@ SteadyStateResponse steady_state_response(const VehicleModel& model, double freq
     VehicleSystem sys(model, ex, s.fidelity);
     const SolverOptions opt = run_options(model, ex, s.solver, s.fidelity);
     std::vector<double> state = model.rest_state(s.fidelity);
-    if (start && start->size() == state.size()) state = *start;
+    if (start && start->size() != state.size()) start = nullptr;
+    if (start) state = *start;
     double* y = state.data();
     const std::unique_ptr<Stepper> integ = make_stepper(sys, opt, 0.0, y);
     const double period = 1.0 / frequency;
@@ -116,6 +117,9 @@ SteadyStateResponse steady_state_response(const VehicleModel& model, double freq
     std::array<double, kCols> lo{}, hi{};
     const int max_cycles = std::min<long>(s.max_cycles, std::max<long>(s.min_cycles, std::lround(s.max_time * frequency)));
     const double floor = 1e-4 * std::fabs(s.amplitude) * pat.road_reference;
+    // From a neighbouring frequency's steady state the transient is small: the window's
+    // agreement alone decides (min_cycles guards the start from rest).
+    const int min_cycles = start ? s.window : s.min_cycles;
     for (int c = 0; c < max_cycles; ++c) {
       if (cancel && cancel->load()) {
         out.error = "cancelled";
@@ -166,7 +170,7 @@ SteadyStateResponse steady_state_response(const VehicleModel& model, double freq
       out.cycles = c + 1;
       history.push_back(out.mode_amplitude);
       if (static_cast<int>(history.size()) > s.window) history.pop_front();
-      if (out.cycles >= s.min_cycles && static_cast<int>(history.size()) == s.window) {
+      if (out.cycles >= min_cycles && static_cast<int>(history.size()) == s.window) {
         bool steady = true;
         for (int j = 0; j < 2 && steady; ++j) {
           double mn = INFINITY, mx = -INFINITY;

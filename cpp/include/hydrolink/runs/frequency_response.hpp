@@ -46,7 +46,8 @@ struct SteadyStateSettings {
   int samples_per_cycle{32};   // samples a cycle; extrema refined by a parabola through the largest and its neighbours
   // A sweep runs its frequencies (sorted) in chains of this many, each from the steady state
   // the previous one ended in (at the road's phase 0, where every cycle ends) instead of from
-  // rest: a shorter transient. 1 = every frequency from rest. Fixed chains, so the numbers do
+  // rest: a shorter transient, so min_cycles does not apply to it (window does). 1 = every
+  // frequency from rest. Fixed chains, so the numbers do
   // not depend on the thread count.
   int chain_length{1};
   SolverOptions solver{};
