@@ -107,6 +107,10 @@ def test_a_full_vehicle_of_two_identical_axles_has_the_roll_planes_transmissibil
         np.testing.assert_allclose(full.sprung, plane.sprung, rtol=1e-3)
         np.testing.assert_allclose(full.unsprung, plane.unsprung, rtol=1e-3)
         assert full.amplitude.shape == (3, 7) and full.strut_velocity.shape == (3, 4)
+    # The compressible fidelity through the same mechanism.
+    plane = hl.transmissibility(cfg, [1.0], "roll", fidelity="compressible", progress=False)
+    full = hl.transmissibility(split, [1.0], "roll", fidelity="compressible", progress=False)
+    np.testing.assert_allclose([full.sprung[0], full.unsprung[0]], [plane.sprung[0], plane.unsprung[0]], rtol=1e-3)
 
 
 @pytest.mark.parametrize("mode", ["heave", "roll", "pitch", "warp"])
