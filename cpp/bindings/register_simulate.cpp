@@ -145,7 +145,7 @@ void register_simulate(py::module_& m) {
       .def_readonly("body", &ResponsePattern::body)
       .def_readonly("axles", &ResponsePattern::axles)
       .def_readonly("road_reference", &ResponsePattern::road_reference);
-  m.def("response_pattern", &response_pattern, py::arg("model"), py::arg("mode"));
+  m.def("response_pattern", &response_pattern, py::arg("model"), py::arg("mode"), py::arg("amplitude") = 1.0);
   py::class_<SteadyStateSettings>(m, "SteadyStateSettings")
       .def(py::init<>())
       .def_readwrite("mode", &SteadyStateSettings::mode)

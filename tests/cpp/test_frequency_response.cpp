@@ -93,8 +93,10 @@ TEST(bad_settings_are_rejected) {
 TEST(pitch_and_warp_need_two_axles) {
   const VehicleModel m = check::model("IC-2");
   CHECK_THROWS_WITH(response_pattern(m, ResponseMode::kPitch), std::invalid_argument, "two axles");
-  const ResponsePattern roll = response_pattern(m, ResponseMode::kRoll);
-  CHECK_NEAR(roll.road_reference, 2.0 / (m.params().axles[0].tyre_half_track[0] + m.params().axles[0].tyre_half_track[1]), 1e-15);
+  // The thesis' Theta_e = 2 A / (l_wl + l_wr) and X_e = A, to the last bit.
+  const PerSide& lw = m.params().axles[0].tyre_half_track;
+  CHECK(response_pattern(m, ResponseMode::kRoll, 0.01).road_reference == 2.0 * 0.01 / (lw[0] + lw[1]));
+  CHECK(response_pattern(m, ResponseMode::kBounce, 0.01).road_reference == 0.01);
   SteadyStateSettings s;
   s.mode = ResponseMode::kWarp;
   const auto r = steady_state_response(m, 1.0, s);  // never throws: the reason is in the result

@@ -30,7 +30,7 @@ void SteadyStateSettings::validate() const {
   check_method(solver.method, fidelity == Fidelity::kCompressible, "the compressible fidelity");
 }
 
-ResponsePattern response_pattern(const VehicleModel& model, ResponseMode mode) {
+ResponsePattern response_pattern(const VehicleModel& model, ResponseMode mode, double amplitude) {
   const int na = model.num_axles(), nq = model.num_coordinates();
   if (na == 1 && (mode == ResponseMode::kPitch || mode == ResponseMode::kWarp))
     throw std::invalid_argument(std::string("mode: ") + (mode == ResponseMode::kPitch ? "pitch" : "warp") +
@@ -68,13 +68,15 @@ ResponsePattern response_pattern(const VehicleModel& model, ResponseMode mode) {
       p.axles[model.axle_roll(1)] = -0.5;
       break;
   }
-  // The axles following the road: tyre heights x_l = z - l_wl theta, x_r = z + l_wr theta.
+  // The axles following the road: tyre heights x_l = z - l_wl theta, x_r = z + l_wr theta
+  // at the given amplitude (so that the roll plane's reference is the thesis' 2 A / (l_wl +
+  // l_wr) and A to the last bit).
   double ref = 0.0;
   for (int a = 0; a < na; ++a) {
     const PerSide& lw = model.params().axles[a].tyre_half_track;
-    const double xl = p.road_gain[2 * a], xr = p.road_gain[2 * a + 1], track = lw[0] + lw[1];
-    ref += p.axles[model.axle_bounce(a)] * (lw[1] * xl + lw[0] * xr) / track +
-           p.axles[model.axle_roll(a)] * (xr - xl) / track;
+    const double xl = amplitude * p.road_gain[2 * a], xr = amplitude * p.road_gain[2 * a + 1], track = lw[0] + lw[1];
+    const double z = xl == xr ? xl : (lw[1] * xl + lw[0] * xr) / track;
+    ref += p.axles[model.axle_bounce(a)] * z + p.axles[model.axle_roll(a)] * ((xr - xl) / track);
   }
   p.road_reference = std::fabs(ref);
   return p;
@@ -116,7 +118,7 @@ SteadyStateResponse steady_state_response(const VehicleModel& model, double freq
     for (auto& b : buf) b.fill(0.0);
     std::array<double, kCols> lo{}, hi{};
     const int max_cycles = std::min<long>(s.max_cycles, std::max<long>(s.min_cycles, std::lround(s.max_time * frequency)));
-    const double floor = 1e-4 * std::fabs(s.amplitude) * pat.road_reference;
+    const double floor = 1e-4 * response_pattern(model, s.mode, std::fabs(s.amplitude)).road_reference;
     // From a neighbouring frequency's steady state the transient is small: the window's
     // agreement alone decides (min_cycles guards the start from rest).
     const int min_cycles = start ? s.window : s.min_cycles;

@@ -144,7 +144,7 @@ def transmissibility(vehicle: Vehicle, freqs: npt.ArrayLike, mode: str = "bounce
         sweep_error.t, sweep_error.flag, sweep_error.state = float("nan"), "SWEEP_FAILED", []
         raise sweep_error
     modal = np.array([r.mode_amplitude for r in results])
-    ref = _core.response_pattern(model, code).road_reference * abs(amplitude)
+    ref = _core.response_pattern(model, code, abs(amplitude)).road_reference
     return Transmissibility(freq=f, sprung=modal[:, 0] / ref, unsprung=modal[:, 1] / ref,
                             cycles=np.array([r.cycles for r in results]),
                             converged=np.array([r.converged for r in results]),

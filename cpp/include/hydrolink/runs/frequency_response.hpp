@@ -28,12 +28,12 @@ struct ResponsePattern {
   std::vector<double> road_gain;   // (nstation) -, station order (left, right per axle)
   std::vector<double> body, axles;  // (nq) rows of the mode coordinates
   // The axles' mode coordinate with every axle following the road (the tyres' heights at
-  // unit amplitude): the reference of a transmissibility (1 for bounce; 2 / (l_wl + l_wr)
-  // rad/m for the roll plane's roll, Theta_e of Sec. 4.2.2; averaged over the axles).
+  // the given road amplitude A): the reference of a transmissibility (A for bounce; 2 A /
+  // (l_wl + l_wr) rad for the roll plane's roll, Theta_e of Sec. 4.2.2; averaged over the axles).
   double road_reference{1.0};
 };
 // std::invalid_argument for pitch or warp of a one-axle vehicle.
-ResponsePattern response_pattern(const VehicleModel& model, ResponseMode mode);
+ResponsePattern response_pattern(const VehicleModel& model, ResponseMode mode, double amplitude = 1.0);
 
 struct SteadyStateSettings {
   ResponseMode mode{ResponseMode::kBounce};
