@@ -135,7 +135,17 @@ void register_simulate(py::module_& m) {
     }
   });
 
-  py::enum_<ResponseMode>(m, "ResponseMode").value("bounce", ResponseMode::kBounce).value("roll", ResponseMode::kRoll);
+  py::enum_<ResponseMode>(m, "ResponseMode")
+      .value("bounce", ResponseMode::kBounce)
+      .value("roll", ResponseMode::kRoll)
+      .value("pitch", ResponseMode::kPitch)
+      .value("warp", ResponseMode::kWarp);
+  py::class_<ResponsePattern>(m, "ResponsePattern")
+      .def_readonly("road_gain", &ResponsePattern::road_gain)
+      .def_readonly("body", &ResponsePattern::body)
+      .def_readonly("axles", &ResponsePattern::axles)
+      .def_readonly("road_reference", &ResponsePattern::road_reference);
+  m.def("response_pattern", &response_pattern, py::arg("model"), py::arg("mode"), py::arg("amplitude") = 1.0);
   py::class_<SteadyStateSettings>(m, "SteadyStateSettings")
       .def(py::init<>())
       .def_readwrite("mode", &SteadyStateSettings::mode)
@@ -146,6 +156,7 @@ void register_simulate(py::module_& m) {
       .def_readwrite("max_cycles", &SteadyStateSettings::max_cycles)
       .def_readwrite("max_time", &SteadyStateSettings::max_time)
       .def_readwrite("samples_per_cycle", &SteadyStateSettings::samples_per_cycle)
+      .def_readwrite("chain_length", &SteadyStateSettings::chain_length)
       .def_readwrite("solver", &SteadyStateSettings::solver)
       .def_readwrite("fidelity", &SteadyStateSettings::fidelity);
   py::class_<SteadyStateResponse>(m, "SteadyStateResponse")
@@ -153,6 +164,7 @@ void register_simulate(py::module_& m) {
       .def_readonly("amplitude", &SteadyStateResponse::amplitude)
       .def_readonly("rate_amplitude", &SteadyStateResponse::rate_amplitude)
       .def_readonly("strut_velocity_amplitude", &SteadyStateResponse::strut_velocity_amplitude)
+      .def_readonly("mode_amplitude", &SteadyStateResponse::mode_amplitude)
       .def_readonly("cycles", &SteadyStateResponse::cycles)
       .def_readonly("converged", &SteadyStateResponse::converged)
       .def_readonly("error", &SteadyStateResponse::error);
@@ -176,6 +188,8 @@ void register_simulate(py::module_& m) {
         py::arg("control") = nullptr);
 
   py::class_<BatchOutcome>(m, "BatchOutcome")
+      .def_readonly("cpu_time", &BatchOutcome::cpu_time)
+      .def_readonly("worker", &BatchOutcome::worker)
       .def_readonly("ok", &BatchOutcome::ok)
       .def_property_readonly("result", [](BatchOutcome& o) -> Result& { return o.result; },
                              py::return_value_policy::reference_internal)

@@ -66,6 +66,8 @@ class ResponseMode(_PybindEnum):
     __members__: ClassVar[dict[str, ResponseMode]]
     bounce: ClassVar[ResponseMode]
     roll: ClassVar[ResponseMode]
+    pitch: ClassVar[ResponseMode]
+    warp: ClassVar[ResponseMode]
 
 # --- roll-plane parameters (register_model.cpp; cpp/include/hydrolink/vehicles/params.hpp) ---
 
@@ -402,6 +404,7 @@ class SteadyStateSettings:
     max_cycles: int
     max_time: float
     samples_per_cycle: int
+    chain_length: int
     solver: SolverOptions
     fidelity: Fidelity
 
@@ -415,11 +418,25 @@ class SteadyStateResponse:
     @property
     def strut_velocity_amplitude(self) -> list[float]: ...
     @property
+    def mode_amplitude(self) -> list[float]: ...
+    @property
     def cycles(self) -> int: ...
     @property
     def converged(self) -> bool: ...
     @property
     def error(self) -> str: ...
+
+class ResponsePattern:
+    @property
+    def road_gain(self) -> list[float]: ...
+    @property
+    def body(self) -> list[float]: ...
+    @property
+    def axles(self) -> list[float]: ...
+    @property
+    def road_reference(self) -> float: ...
+
+def response_pattern(model: VehicleModel, mode: ResponseMode, amplitude: float = 1.0) -> ResponsePattern: ...
 
 class SweepControl:
     def __init__(self) -> None: ...
@@ -431,6 +448,10 @@ def frequency_sweep(model: VehicleModel, freqs: _Floats, settings: SteadyStateSe
                     control: SweepControl | None = None) -> list[SteadyStateResponse]: ...
 
 class BatchOutcome:
+    @property
+    def cpu_time(self) -> float: ...
+    @property
+    def worker(self) -> int: ...
     @property
     def ok(self) -> bool: ...
     @property

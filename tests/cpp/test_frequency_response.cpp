@@ -89,4 +89,19 @@ TEST(bad_settings_are_rejected) {
   CHECK_THROWS_WITH(frequency_sweep(m, {1.0, -2.0}, SteadyStateSettings{}, 1), std::invalid_argument, "freqs[1]");
 }
 
+
+TEST(pitch_and_warp_need_two_axles) {
+  const VehicleModel m = check::model("IC-2");
+  CHECK_THROWS_WITH(response_pattern(m, ResponseMode::kPitch), std::invalid_argument, "two axles");
+  // The thesis' Theta_e = 2 A / (l_wl + l_wr) and X_e = A, to the last bit.
+  const PerSide& lw = m.params().axles[0].tyre_half_track;
+  CHECK(response_pattern(m, ResponseMode::kRoll, 0.01).road_reference == 2.0 * 0.01 / (lw[0] + lw[1]));
+  CHECK(response_pattern(m, ResponseMode::kBounce, 0.01).road_reference == 0.01);
+  SteadyStateSettings s;
+  s.mode = ResponseMode::kWarp;
+  const auto r = steady_state_response(m, 1.0, s);  // never throws: the reason is in the result
+  CHECK(!r.converged);
+  CHECK(r.error.find("two axles") != std::string::npos);
+}
+
 TEST_MAIN()
