@@ -37,6 +37,7 @@ endif()
 set(HYDROLINK_SOURCES)
 set(HYDROLINK_CORE_SOURCES
   cpp/src/core/params.cpp
+  cpp/src/core/pchip.cpp
 )
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_CORE_SOURCES})
 set(HYDROLINK_HYDRAULICS_SOURCES
@@ -49,6 +50,7 @@ list(APPEND HYDROLINK_SOURCES ${HYDROLINK_HYDRAULICS_SOURCES})
 set(HYDROLINK_DAMPERS_SOURCES
   cpp/src/dampers/damper_spec.cpp
   cpp/src/dampers/multistage_damper.cpp
+  cpp/src/dampers/table_damper.cpp
 )
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_DAMPERS_SOURCES})
 set(HYDROLINK_INPUTS_SOURCES
@@ -155,7 +157,7 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle test_runge_kutta test_stiff_steppers test_allocations test_contact)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle test_runge_kutta test_stiff_steppers test_allocations test_contact test_table_damper)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})

@@ -2,6 +2,7 @@
 // a "N passed, N failed" summary, and exits non-zero on any failure (ctest reads the code).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -73,6 +74,33 @@ inline int run_all() {
 #define TEST_MAIN() int main() { return ::check::run_all(); }
 
 namespace check {
+// Central differences of the model's right-hand side against its analytic Jacobian at y.
+inline void jacobian_matches_differences(const hydrolink::VehicleModel& m, hydrolink::Fidelity f,
+                                         const hydrolink::Excitation& ex, double t, const std::vector<double>& y) {
+  const int n = static_cast<int>(y.size());
+  auto ws = m.make_workspace(f);
+  std::vector<double> jac(n * n), yp(y), ym(y), fp(n), fm(n);
+  CHECK(m.jacobian(ex, ws, t, y.data(), jac.data()) == 0);
+  const std::vector<double> scale = m.state_scale(f);
+  double worst = 0.0;
+  for (int j = 0; j < n; ++j) {
+    yp = y;
+    ym = y;
+    const double h = 1e-7 * std::max(scale[j], std::fabs(y[j]));
+    yp[j] += h;
+    ym[j] -= h;
+    CHECK(m.derivatives(ex, ws, t, yp.data(), fp.data()) == 0);
+    CHECK(m.derivatives(ex, ws, t, ym.data(), fm.data()) == 0);
+    for (int i = 0; i < n; ++i) {
+      const double fd = (fp[i] - fm[i]) / (2 * h), an = jac[j * n + i];
+      const double err = std::fabs(an - fd) / std::max(1.0, std::fabs(fd));
+      worst = std::max(worst, err);
+      if (err > 1e-5) std::printf("  d f[%d] / d y[%d]: analytic %.9g, differences %.9g\n", i, j, an, fd);
+    }
+  }
+  CHECK(worst < 1e-5);
+}
+
 inline hydrolink::VehicleModel model(const std::string& preset) {
   return hydrolink::VehicleModel(hydrolink::build_params(hydrolink::preset(preset)));
 }

@@ -14,32 +14,6 @@ using namespace hydrolink;
 namespace {
 VehicleModel full(const std::string& name) { return VehicleModel(build_full_params(full_preset(name))); }
 
-// Central differences of the model's right-hand side against its analytic Jacobian at y.
-void check_jacobian(const VehicleModel& m, Fidelity f, const Excitation& ex, double t, const std::vector<double>& y) {
-  const int n = static_cast<int>(y.size());
-  auto ws = m.make_workspace(f);
-  std::vector<double> jac(n * n), yp(y), ym(y), fp(n), fm(n);
-  CHECK(m.jacobian(ex, ws, t, y.data(), jac.data()) == 0);
-  const std::vector<double> scale = m.state_scale(f);
-  double worst = 0.0;
-  for (int j = 0; j < n; ++j) {
-    yp = y;
-    ym = y;
-    const double h = 1e-7 * std::max(scale[j], std::fabs(y[j]));
-    yp[j] += h;
-    ym[j] -= h;
-    CHECK(m.derivatives(ex, ws, t, yp.data(), fp.data()) == 0);
-    CHECK(m.derivatives(ex, ws, t, ym.data(), fm.data()) == 0);
-    for (int i = 0; i < n; ++i) {
-      const double fd = (fp[i] - fm[i]) / (2 * h), an = jac[j * n + i];
-      const double err = std::fabs(an - fd) / std::max(1.0, std::fabs(fd));
-      worst = std::max(worst, err);
-      if (err > 1e-5) std::printf("  d f[%d] / d y[%d]: analytic %.9g, differences %.9g\n", i, j, an, fd);
-    }
-  }
-  CHECK(worst < 1e-5);
-}
-
 // The mechanical state with coordinate `axle` raised by `lift` [m] (and rate `rate` [m/s]).
 std::vector<double> lifted(const VehicleModel& m, Fidelity f, int axle, double lift, double rate) {
   std::vector<double> y = m.rest_state(f);
@@ -117,10 +91,10 @@ TEST(jacobian_matches_differences_in_and_out_of_contact_and_on_the_stops) {
                         -(sp.rebound_travel + 0.015)}) {
       std::vector<double> y = lifted(rp, f, kXu, lift, 0.0);
       y[kThetaU] = 0.001;  // the sides differ
-      check_jacobian(rp, f, Excitation{}, 0.0, y);
+      check::jacobian_matches_differences(rp, f, Excitation{}, 0.0, y);
       std::vector<double> yf = lifted(fv, f, fv.axle_bounce(1), lift, 0.0);
       yf[fv.axle_roll(1)] = 0.002;
-      check_jacobian(fv, f, Excitation{}, 0.0, yf);
+      check::jacobian_matches_differences(fv, f, Excitation{}, 0.0, yf);
     }
   }
 }

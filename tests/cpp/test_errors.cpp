@@ -118,7 +118,7 @@ TEST(models_built_from_params_directly_are_checked_like_the_presets) {
     CHECK(via_preset.find("got 0.0001") != std::string::npos);
     CHECK(invalid_argument_of([&] { MultiStageDamper m(d.dampers[0].multistage, "damper[left]"); }) == via_preset);
     d.dampers[0].kind = static_cast<DamperKind>(7);
-    CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "damper[left].kind: expected 0 (fixed) or 1 (multistage), got 7");
+    CHECK_THROWS_WITH(build_params(d), std::invalid_argument, "damper[left].kind: expected 0 (fixed), 1 (multistage) or 2 (table), got 7");
   }
 }
 

@@ -10,6 +10,7 @@ const char* damper_kind_name(DamperKind kind) {
   switch (kind) {
     case DamperKind::kFixed: return "fixed";
     case DamperKind::kMultiStage: return "multistage";
+    case DamperKind::kTable: return "table";
   }
   return "unknown";
 }
@@ -19,8 +20,9 @@ std::shared_ptr<const Damper> make_damper(const DamperSpec& spec, const StrutPar
   switch (spec.kind) {
     case DamperKind::kFixed: return std::make_shared<FixedOrifice>(strut.orifice_area, "orifice_area[" + name + "]");
     case DamperKind::kMultiStage: return std::make_shared<MultiStageDamper>(spec.multistage, field);
+    case DamperKind::kTable: return std::make_shared<TableDamper>(spec.table, strut.head_area, field);
   }
-  detail::throw_invalid(field + ".kind", static_cast<int>(spec.kind), "0 (fixed) or 1 (multistage)");
+  detail::throw_invalid(field + ".kind", static_cast<int>(spec.kind), "0 (fixed), 1 (multistage) or 2 (table)");
 }
 
 }  // namespace hydrolink

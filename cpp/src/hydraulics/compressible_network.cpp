@@ -291,6 +291,14 @@ bool CompressibleNetwork::evaluate(const double* z, const double* zd, const doub
       if (jacobian) ws.dq_ddrop[b] = loss.slope;  // kept for the Jacobian of the flow state
       continue;
     }
+    double law_flow, law_slope, law_area;
+    if (damper(br).flow_at(drop, fluid_, law_flow, law_slope, law_area)) {  // a measured table
+      ws.branch_area[b] = law_area;
+      ws.branch_flow[b] = law_flow;
+      ws.dq_ddrop[b] = law_slope;
+      ws.dq_darea[b] = 0.0;
+      continue;
+    }
     double da = 0.0;
     const double target = damper(br).area_at(drop, &da);
     const double area = br.valve_state >= 0 ? h[br.valve_state] : target;
