@@ -58,13 +58,20 @@ void register_model(py::module_& m) {
       .def_readwrite("rebound_open_pressure", &MultiStageParams::rebound_open_pressure)
       .def_readwrite("tuning", &MultiStageParams::tuning)
       .def_readwrite("smoothing", &MultiStageParams::smoothing);
+  py::class_<TableDamperParams>(m, "TableDamperParams")
+      .def(py::init<>())
+      .def_readwrite("velocity", &TableDamperParams::velocity)
+      .def_readwrite("force", &TableDamperParams::force)
+      .def("validate", &TableDamperParams::validate, py::arg("where"));
   py::enum_<DamperKind>(m, "DamperKind")
       .value("fixed", DamperKind::kFixed)
-      .value("multistage", DamperKind::kMultiStage);
+      .value("multistage", DamperKind::kMultiStage)
+      .value("table", DamperKind::kTable);
   py::class_<DamperSpec>(m, "DamperSpec")
       .def(py::init<>())
       .def_readwrite("kind", &DamperSpec::kind)
-      .def_readwrite("multistage", &DamperSpec::multistage);
+      .def_readwrite("multistage", &DamperSpec::multistage)
+      .def_readwrite("table", &DamperSpec::table);
   py::enum_<Fidelity>(m, "Fidelity")
       .value("incompressible", Fidelity::kIncompressible)
       .value("compressible", Fidelity::kCompressible);

@@ -136,15 +136,23 @@ class MultiStageParams:
     tuning: float
     smoothing: float
 
+class TableDamperParams:
+    def __init__(self) -> None: ...
+    velocity: list[float]
+    force: list[float]
+    def validate(self, where: str) -> None: ...
+
 class DamperKind(_PybindEnum):
     __members__: ClassVar[dict[str, DamperKind]]
     fixed: ClassVar[DamperKind]
     multistage: ClassVar[DamperKind]
+    table: ClassVar[DamperKind]
 
 class DamperSpec:
     def __init__(self) -> None: ...
     kind: DamperKind
     multistage: MultiStageParams
+    table: TableDamperParams
 
 class CompressibleParams:
     def __init__(self) -> None: ...

@@ -19,13 +19,12 @@ from typing import Optional, Tuple, Union
 from . import _core, _deprecated, compressible as _compressible, dampers, plausibility
 from ._field_docs import document_fields, field_comments
 from .compressible import CompressibleHydraulics
+from .constants import G as G  # re-exported: hl.G, config.G
 from .dampers import Damper, MultiStageDamper
-
-G = 9.81  #: m/s^2, standard gravity: the default of Config.gravity and the g of inputs stated in g
 
 #: A per-side field: one number for both sides or a ``(left, right)`` pair.
 PerSide = Union[float, Tuple[float, float]]
-#: A damper choice: ``"fixed"``, ``"multistage"``, a :class:`MultiStageDamper` or a ``(left, right)`` pair.
+#: A damper choice: ``"fixed"``, ``"multistage"``, a :class:`MultiStageDamper`, a :class:`TableDamper` or a ``(left, right)`` pair.
 DamperChoice = Union[Damper, Tuple[Damper, Damper]]
 
 #: Fields that may differ between the left and right side.
@@ -108,7 +107,8 @@ class Config:
     # anti-roll bar
     anti_roll_stiffness: float = 0.0  #: N m/rad, k_g, >= 0 (from a bar's geometry: :func:`anti_roll_bar_stiffness`)
     #: -, "fixed" (the orifice of ``orifice_area``), "multistage" (a :class:`MultiStageDamper`
-    #: with its defaults), a :class:`MultiStageDamper`, or a (left, right) pair of those
+    #: with its defaults), a :class:`MultiStageDamper`, a measured :class:`TableDamper`, or a
+    #: (left, right) pair of those
     damper: DamperChoice = "fixed"
     #: -, the compressible fidelity's parameters (used by ``hl.simulate(...,
     #: fidelity="compressible")``); a dict of :class:`CompressibleHydraulics` fields is accepted too
@@ -290,11 +290,16 @@ def _short(value: object) -> str:
     if isinstance(value, float):
         return f"{value:g}"
     if isinstance(value, tuple):
+        if len(value) > 4 and all(isinstance(v, float) for v in value):  # a table's column
+            return f"({len(value)} values, {value[0]:g} .. {value[-1]:g})"
         return "(" + ", ".join(_short(v) for v in value) + ")"
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        default = type(value)()
+        try:
+            default: object = type(value)()
+        except TypeError:  # no defaults (a TableDamper): every field
+            default = None
         changed = [f"{f.name}={_short(getattr(value, f.name))}" for f in dataclasses.fields(value)
-                   if getattr(value, f.name) != getattr(default, f.name)]
+                   if default is None or getattr(value, f.name) != getattr(default, f.name)]
         return f"{type(value).__name__}({', '.join(changed)})"
     return repr(value) if isinstance(value, str) else str(value)
 

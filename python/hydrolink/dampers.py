@@ -1,15 +1,17 @@
 """Dampers, chosen per configuration: ``cfg.replace(damper="fixed")`` (the orifice of
-``orifice_area``), ``damper="multistage"`` (Sec. 5.2 with the defaults of the thesis reading notes) or
-``damper=hl.MultiStageDamper(...)``; a ``(left, right)`` pair gives each strut its own."""
+``orifice_area``), ``damper="multistage"`` (Sec. 5.2 with the defaults of the thesis reading notes),
+``damper=hl.MultiStageDamper(...)`` or a measured curve ``damper=hl.TableDamper(velocity=..., force=...)``;
+a ``(left, right)`` pair gives each strut its own."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
-from typing import Optional, Union
+from typing import Mapping, Optional, Tuple, Union
 
 from . import _core
 from ._field_docs import document_fields
+from ._typing import PathLike
 
 
 @document_fields
@@ -50,6 +52,67 @@ class MultiStageDamper:
         return spec
 
 
+@document_fields
+@dataclass(frozen=True)
+class TableDamper:
+    """A measured damper: its dyno curve, force against strut velocity, interpolated by a
+    monotone cubic (Fritsch-Carlson, C^1) and continued linearly beyond the table with the end
+    slopes. ``velocity`` is the strut's extension rate (> 0 rebound, < 0 compression: the
+    thesis' z is positive in extension), ``force`` the damping force that resists it (> 0 in
+    rebound), so both rise together; the table must reach both directions. The curve is the
+    strut's as an unconnected strut on the dyno: the valve passes Q_23 = -A_2 v and its drop is
+    p_23 = -F/A_2 (A_2 = the strut's ``head_area``), which is the valve's law in any circuit.
+    The force at v = 0 (a gas force or friction the dyno recorded) is taken off: the model's
+    gas spring carries the static load. Force strictly increasing, because the compressible
+    fidelity inverts the curve (flow from pressure drop). Rows of a CSV: :meth:`from_csv`."""
+
+    velocity: Tuple[float, ...]  #: m/s, strut extension rate v, strictly increasing, from < 0 (compression) to > 0 (rebound)
+    force: Tuple[float, ...]  #: N, damping force F(v) resisting v (> 0 in rebound), strictly increasing, as many as velocity
+
+    def __post_init__(self) -> None:
+        for name in ("velocity", "force"):
+            v = getattr(self, name)
+            if isinstance(v, (str, bytes)) or not hasattr(v, "__len__"):
+                raise ValueError(f"damper.{name}: expected a sequence of numbers, got {v!r}")
+            values = []
+            for i, x in enumerate(v):
+                if isinstance(x, bool) or not isinstance(x, (int, float)) and not hasattr(x, "__float__"):
+                    raise ValueError(f"damper.{name}[{i}]: expected a finite number, got {x!r}")
+                values.append(float(x))
+            object.__setattr__(self, name, tuple(values))
+        self._core_params().validate("damper")  # the C++ checks: the field, its value, the range
+
+    def _core_params(self) -> "_core.TableDamperParams":
+        p = _core.TableDamperParams()
+        p.velocity = list(self.velocity)
+        p.force = list(self.force)
+        return p
+
+    def to_core(self) -> "_core.DamperSpec":
+        spec = _core.DamperSpec()
+        spec.kind = _core.DamperKind.table
+        spec.table = self._core_params()
+        return spec
+
+    @classmethod
+    def from_csv(cls, path: PathLike, units: Optional[Mapping[str, str]] = None) -> "TableDamper":
+        """A dyno curve from a CSV (hydrolink.measured_csv): a header ``velocity [m/s], force [N]``
+        (any velocity unit: m/s, mm/s, cm/s, in/s; force: N, kN, lbf; or ``units={"force": "kN"}``),
+        rows in increasing velocity, signs as the class says. Errors name the file and line."""
+        from .measured_csv import increasing, read_columns
+
+        cols = read_columns(path, {"velocity": ("velocity",), "force": ("force",)}, units)
+        for name in ("velocity", "force"):
+            if name not in cols:
+                raise ValueError(f"{path}: no column {name!r}; expected a header 'velocity [m/s], force [N]'")
+            increasing(path, cols[name])
+        try:
+            return cls(velocity=tuple(float(x) for x in cols["velocity"].values),
+                       force=tuple(float(x) for x in cols["force"].values))
+        except ValueError as e:
+            raise ValueError(f"{path}: {e}") from None
+
+
 def open_area_for(head_area: float, rod_side_area: float, velocity: float = 0.28, pressure: float = 156e3,
                   density: float = 797.0, discharge_coefficient: float = 0.7) -> float:
     """a_2 that reaches ``pressure`` at strut ``velocity`` in the roll mode of an
@@ -57,20 +120,20 @@ def open_area_for(head_area: float, rod_side_area: float, velocity: float = 0.28
     return (head_area + rod_side_area) * velocity / (discharge_coefficient * math.sqrt(2.0 * pressure / density))
 
 
-#: A damper as a configuration holds it: ``"fixed"`` or a :class:`MultiStageDamper`
-#: (``"multistage"`` is normalised to the latter).
-Damper = Union[str, "MultiStageDamper"]
+#: A damper as a configuration holds it: ``"fixed"``, a :class:`MultiStageDamper` (``"multistage"``
+#: is normalised to one) or a :class:`TableDamper`.
+Damper = Union[str, "MultiStageDamper", "TableDamper"]
 
 
 def normalise(value: object) -> Damper:
-    """'fixed', 'multistage' or a MultiStageDamper -> 'fixed' or a MultiStageDamper."""
-    if value == "fixed":
+    """'fixed', 'multistage', a MultiStageDamper or a TableDamper -> 'fixed' or the damper."""
+    if isinstance(value, str) and value == "fixed":
         return "fixed"
-    if value == "multistage":
+    if isinstance(value, str) and value == "multistage":
         return MultiStageDamper()
-    if isinstance(value, MultiStageDamper):
+    if isinstance(value, (MultiStageDamper, TableDamper)):
         return value
-    raise ValueError(f"damper: expected 'fixed', 'multistage' or a hl.MultiStageDamper, got {value!r}")
+    raise ValueError(f"damper: expected 'fixed', 'multistage', a hl.MultiStageDamper or a hl.TableDamper, got {value!r}")
 
 
 def to_core(value: Damper) -> _core.DamperSpec:

@@ -74,7 +74,7 @@ class Strut:
     gas_volume: float = 0.00672  #: m^3, v_0, gas volume at design height, > 0
     static_pressure: float = 7.0e5  #: Pa abs, p_0, gas pressure at design height, > 0
     orifice_area: float = 3.0e-4  #: m^2, a, the fixed damper orifice, > 0
-    damper: Damper = "fixed"  #: -, "fixed", "multistage" or a :class:`MultiStageDamper`
+    damper: Damper = "fixed"  #: -, "fixed", "multistage", a :class:`MultiStageDamper` or a :class:`TableDamper`
     # end stops (docs/model.md), the defaults Config's: F = k d + k3 d^3 + c d' beyond the travel, never pulling
     bump_travel: float = _stop_default("bump_travel")  #: m, compression from the static position to the bump stop, > 0
     rebound_travel: float = _stop_default("rebound_travel")  #: m, extension from the static position to the rebound stop, > 0

@@ -16,16 +16,18 @@ from typing import Dict, List, Mapping, Optional, Tuple
 import numpy as np
 
 from ._typing import FloatArray, PathLike
-from .config import G
+from .constants import G
 
-#: unit -> (dimension, factor to SI). A small table: these files carry lengths, times and
-#: accelerations only.
+#: unit -> (dimension, factor to SI). A small table: these files carry lengths, times,
+#: accelerations, and (a damper's dyno curve) velocities and forces.
 UNITS: Dict[str, Tuple[str, float]] = {
     "m": ("length", 1.0), "mm": ("length", 1e-3), "cm": ("length", 1e-2), "km": ("length", 1e3),
     "um": ("length", 1e-6), "µm": ("length", 1e-6), "in": ("length", 0.0254), "ft": ("length", 0.3048),
     "s": ("time", 1.0), "ms": ("time", 1e-3), "min": ("time", 60.0), "h": ("time", 3600.0),
     "m/s^2": ("acceleration", 1.0), "m/s2": ("acceleration", 1.0), "m/s²": ("acceleration", 1.0),
     "g": ("acceleration", G), "ft/s^2": ("acceleration", 0.3048),
+    "m/s": ("velocity", 1.0), "mm/s": ("velocity", 1e-3), "cm/s": ("velocity", 1e-2), "in/s": ("velocity", 0.0254),
+    "N": ("force", 1.0), "kN": ("force", 1e3), "lbf": ("force", 4.4482216152605),
 }
 _HEADER = re.compile(r"^\s*([^\[\]]*?)\s*(?:\[\s*([^\[\]]*?)\s*\])?\s*$")
 

@@ -27,7 +27,7 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 from . import config as _config, dampers as _dampers
 from .compressible import CompressibleHydraulics
 from .config import Config
-from .dampers import MultiStageDamper
+from .dampers import MultiStageDamper, TableDamper
 from .full_vehicle import CUSTOM, LAYOUTS as FULL_LAYOUTS, FullVehicle
 from .hardware import Axle, Circuit, Node, Strut, STATIONS
 
@@ -63,7 +63,8 @@ _REQUIRED = object()
 @dataclass(frozen=True)
 class Key:
     """One key of the format: ``unit`` (pint, "" for dimensionless; None: not a number),
-    ``kind`` "number", "pair" (a number or [left, right]), "int", "bool", "str"."""
+    ``kind`` "number", "pair" (a number or [left, right]), "array" (a list of numbers), "int",
+    "bool", "str"."""
 
     unit: Optional[str]
     kind: str = "number"
@@ -177,6 +178,13 @@ MULTISTAGE: Dict[str, Key] = {
     "rebound_open_pressure": Key("Pa", "number", None, "> its crack pressure (absent: open_pressure)"),
     "tuning": Key("", "number", 1.0, "delta (eq 5.6), > 0"),
     "smoothing": Key("Pa", "number", 0.0, "width of the valve's rounding, >= 0"),
+}
+#: [..damper] tables with type = "table": a measured force-velocity curve (hl.TableDamper).
+TABLE: Dict[str, Key] = {
+    "velocity": Key("m/s", "array", _REQUIRED, "strut extension rate v (> 0 rebound), >= 2 values, strictly increasing, "
+                    "first < 0 < last"),
+    "force": Key("N", "array", _REQUIRED, "damping force F(v) resisting v (> 0 in rebound), strictly increasing, as many "
+                 "as velocity; F(0) is taken off"),
 }
 CIRCUIT: Dict[str, Key] = {
     "gas_volume": Key("m^3", "number", None, "the accumulator at design height, > 0 (absent: the first chamber's strut's)"),
@@ -305,6 +313,10 @@ class _Reader:
                 return (self.number(v[0], spec.unit or "", kp + "[left]"),
                         self.number(v[1], spec.unit or "", kp + "[right]"))
             return self.number(v, spec.unit or "", kp)
+        if spec.kind == "array":
+            if not isinstance(v, list):
+                raise self.error(kp, f"got {v!r}: expected a list of numbers in {spec.unit} (or strings with a unit)")
+            return tuple(self.number(x, spec.unit or "", f"{kp}[{i}]") for i, x in enumerate(v))
         if spec.kind == "int":
             if isinstance(v, bool) or not isinstance(v, int):
                 raise self.error(kp, f"got {v!r}: expected an integer ({spec.doc})")
@@ -350,14 +362,18 @@ class _Reader:
         if kind == "fixed":
             self.check_keys(t, ["type"], kp)
             return "fixed"
-        if kind != "multistage":
-            raise self.error(_join(kp, "type"), "missing (expected 'fixed' or 'multistage')" if kind is _REQUIRED
-                             else f"got {kind!r}: expected 'fixed' or 'multistage'")
-        vals = self.values({k: x for k, x in t.items() if k != "type"}, MULTISTAGE, kp)
+        if kind not in ("multistage", "table"):
+            raise self.error(_join(kp, "type"), "missing (expected 'fixed', 'multistage' or 'table')" if kind is _REQUIRED
+                             else f"got {kind!r}: expected 'fixed', 'multistage' or 'table'")
+        vals = self.values({k: x for k, x in t.items() if k != "type"}, MULTISTAGE if kind == "multistage" else TABLE, kp)
         try:
-            return MultiStageDamper(**vals)
+            return MultiStageDamper(**vals) if kind == "multistage" else TableDamper(**vals)
         except ValueError as e:
-            raise self.error(kp, str(e)) from None
+            msg = str(e)
+            if kind == "table" and msg.startswith("damper."):  # "damper.force[2]: ..." -> <kp>.force[2]
+                field, _, rest = msg[len("damper."):].partition(": ")
+                raise self.error(_join(kp, field), rest) from None
+            raise self.error(kp, msg) from None
 
     def compressible(self, data: Mapping[str, Any]) -> CompressibleHydraulics:
         vals = self.values(self.table(data.get("compressible", {}), "compressible"), COMPRESSIBLE, "compressible")
@@ -671,6 +687,8 @@ def _pair_value(v: Any) -> Any:
 def _damper_doc(d: _dampers.Damper) -> Any:
     if isinstance(d, str):
         return d
+    if isinstance(d, TableDamper):
+        return {"type": "table", "velocity": list(d.velocity), "force": list(d.force)}
     out: Dict[str, Any] = {"type": "multistage"}
     for f in dataclasses.fields(d):
         v = getattr(d, f.name)
@@ -808,5 +826,6 @@ def schema_tables() -> str:
               table("[axle.front], [axle.rear]", AXLE), table("[[circuit]]", CIRCUIT),
               table("[[circuit]] nodes = [{...}]", NODE),
               "### Both types", "", table("damper: \"fixed\", \"multistage\" or a table with type = \"multistage\"", MULTISTAGE),
+              table("damper: a table with type = \"table\" (a measured force-velocity curve)", TABLE),
               table("[compressible]", COMPRESSIBLE)]
     return "\n\n".join(parts) + "\n"
