@@ -175,24 +175,41 @@ def _turbulent_pipe(res: _Run, config: Config) -> List[Finding]:
 
 
 def _damper_range(res: _Run, config: Config, stations: Sequence[str], sides: Sequence[int]) -> List[Finding]:
-    from .dampers import MultiStageDamper
+    from .dampers import MultiStageDamper, TableDamper
 
     pair = config.damper if isinstance(config.damper, tuple) else (config.damper, config.damper)
     head, rod = config.side("head_area"), config.side("rod_side_area")
-    q = np.abs(np.asarray(res.orifice_flow, float))
+    flow = np.asarray(res.orifice_flow, float)
+    q = np.abs(flow)
+    out: List[Finding] = []
     limit = np.array([(head[s] + rod[s]) * DAMPER_VELOCITY_RANGE if isinstance(pair[s], MultiStageDamper) else math.inf
                       for s in sides])
     over = q > limit
-    if not over.any():
-        return []
-    ratio = np.where(np.isfinite(limit), q / np.where(np.isfinite(limit), limit, 1.0), 0.0)
-    worst = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
-    return [_finding("damper_range", res.t, _any(over, 1),
-                     f"multi-stage damper flow at {_where(stations, _any(over, 0))} beyond the range its "
-                     f"characteristic is given for ((A_1 + A_2) x {DAMPER_VELOCITY_RANGE:g} m/s = "
-                     f"{limit[worst[1]]:.4g} m^3/s; Sec. 5.2), largest {q[worst]:.4g} m^3/s",
-                     float(q[worst]), "m^3/s",
-                     "the fully open valve is extrapolated there; check the valve's data at such flows")]
+    if over.any():
+        ratio = np.where(np.isfinite(limit), q / np.where(np.isfinite(limit), limit, 1.0), 0.0)
+        worst = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
+        out.append(_finding("damper_range", res.t, _any(over, 1),
+                            f"multi-stage damper flow at {_where(stations, _any(over, 0))} beyond the range its "
+                            f"characteristic is given for ((A_1 + A_2) x {DAMPER_VELOCITY_RANGE:g} m/s = "
+                            f"{limit[worst[1]]:.4g} m^3/s; Sec. 5.2), largest {q[worst]:.4g} m^3/s",
+                            float(q[worst]), "m^3/s",
+                            "the fully open valve is extrapolated there; check the valve's data at such flows"))
+    # A measured table: the dyno velocity its valve's flow stands for, v = -Q_23 / A_2
+    # (table_damper.hpp), outside the samples, where the curve is continued linearly.
+    tables: List[Optional[TableDamper]] = [d if isinstance(d, TableDamper) else None for d in (pair[s] for s in sides)]
+    lo = np.array([t.velocity[0] if t is not None else -math.inf for t in tables])
+    hi = np.array([t.velocity[-1] if t is not None else math.inf for t in tables])
+    v = -flow / np.array([head[s] for s in sides])
+    beyond = (v < lo) | (v > hi)
+    if beyond.any():
+        worst = np.unravel_index(int(np.argmax(np.where(beyond, np.abs(v), 0.0))), v.shape)
+        out.append(_finding("damper_range", res.t, _any(beyond, 1),
+                            f"measured damper table at {_where(stations, _any(beyond, 0))} run beyond its samples "
+                            f"(v = -Q_23 / A_2 outside [{lo[worst[1]]:g}, {hi[worst[1]]:g}] m/s), largest "
+                            f"{v[worst]:.4g} m/s", float(abs(v[worst])), "m/s",
+                            "the curve is continued linearly with its end slopes there; extend the dyno curve "
+                            "to such speeds"))
+    return out
 
 
 def _input_coverage(res: _Run, inputs: Inputs) -> List[Finding]:

@@ -139,3 +139,17 @@ def test_the_fmu_parameter_file_refuses_a_table_damper() -> None:
     with pytest.raises(ValueError, match=r"dampers\[left\]: a measured table damper"):
         parameter_file.design_lines(cfg, "incompressible", "guid")
     assert parameter_file.design_lines(hl.preset("IC-3"), "incompressible", "guid")
+
+
+def test_a_table_run_beyond_its_samples_is_a_damper_range_finding() -> None:
+    road = hl.excitation.half_sine(0.02, 0.2, 0.1, wheels="left")
+    short = hl.TableDamper(velocity=(-0.05, 0.0, 0.05), force=(-300.0, 0.0, 400.0))
+    with pytest.warns(hl.ModelValidityWarning, match="damper_range"):
+        res = hl.simulate(hl.preset("IC-3").replace(damper=short), road=road, t_end=1.0, dt=2e-3)
+    (f,) = [f for f in res.warnings if f.condition == "damper_range"]
+    v = -res.orifice_flow / hl.preset("IC-3").head_area
+    assert f.extent == pytest.approx(np.abs(v).max()) and f.extent > 0.05 and f.unit == "m/s"
+    assert "measured damper table at left run beyond its samples" in f.message  # the bump is under the left wheel
+    wide = hl.simulate(hl.preset("IC-3").replace(damper=hl.TableDamper(velocity=V, force=F)), road=road, t_end=1.0, dt=2e-3)
+    assert np.abs(-wide.orifice_flow / hl.preset("IC-3").head_area).max() < 1.0
+    assert "damper_range" not in [f.condition for f in wide.warnings]
