@@ -58,6 +58,19 @@ void add_bool(std::map<std::string, Field>& t, const std::string& key, bool* v) 
                  nullptr};
 }
 
+// A measured curve: comma-separated reals (not FMU parameters: the table's length is fixed
+// by the file, and a variable per sample would make no sense to an importer).
+void add_real_list(std::map<std::string, Field>& t, const std::string& key, std::vector<double>* v) {
+  t[key] = Field{[v](const std::string& s, const std::string& w) {
+                   v->clear();
+                   std::stringstream in(s);
+                   std::string item;
+                   while (std::getline(in, item, ','))
+                     v->push_back(parse_real(trim(item), w + "[" + std::to_string(v->size()) + "]"));
+                 },
+                 nullptr};
+}
+
 void add_string(std::map<std::string, Field>& t, const std::string& key, std::string* v) {
   t[key] = Field{[v](const std::string& s, const std::string&) { *v = s; }, nullptr};
 }
@@ -66,7 +79,8 @@ void add_enum_kind(std::map<std::string, Field>& t, const std::string& key, Damp
   t[key] = Field{[k](const std::string& x, const std::string& w) {
                    if (x == "fixed") *k = DamperKind::kFixed;
                    else if (x == "multistage") *k = DamperKind::kMultiStage;
-                   else throw std::invalid_argument(w + ": expected fixed or multistage, got '" + x + "'");
+                   else if (x == "table") *k = DamperKind::kTable;
+                   else throw std::invalid_argument(w + ": expected fixed, multistage or table, got '" + x + "'");
                  },
                  nullptr};
 }
@@ -90,6 +104,8 @@ void add_damper(std::map<std::string, Field>& t, const std::string& pre, DamperS
                       {"rebound_open_pressure", &m.rebound_open_pressure}, {"tuning", &m.tuning},
                       {"smoothing", &m.smoothing}})
     add_real(t, pre + "multistage." + k, p);
+  add_real_list(t, pre + "table.velocity", &ds.table.velocity);
+  add_real_list(t, pre + "table.force", &ds.table.force);
 }
 
 void add_fluid(std::map<std::string, Field>& t, const std::string& pre, FluidParams& fl) {

@@ -159,6 +159,25 @@ def test_co_simulation_equals_simulate_bump(fmus: Callable[..., Path], tmp_path:
     assert np.max(np.abs(rows[off, -1] - want[off])) <= 1e-6 * np.max(np.abs(want))
 
 
+def test_co_simulation_with_a_measured_table_damper(tmp_path: Path) -> None:
+    """A strut with hl.TableDamper: the FMU reads the curve from its parameter file and
+    its co-simulation equals hl.simulate like the orifice's (1e-6 of the peak)."""
+    v = (-1.5, -0.5, -0.1, 0.0, 0.1, 0.5, 1.5)
+    cfg = hl.preset("IC-3").replace(damper=(hl.TableDamper(velocity=v, force=(-30e3, -12e3, -3e3, 0.0, 4e3, 15e3, 40e3)),
+                                            "fixed"))
+    path = hl.export_fmu(cfg, tmp_path / "table.fmu", fmi_version="2.0", kind="co-simulation")
+    assert "dampers[left].table.velocity = -1.5,-0.5" in (
+        zipfile.ZipFile(path).read("resources/parameters.txt").decode())
+    road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+    ref = hl.simulate(cfg, road=road, t_end=1.0, dt=1e-3, rtol=1e-10, atol=1e-12)
+    slave = Slave(path, tmp_path)
+    rows = slave.run(ref.t, _road_inputs(road), [n for n, _, _ in CHECKED])
+    slave.close()
+    _assert_equal(rows, ref, 1e-6)
+    plain = hl.simulate(hl.preset("IC-3"), road=road, t_end=1.0, dt=1e-3)
+    assert np.max(np.abs(plain.q[:, 1] - ref.q[:, 1])) > 1e-3 * np.max(np.abs(ref.q[:, 1]))  # the table acts
+
+
 def test_co_simulation_compressible(fmus: Callable[..., Path], tmp_path: Path) -> None:
     """The compressible fidelity's FMU (BDF, restarted at every 1 ms step) on the bump:
     within 1e-5 of the peak of hl.simulate's continuous run (measured: at most 3.6e-6, in

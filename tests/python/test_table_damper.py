@@ -131,16 +131,6 @@ def test_a_dyno_csv(tmp_path: Path) -> None:
         hl.TableDamper.from_csv(p)
 
 
-def test_the_fmu_parameter_file_refuses_a_table_damper() -> None:
-    # export_fmu builds these lines before it writes anything; the FMU reads no table.
-    from hydrolink.fmi import parameter_file
-
-    cfg = hl.preset("IC-3").replace(damper=(hl.TableDamper(velocity=V, force=F), "fixed"))
-    with pytest.raises(ValueError, match=r"dampers\[left\]: a measured table damper"):
-        parameter_file.design_lines(cfg, "incompressible", "guid")
-    assert parameter_file.design_lines(hl.preset("IC-3"), "incompressible", "guid")
-
-
 def test_a_table_run_beyond_its_samples_is_a_damper_range_finding() -> None:
     road = hl.excitation.half_sine(0.02, 0.2, 0.1, wheels="left")
     short = hl.TableDamper(velocity=(-0.05, 0.0, 0.05), force=(-300.0, 0.0, 400.0))

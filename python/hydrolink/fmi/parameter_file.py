@@ -112,10 +112,13 @@ def _compressible_lines(prefix: str, c: object) -> list[Line]:
 
 def _damper_lines(prefix: str, damper: object) -> list[Line]:
     kind = getattr(damper, "kind")
-    if kind.name == "table": raise ValueError(f"{prefix[:-1]}: a measured table damper (hl.TableDamper); expected 'fixed' or a multi-stage damper (the FMU's parameter file has no table)")  # noqa: E501,E701
+    table = getattr(damper, "table")
     return [Line(f"{prefix}kind", kind.name, False)] + [
         _real(f"{prefix}multistage.{k}", getattr(getattr(damper, "multistage"), k))
-        for k in _fields(getattr(damper, "multistage"))]
+        for k in _fields(getattr(damper, "multistage"))] + [
+        # a measured curve is data, not parameters: one line of comma-separated samples each
+        Line(f"{prefix}table.{k}", ",".join(repr(float(x)) for x in getattr(table, k)), False)
+        for k in ("velocity", "force")]
 
 
 def full_design_lines(vehicle: FullVehicle, fidelity: str, guid: str) -> list[Line]:
