@@ -5,11 +5,13 @@ exception. The long run is marked slow (make fuzz)."""
 from __future__ import annotations
 
 import math
+import warnings
 
 import pytest
 import tomli_w
 from hypothesis import HealthCheck, given, settings, strategies as st
 
+import hydrolink as hl
 from hydrolink import vehicle_file as vf
 
 FILES = {name: (vf.VEHICLE_DIR / f"{name}.toml").read_text() for name in ("IC-3", "truck", "offroad-x")}
@@ -54,10 +56,14 @@ def _mutate(doc: dict, path: tuple[object, ...], action: str, value: object) -> 
 
 
 def _check(text: str) -> None:
-    try:
-        vf.loads_vehicle(text, "fuzz.toml")
-    except ValueError as e:
-        assert str(e).startswith("fuzz.toml"), e
+    # A valid but unusual value (a mutated pipe_length = 0.0) is a plausibility warning, not
+    # an error: any warning must be that one (the filter turns every other into a failure).
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", hl.ModelValidityWarning)
+        try:
+            vf.loads_vehicle(text, "fuzz.toml")
+        except ValueError as e:
+            assert str(e).startswith("fuzz.toml"), e
 
 
 def _dump(doc: dict) -> str | None:
