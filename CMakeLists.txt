@@ -71,9 +71,11 @@ list(APPEND HYDROLINK_SOURCES ${HYDROLINK_VEHICLES_SOURCES})
 set(HYDROLINK_SOLVERS_SOURCES
   cpp/src/solvers/arkode_dirk.cpp
   cpp/src/solvers/integrator.cpp
+  cpp/src/solvers/one_step_method.cpp
   cpp/src/solvers/rosenbrock.cpp
   cpp/src/solvers/runge_kutta.cpp
   cpp/src/solvers/stepper.cpp
+  cpp/src/solvers/sundials_stepper.cpp
 )
 list(APPEND HYDROLINK_SOURCES ${HYDROLINK_SOLVERS_SOURCES})
 set(HYDROLINK_RUNS_SOURCES

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 namespace hydrolink {
 
@@ -41,44 +40,17 @@ constexpr double H[3][8] = {
      -59.78993625266729, -0.15582684282751913, 4.883087185713722}};
 // Step control: the embedded pair is 5(4), error ~ h^5; Hairer's RODAS bounds 0.2..6.
 constexpr double kSafe = 0.9, kFacMin = 0.2, kFacMax = 6.0, kExpo = 1.0 / 5.0;
-constexpr double kShrinkOnRhsFailure = 0.25;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string with_cause(std::string what, const std::string& cause) { return cause.empty() ? what : what + ": " + cause; }
 }  // namespace
 
 Rodas5P::Rodas5P(OdeSystem& system, const SolverOptions& options, double t0, const double* y0)
-    : sys_(system),
-      n_(system.size()),
-      rtol_(options.rtol),
-      max_step_(options.max_step),
-      max_steps_(options.max_steps),
-      atol_(Eigen::VectorXd::Constant(n_, options.atol)),
-      t_(t0),
-      t_old_(t0),
-      y_(Eigen::Map<const Eigen::VectorXd>(y0, n_)),
+    : OneStepMethod(system, options, t0, y0, "RODAS"),
       f0_(n_), dfdt_(n_), u_(n_), fu_(n_), rhs_(n_), ynew_(n_),
       k_(n_, 8),
       jac_(n_, n_), w_(n_, n_),
       lu_(n_),
-      dense_(n_, 4) {
-  options.validate();
-  fd_jacobian_ = options.jacobian == JacobianKind::kFiniteDifference || !system.has_jacobian();
-  std::vector<double> scale(n_, 1.0);
-  system.tolerance_scales(scale.data());
-  for (int i = 0; i < n_; ++i) atol_[i] *= scale[i];
-}
-
-int Rodas5P::call_rhs(double t, const double* y, double* ydot) {
-  ++stats_.rhs_evals;
-  try {
-    return sys_.rhs(t, y, ydot);
-  } catch (...) {
-    pending_ = std::current_exception();
-    return -1;
-  }
-}
+      dense_(n_, 4),
+      fd_jacobian_(options.jacobian == JacobianKind::kFiniteDifference || !system.has_jacobian()) {}
 
 int Rodas5P::call_jacobian(double t, const double* y) {
   ++stats_.jac_evals;
@@ -104,52 +76,27 @@ int Rodas5P::call_jacobian(double t, const double* y) {
   }
 }
 
-void Rodas5P::fail(const char* flag, const std::string& message) {
-  std::exception_ptr p = pending_;
-  pending_ = nullptr;
-  detail::throw_run_failure(flag, t_, y_.data(), n_, p, "", message);
-}
-
 void Rodas5P::step(double tstop) {
   const int n = n_;
   // f and J at the step's start (one ulp after a kink we restarted at), df/dt by a forward
   // difference that stays inside the step.
-  const double tf = from_right_ ? std::nextafter(t_, kInf) : t_;
+  const double tf = start_time();
   int r = call_rhs(tf, y_.data(), f0_.data());
   if (r == 0) r = call_jacobian(tf, y_.data());
-  if (r != 0) fail("RODAS_RHS_FAIL", with_cause("the right-hand side or Jacobian failed at the current state", sys_.failure_cause()));
-  if (h_ == 0.0) {
-    // A first step from the sizes of y and f (the controller corrects it at once).
-    double d0 = 0.0, d1 = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double sk = atol_[i] + rtol_ * std::fabs(y_[i]);
-      d0 += (y_[i] / sk) * (y_[i] / sk);
-      d1 += (f0_[i] / sk) * (f0_[i] / sk);
-    }
-    d0 = std::sqrt(d0 / n);
-    d1 = std::sqrt(d1 / n);
-    h_ = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
-  }
+  if (r != 0) fail_rhs("the right-hand side or Jacobian failed at the current state");
+  // A first step from the sizes of y and f (the controller corrects it at once).
+  if (h_ == 0.0) h_ = starting_step(f0_.data());
   std::string rhs_cause;
   bool have_dfdt = false;
   double dfdt_h = 0.0;
   for (;;) {
-    if (0.1 * h_ <= kEps * std::fabs(t_) || !(h_ > 0.0)) {
-      if (!rhs_cause.empty())
-        fail("RODAS_RHS_FAIL", with_cause("the right-hand side failed at every step tried down to a round-off step", rhs_cause));
-      fail("RODAS_STEP_TOO_SMALL", "the error test failed at every step tried down to a round-off step");
-    }
-    double h = h_;
-    if (max_step_ > 0.0) h = std::min(h, max_step_);
-    const bool clipped = t_ + h >= tstop;
-    if (clipped) h = tstop - t_;
-    const double t_new = clipped ? tstop : t_ + h;
-    const double t_end = clipped ? std::nextafter(tstop, -kInf) : t_new;
+    const Span span = next_span(tstop, rhs_cause);
+    const double h = span.h, t_end = span.t_end;
     if (!have_dfdt || h < dfdt_h) {
       const double dt = std::min(std::sqrt(kEps) * std::max(std::fabs(t_), 1.0), 0.01 * h);
       u_ = y_;
       r = call_rhs(tf + dt, u_.data(), fu_.data());
-      if (r < 0) fail("RODAS_RHS_FAIL", with_cause("the right-hand side failed", sys_.failure_cause()));
+      if (r < 0) fail_rhs("the right-hand side failed");
       dfdt_ = r == 0 ? ((fu_ - f0_) / dt).eval() : Eigen::VectorXd::Zero(n);
       have_dfdt = true;
       dfdt_h = h;
@@ -160,7 +107,7 @@ void Rodas5P::step(double tstop) {
     lu_.compute(w_);
     ++stats_.linear_setups;
     if (!(std::fabs(lu_.determinant()) > 0.0) || !std::isfinite(lu_.determinant())) {
-      fail("RODAS_SINGULAR", "I / (gamma h) - J is singular");
+      fail("SINGULAR", "I / (gamma h) - J is singular");
     }
     r = 0;
     for (int s = 0; s < 8 && r == 0; ++s) {
@@ -183,13 +130,9 @@ void Rodas5P::step(double tstop) {
       for (int j = 0; j < s; ++j) rhs_.noalias() += (C[s][j] / h) * k_.col(j);
       k_.col(s).noalias() = lu_.solve(rhs_);
     }
-    if (r < 0) fail("RODAS_RHS_FAIL", with_cause("the right-hand side failed", sys_.failure_cause()));
+    if (r < 0) fail_rhs("the right-hand side failed");
     if (r > 0) {
-      rhs_cause = sys_.failure_cause();
-      if (rhs_cause.empty()) rhs_cause = "it returned a recoverable failure";
-      ++stats_.error_test_failures;
-      rejected_ = true;
-      h_ = kShrinkOnRhsFailure * h;
+      reject_rhs_failure(h, rhs_cause);
       continue;
     }
     ynew_ = u_ + k_.col(7);
@@ -200,32 +143,21 @@ void Rodas5P::step(double tstop) {
     }
     err = std::sqrt(err / n);
     if (!std::isfinite(err)) {
-      ++stats_.error_test_failures;
-      rejected_ = true;
-      h_ = kFacMin * h;
+      reject(kFacMin * h);
       continue;
     }
     double fac = std::max(kFacMin, std::min(kFacMax, kSafe * std::pow(std::max(err, 1e-10), -kExpo)));
     if (err > 1.0) {
-      ++stats_.error_test_failures;
-      rejected_ = true;
-      h_ = h * std::min(fac, 0.9);
+      reject(h * std::min(fac, 0.9));
       continue;
     }
     if (rejected_) fac = std::min(fac, 1.0);  // no growth right after a rejection
-    rejected_ = false;
     dense_.col(0) = y_;
     dense_.col(1).noalias() = k_ * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(H[0]);
     dense_.col(2).noalias() = k_ * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(H[1]);
     dense_.col(3).noalias() = k_ * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(H[2]);
-    have_dense_ = true;
-    t_old_ = t_;
-    t_ = t_new;
     y_.swap(ynew_);
-    from_right_ = false;
-    h_ = h * fac;
-    if (max_step_ > 0.0) h_ = std::min(h_, max_step_);
-    ++stats_.steps;
+    accept(span.t_new, h * fac);
     return;
   }
 }
@@ -236,43 +168,5 @@ void Rodas5P::interpolate(double t, double* y) const {
     y[i] = th1 * dense_(i, 0) +
            th * (y_[i] + th1 * (dense_(i, 1) + th * (dense_(i, 2) + th * dense_(i, 3))));
 }
-
-bool Rodas5P::advance(double tout, double tstop, double* y, double& t_reached) {
-  const bool has_stop = std::isfinite(tstop);
-  const double target = has_stop ? std::min(tout, tstop) : tout;
-  if (!(target >= t_) && !(have_dense_ && target >= t_old_)) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "output time " << target << " s is behind the last step (from " << t_old_ << " s)";
-    fail("RODAS_ILL_INPUT", os.str());
-  }
-  long taken = 0;
-  while (t_ < target) {
-    if (taken >= max_steps_) {
-      std::ostringstream os;
-      os.precision(10);
-      os << "max_steps = " << max_steps_ << " steps taken on the way to t = " << target << " s";
-      fail("RODAS_TOO_MUCH_WORK", os.str());
-    }
-    step(has_stop ? tstop : kInf);
-    ++taken;
-  }
-  if (target == t_) std::copy(y_.data(), y_.data() + n_, y);
-  else interpolate(target, y);
-  t_reached = target;
-  return has_stop && target >= tstop;
-}
-
-void Rodas5P::reinit(double t, const double* y) {
-  t_ = t;
-  t_old_ = t;
-  y_ = Eigen::Map<const Eigen::VectorXd>(y, n_);
-  from_right_ = true;
-  have_dense_ = false;
-  rejected_ = false;
-  ++stats_.restarts;
-}
-
-SolverStats Rodas5P::stats() const { return stats_; }
 
 }  // namespace hydrolink

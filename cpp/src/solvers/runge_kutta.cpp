@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <sstream>
-#include <string>
 #include <utility>
 
 namespace hydrolink {
@@ -30,73 +27,24 @@ constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 3270041
 // Step size control as DOPRI5's defaults: safety factor, step ratio bounds 0.2..10, the
 // PI controller's beta and the error exponent 1/5 - 0.75 beta of the stabilised control.
 constexpr double kSafe = 0.9, kFacMin = 0.2, kFacMax = 10.0, kBeta = 0.04, kExpo = 0.2 - 0.75 * kBeta;
-constexpr double kShrinkOnRhsFailure = 0.25;  // as CVODE after a recoverable RHS failure
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 }  // namespace
 
 DormandPrince::DormandPrince(OdeSystem& system, const SolverOptions& options, double t0, const double* y0)
-    : sys_(system),
-      n_(system.size()),
-      rtol_(options.rtol),
-      max_step_(options.max_step),
-      max_steps_(options.max_steps),
-      atol_(n_, options.atol),
-      t_(t0),
-      y_(y0, y0 + n_),
+    : OneStepMethod(system, options, t0, y0, "RK"),
       f_(n_),
-      t_old_(t0),
-      k2_(n_), k3_(n_), k4_(n_), k5_(n_), k6_(n_), k7_(n_), ytmp_(n_), ewt_(n_),
-      dense_(5 * static_cast<size_t>(n_)) {
-  options.validate();
-  std::vector<double> scale(n_, 1.0);
-  system.tolerance_scales(scale.data());
-  for (int i = 0; i < n_; ++i) atol_[i] *= scale[i];
-}
-
-int DormandPrince::call_rhs(double t, const double* y, double* ydot) {
-  ++stats_.rhs_evals;
-  try {
-    return sys_.rhs(t, y, ydot);
-  } catch (...) {
-    pending_ = std::current_exception();
-    return -1;
-  }
-}
-
-void DormandPrince::fail(const char* flag, const std::string& message) {
-  std::exception_ptr p = pending_;
-  pending_ = nullptr;
-  detail::throw_run_failure(flag, t_, y_.data(), n_, p, "", message);
-}
-
-namespace {
-std::string with_cause(std::string what, const std::string& cause) {
-  return cause.empty() ? what : what + ": " + cause;
-}
-std::string seconds(const char* what, double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << what << v << " s";
-  return os.str();
-}
-}  // namespace
+      k2_(n_), k3_(n_), k4_(n_), k5_(n_), k6_(n_), k7_(n_), ewt_(n_),
+      ytmp_(n_),
+      dense_(5 * static_cast<size_t>(n_)) {}
 
 double DormandPrince::initial_step(double tstop) {
   // Sec. II.4, "starting step size": from the sizes of y0, f0 and an estimate of y''.
-  double d0 = 0.0, d1 = 0.0;
-  for (int i = 0; i < n_; ++i) {
-    const double sk = atol_[i] + rtol_ * std::fabs(y_[i]);
-    d0 += (y_[i] / sk) * (y_[i] / sk);
-    d1 += (f_[i] / sk) * (f_[i] / sk);
-  }
-  d0 = std::sqrt(d0 / n_);
-  d1 = std::sqrt(d1 / n_);
-  double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+  double d1 = 0.0;  // |f0| in the weighted RMS norm
+  double h0 = starting_step(f_.data(), &d1);
   if (max_step_ > 0.0) h0 = std::min(h0, max_step_);
   h0 = std::min(h0, tstop - t_);  // never evaluate beyond a kink
   for (int i = 0; i < n_; ++i) ytmp_[i] = y_[i] + h0 * f_[i];
   const int r = call_rhs(t_ + h0, ytmp_.data(), k2_.data());
-  if (r < 0) fail("RK_RHS_FAIL", with_cause("the right-hand side failed choosing the first step", sys_.failure_cause()));
+  if (r < 0) fail_rhs("the right-hand side failed choosing the first step");
   if (r > 0) return h0;  // a small first step; the step loop shrinks it further if it must
   double d2 = 0.0;
   for (int i = 0; i < n_; ++i) {
@@ -115,10 +63,9 @@ void DormandPrince::step(double tstop) {
   const int n = n_;
   if (!have_f_) {
     // After a restart at a kink, f from the side the steps go on: one ulp after it.
-    const double tf = from_right_ ? std::nextafter(t_, std::numeric_limits<double>::infinity()) : t_;
-    const int r = call_rhs(tf, y_.data(), f_.data());
+    const int r = call_rhs(start_time(), y_.data(), f_.data());
     // A failure at the current state cannot be cured by a smaller step.
-    if (r != 0) fail("RK_RHS_FAIL", with_cause("the right-hand side failed at the current state", sys_.failure_cause()));
+    if (r != 0) fail_rhs("the right-hand side failed at the current state");
     have_f_ = true;
     from_right_ = false;
   }
@@ -130,21 +77,8 @@ void DormandPrince::step(double tstop) {
          *k7 = k7_.data(), *yt = ytmp_.data();
   std::string rhs_cause;  // set when a recoverable RHS failure rejected a step of this one
   for (;;) {
-    // Hairer's test: a step this small no longer changes t.
-    if (0.1 * h_ <= kEps * std::fabs(t_) || !(h_ > 0.0)) {
-      if (!rhs_cause.empty())
-        fail("RK_RHS_FAIL", with_cause(seconds("the right-hand side failed at every step tried down to h = ", h_),
-                                       rhs_cause));
-      fail("RK_STEP_TOO_SMALL", seconds("the error test failed at every step tried down to h = ", h_));
-    }
-    double h = h_;
-    if (max_step_ > 0.0) h = std::min(h, max_step_);
-    const bool clipped = t_ + h >= tstop;
-    if (clipped) h = tstop - t_;
-    const double t_new = clipped ? tstop : t_ + h;
-    // A step that ends on a stop (a kink of the inputs) sees them from its own side: its
-    // last stages are evaluated one ulp before the stop.
-    const double t_end = clipped ? std::nextafter(tstop, -std::numeric_limits<double>::infinity()) : t_new;
+    const Span span = next_span(tstop, rhs_cause);
+    const double h = span.h, t_end = span.t_end;
     int r = 0;
     for (int i = 0; i < n; ++i) yt[i] = y[i] + h * a21 * k1[i];
     r = call_rhs(t_ + c2 * h, yt, k2);
@@ -170,13 +104,9 @@ void DormandPrince::step(double tstop) {
         yt[i] = y[i] + h * (a71 * k1[i] + a73 * k3[i] + a74 * k4[i] + a75 * k5[i] + a76 * k6[i]);
       r = call_rhs(t_end, yt, k7);
     }
-    if (r < 0) fail("RK_RHS_FAIL", with_cause("the right-hand side failed", sys_.failure_cause()));
+    if (r < 0) fail_rhs("the right-hand side failed");
     if (r > 0) {  // recoverable: reject and retry a shorter step
-      rhs_cause = sys_.failure_cause();
-      if (rhs_cause.empty()) rhs_cause = "it returned a recoverable failure";
-      ++stats_.error_test_failures;
-      rejected_ = true;
-      h_ = kShrinkOnRhsFailure * h;
+      reject_rhs_failure(h, rhs_cause);
       continue;
     }
     double err = 0.0;
@@ -186,16 +116,12 @@ void DormandPrince::step(double tstop) {
     }
     err = std::sqrt(err / n);
     if (!std::isfinite(err)) {  // an overflowing trial state: shrink as far as one rejection may
-      ++stats_.error_test_failures;
-      rejected_ = true;
-      h_ = kFacMin * h;
+      reject(kFacMin * h);
       continue;
     }
     const double fac11 = std::pow(err, kExpo);
     if (err > 1.0) {
-      ++stats_.error_test_failures;
-      rejected_ = true;
-      h_ = h / std::min(1.0 / kFacMin, fac11 / kSafe);
+      reject(h / std::min(1.0 / kFacMin, fac11 / kSafe));
       continue;
     }
     // Accepted. The PI controller (stabilised control): the previous error enters with beta.
@@ -204,7 +130,6 @@ void DormandPrince::step(double tstop) {
     double h_new = h / fac;
     if (rejected_) h_new = std::min(h_new, h);  // no growth right after a rejection
     facold_ = std::max(err, 1e-4);
-    rejected_ = false;
     // Dense output on [t_, t_new] (DOPRI5's CONTD5 coefficients).
     double* dc = dense_.data();
     for (int i = 0; i < n; ++i) {
@@ -215,13 +140,9 @@ void DormandPrince::step(double tstop) {
       dc[3 * n + i] = dy - h * k7[i] - bspl;
       dc[4 * n + i] = h * (d1 * k1[i] + d3 * k3[i] + d4 * k4[i] + d5 * k5[i] + d6 * k6[i] + d7 * k7[i]);
     }
-    have_dense_ = true;
-    t_old_ = t_;
-    t_ = t_new;
-    std::swap(y_, ytmp_);
+    y_.swap(ytmp_);
     std::swap(f_, k7_);  // first same as last: f(t_new, y_new) starts the next step
-    h_ = max_step_ > 0.0 ? std::min(h_new, max_step_) : h_new;
-    ++stats_.steps;
+    accept(span.t_new, h_new);
     return;
   }
 }
@@ -234,44 +155,9 @@ void DormandPrince::interpolate(double t, double* y) const {
     y[i] = dc[i] + theta * (dc[n + i] + theta1 * (dc[2 * n + i] + theta * (dc[3 * n + i] + theta1 * dc[4 * n + i])));
 }
 
-bool DormandPrince::advance(double tout, double tstop, double* y, double& t_reached) {
-  const bool has_stop = std::isfinite(tstop);
-  const double target = has_stop ? std::min(tout, tstop) : tout;
-  if (!(target >= t_) && !(have_dense_ && target >= t_old_)) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "output time " << target << " s is behind the last step (from " << t_old_ << " s)";
-    fail("RK_ILL_INPUT", os.str());
-  }
-  long taken = 0;
-  while (t_ < target) {
-    if (taken >= max_steps_) {
-      std::ostringstream os;
-      os.precision(10);
-      os << "max_steps = " << max_steps_ << " steps taken on the way to t = " << target << " s";
-      fail("RK_TOO_MUCH_WORK", os.str());
-    }
-    step(has_stop ? tstop : std::numeric_limits<double>::infinity());
-    ++taken;
-  }
-  if (target == t_) std::copy(y_.begin(), y_.end(), y);
-  else interpolate(target, y);
-  t_reached = target;
-  return has_stop && target >= tstop;
-}
-
-void DormandPrince::reinit(double t, const double* y) {
-  t_ = t;
-  std::copy(y, y + n_, y_.begin());
+void DormandPrince::restart() {
   have_f_ = false;  // the last step's f was the left limit at the kink
-  from_right_ = true;
-  t_old_ = t_;
-  have_dense_ = false;
   facold_ = 1e-4;
-  rejected_ = false;
-  ++stats_.restarts;
 }
-
-SolverStats DormandPrince::stats() const { return stats_; }
 
 }  // namespace hydrolink

@@ -14,53 +14,34 @@
 // kFiniteDifference, or a system without one: self-levelling). One step from (t, y) with h: W = I/(gamma h) - J(t, y), one LU; eight stages
 //   W k_i = f(t + c_i h, y + sum_j a_ij k_j) + d_i h df/dt + sum_j (C_ij / h) k_j,
 // y_new = the last stage's argument + k_8, the local error estimate k_8 (the stiffly
-// accurate pair). df/dt by a forward difference in t inside the step. The error test, the
-// weights, max_steps, tstop, reinit() at kinks and the failure flags as DormandPrince
-// (runge_kutta.hpp), with flags RODAS_*: RODAS_TOO_MUCH_WORK, RODAS_STEP_TOO_SMALL,
-// RODAS_RHS_FAIL (also a failed Jacobian), RODAS_SINGULAR (W not invertible),
-// RODAS_ILL_INPUT. Allocation-free after construction.
+// accurate pair). df/dt by a forward difference in t inside the step. The driver (max_steps,
+// tstop, reinit() at kinks), the weights and the failure flags are the one-step methods'
+// shared ones (one_step_method.hpp), with flags RODAS_*: RODAS_TOO_MUCH_WORK,
+// RODAS_STEP_TOO_SMALL, RODAS_RHS_FAIL (also a failed Jacobian), RODAS_ILL_INPUT, and its
+// own RODAS_SINGULAR (W not invertible). Allocation-free after construction.
 #pragma once
 
 #include <Eigen/Dense>
-#include <exception>
-#include <string>
 
-#include "hydrolink/solvers/stepper.hpp"
+#include "hydrolink/solvers/one_step_method.hpp"
 
 namespace hydrolink {
 
-class Rodas5P final : public Stepper {
+class Rodas5P final : public OneStepMethod {
  public:
   Rodas5P(OdeSystem& system, const SolverOptions& options, double t0, const double* y0);
-  bool advance(double tout, double tstop, double* y, double& t_reached) override;
-  void reinit(double t, const double* y) override;
-  SolverStats stats() const override;
 
  private:
-  int call_rhs(double t, const double* y, double* ydot);  // counts, catches exceptions
-  int call_jacobian(double t, const double* y);           // into jac_
-  void step(double tstop);
-  void interpolate(double t, double* y) const;
-  [[noreturn]] void fail(const char* flag, const std::string& message);
+  int call_jacobian(double t, const double* y);  // into jac_; counts, catches exceptions
+  void step(double tstop) override;
+  void interpolate(double t, double* y) const override;
 
-  OdeSystem& sys_;
-  const int n_;
-  double rtol_, max_step_;
-  long max_steps_;
-  Eigen::VectorXd atol_;
-  double t_, t_old_;
-  Eigen::VectorXd y_, f0_, dfdt_, u_, fu_, rhs_, ynew_;
+  Eigen::VectorXd f0_, dfdt_, u_, fu_, rhs_, ynew_;
   Eigen::MatrixXd k_;        // (n, 8) the stages
   Eigen::MatrixXd jac_, w_;  // (n, n)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   Eigen::MatrixXd dense_;    // (n, 4): y_old, then the three dense-output vectors
-  bool fd_jacobian_{false};  // difference quotients: asked for, or the system has no Jacobian
-  bool have_dense_{false};
-  bool from_right_{false};
-  double h_{0.0};
-  bool rejected_{false};
-  std::exception_ptr pending_;
-  SolverStats stats_;
+  bool fd_jacobian_;         // difference quotients: asked for, or the system has no Jacobian
 };
 
 }  // namespace hydrolink
