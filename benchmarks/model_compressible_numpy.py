@@ -51,12 +51,17 @@ def parameters(cfg: "hl.Config", lane=(0.3 * 9.81, 0.3, 1.0, 0.0), bump=(0.02, 0
     n = cfg.polytropic_index
     area = 0.25 * math.pi * cfg.pipe_diameter**2
     half_pipe = 0.5 * area * cfg.pipe_length  # one segment: half its volume at each end
+    # the orifice blend's width: the fixed one, or Merritt's for this orifice (orifice_flow.hpp)
+    dpt = c.orifice_transition_pressure
+    if dpt is None:
+        dpt = (math.pi * cfg.discharge_coefficient**2 * cfg.viscosity**2
+               / (8.0 * cfg.density * c.orifice_laminar_coefficient**4 * cfg.side("orifice_area")[0]))
     p = [cfg.sprung_mass, cfg.sprung_inertia, cfg.unsprung_mass, cfg.unsprung_inertia,                 # 0-3
          cfg.side("tyre_stiffness")[0], cfg.side("tyre_damping")[0], cfg.roll_centre_height,           # 4-6
          cfg.struts_per_side, cfg.gravity, 1.0 if cfg.gravity_roll_moment else 0.0, cfg.anti_roll_stiffness,  # 7-10
          cfg.density, cfg.viscosity, cfg.discharge_coefficient, n, cfg.atmospheric_pressure,           # 11-15
          a2, a1, cfg.side("orifice_area")[0],                                                          # 16-18
-         c.bulk_modulus, c.vapour_pressure, c.orifice_transition_pressure,                             # 19-21
+         c.bulk_modulus, c.vapour_pressure, dpt,                                                       # 19-21
          a2 * c.head_column + c.head_dead_volume + half_pipe,                                          # 22 V_II at design
          a1 * c.rod_column + c.rod_dead_volume + half_pipe,                                            # 23 V_I at design
          cfg.pipe_length, cfg.pipe_diameter, area, c.entry_loss + c.exit_loss,                         # 24-27

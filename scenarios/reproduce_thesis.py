@@ -206,7 +206,7 @@ def _fidelity_section(fid: FidelityData) -> list[str]:
     out = ["## Two fidelity levels: the thesis' incompressible model and the compressible one", "",
            "Not a thesis number: the thesis' Sec. 6.4 asks for fluid compressibility and unsteady pipe flow.",
            "Every value below is from `fidelity=\"compressible\"` with the default `hl.CompressibleHydraulics()`",
-           "(oil 1.5 GPa, rigid walls, no air, 0.15 m fluid columns, 1 kPa orifice blend, laminar-turbulent pipes",
+           "(oil 1.5 GPa, rigid walls, no air, 0.15 m fluid columns, Merritt's laminar orifice blend (181 Pa for 3e-4 m²), laminar-turbulent pipes",
            "with entry/exit losses, one pipe segment, polytropic gas) beside the thesis model; docs/model.md has the",
            "equations.", "",
            "### Modes linearised at static equilibrium (no gravity roll moment)", "",
@@ -219,7 +219,7 @@ def _fidelity_section(fid: FidelityData) -> list[str]:
                    f"{m['bounce_hz']:.3f} | {m['bounce_zeta']:.4f} | {hyd} | {fast} |")
     out += ["", "The damping ratios differ because the two orifice laws differ at small flow: the thesis' turbulent",
             "orifice has zero slope at zero flow (no linear damping: ζ comes from the tyres alone), the compressible",
-            "model's blend is laminar below 1 kPa, so the linearised model has orifice damping. Large motions see the",
+            "model's blend is laminar below the orifice's own Δp_t (Merritt), so the linearised model has orifice damping. Large motions see the",
             "same √Δp law in both. The fastest real mode (orifice against chamber compliance) beside body periods of",
             "about 1 s is what makes the compressible model stiff.", "",
             "### Convergence to the thesis model", "",

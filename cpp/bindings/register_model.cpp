@@ -81,6 +81,7 @@ void register_model(py::module_& m) {
       .def_readwrite("head_dead_volume", &CompressibleParams::head_dead_volume)
       .def_readwrite("rod_dead_volume", &CompressibleParams::rod_dead_volume)
       .def_readwrite("orifice_transition_pressure", &CompressibleParams::orifice_transition_pressure)
+      .def_readwrite("orifice_laminar_coefficient", &CompressibleParams::orifice_laminar_coefficient)
       .def_readwrite("valve_time_constant", &CompressibleParams::valve_time_constant)
       .def_readwrite("pipe_segments", &CompressibleParams::pipe_segments)
       .def_readwrite("inertance_factor", &CompressibleParams::inertance_factor)

@@ -111,6 +111,7 @@ void add_compressible(std::map<std::string, Field>& t, const std::string& pre, C
                       {"rod_column", &c.rod_column}, {"head_dead_volume", &c.head_dead_volume},
                       {"rod_dead_volume", &c.rod_dead_volume},
                       {"orifice_transition_pressure", &c.orifice_transition_pressure},
+                      {"orifice_laminar_coefficient", &c.orifice_laminar_coefficient},
                       {"valve_time_constant", &c.valve_time_constant}, {"inertance_factor", &c.inertance_factor},
                       {"laminar_reynolds", &c.laminar_reynolds}, {"turbulent_reynolds", &c.turbulent_reynolds},
                       {"entry_loss", &c.entry_loss}, {"exit_loss", &c.exit_loss},

@@ -158,6 +158,7 @@ class CompressibleParams:
     head_dead_volume: float
     rod_dead_volume: float
     orifice_transition_pressure: float
+    orifice_laminar_coefficient: float
     valve_time_constant: float
     pipe_segments: int
     inertance_factor: float

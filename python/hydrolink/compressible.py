@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
-from typing import Tuple, Union
+from typing import Optional, Tuple, Union
 
 from . import _core
 from ._field_docs import document_fields
@@ -45,7 +45,8 @@ class CompressibleHydraulics:
     rod_column: float = 0.15  #: m, in chamber I, >= 0
     head_dead_volume: float = 2.0e-4  #: m^3, chamber II's volume beyond the column (ports, fittings), >= 0
     rod_dead_volume: float = 1.0e-4  #: m^3, chamber I's, >= 0
-    orifice_transition_pressure: float = 1.0e3  #: Pa, laminar-turbulent blend of the orifice law, > 0
+    orifice_transition_pressure: Optional[float] = None  #: Pa, laminar-turbulent blend width of the orifice law, > 0; None (a vehicle file: absent) = each orifice's own from Merritt's laminar law (docs/model.md)
+    orifice_laminar_coefficient: float = 0.2  #: -, delta of Merritt's laminar orifice law C_d = delta sqrt(Re) that sets the derived blend width, > 0
     valve_time_constant: float = 0.0  #: s, first-order lag of a multi-stage valve's area, >= 0 (0 = none)
     pipe_segments: int = 1  #: -, lumped segments per pipe, an integer in [1, 100]
     inertance_factor: float = 1.0  #: -, scales the pipes' inertance rho L / A, > 0 (1 = physical)
@@ -71,11 +72,16 @@ class CompressibleHydraulics:
             elif f.name == "turbulent_friction":
                 if not isinstance(v, bool):
                     raise ValueError(f"{name}: expected True or False, got {v!r}")
+            elif f.name == "orifice_transition_pressure" and v is None:
+                pass  # derived from each orifice's own laminar flow
             elif f.name == "pipe_segments":
                 if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= 100:
                     raise ValueError(f"{name}: expected an integer in [1, 100], got {v!r}")
             elif isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
                 raise ValueError(f"{name}: expected a finite number, got {v!r}")
+            elif f.name in ("orifice_transition_pressure", "orifice_laminar_coefficient") and not v > 0:
+                raise ValueError(f"{name}: expected a number > 0" + (" or None (derived from the orifice's own "
+                                 "laminar flow)" if f.name == "orifice_transition_pressure" else "") + f", got {v!r}")
             else:
                 object.__setattr__(self, f.name, float(v))
 
@@ -92,6 +98,9 @@ class CompressibleHydraulics:
                 # circuits 0 and 1 are the left and right struts' accumulators
                 v = self.gas_model
                 p.gas_model = [GAS_MODELS[v]] if isinstance(v, str) else [GAS_MODELS[x] for x in v]
+            elif f.name == "orifice_transition_pressure":
+                # C++'s 0 = derived from each orifice's own laminar flow (orifice_flow.hpp)
+                p.orifice_transition_pressure = 0.0 if self.orifice_transition_pressure is None else self.orifice_transition_pressure
             else:
                 setattr(p, f.name, getattr(self, f.name))
         return p

@@ -680,7 +680,9 @@ def _damper_doc(d: _dampers.Damper) -> Any:
 
 
 def _compressible_doc(c: CompressibleHydraulics) -> Dict[str, Any]:
-    return {f.name: _pair_value(getattr(c, f.name)) for f in dataclasses.fields(c)}
+    # None (orifice_transition_pressure derived from each orifice's own flow): TOML has no
+    # null, the absent key means it
+    return {f.name: _pair_value(getattr(c, f.name)) for f in dataclasses.fields(c) if getattr(c, f.name) is not None}
 
 
 def _roll_plane_document(c: Config) -> Dict[str, Any]:

@@ -129,3 +129,30 @@ def test_compressible_runs_in_batches_sweeps_and_pickles():
     tr = hl.transmissibility(cfg, [1.0, 8.0], mode="roll", progress=False, fidelity="compressible")
     ti = hl.transmissibility(cfg, [1.0, 8.0], mode="roll", progress=False)
     assert np.all(tr.converged) and np.allclose(tr.sprung, ti.sprung, rtol=0.2)
+
+
+def test_orifice_blend_width_is_merritts_laminar_law_of_each_orifice():
+    # Default (None): dp_t = pi C_d^2 mu^2 / (8 rho delta^4 a) (orifice_flow.hpp, docs/model.md),
+    # 181 Pa for the presets' 3e-4 m^2 orifice: the same modes as that number given explicitly.
+    cfg = hl.preset("unconnected")
+    assert cfg.compressible.orifice_transition_pressure is None
+    a = cfg.side("orifice_area")[0]
+    dpt = np.pi * cfg.discharge_coefficient**2 * cfg.viscosity**2 / (
+        8.0 * cfg.density * cfg.compressible.orifice_laminar_coefficient**4 * a)
+    assert dpt == pytest.approx(181.1, abs=0.1)
+
+    def roll_zeta(c):
+        modes = hl.linear_modes(c, fidelity="compressible")
+        return next(m.damping_ratio for m in modes if m.dominant == "thetad_s")
+
+    derived = roll_zeta(cfg)
+    assert derived == pytest.approx(roll_zeta(cfg.replace(compressible=hl.CompressibleHydraulics(
+        orifice_transition_pressure=dpt))), rel=1e-9)
+    # A smaller delta widens the laminar range (dp_t ~ delta^-4) and damps more; the old fixed
+    # 1 kPa width damped the small-amplitude roll 2.3x more (measured 0.0529 against 0.0227).
+    assert roll_zeta(cfg.replace(compressible=hl.CompressibleHydraulics(orifice_laminar_coefficient=0.15))) > derived
+    assert roll_zeta(cfg.replace(compressible=hl.CompressibleHydraulics(orifice_transition_pressure=1e3))) > 2 * derived
+    with pytest.raises(ValueError, match="orifice_transition_pressure"):
+        hl.CompressibleHydraulics(orifice_transition_pressure=0.0)
+    with pytest.raises(ValueError, match="orifice_laminar_coefficient"):
+        hl.CompressibleHydraulics(orifice_laminar_coefficient=-0.2)

@@ -146,7 +146,8 @@ void validate(const CompressibleParams& c) {
   require_nonnegative("rod_column", c.rod_column);
   require_nonnegative("head_dead_volume", c.head_dead_volume);
   require_nonnegative("rod_dead_volume", c.rod_dead_volume);
-  require_positive("orifice_transition_pressure", c.orifice_transition_pressure);
+  require_nonnegative("orifice_transition_pressure", c.orifice_transition_pressure);  // 0 = derived
+  require_positive("orifice_laminar_coefficient", c.orifice_laminar_coefficient);
   require_nonnegative("valve_time_constant", c.valve_time_constant);
   if (c.pipe_segments < 1 || c.pipe_segments > 100)
     throw_invalid("pipe_segments", c.pipe_segments, "an integer in [1, 100]");

@@ -296,7 +296,8 @@ bool CompressibleNetwork::evaluate(const double* z, const double* zd, const doub
     const double area = br.valve_state >= 0 ? h[br.valve_state] : target;
     ws.branch_area[b] = area;
     const OrificeFlow of = orifice_flow(drop, area, fluid_.discharge_coefficient, fluid_.density,
-                                        params_.orifice_transition_pressure);
+                                        params_.orifice_transition_pressure, fluid_.viscosity,
+                                        params_.orifice_laminar_coefficient);
     ws.branch_flow[b] = of.flow;
     if (br.valve_state >= 0) {
       ws.hdot[br.valve_state] = (target - area) / params_.valve_time_constant;

@@ -26,8 +26,11 @@ struct CompressibleParams {
   double rod_column{0.15};             // m, fluid column in the annulus, chamber I
   double head_dead_volume{2.0e-4};     // m^3, chamber II's ports and passages
   double rod_dead_volume{1.0e-4};      // m^3, chamber I's
-  // Orifices: Q = C_d a sqrt(2/rho) dp / (dp^2 + dp_t^2)^(1/4), laminar below about dp_t.
-  double orifice_transition_pressure{1.0e3};  // Pa, dp_t (> 0: keeps the flow's slope finite at dp = 0)
+  // Orifices: Q = C_d a sqrt(2/rho) dp / (dp^2 + dp_t^2)^(1/4), laminar below about dp_t
+  // (orifice_flow.hpp). dp_t > 0 keeps the flow's slope finite at dp = 0.
+  double orifice_transition_pressure{0.0};    // Pa, dp_t; 0 = derived from each orifice's own laminar
+                                              // flow (Merritt: pi C_d^2 mu^2 / (8 rho delta^4 a)), > 0 fixed
+  double orifice_laminar_coefficient{0.2};    // -, delta of Merritt's laminar law C_d = delta sqrt(Re), > 0
   double valve_time_constant{0.0};     // s, first-order lag of a pressure-control valve's area; 0 = none
   // Pipes: inertance rho L / A, friction laminar below laminar_reynolds, Blasius above
   // turbulent_reynolds, blended between; entry/exit losses K rho v|v| / 2.
