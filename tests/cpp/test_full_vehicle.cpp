@@ -60,16 +60,25 @@ TEST(analytic_jacobian_matches_central_differences) {
       Eigen::MatrixXd ja(n, n), jn(n, n);
       CHECK(m.jacobian(Excitation{}, ws, 0.0, y.data(), ja.data()) == 0);
       std::vector<double> yp, ym, fp(n), fm(n);
-      for (int k = 0; k < n; ++k) {
-        // 1e-5 relative: smaller steps are dominated by round-off in the pressure columns.
-        const double h = 1e-5 * std::max(std::fabs(y[k]), k < kFullNy ? 1e-2 : 1e-6);
+      Eigen::VectorXd d1(n), d2(n);
+      const auto central = [&](int k, double h, Eigen::VectorXd& d) {
         yp = y;
         ym = y;
         yp[k] += h;
         ym[k] -= h;
         m.derivatives(Excitation{}, ws, 0.0, yp.data(), fp.data());
         m.derivatives(Excitation{}, ws, 0.0, ym.data(), fm.data());
-        for (int i = 0; i < n; ++i) jn(i, k) = (fp[i] - fm[i]) / (2 * h);
+        for (int i = 0; i < n; ++i) d[i] = (fp[i] - fm[i]) / (2 * h);
+      };
+      for (int k = 0; k < n; ++k) {
+        // 1e-5 relative: smaller steps are dominated by round-off in the pressure columns.
+        // A 1e-5 step of a 1 MPa chamber is 10 Pa, not small against the orifice blend width
+        // (181 Pa, Merritt's), so the differences are Richardson-extrapolated (h, h/2):
+        // truncation error O(h^4) instead of O(h^2), round-off about 3x that of one difference.
+        const double h = 1e-5 * std::max(std::fabs(y[k]), k < kFullNy ? 1e-2 : 1e-6);
+        central(k, h, d1);
+        central(k, 0.5 * h, d2);
+        jn.col(k) = (4.0 * d2 - d1) / 3.0;
       }
       double worst = 0.0;
       for (int k = 0; k < n; ++k) {
