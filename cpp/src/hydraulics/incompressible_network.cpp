@@ -53,6 +53,21 @@ IncompressibleNetwork::IncompressibleNetwork(Netlist netlist, std::vector<StrutG
     flow_dzd_(i, nd.chamber.strut) -= nd.sign * nd.area;
     if (nd.parent >= 0) flow_dzd_.row(nd.parent) += flow_dzd_.row(i);
   }
+  gas_dz_rows_.resize(static_cast<size_t>(nc) * ns);
+  flow_dzd_rows_.resize(static_cast<size_t>(nn) * ns);
+  for (int c = 0; c < nc; ++c)
+    for (int s = 0; s < ns; ++s) gas_dz_rows_[static_cast<size_t>(c) * ns + s] = gas_dz_(c, s);
+  node_plan_.resize(nn);
+  for (int i = 0; i < nn; ++i) {
+    const NetworkTopology::Node& nd = topo.node(i);
+    for (int s = 0; s < ns; ++s) flow_dzd_rows_[static_cast<size_t>(i) * ns + s] = flow_dzd_(i, s);
+    const bool orifice = nd.link.kind == LinkKind::kOrifice;
+    node_plan_[i] = NodePlan{nd.circuit, nd.parent, orifice ? &topo.damper(i) : nullptr, node_pipe_resistance_[i]};
+  }
+  strut_plan_.resize(ns);
+  for (int s = 0; s < ns; ++s)
+    strut_plan_[s] = StrutPlan{topo.struts()[s].head_area, topo.struts()[s].rod_side_area,
+                               topo.chamber_node(s, ChamberKind::kHead), topo.chamber_node(s, ChamberKind::kRod)};
   // Every damper must give a finite drop and slope at rest: a discharge coefficient of
   // 5e-324 passes "> 0" but makes rho / (2 C_d^2 a^2) infinite, and the drop at zero flow
   // NaN (inf * 0), a silent NaN in every output. (Overflow at large flows is a run's
@@ -87,14 +102,24 @@ IncompressibleNetwork::Workspace IncompressibleNetwork::make_workspace() const {
   return ws;
 }
 
+namespace {
+// sum_j row[j] x[j] in the order Eigen's dot() of a strided row takes: from the first term on.
+inline double row_dot(const double* row, const double* x, int n) {
+  if (n == 0) return 0.0;
+  double sum = row[0] * x[0];
+  for (int j = 1; j < n; ++j) sum += row[j] * x[j];
+  return sum;
+}
+}  // namespace
+
 bool IncompressibleNetwork::evaluate(const double* z, const double* zd, Workspace& ws, bool derivatives,
                                 const double* added_volume) const {
   const int ns = num_struts(), nc = num_circuits(), nn = num_nodes();
   const double n = fluid_.polytropic_index;
-  const Eigen::Map<const Eigen::VectorXd> zv(z, ns), zdv(zd, ns);
   ws.collapsed_circuit = -1;
   for (int c = 0; c < nc; ++c) {
-    const double v = gas_v0_[c] + gas_dz_.row(c).dot(zv) - (added_volume ? added_volume[c] : 0.0);  // eq (2.47)
+    const double v = gas_v0_[c] + row_dot(&gas_dz_rows_[static_cast<size_t>(c) * ns], z, ns) -
+                     (added_volume ? added_volume[c] : 0.0);  // eq (2.47)
     ws.gas_volume[c] = v;
     if (!(v > 0.0)) {
       ws.collapsed_circuit = c;
@@ -104,19 +129,18 @@ bool IncompressibleNetwork::evaluate(const double* z, const double* zd, Workspac
     ws.gas_pressure[c] = p;
     if (derivatives) ws.dgas_dz.row(c) = (-n * p / v) * gas_dz_.row(c);
   }
-  const NetworkTopology& topo = *topo_;
   for (int i = 0; i < nn; ++i) {
-    const NetworkTopology::Node& nd = topo.node(i);
-    const double q = flow_dzd_.row(i).dot(zdv);
+    const NodePlan& nd = node_plan_[i];
+    const double q = row_dot(&flow_dzd_rows_[static_cast<size_t>(i) * ns], zd, ns);
     ws.node_flow[i] = q;
     double dp, slope;
-    if (nd.link.kind == LinkKind::kOrifice) {
-      const DamperState d = topo.damper(i).evaluate(q, fluid_);  // eq (2.44)
+    if (nd.damper) {
+      const DamperState d = nd.damper->evaluate(q, fluid_);  // eq (2.44)
       dp = d.pressure_drop;
       slope = d.slope;
       ws.node_stage[i] = d.stage;
     } else {
-      slope = node_pipe_resistance_[i];  // eq (2.38), laminar
+      slope = nd.resistance;  // eq (2.38), laminar
       dp = slope * q;
       ws.node_stage[i] = 0;
     }
@@ -136,8 +160,9 @@ bool IncompressibleNetwork::evaluate(const double* z, const double* zd, Workspac
   }
   const double pa = fluid_.atmospheric_pressure;
   for (int s = 0; s < ns; ++s) {
-    const double a2 = topo.struts()[s].head_area, a1 = topo.struts()[s].rod_side_area;
-    const int h = topo.chamber_node(s, ChamberKind::kHead), r = topo.chamber_node(s, ChamberKind::kRod);
+    const StrutPlan& sp = strut_plan_[s];
+    const double a2 = sp.head_area, a1 = sp.rod_side_area;
+    const int h = sp.head_node, r = sp.rod_node;
     const double p2 = ws.node_pressure[h];
     const double p1 = r >= 0 ? ws.node_pressure[r] : pa;
     ws.force[s] = p2 * a2 - p1 * a1 - pa * (a2 - a1);  // eqs (2.17), (2.51) before the static part

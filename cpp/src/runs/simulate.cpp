@@ -30,27 +30,40 @@ void allocate_states(const VehicleModel& model, Fidelity fidelity, Result& r, Ei
   r.levelled_volume.resize(n, comp ? 0 : model.levelling_states());
 }
 
-// The state y at t into row `row`: q, qd and the rest (hydraulic states or levelled volumes).
+// The state y at t into row `row`: q, qd and the rest (hydraulic states or levelled volumes),
+// the rows of row-major arrays written through pointers (per output, this and the check
+// below were a third of a states-only run's work beside the steps: docs/performance.md).
 void record_states(const VehicleModel& model, double t, const double* y, Result& r, Eigen::Index row) {
   const int nq = model.num_coordinates(), nm = model.mechanical_states();
   r.t[row] = t;
+  double* q = r.q.data() + row * nq;
+  double* qd = r.qd.data() + row * nq;
   for (int i = 0; i < nq; ++i) {
-    r.q(row, i) = y[i];
-    r.qd(row, i) = y[nq + i];
+    q[i] = y[i];
+    qd[i] = y[nq + i];
   }
-  for (Eigen::Index c = 0; c < r.hydraulic_state.cols(); ++c) r.hydraulic_state(row, c) = y[nm + c];
-  for (Eigen::Index c = 0; c < r.levelled_volume.cols(); ++c) r.levelled_volume(row, c) = y[nm + c];
+  const Eigen::Index nh = r.hydraulic_state.cols(), nl = r.levelled_volume.cols();
+  double* h = r.hydraulic_state.data() + row * nh;
+  for (Eigen::Index c = 0; c < nh; ++c) h[c] = y[nm + c];
+  double* l = r.levelled_volume.data() + row * nl;
+  for (Eigen::Index c = 0; c < nl; ++c) l[c] = y[nm + c];
 }
 
 // Never a silent NaN in the states either (the derived arrays are DerivedRecorder's to check).
 void check_states(double t, const double* y, int n) {
-  double probe = 0.0;
-  for (int i = 0; i < n; ++i) probe += y[i] * 0.0;
-  if (probe == 0.0) return;
+  // One product a value finds any inf or NaN (x * 0 is NaN for both); two sums halve the chain.
+  double probe0 = 0.0, probe1 = 0.0;
+  int i = 0;
+  for (; i + 1 < n; i += 2) {
+    probe0 += y[i] * 0.0;
+    probe1 += y[i + 1] * 0.0;
+  }
+  if (i < n) probe0 += y[i] * 0.0;
+  if (probe0 + probe1 == 0.0) return;
   std::ostringstream os;
   os.precision(10);
-  for (int i = 0; i < n && os.tellp() == 0; ++i)
-    if (!std::isfinite(y[i])) os << "state[" << i << "] = " << y[i];
+  for (int k = 0; k < n && os.tellp() == 0; ++k)
+    if (!std::isfinite(y[k])) os << "state[" << k << "] = " << y[k];
   os << " is not finite (the inputs or parameters drive the model beyond floating-point range)";
   detail::throw_run_failure("NON_FINITE_OUTPUT", t, y, n, nullptr, os.str(), "");
 }

@@ -78,6 +78,22 @@ class IncompressibleNetwork {
   Eigen::VectorXd gas_charge_;         // (ncircuit) p_0 v_0^n
   Eigen::MatrixXd gas_dz_;             // (ncircuit x nstrut) dV_gas/dz
   Eigen::MatrixXd flow_dzd_;           // (nnode x nstrut) dQ_link/dzd
+  // The same, flattened for evaluate()'s loops: no Eigen dynamic row access and topology
+  // indirections in the right-hand side (docs/performance.md, issue 17's default path); the
+  // sums run in the order of Eigen's dot() of a strided row: bit for bit the same values.
+  struct NodePlan {
+    int circuit, parent;     // as NetworkTopology::Node
+    const Damper* damper;    // the orifice's, nullptr for a pipe
+    double resistance;       // Pa s/m^3, the pipe's (0 for an orifice)
+  };
+  struct StrutPlan {
+    double head_area, rod_side_area;  // m^2, A_2, A_1
+    int head_node, rod_node;          // nodes of chambers II and I (rod_node -1: vented)
+  };
+  std::vector<NodePlan> node_plan_;    // (nnode)
+  std::vector<StrutPlan> strut_plan_;  // (nstrut)
+  std::vector<double> gas_dz_rows_;    // (ncircuit x nstrut) gas_dz_, row-major
+  std::vector<double> flow_dzd_rows_;  // (nnode x nstrut) flow_dzd_, row-major
 };
 
 }  // namespace hydrolink
