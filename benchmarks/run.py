@@ -22,6 +22,7 @@ import argparse
 import resource
 import sys
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -43,15 +44,52 @@ def best(fn, repeat):
     return min(times), out
 
 
+def like_with_like(cfg, road, err, nb_call, rep):
+    """Issue 17's default-path target, like with like: numbalsoda returns the 8 states at each
+    output, so hydrolink records the states only (outputs="states"); each explicit method at
+    the rtol of everyone and the loosest atol of a ladder at which it is at least as accurate
+    as numbalsoda (equal accuracy, chosen in the run), and what method=None runs. Best of
+    max(rep, 15) each, numbalsoda timed again here beside them."""
+    n_best = max(rep, 15)
+    wall_nb, (usol, _) = best(nb_call, n_best)
+    nb = (wall_nb, err(usol[:, :4]))
+    print(f"\n## Like with like: the states at the {int(round(T_END / DT)) + 1} outputs (outputs=\"states\"), "
+          f"against numbalsoda ({1e3 * nb[0]:.2f} ms, difference {nb[1]:.1e})\n")
+    print("| method | atol | time [ms] | steps | RHS evals | max rel. difference from reference "
+          "| numbalsoda / this |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    explicit = [m for m in ("dopri5", "tsit5") if m in hl.simulation.METHODS]
+    default = hl.simulation.default_method("incompressible")
+    for m in explicit:
+        for a in (ATOL, 3e-11, 1e-11, 3e-12, 1e-12):
+            r = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=a, method=m, outputs="states")
+            if a == ATOL or err(r.q) <= nb[1]:
+                wall, r = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=a, method=m,
+                                                   outputs="states"), n_best)
+                tag = " (method=None)" if m == default else ""
+                note = "same tolerances" if a == ATOL else "equal accuracy"
+                print(f"| {m}{tag}, {note} | {a:g} | {1e3 * wall:.2f} | {r.stats['steps']} | {r.stats['rhs_evals']} | "
+                      f"{err(r.q):.1e} | {nb[0] / wall:.2f}x |")
+                if a != ATOL:
+                    break
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="fewer repeats, skip the slowest alternatives")
     args = ap.parse_args()
     rep = 3 if args.quick else 7
-    cfg = hl.preset("IC-3")
+    # The thesis' linear tyre that can pull (tyre_lift_off=False), as model_numpy.py writes it:
+    # with the preset's lift-off this bump lifts a wheel and the numpy equations are no longer
+    # the same ones (their difference from the reference was 0.97). The end stops are not
+    # reached (checked below), so the two are the same equations.
+    cfg = hl.preset("IC-3").replace(tyre_lift_off=False)
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
     t_eval = np.linspace(0.0, T_END, int(round(T_END / DT)) + 1)
-    ref = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=1e-12, atol=1e-14, method="bdf").q
+    warnings.simplefilter("ignore", hl.ModelValidityWarning)  # the linear tyre pulls: the point here
+    ref_run = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=1e-12, atol=1e-14, method="bdf")
+    assert not np.any(ref_run.stop_force), "the end stops were reached: model_numpy.py has none"
+    ref = ref_run.q
     scale = np.abs(ref).max(axis=0)
 
     def err(q):
@@ -119,6 +157,9 @@ def main():
         lsoda(address, y0, t_eval[:10], data=p, rtol=RTOL, atol=ATOL)  # compile outside the timing
         wall, (usol, ok) = best(lambda: lsoda(address, y0, t_eval, data=p, rtol=RTOL, atol=ATOL), rep)
         rows.append(("numbalsoda LSODA (numba RHS)", wall, err(usol[:, :4]), 0))
+        def nb_call():
+            return lsoda(address, y0, t_eval, data=p, rtol=RTOL, atol=ATOL)
+
         numba_bare, _ = best(lambda: lsoda(address, y0, np.array([0.0, T_END]), data=p, rtol=RTOL, atol=ATOL), rep)
     except ImportError:
         print("(numba/numbalsoda not installed: pip install '.[bench]')")
@@ -137,6 +178,8 @@ def main():
               f"{hl.simulation.default_method('incompressible')} (was adams): numbalsoda / default = {nb[0] / d5:.2f}x "
               f"(difference {d5e:.1e} against numbalsoda's {nb[1]:.1e}); at equal accuracy (dopri5 atol {eq_atol:g}) "
               f"{nb[0] / base_rk:.2f}x; the old default adams {nb[0] / base:.2f}x")
+    if nb is not None:
+        like_with_like(cfg, road, err, nb_call, rep)
     lsoda = next((w for n, w, _, _ in rows if n == "scipy solve_ivp LSODA"), None)
 
     print("\n## The right-hand-side floor\n")
