@@ -74,6 +74,7 @@ set(HYDROLINK_SOLVERS_SOURCES
   cpp/src/solvers/one_step_method.cpp
   cpp/src/solvers/rosenbrock.cpp
   cpp/src/solvers/runge_kutta.cpp
+  cpp/src/solvers/tsitouras.cpp
   cpp/src/solvers/stepper.cpp
   cpp/src/solvers/sundials_stepper.cpp
 )
@@ -157,7 +158,7 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle test_runge_kutta test_stiff_steppers test_allocations test_contact)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle test_runge_kutta test_tsitouras test_stiff_steppers test_allocations test_contact)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})

@@ -22,7 +22,7 @@ import hydrolink as hl
 from hydrolink._machine import describe
 from hydrolink.thesis import layouts
 
-METHODS = ("adams", "bdf", "dopri5", "rodas5p", "arkode_dirk")
+METHODS = ("adams", "bdf", "dopri5", "tsit5", "rodas5p", "arkode_dirk")
 
 
 def cases():
@@ -54,8 +54,8 @@ def main() -> None:
         scale[scale == 0] = 1.0
         default = hl.simulation.default_method(fid)
         for m in METHODS:
-            if fid == "compressible" and m in ("dopri5", "adams"):
-                continue  # dopri5 is refused; Adams took 15.8 s (871 385 steps) on the roll plane, once
+            if fid == "compressible" and m in ("dopri5", "tsit5", "adams"):
+                continue  # dopri5 and tsit5 are refused; Adams took 15.8 s (871 385 steps) on the roll plane, once
             best, res = np.inf, None
             for _ in range(max(1, args.repeat)):
                 t0 = time.perf_counter()

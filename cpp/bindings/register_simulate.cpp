@@ -45,7 +45,7 @@ std::vector<double> grid_values(const Grid& t) {
 }  // namespace
 
 void register_simulate(py::module_& m) {
-  py::enum_<Method>(m, "Method").value("bdf", Method::kBdf).value("adams", Method::kAdams).value("dopri5", Method::kDopri5)
+  py::enum_<Method>(m, "Method").value("bdf", Method::kBdf).value("adams", Method::kAdams).value("dopri5", Method::kDopri5).value("tsit5", Method::kTsit5)
       .value("rodas5p", Method::kRodas5p)
       .value("arkode_dirk", Method::kArkodeDirk);
   py::enum_<JacobianKind>(m, "JacobianKind")

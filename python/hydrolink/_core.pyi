@@ -49,6 +49,7 @@ class Method(_PybindEnum):
     bdf: ClassVar[Method]
     adams: ClassVar[Method]
     dopri5: ClassVar[Method]
+    tsit5: ClassVar[Method]
     rodas5p: ClassVar[Method]
     arkode_dirk: ClassVar[Method]
 

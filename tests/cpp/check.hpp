@@ -82,6 +82,22 @@ inline hydrolink::Excitation bump(double h, hydrolink::PerSide gain, double star
   ex.road = std::make_shared<hydrolink::HalfSineRoad>(h, duration, start, gain);
   return ex;
 }
+// A rotation at a varying rate with a known solution, for the explicit steppers' tests:
+// y0' = -w y1, y1' = w y0 with w = 1 + 0.5 cos t is solved by y = (cos phi, sin phi),
+// phi = t + 0.5 sin t.
+class Rotation final : public hydrolink::OdeSystem {
+ public:
+  int size() const override { return 2; }
+  int rhs(double t, const double* y, double* ydot) override {
+    const double w = 1.0 + 0.5 * std::cos(t);
+    ydot[0] = -w * y[1];
+    ydot[1] = w * y[0];
+    return 0;
+  }
+  int jacobian(double, const double*, double*) override { return 0; }
+  bool has_jacobian() const override { return false; }
+  static double phase(double t) { return t + 0.5 * std::sin(t); }
+};
 inline std::vector<double> grid(double t_end, double dt) {
   std::vector<double> t;
   const long n = std::lround(t_end / dt);

@@ -23,21 +23,7 @@ SolverOptions dopri(double rtol = 1e-8, double atol = 1e-10) {
   return o;
 }
 
-// A rotation at a varying rate with a known solution: y0' = -w y1, y1' = w y0 with
-// w = 1 + 0.5 cos t is solved by y = (cos phi, sin phi), phi = t + 0.5 sin t.
-class Rotation final : public OdeSystem {
- public:
-  int size() const override { return 2; }
-  int rhs(double t, const double* y, double* ydot) override {
-    const double w = 1.0 + 0.5 * std::cos(t);
-    ydot[0] = -w * y[1];
-    ydot[1] = w * y[0];
-    return 0;
-  }
-  int jacobian(double, const double*, double*) override { return 0; }
-  bool has_jacobian() const override { return false; }
-  static double phase(double t) { return t + 0.5 * std::sin(t); }
-};
+using check::Rotation;
 
 // y' = 1 before `at`, 3 after (a jump in the slope of y); remembers the latest t evaluated.
 class SlopeJump final : public OdeSystem {

@@ -137,14 +137,15 @@ def test_adams_bdf_and_jacobians_agree():
         assert np.abs(r.q - runs[0].q).max() < 1e-6 * scale
 
 
-def test_dopri5_agrees_with_cvode_and_says_so():
+@pytest.mark.parametrize("method", ["dopri5", "tsit5"])
+def test_explicit_method_agrees_with_cvode_and_says_so(method):
     cfg = hl.preset("IC-3")
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
     with hl.validity.collecting():  # the thesis' bump lifts the wheels (test_validity); the methods are compared here
         ref = hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-11, atol=1e-13, method="bdf")
-        rk = hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-9, atol=1e-12, method="dopri5")
+        rk = hl.simulate(cfg, road=road, t_end=2.0, dt=0.01, rtol=1e-9, atol=1e-12, method=method)
     assert np.abs(rk.q - ref.q).max() < 1e-6 * np.abs(ref.q).max()
-    assert rk.stats["method"] == "dopri5" and rk.stats["restarts"] == 2  # the bump's two kinks
+    assert rk.stats["method"] == method and rk.stats["restarts"] == 2  # the bump's two kinks
     assert rk.stats["steps"] > 0 and rk.stats["rhs_evals"] >= 6 * rk.stats["steps"]
     assert rk.stats["jac_evals"] == 0 and rk.stats["linear_setups"] == 0
 
@@ -159,11 +160,12 @@ def test_bad_method_names_method(method):
         hl.run_batch([dict(config=hl.preset("IC-3"), t_end=0.1, method=method)], progress=False)
 
 
-def test_an_explicit_method_is_refused_for_the_stiff_compressible_fidelity():
+@pytest.mark.parametrize("method", ["dopri5", "tsit5"])
+def test_an_explicit_method_is_refused_for_the_stiff_compressible_fidelity(method):
     with pytest.raises(ValueError, match="method: expected 'bdf', 'rodas5p', 'arkode_dirk' or 'adams' for the compressible fidelity"):
-        hl.simulate(hl.preset("IC-3"), t_end=0.1, method="dopri5", fidelity="compressible")
+        hl.simulate(hl.preset("IC-3"), t_end=0.1, method=method, fidelity="compressible")
     with pytest.raises(ValueError, match="method: expected 'bdf', 'rodas5p', 'arkode_dirk' or 'adams'"):
-        hl.transmissibility(hl.preset("IC-3"), [1.0], method="dopri5", fidelity="compressible", progress=False)
+        hl.transmissibility(hl.preset("IC-3"), [1.0], method=method, fidelity="compressible", progress=False)
 
 
 def test_dopri5_runs_sweeps_and_batches():

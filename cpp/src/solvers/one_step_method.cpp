@@ -75,6 +75,52 @@ double OneStepMethod::starting_step(const double* f, double* f_norm) const {
   return (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
 }
 
+double OneStepMethod::explicit_starting_step(double tstop, const double* f, double* y_scratch, double* f_scratch,
+                                             int order) {
+  // Sec. II.4, "starting step size": from the sizes of y0, f0 and an estimate of y''.
+  double d1 = 0.0;  // |f0| in the weighted RMS norm
+  double h0 = starting_step(f, &d1);
+  if (max_step_ > 0.0) h0 = std::min(h0, max_step_);
+  h0 = std::min(h0, tstop - t_);  // never evaluate beyond a kink
+  for (int i = 0; i < n_; ++i) y_scratch[i] = y_[i] + h0 * f[i];
+  const int r = call_rhs(t_ + h0, y_scratch, f_scratch);
+  if (r < 0) fail_rhs("the right-hand side failed choosing the first step");
+  if (r > 0) return h0;  // a small first step; the step loop shrinks it further if it must
+  double d2 = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    const double sk = atol_[i] + rtol_ * std::fabs(y_[i]);
+    d2 += ((f_scratch[i] - f[i]) / sk) * ((f_scratch[i] - f[i]) / sk);
+  }
+  d2 = std::sqrt(d2 / n_) / h0;
+  const double dmax = std::max(d1, d2);
+  const double h1 = dmax <= 1e-15 ? std::max(1e-6, 1e-3 * h0) : std::pow(0.01 / dmax, 1.0 / order);
+  double h = std::min(100.0 * h0, h1);
+  if (max_step_ > 0.0) h = std::min(h, max_step_);
+  return h;
+}
+
+bool OneStepMethod::pi_step_control(double err, double h, double& facold, double& h_next) {
+  // DOPRI5's defaults: safety factor, step ratio bounds 0.2..10, the PI controller's beta and
+  // the error exponent 1/5 - 0.75 beta of the stabilised control.
+  constexpr double kSafe = 0.9, kFacMin = 0.2, kFacMax = 10.0, kBeta = 0.04, kExpo = 0.2 - 0.75 * kBeta;
+  if (!std::isfinite(err)) {  // an overflowing trial state: shrink as far as one rejection may
+    reject(kFacMin * h);
+    return false;
+  }
+  const double fac11 = std::pow(err, kExpo);
+  if (err > 1.0) {
+    reject(h / std::min(1.0 / kFacMin, fac11 / kSafe));
+    return false;
+  }
+  // Accepted. The PI controller (stabilised control): the previous error enters with beta.
+  double fac = fac11 / std::pow(facold, kBeta);
+  fac = std::max(1.0 / kFacMax, std::min(1.0 / kFacMin, fac / kSafe));
+  h_next = h / fac;
+  if (rejected_) h_next = std::min(h_next, h);  // no growth right after a rejection
+  facold = std::max(err, 1e-4);
+  return true;
+}
+
 OneStepMethod::Span OneStepMethod::next_span(double tstop, const std::string& rhs_cause) {
   // Hairer's test: a step this small no longer changes t.
   if (0.1 * h_ <= kEps * std::fabs(t_) || !(h_ > 0.0)) {

@@ -24,9 +24,7 @@ constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -
 constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 32700410799,
                  d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,
                  d6 = -1453857185.0 / 822651844, d7 = 69997945.0 / 29380423;
-// Step size control as DOPRI5's defaults: safety factor, step ratio bounds 0.2..10, the
-// PI controller's beta and the error exponent 1/5 - 0.75 beta of the stabilised control.
-constexpr double kSafe = 0.9, kFacMin = 0.2, kFacMax = 10.0, kBeta = 0.04, kExpo = 0.2 - 0.75 * kBeta;
+// Step size control: DOPRI5's stabilised PI controller (OneStepMethod::pi_step_control).
 }  // namespace
 
 DormandPrince::DormandPrince(OdeSystem& system, const SolverOptions& options, double t0, const double* y0)
@@ -35,29 +33,6 @@ DormandPrince::DormandPrince(OdeSystem& system, const SolverOptions& options, do
       k2_(n_), k3_(n_), k4_(n_), k5_(n_), k6_(n_), k7_(n_), ewt_(n_),
       ytmp_(n_),
       dense_(5 * static_cast<size_t>(n_)) {}
-
-double DormandPrince::initial_step(double tstop) {
-  // Sec. II.4, "starting step size": from the sizes of y0, f0 and an estimate of y''.
-  double d1 = 0.0;  // |f0| in the weighted RMS norm
-  double h0 = starting_step(f_.data(), &d1);
-  if (max_step_ > 0.0) h0 = std::min(h0, max_step_);
-  h0 = std::min(h0, tstop - t_);  // never evaluate beyond a kink
-  for (int i = 0; i < n_; ++i) ytmp_[i] = y_[i] + h0 * f_[i];
-  const int r = call_rhs(t_ + h0, ytmp_.data(), k2_.data());
-  if (r < 0) fail_rhs("the right-hand side failed choosing the first step");
-  if (r > 0) return h0;  // a small first step; the step loop shrinks it further if it must
-  double d2 = 0.0;
-  for (int i = 0; i < n_; ++i) {
-    const double sk = atol_[i] + rtol_ * std::fabs(y_[i]);
-    d2 += ((k2_[i] - f_[i]) / sk) * ((k2_[i] - f_[i]) / sk);
-  }
-  d2 = std::sqrt(d2 / n_) / h0;
-  const double dmax = std::max(d1, d2);
-  const double h1 = dmax <= 1e-15 ? std::max(1e-6, 1e-3 * h0) : std::pow(0.01 / dmax, 0.2);
-  double h = std::min(100.0 * h0, h1);
-  if (max_step_ > 0.0) h = std::min(h, max_step_);
-  return h;
-}
 
 void DormandPrince::step(double tstop) {
   const int n = n_;
@@ -69,7 +44,7 @@ void DormandPrince::step(double tstop) {
     have_f_ = true;
     from_right_ = false;
   }
-  if (h_ == 0.0) h_ = initial_step(tstop);
+  if (h_ == 0.0) h_ = explicit_starting_step(tstop, f_.data(), ytmp_.data(), k2_.data(), 5);
   for (int i = 0; i < n; ++i) ewt_[i] = 1.0 / (rtol_ * std::fabs(y_[i]) + atol_[i]);
   const double* y = y_.data();
   const double* k1 = f_.data();
@@ -115,21 +90,8 @@ void DormandPrince::step(double tstop) {
       err += e * e;
     }
     err = std::sqrt(err / n);
-    if (!std::isfinite(err)) {  // an overflowing trial state: shrink as far as one rejection may
-      reject(kFacMin * h);
-      continue;
-    }
-    const double fac11 = std::pow(err, kExpo);
-    if (err > 1.0) {
-      reject(h / std::min(1.0 / kFacMin, fac11 / kSafe));
-      continue;
-    }
-    // Accepted. The PI controller (stabilised control): the previous error enters with beta.
-    double fac = fac11 / std::pow(facold_, kBeta);
-    fac = std::max(1.0 / kFacMax, std::min(1.0 / kFacMin, fac / kSafe));
-    double h_new = h / fac;
-    if (rejected_) h_new = std::min(h_new, h);  // no growth right after a rejection
-    facold_ = std::max(err, 1e-4);
+    double h_new = 0.0;
+    if (!pi_step_control(err, h, facold_, h_new)) continue;
     // Dense output on [t_, t_new] (DOPRI5's CONTD5 coefficients).
     double* dc = dense_.data();
     for (int i = 0; i < n; ++i) {

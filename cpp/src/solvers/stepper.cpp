@@ -10,6 +10,7 @@
 #include "hydrolink/core/params.hpp"
 #include "hydrolink/solvers/rosenbrock.hpp"
 #include "hydrolink/solvers/runge_kutta.hpp"
+#include "hydrolink/solvers/tsitouras.hpp"
 
 namespace hydrolink {
 
@@ -18,6 +19,7 @@ const char* method_name(Method m) {
     case Method::kBdf: return "bdf";
     case Method::kAdams: return "adams";
     case Method::kDopri5: return "dopri5";
+    case Method::kTsit5: return "tsit5";
     case Method::kRodas5p: return "rodas5p";
     case Method::kArkodeDirk: return "arkode_dirk";
   }
@@ -31,14 +33,15 @@ void SolverOptions::validate() const {
   if (atol > 1.0) detail::throw_invalid("atol", atol, "in (0, 1]");
   if (max_steps < 1) detail::throw_invalid("max_steps", static_cast<double>(max_steps), ">= 1");
   detail::require_nonnegative("max_step", max_step);
-  if (method != Method::kBdf && method != Method::kAdams && method != Method::kDopri5 && method != Method::kRodas5p &&
+  if (method != Method::kBdf && method != Method::kAdams && method != Method::kDopri5 && method != Method::kTsit5 &&
+      method != Method::kRodas5p &&
       method != Method::kArkodeDirk)
     detail::throw_invalid("method", static_cast<double>(method),
-                          "bdf (0), adams (1), dopri5 (2), rodas5p (3) or arkode_dirk (4)");
+                          "bdf (0), adams (1), dopri5 (2), rodas5p (3), arkode_dirk (4) or tsit5 (5)");
 }
 
 void check_method(Method method, bool stiff, const std::string& what) {
-  if (stiff && method == Method::kDopri5)
+  if (stiff && (method == Method::kDopri5 || method == Method::kTsit5))
     throw std::invalid_argument("method: expected 'bdf', 'rodas5p', 'arkode_dirk' or 'adams' for " + what +
                                 " (stiff: an explicit Runge-Kutta method would need steps of microseconds), got '" +
                                 method_name(method) + "'");
@@ -48,6 +51,7 @@ std::unique_ptr<Stepper> make_stepper(OdeSystem& system, const SolverOptions& op
   options.validate();
   check_method(options.method, system.stiff(), "a stiff system");
   if (options.method == Method::kDopri5) return std::make_unique<DormandPrince>(system, options, t0, y0);
+  if (options.method == Method::kTsit5) return std::make_unique<Tsitouras5>(system, options, t0, y0);
   if (options.method == Method::kRodas5p) return std::make_unique<Rodas5P>(system, options, t0, y0);
   if (options.method == Method::kArkodeDirk) return std::make_unique<ArkodeDirk>(system, options, t0, y0);
   return std::make_unique<Integrator>(system, options, t0, y0);

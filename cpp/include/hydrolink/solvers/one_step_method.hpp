@@ -58,6 +58,17 @@ class OneStepMethod : public Stepper {
   // The starting step's first guess, Hairer, Norsett & Wanner I, Sec. II.4: 0.01 |y| / |f|
   // in the weighted RMS norm (1e-6 s if either is tiny), f = f(t_, y_); |f| into f_norm.
   double starting_step(const double* f, double* f_norm = nullptr) const;
+  // The explicit methods' starting step (Sec. II.4): that first guess, refined by one Euler
+  // step's estimate of y'' for a method of the given order, within max_step and tstop;
+  // f = f(t_, y_), y_scratch and f_scratch (n each) are overwritten. Dormand-Prince 5(4)
+  // and Tsitouras 5(4).
+  double explicit_starting_step(double tstop, const double* f, double* y_scratch, double* f_scratch, int order);
+  // The explicit 5(4) pairs' error test and step control: DOPRI5's stabilised PI controller
+  // (Hairer, Norsett & Wanner I, Sec. II.4; Gustafsson's PI control, II, Sec. IV.2), beta
+  // 0.04. err: the step's weighted RMS error estimate, facold: the previous accepted step's.
+  // False: the step of size h is rejected (reject() called with the next size to try);
+  // true: accepted, h_next the next step to try, facold updated.
+  bool pi_step_control(double err, double h, double& facold, double& h_next);
 
   struct Span {
     double h;      // s, the step to try: h_ clipped to max_step and to tstop

@@ -32,7 +32,6 @@ class DormandPrince final : public OneStepMethod {
   // After a kink: f afresh (from the right), the PI controller's history forgotten; the
   // next step tries its last proposal.
   void restart() override;
-  double initial_step(double tstop);  // Hairer's starting step (Sec. II.4)
 
   std::vector<double> f_;      // (n) f(t_, y_) (first same as last)
   bool have_f_{false};

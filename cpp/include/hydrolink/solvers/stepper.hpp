@@ -11,13 +11,14 @@
 namespace hydrolink {
 
 // kBdf, kAdams: CVODE (integrator.hpp); kDopri5: explicit Dormand-Prince 5(4) with dense
-// output (runge_kutta.hpp), for non-stiff systems only; kRodas5p: the L-stable Rosenbrock
+// output (runge_kutta.hpp) and kTsit5: Tsitouras' explicit 5(4) pair (tsitouras.hpp), for
+// non-stiff systems only; kRodas5p: the L-stable Rosenbrock
 // method Rodas5P (rosenbrock.hpp); kArkodeDirk: ARKODE's L-stable 5th-order DIRK
 // (arkode_dirk.hpp). Both for stiff systems (and non-stiff ones).
-enum class Method : int { kBdf = 0, kAdams = 1, kDopri5 = 2, kRodas5p = 3, kArkodeDirk = 4 };
+enum class Method : int { kBdf = 0, kAdams = 1, kDopri5 = 2, kRodas5p = 3, kArkodeDirk = 4, kTsit5 = 5 };
 enum class JacobianKind : int { kAnalytic = 0, kFiniteDifference = 1 };
 
-const char* method_name(Method m);  // "bdf", "adams", "dopri5", "rodas5p", "arkode_dirk"
+const char* method_name(Method m);  // "bdf", "adams", "dopri5", "rodas5p", "arkode_dirk", "tsit5"
 
 struct SolverOptions {
   double rtol{1e-8};          // -, relative tolerance
