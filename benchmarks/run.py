@@ -109,6 +109,8 @@ def main():
     runs = {m: hydrolink_row(f"hydrolink ({m})", m) for m in ("adams", "bdf", "dopri5")}
     runs["rodas5p"] = hydrolink_row("hydrolink (rodas5p)", "rodas5p")
     rows.insert(3, rows.pop())  # beside the other hydrolink rows, before the equal-accuracy one
+    runs["tsit5"] = hydrolink_row("hydrolink (tsit5)", "tsit5")
+    rows.insert(3, rows.pop())
     # Equal accuracy: the loosest atol (10^(-1/2) steps) at which dopri5 is as accurate as Adams.
     adams_err = rows[0][2]
     for eq_atol in (1e-10, 3e-11, 1e-11, 3e-12, 1e-12):
@@ -173,11 +175,13 @@ def main():
           f"equal-accuracy dopri5 row (atol {eq_atol:g}).")
     nb = next(((w, e) for n, w, e, _ in rows if n.startswith("numbalsoda")), None)
     if nb is not None:
-        d5, d5e = rows[2][1], rows[2][2]
-        print(f"\nissue 17 target (default method >= 2x faster than numbalsoda): method=None runs "
-              f"{hl.simulation.default_method('incompressible')} (was adams): numbalsoda / default = {nb[0] / d5:.2f}x "
+        default = hl.simulation.default_method("incompressible")
+        d5, d5e = next((w, e) for n, w, e, _ in rows if n == f"hydrolink ({default})")
+        print(f"\nissue 17 target (default method >= 2x faster than numbalsoda), all outputs recorded: method=None runs "
+              f"{default} (was adams, then dopri5): numbalsoda / default = {nb[0] / d5:.2f}x "
               f"(difference {d5e:.1e} against numbalsoda's {nb[1]:.1e}); at equal accuracy (dopri5 atol {eq_atol:g}) "
-              f"{nb[0] / base_rk:.2f}x; the old default adams {nb[0] / base:.2f}x")
+              f"{nb[0] / base_rk:.2f}x; the old default adams {nb[0] / base:.2f}x (like with like, the states only: "
+              f"the next table)")
     if nb is not None:
         like_with_like(cfg, road, err, nb_call, rep)
     lsoda = next((w for n, w, _, _ in rows if n == "scipy solve_ivp LSODA"), None)
@@ -197,7 +201,8 @@ def main():
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     floors, states_floors = {}, {}
     for key, label, atol in (("adams", "adams", ATOL), ("dopri5", "dopri5", ATOL),
-                             ("dopri5-eq", f"dopri5, atol {eq_atol:g}", eq_atol)):
+                             ("dopri5-eq", f"dopri5, atol {eq_atol:g}", eq_atol),
+                             ("tsit5", "tsit5 (method=None)", ATOL)):
         method = "dopri5" if key.startswith("dopri5") else key
         # The run with every output, its two-output twin and (issue 17) the same run on the
         # same grid recording the states only: its floor is the stepper's own evaluations.
@@ -314,7 +319,8 @@ def main():
           f"adams {sweeps['adams time']:.2f} s")
     print("\n## Issue 17 targets (items 3 and 4), from the numbers above\n")
     print(f"- a run that asks for states only within 1.5x of its RHS floor: dopri5 {states_floors['dopri5']:.2f}x, "
-          f"dopri5 at equal accuracy {states_floors['dopri5-eq']:.2f}x; adams {states_floors['adams']:.2f}x")
+          f"dopri5 at equal accuracy {states_floors['dopri5-eq']:.2f}x; tsit5 (method=None) {states_floors['tsit5']:.2f}x; "
+          f"adams {states_floors['adams']:.2f}x")
     print(f"- 5 presets x 200 frequencies < 0.5 s on 2 cores: dopri5 {sweeps['dopri5 time']:.2f} s, "
           f"adams {sweeps['adams time']:.2f} s")
     print(f"- a batch of 40 short runs >= 1.8x on 2 threads: dopri5 {scaling['dopri5', 'all']:.2f}x (all outputs), "

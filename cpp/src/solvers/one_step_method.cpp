@@ -99,6 +99,20 @@ double OneStepMethod::explicit_starting_step(double tstop, const double* f, doub
   return h;
 }
 
+void OneStepMethod::explicit_step_start(double tstop, double* f, bool& have_f, double* y_scratch, double* f_scratch,
+                                        double* ewt) {
+  if (!have_f) {
+    // After a restart at a kink, f from the side the steps go on: one ulp after it.
+    const int r = call_rhs(start_time(), y_.data(), f);
+    // A failure at the current state cannot be cured by a smaller step.
+    if (r != 0) fail_rhs("the right-hand side failed at the current state");
+    have_f = true;
+    from_right_ = false;
+  }
+  if (h_ == 0.0) h_ = explicit_starting_step(tstop, f, y_scratch, f_scratch, 5);
+  for (int i = 0; i < n_; ++i) ewt[i] = 1.0 / (rtol_ * std::fabs(y_[i]) + atol_[i]);
+}
+
 bool OneStepMethod::pi_step_control(double err, double h, double& facold, double& h_next) {
   // DOPRI5's defaults: safety factor, step ratio bounds 0.2..10, the PI controller's beta and
   // the error exponent 1/5 - 0.75 beta of the stabilised control.

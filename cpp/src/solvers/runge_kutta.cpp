@@ -36,16 +36,7 @@ DormandPrince::DormandPrince(OdeSystem& system, const SolverOptions& options, do
 
 void DormandPrince::step(double tstop) {
   const int n = n_;
-  if (!have_f_) {
-    // After a restart at a kink, f from the side the steps go on: one ulp after it.
-    const int r = call_rhs(start_time(), y_.data(), f_.data());
-    // A failure at the current state cannot be cured by a smaller step.
-    if (r != 0) fail_rhs("the right-hand side failed at the current state");
-    have_f_ = true;
-    from_right_ = false;
-  }
-  if (h_ == 0.0) h_ = explicit_starting_step(tstop, f_.data(), ytmp_.data(), k2_.data(), 5);
-  for (int i = 0; i < n; ++i) ewt_[i] = 1.0 / (rtol_ * std::fabs(y_[i]) + atol_[i]);
+  explicit_step_start(tstop, f_.data(), have_f_, ytmp_.data(), k2_.data(), ewt_.data());
   const double* y = y_.data();
   const double* k1 = f_.data();
   double *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data(), *k5 = k5_.data(), *k6 = k6_.data(),

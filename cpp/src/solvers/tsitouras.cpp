@@ -42,18 +42,11 @@ Tsitouras5::Tsitouras5(OdeSystem& system, const SolverOptions& options, double t
       f_(n_),
       k2_(n_), k3_(n_), k4_(n_), k5_(n_), k6_(n_), k7_(n_), ewt_(n_),
       ytmp_(n_),
-      dense_(8 * static_cast<size_t>(n_)) {}
+      dense_(5 * static_cast<size_t>(n_)) {}
 
 void Tsitouras5::step(double tstop) {
   const int n = n_;
-  if (!have_f_) {
-    const int r = call_rhs(start_time(), y_.data(), f_.data());
-    if (r != 0) fail_rhs("the right-hand side failed at the current state");
-    have_f_ = true;
-    from_right_ = false;
-  }
-  if (h_ == 0.0) h_ = explicit_starting_step(tstop, f_.data(), ytmp_.data(), k2_.data(), 5);
-  for (int i = 0; i < n; ++i) ewt_[i] = 1.0 / (rtol_ * std::fabs(y_[i]) + atol_[i]);
+  explicit_step_start(tstop, f_.data(), have_f_, ytmp_.data(), k2_.data(), ewt_.data());
   const double* y = y_.data();
   const double* k1 = f_.data();
   double *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data(), *k5 = k5_.data(), *k6 = k6_.data(),
@@ -101,16 +94,19 @@ void Tsitouras5::step(double tstop) {
     err = std::sqrt(err / n);
     double h_new = 0.0;
     if (!pi_step_control(err, h, facold_, h_new)) continue;
+    // The continuous extension as a polynomial in theta per state, y_old + theta (d1 +
+    // theta (d2 + theta (d3 + theta d4))), its coefficients sum_i r_ij h k_i formed once a
+    // step: an output then costs a Horner evaluation (the seven b_i(theta) and their sum per
+    // state took twice the instructions, docs/performance.md).
     double* dc = dense_.data();
     for (int i = 0; i < n; ++i) {
+      const double h1 = h * k1[i], h2 = h * k2[i], h3 = h * k3[i], h4 = h * k4[i], h5 = h * k5[i], h6 = h * k6[i],
+                   h7 = h * k7[i];
       dc[i] = y[i];
-      dc[n + i] = h * k1[i];
-      dc[2 * n + i] = h * k2[i];
-      dc[3 * n + i] = h * k3[i];
-      dc[4 * n + i] = h * k4[i];
-      dc[5 * n + i] = h * k5[i];
-      dc[6 * n + i] = h * k6[i];
-      dc[7 * n + i] = h * k7[i];
+      dc[n + i] = r11 * h1;
+      dc[2 * n + i] = r12 * h1 + r22 * h2 + r32 * h3 + r42 * h4 + r52 * h5 + r62 * h6 + r72 * h7;
+      dc[3 * n + i] = r13 * h1 + r23 * h2 + r33 * h3 + r43 * h4 + r53 * h5 + r63 * h6 + r73 * h7;
+      dc[4 * n + i] = r14 * h1 + r24 * h2 + r34 * h3 + r44 * h4 + r54 * h5 + r64 * h6 + r74 * h7;
     }
     y_.swap(ytmp_);
     std::swap(f_, k7_);  // first same as last: f(t_new, y_new) starts the next step
@@ -121,18 +117,10 @@ void Tsitouras5::step(double tstop) {
 
 void Tsitouras5::interpolate(double t, double* y) const {
   const int n = n_;
-  const double th = (t - t_old_) / (t_ - t_old_), th2 = th * th;
-  const double b1 = th * (r11 + th * (r12 + th * (r13 + th * r14)));
-  const double b2 = th2 * (r22 + th * (r23 + th * r24));
-  const double b3 = th2 * (r32 + th * (r33 + th * r34));
-  const double b4 = th2 * (r42 + th * (r43 + th * r44));
-  const double b5 = th2 * (r52 + th * (r53 + th * r54));
-  const double b6 = th2 * (r62 + th * (r63 + th * r64));
-  const double b7 = th2 * (r72 + th * (r73 + th * r74));
+  const double th = (t - t_old_) / (t_ - t_old_);
   const double* dc = dense_.data();
   for (int i = 0; i < n; ++i)
-    y[i] = dc[i] + (b1 * dc[n + i] + b2 * dc[2 * n + i] + b3 * dc[3 * n + i] + b4 * dc[4 * n + i] +
-                    b5 * dc[5 * n + i] + b6 * dc[6 * n + i] + b7 * dc[7 * n + i]);
+    y[i] = dc[i] + th * (dc[n + i] + th * (dc[2 * n + i] + th * (dc[3 * n + i] + th * dc[4 * n + i])));
 }
 
 void Tsitouras5::restart() {

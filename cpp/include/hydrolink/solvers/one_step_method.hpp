@@ -69,6 +69,10 @@ class OneStepMethod : public Stepper {
   // False: the step of size h is rejected (reject() called with the next size to try);
   // true: accepted, h_next the next step to try, facold updated.
   bool pi_step_control(double err, double h, double& facold, double& h_next);
+  // What an explicit 5(4) pair's step begins with: f = f(t_, y_) if not had (first same as
+  // last: only at the start and after a restart), the starting step if none is chosen yet
+  // (scratch as explicit_starting_step) and the error weights 1 / (rtol |y_n| + atol_i).
+  void explicit_step_start(double tstop, double* f, bool& have_f, double* y_scratch, double* f_scratch, double* ewt);
 
   struct Span {
     double h;      // s, the step to try: h_ clipped to max_step and to tstop

@@ -35,7 +35,7 @@ class Tsitouras5 final : public OneStepMethod {
   double facold_{1e-4};     // the previous accepted step's error (PI controller)
   std::vector<double> k2_, k3_, k4_, k5_, k6_, k7_, ewt_;  // (n) stages, weights
   Eigen::VectorXd ytmp_;    // (n) the trial state (swapped with y_ on acceptance)
-  std::vector<double> dense_;  // (8 n) the last step's y_old, h k1 .. h k7
+  std::vector<double> dense_;  // (5 n) the last step's y_old and its dense output's coefficients in theta
 };
 
 }  // namespace hydrolink
