@@ -178,7 +178,7 @@ def main():
         default = hl.simulation.default_method("incompressible")
         d5, d5e = next((w, e) for n, w, e, _ in rows if n == f"hydrolink ({default})")
         print(f"\nissue 17 target (default method >= 2x faster than numbalsoda), all outputs recorded: method=None runs "
-              f"{default} (was adams, then dopri5): numbalsoda / default = {nb[0] / d5:.2f}x "
+              f"{default} (was adams): numbalsoda / default = {nb[0] / d5:.2f}x "
               f"(difference {d5e:.1e} against numbalsoda's {nb[1]:.1e}); at equal accuracy (dopri5 atol {eq_atol:g}) "
               f"{nb[0] / base_rk:.2f}x; the old default adams {nb[0] / base:.2f}x (like with like, the states only: "
               f"the next table)")

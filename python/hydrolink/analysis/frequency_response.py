@@ -83,7 +83,7 @@ def transmissibility(cfg: Config, freqs: npt.ArrayLike, mode: str = "bounce", am
     by default) with the GIL released. Raises SimulationError naming any frequency that
     failed or did not settle; Ctrl-C cancels the sweep promptly. ``fidelity``: the thesis'
     "incompressible" model or the "compressible" one; ``method``: as for hl.simulate
-    ("tsit5", "dopri5", "rodas5p", "adams", "bdf"; default None: tsit5, rodas5p when compressible); ``progress``: a bar
+    ("tsit5", "dopri5", "rodas5p", "adams", "bdf"; default None: dopri5, rodas5p when compressible); ``progress``: a bar
     (True), none (False) or, by default, one only when stderr is a terminal."""
     if not isinstance(cfg, Config):
         raise ValueError(f"cfg: expected a hydrolink Config, got {type(cfg).__name__}")
