@@ -23,6 +23,7 @@ import os
 import resource
 import sys
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -145,6 +146,36 @@ def batch_section(args, cfg, road):
     return scaling
 
 
+def like_with_like(cfg, road, err, nb_call, rep):
+    """Issue 17's default-path target, like with like: numbalsoda returns the 8 states at each
+    output, so hydrolink records the states only (outputs="states"); each explicit method at
+    the rtol of everyone and the loosest atol of a ladder at which it is at least as accurate
+    as numbalsoda (equal accuracy, chosen in the run), and what method=None runs. Best of
+    max(rep, 15) each, numbalsoda timed again here beside them."""
+    n_best = max(rep, 15)
+    wall_nb, (usol, _) = best(nb_call, n_best)
+    nb = (wall_nb, err(usol[:, :4]))
+    print(f"\n## Like with like: the states at the {int(round(T_END / DT)) + 1} outputs (outputs=\"states\"), "
+          f"against numbalsoda ({1e3 * nb[0]:.2f} ms, difference {nb[1]:.1e})\n")
+    print("| method | atol | time [ms] | steps | RHS evals | max rel. difference from reference "
+          "| numbalsoda / this |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    explicit = [m for m in ("dopri5", "tsit5") if m in hl.simulation.METHODS]
+    default = hl.simulation.default_method("incompressible")
+    for m in explicit:
+        for a in (ATOL, 3e-11, 1e-11, 3e-12, 1e-12):
+            r = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=a, method=m, outputs="states")
+            if a == ATOL or err(r.q) <= nb[1]:
+                wall, r = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=a, method=m,
+                                                   outputs="states"), n_best)
+                tag = " (method=None)" if m == default else ""
+                note = "same tolerances" if a == ATOL else "equal accuracy"
+                print(f"| {m}{tag}, {note} | {a:g} | {1e3 * wall:.2f} | {r.stats['steps']} | {r.stats['rhs_evals']} | "
+                      f"{err(r.q):.1e} | {nb[0] / wall:.2f}x |")
+                if a != ATOL:
+                    break
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="fewer repeats, skip the slowest alternatives")
@@ -160,10 +191,17 @@ def main():
             batch_section(args, hl.preset("IC-3"), hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"))
         return
     rep = 3 if args.quick else 7
-    cfg = hl.preset("IC-3")
+    # The thesis' linear tyre that can pull (tyre_lift_off=False), as model_numpy.py writes it:
+    # with the preset's lift-off this bump lifts a wheel and the numpy equations are no longer
+    # the same ones (their difference from the reference was 0.97). The end stops are not
+    # reached (checked below), so the two are the same equations.
+    cfg = hl.preset("IC-3").replace(tyre_lift_off=False)
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
     t_eval = np.linspace(0.0, T_END, int(round(T_END / DT)) + 1)
-    ref = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=1e-12, atol=1e-14, method="bdf").q
+    warnings.simplefilter("ignore", hl.ModelValidityWarning)  # the linear tyre pulls: the point here
+    ref_run = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=1e-12, atol=1e-14, method="bdf")
+    assert not np.any(ref_run.stop_force), "the end stops were reached: model_numpy.py has none"
+    ref = ref_run.q
     scale = np.abs(ref).max(axis=0)
 
     def err(q):
@@ -183,6 +221,8 @@ def main():
     runs = {m: hydrolink_row(f"hydrolink ({m})", m) for m in ("adams", "bdf", "dopri5")}
     runs["rodas5p"] = hydrolink_row("hydrolink (rodas5p)", "rodas5p")
     rows.insert(3, rows.pop())  # beside the other hydrolink rows, before the equal-accuracy one
+    runs["tsit5"] = hydrolink_row("hydrolink (tsit5)", "tsit5")
+    rows.insert(3, rows.pop())
     # Equal accuracy: the loosest atol (10^(-1/2) steps) at which dopri5 is as accurate as Adams.
     adams_err = rows[0][2]
     for eq_atol in (1e-10, 3e-11, 1e-11, 3e-12, 1e-12):
@@ -231,6 +271,9 @@ def main():
         lsoda(address, y0, t_eval[:10], data=p, rtol=RTOL, atol=ATOL)  # compile outside the timing
         wall, (usol, ok) = best(lambda: lsoda(address, y0, t_eval, data=p, rtol=RTOL, atol=ATOL), rep)
         rows.append(("numbalsoda LSODA (numba RHS)", wall, err(usol[:, :4]), 0))
+        def nb_call():
+            return lsoda(address, y0, t_eval, data=p, rtol=RTOL, atol=ATOL)
+
         numba_bare, _ = best(lambda: lsoda(address, y0, np.array([0.0, T_END]), data=p, rtol=RTOL, atol=ATOL), rep)
     except ImportError:
         print("(numba/numbalsoda not installed: pip install '.[bench]')")
@@ -244,11 +287,15 @@ def main():
           f"equal-accuracy dopri5 row (atol {eq_atol:g}).")
     nb = next(((w, e) for n, w, e, _ in rows if n.startswith("numbalsoda")), None)
     if nb is not None:
-        d5, d5e = rows[2][1], rows[2][2]
-        print(f"\nissue 17 target (default method >= 2x faster than numbalsoda): method=None runs "
-              f"{hl.simulation.default_method('incompressible')} (was adams): numbalsoda / default = {nb[0] / d5:.2f}x "
+        default = hl.simulation.default_method("incompressible")
+        d5, d5e = next((w, e) for n, w, e, _ in rows if n == f"hydrolink ({default})")
+        print(f"\nissue 17 target (default method >= 2x faster than numbalsoda), all outputs recorded: method=None runs "
+              f"{default} (was adams): numbalsoda / default = {nb[0] / d5:.2f}x "
               f"(difference {d5e:.1e} against numbalsoda's {nb[1]:.1e}); at equal accuracy (dopri5 atol {eq_atol:g}) "
-              f"{nb[0] / base_rk:.2f}x; the old default adams {nb[0] / base:.2f}x")
+              f"{nb[0] / base_rk:.2f}x; the old default adams {nb[0] / base:.2f}x (like with like, the states only: "
+              f"the next table)")
+    if nb is not None:
+        like_with_like(cfg, road, err, nb_call, rep)
     lsoda = next((w for n, w, _, _ in rows if n == "scipy solve_ivp LSODA"), None)
 
     print("\n## The right-hand-side floor\n")
@@ -266,7 +313,8 @@ def main():
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     floors, states_floors = {}, {}
     for key, label, atol in (("adams", "adams", ATOL), ("dopri5", "dopri5", ATOL),
-                             ("dopri5-eq", f"dopri5, atol {eq_atol:g}", eq_atol)):
+                             ("dopri5-eq", f"dopri5, atol {eq_atol:g}", eq_atol),
+                             ("tsit5", "tsit5", ATOL)):
         method = "dopri5" if key.startswith("dopri5") else key
         # The run with every output, its two-output twin and (issue 17) the same run on the
         # same grid recording the states only: its floor is the stepper's own evaluations.
@@ -335,7 +383,8 @@ def main():
           f"adams {sweeps['adams time']:.2f} s")
     print("\n## Issue 17 targets (items 3 and 4), from the numbers above\n")
     print(f"- a run that asks for states only within 1.5x of its RHS floor: dopri5 {states_floors['dopri5']:.2f}x, "
-          f"dopri5 at equal accuracy {states_floors['dopri5-eq']:.2f}x; adams {states_floors['adams']:.2f}x")
+          f"dopri5 at equal accuracy {states_floors['dopri5-eq']:.2f}x; tsit5 {states_floors['tsit5']:.2f}x; "
+          f"adams {states_floors['adams']:.2f}x")
     print(f"- 5 presets x 200 frequencies < 0.5 s on 2 cores: dopri5 continued {sweeps['dopri5 continued time']:.2f} s "
           f"wall, {sweeps['dopri5 continued cpu']:.2f} s CPU ({sweeps['dopri5 continued load']}); dopri5 from rest "
           f"{sweeps['dopri5 time']:.2f} s wall, {sweeps['dopri5 cpu']:.2f} s CPU; adams {sweeps['adams time']:.2f} s")

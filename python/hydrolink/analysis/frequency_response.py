@@ -114,7 +114,7 @@ def transmissibility(vehicle: Vehicle, freqs: npt.ArrayLike, mode: str = "bounce
     (all cores by default) with the GIL released. Raises SimulationError naming any
     frequency that failed or did not settle; Ctrl-C cancels the sweep promptly. ``fidelity``:
     the thesis' "incompressible" model or the "compressible" one; ``method``: as for
-    hl.simulate ("dopri5", "rodas5p", "adams", "bdf"; default None: dopri5, rodas5p when
+    hl.simulate ("tsit5", "dopri5", "rodas5p", "adams", "bdf"; default None: dopri5, rodas5p when
     compressible); ``progress``: a bar (True), none (False) or, by default, one only when
     stderr is a terminal. ``chain_length``: the sorted frequencies run in chains of this
     many, each from the steady state of the one before (1: each from rest)."""
