@@ -182,7 +182,7 @@ endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()
-  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle test_runge_kutta test_tsitouras test_stiff_steppers test_allocations test_contact test_table_damper)
+  foreach(t test_equilibrium test_dynamics test_excitation test_errors test_failures test_frequency_response test_damper test_compressible test_full_vehicle test_runge_kutta test_stiff_steppers test_allocations test_contact test_table_damper)
     add_executable(${t} tests/cpp/${t}.cpp)
     target_link_libraries(${t} PRIVATE hydrolink_core)
     add_test(NAME ${t} COMMAND ${t})

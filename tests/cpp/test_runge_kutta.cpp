@@ -1,7 +1,11 @@
-// The Dormand-Prince 5(4) stepper (runge_kutta.hpp): its global error follows rtol on a
-// problem with a known solution (dense output included), it agrees with CVODE on the
-// thesis model, it stops exactly at kinks and ends every failure with a SimulationError
-// carrying an RK_* flag, the time reached and the state. (That it allocates nothing while
+// The explicit 5(4) pairs (explicit_pair.hpp): Dormand-Prince (runge_kutta.hpp) and
+// Tsitouras (tsitouras.hpp). Both: with steps held at a fixed size the global error falls
+// as h^5 at the steps and between them (the dense output; a transcription error in a
+// coefficient would drop the order); adaptive, it follows rtol on a problem with a known
+// solution; through simulate() they agree with CVODE on the thesis model and stop at the
+// bump's kinks; they are refused for the stiff compressible fidelity. The shared driver:
+// it stops exactly at kinks and ends every failure with a SimulationError carrying an RK_*
+// flag, the time reached and the state (run with dopri5). (That it allocates nothing while
 // stepping: test_allocations.cpp, which replaces operator new and so is not run under valgrind.)
 #include <cmath>
 #include <stdexcept>
@@ -15,15 +19,37 @@
 using namespace hydrolink;
 
 namespace {
-SolverOptions dopri(double rtol = 1e-8, double atol = 1e-10) {
+SolverOptions pair(Method method, double rtol = 1e-8, double atol = 1e-10) {
   SolverOptions o;
-  o.method = Method::kDopri5;
+  o.method = method;
   o.rtol = rtol;
   o.atol = atol;
   return o;
 }
+SolverOptions dopri(double rtol = 1e-8, double atol = 1e-10) { return pair(Method::kDopri5, rtol, atol); }
+
+const Method kPairs[] = {Method::kDopri5, Method::kTsit5};
+const char* pair_name(Method m) { return m == Method::kDopri5 ? "dopri5" : "tsit5"; }
 
 using check::Rotation;
+
+// Largest error over [0, 10] at outputs every h/4 (nearly all from the dense output), the
+// steps held at h (after the first few, which grow from the starting step) by a loose
+// tolerance and max_step = h.
+double fixed_step_error(Method method, double h) {
+  Rotation sys;
+  SolverOptions o = pair(method, 0.1, 1.0);
+  o.max_step = h;
+  double y[2] = {1.0, 0.0}, t = 0.0, worst = 0.0;
+  const std::unique_ptr<Stepper> rk = make_stepper(sys, o, 0.0, y);
+  const int n = static_cast<int>(std::lround(40.0 / h));
+  for (int k = 1; k <= n; ++k) {
+    rk->advance(0.25 * h * k, INFINITY, y, t);
+    const double p = Rotation::phase(t);
+    worst = std::max({worst, std::fabs(y[0] - std::cos(p)), std::fabs(y[1] - std::sin(p))});
+  }
+  return worst;
+}
 
 // y' = 1 before `at`, 3 after (a jump in the slope of y); remembers the latest t evaluated.
 class SlopeJump final : public OdeSystem {
@@ -84,26 +110,40 @@ SimulationError run_failing(Failure how, SolverOptions o = dopri()) {
 }
 }  // namespace
 
+TEST(fifth_order_convergence_with_the_dense_output) {
+  for (Method method : kPairs) {
+    const double e1 = fixed_step_error(method, 0.2), e2 = fixed_step_error(method, 0.1),
+                 e3 = fixed_step_error(method, 0.05);
+    const double o12 = std::log2(e1 / e2), o23 = std::log2(e2 / e3);
+    std::printf("  %s, h 0.2, 0.1, 0.05: max error %.3g, %.3g, %.3g: observed order %.2f, %.2f\n", pair_name(method), e1,
+                e2, e3, o12, o23);
+    CHECK(o12 > 4.3 && o12 < 5.8);
+    CHECK(o23 > 4.3 && o23 < 5.8);
+  }
+}
+
 TEST(global_error_follows_rtol_at_steps_and_between_them) {
   // Outputs every 0.01 s over 20 s: nearly all of them from the dense output.
-  double prev = INFINITY;
-  for (double rtol : {1e-5, 1e-7, 1e-9, 1e-11}) {
-    Rotation sys;
-    double y[2] = {1.0, 0.0}, t = 0.0, worst = 0.0;
-    DormandPrince rk(sys, dopri(rtol, 1e-3 * rtol), 0.0, y);
-    for (int k = 1; k <= 2000; ++k) {
-      rk.advance(0.01 * k, INFINITY, y, t);
-      const double p = Rotation::phase(t);
-      worst = std::max({worst, std::fabs(y[0] - std::cos(p)), std::fabs(y[1] - std::sin(p))});
+  for (Method method : kPairs) {
+    double prev = INFINITY;
+    for (double rtol : {1e-5, 1e-7, 1e-9, 1e-11}) {
+      Rotation sys;
+      double y[2] = {1.0, 0.0}, t = 0.0, worst = 0.0;
+      const std::unique_ptr<Stepper> rk = make_stepper(sys, pair(method, rtol, 1e-3 * rtol), 0.0, y);
+      for (int k = 1; k <= 2000; ++k) {
+        rk->advance(0.01 * k, INFINITY, y, t);
+        const double p = Rotation::phase(t);
+        worst = std::max({worst, std::fabs(y[0] - std::cos(p)), std::fabs(y[1] - std::sin(p))});
+      }
+      const SolverStats s = rk->stats();
+      std::printf("  %s rtol %.0e: max error %.3g, %ld steps, %ld rhs, %ld rejected\n", pair_name(method), rtol, worst,
+                  s.steps, s.rhs_evals, s.error_test_failures);
+      CHECK(worst < 200.0 * rtol);  // the global error is of the size of the tolerance
+      CHECK(worst < 0.1 * prev);    // and falls with it (100x tighter: >= 10x smaller)
+      // 6 RHS calls a step (first same as last), f0 and one for the starting step.
+      CHECK(s.rhs_evals == 2 + 6 * (s.steps + s.error_test_failures));
+      prev = worst;
     }
-    const SolverStats s = rk.stats();
-    std::printf("  rtol %.0e: max error %.3g, %ld steps, %ld rhs, %ld rejected\n", rtol, worst, s.steps, s.rhs_evals,
-                s.error_test_failures);
-    CHECK(worst < 200.0 * rtol);        // the global error is of the size of the tolerance
-    CHECK(worst < 0.1 * prev);          // and falls with it (100x tighter: >= 10x smaller)
-    // 6 RHS calls a step (first same as last), f0 and one for the starting step.
-    CHECK(s.rhs_evals == 2 + 6 * (s.steps + s.error_test_failures));
-    prev = worst;
   }
 }
 
@@ -116,13 +156,15 @@ TEST(agrees_with_cvode_on_the_thesis_model) {
   ref.atol = 1e-14;
   const Result r_ref = simulate(m, ex, t, ref);
   const double scale = r_ref.q.cwiseAbs().maxCoeff();
-  for (double rtol : {1e-8, 1e-11}) {
-    const Result r = simulate(m, ex, t, dopri(rtol, rtol * 1e-2));
-    const double d = (r.q - r_ref.q).cwiseAbs().maxCoeff() / scale;
-    std::printf("  dopri5 rtol %.0e vs BDF rtol 1e-12: max |q diff| %.3g of max |q|; %ld steps, %ld restarts\n", rtol, d,
-                r.stats.steps, r.stats.restarts);
-    CHECK(d < 100.0 * rtol);
-    CHECK(r.stats.restarts == 2);  // the bump's start and end
+  for (Method method : kPairs) {
+    for (double rtol : {1e-8, 1e-11}) {
+      const Result r = simulate(m, ex, t, pair(method, rtol, rtol * 1e-2));
+      const double d = (r.q - r_ref.q).cwiseAbs().maxCoeff() / scale;
+      std::printf("  %s rtol %.0e vs BDF rtol 1e-12: max |q diff| %.3g of max |q|; %ld steps, %ld restarts\n",
+                  pair_name(method), rtol, d, r.stats.steps, r.stats.restarts);
+      CHECK(d < 100.0 * rtol);
+      CHECK(r.stats.restarts == 2);  // the bump's start and end
+    }
   }
 }
 
@@ -230,7 +272,8 @@ TEST(an_explicit_method_is_refused_for_the_compressible_fidelity) {
                     std::invalid_argument, "method: expected 'bdf', 'rodas5p', 'arkode_dirk' or 'adams' for the compressible fidelity");
   VehicleSystem sys(m, Excitation{}, Fidelity::kCompressible);
   std::vector<double> y = m.rest_state(Fidelity::kCompressible);
-  CHECK_THROWS_WITH(make_stepper(sys, dopri(), 0.0, y.data()), std::invalid_argument, "method");
+  for (Method method : kPairs)
+    CHECK_THROWS_WITH(make_stepper(sys, pair(method), 0.0, y.data()), std::invalid_argument, "method");
 }
 
 TEST_MAIN()

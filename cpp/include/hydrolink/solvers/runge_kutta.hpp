@@ -6,9 +6,9 @@
 // (Sec. II.6) and the code DOPRI5 printed there, whose stabilised (PI) step size
 // controller, beta = 0.04, is used here (Gustafsson's PI control, Solving ODEs II, Sec. IV.2).
 //
-// The error test is CVODE's weighted RMS norm with weights 1 / (rtol |y_n| + atol s_i)
-// (s_i: OdeSystem::tolerance_scales, y_n: the state at the start of the step) and passes
-// at <= 1; rhs() > 0 rejects the step and retries one a quarter as long. The driver, the
+// The step (stages, error test in CVODE's weighted RMS norm, PI control) is the explicit
+// pairs' one (explicit_pair.hpp); rhs() > 0 rejects the step and retries one a quarter as
+// long. The driver, the
 // landing on tstop, the restart at kinks, max_steps and the failure flags RK_TOO_MUCH_WORK,
 // RK_STEP_TOO_SMALL, RK_RHS_FAIL (rhs() < 0, rhs() threw, rhs() failed at the current
 // state itself, or kept failing recoverably down to a step of round-off size) and
@@ -18,27 +18,45 @@
 
 #include <vector>
 
-#include "hydrolink/solvers/one_step_method.hpp"
+#include "hydrolink/solvers/explicit_pair.hpp"
 
 namespace hydrolink {
 
-class DormandPrince final : public OneStepMethod {
+namespace dormand_prince {
+// Dormand-Prince 5(4), Hairer, Norsett & Wanner, Solving ODEs I, Table II.5.2 (as in DOPRI5).
+inline constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+inline constexpr double a21 = 1.0 / 5;
+inline constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+inline constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+inline constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+inline constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                        a65 = -5103.0 / 18656;
+// The 5th-order solution (b_i = a7i: first same as last).
+inline constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784, a76 = 11.0 / 84;
+// Its difference from the embedded 4th-order one: the local error estimate.
+inline constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200, e6 = 22.0 / 525,
+                 e7 = -1.0 / 40;
+
+// The pair as the explicit pairs' step takes it (explicit_pair.hpp).
+inline constexpr ExplicitPairTableau tableau{
+    {0.0, c2, c3, c4, c5, 1.0, 1.0},
+    {{{},
+      {a21},
+      {a31, a32},
+      {a41, a42, a43},
+      {a51, a52, a53, a54},
+      {a61, a62, a63, a64, a65},
+      {a71, 0.0, a73, a74, a75, a76}}},
+    {e1, 0.0, e3, e4, e5, e6, e7}};
+}  // namespace dormand_prince
+
+class DormandPrince final : public ExplicitPair<dormand_prince::tableau> {
  public:
   DormandPrince(OdeSystem& system, const SolverOptions& options, double t0, const double* y0);
 
  private:
-  void step(double tstop) override;  // one accepted step from t_, never past tstop
+  void form_dense(double h, const double* y, const double* yt, const double* const* k) override;  // DOPRI5's CONTD5
   void interpolate(double t, double* y) const override;
-  // After a kink: f afresh (from the right), the PI controller's history forgotten; the
-  // next step tries its last proposal.
-  void restart() override;
-
-  std::vector<double> f_;      // (n) f(t_, y_) (first same as last)
-  bool have_f_{false};
-  double facold_{1e-4};        // the previous accepted step's error (PI controller)
-  std::vector<double> k2_, k3_, k4_, k5_, k6_, k7_, ewt_;  // (n) stages, weights
-  Eigen::VectorXd ytmp_;       // (n) the trial state (swapped with y_ on acceptance)
-  std::vector<double> dense_;  // (5 n) the step's dense-output coefficients
 };
 
 }  // namespace hydrolink

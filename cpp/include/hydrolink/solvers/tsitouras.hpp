@@ -8,34 +8,55 @@
 // Dormand-Prince 5(4)), with smaller leading error coefficients: fewer steps at the same
 // tolerances on the thesis' model (docs/performance.md, "The default method").
 //
-// Error test, step-size control (the stabilised PI controller of DOPRI5, beta = 0.04), the
-// starting step and the failures (flags RK_*) are those of runge_kutta.hpp's Dormand-Prince
-// pair; the driver, the landing on tstop and the restart at kinks are the one-step methods'
-// (one_step_method.hpp). Allocation-free after construction.
+// The step (stages, error test, the stabilised PI controller of DOPRI5, beta = 0.04), the
+// starting step and the failures (flags RK_*) are the explicit pairs' (explicit_pair.hpp),
+// as for Dormand-Prince; the driver, the landing on tstop and the restart at kinks are the
+// one-step methods' (one_step_method.hpp). Allocation-free after construction.
 #pragma once
 
-#include <vector>
-
-#include "hydrolink/solvers/one_step_method.hpp"
+#include "hydrolink/solvers/explicit_pair.hpp"
 
 namespace hydrolink {
 
-class Tsitouras5 final : public OneStepMethod {
+namespace tsitouras {
+// Tsitouras (2011), Table 1: the nodes c_i, the coefficients a_ij and the 5th-order weights
+// b_i = a_7i (first same as last), in double precision (OrdinaryDiffEq.jl's Tsit5 tableau).
+inline constexpr double c2 = 0.161, c3 = 0.327, c4 = 0.9, c5 = 0.9800255409045097;
+inline constexpr double a21 = 0.161;
+inline constexpr double a31 = -0.008480655492356989, a32 = 0.335480655492357;
+inline constexpr double a41 = 2.8971530571054935, a42 = -6.359448489975075, a43 = 4.3622954328695815;
+inline constexpr double a51 = 5.325864828439257, a52 = -11.748883564062828, a53 = 7.4955393428898365,
+                        a54 = -0.09249506636175525;
+inline constexpr double a61 = 5.86145544294642, a62 = -12.92096931784711, a63 = 8.159367898576159,
+                        a64 = -0.071584973281401, a65 = -0.028269050394068383;
+inline constexpr double a71 = 0.09646076681806523, a72 = 0.01, a73 = 0.4798896504144996, a74 = 1.379008574103742,
+                        a75 = -3.290069515436081, a76 = 2.324710524099774;
+// b_i - b^_i: the local error estimate against the embedded 4th-order solution.
+inline constexpr double e1 = -0.00178001105222577714, e2 = -0.0008164344596567469, e3 = 0.007880878010261995,
+                 e4 = -0.1447110071732629, e5 = 0.5823571654525552, e6 = -0.45808210592918697,
+                 e7 = 0.015151515151515152;
+
+// The pair as the explicit pairs' step takes it (explicit_pair.hpp).
+inline constexpr ExplicitPairTableau tableau{
+    {0.0, c2, c3, c4, c5, 1.0, 1.0},
+    {{{},
+      {a21},
+      {a31, a32},
+      {a41, a42, a43},
+      {a51, a52, a53, a54},
+      {a61, a62, a63, a64, a65},
+      {a71, a72, a73, a74, a75, a76}}},
+    {e1, e2, e3, e4, e5, e6, e7}};
+}  // namespace tsitouras
+
+class Tsitouras5 final : public ExplicitPair<tsitouras::tableau> {
  public:
   Tsitouras5(OdeSystem& system, const SolverOptions& options, double t0, const double* y0);
 
  private:
-  void step(double tstop) override;  // one accepted step from t_, never past tstop
+  void form_dense(double h, const double* y, const double* yt, const double* const* k) override;
   // y(t_old_ + theta h) = y_old + h sum_i b_i(theta) k_i (Tsitouras 2011, Sec. 4).
   void interpolate(double t, double* y) const override;
-  void restart() override;  // after a kink: f afresh (from the right), the controller's history forgotten
-
-  std::vector<double> f_;   // (n) f(t_, y_) (first same as last)
-  bool have_f_{false};
-  double facold_{1e-4};     // the previous accepted step's error (PI controller)
-  std::vector<double> k2_, k3_, k4_, k5_, k6_, k7_, ewt_;  // (n) stages, weights
-  Eigen::VectorXd ytmp_;    // (n) the trial state (swapped with y_ on acceptance)
-  std::vector<double> dense_;  // (5 n) the last step's y_old and its dense output's coefficients in theta
 };
 
 }  // namespace hydrolink

@@ -1,0 +1,127 @@
+// The explicit Runge-Kutta 5(4) pairs of seven stages, first same as last (FSAL: the 7th
+// stage is f at the accepted solution, c6 = c7 = 1, a_7j = b_j), that the Steppers offer
+// for NON-STIFF systems: Dormand-Prince (runge_kutta.hpp) and Tsitouras (tsitouras.hpp).
+// One step of any such pair is the same code over the pair's tableau: the stages, the
+// local error estimate sum_j e_j k_j (e = b - b^), CVODE's weighted RMS norm with weights
+// 1 / (rtol |y_n| + atol s_i), DOPRI5's stabilised PI controller (OneStepMethod::
+// pi_step_control), rejection of a step whose right-hand side failed recoverably, and the
+// restart at kinks. A pair adds its tableau and its continuous extension (form_dense /
+// interpolate). The sums run left to right over the tableau's columns, the zero
+// coefficients' terms left out, so the results are those of the stages written out by hand
+// (bit for bit: checked against the hand-written Dormand-Prince and Tsitouras steps).
+// Allocation-free after construction; the step loop calls nothing but the right-hand side.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hydrolink/solvers/one_step_method.hpp"
+
+namespace hydrolink {
+
+struct ExplicitPairTableau {
+  std::array<double, 7> c;                    // nodes; c[0] = 0, c[5] = c[6] = 1
+  std::array<std::array<double, 6>, 7> a;     // a[s][j], j < s; a[6] = the 5th-order weights b
+  std::array<double, 7> e;                    // b_j - b^_j: the local error estimate
+};
+
+// T: the pair's tableau, a constexpr object, so that every coefficient is a constant of
+// the step's code (a runtime table cost 14-30 % more CPU in a states-only dopri5 run of
+// IC-3, best of 40: 2.08-2.36 ms against 1.82 ms for the hand-written stages).
+template <const ExplicitPairTableau& T>
+class ExplicitPair : public OneStepMethod {
+ protected:
+  ExplicitPair(OdeSystem& system, const SolverOptions& options, double t0, const double* y0)
+      : OneStepMethod(system, options, t0, y0, "RK"), dense_(5 * static_cast<size_t>(n_)), ewt_(n_), ytmp_(n_) {
+    for (auto& k : k_) k.assign(n_, 0.0);
+  }
+
+  // The continuous extension of the step just accepted, from y (its start) to yt (its end)
+  // over h, from its stages k[0..6] (k[6] = f at yt); kept in dense_ for interpolate().
+  virtual void form_dense(double h, const double* y, const double* yt, const double* const* k) = 0;
+
+  std::vector<double> dense_;  // (5 n) the last step's dense-output coefficients
+
+ private:
+  void step(double tstop) final;  // one accepted step from t_, never past tstop
+  // After a kink: f afresh (from the right), the PI controller's history forgotten; the
+  // next step tries its last proposal.
+  void restart() final {
+    have_f_ = false;  // the last step's f was the left limit at the kink
+    facold_ = 1e-4;
+  }
+
+  // sum_j a_Sj k_j[i] (row S = 6: the error coefficients e_j), left to right (J = 1 ..
+  // after the first term); a zero coefficient's term is left out (it adds an exact 0 to a
+  // finite sum), so a pair's results do not depend on its zeros.
+  static constexpr double coefficient(int S, size_t j) { return S < 7 ? T.a[S][j] : T.e[j]; }
+  template <int S, size_t... J>
+  static double row_sum(const double* const* k, int i, std::index_sequence<J...>) {
+    double sum = coefficient(S, 0) * k[0][i];
+    (add_term<S, J + 1>(sum, k[J + 1][i]), ...);
+    return sum;
+  }
+  template <int S, size_t J>
+  static void add_term(double& sum, double kj) {
+    if constexpr (coefficient(S, J) != 0.0) sum += coefficient(S, J) * kj;
+  }
+  // Stage S + 1 (S = 2..6): y + h sum_j a_Sj k_j, then k_S = f there (c6 = c7 = 1: at the
+  // step's end exactly).
+  template <int S>
+  int stage(double h, double t_end, const double* y, double* yt, const double* const* k) {
+    for (int i = 0; i < n_; ++i) yt[i] = y[i] + h * row_sum<S>(k, i, std::make_index_sequence<S - 1>{});
+    return call_rhs(S >= 5 ? t_end : t_ + T.c[S] * h, yt, k_[S].data());
+  }
+
+  std::array<std::vector<double>, 7> k_;  // (n) stages; k_[0] = f(t_, y_) (first same as last)
+  bool have_f_{false};
+  double facold_{1e-4};       // the previous accepted step's error (PI controller)
+  std::vector<double> ewt_;   // (n) error weights
+  Eigen::VectorXd ytmp_;      // (n) the trial state (swapped with y_ on acceptance)
+};
+
+template <const ExplicitPairTableau& T>
+void ExplicitPair<T>::step(double tstop) {
+  const int n = n_;
+  explicit_step_start(tstop, k_[0].data(), have_f_, ytmp_.data(), k_[1].data(), ewt_.data());
+  const double* y = y_.data();
+  double* yt = ytmp_.data();
+  const double* k[7];
+  for (int s = 0; s < 7; ++s) k[s] = k_[s].data();
+  std::string rhs_cause;  // set when a recoverable RHS failure rejected a step of this one
+  for (;;) {
+    const Span span = next_span(tstop, rhs_cause);
+    const double h = span.h, t_end = span.t_end;
+    const double ha21 = h * T.a[1][0];  // stage 2: y + (h a21) k1
+    for (int i = 0; i < n; ++i) yt[i] = y[i] + ha21 * k[0][i];
+    int r = call_rhs(t_ + T.c[1] * h, yt, k_[1].data());
+    if (r == 0) r = stage<2>(h, t_end, y, yt, k);
+    if (r == 0) r = stage<3>(h, t_end, y, yt, k);
+    if (r == 0) r = stage<4>(h, t_end, y, yt, k);
+    if (r == 0) r = stage<5>(h, t_end, y, yt, k);
+    if (r == 0) r = stage<6>(h, t_end, y, yt, k);  // the 5th-order solution and f there
+    if (r < 0) fail_rhs("the right-hand side failed");
+    if (r > 0) {  // recoverable: reject and retry a shorter step
+      reject_rhs_failure(h, rhs_cause);
+      continue;
+    }
+    double err = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double d = h * row_sum<7>(k, i, std::make_index_sequence<6>{}) * ewt_[i];  // the error estimate
+      err += d * d;
+    }
+    err = std::sqrt(err / n);
+    double h_new = 0.0;
+    if (!pi_step_control(err, h, facold_, h_new)) continue;
+    form_dense(h, y, yt, k);
+    y_.swap(ytmp_);
+    std::swap(k_[0], k_[6]);  // first same as last: f(t_new, y_new) starts the next step
+    accept(span.t_new, h_new);
+    return;
+  }
+}
+
+}  // namespace hydrolink
