@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "hydrolink/core/safeguarded_newton.hpp"
+
 namespace hydrolink {
 
 void MultiStageParams::validate(const char* where) const {
@@ -90,9 +92,8 @@ DamperState MultiStageDamper::evaluate(double flow, const FluidParams& fluid) co
     p = r / (a2 * a2);  // stage III: fully open
   } else {
     // a1 <= a(p) <= a2 brackets the root in [r / a2^2, r / a1^2] (in stage II of the sharp
-    // valve also in [p_01, p_02]). Safeguarded Newton (rtsafe): a Newton step is taken only
-    // when it stays in the bracket and shrinks faster than bisection would; near the valve's
-    // corners plain Newton ping-pongs between the stage I and stage III slopes.
+    // valve also in [p_01, p_02]). Safeguarded Newton (safeguarded_newton.hpp): near the
+    // valve's corners plain Newton ping-pongs between the stage I and stage III slopes.
     double x0 = r / (a2 * a2), x1 = r / (a1 * a1);
     if (p_.smoothing == 0.0) {
       x0 = std::max(x0, lo);
@@ -104,24 +105,7 @@ DamperState MultiStageDamper::evaluate(double flow, const FluidParams& fluid) co
       g = x * a * a - r;
       dg = a * a + 2.0 * x * a * da;
     };
-    p = 0.5 * (x0 + x1);
-    double dx_old = x1 - x0, dx = dx_old, g, dg;
-    g_and_dg(p, g, dg);
-    for (int it = 0; it < 200; ++it) {
-      if (((p - x1) * dg - g) * ((p - x0) * dg - g) > 0.0 || std::fabs(2.0 * g) > std::fabs(dx_old * dg)) {
-        dx_old = dx;
-        dx = 0.5 * (x1 - x0);
-        p = x0 + dx;
-      } else {
-        dx_old = dx;
-        dx = g / dg;
-        p -= dx;
-      }
-      if (std::fabs(dx) <= 4e-16 * std::max(1.0, p)) break;
-      g_and_dg(p, g, dg);
-      if (g == 0.0) break;
-      if (g < 0.0) x0 = p; else x1 = p;
-    }
+    p = safeguarded_newton(g_and_dg, x0, x1, 0.5 * (x0 + x1), 200);  // p >= 0: |p| = p in its stop test
   }
   double da;
   const double a = area(p, compression, &da);

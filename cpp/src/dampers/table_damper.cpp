@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include "hydrolink/core/safeguarded_newton.hpp"
+
 namespace hydrolink {
 
 void TableDamperParams::validate(const std::string& where) const {
@@ -75,25 +77,12 @@ double TableDamper::velocity_at(double g, double* slope) const {
     const size_t i = static_cast<size_t>(std::upper_bound(y.begin(), y.end(), target) - y.begin()) - 1;
     double x0 = v[i], x1 = v[i + 1];
     x = x0 + (x1 - x0) * (target - y[i]) / (y[i + 1] - y[i]);
-    double dx_old = x1 - x0, dx = dx_old, f, df;
-    curve_.evaluate(x, f, df);
-    f -= target;
-    for (int it = 0; it < 100; ++it) {
-      if (((x - x1) * df - f) * ((x - x0) * df - f) > 0.0 || std::fabs(2.0 * f) > std::fabs(dx_old * df)) {
-        dx_old = dx;
-        dx = 0.5 * (x1 - x0);
-        x = x0 + dx;
-      } else {
-        dx_old = dx;
-        dx = f / df;
-        x -= dx;
-      }
-      if (std::fabs(dx) <= 4e-16 * std::max(1.0, std::fabs(x))) break;
-      curve_.evaluate(x, f, df);
-      f -= target;
-      if (f == 0.0) break;
-      if (f < 0.0) x0 = x; else x1 = x;
-    }
+    x = safeguarded_newton(
+        [&](double at, double& f, double& df) {
+          curve_.evaluate(at, f, df);
+          f -= target;
+        },
+        x0, x1, x, 100);
   }
   if (slope) {
     double f, d;
