@@ -305,9 +305,13 @@ def _short(value: object) -> str:
 
 
 def _number(name: str, value: object) -> float:
+    """``value`` as a finite float, or a ValueError naming ``name`` (also hardware.py's)."""
     if isinstance(value, bool) or not isinstance(value, Real):
         raise ValueError(f"{name}: expected a number, got {value!r}")
-    number = float(value)
+    try:
+        number = float(value)
+    except OverflowError:  # an int beyond a float's range
+        number = math.inf
     if not math.isfinite(number):
         raise ValueError(f"{name}: expected a finite number, got {value!r}")
     return number

@@ -10,13 +10,12 @@ without them the roll-plane config is split evenly over two identical axles, as 
 from __future__ import annotations
 
 import dataclasses
-import math
 from dataclasses import dataclass
 from typing import Tuple, Union
 
 from . import _core, dampers
 from ._field_docs import document_fields
-from .config import Config, PerSide
+from .config import Config, PerSide, _number, _per_side as _pair
 from .dampers import Damper
 
 def _stop_default(name: str) -> float:
@@ -36,27 +35,6 @@ STATIONS = ("FL", "FR", "RL", "RR")
 CHAMBERS = {"head": _core.ChamberKind.head, "rod": _core.ChamberKind.rod}
 #: How a chamber joins its parent: "orifice" (its station's damper) or "pipe" (laminar, eq 2.38).
 LINKS = ("orifice", "pipe")
-
-
-def _number(name: str, value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"{name}: expected a number, got {value!r}")
-    try:
-        number = float(value)
-    except OverflowError:
-        number = math.inf
-    if not math.isfinite(number):
-        raise ValueError(f"{name}: expected a finite number, got {value!r}")
-    return number
-
-
-def _pair(name: str, value: object) -> PerSide:
-    if isinstance(value, (tuple, list)):
-        if len(value) != 2:
-            raise ValueError(f"{name}: expected a number or a (left, right) pair, got {value!r}")
-        left, right = _number(f"{name}[left]", value[0]), _number(f"{name}[right]", value[1])
-        return left if left == right else (left, right)
-    return _number(name, value)
 
 
 def _side(value: PerSide) -> Tuple[float, float]:
