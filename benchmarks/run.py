@@ -60,12 +60,14 @@ def sweep_section(args):
     each setting's largest difference from a tight-tolerance sweep."""
     print("\n## Sweep throughput: 5 presets x 200 frequencies (0.2-12 Hz), bounce, all cores\n")
     freqs = np.linspace(0.2, 12.0, 200 if not args.quick else 60)
+    # Until issue 17 every frequency ran from rest at rtol 1e-8 (the first two rows); the
+    # defaults now continue each from the previous one's steady state (chains of 8) at rtol 1e-6:
+    # the steady-state tolerance 1e-3, not the integration, sets the accuracy (measured below).
+    from_rest = dict(chain_length=1, rtol=1e-8, atol=1e-10)
     settings = {
-        "adams": dict(method="adams"),
-        "dopri5": dict(method="dopri5"),
-        # Each frequency from the previous one's steady state (chains of 8), rtol 1e-6: the
-        # steady-state tolerance 1e-3, not the integration, sets the accuracy (measured below).
-        "dopri5 continued": dict(method="dopri5", chain_length=8, rtol=1e-6, atol=1e-9),
+        "adams": dict(method="adams", **from_rest),
+        "dopri5": dict(method="dopri5", **from_rest),
+        "default": dict(),
         "reference": dict(method="dopri5", chain_length=8, tolerance=1e-5, rtol=1e-10, atol=1e-13),
     }
     sweeps = {}
@@ -73,18 +75,18 @@ def sweep_section(args):
           "from the reference | load during |")
     print("|---|---|---:|---:|---:|---:|---:|---|")
     out = {}
-    for label in ("reference", "adams", "dopri5", "dopri5 continued"):
+    for label in ("reference", "adams", "dopri5", "default"):
         c0, t0 = _cpu(), time.perf_counter()
         out[label] = [hl.transmissibility(hl.preset(name), freqs, "bounce", progress=False, **settings[label])
                       for name in hl.PRESETS]
         sweeps[label + " time"], sweeps[label + " cpu"] = time.perf_counter() - t0, _cpu() - c0
         sweeps[label + " load"] = _load()
-    for label in ("adams", "dopri5", "dopri5 continued", "reference"):
+    for label in ("adams", "dopri5", "default", "reference"):
         diff = max(float(np.max(np.abs(getattr(b, k) - getattr(a, k)) / np.abs(getattr(a, k))))
                    for a, b in zip(out["reference"], out[label]) for k in ("sprung", "unsprung"))
         sweeps[label + " diff"] = diff
         cycles = np.mean(np.concatenate([t.cycles for t in out[label]]))
-        opts = ", ".join(f"{k}={v}" for k, v in settings[label].items())
+        opts = ", ".join(f"{k}={v}" for k, v in settings[label].items()) or "none (method=None, chain_length=8, rtol=1e-6)"
         print(f"| {label} | {opts} | {5 * len(freqs)} | {sweeps[label + ' time']:.2f} | {sweeps[label + ' cpu']:.2f} "
               f"| {cycles:.1f} | {diff:.1e} | {sweeps[label + ' load']} |")
     print("\nCPU: the process's user + kernel seconds (both threads); on 2 free cores the wall time is about half "
@@ -385,8 +387,9 @@ def main():
     print(f"- a run that asks for states only within 1.5x of its RHS floor: dopri5 {states_floors['dopri5']:.2f}x, "
           f"dopri5 at equal accuracy {states_floors['dopri5-eq']:.2f}x; tsit5 {states_floors['tsit5']:.2f}x; "
           f"adams {states_floors['adams']:.2f}x")
-    print(f"- 5 presets x 200 frequencies < 0.5 s on 2 cores: dopri5 continued {sweeps['dopri5 continued time']:.2f} s "
-          f"wall, {sweeps['dopri5 continued cpu']:.2f} s CPU ({sweeps['dopri5 continued load']}); dopri5 from rest "
+    print(f"- 5 presets x 200 frequencies < 0.5 s on 2 cores: the defaults (continued, rtol 1e-6) "
+          f"{sweeps['default time']:.2f} s wall, {sweeps['default cpu']:.2f} s CPU ({sweeps['default load']}); "
+          f"dopri5 from rest "
           f"{sweeps['dopri5 time']:.2f} s wall, {sweeps['dopri5 cpu']:.2f} s CPU; adams {sweeps['adams time']:.2f} s")
     print("- a batch of 40 short runs >= 1.8x on 2 threads (wall / CPU of the busiest thread): "
           + "; ".join(f"{m} {o} {s['wall']:.2f}x / {s['cpu']:.2f}x" for (m, o), s in scaling.items()))

@@ -367,9 +367,8 @@ def sweep(args: argparse.Namespace) -> int:
         mode = "heave"
     name = _label(v)
     freqs = np.geomspace(args.f_min, args.f_max, args.points)
-    # chain_length: each frequency from the previous one's steady state (docs/performance.md).
     tr = (linear_transmissibility(v, freqs, mode) if args.linear
-          else transmissibility(v, freqs, mode, amplitude=args.amplitude, chain_length=8))
+          else transmissibility(v, freqs, mode, amplitude=args.amplitude))
     print(_table([[f, s, u] for f, s, u in zip(tr.freq, tr.sprung, tr.unsprung)],
                  ["frequency [Hz]", f"sprung T_{mode}", f"unsprung T_{mode}"]))
     fig, ax = plotting.pyplot.subplots(figsize=(7, 4))

@@ -153,7 +153,7 @@ def test_continued_sweeps_keep_the_numbers_and_the_thread_independence():
     two = hl.transmissibility(cfg, f, "roll", chain_length=4, threads=2, progress=False)
     np.testing.assert_array_equal(one.sprung, two.sprung)
     np.testing.assert_array_equal(one.cycles, two.cycles)
-    rest = hl.transmissibility(cfg, f, "roll", progress=False)
+    rest = hl.transmissibility(cfg, f, "roll", chain_length=1, progress=False)
     np.testing.assert_allclose(one.sprung, rest.sprung, rtol=3e-3)  # each settles to 1e-3
     np.testing.assert_allclose(one.unsprung, rest.unsprung, rtol=3e-3)
     assert one.cycles.sum() < rest.cycles.sum()

@@ -87,8 +87,11 @@ def test_the_amplitude_checks_grid_reads_the_reports_peaks():
     from hydrolink.thesis import studies
 
     cfg = preset("IC-3")
-    full = resonances(transmissibility(cfg, studies.SWEEP_FREQUENCIES, "bounce", 0.01, progress=False))
-    short = resonances(transmissibility(cfg, causes.CHECK_FREQUENCIES, "bounce", 0.01, progress=False))
+    # The report's sweep settings (every frequency from rest), as causes.py sweeps them.
+    full = resonances(transmissibility(cfg, studies.SWEEP_FREQUENCIES, "bounce", 0.01, progress=False,
+                                       **studies.SWEEP_SETTINGS))
+    short = resonances(transmissibility(cfg, causes.CHECK_FREQUENCIES, "bounce", 0.01, progress=False,
+                                        **studies.SWEEP_SETTINGS))
     assert short.sprung.frequency == pytest.approx(full.sprung.frequency, rel=1e-9)
     assert short.unsprung.frequency == pytest.approx(full.unsprung.frequency, rel=1e-9)
     assert short.sprung.value == pytest.approx(full.sprung.value, rel=1e-9)

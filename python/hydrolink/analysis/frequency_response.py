@@ -101,23 +101,27 @@ def _settings(mode: _core.ResponseMode, amplitude: float, tolerance: float, rtol
 
 def transmissibility(vehicle: Vehicle, freqs: npt.ArrayLike, mode: str = "bounce", amplitude: float = 0.01, *,
                      threads: Optional[int] = None, progress: Optional[bool] = None, tolerance: float = 1e-3,
-                     rtol: float = 1e-8, atol: float = 1e-10, max_cycles: int = 4000, max_time: float = 400.0,
+                     rtol: float = 1e-6, atol: float = 1e-9, max_cycles: int = 4000, max_time: float = 400.0,
                      samples_per_cycle: int = 32, label: str = "",
                      fidelity: str = "incompressible", method: Optional[str] = None,
-                     chain_length: int = 1) -> Transmissibility:
+                     chain_length: int = 8) -> Transmissibility:
     """Steady-state transmissibility of ``vehicle`` (a roll-plane ``Config`` or a
     ``FullVehicle``) at each frequency [Hz] under a harmonic road input of ``amplitude`` [m]
     at every tyre in the pattern of ``mode``: roll plane "bounce" (in phase) or "roll" (out
     of phase); full vehicle "heave", "roll", "pitch" or "warp" (see :class:`Transmissibility`).
-    Each frequency runs from rest until the mode's body and axle amplitudes over ``5``
-    consecutive cycles agree within ``tolerance``; frequencies run in parallel C++ threads
+    The sorted frequencies run in chains of ``chain_length``, each from the steady state of
+    the one before (the first of a chain, and one after a failure, from rest), until the
+    mode's body and axle amplitudes over ``5`` consecutive cycles agree within ``tolerance``; frequencies run in parallel C++ threads
     (all cores by default) with the GIL released. Raises SimulationError naming any
     frequency that failed or did not settle; Ctrl-C cancels the sweep promptly. ``fidelity``:
     the thesis' "incompressible" model or the "compressible" one; ``method``: as for
     hl.simulate ("tsit5", "dopri5", "rodas5p", "adams", "bdf"; default None: dopri5, rodas5p when
     compressible); ``progress``: a bar (True), none (False) or, by default, one only when
-    stderr is a terminal. ``chain_length``: the sorted frequencies run in chains of this
-    many, each from the steady state of the one before (1: each from rest)."""
+    stderr is a terminal. ``chain_length=1`` runs every frequency from rest (the defaults
+    until issue 17, with ``rtol=1e-8, atol=1e-10``). The defaults are measured
+    (docs/performance.md, "Sweeps"): the steady-state ``tolerance``, not the integration, sets
+    the accuracy, and continued frequencies at rtol 1e-6 are as close to a tight sweep as
+    from-rest ones at 1e-8 (5.7e-4 against 6.5e-4 on the 5 presets) at 2.4x less time."""
     vehicle = _check_vehicle(vehicle)
     f = np.atleast_1d(np.asarray(freqs, dtype=float))
     if f.ndim != 1 or f.size == 0:

@@ -99,7 +99,7 @@ def amplitude_sweeps(amplitudes: Sequence[float] = AMPLITUDES, progress: bool = 
         cfg = preset(n).replace(gravity_roll_moment=g) if c == 4 else c5[n]
         for a in amplitudes:
             sweeps[(c, n, mode, g, a)] = transmissibility(cfg, CHECK_FREQUENCIES, mode, a, progress=progress, label=n,
-                                                          method=studies.METHODS["incompressible"])
+                                                          method=studies.METHODS["incompressible"], **studies.SWEEP_SETTINGS)
     out = {k: {a: float(_read(sweeps[(c, n, mode, g, a)], side, what)) for a in amplitudes}
            for k, (c, n, mode, g, side, what) in AMPLITUDE_ROWS.items()}
     return out, time.perf_counter() - t0, len(sweeps)

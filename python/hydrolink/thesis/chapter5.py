@@ -60,7 +60,7 @@ def strut_velocity_vs_frequency(freqs: Optional[npt.ArrayLike] = None,
     f = np.linspace(0.5, 8.0, 31) if freqs is None else np.asarray(freqs, float)
     cfg = configs()["multistage"].replace(gravity_roll_moment=False)
     tr = transmissibility(cfg, f, "roll", 0.01, progress=progress, label="multi-stage",
-                          method=studies.METHODS["incompressible"])
+                          method=studies.METHODS["incompressible"], **studies.SWEEP_SETTINGS)
     assert tr.strut_velocity is not None  # a sweep by time integration measures it
     return f, tr.strut_velocity[:, 0]
 
@@ -111,7 +111,7 @@ def damper_sweeps(freqs: Optional[npt.ArrayLike] = None,
     for kind, cfg in configs(gravity_roll_moment=False).items():
         for mode in ("bounce", "roll"):
             out[(kind, mode)] = transmissibility(cfg, f, mode, 0.01, progress=progress, label=kind,
-                                                 method=studies.METHODS["incompressible"])
+                                                 method=studies.METHODS["incompressible"], **studies.SWEEP_SETTINGS)
     return out
 
 

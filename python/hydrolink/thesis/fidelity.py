@@ -18,7 +18,7 @@ from .presets import preset
 from ..analysis.linear_modes import linear_modes
 from ..simulation import Result, simulate
 from ..validity import collecting
-from .studies import METHODS
+from .studies import METHODS, SWEEP_SETTINGS
 
 if TYPE_CHECKING:
     from ..analysis.frequency_response import Transmissibility
@@ -131,5 +131,5 @@ def sweeps(presets: Iterable[str] = ("IC-3",), modes: Sequence[str] = ("bounce",
         for mode in modes:
             for fid in ("incompressible", "compressible"):
                 out[(name, mode, fid)] = transmissibility(cfg, grid, mode, progress=progress, fidelity=fid,
-                                                          label=f"{name} {fid}", method=METHODS[fid])
+                                                          label=f"{name} {fid}", method=METHODS[fid], **SWEEP_SETTINGS)
     return out

@@ -8,7 +8,7 @@ from __future__ import annotations
 import dataclasses
 import os
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING, Dict, Iterable, Optional, Tuple, TypedDict, Union
+from typing import TYPE_CHECKING, Any, Dict, Iterable, Optional, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -41,6 +41,11 @@ DURATION = {"steady_turn": 8.0, "lane_change": 10.0, "in_phase_bump": 4.0, "out_
 #: (0 degrees of freedom) land elsewhere within their uncertainty when the integrator's 1e-8
 #: level error changes: dopri5 moved the identified bump height from 0.0140 to 0.0122 m.
 METHODS = {"incompressible": "adams", "compressible": "bdf"}
+#: The sweep settings the reproduction's transmissibilities are computed with: every frequency
+#: from rest at rtol 1e-8, hl.transmissibility's defaults until issue 17. Its defaults now
+#: continue each frequency from the previous one's steady state at rtol 1e-6, which agrees with
+#: these within the steady-state tolerance (1e-3) but not to the digits the report prints.
+SWEEP_SETTINGS: Dict[str, Any] = {"rtol": 1e-8, "atol": 1e-10, "chain_length": 1}
 
 
 #: Figure panels (y label, title, getter), table columns (key, header, unit, format) and
@@ -276,7 +281,7 @@ def transmissibility_sweeps(presets: Optional[Iterable[str]] = None, freqs: Opti
     for name, cfg in sweep_configs(presets, gravity_roll_moment).items():
         for mode in modes:
             out[(name, mode)] = transmissibility(cfg, grid, mode, amplitude, progress=progress, label=name,
-                                                 method=METHODS["incompressible"])
+                                                 method=METHODS["incompressible"], **SWEEP_SETTINGS)
     return out
 
 
