@@ -192,6 +192,28 @@ TEST(stops_exactly_at_a_kink_and_restarts_there) {
   CHECK(sys2.latest <= 0.5);
 }
 
+// A stop one ulp after the end of a step (the grid moves a kink onto a nearby output time)
+// makes a step of one ulp, whose proposal can grow only tenfold: the restart there chooses
+// its starting step afresh instead of failing RK_STEP_TOO_SMALL (tsit5 did, on the full
+// vehicle at the rear axle's kink).
+TEST(restarts_after_a_step_of_one_ulp) {
+  for (Method method : kPairs) {
+    SlopeJump sys(0.5);
+    double y[1] = {0.0}, t = 0.0;
+    const std::unique_ptr<Stepper> rk = make_stepper(sys, pair(method), 0.0, y);
+    CHECK(rk->advance(1.0, 0.5, y, t));
+    rk->reinit(t, y);
+    const double next = std::nextafter(0.5, 1.0);
+    CHECK(rk->advance(1.0, next, y, t));  // one step of one ulp
+    CHECK(t == next);
+    rk->reinit(t, y);
+    CHECK(!rk->advance(1.0, INFINITY, y, t));
+    CHECK(t == 1.0);
+    CHECK_NEAR(y[0], 0.5 + 3.0 * 0.5, 1e-13);
+    CHECK(rk->stats().restarts == 2);
+  }
+}
+
 TEST(too_much_work) {
   SolverOptions o = dopri();
   o.max_steps = 3;

@@ -143,10 +143,14 @@ def test_lift_off_false_is_the_linear_tyre_and_lift_off_changes_nothing_in_conta
     np.testing.assert_array_equal(a.q, b.q)
 
 
-def test_the_full_vehicle_lifts_off_too():
+# tsit5 too: it stopped with RK_STEP_TOO_SMALL at the rear axle's kink (t = 0.7 s), where a
+# step of one ulp left a proposal too small to restart from (one_step_method.cpp, reinit).
+@pytest.mark.parametrize("method", [None, "tsit5", "dopri5"])
+def test_the_full_vehicle_lifts_off_too(method):
     bus = hl.FullVehicle(hl.preset("IC-3"))
     with pytest.warns(hl.ModelValidityWarning, match="tyre FL.* off the ground"):
-        res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), speed=10.0, t_end=1.5)
+        res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), speed=10.0, t_end=1.5,
+                               method=method)
     static = np.asarray(bus.model.equilibrium.tyre_load)
     assert res.in_contact.shape == (len(res.t), 4) and not res.in_contact[:, 0].all()
     assert (res.tyre_force + static).min() >= 0.0 and np.all(np.isfinite(res.tyre_force))

@@ -12,6 +12,8 @@ namespace {
 constexpr double kShrinkOnRhsFailure = 0.25;  // as CVODE after a recoverable RHS failure
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// s per s of |t|: the grid's round-off for kinks and output times (grid_run.cpp).
+constexpr double kRoundOffStep = 1e-12;
 
 std::string with_cause(const std::string& what, const std::string& cause) {
   return cause.empty() ? what : what + ": " + cause;
@@ -208,6 +210,13 @@ void OneStepMethod::reinit(double t, const double* y) {
   from_right_ = true;
   have_dense_ = false;
   rejected_ = false;
+  // A step to try of round-off size is the leftover of a step clipped to within round-off of
+  // this stop (a kink the grid moved onto a nearby output time: a step of one ulp, whose
+  // proposal can grow only tenfold); kept, the next step would fail Hairer's test
+  // (<prefix>_STEP_TOO_SMALL: tsit5 on the full vehicle at the rear axle's kink, t = 0.7 s).
+  // Choose the starting step afresh instead; any other step to try is kept (the results of
+  // every run not near this edge stay bit for bit those of before).
+  if (h_ < kRoundOffStep * std::max(1.0, std::fabs(t))) h_ = 0.0;
   restart();
   ++stats_.restarts;
 }
