@@ -34,6 +34,11 @@ from model_numpy import make_numba, parameters, rhs  # noqa: E402
 from hydrolink._machine import describe
 
 T_END, DT, RTOL, ATOL = 10.0, 1e-3, 1e-8, 1e-10
+# The atol ladder from which "equal accuracy" is chosen in the run: the loosest rung at which a
+# method is at least as accurate as the one it is compared with (rungs about 1.5x apart near
+# the usual answer, so the choice costs little beyond the tolerance it needs).
+ATOL_LADDER = (1e-10, 7e-11, 5e-11, 4e-11, 3e-11, 2.5e-11, 2e-11, 1.5e-11, 1.2e-11, 1e-11, 7e-12, 5e-12, 3e-12,
+               2e-12, 1e-12)
 
 
 def best(fn, repeat):
@@ -150,30 +155,43 @@ def like_with_like(cfg, road, err, nb_call, rep):
     """Issue 17's default-path target, like with like: numbalsoda returns the 8 states at each
     output, so hydrolink records the states only (outputs="states"); each explicit method at
     the rtol of everyone and the loosest atol of a ladder at which it is at least as accurate
-    as numbalsoda (equal accuracy, chosen in the run), and what method=None runs. Best of
-    max(rep, 15) each, numbalsoda timed again here beside them."""
+    as numbalsoda (equal accuracy: the loosest rung of ATOL_LADDER, chosen in the run), and what
+    method=None runs. Best of max(rep, 15) each; numbalsoda timed before and after them, its
+    best of both taken."""
     n_best = max(rep, 15)
     wall_nb, (usol, _) = best(nb_call, n_best)
     nb = (wall_nb, err(usol[:, :4]))
+    explicit = [m for m in ("dopri5", "tsit5") if m in hl.simulation.METHODS]
+    default = hl.simulation.default_method("incompressible")
+    rows = []
+    for m in explicit:
+        # The same tolerances, then the loosest rung at least as accurate as numbalsoda.
+        chosen = [ATOL]
+        for a in ATOL_LADDER:
+            r = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=a, method=m, outputs="states")
+            if err(r.q) <= nb[1]:
+                if a != ATOL:
+                    chosen.append(a)
+                break
+        for a in chosen:
+            wall, r = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=a, method=m,
+                                               outputs="states"), n_best)
+            note = "same tolerances" if a == ATOL else "equal accuracy"
+            if a == ATOL and len(chosen) == 1:
+                note += " = equal accuracy"
+            rows.append((m, note, a, wall, r))
+    # numbalsoda again after them: on a shared machine its best of both is the fairer one.
+    wall_nb = min(wall_nb, best(nb_call, n_best)[0])
     print(f"\n## Like with like: the states at the {int(round(T_END / DT)) + 1} outputs (outputs=\"states\"), "
-          f"against numbalsoda ({1e3 * nb[0]:.2f} ms, difference {nb[1]:.1e})\n")
+          f"against numbalsoda ({1e3 * wall_nb:.2f} ms, best of {2 * n_best} before and after; difference "
+          f"{nb[1]:.1e}); atol ladder {', '.join(f'{a:g}' for a in ATOL_LADDER)}\n")
     print("| method | atol | time [ms] | steps | RHS evals | max rel. difference from reference "
           "| numbalsoda / this |")
     print("|---|---:|---:|---:|---:|---:|---:|")
-    explicit = [m for m in ("dopri5", "tsit5") if m in hl.simulation.METHODS]
-    default = hl.simulation.default_method("incompressible")
-    for m in explicit:
-        for a in (ATOL, 3e-11, 1e-11, 3e-12, 1e-12):
-            r = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=a, method=m, outputs="states")
-            if a == ATOL or err(r.q) <= nb[1]:
-                wall, r = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=a, method=m,
-                                                   outputs="states"), n_best)
-                tag = " (method=None)" if m == default else ""
-                note = "same tolerances" if a == ATOL else "equal accuracy"
-                print(f"| {m}{tag}, {note} | {a:g} | {1e3 * wall:.2f} | {r.stats['steps']} | {r.stats['rhs_evals']} | "
-                      f"{err(r.q):.1e} | {nb[0] / wall:.2f}x |")
-                if a != ATOL:
-                    break
+    for m, note, a, wall, r in rows:
+        tag = " (method=None)" if m == default else ""
+        print(f"| {m}{tag}, {note} | {a:g} | {1e3 * wall:.2f} | {r.stats['steps']} | {r.stats['rhs_evals']} | "
+              f"{err(r.q):.1e} | {wall_nb / wall:.2f}x |")
 
 
 def main():
@@ -223,9 +241,9 @@ def main():
     rows.insert(3, rows.pop())  # beside the other hydrolink rows, before the equal-accuracy one
     runs["tsit5"] = hydrolink_row("hydrolink (tsit5)", "tsit5")
     rows.insert(3, rows.pop())
-    # Equal accuracy: the loosest atol (10^(-1/2) steps) at which dopri5 is as accurate as Adams.
+    # Equal accuracy: the loosest atol of the ladder at which dopri5 is as accurate as Adams.
     adams_err = rows[0][2]
-    for eq_atol in (1e-10, 3e-11, 1e-11, 3e-12, 1e-12):
+    for eq_atol in ATOL_LADDER:
         r = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=eq_atol, method="dopri5")
         if err(r.q) <= adams_err:
             break

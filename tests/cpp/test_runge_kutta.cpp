@@ -214,6 +214,73 @@ TEST(restarts_after_a_step_of_one_ulp) {
   }
 }
 
+// y' = -s y: decays from y0.
+class Decay final : public OdeSystem {
+ public:
+  int size() const override { return 2; }
+  int rhs(double, const double* y, double* ydot) override {
+    ydot[0] = -y[0];
+    ydot[1] = -2.0 * y[1];
+    return 0;
+  }
+  int jacobian(double, const double*, double*) override { return 0; }
+  bool has_jacobian() const override { return false; }
+};
+
+// Stepper::dense_outputs writes every output inside the step just taken bit for bit as
+// advance() returns it, the steps unchanged. Where the dense output's coefficients sum
+// beyond half the double range (y0 = 1e308 here, decaying: every value finite) it writes
+// none, and the outputs come from advance() one at a time, still the same values.
+TEST(dense_outputs_are_what_advance_returns) {
+  for (Method method : kPairs) {
+    for (int problem = 0; problem < 2; ++problem) {
+      check::Rotation rot_a, rot_b;
+      Decay dec_a, dec_b;
+      OdeSystem& a_sys = problem == 0 ? static_cast<OdeSystem&>(rot_a) : dec_a;
+      OdeSystem& b_sys = problem == 0 ? static_cast<OdeSystem&>(rot_b) : dec_b;
+      const double y0 = problem == 0 ? 1.0 : 1e308;
+      const std::vector<double> times = check::grid(4.0, 1e-3);
+      const size_t n_out = times.size();
+      double ya[2] = {y0, problem == 0 ? 0.0 : y0}, yb[2] = {ya[0], ya[1]}, t = 0.0;
+      const std::unique_ptr<Stepper> a = make_stepper(a_sys, pair(method, 1e-6, 1e-8), 0.0, ya);
+      const std::unique_ptr<Stepper> b = make_stepper(b_sys, pair(method, 1e-6, 1e-8), 0.0, yb);
+      std::vector<double> ref(2 * n_out), got_t(n_out), got(2 * n_out);
+      for (size_t k = 1; k < n_out; ++k) {
+        a->advance(times[k], INFINITY, ya, t);
+        ref[2 * k] = ya[0];
+        ref[2 * k + 1] = ya[1];
+      }
+      OutputRows rows;
+      rows.t = got_t.data();
+      rows.add(0, 1, got.data());  // two segments: the states' own rows
+      std::vector<double> second(n_out);
+      rows.add(1, 1, second.data());
+      size_t batched = 0, first_batched = 0;
+      for (size_t k = 1; k < n_out; ++k) {
+        b->advance(times[k], INFINITY, yb, t);
+        got[k] = yb[0];
+        second[k] = yb[1];
+        got_t[k] = times[k];
+        const size_t m = b->dense_outputs(times.data(), k + 1, n_out, rows);
+        if (m > 0 && batched == 0) first_batched = k + 1;
+        batched += m;
+        k += m;
+      }
+      bool same = true;
+      for (size_t k = 1; k < n_out; ++k)
+        same = same && got[k] == ref[2 * k] && second[k] == ref[2 * k + 1] && got_t[k] == times[k];
+      std::printf("  %s, %s: %zu of %zu outputs written at once (the first at t = %g), %ld steps\n", pair_name(method),
+                  problem == 0 ? "rotation" : "decay from 1e308", batched, n_out - 1, times[first_batched],
+                  b->stats().steps);
+      CHECK(same);
+      CHECK(a->stats().steps == b->stats().steps && a->stats().rhs_evals == b->stats().rhs_evals);
+      CHECK(batched > (n_out - 1) / 2);  // most outputs lie inside a step after its first
+      // 1e308 e^-t stays above half the double range (8.99e307) until t = 0.107:
+      if (problem == 1) CHECK(times[first_batched] > 0.1);
+    }
+  }
+}
+
 TEST(too_much_work) {
   SolverOptions o = dopri();
   o.max_steps = 3;

@@ -57,13 +57,26 @@ void limit_max_step(SolverOptions& opt, double hx) {
 
 void run_on_grid(OdeSystem& system, const SolverOptions& opt, const std::vector<double>& times,
                  const std::vector<double>& all_kinks, std::vector<double>& y,
-                 const std::function<void(size_t, double, const double*)>& record, SolverStats& stats) {
+                 const std::function<void(size_t, double, const double*)>& record, SolverStats& stats,
+                 const OutputRows* rows, const std::function<void(size_t, size_t)>& written) {
   const double t0 = times.front();
   record(0, t0, y.data());
   std::vector<double> kinks;
   for (double k : all_kinks)
     if (k > t0 && k <= times.back()) kinks.push_back(k);
   size_t ki = 0;
+  // The round-off within which a kink is at a time (see the loop below).
+  const auto near = [](double t) { return 1e-12 * std::max(1.0, std::fabs(t)); };
+  // Output j (> 0) is one the loop below reaches exactly as the last output's step left it
+  // when the next kink is neither skipped after times[j - 1], nor moved onto times[j], nor
+  // before it: then advance() would return it from the dense output without a stop. Those
+  // from k + 1 on, up to the first that is not, go to Stepper::dense_outputs at once.
+  const auto reached_as_is = [&](size_t j) {
+    if (ki >= kinks.size()) return true;
+    const double kink = kinks[ki];
+    return times[j] < kink && kink - times[j] > near(times[j]) && kink - times[j - 1] > near(times[j - 1]);
+  };
+  size_t batch_end = 0, batch_kink = kinks.size() + 1;  // the first output not reached as is, for kink batch_kink
   std::unique_ptr<Stepper> step = make_stepper(system, opt, t0, y.data());
   try {
     double t = t0;
@@ -72,11 +85,11 @@ void run_on_grid(OdeSystem& system, const SolverOptions& opt, const std::vector<
       while (t < tout) {
         // A kink within round-off of the current time is already reached: CVODE cannot stop
         // there (a stop 5e-324 s ahead is "behind" it, CV_ILL_INPUT), nor need any stepper.
-        while (ki < kinks.size() && kinks[ki] - t <= 1e-12 * std::max(1.0, std::fabs(t))) ++ki;
+        while (ki < kinks.size() && kinks[ki] - t <= near(t)) ++ki;
         double tstop = ki < kinks.size() ? kinks[ki] : std::numeric_limits<double>::infinity();
         // A kink within round-off of an output time is that output time: CVODE then returns
         // at it as a stop (and disarms the stop) instead of stepping onto it unnoticed.
-        if (std::fabs(tstop - tout) <= 1e-12 * std::max(1.0, std::fabs(tout))) tstop = tout;
+        if (std::fabs(tstop - tout) <= near(tout)) tstop = tout;
         double reached = t;
         const bool at_kink = step->advance(tout, tstop, y.data(), reached);
         t = reached;
@@ -88,6 +101,20 @@ void run_on_grid(OdeSystem& system, const SolverOptions& opt, const std::vector<
         }
       }
       record(k, tout, y.data());
+      if (!rows) continue;
+      // The outputs the step just taken also covers, all at once (per output, the advance()
+      // and callback chain cost more than the dense output itself: docs/performance.md).
+      if (batch_kink != ki) {
+        batch_kink = ki;
+        batch_end = k + 1;
+        while (batch_end < times.size() && reached_as_is(batch_end)) ++batch_end;
+      }
+      if (k + 1 >= batch_end) continue;
+      const size_t m = step->dense_outputs(times.data(), k + 1, batch_end, *rows);
+      if (m == 0) continue;
+      written(k + 1, k + 1 + m);
+      k += m;
+      t = times[k];
     }
   } catch (...) {
     stats = step->stats();

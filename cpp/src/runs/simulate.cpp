@@ -99,17 +99,40 @@ Result simulate(const VehicleModel& model, const Excitation& excitation, const s
   derived.allocate(res, n);
   Eigen::Index recorded = 0;  // rows filled so far: the prefix a failed run keeps
   long record_evals = 0;      // the derived outputs' own right-hand-side evaluations
+  // The rows a stepper writes the states into itself (the outputs inside a step after its first).
+  OutputRows rows;
+  rows.t = res.t.data();
+  const int nq = model.num_coordinates(), nm = model.mechanical_states();
+  rows.add(0, nq, res.q.data());
+  rows.add(nq, nq, res.qd.data());
+  rows.add(nm, static_cast<int>(res.hydraulic_state.cols()), res.hydraulic_state.data());
+  rows.add(nm, static_cast<int>(res.levelled_volume.cols()), res.levelled_volume.data());
+  const bool whole = nm + res.hydraulic_state.cols() + res.levelled_volume.cols() == sys.size();
+  std::vector<double> yrow(y.size());
   try {
-    run_on_grid(sys, opt, times, excitation.kinks(), y,
-                [&](size_t k, double t, const double* yy) {
-                  const auto row = static_cast<Eigen::Index>(k);
-                  check_states(t, yy, sys.size());
-                  record_states(model, t, yy, res, row);
-                  if (!derived.empty()) ++record_evals;
-                  derived.record(t, yy, res, row);
-                  recorded = row + 1;
-                },
-                res.stats);
+    run_on_grid(
+        sys, opt, times, excitation.kinks(), y,
+        [&](size_t k, double t, const double* yy) {
+          const auto row = static_cast<Eigen::Index>(k);
+          check_states(t, yy, sys.size());
+          record_states(model, t, yy, res, row);
+          if (!derived.empty()) ++record_evals;
+          derived.record(t, yy, res, row);
+          recorded = row + 1;
+        },
+        res.stats, whole ? &rows : nullptr,
+        [&](size_t k0, size_t k1) {  // rows k0 .. k1 - 1 hold their (finite) states
+          if (!derived.empty()) {
+            for (size_t k = k0; k < k1; ++k) {
+              const auto row = static_cast<Eigen::Index>(k);
+              rows.gather(k, yrow.data());
+              ++record_evals;
+              derived.record(times[k], yrow.data(), res, row);
+              recorded = row + 1;
+            }
+          }
+          recorded = static_cast<Eigen::Index>(k1);
+        });
   } catch (const SimulationError& e) {
     if (on_error == OnError::kRaise) throw;
     res.complete = false;

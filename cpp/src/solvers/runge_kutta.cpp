@@ -32,10 +32,15 @@ void DormandPrince::form_dense(double h, const double* y, const double* yt, cons
 
 void DormandPrince::interpolate(double t, double* y) const {
   const int n = n_;
-  const double theta = (t - t_old_) / (t_ - t_old_), theta1 = 1.0 - theta;
+  const double theta = (t - t_old_) / (t_ - t_old_);
   const double* dc = dense_.data();
-  for (int i = 0; i < n; ++i)
-    y[i] = dc[i] + theta * (dc[n + i] + theta1 * (dc[2 * n + i] + theta * (dc[3 * n + i] + theta1 * dc[4 * n + i])));
+  for (int i = 0; i < n; ++i) y[i] = value(dc[i], dc[n + i], dc[2 * n + i], dc[3 * n + i], dc[4 * n + i], theta);
+}
+
+size_t DormandPrince::dense_outputs(const double* times, size_t k, size_t end, const OutputRows& rows) {
+  return fill_outputs(times, k, end, rows, [](double c0, double c1, double c2, double c3, double c4, double theta) {
+    return value(c0, c1, c2, c3, c4, theta);  // inlined into the loop (a lambda, not a pointer)
+  });
 }
 
 }  // namespace hydrolink

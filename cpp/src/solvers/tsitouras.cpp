@@ -44,8 +44,13 @@ void Tsitouras5::interpolate(double t, double* y) const {
   const int n = n_;
   const double th = (t - t_old_) / (t_ - t_old_);
   const double* dc = dense_.data();
-  for (int i = 0; i < n; ++i)
-    y[i] = dc[i] + th * (dc[n + i] + th * (dc[2 * n + i] + th * (dc[3 * n + i] + th * dc[4 * n + i])));
+  for (int i = 0; i < n; ++i) y[i] = value(dc[i], dc[n + i], dc[2 * n + i], dc[3 * n + i], dc[4 * n + i], th);
+}
+
+size_t Tsitouras5::dense_outputs(const double* times, size_t k, size_t end, const OutputRows& rows) {
+  return fill_outputs(times, k, end, rows, [](double c0, double c1, double c2, double c3, double c4, double theta) {
+    return value(c0, c1, c2, c3, c4, theta);  // inlined into the loop (a lambda, not a pointer)
+  });
 }
 
 }  // namespace hydrolink

@@ -11,12 +11,17 @@
 namespace hydrolink {
 
 // times: checked by the caller; y: the initial state, overwritten with the state at each
-// output; record(k, t, y) is called for k = 0 .. times.size() - 1. The stepper is the one
-// options.method names (make_stepper). stats: the stepper's counters, also when the run
-// fails: SimulationError from the stepper or the callback is rethrown after they are set.
+// output; record(k, t, y) is called for every output k = 0 .. times.size() - 1 in order,
+// except, when `rows` is given, the outputs a step covers after the first: the stepper
+// writes those (finite) states into `rows` at once (Stepper::dense_outputs, bit for bit what
+// advance() returns) and written(k0, k1) is called for outputs k0 .. k1 - 1 instead. The
+// stepper is the one options.method names (make_stepper). stats: the stepper's counters,
+// also when the run fails: SimulationError from the stepper or a callback is rethrown after
+// they are set.
 void run_on_grid(OdeSystem& system, const SolverOptions& options, const std::vector<double>& times,
                  const std::vector<double>& kinks, std::vector<double>& y,
-                 const std::function<void(size_t, double, const double*)>& record, SolverStats& stats);
+                 const std::function<void(size_t, double, const double*)>& record, SolverStats& stats,
+                 const OutputRows* rows = nullptr, const std::function<void(size_t, size_t)>& written = {});
 
 // Checks an output grid: at least 2 times, finite, strictly increasing, resolvable
 // spacing (std::invalid_argument naming t[i]).

@@ -12,8 +12,11 @@
 // Allocation-free after construction; the step loop calls nothing but the right-hand side.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +47,13 @@ class ExplicitPair : public OneStepMethod {
   virtual void form_dense(double h, const double* y, const double* yt, const double* const* k) = 0;
 
   std::vector<double> dense_;  // (5 n) the last step's dense-output coefficients
+
+  // Stepper::dense_outputs for a pair whose continuous extension of a state on the last step
+  // is value(c0, .., c4, theta) from its five coefficients in dense_ (c_m at dense_[m n + i]):
+  // the same arithmetic as its interpolate(), so every output is bit for bit the one
+  // advance() returns (y_ itself at the step's end).
+  template <class Value>
+  size_t fill_outputs(const double* times, size_t k, size_t end, const OutputRows& rows, Value value) const;
 
  private:
   void step(double tstop) final;  // one accepted step from t_, never past tstop
@@ -82,6 +92,57 @@ class ExplicitPair : public OneStepMethod {
   std::vector<double> ewt_;   // (n) error weights
   Eigen::VectorXd ytmp_;      // (n) the trial state (swapped with y_ on acceptance)
 };
+
+template <const ExplicitPairTableau& T>
+template <class Value>
+size_t ExplicitPair<T>::fill_outputs(const double* times, size_t k, size_t end, const OutputRows& rows,
+                                     Value value) const {
+  if (!have_dense_) return 0;
+  size_t last = k;
+  while (last < end && times[last] <= t_) ++last;
+  if (last == k) return 0;
+  // Never a silent NaN, checked once a step: the dense output is sum_j c_ij w_j(theta) with
+  // |w_j| <= 1 on the step (the Horner forms in theta and 1 - theta, both in [0, 1]), so
+  // |y_i(theta)| <= sum_j |c_ij| (times 1 + 10 eps for the rounding). All coefficients and
+  // y_ summed in absolute value below half the largest double: every output is finite.
+  // Otherwise (a non-finite or huge coefficient: an overflow on the way) nothing is
+  // written here and the caller's per-output check names the first non-finite sample.
+  double bound = 0.0;
+  for (double c : dense_) bound += std::fabs(c);
+  for (int i = 0; i < n_; ++i) bound += std::fabs(y_[i]);
+  if (!(bound <= 0.5 * std::numeric_limits<double>::max())) return 0;
+  // State by state over a chunk of outputs: a state's five coefficients stay in registers
+  // and each value is one Horner evaluation and a store (output by output, with a loop per
+  // row segment, this cost 250 instructions an output against interpolate()'s 128).
+  const int n = n_;
+  const double t_start = t_old_, t_stop = t_, span = t_stop - t_start;
+  const double* dc = dense_.data();
+  constexpr size_t kChunk = 32;
+  double theta[kChunk];
+  for (size_t j0 = k; j0 < last; j0 += kChunk) {
+    const size_t m = std::min(kChunk, last - j0);
+    for (size_t jj = 0; jj < m; ++jj) {
+      const double tj = times[j0 + jj];
+      rows.t[j0 + jj] = tj;
+      theta[jj] = (tj - t_start) / span;
+    }
+    // Only the step's last output can be at its end (times increase): y_ itself there.
+    const bool at_end = times[j0 + m - 1] == t_stop;
+    const size_t interpolated = at_end ? m - 1 : m;
+    for (int s = 0; s < rows.segments; ++s) {
+      const OutputRows::Segment seg = rows.segment[s];
+      const size_t stride = static_cast<size_t>(seg.count);
+      for (int c = 0; c < seg.count; ++c) {
+        const int i = seg.first + c;
+        const double c0 = dc[i], c1 = dc[n + i], c2 = dc[2 * n + i], c3 = dc[3 * n + i], c4 = dc[4 * n + i];
+        double* out = seg.data + j0 * stride + c;
+        for (size_t jj = 0; jj < interpolated; ++jj) out[jj * stride] = value(c0, c1, c2, c3, c4, theta[jj]);
+        if (at_end) out[(m - 1) * stride] = y_[i];
+      }
+    }
+  }
+  return last - k;
+}
 
 template <const ExplicitPairTableau& T>
 void ExplicitPair<T>::step(double tstop) {

@@ -57,6 +57,12 @@ class DormandPrince final : public ExplicitPair<dormand_prince::tableau> {
  private:
   void form_dense(double h, const double* y, const double* yt, const double* const* k) override;  // DOPRI5's CONTD5
   void interpolate(double t, double* y) const override;
+  size_t dense_outputs(const double* times, size_t k, size_t end, const OutputRows& rows) override;
+  // A state's dense output at theta from its five coefficients (CONTD5's form).
+  static double value(double c0, double c1, double c2, double c3, double c4, double theta) {
+    const double theta1 = 1.0 - theta;
+    return c0 + theta * (c1 + theta1 * (c2 + theta * (c3 + theta1 * c4)));
+  }
 };
 
 }  // namespace hydrolink

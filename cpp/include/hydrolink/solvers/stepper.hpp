@@ -4,6 +4,8 @@
 // make_stepper() picks one from SolverOptions::method.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <exception>
 #include <memory>
 #include <string>
@@ -62,6 +64,28 @@ class OdeSystem {
   virtual bool stiff() const { return false; }
 };
 
+// Where a run's output rows go when a stepper writes them itself (Stepper::dense_outputs):
+// output k's time into t[k] and its state y in segments, y[first, first + count) into row k
+// of a row-major array of `count` columns at `data` (the Result's q, qd and hydraulic
+// states, so no copy between).
+struct OutputRows {
+  struct Segment {
+    int first{0}, count{0};
+    double* data{nullptr};
+  };
+  double* t{nullptr};
+  std::array<Segment, 3> segment{};
+  int segments{0};
+  void add(int first, int count, double* data) {
+    if (count > 0) segment[segments++] = Segment{first, count, data};
+  }
+  // Output k's state, written, back into y.
+  void gather(size_t k, double* y) const {
+    for (int s = 0; s < segments; ++s)
+      for (int c = 0; c < segment[s].count; ++c) y[segment[s].first + c] = segment[s].data[k * segment[s].count + c];
+  }
+};
+
 class Stepper {
  public:
   virtual ~Stepper() = default;
@@ -69,6 +93,15 @@ class Stepper {
   // time. Returns true if it returned at tstop (<= tout). Throws SimulationError, also for
   // an exception thrown by a callback (even one the solver recovered from).
   virtual bool advance(double tout, double tstop, double* y, double& t_reached) = 0;
+  // After advance() returned short of its stop: the outputs times[k], times[k + 1], ... before
+  // times[end] that lie within the steps already taken, written into `rows` without stepping
+  // as advance() would return them; how many (0: none, the default; the caller then advances
+  // to each). Written only when every one is finite (so never a silent NaN: where a step's
+  // dense output might not be, none is written and the caller's advance() and check name
+  // the sample). The one-step methods write all outputs inside a step at once.
+  virtual size_t dense_outputs(const double* /*times*/, size_t /*k*/, size_t /*end*/, const OutputRows& /*rows*/) {
+    return 0;
+  }
   // Restart at (t, y): after a kink the old history is invalid.
   virtual void reinit(double t, const double* y) = 0;
   virtual SolverStats stats() const = 0;

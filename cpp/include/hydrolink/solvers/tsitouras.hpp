@@ -57,6 +57,11 @@ class Tsitouras5 final : public ExplicitPair<tsitouras::tableau> {
   void form_dense(double h, const double* y, const double* yt, const double* const* k) override;
   // y(t_old_ + theta h) = y_old + h sum_i b_i(theta) k_i (Tsitouras 2011, Sec. 4).
   void interpolate(double t, double* y) const override;
+  size_t dense_outputs(const double* times, size_t k, size_t end, const OutputRows& rows) override;
+  // A state's dense output at theta from its five coefficients (Horner in theta).
+  static double value(double c0, double c1, double c2, double c3, double c4, double th) {
+    return c0 + th * (c1 + th * (c2 + th * (c3 + th * c4)));
+  }
 };
 
 }  // namespace hydrolink
