@@ -214,13 +214,12 @@ TEST(restarts_after_a_step_of_one_ulp) {
   }
 }
 
-// y' = -s y: decays from y0.
+// y_i' = -(1 + i / 25) y_i, i < 25: decays from y0.
 class Decay final : public OdeSystem {
  public:
-  int size() const override { return 2; }
+  int size() const override { return 25; }
   int rhs(double, const double* y, double* ydot) override {
-    ydot[0] = -y[0];
-    ydot[1] = -2.0 * y[1];
+    for (int i = 0; i < 25; ++i) ydot[i] = -(1.0 + 0.04 * i) * y[i];
     return 0;
   }
   int jacobian(double, const double*, double*) override { return 0; }
@@ -228,9 +227,10 @@ class Decay final : public OdeSystem {
 };
 
 // Stepper::dense_outputs writes every output inside the step just taken bit for bit as
-// advance() returns it, the steps unchanged. Where the dense output's coefficients sum
-// beyond half the double range (y0 = 1e308 here, decaying: every value finite) it writes
-// none, and the outputs come from advance() one at a time, still the same values.
+// advance() returns it, the steps unchanged. Where the dense output's coefficients and the
+// state sum beyond half the double range it writes none, and the outputs come from
+// advance() one at a time, still the same values: 25 states from 4e306 (each value and
+// stage finite; the coefficients and the state sum to 2e308 at first) decaying.
 TEST(dense_outputs_are_what_advance_returns) {
   for (Method method : kPairs) {
     for (int problem = 0; problem < 2; ++problem) {
@@ -238,28 +238,29 @@ TEST(dense_outputs_are_what_advance_returns) {
       Decay dec_a, dec_b;
       OdeSystem& a_sys = problem == 0 ? static_cast<OdeSystem&>(rot_a) : dec_a;
       OdeSystem& b_sys = problem == 0 ? static_cast<OdeSystem&>(rot_b) : dec_b;
-      const double y0 = problem == 0 ? 1.0 : 1e308;
+      const int n = a_sys.size();
+      std::vector<double> ya(n, 4e306);
+      if (problem == 0) ya = {1.0, 0.0};
+      std::vector<double> yb = ya;
       const std::vector<double> times = check::grid(4.0, 1e-3);
       const size_t n_out = times.size();
-      double ya[2] = {y0, problem == 0 ? 0.0 : y0}, yb[2] = {ya[0], ya[1]}, t = 0.0;
-      const std::unique_ptr<Stepper> a = make_stepper(a_sys, pair(method, 1e-6, 1e-8), 0.0, ya);
-      const std::unique_ptr<Stepper> b = make_stepper(b_sys, pair(method, 1e-6, 1e-8), 0.0, yb);
-      std::vector<double> ref(2 * n_out), got_t(n_out), got(2 * n_out);
+      double t = 0.0;
+      const std::unique_ptr<Stepper> a = make_stepper(a_sys, pair(method, 1e-6, 1e-8), 0.0, ya.data());
+      const std::unique_ptr<Stepper> b = make_stepper(b_sys, pair(method, 1e-6, 1e-8), 0.0, yb.data());
+      std::vector<double> ref(n * n_out), got_t(n_out), first(n_out), rest((n - 1) * n_out);
       for (size_t k = 1; k < n_out; ++k) {
-        a->advance(times[k], INFINITY, ya, t);
-        ref[2 * k] = ya[0];
-        ref[2 * k + 1] = ya[1];
+        a->advance(times[k], INFINITY, ya.data(), t);
+        for (int i = 0; i < n; ++i) ref[n * k + i] = ya[i];
       }
-      OutputRows rows;
+      OutputRows rows;  // two segments, as the Result's q and qd
       rows.t = got_t.data();
-      rows.add(0, 1, got.data());  // two segments: the states' own rows
-      std::vector<double> second(n_out);
-      rows.add(1, 1, second.data());
+      rows.add(0, 1, first.data());
+      rows.add(1, n - 1, rest.data());
       size_t batched = 0, first_batched = 0;
       for (size_t k = 1; k < n_out; ++k) {
-        b->advance(times[k], INFINITY, yb, t);
-        got[k] = yb[0];
-        second[k] = yb[1];
+        b->advance(times[k], INFINITY, yb.data(), t);
+        first[k] = yb[0];
+        for (int i = 1; i < n; ++i) rest[(n - 1) * k + i - 1] = yb[i];
         got_t[k] = times[k];
         const size_t m = b->dense_outputs(times.data(), k + 1, n_out, rows);
         if (m > 0 && batched == 0) first_batched = k + 1;
@@ -267,16 +268,19 @@ TEST(dense_outputs_are_what_advance_returns) {
         k += m;
       }
       bool same = true;
-      for (size_t k = 1; k < n_out; ++k)
-        same = same && got[k] == ref[2 * k] && second[k] == ref[2 * k + 1] && got_t[k] == times[k];
+      for (size_t k = 1; k < n_out; ++k) {
+        same = same && got_t[k] == times[k] && first[k] == ref[n * k];
+        for (int i = 1; i < n; ++i) same = same && rest[(n - 1) * k + i - 1] == ref[n * k + i];
+      }
       std::printf("  %s, %s: %zu of %zu outputs written at once (the first at t = %g), %ld steps\n", pair_name(method),
-                  problem == 0 ? "rotation" : "decay from 1e308", batched, n_out - 1, times[first_batched],
+                  problem == 0 ? "rotation" : "decay from 4e306", batched, n_out - 1, times[first_batched],
                   b->stats().steps);
       CHECK(same);
       CHECK(a->stats().steps == b->stats().steps && a->stats().rhs_evals == b->stats().rhs_evals);
       CHECK(batched > (n_out - 1) / 2);  // most outputs lie inside a step after its first
-      // 1e308 e^-t stays above half the double range (8.99e307) until t = 0.107:
-      if (problem == 1) CHECK(times[first_batched] > 0.1);
+      // 2 x 25 x 4e306 e^-t stays above half the double range (8.99e307) until t = 0.8
+      // (a little less: the faster states decay faster):
+      if (problem == 1) CHECK(times[first_batched] > 0.5);
     }
   }
 }

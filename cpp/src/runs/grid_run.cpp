@@ -69,8 +69,9 @@ void run_on_grid(OdeSystem& system, const SolverOptions& opt, const std::vector<
   const auto near = [](double t) { return 1e-12 * std::max(1.0, std::fabs(t)); };
   // Output j (> 0) is one the loop below reaches exactly as the last output's step left it
   // when the next kink is neither skipped after times[j - 1], nor moved onto times[j], nor
-  // before it: then advance() would return it from the dense output without a stop. Those
-  // from k + 1 on, up to the first that is not, go to Stepper::dense_outputs at once.
+  // before it: then advance() would return it from the dense output without a stop. Output
+  // k, just advanced to, and those after it up to the first that is not go to
+  // Stepper::dense_outputs at once (which writes those inside the step, as advance() would).
   const auto reached_as_is = [&](size_t j) {
     if (ki >= kinks.size()) return true;
     const double kink = kinks[ki];
@@ -100,20 +101,25 @@ void run_on_grid(OdeSystem& system, const SolverOptions& opt, const std::vector<
           t = tout;
         }
       }
-      record(k, tout, y.data());
-      if (!rows) continue;
-      // The outputs the step just taken also covers, all at once (per output, the advance()
-      // and callback chain cost more than the dense output itself: docs/performance.md).
-      if (batch_kink != ki) {
-        batch_kink = ki;
-        batch_end = k + 1;
-        while (batch_end < times.size() && reached_as_is(batch_end)) ++batch_end;
+      // Output k and those after it that the step just taken also covers, all at once from
+      // its dense output (per output, the advance() and callback chain cost more than the
+      // dense output itself: docs/performance.md); else (no rows, right after a restart, a
+      // dense output that might not be finite) output k from y, checked by the callback.
+      size_t m = 0;
+      if (rows) {
+        if (batch_kink != ki) {
+          batch_kink = ki;
+          batch_end = k + 1;
+          while (batch_end < times.size() && reached_as_is(batch_end)) ++batch_end;
+        }
+        m = step->dense_outputs(times.data(), k, std::max(batch_end, k + 1), *rows);
       }
-      if (k + 1 >= batch_end) continue;
-      const size_t m = step->dense_outputs(times.data(), k + 1, batch_end, *rows);
-      if (m == 0) continue;
-      written(k + 1, k + 1 + m);
-      k += m;
+      if (m == 0) {
+        record(k, tout, y.data());
+        continue;
+      }
+      written(k, k + m);
+      k += m - 1;
       t = times[k];
     }
   } catch (...) {

@@ -10,11 +10,11 @@
 
 namespace hydrolink {
 
-// times: checked by the caller; y: the initial state, overwritten with the state at each
-// output; record(k, t, y) is called for every output k = 0 .. times.size() - 1 in order,
-// except, when `rows` is given, the outputs a step covers after the first: the stepper
-// writes those (finite) states into `rows` at once (Stepper::dense_outputs, bit for bit what
-// advance() returns) and written(k0, k1) is called for outputs k0 .. k1 - 1 instead. The
+// times: checked by the caller; y: the initial state, then the stepper's work vector;
+// record(k, t, y) is called for every output k = 0 .. times.size() - 1 in order, except,
+// when `rows` is given, the outputs a step covers: the stepper writes those (finite) states
+// into `rows` at once (Stepper::dense_outputs, bit for bit what advance() returns) and
+// written(k0, k1) is called for outputs k0 .. k1 - 1 instead (in order with record). The
 // stepper is the one options.method names (make_stepper). stats: the stepper's counters,
 // also when the run fails: SimulationError from the stepper or a callback is rethrown after
 // they are set.
