@@ -23,12 +23,12 @@ and the sweeps; ``simulate(..., on_error="partial")`` returns the samples before
 #: CVODE methods: "adams" (non-stiff, fixed-point iteration) and "bdf" (Newton, dense);
 #: "dopri5": explicit Dormand-Prince 5(4) with dense output, "tsit5": Tsitouras' explicit
 #: 5(4) pair with dense output (both non-stiff only: refused for fidelity="compressible"); "rodas5p": the L-stable Rosenbrock method Rodas5P, and
-#: "arkode_dirk": ARKODE's L-stable 5th-order DIRK (stiff or not). DEFAULT_METHOD, dopri5, is what method=None runs on the incompressible model
+#: "arkode_dirk": ARKODE's L-stable 5th-order DIRK (stiff or not). DEFAULT_METHOD, tsit5, is what method=None runs on the incompressible model
 #: (default_method: rodas5p when compressible), measured fastest in docs/performance.md.
 METHODS = {"bdf": _core.Method.bdf, "adams": _core.Method.adams, "dopri5": _core.Method.dopri5,
            "tsit5": _core.Method.tsit5, "rodas5p": _core.Method.rodas5p, "arkode_dirk": _core.Method.arkode_dirk}
 JACOBIANS = {"analytic": _core.JacobianKind.analytic, "finite-difference": _core.JacobianKind.finite_difference}
-DEFAULT_METHOD = "dopri5"
+DEFAULT_METHOD = "tsit5"
 #: What a failed run does: "raise" hl.SimulationError, or return the "partial" result.
 ON_ERROR = {"raise": _core.OnError.raise_, "partial": _core.OnError.partial}
 #: Output samples one run may return. Each costs about 280 B in the C++ result and as much
@@ -273,7 +273,7 @@ def check_method(method: object, fidelity: str = "incompressible") -> None:
 
 def default_method(fidelity: str) -> str:
     """What ``method=None`` runs: the method measured fastest at the requested accuracy for
-    the fidelity (docs/performance.md, "The default method"): dopri5 for the thesis'
+    the fidelity (docs/performance.md, "The default method"): tsit5 for the thesis'
     non-stiff incompressible model, rodas5p for the stiff compressible one."""
     return "rodas5p" if fidelity == "compressible" else DEFAULT_METHOD
 

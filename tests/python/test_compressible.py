@@ -16,7 +16,7 @@ def test_default_is_the_thesis_model_and_compressible_is_chosen_per_run():
     ri = hl.simulate(cfg, road=BUMP, t_end=1.0)
     rc = hl.simulate(cfg, road=BUMP, t_end=1.0, fidelity="compressible")
     assert ri.fidelity == "incompressible" and rc.fidelity == "compressible"
-    assert rc.stats["method"] == "rodas5p" and ri.stats["method"] == "dopri5"
+    assert rc.stats["method"] == "rodas5p" and ri.stats["method"] == "tsit5"
     for k in ("steps", "rhs_evals", "jac_evals", "nonlinear_failures", "error_test_failures"):
         assert rc.stats[k] >= 0
     assert rc.stats["jac_evals"] > 0

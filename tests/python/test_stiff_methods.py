@@ -53,7 +53,7 @@ def test_rodas5p_with_difference_quotients_and_on_the_incompressible_model():
 
 def test_default_method_is_the_fastest_measured_per_fidelity():
     cfg = hl.preset("IC-3")
-    assert hl.simulate(cfg, road=ROAD, t_end=0.5).stats["method"] == "dopri5"
+    assert hl.simulate(cfg, road=ROAD, t_end=0.5).stats["method"] == "tsit5"
     assert hl.simulate(cfg, road=ROAD, t_end=0.5, fidelity="compressible").stats["method"] == "rodas5p"
     # Adams stays selectable.
     assert hl.simulate(cfg, road=ROAD, t_end=0.5, method="adams").stats["method"] == "adams"

@@ -36,7 +36,7 @@ INPUTS: Dict[str, Dict[str, float]] = {
 DURATION = {"steady_turn": 8.0, "lane_change": 10.0, "in_phase_bump": 4.0, "out_of_phase_bump": 4.0,
             "right_wheel_step": 4.0}
 #: The methods the reproduction's numbers are computed with, per fidelity: the methods they
-#: were first computed with, not method=None's (dopri5, rodas5p since issue 17). At rtol 1e-8
+#: were first computed with, not method=None's (tsit5, rodas5p since issue 17). At rtol 1e-8
 #: every method gives the same thesis rows to the digits printed, but the identification fits
 #: (0 degrees of freedom) land elsewhere within their uncertainty when the integrator's 1e-8
 #: level error changes: dopri5 moved the identified bump height from 0.0140 to 0.0122 m.
