@@ -192,6 +192,99 @@ TEST(stops_exactly_at_a_kink_and_restarts_there) {
   CHECK(sys2.latest <= 0.5);
 }
 
+// A stop one ulp after the end of a step (the grid moves a kink onto a nearby output time)
+// makes a step of one ulp, whose proposal can grow only tenfold: the restart there chooses
+// its starting step afresh instead of failing RK_STEP_TOO_SMALL (tsit5 did, on the full
+// vehicle at the rear axle's kink).
+TEST(restarts_after_a_step_of_one_ulp) {
+  for (Method method : kPairs) {
+    SlopeJump sys(0.5);
+    double y[1] = {0.0}, t = 0.0;
+    const std::unique_ptr<Stepper> rk = make_stepper(sys, pair(method), 0.0, y);
+    CHECK(rk->advance(1.0, 0.5, y, t));
+    rk->reinit(t, y);
+    const double next = std::nextafter(0.5, 1.0);
+    CHECK(rk->advance(1.0, next, y, t));  // one step of one ulp
+    CHECK(t == next);
+    rk->reinit(t, y);
+    CHECK(!rk->advance(1.0, INFINITY, y, t));
+    CHECK(t == 1.0);
+    CHECK_NEAR(y[0], 0.5 + 3.0 * 0.5, 1e-13);
+    CHECK(rk->stats().restarts == 2);
+  }
+}
+
+// y_i' = -(1 + i / 25) y_i, i < 25: decays from y0.
+class Decay final : public OdeSystem {
+ public:
+  int size() const override { return 25; }
+  int rhs(double, const double* y, double* ydot) override {
+    for (int i = 0; i < 25; ++i) ydot[i] = -(1.0 + 0.04 * i) * y[i];
+    return 0;
+  }
+  int jacobian(double, const double*, double*) override { return 0; }
+  bool has_jacobian() const override { return false; }
+};
+
+// Stepper::dense_outputs writes every output inside the step just taken bit for bit as
+// advance() returns it, the steps unchanged. Where the dense output's coefficients and the
+// state sum beyond half the double range it writes none, and the outputs come from
+// advance() one at a time, still the same values: 25 states from 4e306 (each value and
+// stage finite; the coefficients and the state sum to 2e308 at first) decaying.
+TEST(dense_outputs_are_what_advance_returns) {
+  for (Method method : kPairs) {
+    for (int problem = 0; problem < 2; ++problem) {
+      check::Rotation rot_a, rot_b;
+      Decay dec_a, dec_b;
+      OdeSystem& a_sys = problem == 0 ? static_cast<OdeSystem&>(rot_a) : dec_a;
+      OdeSystem& b_sys = problem == 0 ? static_cast<OdeSystem&>(rot_b) : dec_b;
+      const int n = a_sys.size();
+      std::vector<double> ya(n, 4e306);
+      if (problem == 0) ya = {1.0, 0.0};
+      std::vector<double> yb = ya;
+      const std::vector<double> times = check::grid(4.0, 1e-3);
+      const size_t n_out = times.size();
+      double t = 0.0;
+      const std::unique_ptr<Stepper> a = make_stepper(a_sys, pair(method, 1e-6, 1e-8), 0.0, ya.data());
+      const std::unique_ptr<Stepper> b = make_stepper(b_sys, pair(method, 1e-6, 1e-8), 0.0, yb.data());
+      std::vector<double> ref(n * n_out), got_t(n_out), first(n_out), rest((n - 1) * n_out);
+      for (size_t k = 1; k < n_out; ++k) {
+        a->advance(times[k], INFINITY, ya.data(), t);
+        for (int i = 0; i < n; ++i) ref[n * k + i] = ya[i];
+      }
+      OutputRows rows;  // two segments, as the Result's q and qd
+      rows.t = got_t.data();
+      rows.add(0, 1, first.data());
+      rows.add(1, n - 1, rest.data());
+      size_t batched = 0, first_batched = 0;
+      for (size_t k = 1; k < n_out; ++k) {
+        b->advance(times[k], INFINITY, yb.data(), t);
+        first[k] = yb[0];
+        for (int i = 1; i < n; ++i) rest[(n - 1) * k + i - 1] = yb[i];
+        got_t[k] = times[k];
+        const size_t m = b->dense_outputs(times.data(), k + 1, n_out, rows);
+        if (m > 0 && batched == 0) first_batched = k + 1;
+        batched += m;
+        k += m;
+      }
+      bool same = true;
+      for (size_t k = 1; k < n_out; ++k) {
+        same = same && got_t[k] == times[k] && first[k] == ref[n * k];
+        for (int i = 1; i < n; ++i) same = same && rest[(n - 1) * k + i - 1] == ref[n * k + i];
+      }
+      std::printf("  %s, %s: %zu of %zu outputs written at once (the first at t = %g), %ld steps\n", pair_name(method),
+                  problem == 0 ? "rotation" : "decay from 4e306", batched, n_out - 1, times[first_batched],
+                  b->stats().steps);
+      CHECK(same);
+      CHECK(a->stats().steps == b->stats().steps && a->stats().rhs_evals == b->stats().rhs_evals);
+      CHECK(batched > (n_out - 1) / 2);  // most outputs lie inside a step after its first
+      // 2 x 25 x 4e306 e^-t stays above half the double range (8.99e307) until t = 0.8
+      // (a little less: the faster states decay faster):
+      if (problem == 1) CHECK(times[first_batched] > 0.5);
+    }
+  }
+}
+
 TEST(too_much_work) {
   SolverOptions o = dopri();
   o.max_steps = 3;
