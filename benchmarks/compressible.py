@@ -132,6 +132,59 @@ def rk45_capped(f, y0, t_eval, atol, budget):
     return time.perf_counter() - t0, solver.t, steps, out
 
 
+# The rtol ladder of the equal-accuracy rows (atol = rtol x 1e-2, as the rows above): from
+# the run's rtol up, the loosest at which rodas5p is at least as accurate as numbalsoda.
+RTOL_LADDER = (1e-8, 1.5e-8, 2e-8, 3e-8, 5e-8, 7e-8, 1e-7, 1.5e-7, 2e-7, 3e-7, 5e-7)
+
+
+def like_with_like(cfg, road, lat, err, nb_call, rows, rep):
+    """Issue 17's compressible target, like with like: numbalsoda returns the 16 states at each
+    output, so hydrolink records the states only (outputs="states"; the rows above record every
+    derived array, one more RHS evaluation a sample). Rodas5p (method=None) at the rtol of
+    everyone and at the loosest rtol of RTOL_LADDER at which it is at least as accurate as
+    numbalsoda (equal accuracy, chosen in the run); each also with every output recorded.
+    Best of max(rep, 7) each, numbalsoda timed again here beside them."""
+    n_best = max(rep, 7)
+    wall_nb, (usol, _) = best(nb_call, n_best)
+    nb = (wall_nb, err(usol[:, 1] * STATE_SCALE[1]))
+
+    def run(tol, outputs):
+        return hl.simulate(cfg, road=road, lateral=lat, t_end=T_END, dt=DT, rtol=tol, atol=tol * 1e-2, fidelity=FID,
+                           method="rodas5p", outputs=outputs)
+    eq = None
+    for tol in RTOL_LADDER:  # errors grow with rtol but not strictly: stop at the first miss
+        if err(run(tol, "states").q[:, 1]) > nb[1]:
+            break
+        eq = tol
+    if eq is None:
+        print(f"\nnote: rodas5p is less accurate than numbalsoda at every rtol of the ladder; equal accuracy not met")
+        eq = RTOL
+    print(f"\n## Like with like: the 16 states at the {len(usol)} outputs (outputs=\"states\"), against numbalsoda "
+          f"({1e3 * nb[0]:.1f} ms, difference {nb[1]:.1e}), best of {n_best}\n")
+    print("| rodas5p (method=None) | rtol | atol | outputs | time [ms] | steps | RHS evals | max rel. difference "
+          "of theta_s | numbalsoda / this |")
+    print("|---|---:|---:|---|---:|---:|---:|---:|---:|")
+    got = {}
+    for tol, label in ((RTOL, "same tolerances"), (eq, "equal accuracy")):
+        if label == "equal accuracy" and eq == RTOL:
+            label = "same tolerances = equal accuracy"
+        for outputs in ("states", "all"):
+            wall, res = best(lambda: run(tol, outputs), n_best)
+            got[(label, outputs)] = (tol, wall, err(res.q[:, 1]))
+            print(f"| {label} | {tol:g} | {tol * 1e-2:g} | {outputs} | {1e3 * wall:.1f} | {res.stats['steps']} | "
+                  f"{res.stats['rhs_evals']} | {err(res.q[:, 1]):.1e} | {nb[0] / wall:.2f}x |")
+        if eq == RTOL:
+            break
+    last = list(got)[-2:]
+    (tol_s, w_s, e_s), (_, w_a, _) = got[last[0]], got[last[1]]
+    bdf = rows[0][1]
+    print(f"\nissue 17 target (>= 2x faster than numbalsoda at equal accuracy): numbalsoda {1e3 * nb[0]:.1f} ms "
+          f"(difference {nb[1]:.1e}); rodas5p (method=None) at rtol {tol_s:g} (the loosest of the ladder as accurate, "
+          f"{e_s:.1e}), like with like (outputs=\"states\"): {1e3 * w_s:.1f} ms, numbalsoda / rodas5p = "
+          f"{nb[0] / w_s:.2f}x; with every output recorded (outputs=\"all\", the default): {1e3 * w_a:.1f} ms, "
+          f"{nb[0] / w_a:.2f}x; old default BDF (all outputs, rtol {RTOL:g}, first table) {nb[0] / bdf:.2f}x")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeat", type=int, default=3, help="best of N for each solver but RK45 (default 3)")
@@ -190,11 +243,9 @@ def main():
         stats[method] = res.stats
         rows.append((f"hydrolink {method} (analytic Jacobian){' = method=None' if method == 'rodas5p' else ''}",
                      wall, res.stats["steps"], res.stats["rhs_evals"], err(res.q[:, 1])))
-    rodas_tol = {}
-    for tol in (1e-7, 1e-6, 1e-5):  # looser tolerances, for the equal-accuracy ratio below
+    for tol in (1e-7, 1e-6, 1e-5):  # looser tolerances: what accuracy costs
         wall, res = best(lambda: hl.simulate(cfg, road=road, lateral=lat, t_end=T_END, dt=DT, rtol=tol,
                                              atol=tol * 1e-2, fidelity=FID, method="rodas5p"), rep)
-        rodas_tol[tol] = (wall, err(res.q[:, 1]))
         rows.append((f"hydrolink rodas5p, rtol {tol:g}, atol {tol * 1e-2:g}", wall, res.stats["steps"],
                      res.stats["rhs_evals"], err(res.q[:, 1])))
     from scipy.integrate import solve_ivp
@@ -239,6 +290,7 @@ def main():
         rows.append(("scikit-sundae CVODE BDF (Python RHS, DQ Jacobian)", wall, None, calls[0], err(sol.y[:, 1])))
     else:
         notes.append("scikit-sundae not installed (pip install '.[bench]'): its row is missing")
+    nb_call = None
     try:
         from numbalsoda import lsoda
 
@@ -249,6 +301,7 @@ def main():
         if not ok:
             raise RuntimeError("numbalsoda LSODA failed")
         rows.append(("numbalsoda LSODA (numba RHS, FD Jacobian)", wall, None, None, err(usol[:, 1] * STATE_SCALE[1])))
+        nb_call = lambda: lsoda(address, u0, t_eval, data=p, rtol=RTOL, atol=ATOL)  # noqa: E731
         notes.append("numbalsoda integrates the states divided by hydrolink's tolerance scales (it takes one scalar "
                      "atol), the same tolerances; it has no max_step (its steps are not limited to 0.025 s)")
     except ImportError:
@@ -275,14 +328,8 @@ def main():
     print("|---|" + "---:|" * len(keys))
     for jac, s in stats.items():
         print(f"| {jac} | " + " | ".join(str(s[k]) for k in keys) + " |")
-    nb = next(((w, e) for n, w, _, _, e in rows if n.startswith("numbalsoda")), None)
-    if nb is not None:
-        r5 = next(w for n, w, _, _, _ in rows if n.startswith("hydrolink rodas5p (analytic"))
-        eq = min(((w, t) for t, (w, e) in rodas_tol.items() if e <= nb[1]), default=None)
-        print(f"\nissue 17 target (>= 2x faster than numbalsoda): numbalsoda {1e3 * nb[0]:.1f} ms (difference "
-              f"{nb[1]:.1e}); rodas5p at rtol {RTOL:g} {1e3 * r5:.1f} ms: numbalsoda / rodas5p = {nb[0] / r5:.2f}x"
-              + ("" if eq is None else f"; at equal or better accuracy (rodas5p rtol {eq[1]:g}): "
-                 f"{1e3 * eq[0]:.1f} ms, {nb[0] / eq[0]:.2f}x") + f"; old default BDF {nb[0] / rows[0][1]:.2f}x")
+    if nb_call is not None:
+        like_with_like(cfg, road, lat, err, nb_call, rows, rep)
     a, d = rows[0][1], rows[1][1]
     print(f"\nfinite-difference vs analytic Jacobian: {1e3 * d:.1f} vs {1e3 * a:.1f} ms ({d / a:.2f}x), "
           f"{stats['finite-difference']['rhs_evals'] - stats['analytic']['rhs_evals']:+d} RHS evals")
