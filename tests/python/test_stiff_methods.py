@@ -63,3 +63,30 @@ def test_rodas5p_failure_is_a_simulation_error_with_its_flag():
     with pytest.raises(hl.SimulationError) as e:
         hl.simulate(hl.preset("IC-3"), road=ROAD, t_end=2.0, max_steps=3, method="rodas5p", fidelity="compressible")
     assert e.value.flag == "RODAS_TOO_MUCH_WORK" and 0.0 <= e.value.t < 2.0
+
+
+@pytest.mark.parametrize("case", ["full vehicle (30 states)", "thermal gas, 2 pipe segments (dynamic size)"])
+def test_rodas5p_at_each_state_size_matches_a_tight_reference(case):
+    """Rodas5P's step is compiled for 16 states (the roll plane, above), 30 (the full vehicle)
+    and any other size: the two others against CVODE BDF at rtol 1e-11, every q over its largest
+    |q| (measured at rtol 1e-8: full vehicle 1.1e-8, thermal 6.5e-9; before the fixed-size step
+    1.1e-8 and 6.6e-9)."""
+    lat = hl.excitation.lane_change()
+    if case.startswith("full"):
+        bus = hl.FullVehicle(hl.preset("IC-3"))
+        size = bus.model.state_size(hl._core.Fidelity.compressible)
+
+        def run(**kw):
+            return hl.simulate_full(bus, lateral=lat, t_end=1.0, dt=1e-3, fidelity="compressible", **kw)
+    else:
+        cfg = hl.preset("IC-3").replace(compressible=hl.CompressibleHydraulics(gas_model="thermal", pipe_segments=2))
+        size = cfg.model.state_size(hl._core.Fidelity.compressible)
+
+        def run(**kw):
+            return hl.simulate(cfg, road=ROAD, lateral=lat, t_end=1.5, dt=1e-3, fidelity="compressible", **kw)
+    ref = run(rtol=1e-11, atol=1e-13, method="bdf")
+    res = run(rtol=1e-8, atol=1e-10, method="rodas5p")
+    scale = np.abs(ref.q).max(axis=0)
+    err = float((np.abs(res.q - ref.q).max(axis=0) / np.maximum(scale, 1e-12 + 1e-3 * scale.max())).max())
+    assert size == (30 if case.startswith("full") else 22)  # the 30-state step, and a dynamic-size one
+    assert err < 1e-7, err

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <utility>
 
 namespace hydrolink {
 
@@ -38,9 +40,67 @@ constexpr double H[3][8] = {
      15.98066361424651, -6.789040303419874, -6.710236069923372},
     {11.419903575922262, 2.8879645146136994, 72.92137995996029, 80.12511834622643, -52.072871366152654,
      -59.78993625266729, -0.15582684282751913, 4.883087185713722}};
-// Step control: the embedded pair is 5(4), error ~ h^5; Hairer's RODAS bounds 0.2..6.
+// Step control: the embedded pair is 5(4), error ~ h^5; Hairer's RODAS bounds 0.2..6. (RODAS's
+// predictive controller of Gustafsson, tried on the compressible IC-3 10 s run at rtol 1e-8:
+// 146 rejections instead of 177 but 3 334 accepted steps instead of 3 257, 1.4 % more RHS
+// calls; not adopted.)
 constexpr double kSafe = 0.9, kFacMin = 0.2, kFacMax = 6.0, kExpo = 1.0 / 5.0;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// The LU of W with partial pivoting (row interchanges; the pivot the first largest |entry|
+// of its column, as Eigen's PartialPivLU), in place on the column-major n x n matrix a
+// (unit lower L below the diagonal, U on and above), and the solve with it. N: n at compile
+// time (Eigen::Dynamic: any n), so that for the common state sizes the loops have constant
+// bounds: Eigen's dynamic-size PartialPivLU and its triangular solves cost about 15 000 and
+// 2 300 instructions for a 16 x 16 W, most of it setting up blocks (docs/performance.md).
+// False: a zero or non-finite pivot (W singular, or overflowed).
+template <int N>
+bool lu_factor(double* a, int n_runtime, int* piv) {
+  const int n = N == Eigen::Dynamic ? n_runtime : N;
+  for (int k = 0; k < n; ++k) {
+    double* ck = a + static_cast<std::ptrdiff_t>(k) * n;
+    int p = k;
+    double best = std::fabs(ck[k]);
+    for (int i = k + 1; i < n; ++i) {
+      const double v = std::fabs(ck[i]);
+      if (v > best) {
+        best = v;
+        p = i;
+      }
+    }
+    piv[k] = p;
+    if (!(best > 0.0) || !std::isfinite(best)) return false;
+    if (p != k)
+      for (int j = 0; j < n; ++j) std::swap(a[static_cast<std::ptrdiff_t>(j) * n + k], a[static_cast<std::ptrdiff_t>(j) * n + p]);
+    const double pivot = ck[k];
+    for (int i = k + 1; i < n; ++i) ck[i] /= pivot;
+    for (int j = k + 1; j < n; ++j) {
+      double* cj = a + static_cast<std::ptrdiff_t>(j) * n;
+      const double akj = cj[k];
+      for (int i = k + 1; i < n; ++i) cj[i] -= ck[i] * akj;
+    }
+  }
+  return true;
+}
+
+// Solves (P^T L U) x = b in place (b becomes x), with lu and piv from lu_factor<N>.
+template <int N>
+void lu_solve(const double* lu, int n_runtime, const int* piv, double* b) {
+  const int n = N == Eigen::Dynamic ? n_runtime : N;
+  for (int k = 0; k < n; ++k)
+    if (piv[k] != k) std::swap(b[k], b[piv[k]]);
+  for (int k = 0; k < n; ++k) {  // L y = P b, unit diagonal, column by column
+    const double* ck = lu + static_cast<std::ptrdiff_t>(k) * n;
+    const double bk = b[k];
+    for (int i = k + 1; i < n; ++i) b[i] -= ck[i] * bk;
+  }
+  for (int k = n - 1; k >= 0; --k) {  // U x = y
+    const double* ck = lu + static_cast<std::ptrdiff_t>(k) * n;
+    b[k] /= ck[k];
+    const double bk = b[k];
+    for (int i = 0; i < k; ++i) b[i] -= ck[i] * bk;
+  }
+}
 }  // namespace
 
 Rodas5P::Rodas5P(OdeSystem& system, const SolverOptions& options, double t0, const double* y0)
@@ -48,7 +108,7 @@ Rodas5P::Rodas5P(OdeSystem& system, const SolverOptions& options, double t0, con
       f0_(n_), dfdt_(n_), u_(n_), fu_(n_), rhs_(n_), ynew_(n_),
       k_(n_, 8),
       jac_(n_, n_), w_(n_, n_),
-      lu_(n_),
+      piv_(n_),
       dense_(n_, 4),
       fd_jacobian_(options.jacobian == JacobianKind::kFiniteDifference || !system.has_jacobian()) {}
 
@@ -77,7 +137,30 @@ int Rodas5P::call_jacobian(double t, const double* y) {
 }
 
 void Rodas5P::step(double tstop) {
+  // Fixed sizes for the roll plane's and the full vehicle's compressible states (16 and 30 with
+  // the default hydraulics), any other size dynamic; the same arithmetic either way.
+  switch (n_) {
+    case 16:
+      return step_n<16>(tstop);
+    case 30:
+      return step_n<30>(tstop);
+    default:
+      return step_n<Eigen::Dynamic>(tstop);
+  }
+}
+
+template <int N>
+void Rodas5P::step_n(double tstop) {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Stages = Eigen::Matrix<double, N, 8>;
+  using Square = Eigen::Matrix<double, N, N>;
   const int n = n_;
+  Eigen::Map<Vec> y(y_.data(), n), f0(f0_.data(), n), dfdt(dfdt_.data(), n), u(u_.data(), n), fu(fu_.data(), n),
+      rhs(rhs_.data(), n), ynew(ynew_.data(), n);
+  const Eigen::Map<const Vec> atol(atol_.data(), n);
+  Eigen::Map<Stages> k(k_.data(), n, 8);
+  Eigen::Map<Square> w(w_.data(), n, n);
+  const Eigen::Map<const Square> jac(jac_.data(), n, n);
   // f and J at the step's start (one ulp after a kink we restarted at), df/dt by a forward
   // difference that stays inside the step.
   const double tf = start_time();
@@ -94,51 +177,54 @@ void Rodas5P::step(double tstop) {
     const double h = span.h, t_end = span.t_end;
     if (!have_dfdt || h < dfdt_h) {
       const double dt = std::min(std::sqrt(kEps) * std::max(std::fabs(t_), 1.0), 0.01 * h);
-      u_ = y_;
+      u = y;
       r = call_rhs(tf + dt, u_.data(), fu_.data());
       if (r < 0) fail_rhs("the right-hand side failed");
-      dfdt_ = r == 0 ? ((fu_ - f0_) / dt).eval() : Eigen::VectorXd::Zero(n);
+      if (r == 0) {
+        dfdt = (fu - f0) / dt;
+      } else {
+        dfdt.setZero();
+      }
       have_dfdt = true;
       dfdt_h = h;
     }
     // W = I / (gamma h) - J.
-    w_ = -jac_;
-    w_.diagonal().array() += 1.0 / (kGamma * h);
-    lu_.compute(w_);
+    w = -jac;
+    w.diagonal().array() += 1.0 / (kGamma * h);
     ++stats_.linear_setups;
-    if (!(std::fabs(lu_.determinant()) > 0.0) || !std::isfinite(lu_.determinant())) {
-      fail("SINGULAR", "I / (gamma h) - J is singular");
-    }
+    if (!w.allFinite()) fail("SINGULAR", "I / (gamma h) - J is not finite");
+    if (!lu_factor<N>(w_.data(), n, piv_.data())) fail("SINGULAR", "I / (gamma h) - J is singular");
     r = 0;
     for (int s = 0; s < 8 && r == 0; ++s) {
       double ts = t_end;
       if (s == 0) {
-        fu_ = f0_;
+        fu = f0;
       } else {
         if (s <= 5) {
-          u_ = y_;
-          for (int j = 0; j < s; ++j) u_.noalias() += A[s][j] * k_.col(j);
+          u = y;
+          for (int j = 0; j < s; ++j) u.noalias() += A[s][j] * k.col(j);
           if (s < 5) ts = t_ + Cs[s] * h;
         } else {
-          u_ += k_.col(s - 1);  // stages 7 and 8: the previous argument plus its k
+          u += k.col(s - 1);  // stages 7 and 8: the previous argument plus its k
         }
         r = call_rhs(ts, u_.data(), fu_.data());
         if (r != 0) break;
       }
-      rhs_ = fu_;
-      if (s < 5) rhs_.noalias() += (D[s] * h) * dfdt_;
-      for (int j = 0; j < s; ++j) rhs_.noalias() += (C[s][j] / h) * k_.col(j);
-      k_.col(s).noalias() = lu_.solve(rhs_);
+      rhs = fu;
+      if (s < 5) rhs.noalias() += (D[s] * h) * dfdt;
+      for (int j = 0; j < s; ++j) rhs.noalias() += (C[s][j] / h) * k.col(j);
+      lu_solve<N>(w_.data(), n, piv_.data(), rhs_.data());
+      k.col(s) = rhs;
     }
     if (r < 0) fail_rhs("the right-hand side failed");
     if (r > 0) {
       reject_rhs_failure(h, rhs_cause);
       continue;
     }
-    ynew_ = u_ + k_.col(7);
+    ynew = u + k.col(7);
     double err = 0.0;
     for (int i = 0; i < n; ++i) {
-      const double e = k_(i, 7) / (atol_[i] + rtol_ * std::max(std::fabs(y_[i]), std::fabs(ynew_[i])));
+      const double e = k(i, 7) / (atol[i] + rtol_ * std::max(std::fabs(y[i]), std::fabs(ynew[i])));
       err += e * e;
     }
     err = std::sqrt(err / n);
@@ -152,10 +238,11 @@ void Rodas5P::step(double tstop) {
       continue;
     }
     if (rejected_) fac = std::min(fac, 1.0);  // no growth right after a rejection
-    dense_.col(0) = y_;
-    dense_.col(1).noalias() = k_ * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(H[0]);
-    dense_.col(2).noalias() = k_ * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(H[1]);
-    dense_.col(3).noalias() = k_ * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(H[2]);
+    Eigen::Map<Eigen::Matrix<double, N, 4>> dense(dense_.data(), n, 4);
+    dense.col(0) = y;
+    dense.col(1).noalias() = k * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(H[0]);
+    dense.col(2).noalias() = k * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(H[1]);
+    dense.col(3).noalias() = k * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(H[2]);
     y_.swap(ynew_);
     accept(span.t_new, h * fac);
     return;

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <vector>
 
 #include "hydrolink/solvers/one_step_method.hpp"
 
@@ -34,12 +35,15 @@ class Rodas5P final : public OneStepMethod {
  private:
   int call_jacobian(double t, const double* y);  // into jac_; counts, catches exceptions
   void step(double tstop) override;
+  // The step for n = N at compile time (Eigen::Dynamic: any n): step() picks N.
+  template <int N>
+  void step_n(double tstop);
   void interpolate(double t, double* y) const override;
 
   Eigen::VectorXd f0_, dfdt_, u_, fu_, rhs_, ynew_;
   Eigen::MatrixXd k_;        // (n, 8) the stages
-  Eigen::MatrixXd jac_, w_;  // (n, n)
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::MatrixXd jac_, w_;  // (n, n); w_ holds W's LU factors after the step's lu_factor
+  std::vector<int> piv_;     // (n) the LU's row interchanges
   Eigen::MatrixXd dense_;    // (n, 4): y_old, then the three dense-output vectors
   bool fd_jacobian_;         // difference quotients: asked for, or the system has no Jacobian
 };
