@@ -43,7 +43,7 @@ inline OrificeFlow orifice_flow(double drop, double area, double discharge_coeff
                              : transition_pressure;
   const double k = discharge_coefficient * std::sqrt(2.0 / density);
   const double s2 = drop * drop + dpt * dpt;
-  const double r = std::pow(s2, -0.25);
+  const double r = 1.0 / std::sqrt(std::sqrt(s2));  // (dp^2 + dp_t^2)^(-1/4): two sqrt cost a third of a pow
   const double shape = drop * r;                              // dp (dp^2 + dp_t^2)^(-1/4)
   const double dshape = (0.5 * drop * drop + dpt * dpt) * r / s2;
   // d/da of a shape(dp_t(a)) with dp_t = c / a: shape + a (-shape dp_t / (2 s2)) (-dp_t / a).
