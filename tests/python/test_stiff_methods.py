@@ -70,7 +70,7 @@ def test_rodas5p_at_each_state_size_matches_a_tight_reference(case):
     """Rodas5P's step is compiled for 16 states (the roll plane, above), 30 (the full vehicle)
     and any other size: the two others against CVODE BDF at rtol 1e-11, every q over its largest
     |q| (measured at rtol 1e-8: full vehicle 1.1e-8, thermal 6.5e-9; before the fixed-size step
-    1.1e-8 and 6.6e-9)."""
+    9.7e-9 and 6.6e-9)."""
     lat = hl.excitation.lane_change()
     if case.startswith("full"):
         bus = hl.FullVehicle(hl.preset("IC-3"))
