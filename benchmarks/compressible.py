@@ -12,7 +12,9 @@ explicit, capped by wall time), scikit-sundae (CVODE BDF, Python right-hand side
 numbalsoda (LSODA, numba right-hand side), all on the same equations written again in numpy
 (benchmarks/model_compressible_numpy.py), validated against hydrolink first. Accuracy: the
 largest difference of theta_s (sprung roll) from hydrolink at rtol 1e-11, divided by the
-largest |theta_s| of that reference.
+largest |theta_s| of that reference. Issue 17's target is printed from a like-with-like section:
+rodas5p (method=None) recording the states only, as numbalsoda returns them, at the loosest rtol
+of a ladder at which it is as accurate as numbalsoda (chosen in the run), every output beside it.
 
     python benchmarks/compressible.py [--repeat N] [--rk45-budget SECONDS]
 """
@@ -151,13 +153,16 @@ def like_with_like(cfg, road, lat, err, nb_call, rows, rep):
     def run(tol, outputs):
         return hl.simulate(cfg, road=road, lateral=lat, t_end=T_END, dt=DT, rtol=tol, atol=tol * 1e-2, fidelity=FID,
                            method="rodas5p", outputs=outputs)
-    eq = None
+    eq, tried = None, []
     for tol in RTOL_LADDER:  # errors grow with rtol but not strictly: stop at the first miss
-        if err(run(tol, "states").q[:, 1]) > nb[1]:
+        e = err(run(tol, "states").q[:, 1])
+        tried.append(f"{tol:g}: {e:.1e}")
+        if e > nb[1]:
             break
         eq = tol
-    if eq is None:
-        print(f"\nnote: rodas5p is less accurate than numbalsoda at every rtol of the ladder; equal accuracy not met")
+    met = eq is not None
+    if not met:
+        print("\nnote: rodas5p is less accurate than numbalsoda at every rtol of the ladder: no equal-accuracy row")
         eq = RTOL
     print(f"\n## Like with like: the 16 states at the {len(usol)} outputs (outputs=\"states\"), against numbalsoda "
           f"({1e3 * nb[0]:.1f} ms, difference {nb[1]:.1e}), best of {n_best}\n")
@@ -167,7 +172,7 @@ def like_with_like(cfg, road, lat, err, nb_call, rows, rep):
     got = {}
     for tol, label in ((RTOL, "same tolerances"), (eq, "equal accuracy")):
         if label == "equal accuracy" and eq == RTOL:
-            label = "same tolerances = equal accuracy"
+            label = "same tolerances = equal accuracy" if met else "same tolerances (less accurate than numbalsoda)"
         for outputs in ("states", "all"):
             wall, res = best(lambda: run(tol, outputs), n_best)
             got[(label, outputs)] = (tol, wall, err(res.q[:, 1]))
@@ -175,11 +180,14 @@ def like_with_like(cfg, road, lat, err, nb_call, rows, rep):
                   f"{res.stats['rhs_evals']} | {err(res.q[:, 1]):.1e} | {nb[0] / wall:.2f}x |")
         if eq == RTOL:
             break
+    print(f"\nthe rtol ladder (rodas5p's difference at each rung tried, states only; stop at the first less "
+          f"accurate than numbalsoda's {nb[1]:.1e}): " + ", ".join(tried))
     last = list(got)[-2:]
     (tol_s, w_s, e_s), (_, w_a, _) = got[last[0]], got[last[1]]
     bdf = rows[0][1]
     print(f"\nissue 17 target (>= 2x faster than numbalsoda at equal accuracy): numbalsoda {1e3 * nb[0]:.1f} ms "
-          f"(difference {nb[1]:.1e}); rodas5p (method=None) at rtol {tol_s:g} (the loosest of the ladder as accurate, "
+          f"(difference {nb[1]:.1e}); rodas5p (method=None) at rtol {tol_s:g} ("
+          f"{'the loosest of the ladder as accurate' if met else 'NOT as accurate: no rung of the ladder is'}, "
           f"{e_s:.1e}), like with like (outputs=\"states\"): {1e3 * w_s:.1f} ms, numbalsoda / rodas5p = "
           f"{nb[0] / w_s:.2f}x; with every output recorded (outputs=\"all\", the default): {1e3 * w_a:.1f} ms, "
           f"{nb[0] / w_a:.2f}x; old default BDF (all outputs, rtol {RTOL:g}, first table) {nb[0] / bdf:.2f}x")
