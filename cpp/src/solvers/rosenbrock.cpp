@@ -51,8 +51,9 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // of its column, as Eigen's PartialPivLU), in place on the column-major n x n matrix a
 // (unit lower L below the diagonal, U on and above), and the solve with it. N: n at compile
 // time (Eigen::Dynamic: any n), so that for the common state sizes the loops have constant
-// bounds: Eigen's dynamic-size PartialPivLU and its triangular solves cost about 15 000 and
-// 2 300 instructions for a 16 x 16 W, most of it setting up blocks (docs/performance.md).
+// bounds. Measured by callgrind on the compressible IC-3 run (16 x 16 W): Eigen's dynamic-size
+// PartialPivLU and one pair of its triangular solves cost about 15 300 and 2 300 instructions,
+// these 7 900 and 1 560 (the same flops; Eigen's blocking is set-up for a matrix this small).
 // False: a zero or non-finite pivot (W singular, or overflowed).
 template <int N>
 bool lu_factor(double* a, int n_runtime, int* piv) {
