@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hydrolink/dampers/fixed_orifice.hpp"
+
 namespace hydrolink {
 
 IncompressibleNetwork::IncompressibleNetwork(Netlist netlist, std::vector<StrutGeometry> struts, FluidParams fluid)
@@ -61,13 +63,24 @@ IncompressibleNetwork::IncompressibleNetwork(Netlist netlist, std::vector<StrutG
   for (int i = 0; i < nn; ++i) {
     const NetworkTopology::Node& nd = topo.node(i);
     for (int s = 0; s < ns; ++s) flow_dzd_rows_[static_cast<size_t>(i) * ns + s] = flow_dzd_(i, s);
-    const bool orifice = nd.link.kind == LinkKind::kOrifice;
-    node_plan_[i] = NodePlan{nd.circuit, nd.parent, orifice ? &topo.damper(i) : nullptr, node_pipe_resistance_[i]};
+    NodePlan& plan = node_plan_[i];
+    plan = NodePlan{nd.circuit, nd.parent, NodeLaw::kPipe, node_pipe_resistance_[i], nullptr};
+    if (nd.link.kind == LinkKind::kOrifice) {
+      plan.damper = &topo.damper(i);
+      const auto* fixed = dynamic_cast<const FixedOrifice*>(plan.damper);
+      plan.law = fixed ? NodeLaw::kFixedOrifice : NodeLaw::kDamper;
+      plan.coefficient = fixed ? fixed->coefficient(fluid_) : 0.0;
+    }
   }
   strut_plan_.resize(ns);
-  for (int s = 0; s < ns; ++s)
-    strut_plan_[s] = StrutPlan{topo.struts()[s].head_area, topo.struts()[s].rod_side_area,
-                               topo.chamber_node(s, ChamberKind::kHead), topo.chamber_node(s, ChamberKind::kRod)};
+  for (int s = 0; s < ns; ++s) {
+    const double a2 = topo.struts()[s].head_area, a1 = topo.struts()[s].rod_side_area;
+    strut_plan_[s] = StrutPlan{a2, a1, fluid_.atmospheric_pressure * (a2 - a1), topo.chamber_node(s, ChamberKind::kHead),
+                               topo.chamber_node(s, ChamberKind::kRod)};
+  }
+  ns_ = ns;
+  nc_ = nc;
+  nn_ = nn;
   // Every damper must give a finite drop and slope at rest: a discharge coefficient of
   // 5e-324 passes "> 0" but makes rho / (2 C_d^2 a^2) infinite, and the drop at zero flow
   // NaN (inf * 0), a silent NaN in every output. (Overflow at large flows is a run's
@@ -93,6 +106,7 @@ IncompressibleNetwork::Workspace IncompressibleNetwork::make_workspace() const {
   ws.dgas_dz = Eigen::MatrixXd::Zero(nc, ns);
   ws.node_flow = Eigen::VectorXd::Zero(nn);
   ws.node_pressure = Eigen::VectorXd::Zero(nn);
+  ws.node_slope = Eigen::VectorXd::Zero(nn);
   ws.node_dp_dz = Eigen::MatrixXd::Zero(nn, ns);
   ws.node_dp_dzd = Eigen::MatrixXd::Zero(nn, ns);
   ws.node_stage.assign(nn, 1);
@@ -113,66 +127,84 @@ inline double row_dot(const double* row, const double* x, int n) {
 }  // namespace
 
 bool IncompressibleNetwork::evaluate(const double* z, const double* zd, Workspace& ws, bool derivatives,
-                                const double* added_volume) const {
-  const int ns = num_struts(), nc = num_circuits(), nn = num_nodes();
+                                     const double* added_volume) const {
+  // The values first, through raw pointers into the workspace and the flattened plans (the
+  // right-hand side's path: no Eigen dynamic rows, no virtual call for a pipe or a fixed
+  // orifice), then, for a Jacobian only, their gradients from the stored slopes: the same
+  // operations on the same numbers as one pass, bit for bit.
+  const int ns = ns_, nc = nc_, nn = nn_;
   const double n = fluid_.polytropic_index;
+  double* const gas_volume = ws.gas_volume.data();
+  double* const gas_pressure = ws.gas_pressure.data();
+  double* const flow = ws.node_flow.data();
+  double* const pressure = ws.node_pressure.data();
+  double* const slope = ws.node_slope.data();
+  int* const stage = ws.node_stage.data();
   ws.collapsed_circuit = -1;
-  for (int c = 0; c < nc; ++c) {
-    const double v = gas_v0_[c] + row_dot(&gas_dz_rows_[static_cast<size_t>(c) * ns], z, ns) -
-                     (added_volume ? added_volume[c] : 0.0);  // eq (2.47)
-    ws.gas_volume[c] = v;
+  const double* row = gas_dz_rows_.data();
+  for (int c = 0; c < nc; ++c, row += ns) {
+    const double v = gas_v0_[c] + row_dot(row, z, ns) - (added_volume ? added_volume[c] : 0.0);  // eq (2.47)
+    gas_volume[c] = v;
     if (!(v > 0.0)) {
       ws.collapsed_circuit = c;
       return false;
     }
-    const double p = gas_charge_[c] * std::pow(v, -n);  // eq (2.46)
-    ws.gas_pressure[c] = p;
-    if (derivatives) ws.dgas_dz.row(c) = (-n * p / v) * gas_dz_.row(c);
+    gas_pressure[c] = gas_charge_[c] * std::pow(v, -n);  // eq (2.46)
   }
-  for (int i = 0; i < nn; ++i) {
+  row = flow_dzd_rows_.data();
+  for (int i = 0; i < nn; ++i, row += ns) {
     const NodePlan& nd = node_plan_[i];
-    const double q = row_dot(&flow_dzd_rows_[static_cast<size_t>(i) * ns], zd, ns);
-    ws.node_flow[i] = q;
-    double dp, slope;
-    if (nd.damper) {
-      const DamperState d = nd.damper->evaluate(q, fluid_);  // eq (2.44)
-      dp = d.pressure_drop;
-      slope = d.slope;
-      ws.node_stage[i] = d.stage;
-    } else {
-      slope = nd.resistance;  // eq (2.38), laminar
-      dp = slope * q;
-      ws.node_stage[i] = 0;
-    }
-    // The chamber is upstream of its link when the flow runs towards the accumulator.
-    const int parent = nd.parent;
-    const double p_parent = parent < 0 ? ws.gas_pressure[nd.circuit] : ws.node_pressure[parent];
-    ws.node_pressure[i] = p_parent + dp;
-    if (derivatives) {
-      if (parent < 0) {
-        ws.node_dp_dz.row(i) = ws.dgas_dz.row(nd.circuit);
-        ws.node_dp_dzd.row(i) = slope * flow_dzd_.row(i);
-      } else {
-        ws.node_dp_dz.row(i) = ws.node_dp_dz.row(parent);
-        ws.node_dp_dzd.row(i) = ws.node_dp_dzd.row(parent) + slope * flow_dzd_.row(i);
+    const double q = row_dot(row, zd, ns);
+    flow[i] = q;
+    double dp;
+    switch (nd.law) {
+      case NodeLaw::kPipe:
+        slope[i] = nd.coefficient;  // eq (2.38), laminar
+        dp = nd.coefficient * q;
+        stage[i] = 0;
+        break;
+      case NodeLaw::kFixedOrifice:
+        FixedOrifice::law(nd.coefficient, q, dp, slope[i]);  // eq (2.44)
+        stage[i] = 1;
+        break;
+      default: {
+        const DamperState d = nd.damper->evaluate(q, fluid_);  // eq (2.44)
+        dp = d.pressure_drop;
+        slope[i] = d.slope;
+        stage[i] = d.stage;
       }
     }
+    // The chamber is upstream of its link when the flow runs towards the accumulator.
+    pressure[i] = (nd.parent < 0 ? gas_pressure[nd.circuit] : pressure[nd.parent]) + dp;
   }
   const double pa = fluid_.atmospheric_pressure;
+  double* const force = ws.force.data();
+  for (int s = 0; s < ns; ++s) {
+    const StrutPlan& sp = strut_plan_[s];
+    const double p1 = sp.rod_node >= 0 ? pressure[sp.rod_node] : pa;
+    force[s] = pressure[sp.head_node] * sp.head_area - p1 * sp.rod_side_area - sp.vented_force;  // eqs (2.17), (2.51) before the static part
+  }
+  if (!derivatives) return true;
+  for (int c = 0; c < nc; ++c) ws.dgas_dz.row(c) = (-n * gas_pressure[c] / gas_volume[c]) * gas_dz_.row(c);
+  for (int i = 0; i < nn; ++i) {
+    const int parent = node_plan_[i].parent;
+    if (parent < 0) {
+      ws.node_dp_dz.row(i) = ws.dgas_dz.row(node_plan_[i].circuit);
+      ws.node_dp_dzd.row(i) = slope[i] * flow_dzd_.row(i);
+    } else {
+      ws.node_dp_dz.row(i) = ws.node_dp_dz.row(parent);
+      ws.node_dp_dzd.row(i) = ws.node_dp_dzd.row(parent) + slope[i] * flow_dzd_.row(i);
+    }
+  }
   for (int s = 0; s < ns; ++s) {
     const StrutPlan& sp = strut_plan_[s];
     const double a2 = sp.head_area, a1 = sp.rod_side_area;
     const int h = sp.head_node, r = sp.rod_node;
-    const double p2 = ws.node_pressure[h];
-    const double p1 = r >= 0 ? ws.node_pressure[r] : pa;
-    ws.force[s] = p2 * a2 - p1 * a1 - pa * (a2 - a1);  // eqs (2.17), (2.51) before the static part
-    if (derivatives) {
-      ws.dforce_dz.row(s) = a2 * ws.node_dp_dz.row(h);
-      ws.dforce_dzd.row(s) = a2 * ws.node_dp_dzd.row(h);
-      if (r >= 0) {
-        ws.dforce_dz.row(s) -= a1 * ws.node_dp_dz.row(r);
-        ws.dforce_dzd.row(s) -= a1 * ws.node_dp_dzd.row(r);
-      }
+    ws.dforce_dz.row(s) = a2 * ws.node_dp_dz.row(h);
+    ws.dforce_dzd.row(s) = a2 * ws.node_dp_dzd.row(h);
+    if (r >= 0) {
+      ws.dforce_dz.row(s) -= a1 * ws.node_dp_dz.row(r);
+      ws.dforce_dzd.row(s) -= a1 * ws.node_dp_dzd.row(r);
     }
   }
   return true;

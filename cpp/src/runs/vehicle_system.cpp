@@ -19,11 +19,16 @@ int VehicleSystem::rhs(double t, const double* y, double* ydot) {
   // A finite state whose derivative overflows (huge inputs or parameters) is outside the
   // model's range: say so and let CVODE retry with a smaller step (recoverable), rather
   // than hand it inf/NaN that it would only report as an error-test failure.
-  for (int i = 0; i < size_; ++i)
-    if (!std::isfinite(ydot[i])) {
-      note_non_finite(t, i, ydot[i]);
-      return 1;
-    }
+  // One test for all: sum ydot_i * 0 is 0 when every ydot_i is finite and NaN when one is
+  // not (inf * 0 = NaN); the state is searched for the culprit only then.
+  double probe = 0.0;
+  for (int i = 0; i < size_; ++i) probe += ydot[i] * 0.0;
+  if (!(probe == 0.0))
+    for (int i = 0; i < size_; ++i)
+      if (!std::isfinite(ydot[i])) {
+        note_non_finite(t, i, ydot[i]);
+        return 1;
+      }
   cause_.clear();  // the cause describes the last call only: no stale blame later
   return 0;
 }

@@ -427,7 +427,13 @@ void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y
 }
 
 void VehicleModel::end_stops(Workspace& ws) const {
-  for (int s = 0; s < num_stations(); ++s) {
+  if (num_axles() == 1) end_stops_n<1>(ws);
+  else end_stops_n<2>(ws);
+}
+
+template <int NA>
+void VehicleModel::end_stops_n(Workspace& ws) const {
+  for (int s = 0; s < Layout<NA>::ns; ++s) {
     // The stop's compression d beyond the travel from the static position, and its rate:
     // the bump stop's when compressed (d = -dz - travel), the rebound stop's when extended.
     const StrutParams& sp = params_.struts[s];
@@ -445,12 +451,6 @@ void VehicleModel::end_stops(Workspace& ws) const {
     ws.stop_k[s] = -(sp.stop_stiffness + 3.0 * sp.stop_cubic_stiffness * d * d);  // d(sign f)/dz: dd/dz = -sign
     ws.stop_c[s] = -sp.stop_damping;
   }
-}
-
-void VehicleModel::accelerations(const Excitation& ex, double t, const double* y, const double* strut_force,
-                                 const Workspace& ws, double* qdd) const {
-  if (num_axles() == 1) accelerations_n<1>(ex, t, y, strut_force, ws, qdd);
-  else accelerations_n<2>(ex, t, y, strut_force, ws, qdd);
 }
 
 template <int NA>
@@ -482,9 +482,17 @@ void VehicleModel::accelerations_n(const Excitation& ex, double t, const double*
 }
 
 int VehicleModel::derivatives(const Excitation& ex, Workspace& ws, double t, const double* y, double* ydot) const {
-  strut_motion(y, ws);
-  end_stops(ws);
-  const int nm = mechanical_states();
+  return num_axles() == 1 ? derivatives_n<1>(ex, ws, t, y, ydot) : derivatives_n<2>(ex, ws, t, y, ydot);
+}
+
+// The right-hand side at a compile-time number of axles: one dispatch a call, the
+// kinematics, end stops and accelerations inlined at their fixed sizes.
+template <int NA>
+int VehicleModel::derivatives_n(const Excitation& ex, Workspace& ws, double t, const double* y, double* ydot) const {
+  using L = Layout<NA>;
+  strut_motion_n<NA>(y, ws);
+  end_stops_n<NA>(ws);
+  constexpr int nm = 2 * L::nq;
   const double* force;
   if (ws.fidelity == Fidelity::kCompressible) {
     const CompressibleNetwork& net = *compressible_;
@@ -500,8 +508,8 @@ int VehicleModel::derivatives(const Excitation& ex, Workspace& ws, double t, con
       ydot[nm + c] = -params_.struts[s].head_area * ws.z[s] / params_.levelling_time_constant;
     }
   }
-  for (int i = 0; i < nq_; ++i) ydot[i] = y[nq_ + i];
-  accelerations(ex, t, y, force, ws, ydot + nq_);
+  for (int i = 0; i < L::nq; ++i) ydot[i] = y[L::nq + i];
+  accelerations_n<NA>(ex, t, y, force, ws, ydot + L::nq);
   return 0;
 }
 

@@ -25,6 +25,7 @@ class IncompressibleNetwork {
     Eigen::VectorXd node_pressure;    // (nnode) Pa
     Eigen::MatrixXd node_dp_dz;       // (nnode x nstrut)
     Eigen::MatrixXd node_dp_dzd;      // (nnode x nstrut)
+    Eigen::VectorXd node_slope;       // (nnode) Pa s/m^3, d(pressure drop)/d(flow) of each link
     std::vector<int> node_stage;      // (nnode)
     Eigen::VectorXd force;            // (nstrut) N, one strut: p2 A2 - p1 A1 - pa (A2 - A1)
     Eigen::MatrixXd dforce_dz;        // (nstrut x nstrut) N/m
@@ -81,15 +82,21 @@ class IncompressibleNetwork {
   // The same, flattened for evaluate()'s loops: no Eigen dynamic row access and topology
   // indirections in the right-hand side (docs/performance.md, issue 17's default path); the
   // sums run in the order of Eigen's dot() of a strided row: bit for bit the same values.
+  // A link's law, chosen once here: the laminar pipe and the fixed orifice (every preset's
+  // links) inline in the right-hand side, any other damper through its virtual evaluate().
+  enum class NodeLaw : int { kPipe, kFixedOrifice, kDamper };
   struct NodePlan {
     int circuit, parent;     // as NetworkTopology::Node
-    const Damper* damper;    // the orifice's, nullptr for a pipe
-    double resistance;       // Pa s/m^3, the pipe's (0 for an orifice)
+    NodeLaw law;
+    double coefficient;      // kPipe: the resistance [Pa s/m^3]; kFixedOrifice: FixedOrifice::coefficient
+    const Damper* damper;    // the orifice's (kFixedOrifice, kDamper), nullptr for a pipe
   };
   struct StrutPlan {
     double head_area, rod_side_area;  // m^2, A_2, A_1
+    double vented_force;              // N, pa (A_2 - A_1): the atmosphere's share of the force
     int head_node, rod_node;          // nodes of chambers II and I (rod_node -1: vented)
   };
+  int ns_{0}, nc_{0}, nn_{0};          // struts, circuits, nodes (the topology's, kept at hand)
   std::vector<NodePlan> node_plan_;    // (nnode)
   std::vector<StrutPlan> strut_plan_;  // (nstrut)
   std::vector<double> gas_dz_rows_;    // (ncircuit x nstrut) gas_dz_, row-major

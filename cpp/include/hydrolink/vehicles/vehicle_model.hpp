@@ -218,10 +218,6 @@ class VehicleModel {
   void strut_motion(const double* y, Workspace& ws) const;
   // The end stops of every station at ws.z, ws.zd into ws.stop, ws.stop_k, ws.stop_c.
   void end_stops(Workspace& ws) const;
-  // Generalised accelerations from the strut forces (one unit each, absolute, end stops in
-  // ws.stop) and the inputs.
-  void accelerations(const Excitation& ex, double t, const double* y, const double* strut_force, const Workspace& ws,
-                     double* qdd) const;
   // Generalised forces of the bars and the gravity moments at q (about the design position
   // or equilibrium alike: both are linear in q).
   void bar_and_gravity(const double* q, bool gravity, double* gen) const;
@@ -231,9 +227,14 @@ class VehicleModel {
   void body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd, const double* tyre_slope = nullptr) const;
   // The same at a compile-time number of axles (loops the compiler unrolls): what the
   // right-hand side runs; the functions above dispatch to them.
+  template <int NA> int derivatives_n(const Excitation& ex, Workspace& ws, double t, const double* y,
+                                      double* ydot) const;
   template <int NA> void strut_motion_n(const double* y, Workspace& ws) const;
+  template <int NA> void end_stops_n(Workspace& ws) const;
   template <int NA> void tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft,
                                        double* slope) const;
+  // Generalised accelerations from the strut forces (one unit each, absolute, end stops in
+  // ws.stop) and the inputs.
   template <int NA> void accelerations_n(const Excitation& ex, double t, const double* y, const double* strut_force,
                                          const Workspace& ws, double* qdd) const;
   template <int NA> void bar_and_gravity_n(const double* q, bool gravity, double* gen) const;
