@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "hydrolink/dampers/fixed_orifice.hpp"
 
@@ -118,7 +119,10 @@ IncompressibleNetwork::Workspace IncompressibleNetwork::make_workspace() const {
 
 namespace {
 // sum_j row[j] x[j] in the order Eigen's dot() of a strided row takes: from the first term on.
+// NS > 0: n is NS, known at compile time (the loop unrolls); NS = 0: any n.
+template <int NS = 0>
 inline double row_dot(const double* row, const double* x, int n) {
+  if (NS > 0) n = NS;
   if (n == 0) return 0.0;
   double sum = row[0] * x[0];
   for (int j = 1; j < n; ++j) sum += row[j] * x[j];
@@ -141,50 +145,60 @@ bool IncompressibleNetwork::evaluate(const double* z, const double* zd, Workspac
   double* const slope = ws.node_slope.data();
   int* const stage = ws.node_stage.data();
   ws.collapsed_circuit = -1;
-  const double* row = gas_dz_rows_.data();
-  for (int c = 0; c < nc; ++c, row += ns) {
-    const double v = gas_v0_[c] + row_dot(row, z, ns) - (added_volume ? added_volume[c] : 0.0);  // eq (2.47)
-    gas_volume[c] = v;
-    if (!(v > 0.0)) {
-      ws.collapsed_circuit = c;
-      return false;
-    }
-    gas_pressure[c] = gas_charge_[c] * std::pow(v, -n);  // eq (2.46)
-  }
-  row = flow_dzd_rows_.data();
-  for (int i = 0; i < nn; ++i, row += ns) {
-    const NodePlan& nd = node_plan_[i];
-    const double q = row_dot(row, zd, ns);
-    flow[i] = q;
-    double dp;
-    switch (nd.law) {
-      case NodeLaw::kPipe:
-        slope[i] = nd.coefficient;  // eq (2.38), laminar
-        dp = nd.coefficient * q;
-        stage[i] = 0;
-        break;
-      case NodeLaw::kFixedOrifice:
-        FixedOrifice::law(nd.coefficient, q, dp, slope[i]);  // eq (2.44)
-        stage[i] = 1;
-        break;
-      default: {
-        const DamperState d = nd.damper->evaluate(q, fluid_);  // eq (2.44)
-        dp = d.pressure_drop;
-        slope[i] = d.slope;
-        stage[i] = d.stage;
+  // The value pass at a compile-time strut count for the vehicles' networks (2 struts: the
+  // roll plane, 4: the full vehicle), any count otherwise: the same operations either way.
+  const auto values = [&](auto ns_known) {
+    constexpr int NS = decltype(ns_known)::value;
+    const double* row = gas_dz_rows_.data();
+    for (int c = 0; c < nc; ++c, row += ns) {
+      const double v = gas_v0_[c] + row_dot<NS>(row, z, ns) - (added_volume ? added_volume[c] : 0.0);  // eq (2.47)
+      gas_volume[c] = v;
+      if (!(v > 0.0)) {
+        ws.collapsed_circuit = c;
+        return false;
       }
+      gas_pressure[c] = gas_charge_[c] * std::pow(v, -n);  // eq (2.46)
     }
-    // The chamber is upstream of its link when the flow runs towards the accumulator.
-    pressure[i] = (nd.parent < 0 ? gas_pressure[nd.circuit] : pressure[nd.parent]) + dp;
-  }
-  const double pa = fluid_.atmospheric_pressure;
-  double* const force = ws.force.data();
-  for (int s = 0; s < ns; ++s) {
-    const StrutPlan& sp = strut_plan_[s];
-    const double p1 = sp.rod_node >= 0 ? pressure[sp.rod_node] : pa;
-    force[s] = pressure[sp.head_node] * sp.head_area - p1 * sp.rod_side_area - sp.vented_force;  // eqs (2.17), (2.51) before the static part
-  }
-  if (!derivatives) return true;
+    row = flow_dzd_rows_.data();
+    for (int i = 0; i < nn; ++i, row += ns) {
+      const NodePlan& nd = node_plan_[i];
+      const double q = row_dot<NS>(row, zd, ns);
+      flow[i] = q;
+      double dp;
+      switch (nd.law) {
+        case NodeLaw::kPipe:
+          slope[i] = nd.coefficient;  // eq (2.38), laminar
+          dp = nd.coefficient * q;
+          stage[i] = 0;
+          break;
+        case NodeLaw::kFixedOrifice:
+          FixedOrifice::law(nd.coefficient, q, dp, slope[i]);  // eq (2.44)
+          stage[i] = 1;
+          break;
+        default: {
+          const DamperState d = nd.damper->evaluate(q, fluid_);  // eq (2.44)
+          dp = d.pressure_drop;
+          slope[i] = d.slope;
+          stage[i] = d.stage;
+        }
+      }
+      // The chamber is upstream of its link when the flow runs towards the accumulator.
+      pressure[i] = (nd.parent < 0 ? gas_pressure[nd.circuit] : pressure[nd.parent]) + dp;
+    }
+    const double pa = fluid_.atmospheric_pressure;
+    double* const force = ws.force.data();
+    for (int s = 0; s < (NS > 0 ? NS : ns); ++s) {
+      const StrutPlan& sp = strut_plan_[s];
+      const double p1 = sp.rod_node >= 0 ? pressure[sp.rod_node] : pa;
+      // eqs (2.17), (2.51) before the static part
+      force[s] = pressure[sp.head_node] * sp.head_area - p1 * sp.rod_side_area - sp.vented_force;
+    }
+    return true;
+  };
+  const bool ok = ns == 2   ? values(std::integral_constant<int, 2>{})
+                  : ns == 4 ? values(std::integral_constant<int, 4>{})
+                            : values(std::integral_constant<int, 0>{});
+  if (!ok || !derivatives) return ok;
   for (int c = 0; c < nc; ++c) ws.dgas_dz.row(c) = (-n * gas_pressure[c] / gas_volume[c]) * gas_dz_.row(c);
   for (int i = 0; i < nn; ++i) {
     const int parent = node_plan_[i].parent;
