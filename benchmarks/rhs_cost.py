@@ -10,7 +10,7 @@ them, measured in the same run: the numba-compiled RHS numbalsoda integrates
 (benchmarks/model_numpy.py, the roll plane's thesis equations with the linear tyre), called
 from a numba loop.
 
-    python benchmarks/rhs_cost.py [--repeat 5] [--instructions]
+    python benchmarks/rhs_cost.py [--repeat 5] [--instructions] [--presets IC-3 unconnected]
 """
 from __future__ import annotations
 
@@ -32,8 +32,8 @@ N_CALLS = 300_000
 N_COUNTED = 20_000  # calls under valgrind (about 50x slower)
 
 
-def models():
-    for name in hl.PRESETS:
+def models(presets):
+    for name in presets:
         cfg = hl.preset(name)
         yield f"{name} roll plane", cfg.model, f"hl.preset({name!r}).model"
         yield (f"{name} full vehicle", hl.FullVehicle(cfg).model,
@@ -96,6 +96,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--instructions", action="store_true", help="count instructions per call with valgrind")
+    ap.add_argument("--presets", nargs="+", default=list(hl.PRESETS), choices=hl.PRESETS, metavar="NAME",
+                    help="the presets to measure (default: all)")
     args = ap.parse_args()
     counted = args.instructions and shutil.which("valgrind") is not None
     if args.instructions and not counted:
@@ -106,7 +108,7 @@ def main() -> None:
     if base is not None:
         print(f"| numbalsoda's numba RHS (IC-3 roll plane, linear tyre; baseline) | {base:.0f} |"
               + (" — |" if counted else ""))
-    for label, model, build in models():
+    for label, model, build in models(args.presets):
         row = f"| {label} | {ns_per_call(model, args.repeat):.0f} |"
         if counted:
             row += f" {instructions_per_call(build):.0f} |"

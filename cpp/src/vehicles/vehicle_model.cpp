@@ -26,9 +26,16 @@ constexpr double kMinStaticGasFraction = 0.25;
 // The coordinate layout at a compile-time number of axles (VehicleModel's index functions).
 template <int NA>
 struct Layout {
-  static constexpr int nq = (NA > 1 ? 3 : 2) + 2 * NA, ns = 2 * NA;
+  static constexpr int nb = NA > 1 ? 3 : 2;  // body coordinates, first; then each axle's bounce and roll
+  static constexpr int nq = nb + 2 * NA, ns = 2 * NA;
   static constexpr int pitch = NA > 1 ? 1 : -1, roll = NA > 1 ? 2 : 1;
-  static constexpr int axle_roll(int a) { return (NA > 1 ? 3 : 2) + 2 * a + 1; }
+  static constexpr int axle_roll(int a) { return nb + 2 * a + 1; }
+  // The coordinates a station's strut (eq 2.16) and tyre (eqs 2.3, 2.4) can move with: every
+  // body coordinate and its own axle's, the tyre its axle's only; the kinematic matrices are
+  // zero elsewhere by construction, so the RHS's sums skip those columns. Sums that start at
+  // +0.0 and skip terms that are +-0 give the same doubles (a partial sum is never -0).
+  static constexpr bool moves_strut(int s, int j) { return j < nb || (j - nb) / 2 == s / 2; }
+  static constexpr bool moves_tyre(int s, int j) { return j >= nb && (j - nb) / 2 == s / 2; }
 };
 
 std::vector<StrutGeometry> geometry(const VehicleModelParams& p) {
@@ -379,6 +386,7 @@ void VehicleModel::strut_motion_n(const double* y, Workspace& ws) const {
   for (int s = 0; s < L::ns; ++s) {
     double z = 0.0, zd = 0.0;
     for (int j = 0; j < L::nq; ++j) {
+      if (!L::moves_strut(s, j)) continue;
       z += j_[s][j] * y[j];           // eq (2.16)
       zd += j_[s][j] * y[L::nq + j];  // eq (2.10)
     }
@@ -402,6 +410,7 @@ void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y
       const int s = 2 * a + side;
       double x = 0.0, xd = 0.0;
       for (int j = 0; j < L::nq; ++j) {
+        if (!L::moves_tyre(s, j)) continue;
         x += g_[s][j] * y[j];
         xd += g_[s][j] * y[L::nq + j];
       }
@@ -467,8 +476,8 @@ void VehicleModel::accelerations_n(const Excitation& ex, double t, const double*
   for (int j = 0; j < L::nq; ++j) {
     double struts = 0.0, tyres = 0.0;
     for (int s = 0; s < L::ns; ++s) {
-      struts += j_[s][j] * f[s];
-      tyres += g_[s][j] * ft[s];
+      if (L::moves_strut(s, j)) struts += j_[s][j] * f[s];
+      if (L::moves_tyre(s, j)) tyres += g_[s][j] * ft[s];
     }
     gen[j] = struts + tyres;
   }
