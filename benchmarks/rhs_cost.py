@@ -15,6 +15,7 @@ from a numba loop.
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import shutil
 import subprocess
@@ -29,7 +30,7 @@ import hydrolink as hl
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 N_CALLS = 300_000
-N_COUNTED = 20_000  # calls under valgrind (about 50x slower)
+N_COUNTED = 200_000  # calls under valgrind (about 50x slower: a few seconds)
 
 
 def models(presets):
@@ -56,8 +57,11 @@ def instructions_per_call(build: str) -> float:
                 f"m = {build}\n"
                 "r = hl.excitation.half_sine(0.05, 0.2, 0.1)\n"
                 f"hl._core.rhs_cost(m, r, None, {n})\n")
+        # One BLAS thread (numpy's idle OpenBLAS threads spin and would be counted too) and one string
+        # hash seed (the import's count moves with it): the two processes differ by the calls only.
+        env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", PYTHONHASHSEED="0")
         out = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", sys.executable,
-                              "-c", code], capture_output=True, text=True, check=True).stderr
+                              "-c", code], capture_output=True, text=True, check=True, env=env).stderr
         return int(re.search(r"Collected : (\d+)", out).group(1))
     return (count(N_COUNTED) - count(0)) / N_COUNTED
 
