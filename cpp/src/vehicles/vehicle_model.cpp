@@ -97,10 +97,18 @@ VehicleModel::VehicleModel(VehicleModelParams params)
     mass_[axle_bounce(a)] = ax.mass;
     mass_[axle_roll(a)] = ax.roll_inertia;
   }
+  const auto moves = [&](int i, int j, bool strut) {  // Layout::moves_strut / moves_tyre at run time
+    return na == 1 ? (strut ? Layout<1>::moves_strut(i, j) : Layout<1>::moves_tyre(i, j))
+                   : (strut ? Layout<2>::moves_strut(i, j) : Layout<2>::moves_tyre(i, j));
+  };
   for (int i = 0; i < ns; ++i)
     for (int j = 0; j < nq_; ++j) {
       j_[i][j] = strut_j_(i, j);
       g_[i][j] = tyre_g_(i, j);
+      // The right-hand side's sums skip these columns: they must stay zero.
+      if ((!moves(i, j, true) && j_[i][j] != 0.0) || (!moves(i, j, false) && g_[i][j] != 0.0))
+        throw std::logic_error("VehicleModel: the kinematics couple station " + std::to_string(i) +
+                               " to coordinate " + std::to_string(j) + ", which the right-hand side skips");
     }
   solve_equilibrium();
   HydraulicRest rest;
