@@ -26,9 +26,16 @@ constexpr double kMinStaticGasFraction = 0.25;
 // The coordinate layout at a compile-time number of axles (VehicleModel's index functions).
 template <int NA>
 struct Layout {
-  static constexpr int nq = (NA > 1 ? 3 : 2) + 2 * NA, ns = 2 * NA;
+  static constexpr int nb = NA > 1 ? 3 : 2;  // body coordinates, first; then each axle's bounce and roll
+  static constexpr int nq = nb + 2 * NA, ns = 2 * NA;
   static constexpr int pitch = NA > 1 ? 1 : -1, roll = NA > 1 ? 2 : 1;
-  static constexpr int axle_roll(int a) { return (NA > 1 ? 3 : 2) + 2 * a + 1; }
+  static constexpr int axle_roll(int a) { return nb + 2 * a + 1; }
+  // The coordinates a station's strut (eq 2.16) and tyre (eqs 2.3, 2.4) can move with: every
+  // body coordinate and its own axle's, the tyre its axle's only; the kinematic matrices are
+  // zero elsewhere by construction, so the RHS's sums skip those columns. Sums that start at
+  // +0.0 and skip terms that are +-0 give the same doubles (a partial sum is never -0).
+  static constexpr bool moves_strut(int s, int j) { return j < nb || (j - nb) / 2 == s / 2; }
+  static constexpr bool moves_tyre(int s, int j) { return j >= nb && (j - nb) / 2 == s / 2; }
 };
 
 std::vector<StrutGeometry> geometry(const VehicleModelParams& p) {
@@ -90,10 +97,18 @@ VehicleModel::VehicleModel(VehicleModelParams params)
     mass_[axle_bounce(a)] = ax.mass;
     mass_[axle_roll(a)] = ax.roll_inertia;
   }
+  const auto moves = [&](int i, int j, bool strut) {  // Layout::moves_strut / moves_tyre at run time
+    return na == 1 ? (strut ? Layout<1>::moves_strut(i, j) : Layout<1>::moves_tyre(i, j))
+                   : (strut ? Layout<2>::moves_strut(i, j) : Layout<2>::moves_tyre(i, j));
+  };
   for (int i = 0; i < ns; ++i)
     for (int j = 0; j < nq_; ++j) {
       j_[i][j] = strut_j_(i, j);
       g_[i][j] = tyre_g_(i, j);
+      // The right-hand side's sums skip these columns: they must stay zero.
+      if ((!moves(i, j, true) && j_[i][j] != 0.0) || (!moves(i, j, false) && g_[i][j] != 0.0))
+        throw std::logic_error("VehicleModel: the kinematics couple station " + std::to_string(i) +
+                               " to coordinate " + std::to_string(j) + ", which the right-hand side skips");
     }
   solve_equilibrium();
   HydraulicRest rest;
@@ -379,6 +394,7 @@ void VehicleModel::strut_motion_n(const double* y, Workspace& ws) const {
   for (int s = 0; s < L::ns; ++s) {
     double z = 0.0, zd = 0.0;
     for (int j = 0; j < L::nq; ++j) {
+      if (!L::moves_strut(s, j)) continue;
       z += j_[s][j] * y[j];           // eq (2.16)
       zd += j_[s][j] * y[L::nq + j];  // eq (2.10)
     }
@@ -402,6 +418,7 @@ void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y
       const int s = 2 * a + side;
       double x = 0.0, xd = 0.0;
       for (int j = 0; j < L::nq; ++j) {
+        if (!L::moves_tyre(s, j)) continue;
         x += g_[s][j] * y[j];
         xd += g_[s][j] * y[L::nq + j];
       }
@@ -427,7 +444,13 @@ void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y
 }
 
 void VehicleModel::end_stops(Workspace& ws) const {
-  for (int s = 0; s < num_stations(); ++s) {
+  if (num_axles() == 1) end_stops_n<1>(ws);
+  else end_stops_n<2>(ws);
+}
+
+template <int NA>
+void VehicleModel::end_stops_n(Workspace& ws) const {
+  for (int s = 0; s < Layout<NA>::ns; ++s) {
     // The stop's compression d beyond the travel from the static position, and its rate:
     // the bump stop's when compressed (d = -dz - travel), the rebound stop's when extended.
     const StrutParams& sp = params_.struts[s];
@@ -447,12 +470,6 @@ void VehicleModel::end_stops(Workspace& ws) const {
   }
 }
 
-void VehicleModel::accelerations(const Excitation& ex, double t, const double* y, const double* strut_force,
-                                 const Workspace& ws, double* qdd) const {
-  if (num_axles() == 1) accelerations_n<1>(ex, t, y, strut_force, ws, qdd);
-  else accelerations_n<2>(ex, t, y, strut_force, ws, qdd);
-}
-
 template <int NA>
 void VehicleModel::accelerations_n(const Excitation& ex, double t, const double* y, const double* strut_force,
                                    const Workspace& ws, double* qdd) const {
@@ -467,8 +484,8 @@ void VehicleModel::accelerations_n(const Excitation& ex, double t, const double*
   for (int j = 0; j < L::nq; ++j) {
     double struts = 0.0, tyres = 0.0;
     for (int s = 0; s < L::ns; ++s) {
-      struts += j_[s][j] * f[s];
-      tyres += g_[s][j] * ft[s];
+      if (L::moves_strut(s, j)) struts += j_[s][j] * f[s];
+      if (L::moves_tyre(s, j)) tyres += g_[s][j] * ft[s];
     }
     gen[j] = struts + tyres;
   }
@@ -482,9 +499,17 @@ void VehicleModel::accelerations_n(const Excitation& ex, double t, const double*
 }
 
 int VehicleModel::derivatives(const Excitation& ex, Workspace& ws, double t, const double* y, double* ydot) const {
-  strut_motion(y, ws);
-  end_stops(ws);
-  const int nm = mechanical_states();
+  return num_axles() == 1 ? derivatives_n<1>(ex, ws, t, y, ydot) : derivatives_n<2>(ex, ws, t, y, ydot);
+}
+
+// The right-hand side at a compile-time number of axles: one dispatch a call, the
+// kinematics, end stops and accelerations inlined at their fixed sizes.
+template <int NA>
+int VehicleModel::derivatives_n(const Excitation& ex, Workspace& ws, double t, const double* y, double* ydot) const {
+  using L = Layout<NA>;
+  strut_motion_n<NA>(y, ws);
+  end_stops_n<NA>(ws);
+  constexpr int nm = 2 * L::nq;
   const double* force;
   if (ws.fidelity == Fidelity::kCompressible) {
     const CompressibleNetwork& net = *compressible_;
@@ -500,8 +525,8 @@ int VehicleModel::derivatives(const Excitation& ex, Workspace& ws, double t, con
       ydot[nm + c] = -params_.struts[s].head_area * ws.z[s] / params_.levelling_time_constant;
     }
   }
-  for (int i = 0; i < nq_; ++i) ydot[i] = y[nq_ + i];
-  accelerations(ex, t, y, force, ws, ydot + nq_);
+  for (int i = 0; i < L::nq; ++i) ydot[i] = y[L::nq + i];
+  accelerations_n<NA>(ex, t, y, force, ws, ydot + L::nq);
   return 0;
 }
 
