@@ -291,7 +291,7 @@ def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
     sampled_acceleration) used as the lateral a_y, or None; output on t = 0, dt, ..., t_end or on the
     given array t; rtol, atol: CVODE tolerances (atol in state units, m and rad);
     method: "tsit5", "dopri5", "rodas5p", "adams" or "bdf" (default None: the fastest measured,
-    dopri5, rodas5p when compressible; tsit5 and dopri5, explicit Runge-Kutta pairs, are for the
+    tsit5, rodas5p when compressible; tsit5 and dopri5, explicit Runge-Kutta pairs, are for the
     incompressible model only; rodas5p, a Rosenbrock method, for either); jacobian: "analytic" or
     "finite-difference" (BDF); fidelity: "incompressible" (the thesis' model) or
     "compressible" (pressures, gas, pipe flows as states; parameters in cfg.compressible,

@@ -89,8 +89,8 @@ def _settings(mode: _core.ResponseMode, amplitude: float, tolerance: float, rtol
     s.samples_per_cycle = int(samples_per_cycle)
     opts = _core.SolverOptions()
     opts.rtol, opts.atol = float(rtol), float(atol)
-    # By default Adams for the thesis model; the compressible one is stiff: BDF with the
-    # analytic Jacobian (the core refuses dopri5 for it, a ValueError).
+    # By default the method measured fastest per fidelity (default_method): the compressible
+    # model is stiff (the core refuses the explicit pairs for it, a ValueError).
     method = default_method(fidelity) if method is None else method
     check_method(method, fidelity)
     opts.method = METHODS[method]
@@ -115,7 +115,7 @@ def transmissibility(vehicle: Vehicle, freqs: npt.ArrayLike, mode: str = "bounce
     (all cores by default) with the GIL released. Raises SimulationError naming any
     frequency that failed or did not settle; Ctrl-C cancels the sweep promptly. ``fidelity``:
     the thesis' "incompressible" model or the "compressible" one; ``method``: as for
-    hl.simulate ("tsit5", "dopri5", "rodas5p", "adams", "bdf"; default None: dopri5, rodas5p when
+    hl.simulate ("tsit5", "dopri5", "rodas5p", "adams", "bdf"; default None: tsit5, rodas5p when
     compressible); ``progress``: a bar (True), none (False) or, by default, one only when
     stderr is a terminal. ``chain_length=1`` runs every frequency from rest (the defaults
     until issue 17, with ``rtol=1e-8, atol=1e-10``). The defaults are measured
