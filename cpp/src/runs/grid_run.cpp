@@ -11,8 +11,9 @@
 
 namespace hydrolink {
 
-void check_output_times(const std::vector<double>& times) {
-  if (times.size() < 2) throw std::invalid_argument("t: expected at least 2 output times, got " + std::to_string(times.size()));
+namespace {
+// check_output_times' tests sample by sample, with the message for the first bad one.
+void check_each_output_time(const std::vector<double>& times) {
   for (size_t i = 0; i < times.size(); ++i) {
     // The name is built only for a bad value: 10^4 strings a run cost more than the check.
     if (!std::isfinite(times[i])) detail::require_finite("t[" + std::to_string(i) + "]", times[i]);
@@ -36,6 +37,24 @@ void check_output_times(const std::vector<double>& times) {
       }
     }
   }
+}
+}  // namespace
+
+void check_output_times(const std::vector<double>& times) {
+  if (times.size() < 2) throw std::invalid_argument("t: expected at least 2 output times, got " + std::to_string(times.size()));
+  // One pass with the resolvable-spacing test alone, which implies the others: a spacing
+  // >= 1e-13 max(1, |t|) > 0 is increasing, fails for a NaN (every comparison false) and
+  // for an infinity anywhere but at the ends (inf - inf, or a finite minus an infinite),
+  // so only the ends' finiteness is left. Only when a test fails are the samples checked
+  // one by one for the message (the three tests per sample cost 32 instructions an output).
+  bool ok = std::isfinite(times.front()) && std::isfinite(times.back());
+  double a_prev = std::fabs(times.front());
+  for (size_t i = 1; ok && i < times.size(); ++i) {
+    const double a = std::fabs(times[i]);
+    ok = times[i] - times[i - 1] >= 1e-13 * std::max(1.0, std::max(a, a_prev));
+    a_prev = a;
+  }
+  if (!ok) check_each_output_time(times);
 }
 
 void set_initial_state(std::vector<double>& y, const std::vector<double>& y0, int n_mechanical) {

@@ -56,6 +56,35 @@ class ExplicitPair : public OneStepMethod {
   size_t fill_outputs(const double* times, size_t k, size_t end, const OutputRows& rows, Value value) const;
 
  private:
+  // fill_outputs' rows of one segment: out[j count + c] = the state first + c at theta[j],
+  // j < m; C = count at compile time (C = 0: any count).
+  template <int C, class Value>
+  void write_rows(int first, int count, const double* theta, size_t m, double* out, Value value) const {
+    const int N = n_;
+    const double* dc = dense_.data() + first;
+    if constexpr (C > 0) {
+      double c0[C], c1[C], c2[C], c3[C], c4[C];
+      for (int c = 0; c < C; ++c) {
+        c0[c] = dc[c];
+        c1[c] = dc[N + c];
+        c2[c] = dc[2 * N + c];
+        c3[c] = dc[3 * N + c];
+        c4[c] = dc[4 * N + c];
+      }
+      for (size_t j = 0; j < m; ++j) {
+        const double th = theta[j];
+        double* row = out + j * C;
+        for (int c = 0; c < C; ++c) row[c] = value(c0[c], c1[c], c2[c], c3[c], c4[c], th);
+      }
+    } else {
+      for (size_t j = 0; j < m; ++j) {
+        const double th = theta[j];
+        double* row = out + j * static_cast<size_t>(count);
+        for (int c = 0; c < count; ++c) row[c] = value(dc[c], dc[N + c], dc[2 * N + c], dc[3 * N + c], dc[4 * N + c], th);
+      }
+    }
+  }
+
   void step(double tstop) final;  // one accepted step from t_, never past tstop
   // After a kink: f afresh (from the right), the PI controller's history forgotten; the
   // next step tries its last proposal.
@@ -111,12 +140,14 @@ size_t ExplicitPair<T>::fill_outputs(const double* times, size_t k, size_t end, 
   for (double c : dense_) bound += std::fabs(c);
   for (int i = 0; i < n_; ++i) bound += std::fabs(y_[i]);
   if (!(bound <= 0.5 * std::numeric_limits<double>::max())) return 0;
-  // State by state over a chunk of outputs: a state's five coefficients stay in registers
-  // and each value is one Horner evaluation and a store (output by output, with a loop per
-  // row segment, this cost 250 instructions an output against interpolate()'s 128).
-  const int n = n_;
+  // Row by row: a segment's rows are contiguous (output j's states at data + j count), so
+  // each output's values of a segment are one short loop over its states at one theta,
+  // fixed-size at the model's segment sizes (4: the roll plane's q and qd, 7: the full
+  // vehicle's), which the compiler unrolls and vectorises across states with the
+  // coefficients in registers (state by state with a strided store this cost 194
+  // instructions an output of the roll plane; callgrind, /work/notes/s6/perstep.md). The
+  // same arithmetic per value as interpolate(), so the same bits.
   const double t_start = t_old_, t_stop = t_, span = t_stop - t_start;
-  const double* dc = dense_.data();
   constexpr size_t kChunk = 32;
   double theta[kChunk];
   for (size_t j0 = k; j0 < last; j0 += kChunk) {
@@ -131,14 +162,11 @@ size_t ExplicitPair<T>::fill_outputs(const double* times, size_t k, size_t end, 
     const size_t interpolated = at_end ? m - 1 : m;
     for (int s = 0; s < rows.segments; ++s) {
       const OutputRows::Segment seg = rows.segment[s];
-      const size_t stride = static_cast<size_t>(seg.count);
-      for (int c = 0; c < seg.count; ++c) {
-        const int i = seg.first + c;
-        const double c0 = dc[i], c1 = dc[n + i], c2 = dc[2 * n + i], c3 = dc[3 * n + i], c4 = dc[4 * n + i];
-        double* out = seg.data + j0 * stride + c;
-        for (size_t jj = 0; jj < interpolated; ++jj) out[jj * stride] = value(c0, c1, c2, c3, c4, theta[jj]);
-        if (at_end) out[(m - 1) * stride] = y_[i];
-      }
+      double* out = seg.data + j0 * static_cast<size_t>(seg.count);
+      if (seg.count == 4) write_rows<4>(seg.first, 4, theta, interpolated, out, value);
+      else if (seg.count == 7) write_rows<7>(seg.first, 7, theta, interpolated, out, value);
+      else write_rows<0>(seg.first, seg.count, theta, interpolated, out, value);
+      if (at_end) std::copy(y_.data() + seg.first, y_.data() + seg.first + seg.count, out + interpolated * seg.count);
     }
   }
   return last - k;
