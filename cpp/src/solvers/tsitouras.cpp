@@ -21,23 +21,35 @@ constexpr double r72 = 1.5, r73 = -4.0, r74 = 2.5;
 Tsitouras5::Tsitouras5(OdeSystem& system, const SolverOptions& options, double t0, const double* y0)
     : ExplicitPair(system, options, t0, y0) {}
 
+namespace {
+// form_dense's loop with every array restrict-qualified (the rows of dense_ do not overlap,
+// nor the stages): without, GCC 12 left it scalar rather than test eight pointers for
+// overlap (646 instructions a step of the roll plane, callgrind; /work/notes/s6/perstep.md).
+void tsit5_dense(int n, double h, const double* __restrict y, const double* __restrict k1,
+                 const double* __restrict k2, const double* __restrict k3, const double* __restrict k4,
+                 const double* __restrict k5, const double* __restrict k6, const double* __restrict k7,
+                 double* __restrict d0, double* __restrict d1, double* __restrict d2, double* __restrict d3,
+                 double* __restrict d4) {
+  for (int i = 0; i < n; ++i) {
+    const double h1 = h * k1[i], h2 = h * k2[i], h3 = h * k3[i], h4 = h * k4[i], h5 = h * k5[i], h6 = h * k6[i],
+                 h7 = h * k7[i];
+    d0[i] = y[i];
+    d1[i] = r11 * h1;
+    d2[i] = r12 * h1 + r22 * h2 + r32 * h3 + r42 * h4 + r52 * h5 + r62 * h6 + r72 * h7;
+    d3[i] = r13 * h1 + r23 * h2 + r33 * h3 + r43 * h4 + r53 * h5 + r63 * h6 + r73 * h7;
+    d4[i] = r14 * h1 + r24 * h2 + r34 * h3 + r44 * h4 + r54 * h5 + r64 * h6 + r74 * h7;
+  }
+}
+}  // namespace
+
 void Tsitouras5::form_dense(double h, const double* y, const double*, const double* const* k) {
-  const int n = n_;
-  const double *k1 = k[0], *k2 = k[1], *k3 = k[2], *k4 = k[3], *k5 = k[4], *k6 = k[5], *k7 = k[6];
   // The continuous extension as a polynomial in theta per state, y_old + theta (d1 +
   // theta (d2 + theta (d3 + theta d4))), its coefficients sum_i r_ij h k_i formed once a
   // step: an output then costs a Horner evaluation (the seven b_i(theta) and their sum per
   // state took twice the instructions, docs/performance.md).
+  const size_t n = static_cast<size_t>(n_);
   double* dc = dense_.data();
-  for (int i = 0; i < n; ++i) {
-    const double h1 = h * k1[i], h2 = h * k2[i], h3 = h * k3[i], h4 = h * k4[i], h5 = h * k5[i], h6 = h * k6[i],
-                 h7 = h * k7[i];
-    dc[i] = y[i];
-    dc[n + i] = r11 * h1;
-    dc[2 * n + i] = r12 * h1 + r22 * h2 + r32 * h3 + r42 * h4 + r52 * h5 + r62 * h6 + r72 * h7;
-    dc[3 * n + i] = r13 * h1 + r23 * h2 + r33 * h3 + r43 * h4 + r53 * h5 + r63 * h6 + r73 * h7;
-    dc[4 * n + i] = r14 * h1 + r24 * h2 + r34 * h3 + r44 * h4 + r54 * h5 + r64 * h6 + r74 * h7;
-  }
+  tsit5_dense(n_, h, y, k[0], k[1], k[2], k[3], k[4], k[5], k[6], dc, dc + n, dc + 2 * n, dc + 3 * n, dc + 4 * n);
 }
 
 void Tsitouras5::interpolate(double t, double* y) const {

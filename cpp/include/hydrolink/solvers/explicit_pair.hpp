@@ -111,8 +111,14 @@ class ExplicitPair : public OneStepMethod {
   // step's end exactly).
   template <int S>
   int stage(double h, double t_end, const double* y, double* yt, const double* const* k) {
-    for (int i = 0; i < n_; ++i) yt[i] = y[i] + h * row_sum<S>(k, i, std::make_index_sequence<S - 1>{});
+    stage_state<S>(n_, h, y, yt, k);
     return call_rhs(S >= 5 ? t_end : t_ + T.c[S] * h, yt, k_[S].data());
+  }
+  // The trial state yt (restrict: it overlaps neither y nor a stage, so GCC vectorises the
+  // loop without testing the pointers for overlap at run time).
+  template <int S>
+  static void stage_state(int n, double h, const double* __restrict y, double* __restrict yt, const double* const* k) {
+    for (int i = 0; i < n; ++i) yt[i] = y[i] + h * row_sum<S>(k, i, std::make_index_sequence<S - 1>{});
   }
 
   std::array<std::vector<double>, 7> k_;  // (n) stages; k_[0] = f(t_, y_) (first same as last)
