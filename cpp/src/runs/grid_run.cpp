@@ -47,14 +47,12 @@ void check_output_times(const std::vector<double>& times) {
   // for an infinity anywhere but at the ends (inf - inf, or a finite minus an infinite),
   // so only the ends' finiteness is left. Only when a test fails are the samples checked
   // one by one for the message (the three tests per sample cost 32 instructions an output).
-  bool ok = std::isfinite(times.front()) && std::isfinite(times.back());
-  double a_prev = std::fabs(times.front());
-  for (size_t i = 1; ok && i < times.size(); ++i) {
-    const double a = std::fabs(times[i]);
-    ok = times[i] - times[i - 1] >= 1e-13 * std::max(1.0, std::max(a, a_prev));
-    a_prev = a;
-  }
-  if (!ok) check_each_output_time(times);
+  // (Without an early exit, so that the loop is one vectorised pass.)
+  const double* t = times.data();
+  bool bad = false;
+  for (size_t i = 1; i < times.size(); ++i)
+    bad |= !(t[i] - t[i - 1] >= 1e-13 * std::max(1.0, std::max(std::fabs(t[i]), std::fabs(t[i - 1]))));
+  if (bad || !std::isfinite(times.front()) || !std::isfinite(times.back())) check_each_output_time(times);
 }
 
 void set_initial_state(std::vector<double>& y, const std::vector<double>& y0, int n_mechanical) {

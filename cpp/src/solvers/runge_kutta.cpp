@@ -48,7 +48,7 @@ void DormandPrince::interpolate(double t, double* y) const {
 }
 
 size_t DormandPrince::dense_outputs(const double* times, size_t k, size_t end, const OutputRows& rows) {
-  return fill_outputs(times, k, end, rows, [](double c0, double c1, double c2, double c3, double c4, double theta) {
+  return fill_outputs(times, k, end, rows, [](const auto& c0, const auto& c1, const auto& c2, const auto& c3, const auto& c4, double theta) {
     return value(c0, c1, c2, c3, c4, theta);  // inlined into the loop (a lambda, not a pointer)
   });
 }

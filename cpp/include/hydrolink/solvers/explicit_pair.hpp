@@ -38,7 +38,7 @@ template <const ExplicitPairTableau& T>
 class ExplicitPair : public OneStepMethod {
  protected:
   ExplicitPair(OdeSystem& system, const SolverOptions& options, double t0, const double* y0)
-      : OneStepMethod(system, options, t0, y0, "RK"), dense_(5 * static_cast<size_t>(n_)), ewt_(n_), ytmp_(n_) {
+      : OneStepMethod(system, options, t0, y0, "RK"), dense_(5 * static_cast<size_t>(n_)), ewt_(n_), err_(n_), ytmp_(n_) {
     for (auto& k : k_) k.assign(n_, 0.0);
   }
 
@@ -63,18 +63,25 @@ class ExplicitPair : public OneStepMethod {
     const int N = n_;
     const double* dc = dense_.data() + first;
     if constexpr (C > 0) {
-      double c0[C], c1[C], c2[C], c3[C], c4[C];
-      for (int c = 0; c < C; ++c) {
-        c0[c] = dc[c];
-        c1[c] = dc[N + c];
-        c2[c] = dc[2 * N + c];
-        c3[c] = dc[3 * N + c];
-        c4[c] = dc[4 * N + c];
+      // Two states at a time (an SSE2 register; the same operations per state as one at a
+      // time), the coefficients loaded once for all outputs; an odd last state alone.
+      using Pair = Eigen::Array2d;
+      constexpr int P = C / 2;
+      Pair c0[P], c1[P], c2[P], c3[P], c4[P];
+      for (int p = 0; p < P; ++p) {
+        c0[p] = Eigen::Map<const Pair>(dc + 2 * p);
+        c1[p] = Eigen::Map<const Pair>(dc + N + 2 * p);
+        c2[p] = Eigen::Map<const Pair>(dc + 2 * N + 2 * p);
+        c3[p] = Eigen::Map<const Pair>(dc + 3 * N + 2 * p);
+        c4[p] = Eigen::Map<const Pair>(dc + 4 * N + 2 * p);
       }
+      const double s0 = dc[C - 1], s1 = dc[N + C - 1], s2 = dc[2 * N + C - 1], s3 = dc[3 * N + C - 1],
+                   s4 = dc[4 * N + C - 1];
       for (size_t j = 0; j < m; ++j) {
         const double th = theta[j];
         double* row = out + j * C;
-        for (int c = 0; c < C; ++c) row[c] = value(c0[c], c1[c], c2[c], c3[c], c4[c], th);
+        for (int p = 0; p < P; ++p) Eigen::Map<Pair>(row + 2 * p) = value(c0[p], c1[p], c2[p], c3[p], c4[p], th);
+        if constexpr (C % 2 == 1) row[C - 1] = value(s0, s1, s2, s3, s4, th);
       }
     } else {
       for (size_t j = 0; j < m; ++j) {
@@ -111,20 +118,34 @@ class ExplicitPair : public OneStepMethod {
   // step's end exactly).
   template <int S>
   int stage(double h, double t_end, const double* y, double* yt, const double* const* k) {
-    stage_state<S>(n_, h, y, yt, k);
+    if (n_ == 8) stage_state<S, 8>(n_, h, y, yt, k);
+    else if (n_ == 14) stage_state<S, 14>(n_, h, y, yt, k);
+    else stage_state<S, 0>(n_, h, y, yt, k);
     return call_rhs(S >= 5 ? t_end : t_ + T.c[S] * h, yt, k_[S].data());
   }
   // The trial state yt (restrict: it overlaps neither y nor a stage, so GCC vectorises the
-  // loop without testing the pointers for overlap at run time).
-  template <int S>
+  // loop without testing the pointers for overlap at run time). N: the state count at
+  // compile time for the common sizes (8: the incompressible roll plane, 14: the full
+  // vehicle), fully unrolled; 0: n.
+  template <int S, int N>
   static void stage_state(int n, double h, const double* __restrict y, double* __restrict yt, const double* const* k) {
-    for (int i = 0; i < n; ++i) yt[i] = y[i] + h * row_sum<S>(k, i, std::make_index_sequence<S - 1>{});
+    const int m = N > 0 ? N : n;
+    for (int i = 0; i < m; ++i) yt[i] = y[i] + h * row_sum<S>(k, i, std::make_index_sequence<S - 1>{});
+  }
+  // The error estimate's weighted terms d_i = h sum_j e_j k_j[i] / w_i, vectorised (their
+  // squares are summed in order by the caller, so the norm is the same to the bit).
+  template <int N>
+  static void error_terms(int n, double h, const double* const* k, const double* __restrict ewt,
+                          double* __restrict d) {
+    const int m = N > 0 ? N : n;
+    for (int i = 0; i < m; ++i) d[i] = h * row_sum<7>(k, i, std::make_index_sequence<6>{}) * ewt[i];
   }
 
   std::array<std::vector<double>, 7> k_;  // (n) stages; k_[0] = f(t_, y_) (first same as last)
   bool have_f_{false};
   double facold_{1e-4};       // the previous accepted step's error (PI controller)
   std::vector<double> ewt_;   // (n) error weights
+  std::vector<double> err_;   // (n) the weighted error estimate of the step
   Eigen::VectorXd ytmp_;      // (n) the trial state (swapped with y_ on acceptance)
 };
 
@@ -142,9 +163,12 @@ size_t ExplicitPair<T>::fill_outputs(const double* times, size_t k, size_t end, 
   // y_ summed in absolute value below half the largest double: every output is finite.
   // Otherwise (a non-finite or huge coefficient: an overflow on the way) nothing is
   // written here and the caller's per-output check names the first non-finite sample.
-  double bound = 0.0;
-  for (double c : dense_) bound += std::fabs(c);
-  for (int i = 0; i < n_; ++i) bound += std::fabs(y_[i]);
+  // (Summed by Eigen in SSE2 pairs, not left to right: the bound only chooses between this
+  // path and the per-output one, which return the same values; a different rounding of a
+  // sum can move it by a few ulp, far inside the factor 2 of its margin. The sum left to
+  // right cost 30 instructions an output of the roll plane.)
+  const double bound = Eigen::Map<const Eigen::ArrayXd>(dense_.data(), static_cast<Eigen::Index>(dense_.size())).abs().sum() +
+                       y_.array().abs().sum();
   if (!(bound <= 0.5 * std::numeric_limits<double>::max())) return 0;
   // Row by row: a segment's rows are contiguous (output j's states at data + j count), so
   // each output's values of a segment are one short loop over its states at one theta,
@@ -203,11 +227,12 @@ void ExplicitPair<T>::step(double tstop) {
       reject_rhs_failure(h, rhs_cause);
       continue;
     }
+    double* d = err_.data();  // the error estimate, weighted
+    if (n == 8) error_terms<8>(n, h, k, ewt_.data(), d);
+    else if (n == 14) error_terms<14>(n, h, k, ewt_.data(), d);
+    else error_terms<0>(n, h, k, ewt_.data(), d);
     double err = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double d = h * row_sum<7>(k, i, std::make_index_sequence<6>{}) * ewt_[i];  // the error estimate
-      err += d * d;
-    }
+    for (int i = 0; i < n; ++i) err += d[i] * d[i];
     err = std::sqrt(err / n);
     double h_new = 0.0;
     if (!pi_step_control(err, h, facold_, h_new)) continue;

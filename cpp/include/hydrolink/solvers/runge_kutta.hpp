@@ -59,7 +59,10 @@ class DormandPrince final : public ExplicitPair<dormand_prince::tableau> {
   void interpolate(double t, double* y) const override;
   size_t dense_outputs(const double* times, size_t k, size_t end, const OutputRows& rows) override;
   // A state's dense output at theta from its five coefficients (CONTD5's form).
-  static double value(double c0, double c1, double c2, double c3, double c4, double theta) {
+  // V: double, or a pair of states at once (Eigen::Array2d, ExplicitPair::fill_outputs),
+  // the same operations per state.
+  template <class V>
+  static V value(const V& c0, const V& c1, const V& c2, const V& c3, const V& c4, double theta) {
     const double theta1 = 1.0 - theta;
     return c0 + theta * (c1 + theta1 * (c2 + theta * (c3 + theta1 * c4)));
   }

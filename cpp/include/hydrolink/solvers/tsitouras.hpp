@@ -59,7 +59,10 @@ class Tsitouras5 final : public ExplicitPair<tsitouras::tableau> {
   void interpolate(double t, double* y) const override;
   size_t dense_outputs(const double* times, size_t k, size_t end, const OutputRows& rows) override;
   // A state's dense output at theta from its five coefficients (Horner in theta).
-  static double value(double c0, double c1, double c2, double c3, double c4, double th) {
+  // V: double, or a pair of states at once (Eigen::Array2d, ExplicitPair::fill_outputs),
+  // the same operations per state.
+  template <class V>
+  static V value(const V& c0, const V& c1, const V& c2, const V& c3, const V& c4, double th) {
     return c0 + th * (c1 + th * (c2 + th * (c3 + th * c4)));
   }
 };
