@@ -38,7 +38,7 @@ template <const ExplicitPairTableau& T>
 class ExplicitPair : public OneStepMethod {
  protected:
   ExplicitPair(OdeSystem& system, const SolverOptions& options, double t0, const double* y0)
-      : OneStepMethod(system, options, t0, y0, "RK"), dense_(5 * static_cast<size_t>(n_)), ewt_(n_), err_(n_), ytmp_(n_) {
+      : OneStepMethod(system, options, t0, y0, "RK"), dense_(5 * static_cast<size_t>(n_)), ewt_(n_), ytmp_(n_) {
     for (auto& k : k_) k.assign(n_, 0.0);
   }
 
@@ -118,34 +118,26 @@ class ExplicitPair : public OneStepMethod {
   // step's end exactly).
   template <int S>
   int stage(double h, double t_end, const double* y, double* yt, const double* const* k) {
-    if (n_ == 8) stage_state<S, 8>(n_, h, y, yt, k);
-    else if (n_ == 14) stage_state<S, 14>(n_, h, y, yt, k);
+    if (S <= 4 && n_ == 8) stage_state<S, 8>(n_, h, y, yt, k);
+    else if (S <= 4 && n_ == 14) stage_state<S, 14>(n_, h, y, yt, k);
     else stage_state<S, 0>(n_, h, y, yt, k);
     return call_rhs(S >= 5 ? t_end : t_ + T.c[S] * h, yt, k_[S].data());
   }
   // The trial state yt (restrict: it overlaps neither y nor a stage, so GCC vectorises the
   // loop without testing the pointers for overlap at run time). N: the state count at
-  // compile time for the common sizes (8: the incompressible roll plane, 14: the full
-  // vehicle), fully unrolled; 0: n.
+  // compile time (0: n), fully unrolled; used for the common sizes (8: the incompressible
+  // roll plane, 14: the full vehicle) in stages 3-5 only: GCC 12 left the longer sums
+  // scalar when unrolled (callgrind, /work/notes/s6/perstep.md).
   template <int S, int N>
   static void stage_state(int n, double h, const double* __restrict y, double* __restrict yt, const double* const* k) {
     const int m = N > 0 ? N : n;
     for (int i = 0; i < m; ++i) yt[i] = y[i] + h * row_sum<S>(k, i, std::make_index_sequence<S - 1>{});
-  }
-  // The error estimate's weighted terms d_i = h sum_j e_j k_j[i] / w_i, vectorised (their
-  // squares are summed in order by the caller, so the norm is the same to the bit).
-  template <int N>
-  static void error_terms(int n, double h, const double* const* k, const double* __restrict ewt,
-                          double* __restrict d) {
-    const int m = N > 0 ? N : n;
-    for (int i = 0; i < m; ++i) d[i] = h * row_sum<7>(k, i, std::make_index_sequence<6>{}) * ewt[i];
   }
 
   std::array<std::vector<double>, 7> k_;  // (n) stages; k_[0] = f(t_, y_) (first same as last)
   bool have_f_{false};
   double facold_{1e-4};       // the previous accepted step's error (PI controller)
   std::vector<double> ewt_;   // (n) error weights
-  std::vector<double> err_;   // (n) the weighted error estimate of the step
   Eigen::VectorXd ytmp_;      // (n) the trial state (swapped with y_ on acceptance)
 };
 
@@ -227,12 +219,11 @@ void ExplicitPair<T>::step(double tstop) {
       reject_rhs_failure(h, rhs_cause);
       continue;
     }
-    double* d = err_.data();  // the error estimate, weighted
-    if (n == 8) error_terms<8>(n, h, k, ewt_.data(), d);
-    else if (n == 14) error_terms<14>(n, h, k, ewt_.data(), d);
-    else error_terms<0>(n, h, k, ewt_.data(), d);
     double err = 0.0;
-    for (int i = 0; i < n; ++i) err += d[i] * d[i];
+    for (int i = 0; i < n; ++i) {
+      const double d = h * row_sum<7>(k, i, std::make_index_sequence<6>{}) * ewt_[i];  // the error estimate
+      err += d * d;
+    }
     err = std::sqrt(err / n);
     double h_new = 0.0;
     if (!pi_step_control(err, h, facold_, h_new)) continue;
