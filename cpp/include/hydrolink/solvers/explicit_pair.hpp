@@ -165,10 +165,11 @@ size_t ExplicitPair<T>::fill_outputs(const double* times, size_t k, size_t end, 
   // Row by row: a segment's rows are contiguous (output j's states at data + j count), so
   // each output's values of a segment are one short loop over its states at one theta,
   // fixed-size at the model's segment sizes (4: the roll plane's q and qd, 7: the full
-  // vehicle's), which the compiler unrolls and vectorises across states with the
-  // coefficients in registers (state by state with a strided store this cost 194
-  // instructions an output of the roll plane; callgrind, /work/notes/s6/perstep.md). The
-  // same arithmetic per value as interpolate(), so the same bits.
+  // vehicle's), two states at a time with the coefficients in registers (write_rows).
+  // State by state with a strided store, GCC vectorised across outputs with transposes and
+  // spills: 169 instructions an output of the roll plane's tsit5 run against 112 now
+  // (callgrind, /work/notes/s6/perstep.md). The same arithmetic per value as
+  // interpolate(), so the same bits.
   const double t_start = t_old_, t_stop = t_, span = t_stop - t_start;
   constexpr size_t kChunk = 32;
   double theta[kChunk];
