@@ -56,6 +56,42 @@ class ExplicitPair : public OneStepMethod {
   size_t fill_outputs(const double* times, size_t k, size_t end, const OutputRows& rows, Value value) const;
 
  private:
+  // fill_outputs' rows of one segment: out[j count + c] = the state first + c at theta[j],
+  // j < m; C = count at compile time (C = 0: any count).
+  template <int C, class Value>
+  void write_rows(int first, int count, const double* theta, size_t m, double* out, Value value) const {
+    const int N = n_;
+    const double* dc = dense_.data() + first;
+    if constexpr (C > 0) {
+      // Two states at a time (an SSE2 register; the same operations per state as one at a
+      // time), the coefficients loaded once for all outputs; an odd last state alone.
+      using Pair = Eigen::Array2d;
+      constexpr int P = C / 2;
+      Pair c0[P], c1[P], c2[P], c3[P], c4[P];
+      for (int p = 0; p < P; ++p) {
+        c0[p] = Eigen::Map<const Pair>(dc + 2 * p);
+        c1[p] = Eigen::Map<const Pair>(dc + N + 2 * p);
+        c2[p] = Eigen::Map<const Pair>(dc + 2 * N + 2 * p);
+        c3[p] = Eigen::Map<const Pair>(dc + 3 * N + 2 * p);
+        c4[p] = Eigen::Map<const Pair>(dc + 4 * N + 2 * p);
+      }
+      const double s0 = dc[C - 1], s1 = dc[N + C - 1], s2 = dc[2 * N + C - 1], s3 = dc[3 * N + C - 1],
+                   s4 = dc[4 * N + C - 1];
+      for (size_t j = 0; j < m; ++j) {
+        const double th = theta[j];
+        double* row = out + j * C;
+        for (int p = 0; p < P; ++p) Eigen::Map<Pair>(row + 2 * p) = value(c0[p], c1[p], c2[p], c3[p], c4[p], th);
+        if constexpr (C % 2 == 1) row[C - 1] = value(s0, s1, s2, s3, s4, th);
+      }
+    } else {
+      for (size_t j = 0; j < m; ++j) {
+        const double th = theta[j];
+        double* row = out + j * static_cast<size_t>(count);
+        for (int c = 0; c < count; ++c) row[c] = value(dc[c], dc[N + c], dc[2 * N + c], dc[3 * N + c], dc[4 * N + c], th);
+      }
+    }
+  }
+
   void step(double tstop) final;  // one accepted step from t_, never past tstop
   // After a kink: f afresh (from the right), the PI controller's history forgotten; the
   // next step tries its last proposal.
@@ -82,8 +118,20 @@ class ExplicitPair : public OneStepMethod {
   // step's end exactly).
   template <int S>
   int stage(double h, double t_end, const double* y, double* yt, const double* const* k) {
-    for (int i = 0; i < n_; ++i) yt[i] = y[i] + h * row_sum<S>(k, i, std::make_index_sequence<S - 1>{});
+    if (S <= 4 && n_ == 8) stage_state<S, 8>(n_, h, y, yt, k);
+    else if (S <= 4 && n_ == 14) stage_state<S, 14>(n_, h, y, yt, k);
+    else stage_state<S, 0>(n_, h, y, yt, k);
     return call_rhs(S >= 5 ? t_end : t_ + T.c[S] * h, yt, k_[S].data());
+  }
+  // The trial state yt (restrict: it overlaps neither y nor a stage, so GCC vectorises the
+  // loop without testing the pointers for overlap at run time). N: the state count at
+  // compile time (0: n), fully unrolled; used for the common sizes (8: the incompressible
+  // roll plane, 14: the full vehicle) in stages 3-5 only: GCC 12 left the longer sums
+  // scalar when unrolled (callgrind, /work/notes/s6/perstep.md).
+  template <int S, int N>
+  static void stage_state(int n, double h, const double* __restrict y, double* __restrict yt, const double* const* k) {
+    const int m = N > 0 ? N : n;
+    for (int i = 0; i < m; ++i) yt[i] = y[i] + h * row_sum<S>(k, i, std::make_index_sequence<S - 1>{});
   }
 
   std::array<std::vector<double>, 7> k_;  // (n) stages; k_[0] = f(t_, y_) (first same as last)
@@ -107,16 +155,22 @@ size_t ExplicitPair<T>::fill_outputs(const double* times, size_t k, size_t end, 
   // y_ summed in absolute value below half the largest double: every output is finite.
   // Otherwise (a non-finite or huge coefficient: an overflow on the way) nothing is
   // written here and the caller's per-output check names the first non-finite sample.
-  double bound = 0.0;
-  for (double c : dense_) bound += std::fabs(c);
-  for (int i = 0; i < n_; ++i) bound += std::fabs(y_[i]);
+  // (Summed by Eigen in SSE2 pairs, not left to right: the bound only chooses between this
+  // path and the per-output one, which return the same values; a different rounding of a
+  // sum can move it by a few ulp, far inside the factor 2 of its margin. The sum left to
+  // right cost 30 instructions an output of the roll plane.)
+  const double bound = Eigen::Map<const Eigen::ArrayXd>(dense_.data(), static_cast<Eigen::Index>(dense_.size())).abs().sum() +
+                       y_.array().abs().sum();
   if (!(bound <= 0.5 * std::numeric_limits<double>::max())) return 0;
-  // State by state over a chunk of outputs: a state's five coefficients stay in registers
-  // and each value is one Horner evaluation and a store (output by output, with a loop per
-  // row segment, this cost 250 instructions an output against interpolate()'s 128).
-  const int n = n_;
+  // Row by row: a segment's rows are contiguous (output j's states at data + j count), so
+  // each output's values of a segment are one short loop over its states at one theta,
+  // fixed-size at the model's segment sizes (4: the roll plane's q and qd, 7: the full
+  // vehicle's), two states at a time with the coefficients in registers (write_rows).
+  // State by state with a strided store, GCC vectorised across outputs with transposes and
+  // spills: 169 instructions an output of the roll plane's tsit5 run against 112 now
+  // (callgrind, /work/notes/s6/perstep.md). The same arithmetic per value as
+  // interpolate(), so the same bits.
   const double t_start = t_old_, t_stop = t_, span = t_stop - t_start;
-  const double* dc = dense_.data();
   constexpr size_t kChunk = 32;
   double theta[kChunk];
   for (size_t j0 = k; j0 < last; j0 += kChunk) {
@@ -131,14 +185,11 @@ size_t ExplicitPair<T>::fill_outputs(const double* times, size_t k, size_t end, 
     const size_t interpolated = at_end ? m - 1 : m;
     for (int s = 0; s < rows.segments; ++s) {
       const OutputRows::Segment seg = rows.segment[s];
-      const size_t stride = static_cast<size_t>(seg.count);
-      for (int c = 0; c < seg.count; ++c) {
-        const int i = seg.first + c;
-        const double c0 = dc[i], c1 = dc[n + i], c2 = dc[2 * n + i], c3 = dc[3 * n + i], c4 = dc[4 * n + i];
-        double* out = seg.data + j0 * stride + c;
-        for (size_t jj = 0; jj < interpolated; ++jj) out[jj * stride] = value(c0, c1, c2, c3, c4, theta[jj]);
-        if (at_end) out[(m - 1) * stride] = y_[i];
-      }
+      double* out = seg.data + j0 * static_cast<size_t>(seg.count);
+      if (seg.count == 4) write_rows<4>(seg.first, 4, theta, interpolated, out, value);
+      else if (seg.count == 7) write_rows<7>(seg.first, 7, theta, interpolated, out, value);
+      else write_rows<0>(seg.first, seg.count, theta, interpolated, out, value);
+      if (at_end) std::copy(y_.data() + seg.first, y_.data() + seg.first + seg.count, out + interpolated * seg.count);
     }
   }
   return last - k;
