@@ -57,9 +57,6 @@ VehicleModel Instance::build_model() const {
 void Instance::build_models() {
   auto model = std::make_unique<VehicleModel>(build_model());
   if (fidelity_ == Fidelity::kCompressible) (void)model->compressible();  // throws if outside that model
-  VehicleModelParams linear = model->params();
-  linear.tyre_lift_off = false;
-  linear_tyres_ = std::make_unique<VehicleModel>(std::move(linear));
   model_ = std::move(model);
 }
 
@@ -67,7 +64,7 @@ void Instance::build_models() {
 // state kept. Refused (the old value and model kept) if the design is invalid or the new
 // model's rest state differs from the old one's (the state would change its meaning).
 Status Instance::rebuild(const RealField& f, double old, const std::string& value) {
-  std::unique_ptr<VehicleModel> keep = std::move(model_), keep_linear = std::move(linear_tyres_);
+  std::unique_ptr<VehicleModel> keep = std::move(model_);
   std::string why;
   try {
     build_models();
@@ -81,7 +78,6 @@ Status Instance::rebuild(const RealField& f, double old, const std::string& valu
   }
   *f.value = old;
   model_ = std::move(keep);
-  linear_tyres_ = std::move(keep_linear);
   return error(f.key + " = " + value + " refused: " + why);
 }
 
@@ -138,7 +134,6 @@ Status Instance::reset() {
   return guard("reset", [&] {
     read_parameter_file(resources_ + "/parameters.txt", file_);
     model_.reset();
-    linear_tyres_.reset();
     initialized_ = failed_ = event_mode_ = false;
     road_ = {};
     initial_state_.clear();
@@ -411,24 +406,15 @@ Status Instance::get_event_indicators(double* z, size_t n) {
       if (log_) log_(Status::kDiscard, "logStatusDiscard", "state outside the model at t = " + std::to_string(t_) + ": " + sys.failure_cause());
       return Status::kDiscard;
     }
-    const VehicleModel::Workspace& ws = sys.workspace();
-    const StaticEquilibrium& eq = model_->equilibrium();
+    VehicleModel::Workspace& ws = sys.workspace();
     const int ns = model_->num_stations();
-    double ft[kMaxStations];
-    linear_tyres_->tyre_forces(ex, t_, y_.data(), ft);  // F - F_static of the tyre that can pull
+    // The tyre's and the end stop's switches: the core's, as the solvers land on them.
+    double g[VehicleModel::kSwitchesPerStation * kMaxStations];
+    model_->switching_functions(ex, ws, t_, y_.data(), g);
     for (int s = 0; s < ns; ++s) {
       double* e = z + kIndicatorsPerStation * s;
-      e[0] = eq.tyre_load[s] + ft[s];  // the contact law's switch: F = 0 (phi(F) > 0 iff F > 0)
-      const StrutParams& sp = model_->params().struts[s];
-      // As VehicleModel::end_stops: the stop's compression d beyond the travel while free
-      // (d <= 0), its force F = k d + k3 d^3 + c d' over k once reached: > 0 exactly while
-      // the stop pushes (it lets go where F falls through 0, before d does when leaving fast).
-      const double dz = ws.z[s] - eq.deflection[s];
-      const double bump = -dz - sp.bump_travel, reb = dz - sp.rebound_travel;
-      const double reach = bump > 0.0 ? bump : std::max(bump, reb), rate = bump > 0.0 ? -ws.zd[s] : ws.zd[s];
-      const double k = sp.stop_stiffness > 0.0 ? sp.stop_stiffness : 1.0;
-      e[1] = reach > 0.0 ? ((sp.stop_stiffness + sp.stop_cubic_stiffness * reach * reach) * reach + sp.stop_damping * rate) / k
-                         : reach;
+      e[0] = g[VehicleModel::kSwitchesPerStation * s];
+      e[1] = g[VehicleModel::kSwitchesPerStation * s + 1];
       e[2] = e[3] = 1.0;  // no multistage damper at the station: never switches
       const DamperSpec& d = file_.model == "full-vehicle" ? file_.full.dampers[s] : file_.design.dampers[s];
       if (d.kind != DamperKind::kMultiStage) continue;
@@ -557,7 +543,7 @@ Status Instance::unpack(const std::vector<double>& d) {
         throw;
       }
     }
-    if (!initialized) model_.reset(), linear_tyres_.reset();
+    if (!initialized) model_.reset();
     if (initialized && y.size() != static_cast<size_t>(model_->state_size(fidelity_)))
       return error("set FMU state: the state has " + std::to_string(y.size()) + " values, the model " +
                    std::to_string(model_->state_size(fidelity_)));

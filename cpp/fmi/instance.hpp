@@ -77,9 +77,9 @@ class Instance {
   Status get_nominal_states(double* x, size_t n) const;
   // Model exchange: the importer's event mode (tunable parameters are set in it).
   void set_event_mode(bool on) { event_mode_ = on; }
-  // Per station: the linear tyre force F (in contact while > 0), the end stops' (their
-  // reach d while free, their force over the stop stiffness once reached: a stop pushes
-  // while > 0), and for a
+  // Per station: VehicleModel::switching_functions (the tyre force F before the contact law,
+  // in contact while > 0; the end stops' reach d while free, their force over the stop
+  // stiffness once reached: a stop pushes while > 0), and for a
   // multistage damper |p_23| - p_01 and |p_23| - p_02 (its stage-I/II and II/III switches).
   static constexpr unsigned kIndicatorsPerStation = 4;
   size_t num_event_indicators() const { return kIndicatorsPerStation * stations_; }
@@ -108,7 +108,7 @@ class Instance {
   void refresh_outputs();
   VehicleModel build_model() const;  // from the file's design (roll plane or full vehicle)
   Status rebuild(const RealField& f, double old, const std::string& value);  // after a tunable set
-  void build_models();               // model_ and linear_tyres_ from the design
+  void build_models();               // model_ from the design
   bool is_input(unsigned vr) const { return vr >= kInputBase && vr < kInputBase + num_inputs_; }
   double* input(unsigned i);         // the i-th input's value (0-based), or its rate with rate = true
   double* input_rate(unsigned i);
@@ -118,7 +118,6 @@ class Instance {
   Logger log_;
   ParameterFile file_;
   std::unique_ptr<VehicleModel> model_;
-  std::unique_ptr<VehicleModel> linear_tyres_;  // the same without lift-off: the tyre indicator
   Fidelity fidelity_{Fidelity::kIncompressible};
   SolverOptions options_;
   bool initialized_{false}, failed_{false}, stale_{false}, event_mode_{false};

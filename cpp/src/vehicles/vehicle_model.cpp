@@ -1,5 +1,6 @@
 #include "hydrolink/vehicles/vehicle_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -403,13 +404,33 @@ void VehicleModel::strut_motion_n(const double* y, Workspace& ws) const {
   }
 }
 
-void VehicleModel::tyre_forces(const Excitation& ex, double t, const double* y, double* ft, double* slope) const {
-  if (num_axles() == 1) tyre_forces_n<1>(ex, t, y, ft, slope);
-  else tyre_forces_n<2>(ex, t, y, ft, slope);
+void VehicleModel::tyre_forces(const Excitation& ex, double t, const double* y, double* ft, double* slope,
+                               double* contact) const {
+  if (num_axles() == 1) tyre_forces_n<1>(ex, t, y, ft, slope, contact);
+  else tyre_forces_n<2>(ex, t, y, ft, slope, contact);
+}
+
+void VehicleModel::switching_functions(const Excitation& ex, Workspace& ws, double t, const double* y,
+                                       double* g) const {
+  strut_motion(y, ws);
+  double ft[kMaxStations], contact[kMaxStations];
+  tyre_forces(ex, t, y, ft, nullptr, contact);
+  for (int s = 0; s < num_stations(); ++s) {
+    const StrutParams& sp = params_.struts[s];
+    const double dz = ws.z[s] - eq_.deflection[s];
+    const double bump = -dz - sp.bump_travel, reb = dz - sp.rebound_travel;
+    const double reach = bump > 0.0 ? bump : std::max(bump, reb), rate = bump > 0.0 ? -ws.zd[s] : ws.zd[s];
+    const double k = sp.stop_stiffness > 0.0 ? sp.stop_stiffness : 1.0;
+    g[kSwitchesPerStation * s] = contact[s];
+    g[kSwitchesPerStation * s + 1] =
+        reach > 0.0 ? ((sp.stop_stiffness + sp.stop_cubic_stiffness * reach * reach) * reach + sp.stop_damping * rate) / k
+                    : reach;
+  }
 }
 
 template <int NA>
-void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft, double* slope) const {
+void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft, double* slope,
+                                 double* contact) const {
   using L = Layout<NA>;
   for (int a = 0; a < NA; ++a) {
     PerSide xt, xtd;
@@ -439,6 +460,7 @@ void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y
         dphi = f * (4.0 * w - 3.0 * f) / (w * w);
       }
       if (slope) slope[s] = dphi;
+      if (contact) contact[s] = f;
     }
   }
 }

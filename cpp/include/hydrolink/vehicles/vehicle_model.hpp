@@ -210,7 +210,19 @@ class VehicleModel {
   // Tyre force increments over static (positive pushing the axle up) at state y, time t,
   // after the contact law (>= -static load with lift-off); slope (optional): d phi / d F
   // of each station's contact law (1 in full contact, 0 off the ground).
-  void tyre_forces(const Excitation& ex, double t, const double* y, double* ft, double* slope = nullptr) const;
+  // contact (optional): each station's total force F before the contact law.
+  void tyre_forces(const Excitation& ex, double t, const double* y, double* ft, double* slope = nullptr,
+                   double* contact = nullptr) const;
+
+  // The switches of the right-hand side at state y, time t (ws: scratch), the one definition
+  // the solvers' event landing (VehicleSystem::switches) and the FMU's event indicators use,
+  // kSwitchesPerStation a station: g[2s] the tyre's total force F before the contact law
+  // (off the ground where F <= 0), g[2s + 1] the end stop's: its compression d beyond the
+  // travel while free (<= 0), its force F = k d + k3 d^3 + c d' over k once reached (> 0
+  // exactly while the stop pushes; it lets go where F falls through 0, before d does when
+  // leaving fast). As end_stops() and tyre_forces().
+  static constexpr int kSwitchesPerStation = 2;
+  void switching_functions(const Excitation& ex, Workspace& ws, double t, const double* y, double* g) const;
 
  private:
   void solve_equilibrium();
@@ -232,7 +244,7 @@ class VehicleModel {
   template <int NA> void strut_motion_n(const double* y, Workspace& ws) const;
   template <int NA> void end_stops_n(Workspace& ws) const;
   template <int NA> void tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft,
-                                       double* slope) const;
+                                       double* slope, double* contact = nullptr) const;
   // Generalised accelerations from the strut forces (one unit each, absolute, end stops in
   // ws.stop) and the inputs.
   template <int NA> void accelerations_n(const Excitation& ex, double t, const double* y, const double* strut_force,
