@@ -355,6 +355,16 @@ def full_vehicle_figure(runs: Mapping[str, FullResult], title: str) -> Figure:
         a.grid(True, alpha=0.3)
     for a in ax[2]:
         a.set_xlabel("Time [s]")
+    # A symmetric manoeuvre (a twist, pure bounce) leaves a body coordinate at round-off
+    # (1e-17): autoscaled, that noise would look like a response, so such a panel keeps a
+    # physical scale and says what it shows.
+    for a, key, unit, scale in ((ax[0, 0], "bounce", "m", 1e-3), (ax[1, 0], "pitch", "rad", 1e-3),
+                                (ax[2, 0], "roll", "rad", 1e-3)):
+        peak = max((float(np.max(np.abs(getattr(r, key)))) for r in runs.values()), default=0.0)
+        if peak < 1e-9:
+            a.set_ylim(-scale, scale)
+            a.text(0.5, 0.8, f"zero to round-off: |{key}| <= {peak:.0e} {unit}", transform=a.transAxes,
+                   ha="center", fontsize=8)
     ax[0, 0].legend(fontsize=7)
     ax[0, 1].legend(fontsize=6, ncol=2)
     fig.suptitle(title)
