@@ -52,17 +52,4 @@ void Tsitouras5::form_dense(double h, const double* y, const double*, const doub
   tsit5_dense(n_, h, y, k[0], k[1], k[2], k[3], k[4], k[5], k[6], dc, dc + n, dc + 2 * n, dc + 3 * n, dc + 4 * n);
 }
 
-void Tsitouras5::interpolate(double t, double* y) const {
-  const int n = n_;
-  const double th = (t - t_old_) / (t_ - t_old_);
-  const double* dc = dense_.data();
-  for (int i = 0; i < n; ++i) y[i] = value(dc[i], dc[n + i], dc[2 * n + i], dc[3 * n + i], dc[4 * n + i], th);
-}
-
-size_t Tsitouras5::dense_outputs(const double* times, size_t k, size_t end, const OutputRows& rows) {
-  return fill_outputs(times, k, end, rows, [](const auto& c0, const auto& c1, const auto& c2, const auto& c3, const auto& c4, double theta) {
-    return value(c0, c1, c2, c3, c4, theta);  // inlined into the loop (a lambda, not a pointer)
-  });
-}
-
 }  // namespace hydrolink

@@ -34,8 +34,26 @@ struct ExplicitPairTableau {
 // T: the pair's tableau, a constexpr object, so that every coefficient is a constant of
 // the step's code (a runtime table cost 14-30 % more CPU in a states-only dopri5 run of
 // IC-3, best of 40: 2.08-2.36 ms against 1.82 ms for the hand-written stages).
-template <const ExplicitPairTableau& T>
+// Form: the pair's continuous extension of one state on the last step from its five
+// coefficients in dense_, a struct with `template <class V> static V value(c0, .., c4, theta)`
+// (V: double, or a pair of states at once, Eigen::Array2d: the same operations per state).
+template <const ExplicitPairTableau& T, class Form>
 class ExplicitPair : public OneStepMethod {
+ public:
+  void interpolate(double t, double* y) const final {
+    const int n = n_;
+    const double theta = (t - t_old_) / (t_ - t_old_);
+    const double* dc = dense_.data();
+    for (int i = 0; i < n; ++i)
+      y[i] = Form::value(dc[i], dc[n + i], dc[2 * n + i], dc[3 * n + i], dc[4 * n + i], theta);
+  }
+  size_t dense_outputs(const double* times, size_t k, size_t end, const OutputRows& rows) final {
+    return fill_outputs(times, k, end, rows,
+                        [](const auto& c0, const auto& c1, const auto& c2, const auto& c3, const auto& c4, double theta) {
+                          return Form::value(c0, c1, c2, c3, c4, theta);  // inlined into the loop
+                        });
+  }
+
  protected:
   ExplicitPair(OdeSystem& system, const SolverOptions& options, double t0, const double* y0)
       : OneStepMethod(system, options, t0, y0, "RK"), dense_(5 * static_cast<size_t>(n_)), ewt_(n_), ytmp_(n_) {
@@ -141,9 +159,9 @@ class ExplicitPair : public OneStepMethod {
   Eigen::VectorXd ytmp_;      // (n) the trial state (swapped with y_ on acceptance)
 };
 
-template <const ExplicitPairTableau& T>
+template <const ExplicitPairTableau& T, class Form>
 template <class Value>
-size_t ExplicitPair<T>::fill_outputs(const double* times, size_t k, size_t end, const OutputRows& rows,
+size_t ExplicitPair<T, Form>::fill_outputs(const double* times, size_t k, size_t end, const OutputRows& rows,
                                      Value value) const {
   if (!have_dense_) return 0;
   size_t last = k;
@@ -195,8 +213,8 @@ size_t ExplicitPair<T>::fill_outputs(const double* times, size_t k, size_t end, 
   return last - k;
 }
 
-template <const ExplicitPairTableau& T>
-void ExplicitPair<T>::step(double tstop) {
+template <const ExplicitPairTableau& T, class Form>
+void ExplicitPair<T, Form>::step(double tstop) {
   const int n = n_;
   explicit_step_start(tstop, k_[0].data(), have_f_, ytmp_.data(), k_[1].data(), ewt_.data());
   const double* y = y_.data();

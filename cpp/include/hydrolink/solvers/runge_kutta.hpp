@@ -50,22 +50,23 @@ inline constexpr ExplicitPairTableau tableau{
     {e1, 0.0, e3, e4, e5, e6, e7}};
 }  // namespace dormand_prince
 
-class DormandPrince final : public ExplicitPair<dormand_prince::tableau> {
- public:
-  DormandPrince(OdeSystem& system, const SolverOptions& options, double t0, const double* y0);
-
- private:
-  void form_dense(double h, const double* y, const double* yt, const double* const* k) override;  // DOPRI5's CONTD5
-  void interpolate(double t, double* y) const override;
-  size_t dense_outputs(const double* times, size_t k, size_t end, const OutputRows& rows) override;
-  // A state's dense output at theta from its five coefficients (CONTD5's form).
-  // V: double, or a pair of states at once (Eigen::Array2d, ExplicitPair::fill_outputs),
-  // the same operations per state.
+namespace dormand_prince {
+// A state's dense output at theta from its five coefficients (CONTD5's form).
+struct DenseForm {
   template <class V>
   static V value(const V& c0, const V& c1, const V& c2, const V& c3, const V& c4, double theta) {
     const double theta1 = 1.0 - theta;
     return c0 + theta * (c1 + theta1 * (c2 + theta * (c3 + theta1 * c4)));
   }
+};
+}  // namespace dormand_prince
+
+class DormandPrince final : public ExplicitPair<dormand_prince::tableau, dormand_prince::DenseForm> {
+ public:
+  DormandPrince(OdeSystem& system, const SolverOptions& options, double t0, const double* y0);
+
+ private:
+  void form_dense(double h, const double* y, const double* yt, const double* const* k) override;  // DOPRI5's CONTD5
 };
 
 }  // namespace hydrolink

@@ -49,22 +49,23 @@ inline constexpr ExplicitPairTableau tableau{
     {e1, e2, e3, e4, e5, e6, e7}};
 }  // namespace tsitouras
 
-class Tsitouras5 final : public ExplicitPair<tsitouras::tableau> {
+namespace tsitouras {
+// y(t_old_ + theta h) = y_old + h sum_i b_i(theta) k_i (Tsitouras 2011, Sec. 4), kept as a
+// polynomial in theta per state: a state's dense output from its five coefficients (Horner).
+struct DenseForm {
+  template <class V>
+  static V value(const V& c0, const V& c1, const V& c2, const V& c3, const V& c4, double th) {
+    return c0 + th * (c1 + th * (c2 + th * (c3 + th * c4)));
+  }
+};
+}  // namespace tsitouras
+
+class Tsitouras5 final : public ExplicitPair<tsitouras::tableau, tsitouras::DenseForm> {
  public:
   Tsitouras5(OdeSystem& system, const SolverOptions& options, double t0, const double* y0);
 
  private:
   void form_dense(double h, const double* y, const double* yt, const double* const* k) override;
-  // y(t_old_ + theta h) = y_old + h sum_i b_i(theta) k_i (Tsitouras 2011, Sec. 4).
-  void interpolate(double t, double* y) const override;
-  size_t dense_outputs(const double* times, size_t k, size_t end, const OutputRows& rows) override;
-  // A state's dense output at theta from its five coefficients (Horner in theta).
-  // V: double, or a pair of states at once (Eigen::Array2d, ExplicitPair::fill_outputs),
-  // the same operations per state.
-  template <class V>
-  static V value(const V& c0, const V& c1, const V& c2, const V& c3, const V& c4, double th) {
-    return c0 + th * (c1 + th * (c2 + th * (c3 + th * c4)));
-  }
 };
 
 }  // namespace hydrolink
