@@ -175,7 +175,21 @@ void register_model(py::module_& m) {
                                        "volume, chamber volume or pressure is not positive)");
              return j;
            },
-           py::arg("fidelity"), py::arg("y"), "Jacobian df/dy of the state derivative (no inputs), e.g. at rest_state().");
+           py::arg("fidelity"), py::arg("y"), "Jacobian df/dy of the state derivative (no inputs), e.g. at rest_state().")
+      .def(
+      "derivatives",
+      [](const VehicleModel& r, Fidelity fidelity, const std::vector<double>& y) {
+        const int n = r.state_size(fidelity);
+        if (static_cast<int>(y.size()) != n)
+          throw std::invalid_argument("y: expected " + std::to_string(n) + " values, got " + std::to_string(y.size()));
+        auto ws = r.make_workspace(fidelity);
+        Eigen::VectorXd ydot(n);
+        if (r.derivatives(Excitation{}, ws, 0.0, y.data(), ydot.data()) != 0)
+          throw std::domain_error("derivatives: the state is outside the model (a gas volume, chamber volume or "
+                                  "pressure is not positive)");
+        return ydot;
+      },
+      py::arg("fidelity"), py::arg("y"), "The state derivative dy/dt at state y with no inputs (the right-hand side).");
   m.def("RollPlaneModel", [](const Design& d) { return VehicleModel(build_params(d)); }, py::arg("design"),
         "The one-axle (roll-plane) build of the vehicle model.");
 }

@@ -387,15 +387,32 @@ def sweep(args: argparse.Namespace) -> int:
 
 # -- check ----------------------------------------------------------------------------------
 
+def _check_arguments(p: argparse.ArgumentParser) -> None:
+    _vehicle_argument(p)
+    p.add_argument("--strict", action="store_true",
+                   help="treat every warning (a value outside its usual range: a wrong unit?) as an error: exit 2")
+
+
 @subcommand("check", "validate a vehicle file (keys, units, ranges, circuits, static equilibrium)",
             "Read the file as 'hydrolink run' would: every key, unit and range, the circuits, and\n"
-            "the static equilibrium. Prints 'ok' or the first error (file:line: key: what).\n\n"
-            "examples:\n  hydrolink check my_vehicle.toml\n  hydrolink check truck",
-            _info_arguments)
+            "the static equilibrium. Prints every warning (a value outside its usual range, at\n"
+            "file:line: key), then 'ok' or the first error (file:line: key: what). --strict: any\n"
+            "warning fails the check (exit 2), for scripts and CI.\n\n"
+            "examples:\n  hydrolink check my_vehicle.toml\n  hydrolink check --strict truck",
+            _check_arguments)
 def check(args: argparse.Namespace) -> int:
-    v = _load(args.vehicle)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        v = _load(args.vehicle)
+    for w in caught:
+        _show_warning(w.message, w.category, w.filename, w.lineno)
+    n = len(caught)
+    if n and args.strict:
+        print(f"hydrolink check: {n} warning{'s' if n > 1 else ''} (--strict: treated as errors)", file=sys.stderr)
+        return BAD_INPUT
     kind = "roll-plane" if isinstance(v, Config) else f"full vehicle, layout {v.hydraulic_layout}"
-    print(f"{args.vehicle}: ok ({_label(v)}, {kind})")
+    tail = f", {n} warning{'s' if n > 1 else ''}" if n else ""
+    print(f"{args.vehicle}: ok ({_label(v)}, {kind}{tail})")
     return OK
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from numbers import Real
 from typing import Optional, Tuple, Union
@@ -117,6 +117,9 @@ class Config:
     _model: Optional[_core.VehicleModel] = field(default=None, init=False, repr=False, compare=False)
     #: the preset this configuration was made from (preset(), then replace()), or None
     _preset: Optional[str] = field(default=None, init=False, repr=False, compare=False)
+    #: the vehicle file this configuration was read from, (file, text), kept by replace(): what
+    #: save_vehicle edits, keeping its comments, units and layout
+    _source: Optional[Tuple[str, str]] = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
@@ -188,8 +191,23 @@ class Config:
         assert self._model is not None  # built by __post_init__, which every construction runs
         return self._model
 
-    def replace(self, **changes: object) -> Config:
-        """A validated copy with some fields changed: ``cfg.replace(orifice_area=2e-4)``."""
+    def get(self, path: str) -> object:
+        """The value at a key path of the configuration's vehicle file (SI):
+        ``cfg.get("strut.orifice_area")``, ``cfg.get("vehicle.sprung_mass")``."""
+        assert _path_get is not None, "hydrolink.vehicle_file registers the path access on import"
+        return _path_get(self, path)
+
+    def replace(self, paths: Optional[Mapping[str, object]] = None, /, **changes: object) -> Config:
+        """A validated copy with some fields changed: ``cfg.replace(orifice_area=2e-4)``, or
+        values at key paths of its vehicle file, checked as the file would be:
+        ``cfg.replace({"strut.orifice_area": "200 mm^2", "vehicle.sprung_mass": 12e3})``."""
+        if paths is not None:
+            if changes:
+                raise ValueError("replace: expected a mapping of key paths or field=value arguments, not both")
+            assert _path_replace is not None, "hydrolink.vehicle_file registers the path access on import"
+            new_cfg = _path_replace(self, paths)
+            assert isinstance(new_cfg, Config)
+            return new_cfg
         names = {f.name for f in dataclasses.fields(self) if not f.name.startswith("_")}
         unknown = sorted(set(changes) - names)
         if unknown:
@@ -198,6 +216,7 @@ class Config:
         # caller passes is not known statically.
         new = dataclasses.replace(self, **changes)  # type: ignore[arg-type]
         object.__setattr__(new, "_preset", self._preset)
+        object.__setattr__(new, "_source", self._source)
         return new
 
     @property
@@ -304,26 +323,32 @@ def _short(value: object) -> str:
     return repr(value) if isinstance(value, str) else str(value)
 
 
-def _number(name: str, value: object) -> float:
-    """``value`` as a finite float, or a ValueError naming ``name`` (also hardware.py's)."""
+def _number(name: str, value: object, inf_ok: bool = False) -> float:
+    """``value`` as a finite float (or +inf where ``inf_ok``: an end stop's travel, no stop),
+    or a ValueError naming ``name`` (also hardware.py's)."""
     if isinstance(value, bool) or not isinstance(value, Real):
         raise ValueError(f"{name}: expected a number, got {value!r}")
     try:
         number = float(value)
     except OverflowError:  # an int beyond a float's range
         number = math.inf
-    if not math.isfinite(number):
-        raise ValueError(f"{name}: expected a finite number, got {value!r}")
+    if not math.isfinite(number) and not (inf_ok and number > 0):
+        raise ValueError(f"{name}: expected a finite number{' or inf (no stop)' if inf_ok else ''}, got {value!r}")
     return number
 
 
+#: Fields where +inf is a value: an end stop's travel (inf: no stop).
+_INF_OK = ("bump_travel", "rebound_travel")
+
+
 def _per_side(name: str, value: object) -> PerSide:
+    inf_ok = name in _INF_OK
     if isinstance(value, (tuple, list)):
         if len(value) != 2:
             raise ValueError(f"{name}: expected a number or a (left, right) pair, got {value!r}")
-        left, right = (_number(f"{name}[left]", value[0]), _number(f"{name}[right]", value[1]))
+        left, right = (_number(f"{name}[left]", value[0], inf_ok), _number(f"{name}[right]", value[1], inf_ok))
         return left if left == right else (left, right)
-    return _number(name, value)
+    return _number(name, value, inf_ok)
 
 
 #: The thesis' names of the five suspensions (Table 3.2), for plots and tables.
@@ -340,6 +365,11 @@ DISPLAY_NAMES = {
 #: presets (cpp/tools/generate_presets.py), which the C++ tests use.
 PRESETS = tuple(DISPLAY_NAMES)
 
+
+#: A vehicle's value at a key path, and a vehicle with values at key paths changed:
+#: hydrolink.vehicle_file registers them (the file's document resolves the paths).
+_path_get: Optional[Callable[[object, str], object]] = None
+_path_replace: Optional[Callable[[object, Mapping[str, object]], object]] = None
 
 #: Reads a preset's file: hydrolink.vehicle_file registers it when the package is imported
 #: (the file format builds Configs, so this module cannot import it).

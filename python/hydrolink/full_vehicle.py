@@ -26,19 +26,19 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
 
-from . import _core, _deprecated, dampers as _dampers, excitation, plausibility, validity
+from . import _core, _deprecated, config as _config_module, dampers as _dampers, excitation, plausibility, validity
 from ._field_docs import document_fields
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
 from .outputs import DERIVED, STATES, DerivedArrays, Outputs, RunInputs, output_names
 from .config import Config
-from .hardware import Axle, Circuit
+from .hardware import Axle, Circuit, Strut
 from .simulation import (JACOBIANS, METHODS, ON_ERROR, SimulationError, _run_stats, _simulation_error, _time_grid,
                          check_method, default_method)
 
@@ -81,6 +81,8 @@ class FullVehicle:
     circuits: Optional[Tuple[Circuit, ...]] = None
 
     _model: Optional[_core.VehicleModel] = field(default=None, init=False, repr=False, compare=False)
+    #: the vehicle file it was read from, (file, text), kept by replace() (save_vehicle edits it)
+    _source: Optional[Tuple[str, str]] = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if not isinstance(self.config, Config):
@@ -140,10 +142,28 @@ class FullVehicle:
             return self.name
         return self.config.name if self.config.name == self.hydraulic_layout else f"{self.config.name}-{self.hydraulic_layout}"
 
-    def replace(self, **changes: object) -> FullVehicle:
-        """A validated copy with some fields changed."""
+    def get(self, path: str) -> object:
+        """The value at a key path of the vehicle's file (SI): ``bus.get("axle.front.mass")``,
+        ``truck.get("strut.rear.orifice_area")``, ``truck.get("circuit[2].nodes[0].chamber")``."""
+        assert _config_module._path_get is not None, "hydrolink.vehicle_file registers the path access on import"
+        return _config_module._path_get(self, path)
+
+    def replace(self, paths: Optional[Mapping[str, object]] = None, /, **changes: object) -> FullVehicle:
+        """A validated copy with some fields changed (``bus.replace(wheelbase=5.5)``), or
+        values at key paths of its vehicle file, checked as the file would be (errors and
+        usual-range warnings name the path): ``truck.replace({"axle.front.tyre_stiffness":
+        "950 kN/m", "strut.rear.static_pressure": 3.1e6})``."""
+        if paths is not None:
+            if changes:
+                raise ValueError("replace: expected a mapping of key paths or field=value arguments, not both")
+            assert _config_module._path_replace is not None, "hydrolink.vehicle_file registers the path access"
+            new_vehicle = _config_module._path_replace(self, paths)
+            assert isinstance(new_vehicle, FullVehicle)
+            return new_vehicle
         # The values are checked by __post_init__ at run time, not known statically.
-        return dataclasses.replace(self, **changes)  # type: ignore[arg-type]
+        new = dataclasses.replace(self, **changes)  # type: ignore[arg-type]
+        object.__setattr__(new, "_source", self._source)
+        return new
 
     def to_design(self) -> _core.FullDesign:
         """The C++ design this vehicle builds its model from."""
@@ -168,15 +188,23 @@ class FullVehicle:
         v.levelling_time_constant = self.levelling_time_constant
         if self.axles is not None:
             v.axles = [a.to_core() for a in self.axles]
-            struts = [s for a in self.axles for s in a.struts()]  # FL, FR, RL, RR
-            v.struts = [s.to_core() for s in struts]
-            d.dampers = [_dampers.to_core(s.damper) for s in struts]
+            v.struts = [s.to_core() for s in self.station_struts()]
+            d.dampers = [_dampers.to_core(s.damper) for s in self.station_struts()]
         if self.circuits is not None:
-            d.circuits = [c.to_core() for c in self.circuits]
+            d.circuits = [c.to_core(self.station_struts()) for c in self.circuits]
         d.vehicle = v
         d.layout = self.hydraulic_layout
         d.name = self.label
         return d
+
+    def station_struts(self) -> Tuple[Strut, Strut, Strut, Strut]:
+        """The strut at each station (FL, FR, RL, RR): the axles' or, split from the
+        config, its left and right struts on both axles."""
+        if self.axles is not None:
+            (fl, fr), (rl, rr) = (a.struts() for a in self.axles)
+            return (fl, fr, rl, rr)
+        left, right = Strut.from_config(self.config, 0), Strut.from_config(self.config, 1)
+        return (left, right, left, right)
 
     def station_positions(self) -> FloatArray:
         """(x, y) [m] of each station's strut from the c.g.: x forward, y to the right."""
@@ -259,8 +287,8 @@ class FullResult(DerivedArrays):
             raw.failure_message, raw.failure_t, raw.failure_flag, raw.failure_state)
 
     def _findings(self) -> List[validity.Finding]:
-        return validity.detect(self, self.vehicle.config, angles=self._ANGLES, stations=STATIONS, sides=(0, 1, 0, 1),
-                               inputs=self._run_inputs())
+        return validity.detect(self, self.vehicle.config, angles=self._ANGLES, stations=STATIONS,
+                               struts=self.vehicle.station_struts(), inputs=self._run_inputs())
 
     # The same names as the roll-plane Result's: bounce, roll.
     @property

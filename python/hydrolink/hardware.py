@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from typing import Tuple, Union
+from typing import Any, Optional, Sequence, Tuple, Union
 
-from . import _core, dampers
+from . import _core, dampers, plausibility
 from ._field_docs import document_fields
 from .config import Config, PerSide, _number, _per_side as _pair
 from .dampers import Damper
@@ -59,19 +59,33 @@ class Strut:
     stop_stiffness: float = _stop_default("stop_stiffness")  #: N/m, k of the stops, >= 0
     stop_cubic_stiffness: float = _stop_default("stop_cubic_stiffness")  #: N/m^3, k3 of the stops, >= 0
     stop_damping: float = _stop_default("stop_damping")  #: N s/m, c of the stops, >= 0
+    #: -, the strut type's name (a vehicle file's [strut.<name>]; "": named for its first station when saved)
+    name: str = ""
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
             if f.name == "damper":
                 object.__setattr__(self, "damper", dampers.normalise(self.damper))
+            elif f.name == "name":
+                if not isinstance(self.name, str):
+                    raise ValueError(f"name: expected a string, got {self.name!r}")
             else:
-                object.__setattr__(self, f.name, _number(f.name, getattr(self, f.name)))
+                object.__setattr__(self, f.name, _number(f.name, getattr(self, f.name),
+                                                         inf_ok=f.name in ("bump_travel", "rebound_travel")))
+        if self.damper != "fixed":
+            # The orifice area is the fixed damper's: with another damper it changes nothing, and
+            # it holds the class default so that equal struts compare equal (and a saved file,
+            # which leaves it out, reads back equal).
+            object.__setattr__(self, "orifice_area", Strut.__dataclass_fields__["orifice_area"].default)
+        plausibility.check_fields("Strut", ((f.name, getattr(self, f.name)) for f in dataclasses.fields(self)
+                                            if f.name != "orifice_area" or self.damper == "fixed"))
 
     @classmethod
     def from_config(cls, config: Config, side: int) -> Strut:
         """The strut of ``config``'s left (``side`` 0) or right (1) side."""
         d = config.damper
-        return cls(**{k: config.side(k)[side] for k in STRUT_FIELDS}, damper=d[side] if isinstance(d, tuple) else d)
+        values: dict[str, Any] = {k: config.side(k)[side] for k in STRUT_FIELDS}
+        return cls(**values, damper=d[side] if isinstance(d, tuple) else d)
 
     def to_core(self) -> _core.StrutParams:
         s = _core.StrutParams()
@@ -114,6 +128,7 @@ class Axle:
             object.__setattr__(self, "strut", s[0] if s[0] == s[1] else (s[0], s[1]))
         elif not isinstance(s, Strut):
             raise ValueError(f"strut: expected a hl.Strut or a (left, right) pair of them, got {s!r}")
+        plausibility.check_fields("Axle", ((f.name, getattr(self, f.name)) for f in dataclasses.fields(self)))
 
     def struts(self) -> Tuple[Strut, Strut]:
         """(left, right) strut."""
@@ -177,33 +192,55 @@ class Node:
             raise ValueError(f"link: expected 'orifice' or 'pipe', got {self.link!r}")
         for k in ("pipe_length", "pipe_diameter"):
             object.__setattr__(self, k, _number(k, getattr(self, k)))
+        if self.link == "pipe":  # an orifice link has no pipe: its pipe fields are not used
+            plausibility.check_fields("Node", ((k, getattr(self, k)) for k in ("pipe_length", "pipe_diameter")))
 
 
 @dataclass(frozen=True)
 class Circuit:
     """One circuit of a netlist: a gas accumulator and a tree of chambers hanging from it
-    (parents before children). Chambers in no circuit are vented."""
+    (parents before children). Chambers in no circuit are vented. The accumulator's charge
+    is its own (``gas_volume``, ``gas_pressure``) or, where None, the charge of the strut
+    whose chamber is the circuit's first node: one value, read when the vehicle is built, so
+    a change of that strut's ``gas_volume`` or ``static_pressure`` changes the circuit."""
 
-    gas_volume: float  #: m^3, the accumulator's gas volume at design height, > 0
-    gas_pressure: float  #: Pa abs, its pressure at design height, > 0
+    gas_volume: Optional[float] = None  #: m^3, the accumulator's gas volume at design height, > 0 (None: the first chamber's strut's)
+    gas_pressure: Optional[float] = None  #: Pa abs, its pressure at design height, > 0 (None: the first chamber's strut's static_pressure)
     nodes: Tuple[Node, ...] = ()  #: -, the chambers, parents first
 
     def __post_init__(self) -> None:
         for k in ("gas_volume", "gas_pressure"):
-            object.__setattr__(self, k, _number(k, getattr(self, k)))
+            if getattr(self, k) is not None:
+                object.__setattr__(self, k, _number(k, getattr(self, k)))
         if not isinstance(self.nodes, (tuple, list)) or not all(isinstance(n, Node) for n in self.nodes):
             raise ValueError(f"nodes: expected a sequence of hl.Node, got {self.nodes!r}")
         object.__setattr__(self, "nodes", tuple(self.nodes))
+        if not self.nodes:
+            raise ValueError("nodes: expected one or more hl.Node (the chambers of the circuit), got none")
         seen: list[str] = []
         for i, n in enumerate(self.nodes):
             if n.parent != "accumulator" and n.parent not in seen:
                 raise ValueError(f"nodes[{i}].parent: expected 'accumulator' or the chamber of an earlier node "
                                  f"({', '.join(map(repr, seen)) or 'none yet'}), got {n.parent!r}")
             seen.append(n.chamber)
+        plausibility.check_fields("Circuit", ((k, getattr(self, k)) for k in ("gas_volume", "gas_pressure")))
 
-    def to_core(self) -> _core.Circuit:
+    @property
+    def first_station(self) -> int:
+        """The station (0 FL .. 3 RR) of the first node's chamber: the strut whose charge the
+        circuit takes where it has none of its own."""
+        return _chamber("chamber", self.nodes[0].chamber)[0]
+
+    def charge(self, struts: Sequence[Strut]) -> Tuple[float, float]:
+        """(gas_volume, gas_pressure) of the accumulator; ``struts``: the vehicle's four
+        station struts (FL, FR, RL, RR), for a charge the circuit takes from its first strut."""
+        first = struts[self.first_station]
+        return (first.gas_volume if self.gas_volume is None else self.gas_volume,
+                first.static_pressure if self.gas_pressure is None else self.gas_pressure)
+
+    def to_core(self, struts: Sequence[Strut]) -> _core.Circuit:
         c = _core.Circuit()
-        c.gas_volume, c.gas_pressure = self.gas_volume, self.gas_pressure
+        c.gas_volume, c.gas_pressure = self.charge(struts)
         order = [n.chamber for n in self.nodes]
         nodes = []
         for n in self.nodes:

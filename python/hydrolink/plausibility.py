@@ -29,6 +29,8 @@ thesis' 0.3 g: 5.2 m), and is flagged by its lateral offset.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import dataclasses
 import math
 import os
@@ -36,11 +38,12 @@ import sys
 import warnings
 from dataclasses import dataclass
 from types import FrameType
-from typing import Iterable, Optional, Tuple
+from typing import Iterable, Iterator, Optional, Tuple
 
+from . import schema
 from .validity_warning import ModelValidityWarning
 
-__all__ = ["Range", "RANGES", "check", "check_fields", "lane_change_offset", "markdown_table"]
+__all__ = ["Range", "RANGES", "check", "check_fields", "deferred", "hint", "lane_change_offset", "markdown_table"]
 
 
 @dataclass(frozen=True)
@@ -63,61 +66,65 @@ class Range:
         return f"{self.low:g} to {self.high:g} {self.unit}".rstrip()
 
 
-_C, _F, _X = "Config", "FullVehicle", "hl.excitation"
+_X = "hl.excitation"
+#: The inputs' rows' ``where``.
+X = _X
 
-#: The one table: (where, name) -> Range. Per-side fields are checked side by side.
-RANGES: dict[Tuple[str, str], Range] = {(r.where, r.name): r for r in (
-    # -- bodies and tyres (Table 3.1) --
-    Range(_C, "sprung_mass", 100.0, 1e5, "kg", "a small car's body (~800 kg) to a 40 t truck's"),
-    Range(_C, "unsprung_mass", 10.0, 2e4, "kg", "a car's axle (~50 kg) to a truck's tandem; the thesis 3616 kg"),
-    Range(_C, "sprung_inertia", 50.0, 5e5, "kg m^2", "a car's roll inertia (~400) to a loaded truck's"),
-    Range(_C, "unsprung_inertia", 5.0, 5e4, "kg m^2", "a car's axle to a truck's; the thesis 3820"),
-    Range(_C, "tyre_stiffness", 5e4, 2e7, "N/m", "one car tyre (~2e5) to four truck tyres a side (the thesis 3.6e6)"),
-    Range(_C, "tyre_damping", 10.0, 1e5, "N s/m", "tyres are lightly damped (the thesis 9500)", zero_ok=True),
-    Range(_C, "strut_half_track", 0.2, 2.0, "m", "half the track of a narrow car's to a wide truck's (legal width 2.6 m)"),
-    Range(_C, "tyre_half_track", 0.3, 2.0, "m", "as strut_half_track; the thesis 1.03 m"),
-    Range(_C, "roll_centre_height", 0.01, 3.0, "m", "c.g. above the roll centre: a few cm (car) to 1-2 m (tall truck)",
-          zero_ok=True),
-    Range(_C, "gravity", 9.7, 9.9, "m/s^2", "on the Earth's surface 9.76 to 9.83"),
-    Range(_C, "anti_roll_stiffness", 1e3, 1e7, "N m/rad", "a car's bar (~2e4) to a truck's (the thesis 2.6e5)",
-          zero_ok=True),
-    # -- oil and gas --
-    Range(_C, "density", 600.0, 1200.0, "kg/m^3", "mineral oils ~850, water-glycol ~1070"),
-    Range(_C, "viscosity", 1e-3, 5.0, "Pa s", "hot thin oil to cold thick oil (the thesis 0.6)"),
-    Range(_C, "discharge_coefficient", 0.4, 1.0, "-", "sharp-edged orifices ~0.6, rounded ones up to 1"),
-    Range(_C, "atmospheric_pressure", 5e4, 1.1e5, "Pa", "5500 m altitude to sea level (absolute)"),
-    # -- struts (Table 3.2) --
-    Range(_C, "gas_volume", 5e-5, 0.05, "m^3", "a car's 0.4 L sphere to a truck's 20 L accumulator (the thesis 6.7 L)"),
-    Range(_C, "static_pressure", 2e5, 3e7, "Pa", "absolute: gas springs from 2 bar to hydro-pneumatic struts at 300 bar"),
-    Range(_C, "head_area", 1e-4, 0.1, "m^2", "an 11 mm to a 36 cm bore (the thesis 19 cm)"),
-    Range(_C, "rod_side_area", 1e-5, 0.1, "m^2", "the annulus of such a bore", zero_ok=True),
-    Range(_C, "orifice_area", 1e-7, 5e-3, "m^2", "0.1 mm^2 (a car's bleed) to 50 cm^2 (the thesis 3 cm^2)"),
-    Range(_C, "bump_travel", 0.01, 0.5, "m", "strut compression to the bump stop: a car's ~0.07 m to an off-road "
-          "truck's (inf: no stop, not checked)"),
-    Range(_C, "rebound_travel", 0.01, 0.5, "m", "strut extension to the rebound stop (inf: no stop, not checked)"),
-    Range(_C, "stop_stiffness", 1e3, 1e8, "N/m", "elastomer stops, linear part (the default 3e5)", zero_ok=True),
-    Range(_C, "stop_cubic_stiffness", 1e5, 1e12, "N/m^3", "elastomer stops, cubic part (the default 1.2e9)",
-          zero_ok=True),
-    Range(_C, "stop_damping", 10.0, 1e5, "N s/m", "elastomer stops' damping (the default 3000)", zero_ok=True),
-    Range(_C, "pipe_length", 0.1, 30.0, "m", "across one axle to the length of an articulated truck"),
-    Range(_C, "pipe_diameter", 2e-3, 0.1, "m", "a 2 mm hose to a 10 cm pipe (the thesis 3 cm)"),
-    # -- the full vehicle --
-    Range(_F, "wheelbase", 1.5, 15.0, "m", "a city car's (~2.3 m) to a long coach's (the default 6 m)"),
-    Range(_F, "body_length", 2.0, 25.0, "m", "a city car to an articulated bus"),
-    Range(_F, "body_mass", 100.0, 1e5, "kg", "as sprung_mass"),
-    Range(_F, "pitch_inertia", 100.0, 2e6, "kg m^2", "a car's (~1500) to a loaded coach's"),
-    Range(_F, "pitch_centre_height", 0.01, 3.0, "m", "as roll_centre_height", zero_ok=True),
+
+def _parameter_ranges() -> list[Range]:
+    """The rows of the Python API's parameter classes: each field's usual range from its
+    declaration in :mod:`hydrolink.schema` (the one place it is written)."""
+    out = []
+    for where, fields in schema.API_FIELDS.items():
+        for name, path in fields.items():
+            p = schema.lookup(path)
+            if p.plausible is not None:
+                out.append(Range(where, name, p.plausible.low, p.plausible.high, p.unit or "-", p.plausible.why,
+                                 p.plausible.zero_ok))
+    return out
+
+
+#: The one table: (where, name) -> Range: the parameters' (from the schema) and the inputs'.
+#: Per-side fields are checked side by side.
+RANGES: dict[Tuple[str, str], Range] = {(r.where, r.name): r for r in _parameter_ranges() + [
     # -- inputs --
     Range(_X, "height", 0.0, 1.0, "m", "road obstacles up to a 1 m drop "
-          "(half_sine, rounded_step; a kerb is ~0.15 m)", zero_ok=True),
+          "(half_sine, rounded_step, sampled_road; a kerb is ~0.15 m)", zero_ok=True),
     Range(_X, "amplitude (road)", 0.0, 1.0, "m", "harmonic road displacement (the thesis 0.01 m)", zero_ok=True),
+    Range(_X, "slope (road)", 0.0, 20.0, "-", "a measured profile's rise over distance between samples: a 0.15 m "
+          "kerb's face over 1 cm is 15, beyond 20 the columns' units disagree", zero_ok=True),
+    Range(_X, "rate (road)", 0.0, 500.0, "m/s", "a time record's rise between samples: a 0.15 m kerb step 1 ms "
+          "apart is 150 m/s", zero_ok=True),
+    Range(_X, "length (road profile)", 0.5, 1e6, "m", "a measured profile spans an obstacle (a kerb, ~1 m) to 1000 km"),
+    Range(_X, "duration (road record)", 0.05, 1e5, "s", "a time record spans a bump (~0.1 s) to a day's drive"),
     Range(_X, "amplitude (acceleration)", 0.0, 15.0, "m/s^2",
           "body acceleration (rounded_step_acceleration, lane_change, sampled_acceleration): tyres grip to ~1.2 g, "
           "15 m/s^2 = 1.5 g", zero_ok=True),
     Range(_X, "lateral offset (lane_change)", 1.0, 20.0, "m",
           "how far the lane change's a_y moves the vehicle sideways: a lane is 2.75-3.75 m (the thesis' 0.3 g at "
           "0.3 Hz: 5.2 m)"),
-)}
+]}
+
+#: Set while a caller (the vehicle-file reader) checks the values itself, where the user
+#: wrote them: the classes it builds then do not check them a second time, by field name.
+_DEFERRED: contextvars.ContextVar[bool] = contextvars.ContextVar("hydrolink_plausibility_deferred", default=False)
+
+
+@contextlib.contextmanager
+def deferred() -> Iterator[None]:
+    """Within: :func:`check_fields` does nothing (the caller has checked the values)."""
+    token = _DEFERRED.set(True)
+    try:
+        yield
+    finally:
+        _DEFERRED.reset(token)
+
+
+def hint(label: str, value: float, unit: str, r: "schema.Plausible") -> str:
+    """The warning's text for ``label = value`` outside its usual range ``r``."""
+    unit = "" if unit in ("", "-") else unit
+    return (f"{label} = {value:g}{' ' + unit if unit else ''} is outside the usual range {r.describe(unit)} of road "
+            f"vehicles ({r.why}): is the unit right? (a hint; the model runs as given)")
 
 
 def _stacklevel() -> int:
@@ -140,15 +147,16 @@ def check(where: str, name: str, value: float, label: str = "") -> None:
     ``RANGES[(where, name)]``; ``label`` names it in the message (default ``name``)."""
     r = RANGES[(where, name)]
     if not math.isfinite(value) or r.contains(value):
-        return  # a non-finite value is the validator's ValueError, not a hint
-    warnings.warn(f"{label or name} = {value:g} {r.unit} is outside the usual range {r.describe()} of road vehicles "
-                  f"({r.why}): is the unit right? (a hint; the model runs as given)",
+        return  # a non-finite value is the validator's ValueError (or inf: no end stop), not a hint
+    warnings.warn(hint(label or name, value, r.unit, schema.Plausible(r.low, r.high, r.why, r.zero_ok)),
                   ModelValidityWarning, stacklevel=_stacklevel())
 
 
 def check_fields(where: str, values: Iterable[Tuple[str, object]]) -> None:
     """:func:`check` on each (name, value) of a parameter struct that the table covers; a
-    (left, right) pair is checked per side."""
+    (left, right) pair is checked per side. Nothing while :func:`deferred`."""
+    if _DEFERRED.get():
+        return
     for name, value in values:
         if (where, name) not in RANGES or value is None or isinstance(value, bool):
             continue

@@ -94,6 +94,17 @@ class _Run(Protocol):
     fidelity: str
 
 
+class StationStrut(Protocol):
+    """What the damper detector reads of a station's strut (a hl.Strut)."""
+
+    @property
+    def head_area(self) -> float: ...
+    @property
+    def rod_side_area(self) -> float: ...
+    @property
+    def damper(self) -> object: ...
+
+
 #: The inputs a run used, by the argument's name ("road", "lateral", ...; None: not given).
 Inputs = Mapping[str, object]
 
@@ -174,16 +185,16 @@ def _turbulent_pipe(res: _Run, config: Config) -> List[Finding]:
                      "friction) or use a wider pipe")]
 
 
-def _damper_range(res: _Run, config: Config, stations: Sequence[str], sides: Sequence[int]) -> List[Finding]:
+def _damper_range(res: _Run, stations: Sequence[str], struts: Sequence[StationStrut]) -> List[Finding]:
     from .dampers import MultiStageDamper, TableDamper
 
-    pair = config.damper if isinstance(config.damper, tuple) else (config.damper, config.damper)
-    head, rod = config.side("head_area"), config.side("rod_side_area")
+    dampers = [s.damper for s in struts]
+    head, rod = [s.head_area for s in struts], [s.rod_side_area for s in struts]
     flow = np.asarray(res.orifice_flow, float)
     q = np.abs(flow)
     out: List[Finding] = []
-    limit = np.array([(head[s] + rod[s]) * DAMPER_VELOCITY_RANGE if isinstance(pair[s], MultiStageDamper) else math.inf
-                      for s in sides])
+    limit = np.array([(h + r) * DAMPER_VELOCITY_RANGE if isinstance(d, MultiStageDamper) else math.inf
+                      for h, r, d in zip(head, rod, dampers)])
     over = q > limit
     if over.any():
         ratio = np.where(np.isfinite(limit), q / np.where(np.isfinite(limit), limit, 1.0), 0.0)
@@ -196,10 +207,10 @@ def _damper_range(res: _Run, config: Config, stations: Sequence[str], sides: Seq
                             "the fully open valve is extrapolated there; check the valve's data at such flows"))
     # A measured table: the dyno velocity its valve's flow stands for, v = -Q_23 / A_2
     # (table_damper.hpp), outside the samples, where the curve is continued linearly.
-    tables: List[Optional[TableDamper]] = [d if isinstance(d, TableDamper) else None for d in (pair[s] for s in sides)]
+    tables: List[Optional[TableDamper]] = [d if isinstance(d, TableDamper) else None for d in dampers]
     lo = np.array([t.velocity[0] if t is not None else -math.inf for t in tables])
     hi = np.array([t.velocity[-1] if t is not None else math.inf for t in tables])
-    v = -flow / np.array([head[s] for s in sides])
+    v = -flow / np.array(head)
     beyond = (v < lo) | (v > hi)
     if beyond.any():
         worst = np.unravel_index(int(np.argmax(np.where(beyond, np.abs(v), 0.0))), v.shape)
@@ -274,15 +285,15 @@ def _end_stop(res: _Run, stations: Sequence[str]) -> List[Finding]:
 
 
 def detect(res: _Run, config: Config, *, angles: Mapping[str, int], stations: Sequence[str],
-           sides: Sequence[int], inputs: Optional[Inputs] = None) -> List[Finding]:
+           struts: Sequence[StationStrut], inputs: Optional[Inputs] = None) -> List[Finding]:
     """Every finding of one run: ``angles`` names the columns of ``res.q`` that are angles,
-    ``stations`` the per-station columns and ``sides`` each station's side (0 left, 1 right)
-    in the config's per-side fields; ``inputs`` the inputs it ran with."""
+    ``stations`` the per-station columns and ``struts`` each station's strut (its damper and
+    areas); ``inputs`` the inputs it ran with."""
     if res.t.size == 0:
         return []
     return (_cavitation(res, config, stations) + _large_angle(res, angles) + _tyre_lift_off(res, config, stations)
             + _end_stop(res, stations)
-            + _turbulent_pipe(res, config) + _damper_range(res, config, stations, sides)
+            + _turbulent_pipe(res, config) + _damper_range(res, stations, struts)
             + _input_coverage(res, inputs or {}))
 
 

@@ -20,11 +20,13 @@ import math
 import os
 import re
 import sys
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
-from . import config as _config, dampers as _dampers
+from . import config as _config, dampers as _dampers, plausibility, schema
+from .validity_warning import ModelValidityWarning
 from .compressible import CompressibleHydraulics
 from .config import Config
 from .dampers import MultiStageDamper, TableDamper
@@ -52,179 +54,60 @@ class VehicleFileError(ValueError):
     def __init__(self, file: str, key: str, message: str, line: Optional[int] = None):
         self.file, self.key, self.line = file, key, line
         where = f"{file}:{line}" if line else file
-        super().__init__(f"{where}: {key}: {message}" if key else f"{where}: {message}")
+        # "key = value unit: expected ..." reads as the line the user wrote
+        sep = " " if message.startswith("= ") else ": "
+        super().__init__(f"{where}: {key}{sep}{message}" if key else f"{where}: {message}")
 
 
-# -- the schema: every key with its unit and default ------------------------------------------
+# -- the keys: every table's from hydrolink.schema ---------------------------------------------
 
-_REQUIRED = object()
-
-
-@dataclass(frozen=True)
-class Key:
-    """One key of the format: ``unit`` (pint, "" for dimensionless; None: not a number),
-    ``kind`` "number", "pair" (a number or [left, right]), "array" (a list of numbers), "int",
-    "bool", "str"."""
-
-    unit: Optional[str]
-    kind: str = "number"
-    default: Any = _REQUIRED
-    doc: str = ""
+_REQUIRED = schema.REQUIRED
+#: One key of the format (a :class:`hydrolink.schema.Param`).
+Key = schema.Param
 
 
-def _config_default(name: str) -> Any:
-    return {f.name: f.default for f in dataclasses.fields(Config)}[name]
-
-
-def _k(unit: Optional[str], kind: str, field: str, doc: str, required: bool = False) -> Key:
-    return Key(unit, kind, _REQUIRED if required else _config_default(field), doc)
-
-
-#: Roll-plane files: section -> {key: Key}; each key is the Config field of its name.
-ROLL_PLANE: Dict[str, Dict[str, Key]] = {
-    "vehicle": {
-        "sprung_mass": _k("kg", "number", "sprung_mass", "m_s, the sprung (body) mass, > 0", True),
-        "sprung_inertia": _k("kg m^2", "number", "sprung_inertia", "I_s, body roll inertia, > 0", True),
-        "unsprung_mass": _k("kg", "number", "unsprung_mass", "m_u, the axle's mass, > 0", True),
-        "unsprung_inertia": _k("kg m^2", "number", "unsprung_inertia", "I_u, axle roll inertia, > 0", True),
-        "tyre_stiffness": _k("N/m", "pair", "tyre_stiffness", "k_t per side, > 0"),
-        "tyre_damping": _k("N s/m", "pair", "tyre_damping", "c_t per side, >= 0"),
-        "strut_half_track": _k("m", "pair", "strut_half_track", "l_l, l_r: strut to the c.g., > 0"),
-        "tyre_half_track": _k("m", "pair", "tyre_half_track", "l_wl, l_wr: tyre to the c.g., > 0"),
-        "roll_centre_height": _k("m", "number", "roll_centre_height", "h_2: c.g. above the roll centre, >= 0"),
-        "struts_per_side": _k("", "int", "struts_per_side", "N_u, identical struts per side, in [1, 1000]"),
-        "anti_roll_stiffness": _k("N m/rad", "number", "anti_roll_stiffness", "k_g of the anti-roll bar, >= 0"),
-        "gravity": _k("m/s^2", "number", "gravity", "g, > 0"),
-        "gravity_roll_moment": _k(None, "bool", "gravity_roll_moment", "include m_s g h_2 theta_s (eq 4.3)"),
-        "tyre_lift_off": _k(None, "bool", "tyre_lift_off", "the tyre can only push (false: the thesis' linear tyre that can pull)"),
-        "tyre_contact_smoothing": _k("", "number", "tyre_contact_smoothing",
-                                     "width of the contact law's rounding, a share of the static tyre load, in [0, 1]"),
-    },
-    "fluid": {
-        "density": _k("kg/m^3", "number", "density", "of the oil, > 0"),
-        "viscosity": _k("Pa s", "number", "viscosity", "dynamic, of the oil, > 0"),
-        "discharge_coefficient": _k("", "number", "discharge_coefficient", "C_d of the orifices, in (0, 1]"),
-        "polytropic_index": _k("", "number", "polytropic_index", "n of the gas, in [1, 1.7]"),
-        "atmospheric_pressure": _k("Pa", "number", "atmospheric_pressure", "absolute, > 0"),
-    },
-    "strut": {
-        "gas_volume": _k("m^3", "pair", "gas_volume", "v_0 at design height, > 0", True),
-        "static_pressure": _k("Pa", "pair", "static_pressure", "p_0 (absolute) at design height, > 0", True),
-        "head_area": _k("m^2", "pair", "head_area", "A_2, > 0", True),
-        "rod_side_area": _k("m^2", "pair", "rod_side_area", "A_1, in [0, head_area) (0: single-acting)"),
-        "orifice_area": _k("m^2", "pair", "orifice_area", "a, the fixed orifice, > 0", True),
-        "bump_travel": _k("m", "pair", "bump_travel", "compression from the static position to the bump stop, > 0"),
-        "rebound_travel": _k("m", "pair", "rebound_travel", "extension from the static position to the rebound stop, > 0"),
-        "stop_stiffness": _k("N/m", "pair", "stop_stiffness", "k of the stops (F = k d + k3 d^3 + c d'), >= 0"),
-        "stop_cubic_stiffness": _k("N/m^3", "pair", "stop_cubic_stiffness", "k3 of the stops, >= 0"),
-        "stop_damping": _k("N s/m", "pair", "stop_damping", "c of the stops, >= 0"),
-    },
-    "pipe": {
-        "pipe_length": _k("m", "number", "pipe_length", "L of each interconnecting pipe, > 0"),
-        "pipe_diameter": _k("m", "number", "pipe_diameter", "inner D of each pipe, > 0"),
-    },
-}
-
-#: Full-vehicle files: the sections that are not per axle, strut or circuit.
-FULL_BODY: Dict[str, Key] = {
-    "mass": Key("kg", "number", _REQUIRED, "the body (sprung) mass, > 0"),
-    "roll_inertia": Key("kg m^2", "number", _REQUIRED, "body roll inertia about its c.g., > 0"),
-    "pitch_inertia": Key("kg m^2", "number", None, "body pitch inertia, > 0 (absent: m L^2 / 12 of body_length)"),
-    "body_length": Key("m", "number", 11.0, "for the default pitch inertia, > 0"),
-    "wheelbase": Key("m", "number", _REQUIRED, "front to rear axle, > 0"),
-    "cg_to_front": Key("m", "number", None, "a: c.g. behind the front axle, in (0, wheelbase) (absent: wheelbase / 2)"),
-    "roll_centre_height": Key("m", "number", _REQUIRED, "c.g. above the roll axis, >= 0"),
-    "pitch_centre_height": Key("m", "number", None, "c.g. above the pitch axis, >= 0 (absent: roll_centre_height)"),
-}
-FULL_ENVIRONMENT: Dict[str, Key] = {
-    "gravity": Key("m/s^2", "number", 9.81, "g, > 0"),
-    "gravity_moments": Key(None, "bool", True, "include the m g h theta and m g h phi moments"),
-    "tyre_lift_off": Key(None, "bool", True, "the tyres can only push (false: linear tyres that can pull)"),
-    "tyre_contact_smoothing": Key("", "number", 0.01, "width of the contact law's rounding, a share of the static tyre load, in [0, 1]"),
-}
-FULL_HYDRAULICS: Dict[str, Key] = {
-    "layout": Key(None, "str", "unconnected", "'unconnected', 'roll', 'pitch', 'x' or 'custom' (the [[circuit]]s)"),
-    "pipe_length": Key("m", "number", 1.5, "of each pipe of a named layout, > 0"),
-    "pipe_diameter": Key("m", "number", 0.03, "inner, of each pipe of a named layout, > 0"),
-    "levelling_time_constant": Key("s", "number", 0.0, "self-levelling valves' time constant, >= 0 (0: none)"),
-}
-AXLE: Dict[str, Key] = {
-    "mass": Key("kg", "number", _REQUIRED, "unsprung mass of the axle, > 0"),
-    "roll_inertia": Key("kg m^2", "number", _REQUIRED, "axle roll inertia, > 0"),
-    "tyre_stiffness": Key("N/m", "pair", _REQUIRED, "per wheel, > 0"),
-    "tyre_damping": Key("N s/m", "pair", 0.0, "per wheel, >= 0"),
-    "strut_half_track": Key("m", "pair", _REQUIRED, "strut to the body's centre plane, > 0"),
-    "tyre_half_track": Key("m", "pair", _REQUIRED, "tyre to the axle's centre, > 0"),
-    "struts_per_station": Key("", "int", 1, "identical struts at each wheel station, in [1, 1000]"),
-    "anti_roll_stiffness": Key("N m/rad", "number", 0.0, "the axle's anti-roll bar, >= 0"),
-    "strut": Key(None, "strut", _REQUIRED, "the name of a [strut.<name>] type, or [left, right] names"),
-}
-STRUT: Dict[str, Key] = {
-    "head_area": Key("m^2", "number", _REQUIRED, "A_2, > 0"),
-    "rod_side_area": Key("m^2", "number", 0.0, "A_1, in [0, head_area) (0: single-acting)"),
-    "gas_volume": Key("m^3", "number", _REQUIRED, "v_0, the strut's accumulator at design height, > 0"),
-    "static_pressure": Key("Pa", "number", _REQUIRED, "p_0 (absolute) at design height, > 0"),
-    "orifice_area": Key("m^2", "number", _REQUIRED, "a, the fixed orifice (also the 'fixed' damper), > 0"),
-    **{k: dataclasses.replace(ROLL_PLANE["strut"][k], kind="number") for k in
-       ("bump_travel", "rebound_travel", "stop_stiffness", "stop_cubic_stiffness", "stop_damping")},
-}
-#: [..damper] tables: type = "fixed" or "multistage" with the MultiStageDamper fields.
-MULTISTAGE: Dict[str, Key] = {
-    "stage1_area": Key("m^2", "number", 2e-4, "a_1, the stage-I orifice, > 0"),
-    "open_area": Key("m^2", "number", 6.1e-4, "a_2, fully open, > stage1_area"),
-    "crack_pressure": Key("Pa", "number", 150e3, "p_01, > 0"),
-    "open_pressure": Key("Pa", "number", 156e3, "p_02, > crack_pressure"),
-    "rebound_crack_pressure": Key("Pa", "number", None, ">= 0 (absent: crack_pressure)"),
-    "rebound_open_pressure": Key("Pa", "number", None, "> its crack pressure (absent: open_pressure)"),
-    "tuning": Key("", "number", 1.0, "delta (eq 5.6), > 0"),
-    "smoothing": Key("Pa", "number", 0.0, "width of the valve's rounding, >= 0"),
-}
-#: [..damper] tables with type = "table": a measured force-velocity curve (hl.TableDamper).
-TABLE: Dict[str, Key] = {
-    "velocity": Key("m/s", "array", _REQUIRED, "strut extension rate v (> 0 rebound), >= 2 values, strictly increasing, "
-                    "first < 0 < last"),
-    "force": Key("N", "array", _REQUIRED, "damping force F(v) resisting v (> 0 in rebound), strictly increasing, as many "
-                 "as velocity; F(0) is taken off"),
-}
-CIRCUIT: Dict[str, Key] = {
-    "gas_volume": Key("m^3", "number", None, "the accumulator at design height, > 0 (absent: the first chamber's strut's)"),
-    "gas_pressure": Key("Pa", "number", None, "absolute, at design height, > 0 (absent: the first chamber's strut's)"),
-    "nodes": Key(None, "nodes", _REQUIRED, "the chambers, parents first: {chamber, parent, link, pipe_length, pipe_diameter}"),
-}
-NODE: Dict[str, Key] = {
-    "chamber": Key(None, "str", _REQUIRED, "'<station>.<head|rod>', station FL, FR, RL or RR"),
-    "parent": Key(None, "str", "accumulator", "'accumulator' or an earlier node's chamber"),
-    "link": Key(None, "str", "orifice", "'orifice' (the station's damper) or 'pipe'"),
-    "pipe_length": Key("m", "number", 1.5, "of a pipe link, > 0"),
-    "pipe_diameter": Key("m", "number", 0.03, "inner, of a pipe link, > 0"),
-}
-_COMPRESSIBLE_UNITS = {"bulk_modulus": "Pa", "wall_bulk_modulus": "Pa", "vapour_pressure": "Pa", "head_column": "m",
-                       "rod_column": "m", "head_dead_volume": "m^3", "rod_dead_volume": "m^3",
-                       "orifice_transition_pressure": "Pa", "valve_time_constant": "s", "thermal_time_constant": "s",
-                       "gas_temperature": "K"}
-
-
-def _compressible_keys() -> Dict[str, Key]:
-    from ._field_docs import field_comments
-    docs = {k: v.split(",", 1)[1].strip() if "," in v else v for k, v in field_comments(CompressibleHydraulics).items()}
-    out = {}
-    for f in dataclasses.fields(CompressibleHydraulics):
-        if f.name == "gas_model":
-            out[f.name] = Key(None, "gas_model", f.default, "'polytropic', 'thermal' or [left, right]")
-        elif f.name == "turbulent_friction":
-            out[f.name] = Key(None, "bool", f.default, "False: laminar pipe friction at every Reynolds number")
-        elif f.name == "pipe_segments":
-            out[f.name] = Key("", "int", f.default, "lumped segments per pipe, in [1, 100]")
-        else:
-            out[f.name] = Key(_COMPRESSIBLE_UNITS.get(f.name, ""), "number", f.default, docs.get(f.name, ""))
+def _roll_plane_keys() -> Dict[str, Dict[str, Key]]:
+    """The roll-plane dialect's tables: each key the schema parameter it is (unit, bounds,
+    usual range), its default Config's (the thesis' Tables 3.1, 3.2), per side where the
+    roll plane has two values."""
+    defaults = {f.name: f.default for f in dataclasses.fields(Config)}
+    out: Dict[str, Dict[str, Key]] = {}
+    for section, aliases in schema.ROLL_PLANE.items():
+        out[section] = {}
+        for k, alias in aliases.items():
+            p = alias.param
+            kind = "pair" if k in schema.ROLL_PLANE_PER_SIDE else ("number" if p.kind == "pair" else p.kind)
+            doc = f"{alias.symbol}: {p.doc}" if alias.symbol else p.doc
+            out[section][k] = dataclasses.replace(
+                p, key=k, kind=kind, doc=doc, default=_REQUIRED if k in schema.ROLL_PLANE_REQUIRED else defaults[k])
     return out
 
 
-COMPRESSIBLE = _compressible_keys()
-_TOP = {"format": Key(None, "str", _REQUIRED, f"'{FORMAT}'"), "version": Key("", "int", _REQUIRED, f"{VERSION}"),
-        "type": Key(None, "str", _REQUIRED, "'roll-plane' or 'full'"), "name": Key(None, "str", "custom", "a label"),
-        "description": Key(None, "str", "", "free text (read, not kept)")}
-_TOP_ROLL = dict(_TOP, layout=Key(None, "str", "auto", "'auto', 'unconnected' or 'roll'"))
+#: Roll-plane files: section -> {key: Key}; each key is the Config field of its name.
+ROLL_PLANE: Dict[str, Dict[str, Key]] = _roll_plane_keys()
+#: Full-vehicle files' tables, as hydrolink.schema declares them.
+FULL_BODY = schema.BODY.params
+FULL_ENVIRONMENT = schema.ENVIRONMENT.params
+FLUID = schema.FLUID.params
+FULL_HYDRAULICS = schema.HYDRAULICS.params
+AXLE = schema.AXLE.params
+STRUT = schema.STRUT.params
+MULTISTAGE = schema.MULTISTAGE.params
+TABLE = schema.DAMPER_TABLE.params
+CIRCUIT = schema.CIRCUIT.params
+NODE = schema.NODE.params
+COMPRESSIBLE = schema.COMPRESSIBLE.params
+
+
+def _top_key(key: str, kind: str, default: Any, doc: str) -> Key:
+    return Key(key, None if kind == "str" else "", kind, default, doc)
+
+
+_TOP = {k: _top_key(k, kind, d, doc) for k, kind, d, doc in (
+    ("format", "str", _REQUIRED, f"'{FORMAT}'"), ("version", "int", _REQUIRED, f"{VERSION}"),
+    ("type", "str", _REQUIRED, "'roll-plane' or 'full'"), ("name", "str", "custom", "a label"),
+    ("description", "str", "", "free text (read, not kept)"))}
+_TOP_ROLL = dict(_TOP, layout=_top_key("layout", "str", "auto", "'auto', 'unconnected' or 'roll'"))
 
 
 # -- units ----------------------------------------------------------------------------------
@@ -261,9 +144,11 @@ def _to_si(value: str, unit: str) -> float:
 class _Reader:
     """Reads one parsed file, naming the file, key path and line in every error."""
 
-    def __init__(self, file: str, text: str):
+    def __init__(self, file: str, text: str, lines: bool = True):
         self.file, self.text = file, text
-        self.lines = _key_lines(text)
+        self.lines = _key_lines(text) if lines else {}
+        #: (key path, message) of each value outside its usual range, in file order
+        self.hints: List[Tuple[str, str]] = []
 
     def error(self, key: str, message: str) -> VehicleFileError:
         return VehicleFileError(self.file, key, message, self.line(key))
@@ -305,21 +190,25 @@ class _Reader:
 
     def value(self, v: Any, spec: Key, kp: str) -> Any:
         if spec.kind == "number":
-            return self.number(v, spec.unit or "", kp)
+            return self.number(v, spec, kp)
         if spec.kind == "pair":
             if isinstance(v, list):
                 if len(v) != 2:
                     raise self.error(kp, f"got {v!r}: expected a number or a [left, right] pair")
-                return (self.number(v[0], spec.unit or "", kp + "[left]"),
-                        self.number(v[1], spec.unit or "", kp + "[right]"))
-            return self.number(v, spec.unit or "", kp)
+                return (self.number(v[0], spec, kp + "[left]"), self.number(v[1], spec, kp + "[right]"))
+            return self.number(v, spec, kp)
         if spec.kind == "array":
             if not isinstance(v, list):
                 raise self.error(kp, f"got {v!r}: expected a list of numbers in {spec.unit} (or strings with a unit)")
-            return tuple(self.number(x, spec.unit or "", f"{kp}[{i}]") for i, x in enumerate(v))
+            values = tuple(self.number(x, spec, f"{kp}[{i}]", usual=False) for i, x in enumerate(v))
+            if values and spec.plausible is not None:  # the array's largest magnitude, once
+                i = max(range(len(values)), key=lambda j: abs(values[j]))
+                self.usual(spec, values[i], f"{kp}[{i}]")
+            return values
         if spec.kind == "int":
             if isinstance(v, bool) or not isinstance(v, int):
                 raise self.error(kp, f"got {v!r}: expected an integer ({spec.doc})")
+            self.bounded(spec, float(v), kp, v)
             return v
         if spec.kind == "bool":
             if not isinstance(v, bool):
@@ -337,7 +226,11 @@ class _Reader:
             raise self.error(kp, f"got {v!r}: expected {spec.doc}")
         return v  # "strut", "nodes": read by the caller
 
-    def number(self, v: Any, unit: str, kp: str) -> float:
+    def number(self, v: Any, spec: Key, kp: str, usual: bool = True) -> float:
+        """``v`` in SI, within the parameter's hard bounds (an error naming the key, the
+        value as written and the range) and, unless ``usual`` is False, checked against its
+        usual range (a hint, kept in :attr:`hints`)."""
+        unit = spec.unit or ""
         if isinstance(v, str):
             try:
                 x = _to_si(v, unit)
@@ -350,9 +243,40 @@ class _Reader:
                 x = math.inf
         else:
             raise self.error(kp, f"got {v!r}: expected a number in {unit or 'no unit'} or a string with a unit")
-        if not math.isfinite(x):
-            raise self.error(kp, f"got {v!r}: expected a finite number")
+        inf_ok = spec.bounds is not None and spec.bounds.inf_ok
+        if not math.isfinite(x) and not (inf_ok and x > 0):
+            raise self.error(kp, f"got {v!r}: expected a finite number" + (" or inf (no stop)" if inf_ok else ""))
+        self.bounded(spec, x, kp, v)
+        if usual:
+            self.usual(spec, x, kp)
         return x
+
+    def bounded(self, spec: Key, x: float, kp: str, written: Any) -> None:
+        """An error unless ``x`` is within the parameter's own hard bounds."""
+        if spec.bounds is not None and not spec.bounds.contains(x):
+            shown = "" if not isinstance(written, str) else f" ({written!r})"
+            unit = f" {spec.unit}" if spec.unit else ""
+            raise self.error(kp, f"= {x:g}{unit}{shown}: expected {spec.range_text()}")
+
+    def usual(self, spec: Key, x: float, kp: str) -> None:
+        """Keep a hint if ``x`` lies outside the parameter's usual range."""
+        r = spec.plausible
+        if r is not None and not r.contains(x):
+            line = self.line(kp)
+            where = f"{self.file}:{line}" if line else self.file
+            self.hints.append((kp, f"{where}: {plausibility.hint(kp, x, spec.unit or '', r)}"))
+
+    def warn(self) -> None:
+        """Every hint as a ModelValidityWarning, at the caller of load_vehicle."""
+        for _, message in self.hints:
+            warnings.warn(message, ModelValidityWarning, stacklevel=plausibility._stacklevel())
+
+    def with_hints(self, message: str) -> str:
+        """A build error's message with the values outside their usual range, which most
+        often are what made it (a wrong unit)."""
+        if not self.hints:
+            return message
+        return message + "; outside their usual range (a wrong unit?): " + ", ".join(k for k, _ in self.hints)
 
     def damper(self, v: Any, kp: str) -> _dampers.Damper:
         if v in ("fixed", "multistage"):
@@ -396,13 +320,30 @@ _HEADER = re.compile(r"^\s*(\[\[?)\s*([^\]]+?)\s*\]\]?")
 _KEY = re.compile(r"^\s*([A-Za-z0-9_\-\"'.]+)\s*=")
 
 
+_INLINE = re.compile(r"([A-Za-z0-9_\-]+)\s*=")
+
+
 def _key_lines(text: str) -> Dict[str, int]:
     """{dotted key path: its line} from a plain scan of the file (tables, arrays of tables,
-    keys; keys inside inline tables take the line of the key that holds them)."""
+    keys; an inline table on a line of its own in a multi-line array, ``nodes = [`` then
+    ``{ chamber = ... }``, is ``<key>[j]`` with its keys on that line)."""
     out: Dict[str, int] = {}
     table = ""
     counts: Dict[str, int] = {}
+    array: Optional[str] = None  # the key of the multi-line array the scan is in
+    item = 0
     for n, line in enumerate(text.splitlines(), 1):
+        code = line.split("#", 1)[0]
+        if array is not None:
+            if code.strip().startswith("{"):
+                path = f"{array}[{item}]"
+                out.setdefault(path, n)
+                for key in _INLINE.findall(code):
+                    out.setdefault(f"{path}.{key}", n)
+                item += 1
+            if code.strip().startswith("]") or code.rstrip().endswith("]") and "{" not in code:
+                array = None
+            continue
         h = _HEADER.match(line)
         if h:
             name = h.group(2).replace('"', "").replace("'", "").replace(" ", "")
@@ -419,6 +360,9 @@ def _key_lines(text: str) -> Dict[str, int]:
         if k:
             key = k.group(1).replace('"', "").replace("'", "")
             out.setdefault(_join(table, key), n)
+            rest = code.split("=", 1)[1].strip()
+            if rest.startswith("[") and rest.count("[") > rest.count("]"):
+                array, item = _join(table, key), 0
     return out
 
 
@@ -454,14 +398,14 @@ def load_vehicle(path: PathLike) -> Vehicle:
     return loads_vehicle(text, str(p))
 
 
-def loads_vehicle(text: str, file: str = "<string>") -> Vehicle:
+def loads_vehicle(text: str, file: str = "<string>", _lines: bool = True) -> Vehicle:
     """:func:`load_vehicle` of the file's text; ``file`` names it in errors."""
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         m = re.search(r"line (\d+)", str(e))
         raise VehicleFileError(file, "", f"not valid TOML: {e}", int(m.group(1)) if m else None) from None
-    r = _Reader(file, text)
+    r = _Reader(file, text, _lines)
     kind = data.get("type")
     known = {"roll-plane": list(_TOP_ROLL) + list(ROLL_PLANE) + ["damper", "compressible"],
              "full": list(_TOP) + _FULL_SECTIONS}.get(kind if isinstance(kind, str) else "",
@@ -476,10 +420,10 @@ def loads_vehicle(text: str, file: str = "<string>") -> Vehicle:
     if isinstance(version, bool) or not isinstance(version, int) or version != VERSION:
         raise r.error("version", f"got {version!r}: expected {VERSION} (this hydrolink reads version {VERSION})")
     kind = data.get("type", _REQUIRED)
-    if kind == "roll-plane":
-        return _read_roll_plane(r, data)
-    if kind == "full":
-        return _read_full(r, data)
+    if kind in ("roll-plane", "full"):
+        vehicle: Vehicle = _read_roll_plane(r, data) if kind == "roll-plane" else _read_full(r, data)
+        object.__setattr__(vehicle, "_source", (file, text))
+        return vehicle
     raise r.error("type", "missing (expected 'roll-plane' or 'full')" if kind is _REQUIRED
                   else f"got {kind!r}: expected 'roll-plane' or 'full'")
 
@@ -489,12 +433,159 @@ def _top(r: _Reader, data: Mapping[str, Any], keys: Mapping[str, Key], sections:
     return r.values({k: v for k, v in data.items() if k in keys}, keys, "")
 
 
+# -- what a vehicle uses ------------------------------------------------------------------
+
+#: Strut keys that a file need not give where the vehicle does not use them (a damper that
+#: is not the fixed orifice; a custom netlist whose circuits give their own charges).
+_CONDITIONAL = ("orifice_area", "gas_volume", "static_pressure")
+_STOPS = ("stop_stiffness", "stop_cubic_stiffness", "stop_damping")
+_PIPE_COMPRESSIBLE = ("pipe_segments", "inertance_factor", "turbulent_friction", "entry_loss", "exit_loss")
+
+
+def _unused_compressible(c: CompressibleHydraulics, dampers: Sequence[_dampers.Damper], pipes: bool,
+                         rod_chambers: bool) -> Dict[str, str]:
+    """{compressible.<key>: why it changes nothing} for this vehicle's hydraulics."""
+    out: Dict[str, str] = {}
+    if "thermal" not in c.side("gas_model"):
+        for k in ("heat_capacity_ratio", "thermal_time_constant"):
+            out[k] = "the gas model is polytropic (gas_model = 'thermal' uses it)"
+    if c.air_fraction == 0.0:
+        out["air_polytropic_index"] = "air_fraction = 0: no air bubbles"
+    if c.orifice_transition_pressure is not None:
+        out["orifice_laminar_coefficient"] = "orifice_transition_pressure is given (the coefficient derives it)"
+    if not any(isinstance(d, MultiStageDamper) for d in dampers):
+        out["valve_time_constant"] = "no multi-stage valve (the lag is of a valve's area)"
+    if not pipes:
+        for k in _PIPE_COMPRESSIBLE + ("laminar_reynolds", "turbulent_reynolds"):
+            out[k] = "the netlist has no pipes"
+    elif not c.turbulent_friction:
+        for k in ("laminar_reynolds", "turbulent_reynolds"):
+            out[k] = "turbulent_friction = false: laminar friction at every Reynolds number"
+    if not rod_chambers:
+        for k in ("rod_column", "rod_dead_volume"):
+            out[k] = "no rod-side chamber (chamber I) is in a circuit"
+    return {f"compressible.{k}": v for k, v in out.items()}
+
+
+def _unused_stops(strut: Strut, prefix: str) -> Dict[str, str]:
+    if math.isinf(strut.bump_travel) and math.isinf(strut.rebound_travel):
+        return {f"{prefix}.{k}": "both travels are inf: the strut has no end stops" for k in _STOPS}
+    return {}
+
+
+def unused_keys(vehicle: Vehicle, strut_names: Optional[Mapping[str, Strut]] = None) -> Dict[str, str]:
+    """{key path in the vehicle's file: why it changes nothing} of every key this vehicle
+    does not use: a file that gives one is refused with the reason (no dead data), and
+    :func:`save_vehicle` writes none. ``strut_names``: the full vehicle's strut types by
+    the names the file gives them (default: as save_vehicle names them)."""
+    out: Dict[str, str] = {}
+    if isinstance(vehicle, Config):
+        if not vehicle.tyre_lift_off:
+            out["vehicle.tyre_contact_smoothing"] = "tyre_lift_off = false: the linear tyre has no contact law to round"
+        sides = vehicle.damper if isinstance(vehicle.damper, tuple) else (vehicle.damper, vehicle.damper)
+        if all(d != "fixed" for d in sides):
+            out["strut.orifice_area"] = "the damper is not 'fixed' (the multi-stage valve's stage1_area is its orifice)"
+        pipes = vehicle.hydraulic_layout != "unconnected"
+        if not pipes:
+            out.update({f"pipe.{k}": "layout 'unconnected' has no pipes" for k in ("pipe_length", "pipe_diameter")})
+        for s in (0, 1):
+            out.update(_unused_stops(Strut.from_config(vehicle, s), "strut"))
+        out.update(_unused_compressible(vehicle.compressible, sides, pipes, pipes))
+        return out
+    names = dict(strut_names) if strut_names is not None else {n: s for s, n in _strut_names(vehicle).items()}
+    c = vehicle.config
+    if not c.tyre_lift_off:
+        out["environment.tyre_contact_smoothing"] = "tyre_lift_off = false: the linear tyres have no contact law to round"
+    if vehicle.pitch_inertia is not None:
+        out["body.body_length"] = "pitch_inertia is given (body_length only sets the default m L^2 / 12)"
+    layout = vehicle.hydraulic_layout
+    if layout in ("unconnected", CUSTOM):
+        why = "layout 'unconnected' has no pipes" if layout == "unconnected" else "a custom netlist's pipes are its nodes'"
+        out.update({f"hydraulics.{k}": why for k in ("pipe_length", "pipe_diameter")})
+    stations = vehicle.station_struts()
+    circuits = vehicle.circuits or ()
+    for name, strut in names.items():
+        kp = f"strut.{name}"
+        if strut.damper != "fixed":
+            out[f"{kp}.orifice_area"] = "its damper is not 'fixed' (a multi-stage valve's stage1_area is its orifice)"
+        out.update(_unused_stops(strut, kp))
+        if layout == CUSTOM:
+            takes = [ci for ci in circuits if stations[ci.first_station] == strut]
+            for key, own in (("gas_volume", "gas_volume"), ("static_pressure", "gas_pressure")):
+                if not any(getattr(ci, own) is None for ci in takes):
+                    out[f"{kp}.{key}"] = (f"every circuit that starts at a {name} strut gives its own {own}" if takes
+                                          else f"no circuit starts at a {name} strut (its charge is a circuit's first "
+                                          f"chamber's)")
+    for i, ci in enumerate(circuits):
+        for j, n in enumerate(ci.nodes):
+            if n.link != "pipe":
+                out.update({f"circuit[{i}].nodes[{j}].{k}": "its link is an orifice, not a pipe"
+                            for k in ("pipe_length", "pipe_diameter")})
+    if layout == CUSTOM:
+        pipes = any(n.link == "pipe" for ci in circuits for n in ci.nodes)
+        rods = any(n.chamber.endswith(".rod") for ci in circuits for n in ci.nodes)
+    else:
+        pipes = rods = layout != "unconnected"
+    out.update(_unused_compressible(c.compressible, [s.damper for s in stations], pipes, rods))
+    return out
+
+
+def _refuse_unused(r: _Reader, data: Mapping[str, Any], unused: Mapping[str, str]) -> None:
+    """An error for the first key the file gives that the vehicle does not use."""
+    for key, why in unused.items():
+        if _given(data, key):
+            raise r.error(key, f"not used: {why}; drop the key (every key of a vehicle file changes the result)")
+
+
+def _given(data: Any, key: str) -> bool:
+    """The file gives the key path (``strut.front.gas_volume``, ``circuit[1].nodes[0].link``)."""
+    node = data
+    for part in re.findall(r"[^.\[\]]+|\[\d+\]", key):
+        if part.startswith("["):
+            i = int(part[1:-1])
+            if not isinstance(node, list) or i >= len(node):
+                return False
+            node = node[i]
+        else:
+            if not isinstance(node, dict) or part not in node:
+                return False
+            node = node[part]
+    return True
+
+
+def _missing_used(r: _Reader, absent: Sequence[str], unused: Mapping[str, str]) -> None:
+    """An error for a conditional key the file left out that the vehicle uses."""
+    for key in absent:
+        if key not in unused:
+            raise r.error(key, "missing (the vehicle uses it: " + (
+                "the strut's damper is 'fixed')" if key.endswith("orifice_area") else
+                "a circuit that starts at this strut takes its charge, or a named layout's accumulators are the struts')"))
+
+
+def _build(r: _Reader, make: Any, key_of: Any) -> Any:
+    """``make()`` with the usual-range hints already given (they name where the value was
+    written); a core's ValueError as a file error at ``key_of(message)``, with the hints."""
+    r.warn()
+    try:
+        with plausibility.deferred():
+            return make()
+    except ValueError as e:
+        raise r.error(key_of(str(e)), r.with_hints(str(e))) from None
+
+
+# -- reading a roll-plane file ---------------------------------------------------------------
+
 def _read_roll_plane(r: _Reader, data: Mapping[str, Any]) -> Config:
     top = _top(r, data, _TOP_ROLL, list(ROLL_PLANE) + ["damper", "compressible"])
     fields: Dict[str, Any] = {"name": top["name"], "layout": top["layout"]}
     where: Dict[str, str] = {"name": "name", "layout": "layout"}
+    defaults = {f.name: f.default for f in dataclasses.fields(Config)}
+    absent: List[str] = []
     for section, keys in ROLL_PLANE.items():
-        fields.update(r.values(r.table(data.get(section, {}), section), keys, section))
+        table = r.table(data.get(section, {}), section)
+        relaxed = {k: dataclasses.replace(p, default=defaults[k]) if k == "orifice_area" else p for k, p in keys.items()}
+        fields.update(r.values(table, relaxed, section))
+        absent += [f"{section}.{k}" for k in keys if k == "orifice_area" and k not in table]
         where.update({k: f"{section}.{k}" for k in keys})
     d = data.get("damper", "fixed")
     if isinstance(d, list):
@@ -505,33 +596,45 @@ def _read_roll_plane(r: _Reader, data: Mapping[str, Any]) -> Config:
         fields["damper"] = r.damper(d, "damper")
     fields["compressible"] = r.compressible(data)
     where.update(damper="damper", compressible="compressible")
-    try:
-        return Config(**fields)
-    except ValueError as e:
-        field = _field_key(str(e), "")
+
+    def key_of(message: str) -> str:
+        field = _field_key(message, "")
         base = field.split("[")[0].split(".")[0]
         key = where.get(base, "")
-        raise r.error(key + field[len(base):] if key else "", str(e)) from None
+        return key + field[len(base):] if key else ""
+
+    cfg: Config = _build(r, lambda: Config(**fields), key_of)
+    unused = unused_keys(cfg)
+    _refuse_unused(r, data, unused)
+    _missing_used(r, absent, unused)
+    return cfg
 
 
 _FULL_SECTIONS = ["body", "environment", "fluid", "hydraulics", "strut", "axle", "circuit", "compressible"]
 
 
+# -- reading a full-vehicle file -------------------------------------------------------------
+
 def _read_full(r: _Reader, data: Mapping[str, Any]) -> FullVehicle:
     top = _top(r, data, _TOP, _FULL_SECTIONS)
     body = r.values(r.table(data.get("body", {}), "body"), FULL_BODY, "body")
     env = r.values(r.table(data.get("environment", {}), "environment"), FULL_ENVIRONMENT, "environment")
-    fluid = r.values(r.table(data.get("fluid", {}), "fluid"), ROLL_PLANE["fluid"], "fluid")
+    fluid = r.values(r.table(data.get("fluid", {}), "fluid"), FLUID, "fluid")
     hyd = r.values(r.table(data.get("hydraulics", {}), "hydraulics"), FULL_HYDRAULICS, "hydraulics")
     struts_data = r.table(_need(r, data, "strut"), "strut")
     struts: Dict[str, Strut] = {}
+    absent: List[str] = []
+    placeholders = {f.name: f.default for f in dataclasses.fields(Strut)}
+    strut_keys = {k: dataclasses.replace(p, default=placeholders[k]) if k in _CONDITIONAL else p for k, p in STRUT.items()}
     for name, sd in struts_data.items():
         kp = f"strut.{name}"
         t = r.table(sd, kp)
-        vals = r.values({k: v for k, v in t.items() if k != "damper"}, dict(STRUT, damper=Key(None, "damper", "fixed")), kp)
+        vals = r.values({k: v for k, v in t.items() if k != "damper"}, strut_keys, kp)
+        absent += [f"{kp}.{k}" for k in _CONDITIONAL if k not in t]
         vals["damper"] = r.damper(t.get("damper", "fixed"), f"{kp}.damper")
         try:
-            struts[name] = Strut(**vals)
+            with plausibility.deferred():
+                struts[name] = Strut(**vals, name=name)
         except ValueError as e:
             raise r.error(f"{kp}.{_field_key(str(e), '')}", str(e)) from None
     axles_data = r.table(_need(r, data, "axle"), "axle")
@@ -547,31 +650,39 @@ def _read_full(r: _Reader, data: Mapping[str, Any]) -> FullVehicle:
         station_struts.extend(choice if isinstance(choice, list) else [choice, choice])
         vals["strut"] = _strut_choice(r, choice, struts, f"{kp}.strut")
         try:
-            axles.append(Axle(**vals))
+            with plausibility.deferred():
+                axles.append(Axle(**vals))
         except ValueError as e:
             raise r.error(f"{kp}.{_field_key(str(e), '')}", str(e)) from None
+    for name in struts:
+        if name not in station_struts:
+            raise r.error(f"strut.{name}", f"not used: no axle's strut is {name!r}; drop the table (every key of a "
+                          f"vehicle file changes the result)")
     layout = hyd["layout"]
     circuits: Optional[Tuple[Circuit, ...]] = None
     if layout == CUSTOM:
-        circuits = tuple(_read_circuits(r, _need(r, data, "circuit"), axles))
+        circuits = tuple(_read_circuits(r, _need(r, data, "circuit")))
     elif layout not in FULL_LAYOUTS:
         raise r.error("hydraulics.layout", f"got {layout!r}: expected one of {', '.join(map(repr, FULL_LAYOUTS + (CUSTOM,)))}")
     elif "circuit" in data:
         raise r.error("circuit", f"given with hydraulics.layout = {layout!r}: expected layout = 'custom' with circuits")
-    config = _roll_plane_equivalent(top["name"], body, env, fluid, hyd, axles, r.compressible(data))
-    try:
-        config_obj = Config(**config)
-    except ValueError as e:
-        raise r.error("axle.front", f"the roll-plane equivalent (the body on all struts of the front axle's type, "
-                      f"see docs/vehicles.md) is invalid: {e}") from None
-    try:
-        return FullVehicle(config_obj, layout=layout, wheelbase=body["wheelbase"], cg_to_front=body["cg_to_front"],
-                           body_length=body["body_length"], pitch_inertia=body["pitch_inertia"],
-                           pitch_centre_height=body["pitch_centre_height"], body_mass=body["mass"],
-                           levelling_time_constant=hyd["levelling_time_constant"], name=top["name"],
-                           axles=(axles[0], axles[1]), circuits=circuits)
-    except ValueError as e:
-        raise r.error(_full_key(str(e), station_struts), str(e)) from None
+    config = _roll_plane_equivalent(top["name"], body, env, fluid, hyd, r.compressible(data))
+
+    def make() -> FullVehicle:
+        return FullVehicle(Config(**config), layout=layout, wheelbase=body["wheelbase"],
+                           cg_to_front=body["cg_to_front"], body_length=body["body_length"],
+                           pitch_inertia=body["pitch_inertia"], pitch_centre_height=body["pitch_centre_height"],
+                           body_mass=body["mass"], levelling_time_constant=hyd["levelling_time_constant"],
+                           name=top["name"], axles=(axles[0], axles[1]), circuits=circuits)
+
+    def key_of(message: str) -> str:
+        return _full_key(message, station_struts)
+
+    vehicle: FullVehicle = _build(r, make, key_of)
+    unused = unused_keys(vehicle, struts)
+    _refuse_unused(r, data, unused)
+    _missing_used(r, absent, unused)
+    return vehicle
 
 
 def _need(r: _Reader, data: Mapping[str, Any], key: str) -> Any:
@@ -594,10 +705,9 @@ def _strut_choice(r: _Reader, v: Any, struts: Mapping[str, Strut], kp: str) -> U
     return one(v, kp)
 
 
-def _read_circuits(r: _Reader, data: Any, axles: Sequence[Axle]) -> List[Circuit]:
+def _read_circuits(r: _Reader, data: Any) -> List[Circuit]:
     if not isinstance(data, list) or not data:
         raise r.error("circuit", f"got {data!r}: expected one or more [[circuit]] tables")
-    station_strut = [s for a in axles for s in a.struts()]
     out = []
     for i, c in enumerate(data):
         kp = f"circuit[{i}]"
@@ -610,42 +720,31 @@ def _read_circuits(r: _Reader, data: Any, axles: Sequence[Axle]) -> List[Circuit
             nkp = f"{kp}.nodes[{j}]"
             nv = r.values(r.table(nd, nkp), NODE, nkp)
             try:
-                nodes.append(Node(**nv))
+                with plausibility.deferred():
+                    nodes.append(Node(**nv))
             except ValueError as e:
                 raise r.error(f"{nkp}.{_field_key(str(e), '')}", str(e)) from None
-        first = station_strut[STATIONS.index(nodes[0].chamber.split(".")[0])]
-        gv = first.gas_volume if vals["gas_volume"] is None else vals["gas_volume"]
-        gp = first.static_pressure if vals["gas_pressure"] is None else vals["gas_pressure"]
-        try:
-            out.append(Circuit(gas_volume=gv, gas_pressure=gp, nodes=tuple(nodes)))
+        try:  # an absent charge stays None: the first chamber's strut's, read when the vehicle is built
+            with plausibility.deferred():
+                out.append(Circuit(gas_volume=vals["gas_volume"], gas_pressure=vals["gas_pressure"], nodes=tuple(nodes)))
         except ValueError as e:
             raise r.error(f"{kp}.{_field_key(str(e), '')}", str(e)) from None
     return out
 
 
 def _roll_plane_equivalent(name: str, body: Mapping[str, Any], env: Mapping[str, Any], fluid: Mapping[str, Any],
-                           hyd: Mapping[str, Any], axles: Sequence[Axle], comp: CompressibleHydraulics) -> Dict[str, Any]:
-    """The Config a full vehicle with its own axles carries: the body, fluid, gravity, pipe
-    and compressible parameters of the file, and, for its own validity only (FullVehicle
-    uses none of them when it has axles), the axle fields of the two axles summed onto one
-    with the front axle's strut type."""
-    f, rear = axles
-    left = f.struts()[0]
-
-    def both(k: str) -> Tuple[float, float]:
-        return (f.side(k)[0] + rear.side(k)[0], f.side(k)[1] + rear.side(k)[1])
-
-    return dict(name=name, layout="unconnected", sprung_mass=body["mass"], sprung_inertia=body["roll_inertia"],
-                unsprung_mass=f.mass + rear.mass, unsprung_inertia=f.roll_inertia + rear.roll_inertia,
-                tyre_stiffness=both("tyre_stiffness"), tyre_damping=both("tyre_damping"),
-                strut_half_track=f.strut_half_track, tyre_half_track=f.tyre_half_track,
-                roll_centre_height=body["roll_centre_height"],
-                struts_per_side=f.struts_per_station + rear.struts_per_station, gravity=env["gravity"],
+                           hyd: Mapping[str, Any], comp: CompressibleHydraulics) -> Dict[str, Any]:
+    """The Config a full vehicle with its own axles carries for the body's roll inertia and
+    roll-centre height, the fluid, gravity, tyre contact, pipe and compressible parameters of
+    the file: the only fields FullVehicle reads from it when it has axles. Its axle and strut
+    fields are Config's defaults (the thesis' bus), which such a vehicle does not use: none
+    of them copies a value of the file, so none can go stale when an axle or strut is
+    changed, and it can only fail where the file's own fields do."""
+    return dict(name=name, layout="unconnected", sprung_inertia=body["roll_inertia"],
+                roll_centre_height=body["roll_centre_height"], gravity=env["gravity"],
                 gravity_roll_moment=env["gravity_moments"], tyre_lift_off=env["tyre_lift_off"],
-                tyre_contact_smoothing=env["tyre_contact_smoothing"], anti_roll_stiffness=f.anti_roll_stiffness + rear.anti_roll_stiffness,
-                gas_volume=left.gas_volume, static_pressure=left.static_pressure, head_area=left.head_area,
-                rod_side_area=0.0, orifice_area=left.orifice_area, pipe_length=hyd["pipe_length"],
-                pipe_diameter=hyd["pipe_diameter"], damper="fixed", compressible=comp, **fluid)
+                tyre_contact_smoothing=env["tyre_contact_smoothing"], pipe_length=hyd["pipe_length"],
+                pipe_diameter=hyd["pipe_diameter"], compressible=comp, **fluid)
 
 
 def _full_key(message: str, station_struts: Sequence[str]) -> str:
@@ -674,9 +773,9 @@ def _full_key(message: str, station_struts: Sequence[str]) -> str:
 def vehicle_document(vehicle: Vehicle) -> Dict[str, Any]:
     """The vehicle as the TOML document :func:`save_vehicle` writes (SI numbers)."""
     if isinstance(vehicle, Config):
-        return _roll_plane_document(vehicle)
+        return _drop_unused(_roll_plane_document(vehicle), unused_keys(vehicle))
     if isinstance(vehicle, FullVehicle):
-        return _full_document(vehicle)
+        return _drop_unused(_full_document(vehicle), unused_keys(vehicle))
     raise ValueError(f"vehicle: expected a hl.Config or a hl.FullVehicle, got {type(vehicle).__name__}")
 
 
@@ -731,19 +830,13 @@ def _full_document(v: FullVehicle) -> Dict[str, Any]:
                            "environment": {"gravity": c.gravity, "gravity_moments": c.gravity_roll_moment,
                                            "tyre_lift_off": c.tyre_lift_off,
                                            "tyre_contact_smoothing": c.tyre_contact_smoothing},
-                           "fluid": {k: getattr(c, k) for k in ROLL_PLANE["fluid"]},
+                           "fluid": {k: getattr(c, k) for k in FLUID},
                            "hydraulics": {"layout": v.hydraulic_layout, "pipe_length": c.pipe_length,
                                           "pipe_diameter": c.pipe_diameter,
                                           "levelling_time_constant": v.levelling_time_constant}}
-    # strut types by station: one table per distinct strut, named for where it first sits
-    names: Dict[Strut, str] = {}
-    station = iter(STATIONS)
-    for a in axles:
-        for s in a.struts():
-            st = next(station)
-            if s not in names:
-                names[s] = st
-    doc["strut"] = {n: dict({k: getattr(s, k) for k in STRUT}, damper=_damper_doc(s.damper)) for s, n in names.items()}
+    names = _strut_names(v)
+    doc["strut"] = {n: dict({k: getattr(s, k) for k in STRUT if k != "damper"}, damper=_damper_doc(s.damper))
+                    for s, n in names.items()}
     doc["axle"] = {}
     for pos, a in zip(("front", "rear"), axles):
         left, right = a.struts()
@@ -753,9 +846,31 @@ def _full_document(v: FullVehicle) -> Dict[str, Any]:
                             "struts_per_station": a.struts_per_station, "anti_roll_stiffness": a.anti_roll_stiffness,
                             "strut": names[left] if left == right else [names[left], names[right]]}
     if v.circuits is not None:
-        doc["circuit"] = [{"gas_volume": ci.gas_volume, "gas_pressure": ci.gas_pressure,
-                           "nodes": [_node_doc(n) for n in ci.nodes]} for ci in v.circuits]
+        doc["circuit"] = [{**{k: x for k, x in (("gas_volume", ci.gas_volume), ("gas_pressure", ci.gas_pressure))
+                              if x is not None}, "nodes": [_node_doc(n) for n in ci.nodes]} for ci in v.circuits]
     doc["compressible"] = _compressible_doc(c.compressible)
+    return doc
+
+
+def _strut_names(v: FullVehicle) -> Dict[Strut, str]:
+    """The full vehicle's strut types and their names in its file: the name each was read
+    with (``Strut.name``), else the station where it first stands (FL, FR, RL, RR)."""
+    names: Dict[Strut, str] = {}
+    for station, s in zip(STATIONS, v.station_struts()):
+        if s not in names:
+            names[s] = s.name or station
+    return names
+
+
+def _drop_unused(doc: Dict[str, Any], unused: Mapping[str, str]) -> Dict[str, Any]:
+    """``doc`` without the keys the vehicle does not use (what the reader refuses)."""
+    for key in unused:
+        parts = re.findall(r"[^.\[\]]+|\[\d+\]", key)
+        node: Any = doc
+        for part in parts[:-1]:
+            node = node[int(part[1:-1])] if part.startswith("[") else node.get(part, {}) if isinstance(node, dict) else {}
+        if isinstance(node, dict):
+            node.pop(parts[-1], None)
     return doc
 
 
@@ -767,10 +882,101 @@ def _node_doc(n: Node) -> Dict[str, Any]:
 
 
 def dumps_vehicle(vehicle: Vehicle) -> str:
-    """The text :func:`save_vehicle` writes."""
+    """The text :func:`save_vehicle` writes: a vehicle read from a file is that file with
+    its changed values replaced and the keys it no longer uses dropped (comments, unit
+    strings, key and strut names and layout kept: a value as written where it is unchanged);
+    any other, the document in SI numbers."""
+    doc = vehicle_document(vehicle)
+    source = vehicle._source
+    if source is not None:
+        import tomlkit
+        text = source[1]
+        merged = tomlkit.parse(text)
+        _merge(merged, doc, "", "full" if isinstance(vehicle, FullVehicle) else "roll-plane")
+        return tomlkit.dumps(merged)
     import tomli_w
-    return "# hydrolink vehicle file (docs/vehicles.md); SI units, pressures absolute\n" + tomli_w.dumps(
-        vehicle_document(vehicle))
+    return "# hydrolink vehicle file (docs/vehicles.md); SI units, pressures absolute\n" + tomli_w.dumps(doc)
+
+
+def _param_at(path: str, kind: str) -> Optional[Key]:
+    """The declaration of the key at ``path`` of a file of ``kind`` (None: a format key or
+    a structural one without a declaration)."""
+    if kind == "roll-plane":
+        section, _, key = path.partition(".")
+        if section in ROLL_PLANE and key in ROLL_PLANE[section]:
+            return ROLL_PLANE[section][key]
+        if path.startswith("damper"):
+            path = "strut.*." + re.sub(r"^damper(\[\w+\])?", "damper", path)
+    try:
+        return schema.lookup(path)
+    except KeyError:
+        return _TOP_ROLL.get(path)
+
+
+def _same(written: Any, value: Any, param: Optional[Key]) -> bool:
+    """The value as the file writes it (a number, a string with a unit, a pair or array of
+    them) is ``value``."""
+    unit = (param.unit or "") if param is not None else ""
+    if isinstance(written, list) and isinstance(value, list):
+        return len(written) == len(value) and all(_same(w, v, param) for w, v in zip(written, value))
+    if isinstance(written, str) and isinstance(value, (int, float)) and not isinstance(value, bool):
+        try:
+            return _to_si(written, unit) == value
+        except ValueError:
+            return False
+    if isinstance(written, bool) or isinstance(value, bool):
+        return written is value
+    if isinstance(written, (int, float)) and isinstance(value, (int, float)):
+        return float(written) == float(value)
+    return bool(written == value)
+
+
+def _without_defaults(doc: Mapping[str, Any], path: str, kind: str) -> Dict[str, Any]:
+    """``doc`` without the keys whose value is their declared default (a table the file did
+    not have is added with what differs only)."""
+    out: Dict[str, Any] = {}
+    for key, value in doc.items():
+        kp = _join(path, key)
+        if isinstance(value, dict):
+            inner = _without_defaults(value, kp, kind)
+            if inner:
+                out[key] = inner
+            continue
+        param = _param_at(kp, kind)
+        if param is None or param.default is _REQUIRED or not _same(param.default, value, param):
+            out[key] = value
+    return out
+
+
+def _merge(src: Any, doc: Mapping[str, Any], path: str, kind: str) -> None:
+    """Edit the parsed file ``src`` (tomlkit) in place into ``doc``: keep every item whose
+    value is unchanged, replace the changed ones, add the new ones (unless a default the
+    file left out), drop those ``doc`` has not (``description`` aside: free text)."""
+    for key in [k for k in src if k not in doc and not (path == "" and k == "description")]:
+        del src[key]
+    for key, value in doc.items():
+        kp = _join(path, key)
+        if isinstance(value, dict):
+            if key in src and isinstance(src[key], dict):
+                _merge(src[key], value, kp, kind)
+            else:
+                given = _without_defaults(value, kp, kind)
+                if given:
+                    src[key] = given
+        elif isinstance(value, list) and value and all(isinstance(x, dict) for x in value):
+            old = src.get(key)
+            if isinstance(old, list) and len(old) == len(value) and all(isinstance(x, dict) for x in old):
+                for i, (o, v) in enumerate(zip(old, value)):
+                    _merge(o, v, f"{kp}[{i}]", kind)
+            else:
+                src[key] = value
+        elif key in src:
+            if not _same(src[key].unwrap() if hasattr(src[key], "unwrap") else src[key], value, _param_at(kp, kind)):
+                src[key] = value
+        else:
+            param = _param_at(kp, kind)
+            if param is None or param.default is _REQUIRED or not _same(param.default, value, param):
+                src[key] = value
 
 
 def save_vehicle(vehicle: Vehicle, path: PathLike) -> Path:
@@ -798,32 +1004,122 @@ def _read_preset(name: str) -> Config:
 _config._preset_reader = _read_preset
 
 
+# -- parameters by key path ----------------------------------------------------------------
+
+_PART = re.compile(r"[^.\[\]]+|\[\d+\]")
+
+
+def _walk(doc: Any, path: str) -> Tuple[Any, Union[str, int]]:
+    """(the table or array holding ``path``'s last part, that part) in a document."""
+    parts = _PART.findall(path)
+    if not parts or "".join(p if p.startswith("[") else "." + p for p in parts).lstrip(".") != path:
+        raise ValueError(f"path: expected a key path as a vehicle file spells it (e.g. 'axle.front.tyre_stiffness', "
+                         f"'circuit[2].gas_volume'), got {path!r}")
+    node = doc
+    for part in parts[:-1]:
+        key: Union[str, int] = int(part[1:-1]) if part.startswith("[") else part
+        if isinstance(key, int):
+            if not isinstance(node, list) or key >= len(node):
+                raise KeyError(path)
+        elif not isinstance(node, dict) or key not in node:
+            raise KeyError(path)
+        node = node[key]
+    last = parts[-1]
+    return node, int(last[1:-1]) if last.startswith("[") else last
+
+
+def get_parameter(vehicle: Vehicle, path: str) -> Any:
+    """The value (SI; a per-side value as (left, right)) at a key path of the vehicle's file:
+    ``get_parameter(truck, "axle.front.tyre_stiffness")``. ValueError naming the path (and,
+    for a key the vehicle does not use, why)."""
+    doc = vehicle_document(vehicle)
+    try:
+        node, key = _walk(doc, path)
+        value = node[key]
+    except (KeyError, IndexError, TypeError):
+        why = unused_keys(vehicle).get(path)
+        if why:
+            raise ValueError(f"{path}: not used by this vehicle: {why}") from None
+        near = difflib.get_close_matches(path, [p for p, _ in _leaf_paths(doc)], n=3, cutoff=0.6)
+        raise ValueError(f"{path}: no such parameter in this vehicle" +
+                         (f" (did you mean {', '.join(map(repr, near))}?)" if near else "")) from None
+    return tuple(value) if isinstance(value, list) and len(value) == 2 and all(
+        isinstance(x, float) for x in value) else value
+
+
+def _leaf_paths(doc: Any, prefix: str = "") -> List[Tuple[str, Any]]:
+    out: List[Tuple[str, Any]] = []
+    if isinstance(doc, dict):
+        for k, v in doc.items():
+            out += _leaf_paths(v, _join(prefix, k))
+    elif isinstance(doc, list) and doc and all(isinstance(x, dict) for x in doc):
+        for i, v in enumerate(doc):
+            out += _leaf_paths(v, f"{prefix}[{i}]")
+    else:
+        out.append((prefix, doc))
+    return out
+
+
+def replace_parameters(vehicle: Vehicle, changes: Mapping[str, Any]) -> Vehicle:
+    """A new vehicle with the values at the given key paths changed, validated as its file
+    would be (each error and usual-range warning names the path): ``{"body.mass": 12e3,
+    "strut.rear.static_pressure": "30 bar"}``. Values are SI numbers or strings with a unit;
+    a per-side value a (left, right) pair."""
+    if not isinstance(changes, Mapping):
+        raise ValueError(f"changes: expected a mapping of key paths to values, got {type(changes).__name__}")
+    doc = vehicle_document(vehicle)
+    for path, value in changes.items():
+        if not isinstance(path, str):
+            raise ValueError(f"changes: expected key paths (strings) as keys, got {path!r}")
+        try:
+            node, key = _walk(doc, path)
+        except KeyError:  # a table the document has not (an absent optional key's parent): made
+            parts = _PART.findall(path)
+            node = doc
+            for part in parts[:-1]:
+                if part.startswith("[") or not isinstance(node, dict):
+                    raise ValueError(f"{path}: no such parameter in this vehicle") from None
+                node = node.setdefault(part, {})
+            key = parts[-1]
+        if isinstance(key, int) or not isinstance(node, dict):
+            raise ValueError(f"{path}: expected the path of a key, not of a table or an array element")
+        node[key] = list(value) if isinstance(value, tuple) else value
+    import tomli_w
+    while True:
+        try:
+            text = tomli_w.dumps(doc)
+        except (TypeError, ValueError) as e:
+            raise ValueError(f"changes: a value TOML cannot hold ({e}): expected numbers, strings with units, "
+                             f"booleans or (left, right) pairs") from None
+        try:
+            new = loads_vehicle(text, "replace", _lines=False)
+            break
+        except VehicleFileError as e:
+            # a key the changes left unused (a damper's orifice once the damper is a valve):
+            # dropped, unless the changes set it themselves
+            if ": not used: " not in str(e) or e.key in changes or not e.key:
+                raise
+            node, key = _walk(doc, e.key)
+            del node[key]
+    object.__setattr__(new, "_source", vehicle._source)
+    if isinstance(vehicle, Config) and isinstance(new, Config):
+        object.__setattr__(new, "_preset", vehicle._preset)
+    return new
+
+
+_config._path_get = get_parameter
+_config._path_replace = replace_parameters
+
+
 def schema_tables() -> str:
-    """Markdown tables of every key (unit, default, meaning and range), for docs/vehicles.md
-    (tests/python/test_vehicle_file.py checks the document holds them)."""
-    def fmt(v: Any) -> str:
-        if v is _REQUIRED:
-            return "required"
-        if v is None:
-            return "(absent)"
-        if isinstance(v, bool):
-            return "true" if v else "false"
-        if isinstance(v, str):
-            return f'"{v}"'
-        return f"{v:g}" if isinstance(v, float) else str(v)
-
-    def table(title: str, keys: Mapping[str, Key]) -> str:
-        rows = [f"#### `{title}`", "", "| key | unit | default | meaning, range |", "|---|---|---|---|"]
-        for k, spec in keys.items():
-            unit = spec.unit if spec.unit else ("-" if spec.unit == "" else "")
-            rows.append(f"| `{k}` | {unit} | {fmt(spec.default)} | {spec.doc} |")
-        return "\n".join(rows)
-
+    """Markdown tables of every key (unit, default, allowed and usual range, meaning), for
+    docs/vehicles.md (tests/python/test_vehicle_file.py checks the document holds them)."""
+    table = schema.markdown_table
     parts = ["### Roll-plane files (`type = \"roll-plane\"`)", "",
              table("top level", _TOP_ROLL)]
     parts += [table(f"[{s}]", keys) for s, keys in ROLL_PLANE.items()]
     parts += ["### Full-vehicle files (`type = \"full\"`)", "", table("top level", _TOP), table("[body]", FULL_BODY),
-              table("[environment]", FULL_ENVIRONMENT), table("[fluid]", ROLL_PLANE["fluid"]),
+              table("[environment]", FULL_ENVIRONMENT), table("[fluid]", FLUID),
               table("[hydraulics]", FULL_HYDRAULICS), table("[strut.<name>]", STRUT),
               table("[axle.front], [axle.rear]", AXLE), table("[[circuit]]", CIRCUIT),
               table("[[circuit]] nodes = [{...}]", NODE),

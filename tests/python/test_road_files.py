@@ -213,3 +213,24 @@ def test_a_manoeuvre_with_one_channel_and_bad_ones(tmp_path):
     f.write_text("t [s]\n0\n1\n")
     with pytest.raises(ValueError, match=r"expected 't' \(or 'time'\) and at least one of 'a_x', 'a_y'"):
         hl.manoeuvre_from_csv(f)
+
+
+def test_a_header_unit_that_disagrees_with_the_data_warns_at_file_line_and_column(tmp_path: pathlib.Path) -> None:
+    """The new user's road CSVs: a header saying [m] over millimetre elevations, and an
+    ``x [mm]`` column over metres (a 100 m road read as 0.1 m: a run of a few ms). Each
+    gives a ModelValidityWarning naming the file, the line and the column."""
+    x = np.arange(0.0, 100.0, 0.1)
+    z_mm = 5.0 * np.sin(x)
+    mm_as_m = tmp_path / "mm_as_m.csv"
+    mm_as_m.write_text("x [m], left [m], right [m]\n" + "".join(f"{a:.1f},{b:.4f},{b:.4f}\n" for a, b in zip(x, z_mm)))
+    with pytest.warns(hl.ModelValidityWarning) as record:
+        hl.roads.load_csv(mm_as_m)
+    messages = [str(w.message) for w in record]
+    assert any(m.startswith(f"{mm_as_m}:") and ": left: elevation off its straight grade" in m and "is the unit right?"
+               in m for m in messages), messages
+    m_as_mm = tmp_path / "m_as_mm.csv"
+    m_as_mm.write_text("x [mm], left [mm], right [mm]\n" + "".join(f"{a:.1f},{b:.4f},{b:.4f}\n" for a, b in zip(x, z_mm)))
+    with pytest.warns(hl.ModelValidityWarning) as record:
+        hl.roads.load_csv(m_as_mm)
+    messages = [str(w.message) for w in record]
+    assert any(m.startswith(f"{m_as_mm}:{len(x) + 1}: x spans = 0.0999 m") for m in messages), messages

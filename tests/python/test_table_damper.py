@@ -4,6 +4,8 @@ table of the multi-stage damper's own steady curve responding as the multi-stage
 
 from __future__ import annotations
 
+import re
+
 import dataclasses
 from pathlib import Path
 
@@ -98,8 +100,9 @@ def test_vehicle_files_read_and_write_a_table(tmp_path: Path) -> None:
     plain = path.read_text()
     assert plain.count('damper = "fixed"') == 1
 
-    def with_damper(inline: str) -> str:
-        return plain.replace('damper = "fixed"', f'damper = {{ type = "table", {inline} }}')
+    def with_damper(inline: str) -> str:  # a table damper has no use for the fixed orifice's area: refused if given
+        return re.sub(r"^orifice_area = .*\n", "", plain, flags=re.M).replace(
+            'damper = "fixed"', f'damper = {{ type = "table", {inline} }}')
 
     path.write_text(with_damper('velocity = ["-1000 mm/s", 0.0, "1 m/s"], force = ["-9 kN", 0, "12000 N"]'))
     assert hl.load_vehicle(path).damper == hl.TableDamper(velocity=(-1.0, 0.0, 1.0), force=(-9e3, 0.0, 12e3))

@@ -119,7 +119,8 @@ def test_out_of_range_value_names_key_value_and_line() -> None:
     j = text.index("mass = ", i)
     end = text.index("\n", j)
     bad = text[:j] + "mass = -5.0" + text[end:]
-    with pytest.raises(ValueError, match=r"truck\.toml:\d+: axle\.rear\.mass: .*-5") as e:
+    # the key as the user wrote it, with its value, unit and the parameter's own range
+    with pytest.raises(ValueError, match=r"truck\.toml:\d+: axle\.rear\.mass = -5 kg: expected > 0 kg") as e:
         vf.loads_vehicle(bad, "truck.toml")
     assert e.value.line == bad[:j].count("\n") + 1  # type: ignore[attr-defined]
 

@@ -16,9 +16,9 @@ from typing import Dict, Mapping, Optional, Tuple
 
 import numpy as np
 
-from .. import excitation
+from .. import excitation, plausibility
 from .._typing import FloatArray, PathLike
-from ..measured_csv import increasing, read_columns
+from ..measured_csv import Column, increasing, read_columns
 
 #: Names the CSV's first column may have: a distance [length] or a time [time].
 ABSCISSAE = ("x", "s", "distance", "t", "time")
@@ -85,8 +85,43 @@ def load_csv(path: PathLike, units: Optional[Mapping[str, str]] = None) -> RoadP
                          f"{', '.join(map(repr, ABSCISSAE))} and 'left', 'right'")
     x = first[0]
     increasing(path, x)
-    return RoadProfile(x.values, cols["left"].values, cols["right"].values,
-                       "distance" if x.dimension == "length" else "time", str(path))
+    profile = RoadProfile(x.values, cols["left"].values, cols["right"].values,
+                          "distance" if x.dimension == "length" else "time", str(path))
+    check_units(profile, {"abscissa": x, "left": cols["left"], "right": cols["right"]})
+    return profile
+
+
+def check_units(profile: RoadProfile, columns: Optional[Mapping[str, Column]] = None) -> None:
+    """A ModelValidityWarning at the file (and line) for each channel whose values are
+    outside the usual range of road profiles, most often a unit the header gets wrong: a
+    record that spans too little road or time (``x [mm]`` over metres), elevations beyond
+    a metre once a straight grade is taken off, or steps between samples steeper than a
+    kerb's face (``left [m]`` over millimetres). ``columns``: the CSV's, for the lines."""
+    def where(name: str, i: int) -> str:
+        c = (columns or {}).get(name)
+        line = f":{c.lines[i]}" if c is not None and len(c.lines) > i else ""
+        label = c.name if c is not None else name
+        return f"{profile.source or 'road profile'}{line}: {label}"
+
+    x = profile.abscissa
+    if x.size < 2:
+        return
+    span = float(x[-1] - x[0])
+    if profile.kind == "distance":
+        plausibility.check(plausibility.X, "length (road profile)", span, f"{where('abscissa', len(x) - 1)} spans")
+    else:
+        plausibility.check(plausibility.X, "duration (road record)", span, f"{where('abscissa', len(x) - 1)} spans")
+    for name in ("left", "right"):
+        z = getattr(profile, name)
+        grade = np.polyval(np.polyfit(x - x[0], z, 1), x - x[0])
+        i = int(np.argmax(np.abs(z - grade)))
+        plausibility.check(plausibility.X, "height", float(abs(z[i] - grade[i])),
+                           f"{where(name, i)}: elevation off its straight grade")
+        step = np.abs(np.diff(z) / np.diff(x))
+        j = int(np.argmax(step))
+        plausibility.check(plausibility.X, "slope (road)" if profile.kind == "distance" else "rate (road)",
+                           float(step[j]), f"{where(name, j + 1)}: "
+                           + ("slope dz/dx" if profile.kind == "distance" else "rate dz/dt") + " between samples")
 
 
 def from_csv(path: PathLike, speed: Optional[float] = None,
@@ -136,7 +171,9 @@ def load_crg(path: PathLike, offsets: Tuple[float, float] = BUS_OFFSETS,
         if bad.size:
             raise ValueError(f"{p}: the {name} track has no elevation at u = {s[bad[0]]:g} m (missing data in the "
                              f"surface); expected a finite elevation along the whole track")
-    return RoadProfile(s, left, right, "distance", str(p))
+    profile = RoadProfile(s, left, right, "distance", str(p))
+    check_units(profile)
+    return profile
 
 
 def from_crg(path: PathLike, speed: float, offsets: Tuple[float, float] = BUS_OFFSETS,
