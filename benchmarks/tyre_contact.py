@@ -4,7 +4,8 @@ For each case the reference is the exact kink (tyre_contact_smoothing = 0) at rt
 (the compressible fidelity through the 0.3 m obstacle, with its cavitation, is too slow
 at that tolerance for a benchmark: left out). The rows give the largest error of the axle bounce and the body roll over the run (as a
 share of their peak), the time off the ground against the reference, and the solver's cost
-at the default tolerances (rtol 1e-8, atol 1e-10). Run:
+at the default tolerances (rtol 1e-8, atol 1e-10) and method, the wall time of the default
+call (the states; the arrays read after it, off the clock). Run:
 
     PYTHONPATH=$PWD/python python benchmarks/tyre_contact.py
 """
@@ -12,6 +13,7 @@ at the default tolerances (rtol 1e-8, atol 1e-10). Run:
 from __future__ import annotations
 
 import time
+import warnings
 
 import numpy as np
 
@@ -37,6 +39,7 @@ def run(cfg: hl.Config, road: hl.excitation.RoadInput, fidelity: str, **tol: flo
 
 
 def main() -> None:
+    warnings.simplefilter("ignore", hl.ModelValidityWarning)  # these runs lift off and hit stops on purpose
     print("| case | fidelity | w (share of static load) | axle bounce error | body roll error | "
           "time off ground (ref) | steps | RHS evals | wall [ms] |")
     print("|---|---|---|---|---|---|---|---|---|")

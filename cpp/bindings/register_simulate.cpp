@@ -47,7 +47,10 @@ std::vector<double> grid_values(const Grid& t) {
 void register_simulate(py::module_& m) {
   py::enum_<Method>(m, "Method").value("bdf", Method::kBdf).value("adams", Method::kAdams).value("dopri5", Method::kDopri5).value("tsit5", Method::kTsit5)
       .value("rodas5p", Method::kRodas5p)
-      .value("arkode_dirk", Method::kArkodeDirk);
+      .value("arkode_dirk", Method::kArkodeDirk)
+      .value("default", Method::kDefault);
+  m.def("default_method", [](bool stiff) { return std::string(method_name(default_method(stiff))); }, py::arg("stiff"),
+        "The name of the method a run takes when none is asked for: the stiff (compressible) or non-stiff one.");
   py::enum_<JacobianKind>(m, "JacobianKind")
       .value("analytic", JacobianKind::kAnalytic)
       .value("finite_difference", JacobianKind::kFiniteDifference);

@@ -24,7 +24,6 @@ Instance::Instance(std::string name, const std::string& resources_dir, Kind kind
   check_design();
   if (file_.model == "full-vehicle") stations_ = 4, num_inputs_ = 10;
   fidelity_ = file_.fidelity == "compressible" ? Fidelity::kCompressible : Fidelity::kIncompressible;
-  if (fidelity_ == Fidelity::kCompressible) options_.method = Method::kBdf;  // stiff (as hl.simulate's default)
 }
 
 template <class F> Status Instance::guard(const char* what, F&& f) {

@@ -52,6 +52,9 @@ class Method(_PybindEnum):
     tsit5: ClassVar[Method]
     rodas5p: ClassVar[Method]
     arkode_dirk: ClassVar[Method]
+    default: ClassVar[Method]
+
+def default_method(stiff: bool) -> str: ...
 
 class JacobianKind(_PybindEnum):
     __members__: ClassVar[dict[str, JacobianKind]]

@@ -66,6 +66,29 @@ TEST(a_wheel_off_the_ground_is_in_free_flight) {
   CHECK_NEAR(yd[kXuDot], -strut / mu - g, 1e-9 * g);
 }
 
+TEST(a_tyre_above_the_road_does_not_push_however_fast_it_closes) {
+  // The wheel 5 mm above the road (its spring force F_0 + k (x_t - x) below zero) closing on
+  // it at 1.9 m/s: damping c = 9500 N s/m would add 18 kN to the spring's -18 kN and more;
+  // the tyre must carry nothing until it touches, and the switch says it is off the ground.
+  const VehicleModel m(build_params(preset("IC-3")));
+  const StaticEquilibrium& eq = m.equilibrium();
+  const double k = m.params().axles[0].tyre_stiffness[0], f0 = eq.tyre_load[0];
+  for (double closing : {0.0, 1.9, 10.0}) {
+    std::vector<double> y = lifted(m, Fidelity::kIncompressible, kXu, f0 / k + 0.005, -closing);
+    double ft[2], contact[2];
+    m.tyre_forces(Excitation{}, 0.0, y.data(), ft, nullptr, contact);
+    CHECK(ft[0] == -f0 && ft[1] == -eq.tyre_load[1]);
+    CHECK(contact[0] < 0.0 && contact[1] < 0.0);
+  }
+  // Touching (1 mm into the tyre, the spring force 3.6 kN) at 1.9 m/s: the damper adds to it,
+  // gated by the spring force's share of w (rounded), never more than the linear tyre.
+  std::vector<double> y = lifted(m, Fidelity::kIncompressible, kXu, f0 / k - 0.001, -1.9);
+  double ft[2];
+  m.tyre_forces(Excitation{}, 0.0, y.data(), ft);
+  const double c = m.params().axles[0].tyre_damping[0];
+  CHECK(ft[0] + f0 > 0.0 && ft[0] + f0 <= k * 0.001 + c * 1.9 + 1e-9);
+}
+
 TEST(lift_off_false_is_the_linear_tyre) {
   Design d = preset("IC-3");
   d.vehicle.tyre_lift_off = false;
@@ -89,12 +112,15 @@ TEST(jacobian_matches_differences_in_and_out_of_contact_and_on_the_stops) {
     const StrutParams& sp = rp.params().struts[0];
     for (double lift : {0.01, static_lift * (1.0 - 0.5 * 0.01), 0.05, sp.bump_travel + 0.015,
                         -(sp.rebound_travel + 0.015)}) {
-      std::vector<double> y = lifted(rp, f, kXu, lift, 0.0);
-      y[kThetaU] = 0.001;  // the sides differ
-      check::jacobian_matches_differences(rp, f, Excitation{}, 0.0, y);
-      std::vector<double> yf = lifted(fv, f, fv.axle_bounce(1), lift, 0.0);
-      yf[fv.axle_roll(1)] = 0.002;
-      check::jacobian_matches_differences(fv, f, Excitation{}, 0.0, yf);
+      // at rest on the tyre, and closing or leaving (the damper's gate within the rounding)
+      for (double rate : {0.0, -0.02, 0.02}) {
+        std::vector<double> y = lifted(rp, f, kXu, lift, rate);
+        y[kThetaU] = 0.001;  // the sides differ
+        check::jacobian_matches_differences(rp, f, Excitation{}, 0.0, y);
+        std::vector<double> yf = lifted(fv, f, fv.axle_bounce(1), lift, rate);
+        yf[fv.axle_roll(1)] = 0.002;
+        check::jacobian_matches_differences(fv, f, Excitation{}, 0.0, yf);
+      }
     }
   }
 }

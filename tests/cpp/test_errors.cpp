@@ -174,6 +174,7 @@ TEST(too_much_work_names_the_flag) {
   Excitation ex;
   ex.road = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.0, PerSide{1.0, -1.0});
   SolverOptions o;
+  o.method = Method::kAdams;  // CVODE's flag (the default method's is RK_TOO_MUCH_WORK: test_runge_kutta)
   o.max_steps = 5;
   CHECK_THROWS_WITH(simulate(m, ex, {0.0, 0.15}, o), SimulationError, "CV_TOO_MUCH_WORK");
 }

@@ -16,14 +16,16 @@ OBSTACLE = dict(height=0.3, duration=0.2, start=0.1)  # the issue's 0.3 m obstac
 def jump():
     cfg = hl.preset("IC-3")
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off.*off the ground"):  # and says so
-        return cfg, hl.simulate(cfg, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), t_end=3.0, dt=2e-4)
+        return cfg, hl.simulate(cfg, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), t_end=3.0, dt=2e-4, outputs="all")
 
 
-def _linear(cfg, res):
-    """The left tyre's linear law, eqs (2.3), (2.4), where the road is still (its rate 0)."""
+def _linear(cfg, res, damping=True):
+    """The left tyre's linear law, eqs (2.3), (2.4), where the road is still (its rate 0);
+    ``damping=False``: its spring alone."""
     k, c = cfg.side("tyre_stiffness")[0], cfg.side("tyre_damping")[0]
     lw = cfg.side("tyre_half_track")[0]
-    return k * (res.road[:, 0] - res.q[:, 2] + lw * res.q[:, 3]) + c * (-res.qd[:, 2] + lw * res.qd[:, 3])
+    spring = k * (res.road[:, 0] - res.q[:, 2] + lw * res.q[:, 3])
+    return spring + c * (-res.qd[:, 2] + lw * res.qd[:, 3]) if damping else spring
 
 
 def _static(cfg):
@@ -48,10 +50,17 @@ def test_the_tyre_only_pushes_and_the_wheel_lands_again(jump):
     np.testing.assert_array_equal(total[off], 0.0)      # off the ground: no spring, no damper
     assert np.all(total[res.in_contact] > 0.0)
     assert res.in_contact[-1].all(), "both wheels are back on the ground"
-    # Its linear law (past the obstacle: the road level and still) would pull the axle down.
+    # Off the ground (past the obstacle: the road level and still) the tyre's spring does not
+    # touch, or its linear law, damper included, would pull the axle down: min(F_s, F) <= 0.
     after = off[:, 0] & (res.t > 0.3)
     assert after.any()
-    assert _linear(cfg, res)[after].max() <= -static[0]
+    contact = np.minimum(_linear(cfg, res, damping=False), _linear(cfg, res)) + static[0]
+    assert contact[after].max() <= 0.0
+    # and it lands where its spring first touches, however fast it closes: there are samples
+    # where the linear law, its damper closing on the road, would already push (the old law's
+    # early contact) while the spring has not touched
+    early = after & (_linear(cfg, res) + static[0] > 0.0)
+    assert early.any() and (_linear(cfg, res, damping=False)[early] + static[0]).max() <= 0.0
 
 
 def test_a_wheel_off_the_ground_flies_free(jump):
@@ -131,7 +140,7 @@ def test_rest_is_rest():
 def test_lift_off_false_is_the_linear_tyre_and_lift_off_changes_nothing_in_contact():
     cfg = thesis_preset("IC-3")
     with pytest.warns(hl.ModelValidityWarning, match="pulling the axle down"):
-        res = hl.simulate(cfg, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), t_end=1.0, dt=1e-3)
+        res = hl.simulate(cfg, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), t_end=1.0, dt=1e-3, outputs="all")
     after = res.t > 0.3  # past the obstacle: the road level and still
     np.testing.assert_allclose(res.tyre_force[after, 0], _linear(cfg, res)[after], rtol=1e-12, atol=1e-6)
     assert res.tyre_force[:, 0].min() < -_static(cfg)[0]            # the thesis' tyre pulls
@@ -150,13 +159,13 @@ def test_the_full_vehicle_lifts_off_too(method):
     bus = hl.FullVehicle(hl.preset("IC-3"))
     with pytest.warns(hl.ModelValidityWarning, match="tyre FL.* off the ground"):
         res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), speed=10.0, t_end=1.5,
-                               method=method)
+                               method=method, outputs="all")
     static = np.asarray(bus.model.equilibrium.tyre_load)
     assert res.in_contact.shape == (len(res.t), 4) and not res.in_contact[:, 0].all()
     assert (res.tyre_force + static).min() >= 0.0 and np.all(np.isfinite(res.tyre_force))
     with pytest.warns(hl.ModelValidityWarning, match="pulling the axle down"):
         thesis = hl.simulate_full(hl.FullVehicle(thesis_preset("IC-3")),
-                                  road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), speed=10.0, t_end=1.5)
+                                  road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), speed=10.0, t_end=1.5, outputs="all")
     assert (thesis.tyre_force + static).min() < 0.0
     assert res.stop_force.shape == (len(res.t), 4) and np.all(np.isfinite(res.stop_force))
     assert res.stop_force[:, 0].max() > 0.0  # FL's bump stop

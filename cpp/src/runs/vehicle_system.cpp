@@ -95,6 +95,7 @@ SolverOptions run_options(const VehicleModel& model, const Excitation& ex, const
   check_method(options.method, fidelity == Fidelity::kCompressible, "the compressible fidelity");
   ex.check(model.num_axles());
   SolverOptions opt = options;
+  opt.method = resolved(options.method, fidelity == Fidelity::kCompressible);
   limit_max_step(opt, ex.max_step());
   if (opt.method == Method::kBdf && !model.has_jacobian()) opt.jacobian = JacobianKind::kFiniteDifference;
   return opt;

@@ -22,6 +22,7 @@ const char* method_name(Method m) {
     case Method::kTsit5: return "tsit5";
     case Method::kRodas5p: return "rodas5p";
     case Method::kArkodeDirk: return "arkode_dirk";
+    case Method::kDefault: return "default";
   }
   return "unknown";
 }
@@ -34,10 +35,9 @@ void SolverOptions::validate() const {
   if (max_steps < 1) detail::throw_invalid("max_steps", static_cast<double>(max_steps), ">= 1");
   detail::require_nonnegative("max_step", max_step);
   if (method != Method::kBdf && method != Method::kAdams && method != Method::kDopri5 && method != Method::kTsit5 &&
-      method != Method::kRodas5p &&
-      method != Method::kArkodeDirk)
+      method != Method::kRodas5p && method != Method::kArkodeDirk && method != Method::kDefault)
     detail::throw_invalid("method", static_cast<double>(method),
-                          "bdf (0), adams (1), dopri5 (2), rodas5p (3), arkode_dirk (4) or tsit5 (5)");
+                          "bdf (0), adams (1), dopri5 (2), rodas5p (3), arkode_dirk (4), tsit5 (5) or default (6)");
 }
 
 void check_method(Method method, bool stiff, const std::string& what) {
@@ -49,12 +49,14 @@ void check_method(Method method, bool stiff, const std::string& what) {
 
 std::unique_ptr<Stepper> make_stepper(OdeSystem& system, const SolverOptions& options, double t0, const double* y0) {
   options.validate();
-  check_method(options.method, system.stiff(), "a stiff system");
-  if (options.method == Method::kDopri5) return std::make_unique<DormandPrince>(system, options, t0, y0);
-  if (options.method == Method::kTsit5) return std::make_unique<Tsitouras5>(system, options, t0, y0);
-  if (options.method == Method::kRodas5p) return std::make_unique<Rodas5P>(system, options, t0, y0);
-  if (options.method == Method::kArkodeDirk) return std::make_unique<ArkodeDirk>(system, options, t0, y0);
-  return std::make_unique<Integrator>(system, options, t0, y0);
+  SolverOptions opt = options;
+  opt.method = resolved(options.method, system.stiff());
+  check_method(opt.method, system.stiff(), "a stiff system");
+  if (opt.method == Method::kDopri5) return std::make_unique<DormandPrince>(system, opt, t0, y0);
+  if (opt.method == Method::kTsit5) return std::make_unique<Tsitouras5>(system, opt, t0, y0);
+  if (opt.method == Method::kRodas5p) return std::make_unique<Rodas5P>(system, opt, t0, y0);
+  if (opt.method == Method::kArkodeDirk) return std::make_unique<ArkodeDirk>(system, opt, t0, y0);
+  return std::make_unique<Integrator>(system, opt, t0, y0);
 }
 
 namespace detail {

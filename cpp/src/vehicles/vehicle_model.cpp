@@ -192,12 +192,13 @@ void VehicleModel::bar_and_gravity_n(const double* q, bool gravity, double* gen)
   }
 }
 
-void VehicleModel::body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd, const double* tyre_slope) const {
+void VehicleModel::body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd, const double* tyre_slope,
+                                 const double* damping_slope) const {
   StationVector k = tyre_k_, c = tyre_c_;
-  if (tyre_slope)  // the contact law phi(F): d phi / d y = phi'(F) dF / dy
+  if (tyre_slope)  // the contact law: d ft / d y = (d ft / d spring) k dx / dy + (d ft / d damper) c dxd / dy
     for (int s = 0; s < num_stations(); ++s) {
       k[s] *= tyre_slope[s];
-      c[s] *= tyre_slope[s];
+      c[s] *= damping_slope ? damping_slope[s] : tyre_slope[s];
     }
   dq.noalias() = -(tyre_g_.transpose() * k.asDiagonal() * tyre_g_);
   dqd.noalias() = -(tyre_g_.transpose() * c.asDiagonal() * tyre_g_);
@@ -405,9 +406,9 @@ void VehicleModel::strut_motion_n(const double* y, Workspace& ws) const {
 }
 
 void VehicleModel::tyre_forces(const Excitation& ex, double t, const double* y, double* ft, double* slope,
-                               double* contact) const {
-  if (num_axles() == 1) tyre_forces_n<1>(ex, t, y, ft, slope, contact);
-  else tyre_forces_n<2>(ex, t, y, ft, slope, contact);
+                               double* contact, double* damping_slope) const {
+  if (num_axles() == 1) tyre_forces_n<1>(ex, t, y, ft, slope, contact, damping_slope);
+  else tyre_forces_n<2>(ex, t, y, ft, slope, contact, damping_slope);
 }
 
 void VehicleModel::switching_functions(const Excitation& ex, Workspace& ws, double t, const double* y,
@@ -430,7 +431,7 @@ void VehicleModel::switching_functions(const Excitation& ex, Workspace& ws, doub
 
 template <int NA>
 void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft, double* slope,
-                                 double* contact) const {
+                                 double* contact, double* damping_slope) const {
   using L = Layout<NA>;
   for (int a = 0; a < NA; ++a) {
     PerSide xt, xtd;
@@ -443,24 +444,48 @@ void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y
         x += g_[s][j] * y[j];
         xd += g_[s][j] * y[L::nq + j];
       }
-      const double lin = tyre_k_[s] * (xt[side] - x) + tyre_c_[s] * (xtd[side] - xd);  // eqs (2.3), (2.4)
-      // The contact law phi of the total force F (docs/model.md): F itself at or above the
-      // width w (so rest and every thesis run in full contact are untouched, bit for bit),
-      // nothing at or below 0 (off the ground: no spring, no damper), between them the cubic
-      // F^2 (2w - F) / w^2 that meets both with value and slope (C1, never above F).
-      const double f = tyre_static_[s] + lin, w = contact_width_[s];
-      double dphi = 1.0;
-      if (!params_.tyre_lift_off || f >= w) {
+      const double spring = tyre_k_[s] * (xt[side] - x), damper = tyre_c_[s] * (xtd[side] - xd);
+      const double lin = spring + damper;  // eqs (2.3), (2.4)
+      // The contact law (docs/model.md). The tyre touches where its spring force
+      // F_s = F_0 + k (x_t - x) is positive: gated by it, the damper force adds, and the sum
+      // F = phi(F_s) + gate(F_s) c (xd_t - xd) is rounded by phi again so that the tyre never
+      // pulls. phi is F itself at or above the width w, nothing at or below 0, and the cubic
+      // F^2 (2w - F) / w^2 between (C1, never above F); the gate is 1 at or above w, 0 at or
+      // below 0 and the smoothstep between. In full contact (F_s >= w and F >= w) this is
+      // the linear tyre, bit for bit (rest and every thesis run); a wheel above the road
+      // carries nothing however fast it closes on it.
+      const double f_static = tyre_static_[s], w = contact_width_[s];
+      const double fs = f_static + spring, f = f_static + lin;
+      double dk = 1.0, dc = 1.0;  // d ft / d spring, d ft / d damper
+      if (!params_.tyre_lift_off || (fs >= w && f >= w)) {
         ft[s] = lin;
-      } else if (f <= 0.0) {
-        ft[s] = -tyre_static_[s];
-        dphi = 0.0;
+        if (contact) contact[s] = params_.tyre_lift_off ? std::min(fs, f) : f;
       } else {
-        ft[s] = f * f * (2.0 * w - f) / (w * w) - tyre_static_[s];
-        dphi = f * (4.0 * w - 3.0 * f) / (w * w);
+        double ps = fs, dps = 1.0, gate = 1.0, dgate = 0.0;
+        if (fs <= 0.0) {
+          ps = dps = gate = 0.0;
+        } else if (fs < w) {
+          const double r = fs / w;
+          ps = fs * fs * (2.0 * w - fs) / (w * w);
+          dps = fs * (4.0 * w - 3.0 * fs) / (w * w);
+          gate = r * r * (3.0 - 2.0 * r);
+          dgate = 6.0 * r * (1.0 - r) / w;
+        }
+        const double raw = fs >= w ? f : ps + gate * damper;
+        double pr = raw, dpr = 1.0;
+        if (raw <= 0.0) {
+          pr = dpr = 0.0;
+        } else if (raw < w) {
+          pr = raw * raw * (2.0 * w - raw) / (w * w);
+          dpr = raw * (4.0 * w - 3.0 * raw) / (w * w);
+        }
+        ft[s] = pr - f_static;
+        dk = dpr * (dps + dgate * damper);
+        dc = dpr * gate;
+        if (contact) contact[s] = std::min(fs, raw);
       }
-      if (slope) slope[s] = dphi;
-      if (contact) contact[s] = f;
+      if (slope) slope[s] = dk;
+      if (damping_slope) damping_slope[s] = dc;
     }
   }
 }
@@ -494,12 +519,13 @@ void VehicleModel::end_stops_n(Workspace& ws) const {
 
 template <int NA>
 void VehicleModel::accelerations_n(const Excitation& ex, double t, const double* y, const double* strut_force,
-                                   const Workspace& ws, double* qdd) const {
+                                   Workspace& ws, double* qdd) const {
   using L = Layout<NA>;
   const VehicleModelParams& p = params_;
   // Generalised strut forces, increments over the static force (eqs 2.19, 2.53), and the
   // tyre force increments: about equilibrium the preloads and weights cancel.
-  double f[L::ns], ft[L::ns];
+  double f[L::ns];
+  double* ft = ws.tyre;
   for (int s = 0; s < L::ns; ++s) f[s] = units_[s] * (strut_force[s] - static_force_[s] + ws.stop[s]);
   tyre_forces_n<NA>(ex, t, y, ft, nullptr);
   double gen[L::nq];
@@ -557,10 +583,10 @@ int VehicleModel::jacobian(const Excitation& ex, Workspace& ws, double t, const 
   strut_motion(y, ws);
   end_stops(ws);
   const int nm = mechanical_states(), n = state_size(ws.fidelity), nh = n - nm;
-  double ft[kMaxStations], slope[kMaxStations];
-  tyre_forces(ex, t, y, ft, slope);
+  double ft[kMaxStations], slope[kMaxStations], damping_slope[kMaxStations];
+  tyre_forces(ex, t, y, ft, slope, nullptr, damping_slope);
   QMatrix kq(nq_, nq_), cq(nq_, nq_);
-  body_jacobian(true, kq, cq, slope);
+  body_jacobian(true, kq, cq, slope, damping_slope);
   StationVector ks(num_stations()), cs(num_stations());  // the end stops, all units of a station
   for (int s = 0; s < num_stations(); ++s) {
     ks[s] = units_[s] * ws.stop_k[s];

@@ -17,7 +17,16 @@ namespace hydrolink {
 // non-stiff systems only; kRodas5p: the L-stable Rosenbrock
 // method Rodas5P (rosenbrock.hpp); kArkodeDirk: ARKODE's L-stable 5th-order DIRK
 // (arkode_dirk.hpp). Both for stiff systems (and non-stiff ones).
-enum class Method : int { kBdf = 0, kAdams = 1, kDopri5 = 2, kRodas5p = 3, kArkodeDirk = 4, kTsit5 = 5 };
+// kDefault: the method a run takes when none is asked for (hl.simulate's method=None, the
+// FMUs): default_method() of the system, decided here alone.
+enum class Method : int { kBdf = 0, kAdams = 1, kDopri5 = 2, kRodas5p = 3, kArkodeDirk = 4, kTsit5 = 5, kDefault = 6 };
+
+// The method measured fastest at the requested accuracy (docs/performance.md, "The default
+// method"): Tsitouras' 5(4) pair for a non-stiff system (the thesis' incompressible model),
+// Rodas5P for a stiff one (the compressible fidelity).
+constexpr Method default_method(bool stiff) { return stiff ? Method::kRodas5p : Method::kTsit5; }
+// kDefault as the method it stands for; any other method as it is.
+constexpr Method resolved(Method m, bool stiff) { return m == Method::kDefault ? default_method(stiff) : m; }
 enum class JacobianKind : int { kAnalytic = 0, kFiniteDifference = 1 };
 
 const char* method_name(Method m);  // "bdf", "adams", "dopri5", "rodas5p", "arkode_dirk", "tsit5"
@@ -25,9 +34,7 @@ const char* method_name(Method m);  // "bdf", "adams", "dopri5", "rodas5p", "ark
 struct SolverOptions {
   double rtol{1e-8};          // -, relative tolerance
   double atol{1e-10};         // state units (m, rad, m/s, rad/s), absolute tolerance
-  // Adams, the documented default (docs/model.md) for the thesis' mildly stiff model, as
-  // hl.simulate's; the stiff compressible fidelity needs kBdf (Python's default_method picks it).
-  Method method{Method::kAdams};
+  Method method{Method::kDefault};  // default_method() of the system that runs
   JacobianKind jacobian{JacobianKind::kAnalytic};  // BDF only
   long max_steps{200000};     // per output interval (CVodeSetMaxNumSteps)
   double max_step{0.0};       // s, 0 = no limit beyond the excitation's own

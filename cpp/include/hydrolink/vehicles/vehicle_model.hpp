@@ -142,6 +142,9 @@ class VehicleModel {
     double z[kMaxStations], zd[kMaxStations];
     // The end stops' force on one strut unit (positive extending it) and its slopes d/dz, d/dzd.
     double stop[kMaxStations], stop_k[kMaxStations], stop_c[kMaxStations];
+    // The tyre force increments of the last evaluation, as tyre_forces() gives them (the
+    // derived outputs read them rather than evaluate the contact law and the road again).
+    double tyre[kMaxStations];
   };
 
   // Checks the structure (1 or 2 axles, a strut per station, the netlist's stations) and
@@ -208,16 +211,18 @@ class VehicleModel {
   Linearization linearize(bool gravity_moments) const;
 
   // Tyre force increments over static (positive pushing the axle up) at state y, time t,
-  // after the contact law (>= -static load with lift-off); slope (optional): d phi / d F
-  // of each station's contact law (1 in full contact, 0 off the ground).
-  // contact (optional): each station's total force F before the contact law.
+  // after the contact law (>= -static load with lift-off, nothing while the spring force
+  // F_s = F_0 + k (x_t - x) is not positive); slope (optional): d ft / d F_s, and
+  // damping_slope (optional): d ft / d (c (xd_t - xd)), of each station's contact law (1 in
+  // full contact, 0 off the ground). contact (optional): each station's contact force
+  // before the law's rounding, min(F_s, F): positive exactly while the tyre touches.
   void tyre_forces(const Excitation& ex, double t, const double* y, double* ft, double* slope = nullptr,
-                   double* contact = nullptr) const;
+                   double* contact = nullptr, double* damping_slope = nullptr) const;
 
   // The switches of the right-hand side at state y, time t (ws: scratch), the one definition
   // the solvers' event landing (VehicleSystem::switches) and the FMU's event indicators use,
-  // kSwitchesPerStation a station: g[2s] the tyre's total force F before the contact law
-  // (off the ground where F <= 0), g[2s + 1] the end stop's: its compression d beyond the
+  // kSwitchesPerStation a station: g[2s] the tyre's contact force min(F_s, F) before the
+  // contact law's rounding (off the ground where it is <= 0), g[2s + 1] the end stop's: its compression d beyond the
   // travel while free (<= 0), its force F = k d + k3 d^3 + c d' over k once reached (> 0
   // exactly while the stop pushes; it lets go where F falls through 0, before d does when
   // leaving fast). As end_stops() and tyre_forces().
@@ -235,8 +240,10 @@ class VehicleModel {
   void bar_and_gravity(const double* q, bool gravity, double* gen) const;
   // d gen / d q and d gen / d qd of the tyres, the bars and the gravity moments:
   // everything but the struts.
-  // tyre_slope: the contact law's slope per station (nullptr: 1, the tyres in full contact).
-  void body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd, const double* tyre_slope = nullptr) const;
+  // tyre_slope, damping_slope: the contact law's slopes per station on the tyre's stiffness
+  // and damping (nullptr: 1, the tyres in full contact; damping_slope nullptr: tyre_slope).
+  void body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd, const double* tyre_slope = nullptr,
+                     const double* damping_slope = nullptr) const;
   // The same at a compile-time number of axles (loops the compiler unrolls): what the
   // right-hand side runs; the functions above dispatch to them.
   template <int NA> int derivatives_n(const Excitation& ex, Workspace& ws, double t, const double* y,
@@ -244,11 +251,12 @@ class VehicleModel {
   template <int NA> void strut_motion_n(const double* y, Workspace& ws) const;
   template <int NA> void end_stops_n(Workspace& ws) const;
   template <int NA> void tyre_forces_n(const Excitation& ex, double t, const double* y, double* ft,
-                                       double* slope, double* contact = nullptr) const;
+                                       double* slope, double* contact = nullptr,
+                                       double* damping_slope = nullptr) const;
   // Generalised accelerations from the strut forces (one unit each, absolute, end stops in
   // ws.stop) and the inputs.
   template <int NA> void accelerations_n(const Excitation& ex, double t, const double* y, const double* strut_force,
-                                         const Workspace& ws, double* qdd) const;
+                                         Workspace& ws, double* qdd) const;
   template <int NA> void bar_and_gravity_n(const double* q, bool gravity, double* gen) const;
 
   VehicleModelParams params_;
