@@ -184,7 +184,7 @@ def like_with_like(cfg, road, err, nb_call, rep):
             rows.append((m, note, a, wall, r))
     # numbalsoda again after them: on a shared machine its best of both is the fairer one.
     wall_nb = min(wall_nb, best(nb_call, n_best)[0])
-    print(f"\n## Like with like: the states at the {int(round(T_END / DT)) + 1} outputs (outputs=\"states\"), "
+    print(f"\n## Like with like: the states at the {int(round(T_END / DT)) + 1} outputs (outputs=\"states\", the default), "
           f"against numbalsoda ({1e3 * wall_nb:.2f} ms, best of {2 * n_best} before and after; difference "
           f"{nb[1]:.1e}); atol ladder {', '.join(f'{a:g}' for a in ATOL_LADDER)}\n")
     print("| method | atol | time [ms] | steps | RHS evals | max rel. difference from reference "
@@ -194,6 +194,11 @@ def like_with_like(cfg, road, err, nb_call, rep):
         tag = " (method=None)" if m == default else ""
         print(f"| {m}{tag}, {note} | {a:g} | {1e3 * wall:.2f} | {r.stats['steps']} | {r.stats['rhs_evals']} | "
               f"{err(r.q):.1e} | {wall_nb / wall:.2f}x |")
+    eq = [(wall, a) for m, note, a, wall, r in rows if m == default and "equal accuracy" in note]
+    if eq:
+        # outputs="states" is hl.simulate's default since issue 25: this is the call a user types.
+        print(f"\nissue 25 target (the default call, derived arrays on access, >= 2x faster than numbalsoda at "
+              f"equal accuracy): {default} at atol {eq[0][1]:g}: numbalsoda / default call = {wall_nb / eq[0][0]:.2f}x")
 
 
 def main():
@@ -233,8 +238,10 @@ def main():
     rows = []
 
     def hydrolink_row(label, method, atol=ATOL):
-        wall, res = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=atol, method=method),
-                         rep)
+        # Every derived array recorded during the run (outputs="all"), as this table always
+        # measured; the default call (the states, the rest on access) is the like-with-like table's.
+        wall, res = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=atol, method=method,
+                                             outputs="all"), rep)
         rows.append((label, wall, err(res.q), res.stats["rhs_evals"]))
         return wall, res
 
@@ -309,7 +316,7 @@ def main():
     if nb is not None:
         default = hl.simulation.default_method("incompressible")
         d5, d5e = next((w, e) for n, w, e, _ in rows if n == f"hydrolink ({default})")
-        print(f"\nissue 17 target (default method >= 2x faster than numbalsoda), all outputs recorded: method=None runs "
+        print(f"\nissue 17 target (default method >= 2x faster than numbalsoda), all outputs recorded (outputs=\"all\"): method=None runs "
               f"{default} (was adams): numbalsoda / default = {nb[0] / d5:.2f}x "
               f"(difference {d5e:.1e} against numbalsoda's {nb[1]:.1e}); at equal accuracy (dopri5 atol {eq_atol:g}) "
               f"{nb[0] / base_rk:.2f}x; the old default adams {nb[0] / base:.2f}x (like with like, the states only: "
@@ -340,8 +347,9 @@ def main():
         # same grid recording the states only: its floor is the stepper's own evaluations.
         c = rhs_cost()
         wall, res = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=atol,
-                                             method=method), rep)
-        w0, r0 = best(lambda: hl.simulate(cfg, road=road, t=[0.0, T_END], rtol=RTOL, atol=atol, method=method), rep)
+                                             method=method, outputs="all"), rep)
+        w0, r0 = best(lambda: hl.simulate(cfg, road=road, t=[0.0, T_END], rtol=RTOL, atol=atol, method=method,
+                                          outputs="all"), rep)
         ws, rs = best(lambda: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, rtol=RTOL, atol=atol, method=method,
                                           outputs="states"), rep)
         c = min(c, rhs_cost())
@@ -382,16 +390,16 @@ def main():
     import tracemalloc
 
     tracemalloc.start()
-    res = hl.simulate(cfg, road=road, t_end=T_END, dt=DT)
+    res = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, outputs="all")
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     arrays = sum(getattr(res, n).nbytes for n in hl.Result._ARRAYS)
     print(f"one 10001-sample run: result arrays {arrays / 1e6:.2f} MB, numpy views of the C++ result's "
           f"buffers (no copy); peak Python-heap use during the call {peak / 1e6:.2f} MB (tracemalloc sees numpy's "
           f"own allocations, not the C++ buffers)")
-    res = hl.simulate(cfg, road=road, t_end=T_END, dt=DT, outputs="states")
+    res = hl.simulate(cfg, road=road, t_end=T_END, dt=DT)
     held = sum(v.nbytes for k, v in vars(res).items() if k in hl.Result._ARRAYS)
-    print(f"the same run with outputs=\"states\": {held / 1e6:.2f} MB until a derived array is read")
+    print(f"the same run as called by default (outputs=\"states\"): {held / 1e6:.2f} MB until a derived array is read")
 
     print("\n## Issue 6 targets, from the numbers above\n")
     if lsoda is not None:

@@ -275,9 +275,10 @@ class FullResult(DerivedArrays):
     longitudinal: FloatArray  #: (n,) m/s^2, a_x (< 0 brakes)
 
     def __init__(self, raw: _core.Result, vehicle: FullVehicle, method: str, fidelity: str,
-                 inputs: Optional[RunInputs] = None):
-        # inputs: the run's (model, road, lateral, longitudinal, rear_road, rear_delay).
-        self._hold(raw, inputs or (vehicle.model, None, None, None, None, 0.0))
+                 inputs: Optional[RunInputs] = None, emit: bool = False):
+        # inputs: the run's (model, road, lateral, longitudinal, rear_road, rear_delay); emit:
+        # as hl.Result's.
+        self._hold(raw, inputs or (vehicle.model, None, None, None, None, 0.0), vehicle.label if emit else None)
         self.stats = _run_stats(raw.stats, method, fidelity)  #: the solver's counters and wall time
         self.vehicle = vehicle  #: the vehicle that ran
         self.fidelity = fidelity  #: "incompressible" or "compressible"
@@ -323,7 +324,7 @@ def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = N
                   t_end: float = 5.0, dt: float = 1e-3, t: Optional[npt.ArrayLike] = None, rtol: float = 1e-8,
                   atol: float = 1e-10, method: Optional[str] = None, jacobian: str = "analytic",
                   max_steps: int = 200_000, max_step: float = 0.0, y0: Optional[npt.ArrayLike] = None,
-                  fidelity: str = "incompressible", on_error: str = "raise", outputs: Outputs = "all") -> FullResult:
+                  fidelity: str = "incompressible", on_error: str = "raise", outputs: Outputs = "states") -> FullResult:
     """Integrate the full vehicle from static equilibrium (or ``y0``). ``road``: the input
     under the front wheels (left, right); the rear wheels get ``rear_road``, or the front road
     delayed by wheelbase / ``speed`` [m/s] (None or 0 speed with no rear road: the rear
@@ -355,9 +356,10 @@ def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = N
     y = [] if y0 is None else [float(v) for v in np.asarray(y0, dtype=float).ravel()]
     raw = _core.simulate(vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, ON_ERROR[on_error], fid,
                          longitudinal=longitudinal, rear_road=rear_road, rear_delay=delay, outputs=names)
-    res = FullResult(raw, vehicle, method, fidelity, (vehicle.model, road, lateral, longitudinal, rear_road, delay))
+    res = FullResult(raw, vehicle, method, fidelity, (vehicle.model, road, lateral, longitudinal, rear_road, delay),
+                     emit=True)
     if names is None:  # every array recorded: the findings cost nothing more (else on access)
-        validity.emit(vehicle.label, res.warnings)
+        res._found(stacklevel=2)
     return res
 
 

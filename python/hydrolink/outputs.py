@@ -1,8 +1,11 @@
 """Outputs that cost only when used: a run records its states; the derived arrays
 (pressures, forces, accelerations, flows, ...) are computed in C++ from them, for all
-samples at once, either during the run (``outputs="all"``, the default, or a list of
-names) or on first access to any of them (``outputs="states"``). Both paths evaluate the
-same C++ function at the same (t, y), so the arrays are identical bit for bit.
+samples at once, on first access to any of them (``outputs="states"``, the default) or
+during the run (``outputs="all"`` or a list of names). Both paths evaluate the same C++
+function at the same (t, y), so the arrays are identical bit for bit. The run's validity
+findings need the derived arrays: they are found (and the one ModelValidityWarning
+emitted) when the arrays are, at the call with ``outputs="all"``, else on first access to
+a derived array or to ``res.warnings``.
 
 Which arrays there are is the C++ core's table (``cpp/src/runs/derived_outputs.cpp``):
 :data:`DERIVED` and :data:`STATES` read it."""
@@ -11,7 +14,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Dict, List, Optional, Sequence, Tuple, Union
 
-from . import _core
+from . import _core, validity
 
 if TYPE_CHECKING:
     from .validity import Finding
@@ -52,15 +55,19 @@ RunInputs = Tuple[_core.VehicleModel, object, object, object, object, float]
 class DerivedArrays:
     """Base of hl.Result and hl.FullResult: the arrays a run recorded are attributes (read-only
     numpy views of the C++ result); a derived array the run did not record is computed, with
-    every other missing one, on first access (hl.SimulationError if a value is not finite).
-    Pickling computes them first."""
+    every other missing one, on first access (hl.SimulationError if a value is not finite),
+    and the run's findings with them (emitted once as a ModelValidityWarning, unless the run
+    was made inside hydrolink.validity.collecting()). Pickling computes them first."""
 
     #: the arrays of this kind of result (a subclass's choice among STATES and DERIVED)
     _ARRAYS: Tuple[str, ...] = ()
 
-    def _hold(self, raw: _core.Result, inputs: RunInputs) -> None:
+    def _hold(self, raw: _core.Result, inputs: RunInputs, emit_as: Optional[str]) -> None:
         self.__dict__["_raw"] = raw
         self.__dict__["_inputs"] = inputs
+        # The label the findings are emitted under when first found; None: never (a batch's
+        # result, or a run inside validity.collecting(), decided when it ran, not when read).
+        self.__dict__["_emit_as"] = None if validity.is_collecting() else emit_as
         self._take()
 
     def _take(self) -> None:
@@ -71,20 +78,38 @@ class DerivedArrays:
 
     def derive(self) -> None:
         """Compute every derived array not computed yet (for all samples, in C++)."""
-        if "_raw" not in self.__dict__:
+        self._derive(stacklevel=2)
+
+    def _derive(self, stacklevel: int) -> None:
+        # stacklevel: of the findings' warning, 1 = _derive's caller.
+        if "_raw" not in self.__dict__ or all(name in self.__dict__ for name in self._ARRAYS):
             return
         raw: _core.Result = self.__dict__["_raw"]
         model, road, lateral, longitudinal, rear_road, rear_delay = self.__dict__["_inputs"]
         raw.derive(model, list(DERIVED), road, lateral, longitudinal, rear_road, rear_delay)
         self._take()
+        if self.__dict__.get("_emit_as") is not None:
+            self._found(stacklevel=stacklevel + 1)
 
     if not TYPE_CHECKING:  # hidden from mypy: it would make every attribute name valid
         def __getattr__(self, name: str) -> object:
             # Only called for attributes not found: a derived array not computed yet.
             if name in self._ARRAYS and name in DERIVED and "_raw" in self.__dict__:
-                self.derive()
+                self._derive(stacklevel=2)
                 return self.__dict__[name]
             raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+
+    def _found(self, stacklevel: int = 1) -> List[Finding]:
+        """The run's findings, found once; the first time, emitted (one ModelValidityWarning)
+        unless the run was made inside collecting(). ``stacklevel`` counts from _found's
+        caller: 1 points the warning at it."""
+        label = self.__dict__.pop("_emit_as", None)  # first: the findings derive what they read
+        if "_warnings" not in self.__dict__:
+            self.__dict__["_warnings"] = self._findings()
+        found: List[Finding] = self.__dict__["_warnings"]
+        if label is not None:
+            validity.emit(label, found, stacklevel=stacklevel + 1)
+        return found
 
     def _findings(self) -> List[Finding]:
         raise NotImplementedError  # each kind of result names its angles and stations
@@ -98,18 +123,14 @@ class DerivedArrays:
     @property
     def warnings(self) -> List[Finding]:
         """Where the model's assumptions broke during the run (hydrolink.validity.Finding),
-        found on first access (hl.simulate reads them at once when it recorded every array,
-        to emit its one hl.ModelValidityWarning; a run with fewer ``outputs`` finds them when
-        asked, deriving the arrays it needs)."""
-        if "_warnings" not in self.__dict__:
-            self.__dict__["_warnings"] = self._findings()
-        found: List[Finding] = self.__dict__["_warnings"]
-        return found
+        found (and emitted as the run's one hl.ModelValidityWarning) with the derived arrays:
+        at the call with ``outputs="all"``, else on first access to one of them or to this."""
+        return self._found(stacklevel=2)
 
     def __getstate__(self) -> Dict[str, object]:
         self.derive()
-        self.warnings  # noqa: B018  (found while the inputs are here: they are not pickled)
-        return {k: v for k, v in self.__dict__.items() if k not in ("_raw", "_inputs")}
+        self._found()  # while the inputs are here: they are not pickled
+        return {k: v for k, v in self.__dict__.items() if k not in ("_raw", "_inputs", "_emit_as")}
 
     def __setstate__(self, state: Dict[str, object]) -> None:
         self.__dict__.update(state)

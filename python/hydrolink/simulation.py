@@ -24,12 +24,11 @@ and the sweeps; ``simulate(..., on_error="partial")`` returns the samples before
 #: CVODE methods: "adams" (non-stiff, fixed-point iteration) and "bdf" (Newton, dense);
 #: "dopri5": explicit Dormand-Prince 5(4) with dense output, "tsit5": Tsitouras' explicit
 #: 5(4) pair with dense output (both non-stiff only: refused for fidelity="compressible"); "rodas5p": the L-stable Rosenbrock method Rodas5P, and
-#: "arkode_dirk": ARKODE's L-stable 5th-order DIRK (stiff or not). DEFAULT_METHOD, tsit5, is what method=None runs on the incompressible model
-#: (default_method: rodas5p when compressible), measured fastest in docs/performance.md.
+#: "arkode_dirk": ARKODE's L-stable 5th-order DIRK (stiff or not). What method=None runs is
+#: default_method(fidelity), which the C++ core decides (the FMUs read the same).
 METHODS = {"bdf": _core.Method.bdf, "adams": _core.Method.adams, "dopri5": _core.Method.dopri5,
            "tsit5": _core.Method.tsit5, "rodas5p": _core.Method.rodas5p, "arkode_dirk": _core.Method.arkode_dirk}
 JACOBIANS = {"analytic": _core.JacobianKind.analytic, "finite-difference": _core.JacobianKind.finite_difference}
-DEFAULT_METHOD = "tsit5"
 #: What a failed run does: "raise" hl.SimulationError, or return the "partial" result.
 ON_ERROR = {"raise": _core.OnError.raise_, "partial": _core.OnError.partial}
 #: Output samples one run may return. Each costs about 280 B in the C++ result and as much
@@ -100,8 +99,8 @@ class Result(DerivedArrays):
     would have raised (with .t, .flag, .state); error is None for a complete run.
 
     t, q, qd and hydraulic_state are the run's states; the other arrays are derived from
-    them: during the run for those ``simulate(..., outputs=...)`` asked for (all by
-    default), on first access otherwise (hl.outputs; the same values bit for bit).
+    them: on first access (the default), or during the run for those ``simulate(...,
+    outputs=...)`` asked for (hl.outputs; the same values bit for bit).
     """
 
     # The roll plane has neither levelling nor a longitudinal input.
@@ -137,10 +136,11 @@ class Result(DerivedArrays):
     _STATIONS = ("left", "right")
 
     def __init__(self, raw: _core.Result, config: Config, method: str, fidelity: str = "incompressible",
-                 inputs: Optional[RunInputs] = None):
+                 inputs: Optional[RunInputs] = None, emit: bool = False):
         # inputs: the run's (model, road, lateral, longitudinal, rear_road, rear_delay), to
-        # derive the arrays the run did not record.
-        self._hold(raw, inputs or (config.model, None, None, None, None, 0.0))
+        # derive the arrays the run did not record; emit: the findings are emitted when found
+        # (hl.simulate's result; a batch's never).
+        self._hold(raw, inputs or (config.model, None, None, None, None, 0.0), config.name if emit else None)
         self.fidelity = fidelity  #: "incompressible" or "compressible"
         #: names of hydraulic_state's columns (compressible; () otherwise)
         self.hydraulic_state_names: Tuple[str, ...] = (tuple(config.model.hydraulic_state_names)
@@ -224,7 +224,10 @@ def _prepare(config: Config, road: Optional[excitation.RoadInput] = None,
              on_error: str = "raise", fidelity: str = "incompressible",
              outputs: Outputs = "all") -> Tuple[RunArgs, _core.OnError]:
     """Check simulate()'s arguments (ValueError naming the bad one) and build the C++ inputs:
-    (model, road, lateral, times, options, y0, fidelity, outputs) and the on_error code."""
+    (model, road, lateral, times, options, y0, fidelity, outputs) and the on_error code.
+    ``outputs`` defaults to "all" here, for a batch job: a batch reads every job's findings
+    (its flag columns), which need the derived arrays, best computed in the batch's own
+    threads during the run; hl.simulate passes its own default ("states")."""
     fid = fidelity_code(fidelity)
     if method is None:
         method = default_method(fidelity)
@@ -275,9 +278,10 @@ def check_method(method: object, fidelity: str = "incompressible") -> None:
 
 def default_method(fidelity: str) -> str:
     """What ``method=None`` runs: the method measured fastest at the requested accuracy for
-    the fidelity (docs/performance.md, "The default method"): tsit5 for the thesis'
-    non-stiff incompressible model, rodas5p for the stiff compressible one."""
-    return "rodas5p" if fidelity == "compressible" else DEFAULT_METHOD
+    the fidelity (docs/performance.md, "The default method"), decided in one place, the C++
+    core's ``default_method`` (solvers/stepper.hpp), which the FMUs use too: tsit5 for the
+    thesis' non-stiff incompressible model, rodas5p for the stiff compressible one."""
+    return _core.default_method(fidelity == "compressible")
 
 
 def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
@@ -285,7 +289,7 @@ def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
              rtol: float = 1e-8, atol: float = 1e-10, *, t: Optional[npt.ArrayLike] = None,
              method: Optional[str] = None, jacobian: str = "analytic", max_steps: int = 200_000,
              max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None, qd0: Optional[npt.ArrayLike] = None,
-             on_error: str = "raise", fidelity: str = "incompressible", outputs: Outputs = "all") -> Result:
+             on_error: str = "raise", fidelity: str = "incompressible", outputs: Outputs = "states") -> Result:
     """Integrate the roll-plane model from static equilibrium (or q0, qd0).
 
     road: a road input (hl.excitation.half_sine, sampled_road, ...) or None;
@@ -298,22 +302,25 @@ def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
     "finite-difference" (BDF); fidelity: "incompressible" (the thesis' model) or
     "compressible" (pressures, gas, pipe flows as states; parameters in cfg.compressible,
     atol scaled per state: Pa, m^3, K, m^3/s).
-    A run whose assumptions broke (``res.warnings``) emits one hl.ModelValidityWarning.
+    A run whose assumptions broke (``res.warnings``) emits one hl.ModelValidityWarning when
+    its findings are found: with its derived arrays, on first access to one of them or to
+    ``res.warnings`` (at the call with outputs="all").
     Raises ValueError for bad arguments, hl.SimulationError (with .t, .flag, .state) if
     the run fails; with on_error="partial" a failed run instead returns the samples computed
     before the failure, with ``res.complete`` False and ``res.error`` the SimulationError.
-    outputs: the derived arrays recorded during the run: "all" (default), "states" (none:
-    no sample costs a right-hand-side evaluation) or a list of names (hl.outputs.DERIVED);
-    any other is computed on first access, with the same values.
+    outputs: the derived arrays recorded during the run: "states" (default: none, the run
+    costs its steps alone; every derived array is computed on first access to any, about
+    one right-hand-side evaluation a sample), "all" or a list of names (hl.outputs.DERIVED);
+    the values are the same either way, bit for bit.
     """
     args, code = _prepare(config, road, lateral, t_end, dt, rtol, atol, t=t, method=method, jacobian=jacobian,
                           max_steps=max_steps, max_step=max_step, q0=q0, qd0=qd0, on_error=on_error,
                           fidelity=fidelity, outputs=outputs)
     model, road_in, lateral_in, times, options, y0, fid, names = args
     res = Result(_core.simulate(model, road_in, lateral_in, times, options, y0, code, fid, outputs=names), config,
-                 method or default_method(fidelity), fidelity, (model, road_in, lateral_in, None, None, 0.0))
+                 method or default_method(fidelity), fidelity, (model, road_in, lateral_in, None, None, 0.0), emit=True)
     if names is None:  # every array recorded: the findings cost nothing more (else on access)
-        validity.emit(config.name, res.warnings)
+        res._found(stacklevel=2)
     return res
 
 

@@ -35,7 +35,7 @@ if TYPE_CHECKING:
     from .config import Config
 
 __all__ = ["ModelValidityWarning", "Finding", "CONDITIONS", "SMALL_ANGLE_BOUND", "LAMINAR_REYNOLDS",
-           "DAMPER_VELOCITY_RANGE", "MS_SPACING", "collecting", "detect", "flags", "emit", "summary"]
+           "DAMPER_VELOCITY_RANGE", "MS_SPACING", "collecting", "is_collecting", "detect", "flags", "emit", "summary"]
 
 
 #: The conditions a finding may name (the ``flag_<condition>`` columns, in this order).
@@ -131,6 +131,13 @@ def _finding(condition: str, t: npt.NDArray[np.float64], mask: npt.NDArray[np.bo
 
 
 def _any(mask: npt.NDArray[np.bool_], axis: int) -> npt.NDArray[np.bool_]:
+    if axis == 1 and mask.ndim == 2 and mask.shape[1] > 0:
+        # Column by column: numpy's any(axis=1) over a few columns costs a reduction per row
+        # (30 times slower on a 10 000 x 2 mask).
+        rows = np.array(mask[:, 0], dtype=bool)
+        for c in range(1, mask.shape[1]):
+            rows |= mask[:, c]
+        return rows
     return np.asarray(mask.any(axis=axis), dtype=bool)
 
 
@@ -324,6 +331,11 @@ def collecting() -> Iterator[None]:
         yield
     finally:
         _COLLECTING.reset(token)
+
+
+def is_collecting() -> bool:
+    """True inside :func:`collecting`."""
+    return _COLLECTING.get()
 
 
 def emit(label: str, findings: Sequence[Finding], stacklevel: int = 2) -> None:

@@ -111,15 +111,24 @@ TEST(a_normal_run_is_complete) {
   CHECK(r.t.size() == 51 && r.q.allFinite());
 }
 
-TEST(too_much_work_partial_is_the_prefix_of_the_full_run) {
+namespace {
+// CVODE's failure paths (the default method's are test_runge_kutta's).
+SolverOptions cvode(long max_steps = 200000) {
   SolverOptions o;
-  o.max_steps = 40;  // enough before the bump, too few across it
+  o.method = Method::kAdams;
+  o.max_steps = max_steps;
+  return o;
+}
+}  // namespace
+
+TEST(too_much_work_partial_is_the_prefix_of_the_full_run) {
+  SolverOptions o = cvode(40);  // enough before the bump, too few across it
   check_partial_is_the_prefix(check::model("IC-3"), check::bump(0.05, {1.0, -1.0}, 0.2, 0.02), o, "CV_TOO_MUCH_WORK");
 }
 
 TEST(error_test_failures_end_the_run) {
   // A 1e100 m bump: no step is small enough for the error test.
-  check_partial_is_the_prefix(check::model("IC-1"), check::bump(1e100, {1.0, 1.0}, 0.05, 0.1), SolverOptions{}, "CV_ERR_FAILURE");
+  check_partial_is_the_prefix(check::model("IC-1"), check::bump(1e100, {1.0, 1.0}, 0.05, 0.1), cvode(), "CV_ERR_FAILURE");
 }
 
 // The full vehicle runs through the same driver: partial runs, named failures.
@@ -133,13 +142,12 @@ Excitation full_bump(double h, double start, double duration) {
 }  // namespace
 
 TEST(full_vehicle_too_much_work_partial_is_the_prefix_of_the_full_run) {
-  SolverOptions o;
-  o.max_steps = 40;
+  SolverOptions o = cvode(40);
   check_partial_is_the_prefix(full_ic3(), full_bump(0.05, 0.2, 0.02), o, "CV_TOO_MUCH_WORK");
 }
 
 TEST(full_vehicle_error_test_failures_end_the_run) {
-  check_partial_is_the_prefix(full_ic3(), full_bump(1e100, 0.05, 0.1), SolverOptions{}, "CV_ERR_FAILURE");
+  check_partial_is_the_prefix(full_ic3(), full_bump(1e100, 0.05, 0.1), cvode(), "CV_ERR_FAILURE");
 }
 
 TEST(full_vehicle_non_finite_right_hand_side_is_named) {
@@ -192,7 +200,8 @@ TEST(record_evaluations_are_counted) {
 }
 
 TEST(derived_outputs_later_equal_the_recorded_ones) {
-  // A run asked for no derived outputs costs the stepper's evaluations only; deriving them
+  // A run asked for no derived outputs costs the stepper's evaluations and one at the first
+  // sample (which is kept only where the model can be evaluated); deriving them
   // afterwards from its states gives the recorded run's arrays bit for bit (one
   // DerivedRecorder evaluates both at the same (t, y)), at either fidelity.
   const VehicleModel m = check::model("IC-3");
@@ -204,7 +213,7 @@ TEST(derived_outputs_later_equal_the_recorded_ones) {
     const Result all = simulate(m, ex, t, o, {}, OnError::kRaise, f);
     Result states = simulate(m, ex, t, o, {}, OnError::kRaise, f, OutputSet());
     CHECK(states.derived.none() && states.p2.rows() == 0);
-    CHECK(states.stats.rhs_evals + static_cast<long>(t.size()) == all.stats.rhs_evals);
+    CHECK(states.stats.rhs_evals - 1 + static_cast<long>(t.size()) == all.stats.rhs_evals);
     CHECK(states.q == all.q && states.hydraulic_state == all.hydraulic_state);
     derive_outputs(m, ex, states, OutputSet().set());
     for (const DerivedArray& a : derived_arrays()) {

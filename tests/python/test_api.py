@@ -79,7 +79,7 @@ def test_simulate_outputs():
     t = np.linspace(0, 2, 501)
     lat = hl.excitation.sampled_acceleration(t, 0.5 * np.sin(2 * np.pi * 0.3 * t))
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):  # the thesis' bump lifts the wheels
-        res = hl.simulate(cfg, road=road, lateral=lat, t_end=2.0, dt=4e-3, rtol=1e-8, atol=1e-10)
+        res = hl.simulate(cfg, road=road, lateral=lat, t_end=2.0, dt=4e-3, rtol=1e-8, atol=1e-10, outputs="all")
     n = 501
     assert res.t.shape == (n,)
     for name in ("q", "qd", "qdd"):

@@ -92,9 +92,9 @@ def test_cavitation_is_flagged_where_the_thesis_model_goes_below_zero_absolute()
     big = hl.excitation.half_sine(height=0.05, duration=0.2, start=0.1, wheels="out-of-phase")
     lat = hl.excitation.lane_change(amplitude=3.0, frequency=0.5, start=0.0)
     with pytest.warns(hl.ModelValidityWarning, match="cavitation"):  # said in the thesis model only
-        ri = hl.simulate(cfg, road=big, lateral=lat, t_end=2.0)
+        ri = hl.simulate(cfg, road=big, lateral=lat, t_end=2.0, outputs="all")
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):  # the thesis' linear tyre pulls
-        rc = hl.simulate(cfg, road=big, lateral=lat, t_end=2.0, fidelity="compressible")
+        rc = hl.simulate(cfg, road=big, lateral=lat, t_end=2.0, fidelity="compressible", outputs="all")
     assert "cavitation" in [f.condition for f in ri.warnings] and "cavitation" not in [f.condition for f in rc.warnings]
     assert min(ri.p1.min(), ri.p2.min()) < 0.0 and ri.cavitating.any()
     assert min(rc.p1.min(), rc.p2.min()) > 0.0 and rc.cavitating.any() and not rc.cavitating.all()

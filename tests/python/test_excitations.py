@@ -60,7 +60,7 @@ def test_sums_with_plus_and_functions():
     assert lat(100.0) == pytest.approx(1.0)
     # road and manoeuvre at once
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):  # a 0.05 m bump under one wheel
-        res = hl.simulate(hl.preset("IC-3"), road=s, lateral=lat, t_end=1.0, dt=0.01)
+        res = hl.simulate(hl.preset("IC-3"), road=s, lateral=lat, t_end=1.0, dt=0.01, outputs="all")
     assert np.isfinite(res.q).all() and np.abs(res.roll).max() > 0
 
 

@@ -21,14 +21,14 @@ BUMP = hl.excitation.half_sine(0.05, 0.02, 0.2, "out-of-phase")
 
 def test_a_complete_run_says_so():
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):  # a 0.05 m bump over 0.02 s
-        res = hl.simulate(hl.preset("IC-3"), road=BUMP, t_end=0.5, dt=0.01)
+        res = hl.simulate(hl.preset("IC-3"), road=BUMP, t_end=0.5, dt=0.01, outputs="all")
     assert res.complete and res.error is None and len(res.t) == 51
 
 
 def test_too_much_work_partial_is_the_prefix_of_the_full_run():
     cfg = hl.preset("IC-3")
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):
-        full = hl.simulate(cfg, road=BUMP, t_end=0.5, dt=0.01, method="adams")
+        full = hl.simulate(cfg, road=BUMP, t_end=0.5, dt=0.01, method="adams", outputs="all")
     with pytest.raises(hl.SimulationError) as raised:
         hl.simulate(cfg, road=BUMP, t_end=0.5, dt=0.01, max_steps=40, method="adams")
     part = hl.simulate(cfg, road=BUMP, t_end=0.5, dt=0.01, max_steps=40, on_error="partial", method="adams")

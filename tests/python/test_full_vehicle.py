@@ -56,7 +56,7 @@ def test_two_identical_axles_under_one_input_are_the_roll_plane_model():
 def test_rear_wheels_follow_the_front_after_wheelbase_over_speed():
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):  # the 0.05 m bump, as on the roll plane
-        res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1, "left"), speed=20.0, t_end=1.0, dt=1e-3)
+        res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1, "left"), speed=20.0, t_end=1.0, dt=1e-3, outputs="all")
     k = int(round(bus.wheelbase / 20.0 / 1e-3))
     assert np.allclose(res.road[k:, 2], res.road[:-k, 0]) and res.road[:, 1].max() == 0.0
     # The front bump pitches the nose up first, then the rear one pitches it down.
@@ -77,7 +77,7 @@ def test_a_failed_full_vehicle_run_can_return_its_prefix():
     n = len(res.t)
     assert 2 <= n < 51 and res.q.shape == (n, 7) and res.p2.shape == (n, 4) and res.longitudinal.shape == (n,)
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):
-        full = hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01)
+        full = hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, outputs="all")
     assert full.complete and full.error is None
     np.testing.assert_array_equal(full.q[:n], res.q)  # the same steps up to the failure
     with pytest.raises(ValueError, match="on_error"):

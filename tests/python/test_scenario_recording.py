@@ -45,7 +45,7 @@ def test_scenario_writes_a_recording_that_reads_back(tmp_path, capsys):
     scalars = recording.read_scalars(rrd)
     with pytest.warns(hl.ModelValidityWarning, match="cavitation"):  # the study's run, outside its collecting()
         res = hl.simulate(thesis_preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"),
-                          t_end=1.5, dt=2e-3, method=METHODS["incompressible"])  # the study's method
+                          t_end=1.5, dt=2e-3, method=METHODS["incompressible"], outputs="all")  # the study's method
     t, roll = scalars["/signals/IC-3/body/roll_angle"]
     np.testing.assert_allclose(t, res.t, atol=1e-9)
     np.testing.assert_allclose(roll, 1e3 * res.roll, rtol=1e-9, atol=1e-9)

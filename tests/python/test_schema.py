@@ -281,9 +281,16 @@ def _signature(v: Any) -> List[np.ndarray]:
     out += [np.asarray(lin.stiffness), np.asarray(lin.damping)]
     levelled = isinstance(v, hl.FullVehicle) and v.levelling_time_constant > 0
     fidelities = ("incompressible",) if levelled else ("incompressible", "compressible")
+    available = []
     for fidelity in fidelities:
         code = hl.compressible.FIDELITIES[fidelity]
-        for y in _probe_states(m, code):
+        try:
+            probes = _probe_states(m, code)
+        except ValueError:  # the design is outside this fidelity (e.g. a fluid column emptied at rest): a result too
+            out.append(np.array([np.inf]))
+            continue
+        available.append(fidelity)
+        for y in probes:
             try:
                 out.append(np.asarray(m.derivatives(code, list(y)), float))
             except (ValueError, RuntimeError):  # a state outside the model (a collapsed gas volume)
@@ -291,11 +298,11 @@ def _signature(v: Any) -> List[np.ndarray]:
     road = hl.excitation.half_sine(height=0.25, duration=0.25, start=0.05, wheels="left")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", hl.ModelValidityWarning)
-        for fidelity in fidelities:
+        for fidelity in available:
             if isinstance(v, hl.FullVehicle):
-                res = hl.simulate_full(v, road=road, speed=15.0, t_end=0.4, dt=2e-3, fidelity=fidelity)
+                res = hl.simulate_full(v, road=road, speed=15.0, t_end=0.4, dt=2e-3, fidelity=fidelity, outputs="all")
             else:
-                res = hl.simulate(v, road=road, t_end=0.4, dt=2e-3, fidelity=fidelity)
+                res = hl.simulate(v, road=road, t_end=0.4, dt=2e-3, fidelity=fidelity, outputs="all")
             out += [np.asarray(getattr(res, a), float) for a in ("q", "p2", "gas_temperature", "tyre_force")]
             out.append(np.asarray(res.cavitating, float))
     return out
@@ -362,8 +369,8 @@ def test_inf_travel_removes_the_end_stop() -> None:
     road = hl.excitation.half_sine(height=0.25, duration=0.2, start=0.05, wheels="both")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", hl.ModelValidityWarning)
-        stopped = hl.simulate(hl.preset("IC-3"), road=road, t_end=0.6)
-        free = hl.simulate(hl.preset("IC-3").replace(bump_travel=math.inf, rebound_travel=math.inf), road=road, t_end=0.6)
+        stopped = hl.simulate(hl.preset("IC-3"), road=road, t_end=0.6, outputs="all")
+        free = hl.simulate(hl.preset("IC-3").replace(bump_travel=math.inf, rebound_travel=math.inf), road=road, t_end=0.6, outputs="all")
     assert np.abs(stopped.stop_force).max() > 1e3 and np.abs(free.stop_force).max() == 0.0
     text = (vf.VEHICLE_DIR / "IC-3.toml").read_text().replace("bump_travel = 0.07", "bump_travel = inf")
     cfg, _ = _load(text, "IC-3.toml")

@@ -138,7 +138,7 @@ def test_a_table_run_beyond_its_samples_is_a_damper_range_finding() -> None:
     road = hl.excitation.half_sine(0.02, 0.2, 0.1, wheels="left")
     short = hl.TableDamper(velocity=(-0.05, 0.0, 0.05), force=(-300.0, 0.0, 400.0))
     with pytest.warns(hl.ModelValidityWarning, match="damper_range"):
-        res = hl.simulate(hl.preset("IC-3").replace(damper=short), road=road, t_end=1.0, dt=2e-3)
+        res = hl.simulate(hl.preset("IC-3").replace(damper=short), road=road, t_end=1.0, dt=2e-3, outputs="all")
     (f,) = [f for f in res.warnings if f.condition == "damper_range"]
     v = -res.orifice_flow / hl.preset("IC-3").head_area
     assert f.extent == pytest.approx(np.abs(v).max()) and f.extent > 0.05 and f.unit == "m/s"

@@ -29,7 +29,7 @@ def test_a_5_m_half_sine_breaks_the_small_angles_and_says_so_once():
     with pytest.warns(hl.ModelValidityWarning, match="usual range"):  # the input's own hint (plausibility)
         road = hl.excitation.half_sine(5.0, 0.2, 0.1, "left")
     with pytest.warns(hl.ModelValidityWarning) as record:
-        res = hl.simulate(hl.preset("IC-3"), road=road, t_end=2.0)
+        res = hl.simulate(hl.preset("IC-3"), road=road, t_end=2.0, outputs="all")
     assert len(record) == 1  # one warning summarising every finding
     assert "large_angle" in str(record[0].message) and "res.warnings" in str(record[0].message)
     f = next(f for f in res.warnings if f.condition == "large_angle")
@@ -44,7 +44,7 @@ def test_a_5_m_half_sine_breaks_the_small_angles_and_says_so_once():
 def test_the_ic1_out_of_phase_bump_cavitates_in_the_thesis_model_only():
     # the demo's reading (the thesis' linear tyre): -653 kPa abs in IC-1's chamber II
     with pytest.warns(hl.ModelValidityWarning, match="run fidelity='compressible'"):
-        res = hl.simulate(thesis_preset("IC-1"), road=OUT_OF_PHASE, t_end=1.0, dt=2e-3)
+        res = hl.simulate(thesis_preset("IC-1"), road=OUT_OF_PHASE, t_end=1.0, dt=2e-3, outputs="all")
     (f,) = [f for f in res.warnings if f.condition == "cavitation"]
     assert f.unit == "Pa abs" and f.extent == pytest.approx(min(res.p1.min(), res.p2.min())) and f.extent < -5e5
     assert f.advice == "the thesis model has no cavitation; run fidelity='compressible'"
@@ -52,19 +52,19 @@ def test_the_ic1_out_of_phase_bump_cavitates_in_the_thesis_model_only():
     inside = (res.t >= lo) & (res.t <= hi)
     assert res.cavitating[inside].any(axis=1).all() and not res.cavitating[res.t < lo].any()
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):  # the linear tyre still pulls
-        comp = hl.simulate(thesis_preset("IC-1"), road=OUT_OF_PHASE, t_end=0.6, dt=2e-3, fidelity="compressible")
+        comp = hl.simulate(thesis_preset("IC-1"), road=OUT_OF_PHASE, t_end=0.6, dt=2e-3, fidelity="compressible", outputs="all")
     assert "cavitation" not in _conditions(comp) and comp.cavitating.any()  # it models the vapour instead
 
 
 def test_warnings_are_silenced_as_usual_and_collected_inside_collecting():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", hl.ModelValidityWarning)
-        quiet = hl.simulate(hl.preset("IC-3"), road=OUT_OF_PHASE, t_end=0.6)
+        quiet = hl.simulate(hl.preset("IC-3"), road=OUT_OF_PHASE, t_end=0.6, outputs="all")
     with validity.collecting():
         collected = hl.simulate(hl.preset("IC-3"), road=OUT_OF_PHASE, t_end=0.6)
     assert _conditions(quiet) == _conditions(collected) == ["tyre_lift_off"]
     with pytest.warns(hl.ModelValidityWarning):  # collecting() ends with its block
-        hl.simulate(hl.preset("IC-3"), road=OUT_OF_PHASE, t_end=0.6)
+        hl.simulate(hl.preset("IC-3"), road=OUT_OF_PHASE, t_end=0.6, outputs="all")
 
 
 def test_a_5_s_road_under_a_60_s_run_and_a_late_road():
@@ -72,13 +72,13 @@ def test_a_5_s_road_under_a_60_s_run_and_a_late_road():
     road = hl.excitation.sampled_road(t, 0.01 * np.sin(2 * np.pi * t), 0.0 * t)
     assert road.time_span == (0.0, 5.0)
     with pytest.warns(hl.ModelValidityWarning, match="the record ends at 5 s"):
-        res = hl.simulate(hl.preset("IC-3"), road=road, t_end=60.0, dt=0.01)
+        res = hl.simulate(hl.preset("IC-3"), road=road, t_end=60.0, dt=0.01, outputs="all")
     (f,) = res.warnings
     assert (f.condition, f.first_time, f.extent, f.unit, f.spans) == ("input_coverage", 5.0, pytest.approx(55.0), "s",
                                                                       ((5.0, 60.0),))
     late = hl.excitation.sampled_acceleration(t + 20.0, 2.0 + 0.0 * t)
     with pytest.warns(hl.ModelValidityWarning, match="lateral: the record starts at 20 s"):
-        res = hl.simulate(hl.preset("IC-3"), lateral=late, t_end=25.0, dt=0.01)
+        res = hl.simulate(hl.preset("IC-3"), lateral=late, t_end=25.0, dt=0.01, outputs="all")
     assert [f.extent for f in res.warnings] == [pytest.approx(20.0)]
 
 
@@ -86,7 +86,7 @@ def test_a_road_in_milliseconds_and_the_time_span_of_inputs():
     t_ms = np.arange(0.0, 5001.0)  # a 5 s record at 1 ms, its times given in ms
     road = hl.excitation.sampled_road(t_ms, 0.01 * np.sin(2 * np.pi * t_ms / 1000), 0.0 * t_ms)
     with pytest.warns(hl.ModelValidityWarning, match="looks like milliseconds"):
-        res = hl.simulate(hl.preset("IC-3"), road=road, t_end=5.0, dt=0.01)
+        res = hl.simulate(hl.preset("IC-3"), road=road, t_end=5.0, dt=0.01, outputs="all")
     assert _conditions(res) == ["input_coverage"] and res.warnings[0].extent == 1.0  # the sample spacing [s]
     assert hl.excitation.half_sine().time_span is None and hl.excitation.lane_change().time_span is None
     t = np.linspace(1.0, 4.0, 31)
@@ -97,7 +97,7 @@ def test_a_road_in_milliseconds_and_the_time_span_of_inputs():
 def test_turbulent_pipe_flow_beyond_the_laminar_law():
     cfg = hl.preset("IC-3").replace(viscosity=0.005)  # a thin oil: 120 times the Reynolds number
     with pytest.warns(hl.ModelValidityWarning, match="turbulent_pipe"):
-        res = hl.simulate(cfg, road=hl.excitation.half_sine(0.02, 0.2, 0.1, "out-of-phase"), t_end=1.0)
+        res = hl.simulate(cfg, road=hl.excitation.half_sine(0.02, 0.2, 0.1, "out-of-phase"), t_end=1.0, outputs="all")
     (f,) = [f for f in res.warnings if f.condition == "turbulent_pipe"]
     assert f.extent == pytest.approx(np.abs(res.pipe_reynolds).max()) and f.extent > validity.LAMINAR_REYNOLDS
     assert f.first_time == res.t[np.flatnonzero((np.abs(res.pipe_reynolds) > 2200).any(axis=1))[0]]
@@ -106,7 +106,7 @@ def test_turbulent_pipe_flow_beyond_the_laminar_law():
 def test_a_multistage_damper_beyond_its_characteristic():
     cfg = hl.preset("IC-3").replace(damper="multistage")
     with pytest.warns(hl.ModelValidityWarning, match="damper_range"):
-        res = hl.simulate(cfg, road=OUT_OF_PHASE, t_end=1.0)
+        res = hl.simulate(cfg, road=OUT_OF_PHASE, t_end=1.0, outputs="all")
     (f,) = [f for f in res.warnings if f.condition == "damper_range"]
     limit = (cfg.head_area + cfg.rod_side_area) * validity.DAMPER_VELOCITY_RANGE
     assert f.extent == pytest.approx(np.abs(res.orifice_flow).max()) and f.extent > limit
@@ -119,13 +119,13 @@ def test_the_full_vehicle_finds_its_own_angles_and_inputs():
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
     t = np.linspace(0.0, 1.0, 101)
     with pytest.warns(hl.ModelValidityWarning) as record:
-        res = hl.simulate_full(bus, road=hl.excitation.sampled_road(t, 0.0 * t, 0.0 * t), t_end=2.0, dt=0.01)
+        res = hl.simulate_full(bus, road=hl.excitation.sampled_road(t, 0.0 * t, 0.0 * t), t_end=2.0, dt=0.01, outputs="all")
     assert len(record) == 1 and _conditions(res) == ["input_coverage"]
     with pytest.warns(hl.ModelValidityWarning, match="usual range"):
         big = hl.excitation.half_sine(5.0, 0.2, 0.1, "both")
     with pytest.warns(hl.ModelValidityWarning, match="body pitch"):
         res = hl.simulate_full(bus, road=big, speed=5.0, t_end=1.0,
-                               on_error="partial")
+                               on_error="partial", outputs="all")
     assert "large_angle" in _conditions(res)
 
 
@@ -170,13 +170,13 @@ def test_the_figure_marks_the_findings_and_the_vapour_pressure():
 def test_a_tyre_off_the_ground_and_the_thesis_tyre_that_pulls():
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "both")  # the thesis' in-phase bump lifts the wheels
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):
-        res = hl.simulate(hl.preset("IC-1"), road=road, t_end=1.0)
+        res = hl.simulate(hl.preset("IC-1"), road=road, t_end=1.0, outputs="all")
     (f,) = [f for f in res.warnings if f.condition == "tyre_lift_off"]
     off = ~res.in_contact.all(axis=1)
     assert f.first_time == res.t[np.flatnonzero(off)[0]] and "off the ground" in f.message and f.unit == "s"
     assert f.extent == pytest.approx(max(b - a for a, b in f.spans)) and 0 < f.extent <= f.duration
     with pytest.warns(hl.ModelValidityWarning, match="pulling the axle down"):
-        linear = hl.simulate(hl.preset("IC-1").replace(tyre_lift_off=False), road=road, t_end=1.0)
+        linear = hl.simulate(hl.preset("IC-1").replace(tyre_lift_off=False), road=road, t_end=1.0, outputs="all")
     (g,) = [g for g in linear.warnings if g.condition == "tyre_lift_off"]
     assert "tyre_lift_off=True" in g.advice
     cfg = hl.preset("IC-1")
@@ -186,7 +186,7 @@ def test_a_tyre_off_the_ground_and_the_thesis_tyre_that_pulls():
 def test_a_strut_on_its_end_stop():
     # the issue's 0.3 m obstacle under one wheel: IC-3 reaches its stops (test_contact measures how far)
     with pytest.warns(hl.ModelValidityWarning, match="end_stop"):
-        res = hl.simulate(hl.preset("IC-3"), road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), t_end=2.0)
+        res = hl.simulate(hl.preset("IC-3"), road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), t_end=2.0, outputs="all")
     (f,) = [f for f in res.warnings if f.condition == "end_stop"]
     on = (res.stop_force != 0).any(axis=1)
     assert f.first_time == res.t[np.flatnonzero(on)[0]] and f.unit == "N"

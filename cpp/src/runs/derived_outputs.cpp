@@ -140,7 +140,6 @@ void derive_row(const VehicleModel& model, const Excitation& ex, const VehicleMo
   if (fidelity == Fidelity::kCompressible) record_compressible(model, ws, r, row);
   else record_incompressible(model, ws, r, row);
   const Eigen::VectorXd& force = fidelity == Fidelity::kCompressible ? ws.comp.force : ws.hyd.force;
-  model.tyre_forces(ex, t, y, r.tyre_force.row(row).data());
   for (int a = 0; a < model.num_axles(); ++a) {
     PerSide xt, xtd;
     ex.axle_road(a, t, xt, xtd);
@@ -152,6 +151,7 @@ void derive_row(const VehicleModel& model, const Excitation& ex, const VehicleMo
     r.zd(row, s) = ws.zd[s];
     r.strut_force(row, s) = model.struts_at(s) * (force[s] - model.static_force()[s]);
     r.stop_force(row, s) = model.struts_at(s) * ws.stop[s];  // all struts of the station
+    r.tyre_force(row, s) = ws.tyre[s];  // the evaluation's own, as tyre_forces() gives them
     // -static exactly off the ground (the contact law's value there): the sum is then 0.
     r.in_contact(row, s) = r.tyre_force(row, s) + eq.tyre_load[s] > 0.0;
   }
@@ -171,6 +171,7 @@ DerivedRecorder::DerivedRecorder(const VehicleModel& model, const Excitation& ex
       chosen_.push_back(&table[i]);
     }
   none_ = chosen_.empty();
+  every_ = chosen_.size() == table.size();
   scratch_.fidelity = system.fidelity();
   for (const DerivedArray& a : table) {
     const int cols = derived_columns(model, system.fidelity(), a.width);
@@ -192,31 +193,37 @@ void DerivedRecorder::record(double t, const double* y, Result& r, Eigen::Index 
   if (none_) return;
   if (sys_.rhs(t, y, ydot_.data()) != 0)
     detail::throw_run_failure("RHS_DOMAIN", t, y, sys_.size(), nullptr, sys_.failure_cause(), "");
-  derive_row(model_, ex_, sys_.workspace(), sys_.fidelity(), t, y, ydot_.data(), scratch_, 0);
+  // Every array asked for (the lazy path's and outputs="all"'s case): straight into r's row,
+  // no copy; else into one row of every array, then the chosen ones copied.
+  Result& dest = every_ ? r : scratch_;
+  const Eigen::Index at = every_ ? row : 0;
+  derive_row(model_, ex_, sys_.workspace(), sys_.fidelity(), t, y, ydot_.data(), dest, at);
   // Never a silent NaN: every recorded value is finite, or the run fails here. One product
   // per value finds any inf or NaN (x * 0 is NaN for both) without a branch each; only
-  // then is the culprit looked for, to name it.
+  // then is the culprit looked for, to name it. (A failed row of r is dropped: the run's
+  // result is truncated before it, derive_outputs' is discarded.)
   double probe = 0.0;
   for (const DerivedArray* a : chosen_) {
     if (!a->real) continue;
-    const RowMatrix& m = scratch_.*a->real;
-    for (Eigen::Index c = 0; c < m.cols(); ++c) probe += m(0, c) * 0.0;
+    const RowMatrix& m = dest.*a->real;
+    for (Eigen::Index c = 0; c < m.cols(); ++c) probe += m(at, c) * 0.0;
   }
   if (probe != 0.0) {
     std::ostringstream os;
     os.precision(10);
     for (const DerivedArray* a : chosen_) {
       if (!a->real) continue;
-      const RowMatrix& m = scratch_.*a->real;
+      const RowMatrix& m = dest.*a->real;
       for (Eigen::Index c = 0; c < m.cols() && os.tellp() == 0; ++c)
-        if (!std::isfinite(m(0, c))) {
-          if (a->width == Width::kOne) os << "input " << a->name << " = " << m(0, c);
-          else os << "output " << a->name << "[" << c << "] = " << m(0, c);
+        if (!std::isfinite(m(at, c))) {
+          if (a->width == Width::kOne) os << "input " << a->name << " = " << m(at, c);
+          else os << "output " << a->name << "[" << c << "] = " << m(at, c);
         }
     }
     os << " is not finite (the inputs or parameters drive the model beyond floating-point range)";
     detail::throw_run_failure("NON_FINITE_OUTPUT", t, y, sys_.size(), nullptr, os.str(), "");
   }
+  if (every_) return;
   for (const DerivedArray* a : chosen_) {
     if (a->real) (r.*a->real).row(row) = (scratch_.*a->real).row(0);
     else (r.*a->integer).row(row) = (scratch_.*a->integer).row(0);
@@ -233,7 +240,11 @@ void derive_outputs(const VehicleModel& model, const Excitation& excitation, Res
   const RowMatrix& extra = r.fidelity == Fidelity::kCompressible ? r.hydraulic_state : r.levelled_volume;
   if (r.q.rows() != rows || r.qd.rows() != rows || r.q.cols() != nq || extra.rows() != rows || extra.cols() != n - nm)
     throw std::invalid_argument("derive_outputs: the result's states do not fit this model and fidelity");
-  DerivedRecorder rec(model, excitation, sys, missing);
+  // Every array is derived (one evaluation gives them all; writing them straight into
+  // `out` costs less than copying the missing ones out of a scratch row), the missing ones kept.
+  OutputSet every;
+  for (size_t i = 0; i < derived_arrays().size(); ++i) every.set(i);
+  DerivedRecorder rec(model, excitation, sys, every);
   Result out;  // filled apart: r is unchanged if a sample fails
   rec.allocate(out, rows);
   std::vector<double> y(n);

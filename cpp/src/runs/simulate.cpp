@@ -116,8 +116,18 @@ Result simulate(const VehicleModel& model, const Excitation& excitation, const s
           const auto row = static_cast<Eigen::Index>(k);
           check_states(t, yy, sys.size());
           record_states(model, t, yy, res, row);
-          if (!derived.empty()) ++record_evals;
-          derived.record(t, yy, res, row);
+          if (!derived.empty()) {
+            ++record_evals;
+            derived.record(t, yy, res, row);
+          } else if (k == 0) {
+            // The first sample is kept only where the model can be evaluated, as when its
+            // outputs are recorded: a partial result is the same prefix either way (an
+            // initial state that collapses a gas volume gives no sample, not one whose
+            // derived arrays then fail on access).
+            ++record_evals;
+            if (sys.rhs(t, yy, yrow.data()) != 0)
+              detail::throw_run_failure("RHS_DOMAIN", t, yy, sys.size(), nullptr, sys.failure_cause(), "");
+          }
           recorded = row + 1;
         },
         res.stats, whole ? &rows : nullptr,

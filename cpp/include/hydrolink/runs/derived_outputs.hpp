@@ -61,6 +61,7 @@ class DerivedRecorder {
   VehicleSystem& sys_;
   OutputSet outputs_;
   bool none_;
+  bool every_;  // every derived array asked for
   std::vector<const DerivedArray*> chosen_;
   Result scratch_;  // one row of every derived array, filled by each evaluation
   std::vector<double> ydot_;
