@@ -207,3 +207,228 @@ def test_batch_outcomes_report_their_thread_and_cpu_time():
     two = _core.simulate_batch(args, 2)
     assert {o.worker for o in one} == {0} and {o.worker for o in two} <= {0, 1}
     assert all(o.ok and 0 < o.cpu_time < 10 for o in one + two)
+
+
+# --- streaming, files, resume (issue 29, section 1) --------------------------------------
+
+def _bump_jobs(n, t_end=0.5):
+    cfg = hl.preset("IC-3")
+    road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+    return [dict(config=cfg.replace(orifice_area=a), road=road, t_end=t_end, dt=1e-2)
+            for a in np.linspace(2e-4, 5e-4, n)]
+
+
+class _CountRuns:
+    """simulate_batch, counting the jobs it is given (what a batch really ran)."""
+
+    def __init__(self, monkeypatch):
+        from hydrolink import batch
+
+        self.runs = 0
+        real = batch._core.simulate_batch
+
+        def counted(args, threads=0, control=None):
+            self.runs += len(args)
+            return real(args, threads, control)
+
+        monkeypatch.setattr(batch._core, "simulate_batch", counted)
+
+
+def test_streamed_chunks_give_the_in_memory_batch(tmp_path):
+    jobs = _bump_jobs(11)
+    jobs[4] = dict(jobs[4], max_steps=3)  # fails while running: a JobError in its place
+    whole = hl.run_batch(jobs, progress=False, metrics=peak_roll, chunk_size=100)
+    chunked = hl.run_batch(jobs, progress=False, metrics=peak_roll, chunk_size=3)
+    streamed = list(hl.batch.stream(iter(jobs), metrics=peak_roll, chunk_size=2))
+    assert chunked == whole and streamed == whole
+    assert isinstance(whole[4], hl.JobError) and whole[4].index == 4
+    results = list(hl.batch.stream(jobs[:5], chunk_size=2))  # full results, streamed too
+    for r, m in zip(results, whole):
+        assert (isinstance(r, hl.JobError) and isinstance(m, hl.JobError)) or float(np.abs(r.roll).max()) == m["peak_roll"]
+    study = hl.run_batch(jobs, progress=False, metrics=peak_roll, chunk_size=4, out=tmp_path / "study.parquet")
+    assert (study.ran, study.failed, study.skipped, study.invalid) == (11, 1, 0, ())
+    df = study.table()
+    assert df["job"].tolist() == list(range(11)) and df["job_key"].is_unique
+    expected = hl.batch.table(whole)
+    for col in expected.columns:
+        if col != "error":
+            np.testing.assert_array_equal(df[col].to_numpy(dtype=float), expected[col].to_numpy(dtype=float))
+    assert df["error"][4].startswith("SimulationError: ") and (df["error"].drop(4) == "").all()
+    # only whole Parquet files in the folder, readable by pandas as one dataset
+    import pandas as pd
+
+    files = sorted(p.name for p in (tmp_path / "study.parquet").iterdir())
+    assert files and all(f.startswith("part-") and f.endswith(".parquet") for f in files)
+    assert len(pd.read_parquet(tmp_path / "study.parquet")) == 11
+
+
+def test_a_generator_is_read_as_the_chunks_run():
+    read = []
+
+    def jobs():
+        for k, job in enumerate(_bump_jobs(40)):
+            read.append(k)
+            yield job
+
+    first = next(iter(hl.batch.stream(jobs(), metrics=peak_roll, chunk_size=4)))
+    assert first["peak_roll"] > 0
+    assert len(read) <= 3 * 4  # the chunk reduced, the one running and the next being checked
+
+
+def test_a_rerun_skips_the_designs_on_disk(tmp_path, monkeypatch):
+    out = tmp_path / "study"
+    jobs = _bump_jobs(10)
+    counter = _CountRuns(monkeypatch)
+    first = hl.run_batch(jobs[:6], progress=False, metrics=peak_roll, chunk_size=4, out=out)
+    assert (first.ran, first.skipped, counter.runs) == (6, 0, 6)
+    (out / ".part-killed-00000.parquet.tmp").write_bytes(b"PAR1 half a file")  # a run killed outright
+    again = hl.run_batch(jobs, progress=False, metrics=peak_roll, chunk_size=4, out=out)
+    assert (again.ran, again.skipped, counter.runs) == (4, 6, 10)  # only the four new designs ran
+    assert not list(out.glob(".*"))  # the dead temporary is gone
+    done = hl.run_batch(iter(jobs), progress=False, metrics=peak_roll, out=out)
+    assert (done.ran, done.skipped, counter.runs) == (0, 10, 10)
+    df = hl.batch.read(out)
+    assert df["job"].tolist() == list(range(10))
+    single = hl.run_batch(jobs, progress=False, metrics=peak_roll)
+    assert df["peak_roll"].tolist() == [r["peak_roll"] for r in single]
+    # another study in the same folder is refused, naming the jobs that differ
+    other = [dict(j, t_end=0.6) for j in jobs[:3]]
+    with pytest.raises(ValueError, match=r"(?s)^jobs\[0\]: differs from the job of this index already in the output "
+                                         r"folder.*\njobs\[2\]: differs.*\(3 invalid jobs of 3; none ran"):
+        hl.run_batch(other, progress=False, metrics=peak_roll, out=out)
+    assert counter.runs == 20  # the ten of `single` alone
+
+
+def test_ctrl_c_keeps_what_finished_and_a_rerun_completes_it(tmp_path, monkeypatch):
+    out = tmp_path / "study"
+    jobs = _bump_jobs(12)
+    calls = []
+
+    def interrupted(res):
+        calls.append(1)
+        if len(calls) == 7:  # Ctrl-C while the batch reduces job 6
+            raise KeyboardInterrupt
+        return peak_roll(res)
+
+    with pytest.raises(KeyboardInterrupt):
+        hl.run_batch(jobs, progress=False, metrics=interrupted, chunk_size=3, out=out)
+    kept = hl.batch.read(out)
+    assert 6 <= len(kept) < 12 and 6 not in kept["job"].tolist()  # the finished ones, whole files only
+    assert not list(out.glob(".*"))
+    counter = _CountRuns(monkeypatch)
+    rest = hl.run_batch(jobs, progress=False, metrics=peak_roll, chunk_size=3, out=out)
+    assert rest.ran == counter.runs == 12 - len(kept) and rest.skipped == len(kept)
+    assert hl.batch.read(out)["job"].tolist() == list(range(12))
+
+
+def test_every_bad_job_is_named_and_skip_runs_the_others(tmp_path, monkeypatch):
+    jobs = _bump_jobs(9)
+    jobs[1] = dict(jobs[1], t_end=-1)
+    jobs[5] = dict(jobs[5], t_emd=1.0)
+    jobs[8] = "not a job"
+    counter = _CountRuns(monkeypatch)
+    with pytest.raises(hl.batch.InvalidJobs) as e:
+        hl.run_batch(jobs, progress=False, metrics=peak_roll)
+    assert [i for i, _ in e.value.errors] == [1, 5, 8] and counter.runs == 0
+    lines = str(e.value).splitlines()
+    assert lines[0] == "jobs[1]: t_end: expected a finite number > 0, got -1"
+    assert lines[1].startswith("jobs[5]: unknown key 't_emd'; did you mean 't_end'?")
+    assert lines[2] == "jobs[8]: expected a dict of hl.simulate arguments with 'config', got str"
+    assert lines[3] == "(3 invalid jobs of 9; none ran: fix them, or run the others with on_error='skip')"
+    out = hl.run_batch(jobs, progress=False, metrics=peak_roll, on_error="skip", chunk_size=4)
+    assert counter.runs == 6 and [i for i, r in enumerate(out) if isinstance(r, hl.JobError)] == [1, 5, 8]
+    assert out[1].kind == "ValueError" and out[1].message.startswith("t_end: ") and out[0]["peak_roll"] > 0
+    assert hl.batch.table(out)["error"][5].startswith("ValueError: unknown key 't_emd'")
+    study = hl.run_batch(jobs, progress=False, metrics=peak_roll, on_error="skip", out=tmp_path / "s")
+    assert study.ran == 6 and [i for i, _ in study.invalid] == [1, 5, 8]
+    assert hl.batch.read(tmp_path / "s")["job"].tolist() == [0, 2, 3, 4, 6, 7]  # bad jobs are not written
+    # a generator is read once: checked chunk by chunk, every bad job still named
+    with pytest.raises(hl.batch.InvalidJobs, match=r"(?s)jobs\[1\]: .*jobs\[5\]: .*jobs\[8\]: .*read once"):
+        hl.run_batch(iter(jobs), progress=False, metrics=peak_roll, chunk_size=4)
+
+
+@pytest.mark.parametrize("kwargs,message", [
+    (dict(on_error="ignore"), r"^on_error: expected 'raise' .* or 'skip' \(run the others\), got 'ignore'"),
+    (dict(chunk_size=0), r"^chunk_size: expected an integer in \[1, 1000000\] \(jobs per C\+\+ batch\), got 0"),
+    (dict(threads=-2), r"^threads: expected None or 0 \(all cores\) or an integer in \[1, 4096\], got -2"),
+    (dict(out="study"), r"^out: writes metrics rows; give metrics="),
+])
+def test_bad_batch_options_are_named(kwargs, message, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(ValueError, match=message):
+        hl.run_batch(_bump_jobs(2), progress=False, **kwargs)
+    (tmp_path / "a_file").write_text("")
+    with pytest.raises(ValueError, match=r"^out: '.*a_file' is a file; expected a Parquet dataset folder"):
+        hl.run_batch(_bump_jobs(2), progress=False, metrics=peak_roll, out=tmp_path / "a_file")
+    with pytest.raises(ValueError, match=r"^jobs: expected an iterable of job dicts"):
+        hl.run_batch(_bump_jobs(1)[0], progress=False)
+
+
+def test_the_bar_shows_runs_per_second_and_the_time_left(capsys):
+    hl.run_batch(_bump_jobs(6), progress=True, metrics=peak_roll, chunk_size=2)
+    err = capsys.readouterr().err
+    assert "run/s" in err and "<" in err  # [elapsed<left, rate]
+
+
+_MEMORY = """
+import resource, sys
+import numpy as np
+import hydrolink as hl
+road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+designs = hl.batch.Designs(hl.preset("IC-3"), {"orifice_area": np.linspace(2e-4, 5e-4, int(sys.argv[1]))},
+                           road=road, t_end=0.5)
+for row in hl.batch.stream(designs, metrics=lambda r: {"roll": float(abs(r.roll).max())}):
+    pass
+print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
+"""
+
+
+def test_memory_does_not_grow_with_the_number_of_jobs():
+    # 0.5 s at 1 ms output: ~180 kB of full result a run, so keeping them (the batch before
+    # it streamed) grows by ~190 MB a 1000 jobs: ~390 MB from 500 to 2500 (measured).
+    import subprocess
+    import sys
+
+    peak = {n: float(subprocess.run([sys.executable, "-c", _MEMORY, str(n)], check=True, capture_output=True,
+                                    text=True).stdout.split()[-1]) for n in (500, 2500)}
+    assert peak[2500] - peak[500] < 60, peak  # MB
+
+
+def test_designs_build_their_jobs_when_read():
+    cfg = hl.preset("IC-3")
+    d = hl.batch.Designs(cfg, {"orifice_area": np.array([2e-4, 3e-4]), "strut_half_track": np.array([[0.6, 0.7], [0.7, 0.7]])},
+                         t_end=1.0)
+    assert len(d) == 2 and d[1]["config"].orifice_area == 3e-4 and d[0]["config"].strut_half_track == (0.6, 0.7)
+    assert d[-1]["t_end"] == 1.0 and len(d[0:2]) == 2 and pickle.loads(pickle.dumps(d))[1]["config"] == d[1]["config"]
+    with pytest.raises(ValueError, match=r"^columns: 'orifice_aera' is not a Config field; did you mean 'orifice_area'"):
+        hl.batch.Designs(cfg, {"orifice_aera": [1.0]})
+    with pytest.raises(ValueError, match=r"^columns: expected the same number of values in every column"):
+        hl.batch.Designs(cfg, {"orifice_area": [1.0], "gas_volume": [1.0, 2.0]})
+
+
+def test_dask_streams_one_file_per_partition_and_resumes(tmp_path):
+    from dask.distributed import Client, LocalCluster
+
+    out = tmp_path / "study"
+    jobs = _bump_jobs(20)
+    local = hl.run_batch(jobs, progress=False, metrics=peak_roll)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        first = hl.distributed.run_batch(jobs[:12], metrics=peak_roll, client=client, chunk_size=5, out=out,
+                                         progress=False)
+        assert (first.ran, first.skipped) == (12, 0) and len(first.worker_peak_mb) >= 1
+        assert len(list(out.glob("part-*.parquet"))) == 3  # 12 jobs in partitions of 5: three files
+        designs = hl.batch.Designs(jobs[0]["config"], {"orifice_area": [j["config"].orifice_area for j in jobs]},
+                                   road=jobs[0]["road"], t_end=0.5, dt=1e-2)  # the same jobs, built on the workers
+        rest = hl.distributed.run_batch(designs, metrics=peak_roll, client=client, out=out, progress=False)
+        assert (rest.ran, rest.skipped) == (8, 12)
+        bad = list(jobs[:4])
+        bad[1], bad[3] = dict(bad[1], dt=0.0), dict(bad[3], t_end=-1)
+        with pytest.raises(hl.batch.InvalidJobs, match=r"(?s)^jobs\[1\]: dt: .*\njobs\[3\]: t_end: "):
+            hl.distributed.run_batch(bad, metrics=peak_roll, client=client, out=tmp_path / "bad", progress=False)
+        assert not (tmp_path / "bad").exists() or not list((tmp_path / "bad").glob("*.parquet"))
+        skipped = hl.distributed.run_batch(bad, metrics=peak_roll, client=client, progress=False, on_error="skip")
+    df = hl.batch.read(out)
+    assert df["job"].tolist() == list(range(20))
+    assert df["peak_roll"].tolist() == [r["peak_roll"] for r in local]
+    assert skipped["error"].tolist()[1].startswith("ValueError: dt: ") and skipped["error"][0] == ""

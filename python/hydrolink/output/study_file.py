@@ -70,7 +70,12 @@ def _canon(x: object, memo: Dict[int, Tuple[object, object]], depth: int = 0) ->
     if hit is not None and hit[0] is x:  # shared by many jobs of a chunk (one road): once
         return hit[1]
     out: object
-    if isinstance(x, np.ndarray):
+    if type(x).__name__ == "Config" and hasattr(x, "as_dict") and "..." not in (text := repr(x.as_dict())):
+        # hl.Config: its fields' repr is exact (floats, tuples of them, strings and the damper
+        # and compressible dataclasses, whose reprs show every field) and 3x cheaper than the
+        # generic walk below; "..." would be a truncated array: the walk then.
+        out = ("Config", repr(getattr(x, "_preset", None)), text)
+    elif isinstance(x, np.ndarray):
         out = ("ndarray", x.dtype.str, x.shape, hashlib.blake2b(np.ascontiguousarray(x).tobytes(), digest_size=16).hexdigest())
     elif type(x) is dict and all(type(k) is str and type(v) in _PLAIN for k, v in x.items()):
         out = ("dict", repr(sorted(x.items())))
@@ -237,7 +242,9 @@ class Writer:
         """The buffered rows as one row group; the part is renamed into place when it has
         been open for ``commit_seconds``."""
         if self._rows:
-            table = self._pa.Table.from_pylist(self._rows)
+            names = list(dict.fromkeys(name for row in self._rows for name in row))  # every row's (a failed job has
+            # no metrics; from_pylist would take the first row's names alone)
+            table = self._pa.Table.from_pydict({n: [row.get(n) for row in self._rows] for n in names})
             self._rows = []
             if self._writer is not None:
                 table = self._conform(table)
