@@ -271,7 +271,12 @@ def _outcomes(jobs: Iterable[Job], *, threads: Optional[int] = None, progress: O
 
     if on_error == "raise" and not one_shot:  # a first pass, nothing kept: every bad job named before any runs
         errors = []
-        for i, job in enumerate(jobs):
+        checking = jobs
+        if show_progress(progress):
+            from tqdm.auto import tqdm
+
+            checking = tqdm(jobs, total=total, desc="checking jobs", unit="job", leave=False, dynamic_ncols=True)
+        for i, job in enumerate(checking):
             why = check(i, job, key_of(i, job) if done is not None and done.lookup(i) is not None else "")
             memo.clear()
             if isinstance(why, str):
@@ -279,7 +284,8 @@ def _outcomes(jobs: Iterable[Job], *, threads: Optional[int] = None, progress: O
         if errors:
             raise InvalidJobs(errors, total)
 
-    bar = _Progress(progress, None if total is None else total - (len(done) if done is not None else 0))
+    on_disk = 0 if done is None or total is None else int(np.searchsorted(done.index, total))  # of these jobs
+    bar = _Progress(progress, None if total is None else total - on_disk)
     pending: List[_Chunk] = []  # started and not yet wholly reduced: at most two
     errors = []
     ran = 0
@@ -445,11 +451,14 @@ def stream(jobs: Iterable[Job], threads: Optional[int] = None, progress: Optiona
            chunk_size: int = CHUNK_SIZE) -> Iterator[BatchResult]:
     """run_batch's outcomes one at a time, in job order, as their chunks finish (the same
     values; see run_batch): memory stays that of two chunks however many jobs there are.
-    Bad jobs are refused when the iteration starts (``on_error``, as run_batch). Stopping
-    the iteration early (break, an exception) cancels the running chunk."""
-    for _, _, outcome in _outcomes(jobs, threads=threads, progress=progress, metrics=metrics, on_error=on_error,
-                                   chunk_size=chunk_size):
-        yield outcome
+    Bad jobs are refused when the iteration starts (``on_error``, as run_batch; the options
+    are checked at once). Stopping the iteration early (break, an exception) cancels the
+    running chunk."""
+    _check_jobs_argument(jobs)
+    _check_options(threads, on_error, chunk_size)
+    _metrics_caller(metrics)
+    return (outcome for _, _, outcome in _outcomes(jobs, threads=threads, progress=progress, metrics=metrics,
+                                                   on_error=on_error, chunk_size=chunk_size))
 
 
 @dataclass(frozen=True)
