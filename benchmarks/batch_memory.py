@@ -68,9 +68,11 @@ def child(mode: str, n: int, threads: int, workers: int) -> dict:
         if mode == "dask":
             from dask.distributed import Client, LocalCluster
 
+            t0 = time.perf_counter()
             with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cl, \
                     Client(cl) as client:
                 client.run(lambda: __import__("hydrolink"))  # imported on the workers before the clock
+                report["cluster_start"] = time.perf_counter() - t0
                 cpu0 = sum(client.run(_cpu).values())
                 t0, c0 = time.perf_counter(), _cpu()
                 st = hl.distributed.run_batch(jobs, metrics=metrics, client=client, out=out, on_error="skip",
@@ -129,6 +131,8 @@ def main() -> None:
             r = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout.splitlines()[-1])
             rate = r["ran"] / r["wall"]
             workers = ", ".join(f"{m:.0f}" for m in r.get("worker_peak_mb", [])) or "-"
+            if "cluster_start" in r:
+                workers += f" (cluster start {r['cluster_start']:.1f} s, not in the wall time)"
             print(f"| {mode} | {n} | {r['cores']} | {r['wall']:.1f} | {rate:.0f} | {rate / r['cores']:.0f} | "
                   f"{1e3 * r['cpu'] / r['ran']:.2f} | {r['peak_mb']:.0f} | {workers} |", flush=True)
 
