@@ -13,7 +13,6 @@ from .outputs import DERIVED, STATES, DerivedArrays, Outputs, RunInputs, output_
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
 from .config import Config
-from .hardware import Strut
 
 SimulationError = _core.SimulationError
 SimulationError.__doc__ = """A run that failed (a RuntimeError): the message says why, ``t`` [s] is the time
@@ -153,8 +152,10 @@ class Result(DerivedArrays):
                                                                    raw.failure_flag, raw.failure_state)
 
     def _findings(self) -> List[validity.Finding]:
-        return validity.detect(self, self.config, angles=self._ANGLES, stations=self._STATIONS,
-                               struts=(Strut.from_config(self.config, 0), Strut.from_config(self.config, 1)),
+        c = self.config
+        pair = c.damper if isinstance(c.damper, tuple) else (c.damper, c.damper)
+        struts = tuple(validity.Station(c.side("head_area")[i], c.side("rod_side_area")[i], pair[i]) for i in (0, 1))
+        return validity.detect(self, c, angles=self._ANGLES, stations=self._STATIONS, struts=struts,
                                inputs=self._run_inputs())
 
     # The same quantity has the same name on FullResult: bounce, roll (and pitch there).

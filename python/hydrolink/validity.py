@@ -24,7 +24,7 @@ import math
 import warnings
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Dict, List, Optional, Protocol, Tuple
+from typing import TYPE_CHECKING, Dict, List, NamedTuple, Optional, Protocol, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -92,6 +92,15 @@ class _Run(Protocol):
     in_contact: npt.NDArray[np.bool_]
     stop_force: npt.NDArray[np.float64]
     fidelity: str
+
+
+class Station(NamedTuple):
+    """A station's strut as the damper detector reads it, without a hl.Strut's checks (the
+    configuration that ran has passed them)."""
+
+    head_area: float
+    rod_side_area: float
+    damper: object
 
 
 class StationStrut(Protocol):
@@ -196,10 +205,12 @@ def _damper_range(res: _Run, stations: Sequence[str], struts: Sequence[StationSt
     from .dampers import MultiStageDamper, TableDamper
 
     dampers = [s.damper for s in struts]
+    out: List[Finding] = []
+    if not any(isinstance(d, (MultiStageDamper, TableDamper)) for d in dampers):
+        return out  # a fixed orifice's law holds at any flow (and this costs a pass over the run)
     head, rod = [s.head_area for s in struts], [s.rod_side_area for s in struts]
     flow = np.asarray(res.orifice_flow, float)
     q = np.abs(flow)
-    out: List[Finding] = []
     limit = np.array([(h + r) * DAMPER_VELOCITY_RANGE if isinstance(d, MultiStageDamper) else math.inf
                       for h, r, d in zip(head, rod, dampers)])
     over = q > limit

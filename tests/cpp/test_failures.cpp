@@ -3,6 +3,7 @@
 // OnError::kPartial as the prefix of the samples computed before it. `make valgrind` runs
 // this binary under valgrind: SUNDIALS objects are freed on every one of these paths.
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "check.hpp"
@@ -223,6 +224,28 @@ TEST(derived_outputs_later_equal_the_recorded_ones) {
     }
   }
   CHECK_THROWS_WITH(output_set({"p2", "pressure"}), std::invalid_argument, "outputs: unknown output 'pressure'");
+}
+
+TEST(a_derived_value_that_is_not_finite_is_the_first_failure) {
+  // The recorder checks its arrays once over the rows written: a value that is not finite
+  // (poisoned here: with finite states the model gives none) is found at its row, named by
+  // array and column, at that row's time and state.
+  const VehicleModel m = check::model("IC-3");
+  const Excitation ex = check::bump(0.05, {1.0, -1.0});
+  const auto t = check::grid(0.2, 0.01);
+  Result r = simulate(m, ex, t, SolverOptions{});
+  VehicleSystem sys(m, ex, Fidelity::kIncompressible);
+  OutputSet every;
+  every.set();
+  const DerivedRecorder rec(m, ex, sys, every);
+  CHECK(rec.first_non_finite(r, r.t.size()) == -1);
+  r.gas_temperature(12, 1) = std::numeric_limits<double>::infinity();
+  r.p2(7, 1) = std::nan("");
+  CHECK(rec.first_non_finite(r, r.t.size()) == 7 && rec.first_non_finite(r, 7) == -1);
+  const SimulationError e = rec.non_finite_error(r, r, 7);
+  std::printf("  %s\n", e.what());
+  CHECK(e.flag() == "NON_FINITE_OUTPUT" && e.t() == r.t[7] && e.state()[0] == r.q(7, 0));
+  CHECK(std::string(e.what()).find("output p2[1] = nan is not finite") != std::string::npos);
 }
 
 TEST(a_collapsed_gas_volume_at_the_start) {

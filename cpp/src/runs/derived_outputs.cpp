@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -131,9 +133,9 @@ void record_compressible(const VehicleModel& model, const VehicleModel::Workspac
 }
 
 // Every derived value of one sample into row `row` of r (all of r's derived arrays sized),
-// from the workspace of the right-hand-side evaluation at (t, y) and its ydot.
+// from the workspace of the right-hand-side evaluation at time t and its ydot.
 void derive_row(const VehicleModel& model, const Excitation& ex, const VehicleModel::Workspace& ws, Fidelity fidelity,
-                double t, const double* y, const double* ydot, Result& r, Eigen::Index row) {
+                double t, const double* ydot, Result& r, Eigen::Index row) {
   const StaticEquilibrium& eq = model.equilibrium();
   const int nq = model.num_coordinates();
   for (int i = 0; i < nq; ++i) r.qdd(row, i) = ydot[nq + i];
@@ -194,40 +196,84 @@ void DerivedRecorder::record(double t, const double* y, Result& r, Eigen::Index 
   if (sys_.rhs(t, y, ydot_.data()) != 0)
     detail::throw_run_failure("RHS_DOMAIN", t, y, sys_.size(), nullptr, sys_.failure_cause(), "");
   // Every array asked for (the lazy path's and outputs="all"'s case): straight into r's row,
-  // no copy; else into one row of every array, then the chosen ones copied.
-  Result& dest = every_ ? r : scratch_;
-  const Eigen::Index at = every_ ? row : 0;
-  derive_row(model_, ex_, sys_.workspace(), sys_.fidelity(), t, y, ydot_.data(), dest, at);
-  // Never a silent NaN: every recorded value is finite, or the run fails here. One product
-  // per value finds any inf or NaN (x * 0 is NaN for both) without a branch each; only
-  // then is the culprit looked for, to name it. (A failed row of r is dropped: the run's
-  // result is truncated before it, derive_outputs' is discarded.)
-  double probe = 0.0;
-  for (const DerivedArray* a : chosen_) {
-    if (!a->real) continue;
-    const RowMatrix& m = dest.*a->real;
-    for (Eigen::Index c = 0; c < m.cols(); ++c) probe += m(at, c) * 0.0;
+  // no copy; else into one row of every array, then the chosen ones copied. Their
+  // finiteness is checked afterwards over all rows at once (first_non_finite).
+  if (every_) {
+    derive_row(model_, ex_, sys_.workspace(), sys_.fidelity(), t, ydot_.data(), r, row);
+    return;
   }
-  if (probe != 0.0) {
-    std::ostringstream os;
-    os.precision(10);
-    for (const DerivedArray* a : chosen_) {
-      if (!a->real) continue;
-      const RowMatrix& m = dest.*a->real;
-      for (Eigen::Index c = 0; c < m.cols() && os.tellp() == 0; ++c)
-        if (!std::isfinite(m(at, c))) {
-          if (a->width == Width::kOne) os << "input " << a->name << " = " << m(at, c);
-          else os << "output " << a->name << "[" << c << "] = " << m(at, c);
-        }
-    }
-    os << " is not finite (the inputs or parameters drive the model beyond floating-point range)";
-    detail::throw_run_failure("NON_FINITE_OUTPUT", t, y, sys_.size(), nullptr, os.str(), "");
-  }
-  if (every_) return;
+  derive_row(model_, ex_, sys_.workspace(), sys_.fidelity(), t, ydot_.data(), scratch_, 0);
   for (const DerivedArray* a : chosen_) {
     if (a->real) (r.*a->real).row(row) = (scratch_.*a->real).row(0);
     else (r.*a->integer).row(row) = (scratch_.*a->integer).row(0);
   }
+}
+
+namespace {
+
+// No inf or NaN among n contiguous values: an exponent of all ones marks both. Integer
+// operations only, so the loop vectorises (a floating-point test would need reassociation).
+bool all_finite(const double* p, Eigen::Index n) {
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
+  std::uint64_t bad = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    std::uint64_t u;
+    std::memcpy(&u, p + i, sizeof u);
+    bad |= static_cast<std::uint64_t>((u & kExponent) == kExponent);
+  }
+  return bad == 0;
+}
+
+}  // namespace
+
+Eigen::Index DerivedRecorder::first_non_finite(const Result& r, Eigen::Index n) const {
+  // Never a silent NaN: one vectorised pass per array over the rows written (contiguous:
+  // row-major) finds whether any value is not finite; only then is the first such row looked for.
+  Eigen::Index first = -1;
+  for (const DerivedArray* a : chosen_) {
+    if (!a->real) continue;
+    const RowMatrix& m = r.*a->real;
+    if (all_finite(m.data(), n * m.cols())) continue;
+    const auto rows = m.topRows(n);
+    for (Eigen::Index k = 0; k < (first < 0 ? n : first); ++k)
+      if (!rows.row(k).allFinite()) {
+        first = k;
+        break;
+      }
+  }
+  return first;
+}
+
+SimulationError DerivedRecorder::non_finite_error(const Result& r, const Result& states, Eigen::Index row) const {
+  std::ostringstream os;
+  os.precision(10);
+  for (const DerivedArray* a : chosen_) {
+    if (!a->real) continue;
+    const RowMatrix& m = r.*a->real;
+    for (Eigen::Index c = 0; c < m.cols() && os.tellp() == 0; ++c)
+      if (!std::isfinite(m(row, c))) {
+        if (a->width == Width::kOne) os << "input " << a->name << " = " << m(row, c);
+        else os << "output " << a->name << "[" << c << "] = " << m(row, c);
+      }
+  }
+  os << " is not finite (the inputs or parameters drive the model beyond floating-point range)";
+  std::vector<double> y(sys_.size());
+  state_row(model_, states, row, y.data());
+  try {
+    detail::throw_run_failure("NON_FINITE_OUTPUT", states.t[row], y.data(), sys_.size(), nullptr, os.str(), "");
+  } catch (const SimulationError& e) {
+    return e;
+  }
+}
+
+void state_row(const VehicleModel& model, const Result& r, Eigen::Index k, double* y) {
+  const int nq = model.num_coordinates(), nm = model.mechanical_states();
+  const RowMatrix& extra = r.fidelity == Fidelity::kCompressible ? r.hydraulic_state : r.levelled_volume;
+  for (int i = 0; i < nq; ++i) {
+    y[i] = r.q(k, i);
+    y[nq + i] = r.qd(k, i);
+  }
+  for (Eigen::Index i = 0; i < extra.cols(); ++i) y[nm + i] = extra(k, i);
 }
 
 void derive_outputs(const VehicleModel& model, const Excitation& excitation, Result& r, const OutputSet& outputs) {
@@ -248,14 +294,20 @@ void derive_outputs(const VehicleModel& model, const Excitation& excitation, Res
   Result out;  // filled apart: r is unchanged if a sample fails
   rec.allocate(out, rows);
   std::vector<double> y(n);
-  for (Eigen::Index k = 0; k < rows; ++k) {
-    for (int i = 0; i < nq; ++i) {
-      y[i] = r.q(k, i);
-      y[nq + i] = r.qd(k, i);
+  Eigen::Index done = 0;
+  try {
+    for (; done < rows; ++done) {
+      state_row(model, r, done, y.data());
+      rec.record(r.t[done], y.data(), out, done);
     }
-    for (int i = 0; i < n - nm; ++i) y[nm + i] = extra(k, i);
-    rec.record(r.t[k], y.data(), out, k);
+  } catch (const SimulationError&) {
+    // An earlier sample's value that is not finite is the first failure.
+    const Eigen::Index bad = rec.first_non_finite(out, done);
+    if (bad >= 0) throw rec.non_finite_error(out, r, bad);
+    throw;
   }
+  const Eigen::Index bad = rec.first_non_finite(out, rows);
+  if (bad >= 0) throw rec.non_finite_error(out, r, bad);
   const std::vector<DerivedArray>& table = derived_arrays();
   for (size_t i = 0; i < table.size(); ++i) {
     if (!missing[i]) continue;

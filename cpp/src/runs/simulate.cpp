@@ -143,8 +143,23 @@ Result simulate(const VehicleModel& model, const Excitation& excitation, const s
           }
           recorded = static_cast<Eigen::Index>(k1);
         });
-  } catch (const SimulationError& e) {
-    if (on_error == OnError::kRaise) throw;
+    // The derived values' finiteness, over every row at once: the first row with a value
+    // that is not finite ends the run there, as a failure at its time.
+    const Eigen::Index bad = derived.first_non_finite(res, recorded);
+    if (bad >= 0) {
+      recorded = bad;
+      throw derived.non_finite_error(res, res, bad);
+    }
+  } catch (const SimulationError& failed) {
+    SimulationError e = failed;
+    if (failed.flag() != "NON_FINITE_OUTPUT") {  // an earlier row's value that is not finite fails first
+      const Eigen::Index bad = derived.first_non_finite(res, recorded);
+      if (bad >= 0) {
+        recorded = bad;
+        e = derived.non_finite_error(res, res, bad);
+      }
+    }
+    if (on_error == OnError::kRaise) throw e;
     res.complete = false;
     res.failure = Result::Failure{e.what(), e.t(), e.flag(), e.state()};
     truncate(res, recorded);

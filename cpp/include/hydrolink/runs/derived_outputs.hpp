@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hydrolink/core/errors.hpp"
 #include "hydrolink/runs/simulate.hpp"
 #include "hydrolink/runs/vehicle_system.hpp"
 
@@ -50,9 +51,15 @@ class DerivedRecorder {
   // Sizes r's arrays of `outputs` to n rows (the states are the caller's).
   void allocate(Result& r, Eigen::Index n) const;
   // Row `row` of r's arrays of `outputs` at (t, y): one right-hand-side evaluation (a
-  // failed one: SimulationError RHS_DOMAIN), then the non-finite check
-  // (SimulationError NON_FINITE_OUTPUT naming the array and column).
+  // failed one: SimulationError RHS_DOMAIN).
   void record(double t, const double* y, Result& r, Eigen::Index row);
+  // Never a silent NaN, checked over rows [0, n) of r's arrays of `outputs` at once (one
+  // vectorised pass an array rather than a test a value a row): the first row holding a
+  // value that is not finite, -1 if none.
+  Eigen::Index first_non_finite(const Result& r, Eigen::Index n) const;
+  // The failure such a row is (SimulationError NON_FINITE_OUTPUT naming the array and
+  // column, at the row's time and state in `states`).
+  SimulationError non_finite_error(const Result& r, const Result& states, Eigen::Index row) const;
   bool empty() const { return none_; }
 
  private:
@@ -71,5 +78,8 @@ class DerivedRecorder {
 // its states; `model`, `excitation` and r.fidelity must be those of the run. A sample
 // whose outputs are not finite: SimulationError (NON_FINITE_OUTPUT, its t), r unchanged.
 void derive_outputs(const VehicleModel& model, const Excitation& excitation, Result& r, const OutputSet& outputs);
+
+// The state vector of row k of r's states (q, qd, then the hydraulic or levelling states).
+void state_row(const VehicleModel& model, const Result& r, Eigen::Index k, double* y);
 
 }  // namespace hydrolink
