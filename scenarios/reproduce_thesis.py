@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import TypedDict
 
 import numpy as np
+import scipy
 
 import hydrolink as hl
 from hydrolink.thesis import causes, figures, identification as idf, readings, reproduction, studies
@@ -443,8 +444,10 @@ def main(argv: list[str] | None = None) -> int:
         f"5 time studies of 5 suspensions, {n_sweeps} transmissibility sweeps of {n_freq} frequencies, and Chapter 5's",
         "damper studies, 4 more sweeps and 6 random-road runs of 60 s"
         + ("; the identification's fits and cause checks, their cost given below" if ident else "") + ") on",
-        f"{describe()}, hydrolink {hl.__version__}.",
-        "Regenerate it with that command; every number below comes from that run.",
+        f"{describe()}, hydrolink {hl.__version__}, numpy {np.__version__}, scipy {scipy.__version__}.",
+        "Regenerate it with that command; every number below comes from that run. The identification's",
+        "fits (scipy's least_squares, 0 degrees of freedom) may land elsewhere within their uncertainty under",
+        "another numpy or scipy: the rows computed with an identified input then move in their last digits.",
         "",
         "Inputs whose shapes were lost with the thesis' figures use documented choices",
         "(`hydrolink.thesis.studies.INPUTS`): steady turn = rounded step to 2.5 m/s² with rate 4 1/s (Fig 4.1);",
