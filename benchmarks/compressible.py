@@ -141,8 +141,8 @@ RTOL_LADDER = (1e-8, 1.5e-8, 2e-8, 3e-8, 5e-8, 7e-8, 1e-7, 1.5e-7, 2e-7, 3e-7, 5
 
 def like_with_like(cfg, road, lat, err, nb_call, rows, rep):
     """Issue 17's compressible target, like with like: numbalsoda returns the 16 states at each
-    output, so hydrolink records the states only (outputs="states"; the rows above record every
-    derived array, one more RHS evaluation a sample). Rodas5p (method=None) at the rtol of
+    output, so hydrolink records the states only (outputs="states", what the rows above and any
+    call without outputs= do; outputs="all" costs one more RHS evaluation a sample). Rodas5p (method=None) at the rtol of
     everyone and at the loosest rtol of RTOL_LADDER at which it is at least as accurate as
     numbalsoda (equal accuracy, chosen in the run); each also with every output recorded.
     Best of max(rep, 7) each, numbalsoda timed again here beside them."""
@@ -189,7 +189,7 @@ def like_with_like(cfg, road, lat, err, nb_call, rows, rep):
           f"(difference {nb[1]:.1e}); rodas5p (method=None) at rtol {tol_s:g} ("
           f"{'the loosest of the ladder as accurate' if met else 'NOT as accurate: no rung of the ladder is'}, "
           f"{e_s:.1e}), like with like (outputs=\"states\"): {1e3 * w_s:.1f} ms, numbalsoda / rodas5p = "
-          f"{nb[0] / w_s:.2f}x; with every output recorded (outputs=\"all\", the default): {1e3 * w_a:.1f} ms, "
+          f"{nb[0] / w_s:.2f}x; with every output recorded (outputs=\"all\"; the default call records the states): {1e3 * w_a:.1f} ms, "
           f"{nb[0] / w_a:.2f}x; old default BDF (all outputs, rtol {RTOL:g}, first table) {nb[0] / bdf:.2f}x")
 
 
