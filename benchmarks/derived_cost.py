@@ -17,22 +17,18 @@ For the roll plane and the full vehicle on IC-3 (10 s out-of-phase bump, output 
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 import warnings
+from pathlib import Path
 
 import hydrolink as hl
 from hydrolink._machine import describe
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from run import best  # noqa: E402  (the benchmarks' one timing helper)
+
 T_END, DT = 10.0, 1e-3
-
-
-def best(fn, n):
-    out, walls = None, []
-    for _ in range(n):
-        t0 = time.perf_counter()
-        out = fn()
-        walls.append(time.perf_counter() - t0)
-    return min(walls), out
 
 
 def main() -> None:
