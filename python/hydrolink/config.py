@@ -14,7 +14,7 @@ import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from numbers import Real
-from typing import Optional, Tuple, Union
+from typing import Any, Optional, Tuple, Union
 
 from . import _core, _deprecated, compressible as _compressible, dampers, plausibility
 from ._field_docs import document_fields, field_comments
@@ -368,8 +368,8 @@ PRESETS = tuple(DISPLAY_NAMES)
 
 #: A vehicle's value at a key path, and a vehicle with values at key paths changed:
 #: hydrolink.vehicle_file registers them (the file's document resolves the paths).
-_path_get: Optional[Callable[[object, str], object]] = None
-_path_replace: Optional[Callable[[object, Mapping[str, object]], object]] = None
+_path_get: Optional[Callable[[Any, str], Any]] = None  # (Config | FullVehicle, path) -> value
+_path_replace: Optional[Callable[[Any, Mapping[str, Any]], Any]] = None  # -> the vehicle changed
 
 #: Reads a preset's file: hydrolink.vehicle_file registers it when the package is imported
 #: (the file format builds Configs, so this module cannot import it).
