@@ -89,6 +89,7 @@ class Slave:
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
         self.fmu.instantiate()
         self.tolerance, self.start = tolerance, start or {}
+        self.initialized = False  # fmi2Terminate is allowed only after initialization (FMI 2.0 4.2.4)
 
     def run(self, t: np.ndarray, inputs: Callable[[float], dict[str, float]], outputs: list[str]) -> np.ndarray:
         """Initialise at t[0] and step to t[-1]: the outputs at every t."""
@@ -98,6 +99,7 @@ class Slave:
             f.setReal([self.vr[k]], [v])
         f.enterInitializationMode()
         f.exitInitializationMode()
+        self.initialized = True
         return np.vstack([f.getReal([self.vr[n] for n in outputs]), self.steps(t, inputs, outputs)])
 
     def steps(self, t: np.ndarray, inputs: Callable[[float], dict[str, float]], outputs: list[str]) -> np.ndarray:
@@ -119,7 +121,8 @@ class Slave:
         return np.array(rows)
 
     def close(self) -> None:
-        self.fmu.terminate()
+        if self.initialized:
+            self.fmu.terminate()
         self.fmu.freeInstance()
         shutil.rmtree(self.dir, ignore_errors=True)
 
