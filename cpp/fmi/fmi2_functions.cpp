@@ -4,6 +4,7 @@
 #include <cstdarg>
 #include <cstring>
 #include <exception>
+#include <initializer_list>
 #include <memory>
 #include <new>
 #include <string>
@@ -63,6 +64,18 @@ template <class F> fmi2Status call(fmi2Component c, F&& f) {
   return fmi2Error;
 }
 
+// A call the FMI 2.0 state machine (sections 3.2.3, 4.2.4) allows only in `modes`: refused
+// (fmi2Error, the call and the current mode logged) anywhere else, the instance unchanged.
+using Mode = Instance::Mode;
+template <class F> fmi2Status checked(fmi2Component c, const char* what, std::initializer_list<Mode> modes, F&& f) {
+  return call(c, [&](Instance& i) {
+    if (Status s = i.allow(what, modes); s != Status::kOk) return s;
+    return f(i);
+  });
+}
+constexpr Mode kI = Mode::kInstantiated, kN = Mode::kInitialization, kS = Mode::kStep, kE = Mode::kEvent,
+               kC = Mode::kContinuousTime, kT = Mode::kTerminated;
+
 fmi2Status unsupported(fmi2Component c, const char* what) {
   if (c) log_message(&as(c)->callbacks, as(c)->name, as(c)->logging, Status::kError, "logStatusError",
                      std::string(what) + " is not supported by this FMU");
@@ -115,16 +128,20 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
 void fmi2FreeInstance(fmi2Component c) { delete as(c); }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
-                               fmi2Real startTime, fmi2Boolean, fmi2Real) {
-  return call(c, [&](Instance& i) { return i.setup_experiment(toleranceDefined == fmi2True, tolerance, startTime); });
+                               fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
+  return checked(c, "fmi2SetupExperiment", {kI}, [&](Instance& i) {
+    return i.setup_experiment(toleranceDefined == fmi2True, tolerance, startTime, stopTimeDefined == fmi2True, stopTime);
+  });
 }
 fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
-  return call(c, [](Instance& i) { return i.enter_initialization(); });
+  return checked(c, "fmi2EnterInitializationMode", {kI}, [](Instance& i) { return i.enter_initialization(); });
 }
 fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
-  return call(c, [](Instance& i) { return i.exit_initialization(); });
+  return checked(c, "fmi2ExitInitializationMode", {kN}, [](Instance& i) { return i.exit_initialization(); });
 }
-fmi2Status fmi2Terminate(fmi2Component c) { return c ? fmi2OK : fmi2Error; }
+fmi2Status fmi2Terminate(fmi2Component c) {
+  return checked(c, "fmi2Terminate", {kS, kE, kC}, [](Instance& i) { return i.terminate(); });
+}
 fmi2Status fmi2Reset(fmi2Component c) { return call(c, [](Instance& i) { return i.reset(); }); }
 
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]) {
@@ -158,7 +175,7 @@ fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference[], size_t nvr
   return nvr == 0 ? fmi2OK : unsupported(c, "fmi2GetString (the FMU has no String variables)");
 }
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[]) {
-  return call(c, [&](Instance& in) {
+  return checked(c, "fmi2SetReal", {kI, kN, kS, kE, kC}, [&](Instance& in) {
     for (size_t k = 0; k < nvr; ++k)
       if (Status s = in.set_real(vr[k], value[k]); s != Status::kOk) return s;
     return Status::kOk;
@@ -205,13 +222,14 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
 // model switches; it is continuous there (C1-smoothed or a kink), so an event changes no
 // state and needs no discrete update.
 fmi2Status fmi2EnterEventMode(fmi2Component c) {
-  return call(c, [](Instance& i) {
+  return checked(c, "fmi2EnterEventMode", {kC}, [](Instance& i) {
     i.set_event_mode(true);
     return Status::kOk;
   });
 }
 fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo* info) {
   if (!c || !info) return fmi2Error;
+  if (checked(c, "fmi2NewDiscreteStates", {kE}, [](Instance&) { return Status::kOk; }) != fmi2OK) return fmi2Error;
   info->newDiscreteStatesNeeded = fmi2False;
   info->terminateSimulation = fmi2False;
   info->nominalsOfContinuousStatesChanged = fmi2False;
@@ -221,7 +239,7 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo* info) {
   return fmi2OK;
 }
 fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) {
-  return call(c, [](Instance& i) {
+  return checked(c, "fmi2EnterContinuousTimeMode", {kE}, [](Instance& i) {
     i.set_event_mode(false);
     return Status::kOk;
   });
@@ -229,31 +247,37 @@ fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) {
 fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean, fmi2Boolean* enterEventMode,
                                        fmi2Boolean* terminateSimulation) {
   if (!c) return fmi2Error;
+  if (checked(c, "fmi2CompletedIntegratorStep", {kC}, [](Instance&) { return Status::kOk; }) != fmi2OK) return fmi2Error;
   if (enterEventMode) *enterEventMode = fmi2False;
   if (terminateSimulation) *terminateSimulation = fmi2False;
   return fmi2OK;
 }
-fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time) { return call(c, [&](Instance& i) { return i.set_time(time); }); }
-fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t nx) {
-  return call(c, [&](Instance& i) { return i.set_states(x, nx); });
+fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time) {
+  return checked(c, "fmi2SetTime", {kE, kC}, [&](Instance& i) { return i.set_time(time); });
 }
+fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t nx) {
+  return checked(c, "fmi2SetContinuousStates", {kC}, [&](Instance& i) { return i.set_states(x, nx); });
+}
+// The getters of model exchange: in initialization mode too (FMI 2.0 3.2.3), of the start state.
 fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real derivatives[], size_t nx) {
-  return call(c, [&](Instance& i) { return i.get_derivatives(derivatives, nx); });
+  return checked(c, "fmi2GetDerivatives", {kN, kE, kC, kT}, [&](Instance& i) { return i.get_derivatives(derivatives, nx); });
 }
 fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real indicators[], size_t ni) {
-  return call(c, [&](Instance& i) { return i.get_event_indicators(indicators, ni); });
+  return checked(c, "fmi2GetEventIndicators", {kN, kE, kC, kT},
+                 [&](Instance& i) { return i.get_event_indicators(indicators, ni); });
 }
 fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t nx) {
-  return call(c, [&](Instance& i) { return i.get_states(x, nx); });
+  return checked(c, "fmi2GetContinuousStates", {kN, kE, kC, kT}, [&](Instance& i) { return i.get_states(x, nx); });
 }
 fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal[], size_t nx) {
-  return call(c, [&](Instance& i) { return i.get_nominal_states(x_nominal, nx); });
+  return checked(c, "fmi2GetNominalsOfContinuousStates", {kN, kE, kC, kT},
+                 [&](Instance& i) { return i.get_nominal_states(x_nominal, nx); });
 }
 
 // Co-simulation.
 fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                        const fmi2Integer order[], const fmi2Real value[]) {
-  return call(c, [&](Instance& in) {
+  return checked(c, "fmi2SetRealInputDerivatives", {kN, kS}, [&](Instance& in) {
     for (size_t k = 0; k < nvr; ++k)
       if (Status s = in.set_input_derivative(vr[k], order[k], value[k]); s != Status::kOk) return s;
     return Status::kOk;
@@ -265,7 +289,7 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 }
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
                       fmi2Boolean) {
-  return call(c, [&](Instance& i) { return i.do_step(currentCommunicationPoint, communicationStepSize); });
+  return checked(c, "fmi2DoStep", {kS}, [&](Instance& i) { return i.do_step(currentCommunicationPoint, communicationStepSize); });
 }
 fmi2Status fmi2CancelStep(fmi2Component c) { return unsupported(c, "fmi2CancelStep (doStep is synchronous)"); }
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind, fmi2Status*) { return unsupported(c, "fmi2GetStatus"); }

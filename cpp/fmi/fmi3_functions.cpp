@@ -2,6 +2,7 @@
 // no input derivatives: in co-simulation the inputs are held over each step. The Float64
 // variables are scalars (nValues = nValueReferences).
 #include <exception>
+#include <initializer_list>
 #include <memory>
 #include <cstring>
 #include <string>
@@ -45,6 +46,18 @@ template <class F> fmi3Status call(fmi3Instance c, F&& f) {
   }
   return fmi3Error;
 }
+
+// A call the FMI 3.0 state machine (section 4.1.2, 3.2) allows only in `modes`: refused
+// (fmi3Error, the call and the current mode logged) anywhere else, the instance unchanged.
+using Mode = Instance::Mode;
+template <class F> fmi3Status checked(fmi3Instance c, const char* what, std::initializer_list<Mode> modes, F&& f) {
+  return call(c, [&](Instance& i) {
+    if (Status s = i.allow(what, modes); s != Status::kOk) return s;
+    return f(i);
+  });
+}
+constexpr Mode kI = Mode::kInstantiated, kN = Mode::kInitialization, kS = Mode::kStep, kE = Mode::kEvent,
+               kC = Mode::kContinuousTime, kT = Mode::kTerminated;
 
 fmi3Status unsupported(fmi3Instance c, const char* what) {
   if (c) log_message(*as(c), Status::kError, "logStatusError", std::string(what) + " is not supported by this FMU");
@@ -117,22 +130,26 @@ fmi3Instance fmi3InstantiateScheduledExecution(fmi3String, fmi3String, fmi3Strin
 void fmi3FreeInstance(fmi3Instance instance) { delete as(instance); }
 
 fmi3Status fmi3EnterInitializationMode(fmi3Instance instance, fmi3Boolean toleranceDefined, fmi3Float64 tolerance,
-                                       fmi3Float64 startTime, fmi3Boolean, fmi3Float64) {
-  return call(instance, [&](Instance& i) {
-    if (Status s = i.setup_experiment(toleranceDefined, tolerance, startTime); s != Status::kOk) return s;
+                                       fmi3Float64 startTime, fmi3Boolean stopTimeDefined, fmi3Float64 stopTime) {
+  return checked(instance, "fmi3EnterInitializationMode", {kI}, [&](Instance& i) {
+    if (Status s = i.setup_experiment(toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime); s != Status::kOk)
+      return s;
     return i.enter_initialization();
   });
 }
 fmi3Status fmi3ExitInitializationMode(fmi3Instance instance) {
-  return call(instance, [](Instance& i) { return i.exit_initialization(); });
+  return checked(instance, "fmi3ExitInitializationMode", {kN}, [](Instance& i) { return i.exit_initialization(); });
 }
+// Model exchange only: this co-simulation FMU does not use event mode (eventModeUsed).
 fmi3Status fmi3EnterEventMode(fmi3Instance instance) {
-  return call(instance, [](Instance& i) {
+  return checked(instance, "fmi3EnterEventMode", {kC}, [](Instance& i) {
     i.set_event_mode(true);
     return Status::kOk;
   });
 }
-fmi3Status fmi3Terminate(fmi3Instance instance) { return instance ? fmi3OK : fmi3Error; }
+fmi3Status fmi3Terminate(fmi3Instance instance) {
+  return checked(instance, "fmi3Terminate", {kS, kE, kC}, [](Instance& i) { return i.terminate(); });
+}
 fmi3Status fmi3Reset(fmi3Instance instance) { return call(instance, [](Instance& i) { return i.reset(); }); }
 
 fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
@@ -146,7 +163,7 @@ fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference valueR
 }
 fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
                           const fmi3Float64 values[], size_t nValues) {
-  return call(instance, [&](Instance& in) {
+  return checked(instance, "fmi3SetFloat64", {kI, kN, kS, kE, kC}, [&](Instance& in) {
     if (nValues != nValueReferences) return Status::kError;
     for (size_t k = 0; k < nValueReferences; ++k)
       if (Status s = in.set_real(valueReferences[k], values[k]); s != Status::kOk) return s;
@@ -168,12 +185,16 @@ fmi3Status fmi3GetInt32(fmi3Instance instance, const fmi3ValueReference valueRef
 
 // Model exchange: the event indicators mark the switches (Instance::get_event_indicators);
 // the model is continuous there, so an event updates nothing.
-fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance) { return instance ? fmi3OK : fmi3Error; }
+fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance) {
+  return checked(instance, "fmi3EvaluateDiscreteStates", {kN, kE, kC}, [](Instance&) { return Status::kOk; });
+}
 fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean* discreteStatesNeedUpdate,
                                     fmi3Boolean* terminateSimulation, fmi3Boolean* nominalsOfContinuousStatesChanged,
                                     fmi3Boolean* valuesOfContinuousStatesChanged, fmi3Boolean* nextEventTimeDefined,
                                     fmi3Float64* nextEventTime) {
   if (!instance) return fmi3Error;
+  if (checked(instance, "fmi3UpdateDiscreteStates", {kE}, [](Instance&) { return Status::kOk; }) != fmi3OK)
+    return fmi3Error;
   for (fmi3Boolean* b : {discreteStatesNeedUpdate, terminateSimulation, nominalsOfContinuousStatesChanged,
                          valuesOfContinuousStatesChanged, nextEventTimeDefined})
     if (b) *b = fmi3False;
@@ -181,7 +202,7 @@ fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean* discrete
   return fmi3OK;
 }
 fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance) {
-  return call(instance, [](Instance& i) {
+  return checked(instance, "fmi3EnterContinuousTimeMode", {kE}, [](Instance& i) {
     i.set_event_mode(false);
     return Status::kOk;
   });
@@ -189,27 +210,34 @@ fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance) {
 fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance, fmi3Boolean, fmi3Boolean* enterEventMode,
                                        fmi3Boolean* terminateSimulation) {
   if (!instance) return fmi3Error;
+  if (checked(instance, "fmi3CompletedIntegratorStep", {kC}, [](Instance&) { return Status::kOk; }) != fmi3OK)
+    return fmi3Error;
   if (enterEventMode) *enterEventMode = fmi3False;
   if (terminateSimulation) *terminateSimulation = fmi3False;
   return fmi3OK;
 }
 fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time) {
-  return call(instance, [&](Instance& i) { return i.set_time(time); });
+  return checked(instance, "fmi3SetTime", {kE, kC}, [&](Instance& i) { return i.set_time(time); });
 }
 fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 continuousStates[], size_t n) {
-  return call(instance, [&](Instance& i) { return i.set_states(continuousStates, n); });
+  return checked(instance, "fmi3SetContinuousStates", {kC}, [&](Instance& i) { return i.set_states(continuousStates, n); });
 }
+// The getters of model exchange: in initialization mode too (FMI 3.0 3.2), of the start state.
 fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 derivatives[], size_t n) {
-  return call(instance, [&](Instance& i) { return i.get_derivatives(derivatives, n); });
+  return checked(instance, "fmi3GetContinuousStateDerivatives", {kN, kE, kC, kT},
+                 [&](Instance& i) { return i.get_derivatives(derivatives, n); });
 }
 fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 indicators[], size_t n) {
-  return call(instance, [&](Instance& i) { return i.get_event_indicators(indicators, n); });
+  return checked(instance, "fmi3GetEventIndicators", {kN, kE, kC, kT},
+                 [&](Instance& i) { return i.get_event_indicators(indicators, n); });
 }
 fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64 continuousStates[], size_t n) {
-  return call(instance, [&](Instance& i) { return i.get_states(continuousStates, n); });
+  return checked(instance, "fmi3GetContinuousStates", {kN, kE, kC, kT},
+                 [&](Instance& i) { return i.get_states(continuousStates, n); });
 }
 fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 nominals[], size_t n) {
-  return call(instance, [&](Instance& i) { return i.get_nominal_states(nominals, n); });
+  return checked(instance, "fmi3GetNominalsOfContinuousStates", {kN, kE, kC, kT},
+                 [&](Instance& i) { return i.get_nominal_states(nominals, n); });
 }
 fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t* nEventIndicators) {
   if (!instance || !nEventIndicators) return fmi3Error;
@@ -270,11 +298,17 @@ fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueRe
 }
 
 // Co-simulation.
-fmi3Status fmi3EnterStepMode(fmi3Instance instance) { return instance ? fmi3OK : fmi3Error; }
+// From event mode only, which this co-simulation FMU does not use (eventModeUsed): never allowed.
+fmi3Status fmi3EnterStepMode(fmi3Instance instance) {
+  return checked(instance, "fmi3EnterStepMode (this FMU has no co-simulation event mode)", {}, [](Instance&) {
+    return Status::kOk;
+  });
+}
 fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentCommunicationPoint, fmi3Float64 communicationStepSize,
                       fmi3Boolean, fmi3Boolean* eventHandlingNeeded, fmi3Boolean* terminateSimulation,
                       fmi3Boolean* earlyReturn, fmi3Float64* lastSuccessfulTime) {
-  const fmi3Status s = call(instance, [&](Instance& i) { return i.do_step(currentCommunicationPoint, communicationStepSize); });
+  const fmi3Status s = checked(instance, "fmi3DoStep", {kS},
+                               [&](Instance& i) { return i.do_step(currentCommunicationPoint, communicationStepSize); });
   if (eventHandlingNeeded) *eventHandlingNeeded = fmi3False;
   if (terminateSimulation) *terminateSimulation = fmi3False;
   if (earlyReturn) *earlyReturn = fmi3False;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "hydrolink/core/errors.hpp"
+#include "input_bounds.hpp"
 #include "hydrolink/runs/vehicle_system.hpp"
 #include "hydrolink/vehicles/full_vehicle.hpp"
 #include "hydrolink/vehicles/vehicle.hpp"
@@ -16,6 +17,67 @@ namespace hydrolink::fmi {
 namespace {
 constexpr int kRealPerCoordinate = 3, kRealPerStation = 8, kIntPerStation = 2, kBoolPerStation = 1;
 constexpr double kStateMagic = 18508.0, kStateVersion = 1.0;  // "HL", the layout of pack()
+const char* const kRollPlaneStations[] = {"left", "right"};
+const char* const kFullStations[] = {"FL", "FR", "RL", "RR"};  // variables.py's FULL_STATIONS
+
+// The shortest of 15 or 17 significant digits that reads back as v (1e+300, not 1.0000000000000001e+300).
+std::string number(double v) {
+  for (int digits : {15, 17}) {
+    std::ostringstream os;
+    os.precision(digits);
+    os << v;
+    if (digits == 17 || !std::isfinite(v) || std::stod(os.str()) == v) return os.str();
+  }
+  return {};
+}
+}  // namespace
+
+const char* Instance::mode_name(Mode m) {
+  switch (m) {
+    case Mode::kInstantiated: return "Instantiated";
+    case Mode::kInitialization: return "Initialization Mode";
+    case Mode::kStep: return "Step Mode";
+    case Mode::kEvent: return "Event Mode";
+    case Mode::kContinuousTime: return "Continuous-Time Mode";
+    case Mode::kTerminated: return "Terminated";
+  }
+  return "?";
+}
+
+Status Instance::allow(const char* call, std::initializer_list<Mode> allowed) {
+  for (Mode m : allowed)
+    if (m == mode_) return Status::kOk;
+  std::string where;
+  for (Mode m : allowed) where += (where.empty() ? "" : ", ") + std::string(mode_name(m));
+  return error(std::string(call) + " is not allowed in " + mode_name(mode_) +
+               (where.empty() ? std::string(" (allowed in no mode of this FMU)") : " (allowed in: " + where + ")"));
+}
+
+std::string Instance::variable_name(unsigned vr) const {
+  const char* const* st = stations_ == 4 ? kFullStations : kRollPlaneStations;
+  if (vr == kTime) return "time";
+  if (is_input(vr)) {
+    const unsigned i = vr - kInputBase;
+    if (i < stations_) return std::string("road.") + st[i];
+    if (i < 2 * stations_) return std::string("road_rate.") + st[i - stations_];
+    return i == 2 * stations_ ? "lateral" : "longitudinal";
+  }
+  if (vr >= kParameterBase && vr < kParameterBase + file_.reals.size()) return file_.reals[vr - kParameterBase].key;
+  if (vr >= kStateBase && vr < kDerivativeBase) return "y[" + std::to_string(vr - kStateBase) + "]";
+  if (vr >= kDerivativeBase && vr < kEventIndicatorBase) return "der(y[" + std::to_string(vr - kDerivativeBase) + "])";
+  return "value reference " + std::to_string(vr);
+}
+
+// Input i (0-based): finite and within its bound (input_bounds.hpp).
+Status Instance::check_input(unsigned i, double value) const {
+  const std::string name = variable_name(kInputBase + i);
+  if (!std::isfinite(value)) return const_cast<Instance*>(this)->error(name + " = " + number(value) + ": expected a finite number");
+  const double bound = i < stations_ ? kRoadHeightBound : i < 2 * stations_ ? kRoadRateBound : kAccelerationBound;
+  const char* unit = i < stations_ ? "m" : i < 2 * stations_ ? "m/s" : "m/s^2";
+  if (std::fabs(value) > bound)
+    return const_cast<Instance*>(this)->error(name + " = " + number(value) + " " + unit + " refused: outside its physical bound |" +
+                                              name + "| <= " + number(bound) + " " + unit);
+  return Status::kOk;
 }
 
 Instance::Instance(std::string name, const std::string& resources_dir, Kind kind, Logger log)
@@ -93,7 +155,8 @@ double* Instance::input_rate(unsigned i) {
   return i == 2 * stations_ ? &lateral_rate_ : &longitudinal_rate_;
 }
 
-Status Instance::setup_experiment(bool tolerance_defined, double tolerance, double start_time) {
+Status Instance::setup_experiment(bool tolerance_defined, double tolerance, double start_time, bool stop_defined,
+                                  double stop_time) {
   return guard("setup experiment", [&] {
     if (tolerance_defined) {
       if (!(tolerance > 0.0) || !std::isfinite(tolerance))
@@ -102,27 +165,51 @@ Status Instance::setup_experiment(bool tolerance_defined, double tolerance, doub
       options_.atol = 1e-2 * tolerance;  // the core's default ratio (rtol 1e-8, atol 1e-10)
     }
     if (!std::isfinite(start_time)) return error("start time: expected a finite number");
+    if (stop_defined && !(std::isfinite(stop_time) && stop_time >= start_time))
+      return error("stop time = " + number(stop_time) + ": expected a finite number >= the start time " + number(start_time));
     start_ = t_ = start_time;
+    stop_defined_ = stop_defined;
+    stop_ = stop_time;
     return Status::kOk;
   });
 }
 
-Status Instance::enter_initialization() { return Status::kOk; }
+Status Instance::enter_initialization() {
+  mode_ = Mode::kInitialization;
+  prepared_ = false;
+  return Status::kOk;
+}
+
+// The model, the start state and the outputs' arrays from the design and the start states
+// set: at the end of initialization, and in it for what model exchange may ask there
+// (derivatives, event indicators, states). A set parameter or start state redoes it.
+Status Instance::prepare() {
+  if (prepared_) return Status::kOk;
+  build_models();
+  y_ = model_->rest_state(fidelity_);
+  for (const auto& [i, v] : initial_state_) {
+    if (i >= y_.size()) return error("y[" + std::to_string(i) + "]: the model has " + std::to_string(y_.size()) + " states");
+    y_[i] = v;
+  }
+  t_ = start_;
+  real_out_.assign(model_->num_coordinates() * kRealPerCoordinate + model_->num_stations() * kRealPerStation, 0.0);
+  int_out_.assign(model_->num_stations() * kIntPerStation, 0);
+  bool_out_.assign(model_->num_stations() * kBoolPerStation, 0);
+  prepared_ = true;
+  return Status::kOk;
+}
+
+Status Instance::terminate() {
+  mode_ = Mode::kTerminated;
+  return Status::kOk;
+}
 
 Status Instance::exit_initialization() {
   return guard("exit initialization", [&] {
-    build_models();
-    y_ = model_->rest_state(fidelity_);
-    for (const auto& [i, v] : initial_state_) {
-      if (i >= y_.size()) return error("y[" + std::to_string(i) + "]: the model has " + std::to_string(y_.size()) + " states");
-      y_[i] = v;
-    }
-    t_ = start_;
-    real_out_.assign(model_->num_coordinates() * kRealPerCoordinate + model_->num_stations() * kRealPerStation, 0.0);
-    int_out_.assign(model_->num_stations() * kIntPerStation, 0);
-    bool_out_.assign(model_->num_stations() * kBoolPerStation, 0);
+    if (Status s = prepare(); s != Status::kOk) return s;
     initialized_ = true;
     event_mode_ = kind_ == Kind::kModelExchange;  // FMI: event mode follows initialization
+    mode_ = kind_ == Kind::kModelExchange ? Mode::kEvent : Mode::kStep;
     failed_ = false;
     outputs_now();
     return Status::kOk;
@@ -133,7 +220,8 @@ Status Instance::reset() {
   return guard("reset", [&] {
     read_parameter_file(resources_ + "/parameters.txt", file_);
     model_.reset();
-    initialized_ = failed_ = event_mode_ = false;
+    initialized_ = failed_ = event_mode_ = prepared_ = stop_defined_ = false;
+    mode_ = Mode::kInstantiated;
     road_ = {};
     initial_state_.clear();
     lateral_ = lateral_rate_ = longitudinal_ = longitudinal_rate_ = 0.0;
@@ -145,7 +233,7 @@ Status Instance::reset() {
 Status Instance::set_real(unsigned vr, double value) {
   return guard("set real", [&] {
     if (is_input(vr)) {
-      if (!std::isfinite(value)) return error("input " + std::to_string(vr) + " = " + std::to_string(value) + ": expected a finite number");
+      if (Status s = check_input(vr - kInputBase, value); s != Status::kOk) return s;
       *input(vr - kInputBase) = value;
       stale_ = true;
       return Status::kOk;
@@ -168,15 +256,17 @@ Status Instance::set_real(unsigned vr, double value) {
         return error(f.key + " = " + os.str() + " refused: " + e.what());
       }
       if (initialized_) return rebuild(f, old, os.str());
+      prepared_ = false;  // initialization mode: the model is rebuilt with it when next asked
       return Status::kOk;
     }
     if (vr >= kStateBase && vr < kDerivativeBase) {
       if (initialized_) return error("y[" + std::to_string(vr - kStateBase) + "]: the start state is set before initialization");
       if (!std::isfinite(value)) return error("y[" + std::to_string(vr - kStateBase) + "]: expected a finite number");
       initial_state_.emplace_back(vr - kStateBase, value);
+      prepared_ = false;
       return Status::kOk;
     }
-    return error("value reference " + std::to_string(vr) + " is not a settable Float64 variable");
+    return error(variable_name(vr) + " is not a settable Float64 variable");
   });
 }
 
@@ -199,17 +289,17 @@ Status Instance::get_real(unsigned vr, double& value) {
       value = real_out_[vr - kRealOutputBase];
       return Status::kOk;
     }
-    if (initialized_ && vr >= kStateBase && vr < kStateBase + y_.size()) {
+    if (prepared_ && vr >= kStateBase && vr < kStateBase + y_.size()) {
       value = y_[vr - kStateBase];
       return Status::kOk;
     }
-    if (initialized_ && vr >= kDerivativeBase && vr < kDerivativeBase + y_.size()) {
+    if (prepared_ && vr >= kDerivativeBase && vr < kDerivativeBase + y_.size()) {
       std::vector<double> dy(y_.size());
       if (Status s = get_derivatives(dy.data(), dy.size()); s != Status::kOk) return s;
       value = dy[vr - kDerivativeBase];
       return Status::kOk;
     }
-    if (initialized_ && vr >= kEventIndicatorBase && vr < kEventIndicatorBase + num_event_indicators()) {
+    if (prepared_ && vr >= kEventIndicatorBase && vr < kEventIndicatorBase + num_event_indicators()) {
       std::vector<double> e(num_event_indicators());
       if (Status s = get_event_indicators(e.data(), e.size()); s != Status::kOk) return s;
       value = e[vr - kEventIndicatorBase];
@@ -219,7 +309,7 @@ Status Instance::get_real(unsigned vr, double& value) {
       value = 0.0;  // before initialization the outputs are not computed yet
       return Status::kOk;
     }
-    return error("value reference " + std::to_string(vr) + " is not a Float64 variable");
+    return error(variable_name(vr) + " is not a Float64 variable");
   });
 }
 
@@ -256,8 +346,8 @@ Status Instance::get_boolean(unsigned vr, bool& value) {
 Status Instance::set_input_derivative(unsigned vr, int order, double value) {
   return guard("set input derivative", [&] {
     if (order != 1) return error("input derivative of order " + std::to_string(order) + ": only order 1 is supported");
-    if (!std::isfinite(value)) return error("input derivative: expected a finite number");
-    if (!is_input(vr)) return error("value reference " + std::to_string(vr) + " is not an input");
+    if (!is_input(vr)) return error(variable_name(vr) + " is not an input (input derivative)");
+    if (!std::isfinite(value)) return error("the derivative of " + variable_name(vr) + " = " + number(value) + ": expected a finite number");
     const unsigned i = vr - kInputBase;
     *input_rate(i) = value;
     if (i < 2 * stations_) road_[(i % stations_) / 2].interpolate = true;
@@ -313,18 +403,42 @@ Status Instance::do_step(double t, double h) {
   return guard("do step", [&] {
     if (!initialized_) return error("doStep before initialization");
     if (failed_) return error("doStep after a failed step: reset the instance");
-    if (!(h > 0.0) || !std::isfinite(h)) return error("communication step size = " + std::to_string(h) + ": expected > 0");
+    if (!(h > 0.0) || !std::isfinite(h)) return error("communication step size = " + number(h) + ": expected > 0");
     if (std::fabs(t - t_) > 1e-9 * std::max(1.0, std::fabs(t_)))
-      return error("doStep at t = " + std::to_string(t) + " but the instance is at t = " + std::to_string(t_));
+      return error("doStep at t = " + number(t) + " but the instance is at t = " + number(t_));
+    // FMI 2.0 4.2.2 / FMI 3.0 4.2.1: no step past a defined stop time (rounding allowed).
+    if (stop_defined_ && t + h > stop_ + 1e-9 * std::max({1.0, std::fabs(stop_), h}))
+      return error("doStep to t = " + number(t + h) + " is past the stop time " + number(stop_) +
+                   " (setupExperiment / enterInitializationMode)");
+    // The inputs at the step's end, from their derivatives, inside their bounds too.
+    for (unsigned i = 0; i < num_inputs_; ++i)
+      if (*input_rate(i) != 0.0)
+        if (Status s = check_input(i, *input(i) + *input_rate(i) * h); s != Status::kOk)
+          return error("doStep: " + variable_name(kInputBase + i) + " at the step's end (t = " + number(t + h) +
+                       ", from its input derivative) is outside its bound");
     try {
       const Result r = simulate(*model_, excitation(t, h), {t, t + h}, options_, y_, OnError::kRaise, fidelity_);
+      // The step must reach t + h with a finite state and finite outputs, or it failed.
+      if (r.t.size() != 2 || !r.complete || r.t(1) != t + h)
+        throw std::runtime_error("the run stopped at t = " + number(r.t.size() ? r.t(r.t.size() - 1) : t) +
+                                 " before the step's end t + h = " + number(t + h));
+      std::vector<double> y(y_.size());
       const int nq = model_->num_coordinates();
       size_t k = 0;
-      for (int i = 0; i < nq; ++i) y_[k++] = r.q(1, i);
-      for (int i = 0; i < nq; ++i) y_[k++] = r.qd(1, i);
-      for (Eigen::Index i = 0; i < r.hydraulic_state.cols(); ++i) y_[k++] = r.hydraulic_state(1, i);
-      for (Eigen::Index i = 0; i < r.levelled_volume.cols(); ++i) y_[k++] = r.levelled_volume(1, i);
+      for (int i = 0; i < nq; ++i) y[k++] = r.q(1, i);
+      for (int i = 0; i < nq; ++i) y[k++] = r.qd(1, i);
+      for (Eigen::Index i = 0; i < r.hydraulic_state.cols(); ++i) y[k++] = r.hydraulic_state(1, i);
+      for (Eigen::Index i = 0; i < r.levelled_volume.cols(); ++i) y[k++] = r.levelled_volume(1, i);
+      if (k != y.size()) throw std::runtime_error("the run returned " + std::to_string(k) + " states, the model has " +
+                                                  std::to_string(y.size()));
+      for (size_t i = 0; i < k; ++i)
+        if (!std::isfinite(y[i])) throw std::runtime_error("y[" + std::to_string(i) + "] is not finite at t + h = " + number(t + h));
       take_outputs(r, 1);
+      for (size_t i = 0; i < real_out_.size(); ++i)
+        if (!std::isfinite(real_out_[i]))
+          throw std::runtime_error("output " + std::to_string(i) + " (value reference " +
+                                   std::to_string(kRealOutputBase + i) + ") is not finite at t + h = " + number(t + h));
+      y_ = std::move(y);
     } catch (...) {
       failed_ = true;
       throw;
@@ -355,17 +469,19 @@ Status Instance::set_time(double t) {
 }
 
 Status Instance::set_states(const double* x, size_t n) {
-  if (!initialized_ || n != y_.size()) return error("set states: expected " + std::to_string(y_.size()) + " states after initialization");
-  for (size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(x[i])) return error("state " + std::to_string(i) + ": expected a finite number");
-    y_[i] = x[i];
-  }
+  if (!initialized_ || n != y_.size())
+    return error("set continuous states: nx = " + std::to_string(n) + ", the model has " + std::to_string(y_.size()) + " states");
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(x[i])) return error("y[" + std::to_string(i) + "] = " + number(x[i]) + ": expected a finite number");
+  for (size_t i = 0; i < n; ++i) y_[i] = x[i];
   stale_ = true;
   return Status::kOk;
 }
 
-Status Instance::get_states(double* x, size_t n) const {
-  if (!initialized_ || n != y_.size()) return Status::kError;
+Status Instance::get_states(double* x, size_t n) {
+  if (Status s = guard("get continuous states", [&] { return prepare(); }); s != Status::kOk) return s;
+  if (n != y_.size())
+    return error("get continuous states: nx = " + std::to_string(n) + ", the model has " + std::to_string(y_.size()) + " states");
   for (size_t i = 0; i < n; ++i) x[i] = y_[i];
   return Status::kOk;
 }
@@ -382,7 +498,9 @@ Status Instance::get_nominal_states(double* x, size_t n) const {
 
 Status Instance::get_derivatives(double* dx, size_t n) {
   return guard("get derivatives", [&] {
-    if (!initialized_ || n != y_.size()) return error("get derivatives: expected " + std::to_string(y_.size()) + " states");
+    if (Status s = prepare(); s != Status::kOk) return s;  // initialization mode: the start state's
+    if (n != y_.size())
+      return error("get derivatives: nx = " + std::to_string(n) + ", the model has " + std::to_string(y_.size()) + " states");
     const Excitation ex = excitation(t_, 0.0);
     VehicleSystem sys(*model_, ex, fidelity_);
     const int rc = sys.rhs(t_, y_.data(), dx);
@@ -396,8 +514,10 @@ Status Instance::get_derivatives(double* dx, size_t n) {
 
 Status Instance::get_event_indicators(double* z, size_t n) {
   return guard("get event indicators", [&] {
-    if (!initialized_ || n != num_event_indicators())
-      return error("get event indicators: expected " + std::to_string(num_event_indicators()) + " after initialization");
+    if (Status s = prepare(); s != Status::kOk) return s;  // initialization mode: the start state's
+    if (n != num_event_indicators())
+      return error("get event indicators: ni = " + std::to_string(n) + ", the model has " +
+                   std::to_string(num_event_indicators()));
     const Excitation ex = excitation(t_, 0.0);
     VehicleSystem sys(*model_, ex, fidelity_);
     std::vector<double> dy(y_.size());
@@ -442,13 +562,13 @@ Status Instance::get_event_indicators(double* z, size_t n) {
 Status Instance::directional_derivative(const unsigned* unknowns, size_t nu, const unsigned* knowns, size_t nk,
                                         const double* seed, double* out) {
   return guard("get directional derivative", [&] {
-    if (!initialized_) return error("directional derivative before initialization");
+    if (Status s = prepare(); s != Status::kOk) return s;
     if (!model_->has_jacobian()) return error("directional derivative: this model (self-levelling) has no analytic Jacobian");
     const size_t n = y_.size();
     std::vector<double> v(n, 0.0);
     for (size_t k = 0; k < nk; ++k) {
       if (knowns[k] < kStateBase || knowns[k] >= kStateBase + n)
-        return error("directional derivative: known " + std::to_string(knowns[k]) +
+        return error("directional derivative: known " + variable_name(knowns[k]) +
                      " is not a continuous state (value references " + std::to_string(kStateBase) + ".." +
                      std::to_string(kStateBase + n - 1) + ")");
       v[knowns[k] - kStateBase] += seed[k];
@@ -462,7 +582,7 @@ Status Instance::directional_derivative(const unsigned* unknowns, size_t nu, con
     }
     for (size_t k = 0; k < nu; ++k) {
       if (unknowns[k] < kDerivativeBase || unknowns[k] >= kDerivativeBase + n)
-        return error("directional derivative: unknown " + std::to_string(unknowns[k]) + " is not a state derivative");
+        return error("directional derivative: unknown " + variable_name(unknowns[k]) + " is not a state derivative");
       const size_t i = unknowns[k] - kDerivativeBase;
       double sum = 0.0;
       for (size_t j = 0; j < n; ++j) sum += jac[i + j * n] * v[j];  // column-major
@@ -546,7 +666,11 @@ Status Instance::unpack(const std::vector<double>& d) {
     if (initialized && y.size() != static_cast<size_t>(model_->state_size(fidelity_)))
       return error("set FMU state: the state has " + std::to_string(y.size()) + " values, the model " +
                    std::to_string(model_->state_size(fidelity_)));
-    initialized_ = initialized, failed_ = failed, event_mode_ = event_mode;
+    // The mode is the importer's (the state machine's), not part of the FMU state: the
+    // saved event_mode flag gives way to the current mode.
+    (void)event_mode;
+    initialized_ = initialized, failed_ = failed, event_mode_ = mode_ == Mode::kEvent;
+    prepared_ = initialized;
     t_ = t, start_ = start, options_.rtol = rtol, options_.atol = atol;
     y_ = std::move(y), initial_state_ = std::move(initial), road_ = road;
     lateral_ = lateral, lateral_rate_ = lateral_rate, longitudinal_ = longitudinal, longitudinal_rate_ = longitudinal_rate;

@@ -25,6 +25,7 @@
 
 #include <array>
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,9 +54,20 @@ class Instance {
   // std::invalid_argument (the caller logs it and returns no instance).
   Instance(std::string name, const std::string& resources_dir, Kind kind, Logger log);
 
-  Status setup_experiment(bool tolerance_defined, double tolerance, double start_time);
+  // The FMI state machine (FMI 2.0 section 3.2.3 / 4.2.4, FMI 3.0 section 4.1.2 / 3.2),
+  // one set of modes for both versions: Step Mode is FMI 2.0's stepComplete. The entry
+  // points call allow() first: a call the standard forbids in the current mode returns
+  // kError, naming the call and the mode, and changes nothing.
+  enum class Mode { kInstantiated, kInitialization, kStep, kEvent, kContinuousTime, kTerminated };
+  Status allow(const char* call, std::initializer_list<Mode> allowed);
+  Mode mode() const { return mode_; }
+  static const char* mode_name(Mode m);
+
+  Status setup_experiment(bool tolerance_defined, double tolerance, double start_time, bool stop_defined = false,
+                          double stop_time = 0.0);
   Status enter_initialization();
   Status exit_initialization();  // builds the model: equilibrium, outputs at the start
+  Status terminate();
   Status reset();                // back to the file's parameters, instantiated
 
   Status set_real(unsigned vr, double value);
@@ -72,11 +84,17 @@ class Instance {
   size_t num_states() const;
   Status set_time(double t);
   Status set_states(const double* x, size_t n);
-  Status get_states(double* x, size_t n) const;
+  Status get_states(double* x, size_t n);
   Status get_derivatives(double* dx, size_t n);
   Status get_nominal_states(double* x, size_t n) const;
-  // Model exchange: the importer's event mode (tunable parameters are set in it).
-  void set_event_mode(bool on) { event_mode_ = on; }
+  // Model exchange: the importer's event mode (tunable parameters are set in it) and
+  // continuous-time mode.
+  void set_event_mode(bool on) {
+    event_mode_ = on;
+    mode_ = on ? Mode::kEvent : Mode::kContinuousTime;
+  }
+  // The name of value reference vr in modelDescription.xml (variables.py), for messages.
+  std::string variable_name(unsigned vr) const;
   // Per station: VehicleModel::switching_functions (the tyre force F before the contact law,
   // in contact while > 0; the end stops' reach d while free, their force over the stop
   // stiffness once reached: a stop pushes while > 0), and for a
@@ -109,6 +127,8 @@ class Instance {
   VehicleModel build_model() const;  // from the file's design (roll plane or full vehicle)
   Status rebuild(const RealField& f, double old, const std::string& value);  // after a tunable set
   void build_models();               // model_ from the design
+  Status prepare();                  // model_, y_ and the outputs from the design and start states
+  Status check_input(unsigned i, double value) const;  // finite and inside its physical bound
   bool is_input(unsigned vr) const { return vr >= kInputBase && vr < kInputBase + num_inputs_; }
   double* input(unsigned i);         // the i-th input's value (0-based), or its rate with rate = true
   double* input_rate(unsigned i);
@@ -121,7 +141,10 @@ class Instance {
   Fidelity fidelity_{Fidelity::kIncompressible};
   SolverOptions options_;
   bool initialized_{false}, failed_{false}, stale_{false}, event_mode_{false};
-  double t_{0.0}, start_{0.0};
+  bool prepared_{false};  // initialization mode: model_ and y_ built from the design (prepare())
+  Mode mode_{Mode::kInstantiated};
+  bool stop_defined_{false};
+  double t_{0.0}, start_{0.0}, stop_{0.0};
   std::vector<double> y_;
   std::vector<std::pair<size_t, double>> initial_state_;  // y[i] set before initialization
   // 2 (roll plane) or 4 (full vehicle) road stations; inputs 2 n + 1 (+ 1: longitudinal).
