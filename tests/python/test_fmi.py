@@ -674,3 +674,245 @@ def test_directional_derivatives_match_differences(fmus: Callable[..., Path], tm
         fmu.getDirectionalDerivative(ders, [vr["road.left"]], [1.0], n)
     fmu.terminate()
     fmu.freeInstance()
+
+
+# The FMI contract (issue 29 section 2, docs/fmi.md "The contract"): the state machine of
+# each standard enforced, every input bounded, no step past the stop time or short of t + h.
+
+ERROR = 3  # fmi2Error == fmi3Error
+
+
+class _Driver:
+    """One FMU kind behind the calls its state machine names, FMI 2.0 or 3.0 (FMPy's classes)."""
+
+    def __init__(self, path: Path, tmp: Path, version: str, kind: str, name: str) -> None:
+        from fmpy.fmi2 import FMU2Model
+        from fmpy.fmi3 import FMU3Model, FMU3Slave
+
+        self.md = read_model_description(str(path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.n = sum(v.name.startswith("y[") for v in self.md.modelVariables)
+        self.v2, self.cs = version == "2.0", kind == "co-simulation"
+        cls = {(True, True): FMU2Slave, (True, False): FMU2Model, (False, True): FMU3Slave,
+               (False, False): FMU3Model}[(self.v2, self.cs)]
+        ident = (self.md.coSimulation if self.cs else self.md.modelExchange).modelIdentifier
+        self.fmu = cls(guid=self.md.guid, unzipDirectory=extract(str(path), unzipdir=str(tmp / name)),
+                       modelIdentifier=ident, instanceName=name)
+        self.fmu.instantiate()
+        self.prefix = "fmi2" if self.v2 else "fmi3"
+
+    def init(self, stop: float | None = None, start: dict[str, float] | None = None) -> None:
+        """Instantiated -> Initialization Mode (start values set before it)."""
+        for k, v in (start or {}).items():
+            self.set({k: v})
+        if self.v2:
+            self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+            self.fmu.enterInitializationMode()
+        else:
+            self.fmu.enterInitializationMode(startTime=0.0, stopTime=stop)
+
+    def set(self, values: dict[str, float]) -> None:
+        (self.fmu.setReal if self.v2 else self.fmu.setFloat64)([self.vr[k] for k in values], list(values.values()))
+
+    def get(self, names: list[str]) -> list[float]:
+        return list((self.fmu.getReal if self.v2 else self.fmu.getFloat64)([self.vr[k] for k in names]))
+
+    def step(self, t: float, h: float) -> None:
+        self.fmu.doStep(t, h)
+
+    def derivatives(self) -> np.ndarray:
+        d = np.zeros(self.n)
+        (self.fmu.getDerivatives if self.v2 else self.fmu.getContinuousStateDerivatives)(_ptr(d), self.n)
+        return d
+
+    def indicators(self) -> np.ndarray:
+        z = np.zeros(int(self.md.numberOfEventIndicators))
+        self.fmu.getEventIndicators(_ptr(z), len(z))
+        return z
+
+    def discrete_update(self) -> None:
+        (self.fmu.newDiscreteStates if self.v2 else self.fmu.updateDiscreteStates)()
+
+    def set_states(self, x: np.ndarray) -> None:
+        self.fmu.setContinuousStates(_ptr(x), self.n)
+
+
+def _refused(capsys: pytest.CaptureFixture[str], call: Callable[..., Any], *args: Any, says: tuple[str, ...]) -> str:
+    """`call(*args)` returns the error status (FMPy raises it) and the logger's message holds `says`."""
+    capsys.readouterr()
+    with pytest.raises(FMICallException) as e:
+        call(*args)
+    assert e.value.status == ERROR, e.value
+    out = capsys.readouterr().out
+    for word in says:
+        assert word in out, (word, out)
+    return out
+
+
+@pytest.mark.parametrize(("version", "kind"), [("2.0", "co-simulation"), ("2.0", "model-exchange"),
+                                               ("3.0", "co-simulation"), ("3.0", "model-exchange")])
+def test_state_machine_enforced(fmus: Callable[..., Path], tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                version: str, kind: str) -> None:
+    """Every transition of a normal run works, a sample of the forbidden calls in each mode
+    returns the error status with a message naming the call and the mode (the instance
+    unchanged: the run goes on), and after terminate, reset gives a fresh run again."""
+    path = fmus("IC-3", version, kind)
+    assert validate_fmu(str(path)) == []
+    d = _Driver(path, tmp_path, version, kind, "sm")
+    f, p = d.fmu, d.prefix
+    # Instantiated: neither leaving initialization nor terminating nor stepping.
+    _refused(capsys, f.exitInitializationMode, says=(f"{p}ExitInitializationMode", "Instantiated"))
+    _refused(capsys, f.terminate, says=(f"{p}Terminate", "Instantiated"))
+    if d.cs:
+        _refused(capsys, d.step, 0.0, 0.01, says=(f"{p}DoStep", "Instantiated"))
+    else:
+        _refused(capsys, f.enterContinuousTimeMode, says=(f"{p}EnterContinuousTimeMode", "Instantiated"))
+    d.init(start=None if d.cs else {"y[1]": 0.02})
+    # Initialization Mode: not twice, no setupExperiment (2.0), no step.
+    if d.v2:
+        _refused(capsys, f.enterInitializationMode, says=("fmi2EnterInitializationMode", "Initialization Mode"))
+        _refused(capsys, f.setupExperiment, None, 0.0, says=("fmi2SetupExperiment", "Initialization Mode"))
+    else:
+        _refused(capsys, f.enterInitializationMode, None, 0.0, says=("fmi3EnterInitializationMode",
+                                                                     "Initialization Mode"))
+    if d.cs:
+        _refused(capsys, d.step, 0.0, 0.01, says=(f"{p}DoStep", "Initialization Mode"))
+    else:
+        # Allowed there by both standards: the derivatives and indicators of the start state.
+        der0, ind0 = d.derivatives(), d.indicators()
+        assert np.all(np.isfinite(der0)) and np.any(der0 != 0) and np.all(np.isfinite(ind0))
+        _refused(capsys, d.set_states, np.zeros(d.n), says=(f"{p}SetContinuousStates", "Initialization Mode"))
+    f.exitInitializationMode()
+    mode = "Step Mode" if d.cs else "Event Mode"
+    _refused(capsys, f.exitInitializationMode, says=(f"{p}ExitInitializationMode", mode))
+    if d.v2:
+        _refused(capsys, f.enterInitializationMode, says=("fmi2EnterInitializationMode", mode))
+    else:
+        _refused(capsys, f.enterInitializationMode, None, 0.0, says=("fmi3EnterInitializationMode", mode))
+    if d.cs:
+        for k in range(3):
+            d.step(0.01 * k, 0.01)
+        assert d.get(["time"])[0] == pytest.approx(0.03)
+        if not d.v2:
+            _refused(capsys, f.enterStepMode, says=("fmi3EnterStepMode", "Step Mode"))
+            _refused(capsys, f.enterEventMode, says=("fmi3EnterEventMode", "Step Mode"))
+    else:
+        assert np.array_equal(d.derivatives(), der0) and np.array_equal(d.indicators(), ind0)
+        # Event Mode: no continuous states set, no integrator step, no second event mode.
+        _refused(capsys, d.set_states, np.zeros(d.n), says=(f"{p}SetContinuousStates", "Event Mode"))
+        _refused(capsys, f.completedIntegratorStep, says=(f"{p}CompletedIntegratorStep", "Event Mode"))
+        _refused(capsys, f.enterEventMode, says=(f"{p}EnterEventMode", "Event Mode"))
+        d.discrete_update()
+        f.enterContinuousTimeMode()
+        # Continuous-Time Mode: time, states, derivatives, integrator steps; no discrete update.
+        f.setTime(0.01)
+        x = np.zeros(d.n)
+        f.getContinuousStates(_ptr(x), d.n)
+        x[1] = 0.01
+        d.set_states(x)
+        assert not np.array_equal(d.derivatives(), der0)
+        f.completedIntegratorStep()
+        _refused(capsys, d.discrete_update, says=("DiscreteStates", "Continuous-Time Mode"))
+        _refused(capsys, f.enterContinuousTimeMode, says=(f"{p}EnterContinuousTimeMode", "Continuous-Time Mode"))
+        f.enterEventMode()
+        d.discrete_update()
+        f.enterContinuousTimeMode()
+    f.terminate()
+    # Terminated: no step, no second terminate, no inputs; the outputs still readable.
+    _refused(capsys, f.terminate, says=(f"{p}Terminate", "Terminated"))
+    if d.cs:
+        _refused(capsys, d.step, 0.03, 0.01, says=(f"{p}DoStep", "Terminated"))
+    else:
+        _refused(capsys, f.enterEventMode, says=(f"{p}EnterEventMode", "Terminated"))
+    _refused(capsys, d.set, {"lateral": 1.0}, says=("SetReal" if d.v2 else "SetFloat64", "Terminated"))
+    assert np.isfinite(d.get(["q.theta_s"])[0])
+    # Reset: Instantiated again, a whole run again.
+    f.reset()
+    _refused(capsys, f.terminate, says=(f"{p}Terminate", "Instantiated"))
+    d.init()
+    f.exitInitializationMode()
+    if d.cs:
+        d.set({"lateral": 2.0})
+        d.step(0.0, 0.01)
+        assert d.get(["q.theta_s"])[0] != 0.0
+    else:
+        d.discrete_update()
+        f.enterContinuousTimeMode()
+    f.terminate()
+    f.freeInstance()
+
+
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+def test_inputs_bounded_and_stop_time_kept(fmus: Callable[..., Path], tmp_path: Path,
+                                           capsys: pytest.CaptureFixture[str], version: str) -> None:
+    """Co-simulation: an input of 1e300 (or 1e20, or NaN, or 11 m of road) is refused naming
+    the variable, the instance unchanged and still stepping; a step past the defined stop
+    time is refused; the step that ends on it is not."""
+    d = _Driver(fmus("IC-3", version), tmp_path, version, "co-simulation", "abuse")
+    d.init(stop=0.05)
+    d.fmu.exitInitializationMode()
+    for name, value, shown in (("road.left", 1e300, "1e+300"), ("road.right", 1e20, "1e+20"),
+                               ("road.left", 11.0, "11 m"), ("road_rate.right", -6000.0, "-6000 m/s"),
+                               ("lateral", 200.0, "200 m/s^2"), ("lateral", float("nan"), "nan")):
+        out = _refused(capsys, d.set, {name: value}, says=(name, shown))
+        assert "value reference" not in out and "input " not in out, out
+        assert d.get([name])[0] == 0.0  # not kept
+    d.set({"road.left": 9.0, "road_rate.left": 0.0, "lateral": 140.0})  # inside the bounds: kept
+    assert d.get(["road.left", "lateral"]) == [9.0, 140.0]
+    d.set({"road.left": 0.0, "lateral": 2.0})
+    for k in range(5):
+        d.step(0.01 * k, 0.01)
+    assert d.get(["time"])[0] == pytest.approx(0.05) and d.get(["q.theta_s"])[0] != 0.0
+    _refused(capsys, d.step, 0.05, 0.01, says=("past the stop time", "0.05"))
+    assert d.get(["time"])[0] == pytest.approx(0.05)
+    d.fmu.terminate()
+    d.fmu.freeInstance()
+
+
+def test_input_derivative_beyond_the_bound_refused(fmus: Callable[..., Path], tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    """FMI 2.0: a road whose input derivative takes it past its bound within the step is
+    refused at doStep, naming the variable; the instance is still at the step's start."""
+    slave = Slave(fmus("IC-3"), tmp_path)
+    slave.run(np.linspace(0.0, 0.01, 2), lambda _t: {"lateral": 1.0}, ["q.theta_s"])
+    f, vr = slave.fmu, slave.vr
+    f.setReal([vr["road.left"]], [0.0])
+    f.setRealInputDerivatives([vr["road.left"]], [1], [2000.0])  # 20 m after 0.01 s
+    _refused(capsys, f.doStep, 0.01, 0.01, says=("road.left", "step's end"))
+    assert f.getReal([0])[0] == pytest.approx(0.01)
+    f.setRealInputDerivatives([vr["road.left"]], [1], [1.0])
+    f.doStep(0.01, 0.01)
+    assert f.getReal([0])[0] == pytest.approx(0.02)
+    slave.close()
+
+
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+def test_failed_step_is_an_error_never_ok(fmus: Callable[..., Path], tmp_path: Path,
+                                         capsys: pytest.CaptureFixture[str], version: str) -> None:
+    """A doStep that cannot reach t + h returns the error status (here: the compressible
+    model driven 10 m up on the left and down on the right, inside the bounds, empties a
+    chamber: measured, the solver gives up at t = 0.024 s), keeps the last good time,
+    refuses further steps, and terminates and frees."""
+    d = _Driver(fmus("IC-3", version, "co-simulation", "compressible"), tmp_path, version, "co-simulation", "fail")
+    d.init()
+    d.fmu.exitInitializationMode()
+    d.step(0.0, 0.01)
+    d.set({"road.left": 10.0, "road.right": -10.0})
+    _refused(capsys, d.step, 0.01, 0.5, says=("do step", "simulation failed"))
+    assert d.get(["time"])[0] == pytest.approx(0.01)
+    _refused(capsys, d.step, 0.01, 0.01, says=("failed step",))
+    d.fmu.terminate()
+    d.fmu.freeInstance()
+
+
+def test_input_bounds_come_from_the_plausibility_table() -> None:
+    """cpp/fmi/input_bounds.hpp, the FMU's one home of the input bounds, holds 10x the
+    usual range of plausibility.py's table for road heights, road rates, accelerations."""
+    from hydrolink import plausibility
+
+    text = (Path(__file__).parents[2] / "cpp" / "fmi" / "input_bounds.hpp").read_text()
+    assert "constexpr double kInputBoundWidening = 10.0;" in text
+    for const, key in (("kRoadHeightBound", "height"), ("kRoadRateBound", "rate (road)"),
+                       ("kAccelerationBound", "amplitude (acceleration)")):
+        high = plausibility.RANGES[(plausibility.X, key)].high
+        assert f"{const} = kInputBoundWidening * {high:.1f};" in text, (const, high)
