@@ -19,6 +19,15 @@ constexpr int kRealPerCoordinate = 3, kRealPerStation = 8, kIntPerStation = 2, k
 constexpr double kStateMagic = 18508.0, kStateVersion = 1.0;  // "HL", the layout of pack()
 const char* const kRollPlaneStations[] = {"left", "right"};
 const char* const kFullStations[] = {"FL", "FR", "RL", "RR"};  // variables.py's FULL_STATIONS
+// The coordinates (variables.py's COORDINATES, FULL_COORDINATES) and which are angles.
+const char* const kRollPlaneCoordinates[] = {"x_s", "theta_s", "x_u", "theta_u"};
+const char* const kFullCoordinates[] = {"z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r"};
+bool is_angle(const std::string& c) { return c.rfind("theta", 0) == 0 || c == "phi"; }
+// rad: python/hydrolink/validity.py's SMALL_ANGLE_BOUND (cos x departs from the equations' 1 by 1 %).
+const double kSmallAngleBound = std::acos(0.99);
+// The validity conditions the FMU can see in its outputs (validity.py's CONDITIONS: the
+// others need the run's pipe flows or its input records).
+enum Condition : int { kCavitation = 0, kTyreLiftOff = 1, kEndStop = 2, kConditionsPerStation = 3 };
 
 // The shortest of 15 or 17 significant digits that reads back as v (1e+300, not 1.0000000000000001e+300).
 std::string number(double v) {
@@ -29,6 +38,13 @@ std::string number(double v) {
     if (digits == 17 || !std::isfinite(v) || std::stod(os.str()) == v) return os.str();
   }
   return {};
+}
+// Four significant digits, for the findings' values.
+std::string short_number(double v) {
+  std::ostringstream os;
+  os.precision(4);
+  os << v;
+  return os.str();
 }
 }  // namespace
 
@@ -63,6 +79,17 @@ std::string Instance::variable_name(unsigned vr) const {
     return i == 2 * stations_ ? "lateral" : "longitudinal";
   }
   if (vr >= kParameterBase && vr < kParameterBase + file_.reals.size()) return file_.reals[vr - kParameterBase].key;
+  const unsigned nq = stations_ == 4 ? 7 : 4;  // variables.py's outputs(): per coordinate, then per station
+  const char* const* co = stations_ == 4 ? kFullCoordinates : kRollPlaneCoordinates;
+  if (vr >= kRealOutputBase && vr < kRealOutputBase + kRealPerCoordinate * nq + kRealPerStation * stations_) {
+    const unsigned i = vr - kRealOutputBase;
+    static const char* const kinds[] = {"q.", "qd.", "qdd."};
+    static const char* const per_station[] = {"z.", "zd.", "p1.", "p2.", "p3.", "strut_force.", "tyre_force.",
+                                              "stop_force."};
+    if (i < kRealPerCoordinate * nq) return std::string(kinds[i % kRealPerCoordinate]) + co[i / kRealPerCoordinate];
+    const unsigned j = i - kRealPerCoordinate * nq;
+    return std::string(per_station[j % kRealPerStation]) + st[j / kRealPerStation];
+  }
   if (vr >= kStateBase && vr < kDerivativeBase) return "y[" + std::to_string(vr - kStateBase) + "]";
   if (vr >= kDerivativeBase && vr < kEventIndicatorBase) return "der(y[" + std::to_string(vr - kDerivativeBase) + "])";
   return "value reference " + std::to_string(vr);
@@ -194,7 +221,9 @@ Status Instance::prepare() {
   t_ = start_;
   real_out_.assign(model_->num_coordinates() * kRealPerCoordinate + model_->num_stations() * kRealPerStation, 0.0);
   int_out_.assign(model_->num_stations() * kIntPerStation, 0);
-  bool_out_.assign(model_->num_stations() * kBoolPerStation, 0);
+  bool_out_.assign(model_->num_stations() * kBoolPerStation + 1, 0);
+  bool_out_.back() = 1;  // valid
+  found_.assign(model_->num_stations() * kConditionsPerStation + model_->num_coordinates(), 0);
   prepared_ = true;
   return Status::kOk;
 }
@@ -397,6 +426,47 @@ void Instance::outputs_now() {
   const double h = 1e-6 * std::max(1.0, std::fabs(t_));
   const Result r = simulate(*model_, excitation(t_, 0.0), {t_, t_ + h}, options_, y_, OnError::kRaise, fidelity_);
   take_outputs(r, 0);
+  if (initialized_) check_validity();
+}
+
+// validity.py's detectors on the outputs at this point (co-simulation: every
+// communication point; model exchange: wherever the outputs are computed): a finding is
+// logged once (a warning, per condition and station or angle) and `valid` stays false
+// from then on, until reset.
+void Instance::check_validity() {
+  const int nq = model_->num_coordinates(), ns = model_->num_stations();
+  if (found_.size() != static_cast<size_t>(ns * kConditionsPerStation + nq) || bool_out_.empty()) return;
+  const char* const* st = stations_ == 4 ? kFullStations : kRollPlaneStations;
+  const char* const* co = stations_ == 4 ? kFullCoordinates : kRollPlaneCoordinates;
+  auto finding = [&](size_t k, const std::string& message) {
+    bool_out_.back() = 0;
+    if (found_[k]) return;
+    found_[k] = 1;
+    if (log_) log_(Status::kWarning, "logStatusWarning", "model validity at t = " + short_number(t_) + ": " + message);
+  };
+  const double* o = real_out_.data() + kRealPerCoordinate * nq;
+  for (int s = 0; s < ns; ++s) {
+    const double* v = o + kRealPerStation * s;  // z, zd, p1, p2, p3, strut, tyre, stop force
+    if (fidelity_ == Fidelity::kIncompressible && int_out_[kIntPerStation * s + 1] != 0)
+      finding(kConditionsPerStation * s + kCavitation,
+              std::string("cavitation: a chamber at ") + st[s] + " below the vapour pressure (p1." + st[s] + " = " +
+                  short_number(v[2]) + " Pa, p2." + st[s] + " = " + short_number(v[3]) +
+                  " Pa abs); the thesis model has no cavitation: use fidelity='compressible'");
+    if (bool_out_[kBoolPerStation * s] == 0)
+      finding(kConditionsPerStation * s + kTyreLiftOff, std::string("tyre_lift_off: tyre ") + st[s] +
+                                                            " off the ground (in_contact." + st[s] + " = false)");
+    if (v[7] != 0.0)
+      finding(kConditionsPerStation * s + kEndStop, std::string("end_stop: strut at ") + st[s] + " on its " +
+                                                        (v[7] > 0 ? "bump" : "rebound") + " stop (stop_force." +
+                                                        st[s] + " = " + short_number(v[7]) + " N)");
+  }
+  for (int i = 0; i < nq; ++i) {
+    const double a = real_out_[kRealPerCoordinate * i];
+    if (is_angle(co[i]) && std::fabs(a) > kSmallAngleBound)
+      finding(ns * kConditionsPerStation + i, std::string("large_angle: q.") + co[i] + " = " + short_number(a) +
+                                                  " rad beyond the small-angle range " + short_number(kSmallAngleBound) +
+                                                  " rad: the equations are linear in the angles");
+  }
 }
 
 Status Instance::do_step(double t, double h) {
@@ -416,6 +486,10 @@ Status Instance::do_step(double t, double h) {
         if (Status s = check_input(i, *input(i) + *input_rate(i) * h); s != Status::kOk)
           return error("doStep: " + variable_name(kInputBase + i) + " at the step's end (t = " + number(t + h) +
                        ", from its input derivative) is outside its bound");
+    // A failed step leaves the outputs of t (the state of t is replaced only on success).
+    const std::vector<double> real_before = real_out_;
+    const std::vector<int> int_before = int_out_;
+    const std::vector<char> bool_before = bool_out_;
     try {
       const Result r = simulate(*model_, excitation(t, h), {t, t + h}, options_, y_, OnError::kRaise, fidelity_);
       // The step must reach t + h with a finite state and finite outputs, or it failed.
@@ -436,14 +510,16 @@ Status Instance::do_step(double t, double h) {
       take_outputs(r, 1);
       for (size_t i = 0; i < real_out_.size(); ++i)
         if (!std::isfinite(real_out_[i]))
-          throw std::runtime_error("output " + std::to_string(i) + " (value reference " +
-                                   std::to_string(kRealOutputBase + i) + ") is not finite at t + h = " + number(t + h));
+          throw std::runtime_error(variable_name(kRealOutputBase + static_cast<unsigned>(i)) +
+                                   " is not finite at t + h = " + number(t + h));
       y_ = std::move(y);
     } catch (...) {
       failed_ = true;
+      real_out_ = real_before, int_out_ = int_before, bool_out_ = bool_before;
       throw;
     }
     t_ = t + h;
+    check_validity();  // at t + h
     for (RoadSample& r : road_) {  // derivatives hold for one step (FMI 2.0, 4.2.1)
       r.dx = r.dxd = PerSide{{0.0, 0.0}};
       r.interpolate = false;

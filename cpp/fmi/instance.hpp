@@ -15,7 +15,7 @@
 //              acceleration; per station strut_deflection, strut_velocity, p1, p2, p3,
 //              strut_force, tyre_force, stop_force
 //   300..      integer outputs: per station damper_stage, cavitating
-//   400..      Boolean outputs: per station in_contact
+//   400..      Boolean outputs: per station in_contact, then `valid` (no validity finding yet)
 //   1000 + i   the parameter file's i-th real-valued key (fixed, or tunable where the file's
 //              `tunable` line lists it: settable after initialization, the state kept)
 //   2000 + i   model exchange: the state y[i] (settable before initialization: the start
@@ -124,6 +124,7 @@ class Instance {
   void take_outputs(const Result& r, Eigen::Index row);
   void outputs_now();
   void refresh_outputs();
+  void check_validity();             // the outputs' validity findings: logged once each, valid_
   VehicleModel build_model() const;  // from the file's design (roll plane or full vehicle)
   Status rebuild(const RealField& f, double old, const std::string& value);  // after a tunable set
   void build_models();               // model_ from the design
@@ -154,6 +155,7 @@ class Instance {
   std::vector<double> real_out_;
   std::vector<int> int_out_;
   std::vector<char> bool_out_;
+  std::vector<char> found_;  // per validity finding (condition x station or coordinate): logged already
 };
 
 }  // namespace hydrolink::fmi

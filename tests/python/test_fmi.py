@@ -916,3 +916,55 @@ def test_input_bounds_come_from_the_plausibility_table() -> None:
                        ("kAccelerationBound", "amplitude (acceleration)")):
         high = plausibility.RANGES[(plausibility.X, key)].high
         assert f"{const} = kInputBoundWidening * {high:.1f};" in text, (const, high)
+
+
+def test_validity_findings_logged_once_and_valid_output(fmus: Callable[..., Path], tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture[str]) -> None:
+    """The outputs' validity findings (validity.py's cavitation, large_angle, tyre_lift_off,
+    end_stop) are logged as warnings, each once, and the Boolean output `valid` is false
+    from the first on, until reset; a gentle run logs none and stays valid."""
+    path = fmus("IC-3")
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    assert [v.type for v in md.modelVariables if v.name == "valid"] == ["Boolean"]
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path), unzipdir=str(tmp_path / "valid")),
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="valid")
+    fmu.instantiate(loggingOn=True)
+
+    def run(inputs: dict[str, float], steps: int, t0: float = 0.0) -> float:
+        fmu.setReal([vr[k] for k in inputs], list(inputs.values()))
+        for k in range(steps):
+            fmu.doStep(t0 + 0.01 * k, 0.01)
+        return t0 + 0.01 * steps
+
+    for gentle in (True, False):
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        capsys.readouterr()
+        if gentle:
+            run({"lateral": 1.0}, 30)
+            assert fmu.getBoolean([vr["valid"]]) == [True]
+            assert "model validity" not in capsys.readouterr().out
+            fmu.terminate()
+            fmu.reset()
+            continue
+        t = run({"road.left": 0.3, "road.right": -0.3}, 30)  # a 0.6 m out-of-phase step: beyond the model
+        assert fmu.getBoolean([vr["valid"]]) == [False]
+        run({"road.left": 0.0, "road.right": 0.0}, 20, t)
+        out = capsys.readouterr().out
+        assert fmu.getBoolean([vr["valid"]]) == [False]  # the run had findings
+        warnings = [line for line in out.splitlines() if "model validity" in line]
+        assert all(line.startswith("[WARNING]") for line in warnings), out
+        for what in ("tyre_lift_off: tyre right", "tyre_lift_off: tyre left", "cavitation: a chamber at left",
+                     "large_angle: q.theta_s"):
+            assert sum(what in line for line in warnings) == 1, (what, out)
+        assert len(warnings) == len(set(line.split(": ", 1)[1].split(" (")[0] for line in warnings)), out
+    fmu.terminate()
+    fmu.reset()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    assert fmu.getBoolean([vr["valid"]]) == [True]  # reset: a new run
+    fmu.terminate()
+    fmu.freeInstance()

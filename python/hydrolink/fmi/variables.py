@@ -77,7 +77,7 @@ def inputs(stations: tuple[str, ...] = STATIONS) -> list[Variable]:
 def outputs(coordinates: tuple[tuple[str, str], ...] = COORDINATES,
             stations: tuple[str, ...] = STATIONS) -> list[Variable]:
     """Motions, strut deflections, pressures, forces (Real); damper stage, cavitation
-    (Integer); tyre contact (Boolean)."""
+    (Integer); tyre contact and the run's validity (Boolean)."""
     real: list[tuple[str, str, str]] = []
     for c, u in coordinates:
         real += [(f"q.{c}", u, f"{c} about static equilibrium"), (f"qd.{c}", _per_s(u, 1), f"rate of {c}"),
@@ -100,6 +100,10 @@ def outputs(coordinates: tuple[tuple[str, str], ...] = COORDINATES,
     out += [Variable(f"in_contact.{s}", BOOLEAN_OUTPUT_BASE + i, "output", kind="Boolean",
                      description="the tyre touches the road (total tyre force > 0); false: lifted off")
             for i, s in enumerate(stations)]
+    out.append(Variable("valid", BOOLEAN_OUTPUT_BASE + len(stations), "output", kind="Boolean",
+                        description="no model-validity finding since initialization (cavitation in the "
+                        "incompressible fidelity, an angle beyond the small-angle range, a tyre off the "
+                        "ground, an end stop reached); each finding is also logged once as a warning"))
     return out
 
 
