@@ -185,15 +185,22 @@ double* Instance::input_rate(unsigned i) {
 Status Instance::setup_experiment(bool tolerance_defined, double tolerance, double start_time, bool stop_defined,
                                   double stop_time) {
   return guard("setup experiment", [&] {
+    // All checked before any is kept: a refused call changes nothing.
+    SolverOptions o = options_;
     if (tolerance_defined) {
-      if (!(tolerance > 0.0) || !std::isfinite(tolerance))
-        return error("tolerance = " + std::to_string(tolerance) + ": expected > 0");
-      options_.rtol = tolerance;
-      options_.atol = 1e-2 * tolerance;  // the core's default ratio (rtol 1e-8, atol 1e-10)
+      if (!(tolerance > 0.0) || !std::isfinite(tolerance)) return error("tolerance = " + number(tolerance) + ": expected > 0");
+      o.rtol = tolerance;
+      o.atol = 1e-2 * tolerance;  // the core's default ratio (rtol 1e-8, atol 1e-10)
+      try {
+        o.validate();  // refused here, not at the end of initialization
+      } catch (const std::exception& e) {
+        return error("tolerance = " + number(tolerance) + " refused: " + e.what());
+      }
     }
-    if (!std::isfinite(start_time)) return error("start time: expected a finite number");
+    if (!std::isfinite(start_time)) return error("start time = " + number(start_time) + ": expected a finite number");
     if (stop_defined && !(std::isfinite(stop_time) && stop_time >= start_time))
       return error("stop time = " + number(stop_time) + ": expected a finite number >= the start time " + number(start_time));
+    options_ = o;
     start_ = t_ = start_time;
     stop_defined_ = stop_defined;
     stop_ = stop_time;

@@ -968,3 +968,21 @@ def test_validity_findings_logged_once_and_valid_output(fmus: Callable[..., Path
     assert fmu.getBoolean([vr["valid"]]) == [True]  # reset: a new run
     fmu.terminate()
     fmu.freeInstance()
+
+
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+def test_bad_experiment_refused_where_it_is_set(fmus: Callable[..., Path], tmp_path: Path,
+                                                capsys: pytest.CaptureFixture[str], version: str) -> None:
+    """A tolerance the solvers refuse, or a stop time before the start, is an error of
+    setupExperiment (FMI 3.0: enterInitializationMode), naming it, and the instance stays
+    Instantiated: a good call after it initialises and runs."""
+    d = _Driver(fmus("IC-3", version), tmp_path, version, "co-simulation", "exp")
+    f = d.fmu
+    call = f.setupExperiment if d.v2 else f.enterInitializationMode
+    _refused(capsys, call, 1e-300, 0.0, says=("tolerance = 1e-300 refused", "rtol"))
+    _refused(capsys, call, None, 1.0, 0.5, says=("stop time = 0.5", "start time 1"))
+    d.init(stop=0.02)
+    f.exitInitializationMode()
+    d.step(0.0, 0.02)
+    f.terminate()
+    f.freeInstance()
