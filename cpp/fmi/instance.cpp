@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <sstream>
 #include <stdexcept>
@@ -35,7 +36,7 @@ std::string number(double v) {
     std::ostringstream os;
     os.precision(digits);
     os << v;
-    if (digits == 17 || !std::isfinite(v) || std::stod(os.str()) == v) return os.str();
+    if (digits == 17 || !std::isfinite(v) || std::strtod(os.str().c_str(), nullptr) == v) return os.str();
   }
   return {};
 }
@@ -92,6 +93,11 @@ std::string Instance::variable_name(unsigned vr) const {
   }
   if (vr >= kStateBase && vr < kDerivativeBase) return "y[" + std::to_string(vr - kStateBase) + "]";
   if (vr >= kDerivativeBase && vr < kEventIndicatorBase) return "der(y[" + std::to_string(vr - kDerivativeBase) + "])";
+  if (vr >= kEventIndicatorBase && vr < kEventIndicatorBase + kIndicatorsPerStation * stations_) {
+    static const char* const kinds[] = {"tyre_contact", "end_stop", "damper_crack", "damper_open"};  // EVENT_INDICATORS
+    const unsigned i = vr - kEventIndicatorBase;
+    return std::string("event.") + kinds[i % kIndicatorsPerStation] + "." + st[i / kIndicatorsPerStation];
+  }
   return "value reference " + std::to_string(vr);
 }
 
@@ -324,6 +330,14 @@ Status Instance::get_real(unsigned vr, double& value) {
       refresh_outputs();
       value = real_out_[vr - kRealOutputBase];
       return Status::kOk;
+    }
+    // Initialization Mode: the start state's states, derivatives and indicators (the
+    // model built from the design so far); before it there are none.
+    if (kind_ == Kind::kModelExchange && vr >= kStateBase &&
+        vr < kEventIndicatorBase + kIndicatorsPerStation * stations_ && !prepared_) {
+      if (mode_ != Mode::kInitialization)
+        return error(variable_name(vr) + " is not available in " + mode_name(mode_) + " (from Initialization Mode on)");
+      if (Status s = prepare(); s != Status::kOk) return s;
     }
     if (prepared_ && vr >= kStateBase && vr < kStateBase + y_.size()) {
       value = y_[vr - kStateBase];

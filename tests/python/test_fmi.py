@@ -767,6 +767,8 @@ def test_state_machine_enforced(fmus: Callable[..., Path], tmp_path: Path, capsy
         _refused(capsys, d.step, 0.0, 0.01, says=(f"{p}DoStep", "Instantiated"))
     else:
         _refused(capsys, f.enterContinuousTimeMode, says=(f"{p}EnterContinuousTimeMode", "Instantiated"))
+    if not d.cs:
+        _refused(capsys, d.get, ["y[1]"], says=("y[1] is not available in Instantiated",))
     d.init(start=None if d.cs else {"y[1]": 0.02})
     # Initialization Mode: not twice, no setupExperiment (2.0), no step.
     if d.v2:
@@ -781,6 +783,8 @@ def test_state_machine_enforced(fmus: Callable[..., Path], tmp_path: Path, capsy
         # Allowed there by both standards: the derivatives and indicators of the start state.
         der0, ind0 = d.derivatives(), d.indicators()
         assert np.all(np.isfinite(der0)) and np.any(der0 != 0) and np.all(np.isfinite(ind0))
+        n = d.n
+        assert d.get(["y[1]", f"der(y[{n // 2 + 1}])"]) == [0.02, der0[n // 2 + 1]]  # the start state's, by name too
         _refused(capsys, d.set_states, np.zeros(d.n), says=(f"{p}SetContinuousStates", "Initialization Mode"))
     f.exitInitializationMode()
     mode = "Step Mode" if d.cs else "Event Mode"
@@ -852,6 +856,7 @@ def test_inputs_bounded_and_stop_time_kept(fmus: Callable[..., Path], tmp_path: 
     d.init(stop=0.05)
     d.fmu.exitInitializationMode()
     for name, value, shown in (("road.left", 1e300, "1e+300"), ("road.right", 1e20, "1e+20"),
+                               ("road_rate.left", 1e20, "1e+20"),  # before: OK, the body 7e6 m up
                                ("road.left", 11.0, "11 m"), ("road_rate.right", -6000.0, "-6000 m/s"),
                                ("lateral", 200.0, "200 m/s^2"), ("lateral", float("nan"), "nan")):
         out = _refused(capsys, d.set, {name: value}, says=(name, shown))
