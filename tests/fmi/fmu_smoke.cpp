@@ -124,7 +124,13 @@ int main(int argc, char** argv) {
         check(fmi2FreeFMUstate(c, &copy) == fmi2OK && !copy, "free the deserialized state");
         t += 1e-3;
         check(fmi2DoStep(c, 5.0, 1e-3, fmi2True) == fmi2Error, "doStep at the wrong time is an error");
-        check(fmi2Terminate(c) == fmi2OK && fmi2Reset(c) == fmi2OK, "terminate, reset");
+        const double huge = 1e300;
+        check(fmi2SetReal(c, road, 1, &huge) == fmi2Error, "a road of 1e300 m is refused (its bound)");
+        check(fmi2ExitInitializationMode(c) == fmi2Error, "exitInitializationMode twice is an error");
+        check(fmi2Terminate(c) == fmi2OK, "terminate");
+        check(fmi2DoStep(c, t, 1e-3, fmi2True) == fmi2Error, "doStep after terminate is an error");
+        check(fmi2Terminate(c) == fmi2Error, "terminate twice is an error");
+        check(fmi2Reset(c) == fmi2OK, "reset");
       }
       fmi2FreeInstance(c);
     }
@@ -138,11 +144,15 @@ int main(int argc, char** argv) {
                                                 logger3);
   check(m != nullptr, "fmi3InstantiateModelExchange");
   if (m) {
+    check(fmi3Terminate(m) == fmi3Error && fmi3ExitInitializationMode(m) == fmi3Error,
+          "fmi3 terminate, exitInitializationMode before initialization are errors");
     const fmi3ValueReference y1 = 2001;
     const double start = 0.01;
     check(fmi3SetFloat64(m, &y1, 1, &start, 1) == fmi3OK, "start state");
-    check(fmi3EnterInitializationMode(m, fmi3False, 0.0, 0.0, fmi3False, 0.0) == fmi3OK &&
-              fmi3ExitInitializationMode(m) == fmi3OK, "fmi3 init");
+    check(fmi3EnterInitializationMode(m, fmi3False, 0.0, 0.0, fmi3False, 0.0) == fmi3OK, "fmi3 enter init");
+    check(fmi3EnterInitializationMode(m, fmi3False, 0.0, 0.0, fmi3False, 0.0) == fmi3Error,
+          "fmi3 enterInitializationMode twice is an error");
+    check(fmi3ExitInitializationMode(m) == fmi3OK, "fmi3 init");
     size_t n = 0;
     check(fmi3GetNumberOfContinuousStates(m, &n) == fmi3OK && n > 0, "number of states");
     std::vector<double> y(n), dy(n);
