@@ -215,7 +215,8 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference unknowns[], size_t nu,
                                         const fmi2ValueReference knowns[], size_t nk, const fmi2Real seed[],
                                         fmi2Real out[]) {
-  return call(c, [&](Instance& in) { return in.directional_derivative(unknowns, nu, knowns, nk, seed, out); });
+  return checked(c, "fmi2GetDirectionalDerivative", {kN, kE, kC, kT},
+                 [&](Instance& in) { return in.directional_derivative(unknowns, nu, knowns, nk, seed, out); });
 }
 
 // Model exchange. The event indicators (Instance::get_event_indicators) mark where the

@@ -291,7 +291,7 @@ fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte bytes[]
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
                                         const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
                                         size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity) {
-  return call(instance, [&](Instance& in) {
+  return checked(instance, "fmi3GetDirectionalDerivative", {kN, kE, kC, kT}, [&](Instance& in) {
     if (nSeed != nKnowns || nSensitivity != nUnknowns) return Status::kError;
     return in.directional_derivative(unknowns, nUnknowns, knowns, nKnowns, seed, sensitivity);
   });

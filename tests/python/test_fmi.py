@@ -769,6 +769,8 @@ def test_state_machine_enforced(fmus: Callable[..., Path], tmp_path: Path, capsy
         _refused(capsys, f.enterContinuousTimeMode, says=(f"{p}EnterContinuousTimeMode", "Instantiated"))
     if not d.cs:
         _refused(capsys, d.get, ["y[1]"], says=("y[1] is not available in Instantiated",))
+        _refused(capsys, f.getDirectionalDerivative, [d.vr["der(y[5])"]], [d.vr["y[1]"]], [1.0],
+                 *([] if d.v2 else [1]), says=(f"{p}GetDirectionalDerivative", "Instantiated"))
     d.init(start=None if d.cs else {"y[1]": 0.02})
     # Initialization Mode: not twice, no setupExperiment (2.0), no step.
     if d.v2:
