@@ -47,7 +47,7 @@ template <class F> fmi3Status call(fmi3Instance c, F&& f) {
   return fmi3Error;
 }
 
-// A call the FMI 3.0 state machine (section 4.1.2, 3.2) allows only in `modes`: refused
+// A call the FMI 3.0 state machine (model exchange, co-simulation) allows only in `modes`: refused
 // (fmi3Error, the call and the current mode logged) anywhere else, the instance unchanged.
 using Mode = Instance::Mode;
 template <class F> fmi3Status checked(fmi3Instance c, const char* what, std::initializer_list<Mode> modes, F&& f) {
@@ -222,7 +222,7 @@ fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time) {
 fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 continuousStates[], size_t n) {
   return checked(instance, "fmi3SetContinuousStates", {kC}, [&](Instance& i) { return i.set_states(continuousStates, n); });
 }
-// The getters of model exchange: in initialization mode too (FMI 3.0 3.2), of the start state.
+// The getters of model exchange: in initialization mode too (FMI 3.0 allows them there), of the start state.
 fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 derivatives[], size_t n) {
   return checked(instance, "fmi3GetContinuousStateDerivatives", {kN, kE, kC, kT},
                  [&](Instance& i) { return i.get_derivatives(derivatives, n); });

@@ -104,12 +104,12 @@ std::string Instance::variable_name(unsigned vr) const {
 // Input i (0-based): finite and within its bound (input_bounds.hpp).
 Status Instance::check_input(unsigned i, double value) const {
   const std::string name = variable_name(kInputBase + i);
-  if (!std::isfinite(value)) return const_cast<Instance*>(this)->error(name + " = " + number(value) + ": expected a finite number");
+  if (!std::isfinite(value)) return error(name + " = " + number(value) + ": expected a finite number");
   const double bound = i < stations_ ? kRoadHeightBound : i < 2 * stations_ ? kRoadRateBound : kAccelerationBound;
   const char* unit = i < stations_ ? "m" : i < 2 * stations_ ? "m/s" : "m/s^2";
   if (std::fabs(value) > bound)
-    return const_cast<Instance*>(this)->error(name + " = " + number(value) + " " + unit + " refused: outside its physical bound |" +
-                                              name + "| <= " + number(bound) + " " + unit);
+    return error(name + " = " + number(value) + " " + unit + " refused: outside its physical bound |" + name +
+                 "| <= " + number(bound) + " " + unit);
   return Status::kOk;
 }
 
@@ -131,7 +131,7 @@ template <class F> Status Instance::guard(const char* what, F&& f) {
   }
 }
 
-Status Instance::error(const std::string& message) {
+Status Instance::error(const std::string& message) const {
   if (log_) log_(Status::kError, "logStatusError", message);
   return Status::kError;
 }
@@ -497,7 +497,8 @@ Status Instance::do_step(double t, double h) {
     if (!(h > 0.0) || !std::isfinite(h)) return error("communication step size = " + number(h) + ": expected > 0");
     if (std::fabs(t - t_) > 1e-9 * std::max(1.0, std::fabs(t_)))
       return error("doStep at t = " + number(t) + " but the instance is at t = " + number(t_));
-    // FMI 2.0 4.2.2 / FMI 3.0 4.2.1: no step past a defined stop time (rounding allowed).
+    // FMI 2.0 and 3.0: no step past a defined stop time (the stopTime of setupExperiment /
+    // fmi3EnterInitializationMode; rounding allowed).
     if (stop_defined_ && t + h > stop_ + 1e-9 * std::max({1.0, std::fabs(stop_), h}))
       return error("doStep to t = " + number(t + h) + " is past the stop time " + number(stop_) +
                    " (setupExperiment / enterInitializationMode)");

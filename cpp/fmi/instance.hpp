@@ -54,7 +54,7 @@ class Instance {
   // std::invalid_argument (the caller logs it and returns no instance).
   Instance(std::string name, const std::string& resources_dir, Kind kind, Logger log);
 
-  // The FMI state machine (FMI 2.0 section 3.2.3 / 4.2.4, FMI 3.0 section 4.1.2 / 3.2),
+  // The FMI state machine (FMI 2.0 sections 3.2.3 and 4.2.4; FMI 3.0's for model exchange and co-simulation),
   // one set of modes for both versions: Step Mode is FMI 2.0's stepComplete. The entry
   // points call allow() first: a call the standard forbids in the current mode returns
   // kError, naming the call and the mode, and changes nothing.
@@ -118,7 +118,7 @@ class Instance {
 
  private:
   template <class F> Status guard(const char* what, F&& f);
-  Status error(const std::string& message);
+  Status error(const std::string& message) const;
   void check_design() const;
   Excitation excitation(double t0, double h) const;
   void take_outputs(const Result& r, Eigen::Index row);
