@@ -400,7 +400,7 @@ class Designs(Sequence[Job]):
     """A lazy sequence of jobs, one per design: job i is ``dict(job, config=config.replace(
     **{name: values[i] for name, values in columns.items()}))``, built when it is read, so a
     study of a million designs holds its columns, not a million Configs; picklable
-    (hl.distributed sends it to each worker once and the workers build the jobs).
+    (hl.distributed sends it to each worker once and the workers build the jobs)::
 
         designs = hl.batch.Designs(hl.preset("IC-3"), {"orifice_area": np.linspace(2e-4, 5e-4, 100_000)},
                                    road=road, t_end=0.5)
