@@ -1,4 +1,4 @@
-"""What the default call costs and what reading a derived array adds (issue 25, section 3).
+"""What the default call costs and what reading a derived array adds.
 
 hl.simulate records the states only by default; the derived arrays (pressures, forces,
 flows, ...) are computed on first access, all at once, in C++, with the run's findings.

@@ -196,7 +196,7 @@ def like_with_like(cfg, road, err, nb_call, rep):
               f"{err(r.q):.1e} | {wall_nb / wall:.2f}x |")
     eq = [(wall, a) for m, note, a, wall, r in rows if m == default and "equal accuracy" in note]
     if eq:
-        # outputs="states" is hl.simulate's default since issue 25: this is the call a user types.
+        # outputs="states" is hl.simulate's default: this is the call a user types.
         print(f"\nissue 25 target (the default call, derived arrays on access, >= 2x faster than numbalsoda at "
               f"equal accuracy): {default} at atol {eq[0][1]:g}: numbalsoda / default call = {wall_nb / eq[0][0]:.2f}x")
 
