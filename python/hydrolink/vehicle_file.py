@@ -1028,11 +1028,33 @@ def _walk(doc: Any, path: str) -> Tuple[Any, Union[str, int]]:
     return node, int(last[1:-1]) if last.startswith("[") else last
 
 
+def _file_path(vehicle: Vehicle, doc: Any, path: str) -> str:
+    """``path`` as the vehicle's file spells it: a roll-plane file writes the schema's paths
+    in its own dialect (``body.mass`` is its ``vehicle.sprung_mass``; ROLL_PLANE says which is
+    which, ``*`` standing for the one axle's or strut's name, which may be left out)."""
+    if not isinstance(vehicle, Config):
+        return path
+    try:
+        _walk(doc, path)
+        return path
+    except (KeyError, IndexError, TypeError):
+        pass
+    parts = path.split(".")
+    for section, aliases in schema.ROLL_PLANE.items():
+        for key, alias in aliases.items():
+            want = alias.path.split(".")
+            for pattern in (want, [w for w in want if w != "*"]):
+                if len(pattern) == len(parts) and all(w in ("*", p) for w, p in zip(pattern, parts)):
+                    return f"{section}.{key}"
+    return path
+
+
 def get_parameter(vehicle: Vehicle, path: str) -> Any:
     """The value (SI; a per-side value as (left, right)) at a key path of the vehicle's file:
     ``get_parameter(truck, "axle.front.tyre_stiffness")``. ValueError naming the path (and,
     for a key the vehicle does not use, why)."""
     doc = vehicle_document(vehicle)
+    path = _file_path(vehicle, doc, path)
     try:
         node, key = _walk(doc, path)
         value = node[key]
@@ -1071,6 +1093,7 @@ def replace_parameters(vehicle: Vehicle, changes: Mapping[str, Any]) -> Vehicle:
     for path, value in changes.items():
         if not isinstance(path, str):
             raise ValueError(f"changes: expected key paths (strings) as keys, got {path!r}")
+        path = _file_path(vehicle, doc, path)
         try:
             node, key = _walk(doc, path)
         except KeyError:  # a table the document has not (an absent optional key's parent): made

@@ -492,3 +492,14 @@ def test_get_and_replace_by_key_path() -> None:
     cfg = hl.preset("IC-3").replace({"strut.orifice_area": "200 mm^2", "vehicle.tyre_stiffness": (3.5e6, 3.6e6)})
     assert cfg.orifice_area == pytest.approx(2e-4) and cfg.tyre_stiffness == (3.5e6, 3.6e6)
     assert cfg.preset_name == "IC-3" and cfg.get("vehicle.tyre_stiffness") == (3.5e6, 3.6e6)
+
+
+def test_a_roll_plane_answers_to_the_schema_paths_too() -> None:
+    # The paths (body.mass, axle.<name>.tyre_stiffness) on the one-axle vehicle, whose
+    # file spells them vehicle.sprung_mass, vehicle.tyre_stiffness.
+    cfg = hl.preset("IC-3")
+    assert cfg.get("body.mass") == cfg.get("vehicle.sprung_mass") == cfg.sprung_mass
+    assert cfg.get("axle.front.tyre_stiffness") == cfg.get("axle.tyre_stiffness") == cfg.tyre_stiffness
+    assert cfg.replace({"body.mass": 12e3}).sprung_mass == 12e3
+    with pytest.raises(ValueError, match="body.mas: no such parameter"):
+        cfg.get("body.mas")
