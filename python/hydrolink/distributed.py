@@ -34,6 +34,7 @@ import math
 import os
 import resource
 import time
+import uuid
 from collections.abc import Iterable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any, Dict, List, Optional, Tuple, Union, cast, overload
 
@@ -318,7 +319,9 @@ def _run_to_files(jobs: Iterable[Job], metrics: MetricsFunction, client: Optiona
     lazy = isinstance(jobs, Sequence) and not isinstance(jobs, (list, tuple))
     one_shot = iter(jobs) is jobs
     total = len(jobs) if isinstance(jobs, Sequence) else None
-    session = f"{time.strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"
+    # Unique per call: two runs into one folder within a second (a resume) must not overwrite
+    # each other's part files, which are named by session and first job.
+    session = f"{time.strftime('%Y%m%dT%H%M%S')}-{uuid.uuid4().hex[:12]}"
 
     own = client is None
     cluster = None

@@ -406,9 +406,12 @@ def test_designs_build_their_jobs_when_read():
         hl.batch.Designs(cfg, {"orifice_area": [1.0], "gas_volume": [1.0, 2.0]})
 
 
-def test_dask_streams_one_file_per_partition_and_resumes(tmp_path):
+def test_dask_streams_one_file_per_partition_and_resumes(tmp_path, monkeypatch):
     from dask.distributed import Client, LocalCluster
 
+    # Every run in the same second, as a quick resume is: its part files must not overwrite
+    # the first run's (jobs 0-4 were lost so when the session was named by second and pid).
+    monkeypatch.setattr(hl.distributed.time, "strftime", lambda fmt, *t: "20261222T093000")
     out = tmp_path / "study"
     jobs = _bump_jobs(20)
     local = hl.run_batch(jobs, progress=False, metrics=peak_roll)
