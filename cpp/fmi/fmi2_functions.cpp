@@ -68,13 +68,10 @@ template <class F> fmi2Status call(fmi2Component c, F&& f) {
 // (fmi2Error, the call and the current mode logged) anywhere else, the instance unchanged.
 using Mode = Instance::Mode;
 template <class F> fmi2Status checked(fmi2Component c, const char* what, std::initializer_list<Mode> modes, F&& f) {
-  return call(c, [&](Instance& i) {
-    if (Status s = i.allow(what, modes); s != Status::kOk) return s;
-    return f(i);
-  });
+  return call(c, [&](Instance& i) { return i.when_allowed(what, modes, f); });
 }
-constexpr Mode kI = Mode::kInstantiated, kN = Mode::kInitialization, kS = Mode::kStep, kE = Mode::kEvent,
-               kC = Mode::kContinuousTime, kT = Mode::kTerminated;
+constexpr Mode kI = Instance::kI, kN = Instance::kN, kS = Instance::kS, kE = Instance::kE, kC = Instance::kC,
+               kT = Instance::kT;
 
 fmi2Status unsupported(fmi2Component c, const char* what) {
   if (c) log_message(&as(c)->callbacks, as(c)->name, as(c)->logging, Status::kError, "logStatusError",

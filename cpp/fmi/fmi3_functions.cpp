@@ -51,13 +51,10 @@ template <class F> fmi3Status call(fmi3Instance c, F&& f) {
 // (fmi3Error, the call and the current mode logged) anywhere else, the instance unchanged.
 using Mode = Instance::Mode;
 template <class F> fmi3Status checked(fmi3Instance c, const char* what, std::initializer_list<Mode> modes, F&& f) {
-  return call(c, [&](Instance& i) {
-    if (Status s = i.allow(what, modes); s != Status::kOk) return s;
-    return f(i);
-  });
+  return call(c, [&](Instance& i) { return i.when_allowed(what, modes, f); });
 }
-constexpr Mode kI = Mode::kInstantiated, kN = Mode::kInitialization, kS = Mode::kStep, kE = Mode::kEvent,
-               kC = Mode::kContinuousTime, kT = Mode::kTerminated;
+constexpr Mode kI = Instance::kI, kN = Instance::kN, kS = Instance::kS, kE = Instance::kE, kC = Instance::kC,
+               kT = Instance::kT;
 
 fmi3Status unsupported(fmi3Instance c, const char* what) {
   if (c) log_message(*as(c), Status::kError, "logStatusError", std::string(what) + " is not supported by this FMU");

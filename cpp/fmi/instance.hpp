@@ -60,6 +60,14 @@ class Instance {
   // kError, naming the call and the mode, and changes nothing.
   enum class Mode { kInstantiated, kInitialization, kStep, kEvent, kContinuousTime, kTerminated };
   Status allow(const char* call, std::initializer_list<Mode> allowed);
+  // f(*this) if the state machine allows `call` in the current mode (allow()), else allow()'s refusal.
+  template <class F> Status when_allowed(const char* call, std::initializer_list<Mode> allowed, F&& f) {
+    if (Status s = allow(call, allowed); s != Status::kOk) return s;
+    return f(*this);
+  }
+  // The modes' short names the entry points list their calls' allowed modes with.
+  static constexpr Mode kI = Mode::kInstantiated, kN = Mode::kInitialization, kS = Mode::kStep, kE = Mode::kEvent,
+                        kC = Mode::kContinuousTime, kT = Mode::kTerminated;
   Mode mode() const { return mode_; }
   static const char* mode_name(Mode m);
 
