@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   if (dpt > 0.0) d.compressible.orifice_transition_pressure = dpt;
   const VehicleModel model(build_params(d));
   Excitation ex;
-  ex.road = std::make_shared<HalfSineRoad>(0.02, 0.2, 1.0, PerSide{1.0, -1.0});
+  ex.roads.fill(std::make_shared<HalfSineRoad>(0.02, 0.2, 1.0, PerSide{1.0, -1.0}));
   ex.lateral = std::make_shared<LaneChangeLateral>(0.3 * 9.80665, 0.3, 1.0, 0.0);
   SolverOptions o;
   o.rtol = rtol;

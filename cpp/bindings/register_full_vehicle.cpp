@@ -32,6 +32,8 @@ void register_full_vehicle(py::module_& m) {
       .def_readwrite("tyre_lift_off", &FullVehicleParams::tyre_lift_off)
       .def_readwrite("tyre_contact_smoothing", &FullVehicleParams::tyre_contact_smoothing)
       .def_readwrite("axles", &FullVehicleParams::axles)
+      .def_readwrite("axle_names", &FullVehicleParams::axle_names)
+      .def_readwrite("axle_distance", &FullVehicleParams::axle_distance)
       .def_readwrite("fluid", &FullVehicleParams::fluid)
       .def_readwrite("struts", &FullVehicleParams::struts)
       .def_readwrite("compressible", &FullVehicleParams::compressible)
@@ -68,6 +70,9 @@ void register_full_vehicle(py::module_& m) {
       .def_readwrite("circuits", &FullDesign::circuits);
   m.def("full_design", &full_design, py::arg("roll_plane"), py::arg("wheelbase") = 6.0);
   m.def("full_layout_names", &full_layout_names);
+  m.def("station_names", &station_names, py::arg("axle_names"));
+  m.def("coordinate_names", &coordinate_names, py::arg("num_axles"));
+  m.attr("MAX_AXLES") = kMaxAxles;
   m.def("FullVehicleModel", [](const FullDesign& d) { return VehicleModel(build_full_params(d)); }, py::arg("design"),
-        "The two-axle (full-vehicle) build of the vehicle model.");
+        "The multi-axle (full-vehicle) build of the vehicle model.");
 }

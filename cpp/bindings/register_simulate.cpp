@@ -20,6 +20,18 @@ namespace {
 // An output grid from numpy in one copy of its buffer: the list caster would make and read
 // a Python float per sample (about 0.3 ms for 10001 of them, a tenth of a dopri5 run).
 using Grid = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// A run's inputs on `model`: Excitation::along, refusing what the vehicle cannot take.
+Excitation run_excitation(const VehicleModel& model, std::shared_ptr<RoadInput> road,
+                          std::shared_ptr<AccelerationInput> lateral, std::shared_ptr<AccelerationInput> longitudinal,
+                          std::shared_ptr<RoadInput> rear_road, const std::vector<double>& axle_delays) {
+  if (model.num_axles() < 2 && rear_road)
+    throw std::invalid_argument("rear_road: the one-axle (roll-plane) vehicle has no rear axle");
+  if (!axle_delays.empty() && static_cast<int>(axle_delays.size()) != model.num_axles())
+    throw std::invalid_argument("axle_delays: " + std::to_string(axle_delays.size()) + " values for a vehicle of " +
+                                std::to_string(model.num_axles()) + " axles (expected one per axle)");
+  return Excitation::along(road, lateral, longitudinal, rear_road, axle_delays);
+}
 // A read-only numpy view of an Eigen array owned by `base` (1-D for a column).
 template <class M>
 py::array view(const M& m, py::handle base, bool flat = false) {
@@ -107,14 +119,14 @@ void register_simulate(py::module_& m) {
            [](Result& r, const VehicleModel& model, const std::vector<std::string>& names,
               std::shared_ptr<RoadInput> road, std::shared_ptr<AccelerationInput> lateral,
               std::shared_ptr<AccelerationInput> longitudinal, std::shared_ptr<RoadInput> rear_road,
-              double rear_delay) {
+              const std::vector<double>& axle_delays) {
              const OutputSet which = output_set(names);
-             Excitation ex{road, lateral, longitudinal, rear_road, rear_delay};
+             const Excitation ex = run_excitation(model, road, lateral, longitudinal, rear_road, axle_delays);
              py::gil_scoped_release release;
              derive_outputs(model, ex, r, which);
            },
            py::arg("model"), py::arg("names"), py::arg("road"), py::arg("lateral"), py::arg("longitudinal") = nullptr,
-           py::arg("rear_road") = nullptr, py::arg("rear_delay") = 0.0)
+           py::arg("rear_road") = nullptr, py::arg("axle_delays") = std::vector<double>{})
       .def_readonly("stats", &Result::stats)
       .def_readonly("complete", &Result::complete)
       .def_property_readonly("failure_message", [](const Result& r) { return r.failure.message; })
@@ -215,8 +227,8 @@ void register_simulate(py::module_& m) {
                                           "times, options, y0, fidelity, outputs), got " + std::to_string(j.size()));
             BatchJob b;
             b.model = j[0].cast<const VehicleModel*>();
-            b.excitation.road = j[1].is_none() ? nullptr : j[1].cast<std::shared_ptr<RoadInput>>();
-            b.excitation.lateral = j[2].is_none() ? nullptr : j[2].cast<std::shared_ptr<AccelerationInput>>();
+            b.excitation = Excitation::along(j[1].is_none() ? nullptr : j[1].cast<std::shared_ptr<RoadInput>>(),
+                                             j[2].is_none() ? nullptr : j[2].cast<std::shared_ptr<AccelerationInput>>());
             b.times = grid_values(j[3].cast<Grid>());
             b.options = j[4].cast<SolverOptions>();
             b.y0 = j[5].cast<std::vector<double>>();
@@ -234,7 +246,7 @@ void register_simulate(py::module_& m) {
   m.def("rhs_cost",
         [](const VehicleModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<AccelerationInput> lateral,
            long n) {
-          Excitation ex{road, lateral};
+          const Excitation ex = Excitation::along(road, lateral);
           double sink = 0.0, dt = 0.0;
           {
             py::gil_scoped_release release;  // released only while C++ runs: Python objects need it back
@@ -255,14 +267,15 @@ void register_simulate(py::module_& m) {
         },
         py::arg("model"), py::arg("road"), py::arg("lateral"), py::arg("n") = 1000000);
 
-  // One run of either vehicle. The full vehicle's rear wheels get rear_road, or the front
-  // road delayed by rear_delay [s]; longitudinal (a_x) needs its pitch.
+  // One run of any vehicle. The axles behind the first get rear_road (delayed behind the
+  // second axle) or the first axle's road, delayed by axle_delays [s] (one per axle, the first
+  // 0); longitudinal (a_x) needs a pitch.
   m.def("simulate",
         [](const VehicleModel& model, std::shared_ptr<RoadInput> road, std::shared_ptr<AccelerationInput> lateral,
            const Grid& t, const SolverOptions& options, const std::vector<double>& y0, OnError on_error,
            Fidelity fidelity, std::shared_ptr<AccelerationInput> longitudinal, std::shared_ptr<RoadInput> rear_road,
-           double rear_delay, const std::optional<std::vector<std::string>>& outputs) {
-          Excitation ex{road, lateral, longitudinal, rear_road, rear_delay};
+           const std::vector<double>& axle_delays, const std::optional<std::vector<std::string>>& outputs) {
+          const Excitation ex = run_excitation(model, road, lateral, longitudinal, rear_road, axle_delays);
           const std::vector<double> times = grid_values(t);
           const OutputSet which = outputs_of(outputs);
           py::gil_scoped_release release;  // the whole run in C++, other Python threads go on
@@ -271,5 +284,5 @@ void register_simulate(py::module_& m) {
         py::arg("model"), py::arg("road"), py::arg("lateral"), py::arg("times"), py::arg("options"),
         py::arg("y0") = std::vector<double>{}, py::arg("on_error") = OnError::kRaise,
         py::arg("fidelity") = Fidelity::kIncompressible, py::arg("longitudinal") = nullptr,
-        py::arg("rear_road") = nullptr, py::arg("rear_delay") = 0.0, py::arg("outputs") = py::none());
+        py::arg("rear_road") = nullptr, py::arg("axle_delays") = std::vector<double>{}, py::arg("outputs") = py::none());
 }

@@ -18,11 +18,7 @@ namespace hydrolink::fmi {
 namespace {
 constexpr int kRealPerCoordinate = 3, kRealPerStation = 8, kIntPerStation = 2, kBoolPerStation = 1;
 constexpr double kStateMagic = 18508.0, kStateVersion = 1.0;  // "HL", the layout of pack()
-const char* const kRollPlaneStations[] = {"left", "right"};
-const char* const kFullStations[] = {"FL", "FR", "RL", "RR"};  // variables.py's FULL_STATIONS
 // The coordinates (variables.py's COORDINATES, FULL_COORDINATES) and which are angles.
-const char* const kRollPlaneCoordinates[] = {"x_s", "theta_s", "x_u", "theta_u"};
-const char* const kFullCoordinates[] = {"z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r"};
 bool is_angle(const std::string& c) { return c.rfind("theta", 0) == 0 || c == "phi"; }
 // rad: python/hydrolink/validity.py's SMALL_ANGLE_BOUND (cos x departs from the equations' 1 by 1 %).
 const double kSmallAngleBound = std::acos(0.99);
@@ -71,7 +67,7 @@ Status Instance::allow(const char* call, std::initializer_list<Mode> allowed) {
 }
 
 std::string Instance::variable_name(unsigned vr) const {
-  const char* const* st = stations_ == 4 ? kFullStations : kRollPlaneStations;
+  const std::vector<std::string>& st = station_names_;
   if (vr == kTime) return "time";
   if (is_input(vr)) {
     const unsigned i = vr - kInputBase;
@@ -80,8 +76,8 @@ std::string Instance::variable_name(unsigned vr) const {
     return i == 2 * stations_ ? "lateral" : "longitudinal";
   }
   if (vr >= kParameterBase && vr < kParameterBase + file_.reals.size()) return file_.reals[vr - kParameterBase].key;
-  const unsigned nq = stations_ == 4 ? 7 : 4;  // variables.py's outputs(): per coordinate, then per station
-  const char* const* co = stations_ == 4 ? kFullCoordinates : kRollPlaneCoordinates;
+  const unsigned nq = static_cast<unsigned>(coordinate_names_.size());  // variables.py's outputs(): per coordinate, then per station
+  const std::vector<std::string>& co = coordinate_names_;
   if (vr >= kRealOutputBase && vr < kRealOutputBase + kRealPerCoordinate * nq + kRealPerStation * stations_) {
     const unsigned i = vr - kRealOutputBase;
     static const char* const kinds[] = {"q.", "qd.", "qdd."};
@@ -117,7 +113,15 @@ Instance::Instance(std::string name, const std::string& resources_dir, Kind kind
     : name_(std::move(name)), resources_(resources_dir), kind_(kind), log_(std::move(log)) {
   read_parameter_file(resources_ + "/parameters.txt", file_);
   check_design();
-  if (file_.model == "full-vehicle") stations_ = 4, num_inputs_ = 10;
+  if (file_.model == "full-vehicle") {
+    station_names_ = station_names(file_.full.vehicle.axle_names);
+    coordinate_names_ = coordinate_names(static_cast<int>(file_.full.vehicle.axles.size()));
+  } else {
+    station_names_ = {"left", "right"};
+    coordinate_names_ = coordinate_names(1);
+  }
+  stations_ = static_cast<unsigned>(station_names_.size());
+  num_inputs_ = 2 * stations_ + (stations_ > 2 ? 2 : 1);  // road and road_rate per wheel, lateral (, longitudinal)
   fidelity_ = file_.fidelity == "compressible" ? Fidelity::kCompressible : Fidelity::kIncompressible;
 }
 
@@ -406,13 +410,11 @@ Status Instance::set_input_derivative(unsigned vr, int order, double value) {
 }
 
 Excitation Instance::excitation(double t0, double h) const {
-  Excitation ex;
-  ex.road = std::make_shared<CommunicationRoad>(road_[0], t0, h);
+  Excitation ex;  // every axle its own road, undelayed: the master gives each wheel's
+  for (unsigned a = 0; a < stations_ / 2; ++a) ex.roads[a] = std::make_shared<CommunicationRoad>(road_[a], t0, h);
   ex.lateral = std::make_shared<CommunicationAcceleration>(lateral_, lateral_rate_, t0);
-  if (stations_ == 4) {  // the rear wheels' own road (no delay: the master gives each wheel's)
-    ex.rear_road = std::make_shared<CommunicationRoad>(road_[1], t0, h);
+  if (stations_ > 2)
     ex.longitudinal = std::make_shared<CommunicationAcceleration>(longitudinal_, longitudinal_rate_, t0);
-  }
   return ex;
 }
 
@@ -457,8 +459,8 @@ void Instance::outputs_now() {
 void Instance::check_validity() {
   const int nq = model_->num_coordinates(), ns = model_->num_stations();
   if (found_.size() != static_cast<size_t>(ns * kConditionsPerStation + nq) || bool_out_.empty()) return;
-  const char* const* st = stations_ == 4 ? kFullStations : kRollPlaneStations;
-  const char* const* co = stations_ == 4 ? kFullCoordinates : kRollPlaneCoordinates;
+  const std::vector<std::string>& st = station_names_;
+  const std::vector<std::string>& co = coordinate_names_;
   auto finding = [&](size_t k, const std::string& message) {
     bool_out_.back() = 0;
     if (found_[k]) return;
@@ -732,7 +734,7 @@ Status Instance::unpack(const std::vector<double>& d) {
     for (double& v : y) v = take();
     std::vector<std::pair<size_t, double>> initial(count(limit));
     for (auto& [i, v] : initial) i = static_cast<size_t>(take()), v = take();
-    std::array<RoadSample, 2> road;
+    decltype(road_) road;
     for (RoadSample& r : road) {
       for (double* x : {&r.x[0], &r.x[1], &r.xd[0], &r.xd[1], &r.dx[0], &r.dx[1], &r.dxd[0], &r.dxd[1]}) *x = take();
       r.interpolate = take() != 0;

@@ -158,7 +158,8 @@ class Instance {
   std::vector<std::pair<size_t, double>> initial_state_;  // y[i] set before initialization
   // 2 (roll plane) or 4 (full vehicle) road stations; inputs 2 n + 1 (+ 1: longitudinal).
   unsigned stations_{2}, num_inputs_{5};
-  std::array<RoadSample, 2> road_;  // per axle (front, rear): station s is axle s / 2, side s % 2
+  std::vector<std::string> station_names_, coordinate_names_;  // as variables.py names them
+  std::array<RoadSample, kMaxAxles> road_;  // per axle, front first: station s is axle s / 2, side s % 2
   double lateral_{0.0}, lateral_rate_{0.0}, longitudinal_{0.0}, longitudinal_rate_{0.0};
   std::vector<double> real_out_;
   std::vector<int> int_out_;

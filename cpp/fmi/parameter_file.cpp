@@ -189,14 +189,13 @@ std::map<std::string, Field> roll_plane_table(ParameterFile& f) {
   return t;
 }
 
-constexpr const char* kStationNames[4] = {"FL", "FR", "RL", "RR"};
-constexpr const char* kAxleNames[2] = {"front", "rear"};
 constexpr size_t kMaxListSize = 64;  // circuits, nodes per circuit: a bound on a bad file's allocation
 
 // The full vehicle's file (FullDesign, full_vehicle_presets.hpp): keys are its struct paths
 // ("vehicle.axles[front].tyre_stiffness[left]", "vehicle.struts[RL].head_area",
-// "circuits[0].nodes[1].link.pipe.length"). The lists' sizes ("circuits.size",
-// "circuits[i].nodes.size") are read first (read_parameter_file) and fix the keys.
+// "circuits[0].nodes[1].link.pipe.length"). The axles' names ("vehicle.axle_names = front,
+// rear") and the lists' sizes ("circuits.size", "circuits[i].nodes.size") are read first
+// (read_parameter_file) and fix the keys.
 std::map<std::string, Field> full_vehicle_table(ParameterFile& f) {
   std::map<std::string, Field> t;
   FullDesign& d = f.full;
@@ -210,9 +209,14 @@ std::map<std::string, Field> full_vehicle_table(ParameterFile& f) {
     add_real(t, std::string("vehicle.") + k, p);
   add_bool(t, "vehicle.gravity_moments", &v.gravity_moments);
   add_bool(t, "vehicle.tyre_lift_off", &v.tyre_lift_off);
-  for (int a = 0; a < 2; ++a) {
+  const auto read_first = [](const std::string&, const std::string&) {};  // read before the table was built
+  t["vehicle.axle_names"] = Field{read_first, nullptr};
+  const size_t na = v.axles.size();
+  for (size_t a = 1; a + 1 < na; ++a)
+    add_real(t, "vehicle.axle_distance[" + v.axle_names[a] + "]", &v.axle_distance[a - 1]);
+  for (size_t a = 0; a < na; ++a) {
     AxleParams& ax = v.axles[a];
-    const std::string pre = std::string("vehicle.axles[") + kAxleNames[a] + "].";
+    const std::string pre = "vehicle.axles[" + v.axle_names[a] + "].";
     for (auto [k, p] : {std::pair{"mass", &ax.mass}, {"roll_inertia", &ax.roll_inertia},
                         {"anti_roll_stiffness", &ax.anti_roll_stiffness}})
       add_real(t, pre + k, p);
@@ -224,15 +228,17 @@ std::map<std::string, Field> full_vehicle_table(ParameterFile& f) {
     }
     add_int(t, pre + "struts_per_station", &ax.struts_per_station);
   }
-  v.struts.resize(4);
-  for (int s = 0; s < 4; ++s) {
-    add_strut(t, std::string("vehicle.struts[") + kStationNames[s] + "].", v.struts[s]);
-    add_damper(t, std::string("dampers[") + kStationNames[s] + "].", d.dampers[s]);
+  const std::vector<std::string> stations = station_names(v.axle_names);
+  v.struts.resize(stations.size());
+  d.dampers.resize(stations.size());
+  for (size_t s = 0; s < stations.size(); ++s) {
+    add_strut(t, "vehicle.struts[" + stations[s] + "].", v.struts[s]);
+    add_damper(t, "dampers[" + stations[s] + "].", d.dampers[s]);
   }
   add_fluid(t, "vehicle.fluid.", v.fluid);
   add_compressible(t, "vehicle.compressible.", v.compressible);
   add_pipe(t, "pipe.", d.pipe);
-  const auto sized = [](const std::string&, const std::string&) {};  // read before the table was built
+  const auto& sized = read_first;
   t["circuits.size"] = Field{sized, nullptr};
   for (size_t i = 0; i < d.circuits.size(); ++i) {
     Circuit& c = d.circuits[i];
@@ -305,6 +311,19 @@ void read_parameter_file(const std::string& path, ParameterFile& out) {
   if (model != "roll-plane" && model != "full-vehicle")
     throw std::invalid_argument("parameter file " + path + ": model '" + model + "': expected roll-plane or full-vehicle");
   if (model == "full-vehicle") {
+    FullVehicleParams& v = out.full.vehicle;
+    v.axle_names.clear();
+    for (const RawLine& l : lines)
+      if (l.key == "vehicle.axle_names") {
+        std::stringstream names(l.value);
+        for (std::string n; std::getline(names, n, ',');) v.axle_names.push_back(trim(n));
+        if (v.axle_names.size() < 2 || v.axle_names.size() > static_cast<size_t>(kMaxAxles))
+          throw std::invalid_argument(l.where + " (vehicle.axle_names): expected 2 to " + std::to_string(kMaxAxles) +
+                                      " comma-separated names, got '" + l.value + "'");
+      }
+    if (v.axle_names.empty()) v.axle_names = {"front", "rear"};  // the key check names the missing line
+    v.axles.assign(v.axle_names.size(), AxleParams{});
+    v.axle_distance.assign(v.axle_names.size() - 2, 0.0);
     out.full.circuits.assign(list_size(lines, "circuits.size"), Circuit{});
     for (size_t i = 0; i < out.full.circuits.size(); ++i)
       out.full.circuits[i].nodes.assign(list_size(lines, "circuits[" + std::to_string(i) + "].nodes.size"), CircuitNode{});

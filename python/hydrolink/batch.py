@@ -388,7 +388,7 @@ def _reduce(chunk: _Chunk, call_metrics: Optional[Callable[[Result, Job], Metric
         assert outcome is not None
         if outcome.ok:
             cfg, args, method, fidelity = prepared
-            r = Result(outcome.result, cfg, method, fidelity, (args[0], args[1], args[2], None, None, 0.0))
+            r = Result(outcome.result, cfg, method, fidelity, (args[0], args[1], args[2], None, None, ()))
             yield i, key, ({**call_metrics(r, job), **validity.flags(r.warnings)} if call_metrics else r)
         elif outcome.kind == "cancelled" and finished_only:
             continue

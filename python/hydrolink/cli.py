@@ -22,7 +22,7 @@ import numpy.typing as npt
 from .analysis.frequency_response import linear_transmissibility, transmissibility
 from .analysis.static import static_properties
 from .config import Config
-from .full_vehicle import COORDINATES, STATIONS, FullResult, FullVehicle, mode_properties, simulate_full
+from .full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
 from ._worker import run_with_activity
 from .manoeuvres import MANOEUVRES, ManoeuvreInputs, manoeuvre, manoeuvre_file, road_file
 from .simulation import Result, SimulationError, simulate
@@ -141,10 +141,10 @@ def info(args: argparse.Namespace) -> int:
         names = ["body bounce", "body roll", "axle bounce", "axle roll"]
     else:
         print(f"{v.label}: full vehicle, layout {v.hydraulic_layout}, {v.model.num_circuits} circuits")
-        stations = list(STATIONS)
-        names = ["body bounce", "body pitch", "body roll", "front axle bounce", "front axle roll", "rear axle bounce",
-                 "rear axle roll"]
-        assert len(names) == len(COORDINATES)
+        stations = list(v.stations)
+        names = ["body bounce", "body pitch", "body roll"] + [f"{a} axle {m}" for a in v.axle_names
+                                                              for m in ("bounce", "roll")]
+        assert len(names) == len(v.coordinates)
         props = mode_properties(v)
         print(_table([[mode, p["stiffness"], p["damping"]] for mode, p in props.items()],
                      ["mode", "rate (N/m or N m/rad)", "damping at 0.1 m/s or rad/s"]))
@@ -265,9 +265,10 @@ def _peaks(res: Union[Result, FullResult]) -> List[List[object]]:
         rows.append(["pitch", np.degrees(np.abs(res.pitch).max()), "deg"])
     rows.append(["roll", np.degrees(np.abs(res.roll).max()), "deg"])
     if isinstance(res, FullResult):
+        stations = res.vehicle.stations
         return (rows + [[f"tyre force over static {s}", np.abs(res.tyre_force[:, i]).max() / 1e3, "kN"]
-                        for i, s in enumerate(STATIONS)]
-                + [[f"strut deflection {s}", 1e3 * np.abs(res.z[:, i]).max(), "mm"] for i, s in enumerate(STATIONS)])
+                        for i, s in enumerate(stations)]
+                + [[f"strut deflection {s}", 1e3 * np.abs(res.z[:, i]).max(), "mm"] for i, s in enumerate(stations)])
     return rows + [["tyre force over static", np.abs(res.tyre_force).max() / 1e3, "kN"],
                    ["strut deflection", 1e3 * np.abs(res.z).max(), "mm"]]
 

@@ -1,5 +1,5 @@
-"""The full vehicle: a 7-DOF body (bounce, pitch, roll) on two beam axles (bounce, roll),
-four wheel stations and a hydraulic layout joining their struts (C++ ``FullVehicleModel``).
+"""The full vehicle: a body (bounce, pitch, roll) on 2 to 4 beam axles (bounce, roll each),
+two wheel stations an axle and a hydraulic layout joining their struts (C++ ``FullVehicleModel``).
 
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")      # the thesis bus on two axles
     res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1), speed=20.0)
@@ -12,10 +12,12 @@ roll-plane model twice (tested). Layouts: "unconnected" (each strut its own accu
 "roll" (FL-FR, RL-RR: Fig 2.6 on each axle), "pitch" (front chamber II piped to the rear
 chamber I, per side), "x" (FL-RR, FR-RL), or "custom": any netlist given as ``circuits``.
 
-Per-axle hardware (different struts, tracks, tyres, unsprung masses and bars front and
-rear): ``axles=(front, rear)`` of :class:`hl.Axle` replaces the even split; the config then
-gives the body's roll inertia, roll-centre height, fluid, gravity and compressible
-parameters (and the body mass unless ``body_mass``).
+Per-axle hardware (different struts, tracks, tyres, unsprung masses and bars on each
+axle): ``axles=(front, ..., rear)`` of :class:`hl.Axle` replaces the even split, two to four
+of them, every axle between the first and the last placed by its ``position`` behind the
+first; the config then gives the body's roll inertia, roll-centre height, fluid, gravity and
+compressible parameters (and the body mass unless ``body_mass``). Each axle's name (front,
+rear; front, middle, rear by default) names its stations by its initial: FL, FR, ML, MR.
 
     front = hl.Axle(mass=700.0, roll_inertia=450.0, strut=hl.Strut(rod_side_area=0.01))
     truck = hl.FullVehicle(cfg, axles=(front, hl.Axle.from_config(cfg)), circuits=(...))
@@ -38,7 +40,7 @@ from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
 from .outputs import DERIVED, STATES, DerivedArrays, Outputs, RunInputs, output_names
 from .config import Config
-from .hardware import Axle, Circuit, Strut
+from .hardware import DEFAULT_AXLE_NAMES, Axle, Circuit, Strut
 from .simulation import (JACOBIANS, METHODS, ON_ERROR, SimulationError, _run_stats, _simulation_error, _time_grid,
                          check_method, default_method)
 
@@ -47,11 +49,12 @@ from .simulation import (JACOBIANS, METHODS, ON_ERROR, SimulationError, _run_sta
 LAYOUTS = tuple(_core.full_layout_names())
 #: The layout of a vehicle with its own netlist (``FullVehicle.circuits``).
 CUSTOM = "custom"
-#: The wheel stations, in the order of every per-station array: front left, front right,
-#: rear left, rear right.
+#: The wheel stations of a two-axle vehicle, in the order of every per-station array: front
+#: left, front right, rear left, rear right (any vehicle's: ``FullVehicle.stations``).
 STATIONS = ("FL", "FR", "RL", "RR")
-#: The 7 coordinates of ``FullResult.q``: body bounce [m], pitch [rad], roll [rad], front axle
-#: bounce [m] and roll [rad], rear axle bounce [m] and roll [rad].
+#: The 7 coordinates of a two-axle ``FullResult.q``: body bounce [m], pitch [rad], roll
+#: [rad], front axle bounce [m] and roll [rad], rear axle bounce [m] and roll [rad] (any
+#: vehicle's: ``FullVehicle.coordinates``).
 COORDINATES = ("z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r")
 
 
@@ -75,8 +78,8 @@ class FullVehicle:
     body_mass: Optional[float] = None  #: kg, > 0 (None: the config's sprung_mass)
     levelling_time_constant: float = 0.0  #: s, of the levelling valves, >= 0 (0: none)
     name: str = ""  #: -, label ("": config name and layout)
-    #: -, (front, rear) :class:`hl.Axle` with their struts (None: the config split evenly)
-    axles: Optional[Tuple[Axle, Axle]] = None
+    #: -, 2 to 4 :class:`hl.Axle` with their struts, front first (None: the config split evenly over two)
+    axles: Optional[Tuple[Axle, ...]] = None
     #: -, the netlist of :class:`hl.Circuit` for layout "custom" (None: the named layout's)
     circuits: Optional[Tuple[Circuit, ...]] = None
 
@@ -90,10 +93,26 @@ class FullVehicle:
         if self.layout != "auto" and self.layout not in LAYOUTS + (CUSTOM,):
             raise ValueError(f"layout: expected 'auto', 'custom' or one of {', '.join(map(repr, LAYOUTS))}, got {self.layout!r}")
         if self.axles is not None:
-            if (not isinstance(self.axles, (tuple, list)) or len(self.axles) != 2
+            if (not isinstance(self.axles, (tuple, list)) or not 2 <= len(self.axles) <= _core.MAX_AXLES
                     or not all(isinstance(a, Axle) for a in self.axles)):
-                raise ValueError(f"axles: expected a (front, rear) pair of hl.Axle, got {self.axles!r}")
+                raise ValueError(f"axles: expected 2 to {_core.MAX_AXLES} hl.Axle, front first, got {self.axles!r}")
             object.__setattr__(self, "axles", tuple(self.axles))
+            for i, a in enumerate(self.axles):
+                middle = 0 < i < len(self.axles) - 1
+                if middle and a.position is None:
+                    raise ValueError(f"axles[{i}].position: expected the distance behind the first axle [m] of an "
+                                     f"axle between the first and the last, got None")
+                if not middle and a.position is not None:
+                    raise ValueError(f"axles[{i}].position: given as {a.position!r} m for the "
+                                     f"{'first' if i == 0 else 'last'} axle, which is at "
+                                     f"{'0' if i == 0 else 'the wheelbase'}; expected None")
+            names = self.axle_names
+            for i, name in enumerate(names):
+                for other in names[:i]:
+                    if name[0].upper() == other[0].upper():
+                        st = f"{name[0].upper()}L, {name[0].upper()}R"
+                        raise ValueError(f"axle_names: {other!r} and {name!r} name the same stations ({st}): expected "
+                                         f"axle names with different initials")
         if self.circuits is not None:
             if not isinstance(self.circuits, (tuple, list)) or not all(isinstance(c, Circuit) for c in self.circuits):
                 raise ValueError(f"circuits: expected a sequence of hl.Circuit, got {self.circuits!r}")
@@ -186,40 +205,66 @@ class FullVehicle:
         if self.pitch_centre_height is not None:
             v.pitch_centre_height = self.pitch_centre_height
         v.levelling_time_constant = self.levelling_time_constant
+        stations = self.stations
         if self.axles is not None:
             v.axles = [a.to_core() for a in self.axles]
+            v.axle_names = list(self.axle_names)
+            v.axle_distance = [float(a.position) for a in self.axles[1:-1] if a.position is not None]
             v.struts = [s.to_core() for s in self.station_struts()]
             d.dampers = [_dampers.to_core(s.damper) for s in self.station_struts()]
         if self.circuits is not None:
-            d.circuits = [c.to_core(self.station_struts()) for c in self.circuits]
+            d.circuits = [c.to_core(self.station_struts(), stations) for c in self.circuits]
         d.vehicle = v
         d.layout = self.hydraulic_layout
         d.name = self.label
         return d
 
-    def station_struts(self) -> Tuple[Strut, Strut, Strut, Strut]:
-        """The strut at each station (FL, FR, RL, RR): the axles' or, split from the
+    @property
+    def axle_names(self) -> Tuple[str, ...]:
+        """The axles' names, front first: their own, else front and rear (two axles), front,
+        middle and rear (three) or front, second, third and rear (four)."""
+        n = 2 if self.axles is None else len(self.axles)
+        default = DEFAULT_AXLE_NAMES[n]
+        return default if self.axles is None else tuple(a.name or default[i] for i, a in enumerate(self.axles))
+
+    @property
+    def stations(self) -> Tuple[str, ...]:
+        """The wheel stations, in the order of every per-station array: axle by axle, left then
+        right, each named by its axle's initial and L or R (FL, FR, RL, RR on two axles)."""
+        return tuple(_core.station_names(list(self.axle_names)))
+
+    @property
+    def coordinates(self) -> Tuple[str, ...]:
+        """The names of the columns of ``FullResult.q``: z_b, phi, theta, then each axle's
+        bounce and roll (z_f, theta_f, z_r, theta_r on two axles; z_1, theta_1, ... on more)."""
+        return tuple(_core.coordinate_names(len(self.axle_names)))
+
+    def axle_distances(self) -> FloatArray:
+        """m, each axle behind the first (the first 0, the last the wheelbase)."""
+        middle = [] if self.axles is None else [float(a.position) for a in self.axles[1:-1] if a.position is not None]
+        return np.array([0.0, *middle, self.wheelbase])
+
+    def station_struts(self) -> Tuple[Strut, ...]:
+        """The strut at each station (``stations``' order): the axles' or, split from the
         config, its left and right struts on both axles."""
         if self.axles is not None:
-            (fl, fr), (rl, rr) = (a.struts() for a in self.axles)
-            return (fl, fr, rl, rr)
+            return tuple(s for a in self.axles for s in a.struts())
         left, right = Strut.from_config(self.config, 0), Strut.from_config(self.config, 1)
         return (left, right, left, right)
 
     def station_positions(self) -> FloatArray:
         """(x, y) [m] of each station's strut from the c.g.: x forward, y to the right."""
         v = self.to_design().vehicle
-        a, b = v.cg_to_front, v.wheelbase - v.cg_to_front
-        (fl, fr), (rl, rr) = (tuple(ax.strut_half_track) for ax in v.axles)
-        return np.array([[a, -fl], [a, fr], [-b, -rl], [-b, rr]])
+        x = v.cg_to_front - self.axle_distances()
+        return np.array([[xa, sign * ax.strut_half_track[side]] for xa, ax in zip(x, v.axles)
+                         for side, sign in ((0, -1.0), (1, 1.0))])
 
-    def struts_per_station(self) -> Tuple[int, int, int, int]:
-        """N_u of each station (FL, FR, RL, RR): the identical struts it stands for."""
-        front, rear = (ax.struts_per_station for ax in self.to_design().vehicle.axles)
-        return (front, front, rear, rear)
+    def struts_per_station(self) -> Tuple[int, ...]:
+        """N_u of each station: the identical struts it stands for."""
+        return tuple(ax.struts_per_station for ax in self.to_design().vehicle.axles for _ in range(2))
 
     def unsprung_mass(self) -> float:
-        """kg, both axles'."""
+        """kg, every axle's."""
         return float(sum(ax.mass for ax in self.to_design().vehicle.axles))
 
     def __reduce__(self) -> Tuple[Callable[[Dict[str, object]], FullVehicle], Tuple[Dict[str, object]]]:
@@ -232,42 +277,41 @@ def _rebuild(fields: Dict[str, object]) -> FullVehicle:
 
 
 class FullResult(DerivedArrays):
-    """Time histories of a full-vehicle run. q, qd, qdd (n, 7): z_b [m], phi [rad, + lifts the
-    front], theta [rad, + lifts the right], z_f, theta_f, z_r, theta_r about static
-    equilibrium (the body's also by name: bounce, pitch, roll, as on the roll-plane Result);
-    per station (n, 4) in the order FL, FR, RL, RR: z, zd, p1, p2, p3,
+    """Time histories of a full-vehicle run. q, qd, qdd (n, nq): z_b [m], phi [rad, + lifts the
+    front], theta [rad, + lifts the right], then each axle's bounce and roll (two axles: z_f,
+    theta_f, z_r, theta_r) about static equilibrium (the body's also by name: bounce, pitch,
+    roll, as on the roll-plane Result; the columns' names: ``vehicle.coordinates``);
+    per station (n, nstation) in the order of ``vehicle.stations`` (FL, FR, RL, RR on two axles): z, zd, p1, p2, p3,
     gas_volume, orifice_flow, strut_force, stop_force, tyre_force, road, damper_stage, gas_temperature,
     cavitating, in_contact; pipe_flow, pipe_reynolds (n, npipe); fluid_mass (n, ncircuit, compressible);
     hydraulic_state (n, nh, compressible); levelled_volume (n, ncircuit) [m^3]; lateral,
     longitudinal (n,) [m/s^2]; stats; complete and error as hl.Result (on_error="partial");
     warnings: the run's hydrolink.validity.Finding list, as hl.Result's."""
 
-    #: the columns of ``q`` that are angles (validity.detect)
-    _ANGLES = {"body pitch": 1, "body roll": 2, "front axle roll": 4, "rear axle roll": 6}
 
     _ARRAYS = STATES + DERIVED
 
     t: FloatArray  #: (n,) s
-    q: FloatArray  #: (n, 7) z_b [m], phi [rad], theta [rad], z_f [m], theta_f [rad], z_r [m], theta_r [rad]
-    qd: FloatArray  #: (n, 7) their rates
-    qdd: FloatArray  #: (n, 7) their accelerations
-    z: FloatArray  #: (n, 4) m, strut deflection about equilibrium, FL, FR, RL, RR
-    zd: FloatArray  #: (n, 4) m/s, strut velocity
-    p1: FloatArray  #: (n, 4) Pa abs, chamber I
-    p2: FloatArray  #: (n, 4) Pa abs, chamber II
-    p3: FloatArray  #: (n, 4) Pa abs, the station's accumulator
-    gas_volume: FloatArray  #: (n, 4) m^3
-    orifice_flow: FloatArray  #: (n, 4) m^3/s, through the station's damper
-    strut_force: FloatArray  #: (n, 4) N, increment over static
-    stop_force: FloatArray  #: (n, 4) N, the struts' end stops: > 0 extending (bump stop), < 0 (rebound stop)
-    tyre_force: FloatArray  #: (n, 4) N, increment over static
-    road: FloatArray  #: (n, 4) m, road under each wheel
-    damper_stage: IntArray  #: (n, 4) 1, 2 or 3
-    gas_temperature: FloatArray  #: (n, 4) K, the station's accumulator
+    q: FloatArray  #: (n, nq) z_b [m], phi [rad], theta [rad], then each axle's bounce [m] and roll [rad]
+    qd: FloatArray  #: (n, nq) their rates
+    qdd: FloatArray  #: (n, nq) their accelerations
+    z: FloatArray  #: (n, nstation) m, strut deflection about equilibrium, FL, FR, RL, RR
+    zd: FloatArray  #: (n, nstation) m/s, strut velocity
+    p1: FloatArray  #: (n, nstation) Pa abs, chamber I
+    p2: FloatArray  #: (n, nstation) Pa abs, chamber II
+    p3: FloatArray  #: (n, nstation) Pa abs, the station's accumulator
+    gas_volume: FloatArray  #: (n, nstation) m^3
+    orifice_flow: FloatArray  #: (n, nstation) m^3/s, through the station's damper
+    strut_force: FloatArray  #: (n, nstation) N, increment over static
+    stop_force: FloatArray  #: (n, nstation) N, the struts' end stops: > 0 extending (bump stop), < 0 (rebound stop)
+    tyre_force: FloatArray  #: (n, nstation) N, increment over static
+    road: FloatArray  #: (n, nstation) m, road under each wheel
+    damper_stage: IntArray  #: (n, nstation) 1, 2 or 3
+    gas_temperature: FloatArray  #: (n, nstation) K, the station's accumulator
     pipe_flow: FloatArray  #: (n, npipe) m^3/s, each interconnecting pipe's flow
     pipe_reynolds: FloatArray  #: (n, npipe) -, its Reynolds number
-    cavitating: BoolArray  #: (n, 4) a chamber below the vapour pressure
-    in_contact: BoolArray  #: (n, 4) the tyre touches the road (total tyre force > 0)
+    cavitating: BoolArray  #: (n, nstation) a chamber below the vapour pressure
+    in_contact: BoolArray  #: (n, nstation) the tyre touches the road (total tyre force > 0)
     fluid_mass: FloatArray  #: (n, ncircuit) kg, fluid in each circuit (compressible; n x 0 otherwise)
     hydraulic_state: FloatArray  #: (n, nh) the compressible model's hydraulic states (n x 0 otherwise)
     levelled_volume: FloatArray  #: (n, ncircuit) m^3, fluid the levelling valves pumped in
@@ -276,9 +320,9 @@ class FullResult(DerivedArrays):
 
     def __init__(self, raw: _core.Result, vehicle: FullVehicle, method: str, fidelity: str,
                  inputs: Optional[RunInputs] = None, emit: bool = False):
-        # inputs: the run's (model, road, lateral, longitudinal, rear_road, rear_delay); emit:
+        # inputs: the run's (model, road, lateral, longitudinal, rear_road, axle_delays); emit:
         # as hl.Result's.
-        self._hold(raw, inputs or (vehicle.model, None, None, None, None, 0.0), vehicle.label if emit else None)
+        self._hold(raw, inputs or (vehicle.model, None, None, None, None, ()), vehicle.label if emit else None)
         self.stats = _run_stats(raw.stats, method, fidelity)  #: the solver's counters and wall time
         self.vehicle = vehicle  #: the vehicle that ran
         self.fidelity = fidelity  #: "incompressible" or "compressible"
@@ -287,8 +331,16 @@ class FullResult(DerivedArrays):
         self.error: Optional[SimulationError] = None if self.complete else _simulation_error(
             raw.failure_message, raw.failure_t, raw.failure_flag, raw.failure_state)
 
+    @property
+    def _angles(self) -> Dict[str, int]:
+        """The columns of ``q`` that are angles, by name (validity.detect)."""
+        angles = {"body pitch": 1, "body roll": 2}
+        for a, name in enumerate(self.vehicle.axle_names):
+            angles[f"{name} axle roll"] = 4 + 2 * a
+        return angles
+
     def _findings(self) -> List[validity.Finding]:
-        return validity.detect(self, self.vehicle.config, angles=self._ANGLES, stations=STATIONS,
+        return validity.detect(self, self.vehicle.config, angles=self._angles, stations=self.vehicle.stations,
                                struts=self.vehicle.station_struts(), inputs=self._run_inputs())
 
     # The same names as the roll-plane Result's: bounce, roll.
@@ -326,9 +378,10 @@ def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = N
                   max_steps: int = 200_000, max_step: float = 0.0, y0: Optional[npt.ArrayLike] = None,
                   fidelity: str = "incompressible", on_error: str = "raise", outputs: Outputs = "states") -> FullResult:
     """Integrate the full vehicle from static equilibrium (or ``y0``). ``road``: the input
-    under the front wheels (left, right); the rear wheels get ``rear_road``, or the front road
-    delayed by wheelbase / ``speed`` [m/s] (None or 0 speed with no rear road: the rear
-    wheels see the front road at the same time). ``lateral``, ``longitudinal``: accelerations
+    under the front wheels (left, right); every axle behind gets ``rear_road`` (delayed behind
+    the second axle by its distance over ``speed``), or the front road delayed by its distance
+    behind the front axle over ``speed`` [m/s] (None speed: every axle sees its road at the
+    same time). ``lateral``, ``longitudinal``: accelerations
     (a_x < 0 brakes). Otherwise as hl.simulate, also ``on_error="partial"`` and the one
     hl.ModelValidityWarning for a run whose assumptions broke (``res.warnings``)."""
     if not isinstance(vehicle, FullVehicle):
@@ -337,11 +390,11 @@ def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = N
                           ("lateral", lateral, excitation.AccelerationInput), ("longitudinal", longitudinal, excitation.AccelerationInput)):
         if v is not None and not isinstance(v, kind):
             raise ValueError(f"{name}: expected an input from hl.excitation, got {type(v).__name__}")
-    delay = 0.0
+    delays: Tuple[float, ...] = ()
     if speed is not None:
         if isinstance(speed, bool) or not isinstance(speed, (int, float)) or not math.isfinite(speed) or speed <= 0:
             raise ValueError(f"speed: expected a finite speed > 0 m/s, got {speed!r}")
-        delay = vehicle.wheelbase / float(speed)
+        delays = tuple(float(d) / float(speed) for d in vehicle.axle_distances())
     fid = fidelity_code(fidelity)
     method = method or default_method(fidelity)
     check_method(method, fidelity)
@@ -355,19 +408,24 @@ def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = N
     names = output_names(outputs)
     y = [] if y0 is None else [float(v) for v in np.asarray(y0, dtype=float).ravel()]
     raw = _core.simulate(vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, ON_ERROR[on_error], fid,
-                         longitudinal=longitudinal, rear_road=rear_road, rear_delay=delay, outputs=names)
-    res = FullResult(raw, vehicle, method, fidelity, (vehicle.model, road, lateral, longitudinal, rear_road, delay),
+                         longitudinal=longitudinal, rear_road=rear_road, axle_delays=list(delays), outputs=names)
+    res = FullResult(raw, vehicle, method, fidelity, (vehicle.model, road, lateral, longitudinal, rear_road, delays),
                      emit=True)
     if names is None:  # every array recorded: the findings cost nothing more (else on access)
         res._found(stacklevel=2)
     return res
 
 
-#: Modal strut-deflection patterns (FL, FR, RL, RR) with the axles held: body bounce,
-#: pitch and roll are the columns of the strut kinematics; warp lifts FL and RR.
+#: Modal strut-deflection patterns (per station) with the axles held: body bounce, pitch
+#: and roll are the columns of the strut kinematics; warp extends the left struts and
+#: compresses the right ones in proportion to their axle's distance from the axles' mean
+#: position, by +-1/2 at the front (two axles: FL and RR extend, FR and RL compress).
 def _patterns(vehicle: FullVehicle) -> Dict[str, FloatArray]:
     j = np.asarray(vehicle.model.strut_kinematics)
-    return {"bounce": j[:, 0], "pitch": j[:, 1], "roll": j[:, 2], "warp": np.array([1.0, -1.0, -1.0, 1.0]) / 2.0}
+    x = -vehicle.axle_distances()
+    along = (x - x.mean()) / (x[0] - x.mean())
+    warp = np.ravel(np.column_stack([along, -along])) / 2.0
+    return {"bounce": j[:, 0], "pitch": j[:, 1], "roll": j[:, 2], "warp": warp}
 
 
 #: Units of :func:`mode_properties`' (stiffness, damping) per mode.
@@ -384,7 +442,7 @@ def mode_properties(vehicle: FullVehicle, velocity: float = 0.1) -> Dict[str, Di
     m = vehicle.model
     z = list(m.equilibrium.deflection)
     units = np.array(vehicle.struts_per_station(), dtype=float)
-    st0 = m.strut_state(z, [0.0] * 4)
+    st0 = m.strut_state(z, [0.0] * len(z))
     f0, k = st0.force, st0.dforce_dz
     out: Dict[str, Dict[str, float]] = {}
     for mode, v in _patterns(vehicle).items():

@@ -28,9 +28,12 @@ def _stop_default(name: str) -> float:
 #: The strut fields the C++ StrutParams has (all but the damper).
 STRUT_FIELDS = ("head_area", "rod_side_area", "gas_volume", "static_pressure", "orifice_area", "bump_travel",
                 "rebound_travel", "stop_stiffness", "stop_cubic_stiffness", "stop_damping")
-#: The wheel stations, in the order of every per-station array and of the C++ netlist's
-#: struts: front left, front right, rear left, rear right.
+#: The wheel stations of a two-axle vehicle (axles named front and rear), in the order of
+#: every per-station array and of the C++ netlist's struts: front left, front right, rear
+#: left, rear right. A vehicle's own: ``FullVehicle.stations`` (each axle's initial and L, R).
 STATIONS = ("FL", "FR", "RL", "RR")
+#: The axles' names of a vehicle whose axles have none, by number of axles.
+DEFAULT_AXLE_NAMES = {2: ("front", "rear"), 3: ("front", "middle", "rear"), 4: ("front", "second", "third", "rear")}
 #: A station's chambers: "head" is chamber II (A_2), "rod" chamber I (the annulus, A_1).
 CHAMBERS = {"head": _core.ChamberKind.head, "rod": _core.ChamberKind.rod}
 #: How a chamber joins its parent: "orifice" (its station's damper) or "pipe" (laminar, eq 2.38).
@@ -112,10 +115,21 @@ class Axle:
     struts_per_station: int = 2  #: -, identical struts at each wheel station, an integer in [1, 1000]
     anti_roll_stiffness: float = 0.0  #: N m/rad, the bar between body and this axle, >= 0
     strut: StrutChoice = Strut()  #: -, the strut type at both stations, or a (left, right) pair
+    #: -, the axle's name (a vehicle file's [axle.<name>]; its initial names the stations: front -> FL, FR;
+    #: "": the vehicle's default, front and rear on two axles, front, middle, rear on three)
+    name: str = ""
+    #: m, behind the first axle: an axle between the first and the last only (None there: not placed);
+    #: the first is at 0, the last at the vehicle's wheelbase
+    position: Optional[float] = None
 
     def __post_init__(self) -> None:
         for k in ("mass", "roll_inertia", "anti_roll_stiffness"):
             object.__setattr__(self, k, _number(k, getattr(self, k)))
+        if not isinstance(self.name, str) or (self.name and not self.name[0].isalpha()):
+            raise ValueError(f"name: expected a name starting with a letter (its initial names the stations), "
+                             f"got {self.name!r}")
+        if self.position is not None:
+            object.__setattr__(self, "position", _number("position", self.position))
         for k in ("tyre_stiffness", "tyre_damping", "strut_half_track", "tyre_half_track"):
             object.__setattr__(self, k, _pair(k, getattr(self, k)))
         n = self.struts_per_station
@@ -128,7 +142,8 @@ class Axle:
             object.__setattr__(self, "strut", s[0] if s[0] == s[1] else (s[0], s[1]))
         elif not isinstance(s, Strut):
             raise ValueError(f"strut: expected a hl.Strut or a (left, right) pair of them, got {s!r}")
-        plausibility.check_fields("Axle", ((f.name, getattr(self, f.name)) for f in dataclasses.fields(self)))
+        plausibility.check_fields("Axle", ((f.name, getattr(self, f.name)) for f in dataclasses.fields(self)
+                                           if f.name not in ("name", "position")))
 
     def struts(self) -> Tuple[Strut, Strut]:
         """(left, right) strut."""
@@ -164,12 +179,17 @@ class Axle:
         return a
 
 
-def _chamber(name: str, value: object) -> Tuple[int, str]:
+def _chamber(name: str, value: object, stations: Optional[Sequence[str]] = None) -> Tuple[str, str]:
+    """(station, kind) of a chamber "FL.head"; with ``stations`` (the vehicle's) the station
+    must be one of them."""
     station, _, kind = str(value).partition(".")
-    if not isinstance(value, str) or station not in STATIONS or kind not in CHAMBERS:
-        raise ValueError(f"{name}: expected '<station>.<chamber>' with station one of {', '.join(STATIONS)} and "
+    well_formed = (isinstance(value, str) and len(station) == 2 and station[0].isupper() and station[1] in "LR"
+                   and kind in CHAMBERS)
+    if not well_formed or (stations is not None and station not in stations):
+        among = f"one of {', '.join(stations)}" if stations is not None else "an axle's initial and L or R"
+        raise ValueError(f"{name}: expected '<station>.<chamber>' with station {among} and "
                          f"chamber 'head' or 'rod' (e.g. 'FL.head'), got {value!r}")
-    return STATIONS.index(station), kind
+    return station, kind
 
 
 @dataclass(frozen=True)
@@ -178,7 +198,7 @@ class Node:
     II of the front-left struts) or "RR.rod" (chamber I); ``parent`` "accumulator" or an
     earlier node's chamber; ``link`` "orifice" (the station's damper) or "pipe"."""
 
-    chamber: str  #: -, "<station>.<head|rod>", station one of FL, FR, RL, RR
+    chamber: str  #: -, "<station>.<head|rod>", station one of the vehicle's (FL, FR, RL, RR on two axles)
     parent: str = "accumulator"  #: -, "accumulator" or the chamber of an earlier node of the circuit
     link: str = "orifice"  #: -, "orifice" (the damper of this chamber's station) or "pipe"
     pipe_length: float = 1.5  #: m, of a pipe link, > 0
@@ -226,25 +246,26 @@ class Circuit:
         plausibility.check_fields("Circuit", ((k, getattr(self, k)) for k in ("gas_volume", "gas_pressure")))
 
     @property
-    def first_station(self) -> int:
-        """The station (0 FL .. 3 RR) of the first node's chamber: the strut whose charge the
+    def first_station(self) -> str:
+        """The station (e.g. "FL") of the first node's chamber: the strut whose charge the
         circuit takes where it has none of its own."""
         return _chamber("chamber", self.nodes[0].chamber)[0]
 
-    def charge(self, struts: Sequence[Strut]) -> Tuple[float, float]:
-        """(gas_volume, gas_pressure) of the accumulator; ``struts``: the vehicle's four
-        station struts (FL, FR, RL, RR), for a charge the circuit takes from its first strut."""
-        first = struts[self.first_station]
+    def charge(self, struts: Sequence[Strut], stations: Sequence[str] = STATIONS) -> Tuple[float, float]:
+        """(gas_volume, gas_pressure) of the accumulator; ``struts``: the vehicle's station
+        struts in the order of ``stations``, for a charge the circuit takes from its first strut."""
+        first = struts[list(stations).index(_chamber("chamber", self.nodes[0].chamber, stations)[0])]
         return (first.gas_volume if self.gas_volume is None else self.gas_volume,
                 first.static_pressure if self.gas_pressure is None else self.gas_pressure)
 
-    def to_core(self, struts: Sequence[Strut]) -> _core.Circuit:
+    def to_core(self, struts: Sequence[Strut], stations: Sequence[str] = STATIONS) -> _core.Circuit:
         c = _core.Circuit()
-        c.gas_volume, c.gas_pressure = self.charge(struts)
+        c.gas_volume, c.gas_pressure = self.charge(struts, stations)
         order = [n.chamber for n in self.nodes]
         nodes = []
-        for n in self.nodes:
-            station, kind = _chamber("chamber", n.chamber)
+        for i, n in enumerate(self.nodes):
+            name, kind = _chamber(f"nodes[{i}].chamber", n.chamber, stations)
+            station = list(stations).index(name)
             cn = _core.CircuitNode()
             ref = _core.ChamberRef()
             ref.strut, ref.kind = station, CHAMBERS[kind]

@@ -63,11 +63,13 @@ MANOEUVRES = ("braking", "acceleration", "turn", "lane-change", "combined", "twi
 
 def _tyre_offsets(vehicle: Union[Config, FullVehicle]) -> Tuple[Tuple[float, float], Tuple[float, float]]:
     """OpenCRG lateral offsets (v_left, v_right) [m] of the front and rear wheel tracks: the
-    tyres' half tracks, left positive (a roll-plane vehicle: its one axle twice)."""
+    tyres' half tracks, left positive (a roll-plane vehicle: its one axle twice; more than two
+    axles: the axles behind the first on the last axle's tracks)."""
     if isinstance(vehicle, Config):
         left, right = vehicle.to_design().vehicle.tyre_half_track
         return (left, -right), (left, -right)
-    (fl, fr), (rl, rr) = (tuple(a.tyre_half_track) for a in vehicle.to_design().vehicle.axles)
+    axles = vehicle.to_design().vehicle.axles
+    (fl, fr), (rl, rr) = tuple(axles[0].tyre_half_track), tuple(axles[-1].tyre_half_track)
     return (fl, -fr), (rl, -rr)
 
 
@@ -79,8 +81,8 @@ def road_file(path: PathLike, vehicle: Union[Config, FullVehicle], speed: Option
     ``path``: an OpenCRG surface (``.crg``: each axle's wheel tracks sampled at the
     vehicle's tyre half tracks, every ``increment`` m) or else a CSV road profile
     (hl.roads.load_csv; ``units`` for the columns the header gives none). A distance
-    profile is met at ``speed``; on a full vehicle the rear axle meets the road
-    wheelbase / ``speed`` later (a time record too). t_end: when the front wheels reach the
+    profile is met at ``speed``; on a full vehicle each axle behind meets the road its
+    distance behind the front axle / ``speed`` later (a time record too). t_end: when the front wheels reach the
     record's end. A roll-plane vehicle takes a time record without a speed (``speed=None``)."""
     p = Path(path)
     offsets = _tyre_offsets(vehicle)
@@ -102,14 +104,14 @@ def road_file(path: PathLike, vehicle: Union[Config, FullVehicle], speed: Option
     if isinstance(vehicle, FullVehicle):
         assert speed is not None
         if p.suffix.lower() == ".crg" and offsets[1] != offsets[0]:
-            # the rear wheels run on their own tracks, wheelbase / speed later; before that
-            # they stand on the first cross section, as simulate_full holds a delayed road
+            # the axles behind run on the rear tracks, the second axle its distance / speed
+            # later (simulate_full delays the axles behind it from there); before that they
+            # stand on the first cross section, as simulate_full holds a delayed road
             rear = roads.load_crg(p, offsets[1], increment)
-            t_rear = np.concatenate(([0.0], rear.times(speed) + vehicle.wheelbase / speed))
+            t_rear = np.concatenate(([0.0], rear.times(speed) + vehicle.axle_distances()[1] / speed))
             inputs["rear_road"] = excitation.sampled_road(t_rear, np.r_[rear.left[0], rear.left],
                                                           np.r_[rear.right[0], rear.right])
-        else:
-            inputs["speed"] = speed  # simulate_full delays the front road by wheelbase / speed
+        inputs["speed"] = speed  # simulate_full delays each axle's road by its distance / speed
     return inputs, float(times[-1])
 
 

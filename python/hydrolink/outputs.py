@@ -48,8 +48,8 @@ def output_names(outputs: object) -> Optional[List[str]]:
 
 
 #: The run's model and inputs, as derive() takes them: (model, road, lateral, longitudinal,
-#: rear_road, rear_delay).
-RunInputs = Tuple[_core.VehicleModel, object, object, object, object, float]
+#: rear_road, axle_delays: one per axle, s, or none).
+RunInputs = Tuple[_core.VehicleModel, object, object, object, object, Tuple[float, ...]]
 
 
 class DerivedArrays:
@@ -85,8 +85,8 @@ class DerivedArrays:
         if "_raw" not in self.__dict__ or all(name in self.__dict__ for name in self._ARRAYS):
             return
         raw: _core.Result = self.__dict__["_raw"]
-        model, road, lateral, longitudinal, rear_road, rear_delay = self.__dict__["_inputs"]
-        raw.derive(model, list(DERIVED), road, lateral, longitudinal, rear_road, rear_delay)
+        model, road, lateral, longitudinal, rear_road, axle_delays = self.__dict__["_inputs"]
+        raw.derive(model, list(DERIVED), road, lateral, longitudinal, rear_road, list(axle_delays))
         self._take()
         if self.__dict__.get("_emit_as") is not None:
             self._found(stacklevel=stacklevel + 1)

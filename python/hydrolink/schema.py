@@ -187,7 +187,7 @@ BODY = _table(
     _p("pitch_inertia", "kg m^2", None, "body pitch inertia (absent: m L^2 / 12 of body_length)", POSITIVE,
        (100.0, 2e6, "a car's (~1500) to a loaded coach's")),
     _p("body_length", "m", 11.0, "for the default pitch inertia", POSITIVE, (2.0, 25.0, "a city car to an articulated bus")),
-    _p("wheelbase", "m", REQUIRED, "front to rear axle", POSITIVE,
+    _p("wheelbase", "m", REQUIRED, "first axle to last", POSITIVE,
        (1.5, 15.0, "a city car's (~2.3 m) to a long coach's (the default 6 m)")),
     _p("cg_to_front", "m", None, "a: c.g. behind the front axle, < wheelbase (absent: wheelbase / 2)", POSITIVE,
        (0.2, 15.0, "as wheelbase")),
@@ -225,7 +225,10 @@ HYDRAULICS = _table(
 )
 
 AXLE = _table(
-    "axle.*", "one beam axle ([axle.front], [axle.rear]) with its two wheel stations",
+    "axle.*", "one beam axle with its two wheel stations, front first ([axle.front], [axle.rear]; 2 to 4 axles, "
+    "their names' initials naming the stations: FL, FR, ...)",
+    _p("position", "m", None, "behind the first axle, of an axle between the first and the last (the first is at 0, "
+       "the last at body.wheelbase)", POSITIVE, (0.5, 15.0, "a tandem's leading axle ~1.3 m ahead of its trailing one")),
     _p("mass", "kg", REQUIRED, "unsprung mass of the axle", POSITIVE, (10.0, 2e4, "a car's axle (~50 kg) to a truck's tandem; "
                                                                        "the thesis 3616 kg")),
     _p("roll_inertia", "kg m^2", REQUIRED, "axle roll inertia about its centre", POSITIVE,
@@ -408,7 +411,7 @@ API_FIELDS: Dict[str, Dict[str, str]] = {
                     "cg_to_front": "body.cg_to_front", "body_length": "body.body_length",
                     "pitch_centre_height": "body.pitch_centre_height",
                     "levelling_time_constant": "hydraulics.levelling_time_constant"},
-    "Axle": {k: f"axle.*.{k}" for k in AXLE.params if k != "strut"},
+    "Axle": {k: f"axle.*.{k}" for k in AXLE.params if k not in ("strut", "position")},
     "Strut": {k: f"strut.*.{k}" for k in STRUT.params if k != "damper"},
     "Circuit": {"gas_volume": "circuit[].gas_volume", "gas_pressure": "circuit[].gas_pressure"},
     "Node": {"pipe_length": "circuit[].nodes[].pipe_length", "pipe_diameter": "circuit[].nodes[].pipe_diameter"},

@@ -136,10 +136,10 @@ class Result(DerivedArrays):
 
     def __init__(self, raw: _core.Result, config: Config, method: str, fidelity: str = "incompressible",
                  inputs: Optional[RunInputs] = None, emit: bool = False):
-        # inputs: the run's (model, road, lateral, longitudinal, rear_road, rear_delay), to
+        # inputs: the run's (model, road, lateral, longitudinal, rear_road, axle_delays), to
         # derive the arrays the run did not record; emit: the findings are emitted when found
         # (hl.simulate's result; a batch's never).
-        self._hold(raw, inputs or (config.model, None, None, None, None, 0.0), config.name if emit else None)
+        self._hold(raw, inputs or (config.model, None, None, None, None, ()), config.name if emit else None)
         self.fidelity = fidelity  #: "incompressible" or "compressible"
         #: names of hydraulic_state's columns (compressible; () otherwise)
         self.hydraulic_state_names: Tuple[str, ...] = (tuple(config.model.hydraulic_state_names)
@@ -319,7 +319,7 @@ def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
                           fidelity=fidelity, outputs=outputs)
     model, road_in, lateral_in, times, options, y0, fid, names = args
     res = Result(_core.simulate(model, road_in, lateral_in, times, options, y0, code, fid, outputs=names), config,
-                 method or default_method(fidelity), fidelity, (model, road_in, lateral_in, None, None, 0.0), emit=True)
+                 method or default_method(fidelity), fidelity, (model, road_in, lateral_in, None, None, ()), emit=True)
     if names is None:  # every array recorded: the findings cost nothing more (else on access)
         res._found(stacklevel=2)
     return res

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
-from . import config as _config, dampers as _dampers, plausibility, schema
+from . import _core, config as _config, dampers as _dampers, plausibility, schema
 from .validity_warning import ModelValidityWarning
 from .compressible import CompressibleHydraulics
 from .config import Config
@@ -510,7 +510,7 @@ def unused_keys(vehicle: Vehicle, strut_names: Optional[Mapping[str, Strut]] = N
             out[f"{kp}.orifice_area"] = "its damper is not 'fixed' (a multi-stage valve's stage1_area is its orifice)"
         out.update(_unused_stops(strut, kp))
         if layout == CUSTOM:
-            takes = [ci for ci in circuits if stations[ci.first_station] == strut]
+            takes = [ci for ci in circuits if stations[vehicle.stations.index(ci.first_station)] == strut]
             for key, own in (("gas_volume", "gas_volume"), ("static_pressure", "gas_pressure")):
                 if not any(getattr(ci, own) is None for ci in takes):
                     out[f"{kp}.{key}"] = (f"every circuit that starts at a {name} strut gives its own {own}" if takes
@@ -638,14 +638,23 @@ def _read_full(r: _Reader, data: Mapping[str, Any]) -> FullVehicle:
         except ValueError as e:
             raise r.error(f"{kp}.{_field_key(str(e), '')}", str(e)) from None
     axles_data = r.table(_need(r, data, "axle"), "axle")
-    r.check_keys(axles_data, ["front", "rear"], "axle")
+    if not 2 <= len(axles_data) <= _core.MAX_AXLES:
+        raise r.error("axle", f"{len(axles_data)} [axle.<name>] tables: expected 2 to {_core.MAX_AXLES}, front first "
+                      f"(e.g. [axle.front], [axle.rear])")
     axles = []
-    station_struts: List[str] = []  # the strut type's name at FL, FR, RL, RR
-    for pos in ("front", "rear"):
+    station_struts: List[str] = []  # the strut type's name at each station
+    for i, pos in enumerate(axles_data):
         kp = f"axle.{pos}"
-        if pos not in axles_data:
-            raise r.error(kp, "missing (expected the [axle.front] and [axle.rear] tables)")
-        vals = r.values(r.table(axles_data[pos], kp), AXLE, kp)
+        t = r.table(axles_data[pos], kp)
+        middle = 0 < i < len(axles_data) - 1
+        if "position" in t and not middle:
+            raise r.error(f"{kp}.position", f"given for the {'first' if i == 0 else 'last'} axle, which is at "
+                          f"{'0' if i == 0 else 'body.wheelbase'} (only an axle between them has a position)")
+        if middle and "position" not in t:
+            raise r.error(f"{kp}.position", "missing: an axle between the first and the last is placed by its "
+                          "distance behind the first [m]")
+        vals = r.values(t, AXLE, kp)
+        vals["name"] = pos
         choice = vals["strut"]
         station_struts.extend(choice if isinstance(choice, list) else [choice, choice])
         vals["strut"] = _strut_choice(r, choice, struts, f"{kp}.strut")
@@ -673,10 +682,10 @@ def _read_full(r: _Reader, data: Mapping[str, Any]) -> FullVehicle:
                            cg_to_front=body["cg_to_front"], body_length=body["body_length"],
                            pitch_inertia=body["pitch_inertia"], pitch_centre_height=body["pitch_centre_height"],
                            body_mass=body["mass"], levelling_time_constant=hyd["levelling_time_constant"],
-                           name=top["name"], axles=(axles[0], axles[1]), circuits=circuits)
+                           name=top["name"], axles=tuple(axles), circuits=circuits)
 
     def key_of(message: str) -> str:
-        return _full_key(message, station_struts)
+        return _full_key(message, station_struts, list(axles_data))
 
     vehicle: FullVehicle = _build(r, make, key_of)
     unused = unused_keys(vehicle, struts)
@@ -747,14 +756,15 @@ def _roll_plane_equivalent(name: str, body: Mapping[str, Any], env: Mapping[str,
                 pipe_diameter=hyd["pipe_diameter"], compressible=comp, **fluid)
 
 
-def _full_key(message: str, station_struts: Sequence[str]) -> str:
+def _full_key(message: str, station_struts: Sequence[str], axle_names: Sequence[str]) -> str:
     """The key path of a full-vehicle error from the core's field name: "head_area[FL]" is
     the strut type's at FL, "rear.mass" the rear axle's."""
-    m = re.match(r"(\w+)\[(FL|FR|RL|RR)\]", message)
-    if m:
-        return f"strut.{station_struts[STATIONS.index(m.group(2))]}.{m.group(1)}"
-    m = re.match(r"(front|rear)\.(\w+)", message)
-    if m:
+    stations = _core.station_names(list(axle_names))
+    m = re.match(r"(\w+)\[([A-Z][LR])\]", message)
+    if m and m.group(2) in stations:
+        return f"strut.{station_struts[stations.index(m.group(2))]}.{m.group(1)}"
+    m = re.match(r"(\w+)\.(\w+)", message)
+    if m and m.group(1) in axle_names:
         return f"axle.{m.group(1)}.{m.group(2)}"
     if message.startswith("netlist") or message.startswith("circuit"):
         return "circuit"
@@ -838,9 +848,10 @@ def _full_document(v: FullVehicle) -> Dict[str, Any]:
     doc["strut"] = {n: dict({k: getattr(s, k) for k in STRUT if k != "damper"}, damper=_damper_doc(s.damper))
                     for s, n in names.items()}
     doc["axle"] = {}
-    for pos, a in zip(("front", "rear"), axles):
+    for pos, a in zip(v.axle_names, axles):
         left, right = a.struts()
-        doc["axle"][pos] = {"mass": a.mass, "roll_inertia": a.roll_inertia,
+        doc["axle"][pos] = {**({} if a.position is None else {"position": a.position}),
+                            "mass": a.mass, "roll_inertia": a.roll_inertia,
                             **{k: _pair_value(getattr(a, k)) for k in ("tyre_stiffness", "tyre_damping",
                                                                        "strut_half_track", "tyre_half_track")},
                             "struts_per_station": a.struts_per_station, "anti_roll_stiffness": a.anti_roll_stiffness,
@@ -856,7 +867,7 @@ def _strut_names(v: FullVehicle) -> Dict[Strut, str]:
     """The full vehicle's strut types and their names in its file: the name each was read
     with (``Strut.name``), else the station where it first stands (FL, FR, RL, RR)."""
     names: Dict[Strut, str] = {}
-    for station, s in zip(STATIONS, v.station_struts()):
+    for station, s in zip(v.stations, v.station_struts()):
         if s not in names:
             names[s] = s.name or station
     return names
@@ -1144,7 +1155,7 @@ def schema_tables() -> str:
     parts += ["### Full-vehicle files (`type = \"full\"`)", "", table("top level", _TOP), table("[body]", FULL_BODY),
               table("[environment]", FULL_ENVIRONMENT), table("[fluid]", FLUID),
               table("[hydraulics]", FULL_HYDRAULICS), table("[strut.<name>]", STRUT),
-              table("[axle.front], [axle.rear]", AXLE), table("[[circuit]]", CIRCUIT),
+              table("[axle.<name>] (2 to 4, front first)", AXLE), table("[[circuit]]", CIRCUIT),
               table("[[circuit]] nodes = [{...}]", NODE),
               "### Both types", "", table("damper: \"fixed\", \"multistage\" or a table with type = \"multistage\"", MULTISTAGE),
               table("damper: a table with type = \"table\" (a measured force-velocity curve)", TABLE),

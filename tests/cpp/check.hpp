@@ -107,7 +107,7 @@ inline hydrolink::VehicleModel model(const std::string& preset) {
 // A half-sine bump of height h [m] under the tyres (gain per side) from `start` [s].
 inline hydrolink::Excitation bump(double h, hydrolink::PerSide gain, double start = 0.1, double duration = 0.2) {
   hydrolink::Excitation ex;
-  ex.road = std::make_shared<hydrolink::HalfSineRoad>(h, duration, start, gain);
+  ex.roads.fill(std::make_shared<hydrolink::HalfSineRoad>(h, duration, start, gain));
   return ex;
 }
 // A rotation at a varying rate with a known solution, for the explicit steppers' tests:

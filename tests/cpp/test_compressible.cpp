@@ -31,7 +31,7 @@ Design everything() {
 }
 Excitation bump(double h) {
   Excitation ex;
-  ex.road = std::make_shared<HalfSineRoad>(h, 0.2, 0.1, PerSide{1.0, -1.0});
+  ex.roads.fill(std::make_shared<HalfSineRoad>(h, 0.2, 0.1, PerSide{1.0, -1.0}));
   return ex;
 }
 SolverOptions bdf(double rtol = 1e-8) {

@@ -130,7 +130,7 @@ TEST(a_multistage_ic3_runs_and_reports_its_stages) {
   for (auto& s : d.dampers) s.kind = DamperKind::kMultiStage;
   const VehicleModel m(build_params(d));
   Excitation ex;
-  ex.road = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.1, PerSide{1.0, -1.0});
+  ex.roads.fill(std::make_shared<HalfSineRoad>(0.05, 0.2, 0.1, PerSide{1.0, -1.0}));
   const Result r = simulate(m, ex, check::grid(2.0, 0.001), SolverOptions{});
   CHECK(r.q.allFinite());
   CHECK(r.damper_stage.maxCoeff() == 3 && r.damper_stage.minCoeff() == 1);

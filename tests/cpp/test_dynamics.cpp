@@ -23,7 +23,7 @@ RowMatrix linear_response(const VehicleModel& m, const Excitation& ex, const std
   const Eigen::Matrix4d minv = lin.mass.inverse();
   auto f = [&](double tt, const Eigen::Matrix<double, 8, 1>& y) {
     PerSide x{0, 0}, xd{0, 0};
-    ex.road->evaluate(tt, x, xd);
+    ex.roads[0]->evaluate(tt, x, xd);
     const Eigen::Vector2d xv(x[0], x[1]), xdv(xd[0], xd[1]);
     Eigen::Matrix<double, 8, 1> d;
     d.head<4>() = y.tail<4>();

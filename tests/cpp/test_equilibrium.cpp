@@ -108,7 +108,7 @@ TEST(analytic_jacobian_matches_central_differences) {
     d.vehicle.anti_roll_stiffness = 1e5;
     const VehicleModel m(build_params(d));
     Excitation ex;
-    ex.road = std::make_shared<HalfSineRoad>(0.03, 0.2, 0.0, PerSide{1.0, -0.5});
+    ex.roads.fill(std::make_shared<HalfSineRoad>(0.03, 0.2, 0.0, PerSide{1.0, -0.5}));
     auto ws = m.make_workspace();
     const double y[kNy] = {0.01, 0.005, -0.003, 0.001, 0.1, -0.05, 0.2, 0.3};
     double jac[kNy * kNy];

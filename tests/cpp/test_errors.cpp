@@ -158,7 +158,7 @@ TEST(a_one_metre_bump_ends_in_a_result_or_a_clear_error) {
   for (const auto& name : preset_names()) {
     const VehicleModel m = check::model(name);
     Excitation ex;
-    ex.road = std::make_shared<HalfSineRoad>(1.0, 0.1, 0.1, PerSide{1.0, -1.0});
+    ex.roads.fill(std::make_shared<HalfSineRoad>(1.0, 0.1, 0.1, PerSide{1.0, -1.0}));
     try {
       const Result r = simulate(m, ex, check::grid(1.0, 0.01), SolverOptions{});
       CHECK(r.q.allFinite() && r.p2.allFinite() && r.qdd.allFinite());
@@ -172,7 +172,7 @@ TEST(a_one_metre_bump_ends_in_a_result_or_a_clear_error) {
 TEST(too_much_work_names_the_flag) {
   const VehicleModel m = check::model("IC-3");
   Excitation ex;
-  ex.road = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.0, PerSide{1.0, -1.0});
+  ex.roads.fill(std::make_shared<HalfSineRoad>(0.05, 0.2, 0.0, PerSide{1.0, -1.0}));
   SolverOptions o;
   o.method = Method::kAdams;  // CVODE's flag (the default method's is RK_TOO_MUCH_WORK: test_runge_kutta)
   o.max_steps = 5;

@@ -1,8 +1,10 @@
 // Excitations: values, rates against differences, kinks, interpolation, sums.
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "check.hpp"
+#include "hydrolink/inputs/excitation.hpp"
 #include "hydrolink/inputs/half_sine.hpp"
 #include "hydrolink/inputs/sampled.hpp"
 
@@ -72,8 +74,28 @@ TEST(sums_add_and_collect_kinks) {
   s.evaluate(0.55, x, xd);
   CHECK_NEAR(x[1], 0.02, 1e-15);
   Excitation ex;
-  ex.road = std::make_shared<RoadSum>(std::vector<std::shared_ptr<const RoadInput>>{a, b});
+  ex.roads.fill(std::make_shared<RoadSum>(std::vector<std::shared_ptr<const RoadInput>>{a, b}));
   CHECK(ex.kinks().size() == 4);
 }
 
 TEST_MAIN()
+
+TEST(along_delays_each_axle_and_puts_the_rear_road_behind_the_second) {
+  const auto front = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.1, PerSide{1.0, 1.0});
+  const auto rear = std::make_shared<HalfSineRoad>(0.02, 0.2, 0.1, PerSide{1.0, 1.0});
+  // three axles' delays given; the fourth (absent) axle repeats the last
+  const Excitation ex = Excitation::along(front, nullptr, nullptr, rear, {0.0, 0.3, 0.45});
+  CHECK(ex.roads[0] == front && ex.roads[1] == rear && ex.roads[2] == rear && ex.roads[3] == rear);
+  CHECK(ex.delays[0] == 0.0 && ex.delays[1] == 0.0);
+  CHECK_NEAR(ex.delays[2], 0.15, 1e-15);
+  CHECK_NEAR(ex.delays[3], 0.15, 1e-15);
+  const Excitation plain = Excitation::along(front, nullptr, nullptr, nullptr, {0.0, 0.3});
+  CHECK(plain.roads[3] == front && plain.delays[1] == 0.3 && plain.delays[3] == 0.3);
+  bool refused = false;
+  try {
+    (void)Excitation::along(front, nullptr, nullptr, rear, {0.0, 0.3, 0.2});  // third ahead of the second
+  } catch (const std::invalid_argument&) {
+    refused = true;
+  }
+  CHECK(refused);
+}

@@ -137,7 +137,7 @@ namespace {
 VehicleModel full_ic3() { return VehicleModel(build_full_params(full_preset("IC-3"))); }
 Excitation full_bump(double h, double start, double duration) {
   Excitation ex = check::bump(h, {1.0, -1.0}, start, duration);
-  ex.rear_delay = 0.05;  // the rear axle meets it later
+  ex.delays[1] = 0.05;  // the rear axle meets it later
   return ex;
 }
 }  // namespace
@@ -167,15 +167,11 @@ TEST(full_vehicle_non_finite_right_hand_side_is_named) {
                     "not finite");
 }
 
-TEST(one_axle_refuses_rear_and_longitudinal_inputs) {
+TEST(one_axle_refuses_a_longitudinal_input) {
   Excitation ex;
   ex.longitudinal = std::make_shared<RoundedStepLateral>(-3.0, 5.0, 0.0);
   CHECK_THROWS_WITH(simulate(check::model("IC-3"), ex, check::grid(0.1, 0.01), SolverOptions{}), std::invalid_argument,
                     "longitudinal");
-  Excitation rear;
-  rear.rear_road = std::make_shared<HalfSineRoad>(0.01, 0.2, 0.0, PerSide{1.0, 1.0});
-  CHECK_THROWS_WITH(simulate(check::model("IC-3"), rear, check::grid(0.1, 0.01), SolverOptions{}),
-                    std::invalid_argument, "rear_road");
 }
 
 TEST(record_evaluations_are_counted) {

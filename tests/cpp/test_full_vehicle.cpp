@@ -101,11 +101,10 @@ TEST(the_one_axle_build_equals_two_identical_axles) {
     auto road = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.1, PerSide{1.0, -0.5});
     auto lat = std::make_shared<LaneChangeLateral>(0.3 * 9.81, 0.3, 1.0, 0.0);
     Excitation ex;
-    ex.road = road;
+    ex.roads.fill(road);
     ex.lateral = lat;
     Excitation fex;
-    fex.road = road;
-    fex.rear_delay = 0.0;  // both axles at once
+    fex.roads.fill(road);
     fex.lateral = lat;
     const std::vector<double> t = check::grid(4.0, 1e-2);
     const Result a = simulate(rp, ex, t, opts());

@@ -68,7 +68,7 @@ double known_error(Method m, double rtol) {
 
 Excitation manoeuvre() {
   Excitation ex;
-  ex.road = std::make_shared<HalfSineRoad>(0.02, 0.2, 1.0, PerSide{1.0, -1.0});
+  ex.roads.fill(std::make_shared<HalfSineRoad>(0.02, 0.2, 1.0, PerSide{1.0, -1.0}));
   ex.lateral = std::make_shared<LaneChangeLateral>(0.3 * 9.80665, 0.3, 1.0, 0.0);
   return ex;
 }

@@ -100,7 +100,7 @@ TEST(a_run_with_the_orifice_table_reproduces_the_fixed_orifice) {
     for (Fidelity f : {Fidelity::kIncompressible, Fidelity::kCompressible}) {
       const VehicleModel mf(build_params(preset(name))), mt(build_params(with_table(preset(name))));
       Excitation ex;
-      ex.road = std::make_shared<HalfSineRoad>(0.05, 0.2, 0.1, PerSide{1.0, -1.0});
+      ex.roads.fill(std::make_shared<HalfSineRoad>(0.05, 0.2, 0.1, PerSide{1.0, -1.0}));
       const std::vector<double> t = check::grid(2.0, 0.002);
       const Result rf = simulate(mf, ex, t, bdf(), {}, OnError::kRaise, f);
       const Result rt = simulate(mt, ex, t, bdf(), {}, OnError::kRaise, f);

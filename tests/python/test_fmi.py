@@ -391,6 +391,43 @@ def test_full_vehicle_co_simulation_equals_simulate_full(bus_fmus: Callable[...,
     assert np.max(np.abs(ref.q[:, 1])) > 1e-4  # the delayed rear bump pitches the body
 
 
+def test_three_axle_co_simulation_equals_simulate_full(tmp_path: Path) -> None:
+    """The shipped three-axle truck: its FMU (FMI 2.0 co-simulation) validates, names its six
+    stations and nine coordinates, and under a left bump that each axle meets after its
+    distance over 10 m/s equals hl.simulate_full at every communication point to 1e-6 of
+    the peak."""
+    truck = hl.load_vehicle("tri-axle")
+    assert isinstance(truck, hl.FullVehicle)
+    path = export_fmu(truck, tmp_path / "tri.fmu", fmi_version="2.0")
+    assert validate_fmu(str(path)) == []
+    names = {v.name for v in read_model_description(str(path)).modelVariables}
+    assert {"road.ML", "road_rate.RR", "p2.MR", "q.theta_3", "vehicle.axle_distance[middle]",
+            "vehicle.axles[middle].mass", "vehicle.struts[RL].head_area", "longitudinal"} <= names
+    speed = 10.0
+    road = hl.excitation.half_sine(0.03, 0.2, 0.05, "left")  # long enough for the master's linear inputs
+    with hl.validity.collecting():
+        ref = hl.simulate_full(truck, road=road, speed=speed, t_end=1.0, dt=1e-3, rtol=1e-10, atol=1e-12)
+
+    def at(t: float) -> dict[str, float]:
+        out = {}
+        for axle, dist in zip("FMR", truck.axle_distances()):
+            tt = t - dist / speed
+            x, xd = road(tt) if tt >= 0 else ((0.0, 0.0), (0.0, 0.0))
+            for i, side in enumerate("LR"):
+                out[f"road.{axle}{side}"], out[f"road_rate.{axle}{side}"] = x[i], xd[i]
+        return out
+
+    checked = [("q.z_b", "q", 0), ("q.phi", "q", 1), ("q.theta", "q", 2), ("q.theta_2", "q", 6),
+               ("z.ML", "z", 2), ("z.RR", "z", 5), ("p2.ML", "p2", 2), ("p3.RL", "p3", 4)]
+    slave = Slave(path, tmp_path)
+    rows = slave.run(ref.t, at, [n for n, _, _ in checked])
+    slave.close()
+    for j, (name, attr, col) in enumerate(checked):
+        want = getattr(ref, attr)[:, col]
+        peak = np.max(np.abs(want - want[0]))
+        assert peak > 0 and np.max(np.abs(rows[:, j] - want)) <= 1e-6 * peak, name
+
+
 def test_full_vehicle_parameters_act_as_replace(bus_fmus: Callable[..., Path], tmp_path: Path) -> None:
     """Body mass and the four orifices set through the FMU, under braking (a_x) and a
     lane change: the run of FullVehicle.replace / config.replace, to 1e-6 of the peak. The

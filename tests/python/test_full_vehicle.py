@@ -111,7 +111,10 @@ def test_self_levelling_restores_height_pitch_and_pressures():
     err_p, err_l = layouts.height_error(passive)[tail].mean(axis=0), layouts.height_error(levelled)[tail].mean(axis=0)
     assert err_p[2] < -0.05 and np.abs(err_l).max() < 1e-3 * abs(err_p[2])
     assert levelled.levelled_volume[-1].sum() > 0  # fluid was pumped in
-    assert levelled.pitch[tail].mean() + levelled.vehicle.model.equilibrium.q[1] == pytest.approx(0.0, abs=1e-5)
+    # Every strut back at design height: the body pitches as the axles do on their loaded
+    # tyres (the tyres touch the road unloaded at the design position), phi = (z_f - z_r) / l.
+    q = levelled.q[tail].mean(axis=0) + np.asarray(levelled.vehicle.model.equilibrium.q)
+    assert q[1] == pytest.approx((q[3] - q[5]) / levelled.vehicle.wheelbase, abs=1e-5)
 
 
 def test_compressible_full_vehicle_agrees_with_the_thesis_fidelity():

@@ -110,19 +110,33 @@ def test_the_core_refuses_what_the_schema_refuses_compressible(field: str) -> No
 # -- the new user's truck ------------------------------------------------------------------
 
 def test_the_new_users_unit_mistakes_each_warn_at_file_line_and_key() -> None:
-    bad = (TRUCK.replace('tyre_stiffness = "900 kN/m"', "tyre_stiffness = 950")  # kN/m meant
-           .replace('pipe_diameter = "16 mm" }', "pipe_diameter = 20 }", 1)     # mm meant
+    bad = (TRUCK.replace('pipe_diameter = "16 mm" }', "pipe_diameter = 20 }", 1)  # mm meant
            .replace('bump_travel = "90 mm"', "bump_travel = 80"))                 # mm meant
     v, messages = _load(bad)
-    expected = [(f"truck.toml:{_line(bad, 'tyre_stiffness = 950')}: axle.front.tyre_stiffness = 950 N/m", "5e+04"),
-                (f"truck.toml:{_line(bad, 'pipe_diameter = 20')}: circuit[0].nodes[1].pipe_diameter = 20 m", "0.1 m"),
+    expected = [(f"truck.toml:{_line(bad, 'pipe_diameter = 20')}: circuit[0].nodes[1].pipe_diameter = 20 m", "0.1 m"),
                 (f"truck.toml:{_line(bad, 'bump_travel = 80')}: strut.rear.bump_travel = 80 m", "0.5 m")]
     for head, bound in expected:
         hit = [m for m in messages if m.startswith(head)]
         assert len(hit) == 1, (head, messages)
         assert "usual range" in hit[0] and "is the unit right?" in hit[0]
-    assert len(messages) == 3, messages  # nothing about a vehicle the user did not write
+    assert len(messages) == 2, messages  # nothing about a vehicle the user did not write
     assert isinstance(v, hl.FullVehicle)
+
+
+def test_a_tyre_in_the_wrong_unit_cannot_carry_the_truck_and_is_named_at_its_line() -> None:
+    """tyre_stiffness = 950 (kN/m meant): the tyres touch the road unloaded at the design
+    position and the solve finds their loads, so a 950 N/m tyre would sink metres under
+    the truck; the build refuses it at the user's line, with the usual-range hint."""
+    bad = TRUCK.replace('tyre_stiffness = "900 kN/m"', "tyre_stiffness = 950")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", hl.ModelValidityWarning)
+        with pytest.raises(vf.VehicleFileError) as e:
+            vf.loads_vehicle(bad, "truck.toml")
+    message = str(e.value)
+    assert message.startswith(f"truck.toml:{_line(bad, 'tyre_stiffness = 950')}: axle.front.tyre_stiffness: "), message
+    assert "tyre by" in message and "is the unit N/m?" in message, message
+    assert message.endswith("outside their usual range (a wrong unit?): axle.front.tyre_stiffness"), message
+    assert any("axle.front.tyre_stiffness = 950 N/m is outside the usual range" in str(w.message) for w in caught)
 
 
 def test_hard_bounds_are_errors_at_the_users_line() -> None:
@@ -299,11 +313,15 @@ def _signature(v: Any) -> List[np.ndarray]:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", hl.ModelValidityWarning)
         for fidelity in available:
+            # A run the solver cannot finish is a result too: its prefix and where it stopped
+            # (the tri-axle truck with a 10 % larger front rod area stops at 0.15 s, compressible).
             if isinstance(v, hl.FullVehicle):
-                res = hl.simulate_full(v, road=road, speed=15.0, t_end=0.4, dt=2e-3, fidelity=fidelity, outputs="all")
+                res = hl.simulate_full(v, road=road, speed=15.0, t_end=0.4, dt=2e-3, fidelity=fidelity, outputs="all",
+                                       on_error="partial")
             else:
-                res = hl.simulate(v, road=road, t_end=0.4, dt=2e-3, fidelity=fidelity, outputs="all")
-            out += [np.asarray(getattr(res, a), float) for a in ("q", "p2", "gas_temperature", "tyre_force")]
+                res = hl.simulate(v, road=road, t_end=0.4, dt=2e-3, fidelity=fidelity, outputs="all",
+                                  on_error="partial")
+            out += [np.asarray(getattr(res, a), float) for a in ("t", "q", "p2", "gas_temperature", "tyre_force")]
             out.append(np.asarray(res.cavitating, float))
     return out
 
@@ -385,11 +403,11 @@ def test_inf_travel_removes_the_end_stop() -> None:
 
 def test_check_prints_every_warning_and_strict_fails(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     path = tmp_path / "truck.toml"
-    path.write_text(TRUCK.replace('tyre_stiffness = "900 kN/m"', "tyre_stiffness = 950")
+    path.write_text(TRUCK.replace('pipe_diameter = "16 mm" }', "pipe_diameter = 20 }", 1)
                     .replace('bump_travel = "90 mm"', "bump_travel = 80"))
     assert cli.main(["check", str(path)]) == cli.OK
     out = capsys.readouterr()
-    assert out.err.count("ModelValidityWarning") == 2 and "axle.front.tyre_stiffness = 950 N/m" in out.err
+    assert out.err.count("ModelValidityWarning") == 2 and "circuit[0].nodes[1].pipe_diameter = 20 m" in out.err
     assert "2 warnings" in out.out
     assert cli.main(["check", "--strict", str(path)]) == cli.BAD_INPUT
     out = capsys.readouterr()
@@ -475,8 +493,8 @@ def test_get_and_replace_by_key_path() -> None:
     # checked as the file would be, naming the path
     with pytest.raises(ValueError, match=r"^replace: axle\.front\.mass = -1 kg: expected > 0 kg$"):
         truck.replace({"axle.front.mass": -1.0})
-    with pytest.warns(hl.ModelValidityWarning, match=r"replace: axle\.front\.tyre_stiffness = 950 N/m is outside"):
-        truck.replace({"axle.front.tyre_stiffness": 950.0})
+    with pytest.warns(hl.ModelValidityWarning, match=r"replace: axle\.front\.tyre_stiffness = 3e\+07 N/m is outside"):
+        truck.replace({"axle.front.tyre_stiffness": 3e7})
     with pytest.raises(ValueError, match=r"strut\.rear\.orifice_aera: no such parameter in this vehicle \(did you mean "
                                          r"'strut\.rear\.orifice_area'"):
         truck.get("strut.rear.orifice_aera")

@@ -28,6 +28,8 @@ def _stub() -> dict[str, set[str]]:
                 elif isinstance(item, ast.AnnAssign) and isinstance(item.target, ast.Name):
                     members.add(item.target.id)
             out[node.name] = members
+        elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):  # a module constant
+            out[node.target.id] = set()
     return out
 
 

@@ -94,7 +94,7 @@ def _truck_text() -> str:
 
 @pytest.mark.parametrize("old, new, pattern", [
     ("gas_volume = ", "gas_volme = ", r"strut\.\w+\.gas_volme: unknown key; did you mean 'gas_volume'\?"),
-    ('[axle.rear]', '[axle.reer]', r"axle\.reer: unknown key; did you mean 'rear'\?"),
+    ('[axle.rear]', '[axle.front2]', r"axle_names: 'front' and 'front2' name the same stations \(FL, FR\)"),
     ("format = ", "formt = ", r"formt: unknown key; did you mean 'format'\?"),
     ("version = 1", "version = 2", r"version: got 2: expected 1"),
     ('type = "full"', 'type = "half"', r"type: got 'half'"),

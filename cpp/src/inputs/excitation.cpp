@@ -54,23 +54,48 @@ void AccelerationSum::kinks(std::vector<double>& out) const {
 
 double AccelerationSum::max_step() const { return smallest_max_step(parts_); }
 
+Excitation Excitation::along(std::shared_ptr<const RoadInput> road, std::shared_ptr<const AccelerationInput> lateral,
+                              std::shared_ptr<const AccelerationInput> longitudinal,
+                              std::shared_ptr<const RoadInput> rear_road, const std::vector<double>& axle_delays) {
+  if (axle_delays.size() > static_cast<size_t>(kMaxAxles))
+    detail::throw_invalid("axle_delays", static_cast<double>(axle_delays.size()),
+                          "one per axle, at most " + std::to_string(kMaxAxles));
+  Excitation ex;
+  ex.lateral = std::move(lateral);
+  ex.longitudinal = std::move(longitudinal);
+  const double second = axle_delays.size() > 1 ? axle_delays[1] : 0.0;
+  for (int a = 0; a < kMaxAxles; ++a) {
+    // an axle past the delays given (the vehicle has fewer axles than kMaxAxles) repeats the
+    // last one, so that its unused road is a valid copy rather than a failed check
+    const double d = axle_delays.empty() ? 0.0 : axle_delays[std::min(a, static_cast<int>(axle_delays.size()) - 1)];
+    if (!(d >= 0.0) || !std::isfinite(d)) detail::throw_invalid("axle_delays[" + std::to_string(a) + "]", d, ">= 0 s");
+    if (a > 0 && rear_road) {
+      ex.roads[a] = rear_road;
+      ex.delays[a] = d - second;
+      if (!(ex.delays[a] >= 0.0))
+        detail::throw_invalid("axle_delays[" + std::to_string(a) + "]", d, ">= axle_delays[1] (axles front to rear)");
+    } else {
+      ex.roads[a] = road;
+      ex.delays[a] = d;
+    }
+  }
+  return ex;
+}
+
 void Excitation::axle_road(int axle, double t, PerSide& x, PerSide& xd) const {
   x = {0.0, 0.0};
   xd = {0.0, 0.0};
-  if (axle == 0 || rear_road == nullptr) {
-    if (road) road->evaluate(axle == 0 ? t : t - rear_delay, x, xd);  // the rear wheels follow the front ones
-  } else {
-    rear_road->evaluate(t, x, xd);
-  }
+  if (roads[axle]) roads[axle]->evaluate(t - delays[axle], x, xd);
 }
 
 std::vector<double> Excitation::kinks() const {
-  std::vector<double> k, front;
-  if (road) road->kinks(front);
-  k = front;
-  if (rear_road) rear_road->kinks(k);
-  else if (rear_delay > 0.0)
-    for (double x : front) k.push_back(x + rear_delay);
+  std::vector<double> k, part;
+  for (int a = 0; a < kMaxAxles; ++a) {
+    if (!roads[a]) continue;
+    part.clear();
+    roads[a]->kinks(part);
+    for (double x : part) k.push_back(x + delays[a]);
+  }
   if (lateral) lateral->kinks(k);
   if (longitudinal) longitudinal->kinks(k);
   std::sort(k.begin(), k.end());
@@ -80,17 +105,20 @@ std::vector<double> Excitation::kinks() const {
 
 double Excitation::max_step() const {
   double h = 0.0;
-  for (double x : {road ? road->max_step() : 0.0, rear_road ? rear_road->max_step() : 0.0,
-                   lateral ? lateral->max_step() : 0.0, longitudinal ? longitudinal->max_step() : 0.0})
+  const auto take = [&h](double x) {
     if (x > 0.0 && (h == 0.0 || x < h)) h = x;
+  };
+  for (const auto& r : roads)
+    if (r) take(r->max_step());
+  if (lateral) take(lateral->max_step());
+  if (longitudinal) take(longitudinal->max_step());
   return h;
 }
 
 void Excitation::check(int num_axles) const {
-  if (!(rear_delay >= 0.0) || !std::isfinite(rear_delay))
-    detail::throw_invalid("rear_delay", rear_delay, ">= 0 s (wheelbase / speed)");
-  if (num_axles < 2 && rear_road)
-    throw std::invalid_argument("rear_road: the one-axle (roll-plane) vehicle has no rear axle");
+  for (int a = 0; a < kMaxAxles; ++a)
+    if (!(delays[a] >= 0.0) || !std::isfinite(delays[a]))
+      detail::throw_invalid("delays[" + std::to_string(a) + "]", delays[a], ">= 0 s (distance behind the first axle / speed)");
   if (num_axles < 2 && longitudinal)
     throw std::invalid_argument("longitudinal: the one-axle (roll-plane) vehicle has no pitch for a_x to act on");
 }

@@ -39,10 +39,21 @@ ResponsePattern response_pattern(const VehicleModel& model, ResponseMode mode, d
   p.road_gain.assign(2 * na, 1.0);
   p.body.assign(nq, 0.0);
   p.axles.assign(nq, 0.0);
+  // Pitch and warp: the axles' road in proportion to their distance from the axles' mean
+  // position, +1 under the first axle (two axles: +-1).
+  const std::vector<double>& x = model.params().axle_position;
+  double middle = 0.0;
+  for (double xa : x) middle += xa / na;
+  std::vector<double> along(na, 1.0);
+  double sum_x2 = 0.0, sum_g2 = 0.0;
+  for (int a = 0; a < na && na > 1; ++a) {
+    along[a] = (x[a] - middle) / (x.front() - middle);
+    sum_x2 += (x[a] - middle) * (x[a] - middle);
+    sum_g2 += along[a] * along[a];
+  }
   for (int a = 0; a < na; ++a) {
-    const double front = a == 0 ? 1.0 : -1.0;  // pitch and warp: the rear axle against the front
     const double side = mode == ResponseMode::kRoll || mode == ResponseMode::kWarp ? -1.0 : 1.0;
-    const double axle = mode == ResponseMode::kPitch || mode == ResponseMode::kWarp ? front : 1.0;
+    const double axle = mode == ResponseMode::kPitch || mode == ResponseMode::kWarp ? along[a] : 1.0;
     p.road_gain[2 * a] = axle;
     p.road_gain[2 * a + 1] = axle * side;
   }
@@ -55,17 +66,14 @@ ResponsePattern response_pattern(const VehicleModel& model, ResponseMode mode, d
       p.body[model.body_roll()] = 1.0;
       for (int a = 0; a < na; ++a) p.axles[model.axle_roll(a)] = 1.0 / na;
       break;
-    case ResponseMode::kPitch: {
-      const double l = model.params().axle_position[0] - model.params().axle_position[1];
+    case ResponseMode::kPitch:  // the axles' pitch: the least-squares slope of their bounce along x (a
+      // common bounce adds nothing: the weights sum to zero)
       p.body[model.body_pitch()] = 1.0;
-      p.axles[model.axle_bounce(0)] = 1.0 / l;
-      p.axles[model.axle_bounce(1)] = -1.0 / l;
+      for (int a = 0; a < na; ++a) p.axles[model.axle_bounce(a)] = (x[a] - middle) / sum_x2;
       break;
-    }
-    case ResponseMode::kWarp:
+    case ResponseMode::kWarp:  // the axles' roll against the pattern's
       p.body[model.body_roll()] = 1.0;
-      p.axles[model.axle_roll(0)] = 0.5;
-      p.axles[model.axle_roll(1)] = -0.5;
+      for (int a = 0; a < na; ++a) p.axles[model.axle_roll(a)] = along[a] / sum_g2;
       break;
   }
   // The axles following the road: tyre heights x_l = z - l_wl theta, x_r = z + l_wr theta
@@ -96,10 +104,10 @@ SteadyStateResponse steady_state_response(const VehicleModel& model, double freq
   try {
     detail::require_positive("frequency", frequency);
     const ResponsePattern pat = response_pattern(model, s.mode);
-    Excitation ex;
-    ex.road = std::make_shared<HarmonicRoad>(s.amplitude, frequency, 0.0, PerSide{pat.road_gain[0], pat.road_gain[1]});
-    if (model.num_axles() > 1)
-      ex.rear_road = std::make_shared<HarmonicRoad>(s.amplitude, frequency, 0.0, PerSide{pat.road_gain[2], pat.road_gain[3]});
+    Excitation ex;  // each axle's own harmonic road, in phase
+    for (int a = 0; a < model.num_axles(); ++a)
+      ex.roads[a] = std::make_shared<HarmonicRoad>(s.amplitude, frequency, 0.0,
+                                                   PerSide{pat.road_gain[2 * a], pat.road_gain[2 * a + 1]});
     VehicleSystem sys(model, ex, s.fidelity);
     const SolverOptions opt = run_options(model, ex, s.solver, s.fidelity);
     std::vector<double> state = model.rest_state(s.fidelity);

@@ -50,8 +50,11 @@ FullDesign full_design(const Design& d, double wheelbase) {
 
 std::vector<std::string> full_layout_names() { return {"unconnected", "roll", "pitch", "x"}; }
 
-std::vector<int> layout_partners(const std::string& layout) {
-  if (layout == "unconnected") return {-1, -1, -1, -1};
+std::vector<int> layout_partners(const std::string& layout, int num_axles) {
+  if (layout == "unconnected") return std::vector<int>(2 * num_axles, -1);
+  if (num_axles != 2)
+    throw std::invalid_argument("layout: '" + layout + "' is a two-axle layout, the vehicle has " +
+                                std::to_string(num_axles) + " axles (expected 'unconnected' or 'custom' with circuits)");
   if (layout == "roll") return {1, 0, 3, 2};   // FL-FR, RL-RR (Fig 2.6 on each axle)
   if (layout == "pitch") return {2, 3, 0, 1};  // FL-RL, FR-RR: front upper to rear lower, per side
   if (layout == "x") return {3, 2, 1, 0};      // FL-RR, FR-RL: diagonal
@@ -61,9 +64,12 @@ std::vector<int> layout_partners(const std::string& layout) {
 FullVehicleParams build_full_params(const FullDesign& d) {
   FullVehicleParams p = d.vehicle;
   validate(p);
-  static const char* station[4] = {"FL", "FR", "RL", "RR"};
+  const std::vector<std::string> station = station_names(p.axle_names);
+  if (d.dampers.size() != station.size())
+    detail::throw_invalid("dampers", static_cast<double>(d.dampers.size()),
+                          "one per station (" + std::to_string(station.size()) + ")");
   std::vector<std::shared_ptr<const Damper>> dampers;
-  for (int s = 0; s < 4; ++s) dampers.push_back(make_damper(d.dampers[s], p.struts[s], station[s]));
+  for (size_t s = 0; s < station.size(); ++s) dampers.push_back(make_damper(d.dampers[s], p.struts[s], station[s]));
   if (d.layout == "custom") {  // the netlist as given: NetworkTopology rejects an invalid one with the reason
     p.netlist.name = "custom";
     p.netlist.circuits = d.circuits;
@@ -72,7 +78,7 @@ FullVehicleParams build_full_params(const FullDesign& d) {
   }
   if (!d.circuits.empty())
     throw std::invalid_argument("circuits: given for layout '" + d.layout + "', expected layout 'custom' with circuits");
-  const std::vector<int> partner = layout_partners(d.layout);
+  const std::vector<int> partner = layout_partners(d.layout, static_cast<int>(p.axles.size()));
   // A chamber I of zero area in the netlist is the model's error (NetworkTopology).
   if (d.layout != "unconnected") validate(d.pipe);
   p.netlist = paired_netlist(d.layout, p.struts, partner, d.pipe, dampers);

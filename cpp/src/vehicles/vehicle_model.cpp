@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace hydrolink {
 
@@ -11,7 +12,9 @@ namespace {
 // The static-equilibrium Newton (one for every build). Converged when the largest
 // generalised-force residual is below kNewtonTolerance times the vehicle's weight;
 // accepted if below kNewtonAcceptance times it once the steps stop reducing it (round-off).
-constexpr double kNewtonTolerance = 1e-12;
+// 1e-14: near round-off, so that the share of the body's weight (a part of the whole,
+// which the axles' weights on their tyres make larger) still balances to 1e-12 of it.
+constexpr double kNewtonTolerance = 1e-14;
 constexpr double kNewtonAcceptance = 1e-9;
 constexpr int kNewtonIterations = 100;
 constexpr int kStepHalvings = 60;
@@ -39,6 +42,19 @@ struct Layout {
   static constexpr bool moves_tyre(int s, int j) { return j >= nb && (j - nb) / 2 == s / 2; }
 };
 
+// f(std::integral_constant<int, NA>) at the vehicle's number of axles: the one place the
+// run-time count picks the compiled layout.
+template <class F>
+decltype(auto) with_axles(int na, F&& f) {
+  static_assert(kMaxAxles == 4, "with_axles lists every count up to kMaxAxles");
+  switch (na) {
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    default: return f(std::integral_constant<int, 4>{});
+  }
+}
+
 std::vector<StrutGeometry> geometry(const VehicleModelParams& p) {
   std::vector<StrutGeometry> g;
   for (size_t i = 0; i < p.struts.size(); ++i)
@@ -50,7 +66,7 @@ std::vector<StrutGeometry> geometry(const VehicleModelParams& p) {
 // The structure the builders cannot get wrong by a value: checked before the network is built.
 const VehicleModelParams& checked(const VehicleModelParams& p) {
   const size_t n = p.axles.size();
-  if (n < 1 || n > kMaxAxles) detail::throw_invalid("axles", static_cast<double>(n), "1 or 2 axles");
+  if (n < 1 || n > kMaxAxles) detail::throw_invalid("axles", static_cast<double>(n), "1 to " + std::to_string(kMaxAxles) + " axles");
   if (p.axle_position.size() != n)
     detail::throw_invalid("axle_position", static_cast<double>(p.axle_position.size()), "one per axle");
   if (p.struts.size() != 2 * n)
@@ -99,8 +115,10 @@ VehicleModel::VehicleModel(VehicleModelParams params)
     mass_[axle_roll(a)] = ax.roll_inertia;
   }
   const auto moves = [&](int i, int j, bool strut) {  // Layout::moves_strut / moves_tyre at run time
-    return na == 1 ? (strut ? Layout<1>::moves_strut(i, j) : Layout<1>::moves_tyre(i, j))
-                   : (strut ? Layout<2>::moves_strut(i, j) : Layout<2>::moves_tyre(i, j));
+    return with_axles(na, [&](auto n) {
+      using L = Layout<decltype(n)::value>;
+      return strut ? L::moves_strut(i, j) : L::moves_tyre(i, j);
+    });
   };
   for (int i = 0; i < ns; ++i)
     for (int j = 0; j < nq_; ++j) {
@@ -133,11 +151,18 @@ const CompressibleNetwork& VehicleModel::compressible() const {
   return *compressible_;
 }
 
-std::string VehicleModel::coordinate_name(int i) const {
-  static const char* const roll_plane[] = {"x_s", "theta_s", "x_u", "theta_u"};
-  static const char* const full[] = {"z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r"};
-  return num_axles() == 1 ? roll_plane[i] : full[i];
+std::vector<std::string> coordinate_names(int num_axles) {
+  if (num_axles == 1) return {"x_s", "theta_s", "x_u", "theta_u"};
+  if (num_axles == 2) return {"z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r"};
+  std::vector<std::string> names{"z_b", "phi", "theta"};
+  for (int a = 1; a <= num_axles; ++a) {  // z_1, theta_1, z_2, ... front to rear
+    names.push_back("z_" + std::to_string(a));
+    names.push_back("theta_" + std::to_string(a));
+  }
+  return names;
 }
+
+std::string VehicleModel::coordinate_name(int i) const { return coordinate_names(num_axles())[i]; }
 
 int VehicleModel::state_size(Fidelity f) const {
   return mechanical_states() + (f == Fidelity::kCompressible ? compressible().num_states() : levelling_states());
@@ -174,8 +199,7 @@ VehicleModel::Workspace VehicleModel::make_workspace(Fidelity f) const {
 }
 
 void VehicleModel::bar_and_gravity(const double* q, bool gravity, double* gen) const {
-  if (num_axles() == 1) bar_and_gravity_n<1>(q, gravity, gen);
-  else bar_and_gravity_n<2>(q, gravity, gen);
+  with_axles(num_axles(), [&](auto n) { bar_and_gravity_n<decltype(n)::value>(q, gravity, gen); });
 }
 
 template <int NA>
@@ -214,40 +238,30 @@ void VehicleModel::body_jacobian(bool gravity, QMatrix& dq, QMatrix& dqd, const 
 
 void VehicleModel::solve_equilibrium() {
   // Newton on the generalised forces R(q) = 0 from the design position (q = 0: every
-  // strut at design height, the tyres at their lever-rule loads), halving steps that would
+  // strut at design height, the tyres touching the road unloaded), halving steps that would
   // collapse a gas volume or not reduce the residual.
   const VehicleModelParams& p = params_;
   const int ns = num_stations(), na = num_axles();
   const std::string& fields = p.equilibrium_fields;
   auto fail = [&](const std::string& what) { throw std::invalid_argument("static equilibrium: " + what + fields); };
-  // Static tyre loads: the lever rule, body weight over the axles then the sides (eq 2.6),
-  // plus the axle's own weight; the weights act on the body and the axles.
-  Eigen::VectorXd tyre_static(ns);  // (not the RHS: the heap is fine here)
+  // The tyres' reference (docs/model.md): at the design position every tyre touches the
+  // level road unloaded, F_0 = 0; the solve sinks them by their loads over their stiffness,
+  // so how the weight shares over any number of axles and sides follows from the stiffnesses
+  // (statically indeterminate beyond one axle) rather than from a rule.
   QVector weight = QVector::Zero(nq_);
   weight[body_bounce()] = -p.body_mass * p.gravity;
   double total_weight = p.body_mass * p.gravity;
-  for (int i = 0; i < ns; ++i) {
-    const int a = i / 2, side = i % 2;
-    const AxleParams& ax = p.axles[a];
-    const double share = na == 1 ? 1.0
-                                 : std::fabs(p.axle_position[1 - a]) / (p.axle_position[0] - p.axle_position[1]);
-    const double ls = ax.strut_half_track[kLeft], rs = ax.strut_half_track[kRight];
-    const double lw = ax.tyre_half_track[kLeft], rw = ax.tyre_half_track[kRight];
-    const double body = p.body_mass * p.gravity * share * (side == kLeft ? rs / (ls + rs) : ls / (ls + rs));
-    const double own = ax.mass * p.gravity * (side == kLeft ? rw / (lw + rw) : lw / (lw + rw));
-    tyre_static[i] = body + own;
-  }
   for (int a = 0; a < na; ++a) {
     weight[axle_bounce(a)] = -p.axles[a].mass * p.gravity;
     total_weight += p.axles[a].mass * p.gravity;
   }
-  if (!std::isfinite(total_weight) || !tyre_static.allFinite() || !(tyre_static.minCoeff() > 0.0)) {
+  if (!std::isfinite(total_weight)) {
     std::ostringstream os;
     os << "the weight " << total_weight << " N is out of floating-point range";
     fail(os.str());
   }
   auto ws = network_.make_workspace();
-  const double zd[kMaxStations] = {0.0, 0.0, 0.0, 0.0};
+  const double zd[kMaxStations] = {};
   QMatrix kbody(nq_, nq_), cbody(nq_, nq_);
   body_jacobian(true, kbody, cbody);
   StationVector z(ns);
@@ -255,7 +269,7 @@ void VehicleModel::solve_equilibrium() {
     z.noalias() = strut_j_ * x;
     if (!network_.evaluate(z.data(), zd, ws, jac != nullptr)) return false;
     const StationVector f = units_.cwiseProduct(ws.force);
-    const StationVector ft = tyre_static - tyre_k_.cwiseProduct(tyre_g_ * x);
+    const StationVector ft = -tyre_k_.cwiseProduct(tyre_g_ * x);
     r.noalias() = strut_j_.transpose() * f + tyre_g_.transpose() * ft;
     r += weight;
     bar_and_gravity(x.data(), true, r.data());
@@ -294,6 +308,21 @@ void VehicleModel::solve_equilibrium() {
        << " Newton steps)";
     fail(os.str());
   }
+  // A tyre the static load compresses by more than any tyre deflects (the road is at 0 and
+  // the tyre touches it unloaded at the design position): its stiffness is the likely error.
+  const StationVector contact = tyre_g_ * q;
+  for (int i = 0; i < ns; ++i)
+    if (-contact[i] > kMaxStaticDeflection) {
+      const int a = i / 2, side = i % 2;
+      const std::string axle = a < static_cast<int>(p.axle_names.size()) ? p.axle_names[a] + "." : "";
+      std::ostringstream os;
+      os.precision(6);
+      os << axle << "tyre_stiffness[" << side_name(side) << "] = " << p.axles[a].tyre_stiffness[side]
+         << " N/m: the static load of " << -contact[i] * p.axles[a].tyre_stiffness[side] << " N compresses the "
+         << station_name(i) << " tyre by " << -contact[i] << " m (expected within " << kMaxStaticDeflection
+         << " m: a tyre deflects a few centimetres under its load; is the unit N/m? Or the load's?)" << fields;
+      throw std::invalid_argument(os.str());
+    }
   z.noalias() = strut_j_ * q;
   for (int i = 0; i < ns; ++i)
     if (std::fabs(z[i]) > kMaxStaticDeflection) {
@@ -324,7 +353,7 @@ void VehicleModel::solve_equilibrium() {
   eq_.load.assign(ws.force.data(), ws.force.data() + ns);
   eq_.gas_volume.assign(ws.gas_volume.data(), ws.gas_volume.data() + ws.gas_volume.size());
   eq_.gas_pressure.assign(ws.gas_pressure.data(), ws.gas_pressure.data() + ws.gas_pressure.size());
-  const StationVector ft = tyre_static - tyre_k_.cwiseProduct(tyre_g_ * q);
+  const StationVector ft = -tyre_k_.cwiseProduct(tyre_g_ * q);
   eq_.tyre_load.assign(ft.data(), ft.data() + ns);
   for (int i = 0; i < ns; ++i)
     if (p.tyre_lift_off && !(ft[i] > 0.0)) {  // a tyre that can only push must carry the vehicle at rest
@@ -386,8 +415,7 @@ StrutState VehicleModel::strut_state(const std::vector<double>& z, const std::ve
 }
 
 void VehicleModel::strut_motion(const double* y, Workspace& ws) const {
-  if (num_axles() == 1) strut_motion_n<1>(y, ws);
-  else strut_motion_n<2>(y, ws);
+  with_axles(num_axles(), [&](auto n) { strut_motion_n<decltype(n)::value>(y, ws); });
 }
 
 template <int NA>
@@ -407,8 +435,8 @@ void VehicleModel::strut_motion_n(const double* y, Workspace& ws) const {
 
 void VehicleModel::tyre_forces(const Excitation& ex, double t, const double* y, double* ft, double* slope,
                                double* contact, double* damping_slope) const {
-  if (num_axles() == 1) tyre_forces_n<1>(ex, t, y, ft, slope, contact, damping_slope);
-  else tyre_forces_n<2>(ex, t, y, ft, slope, contact, damping_slope);
+  with_axles(num_axles(),
+             [&](auto n) { tyre_forces_n<decltype(n)::value>(ex, t, y, ft, slope, contact, damping_slope); });
 }
 
 void VehicleModel::switching_functions(const Excitation& ex, Workspace& ws, double t, const double* y,
@@ -491,8 +519,7 @@ void VehicleModel::tyre_forces_n(const Excitation& ex, double t, const double* y
 }
 
 void VehicleModel::end_stops(Workspace& ws) const {
-  if (num_axles() == 1) end_stops_n<1>(ws);
-  else end_stops_n<2>(ws);
+  with_axles(num_axles(), [&](auto n) { end_stops_n<decltype(n)::value>(ws); });
 }
 
 template <int NA>
@@ -547,7 +574,7 @@ void VehicleModel::accelerations_n(const Excitation& ex, double t, const double*
 }
 
 int VehicleModel::derivatives(const Excitation& ex, Workspace& ws, double t, const double* y, double* ydot) const {
-  return num_axles() == 1 ? derivatives_n<1>(ex, ws, t, y, ydot) : derivatives_n<2>(ex, ws, t, y, ydot);
+  return with_axles(num_axles(), [&](auto n) { return derivatives_n<decltype(n)::value>(ex, ws, t, y, ydot); });
 }
 
 // The right-hand side at a compile-time number of axles: one dispatch a call, the

@@ -17,7 +17,7 @@ from ..config import Config
 from ..full_vehicle import FullVehicle
 from . import model_description
 from .parameter_file import Line, design_lines, full_design_lines, render
-from .variables import (COORDINATES, FULL_COORDINATES, FULL_STATIONS, STATIONS, Variable, event_indicators,
+from .variables import (COORDINATES, STATIONS, Variable, event_indicators, full_coordinates,
                         independent, inputs, outputs, parameters, states)
 
 FMI_VERSIONS = ("2.0", "3.0")
@@ -45,8 +45,8 @@ def model_variables(model: Config | FullVehicle, fidelity: str, kind: str, lines
     coordinates: tuple[tuple[str, str], ...]
     stations: tuple[str, ...]
     if isinstance(model, FullVehicle):
-        coordinates, stations = FULL_COORDINATES, FULL_STATIONS
-        io = independent() + inputs(FULL_STATIONS) + outputs(FULL_COORDINATES, FULL_STATIONS)
+        coordinates, stations = full_coordinates(model.coordinates), model.stations
+        io = independent() + inputs(stations) + outputs(coordinates, stations)
     else:
         coordinates, stations, io = COORDINATES, STATIONS, independent() + inputs() + outputs()
     out = io + parameters(lines)

@@ -17,8 +17,6 @@ if TYPE_CHECKING:
     from ..full_vehicle import FullVehicle
 
 _SIDES = ("left", "right")
-_AXLES = ("front", "rear")
-_STATIONS = ("FL", "FR", "RL", "RR")
 #: The fields (by their last name) an FMU may change during a run: the dissipative ones and
 #: the end stops', which leave the static equilibrium and so the state's meaning as they
 #: are (the FMU checks the rest state and refuses a change that moves it). Not tunable: the
@@ -123,19 +121,25 @@ def _damper_lines(prefix: str, damper: object) -> list[Line]:
 
 def full_design_lines(vehicle: FullVehicle, fidelity: str, guid: str) -> list[Line]:
     """Every line of the file for the full vehicle ``vehicle`` (its ``FullDesign``): the
-    body, per axle, per station (FL, FR, RL, RR) struts and dampers, and the netlist of
+    body, the axles' names, per axle, per station (FL, FR, RL, RR on two axles) struts and dampers, and the netlist of
     layout "custom" (``circuits.size`` and each circuit's ``nodes.size`` first)."""
     d = vehicle.to_design()
     lines = [Line("model", "full-vehicle", False), Line("fidelity", fidelity, False), Line("guid", guid, False),
              Line("name", d.name or "unnamed", False), Line("layout", d.layout, False)]
     v = d.vehicle
+    axles, stations = list(v.axle_names), vehicle.stations
+    lines.append(Line("vehicle.axle_names", ",".join(axles), False))  # read first: it names the keys below
     for k in _fields(v):
         value = getattr(v, k)
-        if k == "axles":
-            for axle, ax in zip(_AXLES, value):
+        if k == "axle_names":
+            continue
+        if k == "axle_distance":
+            lines += [_real(f"vehicle.axle_distance[{axle}]", x) for axle, x in zip(axles[1:-1], value)]
+        elif k == "axles":
+            for axle, ax in zip(axles, value):
                 lines += _struct_lines(f"vehicle.axles[{axle}].", ax)
         elif k == "struts":
-            for station, st in zip(_STATIONS, value):
+            for station, st in zip(stations, value):
                 lines += _struct_lines(f"vehicle.struts[{station}].", st)
         elif k == "fluid":
             lines += _struct_lines("vehicle.fluid.", value)
@@ -144,7 +148,7 @@ def full_design_lines(vehicle: FullVehicle, fidelity: str, guid: str) -> list[Li
         else:
             lines.append(_scalar(f"vehicle.{k}", value))
     lines += _struct_lines("pipe.", d.pipe)
-    for station, damper in zip(_STATIONS, d.dampers):
+    for station, damper in zip(stations, d.dampers):
         lines += _damper_lines(f"dampers[{station}].", damper)
     lines.append(Line("circuits.size", str(len(d.circuits)), False))
     for i, c in enumerate(d.circuits):

@@ -1,5 +1,5 @@
 """The FMU's variables: names, value references, causality, units and ranges. The value
-references follow cpp/fmi/instance.hpp (time 0, inputs 1-5 (roll plane) or 1-10 (full vehicle), Float64 outputs from 100, integer
+references follow cpp/fmi/instance.hpp (time 0, inputs from 1 (road and its rate per wheel, lateral, and on a full vehicle longitudinal), Float64 outputs from 100, integer
 outputs from 300, Boolean outputs from 400, parameters from 1000 in parameter-file order,
 model-exchange states from 2000, their derivatives from 3000, the event indicators from 4000); the names mirror the Result's (``q.x_s``,
 ``p2.left``) and the C++ struct paths (``vehicle.sprung_mass``)."""
@@ -18,10 +18,17 @@ from .parameter_file import Line
 
 COORDINATES = (("x_s", "m"), ("theta_s", "rad"), ("x_u", "m"), ("theta_u", "rad"))
 STATIONS = ("left", "right")
-#: The full vehicle's coordinates (FullResult.q) and stations (hl.FULL_STATIONS' order).
+#: A two-axle vehicle's coordinates (FullResult.q) and stations; any vehicle's:
+#: :func:`full_coordinates` and ``FullVehicle.stations``.
 FULL_COORDINATES = (("z_b", "m"), ("phi", "rad"), ("theta", "rad"), ("z_f", "m"), ("theta_f", "rad"), ("z_r", "m"),
                     ("theta_r", "rad"))
 FULL_STATIONS = ("FL", "FR", "RL", "RR")
+
+
+def full_coordinates(names: tuple[str, ...]) -> tuple[tuple[str, str], ...]:
+    """(name, unit) of a full vehicle's coordinates (``FullVehicle.coordinates``): the angles
+    (phi, theta and the axles' theta_*) in rad, the rest in m."""
+    return tuple((n, "rad" if n.startswith(("phi", "theta")) else "m") for n in names)
 INPUT_BASE, REAL_OUTPUT_BASE, INTEGER_OUTPUT_BASE, BOOLEAN_OUTPUT_BASE, PARAMETER_BASE = 1, 100, 300, 400, 1000
 STATE_BASE, DERIVATIVE_BASE, EVENT_INDICATOR_BASE = 2000, 3000, 4000
 #: Model exchange: the event indicators per station (Instance::get_event_indicators), in order.
@@ -69,7 +76,7 @@ def inputs(stations: tuple[str, ...] = STATIONS) -> list[Variable]:
     names = [(f"road.{s}", "m", f"road elevation under the {s} tyre") for s in stations]
     names += [(f"road_rate.{s}", "m/s", f"its rate (tyre damping)") for s in stations]
     names += [("lateral", "m/s^2", "lateral acceleration a_y of the body, positive to the right")]
-    if stations == FULL_STATIONS:
+    if len(stations) > 2:  # a pitch for a_x to act on
         names += [("longitudinal", "m/s^2", "longitudinal acceleration a_x of the body, < 0 braking")]
     return [Variable(n, INPUT_BASE + i, "input", unit=u, start=0.0, description=d) for i, (n, u, d) in enumerate(names)]
 
@@ -128,6 +135,8 @@ def _full_doc(key: str, leaf: str) -> str:
         return field_comments(Circuit).get(leaf, "")
     if key.startswith("vehicle.axles["):
         return field_comments(Axle).get(leaf, "")
+    if key.startswith("vehicle.axle_distance["):
+        return field_comments(Axle).get("position", "")
     if key.startswith("vehicle.struts["):
         return field_comments(Strut).get(leaf, "")
     if leaf == "roll_inertia":
@@ -138,7 +147,7 @@ def _full_doc(key: str, leaf: str) -> str:
 def _doc(key: str) -> str:
     """The ``#:`` comment of the Python field a key mirrors (unit, symbol, range)."""
     leaf = key.rsplit(".", 1)[-1].split("[")[0]
-    if key.startswith(("vehicle.axles[", "vehicle.struts[", "circuits[", "vehicle.fluid.", "vehicle.compressible.",
+    if key.startswith(("vehicle.axles[", "vehicle.axle_distance[", "vehicle.struts[", "circuits[", "vehicle.fluid.", "vehicle.compressible.",
                        "vehicle.body_mass", "vehicle.pitch", "vehicle.wheelbase", "vehicle.cg_to", "vehicle.levelling")):
         return _full_doc(key, leaf)
     if key.startswith("compressible."):

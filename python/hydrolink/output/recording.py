@@ -82,7 +82,6 @@ ROUND_OFF = 1e-9
 MAX_DISPLAY_SAMPLES = 4000
 
 SIDES = ("left", "right")
-STATIONS = ("FL", "FR", "RL", "RR")
 CHAMBERS = (("chamber_I", "chamber I"), ("chamber_II", "chamber II"), ("accumulator", "accumulator gas"))
 STAGE_MEANING = "1 fixed orifice, 2 valve opening, 3 valve open"
 
@@ -577,7 +576,7 @@ def _coinciding(curves: Mapping[str, Curve], families: Mapping[str, List[str]]) 
 
 
 # -- the full vehicle ---------------------------------------------------------------------------
-# world/<label>/{body, front_axle, rear_axle, struts, name}: x lateral (right), y forward, z up,
+# world/<label>/{body, <axle>_axle (front_axle, rear_axle, ...), struts, name}: x lateral (right), y forward, z up,
 # as the roll-plane vehicles; signals/<label>/body/{bounce, pitch, roll, vertical_acceleration}
 # and signals/<label>/<FL|FR|RL|RR>/{chamber_I, chamber_II, accumulator, deflection,
 # damper_stage, cavitating}, signals/<label>/tyre_<station>/force.
@@ -599,34 +598,35 @@ def _full_blueprint(runs: Mapping[str, FullResult], note: str) -> rrb.Blueprint:
 
     labels = list(runs)
     tabs = _Tabs()
+    # Every run's stations, in the order the first vehicle that has each names them.
+    stations = list(dict.fromkeys(st for res in runs.values() for st in res.vehicle.stations))
 
-    def each(suffix: str) -> List[str]:
-        return [f"signals/{slug(lab)}/{suffix}" for lab in labels]
+    def each(suffix: str, station: Optional[str] = None) -> List[str]:
+        """The runs' series of ``suffix``; of a station's, only the runs whose vehicle has it."""
+        return [f"signals/{slug(lab)}/{suffix}" for lab in labels
+                if station is None or station in runs[lab].vehicle.stations]
 
     for suffix, title in (("body/bounce", "Body bounce [mm]"), ("body/pitch", "Body pitch, + lifts the front [mrad]"),
                           ("body/roll", "Body roll, + lifts the right [mrad]"),
                           ("body/vertical_acceleration", "Body vertical acceleration [m/s²]")):
         tabs.add("Body motion", title, each(suffix))
     for key, what in CHAMBERS:
-        for st in STATIONS:
+        for st in stations:
             vapour = ["signals/reference/vapour_pressure"] if key != "accumulator" else []
-            tabs.add(f"Pressures: {what}", f"{st} {what} [kPa abs]", each(f"{st}/{key}") + vapour)
-    for st in STATIONS:
-        tabs.add("Deflection and damper", f"{st} strut deflection, extension > 0 [mm]", each(f"{st}/deflection"))
-    for st in STATIONS:
-        tabs.add("Deflection and damper", f"{st} end-stop force, extending > 0 [kN]", each(f"{st}/stop_force"))
-    for st in STATIONS:
-        tabs.add("Deflection and damper", f"{st} damper stage [{STAGE_MEANING}]", each(f"{st}/damper_stage"))
-    for st in STATIONS:
-        tabs.add("Tyres and road", f"{st} tyre force over static [kN]", each(f"tyre_{st}/force"))
-    for st in STATIONS:
-        tabs.add("Tyres and road", f"{st} tyre on the ground [1 = in contact]", each(f"tyre_{st}/in_contact"))
-    for st in STATIONS:
-        tabs.add("Tyres and road", f"Road under {st} [mm]", each(f"road/{st}"))
+            tabs.add(f"Pressures: {what}", f"{st} {what} [kPa abs]", each(f"{st}/{key}", st) + vapour)
+    # Per station, a panel each: (tab, title after the station's name, series under signals/<run>/)
+    for tab, title, series in (("Deflection and damper", "strut deflection, extension > 0 [mm]", "{}/deflection"),
+                               ("Deflection and damper", "end-stop force, extending > 0 [kN]", "{}/stop_force"),
+                               ("Deflection and damper", f"damper stage [{STAGE_MEANING}]", "{}/damper_stage"),
+                               ("Tyres and road", "tyre force over static [kN]", "tyre_{}/force"),
+                               ("Tyres and road", "tyre on the ground [1 = in contact]", "tyre_{}/in_contact"),
+                               ("Tyres and road", "road under it [mm]", "road/{}")):
+        for st in stations:
+            tabs.add(tab, f"{st} {title}", each(series.format(st), st))
     tabs.add("Tyres and road", "Lateral acceleration input [m/s²]", each("input/lateral_acceleration"))
     tabs.add("Tyres and road", "Longitudinal acceleration input [m/s²]", each("input/longitudinal_acceleration"))
-    for st in STATIONS:
-        tabs.add("Warnings", f"{st} strut cavitating [1 = below vapour pressure]", each(f"{st}/cavitating"))
+    for st in stations:
+        tabs.add("Warnings", f"{st} strut cavitating [1 = below vapour pressure]", each(f"{st}/cavitating", st))
     return _tabbed(tabs, _scene_view("Vehicles, seen from behind (real scale)", len(runs), FULL_SPACING, 4.0))
 
 
@@ -658,12 +658,14 @@ def _log_full_run(rec: rr.RecordingStream, label: str, res: FullResult, index: i
     cg_y = a - 0.5 * wb  # the c.g. forward of mid-wheelbase
     rec.send_columns(f"{base}/body", indexes=[t], columns=rr.Transform3D.columns(
         translation=np.c_[zero, zero + cg_y, BODY_HEIGHT + q[:, 0]], quaternion=_quaternions(q[:, 1], q[:, 2])))
-    for j, (name, x) in enumerate((("front_axle", a), ("rear_axle", pos[2, 0]))):
+    stations = veh.stations
+    for j, axle in enumerate(veh.axle_names):
+        name, x = f"{axle}_axle", pos[2 * j, 0]
         rec.log(f"{base}/{name}", rr.Boxes3D(half_sizes=[AXLE_HALF], colors=[AXLE_GREY], fill_mode="solid"), static=True)
         rec.send_columns(f"{base}/{name}", indexes=[t], columns=rr.Transform3D.columns(
             translation=np.c_[zero, zero + cg_y + x, q[:, 3 + 2 * j]], rotation_axis_angle=_rot(q[:, 4 + 2 * j])))
     strips = []
-    for s in range(4):
+    for s in range(len(stations)):
         x, y = pos[s]
         j = s // 2
         bottom = np.c_[np.full(n, y), np.full(n, cg_y + x), q[:, 3 + 2 * j] + y * q[:, 4 + 2 * j]]
@@ -671,7 +673,7 @@ def _log_full_run(rec: rr.RecordingStream, label: str, res: FullResult, index: i
         strips.append(np.stack([bottom, top], axis=1))
     arr = np.stack(strips, axis=1)
     rec.send_columns(f"{base}/struts", indexes=[t],
-                     columns=rr.LineStrips3D.columns(strips=arr.reshape(-1, 2, 3)).partition([4] * n))
+                     columns=rr.LineStrips3D.columns(strips=arr.reshape(-1, 2, 3)).partition([len(stations)] * n))
     rec.log(f"{base}/struts", rr.LineStrips3D.from_fields(colors=[STRUT_GREY], radii=[0.04]), static=True)
     sig = f"signals/{slug(label)}"
 
@@ -682,7 +684,7 @@ def _log_full_run(rec: rr.RecordingStream, label: str, res: FullResult, index: i
     put("body/pitch", 1e3 * res.q[:, 1], "body pitch [mrad]")
     put("body/roll", 1e3 * res.q[:, 2], "body roll [mrad]")
     put("body/vertical_acceleration", res.qdd[:, 0], "body vertical acceleration [m/s²]")
-    for s, st in enumerate(STATIONS):
+    for s, st in enumerate(stations):
         for key, p, what in (("chamber_I", res.p1, "chamber I"), ("chamber_II", res.p2, "chamber II"),
                              ("accumulator", res.p3, "accumulator gas")):
             put(f"{st}/{key}", p[:, s] / 1e3, f"{st} {what} [kPa abs]")
@@ -695,7 +697,7 @@ def _log_full_run(rec: rr.RecordingStream, label: str, res: FullResult, index: i
         put(f"road/{st}", 1e3 * res.road[:, s], f"road under {st} [mm]")
     put("input/lateral_acceleration", res.lateral, "lateral acceleration input [m/s²]")
     put("input/longitudinal_acceleration", res.longitudinal, "longitudinal acceleration input [m/s²]")
-    _log_warnings(rec, label, res.t, res.cavitating, STATIONS, res.in_contact, res.stop_force, "strut")
+    _log_warnings(rec, label, res.t, res.cavitating, stations, res.in_contact, res.stop_force, "strut")
 
 
 def veh_static_tyre_load(res: FullResult) -> float:

@@ -14,6 +14,9 @@ inline const char* side_name(int s) { return s == kLeft ? "left" : "right"; }
 // A value given per side of the roll plane: [0] left, [1] right.
 using PerSide = std::array<double, 2>;
 
+// The most axles a vehicle may have (the right-hand side is compiled for each count up to it).
+constexpr int kMaxAxles = 4;
+
 // Rigid bodies and tyres of the 4-DOF roll-plane vehicle (eqs 2.1-2.4, Table 3.1).
 struct VehicleParams {
   double sprung_mass{14110.0};          // kg, m_s

@@ -5,6 +5,7 @@
 // integrator stops and restarts there.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -57,18 +58,24 @@ class AccelerationSum final : public AccelerationInput {
   std::vector<std::shared_ptr<const AccelerationInput>> parts_;
 };
 
-// What one run is driven by; every part may be empty (no input). The road is under the
-// front axle (the roll plane's only one); the rear axle gets rear_road, or the front road
-// delayed by rear_delay = wheelbase / speed when rear_road is empty.
+// What one run is driven by; every part may be empty (no input). Each axle has its own
+// road and delay: axle a's tyres see roads[a] at t - delays[a] (the first axle's road
+// delayed by the axle's distance behind it over the speed, or the axle's own, as the FMU's
+// per-wheel inputs are).
 struct Excitation {
-  std::shared_ptr<const RoadInput> road;
+  std::array<std::shared_ptr<const RoadInput>, kMaxAxles> roads{};
+  std::array<double, kMaxAxles> delays{};  // s, >= 0
   std::shared_ptr<const AccelerationInput> lateral;       // a_y, positive to the right
-  std::shared_ptr<const AccelerationInput> longitudinal;  // a_x, < 0 braking (needs a pitch: 2 axles)
-  std::shared_ptr<const RoadInput> rear_road;
-  double rear_delay{0.0};  // s
+  std::shared_ptr<const AccelerationInput> longitudinal;  // a_x, < 0 braking (needs a pitch: 2 axles or more)
+  // The usual build: `road` under the first axle; under each axle a >= 1 `rear_road` if given
+  // (delayed by delays[a] - delays[1] behind the second axle), else `road` delayed by delays[a].
+  static Excitation along(std::shared_ptr<const RoadInput> road, std::shared_ptr<const AccelerationInput> lateral,
+                          std::shared_ptr<const AccelerationInput> longitudinal = nullptr,
+                          std::shared_ptr<const RoadInput> rear_road = nullptr,
+                          const std::vector<double>& axle_delays = {});
   // Road displacement and rate under axle `axle`'s tyres (left, right). Allocation-free.
   void axle_road(int axle, double t, PerSide& x, PerSide& xd) const;
-  // Sorted, unique kink times of every part (the delayed road's shifted by rear_delay).
+  // Sorted, unique kink times of every part (each road's shifted by its delay).
   std::vector<double> kinks() const;
   // The smallest step limit of the parts (0 = none).
   double max_step() const;

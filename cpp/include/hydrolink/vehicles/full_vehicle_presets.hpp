@@ -17,9 +17,9 @@ struct FullDesign {
   FullVehicleParams vehicle;       // everything but the netlist
   PipeParams pipe;
   std::string layout{"unconnected"};  // "unconnected" | "roll" | "pitch" | "x" | "custom"
-  std::array<DamperSpec, 4> dampers;  // FL, FR, RL, RR
-  // For layout "custom": any netlist of the four stations (a vehicle file's circuits); an
-  // orifice link's damper index is the station (0 FL .. 3 RR) whose damper it is.
+  std::vector<DamperSpec> dampers = std::vector<DamperSpec>(4);  // one per station (FL, FR, RL, RR on two axles)
+  // For layout "custom": any netlist of the stations (a vehicle file's circuits); an orifice
+  // link's damper index is the station (two axles: 0 FL .. 3 RR) whose damper it is.
   std::vector<Circuit> circuits;
 };
 
@@ -28,7 +28,7 @@ FullDesign full_design(const Design& roll_plane, double wheelbase = 6.0);
 FullDesign full_preset(const std::string& name, double wheelbase = 6.0);
 std::vector<std::string> full_layout_names();  // the named layouts ("custom" aside)
 // Station partners of a layout: partner[s] >= 0 pipes chamber I of that station to chamber II of s.
-std::vector<int> layout_partners(const std::string& layout);
+std::vector<int> layout_partners(const std::string& layout, int num_axles = 2);
 FullVehicleParams build_full_params(const FullDesign& design);
 
 }  // namespace hydrolink

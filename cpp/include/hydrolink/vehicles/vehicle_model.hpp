@@ -1,29 +1,31 @@
-// The one vehicle model: a rigid body on N beam axles (N = 1 or 2), each axle with a left
-// and a right wheel station (a group of identical struts and a tyre), a hydraulic netlist
-// joining the stations' chambers, an anti-roll bar per axle, the gravity moments and
-// optional self-levelling, at either fidelity (incompressible: eqs 2.1-2.55; compressible:
-// the chamber pressures, gas and pipe flows as states).
+// The one vehicle model: a rigid body on N beam axles (1 <= N <= kMaxAxles), each axle with
+// a left and a right wheel station (a group of identical struts and a tyre), a hydraulic
+// netlist joining any of the stations' chambers, an anti-roll bar per axle, the gravity
+// moments and optional self-levelling, at either fidelity (incompressible: eqs 2.1-2.55;
+// compressible: the chamber pressures, gas and pipe flows as states).
 //
 // Generalised coordinates: the body's [bounce, pitch (only when N > 1), roll], then per
 // axle [bounce, roll]. N = 1 is the thesis' roll plane, q = [x_s, theta_s, x_u, theta_u]
-// (vehicle.hpp builds it from RollPlaneParams); N = 2 the full vehicle, q = [z_b, phi, theta, z_f, theta_f,
-// z_r, theta_r] (full_vehicle.hpp builds it from FullVehicleParams). Positive roll lifts the right side, positive
-// pitch the front; a station's deflection is positive in extension (the reading notes' conventions):
+// (vehicle.hpp builds it from RollPlaneParams); N = 2 q = [z_b, phi, theta, z_f, theta_f,
+// z_r, theta_r] (full_vehicle.hpp builds it from FullVehicleParams); N > 2 [z_b, phi,
+// theta, z_1, theta_1, ..., z_N, theta_N], front to rear. Positive roll lifts the right
+// side, positive pitch the front; a station's deflection is positive in extension (the
+// reading notes' conventions):
 //   z_i = (z_b + x_i phi + y_i theta) - (z_axle + y_i theta_axle)       eq (2.16) per axle,
 // with the station at x_i (its axle ahead of the c.g. > 0) and y_i = -l_l (left) or +l_r
 // (right); its tyre acts at y = -l_wl, +l_wr of the axle. Stations are ordered axle by axle,
-// left then right (roll plane: left, right; full vehicle: FL, FR, RL, RR).
+// left then right (roll plane: left, right; two axles: FL, FR, RL, RR).
 //
 // Static equilibrium (one convention for every build): a Newton over q from the design
-// position (every strut at design height, body and axles level) balancing the strut
-// forces, the tyres' lever-rule preloads, the weights, the anti-roll bars and the gravity
-// moments. Why this one: the bars are unstressed and the gravity moments vanish at the
-// design position, which is where the body is physically level; the thesis' roll plane
-// instead took the lever-rule strut loads (eq 2.6) and let its bar and gravity moment act
-// on q about that equilibrium. The two agree exactly when the design is symmetric (every
-// thesis preset) or when it has no bar and no gravity moment (the lever rule is then the
-// exact balance); they differ for per-side designs with a bar or the gravity moment, where
-// the Newton's loads carry the equilibrium bar torque and gravity moment too.
+// position (every strut at design height, body and axles level, every tyre touching the
+// level road unloaded) balancing the strut forces, the tyres, the weights, the anti-roll
+// bars and the gravity moments. The bars are unstressed and the gravity moments vanish at
+// the design position, which is where the body is physically level; the tyres' loads at rest
+// come out of the solve (with more than one axle the vehicle is statically indeterminate:
+// the share of each axle and side follows from the stiffnesses, not from a rule). The thesis'
+// roll plane took the lever-rule strut loads (eq 2.6) and let its bar and gravity moment act
+// on q about that equilibrium; the two agree exactly when the design is symmetric (every
+// thesis preset) or has no bar and no gravity moment.
 // The state y = [q - q_eq, qd, then the compressible hydraulics or the levelled volumes] is
 // measured from that equilibrium; the right-hand side uses force increments over it
 // (the tyres, bars and gravity moments are linear in q), so rest stays rest exactly.
@@ -43,7 +45,6 @@
 
 namespace hydrolink {
 
-constexpr int kMaxAxles = 2;
 constexpr int kMaxStations = 2 * kMaxAxles;
 constexpr int kMaxNq = 3 + 2 * kMaxAxles;
 
@@ -84,7 +85,7 @@ struct VehicleModelParams {
   // (C1, below F, zero slope at 0), w = tyre_contact_smoothing * F_static of the station.
   bool tyre_lift_off{true};            // false: the thesis' linear tyre that can pull
   double tyre_contact_smoothing{0.01}; // -, w as a share of the static tyre load; 0 = the exact kink
-  std::vector<AxleParams> axles;       // 1 or 2, front first
+  std::vector<AxleParams> axles;       // 1 to kMaxAxles, front first
   std::vector<double> axle_position;   // m, each axle ahead of the body's c.g. (> 0) or behind
   FluidParams fluid;
   std::vector<StrutParams> struts;     // one per station, axle by axle, left then right
@@ -97,7 +98,13 @@ struct VehicleModelParams {
   // message of an equilibrium that fails; and the stations' names.
   std::string equilibrium_fields;
   std::vector<std::string> station_names;
+  // The axles' names, which prefix their fields in messages ("front.tyre_stiffness[left]");
+  // empty for the roll plane, whose axle's fields have no prefix.
+  std::vector<std::string> axle_names;
 };
+
+// The names of the generalised coordinates of a vehicle of num_axles axles (VehicleModel::coordinate_name).
+std::vector<std::string> coordinate_names(int num_axles);
 
 // Static equilibrium under the vehicle's own weight (eqs 2.5-2.8, 2.34-2.36, per station).
 struct StaticEquilibrium {
@@ -147,7 +154,7 @@ class VehicleModel {
     double tyre[kMaxStations];
   };
 
-  // Checks the structure (1 or 2 axles, a strut per station, the netlist's stations) and
+  // Checks the structure (1 to kMaxAxles axles, a strut per station, the netlist's stations) and
   // solves the static equilibrium (std::invalid_argument naming the fields); immutable
   // afterwards. The builders validate their parameters before they call it.
   explicit VehicleModel(VehicleModelParams params);
@@ -167,7 +174,8 @@ class VehicleModel {
   int axle_bounce(int axle) const { return (num_axles() > 1 ? 3 : 2) + 2 * axle; }
   int axle_roll(int axle) const { return axle_bounce(axle) + 1; }
   const std::string& station_name(int s) const { return params_.station_names[s]; }
-  // x_s, theta_s, x_u, theta_u (one axle) or z_b, phi, theta, z_f, theta_f, z_r, theta_r.
+  // x_s, theta_s, x_u, theta_u (one axle), z_b, phi, theta, z_f, theta_f, z_r, theta_r (two)
+  // or z_b, phi, theta, z_1, theta_1, ... (more).
   std::string coordinate_name(int i) const;
   // Struts per station (N_u of eq 2.19).
   double struts_at(int station) const { return params_.axles[station / 2].struts_per_station; }

@@ -1,0 +1,185 @@
+"""Vehicles on more than two axles: the shipped three-axle truck (tri-axle.toml) and built
+ones, checked against physics (static balance, the roll plane they must reduce to, fluid
+volume), the file round trip and the file's errors."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import hydrolink as hl
+
+G = 9.81
+
+
+def _tri():
+    truck = hl.load_vehicle("tri-axle")
+    assert isinstance(truck, hl.FullVehicle)
+    return truck
+
+
+def test_the_three_axle_truck_names_its_stations_and_coordinates():
+    truck = _tri()
+    assert truck.axle_names == ("front", "middle", "rear")
+    assert truck.stations == ("FL", "FR", "ML", "MR", "RL", "RR")
+    assert truck.coordinates == ("z_b", "phi", "theta", "z_1", "theta_1", "z_2", "theta_2", "z_3", "theta_3")
+    assert np.allclose(truck.axle_distances(), [0.0, 4.0, 5.35])
+    assert np.allclose(truck.station_positions()[:, 0], 3.15 - np.repeat([0.0, 4.0, 5.35], 2))
+
+
+def test_static_equilibrium_balances_forces_and_moments_and_the_tandem_shares_its_load():
+    """At rest the tyres carry the whole weight; the body's pitch moment about its c.g.
+    balances (the struts' moments plus the gravity moment m g h phi); the load-sharing
+    tandem (both left heads on one accumulator) puts equal loads on its two axles."""
+    truck = _tri()
+    eq = truck.model.equilibrium
+    d = truck.to_design().vehicle
+    axle_mass = np.array([a.mass for a in d.axles])
+    tyre = np.asarray(eq.tyre_load)
+    weight = (d.body_mass + axle_mass.sum()) * G
+    assert abs(tyre.sum() - weight) <= 1e-9 * weight
+    # Each axle: its tyres carry its struts' load and its own weight.
+    strut = np.asarray(eq.load) * np.asarray(truck.struts_per_station())
+    per_axle = lambda v: v.reshape(-1, 2).sum(axis=1)  # noqa: E731
+    assert np.allclose(per_axle(tyre), per_axle(strut) + axle_mass * G, rtol=1e-9)
+    # The body's pitch: sum of x_i F_i over the struts plus m g h phi (eq 4.3's pitch twin) is zero.
+    x = truck.station_positions()[:, 0]
+    phi = eq.q[1]
+    moment = x @ strut + d.body_mass * d.pitch_centre_height * G * phi
+    assert abs(moment) <= 1e-8 * d.body_mass * G * d.wheelbase
+    assert abs(per_axle(tyre)[1] - per_axle(tyre)[2]) <= 1e-9 * tyre.sum()
+    p3 = np.asarray(eq.p3)
+    assert p3[2] == p3[4] and p3[3] == p3[5]  # ML and RL share an accumulator, MR and RR the other
+
+
+def _axle_from(cfg: hl.Config) -> hl.Axle:
+    """The whole roll-plane axle of ``cfg`` as one hl.Axle."""
+    return hl.Axle(mass=cfg.unsprung_mass, roll_inertia=cfg.unsprung_inertia, tyre_stiffness=cfg.tyre_stiffness,
+                   tyre_damping=cfg.tyre_damping, strut_half_track=cfg.strut_half_track,
+                   tyre_half_track=cfg.tyre_half_track, struts_per_station=cfg.struts_per_side,
+                   anti_roll_stiffness=cfg.anti_roll_stiffness,
+                   strut=(hl.Strut.from_config(cfg, 0), hl.Strut.from_config(cfg, 1)))
+
+
+@pytest.mark.parametrize("n", [3, 4])
+def test_identical_unconnected_axles_under_one_input_are_the_roll_plane_model(n):
+    """n copies of the roll plane's axle (unconnected struts, its bar), evenly spaced about
+    the c.g., under a body n times the roll plane's, on one road at one time with a lane
+    change: every axle moves as the roll plane, the body does not pitch."""
+    cfg = hl.preset("anti-roll-bar")
+    spacing = 1.4
+    axle = _axle_from(cfg)
+    axles = tuple(dataclasses.replace(axle, position=i * spacing if 0 < i < n - 1 else None) for i in range(n))
+    body = cfg.replace(sprung_mass=n * cfg.sprung_mass, sprung_inertia=n * cfg.sprung_inertia)
+    wheelbase = (n - 1) * spacing
+    veh = hl.FullVehicle(body, axles=axles, wheelbase=wheelbase, cg_to_front=wheelbase / 2, layout="unconnected")
+    road = hl.excitation.half_sine(0.03, 0.2, 0.1, "out-of-phase")
+    lat = hl.excitation.lane_change()
+    with hl.validity.collecting():
+        rp = hl.simulate(cfg, road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
+        mv = hl.simulate_full(veh, road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
+    for a, b in ((rp.bounce, mv.bounce), (rp.roll, mv.roll)):
+        assert np.abs(a - b).max() <= 1e-6 * np.abs(a).max()
+    for i in range(n):
+        assert np.abs(rp.axle_bounce - mv.q[:, 3 + 2 * i]).max() <= 1e-6 * np.abs(rp.axle_bounce).max()
+        assert np.abs(rp.axle_roll - mv.q[:, 4 + 2 * i]).max() <= 1e-6 * np.abs(rp.axle_roll).max()
+        assert np.abs(rp.p2[:, 0] - mv.p2[:, 2 * i]).max() <= 1e-6 * np.abs(rp.p2[:, 0] - rp.p2[0, 0]).max()
+    assert np.abs(mv.pitch).max() < 1e-9
+
+
+def test_a_bump_reaches_each_axle_after_its_distance_over_the_speed():
+    truck = _tri()
+    speed = 10.0
+    with hl.validity.collecting():
+        res = hl.simulate_full(truck, road=hl.excitation.half_sine(0.02, 0.1, 0.1, "left"), speed=speed,
+                               t_end=1.0, dt=1e-3, outputs="all")
+    for a, dist in enumerate(truck.axle_distances()):
+        k = int(round(dist / speed / 1e-3))
+        assert np.allclose(res.road[k:, 2 * a], res.road[: len(res.t) - k, 0], atol=1e-12)
+    assert res.road[:, 1::2].max() == 0.0  # the right wheels stay on a flat road
+
+
+def test_both_fidelities_agree_in_a_steady_turn():
+    truck = _tri()
+    lat = hl.excitation.rounded_step_acceleration(2.0, 3.0, 0.5)
+    with hl.validity.collecting():
+        ri = hl.simulate_full(truck, lateral=lat, t_end=3.0, dt=1e-2)
+        rc = hl.simulate_full(truck, lateral=lat, t_end=3.0, dt=1e-2, fidelity="compressible")
+    assert rc.stats["fidelity"] == "compressible" and rc.complete
+    assert abs(ri.roll[-1]) > 1e-3  # the turn rolls the body
+    # The fluid's and the hoses' compliance add to the gas springs': the compressible truck
+    # rolls a little more, never less (2 % here, at 87 bar).
+    assert abs(ri.roll[-1]) < abs(rc.roll[-1]) < 1.05 * abs(ri.roll[-1])
+    # The compressible model keeps each circuit's fluid: mass is conserved to the solver's tolerance.
+    m = rc.fluid_mass
+    assert np.abs(m - m[0]).max() <= 1e-6 * np.abs(m[0]).max()
+
+
+def test_the_interconnected_tandem_stiffens_roll():
+    """The tandem's rod sides piped across (the shipped layout) against the same struts
+    each on its own accumulator: a steady turn rolls the body less."""
+    truck = _tri()
+    vented = truck.replace(circuits=tuple(hl.Circuit(nodes=(hl.Node(f"{st}.head"),)) for st in truck.stations))
+    lat = hl.excitation.rounded_step_acceleration(2.0, 3.0, 0.5)
+    with hl.validity.collecting():
+        roll_ic = hl.simulate_full(truck, lateral=lat, t_end=3.0, dt=1e-2).roll[-1]
+        roll_un = hl.simulate_full(vented, lateral=lat, t_end=3.0, dt=1e-2).roll[-1]
+    assert 0 < abs(roll_ic) < 0.7 * abs(roll_un)
+
+
+def test_the_file_round_trips_and_paths_reach_the_middle_axle(tmp_path):
+    truck = _tri()
+    assert hl.load_vehicle(hl.save_vehicle(truck, tmp_path / "t.toml")) == truck
+    assert truck.get("axle.middle.position") == pytest.approx(4.0)
+    moved = truck.replace({"axle.middle.position": "4.2 m"})
+    assert np.allclose(moved.axle_distances(), [0.0, 4.2, 5.35])
+    assert hl.load_vehicle(hl.save_vehicle(moved, tmp_path / "m.toml")) == moved
+    text = (tmp_path / "m.toml").read_text()
+    assert "position = 4.2 " in text and 'wheelbase = "5.35 m"' in text  # the edit in SI, the rest as written
+
+
+@pytest.mark.parametrize("edit,match", [
+    (lambda t: t.replace('[axle.middle]\nposition = "4.0 m"', '[axle.middle]'), r"axle\.middle\.position: missing"),
+    (lambda t: t.replace('[axle.front]\n', '[axle.front]\nposition = "0.5 m"\n'), r"axle\.front\.position: given for the first"),
+    (lambda t: t.replace('position = "4.0 m"', 'position = "6.0 m"'), r"axle\.middle\.position"),
+    (lambda t: t.replace("[axle.rear]", "[axle.mrear]").replace('"RL.', '"ML.').replace('"RR.', '"MR.'),
+     r"axle_names|same stations"),
+])
+def test_file_errors_name_the_axle_key(edit, match, tmp_path):
+    from importlib import resources
+    text = (resources.files("hydrolink") / "vehicles" / "tri-axle.toml").read_text()
+    path = tmp_path / "bad.toml"
+    path.write_text(edit(text))
+    with pytest.raises(hl.VehicleFileError, match=match):
+        hl.load_vehicle(path)
+
+
+def test_four_axles_build_and_five_are_refused():
+    cfg = hl.preset("unconnected")
+    axle = _axle_from(cfg)
+    four = tuple(dataclasses.replace(axle, position=x) for x in (None, 1.3, 4.0, None))
+    veh = hl.FullVehicle(cfg, axles=four, wheelbase=5.3, layout="unconnected")
+    assert veh.stations == ("FL", "FR", "SL", "SR", "TL", "TR", "RL", "RR")
+    assert veh.model.num_axles == 4
+    five = four[:2] + (dataclasses.replace(axle, position=2.0),) + four[2:]
+    with pytest.raises(ValueError, match="axles: expected 2 to 4"):
+        hl.FullVehicle(cfg, axles=five, wheelbase=5.3, layout="unconnected")
+
+
+@pytest.mark.parametrize("name", ["truck", "offroad-x"])
+def test_a_symmetric_two_axle_vehicle_rests_at_the_lever_rule_moved_by_its_pitch_moment(name):
+    """Two axles, left-right symmetric: the axle loads are statically determinate, the lever
+    rule's m g b / L and m g a / L shifted by the pitch gravity moment m g h_p phi of the rest
+    pitch (the tyres touch the road unloaded at the design position, so the axles sink by
+    different deflections and the body pitches)."""
+    veh = hl.load_vehicle(name)
+    assert isinstance(veh, hl.FullVehicle)
+    d = veh.to_design().vehicle
+    eq = veh.model.equilibrium
+    strut = (np.asarray(eq.load) * np.asarray(veh.struts_per_station())).reshape(-1, 2)
+    assert np.allclose(strut[:, 0], strut[:, 1], rtol=1e-12)
+    a, wheelbase = d.cg_to_front, d.wheelbase
+    w, shift = d.body_mass * G, d.body_mass * G * d.pitch_centre_height * eq.q[1] / wheelbase
+    assert abs(eq.q[1]) > 1e-6  # the body pitches at rest: the shift below is not zero
+    expected = np.array([w * (wheelbase - a) / wheelbase - shift, w * a / wheelbase + shift])
+    assert np.allclose(strut.sum(axis=1), expected, rtol=1e-10)
