@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""The example vehicles shipped as files (python/hydrolink/vehicles/truck.toml and
-offroad-x.toml: plausible examples, not data; docs/vehicles.md) through one manoeuvre of
+"""The example vehicles shipped as files (python/hydrolink/vehicles/truck.toml,
+offroad-x.toml and the three-axle tri-axle.toml: plausible examples, not data;
+docs/vehicles.md) through one manoeuvre of
 scenarios/full_vehicle.py: braking, acceleration, turn, lane-change, combined, twist, bump
 or random. Prints the static equilibrium and the peaks; writes
 out/example_vehicles_<manoeuvre>.rrd and .png. The same runs from the command line:
@@ -22,7 +23,7 @@ from hydrolink.manoeuvres import MANOEUVRES, manoeuvre
 from hydrolink.output import plotting, recording
 
 OUT = Path(__file__).resolve().parent.parent / "out"
-EXAMPLES = ("truck", "offroad-x")
+EXAMPLES = ("truck", "offroad-x", "tri-axle")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -41,7 +42,7 @@ def main(argv: list[str] | None = None) -> int:
             ap.error(f"--vehicle {name}: expected a full vehicle, got a roll-plane one")
         e = v.model.equilibrium
         print(f"{v.label} ({v.hydraulic_layout}): static tyre loads {', '.join(f'{x / 1e3:.1f}' for x in e.tyre_load)} kN, "
-              f"deflections {', '.join(f'{1e3 * x:.1f}' for x in e.deflection)} mm (FL, FR, RL, RR)")
+              f"deflections {', '.join(f'{1e3 * x:.1f}' for x in e.deflection)} mm ({', '.join(v.stations)})")
         runs[v.label] = hl.simulate_full(v, t_end=t_end, dt=2e-3 if args.manoeuvre != "random" else 1e-3, **inputs)
     print(f"{args.manoeuvre}:")
     print(f"{'vehicle':>12} {'peak |pitch| [deg]':>19} {'peak |roll| [deg]':>18} {'peak |bounce| [mm]':>19} "

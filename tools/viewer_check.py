@@ -47,6 +47,7 @@ SCENARIOS: Dict[str, List[str]] = {
     "harsh_events": ["--t-end", "1"],
     "optimize_ic": ["--designs", "6", "--cache", "{tmp}/optimize_ic.jsonl"],
     "full_vehicle": ["--manoeuvre", "lane-change"],
+    "example_vehicles": ["--manoeuvre", "combined", "--duration", "4"],
     "self_levelling": ["--t-end", "6"],
 }
 GRID_COLUMNS = 5

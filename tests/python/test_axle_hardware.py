@@ -119,5 +119,6 @@ def test_example_vehicles_scenario(tmp_path, capsys) -> None:  # type: ignore[no
     rrd = tmp_path / "ex.rrd"
     assert mod.main(["--manoeuvre", "twist", "--duration", "1.0", "--save", str(rrd)]) == 0
     out = capsys.readouterr().out
-    assert "truck (custom)" in out and "offroad-x (x)" in out
+    assert "truck (custom)" in out and "offroad-x (x)" in out and "tri-axle (custom)" in out
+    assert "mm (FL, FR, ML, MR, RL, RR)" in out  # the three-axle truck's six stations, by name
     assert rrd.stat().st_size > 1000 and rrd.with_suffix(".png").stat().st_size > 10_000

@@ -598,8 +598,10 @@ def _full_blueprint(runs: Mapping[str, FullResult], note: str) -> rrb.Blueprint:
 
     labels = list(runs)
     tabs = _Tabs()
-    # Every run's stations, in the order the first vehicle that has each names them.
-    stations = list(dict.fromkeys(st for res in runs.values() for st in res.vehicle.stations))
+    # Every run's stations, front to rear: in the order of the vehicle with the most axles,
+    # then any others in the order the first vehicle that has each names them.
+    by_axles = sorted(runs.values(), key=lambda res: -len(res.vehicle.stations))
+    stations = list(dict.fromkeys(st for res in by_axles for st in res.vehicle.stations))
 
     def each(suffix: str, station: Optional[str] = None) -> List[str]:
         """The runs' series of ``suffix``; of a station's, only the runs whose vehicle has it."""
