@@ -37,7 +37,7 @@ def cases():
     inputs, t_end = layouts.manoeuvre("combined")
     for fid in ("incompressible", "compressible"):
         yield (f"full vehicle IC-3 pitch, {t_end:g} s combined", fid,
-               lambda fid, **kw: hl.simulate_full(bus, t_end=t_end, dt=2e-3, fidelity=fid, **inputs, **kw))
+               lambda fid, **kw: hl.simulate(bus, t_end=t_end, dt=2e-3, fidelity=fid, **inputs, **kw))
 
 
 def main() -> None:
@@ -52,7 +52,7 @@ def main() -> None:
         ref = run(fid, rtol=1e-11, atol=1e-13, method="bdf").q
         scale = np.abs(ref).max(axis=0)
         scale[scale == 0] = 1.0
-        default = hl.simulation.default_method(fid)
+        default = hl.solver.default_method(fid)
         for m in METHODS:
             if fid == "compressible" and m in ("dopri5", "tsit5", "adams"):
                 continue  # dopri5 and tsit5 are refused; Adams took 15.8 s (871 385 steps) on the roll plane, once

@@ -163,8 +163,8 @@ def like_with_like(cfg, road, err, nb_call, rep):
     n_best = max(rep, 15)
     wall_nb, (usol, _) = best(nb_call, n_best)
     nb = (wall_nb, err(usol[:, :4]))
-    explicit = [m for m in ("dopri5", "tsit5") if m in hl.simulation.METHODS]
-    default = hl.simulation.default_method("incompressible")
+    explicit = [m for m in ("dopri5", "tsit5") if m in hl.solver.METHODS]
+    default = hl.solver.default_method("incompressible")
     rows = []
     for m in explicit:
         # The same tolerances, then the loosest rung at least as accurate as numbalsoda.
@@ -314,7 +314,7 @@ def main():
           f"equal-accuracy dopri5 row (atol {eq_atol:g}).")
     nb = next(((w, e) for n, w, e, _ in rows if n.startswith("numbalsoda")), None)
     if nb is not None:
-        default = hl.simulation.default_method("incompressible")
+        default = hl.solver.default_method("incompressible")
         d5, d5e = next((w, e) for n, w, e, _ in rows if n == f"hydrolink ({default})")
         print(f"\nissue 17 target (default method >= 2x faster than numbalsoda), all outputs recorded (outputs=\"all\"): method=None runs "
               f"{default} (was adams): numbalsoda / default = {nb[0] / d5:.2f}x "

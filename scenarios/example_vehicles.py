@@ -43,7 +43,7 @@ def main(argv: list[str] | None = None) -> int:
         e = v.model.equilibrium
         print(f"{v.label} ({v.hydraulic_layout}): static tyre loads {', '.join(f'{x / 1e3:.1f}' for x in e.tyre_load)} kN, "
               f"deflections {', '.join(f'{1e3 * x:.1f}' for x in e.deflection)} mm ({', '.join(v.stations)})")
-        runs[v.label] = hl.simulate_full(v, t_end=t_end, dt=2e-3 if args.manoeuvre != "random" else 1e-3, **inputs)
+        runs[v.label] = hl.simulate(v, t_end=t_end, dt=2e-3 if args.manoeuvre != "random" else 1e-3, **inputs)
     print(f"{args.manoeuvre}:")
     print(f"{'vehicle':>12} {'peak |pitch| [deg]':>19} {'peak |roll| [deg]':>18} {'peak |bounce| [mm]':>19} "
           f"{'peak tyre force [kN]':>21} {'steps':>7}")

@@ -21,18 +21,19 @@ from .compressible import FIDELITIES, CompressibleHydraulics
 from .config import DISPLAY_NAMES, G, LAYOUTS, PRESETS, Config, anti_roll_bar_stiffness, preset
 from .dampers import MultiStageDamper, TableDamper
 from .fmi import export_fmu
-from .full_vehicle import LAYOUTS as FULL_LAYOUTS, FullResult, FullVehicle, mode_properties, simulate_full
+from .full_vehicle import LAYOUTS as FULL_LAYOUTS, FullResult, FullVehicle, mode_properties
 from .hardware import Axle, Circuit, Node, Strut
 from .manoeuvre_files import Manoeuvre, manoeuvre_from_csv
 from .vehicle_file import VehicleFileError, load_vehicle, save_vehicle, vehicle_names
-from .simulation import Result, SimulationError, simulate
+from .simulation import Result, simulate
+from .solver import SimulationError
 from .validity_warning import ModelValidityWarning
 
 __version__ = "0.1.0"
 
 __all__ = [
     "Config", "preset", "MultiStageDamper", "TableDamper", "CompressibleHydraulics", "FIDELITIES", "PRESETS", "DISPLAY_NAMES", "LAYOUTS", "FULL_LAYOUTS", "anti_roll_bar_stiffness",
-    "G", "simulate", "Result", "SimulationError", "ModelValidityWarning", "FullVehicle", "FullResult", "simulate_full", "mode_properties",
+    "G", "simulate", "Result", "SimulationError", "ModelValidityWarning", "FullVehicle", "FullResult", "mode_properties",
     "Axle", "Strut", "Circuit", "Node", "load_vehicle", "save_vehicle", "vehicle_names", "VehicleFileError",
     "excitation", "Manoeuvre", "manoeuvre_from_csv", "analysis", "roads", "metrics", "batch", "distributed", "run_batch", "JobError", "validity",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",

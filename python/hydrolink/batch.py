@@ -31,7 +31,8 @@ import numpy as np
 from . import _core, validity
 from ._worker import Background, show_progress
 from .config import Config
-from .simulation import Result, RunArgs, _prepare, default_method, simulate
+from .simulation import Result, RunArgs, _prepare, simulate
+from .solver import default_method
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -93,8 +94,10 @@ class InvalidJobs(ValueError):
 DIFFERS = ("differs from the job of this index already in the output folder (another study there? give another out=, "
            "or delete the folder to start again)")
 
-#: The keys a job may have: "config" and hl.simulate's keyword arguments.
-JOB_KEYS = ("config",) + tuple(p for p in inspect.signature(simulate).parameters if p != "config")
+#: A job's keys: simulate()'s arguments, its vehicle under "config" (a roll plane: the
+#: C++ batch job holds one road and no a_x, rear road or axle delays).
+JOB_KEYS = ("config",) + tuple(p for p in inspect.signature(simulate).parameters
+                               if p not in ("vehicle", "longitudinal", "rear_road", "speed"))
 
 
 def _check_keys(job: object) -> None:
@@ -130,8 +133,10 @@ def prepare_job(job: object) -> Prepared:
     cfg = kw.pop("config")
     # The keys are checked above and every value by _prepare, at run time: a job's values
     # are not known statically.
+    if not isinstance(cfg, Config):  # the batch's C++ job holds one road and no axle delays
+        raise ValueError(f"config: expected a roll-plane vehicle (a full vehicle runs with hl.simulate), got "
+                         f"{type(cfg).__name__}")
     args = _prepare(cfg, **kw)[0]  # type: ignore[arg-type]
-    assert isinstance(cfg, Config)  # _prepare refused anything else
     fidelity = str(kw.get("fidelity", "incompressible"))
     return cfg, args, str(kw.get("method") or default_method(fidelity)), fidelity
 

@@ -22,10 +22,11 @@ import numpy.typing as npt
 from .analysis.frequency_response import linear_transmissibility, transmissibility
 from .analysis.static import static_properties
 from .config import Config
-from .full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
+from .full_vehicle import FullResult, FullVehicle, mode_properties
 from ._worker import run_with_activity
 from .manoeuvres import MANOEUVRES, ManoeuvreInputs, manoeuvre, manoeuvre_file, road_file
-from .simulation import Result, SimulationError, simulate
+from .simulation import Result, simulate
+from .solver import SimulationError
 from .vehicle_file import Vehicle, load_vehicle, vehicle_names
 
 #: Exit codes a script can use.
@@ -299,24 +300,20 @@ def run(args: argparse.Namespace) -> int:
     panels: List[tuple[str, str, Callable[[Any], npt.ArrayLike]]] = [("Bounce [mm]", "body bounce", lambda r: 1e3 * r.bounce)]
     # a long run shows that it is working (on a terminal only: no redraws in a log)
     desc, progress = f"{label}: simulating {t_end:g} s", None if t_end >= LONG_RUN else False
-    res: Union[Result, FullResult]
-    if isinstance(v, Config):
-        if "longitudinal" in inputs:
-            raise BadInput(f"--manoeuvre {args.manoeuvre}: a roll-plane vehicle has no pitch (no longitudinal input); "
-                           "use a full vehicle")
-        cfg = v
-        res = run_with_activity(lambda: simulate(cfg, road=inputs.get("road"), lateral=inputs.get("lateral"),
-                                                 t_end=t_end, dt=args.dt, fidelity=args.fidelity),
-                                desc=desc, progress=progress)
-        rrd = recording.record_runs(args.out, {label: res}, "hydrolink_run")
-        panels.append(("Roll [deg]", "body roll", lambda r: np.degrees(r.roll)))
-    else:
-        full = v
-        res = run_with_activity(lambda: simulate_full(full, t_end=t_end, dt=args.dt, fidelity=args.fidelity, **inputs),
-                                desc=desc, progress=progress)
+    if isinstance(v, Config) and "longitudinal" in inputs:
+        raise BadInput(f"--manoeuvre {args.manoeuvre}: a roll-plane vehicle has no pitch (no longitudinal input); "
+                       "use a full vehicle")
+    vehicle = v
+    # one axle meets its road and a_y; the speed and the rear tracks are for the axles behind
+    given = inputs if isinstance(v, FullVehicle) else {k: x for k, x in inputs.items() if k in ("road", "lateral")}
+    res: Union[Result, FullResult] = run_with_activity(
+        lambda: simulate(vehicle, t_end=t_end, dt=args.dt, fidelity=args.fidelity, **given), desc=desc, progress=progress)
+    if isinstance(res, FullResult):
         rrd = recording.record_full_runs(args.out, {label: res}, "hydrolink_run")
-        panels += [("Pitch [deg]", "body pitch, + lifts the front", lambda r: np.degrees(r.pitch)),
-                   ("Roll [deg]", "body roll, + lifts the right", lambda r: np.degrees(r.roll))]
+        panels.append(("Pitch [deg]", "body pitch, + lifts the front", lambda r: np.degrees(r.pitch)))
+    else:
+        rrd = recording.record_runs(args.out, {label: res}, "hydrolink_run")
+    panels.append(("Roll [deg]", "body roll, + lifts the right", lambda r: np.degrees(r.roll)))
     print(_table(_peaks(res), ["peak |.|", "value", "unit"]))
     title = f"{label}: {' + '.join(_name(x) for x in (args.road, args.manoeuvre) if x != 'none')}"
     fig = plotting.time_histories({label: res}, panels, title)

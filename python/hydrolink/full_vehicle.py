@@ -2,7 +2,7 @@
 two wheel stations an axle and a hydraulic layout joining their struts (C++ ``FullVehicleModel``).
 
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")      # the thesis bus on two axles
-    res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1), speed=20.0)
+    res = hl.simulate(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1), speed=20.0)
     hl.mode_properties(bus)                                    # bounce/pitch/roll/warp rates
 
 The roll-plane configuration gives the struts, fluid, tyres and masses; they are split
@@ -41,8 +41,7 @@ from .compressible import fidelity_code
 from .outputs import DERIVED, STATES, DerivedArrays, Outputs, RunInputs, output_names
 from .config import Config
 from .hardware import DEFAULT_AXLE_NAMES, Axle, Circuit, Strut
-from .simulation import (JACOBIANS, METHODS, ON_ERROR, SimulationError, _run_stats, _simulation_error, _time_grid,
-                         check_method, default_method)
+from .solver import SimulationError, _run_stats, _simulation_error, default_method
 
 #: Hydraulic layouts of the full vehicle (hl.FULL_LAYOUTS); "unconnected" and "roll" as for
 #: the roll-plane Config (hl.LAYOUTS).
@@ -367,53 +366,6 @@ class FullResult(DerivedArrays):
 
     def __repr__(self) -> str:
         return f"<hydrolink.FullResult {self.vehicle.label}: {len(self.t)} samples, {self.stats['steps']} steps>"
-
-
-def simulate_full(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = None,
-                  lateral: Optional[excitation.AccelerationInput] = None,
-                  longitudinal: Optional[excitation.AccelerationInput] = None, *,
-                  rear_road: Optional[excitation.RoadInput] = None, speed: Optional[float] = None,
-                  t_end: float = 5.0, dt: float = 1e-3, t: Optional[npt.ArrayLike] = None, rtol: float = 1e-8,
-                  atol: float = 1e-10, method: Optional[str] = None, jacobian: str = "analytic",
-                  max_steps: int = 200_000, max_step: float = 0.0, y0: Optional[npt.ArrayLike] = None,
-                  fidelity: str = "incompressible", on_error: str = "raise", outputs: Outputs = "states") -> FullResult:
-    """Integrate the full vehicle from static equilibrium (or ``y0``). ``road``: the input
-    under the front wheels (left, right); every axle behind gets ``rear_road`` (delayed behind
-    the second axle by its distance over ``speed``), or the front road delayed by its distance
-    behind the front axle over ``speed`` [m/s] (None speed: every axle sees its road at the
-    same time). ``lateral``, ``longitudinal``: accelerations
-    (a_x < 0 brakes). Otherwise as hl.simulate, also ``on_error="partial"`` and the one
-    hl.ModelValidityWarning for a run whose assumptions broke (``res.warnings``)."""
-    if not isinstance(vehicle, FullVehicle):
-        raise ValueError(f"vehicle: expected a hl.FullVehicle, got {type(vehicle).__name__}")
-    for name, v, kind in (("road", road, excitation.RoadInput), ("rear_road", rear_road, excitation.RoadInput),
-                          ("lateral", lateral, excitation.AccelerationInput), ("longitudinal", longitudinal, excitation.AccelerationInput)):
-        if v is not None and not isinstance(v, kind):
-            raise ValueError(f"{name}: expected an input from hl.excitation, got {type(v).__name__}")
-    delays: Tuple[float, ...] = ()
-    if speed is not None:
-        if isinstance(speed, bool) or not isinstance(speed, (int, float)) or not math.isfinite(speed) or speed <= 0:
-            raise ValueError(f"speed: expected a finite speed > 0 m/s, got {speed!r}")
-        delays = tuple(float(d) / float(speed) for d in vehicle.axle_distances())
-    fid = fidelity_code(fidelity)
-    method = method or default_method(fidelity)
-    check_method(method, fidelity)
-    if jacobian not in JACOBIANS:
-        raise ValueError(f"jacobian: expected one of {', '.join(map(repr, JACOBIANS))}, got {jacobian!r}")
-    if not isinstance(on_error, str) or on_error not in ON_ERROR:
-        raise ValueError(f"on_error: expected one of {', '.join(map(repr, ON_ERROR))}, got {on_error!r}")
-    opts = _core.SolverOptions()
-    opts.rtol, opts.atol, opts.max_step, opts.max_steps = float(rtol), float(atol), float(max_step), int(max_steps)
-    opts.method, opts.jacobian = METHODS[method], JACOBIANS[jacobian]
-    names = output_names(outputs)
-    y = [] if y0 is None else [float(v) for v in np.asarray(y0, dtype=float).ravel()]
-    raw = _core.simulate(vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, ON_ERROR[on_error], fid,
-                         longitudinal=longitudinal, rear_road=rear_road, axle_delays=list(delays), outputs=names)
-    res = FullResult(raw, vehicle, method, fidelity, (vehicle.model, road, lateral, longitudinal, rear_road, delays),
-                     emit=True)
-    if names is None:  # every array recorded: the findings cost nothing more (else on access)
-        res._found(stacklevel=2)
-    return res
 
 
 #: Modal strut-deflection patterns (per station) with the axles held: body bounce, pitch

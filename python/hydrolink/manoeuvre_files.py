@@ -3,7 +3,7 @@
 h) become the engine's acceleration inputs, ``hl.excitation.sampled_acceleration``.
 
     m = hl.manoeuvre_from_csv("brake_and_turn.csv")
-    res = hl.simulate_full(bus, longitudinal=m.longitudinal, lateral=m.lateral, t_end=8.0)
+    res = hl.simulate(bus, longitudinal=m.longitudinal, lateral=m.lateral, t_end=8.0)
 """
 
 from __future__ import annotations

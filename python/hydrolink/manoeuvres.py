@@ -1,6 +1,6 @@
 """The full vehicle's manoeuvres by name (braking, acceleration, turn, lane-change,
 combined, twist, bump, random) and measured ones from files (:func:`road_file`,
-:func:`manoeuvre_file`): the inputs :func:`hydrolink.simulate_full` takes, used by
+:func:`manoeuvre_file`): the inputs :func:`hydrolink.simulate` takes, used by
 scenarios/full_vehicle.py (through hydrolink.thesis.layouts) and ``hydrolink run``."""
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from .manoeuvre_files import manoeuvre_from_csv
 
 
 class ManoeuvreInputs(TypedDict, total=False):
-    """The inputs of a manoeuvre, as :func:`hydrolink.simulate_full` takes them."""
+    """The inputs of a manoeuvre, as :func:`hydrolink.simulate` takes them."""
 
     road: excitation.RoadInput
     rear_road: excitation.RoadInput
@@ -31,7 +31,7 @@ class ManoeuvreInputs(TypedDict, total=False):
 
 def manoeuvre(name: str, speed: float = 20.0, seed: int = 1,
               duration: Optional[float] = None) -> Tuple[ManoeuvreInputs, float]:
-    """name -> (simulate_full keyword arguments, t_end): the manoeuvres of the issue."""
+    """name -> (simulate keyword arguments, t_end): the manoeuvres of the issue."""
     if name == "braking":  # 0.3 g, rounded step
         return dict(longitudinal=excitation.rounded_step_acceleration(-0.3 * G, 4.0, 0.5)), duration or 6.0
     if name == "acceleration":
@@ -105,13 +105,13 @@ def road_file(path: PathLike, vehicle: Union[Config, FullVehicle], speed: Option
         assert speed is not None
         if p.suffix.lower() == ".crg" and offsets[1] != offsets[0]:
             # the axles behind run on the rear tracks, the second axle its distance / speed
-            # later (simulate_full delays the axles behind it from there); before that they
-            # stand on the first cross section, as simulate_full holds a delayed road
+            # later (simulate delays the axles behind it from there); before that they
+            # stand on the first cross section, as simulate holds a delayed road
             rear = roads.load_crg(p, offsets[1], increment)
             t_rear = np.concatenate(([0.0], rear.times(speed) + vehicle.axle_distances()[1] / speed))
             inputs["rear_road"] = excitation.sampled_road(t_rear, np.r_[rear.left[0], rear.left],
                                                           np.r_[rear.right[0], rear.right])
-        inputs["speed"] = speed  # simulate_full delays each axle's road by its distance / speed
+        inputs["speed"] = speed  # simulate delays each axle's road by its distance / speed
     return inputs, float(times[-1])
 
 

@@ -1,9 +1,9 @@
-"""One run of the roll-plane model: the whole time loop in C++ (CVODE), the GIL released."""
+"""One run of a vehicle (roll plane or full): the whole time loop in C++, the GIL released."""
 
 from __future__ import annotations
 
 import math
-from typing import List, Optional, Tuple, TypedDict, Union
+from typing import TYPE_CHECKING, Any, List, Optional, Tuple, TypedDict, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -13,60 +13,11 @@ from .outputs import DERIVED, STATES, DerivedArrays, Outputs, RunInputs, output_
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
 from .config import Config
+from .solver import (JACOBIANS, MAX_SAMPLES, METHODS, ON_ERROR, _MAX_STEPS_LIMIT, RunStats, SimulationError,
+                     _run_stats, _simulation_error, check_method, default_method)
 
-SimulationError = _core.SimulationError
-SimulationError.__doc__ = """A run that failed (a RuntimeError): the message says why, ``t`` [s] is the time
-reached, ``flag`` the solver's flag (e.g. "CV_TOO_MUCH_WORK", "CV_CONV_FAILURE") and
-``state`` the last good state vector. Raised by :func:`simulate`, :func:`simulate_full`
-and the sweeps; ``simulate(..., on_error="partial")`` returns the samples before it instead."""
-
-#: CVODE methods: "adams" (non-stiff, fixed-point iteration) and "bdf" (Newton, dense);
-#: "dopri5": explicit Dormand-Prince 5(4) with dense output, "tsit5": Tsitouras' explicit
-#: 5(4) pair with dense output (both non-stiff only: refused for fidelity="compressible"); "rodas5p": the L-stable Rosenbrock method Rodas5P, and
-#: "arkode_dirk": ARKODE's L-stable 5th-order DIRK (stiff or not). What method=None runs is
-#: default_method(fidelity), which the C++ core decides (the FMUs read the same).
-METHODS = {"bdf": _core.Method.bdf, "adams": _core.Method.adams, "dopri5": _core.Method.dopri5,
-           "tsit5": _core.Method.tsit5, "rodas5p": _core.Method.rodas5p, "arkode_dirk": _core.Method.arkode_dirk}
-JACOBIANS = {"analytic": _core.JacobianKind.analytic, "finite-difference": _core.JacobianKind.finite_difference}
-#: What a failed run does: "raise" hl.SimulationError, or return the "partial" result.
-ON_ERROR = {"raise": _core.OnError.raise_, "partial": _core.OnError.partial}
-#: Output samples one run may return. Each costs about 280 B in the C++ result and as much
-#: again in the numpy copies, so 1e7 is about 5.6 GB: far more and the machine would run out
-#: of memory (the kernel kills the process: a crash, not an error) instead of answering.
-MAX_SAMPLES = 10_000_000
-#: CVodeSetMaxNumSteps takes a C long.
-_MAX_STEPS_LIMIT = 2**63 - 1
-
-
-def _simulation_error(message: str, t: float, flag: str, state: npt.ArrayLike) -> SimulationError:
-    """A SimulationError instance like the one the C++ core raises (with .t, .flag, .state)."""
-    err = SimulationError(message)
-    err.t, err.flag, err.state = float(t), str(flag), [float(x) for x in np.ravel(state)]
-    return err
-
-
-class RunStats(TypedDict):
-    """The solver's counters of one run (``Result.stats``, ``FullResult.stats``)."""
-
-    steps: int  #: internal steps taken
-    rhs_evals: int  #: right-hand-side evaluations
-    jac_evals: int  #: Jacobian evaluations (BDF)
-    linear_setups: int  #: linear solver setups (BDF)
-    nonlinear_iterations: int  #: Newton (BDF) or fixed-point (Adams) iterations
-    nonlinear_failures: int  #: their convergence failures
-    error_test_failures: int  #: steps rejected by the local error test
-    restarts: int  #: integrator restarts at the inputs' kinks
-    wall_time: float  #: s, of the C++ run
-    method: str  #: "tsit5", "dopri5", "rodas5p", "arkode_dirk", "adams" or "bdf"
-    fidelity: str  #: "incompressible" or "compressible"
-
-
-def _run_stats(s: _core.SolverStats, method: str, fidelity: str) -> RunStats:
-    return RunStats(steps=s.steps, rhs_evals=s.rhs_evals, jac_evals=s.jac_evals, linear_setups=s.linear_setups,
-                    nonlinear_iterations=s.nonlinear_iterations, nonlinear_failures=s.nonlinear_failures,
-                    error_test_failures=s.error_test_failures, restarts=s.restarts, wall_time=s.wall_time,
-                    method=method, fidelity=fidelity)
-
+if TYPE_CHECKING:
+    from .full_vehicle import FullResult, FullVehicle
 
 class Result(DerivedArrays):
     """Time histories of one run, as numpy arrays; [:, 0] is left, [:, 1] right.
@@ -217,37 +168,61 @@ RunArgs = Tuple[_core.VehicleModel, Optional[excitation.RoadInput], Optional[exc
                 FloatArray, _core.SolverOptions, List[float], _core.Fidelity, Optional[List[str]]]
 
 
-def _prepare(config: Config, road: Optional[excitation.RoadInput] = None,
+#: The excitation a full vehicle adds to RunArgs: (longitudinal, rear_road, axle delays [s]).
+FullInputs = Tuple[Optional[excitation.AccelerationInput], Optional[excitation.RoadInput], Tuple[float, ...]]
+
+#: The roll plane's coordinates (its q0, qd0), in the model's order.
+ROLL_PLANE_COORDINATES = ("x_s", "theta_s", "x_u", "theta_u")
+
+
+def _prepare(vehicle: Union[Config, FullVehicle], road: Optional[excitation.RoadInput] = None,
              lateral: Optional[excitation.AccelerationInput] = None, t_end: float = 5.0, dt: float = 1e-3,
-             rtol: float = 1e-8, atol: float = 1e-10, *, t: Optional[npt.ArrayLike] = None,
-             method: Optional[str] = None, jacobian: str = "analytic", max_steps: int = 200_000,
-             max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None, qd0: Optional[npt.ArrayLike] = None,
-             on_error: str = "raise", fidelity: str = "incompressible",
-             outputs: Outputs = "all") -> Tuple[RunArgs, _core.OnError]:
+             rtol: float = 1e-8, atol: float = 1e-10, *, longitudinal: Optional[excitation.AccelerationInput] = None,
+             rear_road: Optional[excitation.RoadInput] = None, speed: Optional[float] = None,
+             t: Optional[npt.ArrayLike] = None, method: Optional[str] = None, jacobian: str = "analytic",
+             max_steps: int = 200_000, max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None,
+             qd0: Optional[npt.ArrayLike] = None, y0: Optional[npt.ArrayLike] = None, on_error: str = "raise",
+             fidelity: str = "incompressible", outputs: Outputs = "all") -> Tuple[RunArgs, _core.OnError, FullInputs]:
     """Check simulate()'s arguments (ValueError naming the bad one) and build the C++ inputs:
-    (model, road, lateral, times, options, y0, fidelity, outputs) and the on_error code.
+    (model, road, lateral, times, options, y0, fidelity, outputs), the on_error code and a
+    full vehicle's further inputs (longitudinal, rear_road, axle delays).
     ``outputs`` defaults to "all" here, for a batch job: a batch reads every job's findings
     (its flag columns), which need the derived arrays, best computed in the batch's own
     threads during the run; hl.simulate passes its own default ("states")."""
+    from .full_vehicle import FullVehicle  # full_vehicle builds on this module
+
     fid = fidelity_code(fidelity)
     if method is None:
         method = default_method(fidelity)
-    if not isinstance(config, Config):
-        raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(config).__name__}")
-    if road is not None and not isinstance(road, excitation.RoadInput):
-        raise ValueError(f"road: expected a road input from hl.excitation, got {type(road).__name__}")
-    if lateral is not None and not isinstance(lateral, excitation.AccelerationInput):
-        raise ValueError(f"lateral: expected an acceleration input from hl.excitation (rounded_step_acceleration, "
-                         f"lane_change, sampled_acceleration), got {type(lateral).__name__}")
+    full = isinstance(vehicle, FullVehicle)
+    if not full and not isinstance(vehicle, Config):
+        raise ValueError(f"vehicle: expected a hydrolink vehicle (hl.preset(...), hl.load_vehicle(...)), got "
+                         f"{type(vehicle).__name__}")
+    for name, v, kind in (("road", road, excitation.RoadInput), ("rear_road", rear_road, excitation.RoadInput),
+                          ("lateral", lateral, excitation.AccelerationInput),
+                          ("longitudinal", longitudinal, excitation.AccelerationInput)):
+        if v is not None and not isinstance(v, kind):
+            raise ValueError(f"{name}: expected an input from hl.excitation, got {type(v).__name__}")
+    delays: Tuple[float, ...] = ()
+    if not isinstance(vehicle, FullVehicle):
+        for name, given, why in (("longitudinal", longitudinal, "an a_x needs a pitch: two axles or more"),
+                                 ("rear_road", rear_road, "a roll-plane vehicle has one axle"),
+                                 ("speed", speed, "a roll-plane vehicle has one axle: nothing to delay")):
+            if given is not None:
+                raise ValueError(f"{name}: expected None for a roll-plane vehicle ({why}), got {given!r}")
+    elif speed is not None:
+        if isinstance(speed, bool) or not isinstance(speed, (int, float)) or not math.isfinite(speed) or speed <= 0:
+            raise ValueError(f"speed: expected a finite speed > 0 m/s, got {speed!r}")
+        delays = tuple(float(d) / float(speed) for d in vehicle.axle_distances())
     check_method(method, fidelity)
     if jacobian not in JACOBIANS:
         raise ValueError(f"jacobian: expected one of {', '.join(map(repr, JACOBIANS))}, got {jacobian!r}")
     if not isinstance(on_error, str) or on_error not in ON_ERROR:
         raise ValueError(f"on_error: expected one of {', '.join(map(repr, ON_ERROR))}, got {on_error!r}")
     opts = _core.SolverOptions()
-    for name, v in (("rtol", rtol), ("atol", atol), ("max_step", max_step)):
-        if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
-            raise ValueError(f"{name}: expected a number, got {v!r}")
+    for name, x in (("rtol", rtol), ("atol", atol), ("max_step", max_step)):
+        if isinstance(x, bool) or not isinstance(x, (int, float, np.floating, np.integer)):
+            raise ValueError(f"{name}: expected a number, got {x!r}")
     if (isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer))
             or not 1 <= max_steps <= _MAX_STEPS_LIMIT):
         # Range-checked here: a Python int beyond a C long would otherwise fail in the
@@ -255,54 +230,66 @@ def _prepare(config: Config, road: Optional[excitation.RoadInput] = None,
         raise ValueError(f"max_steps: expected an integer in [1, 2**63 - 1], got {max_steps!r}")
     opts.rtol, opts.atol, opts.max_step, opts.max_steps = float(rtol), float(atol), float(max_step), int(max_steps)
     opts.method, opts.jacobian = METHODS[method], JACOBIANS[jacobian]
-    y0: List[float] = []
-    if q0 is not None or qd0 is not None:
-        y0 = [float(x) for x in np.concatenate([_state4("q0", q0), _state4("qd0", qd0)])]
-    return (config.model, road, lateral, _time_grid(t_end, dt, t), opts, y0, fid,
-            output_names(outputs)), ON_ERROR[on_error]
+    y: List[float] = []
+    if y0 is not None:
+        if q0 is not None or qd0 is not None:
+            raise ValueError("y0: expected the whole state or q0 and qd0, not both")
+        y = [float(x) for x in np.asarray(y0, dtype=float).ravel()]
+    elif q0 is not None or qd0 is not None:
+        coordinates = vehicle.coordinates if isinstance(vehicle, FullVehicle) else ROLL_PLANE_COORDINATES
+        y = [float(x) for x in np.concatenate([_state("q0", q0, coordinates), _state("qd0", qd0, coordinates)])]
+    return ((vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, fid, output_names(outputs)),
+            ON_ERROR[on_error], (longitudinal, rear_road, delays))
 
 
-#: Methods for the stiff compressible fidelity (the core refuses dopri5 and tsit5 there too; checked
-#: here as well so that a batch refuses such a job before any job runs).
-COMPRESSIBLE_METHODS = ("bdf", "rodas5p", "arkode_dirk", "adams")
-
-
-def check_method(method: object, fidelity: str = "incompressible") -> None:
-    """ValueError naming ``method`` unless it is one of METHODS and, for the compressible
-    fidelity, an implicit one."""
-    if not isinstance(method, str) or method not in METHODS:
-        raise ValueError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
-    if fidelity == "compressible" and method not in COMPRESSIBLE_METHODS:
-        raise ValueError(f"method: expected 'bdf', 'rodas5p', 'arkode_dirk' or 'adams' for the compressible fidelity (stiff: an explicit "
-                         f"Runge-Kutta method would need steps of microseconds), got {method!r}")
-
-
-def default_method(fidelity: str) -> str:
-    """What ``method=None`` runs: the method measured fastest at the requested accuracy for
-    the fidelity (docs/performance.md, "The default method"), decided in one place, the C++
-    core's ``default_method`` (solvers/stepper.hpp), which the FMUs use too: tsit5 for the
-    thesis' non-stiff incompressible model, rodas5p for the stiff compressible one."""
-    return _core.default_method(fidelity == "compressible")
-
-
-def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
+@overload
+def simulate(vehicle: Config, road: Optional[excitation.RoadInput] = None,
              lateral: Optional[excitation.AccelerationInput] = None, t_end: float = 5.0, dt: float = 1e-3,
-             rtol: float = 1e-8, atol: float = 1e-10, *, t: Optional[npt.ArrayLike] = None,
-             method: Optional[str] = None, jacobian: str = "analytic", max_steps: int = 200_000,
-             max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None, qd0: Optional[npt.ArrayLike] = None,
-             on_error: str = "raise", fidelity: str = "incompressible", outputs: Outputs = "states") -> Result:
-    """Integrate the roll-plane model from static equilibrium (or q0, qd0).
+             rtol: float = 1e-8, atol: float = 1e-10, *, longitudinal: Optional[excitation.AccelerationInput] = None,
+             rear_road: Optional[excitation.RoadInput] = None, speed: Optional[float] = None,
+             t: Optional[npt.ArrayLike] = None, method: Optional[str] = None, jacobian: str = "analytic",
+             max_steps: int = 200_000, max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None,
+             qd0: Optional[npt.ArrayLike] = None, y0: Optional[npt.ArrayLike] = None, on_error: str = "raise",
+             fidelity: str = "incompressible", outputs: Outputs = "states") -> Result: ...
 
-    road: a road input (hl.excitation.half_sine, sampled_road, ...) or None;
-    lateral: an acceleration input (hl.excitation.rounded_step_acceleration, lane_change,
-    sampled_acceleration) used as the lateral a_y, or None; output on t = 0, dt, ..., t_end or on the
-    given array t; rtol, atol: CVODE tolerances (atol in state units, m and rad);
-    method: "tsit5", "dopri5", "rodas5p", "adams" or "bdf" (default None: the fastest measured,
-    tsit5, rodas5p when compressible; tsit5 and dopri5, explicit Runge-Kutta pairs, are for the
-    incompressible model only; rodas5p, a Rosenbrock method, for either); jacobian: "analytic" or
-    "finite-difference" (BDF); fidelity: "incompressible" (the thesis' model) or
-    "compressible" (pressures, gas, pipe flows as states; parameters in cfg.compressible,
-    atol scaled per state: Pa, m^3, K, m^3/s).
+
+@overload
+def simulate(vehicle: FullVehicle, road: Optional[excitation.RoadInput] = None,
+             lateral: Optional[excitation.AccelerationInput] = None, t_end: float = 5.0, dt: float = 1e-3,
+             rtol: float = 1e-8, atol: float = 1e-10, *, longitudinal: Optional[excitation.AccelerationInput] = None,
+             rear_road: Optional[excitation.RoadInput] = None, speed: Optional[float] = None,
+             t: Optional[npt.ArrayLike] = None, method: Optional[str] = None, jacobian: str = "analytic",
+             max_steps: int = 200_000, max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None,
+             qd0: Optional[npt.ArrayLike] = None, y0: Optional[npt.ArrayLike] = None, on_error: str = "raise",
+             fidelity: str = "incompressible", outputs: Outputs = "states") -> FullResult: ...
+
+
+def simulate(vehicle: Union[Config, FullVehicle], road: Optional[excitation.RoadInput] = None,
+             lateral: Optional[excitation.AccelerationInput] = None, t_end: float = 5.0, dt: float = 1e-3,
+             rtol: float = 1e-8, atol: float = 1e-10, *, longitudinal: Optional[excitation.AccelerationInput] = None,
+             rear_road: Optional[excitation.RoadInput] = None, speed: Optional[float] = None,
+             t: Optional[npt.ArrayLike] = None, method: Optional[str] = None, jacobian: str = "analytic",
+             max_steps: int = 200_000, max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None,
+             qd0: Optional[npt.ArrayLike] = None, y0: Optional[npt.ArrayLike] = None, on_error: str = "raise",
+             fidelity: str = "incompressible", outputs: Outputs = "states") -> Union[Result, FullResult]:
+    """Integrate a vehicle, roll plane or full (two to four axles), from static
+    equilibrium (or q0, qd0, or the whole state y0).
+
+    road: a road input (hl.excitation.half_sine, sampled_road, ...) or None, under the
+    (first) axle's wheels (left, right); on a full vehicle every axle behind gets
+    ``rear_road`` (delayed behind the second axle by its distance over ``speed``), or the
+    first axle's road delayed by its distance over ``speed`` [m/s] (None speed: every axle
+    sees its road at the same time). lateral, longitudinal: acceleration inputs
+    (hl.excitation.rounded_step_acceleration, lane_change, sampled_acceleration) used as
+    a_y and (full vehicles) a_x, a_x < 0 braking. Output on t = 0, dt, ..., t_end or on the
+    given array t; rtol, atol: the solver's tolerances (atol in state units, m and rad);
+    method: "tsit5", "dopri5", "rodas5p", "arkode_dirk", "adams" or "bdf" (default None:
+    :func:`default_method`; tsit5 and dopri5, explicit Runge-Kutta pairs, are for the
+    incompressible model only); jacobian: "analytic" or "finite-difference" (BDF);
+    fidelity: "incompressible" (the thesis' model) or "compressible" (pressures, gas, pipe
+    flows as states, atol scaled per state: Pa, m^3, K, m^3/s). q0, qd0: the initial
+    coordinates and rates about equilibrium (the vehicle's coordinates, in order); y0: the
+    whole initial state instead (``res.y``'s layout).
     A run whose assumptions broke (``res.warnings``) emits one hl.ModelValidityWarning when
     its findings are found: with its derived arrays, on first access to one of them or to
     ``res.warnings`` (at the call with outputs="all").
@@ -312,28 +299,40 @@ def simulate(config: Config, road: Optional[excitation.RoadInput] = None,
     outputs: the derived arrays recorded during the run: "states" (default: none, the run
     costs its steps alone; every derived array is computed on first access to any, about
     one right-hand-side evaluation a sample), "all" or a list of names (hl.outputs.DERIVED);
-    the values are the same either way, bit for bit.
+    the values are the same either way, bit for bit. Returns a :class:`Result` (roll
+    plane) or a :class:`~hydrolink.FullResult`.
     """
-    args, code = _prepare(config, road, lateral, t_end, dt, rtol, atol, t=t, method=method, jacobian=jacobian,
-                          max_steps=max_steps, max_step=max_step, q0=q0, qd0=qd0, on_error=on_error,
-                          fidelity=fidelity, outputs=outputs)
-    model, road_in, lateral_in, times, options, y0, fid, names = args
-    res = Result(_core.simulate(model, road_in, lateral_in, times, options, y0, code, fid, outputs=names), config,
-                 method or default_method(fidelity), fidelity, (model, road_in, lateral_in, None, None, ()), emit=True)
+    from .full_vehicle import FullResult, FullVehicle  # full_vehicle builds on this module
+
+    args, code, (longitudinal_in, rear_in, delays) = _prepare(
+        vehicle, road, lateral, t_end, dt, rtol, atol, longitudinal=longitudinal, rear_road=rear_road, speed=speed,
+        t=t, method=method, jacobian=jacobian, max_steps=max_steps, max_step=max_step, q0=q0, qd0=qd0, y0=y0,
+        on_error=on_error, fidelity=fidelity, outputs=outputs)
+    model, road_in, lateral_in, times, options, y, fid, names = args
+    raw = _core.simulate(model, road_in, lateral_in, times, options, y, code, fid, longitudinal=longitudinal_in,
+                         rear_road=rear_in, axle_delays=list(delays), outputs=names)
+    inputs = (model, road_in, lateral_in, longitudinal_in, rear_in, delays)
+    used = method or default_method(fidelity)
+    res: Union[Result, FullResult]
+    if isinstance(vehicle, FullVehicle):
+        res = FullResult(raw, vehicle, used, fidelity, inputs, emit=True)
+    else:
+        res = Result(raw, vehicle, used, fidelity, inputs, emit=True)
     if names is None:  # every array recorded: the findings cost nothing more (else on access)
         res._found(stacklevel=2)
     return res
 
 
-def _state4(name: str, v: Optional[npt.ArrayLike]) -> FloatArray:
+def _state(name: str, v: Optional[npt.ArrayLike], coordinates: Tuple[str, ...]) -> FloatArray:
+    n = len(coordinates)
     if v is None:
-        return np.zeros(4)
+        return np.zeros(n)
     try:
         a = np.asarray(v, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"{name}: expected 4 numbers (x_s, theta_s, x_u, theta_u), got {v!r}") from None
-    if a.shape != (4,):
-        raise ValueError(f"{name}: expected 4 values (x_s, theta_s, x_u, theta_u), got shape {a.shape}")
+        raise ValueError(f"{name}: expected {n} numbers ({', '.join(coordinates)}), got {v!r}") from None
+    if a.shape != (n,):
+        raise ValueError(f"{name}: expected {n} values ({', '.join(coordinates)}), got shape {a.shape}")
     bad = np.flatnonzero(~np.isfinite(a))
     if bad.size:  # named here: the core only knows "initial state[i]"
         raise ValueError(f"{name}[{bad[0]}]: expected a finite number, got {a[bad[0]]!r}")

@@ -9,8 +9,8 @@ and ``"error"`` makes it an exception, as for any Python warning.
 
 Every ``hl.Result`` and ``hl.FullResult`` carries ``res.warnings``: a list of
 :class:`Finding` from the detectors below, one per condition that held (:data:`CONDITIONS`,
-bounds in docs/model.md, "Where the model's assumptions break"). ``hl.simulate`` and
-``hl.simulate_full`` emit one ``ModelValidityWarning`` summarising them; inside
+bounds in docs/model.md, "Where the model's assumptions break"). ``hl.simulate``
+emits one ``ModelValidityWarning`` summarising them; inside
 :func:`collecting` they keep them on the result only (the thesis studies do: their runs are
 the thesis' reading on purpose). :func:`flags` gives the ``flag_<condition>`` columns of
 ``hl.metrics.ride_metrics`` and the batch tables.

@@ -31,7 +31,7 @@ def test_identical_axles_are_the_split_vehicle_exactly(preset: str, layout: str,
     assert own.model.equilibrium.q == split.model.equilibrium.q
     kw = dict(road=ROAD, lateral=LAT, speed=15.0, t_end=1.0, dt=1e-2, fidelity=fidelity)
     with hl.validity.collecting():  # the bump may lift a wheel: the same findings on both, compared below
-        a, b = hl.simulate_full(split, **kw), hl.simulate_full(own, **kw)  # type: ignore[arg-type]
+        a, b = hl.simulate(split, **kw), hl.simulate(own, **kw)  # type: ignore[arg-type]
     _same(a, b)
     assert a.warnings == b.warnings
     assert hl.mode_properties(own) == hl.mode_properties(split)
@@ -56,7 +56,7 @@ def test_circuits_reproduce_a_named_layout() -> None:
     own = hl.FullVehicle(cfg, circuits=_paired([3, 2, 1, 0], cfg))
     assert own.hydraulic_layout == "custom" and own.model.netlist_name == "custom"
     kw = dict(road=ROAD, speed=15.0, t_end=1.0, dt=1e-2)
-    _same(hl.simulate_full(named, **kw), hl.simulate_full(own, **kw))  # type: ignore[arg-type]
+    _same(hl.simulate(named, **kw), hl.simulate(own, **kw))  # type: ignore[arg-type]
 
 
 def test_invalid_netlists_are_rejected_with_the_reason() -> None:
@@ -88,15 +88,15 @@ def test_truck_front_and_rear_differ() -> None:
     assert truck.model.num_circuits == 4 and truck.struts_per_station() == (1, 1, 1, 1)
     import pickle
     assert pickle.loads(pickle.dumps(truck)) == truck  # batches ship vehicles to worker processes
-    res = hl.simulate_full(truck, lateral=LAT, t_end=4.0, dt=1e-2)
-    bus = hl.simulate_full(hl.FullVehicle(hl.preset("IC-3")), lateral=LAT, t_end=4.0, dt=1e-2)
+    res = hl.simulate(truck, lateral=LAT, t_end=4.0, dt=1e-2)
+    bus = hl.simulate(hl.FullVehicle(hl.preset("IC-3")), lateral=LAT, t_end=4.0, dt=1e-2)
     assert res.complete and np.sign(res.roll[-1]) == np.sign(bus.roll[-1]) != 0
     assert res.pipe_flow.shape[1] == 2  # only the front pair is piped
     # Without the front interconnection (every strut its own accumulator, rod sides vented)
     # the truck rolls more: the front pair's piping carries roll moment.
     assert truck.circuits is not None
     plain = truck.replace(circuits=tuple(hl.Circuit(c.gas_volume, c.gas_pressure, c.nodes[:1]) for c in truck.circuits))
-    res_plain = hl.simulate_full(plain, lateral=LAT, t_end=4.0, dt=1e-2)
+    res_plain = hl.simulate(plain, lateral=LAT, t_end=4.0, dt=1e-2)
     assert abs(res_plain.roll[-1]) > 1.2 * abs(res.roll[-1])
 
 

@@ -83,7 +83,7 @@ def test_run_bad_input_and_failure(tmp_path: Path, monkeypatch: pytest.MonkeyPat
         e = hl.SimulationError("CVODE failed at t = 0.1 s")
         e.t, e.flag, e.state = 0.1, "CV_TOO_MUCH_WORK", []
         raise e
-    monkeypatch.setattr(cli, "simulate_full", fail)
+    monkeypatch.setattr(cli, "simulate", fail)
     assert cli.main(["run", "truck", "--road", "bump", "--out", str(tmp_path / "x.rrd")]) == 1
     assert "the run failed" in capsys.readouterr().err
     assert not (tmp_path / "x.rrd").exists()
@@ -167,7 +167,7 @@ def test_example_vehicles_run_every_manoeuvre_from_the_cli_and_python(
     printed = _printed_peaks(capsys.readouterr().out)
     assert out.stat().st_size > 1000 and out.with_suffix(".png").stat().st_size > 10_000
     inputs, _ = mn.manoeuvre(name, speed=20.0)  # the same run, as a Python user writes it
-    res = hl.simulate_full(hl.load_vehicle(vehicle), t_end=T_END[name], dt=0.01, **inputs)
+    res = hl.simulate(hl.load_vehicle(vehicle), t_end=T_END[name], dt=0.01, **inputs)
     _agree(printed, _python_peaks(res))
     row, least = MOVES[name]
     assert printed[row] > least
@@ -183,7 +183,7 @@ def test_the_console_script_in_a_subprocess(tmp_path: Path) -> None:
                            "--out", str(out)], capture_output=True, text=True, timeout=120, env=env)
     assert done.returncode == 0, done.stderr
     with hl.validity.collecting():
-        res = hl.simulate_full(hl.load_vehicle("offroad-x"), t_end=1.5, dt=0.01, **mn.manoeuvre("bump", speed=20.0)[0])
+        res = hl.simulate(hl.load_vehicle("offroad-x"), t_end=1.5, dt=0.01, **mn.manoeuvre("bump", speed=20.0)[0])
     _agree(_printed_peaks(done.stdout), _python_peaks(res))
     assert out.is_file() and out.with_suffix(".png").is_file()
 
@@ -203,7 +203,7 @@ def test_a_csv_road_and_a_csv_manoeuvre_as_from_python(tmp_path: Path, capsys: p
     assert t_end == pytest.approx(100.0 / 24.0)  # the front wheels reach the profile's end
     accel, t_accel = mn.manoeuvre_file(manoeuvre)
     assert t_accel == pytest.approx(2.0) and set(accel) == {"longitudinal", "lateral"}
-    res = hl.simulate_full(truck, t_end=t_end, dt=0.01, **inputs, **accel)
+    res = hl.simulate(truck, t_end=t_end, dt=0.01, **inputs, **accel)
     _agree(printed, _python_peaks(res))
     assert printed["pitch"] > 0.1 and printed["roll"] > 0.1
     # the rear wheels meet the front's road wheelbase / speed (4.8 m / 24 m/s, 20 samples) later
@@ -220,7 +220,7 @@ def test_an_opencrg_road_is_sampled_at_each_axles_tyre_tracks(tmp_path: Path,
     truck = hl.load_vehicle("truck")  # tyres at +-1.0 m front, +-0.9 m rear
     inputs, t_end = mn.road_file(crg, truck, speed=10.0)
     assert t_end == pytest.approx(4.0) and "rear_road" in inputs
-    res = hl.simulate_full(truck, t_end=t_end, dt=0.01, **inputs)
+    res = hl.simulate(truck, t_end=t_end, dt=0.01, **inputs)
     _agree(printed, _python_peaks(res))
 
     def z(u: np.ndarray, v: float) -> np.ndarray:  # the surface tests/data/roads/make_files.py wrote

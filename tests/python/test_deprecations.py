@@ -47,7 +47,7 @@ def runs():
     road = ex.half_sine(0.05, 0.2, 0.1, "out-of-phase")
     with hl.validity.collecting():  # the thesis' bump cavitates; these tests are about names
         return (hl.simulate(hl.preset("IC-3"), road=road, t_end=0.5, dt=1e-2),
-                hl.simulate_full(hl.FullVehicle(hl.preset("IC-3")), road=road, t_end=0.5, dt=1e-2))
+                hl.simulate(hl.FullVehicle(hl.preset("IC-3")), road=road, t_end=0.5, dt=1e-2))
 
 
 @pytest.mark.parametrize("old,new,column", [("x_s", "bounce", 0), ("theta_s", "roll", 1), ("x_u", "axle_bounce", 2),

@@ -83,8 +83,8 @@ def test_one_acceleration_input_for_lateral_and_longitudinal():
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="roll")
     brake = ex.rounded_step_acceleration(-0.3 * hl.G, 4.0, 0.5)
     assert isinstance(brake, ex.AccelerationInput)
-    braking = hl.simulate_full(bus, longitudinal=brake, t_end=4.0, dt=1e-2)
-    turning = hl.simulate_full(bus, lateral=ex.rounded_step_acceleration(2.5, 4.0, 0.5), t_end=4.0, dt=1e-2)
+    braking = hl.simulate(bus, longitudinal=brake, t_end=4.0, dt=1e-2)
+    turning = hl.simulate(bus, lateral=ex.rounded_step_acceleration(2.5, 4.0, 0.5), t_end=4.0, dt=1e-2)
     assert braking.pitch[-1] < -1e-3 and abs(braking.roll).max() < 1e-9
     assert turning.roll[-1] > 1e-3 and abs(turning.pitch).max() < 1e-9
     np.testing.assert_allclose(braking.longitudinal[-1], -0.3 * hl.G, rtol=1e-3)

@@ -346,7 +346,7 @@ def test_full_vehicle_valid(bus_fmus: Callable[..., Path], version: str, kind: s
 
 
 def _wheel_inputs(road: Any, delay: float) -> Callable[[float], dict[str, float]]:
-    """The front wheels on ``road``, the rear ones on it ``delay`` later (simulate_full's speed)."""
+    """The front wheels on ``road``, the rear ones on it ``delay`` later (simulate's speed)."""
     def at(t: float) -> dict[str, float]:
         out = {}
         for axle, tt in (("F", t), ("R", t - delay)):
@@ -367,16 +367,16 @@ def _assert_full_equal(rows: np.ndarray, ref: hl.FullResult, rel: float) -> None
         want = getattr(ref, attr)[:, col]
         peak = np.max(np.abs(want - want[0]))
         err = np.max(np.abs(rows[:, j] - want))
-        assert err <= rel * peak, f"{name}: max |FMU - hl.simulate_full| = {err:.3g}, peak {peak:.3g}"
+        assert err <= rel * peak, f"{name}: max |FMU - hl.simulate| = {err:.3g}, peak {peak:.3g}"
 
 
-def test_full_vehicle_co_simulation_equals_simulate_full(bus_fmus: Callable[..., Path], tmp_path: Path) -> None:
+def test_full_vehicle_co_simulation_equals_simulate(bus_fmus: Callable[..., Path], tmp_path: Path) -> None:
     """An out-of-phase bump under the front wheels, the rear ones 0.3 s later (20 m/s on a
     6 m wheelbase), communication step 1 ms: every communication point equals
-    hl.simulate_full to 1e-6 of the peak; the stage and tyre forces too (off the bump's ends)."""
+    hl.simulate to 1e-6 of the peak; the stage and tyre forces too (off the bump's ends)."""
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
-    ref = hl.simulate_full(bus, road=road, speed=BUS_SPEED, t_end=1.0, dt=1e-3, rtol=1e-10, atol=1e-12)
+    ref = hl.simulate(bus, road=road, speed=BUS_SPEED, t_end=1.0, dt=1e-3, rtol=1e-10, atol=1e-12)
     slave = Slave(bus_fmus(), tmp_path)
     rows = slave.run(ref.t, _wheel_inputs(road, bus.wheelbase / BUS_SPEED),
                      [n for n, _, _ in FULL_CHECKED] + ["tyre_force.FL", "tyre_force.RR"])
@@ -391,10 +391,10 @@ def test_full_vehicle_co_simulation_equals_simulate_full(bus_fmus: Callable[...,
     assert np.max(np.abs(ref.q[:, 1])) > 1e-4  # the delayed rear bump pitches the body
 
 
-def test_three_axle_co_simulation_equals_simulate_full(tmp_path: Path) -> None:
+def test_three_axle_co_simulation_equals_simulate(tmp_path: Path) -> None:
     """The shipped three-axle truck: its FMU (FMI 2.0 co-simulation) validates, names its six
     stations and nine coordinates, and under a left bump that each axle meets after its
-    distance over 10 m/s equals hl.simulate_full at every communication point to 1e-6 of
+    distance over 10 m/s equals hl.simulate at every communication point to 1e-6 of
     the peak."""
     truck = hl.load_vehicle("tri-axle")
     assert isinstance(truck, hl.FullVehicle)
@@ -406,7 +406,7 @@ def test_three_axle_co_simulation_equals_simulate_full(tmp_path: Path) -> None:
     speed = 10.0
     road = hl.excitation.half_sine(0.03, 0.2, 0.05, "left")  # long enough for the master's linear inputs
     with hl.validity.collecting():
-        ref = hl.simulate_full(truck, road=road, speed=speed, t_end=1.0, dt=1e-3, rtol=1e-10, atol=1e-12)
+        ref = hl.simulate(truck, road=road, speed=speed, t_end=1.0, dt=1e-3, rtol=1e-10, atol=1e-12)
 
     def at(t: float) -> dict[str, float]:
         out = {}
@@ -445,7 +445,7 @@ def test_full_vehicle_parameters_act_as_replace(bus_fmus: Callable[..., Path], t
     with pytest.warns(hl.ModelValidityWarning, match="lateral offset"):
         longitudinal = hl.excitation.lane_change(-0.3 * hl.G, 0.1, 0.5, 0.0)
     kw: dict[str, Any] = dict(lateral=lateral, longitudinal=longitudinal, t_end=0.8, dt=1e-3, rtol=1e-10, atol=1e-12)
-    base, want = hl.simulate_full(bus, **kw), hl.simulate_full(new, **kw)
+    base, want = hl.simulate(bus, **kw), hl.simulate(new, **kw)
     start = {"vehicle.body_mass": 16000.0} | {f"vehicle.struts[{s}].orifice_area": 2e-4 for s in STATIONS}
     slave = Slave(bus_fmus(), tmp_path, start=start)
     rows = slave.run(want.t, lambda t: {"lateral": lateral(t), "longitudinal": longitudinal(t)},
@@ -459,14 +459,14 @@ def test_full_vehicle_parameters_act_as_replace(bus_fmus: Callable[..., Path], t
 def test_full_vehicle_custom_circuits(tmp_path: Path) -> None:
     """A vehicle file's own netlist (the truck: per-axle hardware, layout "custom") through
     the parameter file: FMPy's CVode on the model-exchange FMU from a set start state
-    agrees with hl.simulate_full."""
+    agrees with hl.simulate."""
     truck = hl.load_vehicle("truck")
     assert isinstance(truck, hl.FullVehicle) and truck.hydraulic_layout == "custom"
     path = export_fmu(truck, tmp_path / "truck.fmu", fmi_version="2.0", kind="model-exchange")
     assert validate_fmu(str(path)) == []
     y0 = np.zeros(truck.model.state_size(hl._core.Fidelity.incompressible))
     y0[0], y0[8] = 0.02, 0.1  # body bounce 2 cm, pitch rate 0.1 rad/s
-    ref = hl.simulate_full(truck, t_end=0.5, dt=1e-3, y0=y0)
+    ref = hl.simulate(truck, t_end=0.5, dt=1e-3, y0=y0)
     res = fmpy.simulate_fmu(str(path), stop_time=0.5, output_interval=1e-3, relative_tolerance=1e-8,
                             start_values={"y[0]": 0.02, "y[8]": 0.1}, output=[n for n, _, _ in FULL_CHECKED])
     assert np.allclose(res["time"], ref.t)

@@ -33,7 +33,7 @@ def test_construction_errors_name_the_field():
     with pytest.raises(ValueError, match="config"):
         hl.FullVehicle("IC-3")
     with pytest.raises(ValueError, match="speed"):
-        hl.simulate_full(hl.FullVehicle(hl.preset("IC-3")), road=hl.excitation.half_sine(0.05, 0.2, 0.1), speed=-1.0)
+        hl.simulate(hl.FullVehicle(hl.preset("IC-3")), road=hl.excitation.half_sine(0.05, 0.2, 0.1), speed=-1.0)
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="pitch", wheelbase=5.5)
     assert pickle.loads(pickle.dumps(bus)) == bus
     assert bus.label == "IC-3-pitch" and bus.model.netlist_name == "pitch"
@@ -45,7 +45,7 @@ def test_two_identical_axles_under_one_input_are_the_roll_plane_model():
     lat = hl.excitation.lane_change()
     with hl.validity.collecting():  # the thesis' bump lifts the wheels: the findings are compared below
         rp = hl.simulate(cfg, road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
-        fv = hl.simulate_full(hl.FullVehicle(cfg), road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
+        fv = hl.simulate(hl.FullVehicle(cfg), road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
     assert [f.condition for f in rp.warnings] == [f.condition for f in fv.warnings] == ["tyre_lift_off"]
     assert fv.warnings[0].first_time == rp.warnings[0].first_time
     for a, b in ((rp.bounce, fv.bounce), (rp.roll, fv.roll), (rp.axle_bounce, fv.q[:, 3]), (rp.axle_roll, fv.q[:, 4])):
@@ -56,7 +56,7 @@ def test_two_identical_axles_under_one_input_are_the_roll_plane_model():
 def test_rear_wheels_follow_the_front_after_wheelbase_over_speed():
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):  # the 0.05 m bump, as on the roll plane
-        res = hl.simulate_full(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1, "left"), speed=20.0, t_end=1.0, dt=1e-3, outputs="all")
+        res = hl.simulate(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1, "left"), speed=20.0, t_end=1.0, dt=1e-3, outputs="all")
     k = int(round(bus.wheelbase / 20.0 / 1e-3))
     assert np.allclose(res.road[k:, 2], res.road[:-k, 0]) and res.road[:, 1].max() == 0.0
     # The front bump pitches the nose up first, then the rear one pitches it down.
@@ -69,19 +69,19 @@ def test_a_failed_full_vehicle_run_can_return_its_prefix():
     v = hl.FullVehicle(hl.preset("IC-3"), layout="roll")
     bump = hl.excitation.half_sine(0.05, 0.02, 0.2, "out-of-phase")
     with pytest.raises(hl.SimulationError, match="CV_TOO_MUCH_WORK"):
-        hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, max_steps=40, method="adams")
+        hl.simulate(v, road=bump, t_end=0.5, dt=0.01, max_steps=40, method="adams")
     with hl.validity.collecting():  # the prefix may or may not reach the bump's lift-off
-        res = hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, max_steps=40, on_error="partial",
+        res = hl.simulate(v, road=bump, t_end=0.5, dt=0.01, max_steps=40, on_error="partial",
                                method="adams")
     assert not res.complete and res.error.flag == "CV_TOO_MUCH_WORK"
     n = len(res.t)
     assert 2 <= n < 51 and res.q.shape == (n, 7) and res.p2.shape == (n, 4) and res.longitudinal.shape == (n,)
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):
-        full = hl.simulate_full(v, road=bump, t_end=0.5, dt=0.01, outputs="all")
+        full = hl.simulate(v, road=bump, t_end=0.5, dt=0.01, outputs="all")
     assert full.complete and full.error is None
     np.testing.assert_array_equal(full.q[:n], res.q)  # the same steps up to the failure
     with pytest.raises(ValueError, match="on_error"):
-        hl.simulate_full(v, on_error="ignore")
+        hl.simulate(v, on_error="ignore")
 
 
 def test_manoeuvres_pitch_and_roll_the_body_the_right_way():
@@ -121,8 +121,8 @@ def test_compressible_full_vehicle_agrees_with_the_thesis_fidelity():
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="pitch")
     lat = hl.excitation.rounded_step_acceleration(2.5, 4.0, 0.5)
     with hl.validity.collecting():  # the pitch layout, soft in roll, reaches its rebound stops in this turn
-        ri = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2)
-        rc = hl.simulate_full(bus, lateral=lat, t_end=4.0, dt=1e-2, fidelity="compressible")
+        ri = hl.simulate(bus, lateral=lat, t_end=4.0, dt=1e-2)
+        rc = hl.simulate(bus, lateral=lat, t_end=4.0, dt=1e-2, fidelity="compressible")
     assert rc.stats["fidelity"] == "compressible" and rc.stats["method"] == "rodas5p"
     assert abs(rc.roll[-1] - ri.roll[-1]) < 0.02 * abs(ri.roll[-1])
 
@@ -146,3 +146,28 @@ def test_layouts_report(tmp_path):
     for needle in ("| unconnected |", "| roll |", "| pitch |", "| x |", "warp", "Wk RMS driver", "python scenarios/full_vehicle_layouts.py"):
         assert needle in text, needle
     assert len(list((tmp_path / "layouts").glob("*.png"))) == 3
+
+
+def test_one_simulate_runs_either_vehicle_and_names_what_a_vehicle_cannot_take():
+    """hl.simulate takes a roll plane or a full vehicle (there is no second entry point);
+    what one of them cannot take is refused by name: a roll plane's a_x, rear road or
+    speed; initial coordinates of the wrong length name the vehicle's coordinates; a batch
+    of a full vehicle (its C++ job holds no axle delays) names its config."""
+    assert not hasattr(hl, "simulate_full")
+    road = hl.excitation.half_sine(0.02, 0.2, 0.1, "left")
+    assert isinstance(hl.simulate(hl.preset("IC-3"), road=road, t_end=0.2), hl.Result)
+    truck = hl.load_vehicle("tri-axle")
+    res = hl.simulate(truck, road=road, speed=10.0, t_end=0.2)
+    assert isinstance(res, hl.FullResult) and res.q.shape[1] == 9
+    for key, value in (("longitudinal", hl.excitation.rounded_step_acceleration(-2.0, 0.1, 1.0)),
+                       ("rear_road", road), ("speed", 10.0)):
+        with pytest.raises(ValueError, match=f"^{key}: expected None for a roll-plane vehicle"):
+            hl.simulate(hl.preset("IC-3"), t_end=0.1, **{key: value})
+    with pytest.raises(ValueError, match=r"^q0: expected 9 values \(z_b, phi, theta, z_1, theta_1, .*theta_3\)"):
+        hl.simulate(truck, q0=[0.0] * 7, t_end=0.1)
+    with pytest.raises(ValueError, match="^y0: expected the whole state or q0 and qd0, not both"):
+        hl.simulate(truck, q0=[0.0] * 9, y0=[0.0] * 18, t_end=0.1)
+    lifted = hl.simulate(truck, q0=[0.01] + [0.0] * 8, t_end=0.1)
+    assert lifted.q[0, 0] == 0.01  # q0 is where the run starts
+    with pytest.raises(ValueError, match="config: expected a roll-plane vehicle"):
+        hl.run_batch([dict(config=truck, t_end=0.1)])

@@ -633,7 +633,7 @@ def test_fuzz_full_vehicle(changes, base):
     road = hl.excitation.half_sine(0.03, 0.1, 0.05, "left")
     try:
         with hl.validity.collecting():
-            res = hl.simulate_full(bus, road=road, speed=20.0, t_end=0.3, dt=0.01, max_steps=20000)
+            res = hl.simulate(bus, road=road, speed=20.0, t_end=0.3, dt=0.01, max_steps=20000)
     except hl.SimulationError as e:
         check_simulation_error(e)
         event(f"SimulationError {e.flag}")

@@ -77,7 +77,7 @@ def test_identical_unconnected_axles_under_one_input_are_the_roll_plane_model(n)
     lat = hl.excitation.lane_change()
     with hl.validity.collecting():
         rp = hl.simulate(cfg, road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
-        mv = hl.simulate_full(veh, road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
+        mv = hl.simulate(veh, road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
     for a, b in ((rp.bounce, mv.bounce), (rp.roll, mv.roll)):
         assert np.abs(a - b).max() <= 1e-6 * np.abs(a).max()
     for i in range(n):
@@ -91,7 +91,7 @@ def test_a_bump_reaches_each_axle_after_its_distance_over_the_speed():
     truck = _tri()
     speed = 10.0
     with hl.validity.collecting():
-        res = hl.simulate_full(truck, road=hl.excitation.half_sine(0.02, 0.1, 0.1, "left"), speed=speed,
+        res = hl.simulate(truck, road=hl.excitation.half_sine(0.02, 0.1, 0.1, "left"), speed=speed,
                                t_end=1.0, dt=1e-3, outputs="all")
     for a, dist in enumerate(truck.axle_distances()):
         k = int(round(dist / speed / 1e-3))
@@ -103,8 +103,8 @@ def test_both_fidelities_agree_in_a_steady_turn():
     truck = _tri()
     lat = hl.excitation.rounded_step_acceleration(2.0, 3.0, 0.5)
     with hl.validity.collecting():
-        ri = hl.simulate_full(truck, lateral=lat, t_end=3.0, dt=1e-2)
-        rc = hl.simulate_full(truck, lateral=lat, t_end=3.0, dt=1e-2, fidelity="compressible")
+        ri = hl.simulate(truck, lateral=lat, t_end=3.0, dt=1e-2)
+        rc = hl.simulate(truck, lateral=lat, t_end=3.0, dt=1e-2, fidelity="compressible")
     assert rc.stats["fidelity"] == "compressible" and rc.complete
     assert abs(ri.roll[-1]) > 1e-3  # the turn rolls the body
     # The fluid's and the hoses' compliance add to the gas springs': the compressible truck
@@ -122,8 +122,8 @@ def test_the_interconnected_tandem_stiffens_roll():
     vented = truck.replace(circuits=tuple(hl.Circuit(nodes=(hl.Node(f"{st}.head"),)) for st in truck.stations))
     lat = hl.excitation.rounded_step_acceleration(2.0, 3.0, 0.5)
     with hl.validity.collecting():
-        roll_ic = hl.simulate_full(truck, lateral=lat, t_end=3.0, dt=1e-2).roll[-1]
-        roll_un = hl.simulate_full(vented, lateral=lat, t_end=3.0, dt=1e-2).roll[-1]
+        roll_ic = hl.simulate(truck, lateral=lat, t_end=3.0, dt=1e-2).roll[-1]
+        roll_un = hl.simulate(vented, lateral=lat, t_end=3.0, dt=1e-2).roll[-1]
     assert 0 < abs(roll_ic) < 0.7 * abs(roll_un)
 
 

@@ -30,8 +30,8 @@ def _runs():
     yield "roll plane dopri5", lambda **kw: hl.simulate(cfg, road=ROAD, t_end=1.0, method="dopri5", **kw)
     yield "roll plane compressible", lambda **kw: hl.simulate(cfg, road=ROAD, lateral=LANE, t_end=0.5,
                                                               fidelity="compressible", **kw)
-    yield "full vehicle", lambda **kw: hl.simulate_full(bus, road=ROAD, lateral=LANE, speed=10.0, t_end=0.5, **kw)
-    yield "full vehicle compressible", lambda **kw: hl.simulate_full(bus, road=ROAD, lateral=LANE, speed=10.0,
+    yield "full vehicle", lambda **kw: hl.simulate(bus, road=ROAD, lateral=LANE, speed=10.0, t_end=0.5, **kw)
+    yield "full vehicle compressible", lambda **kw: hl.simulate(bus, road=ROAD, lateral=LANE, speed=10.0,
                                                                      t_end=0.3, fidelity="compressible", **kw)
 
 
@@ -58,9 +58,9 @@ def test_a_states_only_result_pickles_with_every_array_and_batches_take_outputs(
     _same(hl.simulate(cfg, road=ROAD, t_end=0.5, outputs="all"), back, hl.Result._ARRAYS)
     jobs = [dict(config=cfg.replace(orifice_area=a), road=ROAD, t_end=0.5, outputs="states") for a in (2e-4, 4e-4)]
     for job, r in zip(jobs, hl.run_batch(jobs, threads=2, progress=False)):
-        ref = hl.simulate(**job, )
+        ref = hl.simulate(**{("vehicle" if k == "config" else k): v for k, v in job.items()})
         assert "strut_force" not in vars(r)
-        _same(hl.simulate(**{**job, "outputs": "all"}), r, hl.Result._ARRAYS)
+        _same(hl.simulate(job["config"], **{k: v for k, v in job.items() if k not in ("config", "outputs")}, outputs="all"), r, hl.Result._ARRAYS)
         assert ref.stats["rhs_evals"] == r.stats["rhs_evals"]
 
 
@@ -77,7 +77,7 @@ def test_bad_outputs_name_the_argument(bad):
     with pytest.raises(ValueError, match="outputs"):
         hl.simulate(hl.preset("IC-3"), t_end=0.1, outputs=bad)
     with pytest.raises(ValueError, match="outputs"):
-        hl.simulate_full(hl.FullVehicle(hl.preset("IC-3")), t_end=0.1, outputs=bad)
+        hl.simulate(hl.FullVehicle(hl.preset("IC-3")), t_end=0.1, outputs=bad)
 
 
 # -- the findings of a lazy run -----------------------------------------------------------------

@@ -316,7 +316,7 @@ def _signature(v: Any) -> List[np.ndarray]:
             # A run the solver cannot finish is a result too: its prefix and where it stopped
             # (the tri-axle truck with a 10 % larger front rod area stops at 0.15 s, compressible).
             if isinstance(v, hl.FullVehicle):
-                res = hl.simulate_full(v, road=road, speed=15.0, t_end=0.4, dt=2e-3, fidelity=fidelity, outputs="all",
+                res = hl.simulate(v, road=road, speed=15.0, t_end=0.4, dt=2e-3, fidelity=fidelity, outputs="all",
                                        on_error="partial")
             else:
                 res = hl.simulate(v, road=road, t_end=0.4, dt=2e-3, fidelity=fidelity, outputs="all",

@@ -77,7 +77,7 @@ def test_rodas5p_at_each_state_size_matches_a_tight_reference(case):
         size = bus.model.state_size(hl._core.Fidelity.compressible)
 
         def run(**kw):
-            return hl.simulate_full(bus, lateral=lat, t_end=1.0, dt=1e-3, fidelity="compressible", **kw)
+            return hl.simulate(bus, lateral=lat, t_end=1.0, dt=1e-3, fidelity="compressible", **kw)
     else:
         cfg = hl.preset("IC-3").replace(compressible=hl.CompressibleHydraulics(gas_model="thermal", pipe_segments=2))
         size = cfg.model.state_size(hl._core.Fidelity.compressible)

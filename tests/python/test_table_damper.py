@@ -57,7 +57,7 @@ def test_roll_plane_and_full_vehicle_run_with_a_table(fidelity: str) -> None:
     strut = hl.Strut.from_config(hl.preset("IC-3"), 0)
     vehicle = hl.FullVehicle(hl.preset("IC-3"), layout="roll", axles=(
         hl.Axle(strut=strut), hl.Axle(strut=dataclasses.replace(strut, damper=t))))  # the table on the rear axle
-    full = hl.simulate_full(vehicle, road=road, speed=10.0, t_end=1.5, dt=2e-3, fidelity=fidelity)
+    full = hl.simulate(vehicle, road=road, speed=10.0, t_end=1.5, dt=2e-3, fidelity=fidelity)
     assert np.isfinite(full.roll).all() and np.abs(full.roll).max() > 0
 
 

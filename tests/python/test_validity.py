@@ -119,12 +119,12 @@ def test_the_full_vehicle_finds_its_own_angles_and_inputs():
     bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
     t = np.linspace(0.0, 1.0, 101)
     with pytest.warns(hl.ModelValidityWarning) as record:
-        res = hl.simulate_full(bus, road=hl.excitation.sampled_road(t, 0.0 * t, 0.0 * t), t_end=2.0, dt=0.01, outputs="all")
+        res = hl.simulate(bus, road=hl.excitation.sampled_road(t, 0.0 * t, 0.0 * t), t_end=2.0, dt=0.01, outputs="all")
     assert len(record) == 1 and _conditions(res) == ["input_coverage"]
     with pytest.warns(hl.ModelValidityWarning, match="usual range"):
         big = hl.excitation.half_sine(5.0, 0.2, 0.1, "both")
     with pytest.warns(hl.ModelValidityWarning, match="body pitch"):
-        res = hl.simulate_full(bus, road=big, speed=5.0, t_end=1.0,
+        res = hl.simulate(bus, road=big, speed=5.0, t_end=1.0,
                                on_error="partial", outputs="all")
     assert "large_angle" in _conditions(res)
 

@@ -15,7 +15,7 @@ from .._typing import FloatArray
 from .._worker import run_cancellable
 from ..compressible import fidelity_code
 from ..config import Config
-from ..simulation import METHODS, SimulationError, check_method, default_method
+from ..solver import METHODS, SimulationError, check_method, default_method
 
 from ..full_vehicle import FullVehicle
 

@@ -15,7 +15,8 @@ from ..compressible import fidelity_code
 from ..analysis import roads
 from ..config import G
 from .presets import preset
-from ..full_vehicle import FullResult, FullVehicle, mode_properties, simulate_full
+from ..full_vehicle import FullResult, FullVehicle, mode_properties
+from ..simulation import simulate
 from ..manoeuvres import MANOEUVRES as MANOEUVRES, ManoeuvreInputs as ManoeuvreInputs, manoeuvre as manoeuvre
 from ..analysis.metrics import weighted_rms
 from ..validity import collecting
@@ -53,7 +54,7 @@ def run(layout: str, name: str, fidelity: str = "incompressible", dt: float = 2e
         seed: int = 1, duration: Optional[float] = None) -> FullResult:
     """One manoeuvre of :data:`MANOEUVRES` (:func:`manoeuvre`) on ``layout``'s vehicle."""
     inputs, t_end = manoeuvre(name, speed=speed, seed=seed, duration=duration)
-    return simulate_full(vehicle(layout), t_end=t_end, dt=dt if name != "random" else 1e-3, fidelity=fidelity, **inputs)
+    return simulate(vehicle(layout), t_end=t_end, dt=dt if name != "random" else 1e-3, fidelity=fidelity, **inputs)
 
 
 def seat_rms(res: FullResult, skip: float = 2.0) -> Dict[str, float]:
@@ -104,7 +105,7 @@ def payload_step(layout: str = "roll", payload: float = 0.3, x: float = -1.5, le
         # the same for both models; only z_b moves with the c.g., by (a - a0) phi ~ 1e-6 m here.
         y0 = np.zeros(loaded.model.state_size(fidelity_code("incompressible")))
         y0[:7] = q0
-        out[tag] = simulate_full(loaded, t_end=t_end, dt=dt, y0=y0, method="bdf")
+        out[tag] = simulate(loaded, t_end=t_end, dt=dt, y0=y0, method="bdf")
     return out
 
 
