@@ -213,22 +213,30 @@ void register_simulate(py::module_& m) {
       .def_readonly("t", &BatchOutcome::t)
       .def_readonly("flag", &BatchOutcome::flag)
       .def_readonly("state", &BatchOutcome::state);
-  // jobs: (model, road, lateral, times, options, y0, fidelity, outputs) tuples, all eight
-  // given (the fidelity is never guessed; outputs None: all); the models stay referenced by
-  // the list for the whole call.
+  // jobs: (model, road, lateral, times, options, y0, fidelity, outputs, longitudinal,
+  // rear_road, axle_delays) tuples, all eleven given (the fidelity is never guessed; outputs
+  // None: all; the last three as hl.simulate's, None and [] for a roll plane); the models
+  // stay referenced by the list for the whole call.
   m.def("simulate_batch",
         [](const std::vector<py::tuple>& jobs, int threads, SweepControl* control) {
           std::vector<BatchJob> cjobs;
           cjobs.reserve(jobs.size());
+          auto road_of = [](const py::handle& h) {
+            return h.is_none() ? nullptr : h.cast<std::shared_ptr<RoadInput>>();
+          };
+          auto acceleration_of = [](const py::handle& h) {
+            return h.is_none() ? nullptr : h.cast<std::shared_ptr<AccelerationInput>>();
+          };
           for (size_t i = 0; i < jobs.size(); ++i) {
             const py::tuple& j = jobs[i];
-            if (j.size() != 8)
-              throw std::invalid_argument("jobs[" + std::to_string(i) + "]: expected 8 entries (model, road, lateral, "
-                                          "times, options, y0, fidelity, outputs), got " + std::to_string(j.size()));
+            if (j.size() != 11)
+              throw std::invalid_argument("jobs[" + std::to_string(i) + "]: expected 11 entries (model, road, lateral, "
+                                          "times, options, y0, fidelity, outputs, longitudinal, rear_road, "
+                                          "axle_delays), got " + std::to_string(j.size()));
             BatchJob b;
             b.model = j[0].cast<const VehicleModel*>();
-            b.excitation = Excitation::along(j[1].is_none() ? nullptr : j[1].cast<std::shared_ptr<RoadInput>>(),
-                                             j[2].is_none() ? nullptr : j[2].cast<std::shared_ptr<AccelerationInput>>());
+            b.excitation = run_excitation(*b.model, road_of(j[1]), acceleration_of(j[2]), acceleration_of(j[8]),
+                                          road_of(j[9]), j[10].cast<std::vector<double>>());
             b.times = grid_values(j[3].cast<Grid>());
             b.options = j[4].cast<SolverOptions>();
             b.y0 = j[5].cast<std::vector<double>>();

@@ -483,7 +483,7 @@ class BatchOutcome:
 
 # One job, all seven entries given (the binding never guesses the fidelity).
 _BatchJob = tuple[VehicleModel, RoadInput | None, AccelerationInput | None, npt.ArrayLike, SolverOptions, _Floats,
-                  Fidelity, Sequence[str] | None]
+                  Fidelity, Sequence[str] | None, AccelerationInput | None, RoadInput | None, Sequence[float]]
 
 def simulate_batch(jobs: Sequence[_BatchJob], threads: int = 0,
                    control: SweepControl | None = None) -> list[BatchOutcome]: ...

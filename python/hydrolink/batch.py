@@ -31,7 +31,8 @@ import numpy as np
 from . import _core, validity
 from ._worker import Background, show_progress
 from .config import Config
-from .simulation import Result, RunArgs, _prepare, simulate
+from .full_vehicle import FullResult, FullVehicle
+from .simulation import Result, RunArgs, _prepare, result_of, simulate
 from .solver import default_method
 
 if TYPE_CHECKING:
@@ -43,12 +44,15 @@ if TYPE_CHECKING:
 Job = Mapping[str, object]
 #: What a metrics function returns for one run: name -> value.
 Metrics = Dict[str, float]
-#: A metrics function: of the result, or of the result and its job.
-MetricsFunction = Union[Callable[[Result], Metrics], Callable[[Result, Job], Metrics]]
+#: A run's result: a roll plane's Result or a full vehicle's FullResult.
+AnyResult = Union[Result, FullResult]
+#: A metrics function: of the result, or of the result and its job (a Result or a FullResult
+#: as the job's vehicle: typed Any so that a function of either type is one).
+MetricsFunction = Union[Callable[[Any], Metrics], Callable[[Any, Job], Metrics]]
 #: One job's place in run_batch's answer.
-BatchResult = Union[Result, "JobError", Metrics]
-#: A prepared job: (config, the core's arguments, method, fidelity).
-Prepared = Tuple[Config, RunArgs, str, str]
+BatchResult = Union[Result, FullResult, "JobError", Metrics]
+#: A prepared job: (vehicle, the core's arguments, method, fidelity).
+Prepared = Tuple[Union[Config, FullVehicle], RunArgs, str, str]
 
 #: What a batch does with jobs that fail the check: refuse the batch ("raise", naming every
 #: bad job) or run the others ("skip", each bad job a JobError of kind "ValueError").
@@ -94,10 +98,8 @@ class InvalidJobs(ValueError):
 DIFFERS = ("differs from the job of this index already in the output folder (another study there? give another out=, "
            "or delete the folder to start again)")
 
-#: A job's keys: simulate()'s arguments, its vehicle under "config" (a roll plane: the
-#: C++ batch job holds one road and no a_x, rear road or axle delays).
-JOB_KEYS = ("config",) + tuple(p for p in inspect.signature(simulate).parameters
-                               if p not in ("vehicle", "longitudinal", "rear_road", "speed"))
+#: A job's keys: simulate()'s arguments, its vehicle (roll plane or full) under "config".
+JOB_KEYS = ("config",) + tuple(p for p in inspect.signature(simulate).parameters if p != "vehicle")
 
 
 def _check_keys(job: object) -> None:
@@ -111,7 +113,7 @@ def _check_keys(job: object) -> None:
             hint = f"; did you mean {near[0]!r}?" if near else ""
             raise ValueError(f"unknown key {key!r}{hint} (known keys: {', '.join(JOB_KEYS)})")
     if "config" not in job:
-        raise ValueError(f"expected the key 'config' (a hl.Config), got keys {sorted(map(str, job))}")
+        raise ValueError(f"expected the key 'config' (the vehicle: hl.preset(...), hl.load_vehicle(...)), got keys {sorted(map(str, job))}")
     if "on_error" in job:
         raise ValueError("on_error: a batch reports failed jobs as hl.JobError; drop the key")
 
@@ -133,8 +135,8 @@ def prepare_job(job: object) -> Prepared:
     cfg = kw.pop("config")
     # The keys are checked above and every value by _prepare, at run time: a job's values
     # are not known statically.
-    if not isinstance(cfg, Config):  # the batch's C++ job holds one road and no axle delays
-        raise ValueError(f"config: expected a roll-plane vehicle (a full vehicle runs with hl.simulate), got "
+    if not isinstance(cfg, (Config, FullVehicle)):
+        raise ValueError(f"config: expected a hydrolink vehicle (hl.preset(...), hl.load_vehicle(...)), got "
                          f"{type(cfg).__name__}")
     args = _prepare(cfg, **kw)[0]  # type: ignore[arg-type]
     fidelity = str(kw.get("fidelity", "incompressible"))
@@ -177,7 +179,7 @@ def prepare_jobs(jobs: Sequence[Job]) -> List[Prepared]:
     return prepared
 
 
-def _metrics_caller(metrics: Optional[MetricsFunction]) -> Optional[Callable[[Result, Job], Metrics]]:
+def _metrics_caller(metrics: Optional[MetricsFunction]) -> Optional[Callable[[AnyResult, Job], Metrics]]:
     """metrics(result) or metrics(result, job), by how many arguments it takes."""
     if metrics is None:
         return None
@@ -188,11 +190,11 @@ def _metrics_caller(metrics: Optional[MetricsFunction]) -> Optional[Callable[[Re
                   if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD) and p.default is p.empty]
         varargs = any(p.kind == p.VAR_POSITIONAL for p in inspect.signature(metrics).parameters.values())
     except (TypeError, ValueError):  # a builtin without a signature: one argument
-        return lambda result, job: cast(Callable[[Result], Metrics], metrics)(result)
+        return lambda result, job: cast(Callable[[AnyResult], Metrics], metrics)(result)
     # Which of the two kinds it is shows only at run time, in its signature.
     if len(params) >= 2 or varargs:
-        return cast(Callable[[Result, Job], Metrics], metrics)
-    return lambda result, job: cast(Callable[[Result], Metrics], metrics)(result)
+        return cast(Callable[[AnyResult, Job], Metrics], metrics)
+    return lambda result, job: cast(Callable[[AnyResult], Metrics], metrics)(result)
 
 
 def _check_options(threads: object, on_error: object, chunk_size: object) -> None:
@@ -375,7 +377,7 @@ def _wait(chunk: _Chunk, bar: _Progress) -> None:
     bar.show(0)
 
 
-def _reduce(chunk: _Chunk, call_metrics: Optional[Callable[[Result, Job], Metrics]],
+def _reduce(chunk: _Chunk, call_metrics: Optional[Callable[[AnyResult, Job], Metrics]],
             finished_only: bool = False) -> Iterator[Tuple[int, str, BatchResult]]:
     """The chunk's outcomes from where its reduction got to: each run's Result, or its
     metrics and flags; a JobError for each failed or refused job (``finished_only``: none
@@ -393,7 +395,7 @@ def _reduce(chunk: _Chunk, call_metrics: Optional[Callable[[Result, Job], Metric
         assert outcome is not None
         if outcome.ok:
             cfg, args, method, fidelity = prepared
-            r = Result(outcome.result, cfg, method, fidelity, (args[0], args[1], args[2], None, None, ()))
+            r = result_of(outcome.result, cfg, method, fidelity, args)
             yield i, key, ({**call_metrics(r, job), **validity.flags(r.warnings)} if call_metrics else r)
         elif outcome.kind == "cancelled" and finished_only:
             continue

@@ -162,14 +162,12 @@ def _time_grid(t_end: float, dt: float, t: Optional[npt.ArrayLike]) -> FloatArra
     return np.linspace(0.0, n * dt, n + 1)
 
 
-#: What the core runs: (model, road, lateral, times, options, y0, fidelity, outputs), a
-#: simulate_batch job (outputs: None for all, else the names of the derived arrays to record).
+#: What the core runs: (model, road, lateral, times, options, y0, fidelity, outputs,
+#: longitudinal, rear_road, axle_delays), a simulate_batch job (outputs: None for all, else
+#: the names of the derived arrays to record; the last three None, None, [] on a roll plane).
 RunArgs = Tuple[_core.VehicleModel, Optional[excitation.RoadInput], Optional[excitation.AccelerationInput],
-                FloatArray, _core.SolverOptions, List[float], _core.Fidelity, Optional[List[str]]]
-
-
-#: The excitation a full vehicle adds to RunArgs: (longitudinal, rear_road, axle delays [s]).
-FullInputs = Tuple[Optional[excitation.AccelerationInput], Optional[excitation.RoadInput], Tuple[float, ...]]
+                FloatArray, _core.SolverOptions, List[float], _core.Fidelity, Optional[List[str]],
+                Optional[excitation.AccelerationInput], Optional[excitation.RoadInput], List[float]]
 
 #: The roll plane's coordinates (its q0, qd0), in the model's order.
 ROLL_PLANE_COORDINATES = ("x_s", "theta_s", "x_u", "theta_u")
@@ -182,10 +180,9 @@ def _prepare(vehicle: Union[Config, FullVehicle], road: Optional[excitation.Road
              t: Optional[npt.ArrayLike] = None, method: Optional[str] = None, jacobian: str = "analytic",
              max_steps: int = 200_000, max_step: float = 0.0, q0: Optional[npt.ArrayLike] = None,
              qd0: Optional[npt.ArrayLike] = None, y0: Optional[npt.ArrayLike] = None, on_error: str = "raise",
-             fidelity: str = "incompressible", outputs: Outputs = "all") -> Tuple[RunArgs, _core.OnError, FullInputs]:
-    """Check simulate()'s arguments (ValueError naming the bad one) and build the C++ inputs:
-    (model, road, lateral, times, options, y0, fidelity, outputs), the on_error code and a
-    full vehicle's further inputs (longitudinal, rear_road, axle delays).
+             fidelity: str = "incompressible", outputs: Outputs = "all") -> Tuple[RunArgs, _core.OnError]:
+    """Check simulate()'s arguments (ValueError naming the bad one) and build the C++ inputs
+    (RunArgs) and the on_error code.
     ``outputs`` defaults to "all" here, for a batch job: a batch reads every job's findings
     (its flag columns), which need the derived arrays, best computed in the batch's own
     threads during the run; hl.simulate passes its own default ("states")."""
@@ -238,8 +235,20 @@ def _prepare(vehicle: Union[Config, FullVehicle], road: Optional[excitation.Road
     elif q0 is not None or qd0 is not None:
         coordinates = vehicle.coordinates if isinstance(vehicle, FullVehicle) else ROLL_PLANE_COORDINATES
         y = [float(x) for x in np.concatenate([_state("q0", q0, coordinates), _state("qd0", qd0, coordinates)])]
-    return ((vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, fid, output_names(outputs)),
-            ON_ERROR[on_error], (longitudinal, rear_road, delays))
+    return ((vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, fid, output_names(outputs),
+             longitudinal, rear_road, list(delays)), ON_ERROR[on_error])
+
+
+def result_of(raw: _core.Result, vehicle: Union[Config, FullVehicle], method: str, fidelity: str, args: RunArgs,
+              emit: bool = False) -> Union[Result, FullResult]:
+    """The Result (roll plane) or FullResult of a core run of ``vehicle`` with ``args``
+    (its RunArgs: the inputs it keeps to derive its arrays later)."""
+    from .full_vehicle import FullResult, FullVehicle  # full_vehicle builds on this module
+
+    inputs = (args[0], args[1], args[2], args[8], args[9], tuple(args[10]))
+    if isinstance(vehicle, FullVehicle):
+        return FullResult(raw, vehicle, method, fidelity, inputs, emit=emit)
+    return Result(raw, vehicle, method, fidelity, inputs, emit=emit)
 
 
 @overload
@@ -302,22 +311,15 @@ def simulate(vehicle: Union[Config, FullVehicle], road: Optional[excitation.Road
     the values are the same either way, bit for bit. Returns a :class:`Result` (roll
     plane) or a :class:`~hydrolink.FullResult`.
     """
-    from .full_vehicle import FullResult, FullVehicle  # full_vehicle builds on this module
-
-    args, code, (longitudinal_in, rear_in, delays) = _prepare(
+    args, code = _prepare(
         vehicle, road, lateral, t_end, dt, rtol, atol, longitudinal=longitudinal, rear_road=rear_road, speed=speed,
         t=t, method=method, jacobian=jacobian, max_steps=max_steps, max_step=max_step, q0=q0, qd0=qd0, y0=y0,
         on_error=on_error, fidelity=fidelity, outputs=outputs)
-    model, road_in, lateral_in, times, options, y, fid, names = args
+    model, road_in, lateral_in, times, options, y, fid, names, longitudinal_in, rear_in, delays = args
     raw = _core.simulate(model, road_in, lateral_in, times, options, y, code, fid, longitudinal=longitudinal_in,
-                         rear_road=rear_in, axle_delays=list(delays), outputs=names)
-    inputs = (model, road_in, lateral_in, longitudinal_in, rear_in, delays)
+                         rear_road=rear_in, axle_delays=delays, outputs=names)
     used = method or default_method(fidelity)
-    res: Union[Result, FullResult]
-    if isinstance(vehicle, FullVehicle):
-        res = FullResult(raw, vehicle, used, fidelity, inputs, emit=True)
-    else:
-        res = Result(raw, vehicle, used, fidelity, inputs, emit=True)
+    res = result_of(raw, vehicle, used, fidelity, args, emit=True)
     if names is None:  # every array recorded: the findings cost nothing more (else on access)
         res._found(stacklevel=2)
     return res

@@ -169,5 +169,37 @@ def test_one_simulate_runs_either_vehicle_and_names_what_a_vehicle_cannot_take()
         hl.simulate(truck, q0=[0.0] * 9, y0=[0.0] * 18, t_end=0.1)
     lifted = hl.simulate(truck, q0=[0.01] + [0.0] * 8, t_end=0.1)
     assert lifted.q[0, 0] == 0.01  # q0 is where the run starts
-    with pytest.raises(ValueError, match="config: expected a roll-plane vehicle"):
-        hl.run_batch([dict(config=truck, t_end=0.1)])
+
+
+def test_a_batch_of_full_vehicles_equals_their_runs_and_writes_a_study(tmp_path):
+    """run_batch takes full vehicles like roll planes (mixed in one batch): each job's
+    FullResult equals hl.simulate's bit for bit (a road each axle meets at its delay, a
+    braking a_x, the three-axle truck among them); metrics get the FullResult; a study
+    written to out= reads back and a rerun skips every job."""
+    road = hl.excitation.half_sine(0.02, 0.2, 0.1, "left")
+    brake = hl.excitation.rounded_step_acceleration(-3.0, 4.0, 0.1)
+    jobs = [dict(config=hl.load_vehicle("tri-axle"), road=road, speed=12.0, t_end=0.6, dt=1e-3),
+            dict(config=hl.load_vehicle("truck"), longitudinal=brake, t_end=0.6, dt=1e-3),
+            dict(config=hl.preset("IC-3"), road=road, t_end=0.6, dt=1e-3)]
+    results = hl.run_batch(jobs, threads=2, progress=False)
+    for job, r in zip(jobs, results):
+        with hl.validity.collecting():  # the tri-axle's 16 mm pipes run turbulent: not what is checked
+            ref = hl.simulate(**{("vehicle" if k == "config" else k): v for k, v in job.items()})
+        assert type(r) is type(ref)
+        assert np.array_equal(r.q, ref.q) and np.array_equal(r.p2, ref.p2)
+    assert isinstance(results[0], hl.FullResult) and results[0].q.shape[1] == 9
+    assert np.abs(results[0].q[:, 1]).max() > 1e-5  # the delayed axles pitch the body
+    assert np.abs(results[1].q[:, 1]).max() > 1e-4  # braking pitches the truck
+
+    def peaks(res):
+        return {"peak_roll": float(np.abs(res.roll).max()), "stations": float(res.z.shape[1])}
+
+    rows = hl.run_batch(jobs, metrics=peaks, progress=False)
+    assert [r["stations"] for r in rows] == [6.0, 4.0, 2.0]
+    assert rows[0]["peak_roll"] == float(np.abs(results[0].roll).max())
+    out = tmp_path / "study"
+    study = hl.run_batch(jobs, metrics=peaks, out=out, progress=False)
+    assert (study.ran, study.failed, study.skipped) == (3, 0, 0)
+    assert study.table()["peak_roll"].tolist() == [r["peak_roll"] for r in rows]
+    again = hl.run_batch(jobs, metrics=peaks, out=out, progress=False)
+    assert (again.ran, again.skipped) == (0, 3)  # the full vehicles' jobs are recognised on disk
