@@ -183,3 +183,32 @@ def test_a_symmetric_two_axle_vehicle_rests_at_the_lever_rule_moved_by_its_pitch
     assert abs(eq.q[1]) > 1e-6  # the body pitches at rest: the shift below is not zero
     expected = np.array([w * (wheelbase - a) / wheelbase - shift, w * a / wheelbase + shift])
     assert np.allclose(strut.sum(axis=1), expected, rtol=1e-10)
+
+
+def test_ride_metrics_of_a_full_vehicle_cover_every_station_and_its_pitch():
+    """hl.metrics.ride_metrics takes a FullResult: the roll plane's keys, then the pitch's;
+    the tyre-load and working-space figures are the worst station's, checked against the
+    arrays; the static loads are the equilibrium's (each station's own)."""
+    truck = _tri()
+    road = hl.excitation.harmonic(0.01, 2.0, "left")
+    with hl.validity.collecting():
+        res = hl.simulate(truck, road=road, speed=15.0, t_end=3.0, dt=5e-3)
+    m = hl.metrics.ride_metrics(res, skip=1.0)
+    keys = list(hl.metrics.RIDE_METRICS) + list(hl.metrics.PITCH_METRICS)
+    assert list(m)[: len(keys)] == keys
+    for key in keys:
+        assert np.isfinite(m[key]) and m[key] > 0
+    sel = res.t >= 1.0
+    static = np.asarray(truck.model.equilibrium.tyre_load)
+    per_station = np.sqrt(np.mean(res.tyre_force[sel] ** 2, axis=0)) / static
+    assert m["rms_dynamic_tyre_load"] == pytest.approx(per_station.max(), rel=1e-12)
+    assert m["rms_working_space"] == pytest.approx(np.sqrt(np.mean(res.z[sel] ** 2, axis=0)).max(), rel=1e-12)
+    assert m["peak_working_space"] == np.abs(res.z[sel]).max()
+    # the roll plane keeps its keys and values (its static tyre load is (m_s + m_u) g / 2 a side)
+    cfg = hl.preset("IC-3")
+    rp = hl.simulate(cfg, road=road, t_end=3.0, dt=5e-3)
+    mr = hl.metrics.ride_metrics(rp, skip=1.0)
+    assert "weighted_rms_pitch" not in mr
+    side = (cfg.sprung_mass + cfg.unsprung_mass) * cfg.gravity / 2.0
+    expected = max(np.sqrt(np.mean(rp.tyre_force[rp.t >= 1.0] ** 2, axis=0))) / side
+    assert mr["rms_dynamic_tyre_load"] == pytest.approx(expected, rel=1e-12)

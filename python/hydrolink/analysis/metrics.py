@@ -15,6 +15,7 @@ from .._typing import FloatArray
 from ..validity import flags
 
 if TYPE_CHECKING:
+    from ..full_vehicle import FullResult
     from ..simulation import Result
 
 #: ISO 2631-1 weightings (parameters of ISO 8041, Table 3.1 of most meter manuals):
@@ -145,25 +146,31 @@ def psd(signal: npt.ArrayLike, fs: float, resolution: float = 0.1) -> Spectrum:
     return Spectrum(np.asarray(f, float), np.asarray(g, float))
 
 
-#: The keys of :func:`ride_metrics`: (unit, meaning). Vertical is the body's bounce
-#: acceleration (qdd[:, 0]), roll its roll acceleration (qdd[:, 1]).
+#: The keys of :func:`ride_metrics` of any vehicle: (unit, meaning). Vertical is the body's
+#: bounce acceleration at its c.g. (qdd[:, 0]), roll its roll acceleration; tyre loads and
+#: working spaces over every station, the worst one.
 RIDE_METRICS: Dict[str, Tuple[str, str]] = {
     "rms_vertical_acceleration": ("m/s^2", "RMS of the unweighted vertical acceleration (comfort)"),
     "weighted_rms_vertical": ("m/s^2", "RMS of the Wk-weighted vertical acceleration, ISO 2631-1 (comfort)"),
     "weighted_rms_roll": ("rad/s^2", "RMS of the We-weighted roll acceleration, ISO 2631-1 (comfort)"),
     "vdv_vertical": ("m/s^1.75", "vibration dose value of the Wk-weighted vertical acceleration (shocks)"),
     "crest_factor_vertical": ("-", "peak / RMS of the Wk-weighted vertical acceleration (> 9: use the VDV)"),
-    "rms_dynamic_tyre_load": ("-", "RMS dynamic tyre load over the static one, the larger side (road holding)"),
-    "rms_working_space": ("m", "RMS strut deflection about equilibrium, the larger side (suspension space)"),
-    "peak_working_space": ("m", "largest magnitude of the strut deflection about equilibrium, either side (suspension space)"),
+    "rms_dynamic_tyre_load": ("-", "RMS dynamic tyre load over the static one, the largest of the stations (road holding)"),
+    "rms_working_space": ("m", "RMS strut deflection about equilibrium, the largest of the stations (suspension space)"),
+    "peak_working_space": ("m", "largest magnitude of the strut deflection about equilibrium, any station (suspension space)"),
+}
+#: The further keys of a full vehicle's :func:`ride_metrics` (it pitches): (unit, meaning).
+PITCH_METRICS: Dict[str, Tuple[str, str]] = {
+    "weighted_rms_pitch": ("rad/s^2", "RMS of the We-weighted pitch acceleration, ISO 2631-1 (comfort; full vehicles)"),
 }
 
 
-def ride_metrics(res: Result, skip: float = 0.0) -> Dict[str, float]:
-    """Comfort, road holding and working space of one roll-plane run (hl.Result) from
+def ride_metrics(res: Result | FullResult, skip: float = 0.0) -> Dict[str, float]:
+    """Comfort, road holding and working space of one run (hl.Result or hl.FullResult) from
     ``skip`` [s] on (the start's transient left out). Needs a uniform time grid of at least
     16 samples after ``skip`` (ValueError otherwise). Returns {key: value} with the keys of
-    :data:`RIDE_METRICS` (listed below with their units) and, for a design search to exclude
+    :data:`RIDE_METRICS` (listed below with their units), for a full vehicle those of
+    :data:`PITCH_METRICS` after them, and, for a design search to exclude
     invalid designs, a bool ``flag_<condition>`` per condition of hl.validity.CONDITIONS
     (True: the run's ``res.warnings`` has it, anywhere in the run)."""
     sel = res.t >= skip
@@ -174,23 +181,29 @@ def ride_metrics(res: Result, skip: float = 0.0) -> Dict[str, float]:
     if not np.allclose(dt, dt[0], rtol=1e-6):
         raise ValueError("ride_metrics: expected a uniform time grid")
     fs = 1.0 / dt[0]
-    az, aroll = res.qdd[sel, 0], res.qdd[sel, 1]
-    cfg = res.config
-    static_tyre = (cfg.sprung_mass + cfg.unsprung_mass) * cfg.gravity / 2.0  # per side (roll-plane bus)
+    from ..full_vehicle import FullResult
+
+    full = isinstance(res, FullResult)
+    vehicle = res.vehicle if isinstance(res, FullResult) else res.config
+    az, aroll = res.qdd[sel, 0], res.qdd[sel, 2 if full else 1]
+    static_tyre = np.asarray(vehicle.model.equilibrium.tyre_load)  # N per station, from the equilibrium solve
     out = {
         "rms_vertical_acceleration": rms(az),
         "weighted_rms_vertical": weighted_rms(az, fs, "Wk"),
         "weighted_rms_roll": weighted_rms(aroll, fs, "We"),
         "vdv_vertical": vdv(az, fs, "Wk"),
         "crest_factor_vertical": crest_factor(az, fs, "Wk"),
-        "rms_dynamic_tyre_load": float(max(rms(res.tyre_force[sel, 0]), rms(res.tyre_force[sel, 1])) / static_tyre),
-        "rms_working_space": float(max(rms(res.z[sel, 0]), rms(res.z[sel, 1]))),
+        "rms_dynamic_tyre_load": float(max(rms(res.tyre_force[sel, s]) / static_tyre[s] for s in range(static_tyre.size))),
+        "rms_working_space": float(max(rms(res.z[sel, s]) for s in range(res.z.shape[1]))),
         "peak_working_space": float(np.abs(res.z[sel]).max()),
     }
+    if full:
+        out["weighted_rms_pitch"] = weighted_rms(res.qdd[sel, 1], fs, "We")
     # bool columns: True where the model's assumptions broke anywhere in the run (validity.flags)
     out.update(flags(res.warnings))
     return out
 
 
 if ride_metrics.__doc__:  # None under python -OO
-    ride_metrics.__doc__ += "\n\n" + "\n".join(f"    {k} [{u}]\n        {m}" for k, (u, m) in RIDE_METRICS.items()) + "\n"
+    ride_metrics.__doc__ += "\n\n" + "\n".join(f"    {k} [{u}]\n        {m}"
+                                              for k, (u, m) in {**RIDE_METRICS, **PITCH_METRICS}.items()) + "\n"
