@@ -12,9 +12,9 @@ from . import _core, analysis, batch, distributed, excitation, outputs, validity
 from .analysis import metrics, roads
 from .analysis.frequency_response import (Peak, Resonances, Transmissibility, linear_transmissibility, resonances,
                                           transmissibility)
-from .analysis.linear_modes import LinearMode, linear_modes
+from .analysis.modes import Mode, modes
 from .analysis.static import (DamperCharacteristic, NaturalFrequencies, StaticEquilibrium, StaticProperties,
-                              damper_characteristic, damping_force_curve, modes, natural_frequencies,
+                              damper_characteristic, damping_force_curve, natural_frequencies,
                               roll_stiffness_curve, static_equilibrium, static_properties, suspension_rate_curve)
 from .batch import JobError, run_batch
 from .compressible import FIDELITIES, CompressibleHydraulics
@@ -37,7 +37,7 @@ __all__ = [
     "Axle", "Strut", "Circuit", "Node", "load_vehicle", "save_vehicle", "vehicle_names", "VehicleFileError",
     "excitation", "Manoeuvre", "manoeuvre_from_csv", "analysis", "roads", "metrics", "batch", "distributed", "run_batch", "JobError", "validity",
     "static_properties", "StaticProperties", "static_equilibrium", "StaticEquilibrium",
-    "natural_frequencies", "NaturalFrequencies", "modes", "linear_modes", "LinearMode",
+    "natural_frequencies", "NaturalFrequencies", "modes", "Mode",
     "suspension_rate_curve", "roll_stiffness_curve", "damping_force_curve", "damper_characteristic",
     "transmissibility", "linear_transmissibility", "resonances", "Transmissibility", "Resonances", "Peak",
     "export_fmu",

@@ -20,6 +20,7 @@ import numpy as np
 import numpy.typing as npt
 
 from .analysis.frequency_response import linear_transmissibility, transmissibility
+from .analysis.modes import modes
 from .analysis.static import static_properties
 from .config import Config
 from .full_vehicle import FullResult, FullVehicle, mode_properties
@@ -109,17 +110,14 @@ def _info_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def _modes(v: Vehicle, names: Sequence[str]) -> List[List[object]]:
-    """Undamped modes of the model linearised at static equilibrium: frequency and the
-    coordinate holding most of the mode's kinetic energy."""
-    lin = v.model.linearize(False)
-    m, k = np.asarray(lin.mass), np.asarray(lin.stiffness)
-    mi = np.diag(1.0 / np.sqrt(np.diag(m)))
-    w2, shapes = np.linalg.eigh(mi @ k @ mi)
+    """Undamped modes of the model linearised at static equilibrium (hl.modes): frequency
+    and the coordinate (``names``, in the model's order) holding most of the mode's kinetic
+    energy, with its share."""
+    m = np.diag(np.asarray(v.model.linearize(False).mass))
     rows: List[List[object]] = []
-    for w, col in zip(w2, shapes.T):
-        share = col**2 / np.sum(col**2)
-        i = int(np.argmax(share))
-        rows.append([names[i], float(np.sqrt(w) / (2 * np.pi)) if w > 0 else float("nan"), f"{100 * share[i]:.0f} %"])
+    for mode in modes(v, damped=False, gravity_roll_moment=False):
+        energy = m * mode.shape**2
+        rows.append([names[int(np.argmax(energy))], mode.frequency, f"{100 * energy.max() / energy.sum():.0f} %"])
     return rows
 
 

@@ -100,10 +100,10 @@ def test_cavitation_is_flagged_where_the_thesis_model_goes_below_zero_absolute()
     assert min(rc.p1.min(), rc.p2.min()) > 0.0 and rc.cavitating.any() and not rc.cavitating.all()
 
 
-def test_linear_modes_add_hydraulic_modes_and_keep_the_mechanical_ones():
+def test_compressible_modes_add_hydraulic_modes_and_keep_the_mechanical_ones():
     cfg = hl.preset("IC-3")
-    inc = [m for m in hl.linear_modes(cfg, "incompressible", gravity_roll_moment=False) if m.frequency > 0]
-    com = hl.linear_modes(cfg, "compressible", gravity_roll_moment=False)
+    inc = [m for m in hl.modes(cfg, "incompressible", gravity_roll_moment=False) if m.frequency > 0]
+    com = hl.modes(cfg, "compressible", gravity_roll_moment=False)
     mech = [m for m in com if m.kind == "mechanical" and m.frequency > 0]
     hyd = [m for m in com if m.kind == "hydraulic" and m.frequency > 0]
     assert len(inc) == len(mech) == 4 and len(hyd) >= 1
@@ -115,7 +115,7 @@ def test_linear_modes_add_hydraulic_modes_and_keep_the_mechanical_ones():
     assert min(m.frequency for m in hyd) > 20.0  # the oil columns ring far above the body
     # Much stiffer oil pushes the hydraulic modes up as sqrt(beta).
     stiff = cfg.replace(compressible=hl.CompressibleHydraulics(bulk_modulus=1.5e11))
-    hyd100 = [m for m in hl.linear_modes(stiff, "compressible") if m.kind == "hydraulic" and m.frequency > 0]
+    hyd100 = [m for m in hl.modes(stiff, "compressible") if m.kind == "hydraulic" and m.frequency > 0]
     assert 8.0 < min(m.frequency for m in hyd100) / min(m.frequency for m in hyd) < 12.0
 
 
@@ -142,8 +142,8 @@ def test_orifice_blend_width_is_merritts_laminar_law_of_each_orifice():
     assert dpt == pytest.approx(181.1, abs=0.1)
 
     def roll_zeta(c):
-        modes = hl.linear_modes(c, fidelity="compressible")
-        return next(m.damping_ratio for m in modes if m.dominant == "thetad_s")
+        modes = hl.modes(c, fidelity="compressible")
+        return next(m.damping_ratio for m in modes if m.dominant == "theta_s_dot")
 
     derived = roll_zeta(cfg)
     assert derived == pytest.approx(roll_zeta(cfg.replace(compressible=hl.CompressibleHydraulics(

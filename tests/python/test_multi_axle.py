@@ -212,3 +212,37 @@ def test_ride_metrics_of_a_full_vehicle_cover_every_station_and_its_pitch():
     side = (cfg.sprung_mass + cfg.unsprung_mass) * cfg.gravity / 2.0
     expected = max(np.sqrt(np.mean(rp.tyre_force[rp.t >= 1.0] ** 2, axis=0))) / side
     assert mr["rms_dynamic_tyre_load"] == pytest.approx(expected, rel=1e-12)
+
+
+def test_modes_of_any_vehicle_and_the_roll_plane_inside_identical_axles():
+    """hl.modes takes any vehicle. n identical unconnected axles under a body n times the
+    roll plane's, symmetric fore and aft: the roll plane's four undamped frequencies are
+    among the vehicle's (its in-phase motions), and the damped ones too; the tri-axle
+    truck, left-right symmetric, has each undamped mode either symmetric (no roll in its
+    shape) or antisymmetric (no bounce or pitch)."""
+    cfg = hl.preset("anti-roll-bar")
+    axle = _axle_from(cfg)
+    n, spacing = 3, 1.4
+    axles = tuple(dataclasses.replace(axle, position=spacing if i == 1 else None) for i in range(n))
+    body = cfg.replace(sprung_mass=n * cfg.sprung_mass, sprung_inertia=n * cfg.sprung_inertia)
+    veh = hl.FullVehicle(body, axles=axles, wheelbase=2 * spacing, cg_to_front=spacing, layout="unconnected")
+    for damped in (False, True):
+        rp = [m.frequency for m in hl.modes(cfg, damped=damped, gravity_roll_moment=False) if m.frequency > 0]
+        mv = np.array([m.frequency for m in hl.modes(veh, damped=damped, gravity_roll_moment=False) if m.frequency > 0])
+        assert len(rp) == 4 and len(mv) >= 4
+        for f in rp:
+            assert np.min(np.abs(mv - f)) <= 1e-6 * f, (damped, f, mv)
+    truck = _tri()
+    undamped = hl.modes(truck, damped=False)
+    assert len(undamped) == 9 and all(m.shape.shape == (9,) for m in undamped)
+    roll = [2, 4, 6, 8]  # theta, theta_1, theta_2, theta_3
+    for m in undamped:
+        s = np.abs(m.shape) / np.abs(m.shape).max()
+        vertical = np.delete(s, roll)
+        assert min(s[roll].max(), vertical.max()) < 1e-8, m
+    damped = hl.modes(truck, "compressible")
+    assert {m.kind for m in damped} == {"mechanical", "hydraulic"}
+    assert all(m.dominant in truck.coordinates + tuple(f"{c}_dot" for c in truck.coordinates) or m.kind == "hydraulic"
+               for m in damped)
+    with pytest.raises(ValueError, match="^fidelity: the undamped modes"):
+        hl.modes(truck, "compressible", damped=False)

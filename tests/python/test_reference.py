@@ -21,7 +21,7 @@ from hydrolink.output import atomic, plotting, recording
 
 PAGES = Path(__file__).resolve().parents[2] / "docs" / "api"
 MODULES = [hl.excitation, fmi, fmi_variables, fmi_parameter_file, hl.roads, hl.metrics, hl.batch, hl.distributed, hl.analysis.static,
-           hl.analysis.linear_modes, hl.analysis.frequency_response, recording, plotting, atomic]
+           hl.analysis.modes, hl.analysis.frequency_response, recording, plotting, atomic]
 
 
 def _pages() -> str:

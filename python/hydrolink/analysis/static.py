@@ -11,6 +11,7 @@ import numpy.typing as npt
 
 from .._typing import FloatArray
 from ..config import Config
+from .modes import modes
 
 
 def _relative_kinematics(cfg: Config) -> FloatArray:
@@ -93,35 +94,15 @@ class NaturalFrequencies:
                                   float(s * self.roll_sprung), float(s * self.roll_unsprung))
 
 
-class Modes(NamedTuple):
-    """Undamped modes: frequencies [Hz] ascending (4,) and mass-normalised mode shapes as
-    columns (4, 4) over (x_s, theta_s, x_u, theta_u)."""
-
-    frequencies: FloatArray
-    shapes: FloatArray
-
-
-def modes(cfg: Config, gravity_roll_moment: bool = False) -> Modes:
-    """Undamped modes of M qdd + K q = 0 at static equilibrium: (frequencies [Hz] ascending,
-    mode shapes as columns, mass-normalised); unpacks as ``f, v = modes(cfg)``."""
-    lin = cfg.model.linearize(gravity_roll_moment)
-    m, k = np.asarray(lin.mass), np.asarray(lin.stiffness)
-    mi = np.diag(1.0 / np.sqrt(np.diag(m)))
-    w2, v = np.linalg.eigh(mi @ k @ mi)  # symmetric: M is diagonal, K symmetric
-    if np.any(w2 <= 0.0):
-        raise ValueError(f"{cfg.name}: the linearised model is not stable (eigenvalues {w2})")
-    return Modes(np.sqrt(w2) / (2 * np.pi), mi @ v)
-
-
 def natural_frequencies(cfg: Config, gravity_roll_moment: bool = False) -> NaturalFrequencies:
     """The four undamped frequencies, each mode classed as bounce or roll by where its
     kinetic energy lies (translation vs rotation) and as sprung or unsprung by order.
     Without the gravity roll term by default, as the thesis' bracketed values."""
-    f, v = modes(cfg, gravity_roll_moment)
+    found = modes(cfg, damped=False, gravity_roll_moment=gravity_roll_moment)
     m = np.diag(np.asarray(cfg.model.linearize(gravity_roll_moment).mass))
-    e = m[:, None] * v**2
-    bounce = [fi for fi, col in zip(f, e.T) if col[0] + col[2] >= col[1] + col[3]]
-    roll = [fi for fi, col in zip(f, e.T) if col[0] + col[2] < col[1] + col[3]]
+    e = [(mode.frequency, m * mode.shape**2) for mode in found]  # kinetic energy by coordinate
+    bounce = [fi for fi, col in e if col[0] + col[2] >= col[1] + col[3]]
+    roll = [fi for fi, col in e if col[0] + col[2] < col[1] + col[3]]
     if len(bounce) != 2 or len(roll) != 2:
         raise ValueError(f"{cfg.name}: modes do not separate into bounce and roll pairs")
     return NaturalFrequencies(float(bounce[0]), float(bounce[1]), float(roll[0]), float(roll[1]))

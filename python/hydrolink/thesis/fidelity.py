@@ -15,7 +15,7 @@ from .. import excitation
 from ..compressible import CompressibleHydraulics
 from ..config import Config
 from .presets import preset
-from ..analysis.linear_modes import linear_modes
+from ..analysis.modes import modes
 from ..simulation import Result, simulate
 from ..validity import collecting
 from .studies import METHODS, SWEEP_SETTINGS
@@ -98,11 +98,11 @@ def mode_table(presets: Iterable[str] = ("unconnected", "IC-3"), gravity_roll_mo
     for name in presets:
         cfg = preset(name)
         for fid in ("incompressible", "compressible"):
-            ms = linear_modes(cfg, fid, gravity_roll_moment=gravity_roll_moment)
+            ms = modes(cfg, fid, gravity_roll_moment=gravity_roll_moment)
             osc = [m for m in ms if m.frequency > 0]
             mech = [m for m in osc if m.kind == "mechanical"]
-            roll = next(m for m in mech if m.dominant in ("theta_s", "thetad_s"))
-            bounce = next(m for m in mech if m.dominant in ("x_s", "xd_s"))
+            roll = next(m for m in mech if m.dominant in ("theta_s", "theta_s_dot"))
+            bounce = next(m for m in mech if m.dominant in ("x_s", "x_s_dot"))
             real = [m for m in ms if m.frequency == 0.0]
             rows.append(ModeRow(preset=name, fidelity=fid, roll_hz=roll.frequency, roll_zeta=roll.damping_ratio,
                              bounce_hz=bounce.frequency, bounce_zeta=bounce.damping_ratio,
