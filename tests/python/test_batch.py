@@ -145,9 +145,15 @@ def test_dask_local_cluster_equals_the_local_batch():
             Client(cluster) as client:
         dist = hl.distributed.run_batch(jobs, metrics=peak_roll, client=client, chunk_size=2, progress=False)
         planned = hl.distributed.run_batch(jobs, metrics=peak_roll, client=client, progress=False)  # cost-based
+        # full vehicles travel to the workers as well (pickled vehicle, per-axle delays)
+        road = hl.excitation.half_sine(0.02, 0.2, 0.1, "left")
+        full_jobs = [dict(config=hl.load_vehicle(name), road=road, speed=12.0, t_end=0.5, dt=1e-2)
+                     for name in ("truck", "tri-axle", "offroad-x")]
+        full_dist = hl.distributed.run_batch(full_jobs, metrics=peak_roll, client=client, chunk_size=1, progress=False)
         with pytest.raises(ValueError, match="chunk_size: expected an int >= 1 or None, got 0"):
             hl.distributed.run_batch(jobs, metrics=peak_roll, client=client, chunk_size=0)
     assert dist.equals(local) and planned.equals(local)
+    assert full_dist.equals(hl.batch.table(hl.run_batch(full_jobs, progress=False, metrics=peak_roll)))
     assert set(FLAGS) <= set(dist.columns) and dist["flag_tyre_lift_off"].tolist() == [True] * 5 + [False]
 
 
