@@ -129,13 +129,13 @@ def _modes(v: Vehicle, names: Sequence[str]) -> List[List[object]]:
 def info(args: argparse.Namespace) -> int:
     v = _load(args.vehicle)
     e = v.model.equilibrium
+    rows = [("load capacity", "load_capacity", "N"), ("suspension rate", "suspension_rate", "N/m"),
+            ("static deflection", "static_deflection", "m"), ("roll stiffness", "roll_stiffness", "N m/rad"),
+            ("roll stiffness amplification", "roll_stiffness_amplification", "-")]
     if isinstance(v, Config):
         print(f"{v.name}: roll-plane vehicle, layout {v.hydraulic_layout}")
         sp = static_properties(v)
-        print(_table([["load capacity", sp.load_capacity, "N"], ["suspension rate", sp.suspension_rate, "N/m"],
-                      ["static deflection", sp.static_deflection, "m"], ["roll stiffness", sp.roll_stiffness, "N m/rad"],
-                      ["roll stiffness amplification", sp.roll_stiffness_amplification, "-"]],
-                     ["property", "value", "unit"]))
+        print(_table([[label, getattr(sp, key), unit] for label, key, unit in rows], ["property", "value", "unit"]))
         stations = ["left", "right"]
         names = ["body bounce", "body roll", "axle bounce", "axle roll"]
     else:
@@ -144,6 +144,11 @@ def info(args: argparse.Namespace) -> int:
         names = ["body bounce", "body pitch", "body roll"] + [f"{a} axle {m}" for a in v.axle_names
                                                               for m in ("bounce", "roll")]
         assert len(names) == len(v.coordinates)
+        per_axle = static_properties(v)
+        print("at design height, per axle (the other stations held there):")
+        print(_table([[label] + [getattr(p, key) for p in per_axle.values()] + [unit] for label, key, unit in rows],
+                     ["property", *per_axle, "unit"]))
+        print()
         props = mode_properties(v)
         print(_table([[mode, p["stiffness"], p["damping"]] for mode, p in props.items()],
                      ["mode", "rate (N/m or N m/rad)", "damping at 0.1 m/s or rad/s"]))

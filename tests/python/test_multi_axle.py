@@ -246,3 +246,25 @@ def test_modes_of_any_vehicle_and_the_roll_plane_inside_identical_axles():
                for m in damped)
     with pytest.raises(ValueError, match="^fidelity: the undamped modes"):
         hl.modes(truck, "compressible", damped=False)
+
+
+def test_static_properties_of_each_axle_are_the_roll_planes_on_identical_axles():
+    """hl.static_properties of a full vehicle: Table 3.3 per axle (the others held at design
+    height). Built of the roll plane's own axle three times (unconnected, its bar), every
+    axle has the roll plane's properties; the tri-axle truck's two tandem axles, alike and
+    on one load-sharing circuit a side, have equal rates."""
+    cfg = hl.preset("anti-roll-bar")
+    axle = _axle_from(cfg)
+    axles = tuple(dataclasses.replace(axle, position=1.4 if i == 1 else None) for i in range(3))
+    body = cfg.replace(sprung_mass=3 * cfg.sprung_mass, sprung_inertia=3 * cfg.sprung_inertia)
+    veh = hl.FullVehicle(body, axles=axles, wheelbase=2.8, cg_to_front=1.4, layout="unconnected")
+    rp = hl.static_properties(cfg)
+    per_axle = hl.static_properties(veh)
+    assert list(per_axle) == list(veh.axle_names)
+    for props in per_axle.values():
+        for f in dataclasses.fields(rp):
+            assert getattr(props, f.name) == pytest.approx(getattr(rp, f.name), rel=1e-12), f.name
+    truck = hl.static_properties(_tri())
+    assert set(truck) == {"front", "middle", "rear"}
+    assert truck["middle"].suspension_rate == pytest.approx(truck["rear"].suspension_rate, rel=1e-12)
+    assert all(p.load_capacity > 0 and p.suspension_rate > 0 and p.roll_stiffness > 0 for p in truck.values())

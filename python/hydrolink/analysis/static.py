@@ -4,12 +4,14 @@ on top of the C++ strut model, which supplies forces and their exact derivatives
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import NamedTuple, Tuple
+from typing import Dict, NamedTuple, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
 
+from .. import _core
 from .._typing import FloatArray
+from ..full_vehicle import FullVehicle
 from ..config import Config
 from .modes import modes
 
@@ -41,16 +43,49 @@ class StaticProperties:
     roll_stiffness_amplification: float  #: -, roll stiffness / (rate l_l l_r) (eqs 3.32, 3.42)
 
 
-def static_properties(cfg: Config) -> StaticProperties:
-    """Table 3.3's properties of ``cfg`` at design ride height."""
-    force, k = _relative_stiffness(cfg, (0.0, 0.0))
-    load = float(force.sum())
+def _at_design(model: _core.VehicleModel, first: int, half_tracks: Tuple[float, float], units: int, bar: float,
+               gravity: float) -> StaticProperties:
+    """Table 3.3's properties of the axle whose stations are ``first`` and ``first + 1``, at
+    design ride height with every other station held there: the gas springs' forces and
+    stiffness (N_u ``units`` struts a station) in the axle's relative heave and roll."""
+    ns = len(model.equilibrium.deflection)
+    st = model.strut_state(np.zeros(ns), np.zeros(ns))
+    pair = [first, first + 1]
+    ll, lr = half_tracks
+    r = np.array([[1.0, -ll], [1.0, lr]])  # z = R [x, phi], eq (3.24)
+    kz = -units * np.asarray(st.dforce_dz)[np.ix_(pair, pair)]  # eqs (3.13)-(3.15), all struts
+    k = r.T @ kz @ r
+    load = float(units * np.asarray(st.force, np.float64)[pair].sum())
     rate = float(k[0, 0])
-    roll = float(k[1, 1] - k[0, 1] ** 2 / k[0, 0]) + cfg.anti_roll_stiffness
-    ll, lr = cfg.side("strut_half_track")
-    return StaticProperties(load_capacity=load, load_capacity_mass=load / cfg.gravity, suspension_rate=rate,
+    roll = float(k[1, 1] - k[0, 1] ** 2 / k[0, 0]) + bar
+    return StaticProperties(load_capacity=load, load_capacity_mass=load / gravity, suspension_rate=rate,
                             static_deflection=load / rate, roll_stiffness=roll,
                             roll_stiffness_amplification=roll / (rate * ll * lr))
+
+
+@overload
+def static_properties(vehicle: Config) -> StaticProperties: ...
+
+
+@overload
+def static_properties(vehicle: FullVehicle) -> Dict[str, StaticProperties]: ...
+
+
+def static_properties(vehicle: Union[Config, FullVehicle]) -> Union[StaticProperties, Dict[str, StaticProperties]]:
+    """Table 3.3's properties at design ride height: of the roll plane, or of each axle of a
+    full vehicle ({axle name: properties}, every other station held at design height, the
+    axle's own bar in its roll stiffness)."""
+    if isinstance(vehicle, FullVehicle):
+        d = vehicle.to_design().vehicle
+        gravity = float(vehicle.get("environment.gravity"))  # type: ignore[arg-type]
+        return {name: _at_design(vehicle.model, 2 * a, (ax.strut_half_track[0], ax.strut_half_track[1]),
+                                 ax.struts_per_station, ax.anti_roll_stiffness, gravity)
+                for a, (name, ax) in enumerate(zip(vehicle.axle_names, d.axles))}
+    if not isinstance(vehicle, Config):
+        raise ValueError(f"vehicle: expected a hydrolink vehicle (hl.preset(...), hl.load_vehicle(...)), got "
+                         f"{type(vehicle).__name__}")
+    return _at_design(vehicle.model, 0, vehicle.side("strut_half_track"), vehicle.struts_per_side,
+                      vehicle.anti_roll_stiffness, vehicle.gravity)
 
 
 @dataclass(frozen=True)
