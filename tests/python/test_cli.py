@@ -97,15 +97,16 @@ def test_sweep(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert "needs a full vehicle" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("mode", ["roll", "warp"])
-def test_sweep_of_a_full_vehicle_file(mode: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    # The time-integrated sweep of a shipped full vehicle: its table is hl.transmissibility's.
-    png = tmp_path / f"truck_{mode}.png"
-    args = ["sweep", "truck", "--mode", mode, "--points", "3", "--f-min", "0.8", "--f-max", "6", "--out", str(png)]
+@pytest.mark.parametrize("name, mode", [("truck", "roll"), ("truck", "warp"), ("tri-axle", "pitch")])
+def test_sweep_of_a_full_vehicle_file(name: str, mode: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # The time-integrated sweep of a shipped full vehicle (two axles and three): its table is
+    # hl.transmissibility's.
+    png = tmp_path / f"{name}_{mode}.png"
+    args = ["sweep", name, "--mode", mode, "--points", "3", "--f-min", "0.8", "--f-max", "6", "--out", str(png)]
     assert cli.main(args) == 0
     out = capsys.readouterr().out
     assert f"sprung T_{mode}" in out and png.stat().st_size > 10_000
-    tr = hl.transmissibility(cli._load("truck"), np.geomspace(0.8, 6.0, 3), mode, chain_length=8, progress=False)
+    tr = hl.transmissibility(cli._load(name), np.geomspace(0.8, 6.0, 3), mode, chain_length=8, progress=False)
     for f, s, u in zip(tr.freq, tr.sprung, tr.unsprung):
         assert f"{f:.6g}" in out and f"{s:.6g}" in out and f"{u:.6g}" in out, (f, s, u)
 
@@ -291,3 +292,21 @@ def test_a_long_run_shows_its_elapsed_time(capsys: pytest.CaptureFixture[str]) -
         raise hl.SimulationError("CVODE failed at t = 1 s")
     with pytest.raises(hl.SimulationError, match="t = 1 s"):
         run_with_activity(fail, desc="x", progress=True)
+
+
+def test_the_three_axle_truck_checks_and_runs_at_both_fidelities_from_the_cli(tmp_path: Path,
+                                                                              capsys: pytest.CaptureFixture[str]) -> None:
+    """hydrolink check, run (both fidelities, a recording and a PNG each) and info on the
+    shipped three-axle truck."""
+    assert cli.main(["check", "tri-axle"]) == 0
+    assert "tri-axle: ok" in capsys.readouterr().out
+    for fidelity in ("incompressible", "compressible"):
+        rrd = tmp_path / f"tri_{fidelity}.rrd"
+        assert cli.main(["run", "tri-axle", "--road", "bump", "--t-end", "1.5", "--dt", "0.005",
+                         "--fidelity", fidelity, "--out", str(rrd)]) == 0
+        assert rrd.stat().st_size > 10_000 and rrd.with_suffix(".png").stat().st_size > 10_000
+    capsys.readouterr()
+    assert cli.main(["info", "tri-axle"]) == 0
+    out = capsys.readouterr().out
+    assert "per axle" in out and all(axle in out for axle in ("front", "middle", "rear"))
+    assert all(st in out for st in ("FL", "MR", "RR")) and "undamped modes" in out
