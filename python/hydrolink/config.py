@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from numbers import Real
 from typing import Any, Optional, Tuple, Union
 
-from . import _core, _deprecated, compressible as _compressible, dampers, plausibility
+from . import _core, compressible as _compressible, dampers, plausibility
 from ._field_docs import document_fields, field_comments
 from .compressible import CompressibleHydraulics
 from .constants import G as G  # re-exported: hl.G, config.G
@@ -50,8 +50,6 @@ PER_SIDE_FIELDS = (
 LAYOUTS = ("auto", "unconnected", "roll")
 #: The layout names of the C++ core (cpp/), where they differ; used at the binding only.
 _CORE_LAYOUT = {"roll": "roll-interconnected"}
-#: Old layout names, kept for one release (they warn).
-_OLD_LAYOUT = {"roll-interconnected": "roll"}
 
 
 @document_fields
@@ -155,9 +153,6 @@ class Config:
                 object.__setattr__(self, f.name, _number(f.name, value))
         if not isinstance(self.name, str):
             raise ValueError(f"name: expected a string, got {self.name!r}")
-        if isinstance(self.layout, str) and self.layout in _OLD_LAYOUT:
-            _deprecated.warn(f"layout={self.layout!r}", f"layout={_OLD_LAYOUT[self.layout]!r}", stacklevel=4)
-            object.__setattr__(self, "layout", _OLD_LAYOUT[self.layout])
         if self.layout not in LAYOUTS:
             raise ValueError(f"layout: expected one of {', '.join(map(repr, LAYOUTS))}, got {self.layout!r}")
         # Builds the C++ model: every range check and the static equilibrium happen there.

@@ -17,12 +17,12 @@ Two kinds, each a C++ type:
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Optional, Tuple, TypeVar, Union
+from typing import Optional, Tuple, TypeVar, Union
 
 import numpy as np
 import numpy.typing as npt
 
-from . import _core, _deprecated, plausibility
+from . import _core, plausibility
 from ._typing import FloatArray
 from .config import G
 
@@ -229,14 +229,3 @@ def harmonic(amplitude: float = 0.01, frequency: float = 1.0, wheels: str = "bot
                                     list(_wheels(wheels))), "harmonic", amplitude, frequency, wheels, start)
     plausibility.check(_X, "amplitude (road)", float(amplitude), "harmonic: amplitude")
     return road
-
-
-# -- names before hydrolink's one-name-for-one-thing pass, kept for one release ---------------
-# Hidden from type checkers: typed code gets the new names, and a misspelt name stays an error.
-if not TYPE_CHECKING:
-    __getattr__ = _deprecated.module_getattr("hydrolink.excitation", {
-        "rounded_step_lateral": ("rounded_step_acceleration", rounded_step_acceleration),
-        "sampled_lateral": ("sampled_acceleration", lambda t, ay: sampled_acceleration(t, ay)),
-        "lateral_sum": ("acceleration_sum", acceleration_sum),
-        "LateralInput": ("AccelerationInput", AccelerationInput),
-    })

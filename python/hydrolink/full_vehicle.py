@@ -34,7 +34,7 @@ from typing import Dict, List, Optional, Tuple
 import numpy as np
 import numpy.typing as npt
 
-from . import _core, _deprecated, config as _config_module, dampers as _dampers, excitation, plausibility, validity
+from . import _core, config as _config_module, dampers as _dampers, excitation, plausibility, validity
 from ._field_docs import document_fields
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
@@ -357,8 +357,6 @@ class FullResult(DerivedArrays):
     def roll(self) -> FloatArray:
         """theta: body roll [rad], positive lifts the right side."""
         return self.q[:, 2]
-
-    z_b = _deprecated.attribute("bounce", "FullResult.z_b", "FullResult.bounce")
 
     def acceleration_at(self, x: float, y: float) -> FloatArray:
         """Vertical acceleration [m/s^2] of the body at (x forward, y right) from the c.g."""

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any, List, Optional, Tuple, TypedDict, Union, 
 import numpy as np
 import numpy.typing as npt
 
-from . import _core, _deprecated, excitation, validity
+from . import _core, excitation, validity
 from .outputs import DERIVED, STATES, DerivedArrays, Outputs, RunInputs, output_names
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import fidelity_code
@@ -129,11 +129,6 @@ class Result(DerivedArrays):
     def axle_roll(self) -> FloatArray:
         """theta_u: axle (unsprung mass) roll [rad]."""
         return self.q[:, 3]
-
-    x_s = _deprecated.attribute("bounce", "Result.x_s", "Result.bounce")
-    theta_s = _deprecated.attribute("roll", "Result.theta_s", "Result.roll")
-    x_u = _deprecated.attribute("axle_bounce", "Result.x_u", "Result.axle_bounce")
-    theta_u = _deprecated.attribute("axle_roll", "Result.theta_u", "Result.axle_roll")
 
     def __repr__(self) -> str:
         span = f"t = {self.t[0]:g}..{self.t[-1]:g} s" if len(self.t) else "no samples"
