@@ -50,7 +50,7 @@ def main(argv: list[str] | None = None) -> int:
     for label, r in runs.items():
         print(f"{label:>12} {np.degrees(np.abs(r.pitch).max()):19.3f} {np.degrees(np.abs(r.roll).max()):18.3f} "
               f"{1e3 * np.abs(r.bounce).max():19.2f} {np.abs(r.tyre_force).max() / 1e3:21.2f} {r.stats['steps']:7d}")
-    rrd = recording.record_full_runs(save, runs, f"hydrolink_example_vehicles_{args.manoeuvre}")
+    rrd = recording.record_runs(save, runs, f"hydrolink_example_vehicles_{args.manoeuvre}")
     fig = plotting.time_histories(runs, [("Bounce [mm]", "body bounce", lambda r: 1e3 * r.bounce),
                                          ("Pitch [deg]", "body pitch, + lifts the front", lambda r: np.degrees(r.pitch)),
                                          ("Roll [deg]", "body roll, + lifts the right", lambda r: np.degrees(r.roll))],

@@ -45,7 +45,7 @@ def main(argv: list[str] | None = None) -> int:
         rms = layouts.seat_rms(r, skip=min(2.0, 0.25 * r.t[-1]))
         print(f"{label:>20} {np.abs(r.pitch).max():19.5f} {np.abs(r.roll).max():18.5f} {np.abs(r.bounce).max():18.5f} "
               f"{rms['driver']:14.4f} {rms['passenger']:17.4f} {r.stats['steps']:7d}")
-    rrd = recording.record_full_runs(save, runs, f"hydrolink_full_vehicle_{args.manoeuvre}")
+    rrd = recording.record_runs(save, runs, f"hydrolink_full_vehicle_{args.manoeuvre}")
     png = plotting.save(figures.full_vehicle_figure(runs, f"Full vehicle: {args.manoeuvre} ({args.fidelity})"),
                         args.png or save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")

@@ -44,7 +44,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{tag:>24} {-err[:, 2].min():17.4f} {pitch_end:18.5f} {err[tail, 2].mean():26.5f} "
               f"{r.p2[tail, 2].mean() / 1e3:18.1f} {pumped:11.2f}")
         by_label[r.vehicle.label] = r
-    rrd = recording.record_full_runs(args.save, by_label, "hydrolink_self_levelling")
+    rrd = recording.record_runs(args.save, by_label, "hydrolink_self_levelling")
     png = plotting.save(figures.self_levelling_figure(runs, f"{args.payload:.0%} rear payload, {args.layout} layout"),
                         args.png or args.save.with_suffix(".png"))
     print(f"wrote {rrd} and {png}")

@@ -312,7 +312,7 @@ def run(args: argparse.Namespace) -> int:
     res: Union[Result, FullResult] = run_with_activity(
         lambda: simulate(vehicle, t_end=t_end, dt=args.dt, fidelity=args.fidelity, **given), desc=desc, progress=progress)
     if isinstance(res, FullResult):
-        rrd = recording.record_full_runs(args.out, {label: res}, "hydrolink_run")
+        rrd = recording.record_runs(args.out, {label: res}, "hydrolink_run")
         panels.append(("Pitch [deg]", "body pitch, + lifts the front", lambda r: np.degrees(r.pitch)))
     else:
         rrd = recording.record_runs(args.out, {label: res}, "hydrolink_run")

@@ -268,3 +268,20 @@ def test_static_properties_of_each_axle_are_the_roll_planes_on_identical_axles()
     assert set(truck) == {"front", "middle", "rear"}
     assert truck["middle"].suspension_rate == pytest.approx(truck["rear"].suspension_rate, rel=1e-12)
     assert all(p.load_capacity > 0 and p.suspension_rate > 0 and p.roll_stiffness > 0 for p in truck.values())
+
+
+def test_one_recording_call_for_either_vehicle_and_a_mix_refused(tmp_path):
+    """hydrolink.output.recording.record_runs writes the runs of full vehicles (any number of
+    axles: the tri-axle's six stations) as it writes the roll plane's; a mix of the two
+    kinds is refused by name, before anything is written."""
+    from hydrolink.output import recording
+
+    with hl.validity.collecting():
+        tri = hl.simulate(_tri(), road=hl.excitation.half_sine(0.02, 0.2, 0.1, "left"), speed=12.0, t_end=0.5, dt=1e-2)
+    rp = hl.simulate(hl.preset("IC-3"), t_end=0.5, dt=1e-2)
+    path = recording.record_runs(tmp_path / "tri.rrd", {"tri": tri}, "test")
+    paths = recording.entity_paths(path)
+    assert {"/signals/tri/ML/chamber_II", "/signals/tri/RR/deflection", "/world/tri/middle_axle"} <= paths
+    with pytest.raises(ValueError, match="^runs: expected the runs of roll-plane vehicles or of full vehicles"):
+        recording.record_runs(tmp_path / "mix.rrd", {"tri": tri, "IC-3": rp}, "test")
+    assert not (tmp_path / "mix.rrd").exists()

@@ -12,7 +12,7 @@ Roll-plane runs (record_runs), per run label (e.g. the preset name)::
   signals/reference/vapour_pressure                     the cavitation threshold
   warnings/<label>                                       text log: cavitation, tyre lift-off, end stops
 
-Full-vehicle runs (record_full_runs): the same with the stations FL, FR, RL, RR for the
+Full-vehicle runs (record_runs): the same with the stations FL, FR, RL, RR for the
 struts and body/{bounce, pitch, roll, vertical_acceleration}.
 Curves against another quantity (record_curves): curves/<family>/<run> on a sequence
 timeline named for that quantity and its unit (e.g. "deflection_mm").
@@ -29,26 +29,25 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Dict, Iterable, List, Mapping, Optional, Sequence, Set, Tuple, TypeVar, Union
+from typing import TYPE_CHECKING, Dict, Iterable, List, Mapping, Optional, Sequence, Set, Tuple, TypeVar, Union, cast
 
 import numpy as np
 import numpy.typing as npt
 
 from .._typing import FloatArray, PathLike
 from .atomic import atomic_path
+from ..full_vehicle import FullResult
 from ..simulation import Result
 
 if TYPE_CHECKING:  # imported where used: rerun is not loaded by import hydrolink
     import rerun as rr
     import rerun.blueprint as rrb
 
-    from ..full_vehicle import FullResult
-
 #: An RGB colour, each channel in [0, 255].
 RGB = Tuple[int, int, int]
 #: One curve of :func:`record_curves`: x, y, the series' name (with its unit) and its colour.
 Curve = Tuple[npt.ArrayLike, npt.ArrayLike, str, Sequence[int]]
-_AnyResult = TypeVar("_AnyResult", Result, "FullResult")
+_AnyResult = TypeVar("_AnyResult", Result, FullResult)
 
 #: One colour per preset (RGB), used by the recording and by plots.
 COLOURS: Dict[str, RGB] = {
@@ -434,12 +433,24 @@ def _save(path: PathLike, application: str, bp: rrb.Blueprint,
     return target
 
 
-def record_runs(path: PathLike, runs: Mapping[str, Result], application: str) -> Path:
-    """Write one .rrd with every run of ``runs`` (label -> Result), atomically."""
+def record_runs(path: PathLike, runs: Mapping[str, Union[Result, FullResult]], application: str) -> Path:
+    """Write one .rrd with every run of ``runs`` (label -> Result, or label -> FullResult of
+    vehicles on any number of axles), atomically. ValueError for a mix of the two kinds
+    (their views differ: the roll plane's per side, a full vehicle's per station)."""
+    full = [isinstance(r, FullResult) for r in runs.values()]
+    if any(full) and not all(full):
+        raise ValueError("runs: expected the runs of roll-plane vehicles or of full vehicles, not both in one "
+                         "recording (write two)")
+    if any(full):
+        full_runs = cast(Mapping[str, FullResult], runs)
+        return _record_vehicles(path, full_runs, application,
+                                lambda rec, label, res, i, col: _log_full_run(rec, label, res, i, col),
+                                lambda note: _full_blueprint(full_runs, note))
+    plane = cast(Mapping[str, Result], runs)
     # _log_run looked up at each call (tests replace it to interrupt a recording).
-    return _record_vehicles(path, runs, application,
+    return _record_vehicles(path, plane, application,
                             lambda rec, label, res, i, col: _log_run(rec, label, res, i, col),
-                            lambda note: blueprint(runs, _run_colours(list(runs)), note))
+                            lambda note: blueprint(plane, _run_colours(list(plane)), note))
 
 
 def _record_vehicles(path: PathLike, runs: Mapping[str, _AnyResult], application: str,
@@ -630,13 +641,6 @@ def _full_blueprint(runs: Mapping[str, FullResult], note: str) -> rrb.Blueprint:
     for st in stations:
         tabs.add("Warnings", f"{st} strut cavitating [1 = below vapour pressure]", each(f"{st}/cavitating", st))
     return _tabbed(tabs, _scene_view("Vehicles, seen from behind (real scale)", len(runs), FULL_SPACING, 4.0))
-
-
-def record_full_runs(path: PathLike, runs: Mapping[str, FullResult], application: str) -> Path:
-    """One .rrd with every full-vehicle run (label -> FullResult), atomically."""
-    return _record_vehicles(path, runs, application,
-                            lambda rec, label, res, i, col: _log_full_run(rec, label, res, i, col),
-                            lambda note: _full_blueprint(runs, note))
 
 
 def _log_full_run(rec: rr.RecordingStream, label: str, res: FullResult, index: int, col: Sequence[int] = (0, 0, 0)) -> None:
