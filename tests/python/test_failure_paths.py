@@ -65,9 +65,12 @@ def test_on_error_is_validated():
 
 
 CTRL_C = """
-import _thread, json, threading, time
+import _thread, json, signal, threading, time
 import numpy as np
 import hydrolink as hl
+# Python's own Ctrl-C handler, as at an interactive prompt: a child of a job started in the
+# background (`cmd &` in a script) inherits SIGINT ignored, and interrupt_main() then does nothing
+signal.signal(signal.SIGINT, signal.default_int_handler)
 cfg = hl.preset("IC-2")
 freqs = np.linspace(0.3, 12.0, 60)  # to a 1e-9 steady-state tolerance: minutes of work
 stops = []
