@@ -186,6 +186,12 @@ class Config:
         assert self._model is not None  # built by __post_init__, which every construction runs
         return self._model
 
+    @property
+    def coordinates(self) -> Tuple[str, ...]:
+        """The names of the columns of ``Result.q`` (x_s, theta_s, x_u, theta_u), as the core
+        names them (``FullVehicle.coordinates`` on more axles)."""
+        return tuple(_core.coordinate_names(1))
+
     def get(self, path: str) -> object:
         """The value at a key path of the configuration's vehicle file (SI):
         ``cfg.get("strut.orifice_area")``, ``cfg.get("vehicle.sprung_mass")``."""

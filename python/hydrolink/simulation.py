@@ -164,9 +164,6 @@ RunArgs = Tuple[_core.VehicleModel, Optional[excitation.RoadInput], Optional[exc
                 FloatArray, _core.SolverOptions, List[float], _core.Fidelity, Optional[List[str]],
                 Optional[excitation.AccelerationInput], Optional[excitation.RoadInput], List[float]]
 
-#: The roll plane's coordinates (its q0, qd0), in the model's order.
-ROLL_PLANE_COORDINATES = ("x_s", "theta_s", "x_u", "theta_u")
-
 
 def _prepare(vehicle: Union[Config, FullVehicle], road: Optional[excitation.RoadInput] = None,
              lateral: Optional[excitation.AccelerationInput] = None, t_end: float = 5.0, dt: float = 1e-3,
@@ -228,8 +225,8 @@ def _prepare(vehicle: Union[Config, FullVehicle], road: Optional[excitation.Road
             raise ValueError("y0: expected the whole state or q0 and qd0, not both")
         y = [float(x) for x in np.asarray(y0, dtype=float).ravel()]
     elif q0 is not None or qd0 is not None:
-        coordinates = vehicle.coordinates if isinstance(vehicle, FullVehicle) else ROLL_PLANE_COORDINATES
-        y = [float(x) for x in np.concatenate([_state("q0", q0, coordinates), _state("qd0", qd0, coordinates)])]
+        names = vehicle.coordinates
+        y = [float(x) for x in np.concatenate([_state("q0", q0, names), _state("qd0", qd0, names)])]
     return ((vehicle.model, road, lateral, _time_grid(t_end, dt, t), opts, y, fid, output_names(outputs),
              longitudinal, rear_road, list(delays)), ON_ERROR[on_error])
 

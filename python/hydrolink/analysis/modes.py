@@ -8,14 +8,13 @@ lives and carries its shape over the vehicle's coordinates."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import List, Optional, Tuple, Union
+from typing import List, Optional, Union
 
 import numpy as np
 
 from ..compressible import fidelity_code
 from ..config import Config
 from ..full_vehicle import FullVehicle
-from ..simulation import ROLL_PLANE_COORDINATES
 
 Vehicle = Union[Config, FullVehicle]
 
@@ -30,14 +29,9 @@ class Mode:
     kind: str  #: "mechanical" or "hydraulic": where most of the scaled eigenvector is
     dominant: str  #: the state (damped) or coordinate (undamped: by kinetic energy) with the largest share
     eigenvalue: complex  #: 1/s (undamped: i omega)
-    #: the shape over the vehicle's coordinates (``coordinates(vehicle)``): the eigenvector's
+    #: the shape over the vehicle's coordinates (``vehicle.coordinates``): the eigenvector's
     #: displacement part, largest entry 1 (damped, complex); mass-normalised (undamped, real)
     shape: np.ndarray
-
-
-def coordinates(vehicle: Vehicle) -> Tuple[str, ...]:
-    """The vehicle's generalised coordinates in the model's order (a mode's ``shape``)."""
-    return vehicle.coordinates if isinstance(vehicle, FullVehicle) else ROLL_PLANE_COORDINATES
 
 
 def _with_gravity(vehicle: Vehicle, gravity_roll_moment: Optional[bool]) -> Vehicle:
@@ -59,7 +53,7 @@ def modes(vehicle: Vehicle, fidelity: str = "incompressible", *, damped: bool = 
         raise ValueError(f"vehicle: expected a hydrolink vehicle (hl.preset(...), hl.load_vehicle(...)), got "
                          f"{type(vehicle).__name__}")
     fid = fidelity_code(fidelity)
-    names = coordinates(vehicle)
+    names = vehicle.coordinates
     if not damped:
         if fidelity != "incompressible":
             raise ValueError(f"fidelity: the undamped modes are the incompressible model's M and K; expected "

@@ -16,9 +16,10 @@ from ..config import Config
 from .modes import modes
 
 
-def _relative_kinematics(cfg: Config) -> FloatArray:
-    """z = R [x, phi]: strut deflections from relative heave x and roll phi (eq 3.24)."""
-    ll, lr = cfg.side("strut_half_track")
+def _relative_kinematics(half_tracks: Tuple[float, float]) -> FloatArray:
+    """z = R [x, phi]: an axle's strut deflections from relative heave x and roll phi, the
+    struts at (l_l, l_r) (eq 3.24)."""
+    ll, lr = half_tracks
     return np.array([[1.0, -ll], [1.0, lr]])
 
 
@@ -26,7 +27,7 @@ def _relative_stiffness(cfg: Config, z: npt.ArrayLike) -> Tuple[FloatArray, Floa
     """Generalised suspension forces (N_u struts) and stiffness in (x, phi) at deflection z
     from design height: the gas springs only (no bar)."""
     st = cfg.model.strut_state(np.asarray(z, np.float64), [0.0, 0.0])
-    r = _relative_kinematics(cfg)
+    r = _relative_kinematics(cfg.side("strut_half_track"))
     kz = -cfg.struts_per_side * np.asarray(st.dforce_dz)  # eqs (3.13)-(3.15), all struts
     return cfg.struts_per_side * np.asarray(st.force, np.float64), r.T @ kz @ r
 
@@ -52,7 +53,7 @@ def _at_design(model: _core.VehicleModel, first: int, half_tracks: Tuple[float, 
     st = model.strut_state(np.zeros(ns), np.zeros(ns))
     pair = [first, first + 1]
     ll, lr = half_tracks
-    r = np.array([[1.0, -ll], [1.0, lr]])  # z = R [x, phi], eq (3.24)
+    r = _relative_kinematics(half_tracks)
     kz = -units * np.asarray(st.dforce_dz)[np.ix_(pair, pair)]  # eqs (3.13)-(3.15), all struts
     k = r.T @ kz @ r
     load = float(units * np.asarray(st.force, np.float64)[pair].sum())
@@ -161,7 +162,7 @@ def roll_stiffness_curve(cfg: Config, roll_angle: npt.ArrayLike, tol: float = 1e
     """Roll stiffness [N m/rad] vs relative roll angle phi [rad], the heave x solved from
     vertical equilibrium at each angle (eqs 3.26-3.29, 3.36-3.39; Fig 3.6).
     Returns (stiffness, heave)."""
-    r = _relative_kinematics(cfg)
+    r = _relative_kinematics(cfg.side("strut_half_track"))
     load = _relative_stiffness(cfg, (0.0, 0.0))[0].sum()
     out_k: list[float] = []
     out_x: list[float] = []
