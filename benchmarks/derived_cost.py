@@ -39,8 +39,8 @@ def main() -> None:
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
     cfg = hl.preset("IC-3")
     cases = [("roll plane", lambda **kw: hl.simulate(cfg, road=road, t_end=T_END, dt=DT, **kw), cfg.model),
-             ("full vehicle", lambda **kw: hl.simulate(hl.FullVehicle(cfg), road=road, speed=20.0, t_end=T_END,
-                                                            dt=DT, **kw), hl.FullVehicle(cfg).model)]
+             ("full vehicle", lambda **kw: hl.simulate(hl.FullVehicle.from_roll_plane(cfg), road=road, speed=20.0, t_end=T_END,
+                                                            dt=DT, **kw), hl.FullVehicle.from_roll_plane(cfg).model)]
     print(f"# derived-array cost — {describe()}")
     print(f"# command: python benchmarks/derived_cost.py --repeat {args.repeat}; best of {args.repeat}\n")
     print("| vehicle | default call [ms] | outputs=\"all\" [ms] | all / default | first access: derive [ms] "

@@ -37,8 +37,8 @@ def models(presets):
     for name in presets:
         cfg = hl.preset(name)
         yield f"{name} roll plane", cfg.model, f"hl.preset({name!r}).model"
-        yield (f"{name} full vehicle", hl.FullVehicle(cfg).model,
-               f"hl.FullVehicle(hl.preset({name!r})).model")
+        yield (f"{name} full vehicle", hl.FullVehicle.from_roll_plane(cfg).model,
+               f"hl.FullVehicle.from_roll_plane(hl.preset({name!r})).model")
 
 
 def road():

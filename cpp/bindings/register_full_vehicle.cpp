@@ -68,7 +68,6 @@ void register_full_vehicle(py::module_& m) {
       .def_readwrite("layout", &FullDesign::layout)
       .def_readwrite("dampers", &FullDesign::dampers)
       .def_readwrite("circuits", &FullDesign::circuits);
-  m.def("full_design", &full_design, py::arg("roll_plane"), py::arg("wheelbase") = 6.0);
   m.def("full_layout_names", &full_layout_names);
   m.def("station_names", &station_names, py::arg("axle_names"));
   m.def("coordinate_names", &coordinate_names, py::arg("num_axles"));

@@ -1,26 +1,24 @@
 """The full vehicle: a body (bounce, pitch, roll) on 2 to 4 beam axles (bounce, roll each),
 two wheel stations an axle and a hydraulic layout joining their struts (C++ ``FullVehicleModel``).
 
-    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")      # the thesis bus on two axles
-    res = hl.simulate(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1), speed=20.0)
-    hl.mode_properties(bus)                                    # bounce/pitch/roll/warp rates
-
-The roll-plane configuration gives the struts, fluid, tyres and masses; they are split
-evenly over a front and a rear axle (half the struts, unsprung mass, axle roll inertia and
-tyre rates each), so that with both axles under the same input the full vehicle is the
-roll-plane model twice (tested). Layouts: "unconnected" (each strut its own accumulator),
-"roll" (FL-FR, RL-RR: Fig 2.6 on each axle), "pitch" (front chamber II piped to the rear
-chamber I, per side), "x" (FL-RR, FR-RL), or "custom": any netlist given as ``circuits``.
-
-Per-axle hardware (different struts, tracks, tyres, unsprung masses and bars on each
-axle): ``axles=(front, ..., rear)`` of :class:`hl.Axle` replaces the even split, two to four
-of them, every axle between the first and the last placed by its ``position`` behind the
-first; the config then gives the body's roll inertia, roll-centre height, fluid, gravity and
-compressible parameters (and the body mass unless ``body_mass``). Each axle's name (front,
-rear; front, middle, rear by default) names its stations by its initial: FL, FR, ML, MR.
-
     front = hl.Axle(mass=700.0, roll_inertia=450.0, strut=hl.Strut(rod_side_area=0.01))
-    truck = hl.FullVehicle(cfg, axles=(front, hl.Axle.from_config(cfg)), circuits=(...))
+    truck = hl.FullVehicle(axles=(front, hl.Axle()), body_mass=9000.0, wheelbase=4.2, circuits=(...))
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="x")   # the thesis bus on two axles
+    res = hl.simulate(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1), speed=20.0)
+
+A vehicle holds every value it runs with: the body (mass, inertias, wheelbase, c.g.), the
+environment (gravity, the tyres' contact law), the fluid, the pipes of a named layout, the
+compressible parameters and its axles (:class:`hl.Axle`, each with its struts, tracks, tyres,
+unsprung mass, bar and, between the first and the last, its ``position`` behind the first).
+Each axle's name (front, rear; front, middle, rear by default) names its stations by its
+initial: FL, FR, ML, MR. Layouts: "unconnected" (each strut its own accumulator), "roll"
+(FL-FR, RL-RR: Fig 2.6 on each axle), "pitch" (front chamber II piped to the rear chamber I,
+per side), "x" (FL-RR, FR-RL), or "custom": any netlist given as ``circuits``.
+
+:meth:`FullVehicle.from_roll_plane` splits a roll-plane ``Config`` evenly over a front and a
+rear axle (half the struts, unsprung mass, axle roll inertia, tyre rates and bar each), so
+that with both axles under the same input the full vehicle is the roll-plane model twice
+(tested); the vehicle it returns holds the values, not the Config.
 """
 
 from __future__ import annotations
@@ -29,19 +27,18 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 from collections.abc import Callable, Mapping
-from typing import Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
-import numpy.typing as npt
 
-from . import _core, config as _config_module, dampers as _dampers, excitation, plausibility, validity
+from . import _core, config as _config_module, dampers as _dampers, plausibility, validity
 from ._field_docs import document_fields
 from ._typing import BoolArray, FloatArray, IntArray
-from .compressible import fidelity_code
-from .outputs import DERIVED, STATES, DerivedArrays, Outputs, RunInputs, output_names
-from .config import Config
+from .compressible import CompressibleHydraulics, normalise as _normalise_compressible
+from .outputs import DERIVED, STATES, DerivedArrays, RunInputs
+from .config import Config, _number
 from .hardware import DEFAULT_AXLE_NAMES, Axle, Circuit, Strut
-from .solver import SimulationError, _run_stats, _simulation_error, default_method
+from .solver import SimulationError, _run_stats, _simulation_error
 
 #: Hydraulic layouts of the full vehicle (hl.FULL_LAYOUTS); "unconnected" and "roll" as for
 #: the roll-plane Config (hl.LAYOUTS).
@@ -56,62 +53,103 @@ STATIONS = ("FL", "FR", "RL", "RR")
 #: vehicle's: ``FullVehicle.coordinates``).
 COORDINATES = ("z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r")
 
+#: The full vehicle's fields that are the roll-plane Config's under another name (or the
+#: same): their defaults are Config's (Tables 3.1, 3.2), and from_roll_plane copies them.
+FROM_CONFIG = {"body_mass": "sprung_mass", "roll_inertia": "sprung_inertia", "roll_centre_height": "roll_centre_height",
+               "gravity": "gravity", "gravity_moments": "gravity_roll_moment", "tyre_lift_off": "tyre_lift_off",
+               "tyre_contact_smoothing": "tyre_contact_smoothing", "density": "density", "viscosity": "viscosity",
+               "discharge_coefficient": "discharge_coefficient", "polytropic_index": "polytropic_index",
+               "atmospheric_pressure": "atmospheric_pressure", "pipe_length": "pipe_length",
+               "pipe_diameter": "pipe_diameter"}
+#: The fluid's fields (C++ FluidParams).
+FLUID_FIELDS = ("density", "viscosity", "discharge_coefficient", "polytropic_index", "atmospheric_pressure")
+#: Fields that are True or False.
+_BOOL_FIELDS = ("gravity_moments", "tyre_lift_off")
+#: Fields that may be None (derived from others, as their docs say).
+_OPTIONAL_FIELDS = ("cg_to_front", "pitch_inertia", "pitch_centre_height")
+
+
+def _default(name: str) -> Any:
+    """The default of a field shared with Config: Config's (one home for the thesis' bus)."""
+    return Config.__dataclass_fields__[FROM_CONFIG[name]].default
+
 
 @document_fields
 @dataclass(frozen=True)
 class FullVehicle:
-    """A full vehicle built from a roll-plane ``Config`` (validated; ``ValueError`` naming
-    the field). ``cg_to_front`` None: the c.g. midway; ``pitch_inertia`` None: a uniform
-    body of ``body_length`` [m]; ``levelling_time_constant`` > 0 adds a levelling valve per
-    circuit (incompressible fidelity)."""
+    """A full vehicle (validated; ``ValueError`` naming the field). ``cg_to_front`` None: the
+    c.g. midway; ``pitch_inertia`` None: a uniform body of ``body_length`` [m];
+    ``levelling_time_constant`` > 0 adds a levelling valve per circuit (incompressible
+    fidelity). The defaults are the thesis' bus (Table 3.1) on two unconnected axles."""
 
-    config: Config  #: -, the roll-plane configuration split over the two axles (unless ``axles``)
+    #: -, 2 to 4 :class:`hl.Axle` with their struts, front first
+    axles: Tuple[Axle, ...] = (Axle(), Axle())
     #: -, one of hl.FULL_LAYOUTS, "custom" (the netlist of ``circuits``) or "auto": "custom"
-    #: with circuits, else the config's ("roll" or "unconnected")
+    #: with circuits, else "roll" if every strut has a rod side (``rod_side_area > 0``), else "unconnected"
     layout: str = "auto"
-    wheelbase: float = 6.0  #: m, > 0
-    cg_to_front: Optional[float] = None  #: m, a, c.g. behind the front axle (None: wheelbase / 2)
-    body_length: float = 11.0  #: m, for the default pitch inertia m L^2 / 12, > 0
-    pitch_inertia: Optional[float] = None  #: kg m^2, > 0 (None: from body_length)
-    pitch_centre_height: Optional[float] = None  #: m, c.g. above the pitch axis (None: roll_centre_height)
-    body_mass: Optional[float] = None  #: kg, > 0 (None: the config's sprung_mass)
-    levelling_time_constant: float = 0.0  #: s, of the levelling valves, >= 0 (0: none)
-    name: str = ""  #: -, label ("": config name and layout)
-    #: -, 2 to 4 :class:`hl.Axle` with their struts, front first (None: the config split evenly over two)
-    axles: Optional[Tuple[Axle, ...]] = None
     #: -, the netlist of :class:`hl.Circuit` for layout "custom" (None: the named layout's)
     circuits: Optional[Tuple[Circuit, ...]] = None
+    name: str = ""  #: -, label for tables, plots and recordings ("": the layout's name)
+    # body
+    body_mass: float = _default("body_mass")  #: kg, the body (sprung) mass, > 0
+    roll_inertia: float = _default("roll_inertia")  #: kg m^2, body roll inertia about its c.g., > 0
+    pitch_inertia: Optional[float] = None  #: kg m^2, > 0 (None: m L^2 / 12 of body_length)
+    body_length: float = 11.0  #: m, for the default pitch inertia m L^2 / 12, > 0
+    wheelbase: float = 6.0  #: m, first axle to last, > 0
+    cg_to_front: Optional[float] = None  #: m, a, c.g. behind the front axle (None: wheelbase / 2)
+    roll_centre_height: float = _default("roll_centre_height")  #: m, c.g. above the roll axis, >= 0
+    pitch_centre_height: Optional[float] = None  #: m, c.g. above the pitch axis (None: roll_centre_height)
+    # environment
+    gravity: float = _default("gravity")  #: m/s^2, > 0
+    gravity_moments: bool = _default("gravity_moments")  #: -, include the m g h theta and m g h phi moments (eq 4.3)
+    tyre_lift_off: bool = _default("tyre_lift_off")  #: -, the tyres can only push (False: the thesis' linear tyres)
+    #: -, the width of the tyre contact law's rounding as a share of the static tyre load, in [0, 1]
+    tyre_contact_smoothing: float = _default("tyre_contact_smoothing")
+    # fluid and gas
+    density: float = _default("density")  #: kg/m^3, of the oil, > 0
+    viscosity: float = _default("viscosity")  #: Pa s, dynamic, of the oil, > 0
+    discharge_coefficient: float = _default("discharge_coefficient")  #: -, C_d of the orifices, in (0, 1]
+    polytropic_index: float = _default("polytropic_index")  #: -, n of the gas, in [1, 1.7]
+    atmospheric_pressure: float = _default("atmospheric_pressure")  #: Pa abs, > 0
+    # hydraulics
+    pipe_length: float = _default("pipe_length")  #: m, of each pipe of a named layout, > 0
+    pipe_diameter: float = _default("pipe_diameter")  #: m, inner, of each pipe of a named layout, > 0
+    levelling_time_constant: float = 0.0  #: s, of the levelling valves, >= 0 (0: none)
+    #: -, the compressible fidelity's parameters; a dict of :class:`CompressibleHydraulics` fields is accepted too
+    compressible: CompressibleHydraulics = CompressibleHydraulics()
 
     _model: Optional[_core.VehicleModel] = field(default=None, init=False, repr=False, compare=False)
     #: the vehicle file it was read from, (file, text), kept by replace() (save_vehicle edits it)
     _source: Optional[Tuple[str, str]] = field(default=None, init=False, repr=False, compare=False)
+    #: what from_roll_plane made it from: (the Config's describe_changes(), the fields it built),
+    #: for a study's log (hydrolink.thesis.studies.print_configs); kept by replace()
+    _origin: Optional[Tuple[str, Dict[str, Any]]] = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        if not isinstance(self.config, Config):
-            raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(self.config).__name__}")
         if self.layout != "auto" and self.layout not in LAYOUTS + (CUSTOM,):
             raise ValueError(f"layout: expected 'auto', 'custom' or one of {', '.join(map(repr, LAYOUTS))}, got {self.layout!r}")
-        if self.axles is not None:
-            if (not isinstance(self.axles, (tuple, list)) or not 2 <= len(self.axles) <= _core.MAX_AXLES
-                    or not all(isinstance(a, Axle) for a in self.axles)):
-                raise ValueError(f"axles: expected 2 to {_core.MAX_AXLES} hl.Axle, front first, got {self.axles!r}")
-            object.__setattr__(self, "axles", tuple(self.axles))
-            for i, a in enumerate(self.axles):
-                middle = 0 < i < len(self.axles) - 1
-                if middle and a.position is None:
-                    raise ValueError(f"axles[{i}].position: expected the distance behind the first axle [m] of an "
-                                     f"axle between the first and the last, got None")
-                if not middle and a.position is not None:
-                    raise ValueError(f"axles[{i}].position: given as {a.position!r} m for the "
-                                     f"{'first' if i == 0 else 'last'} axle, which is at "
-                                     f"{'0' if i == 0 else 'the wheelbase'}; expected None")
-            names = self.axle_names
-            for i, name in enumerate(names):
-                for other in names[:i]:
-                    if name[0].upper() == other[0].upper():
-                        st = f"{name[0].upper()}L, {name[0].upper()}R"
-                        raise ValueError(f"axle_names: {other!r} and {name!r} name the same stations ({st}): expected "
-                                         f"axle names with different initials")
+        if not isinstance(self.name, str):
+            raise ValueError(f"name: expected a string, got {self.name!r}")
+        if (not isinstance(self.axles, (tuple, list)) or not 2 <= len(self.axles) <= _core.MAX_AXLES
+                or not all(isinstance(a, Axle) for a in self.axles)):
+            raise ValueError(f"axles: expected 2 to {_core.MAX_AXLES} hl.Axle, front first, got {self.axles!r}")
+        object.__setattr__(self, "axles", tuple(self.axles))
+        for i, a in enumerate(self.axles):
+            middle = 0 < i < len(self.axles) - 1
+            if middle and a.position is None:
+                raise ValueError(f"axles[{i}].position: expected the distance behind the first axle [m] of an "
+                                 f"axle between the first and the last, got None")
+            if not middle and a.position is not None:
+                raise ValueError(f"axles[{i}].position: given as {a.position!r} m for the "
+                                 f"{'first' if i == 0 else 'last'} axle, which is at "
+                                 f"{'0' if i == 0 else 'the wheelbase'}; expected None")
+        names = self.axle_names
+        for i, name in enumerate(names):
+            for other in names[:i]:
+                if name[0].upper() == other[0].upper():
+                    st = f"{name[0].upper()}L, {name[0].upper()}R"
+                    raise ValueError(f"axle_names: {other!r} and {name!r} name the same stations ({st}): expected "
+                                     f"axle names with different initials")
         if self.circuits is not None:
             if not isinstance(self.circuits, (tuple, list)) or not all(isinstance(c, Circuit) for c in self.circuits):
                 raise ValueError(f"circuits: expected a sequence of hl.Circuit, got {self.circuits!r}")
@@ -120,23 +158,52 @@ class FullVehicle:
                 raise ValueError(f"layout: expected 'custom' (or 'auto') with circuits, got {self.layout!r}")
         elif self.layout == CUSTOM:
             raise ValueError("circuits: expected the netlist (a sequence of hl.Circuit) for layout 'custom', got None")
-        for name in ("wheelbase", "cg_to_front", "body_length", "pitch_inertia", "pitch_centre_height", "body_mass",
-                     "levelling_time_constant"):
-            v = getattr(self, name)
-            if v is None:
+        for f in dataclasses.fields(self):
+            name, value = f.name, getattr(self, f.name)
+            if name.startswith("_") or name in ("axles", "layout", "circuits", "name"):
                 continue
-            if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)) or not math.isfinite(v):
-                raise ValueError(f"{name}: expected a finite number, got {v!r}")
-            object.__setattr__(self, name, float(v))
+            if name == "compressible":
+                object.__setattr__(self, name, _normalise_compressible(value))
+            elif name in _BOOL_FIELDS:
+                if not isinstance(value, bool):
+                    raise ValueError(f"{name}: expected True or False, got {value!r}")
+            elif not (value is None and name in _OPTIONAL_FIELDS):
+                object.__setattr__(self, name, _number(name, value))
         for name in ("wheelbase", "body_length", "body_mass", "pitch_inertia"):
             v = getattr(self, name)
             if v is not None and not v > 0:
                 raise ValueError(f"{name}: expected > 0, got {v!r}")
-        if self.axles is None and self.config.struts_per_side % 2:
-            raise ValueError(f"config.struts_per_side: expected an even number to split over two axles, "
-                             f"got {self.config.struts_per_side}")
+        # Builds the C++ model: every range check and the static equilibrium happen there.
         object.__setattr__(self, "_model", _core.FullVehicleModel(self.to_design()))
         plausibility.check_fields("FullVehicle", ((f.name, getattr(self, f.name)) for f in dataclasses.fields(self)))
+
+    @classmethod
+    def from_roll_plane(cls, config: Config, **changes: Any) -> FullVehicle:
+        """The roll-plane ``config`` on two axles: its body, environment, fluid, pipes and
+        compressible parameters, and its axle split evenly over a front and a rear axle
+        (:meth:`hl.Axle.from_config`), with ``changes`` (any field: ``layout="x"``,
+        ``wheelbase=5.5``, ``axles=(...)``) applied; layout "auto" is the config's. The thesis
+        bus on two axles: ``FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="x")``."""
+        if not isinstance(config, Config):
+            raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(config).__name__}")
+        names = {f.name for f in dataclasses.fields(cls) if not f.name.startswith("_")}
+        unknown = sorted(set(changes) - names)
+        if unknown:
+            raise ValueError(f"unknown FullVehicle field(s): {', '.join(unknown)}; known fields: {', '.join(sorted(names))}")
+        base: Dict[str, Any] = {ours: getattr(config, theirs) for ours, theirs in FROM_CONFIG.items()}
+        axle = Axle.from_config(config)
+        base.update(axles=(axle, axle), compressible=config.compressible)
+        fields = dict(base, **changes)
+        if fields.get("layout", "auto") == "auto":
+            fields["layout"] = config.hydraulic_layout if fields.get("circuits") is None else CUSTOM
+        if not fields.get("name"):
+            layout = fields["layout"]
+            fields["name"] = config.name if config.name == layout else f"{config.name}-{layout}"
+        vehicle = cls(**fields)
+        made = {f.name: f.default for f in dataclasses.fields(cls) if not f.name.startswith("_")}
+        made.update(base, layout=fields["layout"], name=fields["name"])
+        object.__setattr__(vehicle, "_origin", (config.describe_changes() if config.preset_name else config.name, made))
+        return vehicle
 
     @property
     def hydraulic_layout(self) -> str:
@@ -145,7 +212,7 @@ class FullVehicle:
             return self.layout
         if self.circuits is not None:
             return CUSTOM
-        return self.config.hydraulic_layout  # the roll-plane layouts' names are the full vehicle's
+        return "roll" if all(s.rod_side_area > 0.0 for s in self.station_struts()) else "unconnected"
 
     @property
     def model(self) -> _core.VehicleModel:
@@ -155,10 +222,8 @@ class FullVehicle:
 
     @property
     def label(self) -> str:
-        """``name``, or the configuration's name and the layout."""
-        if self.name:
-            return self.name
-        return self.config.name if self.config.name == self.hydraulic_layout else f"{self.config.name}-{self.hydraulic_layout}"
+        """``name``, or the layout's."""
+        return self.name or self.hydraulic_layout
 
     def get(self, path: str) -> object:
         """The value at a key path of the vehicle's file (SI): ``bus.get("axle.front.mass")``,
@@ -178,42 +243,71 @@ class FullVehicle:
             new_vehicle = _config_module._path_replace(self, paths)
             assert isinstance(new_vehicle, FullVehicle)
             return new_vehicle
+        names = {f.name for f in dataclasses.fields(self) if not f.name.startswith("_")}
+        unknown = sorted(set(changes) - names)
+        if unknown:
+            raise ValueError(f"unknown FullVehicle field(s): {', '.join(unknown)}; known fields: {', '.join(sorted(names))}")
         # The values are checked by __post_init__ at run time, not known statically.
         new = dataclasses.replace(self, **changes)  # type: ignore[arg-type]
         object.__setattr__(new, "_source", self._source)
+        object.__setattr__(new, "_origin", self._origin)
         return new
+
+    def changes(self) -> Dict[str, Tuple[object, object]]:
+        """{field: (value here, value in the split)} of a vehicle made by
+        :meth:`from_roll_plane`: every field that differs from the config split over two axles
+        (the changes given to from_roll_plane and any made since; ``name`` aside; {} for any
+        other vehicle)."""
+        if self._origin is None:
+            return {}
+        made = self._origin[1]
+        return {k: (v, made[k]) for k, v in self.as_dict().items() if k != "name" and v != made[k]}
+
+    @property
+    def origin(self) -> Optional[str]:
+        """What :meth:`from_roll_plane` made this vehicle from (the Config's
+        ``describe_changes()``, or its name), or None."""
+        return None if self._origin is None else self._origin[0]
 
     def to_design(self) -> _core.FullDesign:
         """The C++ design this vehicle builds its model from."""
-        if not self.wheelbase > 0:
-            raise ValueError(f"wheelbase: expected > 0 m, got {self.wheelbase!r}")
-        d = _core.full_design(self.config.to_design(), self.wheelbase)
-        v = d.vehicle
-        if self.body_mass is not None:
-            v.body_mass = self.body_mass
-        if self.cg_to_front is not None:
-            v.cg_to_front = self.cg_to_front
+        d = _core.FullDesign()
+        v = _core.FullVehicleParams()
+        v.body_mass, v.roll_inertia, v.wheelbase = self.body_mass, self.roll_inertia, self.wheelbase
+        v.cg_to_front = 0.5 * self.wheelbase if self.cg_to_front is None else self.cg_to_front
         if self.pitch_inertia is not None:
             v.pitch_inertia = self.pitch_inertia
         else:
-            inertia = v.body_mass * self.body_length * self.body_length / 12  # inf, not OverflowError, when huge
+            inertia = self.body_mass * self.body_length * self.body_length / 12  # inf, not OverflowError, when huge
             if not (math.isfinite(inertia) and inertia > 0):
-                raise ValueError(f"body_length: {self.body_length!r} m with body_mass {v.body_mass!r} kg gives the pitch "
+                raise ValueError(f"body_length: {self.body_length!r} m with body_mass {self.body_mass!r} kg gives the pitch "
                                  f"inertia m L^2 / 12 = {inertia!r} kg m^2, expected a finite value > 0 (or give pitch_inertia)")
             v.pitch_inertia = inertia
-        if self.pitch_centre_height is not None:
-            v.pitch_centre_height = self.pitch_centre_height
+        v.roll_centre_height = self.roll_centre_height
+        v.pitch_centre_height = self.roll_centre_height if self.pitch_centre_height is None else self.pitch_centre_height
+        v.gravity, v.gravity_moments = self.gravity, self.gravity_moments
+        v.tyre_lift_off, v.tyre_contact_smoothing = self.tyre_lift_off, self.tyre_contact_smoothing
         v.levelling_time_constant = self.levelling_time_constant
-        stations = self.stations
-        if self.axles is not None:
-            v.axles = [a.to_core() for a in self.axles]
-            v.axle_names = list(self.axle_names)
-            v.axle_distance = [float(a.position) for a in self.axles[1:-1] if a.position is not None]
-            v.struts = [s.to_core() for s in self.station_struts()]
-            d.dampers = [_dampers.to_core(s.damper) for s in self.station_struts()]
-        if self.circuits is not None:
-            d.circuits = [c.to_core(self.station_struts(), stations) for c in self.circuits]
+        fluid = _core.FluidParams()
+        for k in FLUID_FIELDS:
+            setattr(fluid, k, getattr(self, k))
+        v.fluid = fluid
+        comp = self.compressible.to_core()
+        if len(comp.gas_model) == 2:  # a (left, right) pair: the accumulators of each axle's left and right struts
+            comp.gas_model = list(comp.gas_model) * len(self.axles)
+        v.compressible = comp
+        v.axles = [a.to_core() for a in self.axles]
+        v.axle_names = list(self.axle_names)
+        v.axle_distance = [float(a.position) for a in self.axles[1:-1] if a.position is not None]
+        struts = self.station_struts()
+        v.struts = [s.to_core() for s in struts]
         d.vehicle = v
+        d.dampers = [_dampers.to_core(s.damper) for s in struts]
+        pipe = _core.PipeParams()
+        pipe.length, pipe.diameter = self.pipe_length, self.pipe_diameter
+        d.pipe = pipe
+        if self.circuits is not None:
+            d.circuits = [c.to_core(struts, self.stations) for c in self.circuits]
         d.layout = self.hydraulic_layout
         d.name = self.label
         return d
@@ -222,9 +316,8 @@ class FullVehicle:
     def axle_names(self) -> Tuple[str, ...]:
         """The axles' names, front first: their own, else front and rear (two axles), front,
         middle and rear (three) or front, second, third and rear (four)."""
-        n = 2 if self.axles is None else len(self.axles)
-        default = DEFAULT_AXLE_NAMES[n]
-        return default if self.axles is None else tuple(a.name or default[i] for i, a in enumerate(self.axles))
+        default = DEFAULT_AXLE_NAMES[len(self.axles)]
+        return tuple(a.name or default[i] for i, a in enumerate(self.axles))
 
     @property
     def stations(self) -> Tuple[str, ...]:
@@ -236,38 +329,38 @@ class FullVehicle:
     def coordinates(self) -> Tuple[str, ...]:
         """The names of the columns of ``FullResult.q``: z_b, phi, theta, then each axle's
         bounce and roll (z_f, theta_f, z_r, theta_r on two axles; z_1, theta_1, ... on more)."""
-        return tuple(_core.coordinate_names(len(self.axle_names)))
+        return tuple(_core.coordinate_names(len(self.axles)))
 
     def axle_distances(self) -> FloatArray:
         """m, each axle behind the first (the first 0, the last the wheelbase)."""
-        middle = [] if self.axles is None else [float(a.position) for a in self.axles[1:-1] if a.position is not None]
+        middle = [float(a.position) for a in self.axles[1:-1] if a.position is not None]
         return np.array([0.0, *middle, self.wheelbase])
 
     def station_struts(self) -> Tuple[Strut, ...]:
-        """The strut at each station (``stations``' order): the axles' or, split from the
-        config, its left and right struts on both axles."""
-        if self.axles is not None:
-            return tuple(s for a in self.axles for s in a.struts())
-        left, right = Strut.from_config(self.config, 0), Strut.from_config(self.config, 1)
-        return (left, right, left, right)
+        """The strut at each station (``stations``' order)."""
+        return tuple(s for a in self.axles for s in a.struts())
 
     def station_positions(self) -> FloatArray:
         """(x, y) [m] of each station's strut from the c.g.: x forward, y to the right."""
-        v = self.to_design().vehicle
-        x = v.cg_to_front - self.axle_distances()
-        return np.array([[xa, sign * ax.strut_half_track[side]] for xa, ax in zip(x, v.axles)
+        a = 0.5 * self.wheelbase if self.cg_to_front is None else self.cg_to_front
+        x = a - self.axle_distances()
+        return np.array([[xa, sign * ax.side("strut_half_track")[side]] for xa, ax in zip(x, self.axles)
                          for side, sign in ((0, -1.0), (1, 1.0))])
 
     def struts_per_station(self) -> Tuple[int, ...]:
         """N_u of each station: the identical struts it stands for."""
-        return tuple(ax.struts_per_station for ax in self.to_design().vehicle.axles for _ in range(2))
+        return tuple(ax.struts_per_station for ax in self.axles for _ in range(2))
 
     def unsprung_mass(self) -> float:
         """kg, every axle's."""
-        return float(sum(ax.mass for ax in self.to_design().vehicle.axles))
+        return float(sum(ax.mass for ax in self.axles))
+
+    def as_dict(self) -> Dict[str, Any]:
+        """The fields by name (what ``FullVehicle(**v.as_dict())`` rebuilds)."""
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")}
 
     def __reduce__(self) -> Tuple[Callable[[Dict[str, object]], FullVehicle], Tuple[Dict[str, object]]]:
-        return (_rebuild, ({f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")},))
+        return (_rebuild, (self.as_dict(),))
 
 
 def _rebuild(fields: Dict[str, object]) -> FullVehicle:
@@ -339,7 +432,7 @@ class FullResult(DerivedArrays):
         return angles
 
     def _findings(self) -> List[validity.Finding]:
-        return validity.detect(self, self.vehicle.config, angles=self._angles, stations=self.vehicle.stations,
+        return validity.detect(self, self.vehicle, angles=self._angles, stations=self.vehicle.stations,
                                struts=self.vehicle.station_struts(), inputs=self._run_inputs())
 
     # The same names as the roll-plane Result's: bounce, roll.

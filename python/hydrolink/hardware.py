@@ -1,7 +1,7 @@
 """Per-axle hardware of a full vehicle: the strut types (:class:`Strut`), the axles
-(:class:`Axle`) and any hydraulic netlist of the four stations (:class:`Circuit` of
-:class:`Node`). ``hl.FullVehicle(config, axles=(front, rear), circuits=...)`` takes them;
-without them the roll-plane config is split evenly over two identical axles, as before.
+(:class:`Axle`) and any hydraulic netlist of the stations (:class:`Circuit` of
+:class:`Node`). ``hl.FullVehicle(axles=(front, rear), circuits=...)`` takes them;
+``hl.FullVehicle.from_roll_plane(config)`` splits a roll-plane config evenly over two.
 
     front = hl.Axle(mass=900.0, roll_inertia=600.0, tyre_stiffness=1.0e6, strut=hl.Strut(gas_volume=3e-3))
     rear = hl.Axle.from_config(hl.preset("unconnected"))       # half the roll-plane axle
@@ -158,7 +158,7 @@ class Axle:
     @classmethod
     def from_config(cls, config: Config) -> Axle:
         """Half the roll-plane axle of ``config``: half its struts, unsprung mass, axle roll
-        inertia, tyre rates and anti-roll bar (what FullVehicle(config) builds per axle)."""
+        inertia, tyre rates and anti-roll bar (what FullVehicle.from_roll_plane(config) builds per axle)."""
         if config.struts_per_side % 2:
             raise ValueError(f"config.struts_per_side: expected an even number to split over two axles, "
                              f"got {config.struts_per_side}")

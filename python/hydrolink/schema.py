@@ -407,10 +407,9 @@ ROLL_PLANE_PER_SIDE = frozenset(k for k in ROLL_PLANE["strut"]) | frozenset(
 #: plausibility checks of :mod:`hydrolink.plausibility` on what a script builds.
 API_FIELDS: Dict[str, Dict[str, str]] = {
     "Config": {k: a.path for section in ROLL_PLANE.values() for k, a in section.items()},
-    "FullVehicle": {"body_mass": "body.mass", "pitch_inertia": "body.pitch_inertia", "wheelbase": "body.wheelbase",
-                    "cg_to_front": "body.cg_to_front", "body_length": "body.body_length",
-                    "pitch_centre_height": "body.pitch_centre_height",
-                    "levelling_time_constant": "hydraulics.levelling_time_constant"},
+    "FullVehicle": {**{"body_mass": "body.mass"}, **{k: f"body.{k}" for k in BODY.params if k != "mass"},
+                    **{k: f"environment.{k}" for k in ENVIRONMENT.params}, **{k: f"fluid.{k}" for k in FLUID.params},
+                    **{k: f"hydraulics.{k}" for k in HYDRAULICS.params if k != "layout"}},
     "Axle": {k: f"axle.*.{k}" for k in AXLE.params if k not in ("strut", "position")},
     "Strut": {k: f"strut.*.{k}" for k in STRUT.params if k != "damper"},
     "Circuit": {"gas_volume": "circuit[].gas_volume", "gas_pressure": "circuit[].gas_pressure"},

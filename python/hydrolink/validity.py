@@ -32,10 +32,20 @@ import numpy.typing as npt
 from .validity_warning import ModelValidityWarning
 
 if TYPE_CHECKING:
-    from .config import Config
+    from .compressible import CompressibleHydraulics
 
 __all__ = ["ModelValidityWarning", "Finding", "CONDITIONS", "SMALL_ANGLE_BOUND", "LAMINAR_REYNOLDS",
            "DAMPER_VELOCITY_RANGE", "MS_SPACING", "collecting", "is_collecting", "detect", "flags", "emit", "summary"]
+
+
+class Vehicle(Protocol):
+    """What the detectors read of the vehicle that ran (a Config and a FullVehicle alike)."""
+
+    @property
+    def tyre_lift_off(self) -> bool: ...
+
+    @property
+    def compressible(self) -> CompressibleHydraulics: ...
 
 
 #: The conditions a finding may name (the ``flag_<condition>`` columns, in this order).
@@ -156,14 +166,14 @@ def _where(names: Sequence[str], columns: npt.NDArray[np.bool_]) -> str:
 
 # -- the detectors ------------------------------------------------------------------------------
 
-def _cavitation(res: _Run, config: Config, stations: Sequence[str]) -> List[Finding]:
+def _cavitation(res: _Run, vehicle: Vehicle, stations: Sequence[str]) -> List[Finding]:
     if res.fidelity != "incompressible":
         return []  # the compressible fidelity models cavitation
     cav = np.asarray(res.cavitating, bool)
     if not cav.any():
         return []
     lowest = np.minimum(res.p1, res.p2)
-    pv = config.compressible.vapour_pressure
+    pv = vehicle.compressible.vapour_pressure
     return [_finding("cavitation", res.t, _any(cav, 1),
                      f"absolute chamber pressure below the vapour pressure ({pv / 1e3:g} kPa abs) at "
                      f"{_where(stations, _any(cav, 0))}, lowest {lowest.min() / 1e3:.4g} kPa abs",
@@ -184,8 +194,8 @@ def _large_angle(res: _Run, angles: Mapping[str, int]) -> List[Finding]:
                      "check the input's size and units")]
 
 
-def _turbulent_pipe(res: _Run, config: Config) -> List[Finding]:
-    if res.fidelity == "compressible" and config.compressible.turbulent_friction:
+def _turbulent_pipe(res: _Run, vehicle: Vehicle) -> List[Finding]:
+    if res.fidelity == "compressible" and vehicle.compressible.turbulent_friction:
         return []  # its pipe friction blends into Blasius beyond laminar_reynolds
     re = np.abs(np.asarray(res.pipe_reynolds, float))
     if re.size == 0:
@@ -271,14 +281,14 @@ def _input_coverage(res: _Run, inputs: Inputs) -> List[Finding]:
     return out
 
 
-def _tyre_lift_off(res: _Run, config: Config, stations: Sequence[str]) -> List[Finding]:
+def _tyre_lift_off(res: _Run, vehicle: Vehicle, stations: Sequence[str]) -> List[Finding]:
     off = ~np.asarray(res.in_contact, bool)
     if off.size == 0 or not off.any():
         return []
     rows = _any(off, 1)
     longest = max(b - a for a, b in _spans(res.t, rows))
     where = _where(stations, _any(off, 0))
-    if config.tyre_lift_off:
+    if vehicle.tyre_lift_off:
         return [_finding("tyre_lift_off", res.t, rows, f"tyre {where} off the ground (no load), longest {longest:.3g} s",
                          longest, "s", "the wheel leaves the road: no road holding, a landing impact; check the "
                          "input's size")]
@@ -302,16 +312,16 @@ def _end_stop(res: _Run, stations: Sequence[str]) -> List[Finding]:
                      "event, or travel and charge too small for it)")]
 
 
-def detect(res: _Run, config: Config, *, angles: Mapping[str, int], stations: Sequence[str],
+def detect(res: _Run, vehicle: Vehicle, *, angles: Mapping[str, int], stations: Sequence[str],
            struts: Sequence[StationStrut], inputs: Optional[Inputs] = None) -> List[Finding]:
     """Every finding of one run: ``angles`` names the columns of ``res.q`` that are angles,
     ``stations`` the per-station columns and ``struts`` each station's strut (its damper and
     areas); ``inputs`` the inputs it ran with."""
     if res.t.size == 0:
         return []
-    return (_cavitation(res, config, stations) + _large_angle(res, angles) + _tyre_lift_off(res, config, stations)
+    return (_cavitation(res, vehicle, stations) + _large_angle(res, angles) + _tyre_lift_off(res, vehicle, stations)
             + _end_stop(res, stations)
-            + _turbulent_pipe(res, config) + _damper_range(res, stations, struts)
+            + _turbulent_pipe(res, vehicle) + _damper_range(res, stations, struts)
             + _input_coverage(res, inputs or {}))
 
 

@@ -493,8 +493,7 @@ def unused_keys(vehicle: Vehicle, strut_names: Optional[Mapping[str, Strut]] = N
         out.update(_unused_compressible(vehicle.compressible, sides, pipes, pipes))
         return out
     names = dict(strut_names) if strut_names is not None else {n: s for s, n in _strut_names(vehicle).items()}
-    c = vehicle.config
-    if not c.tyre_lift_off:
+    if not vehicle.tyre_lift_off:
         out["environment.tyre_contact_smoothing"] = "tyre_lift_off = false: the linear tyres have no contact law to round"
     if vehicle.pitch_inertia is not None:
         out["body.body_length"] = "pitch_inertia is given (body_length only sets the default m L^2 / 12)"
@@ -526,7 +525,7 @@ def unused_keys(vehicle: Vehicle, strut_names: Optional[Mapping[str, Strut]] = N
         rods = any(n.chamber.endswith(".rod") for ci in circuits for n in ci.nodes)
     else:
         pipes = rods = layout != "unconnected"
-    out.update(_unused_compressible(c.compressible, [s.damper for s in stations], pipes, rods))
+    out.update(_unused_compressible(vehicle.compressible, [s.damper for s in stations], pipes, rods))
     return out
 
 
@@ -675,14 +674,16 @@ def _read_full(r: _Reader, data: Mapping[str, Any]) -> FullVehicle:
         raise r.error("hydraulics.layout", f"got {layout!r}: expected one of {', '.join(map(repr, FULL_LAYOUTS + (CUSTOM,)))}")
     elif "circuit" in data:
         raise r.error("circuit", f"given with hydraulics.layout = {layout!r}: expected layout = 'custom' with circuits")
-    config = _roll_plane_equivalent(top["name"], body, env, fluid, hyd, r.compressible(data))
+    compressible = r.compressible(data)
 
     def make() -> FullVehicle:
-        return FullVehicle(Config(**config), layout=layout, wheelbase=body["wheelbase"],
-                           cg_to_front=body["cg_to_front"], body_length=body["body_length"],
-                           pitch_inertia=body["pitch_inertia"], pitch_centre_height=body["pitch_centre_height"],
-                           body_mass=body["mass"], levelling_time_constant=hyd["levelling_time_constant"],
-                           name=top["name"], axles=tuple(axles), circuits=circuits)
+        return FullVehicle(axles=tuple(axles), layout=layout, circuits=circuits, name=top["name"],
+                           body_mass=body["mass"], roll_inertia=body["roll_inertia"],
+                           pitch_inertia=body["pitch_inertia"], body_length=body["body_length"],
+                           wheelbase=body["wheelbase"], cg_to_front=body["cg_to_front"],
+                           roll_centre_height=body["roll_centre_height"], pitch_centre_height=body["pitch_centre_height"],
+                           **env, **fluid, pipe_length=hyd["pipe_length"], pipe_diameter=hyd["pipe_diameter"],
+                           levelling_time_constant=hyd["levelling_time_constant"], compressible=compressible)
 
     def key_of(message: str) -> str:
         return _full_key(message, station_struts, list(axles_data))
@@ -739,21 +740,6 @@ def _read_circuits(r: _Reader, data: Any) -> List[Circuit]:
         except ValueError as e:
             raise r.error(f"{kp}.{_field_key(str(e), '')}", str(e)) from None
     return out
-
-
-def _roll_plane_equivalent(name: str, body: Mapping[str, Any], env: Mapping[str, Any], fluid: Mapping[str, Any],
-                           hyd: Mapping[str, Any], comp: CompressibleHydraulics) -> Dict[str, Any]:
-    """The Config a full vehicle with its own axles carries for the body's roll inertia and
-    roll-centre height, the fluid, gravity, tyre contact, pipe and compressible parameters of
-    the file: the only fields FullVehicle reads from it when it has axles. Its axle and strut
-    fields are Config's defaults (the thesis' bus), which such a vehicle does not use: none
-    of them copies a value of the file, so none can go stale when an axle or strut is
-    changed, and it can only fail where the file's own fields do."""
-    return dict(name=name, layout="unconnected", sprung_inertia=body["roll_inertia"],
-                roll_centre_height=body["roll_centre_height"], gravity=env["gravity"],
-                gravity_roll_moment=env["gravity_moments"], tyre_lift_off=env["tyre_lift_off"],
-                tyre_contact_smoothing=env["tyre_contact_smoothing"], pipe_length=hyd["pipe_length"],
-                pipe_diameter=hyd["pipe_diameter"], compressible=comp, **fluid)
 
 
 def _full_key(message: str, station_struts: Sequence[str], axle_names: Sequence[str]) -> str:
@@ -823,32 +809,27 @@ def _roll_plane_document(c: Config) -> Dict[str, Any]:
 
 
 def _full_document(v: FullVehicle) -> Dict[str, Any]:
-    c = v.config
-    axles = v.axles if v.axles is not None else (Axle.from_config(c), Axle.from_config(c))
-    d = v.to_design().vehicle
-    body: Dict[str, Any] = {"mass": d.body_mass, "roll_inertia": c.sprung_inertia}
+    body: Dict[str, Any] = {"mass": v.body_mass, "roll_inertia": v.roll_inertia}
     if v.pitch_inertia is not None:
         body["pitch_inertia"] = v.pitch_inertia
     body["body_length"] = v.body_length
     body["wheelbase"] = v.wheelbase
     if v.cg_to_front is not None:
         body["cg_to_front"] = v.cg_to_front
-    body["roll_centre_height"] = c.roll_centre_height
+    body["roll_centre_height"] = v.roll_centre_height
     if v.pitch_centre_height is not None:
         body["pitch_centre_height"] = v.pitch_centre_height
-    doc: Dict[str, Any] = {"format": FORMAT, "version": VERSION, "type": "full", "name": v.name or v.label, "body": body,
-                           "environment": {"gravity": c.gravity, "gravity_moments": c.gravity_roll_moment,
-                                           "tyre_lift_off": c.tyre_lift_off,
-                                           "tyre_contact_smoothing": c.tyre_contact_smoothing},
-                           "fluid": {k: getattr(c, k) for k in FLUID},
-                           "hydraulics": {"layout": v.hydraulic_layout, "pipe_length": c.pipe_length,
-                                          "pipe_diameter": c.pipe_diameter,
+    doc: Dict[str, Any] = {"format": FORMAT, "version": VERSION, "type": "full", "name": v.label, "body": body,
+                           "environment": {k: getattr(v, k) for k in FULL_ENVIRONMENT},
+                           "fluid": {k: getattr(v, k) for k in FLUID},
+                           "hydraulics": {"layout": v.hydraulic_layout, "pipe_length": v.pipe_length,
+                                          "pipe_diameter": v.pipe_diameter,
                                           "levelling_time_constant": v.levelling_time_constant}}
     names = _strut_names(v)
     doc["strut"] = {n: dict({k: getattr(s, k) for k in STRUT if k != "damper"}, damper=_damper_doc(s.damper))
                     for s, n in names.items()}
     doc["axle"] = {}
-    for pos, a in zip(v.axle_names, axles):
+    for pos, a in zip(v.axle_names, v.axles):
         left, right = a.struts()
         doc["axle"][pos] = {**({} if a.position is None else {"position": a.position}),
                             "mass": a.mass, "roll_inertia": a.roll_inertia,
@@ -859,7 +840,7 @@ def _full_document(v: FullVehicle) -> Dict[str, Any]:
     if v.circuits is not None:
         doc["circuit"] = [{**{k: x for k, x in (("gas_volume", ci.gas_volume), ("gas_pressure", ci.gas_pressure))
                               if x is not None}, "nodes": [_node_doc(n) for n in ci.nodes]} for ci in v.circuits]
-    doc["compressible"] = _compressible_doc(c.compressible)
+    doc["compressible"] = _compressible_doc(v.compressible)
     return doc
 
 

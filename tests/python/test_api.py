@@ -67,8 +67,8 @@ def test_one_name_per_layout_on_both_vehicles():
     assert hl.LAYOUTS == ("auto", "unconnected", "roll")
     assert set(hl.LAYOUTS) - {"auto"} <= set(hl.FULL_LAYOUTS) == {"unconnected", "roll", "pitch", "x"}
     ic = hl.preset("IC-3")
-    assert ic.hydraulic_layout == "roll" and hl.FullVehicle(ic).hydraulic_layout == "roll"
-    assert hl.FullVehicle(hl.preset("unconnected")).hydraulic_layout == "unconnected"
+    assert ic.hydraulic_layout == "roll" and hl.FullVehicle.from_roll_plane(ic).hydraulic_layout == "roll"
+    assert hl.FullVehicle.from_roll_plane(hl.preset("unconnected")).hydraulic_layout == "unconnected"
     with pytest.raises(ValueError, match="layout: expected one of 'auto', 'unconnected', 'roll', got 'x'"):
         ic.replace(layout="x")  # the full vehicle's layout, not a roll-plane one
 

@@ -25,9 +25,9 @@ def _same(a: hl.FullResult, b: hl.FullResult) -> None:
                                                       ("IC-2", "roll", "compressible")])
 def test_identical_axles_are_the_split_vehicle_exactly(preset: str, layout: str, fidelity: str) -> None:
     cfg = hl.preset(preset)
-    split = hl.FullVehicle(cfg, layout=layout, cg_to_front=2.7)
+    split = hl.FullVehicle.from_roll_plane(cfg, layout=layout, cg_to_front=2.7)
     axle = hl.Axle.from_config(cfg)
-    own = hl.FullVehicle(cfg, layout=layout, cg_to_front=2.7, axles=(axle, axle))
+    own = hl.FullVehicle.from_roll_plane(cfg, layout=layout, cg_to_front=2.7, axles=(axle, axle))
     assert own.model.equilibrium.q == split.model.equilibrium.q
     kw = dict(road=ROAD, lateral=LAT, speed=15.0, t_end=1.0, dt=1e-2, fidelity=fidelity)
     with hl.validity.collecting():  # the bump may lift a wheel: the same findings on both, compared below
@@ -52,8 +52,8 @@ def _paired(partner: list[int], cfg: hl.Config) -> tuple[hl.Circuit, ...]:
 
 def test_circuits_reproduce_a_named_layout() -> None:
     cfg = hl.preset("IC-3")
-    named = hl.FullVehicle(cfg, layout="x")
-    own = hl.FullVehicle(cfg, circuits=_paired([3, 2, 1, 0], cfg))
+    named = hl.FullVehicle.from_roll_plane(cfg, layout="x")
+    own = hl.FullVehicle.from_roll_plane(cfg, circuits=_paired([3, 2, 1, 0], cfg))
     assert own.hydraulic_layout == "custom" and own.model.netlist_name == "custom"
     kw = dict(road=ROAD, speed=15.0, t_end=1.0, dt=1e-2)
     _same(hl.simulate(named, **kw), hl.simulate(own, **kw))  # type: ignore[arg-type]
@@ -63,19 +63,19 @@ def test_invalid_netlists_are_rejected_with_the_reason() -> None:
     cfg = hl.preset("IC-3")
     circuits = _paired([1, 0, 3, 2], cfg)
     with pytest.raises(ValueError, match=r"chamber II \(head\) of strut 3 is in no circuit"):
-        hl.FullVehicle(cfg, circuits=circuits[:3])
+        hl.FullVehicle.from_roll_plane(cfg, circuits=circuits[:3])
     with pytest.raises(ValueError, match="in two places"):
-        hl.FullVehicle(cfg, circuits=circuits + (hl.Circuit(1e-3, 1e6, (hl.Node("FL.head"),)),))
+        hl.FullVehicle.from_roll_plane(cfg, circuits=circuits + (hl.Circuit(1e-3, 1e6, (hl.Node("FL.head"),)),))
     with pytest.raises(ValueError, match=r"rod_side_area\[FR\]: expected > 0 for layout 'custom'"):
-        hl.FullVehicle(hl.preset("unconnected"), circuits=circuits)
+        hl.FullVehicle.from_roll_plane(hl.preset("unconnected"), circuits=circuits)
     with pytest.raises(ValueError, match=r"nodes\[1\]\.parent"):
         hl.Circuit(1e-3, 1e6, (hl.Node("FL.head"), hl.Node("FR.rod", parent="RR.head", link="pipe")))
     with pytest.raises(ValueError, match="chamber"):
         hl.Node("XX.head")
     with pytest.raises(ValueError, match="circuits"):
-        hl.FullVehicle(cfg, layout="custom")
+        hl.FullVehicle.from_roll_plane(cfg, layout="custom")
     with pytest.raises(ValueError, match="layout"):
-        hl.FullVehicle(cfg, layout="roll", circuits=circuits)
+        hl.FullVehicle.from_roll_plane(cfg, layout="roll", circuits=circuits)
 
 
 def test_truck_front_and_rear_differ() -> None:
@@ -89,7 +89,7 @@ def test_truck_front_and_rear_differ() -> None:
     import pickle
     assert pickle.loads(pickle.dumps(truck)) == truck  # batches ship vehicles to worker processes
     res = hl.simulate(truck, lateral=LAT, t_end=4.0, dt=1e-2)
-    bus = hl.simulate(hl.FullVehicle(hl.preset("IC-3")), lateral=LAT, t_end=4.0, dt=1e-2)
+    bus = hl.simulate(hl.FullVehicle.from_roll_plane(hl.preset("IC-3")), lateral=LAT, t_end=4.0, dt=1e-2)
     assert res.complete and np.sign(res.roll[-1]) == np.sign(bus.roll[-1]) != 0
     assert res.pipe_flow.shape[1] == 2  # only the front pair is piped
     # Without the front interconnection (every strut its own accumulator, rod sides vented)

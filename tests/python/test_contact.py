@@ -156,7 +156,7 @@ def test_lift_off_false_is_the_linear_tyre_and_lift_off_changes_nothing_in_conta
 # step of one ulp left a proposal too small to restart from (one_step_method.cpp, reinit).
 @pytest.mark.parametrize("method", [None, "tsit5", "dopri5"])
 def test_the_full_vehicle_lifts_off_too(method):
-    bus = hl.FullVehicle(hl.preset("IC-3"))
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"))
     with pytest.warns(hl.ModelValidityWarning, match="tyre FL.* off the ground"):
         res = hl.simulate(bus, road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), speed=10.0, t_end=1.5,
                                method=method, outputs="all")
@@ -164,7 +164,7 @@ def test_the_full_vehicle_lifts_off_too(method):
     assert res.in_contact.shape == (len(res.t), 4) and not res.in_contact[:, 0].all()
     assert (res.tyre_force + static).min() >= 0.0 and np.all(np.isfinite(res.tyre_force))
     with pytest.warns(hl.ModelValidityWarning, match="pulling the axle down"):
-        thesis = hl.simulate(hl.FullVehicle(thesis_preset("IC-3")),
+        thesis = hl.simulate(hl.FullVehicle.from_roll_plane(thesis_preset("IC-3")),
                                   road=hl.excitation.half_sine(0.3, 0.2, 0.1, "left"), speed=10.0, t_end=1.5, outputs="all")
     assert (thesis.tyre_force + static).min() < 0.0
     assert res.stop_force.shape == (len(res.t), 4) and np.all(np.isfinite(res.stop_force))

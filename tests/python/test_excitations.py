@@ -80,7 +80,7 @@ def test_bad_excitation_parameters(call, fragment):
 def test_one_acceleration_input_for_lateral_and_longitudinal():
     # The same builder makes the steady turn (lateral) and the braking (longitudinal): braking
     # pitches the nose down, turning rolls the body, and neither input does the other's work.
-    bus = hl.FullVehicle(hl.preset("IC-3"), layout="roll")
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="roll")
     brake = ex.rounded_step_acceleration(-0.3 * hl.G, 4.0, 0.5)
     assert isinstance(brake, ex.AccelerationInput)
     braking = hl.simulate(bus, longitudinal=brake, t_end=4.0, dt=1e-2)

@@ -315,7 +315,7 @@ BUS_SPEED = 20.0  # m/s: the rear wheels meet the front's road wheelbase / speed
 def bus_fmus(tmp_path_factory: pytest.TempPathFactory) -> Callable[..., Path]:
     """export_fmu of the IC-3 bus with layout "x", memoised per (version, kind, fidelity)."""
     folder = tmp_path_factory.mktemp("bus_fmu")
-    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="x")
     cache: dict[tuple[str, str, str], Path] = {}
 
     def get(version: str = "2.0", kind: str = "co-simulation", fidelity: str = "incompressible") -> Path:
@@ -374,7 +374,7 @@ def test_full_vehicle_co_simulation_equals_simulate(bus_fmus: Callable[..., Path
     """An out-of-phase bump under the front wheels, the rear ones 0.3 s later (20 m/s on a
     6 m wheelbase), communication step 1 ms: every communication point equals
     hl.simulate to 1e-6 of the peak; the stage and tyre forces too (off the bump's ends)."""
-    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="x")
     road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
     ref = hl.simulate(bus, road=road, speed=BUS_SPEED, t_end=1.0, dt=1e-3, rtol=1e-10, atol=1e-12)
     slave = Slave(bus_fmus(), tmp_path)
@@ -433,8 +433,8 @@ def test_full_vehicle_parameters_act_as_replace(bus_fmus: Callable[..., Path], t
     lane change: the run of FullVehicle.replace / config.replace, to 1e-6 of the peak. The
     FMU's parameters are the C++ design's: its pitch inertia stays the exported one, where
     FullVehicle derives it from the body mass unless given."""
-    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
-    new = hl.FullVehicle(hl.preset("IC-3").replace(orifice_area=(2e-4, 2e-4)), layout="x").replace(
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="x")
+    new = hl.FullVehicle.from_roll_plane(hl.preset("IC-3").replace(orifice_area=(2e-4, 2e-4)), layout="x").replace(
         body_mass=16000.0, pitch_inertia=bus.to_design().vehicle.pitch_inertia)
     # Slow (0.1 Hz) so that the inputs' linear interpolation over a 1 ms step (the master's
     # input derivatives) stays well below 1e-6 of the response: at 0.25 Hz it reaches 1.7e-6

@@ -96,10 +96,10 @@ def test_sweep_errors():
 
 
 def test_a_full_vehicle_of_two_identical_axles_has_the_roll_planes_transmissibility():
-    # hl.FullVehicle(cfg) splits the roll plane evenly over two identical axles: under the
+    # hl.FullVehicle.from_roll_plane(cfg) splits the roll plane evenly over two identical axles: under the
     # same input at both, it is the roll-plane model twice (the sweep's tolerance 1e-3).
     cfg = hl.preset("IC-3")
-    split = hl.FullVehicle(cfg)
+    split = hl.FullVehicle.from_roll_plane(cfg)
     f = [0.6, 1.4, 5.0]
     for plane_mode, full_mode in (("roll", "roll"), ("bounce", "heave")):
         plane = hl.transmissibility(cfg, f, plane_mode, progress=False)
@@ -115,7 +115,7 @@ def test_a_full_vehicle_of_two_identical_axles_has_the_roll_planes_transmissibil
 
 @pytest.mark.parametrize("mode", ["heave", "roll", "pitch", "warp"])
 def test_full_vehicle_linear_limit_equals_the_analytic_response(mode):
-    vehicle = hl.FullVehicle(_linear_ic3(), layout="x")
+    vehicle = hl.FullVehicle.from_roll_plane(_linear_ic3(), layout="x")
     f = np.array([0.5, 1.3, 4.0, 9.0])
     tr = hl.transmissibility(vehicle, f, mode, amplitude=1e-6, tolerance=1e-5, rtol=1e-10, atol=1e-18, progress=False)
     lin = hl.linear_transmissibility(vehicle, f, mode)
@@ -132,7 +132,7 @@ def test_full_vehicle_quasi_static_modes_follow_the_road():
     # At a vanishing frequency the body follows the road's heave, roll and pitch (T = 1);
     # a rigid body cannot follow its warp: the struts resist it and the tyres give, T < 1 by
     # the static solution of the linear model.
-    vehicle = hl.FullVehicle(_linear_ic3().replace(gravity_roll_moment=False))
+    vehicle = hl.FullVehicle.from_roll_plane(_linear_ic3().replace(gravity_roll_moment=False))
     for mode in ("heave", "roll", "pitch", "warp"):
         tr = hl.transmissibility(vehicle, [0.02], mode, amplitude=0.01, progress=False)
         lin = hl.linear_transmissibility(vehicle, [0.0], mode)

@@ -25,16 +25,16 @@ def _load(name):
 
 def test_construction_errors_name_the_field():
     with pytest.raises(ValueError, match="layout"):
-        hl.FullVehicle(hl.preset("IC-3"), layout="diagonal")
+        hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="diagonal")
     with pytest.raises(ValueError, match="cg_to_front"):
-        hl.FullVehicle(hl.preset("IC-3"), cg_to_front=9.0)
+        hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), cg_to_front=9.0)
     with pytest.raises(ValueError, match="rod_side_area"):
-        hl.FullVehicle(hl.preset("unconnected"), layout="x")
+        hl.FullVehicle.from_roll_plane(hl.preset("unconnected"), layout="x")
     with pytest.raises(ValueError, match="config"):
-        hl.FullVehicle("IC-3")
+        hl.FullVehicle.from_roll_plane("IC-3")
     with pytest.raises(ValueError, match="speed"):
-        hl.simulate(hl.FullVehicle(hl.preset("IC-3")), road=hl.excitation.half_sine(0.05, 0.2, 0.1), speed=-1.0)
-    bus = hl.FullVehicle(hl.preset("IC-3"), layout="pitch", wheelbase=5.5)
+        hl.simulate(hl.FullVehicle.from_roll_plane(hl.preset("IC-3")), road=hl.excitation.half_sine(0.05, 0.2, 0.1), speed=-1.0)
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="pitch", wheelbase=5.5)
     assert pickle.loads(pickle.dumps(bus)) == bus
     assert bus.label == "IC-3-pitch" and bus.model.netlist_name == "pitch"
 
@@ -45,7 +45,7 @@ def test_two_identical_axles_under_one_input_are_the_roll_plane_model():
     lat = hl.excitation.lane_change()
     with hl.validity.collecting():  # the thesis' bump lifts the wheels: the findings are compared below
         rp = hl.simulate(cfg, road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
-        fv = hl.simulate(hl.FullVehicle(cfg), road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
+        fv = hl.simulate(hl.FullVehicle.from_roll_plane(cfg), road=road, lateral=lat, t_end=3.0, dt=1e-2, rtol=1e-10)
     assert [f.condition for f in rp.warnings] == [f.condition for f in fv.warnings] == ["tyre_lift_off"]
     assert fv.warnings[0].first_time == rp.warnings[0].first_time
     for a, b in ((rp.bounce, fv.bounce), (rp.roll, fv.roll), (rp.axle_bounce, fv.q[:, 3]), (rp.axle_roll, fv.q[:, 4])):
@@ -54,7 +54,7 @@ def test_two_identical_axles_under_one_input_are_the_roll_plane_model():
 
 
 def test_rear_wheels_follow_the_front_after_wheelbase_over_speed():
-    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="x")
     with pytest.warns(hl.ModelValidityWarning, match="tyre_lift_off"):  # the 0.05 m bump, as on the roll plane
         res = hl.simulate(bus, road=hl.excitation.half_sine(0.05, 0.2, 0.1, "left"), speed=20.0, t_end=1.0, dt=1e-3, outputs="all")
     k = int(round(bus.wheelbase / 20.0 / 1e-3))
@@ -66,7 +66,7 @@ def test_rear_wheels_follow_the_front_after_wheelbase_over_speed():
 
 def test_a_failed_full_vehicle_run_can_return_its_prefix():
     # The one run driver: on_error="partial" as for hl.simulate, every array cut at the failure.
-    v = hl.FullVehicle(hl.preset("IC-3"), layout="roll")
+    v = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="roll")
     bump = hl.excitation.half_sine(0.05, 0.02, 0.2, "out-of-phase")
     with pytest.raises(hl.SimulationError, match="CV_TOO_MUCH_WORK"):
         hl.simulate(v, road=bump, t_end=0.5, dt=0.01, max_steps=40, method="adams")
@@ -118,7 +118,7 @@ def test_self_levelling_restores_height_pitch_and_pressures():
 
 
 def test_compressible_full_vehicle_agrees_with_the_thesis_fidelity():
-    bus = hl.FullVehicle(hl.preset("IC-3"), layout="pitch")
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="pitch")
     lat = hl.excitation.rounded_step_acceleration(2.5, 4.0, 0.5)
     with hl.validity.collecting():  # the pitch layout, soft in roll, reaches its rebound stops in this turn
         ri = hl.simulate(bus, lateral=lat, t_end=4.0, dt=1e-2)
@@ -203,3 +203,39 @@ def test_a_batch_of_full_vehicles_equals_their_runs_and_writes_a_study(tmp_path)
     assert study.table()["peak_roll"].tolist() == [r["peak_roll"] for r in rows]
     again = hl.run_batch(jobs, metrics=peaks, out=out, progress=False)
     assert (again.ran, again.skipped) == (0, 3)  # the full vehicles' jobs are recognised on disk
+
+
+def test_a_full_vehicle_holds_its_own_values():
+    # Every value of a full-vehicle file is a field of the vehicle (no roll-plane Config stands
+    # in for the body, fluid, environment or pipes): read as written, live in the model.
+    truck = hl.load_vehicle("truck")
+    assert not hasattr(truck, "config")
+    assert (truck.body_mass, truck.roll_inertia, truck.roll_centre_height) == (11000.0, 9000.0, 0.9)
+    assert truck.get("body.roll_inertia") == truck.roll_inertia
+    heavier = truck.replace({"body.roll_inertia": "18000 kg m^2", "fluid.density": 850.0})
+    assert (heavier.roll_inertia, heavier.density) == (18000.0, 850.0)
+    assert heavier.to_design().vehicle.roll_inertia == 18000.0 and heavier.to_design().vehicle.fluid.density == 850.0
+    assert hl.load_vehicle("truck").replace(roll_inertia=18000.0, density=850.0) == heavier
+    lat = hl.excitation.lane_change()
+    roll = [np.abs(hl.simulate(v, lateral=lat, t_end=2.0, dt=1e-2).roll).max() for v in (truck, heavier)]
+    assert roll[1] != roll[0]  # the body's roll inertia is live
+    with pytest.raises(ValueError, match="roll_inertia: expected > 0"):
+        truck.replace(roll_inertia=-1.0)
+    with pytest.raises(hl.VehicleFileError, match=r"body\.roll_inertia"):
+        truck.replace({"body.roll_inertia": -1.0})
+
+
+def test_from_roll_plane_is_the_config_split_over_two_axles():
+    cfg = hl.preset("IC-2").replace(tyre_stiffness=(3.4e6, 3.7e6), viscosity=0.4)
+    split = hl.FullVehicle.from_roll_plane(cfg, wheelbase=5.5)
+    axle = hl.Axle.from_config(cfg)
+    own = hl.FullVehicle(axles=(axle, axle), layout="roll", name="IC-2-roll", wheelbase=5.5,
+                         body_mass=cfg.sprung_mass, roll_inertia=cfg.sprung_inertia,
+                         roll_centre_height=cfg.roll_centre_height, viscosity=0.4, compressible=cfg.compressible)
+    assert split == own
+    assert split.axles[0].tyre_stiffness == (1.7e6, 1.85e6) and split.viscosity == 0.4
+    assert split.origin == cfg.describe_changes() and split.changes() == {"wheelbase": (5.5, 6.0)}
+    moved = split.replace(wheelbase=6.0, body_mass=15e3)
+    assert moved.origin == split.origin and moved.changes() == {"body_mass": (15e3, cfg.sprung_mass)}
+    with pytest.raises(ValueError, match="unknown FullVehicle field.*sprung_mass"):
+        hl.FullVehicle.from_roll_plane(cfg, sprung_mass=1.0)

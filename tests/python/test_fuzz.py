@@ -625,7 +625,7 @@ def full_vehicle_changes(draw):
 def test_fuzz_full_vehicle(changes, base):
     note(f"full vehicle: {changes} on {base}")
     try:
-        bus = hl.FullVehicle(hl.preset(base), **changes)
+        bus = hl.FullVehicle.from_roll_plane(hl.preset(base), **changes)
     except ValueError as e:
         assert _names_field(str(e), changes), f"ValueError names none of {sorted(changes)}: {e}"
         event("rejected")

@@ -30,7 +30,7 @@ def runs():
     road = ex.half_sine(0.05, 0.2, 0.1, "out-of-phase")
     with hl.validity.collecting():  # the thesis' bump cavitates; these tests are about names
         return (hl.simulate(hl.preset("IC-3"), road=road, t_end=0.5, dt=1e-2),
-                hl.simulate(hl.FullVehicle(hl.preset("IC-3")), road=road, t_end=0.5, dt=1e-2))
+                hl.simulate(hl.FullVehicle.from_roll_plane(hl.preset("IC-3")), road=road, t_end=0.5, dt=1e-2))
 
 
 def test_one_name_for_body_motion_on_both_results_and_the_old_ones_are_gone(runs):

@@ -25,7 +25,7 @@ def _same(a, b, names):
 
 def _runs():
     cfg = hl.preset("IC-3")
-    bus = hl.FullVehicle(cfg)
+    bus = hl.FullVehicle.from_roll_plane(cfg)
     yield "roll plane adams", lambda **kw: hl.simulate(cfg, road=ROAD, lateral=LANE, t_end=1.0, **kw)
     yield "roll plane dopri5", lambda **kw: hl.simulate(cfg, road=ROAD, t_end=1.0, method="dopri5", **kw)
     yield "roll plane compressible", lambda **kw: hl.simulate(cfg, road=ROAD, lateral=LANE, t_end=0.5,
@@ -77,7 +77,7 @@ def test_bad_outputs_name_the_argument(bad):
     with pytest.raises(ValueError, match="outputs"):
         hl.simulate(hl.preset("IC-3"), t_end=0.1, outputs=bad)
     with pytest.raises(ValueError, match="outputs"):
-        hl.simulate(hl.FullVehicle(hl.preset("IC-3")), t_end=0.1, outputs=bad)
+        hl.simulate(hl.FullVehicle.from_roll_plane(hl.preset("IC-3")), t_end=0.1, outputs=bad)
 
 
 # -- the findings of a lazy run -----------------------------------------------------------------

@@ -40,7 +40,7 @@ def test_presets_and_their_inputs_are_plausible(name):
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # (pytest's setting too; explicit here as the point of the test)
         cfg = hl.preset(name)
-        hl.FullVehicle(cfg)
+        hl.FullVehicle.from_roll_plane(cfg)
         ex = hl.excitation
         ex.half_sine(), ex.rounded_step(), ex.harmonic(), ex.lane_change(), ex.rounded_step_acceleration()
         ex.half_sine(0.3, 0.2, 0.1, "left"), ex.rounded_step(0.15), ex.rounded_step_acceleration(-0.3 * hl.G)
@@ -69,7 +69,7 @@ def test_strut_outboard_of_its_tyre_is_refused():
     assert "700" in m and "1.03" in m and "inboard" in m
     with pytest.raises(ValueError, match=r"strut_half_track\[right\]"):
         hl.preset("IC-3").replace(strut_half_track=(0.7, 1.1))
-    bus = hl.FullVehicle(hl.preset("IC-3"))
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"))
     with pytest.raises(ValueError, match=r"strut_half_track"):
         bus.replace(config=hl.preset("IC-3").replace(tyre_half_track=0.6))
 
@@ -95,7 +95,7 @@ def test_gas_charge_that_cannot_carry_the_load_is_refused():
     (lambda: hl.preset("IC-3").replace(gas_volume=6.72), ("gas_volume = 6.72 m^3", "0.05")),
     (lambda: hl.preset("IC-3").replace(pipe_diameter=30.0), ("pipe_diameter", "30", "0.1 m")),
     (lambda: hl.preset("unconnected").replace(gravity=32.2), ("gravity = 32.2", "9.7 to 9.9")),  # ft/s^2
-    (lambda: hl.FullVehicle(hl.preset("IC-3"), wheelbase=6000.0, body_length=12000.0), ("wheelbase", "6000")),
+    (lambda: hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), wheelbase=6000.0, body_length=12000.0), ("wheelbase", "6000")),
 ])
 def test_unusual_values_warn_naming_field_value_and_range(make, words):
     with pytest.warns(hl.ModelValidityWarning) as record:

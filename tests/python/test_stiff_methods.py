@@ -73,7 +73,7 @@ def test_rodas5p_at_each_state_size_matches_a_tight_reference(case):
     9.7e-9 and 6.6e-9)."""
     lat = hl.excitation.lane_change()
     if case.startswith("full"):
-        bus = hl.FullVehicle(hl.preset("IC-3"))
+        bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"))
         size = bus.model.state_size(hl._core.Fidelity.compressible)
 
         def run(**kw):

@@ -55,7 +55,7 @@ def test_roll_plane_and_full_vehicle_run_with_a_table(fidelity: str) -> None:
     assert not np.allclose(res.roll, fixed.roll, rtol=1e-3, atol=1e-6)
     assert (res.damper_stage == 1).all()
     strut = hl.Strut.from_config(hl.preset("IC-3"), 0)
-    vehicle = hl.FullVehicle(hl.preset("IC-3"), layout="roll", axles=(
+    vehicle = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="roll", axles=(
         hl.Axle(strut=strut), hl.Axle(strut=dataclasses.replace(strut, damper=t))))  # the table on the rear axle
     full = hl.simulate(vehicle, road=road, speed=10.0, t_end=1.5, dt=2e-3, fidelity=fidelity)
     assert np.isfinite(full.roll).all() and np.abs(full.roll).max() > 0

@@ -116,7 +116,7 @@ def test_a_multistage_damper_beyond_its_characteristic():
 
 
 def test_the_full_vehicle_finds_its_own_angles_and_inputs():
-    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x")
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="x")
     t = np.linspace(0.0, 1.0, 101)
     with pytest.warns(hl.ModelValidityWarning) as record:
         res = hl.simulate(bus, road=hl.excitation.sampled_road(t, 0.0 * t, 0.0 * t), t_end=2.0, dt=0.01, outputs="all")

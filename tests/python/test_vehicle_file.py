@@ -67,7 +67,7 @@ def test_full_round_trip(name: str, tmp_path: Path) -> None:
 
 
 def test_split_vehicle_saves_with_explicit_axles(tmp_path: Path) -> None:
-    bus = hl.FullVehicle(hl.preset("IC-3"), layout="x", cg_to_front=2.8)
+    bus = hl.FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="x", cg_to_front=2.8)
     back = hl.load_vehicle(hl.save_vehicle(bus, tmp_path / "bus.toml"))
     assert isinstance(back, hl.FullVehicle) and back.axles is not None
     a, b = bus.model.equilibrium, back.model.equilibrium

@@ -16,7 +16,7 @@ def export_presets(folder: Path) -> list[Path]:
     """Every preset and the full vehicle (the IC-3 bus, X-coupled) at the thesis' fidelity in
     every FMI version and kind: the paths written."""
     models: dict[str, Config | FullVehicle] = {name: preset(name) for name in PRESETS}
-    models["IC-3-bus-x"] = FullVehicle(preset("IC-3"), layout="x")
+    models["IC-3-bus-x"] = FullVehicle.from_roll_plane(preset("IC-3"), layout="x")
     written = []
     for name, model in models.items():
         for version in FMI_VERSIONS:

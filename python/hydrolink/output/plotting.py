@@ -82,7 +82,7 @@ def time_histories(runs: Mapping[str, _Timed], panels: Sequence[Panel], title: s
         unit = _pressure_unit(panel)
         if unit is not None and runs:
             first: Any = next(iter(runs.values()))  # a Result (its config) or a FullResult (its vehicle's)
-            pv = (first.config if hasattr(first, "config") else first.vehicle.config).compressible.vapour_pressure
+            pv = (first.config if hasattr(first, "config") else first.vehicle).compressible.vapour_pressure
             ax.axhline(pv / unit, color="k", ls="--", lw=0.9)
             ax.annotate(f"vapour pressure ({pv / 1e3:g} kPa abs): below it real oil cavitates, "
                         "the incompressible model does not", (0.01, pv / unit), xycoords=("axes fraction", "data"),

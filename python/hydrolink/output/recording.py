@@ -704,10 +704,3 @@ def _log_full_run(rec: rr.RecordingStream, label: str, res: FullResult, index: i
     put("input/lateral_acceleration", res.lateral, "lateral acceleration input [m/s²]")
     put("input/longitudinal_acceleration", res.longitudinal, "longitudinal acceleration input [m/s²]")
     _log_warnings(rec, label, res.t, res.cavitating, stations, res.in_contact, res.stop_force, "strut")
-
-
-def veh_static_tyre_load(res: FullResult) -> float:
-    """Mean static load [N] of one of the four tyres: the vehicle's weight over four."""
-    c = res.vehicle.config
-    body = res.vehicle.body_mass if res.vehicle.body_mass is not None else c.sprung_mass
-    return float(0.25 * (body + res.vehicle.unsprung_mass()) * c.gravity)

@@ -46,7 +46,7 @@ class LayoutRow(TypedDict):
 def vehicle(layout: str) -> FullVehicle:
     """The thesis bus in ``layout`` (a key of :data:`LAYOUT_VEHICLES`)."""
     base, lay = LAYOUT_VEHICLES[layout]
-    return FullVehicle(preset(base), layout=lay)
+    return FullVehicle.from_roll_plane(preset(base), layout=lay)
 
 
 @collecting()  # the thesis' reading on purpose: findings stay on res.warnings

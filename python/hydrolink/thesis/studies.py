@@ -5,7 +5,6 @@ defaults of hydrolink.excitation."""
 
 from __future__ import annotations
 
-import dataclasses
 import os
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any, Dict, Iterable, Optional, Tuple, TypedDict, Union
@@ -209,10 +208,9 @@ def print_configs(runs: Iterable[Union[Config, FullVehicle, Result, FullResult]]
         else:
             item = run
         if isinstance(item, FullVehicle):
-            extra = [f"{f.name} = {getattr(item, f.name)!r}" for f in dataclasses.fields(item)
-                     if f.name not in ("config", "name") and not f.name.startswith("_")
-                     and getattr(item, f.name) != f.default]
-            line = f"{item.label} ({', '.join(extra) or 'default full vehicle'}) on {item.config.describe_changes()}"
+            extra = [f"{k} = {'(changed)' if k == 'axles' else repr(v)}" for k, (v, _) in item.changes().items()]
+            line = (f"{item.label} on two axles from {item.origin}" if item.origin else f"{item.label} (its own axles)") + (
+                f", with {', '.join(extra)}" if extra else "")
         else:
             line = item.describe_changes()
         if line not in seen:
