@@ -25,6 +25,9 @@ const double kSmallAngleBound = std::acos(0.99);
 // The validity conditions the FMU can see in its outputs (validity.py's CONDITIONS: the
 // others need the run's pipe flows or its input records).
 enum Condition : int { kCavitation = 0, kTyreLiftOff = 1, kEndStop = 2, kConditionsPerStation = 3 };
+// Bit k of the `findings` output is validity.py's CONDITIONS[k] (variables.py describes it
+// from there; test_fmi checks the bits against it).
+constexpr int kCavitationBit = 1 << 0, kLargeAngleBit = 1 << 1, kTyreLiftOffBit = 1 << 2, kEndStopBit = 1 << 3;
 
 // The shortest of 15 or 17 significant digits that reads back as v (1e+300, not 1.0000000000000001e+300).
 std::string number(double v) {
@@ -237,7 +240,7 @@ Status Instance::prepare() {
   }
   t_ = start_;
   real_out_.assign(model_->num_coordinates() * kRealPerCoordinate + model_->num_stations() * kRealPerStation, 0.0);
-  int_out_.assign(model_->num_stations() * kIntPerStation, 0);
+  int_out_.assign(model_->num_stations() * kIntPerStation + 1, 0);  // + findings
   bool_out_.assign(model_->num_stations() * kBoolPerStation + 1, 0);
   bool_out_.back() = 1;  // valid
   found_.assign(model_->num_stations() * kConditionsPerStation + model_->num_coordinates(), 0);
@@ -458,11 +461,13 @@ void Instance::outputs_now() {
 // from then on, until reset.
 void Instance::check_validity() {
   const int nq = model_->num_coordinates(), ns = model_->num_stations();
-  if (found_.size() != static_cast<size_t>(ns * kConditionsPerStation + nq) || bool_out_.empty()) return;
+  if (found_.size() != static_cast<size_t>(ns * kConditionsPerStation + nq) || bool_out_.empty() || int_out_.empty())
+    return;
   const std::vector<std::string>& st = station_names_;
   const std::vector<std::string>& co = coordinate_names_;
-  auto finding = [&](size_t k, const std::string& message) {
+  auto finding = [&](size_t k, int bit, const std::string& message) {
     bool_out_.back() = 0;
+    int_out_.back() |= bit;
     if (found_[k]) return;
     found_[k] = 1;
     if (log_) log_(Status::kWarning, "logStatusWarning", "model validity at t = " + short_number(t_) + ": " + message);
@@ -471,22 +476,22 @@ void Instance::check_validity() {
   for (int s = 0; s < ns; ++s) {
     const double* v = o + kRealPerStation * s;  // z, zd, p1, p2, p3, strut, tyre, stop force
     if (fidelity_ == Fidelity::kIncompressible && int_out_[kIntPerStation * s + 1] != 0)
-      finding(kConditionsPerStation * s + kCavitation,
+      finding(kConditionsPerStation * s + kCavitation, kCavitationBit,
               std::string("cavitation: a chamber at ") + st[s] + " below the vapour pressure (p1." + st[s] + " = " +
                   short_number(v[2]) + " Pa, p2." + st[s] + " = " + short_number(v[3]) +
                   " Pa abs); the thesis model has no cavitation: use fidelity='compressible'");
     if (bool_out_[kBoolPerStation * s] == 0)
-      finding(kConditionsPerStation * s + kTyreLiftOff, std::string("tyre_lift_off: tyre ") + st[s] +
+      finding(kConditionsPerStation * s + kTyreLiftOff, kTyreLiftOffBit, std::string("tyre_lift_off: tyre ") + st[s] +
                                                             " off the ground (in_contact." + st[s] + " = false)");
     if (v[7] != 0.0)
-      finding(kConditionsPerStation * s + kEndStop, std::string("end_stop: strut at ") + st[s] + " on its " +
+      finding(kConditionsPerStation * s + kEndStop, kEndStopBit, std::string("end_stop: strut at ") + st[s] + " on its " +
                                                         (v[7] > 0 ? "bump" : "rebound") + " stop (stop_force." +
                                                         st[s] + " = " + short_number(v[7]) + " N)");
   }
   for (int i = 0; i < nq; ++i) {
     const double a = real_out_[kRealPerCoordinate * i];
     if (is_angle(co[i]) && std::fabs(a) > kSmallAngleBound)
-      finding(ns * kConditionsPerStation + i, std::string("large_angle: q.") + co[i] + " = " + short_number(a) +
+      finding(ns * kConditionsPerStation + i, kLargeAngleBit, std::string("large_angle: q.") + co[i] + " = " + short_number(a) +
                                                   " rad beyond the small-angle range " + short_number(kSmallAngleBound) +
                                                   " rad: the equations are linear in the angles");
   }

@@ -988,7 +988,7 @@ def test_validity_findings_logged_once_and_valid_output(fmus: Callable[..., Path
         capsys.readouterr()
         if gentle:
             run({"lateral": 1.0}, 30)
-            assert fmu.getBoolean([vr["valid"]]) == [True]
+            assert fmu.getBoolean([vr["valid"]]) == [True] and fmu.getInteger([vr["findings"]]) == [0]
             assert "model validity" not in capsys.readouterr().out
             fmu.terminate()
             fmu.reset()
@@ -1004,12 +1004,16 @@ def test_validity_findings_logged_once_and_valid_output(fmus: Callable[..., Path
                      "large_angle: q.theta_s"):
             assert sum(what in line for line in warnings) == 1, (what, out)
         assert len(warnings) == len(set(line.split(": ", 1)[1].split(" (")[0] for line in warnings)), out
+        # `findings`: bit k for each validity.CONDITIONS[k] logged
+        logged = {line.split("model validity at t = ", 1)[1].split(": ")[1] for line in warnings}
+        assert logged >= {"tyre_lift_off", "cavitation", "large_angle"}, logged
+        assert fmu.getInteger([vr["findings"]]) == [sum(1 << hl.validity.CONDITIONS.index(c) for c in logged)]
     fmu.terminate()
     fmu.reset()
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    assert fmu.getBoolean([vr["valid"]]) == [True]  # reset: a new run
+    assert fmu.getBoolean([vr["valid"]]) == [True] and fmu.getInteger([vr["findings"]]) == [0]  # reset: a new run
     fmu.terminate()
     fmu.freeInstance()
 

@@ -14,6 +14,7 @@ from .._field_docs import field_comments
 from ..compressible import CompressibleHydraulics
 from ..config import Config
 from ..dampers import MultiStageDamper
+from ..validity import CONDITIONS
 from .parameter_file import Line
 
 COORDINATES = (("x_s", "m"), ("theta_s", "rad"), ("x_u", "m"), ("theta_u", "rad"))
@@ -29,6 +30,9 @@ def full_coordinates(names: tuple[str, ...]) -> tuple[tuple[str, str], ...]:
     """(name, unit) of a full vehicle's coordinates (``FullVehicle.coordinates``): the angles
     (phi, theta and the axles' theta_*) in rad, the rest in m."""
     return tuple((n, "rad" if n.startswith(("phi", "theta")) else "m") for n in names)
+#: The validity conditions the FMU finds in its outputs (Instance::check_validity; the others
+#: need the pipes' and orifices' flows or the run's input records): bits of ``findings``.
+FMU_CONDITIONS = ("cavitation", "large_angle", "tyre_lift_off", "end_stop")
 INPUT_BASE, REAL_OUTPUT_BASE, INTEGER_OUTPUT_BASE, BOOLEAN_OUTPUT_BASE, PARAMETER_BASE = 1, 100, 300, 400, 1000
 STATE_BASE, DERIVATIVE_BASE, EVENT_INDICATOR_BASE = 2000, 3000, 4000
 #: Model exchange: the event indicators per station (Instance::get_event_indicators), in order.
@@ -83,8 +87,8 @@ def inputs(stations: tuple[str, ...] = STATIONS) -> list[Variable]:
 
 def outputs(coordinates: tuple[tuple[str, str], ...] = COORDINATES,
             stations: tuple[str, ...] = STATIONS) -> list[Variable]:
-    """Motions, strut deflections, pressures, forces (Real); damper stage, cavitation
-    (Integer); tyre contact and the run's validity (Boolean)."""
+    """Motions, strut deflections, pressures, forces (Real); damper stage, cavitation and
+    the validity findings (Integer); tyre contact and the run's validity (Boolean)."""
     real: list[tuple[str, str, str]] = []
     for c, u in coordinates:
         real += [(f"q.{c}", u, f"{c} about static equilibrium"), (f"qd.{c}", _per_s(u, 1), f"rate of {c}"),
@@ -102,6 +106,9 @@ def outputs(coordinates: tuple[tuple[str, str], ...] = COORDINATES,
     for s in stations:
         ints += [(f"damper_stage.{s}", "damper stage 1, 2, 3"),
                  (f"cavitating.{s}", "1 where a chamber is below the vapour pressure")]
+    ints.append(("findings", "the model-validity findings since initialization, bit k set for "
+                 + ", ".join(f"{1 << k} {c}" for k, c in enumerate(CONDITIONS) if c in FMU_CONDITIONS)
+                 + " (validity.CONDITIONS[k]; 0: none, as valid)"))
     out += [Variable(n, INTEGER_OUTPUT_BASE + i, "output", kind="Integer", description=d)
             for i, (n, d) in enumerate(ints)]
     out += [Variable(f"in_contact.{s}", BOOLEAN_OUTPUT_BASE + i, "output", kind="Boolean",
