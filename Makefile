@@ -127,7 +127,7 @@ valgrind: install
 	valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 -q \
 	  build/fmu/fmu_smoke $(CURDIR)/build/fmu/smoke/resources
 	rm -rf build/fmu/smoke_bus && $(VPY) -c "import hydrolink as hl, zipfile; \
-	  zipfile.ZipFile(hl.export_fmu(hl.FullVehicle(hl.preset('IC-3'), layout='x'), 'build/fmu/smoke_bus/bus.fmu', \
+	  zipfile.ZipFile(hl.export_fmu(hl.FullVehicle.from_roll_plane(hl.preset('IC-3'), layout='x'), 'build/fmu/smoke_bus/bus.fmu', \
 	  fmi_version='2.0')).extractall('build/fmu/smoke_bus')"
 	valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 -q \
 	  build/fmu/fmu_smoke $(CURDIR)/build/fmu/smoke_bus/resources

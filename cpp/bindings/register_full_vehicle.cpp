@@ -1,6 +1,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "hydrolink/runs/validity_bounds.hpp"
 #include "hydrolink/vehicles/full_vehicle_presets.hpp"
 #include "registrars.hpp"
 
@@ -72,6 +73,10 @@ void register_full_vehicle(py::module_& m) {
   m.def("station_names", &station_names, py::arg("axle_names"));
   m.def("coordinate_names", &coordinate_names, py::arg("num_axles"));
   m.attr("MAX_AXLES") = kMaxAxles;
+  // The validity findings' bounds (runs/validity_bounds.hpp), read by hydrolink.validity.
+  m.attr("SMALL_ANGLE_BOUND") = kSmallAngleBound;
+  m.attr("LAMINAR_REYNOLDS") = kLaminarReynolds;
+  m.attr("DAMPER_VELOCITY_RANGE") = kDamperVelocityRange;
   m.def("FullVehicleModel", [](const FullDesign& d) { return VehicleModel(build_full_params(d)); }, py::arg("design"),
         "The multi-axle (full-vehicle) build of the vehicle model.");
 }

@@ -9,6 +9,8 @@
 
 #include "hydrolink/core/errors.hpp"
 #include "input_bounds.hpp"
+#include "hydrolink/runs/derived_outputs.hpp"
+#include "hydrolink/runs/validity_bounds.hpp"
 #include "hydrolink/runs/vehicle_system.hpp"
 #include "hydrolink/vehicles/full_vehicle.hpp"
 #include "hydrolink/vehicles/vehicle.hpp"
@@ -20,14 +22,14 @@ constexpr int kRealPerCoordinate = 3, kRealPerStation = 8, kIntPerStation = 2, k
 constexpr double kStateMagic = 18508.0, kStateVersion = 1.0;  // "HL", the layout of pack()
 // The coordinates (variables.py's COORDINATES, FULL_COORDINATES) and which are angles.
 bool is_angle(const std::string& c) { return c.rfind("theta", 0) == 0 || c == "phi"; }
-// rad: python/hydrolink/validity.py's SMALL_ANGLE_BOUND (cos x departs from the equations' 1 by 1 %).
-const double kSmallAngleBound = std::acos(0.99);
-// The validity conditions the FMU can see in its outputs (validity.py's CONDITIONS: the
-// others need the run's pipe flows or its input records).
-enum Condition : int { kCavitation = 0, kTyreLiftOff = 1, kEndStop = 2, kConditionsPerStation = 3 };
+// The validity conditions the FMU finds per station (validity.py's CONDITIONS; large_angle
+// per coordinate and turbulent_pipe per pipe besides; input_coverage is the importer's: it
+// gives every input at every step).
+enum Condition : int { kCavitation = 0, kTyreLiftOff = 1, kEndStop = 2, kDamperRange = 3, kConditionsPerStation = 4 };
 // Bit k of the `findings` output is validity.py's CONDITIONS[k] (variables.py describes it
 // from there; test_fmi checks the bits against it).
-constexpr int kCavitationBit = 1 << 0, kLargeAngleBit = 1 << 1, kTyreLiftOffBit = 1 << 2, kEndStopBit = 1 << 3;
+constexpr int kCavitationBit = 1 << 0, kLargeAngleBit = 1 << 1, kTyreLiftOffBit = 1 << 2, kEndStopBit = 1 << 3,
+              kTurbulentPipeBit = 1 << 4, kDamperRangeBit = 1 << 5;
 
 // The shortest of 15 or 17 significant digits that reads back as v (1e+300, not 1.0000000000000001e+300).
 std::string number(double v) {
@@ -243,7 +245,8 @@ Status Instance::prepare() {
   int_out_.assign(model_->num_stations() * kIntPerStation + 1, 0);  // + findings
   bool_out_.assign(model_->num_stations() * kBoolPerStation + 1, 0);
   bool_out_.back() = 1;  // valid
-  found_.assign(model_->num_stations() * kConditionsPerStation + model_->num_coordinates(), 0);
+  damper_ranges();
+  found_.assign(model_->num_stations() * kConditionsPerStation + model_->num_coordinates() + pipe_reynolds_.size(), 0);
   prepared_ = true;
   return Status::kOk;
 }
@@ -421,6 +424,24 @@ Excitation Instance::excitation(double t0, double h) const {
   return ex;
 }
 
+void Instance::damper_ranges() {
+  const bool full = file_.model == "full-vehicle";
+  const int ns = model_->num_stations();
+  flow_limit_.assign(ns, INFINITY), table_low_.assign(ns, -INFINITY), table_high_.assign(ns, INFINITY);
+  head_area_.assign(ns, 0.0), orifice_flow_.assign(ns, 0.0);
+  for (int s = 0; s < ns; ++s) {
+    const DamperSpec& d = full ? file_.full.dampers[s] : file_.design.dampers[s];
+    const StrutParams& st = full ? file_.full.vehicle.struts[s] : file_.design.struts[s];
+    head_area_[s] = st.head_area;
+    if (d.kind == DamperKind::kMultiStage) flow_limit_[s] = (st.head_area + st.rod_side_area) * kDamperVelocityRange;
+    if (d.kind == DamperKind::kTable && !d.table.velocity.empty())
+      table_low_[s] = d.table.velocity.front(), table_high_[s] = d.table.velocity.back();
+  }
+  pipe_reynolds_.assign(derived_columns(*model_, fidelity_, Width::kPipes), 0.0);
+  laminar_pipes_ = fidelity_ == Fidelity::kIncompressible ||
+                   !(full ? file_.full.vehicle.compressible : file_.design.compressible).turbulent_friction;
+}
+
 void Instance::take_outputs(const Result& r, Eigen::Index row) {
   const int nq = model_->num_coordinates(), ns = model_->num_stations();
   double* o = real_out_.data();
@@ -437,7 +458,9 @@ void Instance::take_outputs(const Result& r, Eigen::Index row) {
     int_out_[kIntPerStation * s] = r.damper_stage(row, s);
     int_out_[kIntPerStation * s + 1] = r.cavitating(row, s);
     bool_out_[kBoolPerStation * s] = static_cast<char>(r.in_contact(row, s) != 0);
+    orifice_flow_[s] = r.orifice_flow(row, s);
   }
+  for (size_t k = 0; k < pipe_reynolds_.size(); ++k) pipe_reynolds_[k] = r.pipe_reynolds(row, static_cast<Eigen::Index>(k));
 }
 
 // The outputs at (t_, y_): the first row of a run that starts there (simulate() records
@@ -461,7 +484,9 @@ void Instance::outputs_now() {
 // from then on, until reset.
 void Instance::check_validity() {
   const int nq = model_->num_coordinates(), ns = model_->num_stations();
-  if (found_.size() != static_cast<size_t>(ns * kConditionsPerStation + nq) || bool_out_.empty() || int_out_.empty())
+  const size_t np = pipe_reynolds_.size();
+  if (found_.size() != static_cast<size_t>(ns * kConditionsPerStation + nq) + np || bool_out_.empty() ||
+      int_out_.empty() || orifice_flow_.size() != static_cast<size_t>(ns))
     return;
   const std::vector<std::string>& st = station_names_;
   const std::vector<std::string>& co = coordinate_names_;
@@ -487,7 +512,25 @@ void Instance::check_validity() {
       finding(kConditionsPerStation * s + kEndStop, kEndStopBit, std::string("end_stop: strut at ") + st[s] + " on its " +
                                                         (v[7] > 0 ? "bump" : "rebound") + " stop (stop_force." +
                                                         st[s] + " = " + short_number(v[7]) + " N)");
+    const double q = orifice_flow_[s], velocity = -q / head_area_[s];
+    if (std::fabs(q) > flow_limit_[s])
+      finding(kConditionsPerStation * s + kDamperRange, kDamperRangeBit,
+              "damper_range: multi-stage damper flow at " + st[s] + " beyond the range its characteristic is given for (|Q| = " +
+                  short_number(std::fabs(q)) + " m^3/s > (A_1 + A_2) x " + short_number(kDamperVelocityRange) + " m/s = " +
+                  short_number(flow_limit_[s]) + " m^3/s; Sec. 5.2): the fully open valve is extrapolated there");
+    if (velocity < table_low_[s] || velocity > table_high_[s])
+      finding(kConditionsPerStation * s + kDamperRange, kDamperRangeBit,
+              "damper_range: measured damper table at " + st[s] + " run beyond its samples (v = -Q_23 / A_2 = " +
+                  short_number(velocity) + " m/s outside [" + short_number(table_low_[s]) + ", " +
+                  short_number(table_high_[s]) + "] m/s): the curve is continued linearly there");
   }
+  if (laminar_pipes_)
+    for (size_t k = 0; k < np; ++k)
+      if (std::fabs(pipe_reynolds_[k]) > kLaminarReynolds)
+        finding(ns * kConditionsPerStation + nq + k, kTurbulentPipeBit,
+                "turbulent_pipe: Reynolds number in pipe " + std::to_string(k) + " " + short_number(std::fabs(pipe_reynolds_[k])) +
+                    " above " + short_number(kLaminarReynolds) + ", the laminar limit of the pipe law (eq 2.38): it "
+                    "underestimates the drop; use fidelity='compressible' (turbulent friction) or a wider pipe");
   for (int i = 0; i < nq; ++i) {
     const double a = real_out_[kRealPerCoordinate * i];
     if (is_angle(co[i]) && std::fabs(a) > kSmallAngleBound)

@@ -164,7 +164,14 @@ class Instance {
   std::vector<double> real_out_;
   std::vector<int> int_out_;
   std::vector<char> bool_out_;
-  std::vector<char> found_;  // per validity finding (condition x station or coordinate): logged already
+  std::vector<char> found_;  // per validity finding (condition x station, coordinate or pipe): logged already
+  // validity.py's damper_range and turbulent_pipe, which need flows that are no outputs: per
+  // station the flow range its damper's law is given for (a multi-stage valve's |Q| limit, inf
+  // for any other damper; a measured table's velocity samples' ends for v = -Q / A_2, +-inf for
+  // none) and its orifice flow at the last outputs; per pipe its Reynolds number there.
+  std::vector<double> flow_limit_, table_low_, table_high_, head_area_, orifice_flow_, pipe_reynolds_;
+  bool laminar_pipes_{true};  // the pipe law is laminar: incompressible, or turbulent_friction off
+  void damper_ranges();       // flow_limit_ .. laminar_pipes_ from the design
 };
 
 }  // namespace hydrolink::fmi

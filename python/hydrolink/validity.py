@@ -29,6 +29,7 @@ from typing import TYPE_CHECKING, Dict, List, NamedTuple, Optional, Protocol, Tu
 import numpy as np
 import numpy.typing as npt
 
+from . import _core
 from .validity_warning import ModelValidityWarning
 
 if TYPE_CHECKING:
@@ -51,18 +52,14 @@ class Vehicle(Protocol):
 #: The conditions a finding may name (the ``flag_<condition>`` columns, in this order).
 CONDITIONS = ("cavitation", "large_angle", "tyre_lift_off", "end_stop", "turbulent_pipe", "damper_range", "input_coverage")
 
-#: rad. The equations take sin x = x and cos x = 1 for every roll and pitch angle (eqs 2.1-2.4,
-#: 2.26-2.33); cos x departs from 1 by 1 % at arccos(0.99) = 0.1415 rad (8.1 deg), sin x / x
-#: from 1 by 1 % only at 0.245 rad: the tighter of the two is the bound.
-SMALL_ANGLE_BOUND = math.acos(0.99)
-#: -, the transition Reynolds number of the thesis' laminar pipe law (eq 2.38; Sec. 3.7:
-#: "the maximum Reynolds number in the pipes is much smaller than the transition number
-#: (R_e = 2200)").
-LAMINAR_REYNOLDS = 2200.0
-#: m/s, the strut velocities the multi-stage damper's characteristic is given for (Sec. 5.2,
-#: Figs 5.1-5.6 against strut velocity 0-0.5 m/s, as Figs 3.7, 3.8): beyond it the
-#: fully open valve is extrapolated. As a flow: the roll mode's (A_1 + A_2) x 0.5 m/s per strut.
-DAMPER_VELOCITY_RANGE = 0.5
+#: rad, the small-angle bound: cos x departs from the equations' 1 by 1 % (arccos 0.99 =
+#: 0.1415 rad); -, the laminar pipe law's transition Reynolds number (eq 2.38, Sec. 3.7);
+#: m/s, the strut velocities the multi-stage damper's characteristic is given for (Sec. 5.2):
+#: the core's numbers (cpp/include/hydrolink/runs/validity_bounds.hpp says why each), which
+#: the FMU's findings use too.
+SMALL_ANGLE_BOUND: float = _core.SMALL_ANGLE_BOUND
+LAMINAR_REYNOLDS: float = _core.LAMINAR_REYNOLDS
+DAMPER_VELOCITY_RANGE: float = _core.DAMPER_VELOCITY_RANGE
 #: s. A sampled input whose median sample spacing is at least this and whose record is at
 #: least MS_SPAN_RATIO times longer than the run looks like a record in milliseconds (1 ms
 #: samples read as 1 s apart): a road or a manoeuvre sampled every 0.5 s or more misses

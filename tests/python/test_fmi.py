@@ -81,13 +81,13 @@ class Slave:
     derivative buffer has a fixed length, so the master loop is written here)."""
 
     def __init__(self, path: Path, tmp: Path, name: str = "a", tolerance: float = 1e-10,
-                 start: dict[str, float] | None = None) -> None:
+                 start: dict[str, float] | None = None, logging: bool = False) -> None:
         self.md = read_model_description(str(path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.dir = extract(str(path), unzipdir=str(tmp / f"unzip_{name}"))
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate()
+        self.fmu.instantiate(loggingOn=logging)
         self.tolerance, self.start = tolerance, start or {}
         self.initialized = False  # fmi2Terminate is allowed only after initialization (FMI 2.0 4.2.4)
 
@@ -1016,6 +1016,29 @@ def test_validity_findings_logged_once_and_valid_output(fmus: Callable[..., Path
     assert fmu.getBoolean([vr["valid"]]) == [True] and fmu.getInteger([vr["findings"]]) == [0]  # reset: a new run
     fmu.terminate()
     fmu.freeInstance()
+
+
+@pytest.mark.parametrize("fidelity", ["incompressible", "compressible"])
+def test_findings_are_hl_simulates(tmp_path: Path, fidelity: str, capsys: pytest.CaptureFixture[str]) -> None:
+    """The FMU's `findings` on a run are the conditions hl.simulate finds on the same run
+    (communication points at its output times), damper_range and turbulent_pipe included,
+    which need the orifices' and pipes' flows, no outputs (a multi-stage valve pushed past
+    0.5 m/s; a thin oil: Re ~ 5000 in the pipes); turbulent_pipe only where the pipe law is
+    laminar, as hl.simulate's."""
+    cfg = hl.preset("IC-3").replace(damper="multistage", viscosity=0.02)
+    road = hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase")
+    with hl.validity.collecting():
+        ref = hl.simulate(cfg, road=road, t_end=0.6, dt=1e-3, fidelity=fidelity)
+    found = {f.condition for f in ref.warnings}
+    assert {"damper_range"} <= found and ("turbulent_pipe" in found) == (fidelity == "incompressible"), found
+    path = export_fmu(cfg, tmp_path / f"ms_{fidelity}.fmu", fmi_version="2.0", kind="co-simulation", fidelity=fidelity)
+    slave = Slave(path, tmp_path, tolerance=1e-8, logging=True)
+    slave.run(ref.t, _road_inputs(road), ["q.x_s"])
+    bits = slave.fmu.getInteger([slave.vr["findings"]])[0]
+    slave.close()
+    assert bits == sum(1 << hl.validity.CONDITIONS.index(c) for c in found), (bits, found)
+    out = capsys.readouterr().out
+    assert "damper_range: multi-stage damper flow at left" in out and "damper_range: multi-stage damper flow at right" in out
 
 
 @pytest.mark.parametrize("version", ["2.0", "3.0"])

@@ -30,9 +30,9 @@ def full_coordinates(names: tuple[str, ...]) -> tuple[tuple[str, str], ...]:
     """(name, unit) of a full vehicle's coordinates (``FullVehicle.coordinates``): the angles
     (phi, theta and the axles' theta_*) in rad, the rest in m."""
     return tuple((n, "rad" if n.startswith(("phi", "theta")) else "m") for n in names)
-#: The validity conditions the FMU finds in its outputs (Instance::check_validity; the others
-#: need the pipes' and orifices' flows or the run's input records): bits of ``findings``.
-FMU_CONDITIONS = ("cavitation", "large_angle", "tyre_lift_off", "end_stop")
+#: The validity conditions the FMU finds (Instance::check_validity; input_coverage is the
+#: importer's, who gives every input at every step): bits of ``findings``.
+FMU_CONDITIONS = ("cavitation", "large_angle", "tyre_lift_off", "end_stop", "turbulent_pipe", "damper_range")
 INPUT_BASE, REAL_OUTPUT_BASE, INTEGER_OUTPUT_BASE, BOOLEAN_OUTPUT_BASE, PARAMETER_BASE = 1, 100, 300, 400, 1000
 STATE_BASE, DERIVATIVE_BASE, EVENT_INDICATOR_BASE = 2000, 3000, 4000
 #: Model exchange: the event indicators per station (Instance::get_event_indicators), in order.
