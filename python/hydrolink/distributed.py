@@ -7,7 +7,10 @@ pandas DataFrame of metrics with the design parameters as columns.
     df = hl.distributed.run_batch(jobs, metrics=fn, client=client, columns={"a": areas})
 
 Without a client, a LocalCluster with one single-threaded worker per core is started and
-closed again. Every worker needs hydrolink installed (the same version).
+closed again. Every worker needs hydrolink installed (the same version). On one 2-core
+machine the local cluster beats hl.run_batch from about 5 000 designs on (1.4-1.5x from
+20 000: each worker's Python runs in a process of its own) and loses below about 2 000
+(its start, ~1 s): docs/performance.md, "run_batch or hl.distributed".
 
 Chunks by default follow the measured cost of a job (:func:`plan_chunks`): the first job
 of each worker goes alone, timed on the worker; the rest are cut into runs of consecutive
