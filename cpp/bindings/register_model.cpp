@@ -155,6 +155,18 @@ void register_model(py::module_& m) {
       .def_property_readonly("num_circuits", [](const VehicleModel& r) { return r.hydraulics().num_circuits(); })
       .def_property_readonly("strut_kinematics", [](const VehicleModel& r) { return Eigen::MatrixXd(r.strut_kinematics()); })
       .def_property_readonly("tyre_kinematics", [](const VehicleModel& r) { return Eigen::MatrixXd(r.tyre_kinematics()); })
+      .def(
+          "chamber_empty_deflection",
+          [](const VehicleModel& r) {
+            const CompressibleNetwork& net = r.compressible();
+            std::vector<std::pair<double, double>> out;
+            for (int s = 0; s < r.num_stations(); ++s)
+              out.emplace_back(net.empty_deflection(s, ChamberKind::kHead), net.empty_deflection(s, ChamberKind::kRod));
+            return out;
+          },
+          "Per station, the deflections from design height [m] at which the compressible model's chamber II "
+          "(below it) and chamber I (above it) hold no fluid; NaN for a vented chamber. ValueError if the "
+          "compressible fidelity is not available for the design.")
       .def("strut_state", &VehicleModel::strut_state, py::arg("z"), py::arg("zd"),
            "Strut state at deflections z from design height and velocities zd (one strut unit per station).")
       .def("linearize", &VehicleModel::linearize, py::arg("gravity_roll_moment"))

@@ -166,8 +166,16 @@ class Config:
         object.__setattr__(self, "_model", model)
         # Consistent but unusual values (a wrong unit, most likely): a warning, not a refusal.
         plausibility.check_fields("Config", ((f.name, getattr(self, f.name)) for f in dataclasses.fields(self)))
+        plausibility.check_chambers(self.chamber_travel())
 
     # -- views -------------------------------------------------------------------------
+    def chamber_travel(self) -> list[tuple[str, str]]:
+        """(key, message) for each chamber of the compressible model that empties before
+        its strut reaches its end stop (:func:`hydrolink.plausibility.chamber_travel`)."""
+        return plausibility.chamber_travel(self.model, ("left", "right"), self.side("bump_travel"),
+                                           self.side("rebound_travel"), self.compressible.head_column,
+                                           self.compressible.rod_column)
+
     def side(self, name: str) -> Tuple[float, float]:
         """``(left, right)`` value of a per-side field."""
         v = getattr(self, name)

@@ -176,6 +176,7 @@ class FullVehicle:
         # Builds the C++ model: every range check and the static equilibrium happen there.
         object.__setattr__(self, "_model", _core.FullVehicleModel(self.to_design()))
         plausibility.check_fields("FullVehicle", ((f.name, getattr(self, f.name)) for f in dataclasses.fields(self)))
+        plausibility.check_chambers(self.chamber_travel())
 
     @classmethod
     def from_roll_plane(cls, config: Config, **changes: Any) -> FullVehicle:
@@ -204,6 +205,14 @@ class FullVehicle:
         made.update(base, layout=fields["layout"], name=fields["name"])
         object.__setattr__(vehicle, "_origin", (config.describe_changes() if config.preset_name else config.name, made))
         return vehicle
+
+    def chamber_travel(self) -> List[Tuple[str, str]]:
+        """(key, message) for each chamber of the compressible model that empties before
+        its strut reaches its end stop (:func:`hydrolink.plausibility.chamber_travel`)."""
+        struts = self.station_struts()
+        return plausibility.chamber_travel(self.model, self.stations, [s.bump_travel for s in struts],
+                                           [s.rebound_travel for s in struts], self.compressible.head_column,
+                                           self.compressible.rod_column)
 
     @property
     def hydraulic_layout(self) -> str:

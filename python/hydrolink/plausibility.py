@@ -38,12 +38,13 @@ import sys
 import warnings
 from dataclasses import dataclass
 from types import FrameType
-from typing import Iterable, Iterator, Optional, Tuple
+from typing import Any, Iterable, Iterator, List, Optional, Sequence, Tuple
 
 from . import schema
 from .validity_warning import ModelValidityWarning
 
-__all__ = ["Range", "RANGES", "check", "check_fields", "deferred", "hint", "lane_change_offset", "markdown_table"]
+__all__ = ["Range", "RANGES", "check", "check_fields", "check_chambers", "chamber_travel", "deferred", "hint",
+           "lane_change_offset", "markdown_table"]
 
 
 @dataclass(frozen=True)
@@ -165,6 +166,48 @@ def check_fields(where: str, values: Iterable[Tuple[str, object]]) -> None:
                 check(where, name, float(v), f"{name}[{side}]")
         elif isinstance(value, (int, float)):
             check(where, name, float(value))
+
+
+def chamber_travel(model: Any, stations: Sequence[str], bump_travel: Sequence[float],
+                   rebound_travel: Sequence[float], head_column: float, rod_column: float) -> List[Tuple[str, str]]:
+    """(key, message) for each chamber of the compressible model that empties before its
+    strut reaches its end stop: chamber II (the head) on the way to the bump stop, chamber I
+    (the annulus) to the rebound stop, from the static position (``model.equilibrium``). A
+    compressible run that moves the strut that far fails there (the piston meets the
+    chamber's end; the incompressible fidelity has no columns). None for a design the
+    compressible fidelity refuses (its own error says why) or a stop at inf travel."""
+    try:
+        empty = model.chamber_empty_deflection()
+    except ValueError:
+        return []
+    rest = model.equilibrium.deflection
+    out: List[Tuple[str, str]] = []
+    for s, (name, (head, rod), z0) in enumerate(zip(stations, empty, rest)):
+        for key, column, chamber, travel, empties, way in (
+                ("compressible.head_column", head_column, "II", bump_travel[s], head, "below"),
+                ("compressible.rod_column", rod_column, "I", rebound_travel[s], rod, "above")):
+            at_stop = z0 + travel if way == "above" else z0 - travel
+            short = at_stop - empties if way == "above" else empties - at_stop  # > 0: empties first
+            usual = schema.lookup(f"strut.*.{'bump' if way == 'below' else 'rebound'}_travel").plausible
+            if not (math.isfinite(at_stop) and math.isfinite(empties) and short > 0.0) or (
+                    usual is not None and not usual.contains(travel)):
+                continue  # no stop, or a travel outside its usual range: that travel's own warning says it
+            stop = "bump" if way == "below" else "rebound"
+            out.append((key, f"{key} = {column:g} m: chamber {chamber} of {name} empties {abs(empties - z0) * 1e3:.1f} mm "
+                             f"{way} its static position, before its {stop} stop {abs(at_stop - z0) * 1e3:.1f} mm {way} "
+                             f"(the strut rests {abs(z0) * 1e3:.1f} mm {'below' if z0 < 0 else 'above'} design height): "
+                             f"a compressible run that moves it that far fails there; a column over "
+                             f"{column + short:.3g} m reaches the stop (the compressible fidelity only)"))
+    return out
+
+
+def check_chambers(findings: Sequence[Tuple[str, str]]) -> None:
+    """:func:`chamber_travel`'s findings as warnings (``ModelValidityWarning``); nothing
+    while :func:`deferred` (the vehicle-file reader gives them at the file's line)."""
+    if _DEFERRED.get():
+        return
+    for _, message in findings:
+        warnings.warn(message, ModelValidityWarning, stacklevel=_stacklevel())
 
 
 def lane_change_offset(amplitude: float, frequency: float, cycles: float) -> float:

@@ -572,6 +572,15 @@ def _build(r: _Reader, make: Any, key_of: Any) -> Any:
         raise r.error(key_of(str(e)), r.with_hints(str(e))) from None
 
 
+def _warn_chambers(r: _Reader, vehicle: Vehicle) -> None:
+    """The vehicle's chambers that empty before their end stops (``chamber_travel``), each a
+    ModelValidityWarning at the line of its key (or of [compressible], or the file)."""
+    for key, message in vehicle.chamber_travel():
+        line = r.line(key)
+        where = f"{r.file}:{line}" if line else r.file
+        warnings.warn(f"{where}: {message}", ModelValidityWarning, stacklevel=plausibility._stacklevel())
+
+
 # -- reading a roll-plane file ---------------------------------------------------------------
 
 def _read_roll_plane(r: _Reader, data: Mapping[str, Any]) -> Config:
@@ -603,6 +612,7 @@ def _read_roll_plane(r: _Reader, data: Mapping[str, Any]) -> Config:
         return key + field[len(base):] if key else ""
 
     cfg: Config = _build(r, lambda: Config(**fields), key_of)
+    _warn_chambers(r, cfg)
     unused = unused_keys(cfg)
     _refuse_unused(r, data, unused)
     _missing_used(r, absent, unused)
@@ -689,6 +699,7 @@ def _read_full(r: _Reader, data: Mapping[str, Any]) -> FullVehicle:
         return _full_key(message, station_struts, list(axles_data))
 
     vehicle: FullVehicle = _build(r, make, key_of)
+    _warn_chambers(r, vehicle)
     unused = unused_keys(vehicle, struts)
     _refuse_unused(r, data, unused)
     _missing_used(r, absent, unused)

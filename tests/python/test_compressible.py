@@ -156,3 +156,47 @@ def test_orifice_blend_width_is_merritts_laminar_law_of_each_orifice():
         hl.CompressibleHydraulics(orifice_transition_pressure=0.0)
     with pytest.raises(ValueError, match="orifice_laminar_coefficient"):
         hl.CompressibleHydraulics(orifice_laminar_coefficient=-0.2)
+
+
+def _sagging_truck():
+    """The tri-axle truck with 1.1x the front struts' annulus: the 84 bar charge carries the
+    front axle's load only 114.5 mm below design height."""
+    v = hl.load_vehicle("tri-axle")
+    return v, {"strut.front.rod_side_area": 1.1 * v.get("strut.front.rod_side_area")}
+
+
+def test_a_chamber_that_empties_before_its_stop_is_named_when_built_and_when_the_run_fails(tmp_path):
+    v, change = _sagging_truck()
+    with pytest.warns(hl.ModelValidityWarning) as caught:
+        sag = v.replace(change)
+    messages = [str(w.message) for w in caught if "chamber II" in str(w.message)]
+    assert len(messages) == 2 and "of FL" in messages[0] and "of FR" in messages[1]
+    # Closed form: chamber II holds A_2 head_column + head_dead_volume + half its pipe at design
+    # height (the FL.head -> FR.rod pipe, 2 m of 16 mm), so it empties at z = -V0 / A_2.
+    a2, c = sag.get("strut.front.head_area"), sag.compressible
+    v0 = a2 * c.head_column + c.head_dead_volume + 0.5 * np.pi * 0.008**2 * 2.0
+    z_rest = sag.model.equilibrium.deflection[0]
+    assert f"empties {(z_rest + v0 / a2) * 1e3:.1f} mm below its static position" in messages[0]
+    assert f"the strut rests {-z_rest * 1e3:.1f} mm below design height" in messages[0]
+    assert sag.chamber_travel()[0][0] == "compressible.head_column" and v.chamber_travel() == []
+    # The run that compresses it that far fails, and the failure says where and why.
+    road = hl.excitation.half_sine(0.25, 0.2, 0.1)
+    with pytest.raises(hl.SimulationError) as failed:
+        hl.simulate(sag, road=road, speed=10.0, t_end=0.5, dt=1e-3, fidelity="compressible")
+    text = str(failed.value)
+    assert "chamber II of FL holds" in text and f"empty at {-v0 / a2:.4g} m" in text
+    assert "compressible.head_column = 0.15 m" in text
+    hl.simulate(v, road=road, speed=10.0, t_end=0.5, dt=1e-3, fidelity="compressible")  # the shipped truck runs
+    # Read from a file, the warning names the file and the line of the key.
+    from hydrolink.vehicle_file import VEHICLE_DIR
+    source = (VEHICLE_DIR / "tri-axle.toml").read_text()
+    assert 'rod_side_area = "84.2 cm^2"' in source and "[compressible]" not in source
+    edited = source.replace('rod_side_area = "84.2 cm^2"', 'rod_side_area = "92.62 cm^2"', 1)
+    edited += '\n[compressible]\nhead_column = "150 mm"\n'
+    path = tmp_path / "sagging.toml"
+    path.write_text(edited)
+    line = edited.splitlines().index('head_column = "150 mm"') + 1
+    with pytest.warns(hl.ModelValidityWarning) as caught:
+        hl.load_vehicle(path)
+    assert [str(w.message).split(": chamber II of ")[1][:2] for w in caught] == ["FL", "FR"]
+    assert all(f"sagging.toml:{line}: compressible.head_column = 0.15 m: chamber II" in str(w.message) for w in caught)

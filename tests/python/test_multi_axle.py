@@ -70,9 +70,9 @@ def test_identical_unconnected_axles_under_one_input_are_the_roll_plane_model(n)
     spacing = 1.4
     axle = _axle_from(cfg)
     axles = tuple(dataclasses.replace(axle, position=i * spacing if 0 < i < n - 1 else None) for i in range(n))
-    body = cfg.replace(sprung_mass=n * cfg.sprung_mass, sprung_inertia=n * cfg.sprung_inertia)
     wheelbase = (n - 1) * spacing
-    veh = hl.FullVehicle.from_roll_plane(body, axles=axles, wheelbase=wheelbase, cg_to_front=wheelbase / 2, layout="unconnected")
+    veh = hl.FullVehicle.from_roll_plane(cfg, axles=axles, body_mass=n * cfg.sprung_mass, roll_inertia=n * cfg.sprung_inertia,
+                                         wheelbase=wheelbase, cg_to_front=wheelbase / 2, layout="unconnected")
     road = hl.excitation.half_sine(0.03, 0.2, 0.1, "out-of-phase")
     lat = hl.excitation.lane_change()
     with hl.validity.collecting():
@@ -224,8 +224,8 @@ def test_modes_of_any_vehicle_and_the_roll_plane_inside_identical_axles():
     axle = _axle_from(cfg)
     n, spacing = 3, 1.4
     axles = tuple(dataclasses.replace(axle, position=spacing if i == 1 else None) for i in range(n))
-    body = cfg.replace(sprung_mass=n * cfg.sprung_mass, sprung_inertia=n * cfg.sprung_inertia)
-    veh = hl.FullVehicle.from_roll_plane(body, axles=axles, wheelbase=2 * spacing, cg_to_front=spacing, layout="unconnected")
+    veh = hl.FullVehicle.from_roll_plane(cfg, axles=axles, body_mass=n * cfg.sprung_mass, roll_inertia=n * cfg.sprung_inertia,
+                                         wheelbase=2 * spacing, cg_to_front=spacing, layout="unconnected")
     for damped in (False, True):
         rp = [m.frequency for m in hl.modes(cfg, damped=damped, gravity_roll_moment=False) if m.frequency > 0]
         mv = np.array([m.frequency for m in hl.modes(veh, damped=damped, gravity_roll_moment=False) if m.frequency > 0])
@@ -256,8 +256,8 @@ def test_static_properties_of_each_axle_are_the_roll_planes_on_identical_axles()
     cfg = hl.preset("anti-roll-bar")
     axle = _axle_from(cfg)
     axles = tuple(dataclasses.replace(axle, position=1.4 if i == 1 else None) for i in range(3))
-    body = cfg.replace(sprung_mass=3 * cfg.sprung_mass, sprung_inertia=3 * cfg.sprung_inertia)
-    veh = hl.FullVehicle.from_roll_plane(body, axles=axles, wheelbase=2.8, cg_to_front=1.4, layout="unconnected")
+    veh = hl.FullVehicle.from_roll_plane(cfg, axles=axles, body_mass=3 * cfg.sprung_mass, roll_inertia=3 * cfg.sprung_inertia,
+                                         wheelbase=2.8, cg_to_front=1.4, layout="unconnected")
     rp = hl.static_properties(cfg)
     per_axle = hl.static_properties(veh)
     assert list(per_axle) == list(veh.axle_names)

@@ -447,4 +447,16 @@ void CompressibleNetwork::circuit_mass(const Workspace& ws, double* mass) const 
   }
 }
 
+double CompressibleNetwork::empty_deflection(int strut, ChamberKind kind) const {
+  const int j = chamber_node(strut, kind);
+  if (j < 0 || !(nodes_[j].area > 0.0)) return std::nan("");
+  return -nodes_[j].volume0 / (nodes_[j].sign * nodes_[j].area);
+}
+
+double CompressibleNetwork::chamber_volume(int strut, ChamberKind kind, double z) const {
+  const int j = chamber_node(strut, kind);
+  if (j < 0 || !(nodes_[j].area > 0.0)) return std::nan("");
+  return nodes_[j].volume0 + nodes_[j].sign * nodes_[j].area * z;
+}
+
 }  // namespace hydrolink

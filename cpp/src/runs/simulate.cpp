@@ -159,6 +159,8 @@ Result simulate(const VehicleModel& model, const Excitation& excitation, const s
         e = derived.non_finite_error(res, res, bad);
       }
     }
+    const std::string note = model.range_note(fidelity, e.state());
+    if (!note.empty()) e = SimulationError(e.what() + note, e.t(), e.flag(), e.state());
     if (on_error == OnError::kRaise) throw e;
     res.complete = false;
     res.failure = Result::Failure{e.what(), e.t(), e.flag(), e.state()};

@@ -151,6 +151,35 @@ const CompressibleNetwork& VehicleModel::compressible() const {
   return *compressible_;
 }
 
+std::string VehicleModel::range_note(Fidelity fidelity, const std::vector<double>& y) const {
+  if (fidelity != Fidelity::kCompressible || !compressible_ || y.size() < static_cast<size_t>(nq_)) return "";
+  const CompressibleNetwork& net = *compressible_;
+  const CompressibleParams& cp = net.params();
+  std::ostringstream os;
+  os.precision(4);
+  for (int s = 0; s < num_stations(); ++s) {
+    double z = eq_.deflection[s];  // from design height: z = z_eq + J q (eq 2.16)
+    for (int i = 0; i < nq_; ++i) z += strut_j_(s, i) * y[i];
+    for (ChamberKind kind : {ChamberKind::kHead, ChamberKind::kRod}) {
+      const double v = net.chamber_volume(s, kind, z), rest = net.chamber_volume(s, kind, eq_.deflection[s]);
+      if (!(rest > 0.0) || !(v < 0.02 * rest)) continue;  // NaN: a vented chamber
+      const bool head = kind == ChamberKind::kHead;
+      if (os.tellp() > 0) os << "; ";
+      os << "chamber " << (head ? "II" : "I") << " of " << station_name(s) << " holds " << v << " m^3, "
+         << 100.0 * v / rest << " % of its volume at rest: the strut is " << z << " m from design height (" << eq_.deflection[s]
+         << " m at rest) and the chamber is empty at " << net.empty_deflection(s, kind) << " m (compressible."
+         << (head ? "head_column = " : "rod_column = ") << (head ? cp.head_column : cp.rod_column) << " m, "
+         << (head ? "head_dead_volume = " : "rod_dead_volume = ") << (head ? cp.head_dead_volume : cp.rod_dead_volume)
+         << " m^3)";
+    }
+  }
+  if (os.tellp() == 0) return "";
+  return "; at the last good state the compressible model is at its edge: " + os.str() +
+         ": the piston has reached the chamber's end (where the end stop is further, or does not hold the strut); "
+         "lengthen the fluid column or the dead volume, stiffen the stop, or check the static deflection (a gas "
+         "charge that carries the load only far from design height)";
+}
+
 std::vector<std::string> coordinate_names(int num_axles) {
   if (num_axles == 1) return {"x_s", "theta_s", "x_u", "theta_u"};
   if (num_axles == 2) return {"z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r"};

@@ -90,6 +90,12 @@ class CompressibleNetwork {
   // Node of a strut's chamber (-1 if vented), the branch of its damper, the first segment
   // of each pipe link.
   int chamber_node(int strut, ChamberKind kind) const { return chamber_node_[2 * strut + static_cast<int>(kind)]; }
+  // m, the strut deflection from design height at which the chamber holds no fluid (its
+  // volume at design height plus sign A z is 0): chamber II empties below it, chamber I
+  // above it; NaN for a chamber in no circuit (vented) or of zero area.
+  double empty_deflection(int strut, ChamberKind kind) const;
+  // m^3, the chamber's volume at deflection z from design height (NaN as above).
+  double chamber_volume(int strut, ChamberKind kind, double z) const;
   int strut_damper_branch(int strut) const { return strut_damper_branch_[strut]; }
   int strut_circuit(int strut) const { return topo_->strut_circuit(strut); }
   const std::vector<int>& pipe_branches() const { return pipe_first_branch_; }

@@ -202,6 +202,11 @@ class VehicleModel {
   std::vector<double> state_scale(Fidelity fidelity) const;
   Workspace make_workspace(Fidelity fidelity = Fidelity::kIncompressible) const;
 
+  // A sentence on how close the state y (a failed run's last good one) is to the edge of the
+  // compressible model, or "": the chambers whose fluid column is nearly used up (under 2 %
+  // of their volume at rest left) and where each empties. For a solver failure's message.
+  std::string range_note(Fidelity fidelity, const std::vector<double>& y) const;
+
   // Strut state at deflections z from DESIGN height and velocities zd (nstation each, not
   // about equilibrium). Throws std::domain_error if a gas volume is not positive there.
   StrutState strut_state(const std::vector<double>& z, const std::vector<double>& zd) const;
