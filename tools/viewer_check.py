@@ -51,6 +51,9 @@ SCENARIOS: Dict[str, List[str]] = {
     "self_levelling": ["--t-end", "6"],
 }
 GRID_COLUMNS = 5
+#: Views in one all-views screenshot: more leave each cell too small for a flat line to
+#: show (a 94-view grid drew constant series with no data pixels at all).
+VIEWS_PER_PAGE = 60
 WINDOW = (1600, 1000)
 #: Fractions of the window (measured on rerun 0.41's screenshots): the top bar above the
 #: viewport and the collapsed time panel below it.
@@ -157,13 +160,17 @@ def check(name: str, out: Path, tmp: Path, display: str) -> Tuple[List[str], flo
     run_scenario(name, rrd, tmp)
     found = [f"blueprint: {p}" for p in view_check.problems(rrd)]
     screenshot([rrd], out / f"{name}.png", display)
-    bp, views = view_check.all_views_blueprint(rrd, GRID_COLUMNS)
-    rbl = view_check.save_blueprint(bp, tmp / f"{name}_all_views.rbl", view_check.application_id(rrd))
-    png = out / f"{name}_all_views.png"
-    screenshot([rrd, rbl], png, display)
-    found += [f"blank in the viewer: {v}" for v in blank_views(png, views)]
+    total = len(view_check.layout(rrd).views)
+    pages = -(-total // VIEWS_PER_PAGE)
+    for page in range(pages):
+        bp, views = view_check.all_views_blueprint(rrd, GRID_COLUMNS, page, VIEWS_PER_PAGE)
+        tag = "" if pages == 1 else f"_{page + 1}"
+        rbl = view_check.save_blueprint(bp, tmp / f"{name}_all_views{tag}.rbl", view_check.application_id(rrd))
+        png = out / f"{name}_all_views{tag}.png"
+        screenshot([rrd, rbl], png, display)
+        found += [f"blank in the viewer: {v}" for v in blank_views(png, views)]
     size = rrd.stat().st_size / 1e6
-    print(f"{name:<26} {len(views):3d} views  {size:6.1f} MB  {time.perf_counter() - t0:6.1f} s  "
+    print(f"{name:<26} {total:3d} views  {size:6.1f} MB  {time.perf_counter() - t0:6.1f} s  "
           f"{'ok' if not found else str(len(found)) + ' problem(s)'}", flush=True)
     for p in found:
         print(f"    {p}", flush=True)

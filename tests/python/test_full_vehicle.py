@@ -137,7 +137,7 @@ def test_full_vehicle_scenarios(name, args, tmp_path, capsys):
     assert "wrote" in capsys.readouterr().out
     assert rrd.stat().st_size > 1000 and rrd.with_suffix(".png").stat().st_size > 10_000
     paths = recording.entity_paths(rrd)
-    assert any(p.endswith("/struts") for p in paths) and any("/RL/chamber_II" in p for p in paths)
+    assert any(p.endswith("/struts") for p in paths) and any("/strut_RL/chamber_II" in p for p in paths)
 
 
 def test_layouts_report(tmp_path):

@@ -270,10 +270,10 @@ def test_static_properties_of_each_axle_are_the_roll_planes_on_identical_axles()
     assert all(p.load_capacity > 0 and p.suspension_rate > 0 and p.roll_stiffness > 0 for p in truck.values())
 
 
-def test_one_recording_call_for_either_vehicle_and_a_mix_refused(tmp_path):
-    """hydrolink.output.recording.record_runs writes the runs of full vehicles (any number of
-    axles: the tri-axle's six stations) as it writes the roll plane's; a mix of the two
-    kinds is refused by name, before anything is written."""
+def test_one_recording_for_any_vehicles_side_by_side(tmp_path):
+    """hydrolink.output.recording.record_runs writes the runs of any vehicles with one logger:
+    the tri-axle's six stations, and a roll plane beside it in the same recording, each
+    station's panel over the runs whose vehicle has that station."""
     from hydrolink.output import recording
 
     with hl.validity.collecting():
@@ -281,7 +281,13 @@ def test_one_recording_call_for_either_vehicle_and_a_mix_refused(tmp_path):
     rp = hl.simulate(hl.preset("IC-3"), t_end=0.5, dt=1e-2)
     path = recording.record_runs(tmp_path / "tri.rrd", {"tri": tri}, "test")
     paths = recording.entity_paths(path)
-    assert {"/signals/tri/ML/chamber_II", "/signals/tri/RR/deflection", "/world/tri/middle_axle"} <= paths
-    with pytest.raises(ValueError, match="^runs: expected the runs of roll-plane vehicles or of full vehicles"):
-        recording.record_runs(tmp_path / "mix.rrd", {"tri": tri, "IC-3": rp}, "test")
-    assert not (tmp_path / "mix.rrd").exists()
+    assert {"/signals/tri/strut_ML/chamber_II", "/signals/tri/strut_RR/deflection", "/world/tri/middle_axle",
+            "/signals/tri/body/pitch", "/signals/tri/strut_FL/damper_flow", "/signals/tri/pipe_0/flow"} <= paths
+    both = recording.record_runs(tmp_path / "both.rrd", {"tri": tri, "IC-3": rp}, "test")
+    paths = recording.entity_paths(both)
+    assert {"/signals/tri/strut_ML/chamber_II", "/signals/IC-3/strut_left/chamber_II", "/world/IC-3/axle",
+            "/signals/IC-3/pipe_right_I_to_left_II/flow"} <= paths
+    assert "/signals/IC-3/body/pitch" not in paths and "/signals/IC-3/input/longitudinal_acceleration" not in paths
+    scalars = recording.read_scalars(both)
+    np.testing.assert_allclose(scalars["/signals/IC-3/strut_right/chamber_II"][1], rp.p2[:, 1] / 1e3, rtol=1e-6)
+    np.testing.assert_allclose(scalars["/signals/tri/strut_RR/deflection"][1], 1e3 * tri.z[:, 5], rtol=1e-6, atol=1e-9)

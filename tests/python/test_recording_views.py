@@ -85,7 +85,7 @@ def test_round_off_is_shown_as_zero_and_long_runs_are_thinned(tmp_path: Path) ->
     res = hl.simulate(hl.preset("IC-3"), t_end=recording.MAX_DISPLAY_SAMPLES * 2.5e-3, dt=1e-3)
     rrd = recording.record_runs(tmp_path / "r.rrd", {"IC-3": res}, "hydrolink_test")
     scalars = recording.read_scalars(rrd)
-    t, roll = scalars["/signals/IC-3/body/roll_angle"]
+    t, roll = scalars["/signals/IC-3/body/roll"]
     k = recording.display_stride(len(res.t))
     assert k == 3 and len(t) == len(res.t[::k])
     # At rest without input the roll is round-off of the equilibrium: shown as exactly zero.

@@ -33,7 +33,7 @@ def test_scenario_writes_a_recording_that_reads_back(tmp_path, capsys):
     for label in ("IC-3", "unconnected"):
         for e in ("body", "axle", "struts"):
             assert f"/world/{label}/{e}" in entities
-        for s in ("roll_angle", "vertical_acceleration", "roll_acceleration", "bounce"):
+        for s in ("roll", "vertical_acceleration", "roll_acceleration", "bounce"):
             assert f"/signals/{label}/body/{s}" in entities
         for side in ("left", "right"):
             for s in ("chamber_I", "chamber_II", "accumulator", "damper_stage", "deflection"):
@@ -46,7 +46,7 @@ def test_scenario_writes_a_recording_that_reads_back(tmp_path, capsys):
     with pytest.warns(hl.ModelValidityWarning, match="cavitation"):  # the study's run, outside its collecting()
         res = hl.simulate(thesis_preset("IC-3"), road=hl.excitation.half_sine(0.05, 0.2, 0.1, "out-of-phase"),
                           t_end=1.5, dt=2e-3, method=METHODS["incompressible"], outputs="all")  # the study's method
-    t, roll = scalars["/signals/IC-3/body/roll_angle"]
+    t, roll = scalars["/signals/IC-3/body/roll"]
     np.testing.assert_allclose(t, res.t, atol=1e-9)
     np.testing.assert_allclose(roll, 1e3 * res.roll, rtol=1e-9, atol=1e-9)
     _, p2 = scalars["/signals/IC-3/strut_right/chamber_II"]

@@ -1,19 +1,18 @@
 """Rerun recordings of runs: one place for entity paths, units, colours and blueprints.
 
-Roll-plane runs (record_runs), per run label (e.g. the preset name)::
+Runs of any vehicle (record_runs), per run label (e.g. the preset name), with the stations
+of its vehicle (left, right on the roll plane; FL, FR, ... on axles named front, ...)::
 
-  world/<label>/{body, axle, struts, name}   the vehicle seen from behind (x right, y forward, z up)
-  signals/<label>/body/{bounce, roll_angle, vertical_acceleration, roll_acceleration}
-  signals/<label>/strut_{left,right}/{chamber_I, chamber_II, accumulator, gas_temperature,
-                                      deflection, stop_force, damper_flow, damper_stage, cavitating}
-  signals/<label>/tyre_{left,right}/{force, in_contact}, signals/<label>/road/{left,right},
-  signals/<label>/input/lateral_acceleration (full vehicle: and longitudinal_acceleration)
-  signals/<label>/pipe_<from>_to_<to>/{flow, reynolds}   e.g. pipe_right_I_to_left_II
+  world/<label>/{body, axle or <axle>_axle (front_axle, ...), struts, name}   the vehicle (x right, y forward, z up)
+  signals/<label>/body/{bounce, roll, vertical_acceleration, roll_acceleration} (and pitch with two axles or more)
+  signals/<label>/strut_<station>/{chamber_I, chamber_II, accumulator, gas_temperature,
+                                   deflection, stop_force, damper_flow, damper_stage, cavitating}
+  signals/<label>/tyre_<station>/{force, in_contact}, signals/<label>/road/<station>,
+  signals/<label>/input/lateral_acceleration (and longitudinal_acceleration with two axles or more)
+  signals/<label>/<pipe>/{flow, reynolds}   pipe_right_I_to_left_II on the roll plane, pipe_<k> otherwise
   signals/reference/vapour_pressure                     the cavitation threshold
   warnings/<label>                                       text log: cavitation, tyre lift-off, end stops
 
-Full-vehicle runs (record_runs): the same with the stations FL, FR, RL, RR for the
-struts and body/{bounce, pitch, roll, vertical_acceleration}.
 Curves against another quantity (record_curves): curves/<family>/<run> on a sequence
 timeline named for that quantity and its unit (e.g. "deflection_mm").
 
@@ -29,7 +28,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Dict, Iterable, List, Mapping, Optional, Sequence, Set, Tuple, TypeVar, Union, cast
+from typing import TYPE_CHECKING, Dict, Iterable, List, Mapping, Optional, Sequence, Set, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -47,7 +46,6 @@ if TYPE_CHECKING:  # imported where used: rerun is not loaded by import hydrolin
 RGB = Tuple[int, int, int]
 #: One curve of :func:`record_curves`: x, y, the series' name (with its unit) and its colour.
 Curve = Tuple[npt.ArrayLike, npt.ArrayLike, str, Sequence[int]]
-_AnyResult = TypeVar("_AnyResult", Result, FullResult)
 
 #: One colour per preset (RGB), used by the recording and by plots.
 COLOURS: Dict[str, RGB] = {
@@ -213,66 +211,105 @@ def _log_vehicle_name(rec: rr.RecordingStream, base: str, label: str, col: Seque
                                        show_labels=True), static=True)
 
 
-def _log_run(rec: rr.RecordingStream, label: str, res: Result, index: int, col: Sequence[int] = (0, 0, 0),
-             tabs: Optional[_Tabs] = None) -> None:
+@dataclass(frozen=True)
+class _Drawing:
+    """What the recording draws and plots of one run, either kind of vehicle: its stations,
+    where they sit, its axles and which columns of q move the body."""
+
+    stations: Tuple[str, ...]
+    positions: FloatArray  # (nstation, 2) m: x forward, y right, of each strut from the c.g.
+    axles: Tuple[Tuple[str, float, int, int], ...]  # entity name, x [m], q columns of its bounce and roll
+    pitch: Optional[int]  # the q column of body pitch (None: the roll plane has none)
+    roll: int  # the q column of body roll
+    half: Tuple[float, float, float]  # m, half sizes of the drawn body box (x lateral, y, z)
+    cg_y: float  # m, the c.g. forward of the drawn body's middle
+    pipes: Tuple[str, ...]
+    longitudinal: Optional[FloatArray]
+
+
+def _drawing(res: Union[Result, FullResult]) -> _Drawing:
+    if isinstance(res, FullResult):
+        veh = res.vehicle
+        pos = veh.station_positions()
+        axles = tuple((f"{a}_axle", float(pos[2 * j, 0]), 3 + 2 * j, 4 + 2 * j) for j, a in enumerate(veh.axle_names))
+        return _Drawing(veh.stations, pos, axles, 1, 2, (float(np.abs(pos[:, 1]).max()) + 0.3, 0.5 * veh.body_length,
+                                                          BODY_HALF[2]),
+                        float(pos[0, 0] - 0.5 * veh.wheelbase), tuple(f"pipe_{k}" for k in range(res.pipe_flow.shape[1])),
+                        res.longitudinal)
+    ll, lr = res.config.side("strut_half_track")
+    return _Drawing(SIDES, np.array([[0.0, -ll], [0.0, lr]]), (("axle", 0.0, 2, 3),), None, 1, BODY_HALF, 0.0,
+                    tuple(pipe_names(res)), None)
+
+
+def _log_run(rec: rr.RecordingStream, label: str, res: Union[Result, FullResult], index: int,
+             col: Sequence[int] = (0, 0, 0), spacing: float = SPACING) -> None:
+    """One run of either kind of vehicle: its 3-D vehicle ``index`` places ``spacing`` m
+    apart, and every signal under signals/<label>/."""
     import rerun as rr
 
+    d = _drawing(res)
     k = display_stride(len(res.t))
     ts = res.t[::k]
+    q = res.q[::k]
     t = rr.TimeColumn("time", duration=ts)
     base = f"world/{slug(label)}"
-    ll, lr = res.config.side("strut_half_track")
-    rec.log(base, rr.Transform3D(translation=[index * SPACING, 0.0, 0.0]), static=True)
-    rec.log(f"{base}/body", rr.Boxes3D(half_sizes=[BODY_HALF], colors=[col], fill_mode="solid"), static=True)
-    rec.log(f"{base}/axle", rr.Boxes3D(half_sizes=[AXLE_HALF], colors=[AXLE_GREY], fill_mode="solid"), static=True)
-    _log_vehicle_name(rec, base, label, col, BODY_HEIGHT + BODY_HALF[2] + 0.6)
+    rec.log(base, rr.Transform3D(translation=[index * spacing, 0.0, 0.0]), static=True)
+    rec.log(f"{base}/body", rr.Boxes3D(half_sizes=[d.half], colors=[col], fill_mode="solid"), static=True)
+    _log_vehicle_name(rec, base, label, col, BODY_HEIGHT + d.half[2] + 0.6)
     n = len(ts)
     zero = np.zeros(n)
-    xs, th_s, xu, th_u = res.bounce[::k], res.roll[::k], res.axle_bounce[::k], res.axle_roll[::k]
+    pitch = q[:, d.pitch] if d.pitch is not None else zero
+    roll = q[:, d.roll]
     rec.send_columns(f"{base}/body", indexes=[t], columns=rr.Transform3D.columns(
-        translation=np.c_[zero, zero, BODY_HEIGHT + xs], rotation_axis_angle=_rot(th_s)))
-    rec.send_columns(f"{base}/axle", indexes=[t], columns=rr.Transform3D.columns(
-        translation=np.c_[zero, zero, xu], rotation_axis_angle=_rot(th_u)))
-    # Strut end points in the vehicle frame: axle mount and body mount at -l_l and +l_r.
+        translation=np.c_[zero, zero + d.cg_y, BODY_HEIGHT + q[:, 0]], quaternion=_quaternions(pitch, roll)))
+    for name, x, zc, rc in d.axles:
+        rec.log(f"{base}/{name}", rr.Boxes3D(half_sizes=[AXLE_HALF], colors=[AXLE_GREY], fill_mode="solid"), static=True)
+        rec.send_columns(f"{base}/{name}", indexes=[t], columns=rr.Transform3D.columns(
+            translation=np.c_[zero, zero + d.cg_y + x, q[:, zc]], rotation_axis_angle=_rot(q[:, rc])))
+    # Strut end points in the vehicle frame: axle mount and body mount of each station.
     strips = []
-    for y in (-ll, lr):
-        bottom = np.c_[np.full(n, y), zero, xu + y * th_u]
-        top = np.c_[np.full(n, y), zero, BODY_HEIGHT - BODY_HALF[2] + xs + y * th_s]
+    for s in range(len(d.stations)):
+        x, y = d.positions[s]
+        _, _, zc, rc = d.axles[s // 2]
+        bottom = np.c_[np.full(n, y), np.full(n, d.cg_y + x), q[:, zc] + y * q[:, rc]]
+        top = np.c_[np.full(n, y), np.full(n, d.cg_y + x), BODY_HEIGHT - d.half[2] + q[:, 0] + x * pitch + y * roll]
         strips.append(np.stack([bottom, top], axis=1))
-    arr = np.stack(strips, axis=1)  # (n, 2 struts, 2 points, 3)
+    arr = np.stack(strips, axis=1)  # (n, stations, 2 points, 3)
     rec.send_columns(f"{base}/struts", indexes=[t],
-                     columns=rr.LineStrips3D.columns(strips=arr.reshape(-1, 2, 3)).partition([2] * n))
+                     columns=rr.LineStrips3D.columns(strips=arr.reshape(-1, 2, 3)).partition([len(d.stations)] * n))
     rec.log(f"{base}/struts", rr.LineStrips3D.from_fields(colors=[STRUT_GREY], radii=[0.04]), static=True)
-
     sig = f"signals/{slug(label)}"
-    tabs = tabs if tabs is not None else _Tabs()
 
     def put(path: str, y: npt.ArrayLike, name: str) -> None:
         _scalar(rec, f"{sig}/{path}", t, np.asarray(y)[::k], f"{label} {name}", col)
 
-    put("body/bounce", 1e3 * res.bounce, "body bounce [mm]")
-    put("body/roll_angle", 1e3 * res.roll, "body roll angle [mrad]")
+    put("body/bounce", 1e3 * res.q[:, 0], "body bounce [mm]")
+    if d.pitch is not None:
+        put("body/pitch", 1e3 * res.q[:, d.pitch], "body pitch, + lifts the front [mrad]")
+    put("body/roll", 1e3 * res.q[:, d.roll], "body roll, + lifts the right [mrad]")
     put("body/vertical_acceleration", res.qdd[:, 0], "body vertical acceleration [m/s²]")
-    put("body/roll_acceleration", res.qdd[:, 1], "body roll acceleration [rad/s²]")
-    for s, side in enumerate(SIDES):
-        st = f"strut_{side}"
-        for key, (p, what) in zip(("chamber_I", "chamber_II", "accumulator"),
-                                  ((res.p1, "chamber I"), (res.p2, "chamber II"), (res.p3, "accumulator gas"))):
-            put(f"{st}/{key}", p[:, s] / 1e3, f"{side} {what} [kPa abs]")
-        put(f"{st}/gas_temperature", res.gas_temperature[:, s], f"{side} accumulator gas temperature [K]")
-        put(f"{st}/deflection", 1e3 * res.z[:, s], f"{side} strut deflection, extension > 0 [mm]")
-        put(f"{st}/stop_force", res.stop_force[:, s] / 1e3, f"{side} end-stop force, extending > 0 [kN]")
-        put(f"{st}/damper_flow", 1e3 * res.orifice_flow[:, s], f"{side} damper flow to accumulator [L/s]")
-        put(f"{st}/damper_stage", res.damper_stage[:, s].astype(float), f"{side} damper stage [{STAGE_MEANING}]")
-        put(f"{st}/cavitating", res.cavitating[:, s].astype(float), f"{side} cavitating [1 = below vapour pressure]")
-        put(f"tyre_{side}/force", res.tyre_force[:, s] / 1e3, f"{side} tyre force over static [kN]")
-        put(f"tyre_{side}/in_contact", res.in_contact[:, s].astype(float), f"{side} tyre on the ground [1 = in contact]")
-        put(f"road/{side}", 1e3 * res.road[:, s], f"road under the {side} tyre [mm]")
+    put("body/roll_acceleration", res.qdd[:, d.roll], "body roll acceleration [rad/s²]")
+    for s, st in enumerate(d.stations):
+        sp = f"strut_{st}"
+        for key, p, what in (("chamber_I", res.p1, "chamber I"), ("chamber_II", res.p2, "chamber II"),
+                             ("accumulator", res.p3, "accumulator gas")):
+            put(f"{sp}/{key}", p[:, s] / 1e3, f"{st} {what} [kPa abs]")
+        put(f"{sp}/gas_temperature", res.gas_temperature[:, s], f"{st} accumulator gas temperature [K]")
+        put(f"{sp}/deflection", 1e3 * res.z[:, s], f"{st} strut deflection, extension > 0 [mm]")
+        put(f"{sp}/stop_force", res.stop_force[:, s] / 1e3, f"{st} end-stop force, extending > 0 [kN]")
+        put(f"{sp}/damper_flow", 1e3 * res.orifice_flow[:, s], f"{st} damper flow to the accumulator [L/s]")
+        put(f"{sp}/damper_stage", res.damper_stage[:, s].astype(float), f"{st} damper stage [{STAGE_MEANING}]")
+        put(f"{sp}/cavitating", res.cavitating[:, s].astype(float), f"{st} cavitating [1 = below vapour pressure]")
+        put(f"tyre_{st}/force", res.tyre_force[:, s] / 1e3, f"{st} tyre force over static [kN]")
+        put(f"tyre_{st}/in_contact", res.in_contact[:, s].astype(float), f"{st} tyre on the ground [1 = in contact]")
+        put(f"road/{st}", 1e3 * res.road[:, s], f"road under the {st} tyre [mm]")
     put("input/lateral_acceleration", res.lateral, "lateral acceleration input [m/s²]")
-    for j, pipe in enumerate(pipe_names(res)):
+    if d.longitudinal is not None:
+        put("input/longitudinal_acceleration", d.longitudinal, "longitudinal acceleration input [m/s²]")
+    for j, pipe in enumerate(d.pipes):
         put(f"{pipe}/flow", 1e3 * res.pipe_flow[:, j], f"{pipe.replace('_', ' ')}: flow to the accumulator [L/s]")
         put(f"{pipe}/reynolds", res.pipe_reynolds[:, j], f"{pipe.replace('_', ' ')}: Reynolds number [-]")
-    _log_warnings(rec, label, res.t, res.cavitating, SIDES, res.in_contact, res.stop_force, "strut")
+    _log_warnings(rec, label, res.t, res.cavitating, d.stations, res.in_contact, res.stop_force, "strut")
 
 
 def _log_warnings(rec: rr.RecordingStream, label: str, t: np.ndarray, cavitating: np.ndarray, names: Sequence[str],
@@ -306,45 +343,64 @@ def _log_warnings(rec: rr.RecordingStream, label: str, t: np.ndarray, cavitating
     rec.reset_time()
 
 
-def _roll_plane_tabs(runs: Mapping[str, Result]) -> _Tabs:
+def _station_title(st: str) -> str:
+    """A station as a panel's title starts: "Left strut" (the roll plane's sides), "FL"."""
+    return f"{st.capitalize()} strut" if st in SIDES else st
+
+
+def _tabs(runs: Mapping[str, Union[Result, FullResult]]) -> _Tabs:
+    """The panels of every run's signals (_log_run's paths), a station's only over the runs
+    whose vehicle has it, stations front to rear (in the order of the vehicle with the most,
+    then any others as the first vehicle that has each names them)."""
     labels = list(runs)
+    drawn = {lab: _drawing(r) for lab, r in runs.items()}
+    stations = list(dict.fromkeys(st for d in sorted(drawn.values(), key=lambda d: -len(d.stations))
+                                  for st in d.stations))
     tabs = _Tabs()
 
-    def each(suffix: str, only: Optional[Iterable[str]] = None) -> List[str]:
-        return [f"signals/{slug(lab)}/{suffix}" for lab in (labels if only is None else only)]
+    def each(suffix: str, only: Optional[Callable[[_Drawing], bool]] = None) -> List[str]:
+        return [f"signals/{slug(lab)}/{suffix}" for lab in labels if only is None or only(drawn[lab])]
 
-    for suffix, title in (("body/roll_angle", "Body roll angle [mrad]"), ("body/roll_acceleration", "Body roll acceleration [rad/s²]"),
-                          ("body/bounce", "Body bounce [mm]"), ("body/vertical_acceleration", "Body vertical acceleration [m/s²]")):
-        tabs.add("Body motion", title, each(suffix))
+    def at(st: str) -> Callable[[_Drawing], bool]:
+        return lambda d: st in d.stations
+
+    pitched = any(d.pitch is not None for d in drawn.values())
+    for suffix, title in (("body/bounce", "Body bounce [mm]"), ("body/pitch", "Body pitch, + lifts the front [mrad]"),
+                          ("body/roll", "Body roll, + lifts the right [mrad]"),
+                          ("body/vertical_acceleration", "Body vertical acceleration [m/s²]"),
+                          ("body/roll_acceleration", "Body roll acceleration [rad/s²]")):
+        if suffix == "body/pitch" and not pitched:
+            continue
+        tabs.add("Body motion", title, each(suffix, (lambda d: d.pitch is not None) if suffix == "body/pitch" else None))
+    # The pressures: one tab for a pair of stations, a tab per chamber for more.
     for key, what in CHAMBERS:
-        for side in SIDES:
+        for st in stations:
             vapour = ["signals/reference/vapour_pressure"] if key != "accumulator" else []
-            tabs.add("Strut pressures", f"{side.capitalize()} strut, {what} [kPa abs]", each(f"strut_{side}/{key}") + vapour)
-    for side in SIDES:
-        tabs.add("Deflection and damper", f"{side.capitalize()} strut deflection, extension > 0 [mm]", each(f"strut_{side}/deflection"))
-    for side in SIDES:
-        tabs.add("Deflection and damper", f"{side.capitalize()} end-stop force, extending > 0 [kN]", each(f"strut_{side}/stop_force"))
-    for side in SIDES:
-        tabs.add("Deflection and damper", f"{side.capitalize()} damper flow to the accumulator [L/s]", each(f"strut_{side}/damper_flow"))
-    for side in SIDES:
-        tabs.add("Deflection and damper", f"{side.capitalize()} damper stage [{STAGE_MEANING}]", each(f"strut_{side}/damper_stage"))
-    piped = [lab for lab, r in runs.items() if r.pipe_flow.shape[1]]
-    if piped:
-        for pipe in pipe_names(runs[piped[0]]):
-            tabs.add("Pipes", f"{pipe.replace('_', ' ')}: flow to the accumulator [L/s]", each(f"{pipe}/flow", piped))
-        for pipe in pipe_names(runs[piped[0]]):
-            tabs.add("Pipes", f"{pipe.replace('_', ' ')}: Reynolds number [-]", each(f"{pipe}/reynolds", piped))
-    for side in SIDES:
-        tabs.add("Tyres and road", f"{side.capitalize()} tyre force over static [kN]", each(f"tyre_{side}/force"))
-    for side in SIDES:
-        tabs.add("Tyres and road", f"{side.capitalize()} tyre on the ground [1 = in contact]", each(f"tyre_{side}/in_contact"))
-    for side in SIDES:
-        tabs.add("Tyres and road", f"Road under the {side} tyre [mm]", each(f"road/{side}"))
+            tab = "Strut pressures" if len(stations) <= 2 else f"Pressures: {what}"
+            tabs.add(tab, f"{_station_title(st)}, {what} [kPa abs]", each(f"strut_{st}/{key}", at(st)) + vapour)
+    for tab, title, series in (("Deflection and damper", "strut deflection, extension > 0 [mm]", "strut_{}/deflection"),
+                               ("Deflection and damper", "end-stop force, extending > 0 [kN]", "strut_{}/stop_force"),
+                               ("Deflection and damper", "damper flow to the accumulator [L/s]", "strut_{}/damper_flow"),
+                               ("Deflection and damper", f"damper stage [{STAGE_MEANING}]", "strut_{}/damper_stage")):
+        for st in stations:
+            tabs.add(tab, f"{_station_title(st)} {title}", each(series.format(st), at(st)))
+    pipes = list(dict.fromkeys(p for d in drawn.values() for p in d.pipes))
+    for suffix, what in (("flow", "flow to the accumulator [L/s]"), ("reynolds", "Reynolds number [-]")):
+        for pipe in pipes:
+            tabs.add("Pipes", f"{pipe.replace('_', ' ')}: {what}", each(f"{pipe}/{suffix}", lambda d: pipe in d.pipes))
+    for title, series in (("tyre force over static [kN]", "tyre_{}/force"),
+                          ("tyre on the ground [1 = in contact]", "tyre_{}/in_contact"),
+                          ("road under the tyre [mm]", "road/{}")):
+        for st in stations:
+            tabs.add("Tyres and road", f"{st.capitalize() if st in SIDES else st} {title}", each(series.format(st), at(st)))
     tabs.add("Tyres and road", "Lateral acceleration input [m/s²]", each("input/lateral_acceleration"))
-    for side in SIDES:
-        tabs.add("Warnings", f"{side.capitalize()} strut cavitating [1 = below vapour pressure]", each(f"strut_{side}/cavitating"))
-    for side in SIDES:
-        tabs.add("Warnings", f"{side.capitalize()} accumulator gas temperature [K]", each(f"strut_{side}/gas_temperature"))
+    if any(d.longitudinal is not None for d in drawn.values()):
+        tabs.add("Tyres and road", "Longitudinal acceleration input [m/s²]",
+                 each("input/longitudinal_acceleration", lambda d: d.longitudinal is not None))
+    for title, series in (("cavitating [1 = below vapour pressure]", "strut_{}/cavitating"),
+                          ("accumulator gas temperature [K]", "strut_{}/gas_temperature")):
+        for st in stations:
+            tabs.add("Warnings", f"{_station_title(st)} {title}", each(series.format(st), at(st)))
     return tabs
 
 
@@ -354,12 +410,16 @@ def _warnings_log_view() -> rrb.TextLogView:
     return rrb.TextLogView(name="Warnings (cavitation, tyre lift-off, end stops)", origin="/warnings")
 
 
-def blueprint(runs: Mapping[str, Result], colours: Mapping[str, RGB], note: str) -> rrb.Blueprint:
+def _spacing(runs: Mapping[str, Union[Result, FullResult]]) -> float:
+    """m between the vehicles placed side by side: a full vehicle's body is wider."""
+    return FULL_SPACING if any(isinstance(r, FullResult) for r in runs.values()) else SPACING
+
+
+def blueprint(runs: Mapping[str, Union[Result, FullResult]], note: str) -> rrb.Blueprint:
     """Tabs: body motion beside the 3-D scene, strut pressures with the vapour-pressure line,
     deflection and damper, pipes, tyres and road, warnings (with the text log)."""
-    import rerun.blueprint as rrb
-
-    return _tabbed(_roll_plane_tabs(runs), _scene_view("Vehicles, seen from behind (real scale)", len(runs), SPACING, 0.0))
+    depth = 4.0 if any(isinstance(r, FullResult) for r in runs.values()) else 0.0
+    return _tabbed(_tabs(runs), _scene_view("Vehicles, seen from behind (real scale)", len(runs), _spacing(runs), depth))
 
 
 def _tabbed(tabs: _Tabs, scene: rrb.Spatial3DView) -> rrb.Blueprint:
@@ -434,45 +494,25 @@ def _save(path: PathLike, application: str, bp: rrb.Blueprint,
 
 
 def record_runs(path: PathLike, runs: Mapping[str, Union[Result, FullResult]], application: str) -> Path:
-    """Write one .rrd with every run of ``runs`` (label -> Result, or label -> FullResult of
-    vehicles on any number of axles), atomically. ValueError for a mix of the two kinds
-    (their views differ: the roll plane's per side, a full vehicle's per station)."""
-    full = [isinstance(r, FullResult) for r in runs.values()]
-    if any(full) and not all(full):
-        raise ValueError("runs: expected the runs of roll-plane vehicles or of full vehicles, not both in one "
-                         "recording (write two)")
-    if any(full):
-        full_runs = cast(Mapping[str, FullResult], runs)
-        return _record_vehicles(path, full_runs, application,
-                                lambda rec, label, res, i, col: _log_full_run(rec, label, res, i, col),
-                                lambda note: _full_blueprint(full_runs, note))
-    plane = cast(Mapping[str, Result], runs)
-    # _log_run looked up at each call (tests replace it to interrupt a recording).
-    return _record_vehicles(path, plane, application,
-                            lambda rec, label, res, i, col: _log_run(rec, label, res, i, col),
-                            lambda note: blueprint(plane, _run_colours(list(plane)), note))
-
-
-def _record_vehicles(path: PathLike, runs: Mapping[str, _AnyResult], application: str,
-                     log_one: Callable[[rr.RecordingStream, str, _AnyResult, int, RGB], None],
-                     make_blueprint: Callable[[str], rrb.Blueprint]) -> Path:
-    """The key, every run (log_one(rec, label, result, index, colour)) and the vapour-pressure
-    line into one recording with the blueprint make_blueprint(note)."""
+    """Write one .rrd with every run of ``runs`` (label -> Result or FullResult: vehicles on
+    any number of axles, side by side), atomically: the key, every run (:func:`_log_run`) and
+    the vapour-pressure line, with the blueprint of :func:`blueprint`."""
     import rerun as rr
 
     colours = _run_colours(list(runs))
     note = _note(runs)
+    spacing = _spacing(runs)
 
     def body(rec: rr.RecordingStream) -> None:
         rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         _log_key(rec, colours, note)
         for i, (label, res) in enumerate(runs.items()):
-            log_one(rec, label, res, i, colours[label])
+            _log_run(rec, label, res, i, colours[label], spacing)
         t = np.array([min(r.t[0] for r in runs.values()), max(r.t[-1] for r in runs.values())])
         _scalar(rec, "signals/reference/vapour_pressure", rr.TimeColumn("time", duration=t),
                 np.full(2, VAPOUR_PRESSURE / 1e3), "vapour pressure [kPa abs]", (200, 200, 200), 1.0)
 
-    return _save(path, application, make_blueprint(note), body)
+    return _save(path, application, blueprint(runs, note), body)
 
 
 # -- reading back ---------------------------------------------------------------------------------
@@ -586,12 +626,6 @@ def _coinciding(curves: Mapping[str, Curve], families: Mapping[str, List[str]]) 
     return ("Curves on top of each other: " + "; ".join(out) + ". ") if out else ""
 
 
-# -- the full vehicle ---------------------------------------------------------------------------
-# world/<label>/{body, <axle>_axle (front_axle, rear_axle, ...), struts, name}: x lateral (right), y forward, z up,
-# as the roll-plane vehicles; signals/<label>/body/{bounce, pitch, roll, vertical_acceleration}
-# and signals/<label>/<FL|FR|RL|RR>/{chamber_I, chamber_II, accumulator, deflection,
-# damper_stage, cavitating}, signals/<label>/tyre_<station>/force.
-
 def _quaternions(pitch: npt.ArrayLike, roll: npt.ArrayLike) -> FloatArray:
     """xyzw quaternions of pitch (about +x: lifts the front, +y) then roll (about -y: lifts +x)."""
     hp, hr = 0.5 * np.asarray(pitch), 0.5 * np.asarray(roll)
@@ -602,105 +636,3 @@ def _quaternions(pitch: npt.ArrayLike, roll: npt.ArrayLike) -> FloatArray:
     out: FloatArray = np.c_[w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2, w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
                             w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2, w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2]
     return out
-
-
-def _full_blueprint(runs: Mapping[str, FullResult], note: str) -> rrb.Blueprint:
-    import rerun.blueprint as rrb
-
-    labels = list(runs)
-    tabs = _Tabs()
-    # Every run's stations, front to rear: in the order of the vehicle with the most axles,
-    # then any others in the order the first vehicle that has each names them.
-    by_axles = sorted(runs.values(), key=lambda res: -len(res.vehicle.stations))
-    stations = list(dict.fromkeys(st for res in by_axles for st in res.vehicle.stations))
-
-    def each(suffix: str, station: Optional[str] = None) -> List[str]:
-        """The runs' series of ``suffix``; of a station's, only the runs whose vehicle has it."""
-        return [f"signals/{slug(lab)}/{suffix}" for lab in labels
-                if station is None or station in runs[lab].vehicle.stations]
-
-    for suffix, title in (("body/bounce", "Body bounce [mm]"), ("body/pitch", "Body pitch, + lifts the front [mrad]"),
-                          ("body/roll", "Body roll, + lifts the right [mrad]"),
-                          ("body/vertical_acceleration", "Body vertical acceleration [m/s²]")):
-        tabs.add("Body motion", title, each(suffix))
-    for key, what in CHAMBERS:
-        for st in stations:
-            vapour = ["signals/reference/vapour_pressure"] if key != "accumulator" else []
-            tabs.add(f"Pressures: {what}", f"{st} {what} [kPa abs]", each(f"{st}/{key}", st) + vapour)
-    # Per station, a panel each: (tab, title after the station's name, series under signals/<run>/)
-    for tab, title, series in (("Deflection and damper", "strut deflection, extension > 0 [mm]", "{}/deflection"),
-                               ("Deflection and damper", "end-stop force, extending > 0 [kN]", "{}/stop_force"),
-                               ("Deflection and damper", f"damper stage [{STAGE_MEANING}]", "{}/damper_stage"),
-                               ("Tyres and road", "tyre force over static [kN]", "tyre_{}/force"),
-                               ("Tyres and road", "tyre on the ground [1 = in contact]", "tyre_{}/in_contact"),
-                               ("Tyres and road", "road under it [mm]", "road/{}")):
-        for st in stations:
-            tabs.add(tab, f"{st} {title}", each(series.format(st), st))
-    tabs.add("Tyres and road", "Lateral acceleration input [m/s²]", each("input/lateral_acceleration"))
-    tabs.add("Tyres and road", "Longitudinal acceleration input [m/s²]", each("input/longitudinal_acceleration"))
-    for st in stations:
-        tabs.add("Warnings", f"{st} strut cavitating [1 = below vapour pressure]", each(f"{st}/cavitating", st))
-    return _tabbed(tabs, _scene_view("Vehicles, seen from behind (real scale)", len(runs), FULL_SPACING, 4.0))
-
-
-def _log_full_run(rec: rr.RecordingStream, label: str, res: FullResult, index: int, col: Sequence[int] = (0, 0, 0)) -> None:
-    import rerun as rr
-
-    k = display_stride(len(res.t))
-    ts = res.t[::k]
-    q = res.q[::k]
-    t = rr.TimeColumn("time", duration=ts)
-    base = f"world/{slug(label)}"
-    veh = res.vehicle
-    pos = veh.station_positions()  # (x forward, y right)
-    wb = veh.wheelbase
-    half = (float(np.abs(pos[:, 1]).max()) + 0.3, 0.5 * veh.body_length, 0.35)
-    rec.log(base, rr.Transform3D(translation=[index * FULL_SPACING, 0.0, 0.0]), static=True)
-    rec.log(f"{base}/body", rr.Boxes3D(half_sizes=[half], colors=[col], fill_mode="solid"), static=True)
-    _log_vehicle_name(rec, base, label, col, BODY_HEIGHT + 0.35 + 0.6)
-    n = len(ts)
-    zero = np.zeros(n)
-    a = pos[0, 0]
-    cg_y = a - 0.5 * wb  # the c.g. forward of mid-wheelbase
-    rec.send_columns(f"{base}/body", indexes=[t], columns=rr.Transform3D.columns(
-        translation=np.c_[zero, zero + cg_y, BODY_HEIGHT + q[:, 0]], quaternion=_quaternions(q[:, 1], q[:, 2])))
-    stations = veh.stations
-    for j, axle in enumerate(veh.axle_names):
-        name, x = f"{axle}_axle", pos[2 * j, 0]
-        rec.log(f"{base}/{name}", rr.Boxes3D(half_sizes=[AXLE_HALF], colors=[AXLE_GREY], fill_mode="solid"), static=True)
-        rec.send_columns(f"{base}/{name}", indexes=[t], columns=rr.Transform3D.columns(
-            translation=np.c_[zero, zero + cg_y + x, q[:, 3 + 2 * j]], rotation_axis_angle=_rot(q[:, 4 + 2 * j])))
-    strips = []
-    for s in range(len(stations)):
-        x, y = pos[s]
-        j = s // 2
-        bottom = np.c_[np.full(n, y), np.full(n, cg_y + x), q[:, 3 + 2 * j] + y * q[:, 4 + 2 * j]]
-        top = np.c_[np.full(n, y), np.full(n, cg_y + x), BODY_HEIGHT - 0.35 + q[:, 0] + x * q[:, 1] + y * q[:, 2]]
-        strips.append(np.stack([bottom, top], axis=1))
-    arr = np.stack(strips, axis=1)
-    rec.send_columns(f"{base}/struts", indexes=[t],
-                     columns=rr.LineStrips3D.columns(strips=arr.reshape(-1, 2, 3)).partition([len(stations)] * n))
-    rec.log(f"{base}/struts", rr.LineStrips3D.from_fields(colors=[STRUT_GREY], radii=[0.04]), static=True)
-    sig = f"signals/{slug(label)}"
-
-    def put(path: str, y: npt.ArrayLike, name: str) -> None:
-        _scalar(rec, f"{sig}/{path}", t, np.asarray(y)[::k], f"{label} {name}", col)
-
-    put("body/bounce", 1e3 * res.q[:, 0], "body bounce [mm]")
-    put("body/pitch", 1e3 * res.q[:, 1], "body pitch [mrad]")
-    put("body/roll", 1e3 * res.q[:, 2], "body roll [mrad]")
-    put("body/vertical_acceleration", res.qdd[:, 0], "body vertical acceleration [m/s²]")
-    for s, st in enumerate(stations):
-        for key, p, what in (("chamber_I", res.p1, "chamber I"), ("chamber_II", res.p2, "chamber II"),
-                             ("accumulator", res.p3, "accumulator gas")):
-            put(f"{st}/{key}", p[:, s] / 1e3, f"{st} {what} [kPa abs]")
-        put(f"{st}/deflection", 1e3 * res.z[:, s], f"{st} strut deflection, extension > 0 [mm]")
-        put(f"{st}/stop_force", res.stop_force[:, s] / 1e3, f"{st} end-stop force, extending > 0 [kN]")
-        put(f"{st}/damper_stage", res.damper_stage[:, s].astype(float), f"{st} damper stage [{STAGE_MEANING}]")
-        put(f"{st}/cavitating", res.cavitating[:, s].astype(float), f"{st} cavitating [1 = below vapour pressure]")
-        put(f"tyre_{st}/force", res.tyre_force[:, s] / 1e3, f"{st} tyre force over static [kN]")
-        put(f"tyre_{st}/in_contact", res.in_contact[:, s].astype(float), f"{st} tyre on the ground [1 = in contact]")
-        put(f"road/{st}", 1e3 * res.road[:, s], f"road under {st} [mm]")
-    put("input/lateral_acceleration", res.lateral, "lateral acceleration input [m/s²]")
-    put("input/longitudinal_acceleration", res.longitudinal, "longitudinal acceleration input [m/s²]")
-    _log_warnings(rec, label, res.t, res.cavitating, stations, res.in_contact, res.stop_force, "strut")

@@ -194,12 +194,17 @@ def problems(path: PathLike) -> List[str]:
     return out
 
 
-def all_views_blueprint(path: PathLike, columns: int = 5) -> Tuple[rrb.Blueprint, List[View]]:
+def all_views_blueprint(path: PathLike, columns: int = 5, page: int = 0,
+                        per_page: Optional[int] = None) -> Tuple[rrb.Blueprint, List[View]]:
     """A blueprint with every view of the recording's own side by side in one grid (tabs
-    hide all but one): what the viewer check renders to see each view's pixels."""
+    hide all but one): what the viewer check renders to see each view's pixels. With
+    ``per_page``, only the views of page ``page`` (from 0) of that many: a grid of a hundred
+    views leaves each too small to tell a flat line from an empty plot."""
     import rerun.blueprint as rrb
 
     lay = layout(path)
+    if per_page is not None:
+        lay.views = lay.views[page * per_page:(page + 1) * per_page]
     classes = {"TimeSeries": rrb.TimeSeriesView, "TextDocument": rrb.TextDocumentView, "TextLog": rrb.TextLogView,
                "3D": rrb.Spatial3DView}
     built = []
