@@ -239,3 +239,21 @@ def test_from_roll_plane_is_the_config_split_over_two_axles():
     assert moved.origin == split.origin and moved.changes() == {"body_mass": (15e3, cfg.sprung_mass)}
     with pytest.raises(ValueError, match="unknown FullVehicle field.*sprung_mass"):
         hl.FullVehicle.from_roll_plane(cfg, sprung_mass=1.0)
+
+
+def test_the_split_carries_per_side_dampers_and_gas_models_at_the_compressible_fidelity():
+    # A (left, right) damper pair and gas-model pair go to each axle's left and right
+    # stations: with both axles on one road (a delay of ~0) the split is the roll plane.
+    cfg = hl.preset("IC-3").replace(compressible={"gas_model": ("thermal", "polytropic")}, damper=("multistage", "fixed"))
+    road = hl.excitation.half_sine(0.02, 0.2, 0.1, "out-of-phase")
+    kw = dict(road=road, t_end=1.0, dt=1e-3, fidelity="compressible", rtol=1e-9)
+    rp = hl.simulate(cfg, **kw)
+    fv = hl.simulate(hl.FullVehicle.from_roll_plane(cfg), speed=1e9, **kw)
+    assert np.abs(rp.roll - fv.roll).max() <= 1e-6 * np.abs(rp.roll).max()
+    for s in (0, 1):  # left, right = FL, FR = RL, RR
+        for station in (s, s + 2):
+            assert np.abs(rp.gas_temperature[:, s] - fv.gas_temperature[:, station]).max() < 1e-4  # K
+            assert np.array_equal(rp.damper_stage[:, s], fv.damper_stage[:, station])
+    # the sides differ (a swap would show): the thermal gas and the valve are the left's
+    assert np.abs(rp.gas_temperature[:, 0] - rp.gas_temperature[:, 1]).max() > 0.1
+    assert rp.damper_stage[:, 0].max() > 1 and rp.damper_stage[:, 1].max() == 1
