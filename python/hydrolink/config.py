@@ -166,7 +166,7 @@ class Config:
         object.__setattr__(self, "_model", model)
         # Consistent but unusual values (a wrong unit, most likely): a warning, not a refusal.
         plausibility.check_fields("Config", ((f.name, getattr(self, f.name)) for f in dataclasses.fields(self)))
-        plausibility.check_chambers(self.chamber_travel())
+        plausibility.check_chambers(self)
 
     # -- views -------------------------------------------------------------------------
     def chamber_travel(self) -> list[tuple[str, str]]:
@@ -303,6 +303,12 @@ class Config:
     def as_dict(self) -> dict[str, object]:
         """The fields by name (what ``Config(**cfg.as_dict())`` rebuilds)."""
         return {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if not f.name.startswith("_")}
+
+
+def field_default(name: str) -> Any:
+    """The default of one of Config's fields: the thesis' bus (Tables 3.1, 3.2), which the
+    per-axle classes (hl.Strut, hl.FullVehicle) take their shared fields' defaults from."""
+    return Config.__dataclass_fields__[name].default
 
 
 def _rebuild_config(fields: dict[str, object], preset_name: Optional[str] = None) -> Config:

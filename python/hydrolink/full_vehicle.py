@@ -36,7 +36,7 @@ from ._field_docs import document_fields
 from ._typing import BoolArray, FloatArray, IntArray
 from .compressible import CompressibleHydraulics, normalise as _normalise_compressible
 from .outputs import DERIVED, STATES, DerivedArrays, RunInputs
-from .config import Config, _number
+from .config import Config, _number, field_default
 from .hardware import DEFAULT_AXLE_NAMES, Axle, Circuit, Strut
 from .solver import SimulationError, _run_stats, _simulation_error
 
@@ -54,7 +54,7 @@ STATIONS = ("FL", "FR", "RL", "RR")
 COORDINATES = ("z_b", "phi", "theta", "z_f", "theta_f", "z_r", "theta_r")
 
 #: The full vehicle's fields that are the roll-plane Config's under another name (or the
-#: same): their defaults are Config's (Tables 3.1, 3.2), and from_roll_plane copies them.
+#: same): their defaults are Config's (config.field_default), and from_roll_plane copies them.
 FROM_CONFIG = {"body_mass": "sprung_mass", "roll_inertia": "sprung_inertia", "roll_centre_height": "roll_centre_height",
                "gravity": "gravity", "gravity_moments": "gravity_roll_moment", "tyre_lift_off": "tyre_lift_off",
                "tyre_contact_smoothing": "tyre_contact_smoothing", "density": "density", "viscosity": "viscosity",
@@ -67,11 +67,6 @@ FLUID_FIELDS = ("density", "viscosity", "discharge_coefficient", "polytropic_ind
 _BOOL_FIELDS = ("gravity_moments", "tyre_lift_off")
 #: Fields that may be None (derived from others, as their docs say).
 _OPTIONAL_FIELDS = ("cg_to_front", "pitch_inertia", "pitch_centre_height")
-
-
-def _default(name: str) -> Any:
-    """The default of a field shared with Config: Config's (one home for the thesis' bus)."""
-    return Config.__dataclass_fields__[FROM_CONFIG[name]].default
 
 
 @document_fields
@@ -91,29 +86,31 @@ class FullVehicle:
     circuits: Optional[Tuple[Circuit, ...]] = None
     name: str = ""  #: -, label for tables, plots and recordings ("": the layout's name)
     # body
-    body_mass: float = _default("body_mass")  #: kg, the body (sprung) mass, > 0
-    roll_inertia: float = _default("roll_inertia")  #: kg m^2, body roll inertia about its c.g., > 0
+    body_mass: float = field_default(FROM_CONFIG["body_mass"])  #: kg, the body (sprung) mass, > 0
+    roll_inertia: float = field_default(FROM_CONFIG["roll_inertia"])  #: kg m^2, body roll inertia about its c.g., > 0
     pitch_inertia: Optional[float] = None  #: kg m^2, > 0 (None: m L^2 / 12 of body_length)
     body_length: float = 11.0  #: m, for the default pitch inertia m L^2 / 12, > 0
     wheelbase: float = 6.0  #: m, first axle to last, > 0
     cg_to_front: Optional[float] = None  #: m, a, c.g. behind the front axle (None: wheelbase / 2)
-    roll_centre_height: float = _default("roll_centre_height")  #: m, c.g. above the roll axis, >= 0
+    roll_centre_height: float = field_default(FROM_CONFIG["roll_centre_height"])  #: m, c.g. above the roll axis, >= 0
     pitch_centre_height: Optional[float] = None  #: m, c.g. above the pitch axis (None: roll_centre_height)
     # environment
-    gravity: float = _default("gravity")  #: m/s^2, > 0
-    gravity_moments: bool = _default("gravity_moments")  #: -, include the m g h theta and m g h phi moments (eq 4.3)
-    tyre_lift_off: bool = _default("tyre_lift_off")  #: -, the tyres can only push (False: the thesis' linear tyres)
+    gravity: float = field_default(FROM_CONFIG["gravity"])  #: m/s^2, > 0
+    #: -, include the m g h theta and m g h phi moments (eq 4.3)
+    gravity_moments: bool = field_default(FROM_CONFIG["gravity_moments"])
+    #: -, the tyres can only push (False: the thesis' linear tyres)
+    tyre_lift_off: bool = field_default(FROM_CONFIG["tyre_lift_off"])
     #: -, the width of the tyre contact law's rounding as a share of the static tyre load, in [0, 1]
-    tyre_contact_smoothing: float = _default("tyre_contact_smoothing")
+    tyre_contact_smoothing: float = field_default(FROM_CONFIG["tyre_contact_smoothing"])
     # fluid and gas
-    density: float = _default("density")  #: kg/m^3, of the oil, > 0
-    viscosity: float = _default("viscosity")  #: Pa s, dynamic, of the oil, > 0
-    discharge_coefficient: float = _default("discharge_coefficient")  #: -, C_d of the orifices, in (0, 1]
-    polytropic_index: float = _default("polytropic_index")  #: -, n of the gas, in [1, 1.7]
-    atmospheric_pressure: float = _default("atmospheric_pressure")  #: Pa abs, > 0
+    density: float = field_default(FROM_CONFIG["density"])  #: kg/m^3, of the oil, > 0
+    viscosity: float = field_default(FROM_CONFIG["viscosity"])  #: Pa s, dynamic, of the oil, > 0
+    discharge_coefficient: float = field_default(FROM_CONFIG["discharge_coefficient"])  #: -, C_d of the orifices, in (0, 1]
+    polytropic_index: float = field_default(FROM_CONFIG["polytropic_index"])  #: -, n of the gas, in [1, 1.7]
+    atmospheric_pressure: float = field_default(FROM_CONFIG["atmospheric_pressure"])  #: Pa abs, > 0
     # hydraulics
-    pipe_length: float = _default("pipe_length")  #: m, of each pipe of a named layout, > 0
-    pipe_diameter: float = _default("pipe_diameter")  #: m, inner, of each pipe of a named layout, > 0
+    pipe_length: float = field_default(FROM_CONFIG["pipe_length"])  #: m, of each pipe of a named layout, > 0
+    pipe_diameter: float = field_default(FROM_CONFIG["pipe_diameter"])  #: m, inner, of each pipe of a named layout, > 0
     levelling_time_constant: float = 0.0  #: s, of the levelling valves, >= 0 (0: none)
     #: -, the compressible fidelity's parameters; a dict of :class:`CompressibleHydraulics` fields is accepted too
     compressible: CompressibleHydraulics = CompressibleHydraulics()
@@ -176,7 +173,7 @@ class FullVehicle:
         # Builds the C++ model: every range check and the static equilibrium happen there.
         object.__setattr__(self, "_model", _core.FullVehicleModel(self.to_design()))
         plausibility.check_fields("FullVehicle", ((f.name, getattr(self, f.name)) for f in dataclasses.fields(self)))
-        plausibility.check_chambers(self.chamber_travel())
+        plausibility.check_chambers(self)
 
     @classmethod
     def from_roll_plane(cls, config: Config, **changes: Any) -> FullVehicle:
@@ -187,10 +184,7 @@ class FullVehicle:
         bus on two axles: ``FullVehicle.from_roll_plane(hl.preset("IC-3"), layout="x")``."""
         if not isinstance(config, Config):
             raise ValueError(f"config: expected a hydrolink Config (hl.preset(...)), got {type(config).__name__}")
-        names = {f.name for f in dataclasses.fields(cls) if not f.name.startswith("_")}
-        unknown = sorted(set(changes) - names)
-        if unknown:
-            raise ValueError(f"unknown FullVehicle field(s): {', '.join(unknown)}; known fields: {', '.join(sorted(names))}")
+        _check_names(changes)
         base: Dict[str, Any] = {ours: getattr(config, theirs) for ours, theirs in FROM_CONFIG.items()}
         axle = Axle.from_config(config)
         base.update(axles=(axle, axle), compressible=config.compressible)
@@ -252,10 +246,7 @@ class FullVehicle:
             new_vehicle = _config_module._path_replace(self, paths)
             assert isinstance(new_vehicle, FullVehicle)
             return new_vehicle
-        names = {f.name for f in dataclasses.fields(self) if not f.name.startswith("_")}
-        unknown = sorted(set(changes) - names)
-        if unknown:
-            raise ValueError(f"unknown FullVehicle field(s): {', '.join(unknown)}; known fields: {', '.join(sorted(names))}")
+        _check_names(changes)
         # The values are checked by __post_init__ at run time, not known statically.
         new = dataclasses.replace(self, **changes)  # type: ignore[arg-type]
         object.__setattr__(new, "_source", self._source)
@@ -370,6 +361,14 @@ class FullVehicle:
 
     def __reduce__(self) -> Tuple[Callable[[Dict[str, object]], FullVehicle], Tuple[Dict[str, object]]]:
         return (_rebuild, (self.as_dict(),))
+
+
+def _check_names(changes: Mapping[str, object]) -> None:
+    """ValueError naming every key of ``changes`` that is no field of FullVehicle."""
+    names = {f.name for f in dataclasses.fields(FullVehicle) if not f.name.startswith("_")}
+    unknown = sorted(set(changes) - names)
+    if unknown:
+        raise ValueError(f"unknown FullVehicle field(s): {', '.join(unknown)}; known fields: {', '.join(sorted(names))}")
 
 
 def _rebuild(fields: Dict[str, object]) -> FullVehicle:

@@ -15,15 +15,8 @@ from typing import Any, Optional, Sequence, Tuple, Union
 
 from . import _core, dampers, plausibility
 from ._field_docs import document_fields
-from .config import Config, PerSide, _number, _per_side as _pair
+from .config import Config, PerSide, _number, _per_side as _pair, field_default
 from .dampers import Damper
-
-def _stop_default(name: str) -> float:
-    """Config's default of an end-stop field: one place for the numbers (docs/model.md)."""
-    v = Config.__dataclass_fields__[name].default
-    assert isinstance(v, float)
-    return v
-
 
 #: The strut fields the C++ StrutParams has (all but the damper).
 STRUT_FIELDS = ("head_area", "rod_side_area", "gas_volume", "static_pressure", "orifice_area", "bump_travel",
@@ -57,11 +50,11 @@ class Strut:
     orifice_area: float = 3.0e-4  #: m^2, a, the fixed damper orifice, > 0
     damper: Damper = "fixed"  #: -, "fixed", "multistage", a :class:`MultiStageDamper` or a :class:`TableDamper`
     # end stops (docs/model.md), the defaults Config's: F = k d + k3 d^3 + c d' beyond the travel, never pulling
-    bump_travel: float = _stop_default("bump_travel")  #: m, compression from the static position to the bump stop, > 0
-    rebound_travel: float = _stop_default("rebound_travel")  #: m, extension from the static position to the rebound stop, > 0
-    stop_stiffness: float = _stop_default("stop_stiffness")  #: N/m, k of the stops, >= 0
-    stop_cubic_stiffness: float = _stop_default("stop_cubic_stiffness")  #: N/m^3, k3 of the stops, >= 0
-    stop_damping: float = _stop_default("stop_damping")  #: N s/m, c of the stops, >= 0
+    bump_travel: float = field_default("bump_travel")  #: m, compression from the static position to the bump stop, > 0
+    rebound_travel: float = field_default("rebound_travel")  #: m, extension from the static position to the rebound stop, > 0
+    stop_stiffness: float = field_default("stop_stiffness")  #: N/m, k of the stops, >= 0
+    stop_cubic_stiffness: float = field_default("stop_cubic_stiffness")  #: N/m^3, k3 of the stops, >= 0
+    stop_damping: float = field_default("stop_damping")  #: N s/m, c of the stops, >= 0
     #: -, the strut type's name (a vehicle file's [strut.<name>]; "": named for its first station when saved)
     name: str = ""
 

@@ -181,6 +181,8 @@ def chamber_travel(model: Any, stations: Sequence[str], bump_travel: Sequence[fl
     except ValueError:
         return []
     rest = model.equilibrium.deflection
+    usual = {way: schema.lookup(f"strut.*.{stop}_travel").plausible
+             for way, stop in (("below", "bump"), ("above", "rebound"))}
     out: List[Tuple[str, str]] = []
     for s, (name, (head, rod), z0) in enumerate(zip(stations, empty, rest)):
         for key, column, chamber, travel, empties, way in (
@@ -188,9 +190,9 @@ def chamber_travel(model: Any, stations: Sequence[str], bump_travel: Sequence[fl
                 ("compressible.rod_column", rod_column, "I", rebound_travel[s], rod, "above")):
             at_stop = z0 + travel if way == "above" else z0 - travel
             short = at_stop - empties if way == "above" else empties - at_stop  # > 0: empties first
-            usual = schema.lookup(f"strut.*.{'bump' if way == 'below' else 'rebound'}_travel").plausible
+            limits = usual[way]
             if not (math.isfinite(at_stop) and math.isfinite(empties) and short > 0.0) or (
-                    usual is not None and not usual.contains(travel)):
+                    limits is not None and not limits.contains(travel)):
                 continue  # no stop, or a travel outside its usual range: that travel's own warning says it
             stop = "bump" if way == "below" else "rebound"
             out.append((key, f"{key} = {column:g} m: chamber {chamber} of {name} empties {abs(empties - z0) * 1e3:.1f} mm "
@@ -201,12 +203,13 @@ def chamber_travel(model: Any, stations: Sequence[str], bump_travel: Sequence[fl
     return out
 
 
-def check_chambers(findings: Sequence[Tuple[str, str]]) -> None:
-    """:func:`chamber_travel`'s findings as warnings (``ModelValidityWarning``); nothing
-    while :func:`deferred` (the vehicle-file reader gives them at the file's line)."""
+def check_chambers(vehicle: Any) -> None:
+    """The vehicle's ``chamber_travel()`` findings as warnings (``ModelValidityWarning``);
+    nothing, and nothing computed, while :func:`deferred` (the vehicle-file reader gives
+    them at the file's line)."""
     if _DEFERRED.get():
         return
-    for _, message in findings:
+    for _, message in vehicle.chamber_travel():
         warnings.warn(message, ModelValidityWarning, stacklevel=_stacklevel())
 
 
